@@ -1,1 +1,16 @@
+//! softgl: a software OpenGL 1.x with OSMesa, GLX and GLU front ends, as one library.
+//!
+//! The modules follow the pipeline (see DESIGN.md): `ffi` decodes C calls, `context`
+//! owns the state, `vertex` transforms and clips, `raster` scan-converts into tiles,
+//! `fragment` runs the per-fragment operations, `framebuffer` stores the pixels.
+
+pub mod context;
+pub mod fragment;
+pub mod framebuffer;
 pub mod gl;
+pub mod raster;
+pub mod state;
+pub mod vertex;
+pub mod commands;
+pub mod ffi;
+pub mod osmesa;

@@ -1,0 +1,194 @@
+//! State queries: glGet{Boolean,Integer,Float,Double}v (spec 6.1.2) and glGetString.
+//! Each query yields typed values; the conversion to the caller's type follows 6.1.2.
+
+use glam::Mat4;
+
+use crate::context::Context;
+use crate::gl::*;
+use crate::state::matrix::{MODELVIEW_STACK_DEPTH, PROJECTION_STACK_DEPTH, TEXTURE_STACK_DEPTH};
+use crate::state::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS, MAX_VIEWPORT};
+
+/// A state value as the tables of chapter 6 type it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Val {
+    B(bool),
+    I(i64),
+    E(GLenum),
+    F(f64),
+    /// Colours, normals and depth values: to integers by the linear map of 6.1.2.
+    C(f64),
+}
+
+impl Val {
+    pub fn as_bool(self) -> bool {
+        match self {
+            Val::B(b) => b,
+            Val::I(i) => i != 0,
+            Val::E(e) => e != 0,
+            Val::F(f) | Val::C(f) => f != 0.0,
+        }
+    }
+    pub fn as_int(self) -> i32 {
+        match self {
+            Val::B(b) => b as i32,
+            Val::I(i) => i.clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+            Val::E(e) => e as i32,
+            Val::F(f) => f.round().clamp(i32::MIN as f64, i32::MAX as f64) as i32,
+            Val::C(c) => ((4294967295.0 * c.clamp(-1.0, 1.0) - 1.0) / 2.0).round() as i32,
+        }
+    }
+    pub fn as_f64(self) -> f64 {
+        match self {
+            Val::B(b) => b as i32 as f64,
+            Val::I(i) => i as f64,
+            Val::E(e) => e as f64,
+            Val::F(f) | Val::C(f) => f,
+        }
+    }
+}
+
+fn mat(m: &Mat4) -> Vec<Val> {
+    m.to_cols_array().iter().map(|&v| Val::F(v as f64)).collect()
+}
+
+fn colors(c: &[f32]) -> Vec<Val> {
+    c.iter().map(|&v| Val::C(v as f64)).collect()
+}
+
+pub const VENDOR: &str = "softgl\0";
+pub const RENDERER: &str = "softgl software rasterizer\0";
+/// The version softgl claims; the README lists what of it is still missing.
+pub const VERSION: &str = "1.1 softgl 0.1.0\0";
+/// Only extensions whose every part works.
+pub const EXTENSIONS: &str = "GL_EXT_bgra GL_SGIS_texture_edge_clamp GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat GL_EXT_texture_env_add GL_EXT_blend_color GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_blend_func_separate GL_EXT_stencil_wrap\0";
+
+impl Context {
+    /// The values of `pname`, or None (GL_INVALID_ENUM recorded) when it is not a state.
+    pub fn get(&mut self, pname: GLenum) -> Option<Vec<Val>> {
+        if self.begin.is_some() {
+            self.error(GL_INVALID_OPERATION);
+            return None;
+        }
+        let v = self.get_values(pname);
+        if v.is_none() {
+            self.error(GL_INVALID_ENUM);
+        }
+        v
+    }
+
+    fn get_values(&self, pname: GLenum) -> Option<Vec<Val>> {
+        use Val::*;
+        let s = &self.state;
+        let unit = s.texture.active_unit;
+        let tu = &s.texture.units[unit];
+        let one = |v: Val| Some(vec![v]);
+        match pname {
+            GL_CURRENT_COLOR => Some(colors(&s.current.color)),
+            GL_CURRENT_TEXTURE_COORDS => Some(s.current.tex_coord[unit].iter().map(|&v| F(v as f64)).collect()),
+            GL_CURRENT_NORMAL => Some(colors(&s.current.normal)),
+            GL_MATRIX_MODE => one(E(s.transform.matrix_mode)),
+            GL_MODELVIEW_MATRIX => Some(mat(s.matrices.modelview.top())),
+            GL_PROJECTION_MATRIX => Some(mat(s.matrices.projection.top())),
+            GL_TEXTURE_MATRIX => Some(mat(s.matrices.texture[unit].top())),
+            GL_MODELVIEW_STACK_DEPTH => one(I(s.matrices.modelview.depth() as i64)),
+            GL_PROJECTION_STACK_DEPTH => one(I(s.matrices.projection.depth() as i64)),
+            GL_TEXTURE_STACK_DEPTH => one(I(s.matrices.texture[unit].depth() as i64)),
+            GL_NORMALIZE => one(B(s.transform.normalize)),
+            GL_RESCALE_NORMAL => one(B(s.transform.rescale_normal)),
+            GL_VIEWPORT => {
+                let v = &s.viewport;
+                Some(vec![I(v.x as i64), I(v.y as i64), I(v.width as i64), I(v.height as i64)])
+            }
+            GL_DEPTH_RANGE => Some(vec![C(s.viewport.near), C(s.viewport.far)]),
+            GL_SHADE_MODEL => one(E(s.lighting.shade_model)),
+            GL_CULL_FACE => one(B(s.polygon.cull_face_enabled)),
+            GL_CULL_FACE_MODE => one(E(s.polygon.cull_face)),
+            GL_FRONT_FACE => one(E(s.polygon.front_face)),
+            GL_POLYGON_MODE => Some(vec![E(s.polygon.mode_front), E(s.polygon.mode_back)]),
+            GL_POINT_SIZE => one(F(s.polygon.point_size as f64)),
+            GL_LINE_WIDTH => one(F(s.polygon.line_width as f64)),
+            GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE => Some(vec![F(1.0), F(1.0)]),
+            GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => one(F(0.0)),
+            GL_SCISSOR_TEST => one(B(s.scissor.enabled)),
+            GL_SCISSOR_BOX => {
+                let c = &s.scissor;
+                Some(vec![I(c.x as i64), I(c.y as i64), I(c.width as i64), I(c.height as i64)])
+            }
+            GL_ALPHA_TEST => one(B(s.color.alpha_test)),
+            GL_ALPHA_TEST_FUNC => one(E(s.color.alpha_func)),
+            GL_ALPHA_TEST_REF => one(C(s.color.alpha_ref as f64)),
+            GL_BLEND => one(B(s.color.blend)),
+            GL_BLEND_SRC | GL_BLEND_SRC_RGB => one(E(s.color.blend_src_rgb)),
+            GL_BLEND_DST | GL_BLEND_DST_RGB => one(E(s.color.blend_dst_rgb)),
+            GL_BLEND_SRC_ALPHA => one(E(s.color.blend_src_alpha)),
+            GL_BLEND_DST_ALPHA => one(E(s.color.blend_dst_alpha)),
+            GL_BLEND_EQUATION => one(E(s.color.blend_equation_rgb)),
+            GL_BLEND_COLOR => Some(colors(&s.color.blend_color)),
+            GL_DITHER => one(B(s.color.dither)),
+            GL_COLOR_LOGIC_OP => one(B(s.color.logic_op_enabled)),
+            GL_LOGIC_OP_MODE => one(E(s.color.logic_op)),
+            GL_COLOR_WRITEMASK => Some(s.color.color_mask.iter().map(|&m| B(m)).collect()),
+            GL_COLOR_CLEAR_VALUE => Some(colors(&s.color.clear_color)),
+            GL_DRAW_BUFFER => one(E(s.color.draw_buffer)),
+            GL_READ_BUFFER => one(E(GL_FRONT)),
+            GL_DEPTH_TEST => one(B(s.depth.test)),
+            GL_DEPTH_FUNC => one(E(s.depth.func)),
+            GL_DEPTH_WRITEMASK => one(B(s.depth.mask)),
+            GL_DEPTH_CLEAR_VALUE => one(C(s.depth.clear)),
+            GL_STENCIL_TEST => one(B(s.stencil.test)),
+            GL_STENCIL_FUNC => one(E(s.stencil.func)),
+            GL_STENCIL_VALUE_MASK => one(I(s.stencil.value_mask as i32 as i64)),
+            GL_STENCIL_REF => one(I(s.stencil.reference as i64)),
+            GL_STENCIL_FAIL => one(E(s.stencil.fail)),
+            GL_STENCIL_PASS_DEPTH_FAIL => one(E(s.stencil.zfail)),
+            GL_STENCIL_PASS_DEPTH_PASS => one(E(s.stencil.zpass)),
+            GL_STENCIL_WRITEMASK => one(I(s.stencil.write_mask as i32 as i64)),
+            GL_STENCIL_CLEAR_VALUE => one(I(s.stencil.clear as i64)),
+            GL_PERSPECTIVE_CORRECTION_HINT => one(E(s.hints.perspective_correction)),
+            GL_POINT_SMOOTH_HINT => one(E(s.hints.point_smooth)),
+            GL_LINE_SMOOTH_HINT => one(E(s.hints.line_smooth)),
+            GL_POLYGON_SMOOTH_HINT => one(E(s.hints.polygon_smooth)),
+            GL_FOG_HINT => one(E(s.hints.fog)),
+            GL_GENERATE_MIPMAP_HINT => one(E(s.hints.generate_mipmap)),
+            GL_TEXTURE_COMPRESSION_HINT => one(E(s.hints.texture_compression)),
+            GL_TEXTURE_1D => one(B(tu.enabled_1d)),
+            GL_TEXTURE_2D => one(B(tu.enabled_2d)),
+            GL_TEXTURE_BINDING_1D => one(I(tu.binding_1d as i64)),
+            GL_TEXTURE_BINDING_2D => one(I(tu.binding_2d as i64)),
+            GL_TEXTURE_BINDING_3D => one(I(tu.binding_3d as i64)),
+            GL_TEXTURE_BINDING_CUBE_MAP => one(I(tu.binding_cube as i64)),
+            GL_ACTIVE_TEXTURE => one(E(GL_TEXTURE0 + unit as u32)),
+            GL_MAX_TEXTURE_UNITS => one(I(MAX_TEXTURE_UNITS as i64)),
+            GL_MAX_TEXTURE_SIZE => one(I(MAX_TEXTURE_SIZE as i64)),
+            GL_MAX_VIEWPORT_DIMS => Some(vec![I(MAX_VIEWPORT as i64), I(MAX_VIEWPORT as i64)]),
+            GL_MAX_MODELVIEW_STACK_DEPTH => one(I(MODELVIEW_STACK_DEPTH as i64)),
+            GL_MAX_PROJECTION_STACK_DEPTH => one(I(PROJECTION_STACK_DEPTH as i64)),
+            GL_MAX_TEXTURE_STACK_DEPTH => one(I(TEXTURE_STACK_DEPTH as i64)),
+            GL_SUBPIXEL_BITS => one(I(8)),
+            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => one(I(8)),
+            GL_DEPTH_BITS => one(I(self.fb.depth_bits as i64)),
+            GL_STENCIL_BITS => one(I(self.fb.stencil_bits as i64)),
+            GL_INDEX_BITS => one(I(0)),
+            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => one(I(0)),
+            GL_RGBA_MODE => one(B(true)),
+            GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => one(B(false)),
+            GL_AUX_BUFFERS => one(I(0)),
+            // Every capability is also a boolean state.
+            _ => self.enabled(pname).map(|b| vec![B(b)]),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn conversions_follow_6_1_2() {
+        assert_eq!(Val::C(1.0).as_int(), i32::MAX);
+        assert_eq!(Val::C(-1.0).as_int(), i32::MIN);
+        assert_eq!(Val::F(2.5).as_int(), 3);
+        assert!(Val::F(0.1).as_bool());
+        assert_eq!(Val::B(true).as_f64(), 1.0);
+    }
+}

@@ -1,0 +1,6 @@
+//! GL commands as methods of the context: argument validation with the spec's errors,
+//! then the state change. The C entry points in `ffi` only decode arguments and call these.
+
+pub mod get;
+pub mod matrix;
+pub mod state;

@@ -1,0 +1,350 @@
+//! Enables and the simple state-setting commands of chapters 2–4.
+
+use crate::context::Context;
+use crate::gl::*;
+use crate::state::MAX_VIEWPORT;
+
+fn is_compare_func(f: GLenum) -> bool {
+    (GL_NEVER..=GL_ALWAYS).contains(&f)
+}
+
+fn is_blend_src(f: GLenum) -> bool {
+    matches!(
+        f,
+        GL_ZERO
+            | GL_ONE
+            | GL_SRC_COLOR
+            | GL_ONE_MINUS_SRC_COLOR
+            | GL_DST_COLOR
+            | GL_ONE_MINUS_DST_COLOR
+            | GL_SRC_ALPHA
+            | GL_ONE_MINUS_SRC_ALPHA
+            | GL_DST_ALPHA
+            | GL_ONE_MINUS_DST_ALPHA
+            | GL_SRC_ALPHA_SATURATE
+            | GL_CONSTANT_COLOR
+            | GL_ONE_MINUS_CONSTANT_COLOR
+            | GL_CONSTANT_ALPHA
+            | GL_ONE_MINUS_CONSTANT_ALPHA
+    )
+}
+
+fn is_blend_dst(f: GLenum) -> bool {
+    // GL 1.4 allows SRC_COLOR/ONE_MINUS_SRC_COLOR as destination factors; SRC_ALPHA_SATURATE is source-only.
+    is_blend_src(f) && f != GL_SRC_ALPHA_SATURATE
+}
+
+fn is_stencil_op(op: GLenum) -> bool {
+    matches!(op, GL_KEEP | GL_ZERO | GL_REPLACE | GL_INCR | GL_DECR | GL_INVERT | GL_INCR_WRAP | GL_DECR_WRAP)
+}
+
+/// Capabilities of GL 1.5 that softgl accepts but whose stage does not exist yet: the
+/// flag is kept (glIsEnabled answers it) and the README lists the stage as missing.
+fn is_pending_cap(cap: GLenum) -> bool {
+    matches!(
+        cap,
+        GL_LIGHTING
+            | GL_COLOR_MATERIAL
+            | GL_FOG
+            | GL_COLOR_SUM
+            | GL_POINT_SMOOTH
+            | GL_LINE_SMOOTH
+            | GL_LINE_STIPPLE
+            | GL_POLYGON_SMOOTH
+            | GL_POLYGON_STIPPLE
+            | GL_POLYGON_OFFSET_FILL
+            | GL_POLYGON_OFFSET_LINE
+            | GL_POLYGON_OFFSET_POINT
+            | GL_AUTO_NORMAL
+            | GL_INDEX_LOGIC_OP
+            | GL_MULTISAMPLE
+            | GL_SAMPLE_ALPHA_TO_COVERAGE
+            | GL_SAMPLE_ALPHA_TO_ONE
+            | GL_SAMPLE_COVERAGE
+            | GL_TEXTURE_GEN_S
+            | GL_TEXTURE_GEN_T
+            | GL_TEXTURE_GEN_R
+            | GL_TEXTURE_GEN_Q
+            | GL_TEXTURE_3D
+            | GL_TEXTURE_CUBE_MAP
+    ) || (GL_LIGHT0..GL_LIGHT0 + 8).contains(&cap)
+        || (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + 6).contains(&cap)
+        || (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&cap)
+        || (GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4).contains(&cap)
+}
+
+impl Context {
+    /// glEnable / glDisable (spec 2.8 and the sections of each capability).
+    pub fn enable(&mut self, cap: GLenum, on: bool) {
+        if !self.outside_begin() {
+            return;
+        }
+        let s = &mut self.state;
+        let unit = s.texture.active_unit;
+        match cap {
+            GL_ALPHA_TEST => s.color.alpha_test = on,
+            GL_BLEND => s.color.blend = on,
+            GL_COLOR_LOGIC_OP => s.color.logic_op_enabled = on,
+            GL_DITHER => s.color.dither = on,
+            GL_CULL_FACE => s.polygon.cull_face_enabled = on,
+            GL_DEPTH_TEST => s.depth.test = on,
+            GL_STENCIL_TEST => s.stencil.test = on,
+            GL_SCISSOR_TEST => s.scissor.enabled = on,
+            GL_NORMALIZE => s.transform.normalize = on,
+            GL_RESCALE_NORMAL => s.transform.rescale_normal = on,
+            GL_TEXTURE_1D => s.texture.units[unit].enabled_1d = on,
+            GL_TEXTURE_2D => s.texture.units[unit].enabled_2d = on,
+            c if is_pending_cap(c) => {
+                if on {
+                    s.pending_caps.insert(c);
+                } else {
+                    s.pending_caps.remove(&c);
+                }
+            }
+            _ => self.error(GL_INVALID_ENUM),
+        }
+    }
+
+    /// glIsEnabled; None (with the error recorded) for an unknown capability.
+    pub fn is_enabled(&mut self, cap: GLenum) -> Option<bool> {
+        if self.begin.is_some() {
+            self.error(GL_INVALID_OPERATION);
+            return None;
+        }
+        let v = self.enabled(cap);
+        if v.is_none() {
+            self.error(GL_INVALID_ENUM);
+        }
+        v
+    }
+
+    /// The flag of capability `cap`; None when `cap` is not one.
+    pub fn enabled(&self, cap: GLenum) -> Option<bool> {
+        let s = &self.state;
+        let u = &s.texture.units[s.texture.active_unit];
+        Some(match cap {
+            GL_ALPHA_TEST => s.color.alpha_test,
+            GL_BLEND => s.color.blend,
+            GL_COLOR_LOGIC_OP => s.color.logic_op_enabled,
+            GL_DITHER => s.color.dither,
+            GL_CULL_FACE => s.polygon.cull_face_enabled,
+            GL_DEPTH_TEST => s.depth.test,
+            GL_STENCIL_TEST => s.stencil.test,
+            GL_SCISSOR_TEST => s.scissor.enabled,
+            GL_NORMALIZE => s.transform.normalize,
+            GL_RESCALE_NORMAL => s.transform.rescale_normal,
+            GL_TEXTURE_1D => u.enabled_1d,
+            GL_TEXTURE_2D => u.enabled_2d,
+            c if is_pending_cap(c) => s.pending_caps.contains(&c),
+            _ => return None,
+        })
+    }
+
+    pub fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) {
+        if w < 0 || h < 0 {
+            return self.error(GL_INVALID_VALUE);
+        }
+        if self.outside_begin() {
+            let v = &mut self.state.viewport;
+            // Silently clamped to the implementation's maximum (spec 2.11.1).
+            v.x = x;
+            v.y = y;
+            v.width = w.min(MAX_VIEWPORT);
+            v.height = h.min(MAX_VIEWPORT);
+        }
+    }
+
+    pub fn depth_range(&mut self, near: f64, far: f64) {
+        if self.outside_begin() {
+            let v = &mut self.state.viewport;
+            v.near = near.clamp(0.0, 1.0);
+            v.far = far.clamp(0.0, 1.0);
+        }
+    }
+
+    pub fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32) {
+        if w < 0 || h < 0 {
+            return self.error(GL_INVALID_VALUE);
+        }
+        if self.outside_begin() {
+            let s = &mut self.state.scissor;
+            (s.x, s.y, s.width, s.height) = (x, y, w, h);
+        }
+    }
+
+    pub fn clear_color(&mut self, c: [f32; 4]) {
+        if self.outside_begin() {
+            self.state.color.clear_color = c.map(|v| v.clamp(0.0, 1.0));
+        }
+    }
+
+    pub fn clear_depth(&mut self, d: f64) {
+        if self.outside_begin() {
+            self.state.depth.clear = d.clamp(0.0, 1.0);
+        }
+    }
+
+    pub fn clear_stencil(&mut self, s: i32) {
+        if self.outside_begin() {
+            self.state.stencil.clear = s;
+        }
+    }
+
+    pub fn shade_model(&mut self, mode: GLenum) {
+        if mode != GL_FLAT && mode != GL_SMOOTH {
+            return self.error(GL_INVALID_ENUM);
+        }
+        if self.outside_begin() {
+            self.state.lighting.shade_model = mode;
+        }
+    }
+
+    pub fn cull_face(&mut self, mode: GLenum) {
+        if !matches!(mode, GL_FRONT | GL_BACK | GL_FRONT_AND_BACK) {
+            return self.error(GL_INVALID_ENUM);
+        }
+        if self.outside_begin() {
+            self.state.polygon.cull_face = mode;
+        }
+    }
+
+    pub fn front_face(&mut self, mode: GLenum) {
+        if mode != GL_CW && mode != GL_CCW {
+            return self.error(GL_INVALID_ENUM);
+        }
+        if self.outside_begin() {
+            self.state.polygon.front_face = mode;
+        }
+    }
+
+    pub fn depth_func(&mut self, func: GLenum) {
+        if !is_compare_func(func) {
+            return self.error(GL_INVALID_ENUM);
+        }
+        if self.outside_begin() {
+            self.state.depth.func = func;
+        }
+    }
+
+    pub fn depth_mask(&mut self, on: bool) {
+        if self.outside_begin() {
+            self.state.depth.mask = on;
+        }
+    }
+
+    pub fn color_mask(&mut self, m: [bool; 4]) {
+        if self.outside_begin() {
+            self.state.color.color_mask = m;
+        }
+    }
+
+    pub fn blend_func_separate(&mut self, src_rgb: GLenum, dst_rgb: GLenum, src_a: GLenum, dst_a: GLenum) {
+        if !(is_blend_src(src_rgb) && is_blend_dst(dst_rgb) && is_blend_src(src_a) && is_blend_dst(dst_a)) {
+            return self.error(GL_INVALID_ENUM);
+        }
+        if self.outside_begin() {
+            let c = &mut self.state.color;
+            (c.blend_src_rgb, c.blend_dst_rgb, c.blend_src_alpha, c.blend_dst_alpha) = (src_rgb, dst_rgb, src_a, dst_a);
+        }
+    }
+
+    pub fn blend_equation(&mut self, mode: GLenum) {
+        if !matches!(mode, GL_FUNC_ADD | GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT | GL_MIN | GL_MAX) {
+            return self.error(GL_INVALID_ENUM);
+        }
+        if self.outside_begin() {
+            self.state.color.blend_equation_rgb = mode;
+            self.state.color.blend_equation_alpha = mode;
+        }
+    }
+
+    pub fn blend_color(&mut self, c: [f32; 4]) {
+        if self.outside_begin() {
+            self.state.color.blend_color = c.map(|v| v.clamp(0.0, 1.0));
+        }
+    }
+
+    pub fn alpha_func(&mut self, func: GLenum, reference: f32) {
+        if !is_compare_func(func) {
+            return self.error(GL_INVALID_ENUM);
+        }
+        if self.outside_begin() {
+            self.state.color.alpha_func = func;
+            self.state.color.alpha_ref = reference.clamp(0.0, 1.0);
+        }
+    }
+
+    pub fn logic_op(&mut self, op: GLenum) {
+        if !(GL_CLEAR..=GL_SET).contains(&op) {
+            return self.error(GL_INVALID_ENUM);
+        }
+        if self.outside_begin() {
+            self.state.color.logic_op = op;
+        }
+    }
+
+    pub fn stencil_func(&mut self, func: GLenum, reference: i32, mask: u32) {
+        if !is_compare_func(func) {
+            return self.error(GL_INVALID_ENUM);
+        }
+        if self.outside_begin() {
+            let s = &mut self.state.stencil;
+            let max = (1i32 << self.fb.stencil_bits.min(30)) - 1;
+            (s.func, s.reference, s.value_mask) = (func, reference.clamp(0, max.max(0)), mask);
+        }
+    }
+
+    pub fn stencil_op(&mut self, fail: GLenum, zfail: GLenum, zpass: GLenum) {
+        if !(is_stencil_op(fail) && is_stencil_op(zfail) && is_stencil_op(zpass)) {
+            return self.error(GL_INVALID_ENUM);
+        }
+        if self.outside_begin() {
+            let s = &mut self.state.stencil;
+            (s.fail, s.zfail, s.zpass) = (fail, zfail, zpass);
+        }
+    }
+
+    pub fn stencil_mask(&mut self, mask: u32) {
+        if self.outside_begin() {
+            self.state.stencil.write_mask = mask;
+        }
+    }
+
+    pub fn hint(&mut self, target: GLenum, mode: GLenum) {
+        if !matches!(mode, GL_FASTEST | GL_NICEST | GL_DONT_CARE) {
+            return self.error(GL_INVALID_ENUM);
+        }
+        let h = &mut self.state.hints;
+        let slot = match target {
+            GL_PERSPECTIVE_CORRECTION_HINT => &mut h.perspective_correction,
+            GL_POINT_SMOOTH_HINT => &mut h.point_smooth,
+            GL_LINE_SMOOTH_HINT => &mut h.line_smooth,
+            GL_POLYGON_SMOOTH_HINT => &mut h.polygon_smooth,
+            GL_FOG_HINT => &mut h.fog,
+            GL_GENERATE_MIPMAP_HINT => &mut h.generate_mipmap,
+            GL_TEXTURE_COMPRESSION_HINT => &mut h.texture_compression,
+            _ => return self.error(GL_INVALID_ENUM),
+        };
+        if self.begin.is_some() {
+            return self.error(GL_INVALID_OPERATION);
+        }
+        *slot = mode;
+    }
+
+    pub fn draw_buffer(&mut self, buf: GLenum) {
+        // A single-buffered context: the front buffers exist, the back ones do not.
+        let ok = matches!(buf, GL_NONE | GL_FRONT | GL_FRONT_LEFT | GL_LEFT | GL_FRONT_AND_BACK);
+        let known = ok
+            || matches!(buf, GL_BACK | GL_BACK_LEFT | GL_BACK_RIGHT | GL_FRONT_RIGHT | GL_RIGHT)
+            || (GL_AUX0..GL_AUX0 + 4).contains(&buf);
+        if !known {
+            return self.error(GL_INVALID_ENUM);
+        }
+        if !ok {
+            return self.error(GL_INVALID_OPERATION);
+        }
+        if self.outside_begin() {
+            self.state.color.draw_buffer = buf;
+        }
+    }
+}

@@ -1,0 +1,332 @@
+//! The context: GL state, the error flag, the objects, the framebuffer it draws into
+//! and the work waiting in the rasterizer. Each thread has at most one current context.
+
+use std::cell::RefCell;
+use std::sync::{Arc, Mutex, MutexGuard};
+
+use glam::Vec4;
+
+use crate::fragment::texturing::Texturing;
+use crate::fragment::{BlendOps, FragmentOps, StencilOps};
+use crate::framebuffer::{ClearOp, Framebuffer};
+use crate::gl::*;
+use crate::raster::{DrawState, Rasterizer};
+use crate::state::State;
+use crate::vertex::clip::ClipVertex;
+use crate::vertex::{Sink, VertexProgram};
+
+/// Objects shared by the contexts of one share group (spec appendix D).
+#[derive(Default)]
+pub struct Shared {}
+
+/// The buffers a context was created to have (its visual).
+#[derive(Clone, Copy, Debug)]
+pub struct Visual {
+    pub depth_bits: u32,
+    pub stencil_bits: u32,
+    pub accum_bits: u32,
+}
+
+/// Between glBegin and glEnd.
+pub struct Primitive {
+    pub mode: GLenum,
+    pub program: VertexProgram,
+    pub vertices: Vec<ClipVertex>,
+}
+
+/// Vertices one glBegin/glEnd may hold before the strip-like modes are drawn in pieces.
+const MAX_BATCH_VERTICES: usize = 1 << 16;
+
+pub struct Context {
+    pub state: State,
+    pub error: GLenum,
+    pub visual: Visual,
+    pub fb: Framebuffer,
+    pub raster: Rasterizer,
+    pub begin: Option<Primitive>,
+    pub shared: Arc<Mutex<Shared>>,
+    /// The fragment snapshot, rebuilt after any state change.
+    draw_state: Option<Arc<DrawState>>,
+    /// The viewport and scissor take the drawable's size on first MakeCurrent.
+    pub sized: bool,
+    /// The caller's buffer, for OSMesa contexts.
+    pub osmesa_target: Option<crate::osmesa::Target>,
+    /// A linear copy of the depth buffer for OSMesaGetDepthBuffer.
+    pub depth_export: Vec<u32>,
+    pub osmesa_clamp: bool,
+}
+
+impl Context {
+    pub fn new(visual: Visual, share: Option<Arc<Mutex<Shared>>>) -> Context {
+        Context {
+            state: State::new(),
+            error: GL_NO_ERROR,
+            visual,
+            fb: Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits),
+            raster: Rasterizer::default(),
+            begin: None,
+            shared: share.unwrap_or_default(),
+            draw_state: None,
+            sized: false,
+            osmesa_target: None,
+            depth_export: Vec::new(),
+            osmesa_clamp: true,
+        }
+    }
+
+    pub fn shared(&self) -> MutexGuard<'_, Shared> {
+        self.shared.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// Record an error; the flag keeps the first until glGetError reads it (spec 2.5).
+    pub fn error(&mut self, e: GLenum) {
+        if self.error == GL_NO_ERROR {
+            self.error = e;
+        }
+    }
+
+    /// Record a command's result.
+    pub fn check(&mut self, r: Result<(), GLenum>) {
+        if let Err(e) = r {
+            self.error(e);
+        }
+    }
+
+    /// Most commands are errors between glBegin and glEnd (spec 2.6.3). Returns true
+    /// when the command may go ahead; also marks the derived snapshots stale.
+    pub fn outside_begin(&mut self) -> bool {
+        if self.begin.is_some() {
+            self.error(GL_INVALID_OPERATION);
+            return false;
+        }
+        self.draw_state = None;
+        true
+    }
+
+    /// Give the context a framebuffer of this size (OSMesaMakeCurrent, a resize).
+    pub fn resize(&mut self, width: i32, height: i32) {
+        self.flush();
+        if self.fb.width != width || self.fb.height != height {
+            self.fb = Framebuffer::new(width, height, self.visual.depth_bits, self.visual.stencil_bits);
+        }
+        if !self.sized {
+            self.sized = true;
+            let v = &mut self.state.viewport;
+            v.width = width;
+            v.height = height;
+            let s = &mut self.state.scissor;
+            s.width = width;
+            s.height = height;
+        }
+        self.draw_state = None;
+    }
+
+    /// Draw everything pending.
+    pub fn flush(&mut self) {
+        self.raster.flush(&mut self.fb);
+    }
+
+    // ---- the snapshot the rasterizer reads ----
+
+    pub fn draw_state(&mut self) -> Arc<DrawState> {
+        if let Some(s) = &self.draw_state {
+            return s.clone();
+        }
+        let s = Arc::new(self.build_draw_state());
+        self.draw_state = Some(s.clone());
+        s
+    }
+
+    fn build_draw_state(&self) -> DrawState {
+        let st = &self.state;
+        let fb = &self.fb;
+        let mut clip_rect = [0, 0, fb.width, fb.height];
+        if st.scissor.enabled {
+            let s = &st.scissor;
+            clip_rect = [
+                clip_rect[0].max(s.x),
+                clip_rect[1].max(s.y),
+                clip_rect[2].min(s.x.saturating_add(s.width)),
+                clip_rect[3].min(s.y.saturating_add(s.height)),
+            ];
+        }
+        let c = &st.color;
+        let stencil = (st.stencil.test && fb.stencil_bits > 0).then(|| StencilOps {
+            func: st.stencil.func,
+            reference: st.stencil.reference.clamp(0, 255) as u8,
+            value_mask: st.stencil.value_mask as u8,
+            write_mask: st.stencil.write_mask as u8,
+            fail: st.stencil.fail,
+            zfail: st.stencil.zfail,
+            zpass: st.stencil.zpass,
+        });
+        let ops = FragmentOps {
+            alpha_test: c.alpha_test.then_some((c.alpha_func, c.alpha_ref)),
+            stencil,
+            depth_func: (st.depth.test && fb.depth_bits > 0).then_some(st.depth.func),
+            depth_write: st.depth.mask,
+            blend: c.blend.then(|| BlendOps {
+                src_rgb: c.blend_src_rgb,
+                dst_rgb: c.blend_dst_rgb,
+                src_alpha: c.blend_src_alpha,
+                dst_alpha: c.blend_dst_alpha,
+                eq_rgb: c.blend_equation_rgb,
+                eq_alpha: c.blend_equation_alpha,
+                color: c.blend_color,
+            }),
+            logic_op: (c.logic_op_enabled && c.logic_op != GL_COPY).then_some(c.logic_op),
+            color_mask: c.color_mask,
+        };
+        DrawState { clip_rect, ops, texturing: self.texturing(), depth_max: fb.depth_max() }
+    }
+
+    fn texturing(&self) -> Texturing {
+        Texturing::default()
+    }
+
+    // ---- immediate mode ----
+
+    pub fn begin(&mut self, mode: GLenum) {
+        if mode > GL_POLYGON {
+            self.error(GL_INVALID_ENUM);
+            return;
+        }
+        if !self.outside_begin() {
+            return;
+        }
+        let ds = self.draw_state();
+        let program = VertexProgram::new(&self.state, ds.texturing.coord_units());
+        self.begin = Some(Primitive { mode, program, vertices: Vec::new() });
+    }
+
+    pub fn end(&mut self) {
+        let Some(prim) = self.begin.take() else {
+            self.error(GL_INVALID_OPERATION);
+            return;
+        };
+        self.draw(prim.mode, &prim.program, &prim.vertices);
+    }
+
+    fn draw(&mut self, mode: GLenum, program: &VertexProgram, vertices: &[ClipVertex]) {
+        let ds = self.draw_state();
+        let mut sink = Sink { vp: program, raster: &mut self.raster, fb: &mut self.fb, state: &ds };
+        sink.assemble(mode, vertices);
+    }
+
+    /// glVertex: the current attributes go with the position.
+    pub fn vertex(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        let Some(prim) = self.begin.as_mut() else {
+            // Outside glBegin/glEnd a vertex is undefined behaviour; ignore it (as Mesa).
+            return;
+        };
+        let v = prim.program.vertex(&self.state, Vec4::new(x, y, z, w));
+        prim.vertices.push(v);
+        if prim.vertices.len() >= MAX_BATCH_VERTICES {
+            self.split_batch();
+        }
+    }
+
+    /// Draw what a long glBegin/glEnd holds so far, keeping what the next
+    /// primitive needs (strips keep their last two vertices, fans their first and last).
+    fn split_batch(&mut self) {
+        let Some(mut prim) = self.begin.take() else { return };
+        let n = prim.vertices.len();
+        let keep: Vec<ClipVertex> = match prim.mode {
+            GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS => Vec::new(),
+            GL_LINE_STRIP => vec![prim.vertices[n - 1]],
+            GL_TRIANGLE_STRIP | GL_QUAD_STRIP => {
+                // An even count keeps the strip's parity.
+                let k = if prim.mode == GL_TRIANGLE_STRIP && n % 2 == 1 { 3 } else { 2 };
+                prim.vertices[n - k..].to_vec()
+            }
+            GL_TRIANGLE_FAN | GL_POLYGON => vec![prim.vertices[0], prim.vertices[n - 1]],
+            _ => {
+                // A line loop must close back to its first vertex: keep growing.
+                self.begin = Some(prim);
+                return;
+            }
+        };
+        let draw_n = match prim.mode {
+            GL_LINES => n / 2 * 2,
+            GL_TRIANGLES => n / 3 * 3,
+            GL_QUADS => n / 4 * 4,
+            _ => n,
+        };
+        let rest: Vec<ClipVertex> = prim.vertices[draw_n..].to_vec();
+        self.draw(prim.mode, &prim.program, &prim.vertices[..draw_n]);
+        prim.vertices = keep;
+        prim.vertices.extend(rest);
+        self.begin = Some(prim);
+    }
+
+    // ---- framebuffer commands ----
+
+    pub fn clear(&mut self, mask: GLbitfield) {
+        if mask & !(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT) != 0 {
+            self.error(GL_INVALID_VALUE);
+            return;
+        }
+        if !self.outside_begin() {
+            return;
+        }
+        let ds = self.draw_state();
+        let st = &self.state;
+        let color = (mask & GL_COLOR_BUFFER_BIT != 0 && st.color.color_mask.iter().any(|&m| m))
+            .then(|| (st.color.clear_color.map(crate::fragment::to_unorm8), st.color.color_mask));
+        let dmax = self.fb.depth_max();
+        let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && st.depth.mask && self.fb.depth_bits > 0)
+            .then(|| (st.depth.clear.clamp(0.0, 1.0) * dmax as f64).round() as u32);
+        let stencil = (mask & GL_STENCIL_BUFFER_BIT != 0 && self.fb.stencil_bits > 0)
+            .then(|| (st.stencil.clear as u8, st.stencil.write_mask as u8));
+        if color.is_none() && depth.is_none() && stencil.is_none() {
+            return;
+        }
+        let op = ClearOp { rect: ds.clip_rect, color, depth, stencil };
+        self.raster.clear(&mut self.fb, op);
+    }
+}
+
+// ---- the current context of each thread ----
+
+/// A context as the front ends hold it.
+pub type ContextRef = Arc<Mutex<Context>>;
+
+thread_local! {
+    static CURRENT: RefCell<Option<ContextRef>> = const { RefCell::new(None) };
+}
+
+pub fn set_current(ctx: Option<ContextRef>) {
+    CURRENT.with(|c| *c.borrow_mut() = ctx);
+}
+
+pub fn current() -> Option<ContextRef> {
+    CURRENT.with(|c| c.borrow().clone())
+}
+
+/// Run `f` on the current context; `default` when there is none (the spec leaves GL
+/// commands without a current context undefined: softgl ignores them) or when `f`
+/// panicked (the panic is caught here so it never unwinds into C).
+pub fn with_current<R>(default: R, f: impl FnOnce(&mut Context) -> R) -> R {
+    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        CURRENT.with(|c| {
+            let cur = c.borrow();
+            let ctx = cur.as_ref()?;
+            let mut guard = ctx.lock().unwrap_or_else(|e| e.into_inner());
+            Some(f(&mut guard))
+        })
+    }));
+    match r {
+        Ok(Some(v)) => v,
+        Ok(None) => default,
+        Err(_) => {
+            // The command failed inside softgl; report it as the spec's catch-all.
+            CURRENT.with(|c| {
+                if let Some(ctx) = c.borrow().as_ref() {
+                    let mut g = ctx.lock().unwrap_or_else(|e| e.into_inner());
+                    g.error(GL_OUT_OF_MEMORY);
+                }
+            });
+            default
+        }
+    }
+}

@@ -1,0 +1,244 @@
+//! The C entry points of GL. Each decodes its C arguments, finds the current context
+//! and calls one method of it; no GL logic lives here. `with_current` catches panics
+//! so none unwinds into C. Pointer arguments are read only after a NULL check, and
+//! only as many elements as the GL signature promises.
+#![allow(non_snake_case)]
+#![allow(clippy::missing_safety_doc)]
+
+pub mod get;
+pub mod immediate;
+
+use glam::Mat4;
+
+use crate::context::with_current;
+use crate::gl::*;
+
+/// Read `N` values from a C array; None for NULL.
+///
+/// # Safety
+/// `p` is NULL or points to `N` readable values of `T`, as the GL signature promises.
+pub(crate) unsafe fn read<T: Copy, const N: usize>(p: *const T) -> Option<[T; N]> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: non-NULL, and the caller promises N elements (read unaligned: C may pass any address).
+    Some(std::array::from_fn(|i| unsafe { p.add(i).read_unaligned() }))
+}
+
+fn b(v: GLboolean) -> bool {
+    v != 0
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetError() -> GLenum {
+    with_current(GL_INVALID_OPERATION, |c| {
+        // glGetError is itself an error inside glBegin/glEnd; it then returns 0 (spec 2.6.3).
+        if c.begin.is_some() {
+            c.error(GL_INVALID_OPERATION);
+            return GL_NO_ERROR;
+        }
+        std::mem::replace(&mut c.error, GL_NO_ERROR)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEnable(cap: GLenum) {
+    with_current((), |c| c.enable(cap, true))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glDisable(cap: GLenum) {
+    with_current((), |c| c.enable(cap, false))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
+    with_current(0, |c| c.is_enabled(cap).unwrap_or(false) as GLboolean)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFlush() {
+    with_current((), |c| {
+        if c.outside_begin() {
+            c.present();
+        }
+    })
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glFinish() {
+    with_current((), |c| {
+        if c.outside_begin() {
+            c.present();
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glViewport(x: GLint, y: GLint, w: GLsizei, h: GLsizei) {
+    with_current((), |c| c.viewport(x, y, w, h))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glDepthRange(n: GLclampd, f: GLclampd) {
+    with_current((), |c| c.depth_range(n, f))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glScissor(x: GLint, y: GLint, w: GLsizei, h: GLsizei) {
+    with_current((), |c| c.scissor(x, y, w, h))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
+    with_current((), |c| c.clear_color([r, g, b, a]))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearDepth(d: GLclampd) {
+    with_current((), |c| c.clear_depth(d))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearStencil(s: GLint) {
+    with_current((), |c| c.clear_stencil(s))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glClear(mask: GLbitfield) {
+    with_current((), |c| c.clear(mask))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glShadeModel(mode: GLenum) {
+    with_current((), |c| c.shade_model(mode))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glCullFace(mode: GLenum) {
+    with_current((), |c| c.cull_face(mode))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glFrontFace(mode: GLenum) {
+    with_current((), |c| c.front_face(mode))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glDepthFunc(func: GLenum) {
+    with_current((), |c| c.depth_func(func))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glDepthMask(flag: GLboolean) {
+    with_current((), |c| c.depth_mask(b(flag)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorMask(r: GLboolean, g: GLboolean, bl: GLboolean, a: GLboolean) {
+    with_current((), |c| c.color_mask([b(r), b(g), b(bl), b(a)]))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendFunc(src: GLenum, dst: GLenum) {
+    with_current((), |c| c.blend_func_separate(src, dst, src, dst))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendFuncSeparate(sr: GLenum, dr: GLenum, sa: GLenum, da: GLenum) {
+    with_current((), |c| c.blend_func_separate(sr, dr, sa, da))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquation(mode: GLenum) {
+    with_current((), |c| c.blend_equation(mode))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
+    with_current((), |c| c.blend_color([r, g, b, a]))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glAlphaFunc(func: GLenum, r: GLclampf) {
+    with_current((), |c| c.alpha_func(func, r))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glLogicOp(op: GLenum) {
+    with_current((), |c| c.logic_op(op))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilFunc(func: GLenum, r: GLint, mask: GLuint) {
+    with_current((), |c| c.stencil_func(func, r, mask))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
+    with_current((), |c| c.stencil_op(fail, zfail, zpass))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilMask(mask: GLuint) {
+    with_current((), |c| c.stencil_mask(mask))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
+    with_current((), |c| c.hint(target, mode))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawBuffer(buf: GLenum) {
+    with_current((), |c| c.draw_buffer(buf))
+}
+
+// ---- matrices ----
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMatrixMode(mode: GLenum) {
+    with_current((), |c| c.matrix_mode(mode))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glLoadIdentity() {
+    with_current((), |c| c.load_matrix(Mat4::IDENTITY))
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
+    // SAFETY: GL promises 16 floats.
+    let Some(m) = (unsafe { read::<f32, 16>(m) }) else { return };
+    with_current((), |c| c.load_matrix(Mat4::from_cols_array(&m)))
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
+    // SAFETY: GL promises 16 doubles.
+    let Some(m) = (unsafe { read::<f64, 16>(m) }) else { return };
+    with_current((), |c| c.load_matrix(Mat4::from_cols_array(&m.map(|v| v as f32))))
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
+    // SAFETY: GL promises 16 floats.
+    let Some(m) = (unsafe { read::<f32, 16>(m) }) else { return };
+    with_current((), |c| c.mult_matrix(Mat4::from_cols_array(&m)))
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
+    // SAFETY: GL promises 16 doubles.
+    let Some(m) = (unsafe { read::<f64, 16>(m) }) else { return };
+    with_current((), |c| c.mult_matrix(Mat4::from_cols_array(&m.map(|v| v as f32))))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushMatrix() {
+    with_current((), |c| c.push_matrix())
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopMatrix() {
+    with_current((), |c| c.pop_matrix())
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glRotatef(a: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_current((), |c| c.rotate(a, x, y, z))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glRotated(a: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
+    with_current((), |c| c.rotate(a as f32, x as f32, y as f32, z as f32))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_current((), |c| c.translate(x, y, z))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
+    with_current((), |c| c.translate(x as f32, y as f32, z as f32))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_current((), |c| c.scale(x, y, z))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
+    with_current((), |c| c.scale(x as f32, y as f32, z as f32))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glOrtho(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
+    with_current((), |c| c.ortho(l, r, b, t, n, f))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glFrustum(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
+    with_current((), |c| c.frustum(l, r, b, t, n, f))
+}

@@ -1,0 +1,274 @@
+//! Per-fragment operations (spec chapter 4.1): scissor (applied by the rasterizer as a
+//! bounding rectangle), alpha test, stencil test, depth test, blending, logic op and the
+//! write masks. `FragmentOps` is a snapshot derived from the GL state once per state
+//! change; its `Option`s say which stages run, so disabled stages cost one branch.
+
+pub mod texturing;
+
+use crate::framebuffer::{Rgba8, TileMut};
+use crate::gl::*;
+
+#[derive(Clone, Debug)]
+pub struct StencilOps {
+    pub func: GLenum,
+    pub reference: u8,
+    pub value_mask: u8,
+    pub write_mask: u8,
+    pub fail: GLenum,
+    pub zfail: GLenum,
+    pub zpass: GLenum,
+}
+
+#[derive(Clone, Debug)]
+pub struct BlendOps {
+    pub src_rgb: GLenum,
+    pub dst_rgb: GLenum,
+    pub src_alpha: GLenum,
+    pub dst_alpha: GLenum,
+    pub eq_rgb: GLenum,
+    pub eq_alpha: GLenum,
+    pub color: [f32; 4],
+}
+
+#[derive(Clone, Debug)]
+pub struct FragmentOps {
+    pub alpha_test: Option<(GLenum, f32)>,
+    pub stencil: Option<StencilOps>,
+    /// Depth function when the depth test is on and a depth buffer exists.
+    pub depth_func: Option<GLenum>,
+    pub depth_write: bool,
+    pub blend: Option<BlendOps>,
+    pub logic_op: Option<GLenum>,
+    pub color_mask: [bool; 4],
+}
+
+/// Compare with a GL comparison function (glAlphaFunc, glDepthFunc, glStencilFunc).
+#[inline(always)]
+pub fn compare<T: PartialOrd>(func: GLenum, value: T, reference: T) -> bool {
+    match func {
+        GL_NEVER => false,
+        GL_LESS => value < reference,
+        GL_EQUAL => value == reference,
+        GL_LEQUAL => value <= reference,
+        GL_GREATER => value > reference,
+        GL_NOTEQUAL => value != reference,
+        GL_GEQUAL => value >= reference,
+        _ => true,
+    }
+}
+
+/// Float colour to an 8-bit unsigned normalised value, rounding to nearest (spec 2.14.9).
+#[inline(always)]
+pub fn to_unorm8(c: f32) -> u8 {
+    // NaN becomes 0 through the saturating cast.
+    (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+}
+
+#[inline(always)]
+pub fn from_unorm8(c: u8) -> f32 {
+    c as f32 * (1.0 / 255.0)
+}
+
+fn stencil_op(op: GLenum, s: u8, reference: u8) -> u8 {
+    match op {
+        GL_ZERO => 0,
+        GL_REPLACE => reference,
+        GL_INCR => s.saturating_add(1),
+        GL_DECR => s.saturating_sub(1),
+        GL_INVERT => !s,
+        GL_INCR_WRAP => s.wrapping_add(1),
+        GL_DECR_WRAP => s.wrapping_sub(1),
+        _ => s, // GL_KEEP
+    }
+}
+
+fn blend_factor(f: GLenum, src: [f32; 4], dst: [f32; 4], constant: [f32; 4], ch: usize) -> f32 {
+    match f {
+        GL_ZERO => 0.0,
+        GL_ONE => 1.0,
+        GL_SRC_COLOR => src[ch],
+        GL_ONE_MINUS_SRC_COLOR => 1.0 - src[ch],
+        GL_DST_COLOR => dst[ch],
+        GL_ONE_MINUS_DST_COLOR => 1.0 - dst[ch],
+        GL_SRC_ALPHA => src[3],
+        GL_ONE_MINUS_SRC_ALPHA => 1.0 - src[3],
+        GL_DST_ALPHA => dst[3],
+        GL_ONE_MINUS_DST_ALPHA => 1.0 - dst[3],
+        GL_CONSTANT_COLOR => constant[ch],
+        GL_ONE_MINUS_CONSTANT_COLOR => 1.0 - constant[ch],
+        GL_CONSTANT_ALPHA => constant[3],
+        GL_ONE_MINUS_CONSTANT_ALPHA => 1.0 - constant[3],
+        GL_SRC_ALPHA_SATURATE => {
+            if ch == 3 {
+                1.0
+            } else {
+                src[3].min(1.0 - dst[3])
+            }
+        }
+        _ => 0.0,
+    }
+}
+
+fn blend_equation(eq: GLenum, s: f32, sf: f32, d: f32, df: f32) -> f32 {
+    match eq {
+        GL_FUNC_SUBTRACT => s * sf - d * df,
+        GL_FUNC_REVERSE_SUBTRACT => d * df - s * sf,
+        GL_MIN => s.min(d),
+        GL_MAX => s.max(d),
+        _ => s * sf + d * df,
+    }
+}
+
+impl BlendOps {
+    /// Blend (spec 4.1.8) in floating point; colours are already clamped to [0, 1].
+    pub fn apply(&self, src: [f32; 4], dst: Rgba8) -> [f32; 4] {
+        let dst = dst.map(from_unorm8);
+        let mut out = [0.0; 4];
+        for (ch, o) in out.iter_mut().enumerate() {
+            let (sf, df, eq) = if ch < 3 {
+                (self.src_rgb, self.dst_rgb, self.eq_rgb)
+            } else {
+                (self.src_alpha, self.dst_alpha, self.eq_alpha)
+            };
+            let s_f = blend_factor(sf, src, dst, self.color, ch);
+            let d_f = blend_factor(df, src, dst, self.color, ch);
+            *o = blend_equation(eq, src[ch], s_f, dst[ch], d_f);
+        }
+        out
+    }
+}
+
+fn logic_op(op: GLenum, s: u8, d: u8) -> u8 {
+    match op {
+        GL_CLEAR => 0,
+        GL_AND => s & d,
+        GL_AND_REVERSE => s & !d,
+        GL_COPY => s,
+        GL_AND_INVERTED => !s & d,
+        GL_NOOP => d,
+        GL_XOR => s ^ d,
+        GL_OR => s | d,
+        GL_NOR => !(s | d),
+        GL_EQUIV => !(s ^ d),
+        GL_INVERT => !d,
+        GL_OR_REVERSE => s | !d,
+        GL_COPY_INVERTED => !s,
+        GL_OR_INVERTED => !s | d,
+        GL_NAND => !(s & d),
+        GL_SET => 0xff,
+        _ => s,
+    }
+}
+
+impl FragmentOps {
+    /// Run the fragment at tile offset `o` with window depth `z` (a depth-buffer value)
+    /// and colour `color` through the per-fragment operations and write what survives.
+    #[inline(always)]
+    pub fn process(&self, tile: &mut TileMut<'_>, o: usize, z: u32, color: [f32; 4]) {
+        let color = color.map(|c| c.clamp(0.0, 1.0));
+        if let Some((func, reference)) = self.alpha_test {
+            // The comparison happens at the colour buffer's precision, as Mesa does.
+            if !compare(func, to_unorm8(color[3]), to_unorm8(reference)) {
+                return;
+            }
+        }
+        if let Some(st) = &self.stencil {
+            if !tile.stencil.is_empty() {
+                let s = tile.stencil[o];
+                let pass = compare(st.func, s & st.value_mask, st.reference & st.value_mask);
+                if !pass {
+                    let ns = stencil_op(st.fail, s, st.reference);
+                    tile.stencil[o] = (s & !st.write_mask) | (ns & st.write_mask);
+                    return;
+                }
+                let depth_pass = match self.depth_func {
+                    Some(f) => compare(f, z, tile.depth[o]),
+                    None => true,
+                };
+                let ns = stencil_op(if depth_pass { st.zpass } else { st.zfail }, s, st.reference);
+                tile.stencil[o] = (s & !st.write_mask) | (ns & st.write_mask);
+                if !depth_pass {
+                    return;
+                }
+                if self.depth_func.is_some() && self.depth_write {
+                    tile.depth[o] = z;
+                }
+                self.write_color(tile, o, color);
+                return;
+            }
+        }
+        if let Some(f) = self.depth_func {
+            if !compare(f, z, tile.depth[o]) {
+                return;
+            }
+            if self.depth_write {
+                tile.depth[o] = z;
+            }
+        }
+        self.write_color(tile, o, color);
+    }
+
+    #[inline(always)]
+    fn write_color(&self, tile: &mut TileMut<'_>, o: usize, color: [f32; 4]) {
+        let dst = tile.color[o];
+        let color = match &self.blend {
+            Some(b) => b.apply(color, dst),
+            None => color,
+        };
+        let mut src = color.map(to_unorm8);
+        if let Some(op) = self.logic_op {
+            for ch in 0..4 {
+                src[ch] = logic_op(op, src[ch], dst[ch]);
+            }
+        }
+        if self.color_mask == [true; 4] {
+            tile.color[o] = src;
+        } else {
+            let mut out = dst;
+            for ch in 0..4 {
+                if self.color_mask[ch] {
+                    out[ch] = src[ch];
+                }
+            }
+            tile.color[o] = out;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unorm8_rounds_to_nearest_and_clamps() {
+        assert_eq!(to_unorm8(0.5), 128);
+        assert_eq!(to_unorm8(1.5), 255);
+        assert_eq!(to_unorm8(-1.0), 0);
+        assert_eq!(to_unorm8(f32::NAN), 0);
+        assert_eq!(to_unorm8(127.0 / 255.0), 127);
+    }
+
+    #[test]
+    fn blend_src_alpha_over() {
+        let b = BlendOps {
+            src_rgb: GL_SRC_ALPHA,
+            dst_rgb: GL_ONE_MINUS_SRC_ALPHA,
+            src_alpha: GL_SRC_ALPHA,
+            dst_alpha: GL_ONE_MINUS_SRC_ALPHA,
+            eq_rgb: GL_FUNC_ADD,
+            eq_alpha: GL_FUNC_ADD,
+            color: [0.0; 4],
+        };
+        let out = b.apply([1.0, 0.0, 0.0, 0.25], [0, 0, 255, 255]);
+        assert!((out[0] - 0.25).abs() < 1e-6 && (out[2] - 0.75).abs() < 1e-6);
+    }
+
+    #[test]
+    fn stencil_ops_saturate_or_wrap() {
+        assert_eq!(stencil_op(GL_INCR, 255, 0), 255);
+        assert_eq!(stencil_op(GL_INCR_WRAP, 255, 0), 0);
+        assert_eq!(stencil_op(GL_DECR, 0, 0), 0);
+        assert_eq!(stencil_op(GL_DECR_WRAP, 0, 0), 255);
+        assert_eq!(stencil_op(GL_REPLACE, 3, 7), 7);
+    }
+}

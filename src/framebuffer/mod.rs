@@ -1,0 +1,223 @@
+//! The framebuffer: colour, depth and stencil stored in 64×64 tiles, so that tiles are
+//! disjoint slices the rasterizer can hand to threads with no locking and no `unsafe`.
+//! Coordinates are GL window coordinates: (0, 0) is the lower-left pixel.
+
+use rayon::prelude::*;
+
+pub const TILE: usize = 64;
+pub const TILE_PIXELS: usize = TILE * TILE;
+
+/// RGBA, 8 bits a channel.
+pub type Rgba8 = [u8; 4];
+
+pub struct Framebuffer {
+    pub width: i32,
+    pub height: i32,
+    pub tiles_x: usize,
+    pub tiles_y: usize,
+    pub depth_bits: u32,
+    pub stencil_bits: u32,
+    pub color: Vec<Rgba8>,
+    pub depth: Vec<u32>,
+    pub stencil: Vec<u8>,
+}
+
+/// One tile's share of every buffer.
+pub struct TileMut<'a> {
+    /// Window coordinates of the tile's lower-left pixel.
+    pub x0: i32,
+    pub y0: i32,
+    pub color: &'a mut [Rgba8],
+    pub depth: &'a mut [u32],
+    pub stencil: &'a mut [u8],
+}
+
+impl TileMut<'_> {
+    #[inline(always)]
+    pub fn offset(&self, x: i32, y: i32) -> usize {
+        (y - self.y0) as usize * TILE + (x - self.x0) as usize
+    }
+
+    /// glClear's work inside this tile.
+    pub fn clear(&mut self, op: &ClearOp) {
+        let [rx0, ry0, rx1, ry1] = op.rect;
+        let x0 = rx0.max(self.x0);
+        let x1 = rx1.min(self.x0 + TILE as i32);
+        let y0 = ry0.max(self.y0);
+        let y1 = ry1.min(self.y0 + TILE as i32);
+        if x0 >= x1 || y0 >= y1 {
+            return;
+        }
+        let n = (x1 - x0) as usize;
+        for y in y0..y1 {
+            let o = self.offset(x0, y);
+            if let Some((c, mask)) = op.color {
+                if mask == [true; 4] {
+                    self.color[o..o + n].fill(c);
+                } else {
+                    for p in &mut self.color[o..o + n] {
+                        for ch in 0..4 {
+                            if mask[ch] {
+                                p[ch] = c[ch];
+                            }
+                        }
+                    }
+                }
+            }
+            if let (Some(d), false) = (op.depth, self.depth.is_empty()) {
+                self.depth[o..o + n].fill(d);
+            }
+            if let (Some((s, mask)), false) = (op.stencil, self.stencil.is_empty()) {
+                for p in &mut self.stencil[o..o + n] {
+                    *p = (*p & !mask) | (s & mask);
+                }
+            }
+        }
+    }
+}
+
+/// What glClear writes, already masked and scissored by the caller's state.
+pub struct ClearOp {
+    pub rect: [i32; 4],
+    pub color: Option<(Rgba8, [bool; 4])>,
+    pub depth: Option<u32>,
+    pub stencil: Option<(u8, u8)>,
+}
+
+impl Framebuffer {
+    pub fn new(width: i32, height: i32, depth_bits: u32, stencil_bits: u32) -> Framebuffer {
+        let tiles_x = (width.max(1) as usize).div_ceil(TILE);
+        let tiles_y = (height.max(1) as usize).div_ceil(TILE);
+        let n = tiles_x * tiles_y * TILE_PIXELS;
+        Framebuffer {
+            width,
+            height,
+            tiles_x,
+            tiles_y,
+            depth_bits,
+            stencil_bits,
+            color: vec![[0; 4]; n],
+            depth: vec![0; if depth_bits > 0 { n } else { 0 }],
+            stencil: vec![0; if stencil_bits > 0 { n } else { 0 }],
+        }
+    }
+
+    /// Largest depth value: the depth buffer holds unsigned integers of depth_bits bits.
+    pub fn depth_max(&self) -> u32 {
+        match self.depth_bits {
+            0 => 0,
+            32.. => u32::MAX,
+            b => (1u32 << b) - 1,
+        }
+    }
+
+    #[inline(always)]
+    pub fn index(&self, x: i32, y: i32) -> usize {
+        let (x, y) = (x as usize, y as usize);
+        ((y / TILE) * self.tiles_x + x / TILE) * TILE_PIXELS + (y % TILE) * TILE + x % TILE
+    }
+
+    /// Every tile with its buffers, in an order rayon can split; tile `i` covers
+    /// window pixels from ((i % tiles_x)·64, (i / tiles_x)·64).
+    pub fn tiles_mut(&mut self) -> Vec<TileMut<'_>> {
+        let tiles_x = self.tiles_x;
+        let mut depth = self.depth.chunks_mut(TILE_PIXELS);
+        let mut stencil = self.stencil.chunks_mut(TILE_PIXELS);
+        self.color
+            .chunks_mut(TILE_PIXELS)
+            .enumerate()
+            .map(|(i, color)| TileMut {
+                x0: ((i % tiles_x) * TILE) as i32,
+                y0: ((i / tiles_x) * TILE) as i32,
+                color,
+                depth: depth.next().unwrap_or(&mut []),
+                stencil: stencil.next().unwrap_or(&mut []),
+            })
+            .collect()
+    }
+
+    /// glClear on the rectangle `op.rect` = [x0, y0, x1, y1) (already clipped).
+    pub fn clear(&mut self, op: &ClearOp) {
+        self.tiles_mut().into_par_iter().for_each(|mut t| t.clear(op));
+    }
+
+    /// Colour of the rectangle [x, x+w) × [y, y+h) (clipped to the buffer by the caller),
+    /// bottom row first.
+    pub fn read_color(&self, x: i32, y: i32, w: i32, h: i32) -> Vec<Rgba8> {
+        let mut out = Vec::with_capacity((w.max(0) * h.max(0)) as usize);
+        for yy in y..y + h {
+            for xx in x..x + w {
+                out.push(self.color[self.index(xx, yy)]);
+            }
+        }
+        out
+    }
+
+    /// One row of colour, left to right, into `row` (length `width`).
+    pub fn color_row(&self, y: i32, row: &mut [Rgba8]) {
+        let ty = y as usize / TILE;
+        let base_row = (y as usize % TILE) * TILE;
+        for (tx, chunk) in row.chunks_mut(TILE).enumerate() {
+            let start = (ty * self.tiles_x + tx) * TILE_PIXELS + base_row;
+            chunk.copy_from_slice(&self.color[start..start + chunk.len()]);
+        }
+    }
+
+    /// Overwrite one row of colour from `row` (length `width`).
+    pub fn set_color_row(&mut self, y: i32, row: &[Rgba8]) {
+        let ty = y as usize / TILE;
+        let base_row = (y as usize % TILE) * TILE;
+        for (tx, chunk) in row.chunks(TILE).enumerate() {
+            let start = (ty * self.tiles_x + tx) * TILE_PIXELS + base_row;
+            self.color[start..start + chunk.len()].copy_from_slice(chunk);
+        }
+    }
+
+    pub fn read_depth(&self, x: i32, y: i32, w: i32, h: i32) -> Vec<u32> {
+        let mut out = Vec::with_capacity((w.max(0) * h.max(0)) as usize);
+        for yy in y..y + h {
+            for xx in x..x + w {
+                out.push(if self.depth.is_empty() { 0 } else { self.depth[self.index(xx, yy)] });
+            }
+        }
+        out
+    }
+
+    pub fn read_stencil(&self, x: i32, y: i32, w: i32, h: i32) -> Vec<u8> {
+        let mut out = Vec::with_capacity((w.max(0) * h.max(0)) as usize);
+        for yy in y..y + h {
+            for xx in x..x + w {
+                out.push(if self.stencil.is_empty() { 0 } else { self.stencil[self.index(xx, yy)] });
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_round_trip_across_tiles() {
+        let mut fb = Framebuffer::new(130, 70, 24, 8);
+        let row: Vec<Rgba8> = (0..130).map(|i| [i as u8, 1, 2, 3]).collect();
+        fb.set_color_row(69, &row);
+        let mut back = vec![[0; 4]; 130];
+        fb.color_row(69, &mut back);
+        assert_eq!(row, back);
+        assert_eq!(fb.read_color(129, 69, 1, 1)[0], [129, 1, 2, 3]);
+    }
+
+    #[test]
+    fn scissored_clear_touches_only_its_rectangle() {
+        let mut fb = Framebuffer::new(100, 100, 24, 8);
+        fb.clear(&ClearOp { rect: [10, 20, 70, 90], color: Some(([9, 9, 9, 9], [true, false, true, true])), depth: Some(5), stencil: Some((0xff, 0x0f)) });
+        assert_eq!(fb.read_color(10, 20, 1, 1)[0], [9, 0, 9, 9]);
+        assert_eq!(fb.read_color(9, 20, 1, 1)[0], [0, 0, 0, 0]);
+        assert_eq!(fb.read_color(69, 89, 1, 1)[0], [9, 0, 9, 9]);
+        assert_eq!(fb.read_color(70, 89, 1, 1)[0], [0; 4]);
+        assert_eq!(fb.read_depth(50, 50, 1, 1)[0], 5);
+        assert_eq!(fb.read_stencil(50, 50, 1, 1)[0], 0x0f);
+    }
+}

@@ -1,0 +1,182 @@
+//! Rasterization (spec 3.3–3.5): primitives arrive in window coordinates, are set up once
+//! (fixed point with 8 sub-pixel bits, exact integer edge functions, the top-left fill
+//! rule), binned into 64×64 tiles, and drawn tile by tile in parallel. Inside a tile the
+//! primitives keep submission order, so the image is the same for any thread count.
+
+pub mod setup;
+
+use std::sync::{Arc, OnceLock};
+
+use rayon::prelude::*;
+
+use crate::fragment::FragmentOps;
+use crate::fragment::texturing::Texturing;
+use crate::framebuffer::{ClearOp, Framebuffer, TILE};
+use crate::state::MAX_TEXTURE_UNITS;
+pub use setup::{Line, Point, Triangle};
+
+/// Attribute slots of a vertex: colour, then s, t, r, q per texture unit.
+pub const ATTR_COLOR: usize = 0;
+pub const ATTR_TEX0: usize = 4;
+pub const NATTR: usize = ATTR_TEX0 + 4 * MAX_TEXTURE_UNITS;
+
+/// A vertex after the viewport transform (spec 2.11.1).
+#[derive(Clone, Copy, Debug)]
+pub struct WinVertex {
+    pub x: f32,
+    pub y: f32,
+    /// Window depth in [0, 1].
+    pub z: f32,
+    /// 1 / w_clip.
+    pub inv_w: f32,
+    pub attr: [f32; NATTR],
+}
+
+/// What the fragment stages need, snapshotted when primitives are submitted.
+pub struct DrawState {
+    /// Scissor ∩ framebuffer: [x0, y0, x1, y1).
+    pub clip_rect: [i32; 4],
+    pub ops: FragmentOps,
+    pub texturing: Texturing,
+    /// Largest depth-buffer value (0 without a depth buffer).
+    pub depth_max: u32,
+}
+
+enum Prim {
+    Tri(Triangle),
+    Line(Line),
+    Point(Point),
+    Clear(ClearOp),
+}
+
+impl Prim {
+    fn bbox(&self) -> [i32; 4] {
+        match self {
+            Prim::Tri(t) => t.bbox,
+            Prim::Line(l) => l.bbox,
+            Prim::Point(p) => [p.x, p.y, p.x + 1, p.y + 1],
+            Prim::Clear(c) => c.rect,
+        }
+    }
+}
+
+/// Primitives waiting to be drawn, and the state snapshots they refer to.
+#[derive(Default)]
+pub struct Rasterizer {
+    states: Vec<Arc<DrawState>>,
+    prims: Vec<(u32, Prim)>,
+}
+
+/// Flush when this many primitives are waiting, to bound memory.
+const MAX_PENDING: usize = 1 << 16;
+
+fn pool() -> &'static rayon::ThreadPool {
+    static POOL: OnceLock<rayon::ThreadPool> = OnceLock::new();
+    POOL.get_or_init(|| {
+        let n = std::env::var("SOFTGL_THREADS")
+            .ok()
+            .and_then(|v| v.parse::<usize>().ok())
+            .filter(|&n| n > 0)
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .thread_name(|i| format!("softgl-raster-{i}"))
+            .build()
+            .expect("cannot start the rasterizer's threads")
+    })
+}
+
+impl Rasterizer {
+    pub fn is_empty(&self) -> bool {
+        self.prims.is_empty()
+    }
+
+    /// Index of `state` among the snapshots of this batch, adding it when new.
+    fn state_index(&mut self, state: &Arc<DrawState>) -> u32 {
+        if let Some(last) = self.states.last() {
+            if Arc::ptr_eq(last, state) {
+                return (self.states.len() - 1) as u32;
+            }
+        }
+        self.states.push(state.clone());
+        (self.states.len() - 1) as u32
+    }
+
+    fn push(&mut self, fb: &mut Framebuffer, state: u32, prim: Prim) {
+        self.prims.push((state, prim));
+        if self.prims.len() >= MAX_PENDING {
+            self.flush(fb);
+        }
+    }
+
+    pub fn triangle(&mut self, fb: &mut Framebuffer, state: &Arc<DrawState>, v: [&WinVertex; 3], flat: Option<[f32; 4]>) {
+        if let Some(t) = Triangle::setup(v, state, flat) {
+            let s = self.state_index(state);
+            self.push(fb, s, Prim::Tri(t));
+        }
+    }
+
+    pub fn line(&mut self, fb: &mut Framebuffer, state: &Arc<DrawState>, v: [&WinVertex; 2], flat: Option<[f32; 4]>) {
+        if let Some(l) = Line::setup(v, state, flat) {
+            let s = self.state_index(state);
+            self.push(fb, s, Prim::Line(l));
+        }
+    }
+
+    pub fn point(&mut self, fb: &mut Framebuffer, state: &Arc<DrawState>, v: &WinVertex) {
+        if let Some(p) = Point::setup(v, state) {
+            let s = self.state_index(state);
+            self.push(fb, s, Prim::Point(p));
+        }
+    }
+
+    pub fn clear(&mut self, fb: &mut Framebuffer, op: ClearOp) {
+        if op.rect[0] < op.rect[2] && op.rect[1] < op.rect[3] {
+            self.push(fb, u32::MAX, Prim::Clear(op));
+        }
+    }
+
+    /// Draw everything pending into `fb`.
+    pub fn flush(&mut self, fb: &mut Framebuffer) {
+        if self.prims.is_empty() {
+            return;
+        }
+        let tiles_x = fb.tiles_x;
+        let tiles_y = fb.tiles_y;
+        // Bin: each tile lists the primitives that touch it, in submission order.
+        let mut bins: Vec<Vec<u32>> = vec![Vec::new(); tiles_x * tiles_y];
+        for (i, (_, p)) in self.prims.iter().enumerate() {
+            let [x0, y0, x1, y1] = p.bbox();
+            if x0 >= x1 || y0 >= y1 {
+                continue;
+            }
+            let tx0 = (x0.max(0) as usize / TILE).min(tiles_x - 1);
+            let ty0 = (y0.max(0) as usize / TILE).min(tiles_y - 1);
+            let tx1 = ((x1 - 1).max(0) as usize / TILE).min(tiles_x - 1);
+            let ty1 = ((y1 - 1).max(0) as usize / TILE).min(tiles_y - 1);
+            for ty in ty0..=ty1 {
+                for tx in tx0..=tx1 {
+                    bins[ty * tiles_x + tx].push(i as u32);
+                }
+            }
+        }
+        let prims = &self.prims;
+        let states = &self.states;
+        let tiles = fb.tiles_mut();
+        pool().install(|| {
+            tiles.into_par_iter().zip(bins.par_iter()).for_each(|(mut tile, bin)| {
+                for &i in bin {
+                    let (s, p) = &prims[i as usize];
+                    match p {
+                        Prim::Tri(t) => t.rasterize(&mut tile, &states[*s as usize]),
+                        Prim::Line(l) => l.rasterize(&mut tile, &states[*s as usize]),
+                        Prim::Point(pt) => pt.rasterize(&mut tile, &states[*s as usize]),
+                        Prim::Clear(c) => tile.clear(c),
+                    }
+                }
+            });
+        });
+        self.prims.clear();
+        self.states.clear();
+    }
+}

@@ -1,0 +1,368 @@
+//! Primitive setup and per-tile scan conversion.
+//!
+//! Triangles: vertices snap to 1/256 pixel; edge functions are exact in i64; a pixel is
+//! covered when its centre (x + ½, y + ½) is inside all three edges, or on a top or left
+//! edge (top-left rule, in GL window coordinates with y up). Barycentrics come from the
+//! same integer edge values, so attributes are interpolated exactly as the lecture's
+//! perspective-division formula says: a = Σ λᵢ aᵢ/wᵢ ÷ Σ λᵢ/wᵢ.
+
+use super::{ATTR_COLOR, ATTR_TEX0, DrawState, NATTR, WinVertex};
+use crate::fragment::texturing::TexCoord;
+use crate::framebuffer::{TILE, TileMut};
+use crate::state::MAX_TEXTURE_UNITS;
+
+const SUBPIXEL_BITS: u32 = 8;
+const ONE: i64 = 1 << SUBPIXEL_BITS;
+const HALF: i64 = ONE / 2;
+/// Window coordinates beyond this many pixels are never produced by the clipper.
+const MAX_COORD: f32 = (1 << 22) as f32;
+
+fn snap(v: f32) -> Option<i64> {
+    if !v.is_finite() || v.abs() > MAX_COORD {
+        return None;
+    }
+    Some((v * ONE as f32).round() as i64)
+}
+
+/// The pixels whose centres may lie in [lo, hi] (fixed point), as a half-open range.
+fn pixel_span(lo: i64, hi: i64) -> (i32, i32) {
+    let first = (lo - HALF + ONE - 1).div_euclid(ONE);
+    let last = (hi - HALF).div_euclid(ONE);
+    (first as i32, last as i32 + 1)
+}
+
+fn intersect(a: [i32; 4], b: [i32; 4]) -> [i32; 4] {
+    [a[0].max(b[0]), a[1].max(b[1]), a[2].min(b[2]), a[3].min(b[3])]
+}
+
+/// Attribute values at a pixel and their screen-space derivatives, for texturing.
+fn tex_coords(
+    units: usize,
+    n: &[f32; NATTR],
+    dx: &[f32; NATTR],
+    dy: &[f32; NATTR],
+    out: &mut [TexCoord; MAX_TEXTURE_UNITS],
+) {
+    for (u, tc) in out.iter_mut().enumerate().take(units) {
+        let b = ATTR_TEX0 + 4 * u;
+        // Projective division by q: s/q = (Σ λ s/w) / (Σ λ q/w), so 1/w cancels.
+        let q = n[b + 3];
+        let inv_q = if q != 0.0 { 1.0 / q } else { 0.0 };
+        let mut c = [0.0f32; 3];
+        let mut ddx = [0.0f32; 3];
+        let mut ddy = [0.0f32; 3];
+        for k in 0..3 {
+            c[k] = n[b + k] * inv_q;
+            ddx[k] = (dx[b + k] - c[k] * dx[b + 3]) * inv_q;
+            ddy[k] = (dy[b + k] - c[k] * dy[b + 3]) * inv_q;
+        }
+        *tc = TexCoord { s: c[0], t: c[1], r: c[2], ds: [ddx[0], ddy[0]], dt: [ddx[1], ddy[1]], dr: [ddx[2], ddy[2]] };
+    }
+}
+
+pub struct Triangle {
+    pub bbox: [i32; 4],
+    /// Edge k is opposite vertex k: E_k(P) = a·Px + b·Py + c, P in fixed point.
+    edge: [[i64; 3]; 3],
+    /// 0 for top and left edges, −1 for the others (pixels on them are outside).
+    bias: [i64; 3],
+    inv_area: f64,
+    /// Barycentric steps per pixel in x and y, for λ1 and λ2.
+    dl_dx: [f64; 2],
+    dl_dy: [f64; 2],
+    z: [f32; 3],
+    /// 1/w planes, normalised so that vertex 0 has 1; None when every w is equal.
+    w: Option<[f32; 3]>,
+    /// Attribute (times 1/w) at vertex 0 and its differences to vertices 1 and 2.
+    a0: [f32; NATTR],
+    d1: [f32; NATTR],
+    d2: [f32; NATTR],
+    /// Screen-space derivatives of each (attribute × 1/w) numerator.
+    ddx: [f32; NATTR],
+    ddy: [f32; NATTR],
+    flat: Option<[f32; 4]>,
+    units: usize,
+}
+
+impl Triangle {
+    pub fn setup(v: [&WinVertex; 3], state: &DrawState, flat: Option<[f32; 4]>) -> Option<Triangle> {
+        let mut xs = [0i64; 3];
+        let mut ys = [0i64; 3];
+        for i in 0..3 {
+            xs[i] = snap(v[i].x)?;
+            ys[i] = snap(v[i].y)?;
+        }
+        let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
+        if area == 0 {
+            return None;
+        }
+        // Orient counter-clockwise so that the inside is where every edge is positive.
+        let order = if area > 0 { [0, 1, 2] } else { [0, 2, 1] };
+        let area = area.abs();
+        let v = order.map(|i| v[i]);
+        let xs = order.map(|i| xs[i]);
+        let ys = order.map(|i| ys[i]);
+
+        let (bx0, bx1) = pixel_span(*xs.iter().min().unwrap(), *xs.iter().max().unwrap());
+        let (by0, by1) = pixel_span(*ys.iter().min().unwrap(), *ys.iter().max().unwrap());
+        let bbox = intersect([bx0, by0, bx1, by1], state.clip_rect);
+        if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
+            return None;
+        }
+
+        let mut edge = [[0i64; 3]; 3];
+        let mut bias = [0i64; 3];
+        for k in 0..3 {
+            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+            let (dx, dy) = (xs[j] - xs[i], ys[j] - ys[i]);
+            let a = -dy;
+            let b = dx;
+            edge[k] = [a, b, -(a * xs[i] + b * ys[i])];
+            // Counter-clockwise with y up: a left edge runs downwards, a top edge leftwards.
+            let top_left = dy < 0 || (dy == 0 && dx < 0);
+            bias[k] = if top_left { 0 } else { -1 };
+        }
+        let inv_area = 1.0 / area as f64;
+        let dl_dx = [edge[1][0] as f64 * ONE as f64 * inv_area, edge[2][0] as f64 * ONE as f64 * inv_area];
+        let dl_dy = [edge[1][1] as f64 * ONE as f64 * inv_area, edge[2][1] as f64 * ONE as f64 * inv_area];
+
+        let units = state.texturing.coord_units();
+        let nattr = ATTR_TEX0 + 4 * units;
+        let perspective = !(v[0].inv_w == v[1].inv_w && v[0].inv_w == v[2].inv_w);
+        let w = if perspective && v[0].inv_w != 0.0 && v.iter().all(|v| v.inv_w.is_finite()) {
+            let w0 = v[0].inv_w;
+            Some([1.0, v[1].inv_w / w0, v[2].inv_w / w0])
+        } else {
+            None
+        };
+        let ws = w.unwrap_or([1.0; 3]);
+        let mut a0 = [0.0; NATTR];
+        let mut d1 = [0.0; NATTR];
+        let mut d2 = [0.0; NATTR];
+        let mut ddx = [0.0; NATTR];
+        let mut ddy = [0.0; NATTR];
+        for k in 0..nattr {
+            let p = [v[0].attr[k] * ws[0], v[1].attr[k] * ws[1], v[2].attr[k] * ws[2]];
+            a0[k] = p[0];
+            d1[k] = p[1] - p[0];
+            d2[k] = p[2] - p[0];
+            ddx[k] = (dl_dx[0] * d1[k] as f64 + dl_dx[1] * d2[k] as f64) as f32;
+            ddy[k] = (dl_dy[0] * d1[k] as f64 + dl_dy[1] * d2[k] as f64) as f32;
+        }
+        Some(Triangle {
+            bbox,
+            edge,
+            bias,
+            inv_area,
+            dl_dx,
+            dl_dy,
+            z: [v[0].z, v[1].z - v[0].z, v[2].z - v[0].z],
+            w: w.map(|w| [w[0], w[1] - w[0], w[2] - w[0]]),
+            a0,
+            d1,
+            d2,
+            ddx,
+            ddy,
+            flat,
+            units,
+        })
+    }
+
+    pub fn rasterize(&self, tile: &mut TileMut<'_>, state: &DrawState) {
+        let r = intersect(self.bbox, [tile.x0, tile.y0, tile.x0 + TILE as i32, tile.y0 + TILE as i32]);
+        if r[0] >= r[2] || r[1] >= r[3] {
+            return;
+        }
+        let nattr = ATTR_TEX0 + 4 * self.units;
+        let px0 = r[0] as i64 * ONE + HALF;
+        let mut row = [0i64; 3];
+        let mut step_x = [0i64; 3];
+        let mut step_y = [0i64; 3];
+        for k in 0..3 {
+            let [a, b, c] = self.edge[k];
+            row[k] = a * px0 + b * (r[1] as i64 * ONE + HALF) + c + self.bias[k];
+            step_x[k] = a * ONE;
+            step_y[k] = b * ONE;
+        }
+        let mut tc = [crate::fragment::texturing::TexCoord::default(); MAX_TEXTURE_UNITS];
+        let mut n = [0.0f32; NATTR];
+        for y in r[1]..r[3] {
+            let mut e = row;
+            for x in r[0]..r[2] {
+                if (e[0] | e[1] | e[2]) >= 0 {
+                    let l1 = ((e[1] - self.bias[1]) as f64 * self.inv_area) as f32;
+                    let l2 = ((e[2] - self.bias[2]) as f64 * self.inv_area) as f32;
+                    let z = self.z[0] + l1 * self.z[1] + l2 * self.z[2];
+                    let zi = (z.clamp(0.0, 1.0) as f64 * state.depth_max as f64).round() as u32;
+                    for k in 0..nattr {
+                        n[k] = self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k];
+                    }
+                    let color = match self.flat {
+                        Some(c) => c,
+                        None => {
+                            let c = [n[ATTR_COLOR], n[ATTR_COLOR + 1], n[ATTR_COLOR + 2], n[ATTR_COLOR + 3]];
+                            match self.w {
+                                Some(w) => {
+                                    let inv = 1.0 / (w[0] + l1 * w[1] + l2 * w[2]);
+                                    c.map(|c| c * inv)
+                                }
+                                None => c,
+                            }
+                        }
+                    };
+                    let color = if self.units > 0 {
+                        tex_coords(self.units, &n, &self.ddx, &self.ddy, &mut tc);
+                        state.texturing.apply(color, &tc)
+                    } else {
+                        color
+                    };
+                    let o = tile.offset(x, y);
+                    state.ops.process(tile, o, zi, color);
+                }
+                for k in 0..3 {
+                    e[k] += step_x[k];
+                }
+            }
+            for k in 0..3 {
+                row[k] += step_y[k];
+            }
+        }
+        let _ = (self.dl_dx, self.dl_dy);
+    }
+}
+
+pub struct Line {
+    pub bbox: [i32; 4],
+    v: [WinVertex; 2],
+    flat: Option<[f32; 4]>,
+    x_major: bool,
+    units: usize,
+}
+
+impl Line {
+    pub fn setup(v: [&WinVertex; 2], state: &DrawState, flat: Option<[f32; 4]>) -> Option<Line> {
+        for p in v {
+            if !(p.x.is_finite() && p.y.is_finite()) || p.x.abs() > MAX_COORD || p.y.abs() > MAX_COORD {
+                return None;
+            }
+        }
+        let (dx, dy) = (v[1].x - v[0].x, v[1].y - v[0].y);
+        if dx == 0.0 && dy == 0.0 {
+            return None;
+        }
+        let bbox = [
+            v[0].x.min(v[1].x).floor() as i32 - 1,
+            v[0].y.min(v[1].y).floor() as i32 - 1,
+            v[0].x.max(v[1].x).ceil() as i32 + 1,
+            v[0].y.max(v[1].y).ceil() as i32 + 1,
+        ];
+        let bbox = intersect(bbox, state.clip_rect);
+        if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
+            return None;
+        }
+        Some(Line { bbox, v: [*v[0], *v[1]], flat, x_major: dx.abs() >= dy.abs(), units: state.texturing.coord_units() })
+    }
+
+    /// One-pixel-wide lines by the diamond-exit rule (spec 3.4.1): along the major axis
+    /// the line leaves pixel i's diamond at i+1 going forwards (at i going backwards), so
+    /// the first pixel is drawn and the last is not.
+    pub fn rasterize(&self, tile: &mut TileMut<'_>, state: &DrawState) {
+        let r = intersect(self.bbox, [tile.x0, tile.y0, tile.x0 + TILE as i32, tile.y0 + TILE as i32]);
+        if r[0] >= r[2] || r[1] >= r[3] {
+            return;
+        }
+        let [a, b] = &self.v;
+        let (ma, mb, na, nb) = if self.x_major { (a.x, b.x, a.y, b.y) } else { (a.y, b.y, a.x, b.x) };
+        let (lo, hi) = if mb > ma {
+            ((ma - 1.0).floor() as i32 + 1, (mb - 1.0).floor() as i32 + 1)
+        } else {
+            (mb.ceil() as i32, ma.ceil() as i32)
+        };
+        let (rlo, rhi) = if self.x_major { (r[0], r[2]) } else { (r[1], r[3]) };
+        let nattr = ATTR_TEX0 + 4 * self.units;
+        let mut tc = [crate::fragment::texturing::TexCoord::default(); MAX_TEXTURE_UNITS];
+        let mut n = [0.0f32; NATTR];
+        let zero = [0.0f32; NATTR];
+        for i in lo.max(rlo)..hi.min(rhi) {
+            let t = (i as f32 + 0.5 - ma) / (mb - ma);
+            let minor = na + t * (nb - na);
+            let j = minor.floor() as i32;
+            let (x, y) = if self.x_major { (i, j) } else { (j, i) };
+            if x < r[0] || x >= r[2] || y < r[1] || y >= r[3] {
+                continue;
+            }
+            let t = t.clamp(0.0, 1.0);
+            // Perspective-correct weight of the second end point.
+            let (wa, wb) = (a.inv_w * (1.0 - t), b.inv_w * t);
+            let tp = if wa + wb != 0.0 { wb / (wa + wb) } else { t };
+            for k in 0..nattr {
+                n[k] = a.attr[k] + tp * (b.attr[k] - a.attr[k]);
+            }
+            let color = self.flat.unwrap_or([n[0], n[1], n[2], n[3]]);
+            let z = a.z + t * (b.z - a.z);
+            let zi = (z.clamp(0.0, 1.0) as f64 * state.depth_max as f64).round() as u32;
+            let color = if self.units > 0 {
+                tex_coords(self.units, &n, &zero, &zero, &mut tc);
+                state.texturing.apply(color, &tc)
+            } else {
+                color
+            };
+            let o = tile.offset(x, y);
+            state.ops.process(tile, o, zi, color);
+        }
+    }
+}
+
+pub struct Point {
+    pub x: i32,
+    pub y: i32,
+    v: WinVertex,
+    units: usize,
+}
+
+impl Point {
+    pub fn setup(v: &WinVertex, state: &DrawState) -> Option<Point> {
+        if !(v.x.is_finite() && v.y.is_finite()) || v.x.abs() > MAX_COORD || v.y.abs() > MAX_COORD {
+            return None;
+        }
+        let (x, y) = (v.x.floor() as i32, v.y.floor() as i32);
+        let c = state.clip_rect;
+        if x < c[0] || x >= c[2] || y < c[1] || y >= c[3] {
+            return None;
+        }
+        Some(Point { x, y, v: *v, units: state.texturing.coord_units() })
+    }
+
+    pub fn rasterize(&self, tile: &mut TileMut<'_>, state: &DrawState) {
+        if self.x < tile.x0 || self.y < tile.y0 || self.x >= tile.x0 + TILE as i32 || self.y >= tile.y0 + TILE as i32 {
+            return;
+        }
+        let a = &self.v.attr;
+        let color = [a[0], a[1], a[2], a[3]];
+        let zero = [0.0f32; NATTR];
+        let mut tc = [crate::fragment::texturing::TexCoord::default(); MAX_TEXTURE_UNITS];
+        let color = if self.units > 0 {
+            tex_coords(self.units, a, &zero, &zero, &mut tc);
+            state.texturing.apply(color, &tc)
+        } else {
+            color
+        };
+        let zi = (self.v.z.clamp(0.0, 1.0) as f64 * state.depth_max as f64).round() as u32;
+        let o = tile.offset(self.x, self.y);
+        state.ops.process(tile, o, zi, color);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pixel_span_takes_centres_inside() {
+        // [0.5, 2.5] covers the centres of pixels 0, 1 and 2.
+        assert_eq!(pixel_span(128, 640), (0, 3));
+        // [0.6, 2.4]: only pixel 1's centre.
+        assert_eq!(pixel_span(154, 614), (1, 2));
+        assert_eq!(pixel_span(-300, -100), (-1, 0));
+    }
+}

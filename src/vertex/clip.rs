@@ -1,0 +1,147 @@
+//! Clipping in homogeneous clip coordinates (spec 2.12), before the divide by w.
+//! The near and far planes clip exactly; x and y clip against a guard band wide enough
+//! that most primitives never need it, yet narrow enough that window coordinates stay
+//! well inside the rasterizer's fixed-point range.
+
+use glam::Vec4;
+
+use crate::raster::NATTR;
+
+#[derive(Clone, Copy, Debug)]
+pub struct ClipVertex {
+    pub clip: Vec4,
+    pub attr: [f32; NATTR],
+}
+
+impl ClipVertex {
+    fn lerp(&self, other: &ClipVertex, t: f32, nattr: usize) -> ClipVertex {
+        let mut attr = self.attr;
+        for k in 0..nattr {
+            attr[k] = self.attr[k] + t * (other.attr[k] - self.attr[k]);
+        }
+        ClipVertex { clip: self.clip + (other.clip - self.clip) * t, attr }
+    }
+}
+
+/// Signed distances to the six planes: x, y within ±guard·w; z within ±w.
+fn distances(c: Vec4, guard: f32) -> [f32; 6] {
+    [
+        guard * c.w + c.x,
+        guard * c.w - c.x,
+        guard * c.w + c.y,
+        guard * c.w - c.y,
+        c.w + c.z,
+        c.w - c.z,
+    ]
+}
+
+/// Bit k set when the vertex is outside plane k.
+pub fn outcode(c: Vec4, guard: f32) -> u8 {
+    let d = distances(c, guard);
+    let mut code = 0;
+    for (k, v) in d.iter().enumerate() {
+        // NaN counts as outside, so it never reaches the rasterizer.
+        if !(*v >= 0.0) {
+            code |= 1 << k;
+        }
+    }
+    code
+}
+
+/// Clip a convex polygon against the planes its vertices' outcodes name.
+/// Returns the clipped polygon (empty when wholly outside).
+pub fn clip_polygon(poly: &[ClipVertex], guard: f32, nattr: usize) -> Vec<ClipVertex> {
+    let all = poly.iter().fold(0u8, |acc, v| acc | outcode(v.clip, guard));
+    let mut cur: Vec<ClipVertex> = poly.to_vec();
+    for plane in 0..6 {
+        if all & (1 << plane) == 0 {
+            continue;
+        }
+        let mut next = Vec::with_capacity(cur.len() + 2);
+        for i in 0..cur.len() {
+            let a = &cur[i];
+            let b = &cur[(i + 1) % cur.len()];
+            let da = distances(a.clip, guard)[plane];
+            let db = distances(b.clip, guard)[plane];
+            if da >= 0.0 {
+                next.push(*a);
+            }
+            if (da >= 0.0) != (db >= 0.0) && (da - db).is_finite() && da != db {
+                // Interpolate from the inside vertex, so shared edges clip identically.
+                let (inside, outside, di, dout) = if da >= 0.0 { (a, b, da, db) } else { (b, a, db, da) };
+                let t = di / (di - dout);
+                next.push(inside.lerp(outside, t, nattr));
+            }
+        }
+        cur = next;
+        if cur.len() < 3 {
+            return Vec::new();
+        }
+    }
+    cur
+}
+
+/// Clip a segment; None when wholly outside.
+pub fn clip_line(a: &ClipVertex, b: &ClipVertex, guard: f32, nattr: usize) -> Option<(ClipVertex, ClipVertex)> {
+    let (ca, cb) = (outcode(a.clip, guard), outcode(b.clip, guard));
+    if ca & cb != 0 {
+        return None;
+    }
+    if ca | cb == 0 {
+        return Some((*a, *b));
+    }
+    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    let da = distances(a.clip, guard);
+    let db = distances(b.clip, guard);
+    for k in 0..6 {
+        if !(da[k].is_finite() && db[k].is_finite()) {
+            return None;
+        }
+        if da[k] < 0.0 && db[k] < 0.0 {
+            return None;
+        }
+        if da[k] < 0.0 {
+            t0 = t0.max(da[k] / (da[k] - db[k]));
+        } else if db[k] < 0.0 {
+            t1 = t1.min(da[k] / (da[k] - db[k]));
+        }
+    }
+    if t0 > t1 {
+        return None;
+    }
+    Some((a.lerp(b, t0, nattr), a.lerp(b, t1, nattr)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
+        ClipVertex { clip: Vec4::new(x, y, z, w), attr: [0.0; NATTR] }
+    }
+
+    #[test]
+    fn inside_triangle_is_untouched() {
+        let p = [v(0.0, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0), v(0.0, 0.5, 0.0, 1.0)];
+        assert_eq!(clip_polygon(&p, 1.0, 4).len(), 3);
+    }
+
+    #[test]
+    fn triangle_crossing_near_plane_becomes_quad() {
+        // One vertex behind the eye (w < 0): its z < -w.
+        let p = [v(0.0, 0.0, 0.5, 1.0), v(0.5, 0.0, 0.5, 1.0), v(0.0, 0.5, -3.0, -1.0)];
+        let out = clip_polygon(&p, 1.0, 4);
+        assert_eq!(out.len(), 4);
+        for c in &out {
+            assert!(c.clip.z >= -c.clip.w - 1e-5);
+            assert!(c.clip.w > 0.0);
+        }
+    }
+
+    #[test]
+    fn nan_vertex_is_dropped() {
+        let p = [v(f32::NAN, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0), v(0.0, 0.5, 0.0, 1.0)];
+        let out = clip_polygon(&p, 1.0, 4);
+        assert!(out.iter().all(|c| c.clip.x.is_finite()));
+    }
+}
