@@ -2,15 +2,17 @@
 //!
 //! The modules follow the pipeline (see DESIGN.md): `ffi` decodes C calls, `context`
 //! owns the state, `vertex` transforms and clips, `raster` scan-converts into tiles,
-//! `fragment` runs the per-fragment operations, `framebuffer` stores the pixels.
+//! `fragment` runs the per-fragment operations, `framebuffer` stores the pixels,
+//! `pixel` converts client pixel data, `texture` stores and samples textures.
 
+pub mod commands;
 pub mod context;
+pub mod ffi;
 pub mod fragment;
 pub mod framebuffer;
 pub mod gl;
+pub mod osmesa;
+pub mod pixel;
 pub mod raster;
 pub mod state;
 pub mod vertex;
-pub mod commands;
-pub mod ffi;
-pub mod osmesa;
