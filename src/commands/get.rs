@@ -173,6 +173,12 @@ impl Context {
             GL_RGBA_MODE => one(B(true)),
             GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => one(B(false)),
             GL_AUX_BUFFERS => one(I(0)),
+            p if crate::pixel::PixelStore::is_pack_pname(p).is_some() => {
+                let store = if crate::pixel::PixelStore::is_pack_pname(p) == Some(true) { &s.pack } else { &s.unpack };
+                let v = store.get(p)?;
+                let boolean = matches!(p, GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST);
+                one(if boolean { B(v != 0) } else { I(v as i64) })
+            }
             // Every capability is also a boolean state.
             _ => self.enabled(pname).map(|b| vec![B(b)]),
         }

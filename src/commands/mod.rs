@@ -3,4 +3,5 @@
 
 pub mod get;
 pub mod matrix;
+pub mod pixels;
 pub mod state;

@@ -31,7 +31,7 @@ fn b(v: GLboolean) -> bool {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetError() -> GLenum {
-    with_current(GL_INVALID_OPERATION, |c| {
+    with_current(GL_NO_ERROR, |c| {
         // glGetError is itself an error inside glBegin/glEnd; it then returns 0 (spec 2.6.3).
         if c.begin.is_some() {
             c.error(GL_INVALID_OPERATION);
@@ -241,4 +241,37 @@ pub extern "C" fn glOrtho(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n:
 #[unsafe(no_mangle)]
 pub extern "C" fn glFrustum(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
     with_current((), |c| c.frustum(l, r, b, t, n, f))
+}
+
+// ---- pixels ----
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
+    with_current((), |c| c.pixel_store(pname, param as f32))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
+    with_current((), |c| c.pixel_store(pname, param))
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glReadPixels(
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *mut GLvoid,
+) {
+    with_current((), |c| {
+        let Some(n) = c.read_pixels_size(width, height, format, type_) else { return };
+        if n == 0 || pixels.is_null() {
+            return;
+        }
+        // SAFETY: GL's contract: `pixels` has room for the image the pack modes describe,
+        // which spans exactly `n` bytes.
+        let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, n) };
+        c.read_pixels(x, y, width, height, format, type_, dst);
+    })
 }

@@ -5,7 +5,7 @@
 
 pub mod setup;
 
-use std::sync::{Arc, OnceLock};
+use std::sync::{Arc, Mutex};
 
 use rayon::prelude::*;
 
@@ -61,29 +61,47 @@ impl Prim {
 }
 
 /// Primitives waiting to be drawn, and the state snapshots they refer to.
-#[derive(Default)]
 pub struct Rasterizer {
     states: Vec<Arc<DrawState>>,
     prims: Vec<(u32, Prim)>,
+    /// Threads to draw tiles with; the image does not depend on it.
+    pub threads: usize,
+}
+
+impl Default for Rasterizer {
+    fn default() -> Self {
+        Rasterizer { states: Vec::new(), prims: Vec::new(), threads: default_threads() }
+    }
 }
 
 /// Flush when this many primitives are waiting, to bound memory.
 const MAX_PENDING: usize = 1 << 16;
 
-fn pool() -> &'static rayon::ThreadPool {
-    static POOL: OnceLock<rayon::ThreadPool> = OnceLock::new();
-    POOL.get_or_init(|| {
-        let n = std::env::var("SOFTGL_THREADS")
-            .ok()
-            .and_then(|v| v.parse::<usize>().ok())
-            .filter(|&n| n > 0)
-            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+/// Threads the rasterizer uses: `SOFTGL_THREADS`, or every core.
+pub fn default_threads() -> usize {
+    std::env::var("SOFTGL_THREADS")
+        .ok()
+        .and_then(|v| v.parse::<usize>().ok())
+        .filter(|&n| n > 0)
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+}
+
+/// One pool per thread count asked for (in practice one or two), kept for the process.
+fn pool(threads: usize) -> &'static rayon::ThreadPool {
+    static POOLS: Mutex<Vec<(usize, &'static rayon::ThreadPool)>> = Mutex::new(Vec::new());
+    let mut pools = POOLS.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, p)) = pools.iter().find(|(n, _)| *n == threads) {
+        return p;
+    }
+    let p: &'static rayon::ThreadPool = Box::leak(Box::new(
         rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
+            .num_threads(threads)
             .thread_name(|i| format!("softgl-raster-{i}"))
             .build()
-            .expect("cannot start the rasterizer's threads")
-    })
+            .expect("cannot start the rasterizer's threads"),
+    ));
+    pools.push((threads, p));
+    p
 }
 
 impl Rasterizer {
@@ -163,7 +181,7 @@ impl Rasterizer {
         let prims = &self.prims;
         let states = &self.states;
         let tiles = fb.tiles_mut();
-        pool().install(|| {
+        pool(self.threads).install(|| {
             tiles.into_par_iter().zip(bins.par_iter()).for_each(|(mut tile, bin)| {
                 for &i in bin {
                     let (s, p) = &prims[i as usize];

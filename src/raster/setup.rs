@@ -1,8 +1,9 @@
 //! Primitive setup and per-tile scan conversion.
 //!
 //! Triangles: vertices snap to 1/256 pixel; edge functions are exact in i64; a pixel is
-//! covered when its centre (x + ½, y + ½) is inside all three edges, or on a top or left
-//! edge (top-left rule, in GL window coordinates with y up). Barycentrics come from the
+//! covered when its centre (x + ½, y + ½) is inside all three edges, or on a bottom or
+//! left edge: the top-left rule of a y-down raster, which is what llvmpipe applies to GL's
+//! y-up window coordinates (measured: a centre on a bottom edge is in, on a top edge out). Barycentrics come from the
 //! same integer edge values, so attributes are interpolated exactly as the lecture's
 //! perspective-division formula says: a = Σ λᵢ aᵢ/wᵢ ÷ Σ λᵢ/wᵢ.
 
@@ -64,7 +65,7 @@ pub struct Triangle {
     pub bbox: [i32; 4],
     /// Edge k is opposite vertex k: E_k(P) = a·Px + b·Py + c, P in fixed point.
     edge: [[i64; 3]; 3],
-    /// 0 for top and left edges, −1 for the others (pixels on them are outside).
+    /// 0 for bottom and left edges, −1 for the others (pixels on them are outside).
     bias: [i64; 3],
     inv_area: f64,
     /// Barycentric steps per pixel in x and y, for λ1 and λ2.
@@ -118,9 +119,9 @@ impl Triangle {
             let a = -dy;
             let b = dx;
             edge[k] = [a, b, -(a * xs[i] + b * ys[i])];
-            // Counter-clockwise with y up: a left edge runs downwards, a top edge leftwards.
-            let top_left = dy < 0 || (dy == 0 && dx < 0);
-            bias[k] = if top_left { 0 } else { -1 };
+            // Counter-clockwise with y up: a left edge runs downwards, a bottom edge rightwards.
+            let bottom_left = dy < 0 || (dy == 0 && dx > 0);
+            bias[k] = if bottom_left { 0 } else { -1 };
         }
         let inv_area = 1.0 / area as f64;
         let dl_dx = [edge[1][0] as f64 * ONE as f64 * inv_area, edge[2][0] as f64 * ONE as f64 * inv_area];

@@ -295,6 +295,11 @@ pub struct State {
     pub stencil: Stencil,
     pub hints: Hints,
     pub texture: Texture,
+    /// glPixelStore: unpack (client to GL) and pack (GL to client) modes.
+    pub unpack: crate::pixel::PixelStore,
+    pub pack: crate::pixel::PixelStore,
+    /// glPixelTransfer and glPixelMap.
+    pub transfer: crate::pixel::PixelTransfer,
     /// Enables of stages not implemented yet (see commands::state::is_pending_cap).
     pub pending_caps: std::collections::BTreeSet<GLenum>,
 }

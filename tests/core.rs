@@ -1,0 +1,457 @@
+//! The core driven from Rust through its C entry points: state defaults from the spec's
+//! tables, each class of bad input, and rendering checks (fill rule, clipping, threads).
+
+use softgl::ffi::get::*;
+use softgl::ffi::immediate::*;
+use softgl::ffi::*;
+use softgl::gl::*;
+use softgl::osmesa::*;
+
+/// An OSMesa context current on this thread, drawing into an RGBA buffer.
+struct Ctx {
+    ctx: OSMesaContext,
+    buf: Vec<u8>,
+    w: i32,
+    h: i32,
+}
+
+impl Ctx {
+    fn new(w: i32, h: i32) -> Ctx {
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, std::ptr::null_mut());
+        assert!(!ctx.is_null());
+        let mut buf = vec![0u8; (w * h * 4) as usize];
+        assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, w, h), 1);
+        Ctx { ctx, buf, w, h }
+    }
+    fn pixel(&mut self, x: i32, y: i32) -> [u8; 4] {
+        glFinish();
+        let o = ((y * self.w + x) * 4) as usize;
+        self.buf[o..o + 4].try_into().unwrap()
+    }
+    /// Pixels whose red channel is non-zero.
+    fn covered(&mut self) -> usize {
+        glFinish();
+        self.buf.chunks(4).filter(|p| p[0] != 0).count()
+    }
+}
+
+impl Drop for Ctx {
+    fn drop(&mut self) {
+        OSMesaDestroyContext(self.ctx);
+    }
+}
+
+fn integer(pname: GLenum) -> Vec<i32> {
+    let mut v = [i32::MIN; 16];
+    unsafe { glGetIntegerv(pname, v.as_mut_ptr()) };
+    v.into_iter().take_while(|&x| x != i32::MIN).collect()
+}
+
+fn float(pname: GLenum) -> Vec<f32> {
+    let mut v = [f32::NAN; 16];
+    unsafe { glGetFloatv(pname, v.as_mut_ptr()) };
+    v.into_iter().take_while(|x| !x.is_nan()).collect()
+}
+
+fn ortho(c: &Ctx) {
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, c.w as f64, 0.0, c.h as f64, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
+#[test]
+fn defaults_follow_the_state_tables() {
+    let _c = Ctx::new(64, 32);
+    assert_eq!(integer(GL_VIEWPORT), vec![0, 0, 64, 32]);
+    assert_eq!(integer(GL_SCISSOR_BOX), vec![0, 0, 64, 32]);
+    assert_eq!(integer(GL_MATRIX_MODE), vec![GL_MODELVIEW as i32]);
+    assert_eq!(float(GL_CURRENT_COLOR), vec![1.0; 4]);
+    assert_eq!(float(GL_CURRENT_TEXTURE_COORDS), vec![0.0, 0.0, 0.0, 1.0]);
+    assert_eq!(float(GL_CURRENT_NORMAL), vec![0.0, 0.0, 1.0]);
+    assert_eq!(float(GL_DEPTH_RANGE), vec![0.0, 1.0]);
+    assert_eq!(integer(GL_DEPTH_FUNC), vec![GL_LESS as i32]);
+    assert_eq!(integer(GL_SHADE_MODEL), vec![GL_SMOOTH as i32]);
+    assert_eq!(integer(GL_CULL_FACE_MODE), vec![GL_BACK as i32]);
+    assert_eq!(integer(GL_FRONT_FACE), vec![GL_CCW as i32]);
+    assert_eq!(integer(GL_BLEND_SRC), vec![GL_ONE as i32]);
+    assert_eq!(integer(GL_BLEND_DST), vec![GL_ZERO as i32]);
+    assert_eq!(integer(GL_ALPHA_TEST_FUNC), vec![GL_ALWAYS as i32]);
+    assert_eq!(integer(GL_STENCIL_FUNC), vec![GL_ALWAYS as i32]);
+    assert_eq!(integer(GL_STENCIL_VALUE_MASK), vec![-1]);
+    assert_eq!(integer(GL_UNPACK_ALIGNMENT), vec![4]);
+    assert_eq!(integer(GL_PACK_ALIGNMENT), vec![4]);
+    assert_eq!(integer(GL_DEPTH_BITS), vec![24]);
+    assert_eq!(integer(GL_STENCIL_BITS), vec![8]);
+    assert_eq!(integer(GL_MODELVIEW_STACK_DEPTH), vec![1]);
+    assert!(integer(GL_MAX_MODELVIEW_STACK_DEPTH)[0] >= 32);
+    assert!(integer(GL_MAX_PROJECTION_STACK_DEPTH)[0] >= 2);
+    assert!(integer(GL_MAX_TEXTURE_STACK_DEPTH)[0] >= 2);
+    assert_eq!(float(GL_MODELVIEW_MATRIX), Mat::IDENTITY.to_vec());
+    assert_eq!(glIsEnabled(GL_DITHER), 1);
+    for cap in [GL_DEPTH_TEST, GL_BLEND, GL_ALPHA_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_TEXTURE_2D, GL_LIGHTING] {
+        assert_eq!(glIsEnabled(cap), 0, "{cap:#x}");
+    }
+    let mut b = [9u8; 4];
+    unsafe { glGetBooleanv(GL_COLOR_WRITEMASK, b.as_mut_ptr()) };
+    assert_eq!(b, [1; 4]);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
+
+struct Mat;
+impl Mat {
+    const IDENTITY: [f32; 16] = [1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1.];
+}
+
+#[test]
+fn errors_for_bad_enums_values_and_begin_end() {
+    let _c = Ctx::new(8, 8);
+    // Unknown enums.
+    glEnable(0x1234);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glDepthFunc(GL_ZERO);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glBlendFunc(GL_ONE, GL_SRC_ALPHA_SATURATE);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glMatrixMode(GL_COLOR);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glBegin(GL_POLYGON + 1);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    assert!(glGetString(0x42).is_null());
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    // Negative sizes and bad values.
+    glViewport(0, 0, -1, 4);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glScissor(0, 0, 4, -4);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glClear(0x8000_0000);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glOrtho(0.0, 0.0, 0.0, 1.0, 0.0, 1.0);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glFrustum(-1.0, 1.0, -1.0, 1.0, 0.0, 1.0);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 3);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glPixelStorei(GL_PACK_ROW_LENGTH, -1);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    // The first error sticks until read.
+    glEnable(0x1234);
+    glViewport(0, 0, -1, -1);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    // glEnd without glBegin, and commands the spec forbids between them.
+    glEnd();
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    glBegin(GL_TRIANGLES);
+    glEnable(GL_DEPTH_TEST);
+    glVertex2f(0.0, 0.0);
+    glEnd();
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    assert_eq!(glIsEnabled(GL_DEPTH_TEST), 0);
+    glBegin(GL_POINTS);
+    glBegin(GL_POINTS);
+    glEnd();
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    glBegin(GL_LINES);
+    assert_eq!(glGetError(), GL_NO_ERROR, "glGetError inside glBegin returns 0");
+    glEnd();
+    assert_eq!(glGetError(), GL_INVALID_OPERATION, "...and records INVALID_OPERATION");
+    // NULL pointers where GL expects arrays are ignored, not followed.
+    unsafe {
+        glVertex3fv(std::ptr::null());
+        glLoadMatrixf(std::ptr::null());
+        glGetIntegerv(GL_VIEWPORT, std::ptr::null_mut());
+        glReadPixels(0, 0, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, std::ptr::null_mut());
+    }
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
+
+#[test]
+fn matrix_stacks_overflow_and_underflow() {
+    let _c = Ctx::new(4, 4);
+    glPopMatrix();
+    assert_eq!(glGetError(), GL_STACK_UNDERFLOW);
+    let max = integer(GL_MAX_MODELVIEW_STACK_DEPTH)[0];
+    for _ in 1..max {
+        glPushMatrix();
+    }
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    glTranslatef(1.0, 2.0, 3.0);
+    glPushMatrix();
+    assert_eq!(glGetError(), GL_STACK_OVERFLOW);
+    assert_eq!(integer(GL_MODELVIEW_STACK_DEPTH), vec![max]);
+    assert_eq!(float(GL_MODELVIEW_MATRIX)[12..15], [1.0, 2.0, 3.0]);
+    glMatrixMode(GL_PROJECTION);
+    glPushMatrix();
+    glPopMatrix();
+    glPopMatrix();
+    assert_eq!(glGetError(), GL_STACK_UNDERFLOW);
+}
+
+#[test]
+fn no_current_context_is_harmless() {
+    std::thread::spawn(|| {
+        glClear(GL_COLOR_BUFFER_BIT);
+        glBegin(GL_TRIANGLES);
+        glVertex2f(0.0, 0.0);
+        glEnd();
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        assert!(glGetString(GL_VERSION).is_null());
+        assert!(OSMesaGetCurrentContext().is_null());
+        // A forged handle is refused.
+        let mut buf = [0u8; 16];
+        assert_eq!(OSMesaMakeCurrent(8 as OSMesaContext, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 2, 2), 0);
+        OSMesaDestroyContext(8 as OSMesaContext);
+    })
+    .join()
+    .unwrap();
+}
+
+#[test]
+fn osmesa_rejects_bad_attributes_and_buffers() {
+    assert!(OSMesaCreateContextExt(0x9999, 24, 8, 0, std::ptr::null_mut()).is_null());
+    assert!(OSMesaCreateContextExt(OSMESA_RGBA, -1, 0, 0, std::ptr::null_mut()).is_null());
+    let core = [OSMESA_PROFILE, OSMESA_CORE_PROFILE, 0];
+    assert!(unsafe { OSMesaCreateContextAttribs(core.as_ptr(), std::ptr::null_mut()) }.is_null());
+    let v3 = [OSMESA_CONTEXT_MAJOR_VERSION, 3, 0];
+    assert!(unsafe { OSMesaCreateContextAttribs(v3.as_ptr(), std::ptr::null_mut()) }.is_null());
+    let unknown = [0x7777, 1, 0];
+    assert!(unsafe { OSMesaCreateContextAttribs(unknown.as_ptr(), std::ptr::null_mut()) }.is_null());
+    let good = [OSMESA_FORMAT, OSMESA_BGRA as i32, OSMESA_DEPTH_BITS, 16, 0];
+    let ctx = unsafe { OSMesaCreateContextAttribs(good.as_ptr(), std::ptr::null_mut()) };
+    assert!(!ctx.is_null());
+    let mut buf = vec![0u8; 4 * 4 * 4];
+    let p = buf.as_mut_ptr().cast();
+    assert_eq!(OSMesaMakeCurrent(ctx, p, GL_FLOAT, 4, 4), 0, "BGRA takes only unsigned bytes");
+    assert_eq!(OSMesaMakeCurrent(ctx, p, GL_UNSIGNED_BYTE, 0, 4), 0);
+    assert_eq!(OSMesaMakeCurrent(ctx, p, GL_UNSIGNED_BYTE, 4, -4), 0);
+    assert_eq!(OSMesaMakeCurrent(ctx, std::ptr::null_mut(), GL_UNSIGNED_BYTE, 4, 4), 0);
+    assert_eq!(OSMesaMakeCurrent(ctx, p, GL_UNSIGNED_BYTE, 4, 4), 1);
+    assert_eq!(OSMesaGetCurrentContext(), ctx);
+    assert_eq!(integer(GL_DEPTH_BITS), vec![16]);
+    let mut v = 0;
+    unsafe { OSMesaGetIntegerv(OSMESA_FORMAT, &mut v) };
+    assert_eq!(v as GLenum, OSMESA_BGRA);
+    unsafe { OSMesaGetIntegerv(0x99, &mut v) };
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, -2);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    // BGRA order lands in the caller's buffer.
+    glClearColor(1.0, 0.5, 0.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    assert_eq!(&buf[..4], &[0, 128, 255, 255]);
+    assert_eq!(OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0), 1);
+    assert!(OSMesaGetCurrentContext().is_null());
+    OSMesaDestroyContext(ctx);
+    OSMesaDestroyContext(ctx); // a second destroy is ignored
+}
+
+#[test]
+fn y_up_and_row_length_place_rows() {
+    let ctx = OSMesaCreateContextExt(OSMESA_RGB, 0, 0, 0, std::ptr::null_mut());
+    let (w, h, row) = (3, 2, 5);
+    let mut buf = vec![7u8; (row * h * 3) as usize];
+    assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, w, h), 1);
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, row);
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+    glClearColor(0.0, 0.0, 0.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 1, 1); // the bottom-left pixel
+    glClearColor(1.0, 1.0, 1.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    // Y down: the bottom row is the buffer's second row, at offset row*3.
+    assert_eq!(&buf[(row * 3) as usize..(row * 3 + 3) as usize], &[255, 255, 255]);
+    assert_eq!(&buf[0..3], &[0, 0, 0]);
+    // Bytes past the width of a row are the caller's: untouched.
+    assert_eq!(buf[(w * 3) as usize], 7);
+    OSMesaDestroyContext(ctx);
+}
+
+#[test]
+fn shared_edges_are_hit_exactly_once() {
+    // A fan of thin triangles around an off-grid centre, additively blended: any pixel
+    // hit twice would read 2, a gap would read 0.
+    let mut c = Ctx::new(97, 89);
+    ortho(&c);
+    glClearColor(0.0, 0.0, 0.0, 0.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    let unit = 1.0 / 255.0;
+    glColor4f(unit, unit, unit, unit);
+    let (cx, cy) = (48.37f32, 44.61f32);
+    glBegin(GL_TRIANGLE_FAN);
+    glVertex2f(cx, cy);
+    let n = 37;
+    for i in 0..=n {
+        let a = i as f32 / n as f32 * std::f32::consts::TAU;
+        glVertex2f(cx + 200.0 * a.cos(), cy + 200.0 * a.sin());
+    }
+    glEnd();
+    glFinish();
+    let mut counts = [0usize; 4];
+    for p in c.buf.chunks(4) {
+        counts[p[0].min(3) as usize] += 1;
+    }
+    assert_eq!(counts[0], 0, "gaps");
+    assert_eq!(counts[2] + counts[3], 0, "pixels hit twice");
+    assert_eq!(counts[1], (c.w * c.h) as usize);
+    let _ = c.pixel(0, 0);
+}
+
+#[test]
+fn pixel_centres_and_the_top_left_rule() {
+    let mut c = Ctx::new(16, 16);
+    ortho(&c);
+    glColor3f(1.0, 0.0, 0.0);
+    // A rectangle on integer edges covers exactly the pixels whose centres it contains.
+    glRecti(2, 3, 7, 11);
+    assert_eq!(c.covered(), 5 * 8);
+    assert_eq!(c.pixel(2, 3)[0], 255);
+    assert_eq!(c.pixel(6, 10)[0], 255);
+    assert_eq!(c.pixel(7, 10)[0], 0);
+    assert_eq!(c.pixel(6, 11)[0], 0);
+    // A right triangle whose hypotenuse passes exactly through pixel centres.
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(0.5, 0.5);
+    glVertex2f(8.5, 0.5);
+    glVertex2f(0.5, 8.5);
+    glEnd();
+    // As llvmpipe: centres on the left edge (x = 0.5) and the bottom edge (y = 0.5) are
+    // in, on the hypotenuse x + y = 9 (a right edge) out.
+    assert_eq!(c.pixel(0, 4)[0], 255);
+    assert_eq!(c.pixel(4, 0)[0], 255);
+    assert_eq!(c.pixel(4, 4)[0], 0); // centre (4.5, 4.5) lies on x + y = 9
+    assert_eq!(c.pixel(3, 4)[0], 255);
+    // The mirror image: top and right edges are out.
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(8.5, 8.5);
+    glVertex2f(0.5, 8.5);
+    glVertex2f(8.5, 0.5);
+    glEnd();
+    assert_eq!(c.pixel(4, 8)[0], 0);
+    assert_eq!(c.pixel(8, 4)[0], 0);
+    assert_eq!(c.pixel(4, 4)[0], 255);
+}
+
+#[test]
+fn clipping_near_plane_and_behind_the_eye() {
+    let mut c = Ctx::new(32, 32);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 100.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glColor3f(1.0, 0.0, 0.0);
+    // A floor quad running from behind the eye to far in front.
+    glBegin(GL_QUADS);
+    glVertex3f(-1.0, -1.0, 5.0);
+    glVertex3f(1.0, -1.0, 5.0);
+    glVertex3f(1.0, -1.0, -50.0);
+    glVertex3f(-1.0, -1.0, -50.0);
+    glEnd();
+    let n = c.covered();
+    // Only the lower half of the view shows the floor.
+    assert!(n > 0 && n <= 32 * 16, "{n}");
+    assert_eq!(c.pixel(16, 20)[0], 0);
+    assert_eq!(c.pixel(16, 2)[0], 255);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
+
+#[test]
+fn extreme_coordinates_do_not_crash() {
+    let mut c = Ctx::new(16, 16);
+    ortho(&c);
+    for v in [1e30f32, -1e30, f32::NAN, f32::INFINITY, 1e-40, 3e9] {
+        glBegin(GL_TRIANGLES);
+        glVertex2f(0.0, 0.0);
+        glVertex2f(v, 1.0);
+        glVertex2f(1.0, v);
+        glEnd();
+        glBegin(GL_LINES);
+        glVertex4f(0.0, 0.0, 0.0, v);
+        glVertex2f(v, v);
+        glEnd();
+        glBegin(GL_POINTS);
+        glVertex2f(v, 3.0);
+        glEnd();
+    }
+    let _ = c.covered();
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
+
+#[test]
+fn depth_test_and_read_pixels() {
+    let mut c = Ctx::new(8, 8);
+    ortho(&c);
+    glEnable(GL_DEPTH_TEST);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glColor3f(0.0, 1.0, 0.0);
+    glBegin(GL_QUADS);
+    for (x, y) in [(0.0, 0.0), (8.0, 0.0), (8.0, 8.0), (0.0, 8.0)] {
+        glVertex3f(x, y, 0.5); // window z = 0.25
+    }
+    glEnd();
+    glColor3f(1.0, 0.0, 0.0);
+    glBegin(GL_QUADS);
+    for (x, y) in [(0.0, 0.0), (4.0, 0.0), (4.0, 8.0), (0.0, 8.0)] {
+        glVertex3f(x, y, -0.5); // window z = 0.75: behind
+    }
+    glEnd();
+    assert_eq!(c.pixel(1, 1), [0, 255, 0, 255]);
+    let mut px = [0u8; 8 * 8 * 3];
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    unsafe { glReadPixels(0, 0, 8, 8, GL_RGB, GL_UNSIGNED_BYTE, px.as_mut_ptr().cast()) };
+    assert_eq!(&px[..3], &[0, 255, 0]);
+    let mut z = [0f32; 4];
+    unsafe { glReadPixels(2, 2, 2, 2, GL_DEPTH_COMPONENT, GL_FLOAT, z.as_mut_ptr().cast()) };
+    assert!((z[0] - 0.25).abs() < 1e-6, "{z:?}");
+    // Reading partly outside the window writes only the inside part.
+    let mut out = [9u8; 4 * 4 * 4];
+    unsafe { glReadPixels(6, 6, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, out.as_mut_ptr().cast()) };
+    assert_eq!(&out[..4], &[0, 255, 0, 255]);
+    assert_eq!(&out[8..12], &[9; 4]);
+    unsafe { glReadPixels(0, 0, 1, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, out.as_mut_ptr().cast()) };
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    unsafe { glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE_3_3_2, out.as_mut_ptr().cast()) };
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+}
+
+fn render_fan(threads: usize) -> Vec<u8> {
+    let mut c = Ctx::new(300, 200);
+    softgl::context::with_current((), |ctx| ctx.raster.threads = threads);
+    ortho(&c);
+    glBegin(GL_TRIANGLES);
+    for i in 0..500 {
+        let f = i as f32;
+        glColor3f((f * 0.37).fract(), (f * 0.11).fract(), (f * 0.73).fract());
+        glVertex2f((f * 7.3) % 300.0, (f * 3.1) % 200.0);
+        glVertex2f((f * 13.7) % 300.0, (f * 5.9) % 200.0);
+        glVertex2f((f * 2.9) % 300.0, (f * 11.3) % 200.0);
+    }
+    glEnd();
+    glFinish();
+    std::mem::take(&mut c.buf)
+}
+
+#[test]
+fn images_are_identical_for_any_thread_count() {
+    let one = render_fan(1);
+    assert_eq!(one, render_fan(2));
+    assert_eq!(one, render_fan(5));
+}
+
+#[test]
+fn contexts_render_on_several_threads_at_once() {
+    let handles: Vec<_> = (0..4).map(|_| std::thread::spawn(|| render_fan(2))).collect();
+    let images: Vec<_> = handles.into_iter().map(|h| h.join().unwrap()).collect();
+    for img in &images {
+        assert_eq!(img, &images[0]);
+    }
+}
