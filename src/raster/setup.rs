@@ -67,10 +67,11 @@ pub struct Triangle {
     edge: [[i64; 3]; 3],
     /// 0 for bottom and left edges, −1 for the others (pixels on them are outside).
     bias: [i64; 3],
-    inv_area: f64,
-    /// Barycentric steps per pixel in x and y, for λ1 and λ2.
-    dl_dx: [f64; 2],
-    dl_dy: [f64; 2],
+    /// Vertex 0's unsnapped position: attributes are planes through the float
+    /// vertices (as llvmpipe sets them up), coverage uses the snapped ones.
+    origin: [f64; 2],
+    /// λ1 and λ2 as linear functions of (x − x0, y − y0): [[∂λ1/∂x, ∂λ1/∂y], [∂λ2/∂x, ∂λ2/∂y]].
+    dl: [[f64; 2]; 2],
     z: [f32; 3],
     /// 1/w planes, normalised so that vertex 0 has 1; None when every w is equal.
     w: Option<[f32; 3]>,
@@ -123,9 +124,18 @@ impl Triangle {
             let bottom_left = dy < 0 || (dy == 0 && dx > 0);
             bias[k] = if bottom_left { 0 } else { -1 };
         }
-        let inv_area = 1.0 / area as f64;
-        let dl_dx = [edge[1][0] as f64 * ONE as f64 * inv_area, edge[2][0] as f64 * ONE as f64 * inv_area];
-        let dl_dy = [edge[1][1] as f64 * ONE as f64 * inv_area, edge[2][1] as f64 * ONE as f64 * inv_area];
+        // Barycentric planes from the float positions; a sliver whose float area
+        // vanishes falls back to the snapped edges.
+        let p = v.map(|v| [v.x as f64, v.y as f64]);
+        let (e1, e2) = ([p[1][0] - p[0][0], p[1][1] - p[0][1]], [p[2][0] - p[0][0], p[2][1] - p[0][1]]);
+        let farea = e1[0] * e2[1] - e2[0] * e1[1];
+        let dl = if farea > 0.0 && farea.is_finite() {
+            [[e2[1] / farea, -e2[0] / farea], [-e1[1] / farea, e1[0] / farea]]
+        } else {
+            let inv = ONE as f64 / area as f64;
+            [[edge[1][0] as f64 * inv, edge[1][1] as f64 * inv], [edge[2][0] as f64 * inv, edge[2][1] as f64 * inv]]
+        };
+        let (dl_dx, dl_dy) = ([dl[0][0], dl[1][0]], [dl[0][1], dl[1][1]]);
 
         let units = state.texturing.coord_units();
         let nattr = ATTR_TEX0 + 4 * units;
@@ -154,9 +164,8 @@ impl Triangle {
             bbox,
             edge,
             bias,
-            inv_area,
-            dl_dx,
-            dl_dy,
+            origin: p[0],
+            dl,
             z: [v[0].z, v[1].z - v[0].z, v[2].z - v[0].z],
             w: w.map(|w| [w[0], w[1] - w[0], w[2] - w[0]]),
             a0,
@@ -187,12 +196,15 @@ impl Triangle {
         }
         let mut tc = [crate::fragment::texturing::TexCoord::default(); MAX_TEXTURE_UNITS];
         let mut n = [0.0f32; NATTR];
+        let dl = &self.dl;
         for y in r[1]..r[3] {
             let mut e = row;
+            let dy = y as f64 + 0.5 - self.origin[1];
             for x in r[0]..r[2] {
                 if (e[0] | e[1] | e[2]) >= 0 {
-                    let l1 = ((e[1] - self.bias[1]) as f64 * self.inv_area) as f32;
-                    let l2 = ((e[2] - self.bias[2]) as f64 * self.inv_area) as f32;
+                    let dx = x as f64 + 0.5 - self.origin[0];
+                    let l1 = (dl[0][0] * dx + dl[0][1] * dy) as f32;
+                    let l2 = (dl[1][0] * dx + dl[1][1] * dy) as f32;
                     let z = self.z[0] + l1 * self.z[1] + l2 * self.z[2];
                     let zi = (z.clamp(0.0, 1.0) as f64 * state.depth_max as f64).round() as u32;
                     for k in 0..nattr {
@@ -228,7 +240,6 @@ impl Triangle {
                 row[k] += step_y[k];
             }
         }
-        let _ = (self.dl_dx, self.dl_dy);
     }
 }
 
