@@ -6,7 +6,9 @@ use std::sync::{Arc, Mutex, MutexGuard};
 
 use glam::Vec4;
 
-use crate::fragment::texturing::Texturing;
+use crate::commands::texture::BIND_TARGETS;
+use crate::fragment::texturing::{Texturing, UnitStage};
+use crate::texture::{Sampler, TextureObject};
 use crate::fragment::{BlendOps, FragmentOps, StencilOps};
 use crate::framebuffer::{ClearOp, Framebuffer};
 use crate::gl::*;
@@ -17,7 +19,9 @@ use crate::vertex::{Sink, VertexProgram};
 
 /// Objects shared by the contexts of one share group (spec appendix D).
 #[derive(Default)]
-pub struct Shared {}
+pub struct Shared {
+    pub textures: crate::commands::texture::TextureNames,
+}
 
 /// The buffers a context was created to have (its visual).
 #[derive(Clone, Copy, Debug)]
@@ -54,6 +58,10 @@ pub struct Context {
     /// A linear copy of the depth buffer for OSMesaGetDepthBuffer.
     pub depth_export: Vec<u32>,
     pub osmesa_clamp: bool,
+    /// Texture object 0 of each bind target: per context, not shared (spec 3.8.12).
+    pub default_textures: [Arc<TextureObject>; 4],
+    /// The proxy objects of PROXY_TEXTURE_1D/2D/3D/CUBE_MAP.
+    pub proxy_textures: [Arc<TextureObject>; 4],
 }
 
 impl Context {
@@ -71,6 +79,9 @@ impl Context {
             osmesa_target: None,
             depth_export: Vec::new(),
             osmesa_clamp: true,
+            default_textures: BIND_TARGETS.map(|t| Arc::new(TextureObject::with_target(0, t))),
+            proxy_textures: [GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_3D, GL_PROXY_TEXTURE_CUBE_MAP]
+                .map(|t| Arc::new(TextureObject::with_target(0, t))),
         }
     }
 
@@ -180,8 +191,24 @@ impl Context {
         DrawState { clip_rect, ops, texturing: self.texturing(), depth_max: fb.depth_max() }
     }
 
+    /// The enabled, complete units (spec 3.8.15: the highest-dimension enabled target
+    /// wins; an incomplete texture disables its unit, 3.8.10).
     fn texturing(&self) -> Texturing {
-        Texturing::default()
+        let mut units = Vec::new();
+        for (i, u) in self.state.texture.units.iter().enumerate() {
+            let target = if u.enabled_2d {
+                GL_TEXTURE_2D
+            } else if u.enabled_1d {
+                GL_TEXTURE_1D
+            } else {
+                continue;
+            };
+            let Some(obj) = self.bound_texture(i, target) else { continue };
+            if let Some(sampler) = Sampler::new(&obj, u.lod_bias) {
+                units.push(UnitStage { unit: i, sampler, env_mode: u.env_mode, env_color: u.env_color });
+            }
+        }
+        Texturing { units }
     }
 
     // ---- immediate mode ----

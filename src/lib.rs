@@ -15,4 +15,5 @@ pub mod osmesa;
 pub mod pixel;
 pub mod raster;
 pub mod state;
+pub mod tools;
 pub mod vertex;

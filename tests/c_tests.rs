@@ -19,12 +19,10 @@
 //!
 //! Outputs: `target/<profile>/c_tests_report.md`, images in `target/<profile>/c_tests_out/`.
 
-#[path = "common/c_images.rs"]
-mod images;
 #[path = "common/c_manifest.rs"]
 mod manifest;
 
-use images::{Diff, Img, fmt_psnr};
+use softgl::tools::images::{Diff, Img, fmt_psnr};
 use manifest::{Entry, Manifest};
 use std::collections::{BTreeMap, BTreeSet};
 use std::ffi::{CString, OsString};

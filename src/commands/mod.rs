@@ -5,3 +5,4 @@ pub mod get;
 pub mod matrix;
 pub mod pixels;
 pub mod state;
+pub mod texture;

@@ -7,6 +7,7 @@
 
 pub mod get;
 pub mod immediate;
+pub mod texture;
 
 use glam::Mat4;
 

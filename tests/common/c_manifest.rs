@@ -2,7 +2,7 @@
 //! golden, and the spread Mesa itself shows (llvmpipe vs softpipe) on that program.
 //! The format is described at the top of the file itself.
 
-use crate::images::{Diff, fmt_psnr};
+use softgl::tools::images::{Diff, fmt_psnr};
 
 /// One manifest line.
 #[derive(Clone, Debug, PartialEq)]

@@ -63,6 +63,12 @@ impl Img {
         })
     }
 
+    /// Reads a PPM file.
+    pub fn load_ppm(path: &Path) -> Result<Img, String> {
+        let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        Img::from_ppm(&bytes).map_err(|e| format!("{}: {e}", path.display()))
+    }
+
     pub fn load_png(path: &Path) -> Result<Img, String> {
         let img = image::open(path)
             .map_err(|e| format!("cannot read {}: {e}", path.display()))?

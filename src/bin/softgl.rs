@@ -1,0 +1,104 @@
+//! `softgl`: renders the texture-mapping lecture's programs through softgl to PNG files
+//! and prints, per program, its run time and (when Mesa's OSMesa is installed) its run
+//! time on Mesa llvmpipe and its difference from it.
+//!
+//! Usage: `softgl [lecture] [--out DIR]` (default DIR: `out/`).
+
+use std::path::{Path, PathBuf};
+
+use softgl::tools::images::{Diff, Img, fmt_psnr};
+use softgl::tools::lecture;
+
+fn find_library() -> Result<PathBuf, String> {
+    if let Some(p) = std::env::var_os("SOFTGL_LIB") {
+        return Ok(PathBuf::from(p));
+    }
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let dir = exe.parent().ok_or("no folder for the executable")?;
+    for cand in [dir.join("libsoftgl.so"), dir.join("deps/libsoftgl.so")] {
+        if cand.exists() {
+            return Ok(cand);
+        }
+    }
+    Err(format!("libsoftgl.so not found next to {} (run `cargo build --release` first)", exe.display()))
+}
+
+fn main() {
+    if let Err(e) = real_main() {
+        eprintln!("softgl: {e}");
+        std::process::exit(1);
+    }
+}
+
+fn real_main() -> Result<(), String> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut out = PathBuf::from("out");
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "lecture" => {}
+            "--out" => out = PathBuf::from(it.next().ok_or("--out needs a folder")?),
+            "-h" | "--help" => {
+                println!("usage: softgl [lecture] [--out DIR]\nRenders the lecture programs (examples/*.c) through softgl into DIR as PNG.");
+                return Ok(());
+            }
+            other => return Err(format!("unknown argument {other:?} (try --help)")),
+        }
+    }
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let lib = find_library()?;
+    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let build = out.join("build");
+    let names = build.join("names");
+    std::fs::create_dir_all(&build).map_err(|e| e.to_string())?;
+    lecture::make_names(&lib, &names)?;
+    let soft_flags = lecture::softgl_flags(repo, &names);
+    let mesa = lecture::mesa_flags();
+    println!("softgl: {}", lib.display());
+    println!("Mesa OSMesa: {}", if mesa.is_some() { "installed: comparing with llvmpipe" } else { "not installed: softgl only" });
+    println!("{:<16} {:>10} {:>12}  difference from llvmpipe (max / >2 / >8 / PSNR)", "program", "softgl ms", "llvmpipe ms");
+    let mut failed = 0;
+    for src in lecture::programs(repo) {
+        let name = src.file_stem().unwrap().to_string_lossy().to_string();
+        let bin = build.join(&name);
+        let ppm = build.join(format!("{name}.ppm"));
+        let res = lecture::compile(&src, &bin, &soft_flags).and_then(|_| lecture::run(&bin, &ppm, &[]));
+        let soft = match res.and_then(|t| Ok((t, Img::load_ppm(&ppm)?))) {
+            Ok(v) => v,
+            Err(e) => {
+                println!("{name:<16} FAILED: {e}");
+                failed += 1;
+                continue;
+            }
+        };
+        soft.1.save_png(&out.join(format!("{name}.png")))?;
+        let mut line = format!("{name:<16} {:>10.1}", soft.0.as_secs_f64() * 1e3);
+        if let Some(mf) = &mesa {
+            let mbin = build.join(format!("{name}.mesa"));
+            let mppm = build.join(format!("{name}.llvmpipe.ppm"));
+            let r = lecture::compile(&src, &mbin, mf)
+                .and_then(|_| lecture::run(&mbin, &mppm, &[("GALLIUM_DRIVER", "llvmpipe")]))
+                .and_then(|t| Ok((t, Img::load_ppm(&mppm)?)));
+            match r {
+                Ok((t, img)) => {
+                    let d = Diff::between(&soft.1, &img)?;
+                    line += &format!(
+                        " {:>12.1}  {} / {:.3}% / {:.3}% / {} dB",
+                        t.as_secs_f64() * 1e3,
+                        d.max,
+                        d.over2 * 100.0,
+                        d.over8 * 100.0,
+                        fmt_psnr(d.psnr)
+                    );
+                }
+                Err(e) => line += &format!("  (Mesa run failed: {e})"),
+            }
+        }
+        println!("{line}");
+    }
+    println!("images in {}", out.display());
+    if failed > 0 {
+        return Err(format!("{failed} program(s) failed"));
+    }
+    Ok(())
+}

@@ -1,0 +1,297 @@
+//! Texture entry points (spec 3.8). Client images become slices sized by the unpack
+//! modes before the context sees them.
+
+
+use crate::context::{Context, with_current};
+use crate::gl::*;
+
+/// The client image behind `pixels` as a slice of the bytes the unpack modes say it
+/// spans; None for NULL (GL then defines the image without data).
+///
+/// # Safety
+/// `pixels` is NULL or points to an image of this shape under the unpack modes.
+unsafe fn client_image<'a>(c: &mut Context, pixels: *const GLvoid, w: i32, h: i32, format: GLenum, type_: GLenum) -> Result<Option<&'a [u8]>, ()> {
+    if pixels.is_null() {
+        return Ok(None);
+    }
+    // An invalid shape or format: the texture room records the precise error.
+    let Some(n) = c.unpack_bytes(w, h, format, type_) else { return Ok(None) };
+    let _ = c;
+    // SAFETY: the caller's image spans n bytes (GL contract for glTexImage*).
+    Ok(Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, n) }))
+}
+
+/// A C array of `n` elements as a slice; empty for NULL or n ≤ 0.
+///
+/// # Safety
+/// `p` is NULL or points to `n` elements.
+unsafe fn array<'a, T>(p: *const T, n: GLsizei) -> &'a [T] {
+    if p.is_null() || n <= 0 {
+        return &[];
+    }
+    // SAFETY: per the function's contract.
+    unsafe { std::slice::from_raw_parts(p, n as usize) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
+    with_current((), |c| {
+        let Some(names) = c.gen_textures(n) else { return };
+        if textures.is_null() {
+            return;
+        }
+        for (i, name) in names.into_iter().enumerate() {
+            // SAFETY: the caller's array holds n names (GL contract).
+            unsafe { textures.add(i).write_unaligned(name) };
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
+    with_current((), |c| {
+        if n < 0 {
+            return c.error(GL_INVALID_VALUE);
+        }
+        // SAFETY: the caller's array holds n names (GL contract).
+        let names: Vec<u32> = unsafe { array(textures, n) }.to_vec();
+        c.delete_textures(&names)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
+    with_current((), |c| c.bind_texture(target, texture))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsTexture(texture: GLuint) -> GLboolean {
+    with_current(0, |c| c.is_texture(texture) as GLboolean)
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexImage1D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLint,
+    width: GLsizei,
+    border: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    with_current((), |c| {
+        // SAFETY: GL contract for glTexImage1D's pixels.
+        let Ok(data) = (unsafe { client_image(c, pixels, width, 1, format, type_) }) else { return };
+        c.tex_image(1, target, level, internalformat, width, 1, border, format, type_, data)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexImage2D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    with_current((), |c| {
+        // SAFETY: GL contract for glTexImage2D's pixels.
+        let Ok(data) = (unsafe { client_image(c, pixels, width, height, format, type_) }) else { return };
+        c.tex_image(2, target, level, internalformat, width, height, border, format, type_, data)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    width: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    with_current((), |c| {
+        // SAFETY: GL contract for glTexSubImage1D's pixels.
+        let Ok(data) = (unsafe { client_image(c, pixels, width, 1, format, type_) }) else { return };
+        c.tex_sub_image(1, target, level, xoffset, 0, width, 1, format, type_, data)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexSubImage2D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    with_current((), |c| {
+        // SAFETY: GL contract for glTexSubImage2D's pixels.
+        let Ok(data) = (unsafe { client_image(c, pixels, width, height, format, type_) }) else { return };
+        c.tex_sub_image(2, target, level, xoffset, yoffset, width, height, format, type_, data)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
+    with_current((), |c| c.tex_parameter(target, pname, &[param], None))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
+    with_current((), |c| c.tex_parameter(target, pname, &[param as f32], Some(&[param])))
+}
+/// Values a texture parameter takes: four for the border colour, one otherwise.
+fn param_count(pname: GLenum) -> usize {
+    if pname == GL_TEXTURE_BORDER_COLOR { 4 } else { 1 }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    // SAFETY: GL promises the parameter's values behind params.
+    let v = unsafe { array(params, param_count(pname) as GLsizei) }.to_vec();
+    if v.is_empty() {
+        return;
+    }
+    with_current((), |c| c.tex_parameter(target, pname, &v, None))
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
+    // SAFETY: GL promises the parameter's values behind params.
+    let v = unsafe { array(params, param_count(pname) as GLsizei) }.to_vec();
+    if v.is_empty() {
+        return;
+    }
+    let f: Vec<f32> = v.iter().map(|&i| i as f32).collect();
+    with_current((), |c| c.tex_parameter(target, pname, &f, Some(&v)))
+}
+
+/// Write up to `n` query results through `out`.
+///
+/// # Safety
+/// `out` is NULL or has room for the values of the query (GL contract).
+unsafe fn put<T>(out: *mut T, vals: Option<Vec<T>>) {
+    let Some(vals) = vals else { return };
+    if out.is_null() {
+        return;
+    }
+    for (i, v) in vals.into_iter().enumerate() {
+        // SAFETY: per the function's contract.
+        unsafe { out.add(i).write_unaligned(v) };
+    }
+}
+
+/// Integer form of a texture query: colours map like glGetIntegerv's, enums stay exact.
+fn to_int(pname: GLenum, v: f32) -> GLint {
+    if matches!(pname, GL_TEXTURE_BORDER_COLOR | GL_TEXTURE_ENV_COLOR) {
+        crate::commands::get::Val::C(v as f64).as_int()
+    } else {
+        v.round() as GLint
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    let v = with_current(None, |c| c.get_tex_parameter(target, pname));
+    // SAFETY: forwarded GL contract.
+    unsafe { put(params, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    let v = with_current(None, |c| c.get_tex_parameter(target, pname));
+    // SAFETY: forwarded GL contract.
+    unsafe { put(params, v.map(|v| v.into_iter().map(|x| to_int(pname, x)).collect())) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexLevelParameterfv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLfloat) {
+    let v = with_current(None, |c| c.get_tex_level_parameter(target, level, pname));
+    // SAFETY: forwarded GL contract.
+    unsafe { put(params, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexLevelParameteriv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLint) {
+    let v = with_current(None, |c| c.get_tex_level_parameter(target, level, pname));
+    // SAFETY: forwarded GL contract.
+    unsafe { put(params, v.map(|v| v.into_iter().map(|x| x.round() as GLint).collect())) }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) {
+    with_current((), |c| c.tex_env(target, pname, &[param]))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexEnvi(target: GLenum, pname: GLenum, param: GLint) {
+    with_current((), |c| c.tex_env(target, pname, &[param as f32]))
+}
+fn env_count(pname: GLenum) -> usize {
+    if pname == GL_TEXTURE_ENV_COLOR { 4 } else { 1 }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    // SAFETY: GL promises the parameter's values behind params.
+    let v = unsafe { array(params, env_count(pname) as GLsizei) }.to_vec();
+    if !v.is_empty() {
+        with_current((), |c| c.tex_env(target, pname, &v))
+    }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *const GLint) {
+    // SAFETY: GL promises the parameter's values behind params.
+    let v = unsafe { array(params, env_count(pname) as GLsizei) };
+    // Integer colours map to [-1, 1] linearly (spec 2.14: like glColor*i).
+    let f: Vec<f32> = if pname == GL_TEXTURE_ENV_COLOR {
+        v.iter().map(|&i| ((2.0 * i as f64 + 1.0) / 4294967295.0) as f32).collect()
+    } else {
+        v.iter().map(|&i| i as f32).collect()
+    };
+    if !f.is_empty() {
+        with_current((), |c| c.tex_env(target, pname, &f))
+    }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    let v = with_current(None, |c| c.get_tex_env(target, pname));
+    // SAFETY: forwarded GL contract.
+    unsafe { put(params, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    let v = with_current(None, |c| c.get_tex_env(target, pname));
+    // SAFETY: forwarded GL contract.
+    unsafe { put(params, v.map(|v| v.into_iter().map(|x| to_int(pname, x)).collect())) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glAreTexturesResident(n: GLsizei, textures: *const GLuint, residences: *mut GLboolean) -> GLboolean {
+    with_current(0, |c| {
+        if n < 0 {
+            c.error(GL_INVALID_VALUE);
+            return 0;
+        }
+        // SAFETY: the caller's array holds n names (GL contract).
+        let names = unsafe { array(textures, n) }.to_vec();
+        // Every texture is resident: GL_TRUE, and `residences` is left alone (spec 3.8.12).
+        let _ = residences;
+        c.are_textures_resident(&names).is_some() as GLboolean
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
+    with_current((), |c| {
+        if n < 0 {
+            return c.error(GL_INVALID_VALUE);
+        }
+        // SAFETY: both arrays hold n values (GL contract).
+        let (names, prios) = unsafe { (array(textures, n).to_vec(), array(priorities, n).to_vec()) };
+        c.prioritize_textures(&names, &prios)
+    })
+}
