@@ -1,2 +1,3 @@
 pub mod gl;
 pub mod pixel;
+pub mod texture;

@@ -134,6 +134,9 @@ pub fn pack_rgba_3d(
         dst.len(),
         store,
     )?;
+    if l.span == 0 {
+        return Ok(());
+    }
     let (w, swap, s) = (l.width, store.swap_bytes, l.element_size);
     let fields = packed_fields(type_);
     for z in 0..l.depth {
@@ -198,6 +201,9 @@ pub fn pack_rgba8(
             dst.len(),
             &store,
         )?;
+        if l.span == 0 {
+            return Ok(());
+        }
         let w = l.width;
         for y in 0..l.height {
             let base = l.offset(0, y, 0);

@@ -470,3 +470,29 @@ fn transfer_scale_bias_and_maps() {
     t.set(GL_INDEX_SHIFT, -1.0).unwrap();
     assert_eq!(t.shift_offset(6), 3);
 }
+
+#[test]
+fn zero_sized_images_never_index() {
+    let s = PixelStore {
+        skip_rows: 1000,
+        skip_pixels: 1000,
+        ..PixelStore::default()
+    };
+    for (w, h) in [(0, 5), (5, 0), (0, 0)] {
+        assert_eq!(
+            unpack_rgba(w, h, 1, GL_RGBA, GL_UNSIGNED_BYTE, &[], &s),
+            Ok(vec![])
+        );
+        assert_eq!(
+            pack_rgba(w, h, GL_RGBA, GL_UNSIGNED_BYTE, &[], &mut [], &s),
+            Ok(())
+        );
+        assert_eq!(
+            pack_rgba8(w, h, GL_RGBA, GL_UNSIGNED_BYTE, &[], &mut [], &s),
+            Ok(())
+        );
+        assert_eq!(pack_rgba(w, h, GL_RGB, GL_FLOAT, &[], &mut [], &s), Ok(()));
+        assert_eq!(pack_depth(w, h, GL_FLOAT, &[], &mut [], &s), Ok(()));
+        assert_eq!(unpack_depth(w, h, 1, GL_FLOAT, &[], &s), Ok(vec![]));
+    }
+}

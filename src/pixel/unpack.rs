@@ -119,6 +119,9 @@ pub fn unpack_rgba_with(
     let l = checked_layout(width, height, depth, format, type_, data, store)?;
     let count = l.width * l.height * l.depth;
     let mut out = Vec::with_capacity(count);
+    if count == 0 {
+        return Ok(out);
+    }
     if format == GL_COLOR_INDEX {
         let idx = indices_from_layout(&l, type_, data, store);
         out.extend(idx.into_iter().map(|i| transfer.index_to_rgba(i)));

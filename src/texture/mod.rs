@@ -1,0 +1,34 @@
+//! The texture room (section 3.8): internal formats and storage, texture objects and
+//! their parameters, image specification, completeness, sampling (wrap, filter, level
+//! of detail) and the texture environment functions. Shared with GLU's mipmap builder.
+//!
+//! Sampling returns the texture source colour (Cs, As) of table 3.21: texels are stored
+//! already expanded by base format, so [`tex_env`] only needs the base format (from
+//! [`Sampler::env_base`]) to pick the row of tables 3.22/3.23.
+
+mod env;
+mod format;
+mod image;
+mod object;
+mod sample;
+mod upload;
+
+pub use env::{tex_env, validate_tex_env};
+pub use format::{
+    BaseFormat, ComponentSizes, base_internal_format, base_internal_format_for_copy,
+    component_sizes, recorded_internal_format,
+};
+pub use image::{TexImage, Texels};
+pub use object::{
+    TexParams, TextureObject, face_index, faces_for_target, get_tex_level_parameter,
+    get_tex_parameter, get_tex_parameter_i, is_complete, is_mipmap_filter, max_level_for,
+    object_target, tex_parameter, tex_parameter_i,
+};
+pub use sample::{MAX_TEXTURE_LOD_BIAS, Sampler};
+pub use upload::{
+    CopyData, copy_tex_image, copy_tex_sub_image, generate_mipmaps, is_proxy_target, target_dims,
+    tex_image, tex_image_transfer, tex_sub_image, tex_sub_image_transfer,
+};
+
+#[cfg(test)]
+mod tests;

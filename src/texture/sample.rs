@@ -1,0 +1,616 @@
+//! Texture sampling: level of detail (3.8.8), wrap modes (3.8.7), NEAREST/LINEAR
+//! filtering and mipmap level selection (3.8.8–3.8.9), cube map face selection (3.8.6),
+//! depth texture comparison (3.8.14).
+//!
+//! A [`Sampler`] is built once per draw from an `Arc<TextureObject>` snapshot. The
+//! general path follows the spec's formulas with coordinates in f64 (so REPEAT keeps
+//! sub-texel precision at |s| ~ 1e6 and beyond); a fast path handles the common 2D
+//! colour texture without border with REPEAT / CLAMP_TO_EDGE in f32, and is tested
+//! against the general path.
+
+use std::sync::Arc;
+
+use super::format::BaseFormat;
+use super::image::{TexImage, Texels};
+use super::object::{TextureObject, is_complete, last_level};
+use crate::gl::*;
+
+/// MAX_TEXTURE_LOD_BIAS (llvmpipe reports 16 as well).
+pub const MAX_TEXTURE_LOD_BIAS: f32 = 16.0;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Filter {
+    Nearest,
+    Linear,
+}
+
+#[derive(Clone, Debug)]
+struct Level {
+    img: Arc<TexImage>,
+    w: i32,
+    h: i32,
+    d: i32,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct DepthMode {
+    compare: bool,
+    func: GLenum,
+    mode: BaseFormat,
+}
+
+/// Everything the fragment stage needs to sample one texture unit. Cheap to clone
+/// (levels are shared `Arc`s).
+#[derive(Clone, Debug)]
+pub struct Sampler {
+    obj: Arc<TextureObject>,
+    dims: u8,
+    cube: bool,
+    /// `faces[face][level − base_level]` for levels base … q.
+    faces: Vec<Vec<Level>>,
+    base_level: i32,
+    q: i32,
+    min_filter: GLenum,
+    mag_filter: GLenum,
+    wrap: [GLenum; 3],
+    c: f32,
+    border: [f32; 4],
+    lod_min: f32,
+    lod_max: f32,
+    bias: f32,
+    base_size: [f32; 3],
+    depth: Option<DepthMode>,
+    env_base: BaseFormat,
+    fast: bool,
+}
+
+fn dims_of(target: GLenum) -> Option<(u8, bool)> {
+    Some(match target {
+        GL_TEXTURE_1D => (1, false),
+        GL_TEXTURE_2D => (2, false),
+        GL_TEXTURE_3D => (3, false),
+        GL_TEXTURE_CUBE_MAP => (2, true),
+        _ => return None,
+    })
+}
+
+impl Sampler {
+    /// Builds the sampler for `obj` with the unit's TEXTURE_LOD_BIAS, or `None` when the
+    /// texture is incomplete (the unit then acts as if texturing were disabled).
+    pub fn new(obj: &Arc<TextureObject>, unit_lod_bias: f32) -> Option<Sampler> {
+        if !is_complete(obj) {
+            return None;
+        }
+        let (dims, cube) = dims_of(obj.target)?;
+        let p = &obj.params;
+        let base_img = obj.image(0, p.base_level)?.clone();
+        let mipmapped = super::object::is_mipmap_filter(p.min_filter);
+        let q = if mipmapped {
+            last_level(&base_img, p)
+        } else {
+            p.base_level
+        };
+        let nfaces = if cube { 6 } else { 1 };
+        let mut faces = Vec::with_capacity(nfaces);
+        for f in 0..nfaces {
+            let mut levels = Vec::new();
+            for lvl in p.base_level..=q {
+                let img = obj.image(f, lvl)?.clone();
+                levels.push(Level {
+                    w: img.inner_width(),
+                    h: img.inner_height(),
+                    d: img.inner_depth(),
+                    img,
+                });
+            }
+            faces.push(levels);
+        }
+        let c = if p.mag_filter == GL_LINEAR
+            && matches!(
+                p.min_filter,
+                GL_NEAREST_MIPMAP_NEAREST | GL_NEAREST_MIPMAP_LINEAR
+            ) {
+            0.5
+        } else {
+            0.0
+        };
+        let depth_tex = base_img.base == BaseFormat::DepthComponent;
+        let depth = depth_tex.then_some(DepthMode {
+            compare: p.compare_mode == GL_COMPARE_R_TO_TEXTURE,
+            func: p.compare_func,
+            mode: match p.depth_texture_mode {
+                GL_INTENSITY => BaseFormat::Intensity,
+                GL_ALPHA => BaseFormat::Alpha,
+                _ => BaseFormat::Luminance,
+            },
+        });
+        let env_base = depth.map_or(base_img.base, |d| d.mode);
+        let border = if depth_tex {
+            p.border_color
+        } else {
+            base_img.base.expand(p.border_color)
+        };
+        let bias = (p.lod_bias + unit_lod_bias).clamp(-MAX_TEXTURE_LOD_BIAS, MAX_TEXTURE_LOD_BIAS);
+        let wrap = [p.wrap_s, p.wrap_t, p.wrap_r];
+        let simple_wrap = |m: GLenum| m == GL_REPEAT || m == GL_CLAMP_TO_EDGE;
+        let fast = dims == 2
+            && !cube
+            && !depth_tex
+            && simple_wrap(wrap[0])
+            && simple_wrap(wrap[1])
+            && faces[0]
+                .iter()
+                .all(|l| l.img.border == 0 && matches!(l.img.texels, Texels::Color(_)));
+        let base_size = [
+            base_img.inner_width() as f32,
+            if dims >= 2 {
+                base_img.inner_height() as f32
+            } else {
+                0.0
+            },
+            if dims >= 3 {
+                base_img.inner_depth() as f32
+            } else {
+                0.0
+            },
+        ];
+        Some(Sampler {
+            obj: obj.clone(),
+            dims,
+            cube,
+            faces,
+            base_level: p.base_level,
+            q,
+            min_filter: p.min_filter,
+            mag_filter: p.mag_filter,
+            wrap,
+            c,
+            border,
+            lod_min: p.min_lod,
+            lod_max: p.max_lod,
+            bias,
+            base_size,
+            depth,
+            env_base,
+            fast,
+        })
+    }
+
+    /// The texture object this sampler reads (kept alive by it).
+    pub fn object(&self) -> &Arc<TextureObject> {
+        &self.obj
+    }
+
+    /// The base format the texture environment must use for this texture (for depth
+    /// textures, the DEPTH_TEXTURE_MODE's LUMINANCE, INTENSITY or ALPHA).
+    pub fn env_base(&self) -> BaseFormat {
+        self.env_base
+    }
+
+    /// 1, 2 or 3 (cube maps are 2 with [`Sampler::is_cube`]).
+    pub fn dims(&self) -> u8 {
+        self.dims
+    }
+
+    pub fn is_cube(&self) -> bool {
+        self.cube
+    }
+
+    /// False when the result cannot depend on λ (same non-mipmap filter for
+    /// minification and magnification): the rasterizer may then skip derivatives.
+    pub fn lod_matters(&self) -> bool {
+        !(self.min_filter == self.mag_filter && matches!(self.min_filter, GL_NEAREST | GL_LINEAR))
+    }
+
+    /// The magnification/minification switch-over point c (section 3.8.9).
+    pub fn switch_over(&self) -> f32 {
+        self.c
+    }
+
+    /// Sizes (without border) of the level-base image used for ρ: `[w, h, d]`, with the
+    /// unused dimensions 0.
+    pub fn base_size(&self) -> [f32; 3] {
+        self.base_size
+    }
+
+    /// λ from the window-space derivatives of s, t, r (equation 3.17 with u = s·w_base,
+    /// v = t·h_base, w = r·d_base), plus the clamped object + unit bias, clamped to
+    /// [MIN_LOD, MAX_LOD] (equation 3.16). ρ = 0 gives MIN_LOD; NaN gives MIN_LOD.
+    #[allow(clippy::too_many_arguments)]
+    pub fn lambda(&self, dsdx: f32, dsdy: f32, dtdx: f32, dtdy: f32, drdx: f32, drdy: f32) -> f32 {
+        let [w, h, d] = self.base_size;
+        let (ux, vx, wx) = (dsdx * w, dtdx * h, drdx * d);
+        let (uy, vy, wy) = (dsdy * w, dtdy * h, drdy * d);
+        let rx = (ux * ux + vx * vx + wx * wx).sqrt();
+        let ry = (uy * uy + vy * vy + wy * wy).sqrt();
+        self.lambda_from_rho(rx.max(ry))
+    }
+
+    /// λ for a precomputed scale factor ρ (points and pixel rectangles use ρ = 1).
+    pub fn lambda_from_rho(&self, rho: f32) -> f32 {
+        let l = rho.log2() + self.bias;
+        if l.is_nan() {
+            return self.lod_min;
+        }
+        if l > self.lod_max {
+            self.lod_max
+        } else if l < self.lod_min {
+            self.lod_min
+        } else {
+            l
+        }
+    }
+
+    /// The filtered texture value at (s, t, r) (already divided by q) for level of
+    /// detail `lambda` (from [`Sampler::lambda`]): the texture source colour (Cs, As) of
+    /// table 3.21, ready for [`super::tex_env`] with [`Sampler::env_base`]. Non-finite
+    /// coordinates sample as 0; nothing panics.
+    pub fn sample(&self, s: f32, t: f32, r: f32, lambda: f32) -> [f32; 4] {
+        let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
+        let (s, t, r) = (fin(s), fin(t), fin(r));
+        let (face, s, t, r) = if self.cube {
+            cube_face(s, t, r)
+        } else {
+            (0, s, t, r)
+        };
+        let lambda = if lambda.is_nan() {
+            self.lod_min
+        } else {
+            lambda
+        };
+        if lambda <= self.c {
+            return self.filter(filter_of(self.mag_filter), face, 0, s, t, r);
+        }
+        match self.min_filter {
+            GL_NEAREST | GL_LINEAR => self.filter(filter_of(self.min_filter), face, 0, s, t, r),
+            GL_NEAREST_MIPMAP_NEAREST | GL_LINEAR_MIPMAP_NEAREST => {
+                let f = if self.min_filter == GL_NEAREST_MIPMAP_NEAREST {
+                    Filter::Nearest
+                } else {
+                    Filter::Linear
+                };
+                let d = self.nearest_level(lambda);
+                self.filter(f, face, d, s, t, r)
+            }
+            _ => {
+                let f = if self.min_filter == GL_NEAREST_MIPMAP_LINEAR {
+                    Filter::Nearest
+                } else {
+                    Filter::Linear
+                };
+                let (d1, d2) = self.linear_levels(lambda);
+                let t1 = self.filter(f, face, d1, s, t, r);
+                if d1 == d2 {
+                    return t1;
+                }
+                let t2 = self.filter(f, face, d2, s, t, r);
+                let fr = lambda - lambda.floor();
+                std::array::from_fn(|c| (1.0 - fr) * t1[c] + fr * t2[c])
+            }
+        }
+    }
+
+    /// Samples a run of fragments (structure of arrays); `out.len()` fragments.
+    pub fn sample_many(
+        &self,
+        s: &[f32],
+        t: &[f32],
+        r: &[f32],
+        lambda: &[f32],
+        out: &mut [[f32; 4]],
+    ) {
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = self.sample(
+                s.get(i).copied().unwrap_or(0.0),
+                t.get(i).copied().unwrap_or(0.0),
+                r.get(i).copied().unwrap_or(0.0),
+                lambda.get(i).copied().unwrap_or(0.0),
+            );
+        }
+    }
+
+    /// Equation 3.23 as an index into the level list (0 = level base).
+    fn nearest_level(&self, lambda: f32) -> usize {
+        let (b, q) = (self.base_level as f64, self.q as f64);
+        let l = lambda as f64;
+        let d = if l <= 0.5 {
+            b
+        } else if b + l <= q + 0.5 {
+            (b + l + 0.5).ceil() - 1.0
+        } else {
+            q
+        };
+        (d.clamp(b, q) - b) as usize
+    }
+
+    /// Equations 3.24 and 3.25 as indices into the level list.
+    fn linear_levels(&self, lambda: f32) -> (usize, usize) {
+        let (b, q) = (self.base_level as f64, self.q as f64);
+        let l = b + lambda as f64;
+        if l >= q {
+            let i = (q - b) as usize;
+            (i, i)
+        } else {
+            let d1 = l.floor().clamp(b, q);
+            let i = (d1 - b) as usize;
+            (i, (i + 1).min((q - b) as usize))
+        }
+    }
+
+    fn filter(&self, f: Filter, face: usize, li: usize, s: f32, t: f32, r: f32) -> [f32; 4] {
+        let Some(lv) = self.faces.get(face).and_then(|v| v.get(li)) else {
+            return self.border;
+        };
+        if self.fast
+            && let Texels::Color(tx) = &lv.img.texels
+        {
+            return fast_filter(f, lv, tx, self.wrap[0], self.wrap[1], s, t);
+        }
+        let rref = r.clamp(0.0, 1.0);
+        match f {
+            Filter::Nearest => {
+                let i = wrap_nearest(self.wrap[0], s, lv.w);
+                let j = if self.dims >= 2 {
+                    wrap_nearest(self.wrap[1], t, lv.h)
+                } else {
+                    0
+                };
+                let k = if self.dims >= 3 {
+                    wrap_nearest(self.wrap[2], r, lv.d)
+                } else {
+                    0
+                };
+                self.fetch(&lv.img, i, j, k, rref)
+            }
+            Filter::Linear => {
+                let (i0, i1, a) = wrap_linear(self.wrap[0], s, lv.w);
+                let (j0, j1, b) = if self.dims >= 2 {
+                    wrap_linear(self.wrap[1], t, lv.h)
+                } else {
+                    (0, 0, 0.0)
+                };
+                let (k0, k1, g) = if self.dims >= 3 {
+                    wrap_linear(self.wrap[2], r, lv.d)
+                } else {
+                    (0, 0, 0.0)
+                };
+                let fe = |i, j, k| self.fetch(&lv.img, i, j, k, rref);
+                let lerp = |x: [f32; 4], y: [f32; 4], w: f32| -> [f32; 4] {
+                    std::array::from_fn(|c| (1.0 - w) * x[c] + w * y[c])
+                };
+                let row0 = lerp(fe(i0, j0, k0), fe(i1, j0, k0), a);
+                if self.dims == 1 {
+                    return row0;
+                }
+                let slice0 = lerp(row0, lerp(fe(i0, j1, k0), fe(i1, j1, k0), a), b);
+                if self.dims == 2 {
+                    return slice0;
+                }
+                let row2 = lerp(fe(i0, j0, k1), fe(i1, j0, k1), a);
+                let slice1 = lerp(row2, lerp(fe(i0, j1, k1), fe(i1, j1, k1), a), b);
+                lerp(slice0, slice1, g)
+            }
+        }
+    }
+
+    /// Texel (i, j, k), or the border colour outside the stored array (section 3.8.8);
+    /// depth texels go through the comparison and DEPTH_TEXTURE_MODE.
+    #[inline]
+    fn fetch(&self, img: &TexImage, i: i32, j: i32, k: i32, rref: f32) -> [f32; 4] {
+        match self.depth {
+            None => img.texel(i, j, k).unwrap_or(self.border),
+            Some(dm) => {
+                let dt = img.depth_texel(i, j, k).unwrap_or(self.border[0]);
+                let v = if dm.compare {
+                    let pass = match dm.func {
+                        GL_LEQUAL => rref <= dt,
+                        GL_GEQUAL => rref >= dt,
+                        GL_LESS => rref < dt,
+                        GL_GREATER => rref > dt,
+                        GL_EQUAL => rref == dt,
+                        GL_NOTEQUAL => rref != dt,
+                        GL_ALWAYS => true,
+                        _ => false,
+                    };
+                    if pass { 1.0 } else { 0.0 }
+                } else {
+                    dt
+                };
+                dm.mode.expand([v, v, v, v])
+            }
+        }
+    }
+}
+
+fn filter_of(f: GLenum) -> Filter {
+    if f == GL_NEAREST {
+        Filter::Nearest
+    } else {
+        Filter::Linear
+    }
+}
+
+/// Table 3.20 and the (s, t) of section 3.8.6. Ties prefer X, then Y.
+fn cube_face(rx: f32, ry: f32, rz: f32) -> (usize, f32, f32, f32) {
+    let (ax, ay, az) = (rx.abs(), ry.abs(), rz.abs());
+    let (face, sc, tc, ma) = if ax >= ay && ax >= az {
+        if rx >= 0.0 {
+            (0, -rz, -ry, ax)
+        } else {
+            (1, rz, -ry, ax)
+        }
+    } else if ay >= az {
+        if ry >= 0.0 {
+            (2, rx, rz, ay)
+        } else {
+            (3, rx, -rz, ay)
+        }
+    } else if rz >= 0.0 {
+        (4, rx, -ry, az)
+    } else {
+        (5, -rx, -ry, az)
+    };
+    if ma == 0.0 {
+        return (face, 0.5, 0.5, 0.0);
+    }
+    (face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0), 0.0)
+}
+
+#[inline]
+fn frac64(x: f64) -> f64 {
+    x - x.floor()
+}
+
+#[inline]
+fn mirror(x: f64) -> f64 {
+    let fl = x.floor();
+    let f = x - fl;
+    if (fl as i64) & 1 == 0 { f } else { 1.0 - f }
+}
+
+/// NEAREST texel index along one axis of size `n` (equations 3.19–3.21 after the wrap
+/// mode's clamp of section 3.8.7). May return −1 or `n` (border texels) for CLAMP_TO_BORDER.
+fn wrap_nearest(mode: GLenum, s: f32, n: i32) -> i32 {
+    let n = n.max(1);
+    let nf = n as f64;
+    let s = s as f64;
+    let i = match mode {
+        GL_REPEAT => return ((frac64(s) * nf).floor() as i64).rem_euclid(n as i64) as i32,
+        GL_CLAMP => {
+            let s = s.clamp(0.0, 1.0);
+            (s * nf).floor() as i64
+        }
+        GL_CLAMP_TO_BORDER => {
+            let h = 0.5 / nf;
+            let s = s.clamp(-h, 1.0 + h);
+            if s == 1.0 {
+                n as i64 - 1
+            } else {
+                (s * nf).floor() as i64
+            }
+        }
+        GL_MIRRORED_REPEAT => (mirror(s) * nf).floor() as i64,
+        _ => (s * nf).floor() as i64, // CLAMP_TO_EDGE
+    };
+    match mode {
+        GL_CLAMP_TO_BORDER => i.clamp(-1, n as i64) as i32,
+        _ => i.clamp(0, n as i64 - 1) as i32,
+    }
+}
+
+/// LINEAR texel pair and weight along one axis (section 3.8.8): (i0, i1, α) with
+/// τ = (1 − α)τ_i0 + ατ_i1. CLAMP and CLAMP_TO_BORDER may return −1 or n (border
+/// texels); CLAMP_TO_BORDER's i1 may be n + 1 with α = 0.
+fn wrap_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
+    let n = n.max(1);
+    let nf = n as f64;
+    let s = s as f64;
+    let half = 0.5 / nf;
+    let u = match mode {
+        GL_REPEAT => frac64(s) * nf,
+        GL_CLAMP => s.clamp(0.0, 1.0) * nf,
+        GL_CLAMP_TO_BORDER => s.clamp(-half, 1.0 + half) * nf,
+        GL_MIRRORED_REPEAT => mirror(s).clamp(half, 1.0 - half) * nf,
+        _ => s.clamp(half, 1.0 - half) * nf, // CLAMP_TO_EDGE
+    };
+    let x = u - 0.5;
+    let fl = x.floor();
+    let a = (x - fl) as f32;
+    let i0 = fl as i64;
+    let n64 = n as i64;
+    match mode {
+        GL_REPEAT => (
+            i0.rem_euclid(n64) as i32,
+            (i0 + 1).rem_euclid(n64) as i32,
+            a,
+        ),
+        GL_CLAMP | GL_CLAMP_TO_BORDER => (
+            i0.clamp(-1, n64) as i32,
+            (i0 + 1).clamp(-1, n64 + 1) as i32,
+            a,
+        ),
+        _ => (
+            i0.clamp(0, n64 - 1) as i32,
+            (i0 + 1).clamp(0, n64 - 1) as i32,
+            a,
+        ),
+    }
+}
+
+/// The fast path: 2D colour level without border, REPEAT or CLAMP_TO_EDGE, in f32.
+#[inline]
+fn fast_filter(
+    f: Filter,
+    lv: &Level,
+    tx: &[[u8; 4]],
+    ws: GLenum,
+    wt: GLenum,
+    s: f32,
+    t: f32,
+) -> [f32; 4] {
+    let (w, h) = (lv.w.max(1), lv.h.max(1));
+    let at = |i: i32, j: i32| -> [f32; 4] {
+        let idx = j as usize * w as usize + i as usize;
+        tx.get(idx).copied().unwrap_or([0; 4]).map(|c| c as f32)
+    };
+    const INV: f32 = 1.0 / 255.0;
+    match f {
+        Filter::Nearest => {
+            let i = fast_nearest(ws, s, w);
+            let j = fast_nearest(wt, t, h);
+            at(i, j).map(|c| c * INV)
+        }
+        Filter::Linear => {
+            let (i0, i1, a) = fast_linear(ws, s, w);
+            let (j0, j1, b) = fast_linear(wt, t, h);
+            let (t00, t10, t01, t11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
+            std::array::from_fn(|c| {
+                let r0 = t00[c] + a * (t10[c] - t00[c]);
+                let r1 = t01[c] + a * (t11[c] - t01[c]);
+                (r0 + b * (r1 - r0)) * INV
+            })
+        }
+    }
+}
+
+#[inline]
+fn fast_nearest(mode: GLenum, s: f32, n: i32) -> i32 {
+    if mode == GL_REPEAT {
+        let i = ((s - s.floor()) * n as f32) as i32;
+        i.clamp(0, n - 1)
+    } else {
+        ((s * n as f32).floor() as i32).clamp(0, n - 1)
+    }
+}
+
+#[inline]
+fn fast_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
+    let nf = n as f32;
+    if mode == GL_REPEAT {
+        let u = (s - s.floor()) * nf - 0.5;
+        let fl = u.floor();
+        let mut i0 = fl as i32;
+        if i0 < 0 {
+            i0 += n;
+        }
+        let i0 = i0.clamp(0, n - 1);
+        let i1 = if i0 + 1 >= n { 0 } else { i0 + 1 };
+        (i0, i1, u - fl)
+    } else {
+        let half = 0.5 / nf;
+        let u = s.clamp(half, 1.0 - half) * nf - 0.5;
+        let fl = u.floor();
+        let i0 = (fl as i32).clamp(0, n - 1);
+        (i0, (i0 + 1).min(n - 1), u - fl)
+    }
+}
+
+#[cfg(test)]
+pub(crate) fn general_only(s: &mut Sampler) {
+    s.fast = false;
+}
+
+#[cfg(test)]
+pub(crate) fn is_fast(s: &Sampler) -> bool {
+    s.fast
+}

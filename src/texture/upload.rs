@@ -1,0 +1,785 @@
+//! glTexImage*, glTexSubImage*, glCopyTexImage*, glCopyTexSubImage* (sections 3.8.1,
+//! 3.8.2, 3.8.11) and automatic mipmap generation (3.8.8).
+
+use std::sync::{Arc, LazyLock};
+
+use super::format::{
+    BaseFormat, base_internal_format, base_internal_format_for_copy, component_sizes,
+    recorded_internal_format,
+};
+use super::image::{TexImage, Texels, restore_color, store_color, store_depth};
+use super::object::{TextureObject, face_index, max_level_for, next_size};
+use crate::gl::*;
+use crate::pixel::{
+    PixelStore, PixelTransfer, image_layout, unpack_depth, unpack_rgba_with, validate_format_type,
+};
+
+static IDENTITY: LazyLock<PixelTransfer> = LazyLock::new(PixelTransfer::default);
+
+/// Dimensionality of an image target: 1, 2 (2D, cube faces, the cube map proxy) or 3;
+/// `None` when `target` is not an image target. The ffi of glTexImageND /
+/// glTexSubImageND / glCopyTex*ND must check `target_dims(target) == Some(N)` and record
+/// INVALID_ENUM otherwise before calling in here (the functions below cannot tell a
+/// glTexImage1D(GL_TEXTURE_2D, …) from a glTexImage2D with height 1).
+pub fn target_dims(target: GLenum) -> Option<u8> {
+    Some(match target {
+        GL_TEXTURE_1D | GL_PROXY_TEXTURE_1D => 1,
+        GL_TEXTURE_2D
+        | GL_PROXY_TEXTURE_2D
+        | GL_PROXY_TEXTURE_CUBE_MAP
+        | GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z => 2,
+        GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D => 3,
+        _ => return None,
+    })
+}
+
+/// True for the four proxy targets.
+pub fn is_proxy_target(target: GLenum) -> bool {
+    matches!(
+        target,
+        GL_PROXY_TEXTURE_1D | GL_PROXY_TEXTURE_2D | GL_PROXY_TEXTURE_3D | GL_PROXY_TEXTURE_CUBE_MAP
+    )
+}
+
+fn is_cube_face(target: GLenum) -> bool {
+    (GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z).contains(&target)
+        || target == GL_PROXY_TEXTURE_CUBE_MAP
+}
+
+/// Checks one specified dimension against equation 3.13: 0, or 2^n + 2·border.
+fn valid_size(size: i32, border: i32) -> bool {
+    if size == 0 {
+        return true;
+    }
+    let inner = size - 2 * border;
+    inner >= 1 && (inner as u32).is_power_of_two()
+}
+
+/// Pixel data for the texture from the framebuffer (glCopyTex*), already through pixel
+/// transfer, rows bottom to top.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CopyData {
+    Rgba(Vec<[f32; 4]>),
+    Depth(Vec<f32>),
+}
+
+enum Source<'a> {
+    Client {
+        format: GLenum,
+        type_: GLenum,
+        data: Option<&'a [u8]>,
+        store: &'a PixelStore,
+        transfer: &'a PixelTransfer,
+    },
+    Copy(CopyData),
+}
+
+/// The validated shape of a TexImage call.
+struct Shape {
+    dims: u8,
+    face: usize,
+    level: usize,
+    w: i32,
+    h: i32,
+    d: i32,
+    border: i32,
+    base: BaseFormat,
+    internal_format: i32,
+    proxy: bool,
+    fits: bool,
+}
+
+#[allow(clippy::too_many_arguments)]
+fn check_image(
+    target: GLenum,
+    level: i32,
+    internalformat: i32,
+    width: i32,
+    height: i32,
+    depth: i32,
+    border: i32,
+    max_size: i32,
+    copy: bool,
+) -> Result<Shape, GLenum> {
+    let dims = target_dims(target).ok_or(GL_INVALID_ENUM)?;
+    let proxy = is_proxy_target(target);
+    if copy && (proxy || dims == 3) {
+        return Err(GL_INVALID_ENUM);
+    }
+    if level < 0 || level > max_level_for(max_size) {
+        return Err(GL_INVALID_VALUE);
+    }
+    let base = if copy {
+        base_internal_format_for_copy(internalformat).ok_or(GL_INVALID_ENUM)?
+    } else {
+        base_internal_format(internalformat).ok_or(GL_INVALID_VALUE)?
+    };
+    let h = if dims >= 2 { height } else { 1 };
+    let d = if dims >= 3 { depth } else { 1 };
+    if border != 0 && border != 1 {
+        return Err(GL_INVALID_VALUE);
+    }
+    if width < 0 || h < 0 || d < 0 {
+        return Err(GL_INVALID_VALUE);
+    }
+    if !valid_size(width, border)
+        || (dims >= 2 && !valid_size(h, border))
+        || (dims >= 3 && !valid_size(d, border))
+    {
+        return Err(GL_INVALID_VALUE);
+    }
+    if is_cube_face(target) && width != h {
+        return Err(GL_INVALID_VALUE);
+    }
+    if base == BaseFormat::DepthComponent && (dims == 3 || is_cube_face(target)) {
+        return Err(GL_INVALID_OPERATION);
+    }
+    // Maximum sizes at this level: 2^(k − level) + 2·border.
+    let limit = (max_size.max(1) >> level).max(1);
+    let fits = width - 2 * border <= limit
+        && (dims < 2 || h - 2 * border <= limit)
+        && (dims < 3 || d - 2 * border <= limit);
+    if !fits && !proxy {
+        return Err(GL_INVALID_VALUE);
+    }
+    Ok(Shape {
+        dims,
+        face: face_index(target),
+        level: level as usize,
+        w: width,
+        h,
+        d,
+        border,
+        base,
+        internal_format: recorded_internal_format(internalformat),
+        proxy,
+        fits,
+    })
+}
+
+fn check_client_format(base: BaseFormat, format: GLenum, type_: GLenum) -> Result<(), GLenum> {
+    validate_format_type(format, type_)?;
+    if format == GL_STENCIL_INDEX {
+        return Err(GL_INVALID_ENUM);
+    }
+    let depth_data = format == GL_DEPTH_COMPONENT;
+    if depth_data != (base == BaseFormat::DepthComponent) {
+        return Err(GL_INVALID_OPERATION);
+    }
+    Ok(())
+}
+
+/// glTexImage1D/2D/3D (1D: height and depth are ignored; 2D: depth is ignored). Does
+/// every check of section 3.8.1 except the context-level ones (no context, inside
+/// Begin/End, and `target_dims(target) == Some(N)` for the entry point). `max_size` is
+/// MAX_TEXTURE_SIZE, MAX_3D_TEXTURE_SIZE or MAX_CUBE_MAP_TEXTURE_SIZE as the target
+/// requires. `pixels == None` (a NULL pointer) defines the image with zero texels.
+/// Proxy targets never fail for size: a proxy that would not fit has its level cleared
+/// (all size state 0). `obj` is the object bound to the target (the context's proxy
+/// object for a proxy target).
+#[allow(clippy::too_many_arguments)]
+pub fn tex_image(
+    obj: &mut TextureObject,
+    target: GLenum,
+    level: i32,
+    internalformat: i32,
+    width: i32,
+    height: i32,
+    depth: i32,
+    border: i32,
+    format: GLenum,
+    type_: GLenum,
+    pixels: Option<&[u8]>,
+    unpack: &PixelStore,
+    max_size: i32,
+) -> Result<(), GLenum> {
+    tex_image_transfer(
+        obj,
+        target,
+        level,
+        internalformat,
+        width,
+        height,
+        depth,
+        border,
+        format,
+        type_,
+        pixels,
+        unpack,
+        &IDENTITY,
+        max_size,
+    )
+}
+
+/// [`tex_image`] with the context's pixel transfer state applied to the groups.
+#[allow(clippy::too_many_arguments)]
+pub fn tex_image_transfer(
+    obj: &mut TextureObject,
+    target: GLenum,
+    level: i32,
+    internalformat: i32,
+    width: i32,
+    height: i32,
+    depth: i32,
+    border: i32,
+    format: GLenum,
+    type_: GLenum,
+    pixels: Option<&[u8]>,
+    unpack: &PixelStore,
+    transfer: &PixelTransfer,
+    max_size: i32,
+) -> Result<(), GLenum> {
+    let shape = check_image(
+        target,
+        level,
+        internalformat,
+        width,
+        height,
+        depth,
+        border,
+        max_size,
+        false,
+    )?;
+    check_client_format(shape.base, format, type_)?;
+    let src = Source::Client {
+        format,
+        type_,
+        data: pixels,
+        store: unpack,
+        transfer,
+    };
+    define(obj, &shape, src)
+}
+
+/// glCopyTexImage1D/2D. `read(depth)` obtains the `width × height` framebuffer
+/// rectangle after pixel transfer — depth values when `depth` is true — and may fail
+/// (INVALID_OPERATION when there is no depth buffer); it is called only after every
+/// argument check has passed.
+#[allow(clippy::too_many_arguments)]
+pub fn copy_tex_image(
+    obj: &mut TextureObject,
+    target: GLenum,
+    level: i32,
+    internalformat: i32,
+    width: i32,
+    height: i32,
+    border: i32,
+    max_size: i32,
+    read: impl FnOnce(bool) -> Result<CopyData, GLenum>,
+) -> Result<(), GLenum> {
+    let shape = check_image(
+        target,
+        level,
+        internalformat,
+        width,
+        height,
+        1,
+        border,
+        max_size,
+        true,
+    )?;
+    let data = read(shape.base == BaseFormat::DepthComponent)?;
+    define(obj, &shape, Source::Copy(data))
+}
+
+fn define(obj: &mut TextureObject, s: &Shape, src: Source) -> Result<(), GLenum> {
+    let sizes = component_sizes(s.internal_format, s.base);
+    if s.proxy {
+        let img = s.fits.then(|| {
+            Arc::new(TexImage {
+                width: s.w,
+                height: s.h,
+                depth: s.d,
+                border: s.border,
+                internal_format: s.internal_format,
+                base: s.base,
+                sizes,
+                dims: s.dims,
+                texels: Texels::None,
+            })
+        });
+        obj.set_image(s.face, s.level, img);
+        return Ok(());
+    }
+    let count = s.w as usize * s.h as usize * s.d as usize;
+    let depth_tex = s.base == BaseFormat::DepthComponent;
+    let texels = match src {
+        Source::Client {
+            format,
+            type_,
+            data,
+            store,
+            transfer,
+        } => {
+            let store = if s.dims == 3 { *store } else { store.for_2d() };
+            match data {
+                None => empty_texels(s.base, &sizes, count),
+                Some(data) => convert_client(
+                    s.base, &sizes, s.w, s.h, s.d, format, type_, data, &store, transfer,
+                )?,
+            }
+        }
+        Source::Copy(data) => convert_copy(s.base, &sizes, count, data)?,
+    };
+    debug_assert_eq!(depth_tex, matches!(texels, Texels::Depth(_)));
+    let img = TexImage {
+        width: s.w,
+        height: s.h,
+        depth: s.d,
+        border: s.border,
+        internal_format: s.internal_format,
+        base: s.base,
+        sizes,
+        dims: s.dims,
+        texels,
+    };
+    obj.set_image(s.face, s.level, Some(Arc::new(img)));
+    if obj.params.generate_mipmap && s.level as i32 == obj.params.base_level {
+        generate_mipmaps(obj, s.face);
+    }
+    Ok(())
+}
+
+fn empty_texels(base: BaseFormat, sizes: &[u8; 7], count: usize) -> Texels {
+    if base == BaseFormat::DepthComponent {
+        Texels::Depth(vec![0.0; count])
+    } else {
+        Texels::Color(vec![store_color(base, sizes, [0.0; 4]); count])
+    }
+}
+
+fn convert_copy(
+    base: BaseFormat,
+    sizes: &[u8; 7],
+    count: usize,
+    data: CopyData,
+) -> Result<Texels, GLenum> {
+    match (base == BaseFormat::DepthComponent, data) {
+        (true, CopyData::Depth(z)) if z.len() >= count => Ok(Texels::Depth(
+            z[..count].iter().map(|&d| store_depth(sizes, d)).collect(),
+        )),
+        (false, CopyData::Rgba(p)) if p.len() >= count => Ok(Texels::Color(
+            p[..count]
+                .iter()
+                .map(|&c| store_color(base, sizes, c))
+                .collect(),
+        )),
+        _ => Err(GL_INVALID_OPERATION),
+    }
+}
+
+/// 8-bit formats the fast upload path copies byte by byte: element order → RGBA slots.
+fn ubyte_slots(format: GLenum) -> Option<&'static [usize]> {
+    Some(match format {
+        GL_RGBA => &[0, 1, 2, 3],
+        GL_RGB => &[0, 1, 2],
+        GL_BGRA => &[2, 1, 0, 3],
+        GL_BGR => &[2, 1, 0],
+        GL_LUMINANCE => &[0],
+        GL_LUMINANCE_ALPHA => &[0, 3],
+        GL_ALPHA => &[3],
+        _ => return None,
+    })
+}
+
+#[allow(clippy::too_many_arguments)]
+fn convert_client(
+    base: BaseFormat,
+    sizes: &[u8; 7],
+    w: i32,
+    h: i32,
+    d: i32,
+    format: GLenum,
+    type_: GLenum,
+    data: &[u8],
+    store: &PixelStore,
+    transfer: &PixelTransfer,
+) -> Result<Texels, GLenum> {
+    if w == 0 || h == 0 || d == 0 {
+        return Ok(empty_texels(base, sizes, 0));
+    }
+    if base == BaseFormat::DepthComponent {
+        let mut z = unpack_depth(w, h, d, type_, data, store)?;
+        transfer.apply_depth(&mut z);
+        return Ok(Texels::Depth(
+            z.iter().map(|&v| store_depth(sizes, v)).collect(),
+        ));
+    }
+    let full_precision = sizes[..6].iter().all(|&b| b == 0 || b == 8);
+    if type_ == GL_UNSIGNED_BYTE
+        && transfer.is_rgba_identity()
+        && full_precision
+        && let Some(slots) = ubyte_slots(format)
+    {
+        // Fast path: ubyte c/255 stored at 8 bits is c again, so skip the floats.
+        let l = image_layout(w, h, d, format, type_, store)?;
+        if data.len() < l.span {
+            return Err(GL_INVALID_OPERATION);
+        }
+        let mut out = Vec::with_capacity(l.width * l.height * l.depth);
+        for z in 0..l.depth {
+            for y in 0..l.height {
+                let row = &data[l.offset(0, y, z)..][..l.width * l.group_bytes];
+                for g in row.chunks_exact(l.group_bytes) {
+                    let mut p = [0u8, 0, 0, 255];
+                    for (e, &slot) in slots.iter().enumerate() {
+                        p[slot] = g[e];
+                    }
+                    if format == GL_LUMINANCE || format == GL_LUMINANCE_ALPHA {
+                        p[1] = p[0];
+                        p[2] = p[0];
+                    }
+                    out.push(expand_u8(base, p));
+                }
+            }
+        }
+        return Ok(Texels::Color(out));
+    }
+    let px = unpack_rgba_with(w, h, d, format, type_, data, store, transfer)?;
+    Ok(Texels::Color(
+        px.into_iter()
+            .map(|p| store_color(base, sizes, p))
+            .collect(),
+    ))
+}
+
+/// Table 3.15 then 3.21 on an 8-bit RGBA group.
+#[inline]
+fn expand_u8(base: BaseFormat, p: [u8; 4]) -> [u8; 4] {
+    match base {
+        BaseFormat::Alpha => [0, 0, 0, p[3]],
+        BaseFormat::Luminance | BaseFormat::DepthComponent => [p[0], p[0], p[0], 255],
+        BaseFormat::LuminanceAlpha => [p[0], p[0], p[0], p[3]],
+        BaseFormat::Intensity => [p[0]; 4],
+        BaseFormat::Rgb => [p[0], p[1], p[2], 255],
+        BaseFormat::Rgba => p,
+    }
+}
+
+/// The validated region of a TexSubImage call, in texel coordinates.
+struct Region {
+    face: usize,
+    level: usize,
+    x: i32,
+    y: i32,
+    z: i32,
+    w: i32,
+    h: i32,
+    d: i32,
+}
+
+#[allow(clippy::too_many_arguments)]
+fn check_region(
+    obj: &TextureObject,
+    target: GLenum,
+    level: i32,
+    xoffset: i32,
+    yoffset: i32,
+    zoffset: i32,
+    width: i32,
+    height: i32,
+    depth: i32,
+    max_size: i32,
+    client_format: Option<(GLenum, GLenum)>,
+) -> Result<(Region, BaseFormat), GLenum> {
+    let dims = target_dims(target).ok_or(GL_INVALID_ENUM)?;
+    if is_proxy_target(target) {
+        return Err(GL_INVALID_ENUM);
+    }
+    if level < 0 || level > max_level_for(max_size) {
+        return Err(GL_INVALID_VALUE);
+    }
+    let (y, h) = if dims >= 2 { (yoffset, height) } else { (0, 1) };
+    let (z, d) = if dims >= 3 { (zoffset, depth) } else { (0, 1) };
+    if width < 0 || h < 0 || d < 0 {
+        return Err(GL_INVALID_VALUE);
+    }
+    if let Some((format, type_)) = client_format {
+        validate_format_type(format, type_)?;
+        if format == GL_STENCIL_INDEX {
+            return Err(GL_INVALID_ENUM);
+        }
+    }
+    let face = face_index(target);
+    let img = obj.image(face, level).ok_or(GL_INVALID_OPERATION)?;
+    let b = img.border as i64;
+    let out = |off: i32, len: i32, size: i32, bordered: bool| {
+        let bb = if bordered { b } else { 0 };
+        (off as i64) < -bb || off as i64 + len as i64 > size as i64 - bb
+    };
+    if out(xoffset, width, img.width, true)
+        || out(y, h, img.height, dims >= 2)
+        || out(z, d, img.depth, dims >= 3)
+    {
+        return Err(GL_INVALID_VALUE);
+    }
+    if let Some((format, _)) = client_format {
+        let depth_data = format == GL_DEPTH_COMPONENT;
+        if depth_data != (img.base == BaseFormat::DepthComponent) {
+            return Err(GL_INVALID_OPERATION);
+        }
+    }
+    Ok((
+        Region {
+            face,
+            level: level as usize,
+            x: xoffset,
+            y,
+            z,
+            w: width,
+            h,
+            d,
+        },
+        img.base,
+    ))
+}
+
+/// glTexSubImage1D/2D/3D: replaces a region of an existing image (offsets may address
+/// the border, figure 3.10). Errors: INVALID_ENUM for a proxy target, INVALID_VALUE for
+/// a bad level, negative size or a region outside the image, the format/type errors,
+/// INVALID_OPERATION when the level was never specified or depth/colour data do not
+/// match the image. `pixels == None` checks everything and changes nothing.
+#[allow(clippy::too_many_arguments)]
+pub fn tex_sub_image(
+    obj: &mut TextureObject,
+    target: GLenum,
+    level: i32,
+    xoffset: i32,
+    yoffset: i32,
+    zoffset: i32,
+    width: i32,
+    height: i32,
+    depth: i32,
+    format: GLenum,
+    type_: GLenum,
+    pixels: Option<&[u8]>,
+    unpack: &PixelStore,
+    max_size: i32,
+) -> Result<(), GLenum> {
+    tex_sub_image_transfer(
+        obj, target, level, xoffset, yoffset, zoffset, width, height, depth, format, type_, pixels,
+        unpack, &IDENTITY, max_size,
+    )
+}
+
+/// [`tex_sub_image`] with pixel transfer.
+#[allow(clippy::too_many_arguments)]
+pub fn tex_sub_image_transfer(
+    obj: &mut TextureObject,
+    target: GLenum,
+    level: i32,
+    xoffset: i32,
+    yoffset: i32,
+    zoffset: i32,
+    width: i32,
+    height: i32,
+    depth: i32,
+    format: GLenum,
+    type_: GLenum,
+    pixels: Option<&[u8]>,
+    unpack: &PixelStore,
+    transfer: &PixelTransfer,
+    max_size: i32,
+) -> Result<(), GLenum> {
+    let (r, base) = check_region(
+        obj,
+        target,
+        level,
+        xoffset,
+        yoffset,
+        zoffset,
+        width,
+        height,
+        depth,
+        max_size,
+        Some((format, type_)),
+    )?;
+    let Some(data) = pixels else {
+        return Ok(());
+    };
+    if r.w == 0 || r.h == 0 || r.d == 0 {
+        return Ok(());
+    }
+    let dims = target_dims(target).unwrap_or(2);
+    let store = if dims == 3 { *unpack } else { unpack.for_2d() };
+    let sizes = obj.image(r.face, level).map(|i| i.sizes).unwrap_or([8; 7]);
+    let texels = convert_client(
+        base, &sizes, r.w, r.h, r.d, format, type_, data, &store, transfer,
+    )?;
+    write_region(obj, &r, texels);
+    Ok(())
+}
+
+/// glCopyTexSubImage1D/2D/3D: `read(depth)` returns the `width × height` rectangle
+/// (the 3D form writes one slice at `zoffset`).
+#[allow(clippy::too_many_arguments)]
+pub fn copy_tex_sub_image(
+    obj: &mut TextureObject,
+    target: GLenum,
+    level: i32,
+    xoffset: i32,
+    yoffset: i32,
+    zoffset: i32,
+    width: i32,
+    height: i32,
+    max_size: i32,
+    read: impl FnOnce(bool) -> Result<CopyData, GLenum>,
+) -> Result<(), GLenum> {
+    let (r, base) = check_region(
+        obj, target, level, xoffset, yoffset, zoffset, width, height, 1, max_size, None,
+    )?;
+    if r.w == 0 || r.h == 0 {
+        return Ok(());
+    }
+    let data = read(base == BaseFormat::DepthComponent)?;
+    let sizes = obj.image(r.face, level).map(|i| i.sizes).unwrap_or([8; 7]);
+    let count = r.w as usize * r.h as usize;
+    let texels = convert_copy(base, &sizes, count, data)?;
+    write_region(obj, &r, texels);
+    Ok(())
+}
+
+fn write_region(obj: &mut TextureObject, r: &Region, texels: Texels) {
+    let base_level = obj.params.base_level;
+    let regen = obj.params.generate_mipmap && r.level as i32 == base_level;
+    {
+        let levels = obj.face_levels_mut(r.face);
+        let Some(Some(arc)) = levels.get_mut(r.level) else {
+            return;
+        };
+        let img = Arc::make_mut(arc);
+        let mut n = 0usize;
+        for k in 0..r.d {
+            for j in 0..r.h {
+                for i in 0..r.w {
+                    if let Some(dst) = img.index(r.x + i, r.y + j, r.z + k) {
+                        match (&mut img.texels, &texels) {
+                            (Texels::Color(v), Texels::Color(s)) => {
+                                if let (Some(d), Some(s)) = (v.get_mut(dst), s.get(n)) {
+                                    *d = *s;
+                                }
+                            }
+                            (Texels::Depth(v), Texels::Depth(s)) => {
+                                if let (Some(d), Some(s)) = (v.get_mut(dst), s.get(n)) {
+                                    *d = *s;
+                                }
+                            }
+                            _ => {}
+                        }
+                    }
+                    n += 1;
+                }
+            }
+        }
+    }
+    if regen {
+        generate_mipmaps(obj, r.face);
+    }
+}
+
+/// GENERATE_MIPMAP (section 3.8.8): replaces levels base+1 … p of `face` with repeated
+/// 2×2(×2) box-filter reductions of the level-base image (rounding to nearest, then to
+/// the storage precision). Thin dimensions of 1 average only along the others. Border
+/// texels of derived levels copy the nearest interior texel.
+pub fn generate_mipmaps(obj: &mut TextureObject, face: usize) {
+    let base_level = obj.params.base_level;
+    let Some(base) = obj.image(face, base_level).cloned() else {
+        return;
+    };
+    if matches!(base.texels, Texels::None) {
+        return;
+    }
+    let mut cur = base;
+    let mut level = base_level as usize;
+    while cur.inner_width() > 1 || cur.inner_height() > 1 || cur.inner_depth() > 1 {
+        let next = halve(&cur);
+        level += 1;
+        let next = Arc::new(next);
+        obj.set_image(face, level, Some(next.clone()));
+        cur = next;
+    }
+}
+
+fn halve(src: &TexImage) -> TexImage {
+    let (sw, sh, sd) = (src.inner_width(), src.inner_height(), src.inner_depth());
+    let (nw, nh, nd) = (next_size(sw), next_size(sh), next_size(sd));
+    let b = src.border;
+    let by = if src.dims >= 2 { b } else { 0 };
+    let bz = if src.dims >= 3 { b } else { 0 };
+    let (tw, th, td) = (nw + 2 * b, nh + 2 * by, nd + 2 * bz);
+    let count = (tw * th * td) as usize;
+    let mut out = TexImage {
+        width: tw,
+        height: th,
+        depth: td,
+        texels: Texels::None,
+        ..src.clone()
+    };
+    let taps = |x: i32, n: i32, size: i32| -> Vec<i32> {
+        let xc = x.clamp(0, n - 1);
+        if size > 1 {
+            vec![2 * xc, 2 * xc + 1]
+        } else {
+            vec![0]
+        }
+    };
+    match &src.texels {
+        Texels::Color(_) => {
+            let mut v = vec![[0u8; 4]; count];
+            for k in -bz..nd + bz {
+                for j in -by..nh + by {
+                    for i in -b..nw + b {
+                        let mut sum = [0u32; 4];
+                        let mut n = 0u32;
+                        for &z in &taps(k, nd, sd) {
+                            for &y in &taps(j, nh, sh) {
+                                for &x in &taps(i, nw, sw) {
+                                    if let Some(t) = src.index(x, y, z)
+                                        && let Texels::Color(s) = &src.texels
+                                    {
+                                        for c in 0..4 {
+                                            sum[c] += s[t][c] as u32;
+                                        }
+                                        n += 1;
+                                    }
+                                }
+                            }
+                        }
+                        let n = n.max(1);
+                        let avg = sum.map(|s| ((s + n / 2) / n) as u8);
+                        if let Some(dst) = out.index(i, j, k) {
+                            v[dst] = restore_color(src.base, &src.sizes, avg);
+                        }
+                    }
+                }
+            }
+            out.texels = Texels::Color(v);
+        }
+        Texels::Depth(_) => {
+            let mut v = vec![0.0f32; count];
+            for k in -bz..nd + bz {
+                for j in -by..nh + by {
+                    for i in -b..nw + b {
+                        let (mut sum, mut n) = (0.0f32, 0u32);
+                        for &z in &taps(k, nd, sd) {
+                            for &y in &taps(j, nh, sh) {
+                                for &x in &taps(i, nw, sw) {
+                                    if let Some(d) = src.depth_texel(x, y, z) {
+                                        sum += d;
+                                        n += 1;
+                                    }
+                                }
+                            }
+                        }
+                        if let Some(dst) = out.index(i, j, k) {
+                            v[dst] = store_depth(&src.sizes, sum / n.max(1) as f32);
+                        }
+                    }
+                }
+            }
+            out.texels = Texels::Depth(v);
+        }
+        Texels::None => {}
+    }
+    out
+}
