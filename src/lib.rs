@@ -15,5 +15,6 @@ pub mod osmesa;
 pub mod pixel;
 pub mod raster;
 pub mod state;
+pub mod texture;
 pub mod tools;
 pub mod vertex;
