@@ -1,31 +1,66 @@
-//! Build script: regenerates the GL enum table (and, through `build_support`, the C
-//! headers) from the Khronos registry when it is present beside the repository
-//! (`../shared/khronos/gl.xml`, or `SOFTGL_GL_XML`). The generated files are committed,
-//! so a clone without the registry still builds.
+//! Build script: sets the shared library's soname and keeps the generated, committed files in
+//! step with their sources. Nothing here can fail the build; problems become warnings and the
+//! committed files stay as they are.
+//!
+//! - From the Khronos registry, when it is readable at `SOFTGL_GL_XML` or else at
+//!   `../shared/khronos/gl.xml` beside the crate: `src/gl/enums.rs`, `include/GL/gl.h`,
+//!   `include/GL/glext.h` and `build_support/gl_commands.txt` (the GL 1.0–1.5 command list the
+//!   header test uses when the registry is absent). Without the registry they are left alone.
+//!
+//! Each file is written only when its content changes, so rebuilding leaves mtimes alone.
 
 use std::path::{Path, PathBuf};
 
+#[path = "build_support/glheaders.rs"]
+mod glheaders;
 #[path = "build_support/registry.rs"]
 mod registry;
 
 fn main() {
     let manifest = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").unwrap());
+    // One soname whatever name a program links by, so every name reaches one object.
+    println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,libsoftgl.so.1");
+    println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=build_support");
+    println!("cargo:rerun-if-env-changed=SOFTGL_GL_XML");
+
     let xml = std::env::var_os("SOFTGL_GL_XML")
         .map(PathBuf::from)
         .unwrap_or_else(|| manifest.join("../shared/khronos/gl.xml"));
-    println!("cargo:rerun-if-env-changed=SOFTGL_GL_XML");
-    println!("cargo:rerun-if-changed=build_support");
-    println!("cargo:rerun-if-changed={}", xml.display());
-    // One soname whatever name a program links by, so every name reaches one object.
-    println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,libsoftgl.so.1");
+    // A path that does not exist would make cargo rerun this script (and rebuild the crate)
+    // on every build, so only an existing registry is watched.
+    if xml.exists() {
+        println!("cargo:rerun-if-changed={}", xml.display());
+    }
     if let Ok(text) = std::fs::read_to_string(&xml) {
-        let reg = registry::Registry::parse(&text);
-        write_if_changed(&manifest.join("src/gl/enums.rs"), &reg.rust_enums());
+        match registry::Registry::parse(&text).and_then(|reg| Ok((glheaders::generate(&reg)?, reg)))
+        {
+            Ok((headers, reg)) => {
+                write_if_changed(&manifest.join("src/gl/enums.rs"), &reg.rust_enums());
+                write_if_changed(&manifest.join("include/GL/gl.h"), &headers.gl_h);
+                write_if_changed(&manifest.join("include/GL/glext.h"), &headers.glext_h);
+                write_if_changed(
+                    &manifest.join("build_support/gl_commands.txt"),
+                    &reg.core_command_list(),
+                );
+            }
+            Err(e) => println!(
+                "cargo:warning=softgl: {} not used ({e}); keeping the committed files",
+                xml.display()
+            ),
+        }
     }
 }
 
 fn write_if_changed(path: &Path, contents: &str) {
-    if std::fs::read_to_string(path).ok().as_deref() != Some(contents) {
-        std::fs::write(path, contents).unwrap();
+    if std::fs::read_to_string(path).ok().as_deref() == Some(contents) {
+        return;
+    }
+    let written = path
+        .parent()
+        .map_or(Ok(()), std::fs::create_dir_all)
+        .and_then(|_| std::fs::write(path, contents));
+    if let Err(e) = written {
+        println!("cargo:warning=softgl: cannot write {}: {e}", path.display());
     }
 }

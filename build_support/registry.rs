@@ -1,5 +1,11 @@
-//! A small reader for the Khronos `gl.xml` registry: enums, commands and the features and
-//! extensions that require them. The file is regular enough that a line scanner suffices.
+//! A small reader for the Khronos `gl.xml` registry: types, enums, commands and the features
+//! and extensions that require them. The file is regular enough (one element per line, except
+//! for a few `<type>` elements) that a line scanner suffices; no XML crate is needed.
+//!
+//! The reader keeps what the desktop compatibility profile sees: enum values for `api="gl"`
+//! (or no api), `<feature api="gl">`, extensions whose `supported` list names `gl`, and only
+//! the `<require>` blocks that apply to `api="gl"` with the compatibility profile. `<remove>`
+//! blocks only ever name the core profile, so they are skipped.
 
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -15,13 +21,52 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_packed_depth_stencil",
 ];
 
+/// The core features softgl implements, in order.
+pub const CORE_FEATURES: &[&str] = &[
+    "GL_VERSION_1_0",
+    "GL_VERSION_1_1",
+    "GL_VERSION_1_2",
+    "GL_VERSION_1_3",
+    "GL_VERSION_1_4",
+    "GL_VERSION_1_5",
+];
+
+/// One command's C signature, as the registry spells it.
+pub struct Command {
+    /// Return type text, e.g. `const GLubyte *`.
+    pub ret: String,
+    /// (type text, parameter name), e.g. (`const void *`, `pixels`).
+    pub params: Vec<(String, String)>,
+    /// The registry types (`<ptype>`) the signature uses.
+    pub ptypes: Vec<String>,
+}
+
+/// One `<type>` of the registry's `<types>` section.
+pub struct TypeDef {
+    pub name: String,
+    /// The C text with tags stripped, `<apientry/>` spelled `APIENTRY`.
+    pub text: String,
+    pub requires: Option<String>,
+}
+
+/// A `<feature>` or `<extension>` with what it requires for api gl, compatibility profile.
+pub struct Block {
+    pub name: String,
+    pub enums: Vec<String>,
+    pub commands: Vec<String>,
+    pub types: Vec<String>,
+}
+
 pub struct Registry {
     /// name -> value text, for `api="gl"` (or api-less) enums.
     pub enums: BTreeMap<String, String>,
-    /// name -> (return type text, [(param type text, param name)])
-    pub commands: BTreeMap<String, (String, Vec<(String, String)>)>,
-    /// feature or extension name -> (required enums, required commands), in file order.
-    pub requires: Vec<(String, Vec<String>, Vec<String>)>,
+    /// name -> C literal suffix (`u`, `ull`) for enums the registry tags with a type.
+    pub enum_suffix: BTreeMap<String, String>,
+    pub commands: BTreeMap<String, Command>,
+    /// In file order (dependencies come first).
+    pub types: Vec<TypeDef>,
+    /// Features then extensions, in file order.
+    pub blocks: Vec<Block>,
 }
 
 fn attr<'a>(line: &'a str, key: &str) -> Option<&'a str> {
@@ -31,6 +76,14 @@ fn attr<'a>(line: &'a str, key: &str) -> Option<&'a str> {
     Some(&line[start..end])
 }
 
+fn unescape(s: &str) -> String {
+    s.replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&amp;", "&")
+}
+
+/// Drops XML tags and collapses runs of spaces (not newlines).
 fn strip_tags(s: &str) -> String {
     let mut out = String::new();
     let mut in_tag = false;
@@ -38,111 +91,255 @@ fn strip_tags(s: &str) -> String {
         match c {
             '<' => in_tag = true,
             '>' => in_tag = false,
+            ' ' if !in_tag && out.ends_with(' ') => {}
             _ if !in_tag => out.push(c),
             _ => {}
         }
     }
-    out.trim().to_string()
+    unescape(out.trim())
+}
+
+/// The text between `<tag>` and `</tag>` in `s`, if present.
+fn inner<'a>(s: &'a str, tag: &str) -> Option<&'a str> {
+    let open = format!("<{tag}>");
+    let close = format!("</{tag}>");
+    let start = s.find(&open)? + open.len();
+    let end = s[start..].find(&close)? + start;
+    Some(&s[start..end])
+}
+
+/// Every `<ptype>` named in `s`.
+fn ptypes(s: &str, out: &mut Vec<String>) {
+    let mut rest = s;
+    while let Some(i) = rest.find("<ptype>") {
+        rest = &rest[i + 7..];
+        if let Some(j) = rest.find("</ptype>") {
+            out.push(rest[..j].to_string());
+            rest = &rest[j..];
+        }
+    }
+}
+
+/// `const GLint*` -> `const GLint *`, `void**` -> `void **`: one style for every type.
+fn space_pointers(ty: &str) -> String {
+    let mut out = String::new();
+    for c in ty.chars() {
+        if c == '*' && out.ends_with(|p: char| p.is_alphanumeric() || p == '_') {
+            out.push(' ');
+        }
+        out.push(c);
+    }
+    out
+}
+
+/// Splits the text of `<proto>` or `<param>` into (C type text, name).
+fn split_decl(body: &str) -> Result<(String, String), String> {
+    let body = &body[body.find('>').ok_or("malformed element")? + 1..];
+    let at = body
+        .find("<name>")
+        .ok_or_else(|| format!("no <name> in {body}"))?;
+    let name = inner(body, "name").ok_or_else(|| format!("no </name> in {body}"))?;
+    Ok((space_pointers(&strip_tags(&body[..at])), name.to_string()))
+}
+
+fn block_applies(api: Option<&str>, profile: Option<&str>) -> bool {
+    api.is_none_or(|a| a == "gl") && profile.is_none_or(|p| p == "compatibility")
 }
 
 impl Registry {
-    pub fn parse(text: &str) -> Registry {
+    pub fn parse(text: &str) -> Result<Registry, String> {
         let mut enums = BTreeMap::new();
+        let mut enum_suffix = BTreeMap::new();
         let mut commands = BTreeMap::new();
-        let mut requires: Vec<(String, Vec<String>, Vec<String>)> = Vec::new();
-        let mut in_commands = false;
-        let mut cur_cmd: Option<(String, String, Vec<(String, String)>)> = None;
-        let mut cur_req: Option<(String, Vec<String>, Vec<String>)> = None;
-        let mut in_remove = false;
+        let mut types = Vec::new();
+        let mut blocks: Vec<Block> = Vec::new();
+
+        let mut section = "";
+        let mut pending_type: Option<String> = None;
+        let mut cur_cmd: Option<(String, Command)> = None;
+        let mut cur_block: Option<Block> = None;
+        // Inside a <require>/<remove> of the current block: does it apply to us?
+        let mut req_applies = false;
+
         for line in text.lines() {
             let t = line.trim();
-            if t.starts_with("<commands") {
-                in_commands = true;
-            } else if t.starts_with("</commands") {
-                in_commands = false;
+            // Section changes.
+            for s in ["types", "enums", "commands", "feature", "extensions"] {
+                if t.starts_with(&format!("<{s}")) && !t.starts_with("<enum ") {
+                    section = s;
+                }
             }
-            if in_commands {
-                if t.starts_with("<command") && !t.starts_with("<commands") {
-                    cur_cmd = Some((String::new(), String::new(), Vec::new()));
-                } else if let Some(proto) = t.strip_prefix("<proto") {
-                    if let Some(c) = cur_cmd.as_mut() {
-                        let name_start = proto.find("<name>").unwrap() + 6;
-                        let name_end = proto.find("</name>").unwrap();
-                        c.0 = proto[name_start..name_end].to_string();
-                        let ret = &proto[proto.find('>').unwrap() + 1..proto.find("<name>").unwrap()];
-                        c.1 = strip_tags(ret);
-                    }
-                } else if t.starts_with("<param") {
-                    if let Some(c) = cur_cmd.as_mut() {
-                        let body = &t[t.find('>').unwrap() + 1..];
-                        let name_start = body.find("<name>").unwrap() + 6;
-                        let name_end = body.find("</name>").unwrap();
-                        let ty = strip_tags(&body[..body.find("<name>").unwrap()]);
-                        c.2.push((ty, body[name_start..name_end].to_string()));
-                    }
-                } else if t.starts_with("</command>") {
-                    if let Some((n, r, p)) = cur_cmd.take() {
-                        commands.insert(n, (r, p));
-                    }
-                }
-                continue;
+            if t.starts_with("</types")
+                || t.starts_with("</commands")
+                || t.starts_with("</extensions")
+            {
+                section = "";
             }
-            if t.starts_with("<enum ") && attr(t, "value").is_some() {
-                let api = attr(t, "api");
-                if api.is_none() || api == Some("gl") {
-                    let name = attr(t, "name").unwrap().to_string();
-                    enums.entry(name).or_insert_with(|| attr(t, "value").unwrap().to_string());
+
+            match section {
+                "types" => {
+                    if let Some(p) = pending_type.as_mut() {
+                        p.push('\n');
+                        p.push_str(line);
+                    } else if t.starts_with("<type") && !t.starts_with("<types") {
+                        pending_type = Some(t.to_string());
+                    }
+                    if pending_type
+                        .as_deref()
+                        .is_some_and(|p| p.contains("</type>"))
+                    {
+                        let p = pending_type.take().unwrap();
+                        let open_end = p.find('>').ok_or("malformed <type>")?;
+                        let open = &p[..open_end];
+                        if attr(open, "api").is_some_and(|a| a != "gl") {
+                            continue;
+                        }
+                        let body = &p[open_end + 1..p.rfind("</type>").unwrap()];
+                        let name = attr(open, "name")
+                            .map(str::to_string)
+                            .or_else(|| inner(body, "name").map(str::to_string))
+                            .ok_or_else(|| format!("unnamed type: {p}"))?;
+                        let text = strip_tags(&body.replace("<apientry/>", "APIENTRY"));
+                        types.push(TypeDef {
+                            name,
+                            text,
+                            requires: attr(open, "requires").map(str::to_string),
+                        });
+                    }
                 }
-            } else if t.starts_with("<feature ") || t.starts_with("<extension ") {
-                let api_ok = attr(t, "api").map_or(true, |a| a == "gl")
-                    && attr(t, "supported").map_or(true, |s| s.split('|').any(|x| x == "gl"));
-                if api_ok && !t.ends_with("/>") {
-                    cur_req = Some((attr(t, "name").unwrap().to_string(), Vec::new(), Vec::new()));
+                "enums" if t.starts_with("<enum ") => {
+                    let (Some(name), Some(value)) = (attr(t, "name"), attr(t, "value")) else {
+                        continue;
+                    };
+                    let api = attr(t, "api");
+                    if (api.is_none() || api == Some("gl")) && !enums.contains_key(name) {
+                        enums.insert(name.to_string(), value.to_string());
+                        if let Some(ty) = attr(t, "type") {
+                            enum_suffix.insert(name.to_string(), ty.to_string());
+                        }
+                    }
                 }
-            } else if t.starts_with("</feature") || t.starts_with("</extension") {
-                if let Some(r) = cur_req.take() {
-                    requires.push(r);
+                "commands" => {
+                    if t.starts_with("<command") && !t.starts_with("<commands") {
+                        cur_cmd = Some((
+                            String::new(),
+                            Command {
+                                ret: String::new(),
+                                params: Vec::new(),
+                                ptypes: Vec::new(),
+                            },
+                        ));
+                    } else if t.starts_with("<proto") {
+                        let c = cur_cmd.as_mut().ok_or("<proto> outside <command>")?;
+                        let (ret, name) = split_decl(t)?;
+                        c.0 = name;
+                        c.1.ret = ret;
+                        ptypes(t, &mut c.1.ptypes);
+                    } else if t.starts_with("<param") {
+                        let c = cur_cmd.as_mut().ok_or("<param> outside <command>")?;
+                        c.1.params.push(split_decl(t)?);
+                        ptypes(t, &mut c.1.ptypes);
+                    } else if t.starts_with("</command>") {
+                        let (name, cmd) = cur_cmd.take().ok_or("unbalanced </command>")?;
+                        if name.is_empty() {
+                            return Err("command without a name".into());
+                        }
+                        commands.insert(name, cmd);
+                    }
                 }
-            } else if t.starts_with("<remove") {
-                in_remove = true;
-            } else if t.starts_with("</remove") {
-                in_remove = false;
-            } else if let Some(r) = cur_req.as_mut() {
-                if in_remove {
-                    continue;
+                "feature" | "extensions" => {
+                    if t.starts_with("<feature ") || t.starts_with("<extension ") {
+                        let ok = if t.starts_with("<feature ") {
+                            attr(t, "api") == Some("gl")
+                        } else {
+                            attr(t, "supported").is_some_and(|s| s.split('|').any(|x| x == "gl"))
+                        };
+                        let name = attr(t, "name").ok_or("unnamed feature")?.to_string();
+                        let block = Block {
+                            name,
+                            enums: Vec::new(),
+                            commands: Vec::new(),
+                            types: Vec::new(),
+                        };
+                        if t.ends_with("/>") {
+                            if ok {
+                                blocks.push(block);
+                            }
+                        } else if ok {
+                            cur_block = Some(block);
+                        }
+                    } else if t.starts_with("</feature") || t.starts_with("</extension>") {
+                        if let Some(b) = cur_block.take() {
+                            blocks.push(b);
+                        }
+                    } else if t.starts_with("<require") {
+                        req_applies = block_applies(attr(t, "api"), attr(t, "profile"));
+                    } else if t.starts_with("<remove")
+                        || t.starts_with("</require")
+                        || t.starts_with("</remove")
+                    {
+                        // Removals only ever name the core profile.
+                        req_applies = false;
+                    } else if let Some(b) = cur_block.as_mut().filter(|_| req_applies) {
+                        let name = attr(t, "name").map(str::to_string);
+                        if let Some(name) = name {
+                            if t.starts_with("<enum ") {
+                                b.enums.push(name);
+                            } else if t.starts_with("<command ") {
+                                b.commands.push(name);
+                            } else if t.starts_with("<type ") {
+                                b.types.push(name);
+                            }
+                        }
+                    }
                 }
-                // A <require api="gles2"> block does not apply to desktop GL.
-                if t.starts_with("<require") {
-                    continue;
-                }
-                if t.starts_with("<enum ") {
-                    r.1.push(attr(t, "name").unwrap().to_string());
-                } else if t.starts_with("<command ") {
-                    r.2.push(attr(t, "name").unwrap().to_string());
-                }
+                _ => {}
             }
         }
-        Registry { enums, commands, requires }
+        if blocks.is_empty() || commands.is_empty() || enums.is_empty() {
+            return Err("no features, commands or enums found: is this gl.xml?".into());
+        }
+        Ok(Registry {
+            enums,
+            enum_suffix,
+            commands,
+            types,
+            blocks,
+        })
+    }
+
+    pub fn block(&self, name: &str) -> Option<&Block> {
+        self.blocks.iter().find(|b| b.name == name)
     }
 
     /// The features GL_VERSION_1_0 … GL_VERSION_1_5, in order.
-    pub fn core_features(&self) -> impl Iterator<Item = &(String, Vec<String>, Vec<String>)> {
-        self.requires.iter().filter(|r| {
-            matches!(
-                r.0.as_str(),
-                "GL_VERSION_1_0" | "GL_VERSION_1_1" | "GL_VERSION_1_2" | "GL_VERSION_1_3" | "GL_VERSION_1_4" | "GL_VERSION_1_5"
-            )
-        })
+    pub fn core_features(&self) -> impl Iterator<Item = &Block> {
+        self.blocks
+            .iter()
+            .filter(|b| CORE_FEATURES.contains(&b.name.as_str()))
+    }
+
+    /// An enum's value as a C literal (with the registry's `u`/`ull` suffix).
+    pub fn c_value(&self, name: &str) -> Option<String> {
+        let v = self.enums.get(name)?;
+        Some(format!(
+            "{v}{}",
+            self.enum_suffix.get(name).map_or("", String::as_str)
+        ))
     }
 
     /// Enum names softgl knows: core 1.0–1.5 and the listed extensions.
     pub fn softgl_enum_names(&self) -> BTreeSet<String> {
         let mut names = BTreeSet::new();
         for r in self.core_features() {
-            names.extend(r.1.iter().cloned());
+            names.extend(r.enums.iter().cloned());
         }
-        for r in self.requires.iter().filter(|r| EXTENSIONS.contains(&r.0.as_str())) {
-            names.extend(r.1.iter().cloned());
+        for r in self
+            .blocks
+            .iter()
+            .filter(|r| EXTENSIONS.contains(&r.name.as_str()))
+        {
+            names.extend(r.enums.iter().cloned());
         }
         names
     }
@@ -159,6 +356,22 @@ impl Registry {
                     continue;
                 }
                 out.push_str(&format!("pub const {name}: GLenum = {v};\n"));
+            }
+        }
+        out
+    }
+
+    /// The generated list of GL 1.0–1.5 commands, committed beside the generator so the header
+    /// test can check gl.h without the registry: one `# feature` line, then its command names.
+    pub fn core_command_list(&self) -> String {
+        let mut out = String::from(
+            "# GL 1.0-1.5 commands, generated by build.rs from gl.xml. Do not edit.\n",
+        );
+        for b in self.core_features() {
+            out.push_str(&format!("# {}\n", b.name));
+            for c in &b.commands {
+                out.push_str(c);
+                out.push('\n');
             }
         }
         out
