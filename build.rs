@@ -6,6 +6,9 @@
 //!   `../shared/khronos/gl.xml` beside the crate: `src/gl/enums.rs`, `include/GL/gl.h`,
 //!   `include/GL/glext.h` and `build_support/gl_commands.txt` (the GL 1.0–1.5 command list the
 //!   header test uses when the registry is absent). Without the registry they are left alone.
+//! - From tables in build_support/, always: `include/GL/glu.h` and `include/GL/osmesa.h`.
+//! - When `src/osmesa/mod.rs` exists, cbindgen reads that one file and any difference between
+//!   its exported functions and osmesa.h's table is reported as a warning.
 //!
 //! Each file is written only when its content changes, so rebuilding leaves mtimes alone.
 
@@ -13,6 +16,10 @@ use std::path::{Path, PathBuf};
 
 #[path = "build_support/glheaders.rs"]
 mod glheaders;
+#[path = "build_support/glu.rs"]
+mod glu;
+#[path = "build_support/osmesa.rs"]
+mod osmesa;
 #[path = "build_support/registry.rs"]
 mod registry;
 
@@ -50,6 +57,51 @@ fn main() {
             ),
         }
     }
+
+    write_if_changed(&manifest.join("include/GL/glu.h"), &glu::glu_h());
+    write_if_changed(&manifest.join("include/GL/osmesa.h"), &osmesa::osmesa_h());
+
+    let front_end = manifest.join("src/osmesa/mod.rs");
+    if front_end.exists() {
+        println!("cargo:rerun-if-changed={}", front_end.display());
+        match check_osmesa_front_end(&front_end) {
+            Ok(problems) => {
+                for p in problems {
+                    println!("cargo:warning=softgl osmesa.h check: {p}");
+                }
+            }
+            Err(e) => println!("cargo:warning=softgl osmesa.h check skipped: {e}"),
+        }
+    } else {
+        // Until the front end exists, any change under src/ may be its arrival.
+        println!("cargo:rerun-if-changed={}", manifest.join("src").display());
+    }
+}
+
+/// Runs cbindgen on a copy of `src/osmesa/mod.rs` alone (submodules are not followed: the copy
+/// sits in an empty folder) and compares what it declares with osmesa.h's table.
+fn check_osmesa_front_end(src: &Path) -> Result<Vec<String>, String> {
+    let text = std::fs::read_to_string(src).map_err(|e| e.to_string())?;
+    let dir =
+        PathBuf::from(std::env::var("OUT_DIR").map_err(|e| e.to_string())?).join("osmesa_check");
+    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    let copy = dir.join("osmesa.rs");
+    std::fs::write(&copy, text.replace("#[unsafe(no_mangle)]", "#[no_mangle]"))
+        .map_err(|e| e.to_string())?;
+    // A parser panic on unusual code must not fail the build either.
+    let generated = std::panic::catch_unwind(|| {
+        cbindgen::Builder::new()
+            .with_src(&copy)
+            .with_language(cbindgen::Language::C)
+            .with_no_includes()
+            .generate()
+    });
+    let bindings = generated
+        .map_err(|_| "cbindgen panicked".to_string())?
+        .map_err(|e| e.to_string())?;
+    let mut out = Vec::new();
+    bindings.write(&mut out);
+    Ok(osmesa::check_exports(&String::from_utf8_lossy(&out)))
 }
 
 fn write_if_changed(path: &Path, contents: &str) {
