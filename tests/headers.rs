@@ -709,3 +709,207 @@ void OSMesaPostprocess(OSMesaContext osmesa, const char *filter, unsigned int en
         assert!(p.starts_with(e), "expected a report about {e}, got {p}");
     }
 }
+
+/// The shared library cargo built beside this test (target/<profile>/libsoftgl.so).
+fn built_library() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let lib = exe.parent().unwrap().parent().unwrap().join("libsoftgl.so");
+    assert!(lib.exists(), "{} was not built", lib.display());
+    lib
+}
+
+fn run_install(args: &[&str]) -> std::process::Output {
+    Command::new("sh")
+        .arg(root().join("scripts/install.sh"))
+        .args(args)
+        .env_remove("DESTDIR")
+        .output()
+        .expect("sh runs")
+}
+
+fn file_id(path: &Path) -> (u64, u64) {
+    use std::os::unix::fs::MetadataExt;
+    let m = std::fs::metadata(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    (m.dev(), m.ino())
+}
+
+const LIB_NAMES: &[&str] = &[
+    "libsoftgl.so",
+    "libOSMesa.so.8",
+    "libOSMesa.so",
+    "libGL.so.1",
+    "libGL.so",
+    "libGLU.so.1",
+    "libGLU.so",
+];
+
+#[test]
+fn install_script_puts_every_name_on_one_file_with_headers_and_pkgconfig() {
+    let lib = built_library();
+    let prefix = scratch("install").join("prefix");
+    let _ = std::fs::remove_dir_all(&prefix);
+    let prefix_s = prefix.to_str().unwrap();
+    let out = run_install(&["--lib", lib.to_str().unwrap(), prefix_s]);
+    assert!(
+        out.status.success(),
+        "install.sh failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+
+    let libdir = prefix.join("lib");
+    let real = libdir.join("libsoftgl.so.1");
+    assert!(
+        !std::fs::symlink_metadata(&real)
+            .unwrap()
+            .file_type()
+            .is_symlink(),
+        "libsoftgl.so.1 must be the file"
+    );
+    assert_eq!(std::fs::read(&real).unwrap(), std::fs::read(&lib).unwrap());
+    for name in LIB_NAMES {
+        let link = libdir.join(name);
+        assert_eq!(
+            std::fs::read_link(&link).unwrap(),
+            Path::new("libsoftgl.so.1"),
+            "{name}"
+        );
+        assert_eq!(file_id(&link), file_id(&real), "{name} is another file");
+    }
+    for h in ["gl.h", "glext.h", "glu.h", "osmesa.h"] {
+        assert_eq!(
+            std::fs::read_to_string(prefix.join("include/GL").join(h)).unwrap(),
+            read(&format!("include/GL/{h}")),
+            "installed {h}"
+        );
+    }
+    for (pc, lib_flag) in [("osmesa", "-lOSMesa"), ("gl", "-lGL"), ("glu", "-lGLU")] {
+        let text = std::fs::read_to_string(libdir.join(format!("pkgconfig/{pc}.pc"))).unwrap();
+        assert!(
+            text.contains(&format!("prefix={prefix_s}\n")),
+            "{pc}.pc prefix"
+        );
+        assert!(
+            text.contains(&format!("Libs: -L${{libdir}} {lib_flag}\n")),
+            "{pc}.pc Libs"
+        );
+        assert!(!text.contains('@'), "{pc}.pc has an unsubstituted @VAR@");
+    }
+    if have("pkg-config") {
+        let pkg = |args: &[&str]| {
+            let o = Command::new("pkg-config")
+                .args(args)
+                .env("PKG_CONFIG_PATH", libdir.join("pkgconfig"))
+                .env("PKG_CONFIG_LIBDIR", libdir.join("pkgconfig"))
+                .output()
+                .unwrap();
+            assert!(
+                o.status.success(),
+                "pkg-config {args:?}: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
+            String::from_utf8(o.stdout)
+                .unwrap()
+                .split_whitespace()
+                .map(str::to_string)
+                .collect::<Vec<_>>()
+        };
+        let glu = pkg(&["--libs", "glu"]);
+        assert!(
+            glu.contains(&"-lGLU".to_string()) && glu.contains(&"-lGL".to_string()),
+            "glu requires gl: {glu:?}"
+        );
+        assert_eq!(
+            pkg(&["--cflags", "osmesa"]),
+            vec![format!("-I{prefix_s}/include")]
+        );
+        // Linking by any of the names records the one soname.
+        if have("readelf") {
+            let dir = scratch("install");
+            let main = dir.join("main.c");
+            std::fs::write(&main, "int main(void) { return 0; }\n").unwrap();
+            let exe = dir.join("main");
+            let mut args = vec![
+                "-o".to_string(),
+                exe.to_str().unwrap().to_string(),
+                "-Wl,--no-as-needed".to_string(),
+            ];
+            args.extend(pkg(&["--libs", "osmesa", "gl", "glu"]));
+            let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+            compile("cc", &refs, &main);
+            let dynamic = Command::new("readelf")
+                .arg("-d")
+                .arg(&exe)
+                .output()
+                .unwrap();
+            let needed: Vec<String> = String::from_utf8_lossy(&dynamic.stdout)
+                .lines()
+                .filter(|l| l.contains("(NEEDED)") && l.contains("softgl"))
+                .map(str::to_string)
+                .collect();
+            assert_eq!(needed.len(), 1, "{needed:?}");
+            assert!(needed[0].contains("[libsoftgl.so.1]"), "{needed:?}");
+        }
+    }
+
+    // Installing again is fine; a foreign library under one of the names is not replaced.
+    let again = run_install(&["--lib", lib.to_str().unwrap(), prefix_s]);
+    assert!(
+        again.status.success(),
+        "reinstall failed:\n{}",
+        String::from_utf8_lossy(&again.stderr)
+    );
+    std::fs::remove_file(libdir.join("libGL.so.1")).unwrap();
+    std::fs::write(libdir.join("libGL.so.1"), "someone else's").unwrap();
+    let refused = run_install(&["--lib", lib.to_str().unwrap(), prefix_s]);
+    assert!(
+        !refused.status.success(),
+        "install.sh replaced a foreign libGL.so.1"
+    );
+    assert_eq!(
+        std::fs::read_to_string(libdir.join("libGL.so.1")).unwrap(),
+        "someone else's"
+    );
+    let forced = run_install(&["--force", "--lib", lib.to_str().unwrap(), prefix_s]);
+    assert!(forced.status.success());
+    assert_eq!(file_id(&libdir.join("libGL.so.1")), file_id(&real));
+}
+
+#[test]
+fn names_only_makes_every_mesa_name_reach_the_library() {
+    let lib = built_library();
+    let dir = scratch("names").join("lib");
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = run_install(&["--names-only", dir.to_str().unwrap(), lib.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "install.sh --names-only failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for name in LIB_NAMES.iter().chain(&["libsoftgl.so.1"]) {
+        assert_eq!(file_id(&dir.join(name)), file_id(&lib), "{name}");
+    }
+    let missing = run_install(&[
+        "--names-only",
+        dir.to_str().unwrap(),
+        "/nonexistent/libsoftgl.so",
+    ]);
+    assert!(
+        !missing.status.success(),
+        "--names-only accepted a missing library"
+    );
+}
+
+#[test]
+fn the_library_carries_the_one_soname() {
+    if !have("readelf") {
+        eprintln!("readelf not found: soname not checked");
+        return;
+    }
+    let out = Command::new("readelf")
+        .arg("-d")
+        .arg(built_library())
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("Library soname: [libsoftgl.so.1]"), "{text}");
+}

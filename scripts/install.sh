@@ -1,0 +1,143 @@
+#!/bin/sh
+# Installs softgl so that C programs find it under every name Mesa's libraries have.
+#
+# Usage:
+#   scripts/install.sh [--no-build] [--lib FILE] [--force] [PREFIX]
+#       Runs `cargo build --release` (a no-op when the build is fresh; skipped with --no-build
+#       or when cargo is not on PATH and the library already exists), then installs into
+#       PREFIX (default /usr/local):
+#         PREFIX/lib/libsoftgl.so.1          the library: FILE (--lib implies --no-build),
+#                                            by default target/release/libsoftgl.so
+#         PREFIX/lib/libsoftgl.so, libOSMesa.so.8, libOSMesa.so, libGL.so.1, libGL.so,
+#                    libGLU.so.1, libGLU.so  symlinks to libsoftgl.so.1, all in the same folder, so
+#                                            every name is one file and the loader maps one object
+#         PREFIX/include/GL/{gl,glext,glu,osmesa}.h
+#         PREFIX/lib/pkgconfig/{osmesa,gl,glu}.pc  (-lOSMesa, -lGL, -lGLU; glu requires gl)
+#       An existing file under one of those names that is not already softgl's is left alone
+#       and the install fails, unless --force is given.
+#       DESTDIR, if set, is prepended to every path written (the .pc files still say PREFIX).
+#       When run as root without DESTDIR for PREFIX /usr or /usr/local, ldconfig is run.
+#
+#   scripts/install.sh --names-only DIR [FILE]
+#       Only makes DIR hold the names above (libsoftgl.so.1 included), each a symlink to the
+#       absolute path of FILE (default target/release/libsoftgl.so, which must exist). Put DIR
+#       first on LD_LIBRARY_PATH to run programs built against Mesa on softgl.
+#
+# Environment: CARGO (default cargo), DESTDIR.
+set -eu
+
+NAMES="libsoftgl.so libOSMesa.so.8 libOSMesa.so libGL.so.1 libGL.so libGLU.so.1 libGLU.so"
+HEADERS="gl.h glext.h glu.h osmesa.h"
+PCS="osmesa gl glu"
+
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(dirname "$here")
+
+die() {
+    echo "install.sh: $*" >&2
+    exit 1
+}
+
+abspath() {
+    (cd "$(dirname "$1")" && echo "$(pwd)/$(basename "$1")")
+}
+
+if [ "${1:-}" = "--names-only" ]; then
+    if [ $# -lt 2 ] || [ $# -gt 3 ]; then
+        die "usage: install.sh --names-only DIR [FILE]"
+    fi
+    dir=$2
+    lib=${3:-$root/target/release/libsoftgl.so}
+    [ -f "$lib" ] || die "no library at $lib (run cargo build --release)"
+    lib=$(abspath "$lib")
+    mkdir -p "$dir"
+    for name in libsoftgl.so.1 $NAMES; do
+        ln -sfn "$lib" "$dir/$name"
+    done
+    echo "install.sh: $dir now names $lib as libsoftgl.so.1 $NAMES"
+    exit 0
+fi
+
+build=1
+force=0
+lib=$root/target/release/libsoftgl.so
+prefix=/usr/local
+while [ $# -gt 0 ]; do
+    case $1 in
+        --no-build) build=0 ;;
+        --force) force=1 ;;
+        --lib)
+            [ $# -ge 2 ] || die "--lib needs a FILE"
+            lib=$2
+            build=0
+            shift
+            ;;
+        -h | --help)
+            sed -n '2,/^set -eu/p' "$0" | sed '$d; s/^# \{0,1\}//'
+            exit 0
+            ;;
+        -*) die "unknown option $1 (see --help)" ;;
+        *) prefix=$1 ;;
+    esac
+    shift
+done
+case $prefix in
+    /*) ;;
+    *) die "PREFIX must be an absolute path, not $prefix" ;;
+esac
+
+if [ "$build" = 1 ]; then
+    if command -v "${CARGO:-cargo}" >/dev/null 2>&1; then
+        (cd "$root" && "${CARGO:-cargo}" build --release)
+    elif [ -f "$lib" ]; then
+        echo "install.sh: cargo not found; installing the existing $lib"
+    else
+        die "cargo not found and no library at $lib"
+    fi
+fi
+[ -f "$lib" ] || die "no library at $lib"
+
+destdir=${DESTDIR:-}
+libdir=$destdir$prefix/lib
+incdir=$destdir$prefix/include/GL
+pcdir=$libdir/pkgconfig
+mkdir -p "$libdir" "$incdir" "$pcdir"
+
+# Refuse to replace another library (say Mesa's libGL.so.1) unless told to.
+if [ "$force" = 0 ]; then
+    for name in $NAMES; do
+        path=$libdir/$name
+        if [ -e "$path" ] || [ -L "$path" ]; then
+            [ -L "$path" ] && [ "$(readlink "$path")" = libsoftgl.so.1 ] && continue
+            die "$path exists and is not softgl's; remove it or pass --force"
+        fi
+    done
+fi
+
+# Copy then rename, so running programs that mapped an older copy keep a valid file.
+cp "$lib" "$libdir/.libsoftgl.so.1.new"
+chmod 755 "$libdir/.libsoftgl.so.1.new"
+mv -f "$libdir/.libsoftgl.so.1.new" "$libdir/libsoftgl.so.1"
+for name in $NAMES; do
+    ln -sfn libsoftgl.so.1 "$libdir/$name"
+done
+
+for h in $HEADERS; do
+    cp "$root/include/GL/$h" "$incdir/$h"
+    chmod 644 "$incdir/$h"
+done
+
+version=$(sed -n 's/^version *= *"\(.*\)"/\1/p' "$root/Cargo.toml" | head -n 1)
+for pc in $PCS; do
+    sed -e "s|@PREFIX@|$prefix|g" -e "s|@VERSION@|$version|g" "$here/pkgconfig/$pc.pc.in" >"$pcdir/$pc.pc"
+    chmod 644 "$pcdir/$pc.pc"
+done
+
+echo "install.sh: installed softgl $version into $destdir$prefix"
+if [ -z "$destdir" ] && [ "$(id -u)" = 0 ] && { [ "$prefix" = /usr ] || [ "$prefix" = /usr/local ]; }; then
+    if command -v ldconfig >/dev/null 2>&1; then
+        ldconfig
+    fi
+else
+    echo "install.sh: programs find it at run time with LD_LIBRARY_PATH=$prefix/lib (or -Wl,-rpath,$prefix/lib)"
+fi
