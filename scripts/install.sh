@@ -23,7 +23,7 @@
 #       absolute path of FILE (default target/release/libsoftgl.so, which must exist). Put DIR
 #       first on LD_LIBRARY_PATH to run programs built against Mesa on softgl.
 #
-# Environment: CARGO (default cargo), DESTDIR.
+# Environment: CARGO (default cargo), CARGO_TARGET_DIR (where the build is), DESTDIR.
 set -eu
 
 NAMES="libsoftgl.so libOSMesa.so.8 libOSMesa.so libGL.so.1 libGL.so libGLU.so.1 libGLU.so"
@@ -32,6 +32,11 @@ PCS="osmesa gl glu"
 
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(dirname "$here")
+# Where cargo puts the build (it runs from $root, so a relative CARGO_TARGET_DIR is under it).
+case ${CARGO_TARGET_DIR:-target} in
+    /*) target=$CARGO_TARGET_DIR ;;
+    *) target=$root/${CARGO_TARGET_DIR:-target} ;;
+esac
 
 die() {
     echo "install.sh: $*" >&2
@@ -47,7 +52,7 @@ if [ "${1:-}" = "--names-only" ]; then
         die "usage: install.sh --names-only DIR [FILE]"
     fi
     dir=$2
-    lib=${3:-$root/target/release/libsoftgl.so}
+    lib=${3:-$target/release/libsoftgl.so}
     [ -f "$lib" ] || die "no library at $lib (run cargo build --release)"
     lib=$(abspath "$lib")
     mkdir -p "$dir"
@@ -60,7 +65,7 @@ fi
 
 build=1
 force=0
-lib=$root/target/release/libsoftgl.so
+lib=$target/release/libsoftgl.so
 prefix=/usr/local
 while [ $# -gt 0 ]; do
     case $1 in
