@@ -8,12 +8,12 @@ use glam::Vec4;
 
 use crate::commands::texture::BIND_TARGETS;
 use crate::fragment::texturing::{Texturing, UnitStage};
-use crate::texture::{Sampler, TextureObject};
 use crate::fragment::{BlendOps, FragmentOps, StencilOps};
 use crate::framebuffer::{ClearOp, Framebuffer};
 use crate::gl::*;
 use crate::raster::{DrawState, Rasterizer};
 use crate::state::State;
+use crate::texture::{Sampler, TextureObject};
 use crate::vertex::clip::ClipVertex;
 use crate::vertex::{Sink, VertexProgram};
 
@@ -80,8 +80,13 @@ impl Context {
             depth_export: Vec::new(),
             osmesa_clamp: true,
             default_textures: BIND_TARGETS.map(|t| Arc::new(TextureObject::with_target(0, t))),
-            proxy_textures: [GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_3D, GL_PROXY_TEXTURE_CUBE_MAP]
-                .map(|t| Arc::new(TextureObject::with_target(0, t))),
+            proxy_textures: [
+                GL_PROXY_TEXTURE_1D,
+                GL_PROXY_TEXTURE_2D,
+                GL_PROXY_TEXTURE_3D,
+                GL_PROXY_TEXTURE_CUBE_MAP,
+            ]
+            .map(|t| Arc::new(TextureObject::with_target(0, t))),
         }
     }
 
@@ -118,7 +123,12 @@ impl Context {
     pub fn resize(&mut self, width: i32, height: i32) {
         self.flush();
         if self.fb.width != width || self.fb.height != height {
-            self.fb = Framebuffer::new(width, height, self.visual.depth_bits, self.visual.stencil_bits);
+            self.fb = Framebuffer::new(
+                width,
+                height,
+                self.visual.depth_bits,
+                self.visual.stencil_bits,
+            );
         }
         if !self.sized {
             self.sized = true;
@@ -176,7 +186,7 @@ impl Context {
             stencil,
             depth_func: (st.depth.test && fb.depth_bits > 0).then_some(st.depth.func),
             depth_write: st.depth.mask,
-            blend: c.blend.then(|| BlendOps {
+            blend: c.blend.then_some(BlendOps {
                 src_rgb: c.blend_src_rgb,
                 dst_rgb: c.blend_dst_rgb,
                 src_alpha: c.blend_src_alpha,
@@ -188,7 +198,12 @@ impl Context {
             logic_op: (c.logic_op_enabled && c.logic_op != GL_COPY).then_some(c.logic_op),
             color_mask: c.color_mask,
         };
-        DrawState { clip_rect, ops, texturing: self.texturing(), depth_max: fb.depth_max() }
+        DrawState {
+            clip_rect,
+            ops,
+            texturing: self.texturing(),
+            depth_max: fb.depth_max(),
+        }
     }
 
     /// The enabled, complete units (spec 3.8.15: the highest-dimension enabled target
@@ -203,9 +218,16 @@ impl Context {
             } else {
                 continue;
             };
-            let Some(obj) = self.bound_texture(i, target) else { continue };
+            let Some(obj) = self.bound_texture(i, target) else {
+                continue;
+            };
             if let Some(sampler) = Sampler::new(&obj, u.lod_bias) {
-                units.push(UnitStage { unit: i, sampler, env_mode: u.env_mode, env_color: u.env_color });
+                units.push(UnitStage {
+                    unit: i,
+                    sampler,
+                    env_mode: u.env_mode,
+                    env_color: u.env_color,
+                });
             }
         }
         Texturing { units }
@@ -223,7 +245,11 @@ impl Context {
         }
         let ds = self.draw_state();
         let program = VertexProgram::new(&self.state, ds.texturing.coord_units());
-        self.begin = Some(Primitive { mode, program, vertices: Vec::new() });
+        self.begin = Some(Primitive {
+            mode,
+            program,
+            vertices: Vec::new(),
+        });
     }
 
     pub fn end(&mut self) {
@@ -236,7 +262,12 @@ impl Context {
 
     fn draw(&mut self, mode: GLenum, program: &VertexProgram, vertices: &[ClipVertex]) {
         let ds = self.draw_state();
-        let mut sink = Sink { vp: program, raster: &mut self.raster, fb: &mut self.fb, state: &ds };
+        let mut sink = Sink {
+            vp: program,
+            raster: &mut self.raster,
+            fb: &mut self.fb,
+            state: &ds,
+        };
         sink.assemble(mode, vertices);
     }
 
@@ -256,14 +287,20 @@ impl Context {
     /// Draw what a long glBegin/glEnd holds so far, keeping what the next
     /// primitive needs (strips keep their last two vertices, fans their first and last).
     fn split_batch(&mut self) {
-        let Some(mut prim) = self.begin.take() else { return };
+        let Some(mut prim) = self.begin.take() else {
+            return;
+        };
         let n = prim.vertices.len();
         let keep: Vec<ClipVertex> = match prim.mode {
             GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS => Vec::new(),
             GL_LINE_STRIP => vec![prim.vertices[n - 1]],
             GL_TRIANGLE_STRIP | GL_QUAD_STRIP => {
                 // An even count keeps the strip's parity.
-                let k = if prim.mode == GL_TRIANGLE_STRIP && n % 2 == 1 { 3 } else { 2 };
+                let k = if prim.mode == GL_TRIANGLE_STRIP && n % 2 == 1 {
+                    3
+                } else {
+                    2
+                };
                 prim.vertices[n - k..].to_vec()
             }
             GL_TRIANGLE_FAN | GL_POLYGON => vec![prim.vertices[0], prim.vertices[n - 1]],
@@ -289,7 +326,13 @@ impl Context {
     // ---- framebuffer commands ----
 
     pub fn clear(&mut self, mask: GLbitfield) {
-        if mask & !(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT) != 0 {
+        if mask
+            & !(GL_COLOR_BUFFER_BIT
+                | GL_DEPTH_BUFFER_BIT
+                | GL_STENCIL_BUFFER_BIT
+                | GL_ACCUM_BUFFER_BIT)
+            != 0
+        {
             self.error(GL_INVALID_VALUE);
             return;
         }
@@ -299,16 +342,26 @@ impl Context {
         let ds = self.draw_state();
         let st = &self.state;
         let color = (mask & GL_COLOR_BUFFER_BIT != 0 && st.color.color_mask.iter().any(|&m| m))
-            .then(|| (st.color.clear_color.map(crate::fragment::to_unorm8), st.color.color_mask));
+            .then(|| {
+                (
+                    st.color.clear_color.map(crate::fragment::to_unorm8),
+                    st.color.color_mask,
+                )
+            });
         let dmax = self.fb.depth_max();
         let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && st.depth.mask && self.fb.depth_bits > 0)
             .then(|| (st.depth.clear.clamp(0.0, 1.0) * dmax as f64).round() as u32);
         let stencil = (mask & GL_STENCIL_BUFFER_BIT != 0 && self.fb.stencil_bits > 0)
-            .then(|| (st.stencil.clear as u8, st.stencil.write_mask as u8));
+            .then_some((st.stencil.clear as u8, st.stencil.write_mask as u8));
         if color.is_none() && depth.is_none() && stencil.is_none() {
             return;
         }
-        let op = ClearOp { rect: ds.clip_rect, color, depth, stencil };
+        let op = ClearOp {
+            rect: ds.clip_rect,
+            color,
+            depth,
+            stencil,
+        };
         self.raster.clear(&mut self.fb, op);
     }
 }

@@ -22,8 +22,8 @@
 #[path = "common/c_manifest.rs"]
 mod manifest;
 
-use softgl::tools::images::{Diff, Img, fmt_psnr};
 use manifest::{Entry, Manifest};
+use softgl::tools::images::{Diff, Img, fmt_psnr};
 use std::collections::{BTreeMap, BTreeSet};
 use std::ffi::{CString, OsString};
 use std::fmt::Write as _;

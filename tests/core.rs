@@ -20,7 +20,10 @@ impl Ctx {
         let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, std::ptr::null_mut());
         assert!(!ctx.is_null());
         let mut buf = vec![0u8; (w * h * 4) as usize];
-        assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, w, h), 1);
+        assert_eq!(
+            OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, w, h),
+            1
+        );
         Ctx { ctx, buf, w, h }
     }
     fn pixel(&mut self, x: i32, y: i32) -> [u8; 4] {
@@ -90,7 +93,16 @@ fn defaults_follow_the_state_tables() {
     assert!(integer(GL_MAX_TEXTURE_STACK_DEPTH)[0] >= 2);
     assert_eq!(float(GL_MODELVIEW_MATRIX), Mat::IDENTITY.to_vec());
     assert_eq!(glIsEnabled(GL_DITHER), 1);
-    for cap in [GL_DEPTH_TEST, GL_BLEND, GL_ALPHA_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_TEXTURE_2D, GL_LIGHTING] {
+    for cap in [
+        GL_DEPTH_TEST,
+        GL_BLEND,
+        GL_ALPHA_TEST,
+        GL_CULL_FACE,
+        GL_SCISSOR_TEST,
+        GL_STENCIL_TEST,
+        GL_TEXTURE_2D,
+        GL_LIGHTING,
+    ] {
         assert_eq!(glIsEnabled(cap), 0, "{cap:#x}");
     }
     let mut b = [9u8; 4];
@@ -101,7 +113,9 @@ fn defaults_follow_the_state_tables() {
 
 struct Mat;
 impl Mat {
-    const IDENTITY: [f32; 16] = [1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1.];
+    const IDENTITY: [f32; 16] = [
+        1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1.,
+    ];
 }
 
 #[test]
@@ -154,9 +168,17 @@ fn errors_for_bad_enums_values_and_begin_end() {
     glEnd();
     assert_eq!(glGetError(), GL_INVALID_OPERATION);
     glBegin(GL_LINES);
-    assert_eq!(glGetError(), GL_NO_ERROR, "glGetError inside glBegin returns 0");
+    assert_eq!(
+        glGetError(),
+        GL_NO_ERROR,
+        "glGetError inside glBegin returns 0"
+    );
     glEnd();
-    assert_eq!(glGetError(), GL_INVALID_OPERATION, "...and records INVALID_OPERATION");
+    assert_eq!(
+        glGetError(),
+        GL_INVALID_OPERATION,
+        "...and records INVALID_OPERATION"
+    );
     // NULL pointers where GL expects arrays are ignored, not followed.
     unsafe {
         glVertex3fv(std::ptr::null());
@@ -201,7 +223,16 @@ fn no_current_context_is_harmless() {
         assert!(OSMesaGetCurrentContext().is_null());
         // A forged handle is refused.
         let mut buf = [0u8; 16];
-        assert_eq!(OSMesaMakeCurrent(8 as OSMesaContext, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 2, 2), 0);
+        assert_eq!(
+            OSMesaMakeCurrent(
+                8 as OSMesaContext,
+                buf.as_mut_ptr().cast(),
+                GL_UNSIGNED_BYTE,
+                2,
+                2
+            ),
+            0
+        );
         OSMesaDestroyContext(8 as OSMesaContext);
     })
     .join()
@@ -217,16 +248,25 @@ fn osmesa_rejects_bad_attributes_and_buffers() {
     let v3 = [OSMESA_CONTEXT_MAJOR_VERSION, 3, 0];
     assert!(unsafe { OSMesaCreateContextAttribs(v3.as_ptr(), std::ptr::null_mut()) }.is_null());
     let unknown = [0x7777, 1, 0];
-    assert!(unsafe { OSMesaCreateContextAttribs(unknown.as_ptr(), std::ptr::null_mut()) }.is_null());
+    assert!(
+        unsafe { OSMesaCreateContextAttribs(unknown.as_ptr(), std::ptr::null_mut()) }.is_null()
+    );
     let good = [OSMESA_FORMAT, OSMESA_BGRA as i32, OSMESA_DEPTH_BITS, 16, 0];
     let ctx = unsafe { OSMesaCreateContextAttribs(good.as_ptr(), std::ptr::null_mut()) };
     assert!(!ctx.is_null());
     let mut buf = vec![0u8; 4 * 4 * 4];
     let p = buf.as_mut_ptr().cast();
-    assert_eq!(OSMesaMakeCurrent(ctx, p, GL_FLOAT, 4, 4), 0, "BGRA takes only unsigned bytes");
+    assert_eq!(
+        OSMesaMakeCurrent(ctx, p, GL_FLOAT, 4, 4),
+        0,
+        "BGRA takes only unsigned bytes"
+    );
     assert_eq!(OSMesaMakeCurrent(ctx, p, GL_UNSIGNED_BYTE, 0, 4), 0);
     assert_eq!(OSMesaMakeCurrent(ctx, p, GL_UNSIGNED_BYTE, 4, -4), 0);
-    assert_eq!(OSMesaMakeCurrent(ctx, std::ptr::null_mut(), GL_UNSIGNED_BYTE, 4, 4), 0);
+    assert_eq!(
+        OSMesaMakeCurrent(ctx, std::ptr::null_mut(), GL_UNSIGNED_BYTE, 4, 4),
+        0
+    );
     assert_eq!(OSMesaMakeCurrent(ctx, p, GL_UNSIGNED_BYTE, 4, 4), 1);
     assert_eq!(OSMesaGetCurrentContext(), ctx);
     assert_eq!(integer(GL_DEPTH_BITS), vec![16]);
@@ -242,7 +282,10 @@ fn osmesa_rejects_bad_attributes_and_buffers() {
     glClear(GL_COLOR_BUFFER_BIT);
     glFinish();
     assert_eq!(&buf[..4], &[0, 128, 255, 255]);
-    assert_eq!(OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0), 1);
+    assert_eq!(
+        OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0),
+        1
+    );
     assert!(OSMesaGetCurrentContext().is_null());
     OSMesaDestroyContext(ctx);
     OSMesaDestroyContext(ctx); // a second destroy is ignored
@@ -253,7 +296,10 @@ fn y_up_and_row_length_place_rows() {
     let ctx = OSMesaCreateContextExt(OSMESA_RGB, 0, 0, 0, std::ptr::null_mut());
     let (w, h, row) = (3, 2, 5);
     let mut buf = vec![7u8; (row * h * 3) as usize];
-    assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, w, h), 1);
+    assert_eq!(
+        OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, w, h),
+        1
+    );
     OSMesaPixelStore(OSMESA_ROW_LENGTH, row);
     OSMesaPixelStore(OSMESA_Y_UP, 0);
     glClearColor(0.0, 0.0, 0.0, 1.0);
@@ -264,7 +310,10 @@ fn y_up_and_row_length_place_rows() {
     glClear(GL_COLOR_BUFFER_BIT);
     glFinish();
     // Y down: the bottom row is the buffer's second row, at offset row*3.
-    assert_eq!(&buf[(row * 3) as usize..(row * 3 + 3) as usize], &[255, 255, 255]);
+    assert_eq!(
+        &buf[(row * 3) as usize..(row * 3 + 3) as usize],
+        &[255, 255, 255]
+    );
     assert_eq!(&buf[0..3], &[0, 0, 0]);
     // Bytes past the width of a row are the caller's: untouched.
     assert_eq!(buf[(w * 3) as usize], 7);
@@ -410,16 +459,56 @@ fn depth_test_and_read_pixels() {
     unsafe { glReadPixels(0, 0, 8, 8, GL_RGB, GL_UNSIGNED_BYTE, px.as_mut_ptr().cast()) };
     assert_eq!(&px[..3], &[0, 255, 0]);
     let mut z = [0f32; 4];
-    unsafe { glReadPixels(2, 2, 2, 2, GL_DEPTH_COMPONENT, GL_FLOAT, z.as_mut_ptr().cast()) };
+    unsafe {
+        glReadPixels(
+            2,
+            2,
+            2,
+            2,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            z.as_mut_ptr().cast(),
+        )
+    };
     assert!((z[0] - 0.25).abs() < 1e-6, "{z:?}");
     // Reading partly outside the window writes only the inside part.
     let mut out = [9u8; 4 * 4 * 4];
-    unsafe { glReadPixels(6, 6, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, out.as_mut_ptr().cast()) };
+    unsafe {
+        glReadPixels(
+            6,
+            6,
+            4,
+            4,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            out.as_mut_ptr().cast(),
+        )
+    };
     assert_eq!(&out[..4], &[0, 255, 0, 255]);
     assert_eq!(&out[8..12], &[9; 4]);
-    unsafe { glReadPixels(0, 0, 1, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, out.as_mut_ptr().cast()) };
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            1,
+            1,
+            GL_COLOR_INDEX,
+            GL_UNSIGNED_BYTE,
+            out.as_mut_ptr().cast(),
+        )
+    };
     assert_eq!(glGetError(), GL_INVALID_OPERATION);
-    unsafe { glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE_3_3_2, out.as_mut_ptr().cast()) };
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            1,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE_3_3_2,
+            out.as_mut_ptr().cast(),
+        )
+    };
     assert_eq!(glGetError(), GL_INVALID_OPERATION);
 }
 
@@ -449,7 +538,9 @@ fn images_are_identical_for_any_thread_count() {
 
 #[test]
 fn contexts_render_on_several_threads_at_once() {
-    let handles: Vec<_> = (0..4).map(|_| std::thread::spawn(|| render_fan(2))).collect();
+    let handles: Vec<_> = (0..4)
+        .map(|_| std::thread::spawn(|| render_fan(2)))
+        .collect();
     let images: Vec<_> = handles.into_iter().map(|h| h.join().unwrap()).collect();
     for img in &images {
         assert_eq!(img, &images[0]);

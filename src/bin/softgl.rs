@@ -20,7 +20,10 @@ fn find_library() -> Result<PathBuf, String> {
             return Ok(cand);
         }
     }
-    Err(format!("libsoftgl.so not found next to {} (run `cargo build --release` first)", exe.display()))
+    Err(format!(
+        "libsoftgl.so not found next to {} (run `cargo build --release` first)",
+        exe.display()
+    ))
 }
 
 fn main() {
@@ -39,7 +42,9 @@ fn real_main() -> Result<(), String> {
             "lecture" => {}
             "--out" => out = PathBuf::from(it.next().ok_or("--out needs a folder")?),
             "-h" | "--help" => {
-                println!("usage: softgl [lecture] [--out DIR]\nRenders the lecture programs (examples/*.c) through softgl into DIR as PNG.");
+                println!(
+                    "usage: softgl [lecture] [--out DIR]\nRenders the lecture programs (examples/*.c) through softgl into DIR as PNG."
+                );
                 return Ok(());
             }
             other => return Err(format!("unknown argument {other:?} (try --help)")),
@@ -55,14 +60,25 @@ fn real_main() -> Result<(), String> {
     let soft_flags = lecture::softgl_flags(repo, &names);
     let mesa = lecture::mesa_flags();
     println!("softgl: {}", lib.display());
-    println!("Mesa OSMesa: {}", if mesa.is_some() { "installed: comparing with llvmpipe" } else { "not installed: softgl only" });
-    println!("{:<16} {:>10} {:>12}  difference from llvmpipe (max / >2 / >8 / PSNR)", "program", "softgl ms", "llvmpipe ms");
+    println!(
+        "Mesa OSMesa: {}",
+        if mesa.is_some() {
+            "installed: comparing with llvmpipe"
+        } else {
+            "not installed: softgl only"
+        }
+    );
+    println!(
+        "{:<16} {:>10} {:>12}  difference from llvmpipe (max / >2 / >8 / PSNR)",
+        "program", "softgl ms", "llvmpipe ms"
+    );
     let mut failed = 0;
     for src in lecture::programs(repo) {
         let name = src.file_stem().unwrap().to_string_lossy().to_string();
         let bin = build.join(&name);
         let ppm = build.join(format!("{name}.ppm"));
-        let res = lecture::compile(&src, &bin, &soft_flags).and_then(|_| lecture::run(&bin, &ppm, &[]));
+        let res =
+            lecture::compile(&src, &bin, &soft_flags).and_then(|_| lecture::run(&bin, &ppm, &[]));
         let soft = match res.and_then(|t| Ok((t, Img::load_ppm(&ppm)?))) {
             Ok(v) => v,
             Err(e) => {

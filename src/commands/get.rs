@@ -48,7 +48,10 @@ impl Val {
 }
 
 fn mat(m: &Mat4) -> Vec<Val> {
-    m.to_cols_array().iter().map(|&v| Val::F(v as f64)).collect()
+    m.to_cols_array()
+        .iter()
+        .map(|&v| Val::F(v as f64))
+        .collect()
 }
 
 fn colors(c: &[f32]) -> Vec<Val> {
@@ -84,7 +87,12 @@ impl Context {
         let one = |v: Val| Some(vec![v]);
         match pname {
             GL_CURRENT_COLOR => Some(colors(&s.current.color)),
-            GL_CURRENT_TEXTURE_COORDS => Some(s.current.tex_coord[unit].iter().map(|&v| F(v as f64)).collect()),
+            GL_CURRENT_TEXTURE_COORDS => Some(
+                s.current.tex_coord[unit]
+                    .iter()
+                    .map(|&v| F(v as f64))
+                    .collect(),
+            ),
             GL_CURRENT_NORMAL => Some(colors(&s.current.normal)),
             GL_MATRIX_MODE => one(E(s.transform.matrix_mode)),
             GL_MODELVIEW_MATRIX => Some(mat(s.matrices.modelview.top())),
@@ -97,7 +105,12 @@ impl Context {
             GL_RESCALE_NORMAL => one(B(s.transform.rescale_normal)),
             GL_VIEWPORT => {
                 let v = &s.viewport;
-                Some(vec![I(v.x as i64), I(v.y as i64), I(v.width as i64), I(v.height as i64)])
+                Some(vec![
+                    I(v.x as i64),
+                    I(v.y as i64),
+                    I(v.width as i64),
+                    I(v.height as i64),
+                ])
             }
             GL_DEPTH_RANGE => Some(vec![C(s.viewport.near), C(s.viewport.far)]),
             GL_SHADE_MODEL => one(E(s.lighting.shade_model)),
@@ -112,7 +125,12 @@ impl Context {
             GL_SCISSOR_TEST => one(B(s.scissor.enabled)),
             GL_SCISSOR_BOX => {
                 let c = &s.scissor;
-                Some(vec![I(c.x as i64), I(c.y as i64), I(c.width as i64), I(c.height as i64)])
+                Some(vec![
+                    I(c.x as i64),
+                    I(c.y as i64),
+                    I(c.width as i64),
+                    I(c.height as i64),
+                ])
             }
             GL_ALPHA_TEST => one(B(s.color.alpha_test)),
             GL_ALPHA_TEST_FUNC => one(E(s.color.alpha_func)),
@@ -169,14 +187,26 @@ impl Context {
             GL_DEPTH_BITS => one(I(self.fb.depth_bits as i64)),
             GL_STENCIL_BITS => one(I(self.fb.stencil_bits as i64)),
             GL_INDEX_BITS => one(I(0)),
-            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => one(I(0)),
+            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
+                one(I(0))
+            }
             GL_RGBA_MODE => one(B(true)),
             GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => one(B(false)),
             GL_AUX_BUFFERS => one(I(0)),
             p if crate::pixel::PixelStore::is_pack_pname(p).is_some() => {
-                let store = if crate::pixel::PixelStore::is_pack_pname(p) == Some(true) { &s.pack } else { &s.unpack };
+                let store = if crate::pixel::PixelStore::is_pack_pname(p) == Some(true) {
+                    &s.pack
+                } else {
+                    &s.unpack
+                };
                 let v = store.get(p)?;
-                let boolean = matches!(p, GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST);
+                let boolean = matches!(
+                    p,
+                    GL_PACK_SWAP_BYTES
+                        | GL_PACK_LSB_FIRST
+                        | GL_UNPACK_SWAP_BYTES
+                        | GL_UNPACK_LSB_FIRST
+                );
                 one(if boolean { B(v != 0) } else { I(v as i64) })
             }
             // Every capability is also a boolean state.

@@ -13,14 +13,24 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let store = if pack { &mut self.state.pack } else { &mut self.state.unpack };
+        let store = if pack {
+            &mut self.state.pack
+        } else {
+            &mut self.state.unpack
+        };
         let r = store.set(pname, value, pack);
         self.check(r);
     }
 
     /// glReadPixels, first half: validate and say how many bytes the destination spans.
     /// None when an error was recorded or nothing is to be written.
-    pub fn read_pixels_size(&mut self, w: i32, h: i32, format: GLenum, type_: GLenum) -> Option<usize> {
+    pub fn read_pixels_size(
+        &mut self,
+        w: i32,
+        h: i32,
+        format: GLenum,
+        type_: GLenum,
+    ) -> Option<usize> {
         if w < 0 || h < 0 {
             self.error(GL_INVALID_VALUE);
             return None;
@@ -53,7 +63,17 @@ impl Context {
 
     /// glReadPixels, second half: pack the window rectangle into `dst` (which spans
     /// what `read_pixels_size` said). Pixels outside the window are left untouched.
-    pub fn read_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, format: GLenum, type_: GLenum, dst: &mut [u8]) {
+    #[allow(clippy::too_many_arguments)]
+    pub fn read_pixels(
+        &mut self,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        format: GLenum,
+        type_: GLenum,
+        dst: &mut [u8],
+    ) {
         self.flush();
         let (x0, y0) = (x.max(0), y.max(0));
         let x1 = x.saturating_add(w).min(self.fb.width);
@@ -73,13 +93,21 @@ impl Context {
         let r = match format {
             GL_DEPTH_COMPONENT => {
                 let max = fb.depth_max() as f64;
-                let z: Vec<f32> = fb.read_depth(x0, y0, cw, ch).iter().map(|&d| (d as f64 / max) as f32).collect();
+                let z: Vec<f32> = fb
+                    .read_depth(x0, y0, cw, ch)
+                    .iter()
+                    .map(|&d| (d as f64 / max) as f32)
+                    .collect();
                 let mut z = z;
                 self.state.transfer.apply_depth(&mut z);
                 pixel::pack_depth(cw, ch, type_, &z, dst, &store)
             }
             GL_STENCIL_INDEX => {
-                let s: Vec<u32> = fb.read_stencil(x0, y0, cw, ch).iter().map(|&s| s as u32).collect();
+                let s: Vec<u32> = fb
+                    .read_stencil(x0, y0, cw, ch)
+                    .iter()
+                    .map(|&s| s as u32)
+                    .collect();
                 pixel::pack_stencil(cw, ch, type_, &s, dst, &store)
             }
             _ => {
@@ -87,7 +115,8 @@ impl Context {
                 if self.state.transfer.is_rgba_identity() {
                     pixel::pack_rgba8(cw, ch, format, type_, &c, dst, &store)
                 } else {
-                    let mut f: Vec<[f32; 4]> = c.iter().map(|p| p.map(|v| v as f32 / 255.0)).collect();
+                    let mut f: Vec<[f32; 4]> =
+                        c.iter().map(|p| p.map(|v| v as f32 / 255.0)).collect();
                     self.state.transfer.apply_rgba(&mut f);
                     pixel::pack_rgba(cw, ch, format, type_, &f, dst, &store)
                 }

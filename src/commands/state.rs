@@ -35,7 +35,17 @@ fn is_blend_dst(f: GLenum) -> bool {
 }
 
 fn is_stencil_op(op: GLenum) -> bool {
-    matches!(op, GL_KEEP | GL_ZERO | GL_REPLACE | GL_INCR | GL_DECR | GL_INVERT | GL_INCR_WRAP | GL_DECR_WRAP)
+    matches!(
+        op,
+        GL_KEEP
+            | GL_ZERO
+            | GL_REPLACE
+            | GL_INCR
+            | GL_DECR
+            | GL_INVERT
+            | GL_INCR_WRAP
+            | GL_DECR_WRAP
+    )
 }
 
 /// Capabilities of GL 1.5 that softgl accepts but whose stage does not exist yet: the
@@ -238,18 +248,36 @@ impl Context {
         }
     }
 
-    pub fn blend_func_separate(&mut self, src_rgb: GLenum, dst_rgb: GLenum, src_a: GLenum, dst_a: GLenum) {
-        if !(is_blend_src(src_rgb) && is_blend_dst(dst_rgb) && is_blend_src(src_a) && is_blend_dst(dst_a)) {
+    pub fn blend_func_separate(
+        &mut self,
+        src_rgb: GLenum,
+        dst_rgb: GLenum,
+        src_a: GLenum,
+        dst_a: GLenum,
+    ) {
+        if !(is_blend_src(src_rgb)
+            && is_blend_dst(dst_rgb)
+            && is_blend_src(src_a)
+            && is_blend_dst(dst_a))
+        {
             return self.error(GL_INVALID_ENUM);
         }
         if self.outside_begin() {
             let c = &mut self.state.color;
-            (c.blend_src_rgb, c.blend_dst_rgb, c.blend_src_alpha, c.blend_dst_alpha) = (src_rgb, dst_rgb, src_a, dst_a);
+            (
+                c.blend_src_rgb,
+                c.blend_dst_rgb,
+                c.blend_src_alpha,
+                c.blend_dst_alpha,
+            ) = (src_rgb, dst_rgb, src_a, dst_a);
         }
     }
 
     pub fn blend_equation(&mut self, mode: GLenum) {
-        if !matches!(mode, GL_FUNC_ADD | GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT | GL_MIN | GL_MAX) {
+        if !matches!(
+            mode,
+            GL_FUNC_ADD | GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT | GL_MIN | GL_MAX
+        ) {
             return self.error(GL_INVALID_ENUM);
         }
         if self.outside_begin() {
@@ -333,10 +361,15 @@ impl Context {
 
     pub fn draw_buffer(&mut self, buf: GLenum) {
         // A single-buffered context: the front buffers exist, the back ones do not.
-        let ok = matches!(buf, GL_NONE | GL_FRONT | GL_FRONT_LEFT | GL_LEFT | GL_FRONT_AND_BACK);
-        let known = ok
-            || matches!(buf, GL_BACK | GL_BACK_LEFT | GL_BACK_RIGHT | GL_FRONT_RIGHT | GL_RIGHT)
-            || (GL_AUX0..GL_AUX0 + 4).contains(&buf);
+        let ok = matches!(
+            buf,
+            GL_NONE | GL_FRONT | GL_FRONT_LEFT | GL_LEFT | GL_FRONT_AND_BACK
+        );
+        let known =
+            ok || matches!(
+                buf,
+                GL_BACK | GL_BACK_LEFT | GL_BACK_RIGHT | GL_FRONT_RIGHT | GL_RIGHT
+            ) || (GL_AUX0..GL_AUX0 + 4).contains(&buf);
         if !known {
             return self.error(GL_INVALID_ENUM);
         }

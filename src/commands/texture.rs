@@ -10,7 +10,12 @@ use crate::state::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS};
 use crate::texture::{self, TextureObject};
 
 /// Targets texture objects bind to, in the order of `Context::default_textures`.
-pub const BIND_TARGETS: [GLenum; 4] = [GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP];
+pub const BIND_TARGETS: [GLenum; 4] = [
+    GL_TEXTURE_1D,
+    GL_TEXTURE_2D,
+    GL_TEXTURE_3D,
+    GL_TEXTURE_CUBE_MAP,
+];
 
 /// Which bind target an image target of a command enabled in this build belongs to.
 fn image_bind_target(target: GLenum, dims: u8) -> Option<GLenum> {
@@ -65,7 +70,11 @@ impl Context {
 
     /// Run `f` on the object bound to `target` of the active unit, copying it first if a
     /// draw still holds the old version (copy-on-write through `Arc::make_mut`).
-    fn with_bound<R>(&mut self, target: GLenum, f: impl FnOnce(&mut TextureObject) -> R) -> Option<R> {
+    fn with_bound<R>(
+        &mut self,
+        target: GLenum,
+        f: impl FnOnce(&mut TextureObject) -> R,
+    ) -> Option<R> {
         let unit = self.state.texture.active_unit;
         let name = self.binding(unit, target);
         if name == 0 {
@@ -115,7 +124,8 @@ impl Context {
                 Some(_) => {}
                 None => {
                     t.reserved.remove(&name);
-                    t.objects.insert(name, Arc::new(TextureObject::with_target(name, target)));
+                    t.objects
+                        .insert(name, Arc::new(TextureObject::with_target(name, target)));
                 }
             }
         }
@@ -178,10 +188,40 @@ impl Context {
         let r = if proxy {
             let i = bind_index(bind).unwrap_or(0);
             let obj = Arc::make_mut(&mut self.proxy_textures[i]);
-            texture::tex_image_transfer(obj, target, level, internalformat, width, height, 1, border, format, type_, pixels, &unpack, &transfer, MAX_TEXTURE_SIZE)
+            texture::tex_image_transfer(
+                obj,
+                target,
+                level,
+                internalformat,
+                width,
+                height,
+                1,
+                border,
+                format,
+                type_,
+                pixels,
+                &unpack,
+                &transfer,
+                MAX_TEXTURE_SIZE,
+            )
         } else {
             self.with_bound(bind, |obj| {
-                texture::tex_image_transfer(obj, target, level, internalformat, width, height, 1, border, format, type_, pixels, &unpack, &transfer, MAX_TEXTURE_SIZE)
+                texture::tex_image_transfer(
+                    obj,
+                    target,
+                    level,
+                    internalformat,
+                    width,
+                    height,
+                    1,
+                    border,
+                    format,
+                    type_,
+                    pixels,
+                    &unpack,
+                    &transfer,
+                    MAX_TEXTURE_SIZE,
+                )
             })
             .unwrap_or(Err(GL_INVALID_OPERATION))
         };
@@ -203,7 +243,9 @@ impl Context {
         type_: GLenum,
         pixels: Option<&[u8]>,
     ) {
-        let Some(bind) = image_bind_target(target, dims).filter(|_| !texture::is_proxy_target(target)) else {
+        let Some(bind) =
+            image_bind_target(target, dims).filter(|_| !texture::is_proxy_target(target))
+        else {
             return self.error(GL_INVALID_ENUM);
         };
         if !self.outside_begin() {
@@ -213,7 +255,23 @@ impl Context {
         let transfer = self.state.transfer.clone();
         let r = self
             .with_bound(bind, |obj| {
-                texture::tex_sub_image_transfer(obj, target, level, xoffset, yoffset, 0, width, height, 1, format, type_, pixels, &unpack, &transfer, MAX_TEXTURE_SIZE)
+                texture::tex_sub_image_transfer(
+                    obj,
+                    target,
+                    level,
+                    xoffset,
+                    yoffset,
+                    0,
+                    width,
+                    height,
+                    1,
+                    format,
+                    type_,
+                    pixels,
+                    &unpack,
+                    &transfer,
+                    MAX_TEXTURE_SIZE,
+                )
             })
             .unwrap_or(Err(GL_INVALID_OPERATION));
         self.check(r);
@@ -221,8 +279,21 @@ impl Context {
 
     /// Bytes a client image of this shape spans under the unpack modes (for the ffi to
     /// build its slice); None with the error recorded when the shape is invalid.
-    pub fn unpack_bytes(&mut self, width: i32, height: i32, format: GLenum, type_: GLenum) -> Option<usize> {
-        match crate::pixel::image_bytes(width.max(0), height.max(0), 1, format, type_, &self.state.unpack.for_2d()) {
+    pub fn unpack_bytes(
+        &mut self,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        type_: GLenum,
+    ) -> Option<usize> {
+        match crate::pixel::image_bytes(
+            width.max(0),
+            height.max(0),
+            1,
+            format,
+            type_,
+            &self.state.unpack.for_2d(),
+        ) {
             Ok(n) => Some(n),
             Err(e) => {
                 self.error(e);
@@ -231,7 +302,13 @@ impl Context {
         }
     }
 
-    pub fn tex_parameter(&mut self, target: GLenum, pname: GLenum, values: &[f32], ints: Option<&[i32]>) {
+    pub fn tex_parameter(
+        &mut self,
+        target: GLenum,
+        pname: GLenum,
+        values: &[f32],
+        ints: Option<&[i32]>,
+    ) {
         if bind_index(target).is_none() || matches!(target, GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP) {
             return self.error(GL_INVALID_ENUM);
         }
@@ -265,12 +342,19 @@ impl Context {
         }
     }
 
-    pub fn get_tex_level_parameter(&mut self, target: GLenum, level: i32, pname: GLenum) -> Option<Vec<f32>> {
+    pub fn get_tex_level_parameter(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        pname: GLenum,
+    ) -> Option<Vec<f32>> {
         if !self.outside_begin() {
             return None;
         }
         let obj = match target {
-            GL_TEXTURE_1D | GL_TEXTURE_2D => self.bound_texture(self.state.texture.active_unit, target),
+            GL_TEXTURE_1D | GL_TEXTURE_2D => {
+                self.bound_texture(self.state.texture.active_unit, target)
+            }
             GL_PROXY_TEXTURE_1D => Some(self.proxy_textures[0].clone()),
             GL_PROXY_TEXTURE_2D => Some(self.proxy_textures[1].clone()),
             _ => None,
@@ -290,8 +374,12 @@ impl Context {
 
     /// glTexEnv{if}[v] for GL_TEXTURE_ENV (COMBINE is not offered yet: INVALID_ENUM).
     pub fn tex_env(&mut self, target: GLenum, pname: GLenum, values: &[f32]) {
-        let combine = values.first().is_some_and(|&v| v == GL_COMBINE as f32) && pname == GL_TEXTURE_ENV_MODE;
-        let supported = matches!(pname, GL_TEXTURE_ENV_MODE | GL_TEXTURE_ENV_COLOR | GL_TEXTURE_LOD_BIAS);
+        let combine =
+            values.first().is_some_and(|&v| v == GL_COMBINE as f32) && pname == GL_TEXTURE_ENV_MODE;
+        let supported = matches!(
+            pname,
+            GL_TEXTURE_ENV_MODE | GL_TEXTURE_ENV_COLOR | GL_TEXTURE_LOD_BIAS
+        );
         if let Err(e) = texture::validate_tex_env(target, pname, values) {
             return self.error(e);
         }
@@ -304,7 +392,10 @@ impl Context {
         let u = &mut self.state.texture.units[self.state.texture.active_unit];
         match pname {
             GL_TEXTURE_ENV_MODE => u.env_mode = values[0] as GLenum,
-            GL_TEXTURE_ENV_COLOR => u.env_color = [values[0], values[1], values[2], values[3]].map(|v| v.clamp(0.0, 1.0)),
+            GL_TEXTURE_ENV_COLOR => {
+                u.env_color =
+                    [values[0], values[1], values[2], values[3]].map(|v| v.clamp(0.0, 1.0))
+            }
             _ => u.lod_bias = values[0],
         }
     }
@@ -333,7 +424,10 @@ impl Context {
             return None;
         }
         let shared = self.shared();
-        if names.iter().any(|n| *n == 0 || !shared.textures.objects.contains_key(n)) {
+        if names
+            .iter()
+            .any(|n| *n == 0 || !shared.textures.objects.contains_key(n))
+        {
             drop(shared);
             self.error(GL_INVALID_VALUE);
             return None;

@@ -12,7 +12,9 @@ unsafe fn get<T>(pname: GLenum, out: *mut T, conv: impl Fn(Val) -> T) {
     if out.is_null() {
         return;
     }
-    let Some(vals) = with_current(None, |c| c.get(pname)) else { return };
+    let Some(vals) = with_current(None, |c| c.get(pname)) else {
+        return;
+    };
     for (i, v) in vals.into_iter().enumerate() {
         // SAFETY: the caller's array holds every value of pname (GL contract); unaligned is allowed.
         unsafe { out.add(i).write_unaligned(conv(v)) };

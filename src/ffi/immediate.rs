@@ -112,58 +112,499 @@ const RGBA: [f32; 4] = [0.0, 0.0, 0.0, 1.0];
 const STRQ: [f32; 4] = [0.0, 0.0, 0.0, 1.0];
 const NXYZ: [f32; 3] = [0.0; 3];
 
-attrib!(vertex, plain, XYZW, glVertex2d, glVertex2dv, GLdouble, 2, (x, y));
-attrib!(vertex, plain, XYZW, glVertex2f, glVertex2fv, GLfloat, 2, (x, y));
-attrib!(vertex, plain, XYZW, glVertex2i, glVertex2iv, GLint, 2, (x, y));
-attrib!(vertex, plain, XYZW, glVertex2s, glVertex2sv, GLshort, 2, (x, y));
-attrib!(vertex, plain, XYZW, glVertex3d, glVertex3dv, GLdouble, 3, (x, y, z));
-attrib!(vertex, plain, XYZW, glVertex3f, glVertex3fv, GLfloat, 3, (x, y, z));
-attrib!(vertex, plain, XYZW, glVertex3i, glVertex3iv, GLint, 3, (x, y, z));
-attrib!(vertex, plain, XYZW, glVertex3s, glVertex3sv, GLshort, 3, (x, y, z));
-attrib!(vertex, plain, XYZW, glVertex4d, glVertex4dv, GLdouble, 4, (x, y, z, w));
-attrib!(vertex, plain, XYZW, glVertex4f, glVertex4fv, GLfloat, 4, (x, y, z, w));
-attrib!(vertex, plain, XYZW, glVertex4i, glVertex4iv, GLint, 4, (x, y, z, w));
-attrib!(vertex, plain, XYZW, glVertex4s, glVertex4sv, GLshort, 4, (x, y, z, w));
+attrib!(
+    vertex,
+    plain,
+    XYZW,
+    glVertex2d,
+    glVertex2dv,
+    GLdouble,
+    2,
+    (x, y)
+);
+attrib!(
+    vertex,
+    plain,
+    XYZW,
+    glVertex2f,
+    glVertex2fv,
+    GLfloat,
+    2,
+    (x, y)
+);
+attrib!(
+    vertex,
+    plain,
+    XYZW,
+    glVertex2i,
+    glVertex2iv,
+    GLint,
+    2,
+    (x, y)
+);
+attrib!(
+    vertex,
+    plain,
+    XYZW,
+    glVertex2s,
+    glVertex2sv,
+    GLshort,
+    2,
+    (x, y)
+);
+attrib!(
+    vertex,
+    plain,
+    XYZW,
+    glVertex3d,
+    glVertex3dv,
+    GLdouble,
+    3,
+    (x, y, z)
+);
+attrib!(
+    vertex,
+    plain,
+    XYZW,
+    glVertex3f,
+    glVertex3fv,
+    GLfloat,
+    3,
+    (x, y, z)
+);
+attrib!(
+    vertex,
+    plain,
+    XYZW,
+    glVertex3i,
+    glVertex3iv,
+    GLint,
+    3,
+    (x, y, z)
+);
+attrib!(
+    vertex,
+    plain,
+    XYZW,
+    glVertex3s,
+    glVertex3sv,
+    GLshort,
+    3,
+    (x, y, z)
+);
+attrib!(
+    vertex,
+    plain,
+    XYZW,
+    glVertex4d,
+    glVertex4dv,
+    GLdouble,
+    4,
+    (x, y, z, w)
+);
+attrib!(
+    vertex,
+    plain,
+    XYZW,
+    glVertex4f,
+    glVertex4fv,
+    GLfloat,
+    4,
+    (x, y, z, w)
+);
+attrib!(
+    vertex,
+    plain,
+    XYZW,
+    glVertex4i,
+    glVertex4iv,
+    GLint,
+    4,
+    (x, y, z, w)
+);
+attrib!(
+    vertex,
+    plain,
+    XYZW,
+    glVertex4s,
+    glVertex4sv,
+    GLshort,
+    4,
+    (x, y, z, w)
+);
 
-attrib!(color, norm, RGBA, glColor3b, glColor3bv, GLbyte, 3, (r, g, b));
-attrib!(color, norm, RGBA, glColor3d, glColor3dv, GLdouble, 3, (r, g, b));
-attrib!(color, norm, RGBA, glColor3f, glColor3fv, GLfloat, 3, (r, g, b));
-attrib!(color, norm, RGBA, glColor3i, glColor3iv, GLint, 3, (r, g, b));
-attrib!(color, norm, RGBA, glColor3s, glColor3sv, GLshort, 3, (r, g, b));
-attrib!(color, norm, RGBA, glColor3ub, glColor3ubv, GLubyte, 3, (r, g, b));
-attrib!(color, norm, RGBA, glColor3ui, glColor3uiv, GLuint, 3, (r, g, b));
-attrib!(color, norm, RGBA, glColor3us, glColor3usv, GLushort, 3, (r, g, b));
-attrib!(color, norm, RGBA, glColor4b, glColor4bv, GLbyte, 4, (r, g, b, a));
-attrib!(color, norm, RGBA, glColor4d, glColor4dv, GLdouble, 4, (r, g, b, a));
-attrib!(color, norm, RGBA, glColor4f, glColor4fv, GLfloat, 4, (r, g, b, a));
-attrib!(color, norm, RGBA, glColor4i, glColor4iv, GLint, 4, (r, g, b, a));
-attrib!(color, norm, RGBA, glColor4s, glColor4sv, GLshort, 4, (r, g, b, a));
-attrib!(color, norm, RGBA, glColor4ub, glColor4ubv, GLubyte, 4, (r, g, b, a));
-attrib!(color, norm, RGBA, glColor4ui, glColor4uiv, GLuint, 4, (r, g, b, a));
-attrib!(color, norm, RGBA, glColor4us, glColor4usv, GLushort, 4, (r, g, b, a));
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor3b,
+    glColor3bv,
+    GLbyte,
+    3,
+    (r, g, b)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor3d,
+    glColor3dv,
+    GLdouble,
+    3,
+    (r, g, b)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor3f,
+    glColor3fv,
+    GLfloat,
+    3,
+    (r, g, b)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor3i,
+    glColor3iv,
+    GLint,
+    3,
+    (r, g, b)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor3s,
+    glColor3sv,
+    GLshort,
+    3,
+    (r, g, b)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor3ub,
+    glColor3ubv,
+    GLubyte,
+    3,
+    (r, g, b)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor3ui,
+    glColor3uiv,
+    GLuint,
+    3,
+    (r, g, b)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor3us,
+    glColor3usv,
+    GLushort,
+    3,
+    (r, g, b)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor4b,
+    glColor4bv,
+    GLbyte,
+    4,
+    (r, g, b, a)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor4d,
+    glColor4dv,
+    GLdouble,
+    4,
+    (r, g, b, a)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor4f,
+    glColor4fv,
+    GLfloat,
+    4,
+    (r, g, b, a)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor4i,
+    glColor4iv,
+    GLint,
+    4,
+    (r, g, b, a)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor4s,
+    glColor4sv,
+    GLshort,
+    4,
+    (r, g, b, a)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor4ub,
+    glColor4ubv,
+    GLubyte,
+    4,
+    (r, g, b, a)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor4ui,
+    glColor4uiv,
+    GLuint,
+    4,
+    (r, g, b, a)
+);
+attrib!(
+    color,
+    norm,
+    RGBA,
+    glColor4us,
+    glColor4usv,
+    GLushort,
+    4,
+    (r, g, b, a)
+);
 
-attrib!(tex_coord, plain, STRQ, glTexCoord1d, glTexCoord1dv, GLdouble, 1, (s));
-attrib!(tex_coord, plain, STRQ, glTexCoord1f, glTexCoord1fv, GLfloat, 1, (s));
-attrib!(tex_coord, plain, STRQ, glTexCoord1i, glTexCoord1iv, GLint, 1, (s));
-attrib!(tex_coord, plain, STRQ, glTexCoord1s, glTexCoord1sv, GLshort, 1, (s));
-attrib!(tex_coord, plain, STRQ, glTexCoord2d, glTexCoord2dv, GLdouble, 2, (s, t));
-attrib!(tex_coord, plain, STRQ, glTexCoord2f, glTexCoord2fv, GLfloat, 2, (s, t));
-attrib!(tex_coord, plain, STRQ, glTexCoord2i, glTexCoord2iv, GLint, 2, (s, t));
-attrib!(tex_coord, plain, STRQ, glTexCoord2s, glTexCoord2sv, GLshort, 2, (s, t));
-attrib!(tex_coord, plain, STRQ, glTexCoord3d, glTexCoord3dv, GLdouble, 3, (s, t, r));
-attrib!(tex_coord, plain, STRQ, glTexCoord3f, glTexCoord3fv, GLfloat, 3, (s, t, r));
-attrib!(tex_coord, plain, STRQ, glTexCoord3i, glTexCoord3iv, GLint, 3, (s, t, r));
-attrib!(tex_coord, plain, STRQ, glTexCoord3s, glTexCoord3sv, GLshort, 3, (s, t, r));
-attrib!(tex_coord, plain, STRQ, glTexCoord4d, glTexCoord4dv, GLdouble, 4, (s, t, r, q));
-attrib!(tex_coord, plain, STRQ, glTexCoord4f, glTexCoord4fv, GLfloat, 4, (s, t, r, q));
-attrib!(tex_coord, plain, STRQ, glTexCoord4i, glTexCoord4iv, GLint, 4, (s, t, r, q));
-attrib!(tex_coord, plain, STRQ, glTexCoord4s, glTexCoord4sv, GLshort, 4, (s, t, r, q));
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord1d,
+    glTexCoord1dv,
+    GLdouble,
+    1,
+    (s)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord1f,
+    glTexCoord1fv,
+    GLfloat,
+    1,
+    (s)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord1i,
+    glTexCoord1iv,
+    GLint,
+    1,
+    (s)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord1s,
+    glTexCoord1sv,
+    GLshort,
+    1,
+    (s)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord2d,
+    glTexCoord2dv,
+    GLdouble,
+    2,
+    (s, t)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord2f,
+    glTexCoord2fv,
+    GLfloat,
+    2,
+    (s, t)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord2i,
+    glTexCoord2iv,
+    GLint,
+    2,
+    (s, t)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord2s,
+    glTexCoord2sv,
+    GLshort,
+    2,
+    (s, t)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord3d,
+    glTexCoord3dv,
+    GLdouble,
+    3,
+    (s, t, r)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord3f,
+    glTexCoord3fv,
+    GLfloat,
+    3,
+    (s, t, r)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord3i,
+    glTexCoord3iv,
+    GLint,
+    3,
+    (s, t, r)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord3s,
+    glTexCoord3sv,
+    GLshort,
+    3,
+    (s, t, r)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord4d,
+    glTexCoord4dv,
+    GLdouble,
+    4,
+    (s, t, r, q)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord4f,
+    glTexCoord4fv,
+    GLfloat,
+    4,
+    (s, t, r, q)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord4i,
+    glTexCoord4iv,
+    GLint,
+    4,
+    (s, t, r, q)
+);
+attrib!(
+    tex_coord,
+    plain,
+    STRQ,
+    glTexCoord4s,
+    glTexCoord4sv,
+    GLshort,
+    4,
+    (s, t, r, q)
+);
 
-attrib!(normal, norm, NXYZ, glNormal3b, glNormal3bv, GLbyte, 3, (x, y, z));
-attrib!(normal, norm, NXYZ, glNormal3d, glNormal3dv, GLdouble, 3, (x, y, z));
-attrib!(normal, norm, NXYZ, glNormal3f, glNormal3fv, GLfloat, 3, (x, y, z));
-attrib!(normal, norm, NXYZ, glNormal3i, glNormal3iv, GLint, 3, (x, y, z));
-attrib!(normal, norm, NXYZ, glNormal3s, glNormal3sv, GLshort, 3, (x, y, z));
+attrib!(
+    normal,
+    norm,
+    NXYZ,
+    glNormal3b,
+    glNormal3bv,
+    GLbyte,
+    3,
+    (x, y, z)
+);
+attrib!(
+    normal,
+    norm,
+    NXYZ,
+    glNormal3d,
+    glNormal3dv,
+    GLdouble,
+    3,
+    (x, y, z)
+);
+attrib!(
+    normal,
+    norm,
+    NXYZ,
+    glNormal3f,
+    glNormal3fv,
+    GLfloat,
+    3,
+    (x, y, z)
+);
+attrib!(
+    normal,
+    norm,
+    NXYZ,
+    glNormal3i,
+    glNormal3iv,
+    GLint,
+    3,
+    (x, y, z)
+);
+attrib!(
+    normal,
+    norm,
+    NXYZ,
+    glNormal3s,
+    glNormal3sv,
+    GLshort,
+    3,
+    (x, y, z)
+);
 
 /// glRect (spec 2.10): a polygon through the four corners, counter-clockwise.
 fn rect(x1: f32, y1: f32, x2: f32, y2: f32) {

@@ -23,7 +23,9 @@ pub(crate) unsafe fn read<T: Copy, const N: usize>(p: *const T) -> Option<[T; N]
         return None;
     }
     // SAFETY: non-NULL, and the caller promises N elements (read unaligned: C may pass any address).
-    Some(std::array::from_fn(|i| unsafe { p.add(i).read_unaligned() }))
+    Some(std::array::from_fn(|i| unsafe {
+        p.add(i).read_unaligned()
+    }))
 }
 
 fn b(v: GLboolean) -> bool {
@@ -182,26 +184,38 @@ pub extern "C" fn glLoadIdentity() {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
     // SAFETY: GL promises 16 floats.
-    let Some(m) = (unsafe { read::<f32, 16>(m) }) else { return };
+    let Some(m) = (unsafe { read::<f32, 16>(m) }) else {
+        return;
+    };
     with_current((), |c| c.load_matrix(Mat4::from_cols_array(&m)))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
     // SAFETY: GL promises 16 doubles.
-    let Some(m) = (unsafe { read::<f64, 16>(m) }) else { return };
-    with_current((), |c| c.load_matrix(Mat4::from_cols_array(&m.map(|v| v as f32))))
+    let Some(m) = (unsafe { read::<f64, 16>(m) }) else {
+        return;
+    };
+    with_current((), |c| {
+        c.load_matrix(Mat4::from_cols_array(&m.map(|v| v as f32)))
+    })
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
     // SAFETY: GL promises 16 floats.
-    let Some(m) = (unsafe { read::<f32, 16>(m) }) else { return };
+    let Some(m) = (unsafe { read::<f32, 16>(m) }) else {
+        return;
+    };
     with_current((), |c| c.mult_matrix(Mat4::from_cols_array(&m)))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
     // SAFETY: GL promises 16 doubles.
-    let Some(m) = (unsafe { read::<f64, 16>(m) }) else { return };
-    with_current((), |c| c.mult_matrix(Mat4::from_cols_array(&m.map(|v| v as f32))))
+    let Some(m) = (unsafe { read::<f64, 16>(m) }) else {
+        return;
+    };
+    with_current((), |c| {
+        c.mult_matrix(Mat4::from_cols_array(&m.map(|v| v as f32)))
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glPushMatrix() {
@@ -236,11 +250,25 @@ pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
     with_current((), |c| c.scale(x as f32, y as f32, z as f32))
 }
 #[unsafe(no_mangle)]
-pub extern "C" fn glOrtho(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
+pub extern "C" fn glOrtho(
+    l: GLdouble,
+    r: GLdouble,
+    b: GLdouble,
+    t: GLdouble,
+    n: GLdouble,
+    f: GLdouble,
+) {
     with_current((), |c| c.ortho(l, r, b, t, n, f))
 }
 #[unsafe(no_mangle)]
-pub extern "C" fn glFrustum(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
+pub extern "C" fn glFrustum(
+    l: GLdouble,
+    r: GLdouble,
+    b: GLdouble,
+    t: GLdouble,
+    n: GLdouble,
+    f: GLdouble,
+) {
     with_current((), |c| c.frustum(l, r, b, t, n, f))
 }
 
@@ -266,7 +294,9 @@ pub unsafe extern "C" fn glReadPixels(
     pixels: *mut GLvoid,
 ) {
     with_current((), |c| {
-        let Some(n) = c.read_pixels_size(width, height, format, type_) else { return };
+        let Some(n) = c.read_pixels_size(width, height, format, type_) else {
+            return;
+        };
         if n == 0 || pixels.is_null() {
             return;
         }

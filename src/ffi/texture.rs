@@ -1,7 +1,6 @@
 //! Texture entry points (spec 3.8). Client images become slices sized by the unpack
 //! modes before the context sees them.
 
-
 use crate::context::{Context, with_current};
 use crate::gl::*;
 
@@ -10,15 +9,26 @@ use crate::gl::*;
 ///
 /// # Safety
 /// `pixels` is NULL or points to an image of this shape under the unpack modes.
-unsafe fn client_image<'a>(c: &mut Context, pixels: *const GLvoid, w: i32, h: i32, format: GLenum, type_: GLenum) -> Result<Option<&'a [u8]>, ()> {
+unsafe fn client_image<'a>(
+    c: &mut Context,
+    pixels: *const GLvoid,
+    w: i32,
+    h: i32,
+    format: GLenum,
+    type_: GLenum,
+) -> Result<Option<&'a [u8]>, ()> {
     if pixels.is_null() {
         return Ok(None);
     }
     // An invalid shape or format: the texture room records the precise error.
-    let Some(n) = c.unpack_bytes(w, h, format, type_) else { return Ok(None) };
+    let Some(n) = c.unpack_bytes(w, h, format, type_) else {
+        return Ok(None);
+    };
     let _ = c;
     // SAFETY: the caller's image spans n bytes (GL contract for glTexImage*).
-    Ok(Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, n) }))
+    Ok(Some(unsafe {
+        std::slice::from_raw_parts(pixels as *const u8, n)
+    }))
 }
 
 /// A C array of `n` elements as a slice; empty for NULL or n ≤ 0.
@@ -36,7 +46,9 @@ unsafe fn array<'a, T>(p: *const T, n: GLsizei) -> &'a [T] {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
     with_current((), |c| {
-        let Some(names) = c.gen_textures(n) else { return };
+        let Some(names) = c.gen_textures(n) else {
+            return;
+        };
         if textures.is_null() {
             return;
         }
@@ -82,8 +94,21 @@ pub unsafe extern "C" fn glTexImage1D(
 ) {
     with_current((), |c| {
         // SAFETY: GL contract for glTexImage1D's pixels.
-        let Ok(data) = (unsafe { client_image(c, pixels, width, 1, format, type_) }) else { return };
-        c.tex_image(1, target, level, internalformat, width, 1, border, format, type_, data)
+        let Ok(data) = (unsafe { client_image(c, pixels, width, 1, format, type_) }) else {
+            return;
+        };
+        c.tex_image(
+            1,
+            target,
+            level,
+            internalformat,
+            width,
+            1,
+            border,
+            format,
+            type_,
+            data,
+        )
     })
 }
 
@@ -101,8 +126,21 @@ pub unsafe extern "C" fn glTexImage2D(
 ) {
     with_current((), |c| {
         // SAFETY: GL contract for glTexImage2D's pixels.
-        let Ok(data) = (unsafe { client_image(c, pixels, width, height, format, type_) }) else { return };
-        c.tex_image(2, target, level, internalformat, width, height, border, format, type_, data)
+        let Ok(data) = (unsafe { client_image(c, pixels, width, height, format, type_) }) else {
+            return;
+        };
+        c.tex_image(
+            2,
+            target,
+            level,
+            internalformat,
+            width,
+            height,
+            border,
+            format,
+            type_,
+            data,
+        )
     })
 }
 
@@ -118,7 +156,9 @@ pub unsafe extern "C" fn glTexSubImage1D(
 ) {
     with_current((), |c| {
         // SAFETY: GL contract for glTexSubImage1D's pixels.
-        let Ok(data) = (unsafe { client_image(c, pixels, width, 1, format, type_) }) else { return };
+        let Ok(data) = (unsafe { client_image(c, pixels, width, 1, format, type_) }) else {
+            return;
+        };
         c.tex_sub_image(1, target, level, xoffset, 0, width, 1, format, type_, data)
     })
 }
@@ -137,8 +177,12 @@ pub unsafe extern "C" fn glTexSubImage2D(
 ) {
     with_current((), |c| {
         // SAFETY: GL contract for glTexSubImage2D's pixels.
-        let Ok(data) = (unsafe { client_image(c, pixels, width, height, format, type_) }) else { return };
-        c.tex_sub_image(2, target, level, xoffset, yoffset, width, height, format, type_, data)
+        let Ok(data) = (unsafe { client_image(c, pixels, width, height, format, type_) }) else {
+            return;
+        };
+        c.tex_sub_image(
+            2, target, level, xoffset, yoffset, width, height, format, type_, data,
+        )
     })
 }
 
@@ -148,11 +192,17 @@ pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat)
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
-    with_current((), |c| c.tex_parameter(target, pname, &[param as f32], Some(&[param])))
+    with_current((), |c| {
+        c.tex_parameter(target, pname, &[param as f32], Some(&[param]))
+    })
 }
 /// Values a texture parameter takes: four for the border colour, one otherwise.
 fn param_count(pname: GLenum) -> usize {
-    if pname == GL_TEXTURE_BORDER_COLOR { 4 } else { 1 }
+    if pname == GL_TEXTURE_BORDER_COLOR {
+        4
+    } else {
+        1
+    }
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
@@ -208,19 +258,39 @@ pub unsafe extern "C" fn glGetTexParameterfv(target: GLenum, pname: GLenum, para
 pub unsafe extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
     let v = with_current(None, |c| c.get_tex_parameter(target, pname));
     // SAFETY: forwarded GL contract.
-    unsafe { put(params, v.map(|v| v.into_iter().map(|x| to_int(pname, x)).collect())) }
+    unsafe {
+        put(
+            params,
+            v.map(|v| v.into_iter().map(|x| to_int(pname, x)).collect()),
+        )
+    }
 }
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn glGetTexLevelParameterfv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLfloat) {
+pub unsafe extern "C" fn glGetTexLevelParameterfv(
+    target: GLenum,
+    level: GLint,
+    pname: GLenum,
+    params: *mut GLfloat,
+) {
     let v = with_current(None, |c| c.get_tex_level_parameter(target, level, pname));
     // SAFETY: forwarded GL contract.
     unsafe { put(params, v) }
 }
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn glGetTexLevelParameteriv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLint) {
+pub unsafe extern "C" fn glGetTexLevelParameteriv(
+    target: GLenum,
+    level: GLint,
+    pname: GLenum,
+    params: *mut GLint,
+) {
     let v = with_current(None, |c| c.get_tex_level_parameter(target, level, pname));
     // SAFETY: forwarded GL contract.
-    unsafe { put(params, v.map(|v| v.into_iter().map(|x| x.round() as GLint).collect())) }
+    unsafe {
+        put(
+            params,
+            v.map(|v| v.into_iter().map(|x| x.round() as GLint).collect()),
+        )
+    }
 }
 
 #[unsafe(no_mangle)]
@@ -248,7 +318,9 @@ pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *cons
     let v = unsafe { array(params, env_count(pname) as GLsizei) };
     // Integer colours map to [-1, 1] linearly (spec 2.14: like glColor*i).
     let f: Vec<f32> = if pname == GL_TEXTURE_ENV_COLOR {
-        v.iter().map(|&i| ((2.0 * i as f64 + 1.0) / 4294967295.0) as f32).collect()
+        v.iter()
+            .map(|&i| ((2.0 * i as f64 + 1.0) / 4294967295.0) as f32)
+            .collect()
     } else {
         v.iter().map(|&i| i as f32).collect()
     };
@@ -266,11 +338,20 @@ pub unsafe extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *m
 pub unsafe extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) {
     let v = with_current(None, |c| c.get_tex_env(target, pname));
     // SAFETY: forwarded GL contract.
-    unsafe { put(params, v.map(|v| v.into_iter().map(|x| to_int(pname, x)).collect())) }
+    unsafe {
+        put(
+            params,
+            v.map(|v| v.into_iter().map(|x| to_int(pname, x)).collect()),
+        )
+    }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn glAreTexturesResident(n: GLsizei, textures: *const GLuint, residences: *mut GLboolean) -> GLboolean {
+pub unsafe extern "C" fn glAreTexturesResident(
+    n: GLsizei,
+    textures: *const GLuint,
+    residences: *mut GLboolean,
+) -> GLboolean {
     with_current(0, |c| {
         if n < 0 {
             c.error(GL_INVALID_VALUE);
@@ -285,13 +366,18 @@ pub unsafe extern "C" fn glAreTexturesResident(n: GLsizei, textures: *const GLui
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
+pub unsafe extern "C" fn glPrioritizeTextures(
+    n: GLsizei,
+    textures: *const GLuint,
+    priorities: *const GLclampf,
+) {
     with_current((), |c| {
         if n < 0 {
             return c.error(GL_INVALID_VALUE);
         }
         // SAFETY: both arrays hold n values (GL contract).
-        let (names, prios) = unsafe { (array(textures, n).to_vec(), array(priorities, n).to_vec()) };
+        let (names, prios) =
+            unsafe { (array(textures, n).to_vec(), array(priorities, n).to_vec()) };
         c.prioritize_textures(&names, &prios)
     })
 }

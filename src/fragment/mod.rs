@@ -172,30 +172,34 @@ impl FragmentOps {
                 return;
             }
         }
-        if let Some(st) = &self.stencil {
-            if !tile.stencil.is_empty() {
-                let s = tile.stencil[o];
-                let pass = compare(st.func, s & st.value_mask, st.reference & st.value_mask);
-                if !pass {
-                    let ns = stencil_op(st.fail, s, st.reference);
-                    tile.stencil[o] = (s & !st.write_mask) | (ns & st.write_mask);
-                    return;
-                }
-                let depth_pass = match self.depth_func {
-                    Some(f) => compare(f, z, tile.depth[o]),
-                    None => true,
-                };
-                let ns = stencil_op(if depth_pass { st.zpass } else { st.zfail }, s, st.reference);
+        if let Some(st) = &self.stencil
+            && !tile.stencil.is_empty()
+        {
+            let s = tile.stencil[o];
+            let pass = compare(st.func, s & st.value_mask, st.reference & st.value_mask);
+            if !pass {
+                let ns = stencil_op(st.fail, s, st.reference);
                 tile.stencil[o] = (s & !st.write_mask) | (ns & st.write_mask);
-                if !depth_pass {
-                    return;
-                }
-                if self.depth_func.is_some() && self.depth_write {
-                    tile.depth[o] = z;
-                }
-                self.write_color(tile, o, color);
                 return;
             }
+            let depth_pass = match self.depth_func {
+                Some(f) => compare(f, z, tile.depth[o]),
+                None => true,
+            };
+            let ns = stencil_op(
+                if depth_pass { st.zpass } else { st.zfail },
+                s,
+                st.reference,
+            );
+            tile.stencil[o] = (s & !st.write_mask) | (ns & st.write_mask);
+            if !depth_pass {
+                return;
+            }
+            if self.depth_func.is_some() && self.depth_write {
+                tile.depth[o] = z;
+            }
+            self.write_color(tile, o, color);
+            return;
         }
         if let Some(f) = self.depth_func {
             if !compare(f, z, tile.depth[o]) {

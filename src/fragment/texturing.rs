@@ -42,7 +42,8 @@ impl Texturing {
             let c = &tc[u.unit];
             // λ is only worth computing when minification and magnification differ.
             let lambda = if u.sampler.lod_matters() {
-                u.sampler.lambda(c.ds[0], c.ds[1], c.dt[0], c.dt[1], c.dr[0], c.dr[1])
+                u.sampler
+                    .lambda(c.ds[0], c.ds[1], c.dt[0], c.dt[1], c.dr[0], c.dr[1])
             } else {
                 0.0
             };

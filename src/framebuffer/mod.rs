@@ -138,7 +138,9 @@ impl Framebuffer {
 
     /// glClear on the rectangle `op.rect` = [x0, y0, x1, y1) (already clipped).
     pub fn clear(&mut self, op: &ClearOp) {
-        self.tiles_mut().into_par_iter().for_each(|mut t| t.clear(op));
+        self.tiles_mut()
+            .into_par_iter()
+            .for_each(|mut t| t.clear(op));
     }
 
     /// Colour of the rectangle [x, x+w) × [y, y+h) (clipped to the buffer by the caller),
@@ -177,7 +179,11 @@ impl Framebuffer {
         let mut out = Vec::with_capacity((w.max(0) * h.max(0)) as usize);
         for yy in y..y + h {
             for xx in x..x + w {
-                out.push(if self.depth.is_empty() { 0 } else { self.depth[self.index(xx, yy)] });
+                out.push(if self.depth.is_empty() {
+                    0
+                } else {
+                    self.depth[self.index(xx, yy)]
+                });
             }
         }
         out
@@ -187,7 +193,11 @@ impl Framebuffer {
         let mut out = Vec::with_capacity((w.max(0) * h.max(0)) as usize);
         for yy in y..y + h {
             for xx in x..x + w {
-                out.push(if self.stencil.is_empty() { 0 } else { self.stencil[self.index(xx, yy)] });
+                out.push(if self.stencil.is_empty() {
+                    0
+                } else {
+                    self.stencil[self.index(xx, yy)]
+                });
             }
         }
         out
@@ -212,7 +222,12 @@ mod tests {
     #[test]
     fn scissored_clear_touches_only_its_rectangle() {
         let mut fb = Framebuffer::new(100, 100, 24, 8);
-        fb.clear(&ClearOp { rect: [10, 20, 70, 90], color: Some(([9, 9, 9, 9], [true, false, true, true])), depth: Some(5), stencil: Some((0xff, 0x0f)) });
+        fb.clear(&ClearOp {
+            rect: [10, 20, 70, 90],
+            color: Some(([9, 9, 9, 9], [true, false, true, true])),
+            depth: Some(5),
+            stencil: Some((0xff, 0x0f)),
+        });
         assert_eq!(fb.read_color(10, 20, 1, 1)[0], [9, 0, 9, 9]);
         assert_eq!(fb.read_color(9, 20, 1, 1)[0], [0, 0, 0, 0]);
         assert_eq!(fb.read_color(69, 89, 1, 1)[0], [9, 0, 9, 9]);

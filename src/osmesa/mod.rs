@@ -86,7 +86,9 @@ fn guard<R>(default: R, f: impl FnOnce() -> R) -> R {
 
 fn bytes_per_pixel(format: GLenum, type_: GLenum) -> Option<usize> {
     Some(match (format, type_) {
-        (OSMESA_RGBA, GL_UNSIGNED_BYTE) | (OSMESA_BGRA, GL_UNSIGNED_BYTE) | (OSMESA_ARGB, GL_UNSIGNED_BYTE) => 4,
+        (OSMESA_RGBA, GL_UNSIGNED_BYTE)
+        | (OSMESA_BGRA, GL_UNSIGNED_BYTE)
+        | (OSMESA_ARGB, GL_UNSIGNED_BYTE) => 4,
         (OSMESA_RGBA, GL_UNSIGNED_SHORT) => 8,
         (OSMESA_RGBA, GL_FLOAT) => 16,
         (OSMESA_RGB, GL_UNSIGNED_BYTE) | (OSMESA_BGR, GL_UNSIGNED_BYTE) => 3,
@@ -114,7 +116,9 @@ fn encode(p: Rgba8, format: GLenum, type_: GLenum, out: &mut [u8]) {
         (OSMESA_RGB, _) => out[..3].copy_from_slice(&[r, g, b]),
         (OSMESA_BGR, _) => out[..3].copy_from_slice(&[b, g, r]),
         (OSMESA_RGB_565, _) => {
-            let v = ((r as u16 * 31 + 127) / 255) << 11 | ((g as u16 * 63 + 127) / 255) << 5 | (b as u16 * 31 + 127) / 255;
+            let v = ((r as u16 * 31 + 127) / 255) << 11
+                | ((g as u16 * 63 + 127) / 255) << 5
+                | ((b as u16 * 31 + 127) / 255);
             out[..2].copy_from_slice(&v.to_ne_bytes());
         }
         _ => {}
@@ -124,7 +128,9 @@ fn encode(p: Rgba8, format: GLenum, type_: GLenum, out: &mut [u8]) {
 impl Target {
     /// Write the framebuffer into the caller's buffer.
     fn write(&self, fb: &Framebuffer) {
-        let Some(bpp) = bytes_per_pixel(self.format, self.type_) else { return };
+        let Some(bpp) = bytes_per_pixel(self.format, self.type_) else {
+            return;
+        };
         let stride = self.row_length.max(self.width) as usize * bpp;
         let len = stride * (self.height as usize - 1) + self.width as usize * bpp;
         // SAFETY: OSMesaMakeCurrent's contract: the buffer holds `height` rows of
@@ -157,8 +163,17 @@ impl Context {
     }
 }
 
-fn create(format: GLenum, depth: GLint, stencil: GLint, accum: GLint, share: OSMesaContext) -> OSMesaContext {
-    if !matches!(format, OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB | OSMESA_RGB | OSMESA_BGR | OSMESA_RGB_565) {
+fn create(
+    format: GLenum,
+    depth: GLint,
+    stencil: GLint,
+    accum: GLint,
+    share: OSMesaContext,
+) -> OSMesaContext {
+    if !matches!(
+        format,
+        OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB | OSMESA_RGB | OSMESA_BGR | OSMESA_RGB_565
+    ) {
         return std::ptr::null_mut();
     }
     if depth < 0 || stencil < 0 || accum < 0 {
@@ -204,11 +219,16 @@ pub extern "C" fn OSMesaCreateContextExt(
     accumBits: GLint,
     sharelist: OSMesaContext,
 ) -> OSMesaContext {
-    guard(std::ptr::null_mut(), || create(format, depthBits, stencilBits, accumBits, sharelist))
+    guard(std::ptr::null_mut(), || {
+        create(format, depthBits, stencilBits, accumBits, sharelist)
+    })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn OSMesaCreateContextAttribs(attribList: *const GLint, sharelist: OSMesaContext) -> OSMesaContext {
+pub unsafe extern "C" fn OSMesaCreateContextAttribs(
+    attribList: *const GLint,
+    sharelist: OSMesaContext,
+) -> OSMesaContext {
     guard(std::ptr::null_mut(), || {
         let (mut format, mut depth, mut stencil, mut accum) = (OSMESA_RGBA, 24, 8, 0);
         let (mut major, mut minor) = (1, 0);
@@ -248,6 +268,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(attribList: *const GLint, sh
 }
 
 #[unsafe(no_mangle)]
+#[allow(clippy::not_unsafe_ptr_arg_deref)] // the handle is looked up in LIVE before it is used
 pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
     guard((), || {
         let removed = live().as_mut().is_some_and(|s| s.remove(&(ctx as usize)));
@@ -264,7 +285,13 @@ pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn OSMesaMakeCurrent(ctx: OSMesaContext, buffer: *mut c_void, type_: GLenum, width: GLsizei, height: GLsizei) -> GLboolean {
+pub extern "C" fn OSMesaMakeCurrent(
+    ctx: OSMesaContext,
+    buffer: *mut c_void,
+    type_: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+) -> GLboolean {
     guard(GL_FALSE as GLboolean, || {
         if ctx.is_null() && buffer.is_null() {
             if let Some(c) = context::current() {
@@ -273,7 +300,9 @@ pub extern "C" fn OSMesaMakeCurrent(ctx: OSMesaContext, buffer: *mut c_void, typ
             context::set_current(None);
             return GL_TRUE as GLboolean;
         }
-        let Some((c, format)) = lookup(ctx) else { return GL_FALSE as GLboolean };
+        let Some((c, format)) = lookup(ctx) else {
+            return GL_FALSE as GLboolean;
+        };
         if buffer.is_null() || width < 1 || height < 1 || width > MAX_SIZE || height > MAX_SIZE {
             return GL_FALSE as GLboolean;
         }
@@ -281,16 +310,27 @@ pub extern "C" fn OSMesaMakeCurrent(ctx: OSMesaContext, buffer: *mut c_void, typ
             return GL_FALSE as GLboolean;
         }
         // Show what the previous context drew before it stops being current.
-        if let Some(prev) = context::current() {
-            if !Arc::ptr_eq(&prev, &c) {
-                prev.lock().unwrap_or_else(|e| e.into_inner()).present();
-            }
+        if let Some(prev) = context::current()
+            && !Arc::ptr_eq(&prev, &c)
+        {
+            prev.lock().unwrap_or_else(|e| e.into_inner()).present();
         }
         {
             let mut g = c.lock().unwrap_or_else(|e| e.into_inner());
             g.present();
-            let (row_length, y_up) = g.osmesa_target.as_ref().map_or((0, true), |t| (t.row_length, t.y_up));
-            g.osmesa_target = Some(Target { buffer, format, type_, width, height, row_length, y_up });
+            let (row_length, y_up) = g
+                .osmesa_target
+                .as_ref()
+                .map_or((0, true), |t| (t.row_length, t.y_up));
+            g.osmesa_target = Some(Target {
+                buffer,
+                format,
+                type_,
+                width,
+                height,
+                row_length,
+                y_up,
+            });
             g.resize(width, height);
         }
         context::set_current(Some(c));
@@ -301,7 +341,9 @@ pub extern "C" fn OSMesaMakeCurrent(ctx: OSMesaContext, buffer: *mut c_void, typ
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
     guard(std::ptr::null_mut(), || {
-        let Some(cur) = context::current() else { return std::ptr::null_mut() };
+        let Some(cur) = context::current() else {
+            return std::ptr::null_mut();
+        };
         let set = live();
         for &h in set.iter().flatten() {
             // SAFETY: every address in LIVE is a live handle (see lookup).
@@ -317,7 +359,9 @@ pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
     context::with_current((), |c| {
-        let Some(t) = c.osmesa_target.as_mut() else { return };
+        let Some(t) = c.osmesa_target.as_mut() else {
+            return;
+        };
         match pname {
             OSMESA_ROW_LENGTH if value < 0 => c.error(GL_INVALID_VALUE),
             OSMESA_ROW_LENGTH => t.row_length = value,
@@ -387,7 +431,10 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         if bpv == 2 {
             // 16-bit values, packed two to a u32 slot of the export.
             let halves: Vec<u16> = g.depth_export.iter().map(|&d| d as u16).collect();
-            g.depth_export = halves.chunks(2).map(|p| p[0] as u32 | (*p.get(1).unwrap_or(&0) as u32) << 16).collect();
+            g.depth_export = halves
+                .chunks(2)
+                .map(|p| p[0] as u32 | (*p.get(1).unwrap_or(&0) as u32) << 16)
+                .collect();
         }
         Some((w, h, bpv, g.depth_export.as_mut_ptr() as *mut c_void))
     });
@@ -480,7 +527,11 @@ pub extern "C" fn OSMesaColorClamp(enable: GLboolean) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn OSMesaPostprocess(osmesa: OSMesaContext, filter: *const c_char, enable_value: u32) {
+pub extern "C" fn OSMesaPostprocess(
+    osmesa: OSMesaContext,
+    filter: *const c_char,
+    enable_value: u32,
+) {
     // Mesa's post-processing filters (pp_*) are not implemented: every filter name is
     // accepted and ignored, which is what Mesa does for a name it does not know.
     let _ = (lookup(osmesa), filter, enable_value);

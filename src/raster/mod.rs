@@ -42,6 +42,7 @@ pub struct DrawState {
     pub depth_max: u32,
 }
 
+#[allow(clippy::large_enum_variant)] // most primitives are triangles: boxing them would cost an allocation each
 enum Prim {
     Tri(Triangle),
     Line(Line),
@@ -70,7 +71,11 @@ pub struct Rasterizer {
 
 impl Default for Rasterizer {
     fn default() -> Self {
-        Rasterizer { states: Vec::new(), prims: Vec::new(), threads: default_threads() }
+        Rasterizer {
+            states: Vec::new(),
+            prims: Vec::new(),
+            threads: default_threads(),
+        }
     }
 }
 
@@ -111,10 +116,10 @@ impl Rasterizer {
 
     /// Index of `state` among the snapshots of this batch, adding it when new.
     fn state_index(&mut self, state: &Arc<DrawState>) -> u32 {
-        if let Some(last) = self.states.last() {
-            if Arc::ptr_eq(last, state) {
-                return (self.states.len() - 1) as u32;
-            }
+        if let Some(last) = self.states.last()
+            && Arc::ptr_eq(last, state)
+        {
+            return (self.states.len() - 1) as u32;
         }
         self.states.push(state.clone());
         (self.states.len() - 1) as u32
@@ -127,14 +132,26 @@ impl Rasterizer {
         }
     }
 
-    pub fn triangle(&mut self, fb: &mut Framebuffer, state: &Arc<DrawState>, v: [&WinVertex; 3], flat: Option<[f32; 4]>) {
+    pub fn triangle(
+        &mut self,
+        fb: &mut Framebuffer,
+        state: &Arc<DrawState>,
+        v: [&WinVertex; 3],
+        flat: Option<[f32; 4]>,
+    ) {
         if let Some(t) = Triangle::setup(v, state, flat) {
             let s = self.state_index(state);
             self.push(fb, s, Prim::Tri(t));
         }
     }
 
-    pub fn line(&mut self, fb: &mut Framebuffer, state: &Arc<DrawState>, v: [&WinVertex; 2], flat: Option<[f32; 4]>) {
+    pub fn line(
+        &mut self,
+        fb: &mut Framebuffer,
+        state: &Arc<DrawState>,
+        v: [&WinVertex; 2],
+        flat: Option<[f32; 4]>,
+    ) {
         if let Some(l) = Line::setup(v, state, flat) {
             let s = self.state_index(state);
             self.push(fb, s, Prim::Line(l));
@@ -182,17 +199,20 @@ impl Rasterizer {
         let states = &self.states;
         let tiles = fb.tiles_mut();
         pool(self.threads).install(|| {
-            tiles.into_par_iter().zip(bins.par_iter()).for_each(|(mut tile, bin)| {
-                for &i in bin {
-                    let (s, p) = &prims[i as usize];
-                    match p {
-                        Prim::Tri(t) => t.rasterize(&mut tile, &states[*s as usize]),
-                        Prim::Line(l) => l.rasterize(&mut tile, &states[*s as usize]),
-                        Prim::Point(pt) => pt.rasterize(&mut tile, &states[*s as usize]),
-                        Prim::Clear(c) => tile.clear(c),
+            tiles
+                .into_par_iter()
+                .zip(bins.par_iter())
+                .for_each(|(mut tile, bin)| {
+                    for &i in bin {
+                        let (s, p) = &prims[i as usize];
+                        match p {
+                            Prim::Tri(t) => t.rasterize(&mut tile, &states[*s as usize]),
+                            Prim::Line(l) => l.rasterize(&mut tile, &states[*s as usize]),
+                            Prim::Point(pt) => pt.rasterize(&mut tile, &states[*s as usize]),
+                            Prim::Clear(c) => tile.clear(c),
+                        }
                     }
-                }
-            });
+                });
         });
         self.prims.clear();
         self.states.clear();

@@ -33,7 +33,12 @@ fn pixel_span(lo: i64, hi: i64) -> (i32, i32) {
 }
 
 fn intersect(a: [i32; 4], b: [i32; 4]) -> [i32; 4] {
-    [a[0].max(b[0]), a[1].max(b[1]), a[2].min(b[2]), a[3].min(b[3])]
+    [
+        a[0].max(b[0]),
+        a[1].max(b[1]),
+        a[2].min(b[2]),
+        a[3].min(b[3]),
+    ]
 }
 
 /// Attribute values at a pixel and their screen-space derivatives, for texturing.
@@ -57,7 +62,14 @@ fn tex_coords(
             ddx[k] = (dx[b + k] - c[k] * dx[b + 3]) * inv_q;
             ddy[k] = (dy[b + k] - c[k] * dy[b + 3]) * inv_q;
         }
-        *tc = TexCoord { s: c[0], t: c[1], r: c[2], ds: [ddx[0], ddy[0]], dt: [ddx[1], ddy[1]], dr: [ddx[2], ddy[2]] };
+        *tc = TexCoord {
+            s: c[0],
+            t: c[1],
+            r: c[2],
+            ds: [ddx[0], ddy[0]],
+            dt: [ddx[1], ddy[1]],
+            dr: [ddx[2], ddy[2]],
+        };
     }
 }
 
@@ -87,7 +99,11 @@ pub struct Triangle {
 }
 
 impl Triangle {
-    pub fn setup(v: [&WinVertex; 3], state: &DrawState, flat: Option<[f32; 4]>) -> Option<Triangle> {
+    pub fn setup(
+        v: [&WinVertex; 3],
+        state: &DrawState,
+        flat: Option<[f32; 4]>,
+    ) -> Option<Triangle> {
         let mut xs = [0i64; 3];
         let mut ys = [0i64; 3];
         for i in 0..3 {
@@ -127,13 +143,22 @@ impl Triangle {
         // Barycentric planes from the float positions; a sliver whose float area
         // vanishes falls back to the snapped edges.
         let p = v.map(|v| [v.x as f64, v.y as f64]);
-        let (e1, e2) = ([p[1][0] - p[0][0], p[1][1] - p[0][1]], [p[2][0] - p[0][0], p[2][1] - p[0][1]]);
+        let (e1, e2) = (
+            [p[1][0] - p[0][0], p[1][1] - p[0][1]],
+            [p[2][0] - p[0][0], p[2][1] - p[0][1]],
+        );
         let farea = e1[0] * e2[1] - e2[0] * e1[1];
         let dl = if farea > 0.0 && farea.is_finite() {
-            [[e2[1] / farea, -e2[0] / farea], [-e1[1] / farea, e1[0] / farea]]
+            [
+                [e2[1] / farea, -e2[0] / farea],
+                [-e1[1] / farea, e1[0] / farea],
+            ]
         } else {
             let inv = ONE as f64 / area as f64;
-            [[edge[1][0] as f64 * inv, edge[1][1] as f64 * inv], [edge[2][0] as f64 * inv, edge[2][1] as f64 * inv]]
+            [
+                [edge[1][0] as f64 * inv, edge[1][1] as f64 * inv],
+                [edge[2][0] as f64 * inv, edge[2][1] as f64 * inv],
+            ]
         };
         let (dl_dx, dl_dy) = ([dl[0][0], dl[1][0]], [dl[0][1], dl[1][1]]);
 
@@ -153,7 +178,11 @@ impl Triangle {
         let mut ddx = [0.0; NATTR];
         let mut ddy = [0.0; NATTR];
         for k in 0..nattr {
-            let p = [v[0].attr[k] * ws[0], v[1].attr[k] * ws[1], v[2].attr[k] * ws[2]];
+            let p = [
+                v[0].attr[k] * ws[0],
+                v[1].attr[k] * ws[1],
+                v[2].attr[k] * ws[2],
+            ];
             a0[k] = p[0];
             d1[k] = p[1] - p[0];
             d2[k] = p[2] - p[0];
@@ -179,7 +208,15 @@ impl Triangle {
     }
 
     pub fn rasterize(&self, tile: &mut TileMut<'_>, state: &DrawState) {
-        let r = intersect(self.bbox, [tile.x0, tile.y0, tile.x0 + TILE as i32, tile.y0 + TILE as i32]);
+        let r = intersect(
+            self.bbox,
+            [
+                tile.x0,
+                tile.y0,
+                tile.x0 + TILE as i32,
+                tile.y0 + TILE as i32,
+            ],
+        );
         if r[0] >= r[2] || r[1] >= r[3] {
             return;
         }
@@ -207,13 +244,18 @@ impl Triangle {
                     let l2 = (dl[1][0] * dx + dl[1][1] * dy) as f32;
                     let z = self.z[0] + l1 * self.z[1] + l2 * self.z[2];
                     let zi = (z.clamp(0.0, 1.0) as f64 * state.depth_max as f64).round() as u32;
-                    for k in 0..nattr {
-                        n[k] = self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k];
+                    for (k, nk) in n.iter_mut().enumerate().take(nattr) {
+                        *nk = self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k];
                     }
                     let color = match self.flat {
                         Some(c) => c,
                         None => {
-                            let c = [n[ATTR_COLOR], n[ATTR_COLOR + 1], n[ATTR_COLOR + 2], n[ATTR_COLOR + 3]];
+                            let c = [
+                                n[ATTR_COLOR],
+                                n[ATTR_COLOR + 1],
+                                n[ATTR_COLOR + 2],
+                                n[ATTR_COLOR + 3],
+                            ];
                             match self.w {
                                 Some(w) => {
                                     let inv = 1.0 / (w[0] + l1 * w[1] + l2 * w[2]);
@@ -254,7 +296,10 @@ pub struct Line {
 impl Line {
     pub fn setup(v: [&WinVertex; 2], state: &DrawState, flat: Option<[f32; 4]>) -> Option<Line> {
         for p in v {
-            if !(p.x.is_finite() && p.y.is_finite()) || p.x.abs() > MAX_COORD || p.y.abs() > MAX_COORD {
+            if !(p.x.is_finite() && p.y.is_finite())
+                || p.x.abs() > MAX_COORD
+                || p.y.abs() > MAX_COORD
+            {
                 return None;
             }
         }
@@ -272,25 +317,47 @@ impl Line {
         if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
             return None;
         }
-        Some(Line { bbox, v: [*v[0], *v[1]], flat, x_major: dx.abs() >= dy.abs(), units: state.texturing.coord_units() })
+        Some(Line {
+            bbox,
+            v: [*v[0], *v[1]],
+            flat,
+            x_major: dx.abs() >= dy.abs(),
+            units: state.texturing.coord_units(),
+        })
     }
 
     /// One-pixel-wide lines by the diamond-exit rule (spec 3.4.1): along the major axis
     /// the line leaves pixel i's diamond at i+1 going forwards (at i going backwards), so
     /// the first pixel is drawn and the last is not.
     pub fn rasterize(&self, tile: &mut TileMut<'_>, state: &DrawState) {
-        let r = intersect(self.bbox, [tile.x0, tile.y0, tile.x0 + TILE as i32, tile.y0 + TILE as i32]);
+        let r = intersect(
+            self.bbox,
+            [
+                tile.x0,
+                tile.y0,
+                tile.x0 + TILE as i32,
+                tile.y0 + TILE as i32,
+            ],
+        );
         if r[0] >= r[2] || r[1] >= r[3] {
             return;
         }
         let [a, b] = &self.v;
-        let (ma, mb, na, nb) = if self.x_major { (a.x, b.x, a.y, b.y) } else { (a.y, b.y, a.x, b.x) };
+        let (ma, mb, na, nb) = if self.x_major {
+            (a.x, b.x, a.y, b.y)
+        } else {
+            (a.y, b.y, a.x, b.x)
+        };
         let (lo, hi) = if mb > ma {
             ((ma - 1.0).floor() as i32 + 1, (mb - 1.0).floor() as i32 + 1)
         } else {
             (mb.ceil() as i32, ma.ceil() as i32)
         };
-        let (rlo, rhi) = if self.x_major { (r[0], r[2]) } else { (r[1], r[3]) };
+        let (rlo, rhi) = if self.x_major {
+            (r[0], r[2])
+        } else {
+            (r[1], r[3])
+        };
         let nattr = ATTR_TEX0 + 4 * self.units;
         let mut tc = [crate::fragment::texturing::TexCoord::default(); MAX_TEXTURE_UNITS];
         let mut n = [0.0f32; NATTR];
@@ -307,8 +374,8 @@ impl Line {
             // Perspective-correct weight of the second end point.
             let (wa, wb) = (a.inv_w * (1.0 - t), b.inv_w * t);
             let tp = if wa + wb != 0.0 { wb / (wa + wb) } else { t };
-            for k in 0..nattr {
-                n[k] = a.attr[k] + tp * (b.attr[k] - a.attr[k]);
+            for (k, nk) in n.iter_mut().enumerate().take(nattr) {
+                *nk = a.attr[k] + tp * (b.attr[k] - a.attr[k]);
             }
             let color = self.flat.unwrap_or([n[0], n[1], n[2], n[3]]);
             let z = a.z + t * (b.z - a.z);
@@ -342,11 +409,20 @@ impl Point {
         if x < c[0] || x >= c[2] || y < c[1] || y >= c[3] {
             return None;
         }
-        Some(Point { x, y, v: *v, units: state.texturing.coord_units() })
+        Some(Point {
+            x,
+            y,
+            v: *v,
+            units: state.texturing.coord_units(),
+        })
     }
 
     pub fn rasterize(&self, tile: &mut TileMut<'_>, state: &DrawState) {
-        if self.x < tile.x0 || self.y < tile.y0 || self.x >= tile.x0 + TILE as i32 || self.y >= tile.y0 + TILE as i32 {
+        if self.x < tile.x0
+            || self.y < tile.y0
+            || self.x >= tile.x0 + TILE as i32
+            || self.y >= tile.y0 + TILE as i32
+        {
             return;
         }
         let a = &self.v.attr;

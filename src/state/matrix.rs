@@ -17,7 +17,10 @@ pub struct MatrixStack {
 
 impl MatrixStack {
     pub fn new(max_depth: usize) -> Self {
-        MatrixStack { stack: vec![Mat4::IDENTITY], max_depth }
+        MatrixStack {
+            stack: vec![Mat4::IDENTITY],
+            max_depth,
+        }
     }
     pub fn top(&self) -> &Mat4 {
         self.stack.last().expect("matrix stack is never empty")

@@ -42,7 +42,11 @@ pub struct Transform {
 
 impl Default for Transform {
     fn default() -> Self {
-        Transform { matrix_mode: GL_MODELVIEW, normalize: false, rescale_normal: false }
+        Transform {
+            matrix_mode: GL_MODELVIEW,
+            normalize: false,
+            rescale_normal: false,
+        }
     }
 }
 
@@ -109,7 +113,9 @@ pub struct Lighting {
 
 impl Default for Lighting {
     fn default() -> Self {
-        Lighting { shade_model: GL_SMOOTH }
+        Lighting {
+            shade_model: GL_SMOOTH,
+        }
     }
 }
 
@@ -180,7 +186,12 @@ pub struct Depth {
 
 impl Default for Depth {
     fn default() -> Self {
-        Depth { test: false, func: GL_LESS, mask: true, clear: 1.0 }
+        Depth {
+            test: false,
+            func: GL_LESS,
+            mask: true,
+            clear: 1.0,
+        }
     }
 }
 

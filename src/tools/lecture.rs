@@ -6,12 +6,21 @@ use std::time::{Duration, Instant};
 
 /// The names a program may load softgl by, all pointing at one file (so the dynamic
 /// loader maps one object): Mesa's sonames, the link-time names and softgl's soname.
-pub const LIBRARY_NAMES: &[&str] =
-    &["libOSMesa.so.8", "libOSMesa.so", "libGL.so.1", "libGL.so", "libGLU.so.1", "libGLU.so", "libsoftgl.so.1"];
+pub const LIBRARY_NAMES: &[&str] = &[
+    "libOSMesa.so.8",
+    "libOSMesa.so",
+    "libGL.so.1",
+    "libGL.so",
+    "libGLU.so.1",
+    "libGLU.so",
+    "libsoftgl.so.1",
+];
 
 /// Make `dir` a folder of `LIBRARY_NAMES` linking to `lib`.
 pub fn make_names(lib: &Path, dir: &Path) -> Result<(), String> {
-    let lib = lib.canonicalize().map_err(|e| format!("{}: {e}", lib.display()))?;
+    let lib = lib
+        .canonicalize()
+        .map_err(|e| format!("{}: {e}", lib.display()))?;
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     for n in LIBRARY_NAMES {
         let link = dir.join(n);
@@ -41,11 +50,17 @@ pub fn softgl_flags(repo: &Path, names: &Path) -> Vec<String> {
 
 /// Compiler flags to build against Mesa, when pkg-config knows its OSMesa and GLU.
 pub fn mesa_flags() -> Option<Vec<String>> {
-    let out = Command::new("pkg-config").args(["--cflags", "--libs", "osmesa", "glu"]).output().ok()?;
+    let out = Command::new("pkg-config")
+        .args(["--cflags", "--libs", "osmesa", "glu"])
+        .output()
+        .ok()?;
     if !out.status.success() {
         return None;
     }
-    let mut f: Vec<String> = String::from_utf8_lossy(&out.stdout).split_whitespace().map(String::from).collect();
+    let mut f: Vec<String> = String::from_utf8_lossy(&out.stdout)
+        .split_whitespace()
+        .map(String::from)
+        .collect();
     f.push("-lm".into());
     Some(f)
 }
@@ -63,7 +78,11 @@ pub fn compile(src: &Path, out: &Path, flags: &[String]) -> Result<(), String> {
     if o.status.success() {
         Ok(())
     } else {
-        Err(format!("cc {} failed:\n{}", src.display(), String::from_utf8_lossy(&o.stderr)))
+        Err(format!(
+            "cc {} failed:\n{}",
+            src.display(),
+            String::from_utf8_lossy(&o.stderr)
+        ))
     }
 }
 
@@ -77,7 +96,12 @@ pub fn run(bin: &Path, ppm: &Path, env: &[(&str, &str)]) -> Result<Duration, Str
         .map_err(|e| format!("{}: {e}", bin.display()))?;
     let took = t.elapsed();
     if !o.status.success() {
-        return Err(format!("{} failed ({}):\n{}", bin.display(), o.status, String::from_utf8_lossy(&o.stderr)));
+        return Err(format!(
+            "{} failed ({}):\n{}",
+            bin.display(),
+            o.status,
+            String::from_utf8_lossy(&o.stderr)
+        ));
     }
     Ok(took)
 }
@@ -85,7 +109,12 @@ pub fn run(bin: &Path, ppm: &Path, env: &[(&str, &str)]) -> Result<Duration, Str
 /// The lecture programs: every `examples/*.c`, sorted.
 pub fn programs(repo: &Path) -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(repo.join("examples"))
-        .map(|d| d.flatten().map(|e| e.path()).filter(|p| p.extension().is_some_and(|x| x == "c")).collect())
+        .map(|d| {
+            d.flatten()
+                .map(|e| e.path())
+                .filter(|p| p.extension().is_some_and(|x| x == "c"))
+                .collect()
+        })
         .unwrap_or_default();
     v.sort();
     v

@@ -16,10 +16,13 @@ pub struct ClipVertex {
 impl ClipVertex {
     fn lerp(&self, other: &ClipVertex, t: f32, nattr: usize) -> ClipVertex {
         let mut attr = self.attr;
-        for k in 0..nattr {
-            attr[k] = self.attr[k] + t * (other.attr[k] - self.attr[k]);
+        for (a, o) in attr.iter_mut().zip(&other.attr).take(nattr) {
+            *a += t * (o - *a);
         }
-        ClipVertex { clip: self.clip + (other.clip - self.clip) * t, attr }
+        ClipVertex {
+            clip: self.clip + (other.clip - self.clip) * t,
+            attr,
+        }
     }
 }
 
@@ -41,7 +44,7 @@ pub fn outcode(c: Vec4, guard: f32) -> u8 {
     let mut code = 0;
     for (k, v) in d.iter().enumerate() {
         // NaN counts as outside, so it never reaches the rasterizer.
-        if !(*v >= 0.0) {
+        if v.is_nan() || *v < 0.0 {
             code |= 1 << k;
         }
     }
@@ -68,7 +71,11 @@ pub fn clip_polygon(poly: &[ClipVertex], guard: f32, nattr: usize) -> Vec<ClipVe
             }
             if (da >= 0.0) != (db >= 0.0) && (da - db).is_finite() && da != db {
                 // Interpolate from the inside vertex, so shared edges clip identically.
-                let (inside, outside, di, dout) = if da >= 0.0 { (a, b, da, db) } else { (b, a, db, da) };
+                let (inside, outside, di, dout) = if da >= 0.0 {
+                    (a, b, da, db)
+                } else {
+                    (b, a, db, da)
+                };
                 let t = di / (di - dout);
                 next.push(inside.lerp(outside, t, nattr));
             }
@@ -82,7 +89,12 @@ pub fn clip_polygon(poly: &[ClipVertex], guard: f32, nattr: usize) -> Vec<ClipVe
 }
 
 /// Clip a segment; None when wholly outside.
-pub fn clip_line(a: &ClipVertex, b: &ClipVertex, guard: f32, nattr: usize) -> Option<(ClipVertex, ClipVertex)> {
+pub fn clip_line(
+    a: &ClipVertex,
+    b: &ClipVertex,
+    guard: f32,
+    nattr: usize,
+) -> Option<(ClipVertex, ClipVertex)> {
     let (ca, cb) = (outcode(a.clip, guard), outcode(b.clip, guard));
     if ca & cb != 0 {
         return None;
@@ -117,19 +129,30 @@ mod tests {
     use super::*;
 
     fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
-        ClipVertex { clip: Vec4::new(x, y, z, w), attr: [0.0; NATTR] }
+        ClipVertex {
+            clip: Vec4::new(x, y, z, w),
+            attr: [0.0; NATTR],
+        }
     }
 
     #[test]
     fn inside_triangle_is_untouched() {
-        let p = [v(0.0, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0), v(0.0, 0.5, 0.0, 1.0)];
+        let p = [
+            v(0.0, 0.0, 0.0, 1.0),
+            v(0.5, 0.0, 0.0, 1.0),
+            v(0.0, 0.5, 0.0, 1.0),
+        ];
         assert_eq!(clip_polygon(&p, 1.0, 4).len(), 3);
     }
 
     #[test]
     fn triangle_crossing_near_plane_becomes_quad() {
         // One vertex behind the eye (w < 0): its z < -w.
-        let p = [v(0.0, 0.0, 0.5, 1.0), v(0.5, 0.0, 0.5, 1.0), v(0.0, 0.5, -3.0, -1.0)];
+        let p = [
+            v(0.0, 0.0, 0.5, 1.0),
+            v(0.5, 0.0, 0.5, 1.0),
+            v(0.0, 0.5, -3.0, -1.0),
+        ];
         let out = clip_polygon(&p, 1.0, 4);
         assert_eq!(out.len(), 4);
         for c in &out {
@@ -140,7 +163,11 @@ mod tests {
 
     #[test]
     fn nan_vertex_is_dropped() {
-        let p = [v(f32::NAN, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0), v(0.0, 0.5, 0.0, 1.0)];
+        let p = [
+            v(f32::NAN, 0.0, 0.0, 1.0),
+            v(0.5, 0.0, 0.0, 1.0),
+            v(0.0, 0.5, 0.0, 1.0),
+        ];
         let out = clip_polygon(&p, 1.0, 4);
         assert!(out.iter().all(|c| c.clip.x.is_finite()));
     }

@@ -39,7 +39,9 @@ impl VertexProgram {
         let v = &state.viewport;
         let (hw, hh) = (v.width as f32 / 2.0, v.height as f32 / 2.0);
         // Keep window coordinates within ±2^21 pixels whatever the viewport.
-        let guard = ((1 << 21) as f32 / (hw.max(hh).max(1.0) * 2.0 + v.x.abs().max(v.y.abs()) as f32)).max(1.0);
+        let guard = ((1 << 21) as f32
+            / (hw.max(hh).max(1.0) * 2.0 + v.x.abs().max(v.y.abs()) as f32))
+            .max(1.0);
         VertexProgram {
             mvp,
             tex_matrix,
@@ -55,7 +57,10 @@ impl VertexProgram {
                 ((v.far + v.near) / 2.0) as f32,
             ],
             flat: state.lighting.shade_model == GL_FLAT,
-            cull: state.polygon.cull_face_enabled.then_some(state.polygon.cull_face),
+            cull: state
+                .polygon
+                .cull_face_enabled
+                .then_some(state.polygon.cull_face),
             front_ccw: state.polygon.front_face == GL_CCW,
         }
     }
@@ -72,7 +77,10 @@ impl VertexProgram {
             };
             attr[ATTR_TEX0 + 4 * u..ATTR_TEX0 + 4 * u + 4].copy_from_slice(&tc.to_array());
         }
-        ClipVertex { clip: self.mvp * obj, attr }
+        ClipVertex {
+            clip: self.mvp * obj,
+            attr,
+        }
     }
 
     fn window(&self, c: &ClipVertex) -> WinVertex {
@@ -97,10 +105,18 @@ pub struct Sink<'a> {
 
 impl Sink<'_> {
     fn flat_color(&self, v: &ClipVertex) -> Option<[f32; 4]> {
-        self.vp.flat.then(|| [v.attr[0], v.attr[1], v.attr[2], v.attr[3]])
+        self.vp
+            .flat
+            .then(|| [v.attr[0], v.attr[1], v.attr[2], v.attr[3]])
     }
 
-    pub fn triangle(&mut self, a: &ClipVertex, b: &ClipVertex, c: &ClipVertex, provoking: &ClipVertex) {
+    pub fn triangle(
+        &mut self,
+        a: &ClipVertex,
+        b: &ClipVertex,
+        c: &ClipVertex,
+        provoking: &ClipVertex,
+    ) {
         let flat = self.flat_color(provoking);
         let g = self.vp.guard;
         let codes = [a, b, c].map(|v| outcode(v.clip, g));
@@ -132,17 +148,19 @@ impl Sink<'_> {
             _ => {}
         }
         for i in 1..win.len() - 1 {
-            self.raster.triangle(self.fb, self.state, [&win[0], &win[i], &win[i + 1]], flat);
+            self.raster
+                .triangle(self.fb, self.state, [&win[0], &win[i], &win[i + 1]], flat);
         }
     }
 
     pub fn line(&mut self, a: &ClipVertex, b: &ClipVertex, provoking: &ClipVertex) {
         let flat = self.flat_color(provoking);
-        if let Some((a, b)) = clip_line(a, b, self.vp.guard, self.vp.nattr) {
-            if a.clip.w > 0.0 && b.clip.w > 0.0 {
-                let (wa, wb) = (self.vp.window(&a), self.vp.window(&b));
-                self.raster.line(self.fb, self.state, [&wa, &wb], flat);
-            }
+        if let Some((a, b)) = clip_line(a, b, self.vp.guard, self.vp.nattr)
+            && a.clip.w > 0.0
+            && b.clip.w > 0.0
+        {
+            let (wa, wb) = (self.vp.window(&a), self.vp.window(&b));
+            self.raster.line(self.fb, self.state, [&wa, &wb], flat);
         }
     }
 
@@ -164,14 +182,12 @@ impl Sink<'_> {
                     self.line(&v[i], &v[i + 1], &v[i + 1]);
                 }
             }
-            GL_LINE_STRIP | GL_LINE_LOOP => {
-                if n >= 2 {
-                    for i in 0..n - 1 {
-                        self.line(&v[i], &v[i + 1], &v[i + 1]);
-                    }
-                    if mode == GL_LINE_LOOP {
-                        self.line(&v[n - 1], &v[0], &v[0]);
-                    }
+            GL_LINE_STRIP | GL_LINE_LOOP if n >= 2 => {
+                for i in 0..n - 1 {
+                    self.line(&v[i], &v[i + 1], &v[i + 1]);
+                }
+                if mode == GL_LINE_LOOP {
+                    self.line(&v[n - 1], &v[0], &v[0]);
                 }
             }
             GL_TRIANGLES => {
@@ -206,11 +222,9 @@ impl Sink<'_> {
                     i += 2;
                 }
             }
-            GL_POLYGON => {
-                if n >= 3 {
-                    for i in 1..n - 1 {
-                        self.triangle(&v[0], &v[i], &v[i + 1], &v[0]);
-                    }
+            GL_POLYGON if n >= 3 => {
+                for i in 1..n - 1 {
+                    self.triangle(&v[0], &v[i], &v[i + 1], &v[0]);
                 }
             }
             _ => {}
