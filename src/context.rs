@@ -158,19 +158,34 @@ impl Context {
         s
     }
 
+    /// The framebuffer, cut by the scissor box when the scissor test is on: [x0, y0, x1, y1).
+    fn scissor_rect(&self) -> [i32; 4] {
+        let (fb, sc) = (&self.fb, &self.state.scissor);
+        let r = [0, 0, fb.width, fb.height];
+        if !sc.enabled {
+            return r;
+        }
+        [
+            r[0].max(sc.x),
+            r[1].max(sc.y),
+            r[2].min(sc.x.saturating_add(sc.width)),
+            r[3].min(sc.y.saturating_add(sc.height)),
+        ]
+    }
+
     fn build_draw_state(&self) -> DrawState {
         let st = &self.state;
         let fb = &self.fb;
-        let mut clip_rect = [0, 0, fb.width, fb.height];
-        if st.scissor.enabled {
-            let s = &st.scissor;
-            clip_rect = [
-                clip_rect[0].max(s.x),
-                clip_rect[1].max(s.y),
-                clip_rect[2].min(s.x.saturating_add(s.width)),
-                clip_rect[3].min(s.y.saturating_add(s.height)),
-            ];
-        }
+        // The guard band lets primitives past the viewport's edges; the spec's clip
+        // volume ends at the viewport, so fragments are confined to it here.
+        let v = &st.viewport;
+        let s = self.scissor_rect();
+        let clip_rect = [
+            s[0].max(v.x),
+            s[1].max(v.y),
+            s[2].min(v.x.saturating_add(v.width)),
+            s[3].min(v.y.saturating_add(v.height)),
+        ];
         let c = &st.color;
         let stencil = (st.stencil.test && fb.stencil_bits > 0).then(|| StencilOps {
             func: st.stencil.func,
@@ -339,7 +354,7 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let ds = self.draw_state();
+        let rect = self.scissor_rect();
         let st = &self.state;
         let color = (mask & GL_COLOR_BUFFER_BIT != 0 && st.color.color_mask.iter().any(|&m| m))
             .then(|| {
@@ -357,7 +372,7 @@ impl Context {
             return;
         }
         let op = ClearOp {
-            rect: ds.clip_rect,
+            rect,
             color,
             depth,
             stencil,
