@@ -1,3 +1,4 @@
 pub mod gl;
+pub mod glu;
 pub mod pixel;
 pub mod texture;

@@ -1,0 +1,363 @@
+use super::mipmap::*;
+use super::*;
+use crate::pixel::{PixelStore, unpack_rgba};
+
+/// Outputs of Mesa's libGLU (SGI GLU 9.0) under OSMesa for the inputs below, made by
+/// `testdata/glu_ref.c`.
+const MESA: &str = include_str!("testdata/mesa_glu_ref.txt");
+
+fn reference(name: &str) -> Vec<u8> {
+    let line = MESA
+        .lines()
+        .find(|l| l.starts_with(&format!("{name}: ")))
+        .unwrap_or_else(|| panic!("no reference {name}"));
+    line[name.len() + 2..]
+        .split(',')
+        .filter(|s| !s.is_empty())
+        .map(|s| s.parse().unwrap())
+        .collect()
+}
+
+fn pattern(n: usize) -> Vec<u8> {
+    (0..n).map(|i| ((i * 37 + 11) % 256) as u8).collect()
+}
+
+#[test]
+fn scale_image_matches_mesa_glu() {
+    let d = PixelStore::default();
+    for (name, fmt, comps, wi, hi, wo, ho) in [
+        ("s_rgb_5x3_8x4", GL_RGB, 3, 5, 3, 8, 4),
+        ("s_rgb_7x5_3x2", GL_RGB, 3, 7, 5, 3, 2),
+        ("s_rgba_4x4_2x2", GL_RGBA, 4, 4, 4, 2, 2),
+        ("s_la_3x3_5x2", GL_LUMINANCE_ALPHA, 2, 3, 3, 5, 2),
+        ("s_l_9x1_4x3", GL_LUMINANCE, 1, 9, 1, 4, 3),
+    ] {
+        let input = pattern(4096);
+        let want = reference(name);
+        let mut out = vec![0xEEu8; want.len()];
+        scale_image(
+            fmt,
+            wi,
+            hi,
+            GL_UNSIGNED_BYTE,
+            &input,
+            wo,
+            ho,
+            GL_UNSIGNED_BYTE,
+            &mut out,
+            &d,
+            &d,
+        )
+        .unwrap();
+        // Compare the groups only (row padding is untouched, 0xEE on both sides).
+        let row = wo as usize * comps;
+        let padded = row.div_ceil(4) * 4;
+        for y in 0..ho as usize {
+            assert_eq!(
+                &out[y * padded..y * padded + row],
+                &want[y * padded..y * padded + row],
+                "{name} row {y}"
+            );
+        }
+    }
+}
+
+/// Records what gluBuild2DMipmaps would upload, as RGBA bytes.
+#[derive(Default)]
+struct Recorder {
+    levels: Vec<(i32, i32, i32, Vec<u8>)>,
+    max_fit: i32,
+}
+
+impl MipmapSink for Recorder {
+    fn tex_image_2d(
+        &mut self,
+        level: i32,
+        w: i32,
+        h: i32,
+        format: GLenum,
+        type_: GLenum,
+        data: &[u8],
+        store: &PixelStore,
+    ) {
+        let px = unpack_rgba(w, h, 1, format, type_, data, &store.for_2d()).unwrap();
+        let bytes = px
+            .iter()
+            .flat_map(|p| p.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8))
+            .collect();
+        self.levels.push((level, w, h, bytes));
+    }
+    fn level_one_fits(&mut self, w: i32, h: i32) -> bool {
+        w <= self.max_fit && h <= self.max_fit
+    }
+}
+
+#[test]
+fn build_2d_mipmaps_matches_mesa_glu() {
+    for (name, fmt, w, h) in [
+        ("m_rgba_5x3", GL_RGBA, 5, 3),
+        ("m_rgba_8x2", GL_RGBA, 8, 2),
+        ("m_rgb_6x6", GL_RGB, 6, 6),
+        ("m_rgba_3x7", GL_RGBA, 3, 7),
+        ("m_l_13x10", GL_LUMINANCE, 13, 10),
+    ] {
+        let input = pattern(8192);
+        let mut rec = Recorder {
+            max_fit: 8192,
+            ..Default::default()
+        };
+        build_2d_mipmaps(
+            w,
+            h,
+            fmt,
+            GL_UNSIGNED_BYTE,
+            &input,
+            &PixelStore::default(),
+            16384,
+            &mut rec,
+        )
+        .unwrap();
+        let mut expected = 0;
+        for (level, lw, lh, bytes) in &rec.levels {
+            let want = reference(&format!("{name}_L{level}_{lw}x{lh}"));
+            assert_eq!(bytes, &want, "{name} level {level}");
+            expected += 1;
+        }
+        let refs = MESA
+            .lines()
+            .filter(|l| l.starts_with(&format!("{name}_L")))
+            .count();
+        assert_eq!(expected, refs, "{name}: level count");
+    }
+}
+
+#[test]
+fn halving_and_scaling_by_hand() {
+    let mut rec = Recorder {
+        max_fit: 64,
+        ..Default::default()
+    };
+    // 2×2 luminance: (10+20+30+41+2)/4 = 25; a 2×1 strip then 1×1 truncates (a+b)/2.
+    build_2d_mipmaps(
+        2,
+        2,
+        GL_LUMINANCE,
+        GL_UNSIGNED_BYTE,
+        &[10, 20, 0, 0, 30, 41],
+        &PixelStore::default(),
+        64,
+        &mut rec,
+    )
+    .unwrap();
+    assert_eq!(rec.levels.len(), 2);
+    assert_eq!(rec.levels[1].3, vec![25, 25, 25, 255]);
+    let mut rec = Recorder {
+        max_fit: 64,
+        ..Default::default()
+    };
+    build_2d_mipmaps(
+        4,
+        1,
+        GL_LUMINANCE,
+        GL_UNSIGNED_BYTE,
+        &[0, 9, 100, 201],
+        &PixelStore::packed(),
+        64,
+        &mut rec,
+    )
+    .unwrap();
+    let l: Vec<Vec<u8>> = rec
+        .levels
+        .iter()
+        .map(|l| l.3.iter().step_by(4).copied().collect())
+        .collect();
+    assert_eq!(l, vec![vec![0, 9, 100, 201], vec![4, 150], vec![77]]);
+    // A proxy that accepts at most 8 at level 1: 64×40 → 64×32 → … → 16×8.
+    let mut rec = Recorder {
+        max_fit: 8,
+        ..Default::default()
+    };
+    assert_eq!(closest_fit(64, 40, 1024, &mut rec), (16, 8));
+    assert_eq!(closest_fit(5, 3, 1024, &mut rec), (4, 4));
+    // gluScaleImage of float data: 2×1 → 1×1 averages in 16-bit steps.
+    let f: Vec<u8> = [0.0f32, 1.0].iter().flat_map(|v| v.to_ne_bytes()).collect();
+    let mut out = [0u8; 4];
+    scale_image(
+        GL_LUMINANCE,
+        2,
+        1,
+        GL_FLOAT,
+        &f,
+        1,
+        1,
+        GL_FLOAT,
+        &mut out,
+        &PixelStore::default(),
+        &PixelStore::default(),
+    )
+    .unwrap();
+    let v = f32::from_ne_bytes(out);
+    assert!((v - 0.5).abs() < 1e-4, "{v}");
+}
+
+#[test]
+fn argument_errors() {
+    let d = PixelStore::default();
+    let mut out = [0u8; 16];
+    let s = |fmt, wi, hi, ti, to, out: &mut [u8]| {
+        scale_image(fmt, wi, hi, ti, &[0; 16], 2, 2, to, out, &d, &d)
+    };
+    assert_eq!(
+        s(GL_RGBA, 0, 2, GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, &mut out),
+        Ok(()),
+        "zero size: nothing, no error"
+    );
+    assert_eq!(
+        s(GL_RGBA, -1, 2, GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, &mut out),
+        Err(GLU_INVALID_VALUE)
+    );
+    assert_eq!(
+        s(
+            GL_TEXTURE_2D,
+            1,
+            2,
+            GL_UNSIGNED_BYTE,
+            GL_UNSIGNED_BYTE,
+            &mut out
+        ),
+        Err(GLU_INVALID_ENUM)
+    );
+    assert_eq!(
+        s(GL_RGBA, 1, 2, GL_DOUBLE, GL_UNSIGNED_BYTE, &mut out),
+        Err(GLU_INVALID_ENUM)
+    );
+    assert_eq!(
+        s(
+            GL_RGBA,
+            1,
+            2,
+            GL_UNSIGNED_SHORT_5_6_5,
+            GL_UNSIGNED_BYTE,
+            &mut out
+        ),
+        Err(GLU_INVALID_OPERATION)
+    );
+    let mut rec = Recorder::default();
+    let b =
+        |fmt, ty, w, h, rec: &mut Recorder| build_2d_mipmaps(w, h, fmt, ty, &[0; 64], &d, 64, rec);
+    assert_eq!(
+        b(GL_RGBA, GL_UNSIGNED_BYTE, 0, 4, &mut rec),
+        Err(GLU_INVALID_VALUE)
+    );
+    assert_eq!(
+        b(GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, 4, 4, &mut rec),
+        Err(GLU_INVALID_ENUM)
+    );
+    assert_eq!(
+        b(GL_RGB, GL_UNSIGNED_SHORT_4_4_4_4, 4, 4, &mut rec),
+        Err(GLU_INVALID_OPERATION)
+    );
+    assert!(rec.levels.is_empty());
+}
+
+#[test]
+fn packed_types_round_trip_through_scaling() {
+    // 5_6_5 halving keeps a flat colour flat.
+    let px = 0xF81Fu16; // magenta
+    let data: Vec<u8> = std::iter::repeat_n(px.to_ne_bytes(), 4).flatten().collect();
+    let mut rec = Recorder {
+        max_fit: 64,
+        ..Default::default()
+    };
+    build_2d_mipmaps(
+        2,
+        2,
+        GL_RGB,
+        GL_UNSIGNED_SHORT_5_6_5,
+        &data,
+        &PixelStore::default(),
+        64,
+        &mut rec,
+    )
+    .unwrap();
+    assert_eq!(rec.levels[1].3, vec![255, 0, 255, 255]);
+    let mut out = [0u8; 8];
+    scale_image(
+        GL_RGBA,
+        2,
+        1,
+        GL_UNSIGNED_BYTE,
+        &[255, 0, 0, 255, 0, 0, 255, 255],
+        1,
+        1,
+        GL_UNSIGNED_SHORT_4_4_4_4,
+        &mut out,
+        &PixelStore::default(),
+        &PixelStore::default(),
+    )
+    .unwrap();
+    let v = u16::from_ne_bytes([out[0], out[1]]);
+    // (65535 + 0 + ½)/2 = 32767 in 16 bits; 32767/65535·15 + ½ truncates to 7.
+    assert_eq!(v >> 12, 7);
+    assert_eq!(v & 0xf, 0xf);
+}
+
+#[test]
+fn strings_and_matrices() {
+    assert_eq!(error_string(GLU_INVALID_ENUM), Some(c"invalid enumerant"));
+    assert_eq!(error_string(GL_OUT_OF_MEMORY), Some(c"out of memory"));
+    assert_eq!(error_string(GL_NO_ERROR), Some(c"no error"));
+    assert!(error_string(GLU_NURBS_ERROR37).is_some());
+    assert!(error_string(GLU_TESS_ERROR1).is_some());
+    assert_eq!(error_string(12345), None);
+    assert_eq!(
+        get_string(GLU_VERSION).map(|s| &s.to_bytes()[..3]),
+        Some(&b"1.3"[..])
+    );
+    assert_eq!(get_string(GLU_EXTENSIONS), Some(c""));
+    assert_eq!(get_string(GL_VERSION), None);
+    // Same pointer every call: static strings.
+    assert_eq!(
+        gluErrorString(GLU_INVALID_VALUE),
+        gluErrorString(GLU_INVALID_VALUE)
+    );
+    assert!(gluGetString(0).is_null());
+    assert!(check_extension(b"GL_ARB_a", b"GL_ARB_ab GL_ARB_a GL_X"));
+    assert!(!check_extension(b"GL_ARB_a", b"GL_ARB_ab GL_X"));
+    assert!(!check_extension(b"", b"GL_X"));
+    let m = perspective_matrix(90.0, 2.0, 1.0, 3.0).unwrap();
+    assert!((m[0] - 0.5).abs() < 1e-12 && (m[5] - 1.0).abs() < 1e-12);
+    assert_eq!((m[10], m[11], m[14], m[15]), (-2.0, -1.0, -3.0, 0.0));
+    assert!(perspective_matrix(90.0, 0.0, 1.0, 3.0).is_none());
+    assert!(perspective_matrix(0.0, 1.0, 1.0, 3.0).is_none());
+    assert!(perspective_matrix(60.0, 1.0, 2.0, 2.0).is_none());
+    // Looking down −z from the origin is the identity rotation.
+    let l = look_at_matrix(0.0, 0.0, 0.0, 0.0, 0.0, -5.0, 0.0, 1.0, 0.0);
+    assert_eq!(
+        l,
+        [
+            1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0
+        ]
+    );
+    // Looking down +x: forward (1,0,0), side (0,0,1)... column-major.
+    let l = look_at_matrix(0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+    assert_eq!((l[0], l[4], l[8]), (0.0, 0.0, 1.0));
+    assert_eq!((l[2], l[6], l[10]), (-1.0, 0.0, 0.0));
+    // Degenerate input never panics.
+    let _ = look_at_matrix(1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0);
+    assert_eq!(nearest_power(3), Some(4));
+    assert_eq!(nearest_power(5), Some(4));
+    assert_eq!(nearest_power(6), Some(8));
+    assert_eq!(nearest_power(12), Some(16));
+    assert_eq!(nearest_power(10), Some(8));
+    assert_eq!(nearest_power(0), None);
+    assert!(nearest_power(u32::MAX).is_some(), "saturates, no overflow");
+    assert_eq!(
+        glu_image_bytes(3, 2, GL_RGB, GL_UNSIGNED_BYTE, &PixelStore::default()),
+        Some(21)
+    );
+    assert_eq!(
+        glu_image_bytes(10, 2, GL_RGB, GL_BITMAP, &PixelStore::packed()),
+        Some(4 + 4)
+    );
+}
