@@ -26,8 +26,8 @@ pub use object::{
 };
 pub use sample::{MAX_TEXTURE_LOD_BIAS, Sampler};
 pub use upload::{
-    CopyData, copy_tex_image, copy_tex_sub_image, generate_mipmaps, is_proxy_target, target_dims,
-    tex_image, tex_image_transfer, tex_sub_image, tex_sub_image_transfer,
+    CopyData, copy_tex_image, copy_tex_sub_image, generate_mipmaps, get_tex_image, is_proxy_target,
+    target_dims, tex_image, tex_image_transfer, tex_sub_image, tex_sub_image_transfer,
 };
 
 #[cfg(test)]

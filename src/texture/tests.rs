@@ -1603,3 +1603,103 @@ fn zero_sized_uploads_never_index() {
     )
     .unwrap();
 }
+
+#[test]
+fn get_tex_image_round_trip() {
+    let p = packed();
+    let mut o = TextureObject::with_target(1, GL_TEXTURE_2D);
+    tex_image(
+        &mut o,
+        GL_TEXTURE_2D,
+        0,
+        GL_LUMINANCE_ALPHA as i32,
+        2,
+        1,
+        1,
+        0,
+        GL_LUMINANCE_ALPHA,
+        GL_UNSIGNED_BYTE,
+        Some(&[10, 20, 30, 40]),
+        &p,
+        MAX,
+    )
+    .unwrap();
+    let mut out = [0u8; 8];
+    get_tex_image(
+        &o,
+        GL_TEXTURE_2D,
+        0,
+        GL_RGBA,
+        GL_UNSIGNED_BYTE,
+        &mut out,
+        &p,
+        MAX,
+    )
+    .unwrap();
+    assert_eq!(out, [10, 0, 0, 20, 30, 0, 0, 40], "L goes to R (table 6.1)");
+    let mut out = [0u8; 4];
+    get_tex_image(
+        &o,
+        GL_TEXTURE_2D,
+        0,
+        GL_LUMINANCE_ALPHA,
+        GL_UNSIGNED_BYTE,
+        &mut out,
+        &p,
+        MAX,
+    )
+    .unwrap();
+    assert_eq!(out, [10, 20, 30, 40]);
+    assert_eq!(
+        get_tex_image(
+            &o,
+            GL_PROXY_TEXTURE_2D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            &mut out,
+            &p,
+            MAX
+        ),
+        Err(GL_INVALID_ENUM)
+    );
+    assert_eq!(
+        get_tex_image(
+            &o,
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            &mut out,
+            &p,
+            MAX
+        ),
+        Err(GL_INVALID_OPERATION)
+    );
+    assert_eq!(
+        get_tex_image(
+            &o,
+            GL_TEXTURE_2D,
+            0,
+            GL_COLOR_INDEX,
+            GL_UNSIGNED_BYTE,
+            &mut out,
+            &p,
+            MAX
+        ),
+        Err(GL_INVALID_ENUM)
+    );
+    assert_eq!(
+        get_tex_image(
+            &o,
+            GL_TEXTURE_2D,
+            5,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            &mut out,
+            &p,
+            MAX
+        ),
+        Ok(())
+    );
+}

@@ -783,3 +783,52 @@ fn halve(src: &TexImage) -> TexImage {
     }
     out
 }
+
+/// glGetTexImage: writes image `level` of `target` (a 1D/2D/3D target or a cube face)
+/// into `dst` as `format`/`type_` under the pack modes (`dst` spans
+/// `pixel::image_bytes(w, h, d, …)` of the image's specified sizes; 2D targets ignore
+/// SKIP_IMAGES). L and I go to R as table 6.1 says. Errors: INVALID_ENUM for a proxy or
+/// unknown target or COLOR_INDEX/STENCIL_INDEX, INVALID_VALUE for a bad level, the
+/// format/type errors, INVALID_OPERATION for depth/colour mismatches. An unspecified
+/// level writes nothing.
+#[allow(clippy::too_many_arguments)]
+pub fn get_tex_image(
+    obj: &TextureObject,
+    target: GLenum,
+    level: i32,
+    format: GLenum,
+    type_: GLenum,
+    dst: &mut [u8],
+    pack: &PixelStore,
+    max_size: i32,
+) -> Result<(), GLenum> {
+    let dims = target_dims(target).ok_or(GL_INVALID_ENUM)?;
+    if is_proxy_target(target) {
+        return Err(GL_INVALID_ENUM);
+    }
+    if level < 0 || level > max_level_for(max_size) {
+        return Err(GL_INVALID_VALUE);
+    }
+    validate_format_type(format, type_)?;
+    if matches!(format, GL_COLOR_INDEX | GL_STENCIL_INDEX) {
+        return Err(GL_INVALID_ENUM);
+    }
+    let Some(img) = obj.image(face_index(target), level) else {
+        return Ok(());
+    };
+    let depth_tex = img.base == BaseFormat::DepthComponent;
+    if (format == GL_DEPTH_COMPONENT) != depth_tex {
+        return Err(GL_INVALID_OPERATION);
+    }
+    let store = if dims == 3 { *pack } else { pack.for_2d() };
+    let n = img.texel_count();
+    if depth_tex {
+        let z: Vec<f32> = (0..n).map(|i| img.texel_for_get(i)[0]).collect();
+        let rows = img.height * img.depth;
+        return crate::pixel::pack_depth(img.width, rows, type_, &z, dst, &store);
+    }
+    let px: Vec<[f32; 4]> = (0..n).map(|i| img.texel_for_get(i)).collect();
+    crate::pixel::pack_rgba_3d(
+        img.width, img.height, img.depth, format, type_, &px, dst, &store,
+    )
+}
