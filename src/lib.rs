@@ -11,6 +11,7 @@ pub mod ffi;
 pub mod fragment;
 pub mod framebuffer;
 pub mod gl;
+pub mod glu;
 pub mod osmesa;
 pub mod pixel;
 pub mod raster;
