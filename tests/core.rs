@@ -3,6 +3,7 @@
 
 use softgl::ffi::get::*;
 use softgl::ffi::immediate::*;
+use softgl::ffi::texture::*;
 use softgl::ffi::*;
 use softgl::gl::*;
 use softgl::osmesa::*;
@@ -545,4 +546,146 @@ fn contexts_render_on_several_threads_at_once() {
     for img in &images {
         assert_eq!(img, &images[0]);
     }
+}
+
+#[test]
+fn texture_commands_reject_bad_input() {
+    let _c = Ctx::new(8, 8);
+    let img = [255u8; 4 * 4 * 4];
+    let p = img.as_ptr().cast();
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_1D,
+            0,
+            GL_RGBA as i32,
+            4,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            p,
+        );
+        assert_eq!(glGetError(), GL_INVALID_ENUM, "2D image into a 1D target");
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            3,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            p,
+        );
+        assert_eq!(glGetError(), GL_INVALID_VALUE, "not a power of two");
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            -4,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            p,
+        );
+        assert_eq!(glGetError(), GL_INVALID_VALUE);
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            1 << 30,
+            1 << 30,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            std::ptr::null(),
+        );
+        assert_ne!(glGetError(), GL_NO_ERROR, "larger than MAX_TEXTURE_SIZE");
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            4,
+            4,
+            2,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            p,
+        );
+        assert_eq!(glGetError(), GL_INVALID_VALUE, "border 2");
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            0x1234,
+            4,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            p,
+        );
+        assert_eq!(glGetError(), GL_INVALID_VALUE, "unknown internal format");
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            4,
+            4,
+            0,
+            0x1234,
+            GL_UNSIGNED_BYTE,
+            p,
+        );
+        assert_eq!(glGetError(), GL_INVALID_ENUM, "unknown format");
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, p);
+        assert_eq!(glGetError(), GL_INVALID_OPERATION, "level never defined");
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            4,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            p,
+        );
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 2, 2, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, p);
+        assert_eq!(glGetError(), GL_INVALID_VALUE, "region outside the image");
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_REPEAT as i32);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glTexParameteri(0x1234, GL_TEXTURE_MIN_FILTER, GL_LINEAR as i32);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE as i32);
+    assert_eq!(glGetError(), GL_INVALID_ENUM, "COMBINE is not offered yet");
+    let mut names = [0u32; 2];
+    unsafe { glGenTextures(-1, names.as_mut_ptr()) };
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    unsafe { glGenTextures(2, names.as_mut_ptr()) };
+    assert!(names[0] != 0 && names[0] != names[1]);
+    assert_eq!(
+        glIsTexture(names[0]),
+        0,
+        "a name is a texture only once bound"
+    );
+    glBindTexture(GL_TEXTURE_2D, names[0]);
+    assert_eq!(glIsTexture(names[0]), 1);
+    glBindTexture(GL_TEXTURE_1D, names[0]);
+    assert_eq!(
+        glGetError(),
+        GL_INVALID_OPERATION,
+        "bound before to another target"
+    );
+    unsafe { glDeleteTextures(1, names.as_ptr()) };
+    assert_eq!(
+        integer(GL_TEXTURE_BINDING_2D),
+        vec![0],
+        "deleting a bound texture binds 0"
+    );
+    assert_eq!(glIsTexture(names[0]), 0);
+    unsafe { glDeleteTextures(-1, names.as_ptr()) };
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
 }
