@@ -63,7 +63,7 @@ pub const RENDERER: &str = "softgl software rasterizer\0";
 /// The version softgl claims; the README lists what of it is still missing.
 pub const VERSION: &str = "1.1 softgl 0.1.0\0";
 /// Only extensions whose every part works.
-pub const EXTENSIONS: &str = "GL_EXT_bgra GL_SGIS_texture_edge_clamp GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat GL_EXT_texture_env_add GL_EXT_blend_color GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_blend_func_separate GL_EXT_stencil_wrap\0";
+pub const EXTENSIONS: &str = "GL_EXT_bgra GL_SGIS_texture_edge_clamp GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat GL_EXT_texture_env_add GL_EXT_stencil_wrap\0";
 
 impl Context {
     /// The values of `pname`, or None (GL_INVALID_ENUM recorded) when it is not a state.
