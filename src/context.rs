@@ -21,6 +21,7 @@ use crate::vertex::{Sink, VertexProgram};
 #[derive(Default)]
 pub struct Shared {
     pub textures: crate::commands::texture::TextureNames,
+    pub lists: crate::commands::lists::ListNames,
 }
 
 /// The buffers a context was created to have (its visual).
@@ -49,6 +50,8 @@ pub struct Context {
     pub raster: Rasterizer,
     pub begin: Option<Primitive>,
     pub shared: Arc<Mutex<Shared>>,
+    /// The display list being defined, and how deep lists are executing.
+    pub lists: crate::commands::lists::ListState,
     /// The fragment snapshot, rebuilt after any state change.
     draw_state: Option<Arc<DrawState>>,
     /// The viewport and scissor take the drawable's size on first MakeCurrent.
@@ -74,6 +77,7 @@ impl Context {
             raster: Rasterizer::default(),
             begin: None,
             shared: share.unwrap_or_default(),
+            lists: Default::default(),
             draw_state: None,
             sized: false,
             osmesa_target: None,
@@ -396,6 +400,13 @@ pub fn set_current(ctx: Option<ContextRef>) {
 
 pub fn current() -> Option<ContextRef> {
     CURRENT.with(|c| c.borrow().clone())
+}
+
+/// Run a command that display lists compile (spec 5.4) on the current context: now,
+/// into the list being defined, or both. `f` owns copies of its arguments, since a
+/// list replays it later.
+pub fn listed(f: impl Fn(&mut Context) + Send + Sync + 'static) {
+    with_current((), |c| c.record(f))
 }
 
 /// Run `f` on the current context; `default` when there is none (the spec leaves GL

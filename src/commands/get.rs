@@ -79,6 +79,13 @@ impl Context {
         v
     }
 
+    /// The queries of the stages that keep their state in rooms of their own; each
+    /// returns None for a pname that is not its own.
+    fn get_more(&self, pname: GLenum) -> Option<Vec<Val>> {
+        let _ = pname;
+        None
+    }
+
     fn get_values(&self, pname: GLenum) -> Option<Vec<Val>> {
         use Val::*;
         let s = &self.state;
@@ -209,8 +216,15 @@ impl Context {
                 );
                 one(if boolean { B(v != 0) } else { I(v as i64) })
             }
-            // Every capability is also a boolean state.
-            _ => self.enabled(pname).map(|b| vec![B(b)]),
+            GL_LIST_BASE => one(I(s.list_base as i64)),
+            GL_LIST_INDEX => one(I(self.list_index_mode().0 as i64)),
+            GL_LIST_MODE => one(E(self.list_index_mode().1)),
+            GL_MAX_LIST_NESTING => one(I(crate::commands::lists::MAX_LIST_NESTING as i64)),
+            // Each stage's room answers for its own state; every capability is also a
+            // boolean state.
+            _ => self
+                .get_more(pname)
+                .or_else(|| self.enabled(pname).map(|b| vec![B(b)])),
         }
     }
 }

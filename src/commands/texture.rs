@@ -277,10 +277,10 @@ impl Context {
         self.check(r);
     }
 
-    /// Bytes a client image of this shape spans under the unpack modes (for the ffi to
-    /// build its slice); None with the error recorded when the shape is invalid.
+    /// Bytes a client image of this shape spans under the unpack modes; None for a bad
+    /// format, type or size (the command that uses the image records that error).
     pub fn unpack_bytes(
-        &mut self,
+        &self,
         width: i32,
         height: i32,
         format: GLenum,
@@ -295,10 +295,7 @@ impl Context {
             &self.state.unpack.for_2d(),
         ) {
             Ok(n) => Some(n),
-            Err(e) => {
-                self.error(e);
-                None
-            }
+            Err(_) => None,
         }
     }
 

@@ -2,7 +2,7 @@
 //! every component count and type, and glRect.
 
 use super::read;
-use crate::context::with_current;
+use crate::context::listed;
 use crate::gl::*;
 
 /// Conversion of integer colour and normal components to float (spec table 2.9).
@@ -59,26 +59,26 @@ impl Component for f64 {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glBegin(mode: GLenum) {
-    with_current((), |c| c.begin(mode))
+    listed(move |c| c.begin(mode))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glEnd() {
-    with_current((), |c| c.end())
+    listed(move |c| c.end())
 }
 
 fn vertex(v: [f32; 4]) {
-    with_current((), |c| c.vertex(v[0], v[1], v[2], v[3]))
+    listed(move |c| c.vertex(v[0], v[1], v[2], v[3]))
 }
 fn color(v: [f32; 4]) {
-    with_current((), |c| c.state.current.color = v)
+    listed(move |c| c.state.current.color = v)
 }
 fn tex_coord(v: [f32; 4]) {
-    with_current((), |c| {
+    listed(move |c| {
         c.state.current.tex_coord[0] = v;
     })
 }
 fn normal(v: [f32; 3]) {
-    with_current((), |c| c.state.current.normal = v)
+    listed(move |c| c.state.current.normal = v)
 }
 
 /// Scalar and vector forms of one attribute command. `$n` components of type `$t` are
@@ -608,7 +608,7 @@ attrib!(
 
 /// glRect (spec 2.10): a polygon through the four corners, counter-clockwise.
 fn rect(x1: f32, y1: f32, x2: f32, y2: f32) {
-    with_current((), |c| {
+    listed(move |c| {
         if c.begin.is_some() {
             return c.error(GL_INVALID_OPERATION);
         }

@@ -7,11 +7,12 @@
 
 pub mod get;
 pub mod immediate;
+pub mod lists;
 pub mod texture;
 
 use glam::Mat4;
 
-use crate::context::with_current;
+use crate::context::{listed, with_current};
 use crate::gl::*;
 
 /// Read `N` values from a C array; None for NULL.
@@ -46,11 +47,11 @@ pub extern "C" fn glGetError() -> GLenum {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glEnable(cap: GLenum) {
-    with_current((), |c| c.enable(cap, true))
+    listed(move |c| c.enable(cap, true))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glDisable(cap: GLenum) {
-    with_current((), |c| c.enable(cap, false))
+    listed(move |c| c.enable(cap, false))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
@@ -76,110 +77,110 @@ pub extern "C" fn glFinish() {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glViewport(x: GLint, y: GLint, w: GLsizei, h: GLsizei) {
-    with_current((), |c| c.viewport(x, y, w, h))
+    listed(move |c| c.viewport(x, y, w, h))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthRange(n: GLclampd, f: GLclampd) {
-    with_current((), |c| c.depth_range(n, f))
+    listed(move |c| c.depth_range(n, f))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glScissor(x: GLint, y: GLint, w: GLsizei, h: GLsizei) {
-    with_current((), |c| c.scissor(x, y, w, h))
+    listed(move |c| c.scissor(x, y, w, h))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
-    with_current((), |c| c.clear_color([r, g, b, a]))
+    listed(move |c| c.clear_color([r, g, b, a]))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearDepth(d: GLclampd) {
-    with_current((), |c| c.clear_depth(d))
+    listed(move |c| c.clear_depth(d))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearStencil(s: GLint) {
-    with_current((), |c| c.clear_stencil(s))
+    listed(move |c| c.clear_stencil(s))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glClear(mask: GLbitfield) {
-    with_current((), |c| c.clear(mask))
+    listed(move |c| c.clear(mask))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glShadeModel(mode: GLenum) {
-    with_current((), |c| c.shade_model(mode))
+    listed(move |c| c.shade_model(mode))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glCullFace(mode: GLenum) {
-    with_current((), |c| c.cull_face(mode))
+    listed(move |c| c.cull_face(mode))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glFrontFace(mode: GLenum) {
-    with_current((), |c| c.front_face(mode))
+    listed(move |c| c.front_face(mode))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthFunc(func: GLenum) {
-    with_current((), |c| c.depth_func(func))
+    listed(move |c| c.depth_func(func))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthMask(flag: GLboolean) {
-    with_current((), |c| c.depth_mask(b(flag)))
+    listed(move |c| c.depth_mask(b(flag)))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorMask(r: GLboolean, g: GLboolean, bl: GLboolean, a: GLboolean) {
-    with_current((), |c| c.color_mask([b(r), b(g), b(bl), b(a)]))
+    listed(move |c| c.color_mask([b(r), b(g), b(bl), b(a)]))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glBlendFunc(src: GLenum, dst: GLenum) {
-    with_current((), |c| c.blend_func_separate(src, dst, src, dst))
+    listed(move |c| c.blend_func_separate(src, dst, src, dst))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glBlendFuncSeparate(sr: GLenum, dr: GLenum, sa: GLenum, da: GLenum) {
-    with_current((), |c| c.blend_func_separate(sr, dr, sa, da))
+    listed(move |c| c.blend_func_separate(sr, dr, sa, da))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glBlendEquation(mode: GLenum) {
-    with_current((), |c| c.blend_equation(mode))
+    listed(move |c| c.blend_equation(mode))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
-    with_current((), |c| c.blend_color([r, g, b, a]))
+    listed(move |c| c.blend_color([r, g, b, a]))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glAlphaFunc(func: GLenum, r: GLclampf) {
-    with_current((), |c| c.alpha_func(func, r))
+    listed(move |c| c.alpha_func(func, r))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glLogicOp(op: GLenum) {
-    with_current((), |c| c.logic_op(op))
+    listed(move |c| c.logic_op(op))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glStencilFunc(func: GLenum, r: GLint, mask: GLuint) {
-    with_current((), |c| c.stencil_func(func, r, mask))
+    listed(move |c| c.stencil_func(func, r, mask))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
-    with_current((), |c| c.stencil_op(fail, zfail, zpass))
+    listed(move |c| c.stencil_op(fail, zfail, zpass))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glStencilMask(mask: GLuint) {
-    with_current((), |c| c.stencil_mask(mask))
+    listed(move |c| c.stencil_mask(mask))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
-    with_current((), |c| c.hint(target, mode))
+    listed(move |c| c.hint(target, mode))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glDrawBuffer(buf: GLenum) {
-    with_current((), |c| c.draw_buffer(buf))
+    listed(move |c| c.draw_buffer(buf))
 }
 
 // ---- matrices ----
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMatrixMode(mode: GLenum) {
-    with_current((), |c| c.matrix_mode(mode))
+    listed(move |c| c.matrix_mode(mode))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glLoadIdentity() {
-    with_current((), |c| c.load_matrix(Mat4::IDENTITY))
+    listed(move |c| c.load_matrix(Mat4::IDENTITY))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
@@ -187,7 +188,7 @@ pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
     let Some(m) = (unsafe { read::<f32, 16>(m) }) else {
         return;
     };
-    with_current((), |c| c.load_matrix(Mat4::from_cols_array(&m)))
+    listed(move |c| c.load_matrix(Mat4::from_cols_array(&m)))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
@@ -195,9 +196,7 @@ pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
     let Some(m) = (unsafe { read::<f64, 16>(m) }) else {
         return;
     };
-    with_current((), |c| {
-        c.load_matrix(Mat4::from_cols_array(&m.map(|v| v as f32)))
-    })
+    listed(move |c| c.load_matrix(Mat4::from_cols_array(&m.map(|v| v as f32))))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
@@ -205,7 +204,7 @@ pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
     let Some(m) = (unsafe { read::<f32, 16>(m) }) else {
         return;
     };
-    with_current((), |c| c.mult_matrix(Mat4::from_cols_array(&m)))
+    listed(move |c| c.mult_matrix(Mat4::from_cols_array(&m)))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
@@ -213,41 +212,39 @@ pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
     let Some(m) = (unsafe { read::<f64, 16>(m) }) else {
         return;
     };
-    with_current((), |c| {
-        c.mult_matrix(Mat4::from_cols_array(&m.map(|v| v as f32)))
-    })
+    listed(move |c| c.mult_matrix(Mat4::from_cols_array(&m.map(|v| v as f32))))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glPushMatrix() {
-    with_current((), |c| c.push_matrix())
+    listed(move |c| c.push_matrix())
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glPopMatrix() {
-    with_current((), |c| c.pop_matrix())
+    listed(move |c| c.pop_matrix())
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glRotatef(a: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_current((), |c| c.rotate(a, x, y, z))
+    listed(move |c| c.rotate(a, x, y, z))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glRotated(a: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_current((), |c| c.rotate(a as f32, x as f32, y as f32, z as f32))
+    listed(move |c| c.rotate(a as f32, x as f32, y as f32, z as f32))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_current((), |c| c.translate(x, y, z))
+    listed(move |c| c.translate(x, y, z))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_current((), |c| c.translate(x as f32, y as f32, z as f32))
+    listed(move |c| c.translate(x as f32, y as f32, z as f32))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_current((), |c| c.scale(x, y, z))
+    listed(move |c| c.scale(x, y, z))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_current((), |c| c.scale(x as f32, y as f32, z as f32))
+    listed(move |c| c.scale(x as f32, y as f32, z as f32))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glOrtho(
@@ -258,7 +255,7 @@ pub extern "C" fn glOrtho(
     n: GLdouble,
     f: GLdouble,
 ) {
-    with_current((), |c| c.ortho(l, r, b, t, n, f))
+    listed(move |c| c.ortho(l, r, b, t, n, f))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glFrustum(
@@ -269,7 +266,7 @@ pub extern "C" fn glFrustum(
     n: GLdouble,
     f: GLdouble,
 ) {
-    with_current((), |c| c.frustum(l, r, b, t, n, f))
+    listed(move |c| c.frustum(l, r, b, t, n, f))
 }
 
 // ---- pixels ----

@@ -1,34 +1,57 @@
 //! Texture entry points (spec 3.8). Client images become slices sized by the unpack
 //! modes before the context sees them.
 
-use crate::context::{Context, with_current};
+use crate::context::{Context, listed, with_current};
 use crate::gl::*;
 
 /// The client image behind `pixels` as a slice of the bytes the unpack modes say it
-/// spans; None for NULL (GL then defines the image without data).
+/// spans; None for NULL (GL then defines the image without data) or for a shape the
+/// unpack modes reject (the texture room then records the precise error).
 ///
 /// # Safety
 /// `pixels` is NULL or points to an image of this shape under the unpack modes.
 unsafe fn client_image<'a>(
-    c: &mut Context,
+    c: &Context,
     pixels: *const GLvoid,
     w: i32,
     h: i32,
     format: GLenum,
     type_: GLenum,
-) -> Result<Option<&'a [u8]>, ()> {
+) -> Option<&'a [u8]> {
     if pixels.is_null() {
-        return Ok(None);
+        return None;
     }
-    // An invalid shape or format: the texture room records the precise error.
-    let Some(n) = c.unpack_bytes(w, h, format, type_) else {
-        return Ok(None);
-    };
-    let _ = c;
+    let n = c.unpack_bytes(w, h, format, type_)?;
     // SAFETY: the caller's image spans n bytes (GL contract for glTexImage*).
-    Ok(Some(unsafe {
-        std::slice::from_raw_parts(pixels as *const u8, n)
-    }))
+    Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, n) })
+}
+
+/// Proxy targets are executed at once even while a list is compiled (spec 5.4).
+fn is_proxy(target: GLenum) -> bool {
+    matches!(
+        target,
+        GL_PROXY_TEXTURE_1D | GL_PROXY_TEXTURE_2D | GL_PROXY_TEXTURE_3D | GL_PROXY_TEXTURE_CUBE_MAP
+    )
+}
+
+/// Run an image command now, or record it with a copy of the client image and the
+/// unpack modes in force now (a list unpacks with the modes of compile time, spec 5.4).
+fn image_command(
+    c: &mut Context,
+    target: GLenum,
+    data: Option<&[u8]>,
+    f: impl Fn(&mut Context, Option<&[u8]>) + Send + Sync + 'static,
+) {
+    if !c.compiling() || is_proxy(target) {
+        return f(c, data);
+    }
+    let data = data.map(|d| d.to_vec());
+    let unpack = c.state.unpack.clone();
+    c.record(move |c| {
+        let saved = std::mem::replace(&mut c.state.unpack, unpack.clone());
+        f(c, data.as_deref());
+        c.state.unpack = saved;
+    })
 }
 
 /// A C array of `n` elements as a slice; empty for NULL or n ≤ 0.
@@ -73,7 +96,7 @@ pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
-    with_current((), |c| c.bind_texture(target, texture))
+    listed(move |c| c.bind_texture(target, texture))
 }
 
 #[unsafe(no_mangle)]
@@ -94,21 +117,21 @@ pub unsafe extern "C" fn glTexImage1D(
 ) {
     with_current((), |c| {
         // SAFETY: GL contract for glTexImage1D's pixels.
-        let Ok(data) = (unsafe { client_image(c, pixels, width, 1, format, type_) }) else {
-            return;
-        };
-        c.tex_image(
-            1,
-            target,
-            level,
-            internalformat,
-            width,
-            1,
-            border,
-            format,
-            type_,
-            data,
-        )
+        let data = unsafe { client_image(c, pixels, width, 1, format, type_) };
+        image_command(c, target, data, move |c, data| {
+            c.tex_image(
+                1,
+                target,
+                level,
+                internalformat,
+                width,
+                1,
+                border,
+                format,
+                type_,
+                data,
+            )
+        })
     })
 }
 
@@ -126,21 +149,21 @@ pub unsafe extern "C" fn glTexImage2D(
 ) {
     with_current((), |c| {
         // SAFETY: GL contract for glTexImage2D's pixels.
-        let Ok(data) = (unsafe { client_image(c, pixels, width, height, format, type_) }) else {
-            return;
-        };
-        c.tex_image(
-            2,
-            target,
-            level,
-            internalformat,
-            width,
-            height,
-            border,
-            format,
-            type_,
-            data,
-        )
+        let data = unsafe { client_image(c, pixels, width, height, format, type_) };
+        image_command(c, target, data, move |c, data| {
+            c.tex_image(
+                2,
+                target,
+                level,
+                internalformat,
+                width,
+                height,
+                border,
+                format,
+                type_,
+                data,
+            )
+        })
     })
 }
 
@@ -156,10 +179,10 @@ pub unsafe extern "C" fn glTexSubImage1D(
 ) {
     with_current((), |c| {
         // SAFETY: GL contract for glTexSubImage1D's pixels.
-        let Ok(data) = (unsafe { client_image(c, pixels, width, 1, format, type_) }) else {
-            return;
-        };
-        c.tex_sub_image(1, target, level, xoffset, 0, width, 1, format, type_, data)
+        let data = unsafe { client_image(c, pixels, width, 1, format, type_) };
+        image_command(c, target, data, move |c, data| {
+            c.tex_sub_image(1, target, level, xoffset, 0, width, 1, format, type_, data)
+        })
     })
 }
 
@@ -177,24 +200,22 @@ pub unsafe extern "C" fn glTexSubImage2D(
 ) {
     with_current((), |c| {
         // SAFETY: GL contract for glTexSubImage2D's pixels.
-        let Ok(data) = (unsafe { client_image(c, pixels, width, height, format, type_) }) else {
-            return;
-        };
-        c.tex_sub_image(
-            2, target, level, xoffset, yoffset, width, height, format, type_, data,
-        )
+        let data = unsafe { client_image(c, pixels, width, height, format, type_) };
+        image_command(c, target, data, move |c, data| {
+            c.tex_sub_image(
+                2, target, level, xoffset, yoffset, width, height, format, type_, data,
+            )
+        })
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
-    with_current((), |c| c.tex_parameter(target, pname, &[param], None))
+    listed(move |c| c.tex_parameter(target, pname, &[param], None))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
-    with_current((), |c| {
-        c.tex_parameter(target, pname, &[param as f32], Some(&[param]))
-    })
+    listed(move |c| c.tex_parameter(target, pname, &[param as f32], Some(&[param])))
 }
 /// Values a texture parameter takes: four for the border colour, one otherwise.
 fn param_count(pname: GLenum) -> usize {
@@ -211,7 +232,7 @@ pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params:
     if v.is_empty() {
         return;
     }
-    with_current((), |c| c.tex_parameter(target, pname, &v, None))
+    listed(move |c| c.tex_parameter(target, pname, &v, None))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
@@ -221,7 +242,7 @@ pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params:
         return;
     }
     let f: Vec<f32> = v.iter().map(|&i| i as f32).collect();
-    with_current((), |c| c.tex_parameter(target, pname, &f, Some(&v)))
+    listed(move |c| c.tex_parameter(target, pname, &f, Some(&v)))
 }
 
 /// Write up to `n` query results through `out`.
@@ -295,11 +316,11 @@ pub unsafe extern "C" fn glGetTexLevelParameteriv(
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) {
-    with_current((), |c| c.tex_env(target, pname, &[param]))
+    listed(move |c| c.tex_env(target, pname, &[param]))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexEnvi(target: GLenum, pname: GLenum, param: GLint) {
-    with_current((), |c| c.tex_env(target, pname, &[param as f32]))
+    listed(move |c| c.tex_env(target, pname, &[param as f32]))
 }
 fn env_count(pname: GLenum) -> usize {
     if pname == GL_TEXTURE_ENV_COLOR { 4 } else { 1 }
@@ -309,7 +330,7 @@ pub unsafe extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *cons
     // SAFETY: GL promises the parameter's values behind params.
     let v = unsafe { array(params, env_count(pname) as GLsizei) }.to_vec();
     if !v.is_empty() {
-        with_current((), |c| c.tex_env(target, pname, &v))
+        listed(move |c| c.tex_env(target, pname, &v))
     }
 }
 #[unsafe(no_mangle)]
@@ -325,7 +346,7 @@ pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *cons
         v.iter().map(|&i| i as f32).collect()
     };
     if !f.is_empty() {
-        with_current((), |c| c.tex_env(target, pname, &f))
+        listed(move |c| c.tex_env(target, pname, &f))
     }
 }
 #[unsafe(no_mangle)]
@@ -371,13 +392,10 @@ pub unsafe extern "C" fn glPrioritizeTextures(
     textures: *const GLuint,
     priorities: *const GLclampf,
 ) {
-    with_current((), |c| {
-        if n < 0 {
-            return c.error(GL_INVALID_VALUE);
-        }
-        // SAFETY: both arrays hold n values (GL contract).
-        let (names, prios) =
-            unsafe { (array(textures, n).to_vec(), array(priorities, n).to_vec()) };
-        c.prioritize_textures(&names, &prios)
-    })
+    if n < 0 {
+        return listed(|c| c.error(GL_INVALID_VALUE));
+    }
+    // SAFETY: both arrays hold n values (GL contract).
+    let (names, prios) = unsafe { (array(textures, n).to_vec(), array(priorities, n).to_vec()) };
+    listed(move |c| c.prioritize_textures(&names, &prios))
 }

@@ -313,6 +313,8 @@ pub struct State {
     pub transfer: crate::pixel::PixelTransfer,
     /// Enables of stages not implemented yet (see commands::state::is_pending_cap).
     pub pending_caps: std::collections::BTreeSet<GLenum>,
+    /// GL_LIST_BASE (the list attribute group).
+    pub list_base: u32,
 }
 
 impl State {
