@@ -286,17 +286,15 @@ impl Context {
         format: GLenum,
         type_: GLenum,
     ) -> Option<usize> {
-        match crate::pixel::image_bytes(
+        crate::pixel::image_bytes(
             width.max(0),
             height.max(0),
             1,
             format,
             type_,
             &self.state.unpack.for_2d(),
-        ) {
-            Ok(n) => Some(n),
-            Err(_) => None,
-        }
+        )
+        .ok()
     }
 
     pub fn tex_parameter(

@@ -46,9 +46,9 @@ fn image_command(
         return f(c, data);
     }
     let data = data.map(|d| d.to_vec());
-    let unpack = c.state.unpack.clone();
+    let unpack = c.state.unpack;
     c.record(move |c| {
-        let saved = std::mem::replace(&mut c.state.unpack, unpack.clone());
+        let saved = std::mem::replace(&mut c.state.unpack, unpack);
         f(c, data.as_deref());
         c.state.unpack = saved;
     })
