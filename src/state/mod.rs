@@ -18,16 +18,28 @@ pub const MAX_VIEWPORT: i32 = 16384;
 #[derive(Clone, Debug)]
 pub struct Current {
     pub color: [f32; 4],
+    /// GL_CURRENT_SECONDARY_COLOR (1.4).
+    pub secondary_color: [f32; 4],
     pub tex_coord: [[f32; 4]; MAX_TEXTURE_UNITS],
     pub normal: [f32; 3],
+    /// GL_CURRENT_FOG_COORDINATE (1.4).
+    pub fog_coord: f32,
+    /// GL_CURRENT_INDEX: kept, though an RGBA context never reads it.
+    pub index: f32,
+    /// GL_EDGE_FLAG.
+    pub edge_flag: bool,
 }
 
 impl Default for Current {
     fn default() -> Self {
         Current {
             color: [1.0; 4],
+            secondary_color: [0.0, 0.0, 0.0, 1.0],
             tex_coord: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_UNITS],
             normal: [0.0, 0.0, 1.0],
+            fog_coord: 0.0,
+            index: 1.0,
+            edge_flag: true,
         }
     }
 }
