@@ -14,6 +14,8 @@
 
 use std::path::{Path, PathBuf};
 
+#[path = "build_support/aliases.rs"]
+mod aliases;
 #[path = "build_support/glheaders.rs"]
 mod glheaders;
 #[path = "build_support/glu.rs"]
@@ -22,6 +24,26 @@ mod glu;
 mod osmesa;
 #[path = "build_support/registry.rs"]
 mod registry;
+
+/// The sources of `src/ffi` but the generated aliases, each watched for changes.
+fn ffi_sources(manifest: &Path) -> Vec<String> {
+    let dir = manifest.join("src/ffi");
+    let mut out = Vec::new();
+    let Ok(entries) = std::fs::read_dir(&dir) else {
+        return out;
+    };
+    let mut paths: Vec<PathBuf> = entries.flatten().map(|e| e.path()).collect();
+    paths.sort();
+    for p in paths {
+        if p.extension().is_some_and(|e| e == "rs") && !p.ends_with("aliases.rs") {
+            println!("cargo:rerun-if-changed={}", p.display());
+            if let Ok(s) = std::fs::read_to_string(&p) {
+                out.push(s);
+            }
+        }
+    }
+    out
+}
 
 fn main() {
     let manifest = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").unwrap());
@@ -49,6 +71,11 @@ fn main() {
                 write_if_changed(
                     &manifest.join("build_support/gl_commands.txt"),
                     &reg.core_command_list(),
+                );
+                let defined = aliases::defined_commands(&ffi_sources(&manifest));
+                write_if_changed(
+                    &manifest.join("src/ffi/aliases.rs"),
+                    &aliases::aliases_rs(&reg, &defined),
                 );
             }
             Err(e) => println!(

@@ -39,6 +39,8 @@ pub struct Command {
     pub params: Vec<(String, String)>,
     /// The registry types (`<ptype>`) the signature uses.
     pub ptypes: Vec<String>,
+    /// The command this one is another name of (`<alias name=…>`), e.g. glBindBufferARB → glBindBuffer.
+    pub alias: Option<String>,
 }
 
 /// One `<type>` of the registry's `<types>` section.
@@ -227,6 +229,7 @@ impl Registry {
                                 ret: String::new(),
                                 params: Vec::new(),
                                 ptypes: Vec::new(),
+                                alias: None,
                             },
                         ));
                     } else if t.starts_with("<proto") {
@@ -239,6 +242,9 @@ impl Registry {
                         let c = cur_cmd.as_mut().ok_or("<param> outside <command>")?;
                         c.1.params.push(split_decl(t)?);
                         ptypes(t, &mut c.1.ptypes);
+                    } else if t.starts_with("<alias ") {
+                        let c = cur_cmd.as_mut().ok_or("<alias> outside <command>")?;
+                        c.1.alias = attr(t, "name").map(str::to_string);
                     } else if t.starts_with("</command>") {
                         let (name, cmd) = cur_cmd.take().ok_or("unbalanced </command>")?;
                         if name.is_empty() {

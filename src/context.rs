@@ -52,6 +52,8 @@ pub struct Context {
     pub shared: Arc<Mutex<Shared>>,
     /// The display list being defined, and how deep lists are executing.
     pub lists: crate::commands::lists::ListState,
+    /// glPushAttrib's stack.
+    pub attrib_stack: Vec<crate::commands::attrib::Saved>,
     /// The fragment snapshot, rebuilt after any state change.
     draw_state: Option<Arc<DrawState>>,
     /// The viewport and scissor take the drawable's size on first MakeCurrent.
@@ -78,6 +80,7 @@ impl Context {
             begin: None,
             shared: share.unwrap_or_default(),
             lists: Default::default(),
+            attrib_stack: Vec::new(),
             draw_state: None,
             sized: false,
             osmesa_target: None,

@@ -216,6 +216,18 @@ impl Context {
                 );
                 one(if boolean { B(v != 0) } else { I(v as i64) })
             }
+            GL_SAMPLE_BUFFERS | GL_SAMPLES => one(I(0)),
+            GL_SAMPLE_COVERAGE_VALUE => one(F(s.multisample.coverage_value as f64)),
+            GL_SAMPLE_COVERAGE_INVERT => one(B(s.multisample.coverage_invert)),
+            GL_INDEX_CLEAR_VALUE => one(F(s.index.clear as f64)),
+            GL_INDEX_WRITEMASK => one(I(s.index.write_mask as i32 as i64)),
+            GL_TRANSPOSE_MODELVIEW_MATRIX => Some(mat(&s.matrices.modelview.top().transpose())),
+            GL_TRANSPOSE_PROJECTION_MATRIX => Some(mat(&s.matrices.projection.top().transpose())),
+            GL_TRANSPOSE_TEXTURE_MATRIX => Some(mat(&s.matrices.texture[unit].top().transpose())),
+            GL_ATTRIB_STACK_DEPTH => one(I(self.attrib_stack_depth() as i64)),
+            GL_MAX_ATTRIB_STACK_DEPTH => {
+                one(I(crate::commands::attrib::MAX_ATTRIB_STACK_DEPTH as i64))
+            }
             GL_LIST_BASE => one(I(s.list_base as i64)),
             GL_LIST_INDEX => one(I(self.list_index_mode().0 as i64)),
             GL_LIST_MODE => one(E(self.list_index_mode().1)),

@@ -1,6 +1,7 @@
 //! GL commands as methods of the context: argument validation with the spec's errors,
 //! then the state change. The C entry points in `ffi` only decode arguments and call these.
 
+pub mod attrib;
 pub mod get;
 pub mod lists;
 pub mod matrix;

@@ -66,11 +66,6 @@ fn is_pending_cap(cap: GLenum) -> bool {
             | GL_POLYGON_OFFSET_LINE
             | GL_POLYGON_OFFSET_POINT
             | GL_AUTO_NORMAL
-            | GL_INDEX_LOGIC_OP
-            | GL_MULTISAMPLE
-            | GL_SAMPLE_ALPHA_TO_COVERAGE
-            | GL_SAMPLE_ALPHA_TO_ONE
-            | GL_SAMPLE_COVERAGE
             | GL_TEXTURE_GEN_S
             | GL_TEXTURE_GEN_T
             | GL_TEXTURE_GEN_R
@@ -104,6 +99,11 @@ impl Context {
             GL_RESCALE_NORMAL => s.transform.rescale_normal = on,
             GL_TEXTURE_1D => s.texture.units[unit].enabled_1d = on,
             GL_TEXTURE_2D => s.texture.units[unit].enabled_2d = on,
+            GL_MULTISAMPLE => s.multisample.enabled = on,
+            GL_SAMPLE_ALPHA_TO_COVERAGE => s.multisample.alpha_to_coverage = on,
+            GL_SAMPLE_ALPHA_TO_ONE => s.multisample.alpha_to_one = on,
+            GL_SAMPLE_COVERAGE => s.multisample.sample_coverage = on,
+            GL_INDEX_LOGIC_OP => s.index.logic_op = on,
             c if is_pending_cap(c) => {
                 if on {
                     s.pending_caps.insert(c);
@@ -145,6 +145,11 @@ impl Context {
             GL_RESCALE_NORMAL => s.transform.rescale_normal,
             GL_TEXTURE_1D => u.enabled_1d,
             GL_TEXTURE_2D => u.enabled_2d,
+            GL_MULTISAMPLE => s.multisample.enabled,
+            GL_SAMPLE_ALPHA_TO_COVERAGE => s.multisample.alpha_to_coverage,
+            GL_SAMPLE_ALPHA_TO_ONE => s.multisample.alpha_to_one,
+            GL_SAMPLE_COVERAGE => s.multisample.sample_coverage,
+            GL_INDEX_LOGIC_OP => s.index.logic_op,
             c if is_pending_cap(c) => s.pending_caps.contains(&c),
             _ => return None,
         })
@@ -191,6 +196,28 @@ impl Context {
     pub fn clear_depth(&mut self, d: f64) {
         if self.outside_begin() {
             self.state.depth.clear = d.clamp(0.0, 1.0);
+        }
+    }
+
+    /// glSampleCoverage (spec 3.2.1): the value is clamped to [0, 1].
+    pub fn sample_coverage(&mut self, value: f32, invert: bool) {
+        if self.outside_begin() {
+            let m = &mut self.state.multisample;
+            m.coverage_value = value.clamp(0.0, 1.0);
+            m.coverage_invert = invert;
+        }
+    }
+
+    /// glClearIndex and glIndexMask: kept for queries; an RGBA context has no index buffer.
+    pub fn clear_index(&mut self, c: f32) {
+        if self.outside_begin() {
+            self.state.index.clear = c;
+        }
+    }
+
+    pub fn index_mask(&mut self, mask: u32) {
+        if self.outside_begin() {
+            self.state.index.write_mask = mask;
         }
     }
 

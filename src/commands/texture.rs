@@ -68,6 +68,34 @@ impl Context {
         self.shared().textures.objects.get(&name).cloned()
     }
 
+    /// Bind the default texture to `target` of `unit` (after its object was deleted).
+    pub(crate) fn unbind_texture(&mut self, unit: usize, target: GLenum) {
+        self.set_binding(unit, target, 0);
+    }
+
+    /// Put back an object's parameters (glPopAttrib with TEXTURE_BIT), if the object
+    /// named `name` is still the one bound to `target` of `unit`.
+    pub(crate) fn restore_tex_params(
+        &mut self,
+        unit: usize,
+        target: GLenum,
+        name: u32,
+        params: crate::texture::TexParams,
+    ) {
+        if self.binding(unit, target) != name {
+            return;
+        }
+        if name == 0 {
+            if let Some(i) = bind_index(target) {
+                Arc::make_mut(&mut self.default_textures[i]).params = params;
+            }
+            return;
+        }
+        if let Some(obj) = self.shared().textures.objects.get_mut(&name) {
+            Arc::make_mut(obj).params = params;
+        }
+    }
+
     /// Run `f` on the object bound to `target` of the active unit, copying it first if a
     /// draw still holds the old version (copy-on-write through `Arc::make_mut`).
     fn with_bound<R>(

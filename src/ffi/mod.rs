@@ -5,6 +5,9 @@
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
+// Generated: rustfmt would fight the generator over its layout.
+#[rustfmt::skip]
+pub mod aliases;
 pub mod get;
 pub mod immediate;
 pub mod lists;
@@ -172,6 +175,28 @@ pub extern "C" fn glDrawBuffer(buf: GLenum) {
     listed(move |c| c.draw_buffer(buf))
 }
 
+#[unsafe(no_mangle)]
+pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
+    listed(move |c| c.sample_coverage(value, b(invert)))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearIndex(c: GLfloat) {
+    listed(move |ctx| ctx.clear_index(c))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexMask(mask: GLuint) {
+    listed(move |c| c.index_mask(mask))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushAttrib(mask: GLbitfield) {
+    listed(move |c| c.push_attrib(mask))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopAttrib() {
+    listed(move |c| c.pop_attrib())
+}
+
 // ---- matrices ----
 
 #[unsafe(no_mangle)]
@@ -213,6 +238,38 @@ pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
         return;
     };
     listed(move |c| c.mult_matrix(Mat4::from_cols_array(&m.map(|v| v as f32))))
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadTransposeMatrixf(m: *const GLfloat) {
+    // SAFETY: GL promises 16 floats.
+    let Some(m) = (unsafe { read::<f32, 16>(m) }) else {
+        return;
+    };
+    listed(move |c| c.load_matrix(Mat4::from_cols_array(&m).transpose()))
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadTransposeMatrixd(m: *const GLdouble) {
+    // SAFETY: GL promises 16 doubles.
+    let Some(m) = (unsafe { read::<f64, 16>(m) }) else {
+        return;
+    };
+    listed(move |c| c.load_matrix(Mat4::from_cols_array(&m.map(|v| v as f32)).transpose()))
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultTransposeMatrixf(m: *const GLfloat) {
+    // SAFETY: GL promises 16 floats.
+    let Some(m) = (unsafe { read::<f32, 16>(m) }) else {
+        return;
+    };
+    listed(move |c| c.mult_matrix(Mat4::from_cols_array(&m).transpose()))
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
+    // SAFETY: GL promises 16 doubles.
+    let Some(m) = (unsafe { read::<f64, 16>(m) }) else {
+        return;
+    };
+    listed(move |c| c.mult_matrix(Mat4::from_cols_array(&m.map(|v| v as f32)).transpose()))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glPushMatrix() {

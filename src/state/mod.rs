@@ -187,6 +187,49 @@ impl Default for ColorBuffer {
     }
 }
 
+/// Multisampling (table 6.13). softgl has no multisample buffers (GL_SAMPLE_BUFFERS is
+/// 0), so, as the spec says, this state is kept but changes no fragment.
+#[derive(Clone, Debug)]
+pub struct Multisample {
+    pub enabled: bool,
+    pub alpha_to_coverage: bool,
+    pub alpha_to_one: bool,
+    pub sample_coverage: bool,
+    pub coverage_value: f32,
+    pub coverage_invert: bool,
+}
+
+impl Default for Multisample {
+    fn default() -> Self {
+        Multisample {
+            enabled: true,
+            alpha_to_coverage: false,
+            alpha_to_one: false,
+            sample_coverage: false,
+            coverage_value: 1.0,
+            coverage_invert: false,
+        }
+    }
+}
+
+/// Colour-index state an RGBA context keeps but never uses (tables 6.17, 6.20).
+#[derive(Clone, Debug)]
+pub struct IndexMode {
+    pub clear: f32,
+    pub write_mask: u32,
+    pub logic_op: bool,
+}
+
+impl Default for IndexMode {
+    fn default() -> Self {
+        IndexMode {
+            clear: 0.0,
+            write_mask: !0,
+            logic_op: false,
+        }
+    }
+}
+
 /// Depth buffer state (table 6.18).
 #[derive(Clone, Debug)]
 pub struct Depth {
@@ -317,6 +360,8 @@ pub struct State {
     pub depth: Depth,
     pub stencil: Stencil,
     pub hints: Hints,
+    pub multisample: Multisample,
+    pub index: IndexMode,
     pub texture: Texture,
     /// glPixelStore: unpack (client to GL) and pack (GL to client) modes.
     pub unpack: crate::pixel::PixelStore,

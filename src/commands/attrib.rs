@@ -1,0 +1,202 @@
+//! The server attribute stack: glPushAttrib / glPopAttrib (spec 6.1.14, table 6.3x's
+//! attribute column). A push keeps a copy of the state; a pop copies back the groups its
+//! mask named. Enables are restored through `enable`, so each stage's own flag is set the
+//! way glEnable sets it; the bound texture objects' parameters are restored into the
+//! objects themselves, as TEXTURE_BIT requires.
+
+use crate::commands::texture::BIND_TARGETS;
+use crate::context::Context;
+use crate::gl::*;
+use crate::state::{MAX_TEXTURE_UNITS, State};
+use crate::texture::TexParams;
+
+/// GL_MAX_ATTRIB_STACK_DEPTH (the spec's minimum is 16).
+pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
+
+/// Capabilities that are one flag per context.
+fn context_caps() -> impl Iterator<Item = GLenum> {
+    [
+        GL_ALPHA_TEST,
+        GL_AUTO_NORMAL,
+        GL_BLEND,
+        GL_COLOR_LOGIC_OP,
+        GL_COLOR_MATERIAL,
+        GL_COLOR_SUM,
+        GL_CULL_FACE,
+        GL_DEPTH_TEST,
+        GL_DITHER,
+        GL_FOG,
+        GL_INDEX_LOGIC_OP,
+        GL_LIGHTING,
+        GL_LINE_SMOOTH,
+        GL_LINE_STIPPLE,
+        GL_MULTISAMPLE,
+        GL_NORMALIZE,
+        GL_POINT_SMOOTH,
+        GL_POLYGON_OFFSET_FILL,
+        GL_POLYGON_OFFSET_LINE,
+        GL_POLYGON_OFFSET_POINT,
+        GL_POLYGON_SMOOTH,
+        GL_POLYGON_STIPPLE,
+        GL_RESCALE_NORMAL,
+        GL_SAMPLE_ALPHA_TO_COVERAGE,
+        GL_SAMPLE_ALPHA_TO_ONE,
+        GL_SAMPLE_COVERAGE,
+        GL_SCISSOR_TEST,
+        GL_STENCIL_TEST,
+    ]
+    .into_iter()
+    .chain(GL_CLIP_PLANE0..GL_CLIP_PLANE0 + 6)
+    .chain(GL_LIGHT0..GL_LIGHT0 + 8)
+    .chain(GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4)
+    .chain(GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4)
+}
+
+/// Capabilities of each texture unit.
+const UNIT_CAPS: [GLenum; 8] = [
+    GL_TEXTURE_1D,
+    GL_TEXTURE_2D,
+    GL_TEXTURE_3D,
+    GL_TEXTURE_CUBE_MAP,
+    GL_TEXTURE_GEN_S,
+    GL_TEXTURE_GEN_T,
+    GL_TEXTURE_GEN_R,
+    GL_TEXTURE_GEN_Q,
+];
+
+/// One entry of the stack.
+pub struct Saved {
+    mask: GLbitfield,
+    state: Box<State>,
+    /// ENABLE_BIT: (unit, cap, on); unit is None for the per-context caps.
+    enables: Vec<(Option<usize>, GLenum, bool)>,
+    /// TEXTURE_BIT: (unit, target, bound name, its parameters).
+    texture_params: Vec<(usize, GLenum, u32, TexParams)>,
+}
+
+/// How a pop restores one group: copy its part of the saved state over the live one.
+type Restore = fn(&mut State, &State);
+
+/// The groups a pop copies back as plain data (ENABLE_BIT and the texture objects'
+/// parameters are handled apart). Groups whose state lives in one place are one copy.
+fn groups() -> [(GLbitfield, Restore); 16] {
+    [
+        (GL_CURRENT_BIT, |s, o| s.current = o.current.clone()),
+        (GL_POINT_BIT, |s, o| {
+            s.polygon.point_size = o.polygon.point_size
+        }),
+        (GL_LINE_BIT, |s, o| {
+            s.polygon.line_width = o.polygon.line_width
+        }),
+        (GL_POLYGON_BIT, |s, o| {
+            let (point, line) = (s.polygon.point_size, s.polygon.line_width);
+            s.polygon = o.polygon.clone();
+            (s.polygon.point_size, s.polygon.line_width) = (point, line);
+        }),
+        (GL_PIXEL_MODE_BIT, |s, o| s.transfer = o.transfer.clone()),
+        (GL_LIGHTING_BIT, |s, o| s.lighting = o.lighting.clone()),
+        (GL_DEPTH_BUFFER_BIT, |s, o| s.depth = o.depth.clone()),
+        (GL_STENCIL_BUFFER_BIT, |s, o| s.stencil = o.stencil.clone()),
+        (GL_VIEWPORT_BIT, |s, o| s.viewport = o.viewport),
+        (GL_TRANSFORM_BIT, |s, o| s.transform = o.transform.clone()),
+        (GL_COLOR_BUFFER_BIT, |s, o| {
+            s.color = o.color.clone();
+            s.index = o.index.clone();
+        }),
+        (GL_HINT_BIT, |s, o| s.hints = o.hints.clone()),
+        (GL_LIST_BIT, |s, o| s.list_base = o.list_base),
+        (GL_TEXTURE_BIT, |s, o| s.texture = o.texture.clone()),
+        (GL_SCISSOR_BIT, |s, o| s.scissor = o.scissor),
+        (GL_MULTISAMPLE_BIT, |s, o| {
+            s.multisample = o.multisample.clone()
+        }),
+    ]
+}
+
+impl Context {
+    pub fn push_attrib(&mut self, mask: GLbitfield) {
+        if !self.outside_begin() {
+            return;
+        }
+        if self.attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
+            return self.error(GL_STACK_OVERFLOW);
+        }
+        let mut enables = Vec::new();
+        if mask & GL_ENABLE_BIT != 0 {
+            for cap in context_caps() {
+                if let Some(on) = self.enabled(cap) {
+                    enables.push((None, cap, on));
+                }
+            }
+            let active = self.state.texture.active_unit;
+            for unit in 0..MAX_TEXTURE_UNITS {
+                self.state.texture.active_unit = unit;
+                for cap in UNIT_CAPS {
+                    if let Some(on) = self.enabled(cap) {
+                        enables.push((Some(unit), cap, on));
+                    }
+                }
+            }
+            self.state.texture.active_unit = active;
+        }
+        let mut texture_params = Vec::new();
+        if mask & GL_TEXTURE_BIT != 0 {
+            for unit in 0..MAX_TEXTURE_UNITS {
+                for target in BIND_TARGETS {
+                    if let Some(obj) = self.bound_texture(unit, target) {
+                        texture_params.push((unit, target, obj.name, obj.params));
+                    }
+                }
+            }
+        }
+        self.attrib_stack.push(Saved {
+            mask,
+            state: Box::new(self.state.clone()),
+            enables,
+            texture_params,
+        });
+    }
+
+    pub fn pop_attrib(&mut self) {
+        if !self.outside_begin() {
+            return;
+        }
+        let Some(saved) = self.attrib_stack.pop() else {
+            return self.error(GL_STACK_UNDERFLOW);
+        };
+        for (bit, restore) in groups() {
+            if saved.mask & bit != 0 {
+                restore(&mut self.state, &saved.state);
+            }
+        }
+        if saved.mask & GL_TEXTURE_BIT != 0 {
+            // A binding to a texture deleted since the push falls back to the default.
+            for unit in 0..MAX_TEXTURE_UNITS {
+                for target in BIND_TARGETS {
+                    if self.bound_texture(unit, target).is_none() {
+                        self.unbind_texture(unit, target);
+                    }
+                }
+            }
+            for &(unit, target, name, params) in &saved.texture_params {
+                self.restore_tex_params(unit, target, name, params);
+            }
+        }
+        if !saved.enables.is_empty() {
+            let active = self.state.texture.active_unit;
+            // Restoring raises no error of its own.
+            let error = self.error;
+            for &(unit, cap, on) in &saved.enables {
+                self.state.texture.active_unit = unit.unwrap_or(active);
+                self.enable(cap, on);
+            }
+            self.state.texture.active_unit = active;
+            self.error = error;
+        }
+    }
+
+    /// GL_ATTRIB_STACK_DEPTH.
+    pub fn attrib_stack_depth(&self) -> usize {
+        self.attrib_stack.len()
+    }
+}

@@ -1,0 +1,353 @@
+//! Every GL 1.0–1.5 command is exported by the shared library, and the extension names of
+//! core commands (glBindBufferARB, glBlendEquationEXT, …) resolve to the same code.
+//!
+//! The commands not exported yet are named in `NOT_YET` below, exactly: the test fails
+//! when one more is missing, and also when one on the list has arrived (so the list, and
+//! the README that cites it, only ever shrink).
+
+use std::ffi::CString;
+use std::path::{Path, PathBuf};
+
+/// GL 1.0–1.5 commands softgl does not export yet.
+const NOT_YET: &[&str] = &[
+    "glLineWidth",
+    "glPointSize",
+    "glPolygonMode",
+    "glReadBuffer",
+    "glGetTexImage",
+    "glBitmap",
+    "glEdgeFlag",
+    "glEdgeFlagv",
+    "glIndexd",
+    "glIndexdv",
+    "glIndexf",
+    "glIndexfv",
+    "glIndexi",
+    "glIndexiv",
+    "glIndexs",
+    "glIndexsv",
+    "glRasterPos2d",
+    "glRasterPos2dv",
+    "glRasterPos2f",
+    "glRasterPos2fv",
+    "glRasterPos2i",
+    "glRasterPos2iv",
+    "glRasterPos2s",
+    "glRasterPos2sv",
+    "glRasterPos3d",
+    "glRasterPos3dv",
+    "glRasterPos3f",
+    "glRasterPos3fv",
+    "glRasterPos3i",
+    "glRasterPos3iv",
+    "glRasterPos3s",
+    "glRasterPos3sv",
+    "glRasterPos4d",
+    "glRasterPos4dv",
+    "glRasterPos4f",
+    "glRasterPos4fv",
+    "glRasterPos4i",
+    "glRasterPos4iv",
+    "glRasterPos4s",
+    "glRasterPos4sv",
+    "glClipPlane",
+    "glColorMaterial",
+    "glFogf",
+    "glFogfv",
+    "glFogi",
+    "glFogiv",
+    "glLightf",
+    "glLightfv",
+    "glLighti",
+    "glLightiv",
+    "glLightModelf",
+    "glLightModelfv",
+    "glLightModeli",
+    "glLightModeliv",
+    "glLineStipple",
+    "glMaterialf",
+    "glMaterialfv",
+    "glMateriali",
+    "glMaterialiv",
+    "glPolygonStipple",
+    "glTexGend",
+    "glTexGendv",
+    "glTexGenf",
+    "glTexGenfv",
+    "glTexGeni",
+    "glTexGeniv",
+    "glFeedbackBuffer",
+    "glSelectBuffer",
+    "glRenderMode",
+    "glInitNames",
+    "glLoadName",
+    "glPassThrough",
+    "glPopName",
+    "glPushName",
+    "glClearAccum",
+    "glAccum",
+    "glMap1d",
+    "glMap1f",
+    "glMap2d",
+    "glMap2f",
+    "glMapGrid1d",
+    "glMapGrid1f",
+    "glMapGrid2d",
+    "glMapGrid2f",
+    "glEvalCoord1d",
+    "glEvalCoord1dv",
+    "glEvalCoord1f",
+    "glEvalCoord1fv",
+    "glEvalCoord2d",
+    "glEvalCoord2dv",
+    "glEvalCoord2f",
+    "glEvalCoord2fv",
+    "glEvalMesh1",
+    "glEvalPoint1",
+    "glEvalMesh2",
+    "glEvalPoint2",
+    "glPixelZoom",
+    "glPixelTransferf",
+    "glPixelTransferi",
+    "glPixelMapfv",
+    "glPixelMapuiv",
+    "glPixelMapusv",
+    "glCopyPixels",
+    "glDrawPixels",
+    "glGetClipPlane",
+    "glGetLightfv",
+    "glGetLightiv",
+    "glGetMapdv",
+    "glGetMapfv",
+    "glGetMapiv",
+    "glGetMaterialfv",
+    "glGetMaterialiv",
+    "glGetPixelMapfv",
+    "glGetPixelMapuiv",
+    "glGetPixelMapusv",
+    "glGetPolygonStipple",
+    "glGetTexGendv",
+    "glGetTexGenfv",
+    "glGetTexGeniv",
+    "glDrawArrays",
+    "glDrawElements",
+    "glGetPointerv",
+    "glPolygonOffset",
+    "glCopyTexImage1D",
+    "glCopyTexImage2D",
+    "glCopyTexSubImage1D",
+    "glCopyTexSubImage2D",
+    "glArrayElement",
+    "glColorPointer",
+    "glDisableClientState",
+    "glEdgeFlagPointer",
+    "glEnableClientState",
+    "glIndexPointer",
+    "glInterleavedArrays",
+    "glNormalPointer",
+    "glTexCoordPointer",
+    "glVertexPointer",
+    "glIndexub",
+    "glIndexubv",
+    "glPopClientAttrib",
+    "glPushClientAttrib",
+    "glDrawRangeElements",
+    "glTexImage3D",
+    "glTexSubImage3D",
+    "glCopyTexSubImage3D",
+    "glActiveTexture",
+    "glCompressedTexImage3D",
+    "glCompressedTexImage2D",
+    "glCompressedTexImage1D",
+    "glCompressedTexSubImage3D",
+    "glCompressedTexSubImage2D",
+    "glCompressedTexSubImage1D",
+    "glGetCompressedTexImage",
+    "glClientActiveTexture",
+    "glMultiTexCoord1d",
+    "glMultiTexCoord1dv",
+    "glMultiTexCoord1f",
+    "glMultiTexCoord1fv",
+    "glMultiTexCoord1i",
+    "glMultiTexCoord1iv",
+    "glMultiTexCoord1s",
+    "glMultiTexCoord1sv",
+    "glMultiTexCoord2d",
+    "glMultiTexCoord2dv",
+    "glMultiTexCoord2f",
+    "glMultiTexCoord2fv",
+    "glMultiTexCoord2i",
+    "glMultiTexCoord2iv",
+    "glMultiTexCoord2s",
+    "glMultiTexCoord2sv",
+    "glMultiTexCoord3d",
+    "glMultiTexCoord3dv",
+    "glMultiTexCoord3f",
+    "glMultiTexCoord3fv",
+    "glMultiTexCoord3i",
+    "glMultiTexCoord3iv",
+    "glMultiTexCoord3s",
+    "glMultiTexCoord3sv",
+    "glMultiTexCoord4d",
+    "glMultiTexCoord4dv",
+    "glMultiTexCoord4f",
+    "glMultiTexCoord4fv",
+    "glMultiTexCoord4i",
+    "glMultiTexCoord4iv",
+    "glMultiTexCoord4s",
+    "glMultiTexCoord4sv",
+    "glMultiDrawArrays",
+    "glMultiDrawElements",
+    "glPointParameterf",
+    "glPointParameterfv",
+    "glPointParameteri",
+    "glPointParameteriv",
+    "glFogCoordf",
+    "glFogCoordfv",
+    "glFogCoordd",
+    "glFogCoorddv",
+    "glFogCoordPointer",
+    "glSecondaryColor3b",
+    "glSecondaryColor3bv",
+    "glSecondaryColor3d",
+    "glSecondaryColor3dv",
+    "glSecondaryColor3f",
+    "glSecondaryColor3fv",
+    "glSecondaryColor3i",
+    "glSecondaryColor3iv",
+    "glSecondaryColor3s",
+    "glSecondaryColor3sv",
+    "glSecondaryColor3ub",
+    "glSecondaryColor3ubv",
+    "glSecondaryColor3ui",
+    "glSecondaryColor3uiv",
+    "glSecondaryColor3us",
+    "glSecondaryColor3usv",
+    "glSecondaryColorPointer",
+    "glWindowPos2d",
+    "glWindowPos2dv",
+    "glWindowPos2f",
+    "glWindowPos2fv",
+    "glWindowPos2i",
+    "glWindowPos2iv",
+    "glWindowPos2s",
+    "glWindowPos2sv",
+    "glWindowPos3d",
+    "glWindowPos3dv",
+    "glWindowPos3f",
+    "glWindowPos3fv",
+    "glWindowPos3i",
+    "glWindowPos3iv",
+    "glWindowPos3s",
+    "glWindowPos3sv",
+    "glGenQueries",
+    "glDeleteQueries",
+    "glIsQuery",
+    "glBeginQuery",
+    "glEndQuery",
+    "glGetQueryiv",
+    "glGetQueryObjectiv",
+    "glGetQueryObjectuiv",
+    "glBindBuffer",
+    "glDeleteBuffers",
+    "glGenBuffers",
+    "glIsBuffer",
+    "glBufferData",
+    "glBufferSubData",
+    "glGetBufferSubData",
+    "glMapBuffer",
+    "glUnmapBuffer",
+    "glGetBufferParameteriv",
+    "glGetBufferPointerv",
+];
+
+fn library() -> PathBuf {
+    let exe = std::env::current_exe().expect("current_exe");
+    let profile = exe
+        .parent()
+        .and_then(Path::parent)
+        .expect("test executable in target/<profile>/deps")
+        .to_path_buf();
+    [
+        profile.join("deps/libsoftgl.so"),
+        profile.join("libsoftgl.so"),
+    ]
+    .into_iter()
+    .find(|p| p.exists())
+    .expect("libsoftgl.so is built beside the tests")
+}
+
+struct Lib(*mut libc::c_void);
+
+impl Lib {
+    fn open() -> Lib {
+        let path = CString::new(library().to_str().unwrap()).unwrap();
+        // SAFETY: a NUL-terminated path; the handle is checked below.
+        let h = unsafe { libc::dlopen(path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+        assert!(!h.is_null(), "dlopen {}", library().display());
+        Lib(h)
+    }
+    fn sym(&self, name: &str) -> usize {
+        let n = CString::new(name).unwrap();
+        // SAFETY: a live handle and a NUL-terminated name.
+        unsafe { libc::dlsym(self.0, n.as_ptr()) as usize }
+    }
+}
+
+fn core_commands() -> Vec<String> {
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("build_support/gl_commands.txt"),
+    )
+    .unwrap();
+    text.lines()
+        .filter(|l| !l.starts_with('#') && !l.is_empty())
+        .map(str::to_string)
+        .collect()
+}
+
+#[test]
+fn every_gl_1_x_command_is_exported() {
+    let lib = Lib::open();
+    let commands = core_commands();
+    assert_eq!(commands.len(), 452);
+    let missing: Vec<&str> = commands
+        .iter()
+        .map(String::as_str)
+        .filter(|c| lib.sym(c) == 0)
+        .collect();
+    let arrived: Vec<&&str> = NOT_YET.iter().filter(|c| !missing.contains(c)).collect();
+    let unlisted: Vec<&&str> = missing.iter().filter(|c| !NOT_YET.contains(c)).collect();
+    assert!(
+        unlisted.is_empty() && arrived.is_empty(),
+        "{} of {} GL 1.0-1.5 commands are not exported.\nmissing but not in NOT_YET: {unlisted:?}\nin NOT_YET but exported now (remove them): {arrived:?}",
+        missing.len(),
+        commands.len()
+    );
+}
+
+#[test]
+fn extension_names_reach_the_core_commands() {
+    let lib = Lib::open();
+    for (alias, core) in [
+        ("glBlendEquationEXT", "glBlendEquation"),
+        ("glBlendColorEXT", "glBlendColor"),
+        ("glBlendFuncSeparateEXT", "glBlendFuncSeparate"),
+        ("glBindTextureEXT", "glBindTexture"),
+    ] {
+        assert_ne!(lib.sym(alias), 0, "{alias} is not exported");
+        assert_ne!(lib.sym(core), 0, "{core} is not exported");
+    }
+    // Every generated alias names an exported core command.
+    let src =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("src/ffi/aliases.rs"))
+            .unwrap();
+    let mut n = 0;
+    for line in src.lines() {
+        if let Some(rest) = line.strip_prefix("pub unsafe extern \"C\" fn ") {
+            let name: String = rest.chars().take_while(|c| c.is_alphanumeric()).collect();
+            assert_ne!(lib.sym(&name), 0, "{name} is generated but not exported");
+            n += 1;
+        }
+    }
+    assert!(n >= 4);
+}
