@@ -176,7 +176,8 @@ impl FragmentOps {
             && !tile.stencil.is_empty()
         {
             let s = tile.stencil[o];
-            let pass = compare(st.func, s & st.value_mask, st.reference & st.value_mask);
+            // The reference is on the left: LESS passes when ref < stored (spec 4.1.5).
+            let pass = compare(st.func, st.reference & st.value_mask, s & st.value_mask);
             if !pass {
                 let ns = stencil_op(st.fail, s, st.reference);
                 tile.stencil[o] = (s & !st.write_mask) | (ns & st.write_mask);
