@@ -233,7 +233,11 @@ impl Context {
     fn texturing(&self) -> Texturing {
         let mut units = Vec::new();
         for (i, u) in self.state.texture.units.iter().enumerate() {
-            let target = if u.enabled_2d {
+            let target = if u.enabled_cube {
+                GL_TEXTURE_CUBE_MAP
+            } else if u.enabled_3d {
+                GL_TEXTURE_3D
+            } else if u.enabled_2d {
                 GL_TEXTURE_2D
             } else if u.enabled_1d {
                 GL_TEXTURE_1D
@@ -249,6 +253,7 @@ impl Context {
                     sampler,
                     env_mode: u.env_mode,
                     env_color: u.env_color,
+                    combine: u.combine,
                 });
             }
         }

@@ -605,8 +605,12 @@ fn texture_commands_reject_bad_input() {
     assert_eq!(glGetError(), GL_INVALID_ENUM);
     glTexParameteri(0x1234, GL_TEXTURE_MIN_FILTER, GL_LINEAR as i32);
     assert_eq!(glGetError(), GL_INVALID_ENUM);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE as i32);
-    assert_eq!(glGetError(), GL_INVALID_ENUM, "COMBINE is not offered yet");
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DOT3_RGB as i32);
+    assert_eq!(
+        glGetError(),
+        GL_INVALID_ENUM,
+        "DOT3_RGB is a combiner, not a mode"
+    );
     let mut names = [0u32; 2];
     unsafe { glGenTextures(-1, names.as_mut_ptr()) };
     assert_eq!(glGetError(), GL_INVALID_VALUE);

@@ -178,6 +178,14 @@ impl Context {
             GL_TEXTURE_COMPRESSION_HINT => one(E(s.hints.texture_compression)),
             GL_TEXTURE_1D => one(B(tu.enabled_1d)),
             GL_TEXTURE_2D => one(B(tu.enabled_2d)),
+            GL_TEXTURE_3D => one(B(tu.enabled_3d)),
+            GL_TEXTURE_CUBE_MAP => one(B(tu.enabled_cube)),
+            GL_MAX_3D_TEXTURE_SIZE => one(I(crate::commands::texture::MAX_3D_TEXTURE_SIZE as i64)),
+            GL_MAX_CUBE_MAP_TEXTURE_SIZE => {
+                one(I(crate::commands::texture::MAX_CUBE_MAP_TEXTURE_SIZE as i64))
+            }
+            GL_NUM_COMPRESSED_TEXTURE_FORMATS => one(I(0)),
+            GL_COMPRESSED_TEXTURE_FORMATS => Some(Vec::new()),
             GL_TEXTURE_BINDING_1D => one(I(tu.binding_1d as i64)),
             GL_TEXTURE_BINDING_2D => one(I(tu.binding_2d as i64)),
             GL_TEXTURE_BINDING_3D => one(I(tu.binding_3d as i64)),

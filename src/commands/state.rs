@@ -70,8 +70,6 @@ fn is_pending_cap(cap: GLenum) -> bool {
             | GL_TEXTURE_GEN_T
             | GL_TEXTURE_GEN_R
             | GL_TEXTURE_GEN_Q
-            | GL_TEXTURE_3D
-            | GL_TEXTURE_CUBE_MAP
     ) || (GL_LIGHT0..GL_LIGHT0 + 8).contains(&cap)
         || (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + 6).contains(&cap)
         || (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&cap)
@@ -99,6 +97,8 @@ impl Context {
             GL_RESCALE_NORMAL => s.transform.rescale_normal = on,
             GL_TEXTURE_1D => s.texture.units[unit].enabled_1d = on,
             GL_TEXTURE_2D => s.texture.units[unit].enabled_2d = on,
+            GL_TEXTURE_3D => s.texture.units[unit].enabled_3d = on,
+            GL_TEXTURE_CUBE_MAP => s.texture.units[unit].enabled_cube = on,
             GL_MULTISAMPLE => s.multisample.enabled = on,
             GL_SAMPLE_ALPHA_TO_COVERAGE => s.multisample.alpha_to_coverage = on,
             GL_SAMPLE_ALPHA_TO_ONE => s.multisample.alpha_to_one = on,
@@ -145,6 +145,8 @@ impl Context {
             GL_RESCALE_NORMAL => s.transform.rescale_normal,
             GL_TEXTURE_1D => u.enabled_1d,
             GL_TEXTURE_2D => u.enabled_2d,
+            GL_TEXTURE_3D => u.enabled_3d,
+            GL_TEXTURE_CUBE_MAP => u.enabled_cube,
             GL_MULTISAMPLE => s.multisample.enabled,
             GL_SAMPLE_ALPHA_TO_COVERAGE => s.multisample.alpha_to_coverage,
             GL_SAMPLE_ALPHA_TO_ONE => s.multisample.alpha_to_one,

@@ -17,13 +17,41 @@ pub const BIND_TARGETS: [GLenum; 4] = [
     GL_TEXTURE_CUBE_MAP,
 ];
 
-/// Which bind target an image target of a command enabled in this build belongs to.
+/// GL_MAX_3D_TEXTURE_SIZE: a 1024³ RGBA texture is 4 GiB, as much as anyone will ask.
+pub const MAX_3D_TEXTURE_SIZE: i32 = 1024;
+/// GL_MAX_CUBE_MAP_TEXTURE_SIZE.
+pub const MAX_CUBE_MAP_TEXTURE_SIZE: i32 = 4096;
+
+/// Which bind target an image target of a glTexImage{dims}D-family command belongs to;
+/// None when the target does not belong to that command (INVALID_ENUM).
 fn image_bind_target(target: GLenum, dims: u8) -> Option<GLenum> {
-    match (target, dims) {
-        (GL_TEXTURE_1D | GL_PROXY_TEXTURE_1D, 1) => Some(GL_TEXTURE_1D),
-        (GL_TEXTURE_2D | GL_PROXY_TEXTURE_2D, 2) => Some(GL_TEXTURE_2D),
-        _ => None,
+    (texture::target_dims(target) == Some(dims)).then(|| bind_target_of(target))
+}
+
+/// The bind target an image target (a cube face, a proxy) belongs to.
+fn bind_target_of(target: GLenum) -> GLenum {
+    match target {
+        GL_PROXY_TEXTURE_1D => GL_TEXTURE_1D,
+        GL_PROXY_TEXTURE_2D => GL_TEXTURE_2D,
+        GL_PROXY_TEXTURE_3D => GL_TEXTURE_3D,
+        GL_PROXY_TEXTURE_CUBE_MAP => GL_TEXTURE_CUBE_MAP,
+        t => texture::object_target(t),
     }
+}
+
+/// The largest side the images of `bind` may have.
+fn max_size(bind: GLenum) -> i32 {
+    match bind {
+        GL_TEXTURE_3D => MAX_3D_TEXTURE_SIZE,
+        GL_TEXTURE_CUBE_MAP => MAX_CUBE_MAP_TEXTURE_SIZE,
+        _ => MAX_TEXTURE_SIZE,
+    }
+}
+
+/// The unpack or pack modes as a command of `dims` dimensions reads them: the 3D-only
+/// modes (SKIP_IMAGES, IMAGE_HEIGHT) count only for 3D images.
+fn store_for(dims: u8, store: crate::pixel::PixelStore) -> crate::pixel::PixelStore {
+    if dims == 3 { store } else { store.for_2d() }
 }
 
 fn bind_index(target: GLenum) -> Option<usize> {
@@ -189,7 +217,7 @@ impl Context {
         name != 0 && self.shared().textures.objects.contains_key(&name)
     }
 
-    /// glTexImage1D/2D.
+    /// glTexImage1D/2D/3D.
     #[allow(clippy::too_many_arguments)]
     pub fn tex_image(
         &mut self,
@@ -199,6 +227,7 @@ impl Context {
         internalformat: i32,
         width: i32,
         height: i32,
+        depth: i32,
         border: i32,
         format: GLenum,
         type_: GLenum,
@@ -210,8 +239,9 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let unpack = self.state.unpack;
+        let unpack = store_for(dims, self.state.unpack);
         let transfer = self.state.transfer.clone();
+        let max = max_size(bind);
         let proxy = texture::is_proxy_target(target);
         let r = if proxy {
             let i = bind_index(bind).unwrap_or(0);
@@ -223,14 +253,14 @@ impl Context {
                 internalformat,
                 width,
                 height,
-                1,
+                depth,
                 border,
                 format,
                 type_,
                 pixels,
                 &unpack,
                 &transfer,
-                MAX_TEXTURE_SIZE,
+                max,
             )
         } else {
             self.with_bound(bind, |obj| {
@@ -241,14 +271,14 @@ impl Context {
                     internalformat,
                     width,
                     height,
-                    1,
+                    depth,
                     border,
                     format,
                     type_,
                     pixels,
                     &unpack,
                     &transfer,
-                    MAX_TEXTURE_SIZE,
+                    max,
                 )
             })
             .unwrap_or(Err(GL_INVALID_OPERATION))
@@ -256,17 +286,15 @@ impl Context {
         self.check(r);
     }
 
-    /// glTexSubImage1D/2D.
+    /// glTexSubImage1D/2D/3D.
     #[allow(clippy::too_many_arguments)]
     pub fn tex_sub_image(
         &mut self,
         dims: u8,
         target: GLenum,
         level: i32,
-        xoffset: i32,
-        yoffset: i32,
-        width: i32,
-        height: i32,
+        offset: [i32; 3],
+        size: [i32; 3],
         format: GLenum,
         type_: GLenum,
         pixels: Option<&[u8]>,
@@ -279,26 +307,14 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let unpack = self.state.unpack;
+        let unpack = store_for(dims, self.state.unpack);
         let transfer = self.state.transfer.clone();
+        let max = max_size(bind);
         let r = self
             .with_bound(bind, |obj| {
                 texture::tex_sub_image_transfer(
-                    obj,
-                    target,
-                    level,
-                    xoffset,
-                    yoffset,
-                    0,
-                    width,
-                    height,
-                    1,
-                    format,
-                    type_,
-                    pixels,
-                    &unpack,
-                    &transfer,
-                    MAX_TEXTURE_SIZE,
+                    obj, target, level, offset[0], offset[1], offset[2], size[0], size[1], size[2],
+                    format, type_, pixels, &unpack, &transfer, max,
                 )
             })
             .unwrap_or(Err(GL_INVALID_OPERATION));
@@ -309,20 +325,255 @@ impl Context {
     /// format, type or size (the command that uses the image records that error).
     pub fn unpack_bytes(
         &self,
-        width: i32,
-        height: i32,
+        dims: u8,
+        size: [i32; 3],
         format: GLenum,
         type_: GLenum,
     ) -> Option<usize> {
         crate::pixel::image_bytes(
-            width.max(0),
-            height.max(0),
-            1,
+            size[0].max(0),
+            size[1].max(0),
+            size[2].max(0),
             format,
             type_,
-            &self.state.unpack.for_2d(),
+            &store_for(dims, self.state.unpack),
         )
         .ok()
+    }
+
+    /// The framebuffer's pixels in [x, x+w) × [y, y+h) for glCopyTex*, through pixel
+    /// transfer, rows bottom to top; pixels outside the framebuffer read as 0 (the spec
+    /// leaves them undefined). Depth needs a depth buffer (else INVALID_OPERATION).
+    fn read_for_copy(
+        &mut self,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        depth: bool,
+    ) -> Result<texture::CopyData, GLenum> {
+        self.flush();
+        let fb = &self.fb;
+        let inside = |xx: i32, yy: i32| xx >= 0 && yy >= 0 && xx < fb.width && yy < fb.height;
+        let n = w.max(0) as usize * h.max(0) as usize;
+        if depth {
+            if fb.depth_bits == 0 {
+                return Err(GL_INVALID_OPERATION);
+            }
+            let max = fb.depth_max() as f64;
+            let mut z = Vec::with_capacity(n);
+            for yy in y..y + h {
+                for xx in x..x + w {
+                    z.push(if inside(xx, yy) {
+                        (fb.read_depth(xx, yy, 1, 1)[0] as f64 / max) as f32
+                    } else {
+                        0.0
+                    });
+                }
+            }
+            self.state.transfer.apply_depth(&mut z);
+            return Ok(texture::CopyData::Depth(z));
+        }
+        let mut px = Vec::with_capacity(n);
+        for yy in y..y + h {
+            for xx in x..x + w {
+                px.push(if inside(xx, yy) {
+                    fb.read_color(xx, yy, 1, 1)[0].map(|c| c as f32 / 255.0)
+                } else {
+                    [0.0; 4]
+                });
+            }
+        }
+        self.state.transfer.apply_rgba(&mut px);
+        Ok(texture::CopyData::Rgba(px))
+    }
+
+    /// glCopyTexImage1D/2D.
+    #[allow(clippy::too_many_arguments)]
+    pub fn copy_tex_image(
+        &mut self,
+        dims: u8,
+        target: GLenum,
+        level: i32,
+        internalformat: i32,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+        border: i32,
+    ) {
+        let Some(bind) =
+            image_bind_target(target, dims).filter(|_| !texture::is_proxy_target(target))
+        else {
+            return self.error(GL_INVALID_ENUM);
+        };
+        if !self.outside_begin() {
+            return;
+        }
+        let height = if dims == 1 { 1 } else { height };
+        // Read first: the object's lock must not be held while the raster flushes.
+        let color = self.read_for_copy(
+            x,
+            y,
+            width.clamp(0, 1 << 14),
+            height.clamp(0, 1 << 14),
+            false,
+        );
+        let depth = if self.fb.depth_bits > 0 {
+            Some(self.read_for_copy(
+                x,
+                y,
+                width.clamp(0, 1 << 14),
+                height.clamp(0, 1 << 14),
+                true,
+            ))
+        } else {
+            None
+        };
+        let max = max_size(bind);
+        let r = self
+            .with_bound(bind, |obj| {
+                texture::copy_tex_image(
+                    obj,
+                    target,
+                    level,
+                    internalformat,
+                    width,
+                    height,
+                    border,
+                    max,
+                    |want_depth| {
+                        if want_depth {
+                            depth.unwrap_or(Err(GL_INVALID_OPERATION))
+                        } else {
+                            color
+                        }
+                    },
+                )
+            })
+            .unwrap_or(Err(GL_INVALID_OPERATION));
+        self.check(r);
+    }
+
+    /// glCopyTexSubImage1D/2D/3D.
+    #[allow(clippy::too_many_arguments)]
+    pub fn copy_tex_sub_image(
+        &mut self,
+        dims: u8,
+        target: GLenum,
+        level: i32,
+        offset: [i32; 3],
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+    ) {
+        let Some(bind) =
+            image_bind_target(target, dims).filter(|_| !texture::is_proxy_target(target))
+        else {
+            return self.error(GL_INVALID_ENUM);
+        };
+        if !self.outside_begin() {
+            return;
+        }
+        let height = if dims == 1 { 1 } else { height };
+        let (w, h) = (width.clamp(0, 1 << 14), height.clamp(0, 1 << 14));
+        let color = self.read_for_copy(x, y, w, h, false);
+        let depth = (self.fb.depth_bits > 0).then(|| self.read_for_copy(x, y, w, h, true));
+        let max = max_size(bind);
+        let r = self
+            .with_bound(bind, |obj| {
+                texture::copy_tex_sub_image(
+                    obj,
+                    target,
+                    level,
+                    offset[0],
+                    offset[1],
+                    offset[2],
+                    width,
+                    height,
+                    max,
+                    |want_depth| {
+                        if want_depth {
+                            depth.unwrap_or(Err(GL_INVALID_OPERATION))
+                        } else {
+                            color
+                        }
+                    },
+                )
+            })
+            .unwrap_or(Err(GL_INVALID_OPERATION));
+        self.check(r);
+    }
+
+    /// glGetTexImage: `dst` gives the caller's memory once the byte count is known.
+    pub fn get_tex_image<'a>(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        format: GLenum,
+        type_: GLenum,
+        dst: impl FnOnce(usize) -> Option<&'a mut [u8]>,
+    ) {
+        let Some(bind) = texture::target_dims(target)
+            .filter(|_| !texture::is_proxy_target(target))
+            .map(|_| bind_target_of(target))
+        else {
+            return self.error(GL_INVALID_ENUM);
+        };
+        if !self.outside_begin() {
+            return;
+        }
+        let Some(obj) = self.bound_texture(self.state.texture.active_unit, bind) else {
+            return;
+        };
+        let dims = texture::target_dims(target).unwrap_or(2);
+        let pack = store_for(dims, self.state.pack);
+        let size = obj
+            .image(texture::face_index(target), level.max(0))
+            .map_or([0, 0, 0], |i| [i.width, i.height, i.depth]);
+        let n =
+            crate::pixel::image_bytes(size[0], size[1], size[2], format, type_, &pack).unwrap_or(0);
+        // A NULL pointer still has its arguments validated: pack into scratch memory.
+        let mut scratch = Vec::new();
+        let buf = match if n > 0 { dst(n) } else { None } {
+            Some(b) => b,
+            None => {
+                scratch.resize(n, 0u8);
+                &mut scratch[..]
+            }
+        };
+        let r = texture::get_tex_image(
+            &obj,
+            target,
+            level,
+            format,
+            type_,
+            buf,
+            &pack,
+            max_size(bind),
+        );
+        self.check(r);
+    }
+
+    /// glActiveTexture (spec 3.8.15 / 2.7).
+    pub fn active_texture(&mut self, texture: GLenum) {
+        let unit = texture.wrapping_sub(GL_TEXTURE0) as usize;
+        if unit >= MAX_TEXTURE_UNITS {
+            return self.error(GL_INVALID_ENUM);
+        }
+        if self.outside_begin() {
+            self.state.texture.active_unit = unit;
+        }
+    }
+
+    /// glMultiTexCoord: allowed between glBegin and glEnd.
+    pub fn multi_tex_coord(&mut self, target: GLenum, v: [f32; 4]) {
+        let unit = target.wrapping_sub(GL_TEXTURE0) as usize;
+        if unit >= MAX_TEXTURE_UNITS {
+            return self.error(GL_INVALID_ENUM);
+        }
+        self.state.current.tex_coord[unit] = v;
     }
 
     pub fn tex_parameter(
@@ -332,7 +583,7 @@ impl Context {
         values: &[f32],
         ints: Option<&[i32]>,
     ) {
-        if bind_index(target).is_none() || matches!(target, GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP) {
+        if bind_index(target).is_none() {
             return self.error(GL_INVALID_ENUM);
         }
         if !self.outside_begin() {
@@ -348,7 +599,7 @@ impl Context {
     }
 
     pub fn get_tex_parameter(&mut self, target: GLenum, pname: GLenum) -> Option<Vec<f32>> {
-        if bind_index(target).is_none() || matches!(target, GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP) {
+        if bind_index(target).is_none() {
             self.error(GL_INVALID_ENUM);
             return None;
         }
@@ -375,18 +626,21 @@ impl Context {
             return None;
         }
         let obj = match target {
-            GL_TEXTURE_1D | GL_TEXTURE_2D => {
-                self.bound_texture(self.state.texture.active_unit, target)
-            }
             GL_PROXY_TEXTURE_1D => Some(self.proxy_textures[0].clone()),
             GL_PROXY_TEXTURE_2D => Some(self.proxy_textures[1].clone()),
+            GL_PROXY_TEXTURE_3D => Some(self.proxy_textures[2].clone()),
+            GL_PROXY_TEXTURE_CUBE_MAP => Some(self.proxy_textures[3].clone()),
+            t if texture::target_dims(t).is_some() => {
+                self.bound_texture(self.state.texture.active_unit, bind_target_of(t))
+            }
             _ => None,
         };
         let Some(obj) = obj else {
             self.error(GL_INVALID_ENUM);
             return None;
         };
-        match texture::get_tex_level_parameter(&obj, target, level, pname, MAX_TEXTURE_SIZE) {
+        let max = max_size(bind_target_of(target));
+        match texture::get_tex_level_parameter(&obj, target, level, pname, max) {
             Ok(v) => Some(vec![v as f32]),
             Err(e) => {
                 self.error(e);
@@ -395,31 +649,56 @@ impl Context {
         }
     }
 
-    /// glTexEnv{if}[v] for GL_TEXTURE_ENV (COMBINE is not offered yet: INVALID_ENUM).
+    /// glTexEnv{if}[v] (spec 3.8.13): GL_TEXTURE_ENV's mode, colour and combine
+    /// settings, and GL_TEXTURE_FILTER_CONTROL's LOD bias.
     pub fn tex_env(&mut self, target: GLenum, pname: GLenum, values: &[f32]) {
-        let combine =
-            values.first().is_some_and(|&v| v == GL_COMBINE as f32) && pname == GL_TEXTURE_ENV_MODE;
-        let supported = matches!(
-            pname,
-            GL_TEXTURE_ENV_MODE | GL_TEXTURE_ENV_COLOR | GL_TEXTURE_LOD_BIAS
-        );
         if let Err(e) = texture::validate_tex_env(target, pname, values) {
             return self.error(e);
         }
-        if combine || !supported {
+        let e = values[0] as GLenum;
+        // TEXTUREn names a unit of the crossbar: only units that exist.
+        if (GL_TEXTURE0..=GL_TEXTURE31).contains(&e)
+            && (e - GL_TEXTURE0) as usize >= MAX_TEXTURE_UNITS
+            && matches!(
+                pname,
+                GL_SOURCE0_RGB
+                    | GL_SOURCE1_RGB
+                    | GL_SOURCE2_RGB
+                    | GL_SOURCE0_ALPHA
+                    | GL_SOURCE1_ALPHA
+                    | GL_SOURCE2_ALPHA
+            )
+        {
             return self.error(GL_INVALID_ENUM);
         }
         if !self.outside_begin() {
             return;
         }
         let u = &mut self.state.texture.units[self.state.texture.active_unit];
+        let c = &mut u.combine;
         match pname {
-            GL_TEXTURE_ENV_MODE => u.env_mode = values[0] as GLenum,
+            GL_TEXTURE_ENV_MODE => u.env_mode = e,
             GL_TEXTURE_ENV_COLOR => {
                 u.env_color =
                     [values[0], values[1], values[2], values[3]].map(|v| v.clamp(0.0, 1.0))
             }
-            _ => u.lod_bias = values[0],
+            GL_TEXTURE_LOD_BIAS => u.lod_bias = values[0],
+            GL_COMBINE_RGB => c.rgb = e,
+            GL_COMBINE_ALPHA => c.alpha = e,
+            GL_SOURCE0_RGB | GL_SOURCE1_RGB | GL_SOURCE2_RGB => {
+                c.source_rgb[(pname - GL_SOURCE0_RGB) as usize] = e
+            }
+            GL_SOURCE0_ALPHA | GL_SOURCE1_ALPHA | GL_SOURCE2_ALPHA => {
+                c.source_alpha[(pname - GL_SOURCE0_ALPHA) as usize] = e
+            }
+            GL_OPERAND0_RGB | GL_OPERAND1_RGB | GL_OPERAND2_RGB => {
+                c.operand_rgb[(pname - GL_OPERAND0_RGB) as usize] = e
+            }
+            GL_OPERAND0_ALPHA | GL_OPERAND1_ALPHA | GL_OPERAND2_ALPHA => {
+                c.operand_alpha[(pname - GL_OPERAND0_ALPHA) as usize] = e
+            }
+            GL_RGB_SCALE => c.rgb_scale = values[0],
+            _ => c.alpha_scale = values[0],
         }
     }
 
@@ -428,16 +707,34 @@ impl Context {
             return None;
         }
         let u = &self.state.texture.units[self.state.texture.active_unit];
+        let c = &u.combine;
+        let e = |v: GLenum| Some(vec![v as f32]);
         let v = match (target, pname) {
-            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => vec![u.env_mode as f32],
-            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => u.env_color.to_vec(),
-            (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => vec![u.lod_bias],
-            _ => {
-                self.error(GL_INVALID_ENUM);
-                return None;
+            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => e(u.env_mode),
+            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => Some(u.env_color.to_vec()),
+            (GL_TEXTURE_ENV, GL_COMBINE_RGB) => e(c.rgb),
+            (GL_TEXTURE_ENV, GL_COMBINE_ALPHA) => e(c.alpha),
+            (GL_TEXTURE_ENV, GL_SOURCE0_RGB..=GL_SOURCE2_RGB) => {
+                e(c.source_rgb[(pname - GL_SOURCE0_RGB) as usize])
             }
+            (GL_TEXTURE_ENV, GL_SOURCE0_ALPHA..=GL_SOURCE2_ALPHA) => {
+                e(c.source_alpha[(pname - GL_SOURCE0_ALPHA) as usize])
+            }
+            (GL_TEXTURE_ENV, GL_OPERAND0_RGB..=GL_OPERAND2_RGB) => {
+                e(c.operand_rgb[(pname - GL_OPERAND0_RGB) as usize])
+            }
+            (GL_TEXTURE_ENV, GL_OPERAND0_ALPHA..=GL_OPERAND2_ALPHA) => {
+                e(c.operand_alpha[(pname - GL_OPERAND0_ALPHA) as usize])
+            }
+            (GL_TEXTURE_ENV, GL_RGB_SCALE) => Some(vec![c.rgb_scale]),
+            (GL_TEXTURE_ENV, GL_ALPHA_SCALE) => Some(vec![c.alpha_scale]),
+            (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => Some(vec![u.lod_bias]),
+            _ => None,
         };
-        Some(v)
+        if v.is_none() {
+            self.error(GL_INVALID_ENUM);
+        }
+        v
     }
 
     /// glAreTexturesResident: a software GL keeps every texture in the memory it

@@ -6,20 +6,40 @@ use crate::gl::*;
 
 // softgl's own exports, reached through the C ABI like any caller.
 unsafe extern "C" {
+    fn glActiveTexture(texture: GLenum);
     fn glBindTexture(target: GLenum, texture: GLuint);
     fn glBlendColor(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat);
     fn glBlendEquation(mode: GLenum);
     fn glBlendFuncSeparate(sfactorRGB: GLenum, dfactorRGB: GLenum, sfactorAlpha: GLenum, dfactorAlpha: GLenum);
+    fn glCompressedTexImage1D(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, border: GLint, imageSize: GLsizei, data: *const GLvoid);
+    fn glCompressedTexImage2D(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, height: GLsizei, border: GLint, imageSize: GLsizei, data: *const GLvoid);
+    fn glCompressedTexImage3D(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, imageSize: GLsizei, data: *const GLvoid);
+    fn glCompressedTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, imageSize: GLsizei, data: *const GLvoid);
+    fn glCompressedTexSubImage2D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, width: GLsizei, height: GLsizei, format: GLenum, imageSize: GLsizei, data: *const GLvoid);
+    fn glCompressedTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, imageSize: GLsizei, data: *const GLvoid);
+    fn glCopyTexImage1D(target: GLenum, level: GLint, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, border: GLint);
+    fn glCopyTexImage2D(target: GLenum, level: GLint, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, height: GLsizei, border: GLint);
+    fn glCopyTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, x: GLint, y: GLint, width: GLsizei);
+    fn glCopyTexSubImage2D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei);
+    fn glCopyTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei);
+    fn glGetCompressedTexImage(target: GLenum, level: GLint, img: *mut GLvoid);
     fn glLoadTransposeMatrixd(m: *const GLdouble);
     fn glLoadTransposeMatrixf(m: *const GLfloat);
     fn glMultTransposeMatrixd(m: *const GLdouble);
     fn glMultTransposeMatrixf(m: *const GLfloat);
     fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLfloat);
     fn glSampleCoverage(value: GLfloat, invert: GLboolean);
+    fn glTexImage3D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, type_: GLenum, pixels: *const GLvoid);
     fn glTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, type_: GLenum, pixels: *const GLvoid);
     fn glTexSubImage2D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, width: GLsizei, height: GLsizei, format: GLenum, type_: GLenum, pixels: *const GLvoid);
+    fn glTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, type_: GLenum, pixels: *const GLvoid);
 }
 
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glActiveTextureARB(texture: GLenum) {
+    // SAFETY: the same contract as glActiveTexture, which this name stands for.
+    unsafe { glActiveTexture(texture) }
+}
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glBindTextureEXT(target: GLenum, texture: GLuint) {
     // SAFETY: the same contract as glBindTexture, which this name stands for.
@@ -39,6 +59,66 @@ pub unsafe extern "C" fn glBlendEquationEXT(mode: GLenum) {
 pub unsafe extern "C" fn glBlendFuncSeparateEXT(sfactorRGB: GLenum, dfactorRGB: GLenum, sfactorAlpha: GLenum, dfactorAlpha: GLenum) {
     // SAFETY: the same contract as glBlendFuncSeparate, which this name stands for.
     unsafe { glBlendFuncSeparate(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCompressedTexImage1DARB(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, border: GLint, imageSize: GLsizei, data: *const GLvoid) {
+    // SAFETY: the same contract as glCompressedTexImage1D, which this name stands for.
+    unsafe { glCompressedTexImage1D(target, level, internalformat, width, border, imageSize, data) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCompressedTexImage2DARB(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, height: GLsizei, border: GLint, imageSize: GLsizei, data: *const GLvoid) {
+    // SAFETY: the same contract as glCompressedTexImage2D, which this name stands for.
+    unsafe { glCompressedTexImage2D(target, level, internalformat, width, height, border, imageSize, data) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCompressedTexImage3DARB(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, imageSize: GLsizei, data: *const GLvoid) {
+    // SAFETY: the same contract as glCompressedTexImage3D, which this name stands for.
+    unsafe { glCompressedTexImage3D(target, level, internalformat, width, height, depth, border, imageSize, data) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCompressedTexSubImage1DARB(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, imageSize: GLsizei, data: *const GLvoid) {
+    // SAFETY: the same contract as glCompressedTexSubImage1D, which this name stands for.
+    unsafe { glCompressedTexSubImage1D(target, level, xoffset, width, format, imageSize, data) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCompressedTexSubImage2DARB(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, width: GLsizei, height: GLsizei, format: GLenum, imageSize: GLsizei, data: *const GLvoid) {
+    // SAFETY: the same contract as glCompressedTexSubImage2D, which this name stands for.
+    unsafe { glCompressedTexSubImage2D(target, level, xoffset, yoffset, width, height, format, imageSize, data) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCompressedTexSubImage3DARB(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, imageSize: GLsizei, data: *const GLvoid) {
+    // SAFETY: the same contract as glCompressedTexSubImage3D, which this name stands for.
+    unsafe { glCompressedTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, imageSize, data) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCopyTexImage1DEXT(target: GLenum, level: GLint, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, border: GLint) {
+    // SAFETY: the same contract as glCopyTexImage1D, which this name stands for.
+    unsafe { glCopyTexImage1D(target, level, internalformat, x, y, width, border) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCopyTexImage2DEXT(target: GLenum, level: GLint, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, height: GLsizei, border: GLint) {
+    // SAFETY: the same contract as glCopyTexImage2D, which this name stands for.
+    unsafe { glCopyTexImage2D(target, level, internalformat, x, y, width, height, border) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCopyTexSubImage1DEXT(target: GLenum, level: GLint, xoffset: GLint, x: GLint, y: GLint, width: GLsizei) {
+    // SAFETY: the same contract as glCopyTexSubImage1D, which this name stands for.
+    unsafe { glCopyTexSubImage1D(target, level, xoffset, x, y, width) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCopyTexSubImage2DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    // SAFETY: the same contract as glCopyTexSubImage2D, which this name stands for.
+    unsafe { glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCopyTexSubImage3DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    // SAFETY: the same contract as glCopyTexSubImage3D, which this name stands for.
+    unsafe { glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetCompressedTexImageARB(target: GLenum, level: GLint, img: *mut GLvoid) {
+    // SAFETY: the same contract as glGetCompressedTexImage, which this name stands for.
+    unsafe { glGetCompressedTexImage(target, level, img) }
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadTransposeMatrixdARB(m: *const GLdouble) {
@@ -71,6 +151,11 @@ pub unsafe extern "C" fn glSampleCoverageARB(value: GLfloat, invert: GLboolean) 
     unsafe { glSampleCoverage(value, invert) }
 }
 #[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexImage3DEXT(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, type_: GLenum, pixels: *const GLvoid) {
+    // SAFETY: the same contract as glTexImage3D, which this name stands for.
+    unsafe { glTexImage3D(target, level, internalformat, width, height, depth, border, format, type_, pixels) }
+}
+#[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexSubImage1DEXT(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, type_: GLenum, pixels: *const GLvoid) {
     // SAFETY: the same contract as glTexSubImage1D, which this name stands for.
     unsafe { glTexSubImage1D(target, level, xoffset, width, format, type_, pixels) }
@@ -79,4 +164,9 @@ pub unsafe extern "C" fn glTexSubImage1DEXT(target: GLenum, level: GLint, xoffse
 pub unsafe extern "C" fn glTexSubImage2DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, width: GLsizei, height: GLsizei, format: GLenum, type_: GLenum, pixels: *const GLvoid) {
     // SAFETY: the same contract as glTexSubImage2D, which this name stands for.
     unsafe { glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type_, pixels) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexSubImage3DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, type_: GLenum, pixels: *const GLvoid) {
+    // SAFETY: the same contract as glTexSubImage3D, which this name stands for.
+    unsafe { glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type_, pixels) }
 }

@@ -13,15 +13,15 @@ use crate::gl::*;
 unsafe fn client_image<'a>(
     c: &Context,
     pixels: *const GLvoid,
-    w: i32,
-    h: i32,
+    dims: u8,
+    size: [i32; 3],
     format: GLenum,
     type_: GLenum,
 ) -> Option<&'a [u8]> {
     if pixels.is_null() {
         return None;
     }
-    let n = c.unpack_bytes(w, h, format, type_)?;
+    let n = c.unpack_bytes(dims, size, format, type_)?;
     // SAFETY: the caller's image spans n bytes (GL contract for glTexImage*).
     Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, n) })
 }
@@ -117,7 +117,7 @@ pub unsafe extern "C" fn glTexImage1D(
 ) {
     with_current((), |c| {
         // SAFETY: GL contract for glTexImage1D's pixels.
-        let data = unsafe { client_image(c, pixels, width, 1, format, type_) };
+        let data = unsafe { client_image(c, pixels, 1, [width, 1, 1], format, type_) };
         image_command(c, target, data, move |c, data| {
             c.tex_image(
                 1,
@@ -125,6 +125,7 @@ pub unsafe extern "C" fn glTexImage1D(
                 level,
                 internalformat,
                 width,
+                1,
                 1,
                 border,
                 format,
@@ -149,7 +150,7 @@ pub unsafe extern "C" fn glTexImage2D(
 ) {
     with_current((), |c| {
         // SAFETY: GL contract for glTexImage2D's pixels.
-        let data = unsafe { client_image(c, pixels, width, height, format, type_) };
+        let data = unsafe { client_image(c, pixels, 2, [width, height, 1], format, type_) };
         image_command(c, target, data, move |c, data| {
             c.tex_image(
                 2,
@@ -158,6 +159,7 @@ pub unsafe extern "C" fn glTexImage2D(
                 internalformat,
                 width,
                 height,
+                1,
                 border,
                 format,
                 type_,
@@ -179,9 +181,18 @@ pub unsafe extern "C" fn glTexSubImage1D(
 ) {
     with_current((), |c| {
         // SAFETY: GL contract for glTexSubImage1D's pixels.
-        let data = unsafe { client_image(c, pixels, width, 1, format, type_) };
+        let data = unsafe { client_image(c, pixels, 1, [width, 1, 1], format, type_) };
         image_command(c, target, data, move |c, data| {
-            c.tex_sub_image(1, target, level, xoffset, 0, width, 1, format, type_, data)
+            c.tex_sub_image(
+                1,
+                target,
+                level,
+                [xoffset, 0, 0],
+                [width, 1, 1],
+                format,
+                type_,
+                data,
+            )
         })
     })
 }
@@ -200,10 +211,17 @@ pub unsafe extern "C" fn glTexSubImage2D(
 ) {
     with_current((), |c| {
         // SAFETY: GL contract for glTexSubImage2D's pixels.
-        let data = unsafe { client_image(c, pixels, width, height, format, type_) };
+        let data = unsafe { client_image(c, pixels, 2, [width, height, 1], format, type_) };
         image_command(c, target, data, move |c, data| {
             c.tex_sub_image(
-                2, target, level, xoffset, yoffset, width, height, format, type_, data,
+                2,
+                target,
+                level,
+                [xoffset, yoffset, 0],
+                [width, height, 1],
+                format,
+                type_,
+                data,
             )
         })
     })
@@ -398,4 +416,401 @@ pub unsafe extern "C" fn glPrioritizeTextures(
     // SAFETY: both arrays hold n values (GL contract).
     let (names, prios) = unsafe { (array(textures, n).to_vec(), array(priorities, n).to_vec()) };
     listed(move |c| c.prioritize_textures(&names, &prios))
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexImage3D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    border: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    with_current((), |c| {
+        // SAFETY: GL contract for glTexImage3D's pixels.
+        let data = unsafe { client_image(c, pixels, 3, [width, height, depth], format, type_) };
+        image_command(c, target, data, move |c, data| {
+            c.tex_image(
+                3,
+                target,
+                level,
+                internalformat,
+                width,
+                height,
+                depth,
+                border,
+                format,
+                type_,
+                data,
+            )
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    with_current((), |c| {
+        // SAFETY: GL contract for glTexSubImage3D's pixels.
+        let data = unsafe { client_image(c, pixels, 3, [width, height, depth], format, type_) };
+        image_command(c, target, data, move |c, data| {
+            c.tex_sub_image(
+                3,
+                target,
+                level,
+                [xoffset, yoffset, zoffset],
+                [width, height, depth],
+                format,
+                type_,
+                data,
+            )
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexImage1D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    border: GLint,
+) {
+    listed(move |c| {
+        c.copy_tex_image(
+            1,
+            target,
+            level,
+            internalformat as i32,
+            x,
+            y,
+            width,
+            1,
+            border,
+        )
+    })
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexImage2D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+) {
+    listed(move |c| {
+        c.copy_tex_image(
+            2,
+            target,
+            level,
+            internalformat as i32,
+            x,
+            y,
+            width,
+            height,
+            border,
+        )
+    })
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+) {
+    listed(move |c| c.copy_tex_sub_image(1, target, level, [xoffset, 0, 0], x, y, width, 1))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexSubImage2D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    listed(move |c| {
+        c.copy_tex_sub_image(2, target, level, [xoffset, yoffset, 0], x, y, width, height)
+    })
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    listed(move |c| {
+        c.copy_tex_sub_image(
+            3,
+            target,
+            level,
+            [xoffset, yoffset, zoffset],
+            x,
+            y,
+            width,
+            height,
+        )
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexImage(
+    target: GLenum,
+    level: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *mut GLvoid,
+) {
+    with_current((), |c| {
+        c.get_tex_image(target, level, format, type_, |n| {
+            // SAFETY: GL's contract: `pixels` has room for the level's image under the
+            // pack modes, which spans exactly n bytes.
+            (!pixels.is_null())
+                .then(|| unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, n) })
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glActiveTexture(texture: GLenum) {
+    listed(move |c| c.active_texture(texture))
+}
+
+/// glMultiTexCoord{1234}{sifd}[v]: like glTexCoord, for the unit `target` names.
+macro_rules! multi_tex_coord {
+    ($name:ident, $namev:ident, $t:ty, $n:literal, ($($a:ident),+)) => {
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $name(target: GLenum, $($a: $t),+) {
+            let src = [$($a),+];
+            let mut v = [0.0, 0.0, 0.0, 1.0];
+            for (o, s) in v.iter_mut().zip(src) {
+                *o = s as f32;
+            }
+            listed(move |c| c.multi_tex_coord(target, v))
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $namev(target: GLenum, p: *const $t) {
+            // SAFETY: GL promises $n components behind p.
+            let Some(src) = (unsafe { super::read::<$t, $n>(p) }) else { return };
+            let mut v = [0.0, 0.0, 0.0, 1.0];
+            for (o, s) in v.iter_mut().zip(src) {
+                *o = s as f32;
+            }
+            listed(move |c| c.multi_tex_coord(target, v))
+        }
+    };
+}
+multi_tex_coord!(glMultiTexCoord1s, glMultiTexCoord1sv, GLshort, 1, (s));
+multi_tex_coord!(glMultiTexCoord1i, glMultiTexCoord1iv, GLint, 1, (s));
+multi_tex_coord!(glMultiTexCoord1f, glMultiTexCoord1fv, GLfloat, 1, (s));
+multi_tex_coord!(glMultiTexCoord1d, glMultiTexCoord1dv, GLdouble, 1, (s));
+multi_tex_coord!(glMultiTexCoord2s, glMultiTexCoord2sv, GLshort, 2, (s, t));
+multi_tex_coord!(glMultiTexCoord2i, glMultiTexCoord2iv, GLint, 2, (s, t));
+multi_tex_coord!(glMultiTexCoord2f, glMultiTexCoord2fv, GLfloat, 2, (s, t));
+multi_tex_coord!(glMultiTexCoord2d, glMultiTexCoord2dv, GLdouble, 2, (s, t));
+multi_tex_coord!(glMultiTexCoord3s, glMultiTexCoord3sv, GLshort, 3, (s, t, r));
+multi_tex_coord!(glMultiTexCoord3i, glMultiTexCoord3iv, GLint, 3, (s, t, r));
+multi_tex_coord!(glMultiTexCoord3f, glMultiTexCoord3fv, GLfloat, 3, (s, t, r));
+multi_tex_coord!(
+    glMultiTexCoord3d,
+    glMultiTexCoord3dv,
+    GLdouble,
+    3,
+    (s, t, r)
+);
+multi_tex_coord!(
+    glMultiTexCoord4s,
+    glMultiTexCoord4sv,
+    GLshort,
+    4,
+    (s, t, r, q)
+);
+multi_tex_coord!(
+    glMultiTexCoord4i,
+    glMultiTexCoord4iv,
+    GLint,
+    4,
+    (s, t, r, q)
+);
+multi_tex_coord!(
+    glMultiTexCoord4f,
+    glMultiTexCoord4fv,
+    GLfloat,
+    4,
+    (s, t, r, q)
+);
+multi_tex_coord!(
+    glMultiTexCoord4d,
+    glMultiTexCoord4dv,
+    GLdouble,
+    4,
+    (s, t, r, q)
+);
+
+// ---- compressed textures (1.3): softgl supports no compressed internal format, so
+// GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0 and each command answers as the spec says for
+// a format it does not support (section 3.8.3).
+
+fn compressed_image(
+    c: &mut Context,
+    dims: u8,
+    target: GLenum,
+    level: GLint,
+    size: [GLsizei; 3],
+    border: GLint,
+    image_size: GLsizei,
+) {
+    let e = if crate::texture::target_dims(target) != Some(dims) {
+        GL_INVALID_ENUM
+    } else if level < 0 || size.iter().any(|&s| s < 0) || border != 0 || image_size < 0 {
+        GL_INVALID_VALUE
+    } else {
+        // No internal format is a supported specific compressed format.
+        GL_INVALID_ENUM
+    };
+    if c.outside_begin() {
+        c.error(e);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexImage1D(
+    target: GLenum,
+    level: GLint,
+    _internalformat: GLenum,
+    width: GLsizei,
+    border: GLint,
+    image_size: GLsizei,
+    _data: *const GLvoid,
+) {
+    listed(move |c| compressed_image(c, 1, target, level, [width, 1, 1], border, image_size))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexImage2D(
+    target: GLenum,
+    level: GLint,
+    _internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+    image_size: GLsizei,
+    _data: *const GLvoid,
+) {
+    listed(move |c| compressed_image(c, 2, target, level, [width, height, 1], border, image_size))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexImage3D(
+    target: GLenum,
+    level: GLint,
+    _internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    border: GLint,
+    image_size: GLsizei,
+    _data: *const GLvoid,
+) {
+    listed(move |c| {
+        compressed_image(
+            c,
+            3,
+            target,
+            level,
+            [width, height, depth],
+            border,
+            image_size,
+        )
+    })
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    _xoffset: GLint,
+    width: GLsizei,
+    _format: GLenum,
+    image_size: GLsizei,
+    _data: *const GLvoid,
+) {
+    listed(move |c| compressed_image(c, 1, target, level, [width, 1, 1], 0, image_size))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexSubImage2D(
+    target: GLenum,
+    level: GLint,
+    _xoffset: GLint,
+    _yoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    _format: GLenum,
+    image_size: GLsizei,
+    _data: *const GLvoid,
+) {
+    listed(move |c| compressed_image(c, 2, target, level, [width, height, 1], 0, image_size))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    _xoffset: GLint,
+    _yoffset: GLint,
+    _zoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    _format: GLenum,
+    image_size: GLsizei,
+    _data: *const GLvoid,
+) {
+    listed(move |c| compressed_image(c, 3, target, level, [width, height, depth], 0, image_size))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, _img: *mut GLvoid) {
+    with_current((), |c| {
+        let e = if crate::texture::target_dims(target).is_none()
+            || crate::texture::is_proxy_target(target)
+        {
+            GL_INVALID_ENUM
+        } else if level < 0 {
+            GL_INVALID_VALUE
+        } else {
+            // No image is ever stored compressed (spec 6.1.4).
+            GL_INVALID_OPERATION
+        };
+        if c.outside_begin() {
+            c.error(e);
+        }
+    })
 }

@@ -306,6 +306,34 @@ impl Default for Hints {
     }
 }
 
+/// GL_COMBINE's settings of one unit (table 6.19, ARB_texture_env_combine in 1.3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Combine {
+    pub rgb: GLenum,
+    pub alpha: GLenum,
+    pub source_rgb: [GLenum; 3],
+    pub source_alpha: [GLenum; 3],
+    pub operand_rgb: [GLenum; 3],
+    pub operand_alpha: [GLenum; 3],
+    pub rgb_scale: f32,
+    pub alpha_scale: f32,
+}
+
+impl Default for Combine {
+    fn default() -> Self {
+        Combine {
+            rgb: GL_MODULATE,
+            alpha: GL_MODULATE,
+            source_rgb: [GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT],
+            source_alpha: [GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT],
+            operand_rgb: [GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA],
+            operand_alpha: [GL_SRC_ALPHA; 3],
+            rgb_scale: 1.0,
+            alpha_scale: 1.0,
+        }
+    }
+}
+
 /// Per-unit texture state (tables 6.15 and 6.19): enables, bindings and environment.
 #[derive(Clone, Debug)]
 pub struct TextureUnit {
@@ -319,6 +347,7 @@ pub struct TextureUnit {
     pub binding_cube: u32,
     pub env_mode: GLenum,
     pub env_color: [f32; 4],
+    pub combine: Combine,
     pub lod_bias: f32,
 }
 
@@ -335,6 +364,7 @@ impl Default for TextureUnit {
             binding_cube: 0,
             env_mode: GL_MODULATE,
             env_color: [0.0; 4],
+            combine: Combine::default(),
             lod_bias: 0.0,
         }
     }
