@@ -385,3 +385,74 @@ fn no_compressed_format_is_supported() {
     unsafe { glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED, v.as_mut_ptr()) };
     assert_eq!(v[0], 0);
 }
+
+#[test]
+fn texgen_state_planes_and_errors() {
+    let _c = Ctx::new(4, 4);
+    let mut v = [0f32; 4];
+    unsafe { glGetTexGenfv(GL_S, GL_OBJECT_PLANE, v.as_mut_ptr()) };
+    assert_eq!(v, [1.0, 0.0, 0.0, 0.0]);
+    unsafe { glGetTexGenfv(GL_T, GL_EYE_PLANE, v.as_mut_ptr()) };
+    assert_eq!(v, [0.0, 1.0, 0.0, 0.0]);
+    let mut m = [0i32];
+    unsafe { glGetTexGeniv(GL_Q, GL_TEXTURE_GEN_MODE, m.as_mut_ptr()) };
+    assert_eq!(m[0] as u32, GL_EYE_LINEAR);
+    // An eye plane is transformed by the inverse modelview in force when it is given.
+    glTranslatef(0.0, 2.0, 0.0);
+    unsafe { glTexGenfv(GL_S, GL_EYE_PLANE, [0.0f32, 1.0, 0.0, 0.0].as_ptr()) };
+    unsafe { glGetTexGenfv(GL_S, GL_EYE_PLANE, v.as_mut_ptr()) };
+    assert_eq!(v, [0.0, 1.0, 0.0, -2.0]);
+    glEnable(GL_TEXTURE_GEN_R);
+    assert_eq!(glIsEnabled(GL_TEXTURE_GEN_R), 1);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    // Bad input: the sphere map for r, the reflection map for q, planes by scalar.
+    glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP as i32);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glTexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP as i32);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glTexGenf(GL_S, GL_OBJECT_PLANE, 1.0);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glTexGeni(0x1234, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR as i32);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_LINEAR as i32);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    unsafe { glTexGenfv(GL_S, GL_EYE_PLANE, std::ptr::null()) };
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    unsafe { glGetTexGenfv(GL_S, 0x1234, v.as_mut_ptr()) };
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+}
+
+#[test]
+fn object_linear_texgen_replaces_the_current_coordinate() {
+    let mut c = Ctx::new(8, 1);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_1D, t);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    let ramp: Vec<u8> = (0..8).map(|i| i * 32).collect();
+    unsafe {
+        glTexImage1D(
+            GL_TEXTURE_1D,
+            0,
+            GL_LUMINANCE as i32,
+            8,
+            0,
+            GL_LUMINANCE,
+            GL_UNSIGNED_BYTE,
+            ramp.as_ptr().cast(),
+        )
+    };
+    nearest(GL_TEXTURE_1D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE as i32);
+    glEnable(GL_TEXTURE_1D);
+    // s = x / 8 in object space: texel i at pixel i.
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR as i32);
+    unsafe { glTexGenfv(GL_S, GL_OBJECT_PLANE, [0.125f32, 0.0, 0.0, 0.0].as_ptr()) };
+    glEnable(GL_TEXTURE_GEN_S);
+    ortho(&c);
+    glTexCoord1f(0.9);
+    glRectf(0.0, 0.0, 8.0, 1.0);
+    for i in 0..8 {
+        assert_eq!(c.pixel(i, 0)[0], i as u8 * 32, "pixel {i}");
+    }
+}

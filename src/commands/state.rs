@@ -66,10 +66,6 @@ fn is_pending_cap(cap: GLenum) -> bool {
             | GL_POLYGON_OFFSET_LINE
             | GL_POLYGON_OFFSET_POINT
             | GL_AUTO_NORMAL
-            | GL_TEXTURE_GEN_S
-            | GL_TEXTURE_GEN_T
-            | GL_TEXTURE_GEN_R
-            | GL_TEXTURE_GEN_Q
     ) || (GL_LIGHT0..GL_LIGHT0 + 8).contains(&cap)
         || (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + 6).contains(&cap)
         || (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&cap)
@@ -98,6 +94,9 @@ impl Context {
             GL_TEXTURE_1D => s.texture.units[unit].enabled_1d = on,
             GL_TEXTURE_2D => s.texture.units[unit].enabled_2d = on,
             GL_TEXTURE_3D => s.texture.units[unit].enabled_3d = on,
+            GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => {
+                s.texture.units[unit].gen_enabled[(cap - GL_TEXTURE_GEN_S) as usize] = on
+            }
             GL_TEXTURE_CUBE_MAP => s.texture.units[unit].enabled_cube = on,
             GL_MULTISAMPLE => s.multisample.enabled = on,
             GL_SAMPLE_ALPHA_TO_COVERAGE => s.multisample.alpha_to_coverage = on,
@@ -146,6 +145,7 @@ impl Context {
             GL_TEXTURE_1D => u.enabled_1d,
             GL_TEXTURE_2D => u.enabled_2d,
             GL_TEXTURE_3D => u.enabled_3d,
+            GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => u.gen_enabled[(cap - GL_TEXTURE_GEN_S) as usize],
             GL_TEXTURE_CUBE_MAP => u.enabled_cube,
             GL_MULTISAMPLE => s.multisample.enabled,
             GL_SAMPLE_ALPHA_TO_COVERAGE => s.multisample.alpha_to_coverage,

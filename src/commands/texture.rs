@@ -556,6 +556,78 @@ impl Context {
         self.check(r);
     }
 
+    /// glTexGen{ifd}[v] (spec 2.11.4) for the active unit. `vector` is false for the
+    /// scalar forms, which may only set TEXTURE_GEN_MODE.
+    pub fn tex_gen(&mut self, coord: GLenum, pname: GLenum, values: &[f32], vector: bool) {
+        let Some(i) = (GL_S..=GL_Q)
+            .contains(&coord)
+            .then(|| (coord - GL_S) as usize)
+        else {
+            return self.error(GL_INVALID_ENUM);
+        };
+        let Some(&first) = values.first() else {
+            return self.error(GL_INVALID_VALUE);
+        };
+        match pname {
+            GL_TEXTURE_GEN_MODE => {
+                let mode = first as GLenum;
+                let ok = match mode {
+                    GL_OBJECT_LINEAR | GL_EYE_LINEAR => true,
+                    GL_SPHERE_MAP => i < 2,
+                    GL_REFLECTION_MAP | GL_NORMAL_MAP => i < 3,
+                    _ => false,
+                };
+                if !ok || first != mode as f32 {
+                    return self.error(GL_INVALID_ENUM);
+                }
+                if self.outside_begin() {
+                    let u = self.state.texture.active_unit;
+                    self.state.texture.units[u].tex_gen[i].mode = mode;
+                }
+            }
+            GL_OBJECT_PLANE | GL_EYE_PLANE if vector && values.len() >= 4 => {
+                if !self.outside_begin() {
+                    return;
+                }
+                let p = glam::Vec4::new(values[0], values[1], values[2], values[3]);
+                let u = self.state.texture.active_unit;
+                if pname == GL_OBJECT_PLANE {
+                    self.state.texture.units[u].tex_gen[i].object_plane = p.to_array();
+                } else {
+                    // Eye planes are kept as p·M⁻¹ with the modelview of this moment.
+                    let inv = self.state.modelview().inverse();
+                    let eye = inv.transpose() * p;
+                    self.state.texture.units[u].tex_gen[i].eye_plane = eye.to_array();
+                }
+            }
+            _ => self.error(GL_INVALID_ENUM),
+        }
+    }
+
+    pub fn get_tex_gen(&mut self, coord: GLenum, pname: GLenum) -> Option<Vec<f64>> {
+        if !self.outside_begin() {
+            return None;
+        }
+        let u = &self.state.texture.units[self.state.texture.active_unit];
+        let Some(g) = (GL_S..=GL_Q)
+            .contains(&coord)
+            .then(|| &u.tex_gen[(coord - GL_S) as usize])
+        else {
+            self.error(GL_INVALID_ENUM);
+            return None;
+        };
+        let v = match pname {
+            GL_TEXTURE_GEN_MODE => vec![g.mode as f64],
+            GL_OBJECT_PLANE => g.object_plane.map(|v| v as f64).to_vec(),
+            GL_EYE_PLANE => g.eye_plane.map(|v| v as f64).to_vec(),
+            _ => {
+                self.error(GL_INVALID_ENUM);
+                return None;
+            }
+        };
+        Some(v)
+    }
+
     /// glActiveTexture (spec 3.8.15 / 2.7).
     pub fn active_texture(&mut self, texture: GLenum) {
         let unit = texture.wrapping_sub(GL_TEXTURE0) as usize;

@@ -814,3 +814,79 @@ pub extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, _img: *m
         }
     })
 }
+
+// ---- texture coordinate generation (spec 2.11.4) ----
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexGeni(coord: GLenum, pname: GLenum, param: GLint) {
+    listed(move |c| c.tex_gen(coord, pname, &[param as f32], false))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexGenf(coord: GLenum, pname: GLenum, param: GLfloat) {
+    listed(move |c| c.tex_gen(coord, pname, &[param], false))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) {
+    listed(move |c| c.tex_gen(coord, pname, &[param as f32], false))
+}
+/// Values a glTexGen*v parameter takes: four for a plane, one for the mode.
+fn gen_count(pname: GLenum) -> GLsizei {
+    if matches!(pname, GL_OBJECT_PLANE | GL_EYE_PLANE) {
+        4
+    } else {
+        1
+    }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexGeniv(coord: GLenum, pname: GLenum, params: *const GLint) {
+    // SAFETY: GL promises the parameter's values behind params.
+    let v: Vec<f32> = unsafe { array(params, gen_count(pname)) }
+        .iter()
+        .map(|&i| i as f32)
+        .collect();
+    if !v.is_empty() {
+        listed(move |c| c.tex_gen(coord, pname, &v, true))
+    }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexGenfv(coord: GLenum, pname: GLenum, params: *const GLfloat) {
+    // SAFETY: GL promises the parameter's values behind params.
+    let v = unsafe { array(params, gen_count(pname)) }.to_vec();
+    if !v.is_empty() {
+        listed(move |c| c.tex_gen(coord, pname, &v, true))
+    }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexGendv(coord: GLenum, pname: GLenum, params: *const GLdouble) {
+    // SAFETY: GL promises the parameter's values behind params.
+    let v: Vec<f32> = unsafe { array(params, gen_count(pname)) }
+        .iter()
+        .map(|&d| d as f32)
+        .collect();
+    if !v.is_empty() {
+        listed(move |c| c.tex_gen(coord, pname, &v, true))
+    }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexGeniv(coord: GLenum, pname: GLenum, params: *mut GLint) {
+    let v = with_current(None, |c| c.get_tex_gen(coord, pname));
+    // SAFETY: forwarded GL contract.
+    unsafe {
+        put(
+            params,
+            v.map(|v| v.into_iter().map(|x| x.round() as GLint).collect()),
+        )
+    }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexGenfv(coord: GLenum, pname: GLenum, params: *mut GLfloat) {
+    let v = with_current(None, |c| c.get_tex_gen(coord, pname));
+    // SAFETY: forwarded GL contract.
+    unsafe { put(params, v.map(|v| v.into_iter().map(|x| x as f32).collect())) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexGendv(coord: GLenum, pname: GLenum, params: *mut GLdouble) {
+    let v = with_current(None, |c| c.get_tex_gen(coord, pname));
+    // SAFETY: forwarded GL contract.
+    unsafe { put(params, v) }
+}

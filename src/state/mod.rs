@@ -334,6 +334,30 @@ impl Default for Combine {
     }
 }
 
+/// Generation of one texture coordinate (table 6.16's TEXTURE_GEN_MODE and planes).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexGenCoord {
+    pub mode: GLenum,
+    pub object_plane: [f32; 4],
+    /// In eye coordinates: transformed by the inverse modelview when specified.
+    pub eye_plane: [f32; 4],
+}
+
+impl TexGenCoord {
+    /// The defaults of coordinate `i` (s, t, r, q): s and t planes pick x and y.
+    pub fn initial(i: usize) -> TexGenCoord {
+        let mut p = [0.0; 4];
+        if i < 2 {
+            p[i] = 1.0;
+        }
+        TexGenCoord {
+            mode: GL_EYE_LINEAR,
+            object_plane: p,
+            eye_plane: p,
+        }
+    }
+}
+
 /// Per-unit texture state (tables 6.15 and 6.19): enables, bindings and environment.
 #[derive(Clone, Debug)]
 pub struct TextureUnit {
@@ -349,6 +373,9 @@ pub struct TextureUnit {
     pub env_color: [f32; 4],
     pub combine: Combine,
     pub lod_bias: f32,
+    /// TEXTURE_GEN_S/T/R/Q enables and their generation.
+    pub gen_enabled: [bool; 4],
+    pub tex_gen: [TexGenCoord; 4],
 }
 
 impl Default for TextureUnit {
@@ -366,6 +393,8 @@ impl Default for TextureUnit {
             env_color: [0.0; 4],
             combine: Combine::default(),
             lod_bias: 0.0,
+            gen_enabled: [false; 4],
+            tex_gen: std::array::from_fn(TexGenCoord::initial),
         }
     }
 }

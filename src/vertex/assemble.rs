@@ -132,7 +132,12 @@ impl Sink<'_> {
             GL_QUAD_STRIP => {
                 let mut i = 0;
                 while i + 3 < n {
-                    self.quad(&v[i], &v[i + 1], &v[i + 3], &v[i + 2]);
+                    // Split along the i – i+3 diagonal, as llvmpipe and softpipe both
+                    // do (measured: the other diagonal moves texels on bumpy strips);
+                    // i+3 is the provoking vertex (table 2.12).
+                    let pv = &v[i + 3];
+                    self.triangle(&v[i], &v[i + 1], &v[i + 3], pv);
+                    self.triangle(&v[i], &v[i + 3], &v[i + 2], pv);
                     i += 2;
                 }
             }

@@ -4,6 +4,7 @@
 
 pub mod assemble;
 pub mod clip;
+pub mod texgen;
 
 use glam::{Mat4, Vec4};
 
@@ -17,6 +18,11 @@ use clip::ClipVertex;
 #[derive(Clone)]
 pub struct VertexProgram {
     pub mvp: Mat4,
+    /// Texture coordinate generation per unit, and what it needs from the vertex.
+    pub texgen: [texgen::TexGen; MAX_TEXTURE_UNITS],
+    pub modelview: Mat4,
+    /// The inverse transpose of the modelview's upper 3×3, for eye-space normals.
+    pub normal_matrix: glam::Mat3,
     pub tex_matrix: [Option<Mat4>; MAX_TEXTURE_UNITS],
     pub units: usize,
     pub nattr: usize,
@@ -41,8 +47,20 @@ impl VertexProgram {
         let guard = ((1 << 21) as f32
             / (hw.max(hh).max(1.0) * 2.0 + v.x.abs().max(v.y.abs()) as f32))
             .max(1.0);
+        let texgen = std::array::from_fn(|u| {
+            let tu = &state.texture.units[u];
+            texgen::TexGen {
+                coords: std::array::from_fn(|i| {
+                    (u < units && tu.gen_enabled[i]).then_some(tu.tex_gen[i])
+                }),
+            }
+        });
+        let modelview = *state.modelview();
         VertexProgram {
             mvp,
+            texgen,
+            modelview,
+            normal_matrix: glam::Mat3::from_mat4(modelview).inverse().transpose(),
             tex_matrix,
             units,
             nattr: ATTR_TEX0 + 4 * units,
@@ -69,7 +87,23 @@ impl VertexProgram {
         let mut attr = [0.0; NATTR];
         attr[ATTR_COLOR..ATTR_COLOR + 4].copy_from_slice(&state.current.color);
         for u in 0..self.units {
-            let tc = Vec4::from_array(state.current.tex_coord[u]);
+            let mut tc = state.current.tex_coord[u];
+            let g = &self.texgen[u];
+            if g.any() {
+                let eye = self.modelview * obj;
+                let normal = if g.needs_normal() {
+                    let n = self.normal_matrix * glam::Vec3::from_array(state.current.normal);
+                    if state.transform.normalize {
+                        n.normalize_or_zero()
+                    } else {
+                        n
+                    }
+                } else {
+                    glam::Vec3::ZERO
+                };
+                tc = g.generate(obj, eye, normal, tc);
+            }
+            let tc = Vec4::from_array(tc);
             let tc = match &self.tex_matrix[u] {
                 Some(m) => *m * tc,
                 None => tc,
