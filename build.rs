@@ -72,6 +72,12 @@ fn main() {
                     &manifest.join("build_support/gl_commands.txt"),
                     &reg.core_command_list(),
                 );
+                for group in ["GetPName", "EnableCap"] {
+                    write_if_changed(
+                        &manifest.join(format!("build_support/{group}.txt")),
+                        &reg.core_enum_group_list(group),
+                    );
+                }
                 let defined = aliases::defined_commands(&ffi_sources(&manifest));
                 write_if_changed(
                     &manifest.join("src/ffi/aliases.rs"),

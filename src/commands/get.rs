@@ -101,6 +101,8 @@ impl Context {
                     .collect(),
             ),
             GL_CURRENT_NORMAL => Some(colors(&s.current.normal)),
+            GL_CURRENT_INDEX => one(F(s.current.index as f64)),
+            GL_MAX_TEXTURE_LOD_BIAS => one(F(crate::texture::MAX_TEXTURE_LOD_BIAS as f64)),
             GL_MATRIX_MODE => one(E(s.transform.matrix_mode)),
             GL_MODELVIEW_MATRIX => Some(mat(s.matrices.modelview.top())),
             GL_PROJECTION_MATRIX => Some(mat(s.matrices.projection.top())),
