@@ -221,6 +221,7 @@ impl Context {
             clip_rect,
             ops,
             texturing: self.texturing(),
+            sum_fog: self.sum_fog(),
             depth_max: fb.depth_max(),
         }
     }

@@ -2,6 +2,7 @@
 //! then the state change. The C entry points in `ffi` only decode arguments and call these.
 
 pub mod get;
+pub mod lighting;
 pub mod lists;
 pub mod matrix;
 pub mod pixels;

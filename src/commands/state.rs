@@ -53,11 +53,7 @@ fn is_stencil_op(op: GLenum) -> bool {
 fn is_pending_cap(cap: GLenum) -> bool {
     matches!(
         cap,
-        GL_LIGHTING
-            | GL_COLOR_MATERIAL
-            | GL_FOG
-            | GL_COLOR_SUM
-            | GL_POINT_SMOOTH
+        GL_POINT_SMOOTH
             | GL_LINE_SMOOTH
             | GL_LINE_STIPPLE
             | GL_POLYGON_SMOOTH
@@ -77,16 +73,14 @@ fn is_pending_cap(cap: GLenum) -> bool {
             | GL_TEXTURE_GEN_Q
             | GL_TEXTURE_3D
             | GL_TEXTURE_CUBE_MAP
-    ) || (GL_LIGHT0..GL_LIGHT0 + 8).contains(&cap)
-        || (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + 6).contains(&cap)
-        || (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&cap)
+    ) || (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&cap)
         || (GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4).contains(&cap)
 }
 
 impl Context {
     /// glEnable / glDisable (spec 2.8 and the sections of each capability).
     pub fn enable(&mut self, cap: GLenum, on: bool) {
-        if !self.outside_begin() {
+        if !self.outside_begin() || self.enable_lighting_cap(cap, on) {
             return;
         }
         let s = &mut self.state;
@@ -130,6 +124,9 @@ impl Context {
 
     /// The flag of capability `cap`; None when `cap` is not one.
     pub fn enabled(&self, cap: GLenum) -> Option<bool> {
+        if let Some(on) = self.lighting_cap(cap) {
+            return Some(on);
+        }
         let s = &self.state;
         let u = &s.texture.units[s.texture.active_unit];
         Some(match cap {

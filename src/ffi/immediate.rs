@@ -70,7 +70,7 @@ fn vertex(v: [f32; 4]) {
     listed(move |c| c.vertex(v[0], v[1], v[2], v[3]))
 }
 fn color(v: [f32; 4]) {
-    listed(move |c| c.state.current.color = v)
+    listed(move |c| c.set_color(v))
 }
 fn tex_coord(v: [f32; 4]) {
     listed(move |c| {
@@ -79,6 +79,15 @@ fn tex_coord(v: [f32; 4]) {
 }
 fn normal(v: [f32; 3]) {
     listed(move |c| c.state.current.normal = v)
+}
+fn secondary_color(v: [f32; 3]) {
+    listed(move |c| c.set_secondary_color(v))
+}
+fn fog_coord(v: [f32; 1]) {
+    listed(move |c| c.set_fog_coord(v[0]))
+}
+fn index(v: [f32; 1]) {
+    listed(move |c| c.set_index(v[0]))
 }
 
 /// Scalar and vector forms of one attribute command. `$n` components of type `$t` are
@@ -604,6 +613,232 @@ attrib!(
     GLshort,
     3,
     (x, y, z)
+);
+
+// ---- the current values of 1.4: secondary colour, fog coordinate, colour index ----
+
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3b,
+    glSecondaryColor3bv,
+    GLbyte,
+    3,
+    (r, g, b)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3s,
+    glSecondaryColor3sv,
+    GLshort,
+    3,
+    (r, g, b)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3i,
+    glSecondaryColor3iv,
+    GLint,
+    3,
+    (r, g, b)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3f,
+    glSecondaryColor3fv,
+    GLfloat,
+    3,
+    (r, g, b)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3d,
+    glSecondaryColor3dv,
+    GLdouble,
+    3,
+    (r, g, b)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3ub,
+    glSecondaryColor3ubv,
+    GLubyte,
+    3,
+    (r, g, b)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3us,
+    glSecondaryColor3usv,
+    GLushort,
+    3,
+    (r, g, b)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3ui,
+    glSecondaryColor3uiv,
+    GLuint,
+    3,
+    (r, g, b)
+);
+attrib!(
+    fog_coord,
+    plain,
+    [0.0; 1],
+    glFogCoordf,
+    glFogCoordfv,
+    GLfloat,
+    1,
+    (c)
+);
+attrib!(
+    fog_coord,
+    plain,
+    [0.0; 1],
+    glFogCoordd,
+    glFogCoorddv,
+    GLdouble,
+    1,
+    (c)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3bEXT,
+    glSecondaryColor3bvEXT,
+    GLbyte,
+    3,
+    (r, g, b)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3sEXT,
+    glSecondaryColor3svEXT,
+    GLshort,
+    3,
+    (r, g, b)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3iEXT,
+    glSecondaryColor3ivEXT,
+    GLint,
+    3,
+    (r, g, b)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3fEXT,
+    glSecondaryColor3fvEXT,
+    GLfloat,
+    3,
+    (r, g, b)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3dEXT,
+    glSecondaryColor3dvEXT,
+    GLdouble,
+    3,
+    (r, g, b)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3ubEXT,
+    glSecondaryColor3ubvEXT,
+    GLubyte,
+    3,
+    (r, g, b)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3usEXT,
+    glSecondaryColor3usvEXT,
+    GLushort,
+    3,
+    (r, g, b)
+);
+attrib!(
+    secondary_color,
+    norm,
+    [0.0; 3],
+    glSecondaryColor3uiEXT,
+    glSecondaryColor3uivEXT,
+    GLuint,
+    3,
+    (r, g, b)
+);
+attrib!(
+    fog_coord,
+    plain,
+    [0.0; 1],
+    glFogCoordfEXT,
+    glFogCoordfvEXT,
+    GLfloat,
+    1,
+    (c)
+);
+attrib!(
+    fog_coord,
+    plain,
+    [0.0; 1],
+    glFogCoorddEXT,
+    glFogCoorddvEXT,
+    GLdouble,
+    1,
+    (c)
+);
+attrib!(index, plain, [0.0; 1], glIndexs, glIndexsv, GLshort, 1, (c));
+attrib!(index, plain, [0.0; 1], glIndexi, glIndexiv, GLint, 1, (c));
+attrib!(index, plain, [0.0; 1], glIndexf, glIndexfv, GLfloat, 1, (c));
+attrib!(
+    index,
+    plain,
+    [0.0; 1],
+    glIndexd,
+    glIndexdv,
+    GLdouble,
+    1,
+    (c)
+);
+attrib!(
+    index,
+    plain,
+    [0.0; 1],
+    glIndexub,
+    glIndexubv,
+    GLubyte,
+    1,
+    (c)
 );
 
 /// glRect (spec 2.10): a polygon through the four corners, counter-clockwise.

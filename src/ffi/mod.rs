@@ -7,6 +7,7 @@
 
 pub mod get;
 pub mod immediate;
+pub mod lighting;
 pub mod lists;
 pub mod texture;
 

@@ -3,7 +3,10 @@
 //! write masks. `FragmentOps` is a snapshot derived from the GL state once per state
 //! change; its `Option`s say which stages run, so disabled stages cost one branch.
 
+pub mod fog;
 pub mod texturing;
+
+pub use fog::ColorSumFog;
 
 use crate::framebuffer::{Rgba8, TileMut};
 use crate::gl::*;

@@ -9,16 +9,37 @@ use std::sync::{Arc, Mutex};
 
 use rayon::prelude::*;
 
-use crate::fragment::FragmentOps;
 use crate::fragment::texturing::Texturing;
+use crate::fragment::{ColorSumFog, FragmentOps};
 use crate::framebuffer::{ClearOp, Framebuffer, TILE};
 use crate::state::MAX_TEXTURE_UNITS;
 pub use setup::{Line, Point, Triangle};
 
-/// Attribute slots of a vertex: colour, then s, t, r, q per texture unit.
+/// Attribute slots of a vertex. The rasterizer interpolates a leading run of them
+/// (`DrawState::nattr`): the primary colour; the secondary colour's RGB and the fog
+/// coordinate when colour sum or fog reads them; s, t, r, q of the texture units in
+/// use. Behind them, slots only the clipper carries: the back-face colours of
+/// two-sided lighting (until facing picks a side) and the user clip distances.
 pub const ATTR_COLOR: usize = 0;
-pub const ATTR_TEX0: usize = 4;
-pub const NATTR: usize = ATTR_TEX0 + 4 * MAX_TEXTURE_UNITS;
+pub const ATTR_SECONDARY: usize = 4;
+pub const ATTR_FOG: usize = 7;
+pub const ATTR_TEX0: usize = 8;
+pub const ATTR_BACK_COLOR: usize = ATTR_TEX0 + 4 * MAX_TEXTURE_UNITS;
+pub const ATTR_BACK_SECONDARY: usize = ATTR_BACK_COLOR + 4;
+pub const ATTR_CLIP_DIST: usize = ATTR_BACK_SECONDARY + 3;
+pub const NATTR: usize = ATTR_CLIP_DIST + crate::state::lighting::MAX_CLIP_PLANES;
+
+/// The slots the rasterizer interpolates for `units` texture units, with or without
+/// the colour-sum/fog stage.
+pub fn raster_attrs(units: usize, sum_fog: bool) -> usize {
+    if units > 0 {
+        ATTR_TEX0 + 4 * units
+    } else if sum_fog {
+        ATTR_TEX0
+    } else {
+        ATTR_COLOR + 4
+    }
+}
 
 /// A vertex after the viewport transform (spec 2.11.1).
 #[derive(Clone, Copy, Debug)]
@@ -38,8 +59,17 @@ pub struct DrawState {
     pub clip_rect: [i32; 4],
     pub ops: FragmentOps,
     pub texturing: Texturing,
+    /// Colour sum and fog, after texturing (spec 3.9, 3.10); None when neither runs.
+    pub sum_fog: Option<ColorSumFog>,
     /// Largest depth-buffer value (0 without a depth buffer).
     pub depth_max: u32,
+}
+
+impl DrawState {
+    /// How many attribute slots primitives interpolate.
+    pub fn nattr(&self) -> usize {
+        raster_attrs(self.texturing.coord_units(), self.sum_fog.is_some())
+    }
 }
 
 #[allow(clippy::large_enum_variant)] // most primitives are triangles: boxing them would cost an allocation each

@@ -163,7 +163,7 @@ impl Triangle {
         let (dl_dx, dl_dy) = ([dl[0][0], dl[1][0]], [dl[0][1], dl[1][1]]);
 
         let units = state.texturing.coord_units();
-        let nattr = ATTR_TEX0 + 4 * units;
+        let nattr = state.nattr();
         let perspective = !(v[0].inv_w == v[1].inv_w && v[0].inv_w == v[2].inv_w);
         let w = if perspective && v[0].inv_w != 0.0 && v.iter().all(|v| v.inv_w.is_finite()) {
             let w0 = v[0].inv_w;
@@ -220,7 +220,7 @@ impl Triangle {
         if r[0] >= r[2] || r[1] >= r[3] {
             return;
         }
-        let nattr = ATTR_TEX0 + 4 * self.units;
+        let nattr = state.nattr();
         let px0 = r[0] as i64 * ONE + HALF;
         let mut row = [0i64; 3];
         let mut step_x = [0i64; 3];
@@ -247,29 +247,28 @@ impl Triangle {
                     for (k, nk) in n.iter_mut().enumerate().take(nattr) {
                         *nk = self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k];
                     }
+                    let inv = match self.w {
+                        Some(w) => 1.0 / (w[0] + l1 * w[1] + l2 * w[2]),
+                        None => 1.0,
+                    };
                     let color = match self.flat {
                         Some(c) => c,
-                        None => {
-                            let c = [
-                                n[ATTR_COLOR],
-                                n[ATTR_COLOR + 1],
-                                n[ATTR_COLOR + 2],
-                                n[ATTR_COLOR + 3],
-                            ];
-                            match self.w {
-                                Some(w) => {
-                                    let inv = 1.0 / (w[0] + l1 * w[1] + l2 * w[2]);
-                                    c.map(|c| c * inv)
-                                }
-                                None => c,
-                            }
-                        }
+                        None => [
+                            n[ATTR_COLOR] * inv,
+                            n[ATTR_COLOR + 1] * inv,
+                            n[ATTR_COLOR + 2] * inv,
+                            n[ATTR_COLOR + 3] * inv,
+                        ],
                     };
                     let color = if self.units > 0 {
                         tex_coords(self.units, &n, &self.ddx, &self.ddy, &mut tc);
                         state.texturing.apply(color, &tc)
                     } else {
                         color
+                    };
+                    let color = match &state.sum_fog {
+                        Some(sf) => sf.apply(color, &n, inv),
+                        None => color,
                     };
                     let o = tile.offset(x, y);
                     state.ops.process(tile, o, zi, color);
@@ -358,7 +357,7 @@ impl Line {
         } else {
             (r[1], r[3])
         };
-        let nattr = ATTR_TEX0 + 4 * self.units;
+        let nattr = state.nattr();
         let mut tc = [crate::fragment::texturing::TexCoord::default(); MAX_TEXTURE_UNITS];
         let mut n = [0.0f32; NATTR];
         let zero = [0.0f32; NATTR];
@@ -385,6 +384,10 @@ impl Line {
                 state.texturing.apply(color, &tc)
             } else {
                 color
+            };
+            let color = match &state.sum_fog {
+                Some(sf) => sf.apply(color, &n, 1.0),
+                None => color,
             };
             let o = tile.offset(x, y);
             state.ops.process(tile, o, zi, color);
@@ -434,6 +437,10 @@ impl Point {
             state.texturing.apply(color, &tc)
         } else {
             color
+        };
+        let color = match &state.sum_fog {
+            Some(sf) => sf.apply(color, a, 1.0),
+            None => color,
         };
         let zi = (self.v.z.clamp(0.0, 1.0) as f64 * state.depth_max as f64).round() as u32;
         let o = tile.offset(self.x, self.y);

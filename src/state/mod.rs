@@ -1,11 +1,13 @@
 //! GL state, grouped as the spec's glPushAttrib groups (table 6.x of the 1.5 spec), as
 //! plain data with the spec's defaults so that a push/pop of a group is a copy.
 
+pub mod lighting;
 pub mod matrix;
 
 use glam::Mat4;
 
 use crate::gl::*;
+pub use lighting::{ClipPlanes, Fog, Lighting};
 use matrix::*;
 
 /// Texture units softgl provides (GL_MAX_TEXTURE_UNITS).
@@ -50,6 +52,7 @@ pub struct Transform {
     pub matrix_mode: GLenum,
     pub normalize: bool,
     pub rescale_normal: bool,
+    pub clip: ClipPlanes,
 }
 
 impl Default for Transform {
@@ -58,6 +61,7 @@ impl Default for Transform {
             matrix_mode: GL_MODELVIEW,
             normalize: false,
             rescale_normal: false,
+            clip: ClipPlanes::default(),
         }
     }
 }
@@ -113,20 +117,6 @@ impl Default for Polygon {
             mode_back: GL_FILL,
             point_size: 1.0,
             line_width: 1.0,
-        }
-    }
-}
-
-/// Lighting group entries that exist before lighting itself does.
-#[derive(Clone, Debug)]
-pub struct Lighting {
-    pub shade_model: GLenum,
-}
-
-impl Default for Lighting {
-    fn default() -> Self {
-        Lighting {
-            shade_model: GL_SMOOTH,
         }
     }
 }
@@ -312,6 +302,7 @@ pub struct State {
     pub viewport: Viewport,
     pub polygon: Polygon,
     pub lighting: Lighting,
+    pub fog: Fog,
     pub scissor: Scissor,
     pub color: ColorBuffer,
     pub depth: Depth,

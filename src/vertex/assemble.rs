@@ -31,10 +31,9 @@ impl Sink<'_> {
         c: &ClipVertex,
         provoking: &ClipVertex,
     ) {
-        let flat = self.flat_color(provoking);
         let g = self.vp.guard;
-        let codes = [a, b, c].map(|v| outcode(v.clip, g));
-        let win: Vec<WinVertex> = if codes.iter().all(|&c| c == 0) {
+        let codes = [a, b, c].map(|v| outcode(v, g));
+        let mut win: Vec<WinVertex> = if codes.iter().all(|&c| c == 0) {
             [a, b, c].iter().map(|v| self.vp.window(v)).collect()
         } else if codes[0] & codes[1] & codes[2] != 0 {
             return;
@@ -61,6 +60,7 @@ impl Sink<'_> {
             Some(GL_BACK) if !front => return,
             _ => {}
         }
+        let flat = self.vp.face_colors(&mut win, provoking, front);
         for i in 1..win.len() - 1 {
             self.raster
                 .triangle(self.fb, self.state, [&win[0], &win[i], &win[i + 1]], flat);
@@ -80,7 +80,7 @@ impl Sink<'_> {
 
     pub fn point(&mut self, a: &ClipVertex) {
         // Points are clipped against the exact view volume (spec 2.12).
-        if outcode(a.clip, 1.0) == 0 && a.clip.w > 0.0 {
+        if outcode(a, 1.0) == 0 && a.clip.w > 0.0 {
             let w = self.vp.window(a);
             self.raster.point(self.fb, self.state, &w);
         }

@@ -1,11 +1,17 @@
 //! Clipping in homogeneous clip coordinates (spec 2.12), before the divide by w.
 //! The near and far planes clip exactly; x and y clip against a guard band wide enough
 //! that most primitives never need it, yet narrow enough that window coordinates stay
-//! well inside the rasterizer's fixed-point range.
+//! well inside the rasterizer's fixed-point range. The user clip planes clip by the
+//! eye-space distances the vertex stage put in the clip-distance slots: they vary
+//! linearly along edges, so they are interpolated like the other attributes.
 
 use glam::Vec4;
 
-use crate::raster::NATTR;
+use crate::raster::{ATTR_CLIP_DIST, NATTR};
+use crate::state::lighting::MAX_CLIP_PLANES;
+
+/// The view volume's six planes, then the user planes.
+const PLANES: usize = 6 + MAX_CLIP_PLANES;
 
 #[derive(Clone, Copy, Debug)]
 pub struct ClipVertex {
@@ -26,21 +32,26 @@ impl ClipVertex {
     }
 }
 
-/// Signed distances to the six planes: x, y within ±guard·w; z within ±w.
-fn distances(c: Vec4, guard: f32) -> [f32; 6] {
-    [
+/// Signed distances to the planes: x, y within ±guard·w; z within ±w; then the user
+/// planes (0, inside, for a disabled plane).
+fn distances(v: &ClipVertex, guard: f32) -> [f32; PLANES] {
+    let c = v.clip;
+    let mut d = [0.0; PLANES];
+    d[..6].copy_from_slice(&[
         guard * c.w + c.x,
         guard * c.w - c.x,
         guard * c.w + c.y,
         guard * c.w - c.y,
         c.w + c.z,
         c.w - c.z,
-    ]
+    ]);
+    d[6..].copy_from_slice(&v.attr[ATTR_CLIP_DIST..ATTR_CLIP_DIST + MAX_CLIP_PLANES]);
+    d
 }
 
 /// Bit k set when the vertex is outside plane k.
-pub fn outcode(c: Vec4, guard: f32) -> u8 {
-    let d = distances(c, guard);
+pub fn outcode(v: &ClipVertex, guard: f32) -> u16 {
+    let d = distances(v, guard);
     let mut code = 0;
     for (k, v) in d.iter().enumerate() {
         // NaN counts as outside, so it never reaches the rasterizer.
@@ -54,9 +65,9 @@ pub fn outcode(c: Vec4, guard: f32) -> u8 {
 /// Clip a convex polygon against the planes its vertices' outcodes name.
 /// Returns the clipped polygon (empty when wholly outside).
 pub fn clip_polygon(poly: &[ClipVertex], guard: f32, nattr: usize) -> Vec<ClipVertex> {
-    let all = poly.iter().fold(0u8, |acc, v| acc | outcode(v.clip, guard));
+    let all = poly.iter().fold(0u16, |acc, v| acc | outcode(v, guard));
     let mut cur: Vec<ClipVertex> = poly.to_vec();
-    for plane in 0..6 {
+    for plane in 0..PLANES {
         if all & (1 << plane) == 0 {
             continue;
         }
@@ -64,8 +75,8 @@ pub fn clip_polygon(poly: &[ClipVertex], guard: f32, nattr: usize) -> Vec<ClipVe
         for i in 0..cur.len() {
             let a = &cur[i];
             let b = &cur[(i + 1) % cur.len()];
-            let da = distances(a.clip, guard)[plane];
-            let db = distances(b.clip, guard)[plane];
+            let da = distances(a, guard)[plane];
+            let db = distances(b, guard)[plane];
             if da >= 0.0 {
                 next.push(*a);
             }
@@ -95,7 +106,7 @@ pub fn clip_line(
     guard: f32,
     nattr: usize,
 ) -> Option<(ClipVertex, ClipVertex)> {
-    let (ca, cb) = (outcode(a.clip, guard), outcode(b.clip, guard));
+    let (ca, cb) = (outcode(a, guard), outcode(b, guard));
     if ca & cb != 0 {
         return None;
     }
@@ -103,9 +114,9 @@ pub fn clip_line(
         return Some((*a, *b));
     }
     let (mut t0, mut t1) = (0.0f32, 1.0f32);
-    let da = distances(a.clip, guard);
-    let db = distances(b.clip, guard);
-    for k in 0..6 {
+    let da = distances(a, guard);
+    let db = distances(b, guard);
+    for k in 0..PLANES {
         if !(da[k].is_finite() && db[k].is_finite()) {
             return None;
         }

@@ -1,17 +1,24 @@
-//! The vertex stage (spec 2.6–2.12): immediate-mode vertices are transformed as they
-//! arrive (modelview, projection, texture matrices), assembled into the primitive that
-//! glBegin named, clipped, mapped to window coordinates and handed to the rasterizer.
+//! The vertex stage (spec 2.6–2.13): immediate-mode vertices are transformed as they
+//! arrive (modelview, projection, texture matrices), lit, given their fog coordinate
+//! and user clip distances, assembled into the primitive that glBegin named, clipped,
+//! mapped to window coordinates and handed to the rasterizer.
 
 pub mod assemble;
 pub mod clip;
+pub mod lighting;
 
 use glam::{Mat4, Vec4};
 
 use crate::gl::*;
-use crate::raster::{ATTR_COLOR, ATTR_TEX0, NATTR, WinVertex};
+use crate::raster::{
+    ATTR_BACK_COLOR, ATTR_CLIP_DIST, ATTR_COLOR, ATTR_FOG, ATTR_SECONDARY, ATTR_TEX0, NATTR,
+    WinVertex, raster_attrs,
+};
+use crate::state::lighting::MAX_CLIP_PLANES;
 use crate::state::{MAX_TEXTURE_UNITS, State};
 pub use assemble::Sink;
 use clip::ClipVertex;
+use lighting::LightProgram;
 
 /// What the vertex stage needs, snapshotted at glBegin (state cannot change inside).
 #[derive(Clone)]
@@ -26,6 +33,17 @@ pub struct VertexProgram {
     pub flat: bool,
     pub cull: Option<GLenum>,
     pub front_ccw: bool,
+    pub modelview: Mat4,
+    /// Lighting, when enabled.
+    pub lighting: Option<LightProgram>,
+    /// Copy the current secondary colour (colour sum on, lighting off).
+    pub secondary: bool,
+    /// The fog coordinate's source, when fog is on.
+    pub fog: Option<GLenum>,
+    /// The enabled user clip planes in eye coordinates.
+    pub clip_planes: Vec<(usize, Vec4)>,
+    /// Eye coordinates are needed (lighting, fog depth, clip planes).
+    needs_eye: bool,
 }
 
 impl VertexProgram {
@@ -41,11 +59,32 @@ impl VertexProgram {
         let guard = ((1 << 21) as f32
             / (hw.max(hh).max(1.0) * 2.0 + v.x.abs().max(v.y.abs()) as f32))
             .max(1.0);
+        let lighting = LightProgram::new(state);
+        let sum_fog = state.fog.enabled || state.fog.color_sum || lighting.is_some();
+        let fog = state.fog.enabled.then_some(state.fog.coord_src);
+        let cp = &state.transform.clip;
+        let clip_planes: Vec<(usize, Vec4)> = (0..MAX_CLIP_PLANES)
+            .filter(|&i| cp.enabled[i])
+            .map(|i| (i, cp.planes[i].map(|v| v as f32).into()))
+            .collect();
+        let two_side = lighting.as_ref().is_some_and(|l| l.two_side);
+        // The clipper carries the rasterizer's slots, and the back colours and clip
+        // distances when a later step reads them.
+        let nattr = if !clip_planes.is_empty() {
+            NATTR
+        } else if two_side {
+            ATTR_CLIP_DIST
+        } else {
+            raster_attrs(units, sum_fog)
+        };
+        let needs_eye = lighting.as_ref().is_some_and(|l| l.needs_eye)
+            || fog == Some(GL_FRAGMENT_DEPTH)
+            || !clip_planes.is_empty();
         VertexProgram {
             mvp,
             tex_matrix,
             units,
-            nattr: ATTR_TEX0 + 4 * units,
+            nattr,
             guard,
             vp: [
                 v.x as f32 + hw,
@@ -61,15 +100,63 @@ impl VertexProgram {
                 .cull_face_enabled
                 .then_some(state.polygon.cull_face),
             front_ccw: state.polygon.front_face == GL_CCW,
+            modelview: *state.modelview(),
+            secondary: lighting.is_none() && state.fog.color_sum,
+            lighting,
+            fog,
+            clip_planes,
+            needs_eye,
         }
     }
 
     /// Transform one vertex with the current attributes.
     pub fn vertex(&self, state: &State, obj: Vec4) -> ClipVertex {
+        let cur = &state.current;
         let mut attr = [0.0; NATTR];
-        attr[ATTR_COLOR..ATTR_COLOR + 4].copy_from_slice(&state.current.color);
+        let eye = if self.needs_eye {
+            self.modelview * obj
+        } else {
+            Vec4::W
+        };
+        match &self.lighting {
+            None => {
+                attr[ATTR_COLOR..ATTR_COLOR + 4].copy_from_slice(&cur.color);
+                if self.secondary {
+                    attr[ATTR_SECONDARY..ATTR_SECONDARY + 3]
+                        .copy_from_slice(&cur.secondary_color[..3]);
+                }
+            }
+            Some(l) => {
+                let n = l.eye_normal(cur.normal);
+                let v = if eye.w != 0.0 {
+                    eye.truncate() / eye.w
+                } else {
+                    eye.truncate()
+                };
+                let materials = &state.lighting.material;
+                let front = l.shade(&materials[0], n, v);
+                attr[ATTR_COLOR..ATTR_COLOR + 4].copy_from_slice(&front.primary);
+                attr[ATTR_SECONDARY..ATTR_SECONDARY + 3].copy_from_slice(&front.secondary);
+                if l.two_side {
+                    // The back face is lit with the reversed normal (spec 2.13.1).
+                    let back = l.shade(&materials[1], -n, v);
+                    let b = ATTR_BACK_COLOR;
+                    attr[b..b + 4].copy_from_slice(&back.primary);
+                    attr[b + 4..b + 7].copy_from_slice(&back.secondary);
+                }
+            }
+        }
+        match self.fog {
+            // The eye-plane approximation |z_e| of the distance (spec 3.10), as Mesa.
+            Some(GL_FRAGMENT_DEPTH) => attr[ATTR_FOG] = eye.z.abs(),
+            Some(_) => attr[ATTR_FOG] = cur.fog_coord,
+            None => {}
+        }
+        for &(i, p) in &self.clip_planes {
+            attr[ATTR_CLIP_DIST + i] = p.dot(eye);
+        }
         for u in 0..self.units {
-            let tc = Vec4::from_array(state.current.tex_coord[u]);
+            let tc = Vec4::from_array(cur.tex_coord[u]);
             let tc = match &self.tex_matrix[u] {
                 Some(m) => *m * tc,
                 None => tc,
@@ -80,6 +167,33 @@ impl VertexProgram {
             clip: self.mvp * obj,
             attr,
         }
+    }
+
+    /// After clipping, pick the colours of the side a polygon shows (spec 2.13.1: the
+    /// back colours when two-sided lighting is on and the polygon faces back) and,
+    /// under flat shading, spread the provoking vertex's colours. Returns the flat
+    /// primary colour the rasterizer takes.
+    pub(crate) fn face_colors(
+        &self,
+        win: &mut [WinVertex],
+        provoking: &ClipVertex,
+        front: bool,
+    ) -> Option<[f32; 4]> {
+        let back = !front && self.lighting.as_ref().is_some_and(|l| l.two_side);
+        let src = if back { ATTR_BACK_COLOR } else { ATTR_COLOR };
+        if back && !self.flat {
+            for v in win.iter_mut() {
+                v.attr.copy_within(src..src + 7, ATTR_COLOR);
+            }
+        }
+        if !self.flat {
+            return None;
+        }
+        let p = &provoking.attr;
+        for v in win.iter_mut() {
+            v.attr[ATTR_SECONDARY..ATTR_SECONDARY + 3].copy_from_slice(&p[src + 4..src + 7]);
+        }
+        Some([p[src], p[src + 1], p[src + 2], p[src + 3]])
     }
 
     pub(crate) fn window(&self, c: &ClipVertex) -> WinVertex {

@@ -1,0 +1,187 @@
+//! Per-vertex lighting (spec 2.13.1): the lighting equation evaluated in eye
+//! coordinates for the enabled lights, snapshotted at glBegin. The material is read per
+//! vertex, since glMaterial and GL_COLOR_MATERIAL may change it between vertices.
+
+use glam::{Mat3, Vec3, Vec4};
+
+use crate::gl::*;
+use crate::state::State;
+use crate::state::lighting::Material;
+
+/// One enabled light, in eye coordinates.
+#[derive(Clone, Debug)]
+struct EyeLight {
+    ambient: Vec4,
+    diffuse: Vec4,
+    specular: Vec4,
+    /// The light's position divided by its w, for positional lights.
+    position: Option<Vec3>,
+    /// The unit vector towards a directional light.
+    direction: Vec3,
+    /// Unit spot direction and cos(cutoff); None for a cutoff of 180°.
+    spot: Option<(Vec3, f32, f32)>,
+    attenuation: [f32; 3],
+}
+
+/// The light sources and light model of one glBegin/glEnd.
+#[derive(Clone, Debug)]
+pub struct LightProgram {
+    lights: Vec<EyeLight>,
+    /// The inverse transpose of the modelview's upper 3×3 (spec 2.11.3), times the
+    /// rescale factor when GL_RESCALE_NORMAL is on.
+    normal_matrix: Mat3,
+    normalize: bool,
+    model_ambient: Vec4,
+    local_viewer: bool,
+    pub two_side: bool,
+    separate_specular: bool,
+    /// The eye position of the vertex is needed (positional lights or a local viewer).
+    pub needs_eye: bool,
+}
+
+/// The lit colours of one face: primary RGBA and the separate specular RGB.
+pub struct Lit {
+    pub primary: [f32; 4],
+    pub secondary: [f32; 3],
+}
+
+fn v4(c: [f32; 4]) -> Vec4 {
+    Vec4::from_array(c)
+}
+
+impl LightProgram {
+    pub fn new(state: &State) -> Option<LightProgram> {
+        let l = &state.lighting;
+        if !l.enabled {
+            return None;
+        }
+        let lights: Vec<EyeLight> = l
+            .lights
+            .iter()
+            .filter(|li| li.enabled)
+            .map(|li| {
+                let p = Vec4::from_array(li.position);
+                let positional = p.w != 0.0;
+                let spot = (li.spot_cutoff != 180.0).then(|| {
+                    (
+                        Vec3::from_array(li.spot_direction).normalize_or_zero(),
+                        li.spot_cutoff.to_radians().cos(),
+                        li.spot_exponent,
+                    )
+                });
+                EyeLight {
+                    ambient: v4(li.ambient),
+                    diffuse: v4(li.diffuse),
+                    specular: v4(li.specular),
+                    position: positional.then(|| p.truncate() / p.w),
+                    direction: p.truncate().normalize_or_zero(),
+                    spot,
+                    attenuation: [
+                        li.constant_attenuation,
+                        li.linear_attenuation,
+                        li.quadratic_attenuation,
+                    ],
+                }
+            })
+            .collect();
+        let mv = Mat3::from_mat4(*state.modelview());
+        let inv = mv.inverse();
+        let mut normal_matrix = inv.transpose();
+        if state.transform.rescale_normal {
+            // f = 1 / |third row of M⁻¹| (spec 2.11.3).
+            let row3 = inv.row(2);
+            let len = row3.length();
+            if len > 0.0 && len.is_finite() {
+                normal_matrix *= 1.0 / len;
+            }
+        }
+        let needs_eye = l.local_viewer || lights.iter().any(|li| li.position.is_some());
+        Some(LightProgram {
+            lights,
+            normal_matrix,
+            normalize: state.transform.normalize,
+            model_ambient: v4(l.model_ambient),
+            local_viewer: l.local_viewer,
+            two_side: l.two_side,
+            separate_specular: l.color_control == GL_SEPARATE_SPECULAR_COLOR,
+            needs_eye,
+        })
+    }
+
+    /// The normal in eye coordinates.
+    pub fn eye_normal(&self, n: [f32; 3]) -> Vec3 {
+        let n = self.normal_matrix * Vec3::from_array(n);
+        if self.normalize {
+            n.normalize_or_zero()
+        } else {
+            n
+        }
+    }
+
+    /// The lighting equation for one face with normal `n` at eye position `eye`
+    /// (spec 2.13.1), clamped to [0, 1] (2.13.6).
+    pub fn shade(&self, m: &Material, n: Vec3, eye: Vec3) -> Lit {
+        let (acm, dcm, scm) = (v4(m.ambient), v4(m.diffuse), v4(m.specular));
+        let mut color = v4(m.emission) + acm * self.model_ambient;
+        let mut spec = Vec4::ZERO;
+        // The direction to the viewer, for the half vector.
+        let to_eye = if self.local_viewer {
+            (-eye).normalize_or_zero()
+        } else {
+            Vec3::Z
+        };
+        for li in &self.lights {
+            let (vp, att) = match li.position {
+                Some(p) => {
+                    let d = p - eye;
+                    let dist = d.length();
+                    let [k0, k1, k2] = li.attenuation;
+                    let vp = if dist > 0.0 { d / dist } else { Vec3::ZERO };
+                    (vp, 1.0 / (k0 + k1 * dist + k2 * dist * dist))
+                }
+                None => (li.direction, 1.0),
+            };
+            let spot = match li.spot {
+                Some((dir, cos_cutoff, exponent)) => {
+                    let c = (-vp).dot(dir);
+                    if c >= cos_cutoff {
+                        c.max(0.0).powf(exponent)
+                    } else {
+                        0.0
+                    }
+                }
+                None => 1.0,
+            };
+            let k = att * spot;
+            if k == 0.0 || !k.is_finite() {
+                continue;
+            }
+            let n_dot_vp = n.dot(vp);
+            let mut term = acm * li.ambient;
+            if n_dot_vp > 0.0 {
+                term += dcm * li.diffuse * n_dot_vp;
+                // Specular only where the surface faces the light (as Mesa; f_i of 2.13.1).
+                let h = (vp + to_eye).normalize_or_zero();
+                let n_dot_h = n.dot(h);
+                if n_dot_h > 0.0 {
+                    let s = scm * li.specular * n_dot_h.powf(m.shininess);
+                    spec += s * k;
+                }
+            }
+            color += term * k;
+        }
+        if !self.separate_specular {
+            color += spec;
+        }
+        let c = color.clamp(Vec4::ZERO, Vec4::ONE);
+        Lit {
+            // Alpha is the material's diffuse alpha.
+            primary: [c.x, c.y, c.z, dcm.w.clamp(0.0, 1.0)],
+            secondary: if self.separate_specular {
+                spec.truncate().clamp(Vec3::ZERO, Vec3::ONE).to_array()
+            } else {
+                [0.0; 3]
+            },
+        }
+    }
+}
