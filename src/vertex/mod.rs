@@ -147,8 +147,11 @@ impl VertexProgram {
             }
         }
         match self.fog {
-            // The eye-plane approximation |z_e| of the distance (spec 3.10), as Mesa.
+            // The eye-plane approximation |z_e| of the distance (spec 3.10), which is
+            // what llvmpipe computes (measured with fog.c).
             Some(GL_FRAGMENT_DEPTH) => attr[ATTR_FOG] = eye.z.abs(),
+            // The fog coordinate as given: Mesa takes its absolute value, the spec
+            // does not (a negative coordinate gives f > 1, clamped to 1).
             Some(_) => attr[ATTR_FOG] = cur.fog_coord,
             None => {}
         }
