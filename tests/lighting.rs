@@ -411,6 +411,17 @@ fn color_material_tracks_the_current_color() {
         &material(GL_FRONT, GL_DIFFUSE),
         &[0.5, 0.6, 0.7, 1.0]
     ));
+    // glMaterial cannot change a tracked parameter, but may change the others.
+    let blue = [0.0f32, 0.0, 1.0, 1.0];
+    unsafe {
+        glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, blue.as_ptr());
+    }
+    assert!(close(
+        &material(GL_FRONT, GL_DIFFUSE),
+        &[0.5, 0.6, 0.7, 1.0]
+    ));
+    assert_eq!(material(GL_FRONT, GL_AMBIENT), blue.to_vec());
+    assert_eq!(material(GL_BACK, GL_DIFFUSE), blue.to_vec());
     // Changing the tracked parameter while enabled updates it too.
     glColorMaterial(GL_FRONT_AND_BACK, GL_EMISSION);
     assert!(close(

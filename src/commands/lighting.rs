@@ -180,19 +180,29 @@ impl Context {
         if self.begin.is_none() {
             self.outside_begin();
         }
+        let l = &mut self.state.lighting;
         for &f in Lighting::faces(face) {
-            let m = &mut self.state.lighting.material[f];
+            // Parameters that track the current colour ignore glMaterial.
+            let set = |param| !l.tracked(f, param);
+            let (ambient, diffuse) = (set(GL_AMBIENT), set(GL_DIFFUSE));
+            let (specular, emission) = (set(GL_SPECULAR), set(GL_EMISSION));
+            let m = &mut l.material[f];
             match pname {
-                GL_AMBIENT => m.ambient = color4(p),
-                GL_DIFFUSE => m.diffuse = color4(p),
-                GL_SPECULAR => m.specular = color4(p),
-                GL_EMISSION => m.emission = color4(p),
+                GL_AMBIENT if ambient => m.ambient = color4(p),
+                GL_DIFFUSE if diffuse => m.diffuse = color4(p),
+                GL_SPECULAR if specular => m.specular = color4(p),
+                GL_EMISSION if emission => m.emission = color4(p),
                 GL_AMBIENT_AND_DIFFUSE => {
-                    m.ambient = color4(p);
-                    m.diffuse = color4(p);
+                    if ambient {
+                        m.ambient = color4(p);
+                    }
+                    if diffuse {
+                        m.diffuse = color4(p);
+                    }
                 }
                 GL_SHININESS => m.shininess = p[0],
-                _ => m.color_indexes = [p[0], p[1], p[2]],
+                GL_COLOR_INDEXES => m.color_indexes = [p[0], p[1], p[2]],
+                _ => {}
             }
         }
     }

@@ -119,6 +119,17 @@ impl Lighting {
         }
     }
 
+    /// Whether material parameter `param` (AMBIENT, DIFFUSE, SPECULAR or EMISSION) of
+    /// face `f` follows the current colour, which glMaterial then cannot change
+    /// (spec 2.14.3, figure 2.10).
+    pub fn tracked(&self, f: usize, param: GLenum) -> bool {
+        self.color_material
+            && Self::faces(self.color_material_face).contains(&f)
+            && (self.color_material_param == param
+                || (self.color_material_param == GL_AMBIENT_AND_DIFFUSE
+                    && matches!(param, GL_AMBIENT | GL_DIFFUSE)))
+    }
+
     /// With GL_COLOR_MATERIAL on, the current colour replaces the tracked material
     /// parameters (spec 2.13.3).
     pub fn track_color(&mut self, color: [f32; 4]) {

@@ -173,6 +173,37 @@ mod tests {
     }
 
     #[test]
+    fn user_plane_distances_clip_and_interpolate() {
+        // A user plane distance of x − 0.25 in slot 0: the triangle is cut at x = 0.25.
+        let mut p = [
+            v(0.0, 0.0, 0.0, 1.0),
+            v(1.0, 0.0, 0.0, 1.0),
+            v(0.0, 1.0, 0.0, 1.0),
+        ];
+        for c in &mut p {
+            c.attr[ATTR_CLIP_DIST] = c.clip.x - 0.25;
+            c.attr[0] = c.clip.x; // an attribute to follow
+        }
+        assert_eq!(outcode(&p[0], 1.0), 1 << 6);
+        // Two vertices are outside: a smaller triangle remains.
+        let out = clip_polygon(&p, 1.0, NATTR);
+        assert_eq!(out.len(), 3);
+        for c in &out {
+            assert!(c.clip.x >= 0.25 - 1e-6);
+            assert!((c.attr[0] - c.clip.x).abs() < 1e-6);
+            assert!(c.attr[ATTR_CLIP_DIST] >= -1e-6);
+        }
+        let (a, b) = clip_line(&p[0], &p[1], 1.0, NATTR).unwrap();
+        assert!((a.clip.x - 0.25).abs() < 1e-6 && b.clip.x == 1.0);
+        // Wholly outside.
+        for c in &mut p {
+            c.attr[ATTR_CLIP_DIST + 5] = -1.0;
+        }
+        assert!(clip_polygon(&p, 1.0, NATTR).is_empty());
+        assert!(clip_line(&p[0], &p[1], 1.0, NATTR).is_none());
+    }
+
+    #[test]
     fn nan_vertex_is_dropped() {
         let p = [
             v(f32::NAN, 0.0, 0.0, 1.0),
