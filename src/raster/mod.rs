@@ -28,6 +28,8 @@ pub const ATTR_BACK_COLOR: usize = ATTR_TEX0 + 4 * MAX_TEXTURE_UNITS;
 pub const ATTR_BACK_SECONDARY: usize = ATTR_BACK_COLOR + 4;
 pub const ATTR_CLIP_DIST: usize = ATTR_BACK_SECONDARY + 3;
 pub const NATTR: usize = ATTR_CLIP_DIST + crate::state::lighting::MAX_CLIP_PLANES;
+/// The slots a set-up triangle stores: those the rasterizer may interpolate.
+pub const RASTER_ATTRS: usize = ATTR_BACK_COLOR;
 
 /// The slots the rasterizer interpolates for `units` texture units, with or without
 /// the colour-sum/fog stage.

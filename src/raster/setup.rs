@@ -7,7 +7,7 @@
 //! same integer edge values, so attributes are interpolated exactly as the lecture's
 //! perspective-division formula says: a = Σ λᵢ aᵢ/wᵢ ÷ Σ λᵢ/wᵢ.
 
-use super::{ATTR_COLOR, ATTR_TEX0, DrawState, NATTR, WinVertex};
+use super::{ATTR_COLOR, ATTR_TEX0, DrawState, NATTR, RASTER_ATTRS, WinVertex};
 use crate::fragment::texturing::TexCoord;
 use crate::framebuffer::{TILE, TileMut};
 use crate::state::MAX_TEXTURE_UNITS;
@@ -44,9 +44,9 @@ fn intersect(a: [i32; 4], b: [i32; 4]) -> [i32; 4] {
 /// Attribute values at a pixel and their screen-space derivatives, for texturing.
 fn tex_coords(
     units: usize,
-    n: &[f32; NATTR],
-    dx: &[f32; NATTR],
-    dy: &[f32; NATTR],
+    n: &[f32],
+    dx: &[f32],
+    dy: &[f32],
     out: &mut [TexCoord; MAX_TEXTURE_UNITS],
 ) {
     for (u, tc) in out.iter_mut().enumerate().take(units) {
@@ -88,12 +88,12 @@ pub struct Triangle {
     /// 1/w planes, normalised so that vertex 0 has 1; None when every w is equal.
     w: Option<[f32; 3]>,
     /// Attribute (times 1/w) at vertex 0 and its differences to vertices 1 and 2.
-    a0: [f32; NATTR],
-    d1: [f32; NATTR],
-    d2: [f32; NATTR],
+    a0: [f32; RASTER_ATTRS],
+    d1: [f32; RASTER_ATTRS],
+    d2: [f32; RASTER_ATTRS],
     /// Screen-space derivatives of each (attribute × 1/w) numerator.
-    ddx: [f32; NATTR],
-    ddy: [f32; NATTR],
+    ddx: [f32; RASTER_ATTRS],
+    ddy: [f32; RASTER_ATTRS],
     flat: Option<[f32; 4]>,
     units: usize,
 }
@@ -172,11 +172,11 @@ impl Triangle {
             None
         };
         let ws = w.unwrap_or([1.0; 3]);
-        let mut a0 = [0.0; NATTR];
-        let mut d1 = [0.0; NATTR];
-        let mut d2 = [0.0; NATTR];
-        let mut ddx = [0.0; NATTR];
-        let mut ddy = [0.0; NATTR];
+        let mut a0 = [0.0; RASTER_ATTRS];
+        let mut d1 = [0.0; RASTER_ATTRS];
+        let mut d2 = [0.0; RASTER_ATTRS];
+        let mut ddx = [0.0; RASTER_ATTRS];
+        let mut ddy = [0.0; RASTER_ATTRS];
         for k in 0..nattr {
             let p = [
                 v[0].attr[k] * ws[0],
