@@ -12,7 +12,9 @@ use softgl::gl::*;
 
 fn list(name: &str) -> Vec<(String, GLenum)> {
     let text = std::fs::read_to_string(
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("build_support").join(name),
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("build_support")
+            .join(name),
     )
     .unwrap();
     text.lines()
@@ -52,7 +54,12 @@ fn every_state_answers_every_get() {
         }
         let _ = (f, d, b);
     }
-    assert!(failed.is_empty(), "{} of {} states fail: {failed:#?}", failed.len(), pnames.len());
+    assert!(
+        failed.is_empty(),
+        "{} of {} states fail: {failed:#?}",
+        failed.len(),
+        pnames.len()
+    );
     unsafe { glGetIntegerv(0x1234, [0i32; 4].as_mut_ptr()) };
     assert_eq!(glGetError(), GL_INVALID_ENUM);
 }
@@ -79,5 +86,10 @@ fn every_capability_is_enabled_and_disabled() {
         // Index-mode-only capabilities still answer in an RGBA context.
         let _ = name;
     }
-    assert!(failed.is_empty(), "{} of {} capabilities fail: {failed:#?}", failed.len(), caps.len());
+    assert!(
+        failed.is_empty(),
+        "{} of {} capabilities fail: {failed:#?}",
+        failed.len(),
+        caps.len()
+    );
 }
