@@ -15,6 +15,7 @@ use crate::raster::{DrawState, Rasterizer};
 use crate::state::State;
 use crate::texture::{Sampler, TextureObject};
 use crate::vertex::clip::ClipVertex;
+use crate::vertex::feedback::RenderModes;
 use crate::vertex::{Sink, VertexProgram};
 
 /// Objects shared by the contexts of one share group (spec appendix D).
@@ -65,6 +66,8 @@ pub struct Context {
     pub default_textures: [Arc<TextureObject>; 4],
     /// The proxy objects of PROXY_TEXTURE_1D/2D/3D/CUBE_MAP.
     pub proxy_textures: [Arc<TextureObject>; 4],
+    /// GL_RENDER, GL_SELECT or GL_FEEDBACK, and the selection and feedback state.
+    pub render: RenderModes,
 }
 
 impl Context {
@@ -91,6 +94,7 @@ impl Context {
                 GL_PROXY_TEXTURE_CUBE_MAP,
             ]
             .map(|t| Arc::new(TextureObject::with_target(0, t))),
+            render: RenderModes::default(),
         }
     }
 
@@ -263,7 +267,10 @@ impl Context {
             return;
         }
         let ds = self.draw_state();
-        let program = VertexProgram::new(&self.state, ds.texturing.coord_units());
+        let program = match self.render.mode {
+            GL_RENDER => VertexProgram::new(&self.state, ds.texturing.coord_units()),
+            _ => self.select_feedback_program(ds.texturing.coord_units()),
+        };
         self.begin = Some(Primitive {
             mode,
             program,
@@ -283,7 +290,7 @@ impl Context {
         let ds = self.draw_state();
         let mut sink = Sink {
             vp: program,
-            raster: &mut self.raster,
+            out: self.render.output(&mut self.raster, mode),
             fb: &mut self.fb,
             state: &ds,
         };
@@ -355,7 +362,8 @@ impl Context {
             self.error(GL_INVALID_VALUE);
             return;
         }
-        if !self.outside_begin() {
+        if !self.outside_begin() || self.render.mode != GL_RENDER {
+            // Selection and feedback write no pixels (spec 5.2, 5.3; as Mesa).
             return;
         }
         let rect = self.scissor_rect();

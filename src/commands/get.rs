@@ -83,7 +83,8 @@ impl Context {
     /// returns None for a pname that is not its own.
     fn get_more(&self, pname: GLenum) -> Option<Vec<Val>> {
         let _ = pname;
-        None
+        None.or_else(|| self.get_select(pname))
+            .or_else(|| self.get_eval(pname))
     }
 
     fn get_values(&self, pname: GLenum) -> Option<Vec<Val>> {

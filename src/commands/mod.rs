@@ -1,9 +1,11 @@
 //! GL commands as methods of the context: argument validation with the spec's errors,
 //! then the state change. The C entry points in `ffi` only decode arguments and call these.
 
+pub mod eval;
 pub mod get;
 pub mod lists;
 pub mod matrix;
 pub mod pixels;
+pub mod select;
 pub mod state;
 pub mod texture;

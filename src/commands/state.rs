@@ -65,7 +65,6 @@ fn is_pending_cap(cap: GLenum) -> bool {
             | GL_POLYGON_OFFSET_FILL
             | GL_POLYGON_OFFSET_LINE
             | GL_POLYGON_OFFSET_POINT
-            | GL_AUTO_NORMAL
             | GL_INDEX_LOGIC_OP
             | GL_MULTISAMPLE
             | GL_SAMPLE_ALPHA_TO_COVERAGE
@@ -79,8 +78,6 @@ fn is_pending_cap(cap: GLenum) -> bool {
             | GL_TEXTURE_CUBE_MAP
     ) || (GL_LIGHT0..GL_LIGHT0 + 8).contains(&cap)
         || (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + 6).contains(&cap)
-        || (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&cap)
-        || (GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4).contains(&cap)
 }
 
 impl Context {
@@ -104,6 +101,7 @@ impl Context {
             GL_RESCALE_NORMAL => s.transform.rescale_normal = on,
             GL_TEXTURE_1D => s.texture.units[unit].enabled_1d = on,
             GL_TEXTURE_2D => s.texture.units[unit].enabled_2d = on,
+            c if s.eval.is_enabled(c).is_some() => s.eval.set(c, on),
             c if is_pending_cap(c) => {
                 if on {
                     s.pending_caps.insert(c);
@@ -145,6 +143,7 @@ impl Context {
             GL_RESCALE_NORMAL => s.transform.rescale_normal,
             GL_TEXTURE_1D => u.enabled_1d,
             GL_TEXTURE_2D => u.enabled_2d,
+            c if s.eval.is_enabled(c).is_some() => s.eval.is_enabled(c) == Some(true),
             c if is_pending_cap(c) => s.pending_caps.contains(&c),
             _ => return None,
         })

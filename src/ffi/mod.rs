@@ -5,9 +5,11 @@
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
+pub mod eval;
 pub mod get;
 pub mod immediate;
 pub mod lists;
+pub mod select;
 pub mod texture;
 
 use glam::Mat4;

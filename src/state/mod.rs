@@ -327,6 +327,9 @@ pub struct State {
     pub pending_caps: std::collections::BTreeSet<GLenum>,
     /// GL_LIST_BASE (the list attribute group).
     pub list_base: u32,
+    /// The eval attribute group, and the maps themselves (in no group).
+    pub eval: crate::eval::EvalAttrib,
+    pub eval_maps: crate::eval::Maps,
 }
 
 impl State {

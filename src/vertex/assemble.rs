@@ -5,14 +5,16 @@ use std::sync::Arc;
 
 use super::VertexProgram;
 use super::clip::{ClipVertex, clip_line, clip_polygon, outcode};
+use super::feedback::Output;
 use crate::framebuffer::Framebuffer;
 use crate::gl::*;
-use crate::raster::{DrawState, Rasterizer, WinVertex};
+use crate::raster::{DrawState, WinVertex};
 
 /// Where assembled primitives go.
 pub struct Sink<'a> {
     pub vp: &'a VertexProgram,
-    pub raster: &'a mut Rasterizer,
+    /// The rasterizer in GL_RENDER mode, the selection or feedback sink otherwise.
+    pub out: Output<'a>,
     pub fb: &'a mut Framebuffer,
     pub state: &'a Arc<DrawState>,
 }
@@ -62,7 +64,7 @@ impl Sink<'_> {
             _ => {}
         }
         for i in 1..win.len() - 1 {
-            self.raster
+            self.out
                 .triangle(self.fb, self.state, [&win[0], &win[i], &win[i + 1]], flat);
         }
     }
@@ -74,7 +76,7 @@ impl Sink<'_> {
             && b.clip.w > 0.0
         {
             let (wa, wb) = (self.vp.window(&a), self.vp.window(&b));
-            self.raster.line(self.fb, self.state, [&wa, &wb], flat);
+            self.out.line(self.fb, self.state, [&wa, &wb], flat);
         }
     }
 
@@ -82,7 +84,7 @@ impl Sink<'_> {
         // Points are clipped against the exact view volume (spec 2.12).
         if outcode(a.clip, 1.0) == 0 && a.clip.w > 0.0 {
             let w = self.vp.window(a);
-            self.raster.point(self.fb, self.state, &w);
+            self.out.point(self.fb, self.state, &w);
         }
     }
 
