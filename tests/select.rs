@@ -1277,3 +1277,53 @@ fn map_needs_texture_unit_0_active() {
     unsafe { glMap1f(GL_MAP1_TEXTURE_COORD_2, 0.0, 1.0, 2, 2, p.as_ptr()) };
     assert_eq!(error(), GL_NO_ERROR);
 }
+
+#[test]
+fn selection_fills_polygons_whatever_the_polygon_mode() {
+    let c = Ctx::new(32, 32);
+    // A pick box inside a quad, away from its edges: the outline alone would miss it.
+    pick_projection(&c, Some((16.0, 16.0, 2.0, 2.0)));
+    with_ctx(|c| {
+        c.state.polygon.mode_front = GL_LINE;
+        c.state.polygon.mode_back = GL_POINT;
+    });
+    let (hits, buf) = select(8, || {
+        glPushName(3);
+        quad(2.0, 2.0, 30.0, 30.0, 0.0);
+    });
+    assert_eq!(hits, 1);
+    assert_eq!(buf[..4], [1, zrec(0.5), zrec(0.5), 3]);
+    // The polygon mode itself is untouched.
+    assert_eq!(
+        integer(GL_POLYGON_MODE),
+        vec![GL_LINE as i32, GL_POINT as i32]
+    );
+}
+
+#[test]
+fn buffer_pointers_and_huge_meshes() {
+    let _c = Ctx::new(8, 8);
+    let mut sel = [0u32; 4];
+    let mut fb = [0.0f32; 4];
+    let ptr = |p| with_ctx(|c| c.select_feedback_pointer(p));
+    assert_eq!(ptr(GL_SELECTION_BUFFER_POINTER), Some(0));
+    glSelectBuffer(4, sel.as_mut_ptr());
+    glFeedbackBuffer(4, GL_2D, fb.as_mut_ptr());
+    assert_eq!(
+        ptr(GL_SELECTION_BUFFER_POINTER),
+        Some(sel.as_ptr() as usize)
+    );
+    assert_eq!(ptr(GL_FEEDBACK_BUFFER_POINTER), Some(fb.as_ptr() as usize));
+    assert_eq!(ptr(GL_VERTEX_ARRAY_POINTER), None);
+    // A mesh of 2^31 × 2^31 points is refused rather than run for ever.
+    glEnable(GL_MAP2_VERTEX_3);
+    glEvalMesh2(GL_FILL, i32::MIN, i32::MAX, i32::MIN, i32::MAX);
+    assert_eq!(error(), GL_OUT_OF_MEMORY);
+    glEnable(GL_MAP1_VERTEX_3);
+    glEvalMesh1(GL_POINT, 0, i32::MAX);
+    assert_eq!(error(), GL_OUT_OF_MEMORY);
+    // An empty range is no error.
+    glEvalMesh1(GL_LINE, 5, 2);
+    glEvalMesh2(GL_FILL, 0, 1, 3, 2);
+    assert_eq!(error(), GL_NO_ERROR);
+}

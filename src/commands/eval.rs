@@ -6,6 +6,16 @@ use crate::context::Context;
 use crate::eval::{Evaluated, MAX_EVAL_ORDER, Map, components, evaluate1, evaluate2, map_target};
 use crate::gl::*;
 
+/// The most vertices one glEvalMesh may evaluate (an implementation limit: the spec
+/// allows any grid range, but a range of 2^31 points per side would never finish).
+/// A larger mesh records GL_OUT_OF_MEMORY and draws nothing.
+pub const MAX_MESH_VERTICES: i64 = 1 << 24;
+
+/// Points in i1..=i2 (none when i2 < i1).
+fn span(i1: i32, i2: i32) -> i64 {
+    (i2 as i64 - i1 as i64 + 1).max(0)
+}
+
 impl Context {
     /// glMap1: `points` holds the `order` control points of k values each, already
     /// gathered from the caller's strided array (empty for a NULL array).
@@ -155,6 +165,9 @@ impl Context {
         if !self.state.eval.vertex_map_enabled(1) {
             return;
         }
+        if span(i1, i2) > MAX_MESH_VERTICES {
+            return self.error(GL_OUT_OF_MEMORY);
+        }
         let g = self.state.eval.grid1;
         self.begin(prim);
         for i in i1 as i64..=i2 as i64 {
@@ -173,6 +186,10 @@ impl Context {
         }
         if !self.state.eval.vertex_map_enabled(2) {
             return;
+        }
+        // FILL evaluates inner rows twice, LINE every point twice.
+        if 2 * span(i1, i2) * span(j1, j2) > MAX_MESH_VERTICES {
+            return self.error(GL_OUT_OF_MEMORY);
         }
         let g = self.state.eval.grid2;
         let (u, v) = (|i: i64| g.coord(0, i), |j: i64| g.coord(1, j));

@@ -222,6 +222,17 @@ impl Context {
         program
     }
 
+    /// The array addresses glGetPointerv answers for GL_SELECTION_BUFFER_POINTER and
+    /// GL_FEEDBACK_BUFFER_POINTER (0 before the array is given); None for another pname.
+    pub fn select_feedback_pointer(&self, pname: GLenum) -> Option<usize> {
+        let r = &self.render;
+        match pname {
+            GL_SELECTION_BUFFER_POINTER => Some(r.select.buffer.map_or(0, |b| b.addr)),
+            GL_FEEDBACK_BUFFER_POINTER => Some(r.feedback.buffer.map_or(0, |b| b.addr)),
+            _ => None,
+        }
+    }
+
     /// The selection and feedback queries (tables 6.31, 6.32).
     pub(crate) fn get_select(&self, pname: GLenum) -> Option<Vec<Val>> {
         let r = &self.render;
