@@ -290,7 +290,7 @@ impl Context {
         let ds = self.draw_state();
         let mut sink = Sink {
             vp: program,
-            out: self.render.output(&mut self.raster, mode),
+            raster: self.render.output(&mut self.raster, mode),
             fb: &mut self.fb,
             state: &ds,
         };

@@ -210,14 +210,12 @@ impl Context {
     /// for selection every polygon filled: "selection is based on the polygon itself,
     /// regardless of the setting of PolygonMode" (5.2).
     pub(crate) fn select_feedback_program(&self, units: usize) -> VertexProgram {
-        let mut program = if self.render.mode == GL_SELECT {
-            let mut filled = self.state.clone();
-            filled.polygon.mode_front = GL_FILL;
-            filled.polygon.mode_back = GL_FILL;
-            VertexProgram::new(&filled, units.max(1))
-        } else {
-            VertexProgram::new(&self.state, units.max(1))
-        };
+        let mut s = self.state.clone();
+        if self.render.mode == GL_SELECT {
+            s.polygon.mode_front = GL_FILL;
+            s.polygon.mode_back = GL_FILL;
+        }
+        let mut program = VertexProgram::new(&s, units.max(1));
         program.guard = 1.0;
         program
     }

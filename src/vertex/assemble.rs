@@ -13,8 +13,9 @@ use crate::raster::{DrawState, WinVertex};
 /// Where assembled primitives go.
 pub struct Sink<'a> {
     pub vp: &'a VertexProgram,
-    /// The rasterizer in GL_RENDER mode, the selection or feedback sink otherwise.
-    pub out: Output<'a>,
+    /// The rasterizer in GL_RENDER mode, the selection or feedback sink otherwise (it
+    /// takes the rasterizer's calls, so assembly reads the same in every mode).
+    pub raster: Output<'a>,
     pub fb: &'a mut Framebuffer,
     pub state: &'a Arc<DrawState>,
 }
@@ -64,7 +65,7 @@ impl Sink<'_> {
             _ => {}
         }
         for i in 1..win.len() - 1 {
-            self.out
+            self.raster
                 .triangle(self.fb, self.state, [&win[0], &win[i], &win[i + 1]], flat);
         }
     }
@@ -76,7 +77,7 @@ impl Sink<'_> {
             && b.clip.w > 0.0
         {
             let (wa, wb) = (self.vp.window(&a), self.vp.window(&b));
-            self.out.line(self.fb, self.state, [&wa, &wb], flat);
+            self.raster.line(self.fb, self.state, [&wa, &wb], flat);
         }
     }
 
@@ -84,7 +85,7 @@ impl Sink<'_> {
         // Points are clipped against the exact view volume (spec 2.12).
         if outcode(a.clip, 1.0) == 0 && a.clip.w > 0.0 {
             let w = self.vp.window(a);
-            self.out.point(self.fb, self.state, &w);
+            self.raster.point(self.fb, self.state, &w);
         }
     }
 

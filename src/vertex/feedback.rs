@@ -286,9 +286,9 @@ impl Output<'_> {
         }
     }
 
-    /// The next line starts a new stipple pattern (for primitive assembly to call where
-    /// spec 3.4.2 resets the stipple counter other than at glBegin).
-    pub fn reset_stipple(&mut self) {
+    /// The line stipple counter restarts (spec 3.4.2): in feedback the next line is a
+    /// LINE_RESET_TOKEN. (The rasterizer keeps no stipple counter yet.)
+    pub fn reset_line_stipple(&mut self) {
         if let Output::Feedback(f) = self {
             f.line_reset = true;
         }
