@@ -82,9 +82,7 @@ impl Context {
     /// The queries of the stages that keep their state in rooms of their own; each
     /// returns None for a pname that is not its own.
     fn get_more(&self, pname: GLenum) -> Option<Vec<Val>> {
-        let _ = pname;
-        None.or_else(|| self.get_select(pname))
-            .or_else(|| self.get_eval(pname))
+        self.get_select(pname).or_else(|| self.get_eval(pname))
     }
 
     fn get_values(&self, pname: GLenum) -> Option<Vec<Val>> {
