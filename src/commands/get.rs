@@ -83,6 +83,8 @@ impl Context {
     /// returns None for a pname that is not its own.
     fn get_more(&self, pname: GLenum) -> Option<Vec<Val>> {
         self.get_lighting(pname)
+            .or_else(|| self.get_select(pname))
+            .or_else(|| self.get_eval(pname))
     }
 
     fn get_values(&self, pname: GLenum) -> Option<Vec<Val>> {

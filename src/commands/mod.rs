@@ -2,10 +2,12 @@
 //! then the state change. The C entry points in `ffi` only decode arguments and call these.
 
 pub mod attrib;
+pub mod eval;
 pub mod get;
 pub mod lighting;
 pub mod lists;
 pub mod matrix;
 pub mod pixels;
+pub mod select;
 pub mod state;
 pub mod texture;

@@ -61,9 +61,7 @@ fn is_pending_cap(cap: GLenum) -> bool {
             | GL_POLYGON_OFFSET_FILL
             | GL_POLYGON_OFFSET_LINE
             | GL_POLYGON_OFFSET_POINT
-            | GL_AUTO_NORMAL
-    ) || (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&cap)
-        || (GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4).contains(&cap)
+    )
 }
 
 impl Context {
@@ -97,6 +95,7 @@ impl Context {
             GL_SAMPLE_ALPHA_TO_ONE => s.multisample.alpha_to_one = on,
             GL_SAMPLE_COVERAGE => s.multisample.sample_coverage = on,
             GL_INDEX_LOGIC_OP => s.index.logic_op = on,
+            c if s.eval.is_enabled(c).is_some() => s.eval.set(c, on),
             c if is_pending_cap(c) => {
                 if on {
                     s.pending_caps.insert(c);
@@ -149,6 +148,7 @@ impl Context {
             GL_SAMPLE_ALPHA_TO_ONE => s.multisample.alpha_to_one,
             GL_SAMPLE_COVERAGE => s.multisample.sample_coverage,
             GL_INDEX_LOGIC_OP => s.index.logic_op,
+            c if s.eval.is_enabled(c).is_some() => s.eval.is_enabled(c) == Some(true),
             c if is_pending_cap(c) => s.pending_caps.contains(&c),
             _ => return None,
         })

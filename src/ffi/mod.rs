@@ -8,10 +8,12 @@
 // Generated: rustfmt would fight the generator over its layout.
 #[rustfmt::skip]
 pub mod aliases;
+pub mod eval;
 pub mod get;
 pub mod immediate;
 pub mod lighting;
 pub mod lists;
+pub mod select;
 pub mod texture;
 
 use glam::Mat4;

@@ -5,14 +5,17 @@ use std::sync::Arc;
 
 use super::VertexProgram;
 use super::clip::{ClipVertex, clip_line, clip_polygon, outcode};
+use super::feedback::Output;
 use crate::framebuffer::Framebuffer;
 use crate::gl::*;
-use crate::raster::{DrawState, Rasterizer, WinVertex};
+use crate::raster::{DrawState, WinVertex};
 
 /// Where assembled primitives go.
 pub struct Sink<'a> {
     pub vp: &'a VertexProgram,
-    pub raster: &'a mut Rasterizer,
+    /// The rasterizer in GL_RENDER mode, the selection or feedback sink otherwise (it
+    /// takes the rasterizer's calls, so assembly reads the same in every mode).
+    pub raster: Output<'a>,
     pub fb: &'a mut Framebuffer,
     pub state: &'a Arc<DrawState>,
 }
