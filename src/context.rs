@@ -22,6 +22,7 @@ use crate::vertex::{Sink, VertexProgram};
 pub struct Shared {
     pub textures: crate::commands::texture::TextureNames,
     pub lists: crate::commands::lists::ListNames,
+    pub buffers: crate::commands::buffers::BufferNames,
 }
 
 /// The buffers a context was created to have (its visual).
@@ -65,6 +66,10 @@ pub struct Context {
     pub default_textures: [Arc<TextureObject>; 4],
     /// The proxy objects of PROXY_TEXTURE_1D/2D/3D/CUBE_MAP.
     pub proxy_textures: [Arc<TextureObject>; 4],
+    /// Vertex arrays, buffer bindings, the client attribute stack.
+    pub client: crate::state::client::ClientState,
+    /// Occlusion query objects (per context: they are not shared).
+    pub queries: crate::commands::queries::QueryState,
 }
 
 impl Context {
@@ -91,6 +96,8 @@ impl Context {
                 GL_PROXY_TEXTURE_CUBE_MAP,
             ]
             .map(|t| Arc::new(TextureObject::with_target(0, t))),
+            client: Default::default(),
+            queries: Default::default(),
         }
     }
 
@@ -216,6 +223,7 @@ impl Context {
             }),
             logic_op: (c.logic_op_enabled && c.logic_op != GL_COPY).then_some(c.logic_op),
             color_mask: c.color_mask,
+            samples_passed: self.queries.active_counter(),
         };
         DrawState {
             clip_rect,

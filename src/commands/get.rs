@@ -82,8 +82,7 @@ impl Context {
     /// The queries of the stages that keep their state in rooms of their own; each
     /// returns None for a pname that is not its own.
     fn get_more(&self, pname: GLenum) -> Option<Vec<Val>> {
-        let _ = pname;
-        None
+        self.get_arrays(pname)
     }
 
     fn get_values(&self, pname: GLenum) -> Option<Vec<Val>> {

@@ -1,9 +1,12 @@
 //! GL commands as methods of the context: argument validation with the spec's errors,
 //! then the state change. The C entry points in `ffi` only decode arguments and call these.
 
+pub mod arrays;
+pub mod buffers;
 pub mod get;
 pub mod lists;
 pub mod matrix;
 pub mod pixels;
+pub mod queries;
 pub mod state;
 pub mod texture;

@@ -146,7 +146,7 @@ impl Context {
             GL_TEXTURE_1D => u.enabled_1d,
             GL_TEXTURE_2D => u.enabled_2d,
             c if is_pending_cap(c) => s.pending_caps.contains(&c),
-            _ => return None,
+            _ => return self.client_array_enabled(cap),
         })
     }
 

@@ -4,58 +4,7 @@
 use super::read;
 use crate::context::listed;
 use crate::gl::*;
-
-/// Conversion of integer colour and normal components to float (spec table 2.9).
-trait Component: Copy {
-    fn norm(self) -> f32;
-    fn plain(self) -> f32;
-}
-macro_rules! signed {
-    ($t:ty, $max:expr) => {
-        impl Component for $t {
-            fn norm(self) -> f32 {
-                ((2.0 * self as f64 + 1.0) / (2.0 * $max as f64 + 1.0)) as f32
-            }
-            fn plain(self) -> f32 {
-                self as f32
-            }
-        }
-    };
-}
-macro_rules! unsigned {
-    ($t:ty) => {
-        impl Component for $t {
-            fn norm(self) -> f32 {
-                (self as f64 / <$t>::MAX as f64) as f32
-            }
-            fn plain(self) -> f32 {
-                self as f32
-            }
-        }
-    };
-}
-signed!(i8, i8::MAX);
-signed!(i16, i16::MAX);
-signed!(i32, i32::MAX);
-unsigned!(u8);
-unsigned!(u16);
-unsigned!(u32);
-impl Component for f32 {
-    fn norm(self) -> f32 {
-        self
-    }
-    fn plain(self) -> f32 {
-        self
-    }
-}
-impl Component for f64 {
-    fn norm(self) -> f32 {
-        self as f32
-    }
-    fn plain(self) -> f32 {
-        self as f32
-    }
-}
+use crate::vertex::component::Component;
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glBegin(mode: GLenum) {

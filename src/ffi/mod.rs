@@ -5,6 +5,8 @@
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
+pub mod arrays;
+pub mod buffers;
 pub mod get;
 pub mod immediate;
 pub mod lists;

@@ -40,6 +40,9 @@ pub struct FragmentOps {
     pub blend: Option<BlendOps>,
     pub logic_op: Option<GLenum>,
     pub color_mask: [bool; 4],
+    /// The active occlusion query's counter: fragments that passed the stencil and
+    /// depth tests (spec 4.1.6).
+    pub samples_passed: Option<std::sync::Arc<std::sync::atomic::AtomicU64>>,
 }
 
 /// Compare with a GL comparison function (glAlphaFunc, glDepthFunc, glStencilFunc).
@@ -214,6 +217,9 @@ impl FragmentOps {
 
     #[inline(always)]
     fn write_color(&self, tile: &mut TileMut<'_>, o: usize, color: [f32; 4]) {
+        if let Some(n) = &self.samples_passed {
+            n.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        }
         let dst = tile.color[o];
         let color = match &self.blend {
             Some(b) => b.apply(color, dst),

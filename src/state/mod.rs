@@ -1,6 +1,7 @@
 //! GL state, grouped as the spec's glPushAttrib groups (table 6.x of the 1.5 spec), as
 //! plain data with the spec's defaults so that a push/pop of a group is a copy.
 
+pub mod client;
 pub mod matrix;
 
 use glam::Mat4;

@@ -4,6 +4,7 @@
 
 pub mod assemble;
 pub mod clip;
+pub mod component;
 
 use glam::{Mat4, Vec4};
 
