@@ -172,16 +172,22 @@ pub unsafe extern "C" fn glGetQueryObjectuiv(id: GLuint, pname: GLenum, params: 
 macro_rules! arb {
     ($($arb:ident => $core:ident ($($a:ident: $t:ty),*) $(-> $r:ty)?;)*) => {$(
         #[unsafe(no_mangle)]
+        pub extern "C" fn $arb($($a: $t),*) $(-> $r)? {
+            $core($($a),*)
+        }
+    )*};
+}
+/// The same for the commands with pointer arguments.
+macro_rules! arb_unsafe {
+    ($($arb:ident => $core:ident ($($a:ident: $t:ty),*) $(-> $r:ty)?;)*) => {$(
+        #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $arb($($a: $t),*) $(-> $r)? {
             // SAFETY: the same contract as the core command.
-            #[allow(unused_unsafe)]
             unsafe { $core($($a),*) }
         }
     )*};
 }
 arb! {
-    glGenBuffersARB => glGenBuffers(n: GLsizei, buffers: *mut GLuint);
-    glDeleteBuffersARB => glDeleteBuffers(n: GLsizei, buffers: *const GLuint);
     glBindBufferARB => glBindBuffer(target: GLenum, buffer: GLuint);
     glIsBufferARB => glIsBuffer(buffer: GLuint) -> GLboolean;
     glBufferDataARB => glBufferData(target: GLenum, size: GLsizeiptr, data: *const GLvoid, usage: GLenum);
@@ -189,13 +195,17 @@ arb! {
     glGetBufferSubDataARB => glGetBufferSubData(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *mut GLvoid);
     glMapBufferARB => glMapBuffer(target: GLenum, access: GLenum) -> *mut GLvoid;
     glUnmapBufferARB => glUnmapBuffer(target: GLenum) -> GLboolean;
+    glIsQueryARB => glIsQuery(id: GLuint) -> GLboolean;
+    glBeginQueryARB => glBeginQuery(target: GLenum, id: GLuint);
+    glEndQueryARB => glEndQuery(target: GLenum);
+}
+arb_unsafe! {
+    glGenBuffersARB => glGenBuffers(n: GLsizei, buffers: *mut GLuint);
+    glDeleteBuffersARB => glDeleteBuffers(n: GLsizei, buffers: *const GLuint);
     glGetBufferParameterivARB => glGetBufferParameteriv(target: GLenum, pname: GLenum, params: *mut GLint);
     glGetBufferPointervARB => glGetBufferPointerv(target: GLenum, pname: GLenum, params: *mut *mut GLvoid);
     glGenQueriesARB => glGenQueries(n: GLsizei, ids: *mut GLuint);
     glDeleteQueriesARB => glDeleteQueries(n: GLsizei, ids: *const GLuint);
-    glIsQueryARB => glIsQuery(id: GLuint) -> GLboolean;
-    glBeginQueryARB => glBeginQuery(target: GLenum, id: GLuint);
-    glEndQueryARB => glEndQuery(target: GLenum);
     glGetQueryivARB => glGetQueryiv(target: GLenum, pname: GLenum, params: *mut GLint);
     glGetQueryObjectivARB => glGetQueryObjectiv(id: GLuint, pname: GLenum, params: *mut GLint);
     glGetQueryObjectuivARB => glGetQueryObjectuiv(id: GLuint, pname: GLenum, params: *mut GLuint);
