@@ -857,6 +857,11 @@ fn mapping_gives_the_store_until_unmap() {
     glBufferData(GL_ARRAY_BUFFER, 8, null(), GL_STATIC_DRAW);
     assert_eq!(buffer_param(GL_ARRAY_BUFFER, GL_BUFFER_MAPPED), 0);
     assert_eq!(error(), GL_NO_ERROR);
+    // An empty store has nothing to map (as Mesa).
+    glBufferData(GL_ARRAY_BUFFER, 0, null(), GL_STATIC_DRAW);
+    assert!(glMapBuffer(GL_ARRAY_BUFFER, GL_READ_ONLY).is_null());
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    assert_eq!(buffer_param(GL_ARRAY_BUFFER, GL_BUFFER_MAPPED), 0);
 }
 
 #[test]

@@ -286,7 +286,9 @@ impl Context {
                 return Err(GL_INVALID_ENUM);
             }
             self.with_bound_buffer(target, |b| {
-                if b.map_pointer.is_some() {
+                // A mapped store cannot be mapped again; an empty one has no bytes to
+                // map (the spec leaves it open; Mesa reports INVALID_OPERATION too).
+                if b.map_pointer.is_some() || b.data.is_empty() {
                     return Err(GL_INVALID_OPERATION);
                 }
                 // Make the store this object's own, so the address stays with it.
