@@ -1122,3 +1122,75 @@ fn client_attrib_stack_saves_arrays_and_pixel_store() {
     assert_eq!(error(), GL_INVALID_OPERATION);
     assert_eq!(integer(GL_CLIENT_ATTRIB_STACK_DEPTH), vec![0]);
 }
+
+#[test]
+fn every_interleaved_format_decodes_its_vertices_and_colours() {
+    let mut c = Ctx::new(8, 8);
+    ortho(&c);
+    // (format, texture size, colour: 0 none / 3 or 4 floats / 1 four ubytes, normal,
+    // vertex size)
+    let formats: [(GLenum, usize, usize, bool, usize); 14] = [
+        (GL_V2F, 0, 0, false, 2),
+        (GL_V3F, 0, 0, false, 3),
+        (GL_C4UB_V2F, 0, 1, false, 2),
+        (GL_C4UB_V3F, 0, 1, false, 3),
+        (GL_C3F_V3F, 0, 3, false, 3),
+        (GL_N3F_V3F, 0, 0, true, 3),
+        (GL_C4F_N3F_V3F, 0, 4, true, 3),
+        (GL_T2F_V3F, 2, 0, false, 3),
+        (GL_T4F_V4F, 4, 0, false, 4),
+        (GL_T2F_C4UB_V3F, 2, 1, false, 3),
+        (GL_T2F_C3F_V3F, 2, 3, false, 3),
+        (GL_T2F_N3F_V3F, 2, 0, true, 3),
+        (GL_T2F_C4F_N3F_V3F, 2, 4, true, 3),
+        (GL_T4F_C4F_N3F_V4F, 4, 4, true, 4),
+    ];
+    let corners = [[2.0f32, 2.0], [6.0, 2.0], [6.0, 6.0], [2.0, 6.0]];
+    for (fmt, st, color, normal, sv) in formats {
+        for pad in [0usize, 8] {
+            let mut bytes: Vec<u8> = Vec::new();
+            for p in corners {
+                let f = |b: &mut Vec<u8>, v: f32| b.extend_from_slice(&v.to_ne_bytes());
+                for _ in 0..st {
+                    f(&mut bytes, 0.75);
+                }
+                match color {
+                    1 => bytes.extend_from_slice(&[51, 153, 255, 255]),
+                    3 | 4 => {
+                        for v in [0.2, 0.6, 1.0, 1.0].iter().take(color) {
+                            f(&mut bytes, *v);
+                        }
+                    }
+                    _ => {}
+                }
+                if normal {
+                    for _ in 0..3 {
+                        f(&mut bytes, 0.0);
+                    }
+                }
+                for v in [p[0], p[1], 0.0, 1.0].iter().take(sv) {
+                    f(&mut bytes, *v);
+                }
+                bytes.extend(std::iter::repeat_n(0xee, pad));
+            }
+            let stride = if pad == 0 {
+                0
+            } else {
+                (bytes.len() / 4) as i32
+            };
+            glClear(GL_COLOR_BUFFER_BIT);
+            glColor3f(1.0, 0.0, 0.0);
+            glInterleavedArrays(fmt, stride, bytes.as_ptr().cast());
+            glDrawArrays(GL_QUADS, 0, 4);
+            let want = if color == 0 {
+                [255, 0, 0, 255]
+            } else {
+                [51, 153, 255, 255]
+            };
+            assert_eq!(c.pixel(3, 3), want, "{fmt:#x} pad {pad}");
+            assert_eq!(c.pixel(1, 1), [0, 0, 0, 0], "{fmt:#x} pad {pad}");
+            assert_eq!(c.pixel(6, 6), [0, 0, 0, 0], "{fmt:#x} pad {pad}");
+        }
+    }
+    assert_eq!(error(), GL_NO_ERROR);
+}

@@ -873,3 +873,112 @@ impl Context {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::context::Visual;
+
+    /// Client memory for tests: a byte vector whose "addresses" are base + offset.
+    struct Memory(Vec<u8>);
+    const BASE: usize = 0x1000;
+
+    impl ClientMemory for Memory {
+        fn read(&self, addr: usize, dst: &mut [u8]) {
+            let o = addr - BASE;
+            dst.copy_from_slice(&self.0[o..o + dst.len()]);
+        }
+        fn write(&self, _addr: usize, _src: &[u8]) {}
+    }
+
+    fn context() -> Context {
+        Context::new(
+            Visual {
+                depth_bits: 0,
+                stencil_bits: 0,
+                accum_bits: 0,
+            },
+            None,
+        )
+    }
+
+    #[test]
+    fn array_element_sets_every_current_value() {
+        let mut c = context();
+        let mut m = Vec::new();
+        m.extend_from_slice(&(-32767i16).to_ne_bytes()); // secondary colour, 3 shorts
+        m.extend_from_slice(&0i16.to_ne_bytes());
+        m.extend_from_slice(&32767i16.to_ne_bytes());
+        m.extend_from_slice(&2.5f64.to_ne_bytes()); // fog coordinate, at 6
+        m.push(7); // colour index, ubyte, at 14
+        m.push(0); // edge flag, at 15
+        m.extend_from_slice(&[127u8, 0x81, 0]); // normal, 3 bytes, at 16
+        m.extend_from_slice(&[9u8, 0]); // texture unit 1, 2 shorts... at 19 (unaligned)
+        m.extend_from_slice(&[0xfe, 0xff]);
+        let mem = Memory(m);
+        c.array_pointer(Array::SecondaryColor, 3, GL_SHORT, 0, BASE);
+        c.array_pointer(Array::FogCoord, 1, GL_DOUBLE, 0, BASE + 6);
+        c.array_pointer(Array::Index, 1, GL_UNSIGNED_BYTE, 0, BASE + 14);
+        c.array_pointer(Array::EdgeFlag, 1, GL_UNSIGNED_BYTE, 0, BASE + 15);
+        c.array_pointer(Array::Normal, 3, GL_BYTE, 0, BASE + 16);
+        c.client_active_texture(GL_TEXTURE1);
+        c.array_pointer(Array::TexCoord, 2, GL_SHORT, 0, BASE + 19);
+        for cap in [
+            GL_SECONDARY_COLOR_ARRAY,
+            GL_FOG_COORD_ARRAY,
+            GL_INDEX_ARRAY,
+            GL_EDGE_FLAG_ARRAY,
+            GL_NORMAL_ARRAY,
+            GL_TEXTURE_COORD_ARRAY,
+        ] {
+            c.client_state(cap, true);
+        }
+        assert_eq!(c.error, GL_NO_ERROR);
+        c.array_element(0, &mem);
+        let cur = &c.state.current;
+        let sc = cur.secondary_color;
+        assert!(
+            (sc[0] + 1.0).abs() < 1e-4 && sc[1].abs() < 1e-4 && sc[2] == 1.0,
+            "{sc:?}"
+        );
+        assert_eq!(sc[3], 1.0);
+        assert_eq!(cur.fog_coord, 2.5);
+        assert_eq!(cur.index, 7.0);
+        assert!(!cur.edge_flag);
+        assert_eq!(cur.normal[0], 1.0);
+        assert!((cur.normal[1] + 1.0).abs() < 1e-2);
+        assert_eq!(cur.tex_coord[1], [9.0, -2.0, 0.0, 1.0]);
+        assert_eq!(cur.tex_coord[0], [0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(c.error, GL_NO_ERROR);
+    }
+
+    #[test]
+    fn buffer_reads_are_bounds_checked() {
+        let s = Source {
+            data: Data::Buffer(Arc::new(vec![0; 24]), 4),
+            size: 2,
+            type_: GL_FLOAT,
+            elem: 8,
+            stride: 12,
+        };
+        let mem = Memory(Vec::new());
+        assert!(s.holds(1)); // bytes 16..24
+        assert!(!s.holds(2));
+        assert!(!s.holds(u32::MAX));
+        assert!(s.fetch(1, false, ZERO4, &mem).is_some());
+        assert!(s.fetch(2, false, ZERO4, &mem).is_none());
+        assert!(s.fetch(u32::MAX, false, ZERO4, &mem).is_none());
+    }
+
+    #[test]
+    fn indices_decode_in_native_order() {
+        let b = 0x0102u16.to_ne_bytes();
+        assert_eq!(decode_indices(GL_UNSIGNED_SHORT, &b), vec![0x0102]);
+        assert_eq!(
+            decode_indices(GL_UNSIGNED_BYTE, &b),
+            vec![b[0] as u32, b[1] as u32]
+        );
+        let w = 0xdeadbeefu32.to_ne_bytes();
+        assert_eq!(decode_indices(GL_UNSIGNED_INT, &w), vec![0xdeadbeef]);
+    }
+}
