@@ -4,7 +4,7 @@
  * A terrain-like grid lives in a buffer object as interleaved GL_C4UB_V3F vertices,
  * its triangles' indices in an element array buffer. It is drawn three times:
  * as loaded, after glMapBuffer has recoloured it in place, and after glBufferSubData
- * has lifted part of it. Then a wall is drawn in front of one of two small boxes,
+ * has lifted part of it (a display list compiled before keeps the old vertices). Then a wall is drawn in front of one of two small boxes,
  * and an occlusion query on each box's outline (drawn with colour and depth writes
  * off) decides what to draw there: a green marker for a box that would be seen, a
  * red one for a hidden box.
@@ -120,6 +120,7 @@ int main(int argc, char **argv)
     GLuint bufs[4], query[2];
     GLuint seen[2];
     struct vertex *mapped;
+    GLuint list;
     int i;
 
     lecture_open(256, 256);
@@ -153,8 +154,14 @@ int main(int argc, char **argv)
     view(128, 128, 128, 128);
     glDrawElements(GL_TRIANGLES, NI, GL_UNSIGNED_SHORT, (const GLvoid *)0);
 
-    /* 3: the lower rows lifted with glBufferSubData; only the second half of the
-     * triangles drawn, from an offset into the element buffer. */
+    /* 3: the first half of the triangles compiled into a display list, which keeps
+     * the vertices as they are now; then the lower rows lifted with glBufferSubData
+     * and the second half of the triangles drawn, from an offset into the element
+     * buffer; then the list called: its rows are not lifted. */
+    list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glDrawRangeElements(GL_TRIANGLES, 0, NV - 1, NI / 2, GL_UNSIGNED_SHORT, (const GLvoid *)0);
+    glEndList();
     for (i = 0; i < 3 * N; i++)
         mesh[i].v[2] += 0.3f;
     glBufferSubData(GL_ARRAY_BUFFER, 0, 3 * N * sizeof mesh[0], mesh);
@@ -163,7 +170,7 @@ int main(int argc, char **argv)
                    (const GLvoid *)(NI / 2 * sizeof indices[0]));
     view(0, 0, 128, 128);
     glTranslatef(0.0f, 0.0f, -0.2f);
-    glDrawRangeElements(GL_TRIANGLES, 0, NV - 1, NI / 2, GL_UNSIGNED_SHORT, (const GLvoid *)0);
+    glCallList(list);
 
     /* 4: a wall hides one of two boxes; the queries say which to mark. */
     make_box(bufs[2], -0.4f, 0.0f, 0.15f);

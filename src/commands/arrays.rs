@@ -636,13 +636,14 @@ impl Context {
         self.state.current = saved;
     }
 
-    /// The checks every Draw* command makes first: mode, count, Begin/End.
+    /// The checks every Draw* command makes first: count, mode (in Mesa's order when
+    /// both are bad), Begin/End.
     fn draw_check(&self, mode: GLenum, count: i32) -> Result<(), GLenum> {
-        if mode > GL_POLYGON {
-            return Err(GL_INVALID_ENUM);
-        }
         if count < 0 {
             return Err(GL_INVALID_VALUE);
+        }
+        if mode > GL_POLYGON {
+            return Err(GL_INVALID_ENUM);
         }
         if self.begin.is_some() {
             return Err(GL_INVALID_OPERATION);
