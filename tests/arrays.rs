@@ -292,8 +292,13 @@ fn draw_commands_reject_bad_input() {
     let count = [4];
     let neg = [-1];
     let lists = [p];
-    let cases: [(&dyn Fn(), GLenum); 13] = [
+    let cases: [(&dyn Fn(), GLenum); 14] = [
         (&|| glDrawArrays(GL_POLYGON + 1, 0, 4), GL_INVALID_ENUM),
+        // Both bad: the count's error first, as Mesa.
+        (
+            &|| glDrawElements(GL_POLYGON + 1, -1, GL_UNSIGNED_BYTE, p),
+            GL_INVALID_VALUE,
+        ),
         (&|| glDrawArrays(GL_QUADS, 0, -1), GL_INVALID_VALUE),
         (&|| glDrawArrays(GL_QUADS, -1, 4), GL_INVALID_VALUE),
         (&|| glDrawElements(GL_QUADS, 4, GL_INT, p), GL_INVALID_ENUM),

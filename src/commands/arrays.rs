@@ -13,6 +13,7 @@ use std::sync::Arc;
 use crate::commands::get::Val;
 use crate::context::Context;
 use crate::gl::*;
+use crate::state::Current;
 use crate::state::MAX_TEXTURE_UNITS;
 use crate::state::client::{
     ArrayPointer, ClientAttribs, MAX_CLIENT_ATTRIB_STACK_DEPTH, VertexArrays,
@@ -55,27 +56,42 @@ enum Data {
     Buffer(Arc<Vec<u8>>, usize),
 }
 
+/// The current value an array stands for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Slot {
+    Color,
+    SecondaryColor,
+    Normal,
+    TexCoord(usize),
+    FogCoord,
+    Index,
+    EdgeFlag,
+    Vertex,
+}
+
 /// An enabled array as one draw command reads it.
 #[derive(Clone)]
 struct Source {
+    slot: Slot,
     data: Data,
     size: usize,
     type_: GLenum,
+    /// Bytes of one component; whether it is normalised (table 2.9).
+    type_size: usize,
+    norm: bool,
     /// Bytes of one element and from one element to the next.
     elem: usize,
     stride: usize,
 }
 
+/// Unused components: (0, 0, 0, 1), as the immediate-mode commands leave them.
+const FILL: [f32; 4] = [0.0, 0.0, 0.0, 1.0];
+
 impl Source {
-    /// Element `i`'s components as floats (the unused ones keep `fill`), or None when
+    /// Element `i`'s components as floats (the unused ones from `FILL`), or None when
     /// its bytes are outside the buffer object.
-    fn fetch(
-        &self,
-        i: u32,
-        norm: bool,
-        fill: [f32; 4],
-        mem: &impl ClientMemory,
-    ) -> Option<[f32; 4]> {
+    #[inline]
+    fn fetch(&self, i: u32, mem: &impl ClientMemory) -> Option<[f32; 4]> {
         let mut bytes = [0u8; 32];
         let dst = &mut bytes[..self.elem];
         let at = (i as usize).checked_mul(self.stride)?;
@@ -86,10 +102,9 @@ impl Source {
                 dst.copy_from_slice(store.get(start..start.checked_add(self.elem)?)?);
             }
         }
-        let ts = self.elem / self.size;
-        let mut out = fill;
+        let mut out = FILL;
         for (k, o) in out.iter_mut().enumerate().take(self.size) {
-            *o = decode(self.type_, &bytes[k * ts..], norm);
+            *o = decode(self.type_, &bytes[k * self.type_size..], self.norm);
         }
         Some(out)
     }
@@ -108,65 +123,65 @@ impl Source {
     }
 }
 
-/// The enabled arrays of one draw command, in the order ArrayElement applies them.
+/// The enabled arrays of one draw command: the attributes, then the vertex array,
+/// which ArrayElement applies last.
 #[derive(Clone, Default)]
 struct Sources {
-    color: Option<Source>,
-    secondary_color: Option<Source>,
-    normal: Option<Source>,
-    tex_coord: [Option<Source>; MAX_TEXTURE_UNITS],
-    fog_coord: Option<Source>,
-    index: Option<Source>,
-    edge_flag: Option<Source>,
+    attribs: Vec<Source>,
     vertex: Option<Source>,
 }
 
-const ZERO4: [f32; 4] = [0.0, 0.0, 0.0, 1.0];
-
 impl Sources {
-    fn all(&self) -> impl Iterator<Item = &Source> {
-        [
-            &self.color,
-            &self.secondary_color,
-            &self.normal,
-            &self.fog_coord,
-            &self.index,
-            &self.edge_flag,
-            &self.vertex,
-        ]
-        .into_iter()
-        .chain(self.tex_coord.iter())
-        .flatten()
-    }
-
     fn holds(&self, max: u32) -> bool {
-        self.all().all(|s| s.holds(max))
+        self.attribs
+            .iter()
+            .chain(&self.vertex)
+            .all(|s| s.holds(max))
     }
 
     /// Element `i` of every enabled array; None when a buffer-object read would leave
     /// its store (checked up front by the draw commands, so only ArrayElement sees it).
     fn fetch(&self, i: u32, mem: &impl ClientMemory) -> Option<Element> {
-        let get = |s: &Option<Source>, norm: bool, fill: [f32; 4]| -> Option<Option<[f32; 4]>> {
-            match s {
-                None => Some(None),
-                Some(s) => s.fetch(i, norm, fill, mem).map(Some),
+        let mut e = Element::default();
+        for s in &self.attribs {
+            let v = s.fetch(i, mem)?;
+            match s.slot {
+                Slot::Color => e.color = Some(v),
+                Slot::SecondaryColor => e.secondary_color = Some(v),
+                Slot::Normal => e.normal = Some([v[0], v[1], v[2]]),
+                Slot::TexCoord(u) => e.tex_coord[u] = Some(v),
+                Slot::FogCoord => e.fog_coord = Some(v[0]),
+                Slot::Index => e.index = Some(v[0]),
+                Slot::EdgeFlag => e.edge_flag = Some(v[0] != 0.0),
+                Slot::Vertex => e.vertex = Some(v),
             }
-        };
-        let mut e = Element {
-            color: get(&self.color, true, ZERO4)?,
-            // SecondaryColor3 leaves alpha at 1.
-            secondary_color: get(&self.secondary_color, true, ZERO4)?,
-            normal: get(&self.normal, true, ZERO4)?.map(|n| [n[0], n[1], n[2]]),
-            fog_coord: get(&self.fog_coord, false, ZERO4)?.map(|f| f[0]),
-            index: get(&self.index, false, ZERO4)?.map(|f| f[0]),
-            edge_flag: get(&self.edge_flag, false, ZERO4)?.map(|f| f[0] != 0.0),
-            vertex: get(&self.vertex, false, ZERO4)?,
-            ..Element::default()
-        };
-        for (t, s) in e.tex_coord.iter_mut().zip(&self.tex_coord) {
-            *t = get(s, false, ZERO4)?;
+        }
+        if let Some(s) = &self.vertex {
+            e.vertex = Some(s.fetch(i, mem)?);
         }
         Some(e)
+    }
+
+    /// The streaming form of `fetch` for a draw that executes now: the attributes go
+    /// straight into the current values; returns the vertex, if the array is enabled.
+    #[inline]
+    fn apply(&self, i: u32, cur: &mut Current, mem: &impl ClientMemory) -> Option<[f32; 4]> {
+        for s in &self.attribs {
+            let Some(v) = s.fetch(i, mem) else {
+                continue;
+            };
+            match s.slot {
+                Slot::Color => cur.color = v,
+                Slot::SecondaryColor => cur.secondary_color = v,
+                Slot::Normal => cur.normal = [v[0], v[1], v[2]],
+                Slot::TexCoord(u) => cur.tex_coord[u] = v,
+                Slot::FogCoord => cur.fog_coord = v[0],
+                Slot::Index => cur.index = v[0],
+                Slot::EdgeFlag => cur.edge_flag = v[0] != 0.0,
+                Slot::Vertex => {}
+            }
+        }
+        self.vertex.as_ref().and_then(|s| s.fetch(i, mem))
     }
 }
 
@@ -483,53 +498,66 @@ impl Context {
     fn sources(&self) -> Result<Sources, GLenum> {
         let a = &self.client.arrays;
         let shared = self.shared();
-        let source =
-            |p: &ArrayPointer, norm_size: Option<usize>| -> Result<Option<Source>, GLenum> {
-                if !p.enabled {
-                    return Ok(None);
-                }
-                let size = norm_size.unwrap_or(p.size as usize);
-                let elem = size * type_size(p.type_).unwrap_or(4);
-                let stride = if p.stride == 0 {
-                    elem
-                } else {
-                    p.stride as usize
-                };
-                let data = if p.buffer == 0 {
-                    if p.pointer == 0 {
-                        Data::Buffer(Arc::new(Vec::new()), 0)
-                    } else {
-                        Data::Client(p.pointer)
-                    }
-                } else {
-                    match shared.buffers.objects.get(&p.buffer) {
-                        Some(b) if b.map_pointer.is_some() => return Err(GL_INVALID_OPERATION),
-                        Some(b) => Data::Buffer(b.data.clone(), p.pointer),
-                        None => Data::Buffer(Arc::new(Vec::new()), 0),
-                    }
-                };
-                Ok(Some(Source {
-                    data,
-                    size,
-                    type_: p.type_,
-                    elem,
-                    stride,
-                }))
+        let source = |slot: Slot, p: &ArrayPointer| -> Result<Option<Source>, GLenum> {
+            if !p.enabled {
+                return Ok(None);
+            }
+            let size = p.size as usize;
+            let type_size = type_size(p.type_).unwrap_or(4);
+            let elem = size * type_size;
+            let stride = if p.stride == 0 {
+                elem
+            } else {
+                p.stride as usize
             };
-        let mut s = Sources {
-            color: source(&a.color, None)?,
-            secondary_color: source(&a.secondary_color, Some(3))?,
-            normal: source(&a.normal, Some(3))?,
-            fog_coord: source(&a.fog_coord, Some(1))?,
-            index: source(&a.index, Some(1))?,
-            edge_flag: source(&a.edge_flag, Some(1))?,
-            vertex: source(&a.vertex, None)?,
-            ..Sources::default()
+            let none = || Data::Buffer(Arc::new(Vec::new()), 0);
+            let data = if p.buffer == 0 {
+                if p.pointer == 0 {
+                    none()
+                } else {
+                    Data::Client(p.pointer)
+                }
+            } else {
+                match shared.buffers.objects.get(&p.buffer) {
+                    Some(b) if b.map_pointer.is_some() => return Err(GL_INVALID_OPERATION),
+                    Some(b) => Data::Buffer(b.data.clone(), p.pointer),
+                    None => none(),
+                }
+            };
+            // Colours and normals are normalised (table 2.9); the rest converted as is.
+            let norm = matches!(slot, Slot::Color | Slot::SecondaryColor | Slot::Normal);
+            Ok(Some(Source {
+                slot,
+                data,
+                size,
+                type_: p.type_,
+                type_size,
+                norm,
+                elem,
+                stride,
+            }))
         };
-        for (t, p) in s.tex_coord.iter_mut().zip(&a.tex_coord) {
-            *t = source(p, None)?;
+        let mut attribs = Vec::new();
+        let arrays = [
+            (Slot::EdgeFlag, &a.edge_flag),
+            (Slot::Color, &a.color),
+            (Slot::SecondaryColor, &a.secondary_color),
+            (Slot::Index, &a.index),
+            (Slot::Normal, &a.normal),
+            (Slot::FogCoord, &a.fog_coord),
+        ];
+        for (slot, p) in arrays.into_iter().chain(
+            a.tex_coord
+                .iter()
+                .enumerate()
+                .map(|(u, p)| (Slot::TexCoord(u), p)),
+        ) {
+            attribs.extend(source(slot, p)?);
         }
-        Ok(s)
+        Ok(Sources {
+            attribs,
+            vertex: source(Slot::Vertex, &a.vertex)?,
+        })
     }
 
     /// Apply one element: the attribute commands, then Vertex (spec 2.8, ArrayElement).
@@ -611,8 +639,8 @@ impl Context {
             return;
         }
         for k in 0..range.len() {
-            if let Some(e) = src.fetch(range.get(k), mem) {
-                self.apply_element(&e);
+            if let Some(v) = src.apply(range.get(k), &mut self.state.current, mem) {
+                self.vertex(v[0], v[1], v[2], v[3]);
             }
         }
         self.end();
@@ -956,9 +984,12 @@ mod tests {
     #[test]
     fn buffer_reads_are_bounds_checked() {
         let s = Source {
+            slot: Slot::Vertex,
             data: Data::Buffer(Arc::new(vec![0; 24]), 4),
             size: 2,
             type_: GL_FLOAT,
+            type_size: 4,
+            norm: false,
             elem: 8,
             stride: 12,
         };
@@ -966,9 +997,9 @@ mod tests {
         assert!(s.holds(1)); // bytes 16..24
         assert!(!s.holds(2));
         assert!(!s.holds(u32::MAX));
-        assert!(s.fetch(1, false, ZERO4, &mem).is_some());
-        assert!(s.fetch(2, false, ZERO4, &mem).is_none());
-        assert!(s.fetch(u32::MAX, false, ZERO4, &mem).is_none());
+        assert!(s.fetch(1, &mem).is_some());
+        assert!(s.fetch(2, &mem).is_none());
+        assert!(s.fetch(u32::MAX, &mem).is_none());
     }
 
     #[test]

@@ -69,42 +69,23 @@ pub fn type_size(type_: GLenum) -> Option<usize> {
     })
 }
 
-/// Component `b` (native byte order, `type_size(type_)` bytes) as a float, normalised
-/// when `norm` (colours, normals).
+/// Component `b` (native byte order, `type_size(type_)` bytes at its start) as a
+/// float, normalised when `norm` (colours, normals). Inlined into the array fetch, the
+/// match is one well-predicted branch per component.
+#[inline(always)]
 pub fn decode(type_: GLenum, b: &[u8], norm: bool) -> f32 {
     fn conv<T: Component>(v: T, norm: bool) -> f32 {
         if norm { v.norm() } else { v.plain() }
     }
-    let a = |n: usize| -> [u8; 8] {
-        let mut out = [0; 8];
-        out[..n].copy_from_slice(&b[..n]);
-        out
-    };
     match type_ {
         GL_BYTE => conv(b[0] as i8, norm),
         GL_UNSIGNED_BYTE => conv(b[0], norm),
-        GL_SHORT => {
-            let x = a(2);
-            conv(i16::from_ne_bytes([x[0], x[1]]), norm)
-        }
-        GL_UNSIGNED_SHORT => {
-            let x = a(2);
-            conv(u16::from_ne_bytes([x[0], x[1]]), norm)
-        }
-        GL_INT => {
-            let x = a(4);
-            conv(i32::from_ne_bytes([x[0], x[1], x[2], x[3]]), norm)
-        }
-        GL_UNSIGNED_INT => {
-            let x = a(4);
-            conv(u32::from_ne_bytes([x[0], x[1], x[2], x[3]]), norm)
-        }
-        GL_FLOAT => {
-            let x = a(4);
-            f32::from_ne_bytes([x[0], x[1], x[2], x[3]])
-        }
-        GL_DOUBLE => f64::from_ne_bytes(a(8)) as f32,
-        _ => 0.0,
+        GL_SHORT => conv(i16::from_ne_bytes([b[0], b[1]]), norm),
+        GL_UNSIGNED_SHORT => conv(u16::from_ne_bytes([b[0], b[1]]), norm),
+        GL_INT => conv(i32::from_ne_bytes([b[0], b[1], b[2], b[3]]), norm),
+        GL_UNSIGNED_INT => conv(u32::from_ne_bytes([b[0], b[1], b[2], b[3]]), norm),
+        GL_DOUBLE => f64::from_ne_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]) as f32,
+        _ => f32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
     }
 }
 
