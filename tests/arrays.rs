@@ -736,7 +736,7 @@ fn buffer_objects_reject_bad_input() {
     glBindBuffer(GL_ARRAY_BUFFER, b);
     let mut out = [0u8; 16];
     let o = out.as_mut_ptr().cast::<c_void>();
-    let cases: [(&dyn Fn(), GLenum); 14] = [
+    let cases: [(&dyn Fn(), GLenum); 15] = [
         (&|| glBindBuffer(GL_TEXTURE_2D, b), GL_INVALID_ENUM),
         (
             &|| glBufferData(GL_TEXTURE_2D, 16, d, GL_STATIC_DRAW),
@@ -795,6 +795,10 @@ fn buffer_objects_reject_bad_input() {
         (
             &|| unsafe { glGenBuffers(-1, null_mut()) },
             GL_INVALID_VALUE,
+        ),
+        (
+            &|| unsafe { glGenBuffers(i32::MAX, null_mut()) },
+            GL_OUT_OF_MEMORY,
         ),
     ];
     glBufferData(GL_ARRAY_BUFFER, 16, d, GL_STATIC_DRAW);
@@ -1024,7 +1028,7 @@ fn occlusion_queries_reject_bad_input() {
     let mut q = [0u32; 2];
     unsafe { glGenQueriesARB(2, q.as_mut_ptr()) };
     let mut v = 0;
-    let cases: [(&dyn Fn(), GLenum); 6] = [
+    let cases: [(&dyn Fn(), GLenum); 7] = [
         (
             &|| glBeginQuery(GL_SAMPLES_PASSED + 1, q[0]),
             GL_INVALID_ENUM,
@@ -1034,6 +1038,10 @@ fn occlusion_queries_reject_bad_input() {
         (
             &|| unsafe { glGenQueries(-1, null_mut()) },
             GL_INVALID_VALUE,
+        ),
+        (
+            &|| unsafe { glGenQueries(i32::MAX, null_mut()) },
+            GL_OUT_OF_MEMORY,
         ),
         (&|| unsafe { glDeleteQueries(-1, null()) }, GL_INVALID_VALUE),
         // Not yet a query object.

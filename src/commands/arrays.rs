@@ -2,9 +2,10 @@
 //! enables, ArrayElement and the Draw* commands, and the client attribute stack (6.1.16).
 //!
 //! Drawing from arrays is, per element, the immediate-mode commands the spec names
-//! (Color, Normal, …, Vertex last), so an element is fetched into an [`Element`] and
-//! applied to the current values before `Context::vertex`. A display list being defined
-//! records the fetched elements (spec 5.4: array data is dereferenced at compile time).
+//! (Color, Normal, …, Vertex last): a draw that executes now reads each enabled array
+//! straight into the current values, then calls `Context::vertex`, all inside one
+//! command. A display list being defined records the elements fetched into
+//! [`Element`]s instead (spec 5.4: array data is dereferenced at compile time).
 //! Client memory is read through [`ClientMemory`], which only `ffi` implements; data in
 //! buffer objects is bounds-checked on every read.
 

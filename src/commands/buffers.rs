@@ -70,6 +70,10 @@ fn new_store(size: usize) -> Result<Vec<u8>, GLenum> {
     Ok(v)
 }
 
+/// Most names one Gen call hands out: each costs memory in the name table, so a
+/// request beyond this is GL_OUT_OF_MEMORY rather than minutes of work.
+pub const MAX_GEN_NAMES: usize = 1 << 24;
+
 impl Context {
     /// The name bound to a buffer target; INVALID_ENUM for another target.
     fn buffer_binding(&self, target: GLenum) -> Result<u32, GLenum> {
@@ -112,7 +116,7 @@ impl Context {
             return None;
         }
         let mut names = Vec::new();
-        if names.try_reserve_exact(n as usize).is_err() {
+        if n as usize > MAX_GEN_NAMES || names.try_reserve_exact(n as usize).is_err() {
             self.error(GL_OUT_OF_MEMORY);
             return None;
         }

@@ -35,6 +35,10 @@ impl QueryState {
     }
 }
 
+/// Most names one Gen call hands out: each costs memory in the name table, so a
+/// request beyond this is GL_OUT_OF_MEMORY rather than minutes of work.
+pub const MAX_GEN_NAMES: usize = 1 << 24;
+
 impl Context {
     pub fn gen_queries(&mut self, n: i32) -> Option<Vec<u32>> {
         if n < 0 {
@@ -46,7 +50,7 @@ impl Context {
             return None;
         }
         let mut names = Vec::new();
-        if names.try_reserve_exact(n as usize).is_err() {
+        if n as usize > MAX_GEN_NAMES || names.try_reserve_exact(n as usize).is_err() {
             self.error(GL_OUT_OF_MEMORY);
             return None;
         }
