@@ -23,6 +23,7 @@ use crate::vertex::{Sink, VertexProgram};
 pub struct Shared {
     pub textures: crate::commands::texture::TextureNames,
     pub lists: crate::commands::lists::ListNames,
+    pub buffers: crate::commands::buffers::BufferNames,
 }
 
 /// The buffers a context was created to have (its visual).
@@ -70,6 +71,10 @@ pub struct Context {
     pub proxy_textures: [Arc<TextureObject>; 4],
     /// GL_RENDER, GL_SELECT or GL_FEEDBACK, and the selection and feedback state.
     pub render: RenderModes,
+    /// Vertex arrays, buffer bindings, the client attribute stack.
+    pub client: crate::state::client::ClientState,
+    /// Occlusion query objects (per context: they are not shared).
+    pub queries: crate::commands::queries::QueryState,
 }
 
 impl Context {
@@ -98,6 +103,8 @@ impl Context {
             ]
             .map(|t| Arc::new(TextureObject::with_target(0, t))),
             render: RenderModes::default(),
+            client: Default::default(),
+            queries: Default::default(),
         }
     }
 
@@ -223,6 +230,7 @@ impl Context {
             }),
             logic_op: (c.logic_op_enabled && c.logic_op != GL_COPY).then_some(c.logic_op),
             color_mask: c.color_mask,
+            samples_passed: self.queries.active_counter(),
         };
         DrawState {
             clip_rect,

@@ -85,6 +85,7 @@ impl Context {
         self.get_lighting(pname)
             .or_else(|| self.get_select(pname))
             .or_else(|| self.get_eval(pname))
+            .or_else(|| self.get_arrays(pname))
     }
 
     fn get_values(&self, pname: GLenum) -> Option<Vec<Val>> {

@@ -150,7 +150,7 @@ impl Context {
             GL_INDEX_LOGIC_OP => s.index.logic_op,
             c if s.eval.is_enabled(c).is_some() => s.eval.is_enabled(c) == Some(true),
             c if is_pending_cap(c) => s.pending_caps.contains(&c),
-            _ => return None,
+            _ => return self.client_array_enabled(cap),
         })
     }
 

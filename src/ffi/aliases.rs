@@ -7,10 +7,15 @@ use crate::gl::*;
 // softgl's own exports, reached through the C ABI like any caller.
 unsafe extern "C" {
     fn glActiveTexture(texture: GLenum);
+    fn glArrayElement(i: GLint);
+    fn glBeginQuery(target: GLenum, id: GLuint);
+    fn glBindBuffer(target: GLenum, buffer: GLuint);
     fn glBindTexture(target: GLenum, texture: GLuint);
     fn glBlendColor(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat);
     fn glBlendEquation(mode: GLenum);
     fn glBlendFuncSeparate(sfactorRGB: GLenum, dfactorRGB: GLenum, sfactorAlpha: GLenum, dfactorAlpha: GLenum);
+    fn glBufferData(target: GLenum, size: GLsizeiptr, data: *const GLvoid, usage: GLenum);
+    fn glBufferSubData(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *const GLvoid);
     fn glCompressedTexImage1D(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, border: GLint, imageSize: GLsizei, data: *const GLvoid);
     fn glCompressedTexImage2D(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, height: GLsizei, border: GLint, imageSize: GLsizei, data: *const GLvoid);
     fn glCompressedTexImage3D(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, imageSize: GLsizei, data: *const GLvoid);
@@ -22,23 +27,60 @@ unsafe extern "C" {
     fn glCopyTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, x: GLint, y: GLint, width: GLsizei);
     fn glCopyTexSubImage2D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei);
     fn glCopyTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei);
+    fn glDeleteBuffers(n: GLsizei, buffers: *const GLuint);
+    fn glDeleteQueries(n: GLsizei, ids: *const GLuint);
+    fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei);
+    fn glDrawRangeElements(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, type_: GLenum, indices: *const GLvoid);
+    fn glEndQuery(target: GLenum);
+    fn glFogCoordPointer(type_: GLenum, stride: GLsizei, pointer: *const GLvoid);
+    fn glGenBuffers(n: GLsizei, buffers: *mut GLuint);
+    fn glGenQueries(n: GLsizei, ids: *mut GLuint);
+    fn glGetBufferParameteriv(target: GLenum, pname: GLenum, params: *mut GLint);
+    fn glGetBufferPointerv(target: GLenum, pname: GLenum, params: *mut *mut GLvoid);
+    fn glGetBufferSubData(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *mut GLvoid);
     fn glGetCompressedTexImage(target: GLenum, level: GLint, img: *mut GLvoid);
+    fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid);
+    fn glGetQueryObjectiv(id: GLuint, pname: GLenum, params: *mut GLint);
+    fn glGetQueryObjectuiv(id: GLuint, pname: GLenum, params: *mut GLuint);
+    fn glGetQueryiv(target: GLenum, pname: GLenum, params: *mut GLint);
+    fn glIsBuffer(buffer: GLuint) -> GLboolean;
+    fn glIsQuery(id: GLuint) -> GLboolean;
     fn glLoadTransposeMatrixd(m: *const GLdouble);
     fn glLoadTransposeMatrixf(m: *const GLfloat);
+    fn glMapBuffer(target: GLenum, access: GLenum) -> *mut GLvoid;
     fn glMultTransposeMatrixd(m: *const GLdouble);
     fn glMultTransposeMatrixf(m: *const GLfloat);
+    fn glMultiDrawArrays(mode: GLenum, first: *const GLint, count: *const GLsizei, drawcount: GLsizei);
+    fn glMultiDrawElements(mode: GLenum, count: *const GLsizei, type_: GLenum, indices: *const *const GLvoid, drawcount: GLsizei);
     fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLfloat);
     fn glSampleCoverage(value: GLfloat, invert: GLboolean);
+    fn glSecondaryColorPointer(size: GLint, type_: GLenum, stride: GLsizei, pointer: *const GLvoid);
     fn glTexImage3D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, type_: GLenum, pixels: *const GLvoid);
     fn glTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, type_: GLenum, pixels: *const GLvoid);
     fn glTexSubImage2D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, width: GLsizei, height: GLsizei, format: GLenum, type_: GLenum, pixels: *const GLvoid);
     fn glTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, type_: GLenum, pixels: *const GLvoid);
+    fn glUnmapBuffer(target: GLenum) -> GLboolean;
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glActiveTextureARB(texture: GLenum) {
     // SAFETY: the same contract as glActiveTexture, which this name stands for.
     unsafe { glActiveTexture(texture) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glArrayElementEXT(i: GLint) {
+    // SAFETY: the same contract as glArrayElement, which this name stands for.
+    unsafe { glArrayElement(i) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glBeginQueryARB(target: GLenum, id: GLuint) {
+    // SAFETY: the same contract as glBeginQuery, which this name stands for.
+    unsafe { glBeginQuery(target, id) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glBindBufferARB(target: GLenum, buffer: GLuint) {
+    // SAFETY: the same contract as glBindBuffer, which this name stands for.
+    unsafe { glBindBuffer(target, buffer) }
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glBindTextureEXT(target: GLenum, texture: GLuint) {
@@ -59,6 +101,16 @@ pub unsafe extern "C" fn glBlendEquationEXT(mode: GLenum) {
 pub unsafe extern "C" fn glBlendFuncSeparateEXT(sfactorRGB: GLenum, dfactorRGB: GLenum, sfactorAlpha: GLenum, dfactorAlpha: GLenum) {
     // SAFETY: the same contract as glBlendFuncSeparate, which this name stands for.
     unsafe { glBlendFuncSeparate(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glBufferDataARB(target: GLenum, size: GLsizeiptr, data: *const GLvoid, usage: GLenum) {
+    // SAFETY: the same contract as glBufferData, which this name stands for.
+    unsafe { glBufferData(target, size, data, usage) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glBufferSubDataARB(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *const GLvoid) {
+    // SAFETY: the same contract as glBufferSubData, which this name stands for.
+    unsafe { glBufferSubData(target, offset, size, data) }
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glCompressedTexImage1DARB(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, border: GLint, imageSize: GLsizei, data: *const GLvoid) {
@@ -116,9 +168,99 @@ pub unsafe extern "C" fn glCopyTexSubImage3DEXT(target: GLenum, level: GLint, xo
     unsafe { glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height) }
 }
 #[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDeleteBuffersARB(n: GLsizei, buffers: *const GLuint) {
+    // SAFETY: the same contract as glDeleteBuffers, which this name stands for.
+    unsafe { glDeleteBuffers(n, buffers) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDeleteQueriesARB(n: GLsizei, ids: *const GLuint) {
+    // SAFETY: the same contract as glDeleteQueries, which this name stands for.
+    unsafe { glDeleteQueries(n, ids) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawArraysEXT(mode: GLenum, first: GLint, count: GLsizei) {
+    // SAFETY: the same contract as glDrawArrays, which this name stands for.
+    unsafe { glDrawArrays(mode, first, count) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawRangeElementsEXT(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, type_: GLenum, indices: *const GLvoid) {
+    // SAFETY: the same contract as glDrawRangeElements, which this name stands for.
+    unsafe { glDrawRangeElements(mode, start, end, count, type_, indices) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEndQueryARB(target: GLenum) {
+    // SAFETY: the same contract as glEndQuery, which this name stands for.
+    unsafe { glEndQuery(target) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogCoordPointerEXT(type_: GLenum, stride: GLsizei, pointer: *const GLvoid) {
+    // SAFETY: the same contract as glFogCoordPointer, which this name stands for.
+    unsafe { glFogCoordPointer(type_, stride, pointer) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGenBuffersARB(n: GLsizei, buffers: *mut GLuint) {
+    // SAFETY: the same contract as glGenBuffers, which this name stands for.
+    unsafe { glGenBuffers(n, buffers) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGenQueriesARB(n: GLsizei, ids: *mut GLuint) {
+    // SAFETY: the same contract as glGenQueries, which this name stands for.
+    unsafe { glGenQueries(n, ids) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetBufferParameterivARB(target: GLenum, pname: GLenum, params: *mut GLint) {
+    // SAFETY: the same contract as glGetBufferParameteriv, which this name stands for.
+    unsafe { glGetBufferParameteriv(target, pname, params) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetBufferPointervARB(target: GLenum, pname: GLenum, params: *mut *mut GLvoid) {
+    // SAFETY: the same contract as glGetBufferPointerv, which this name stands for.
+    unsafe { glGetBufferPointerv(target, pname, params) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetBufferSubDataARB(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *mut GLvoid) {
+    // SAFETY: the same contract as glGetBufferSubData, which this name stands for.
+    unsafe { glGetBufferSubData(target, offset, size, data) }
+}
+#[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetCompressedTexImageARB(target: GLenum, level: GLint, img: *mut GLvoid) {
     // SAFETY: the same contract as glGetCompressedTexImage, which this name stands for.
     unsafe { glGetCompressedTexImage(target, level, img) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPointervEXT(pname: GLenum, params: *mut *mut GLvoid) {
+    // SAFETY: the same contract as glGetPointerv, which this name stands for.
+    unsafe { glGetPointerv(pname, params) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetQueryObjectivARB(id: GLuint, pname: GLenum, params: *mut GLint) {
+    // SAFETY: the same contract as glGetQueryObjectiv, which this name stands for.
+    unsafe { glGetQueryObjectiv(id, pname, params) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetQueryObjectivEXT(id: GLuint, pname: GLenum, params: *mut GLint) {
+    // SAFETY: the same contract as glGetQueryObjectiv, which this name stands for.
+    unsafe { glGetQueryObjectiv(id, pname, params) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetQueryObjectuivARB(id: GLuint, pname: GLenum, params: *mut GLuint) {
+    // SAFETY: the same contract as glGetQueryObjectuiv, which this name stands for.
+    unsafe { glGetQueryObjectuiv(id, pname, params) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetQueryivARB(target: GLenum, pname: GLenum, params: *mut GLint) {
+    // SAFETY: the same contract as glGetQueryiv, which this name stands for.
+    unsafe { glGetQueryiv(target, pname, params) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glIsBufferARB(buffer: GLuint) -> GLboolean {
+    // SAFETY: the same contract as glIsBuffer, which this name stands for.
+    unsafe { glIsBuffer(buffer) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glIsQueryARB(id: GLuint) -> GLboolean {
+    // SAFETY: the same contract as glIsQuery, which this name stands for.
+    unsafe { glIsQuery(id) }
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadTransposeMatrixdARB(m: *const GLdouble) {
@@ -131,6 +273,11 @@ pub unsafe extern "C" fn glLoadTransposeMatrixfARB(m: *const GLfloat) {
     unsafe { glLoadTransposeMatrixf(m) }
 }
 #[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMapBufferARB(target: GLenum, access: GLenum) -> *mut GLvoid {
+    // SAFETY: the same contract as glMapBuffer, which this name stands for.
+    unsafe { glMapBuffer(target, access) }
+}
+#[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultTransposeMatrixdARB(m: *const GLdouble) {
     // SAFETY: the same contract as glMultTransposeMatrixd, which this name stands for.
     unsafe { glMultTransposeMatrixd(m) }
@@ -141,6 +288,16 @@ pub unsafe extern "C" fn glMultTransposeMatrixfARB(m: *const GLfloat) {
     unsafe { glMultTransposeMatrixf(m) }
 }
 #[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiDrawArraysEXT(mode: GLenum, first: *const GLint, count: *const GLsizei, drawcount: GLsizei) {
+    // SAFETY: the same contract as glMultiDrawArrays, which this name stands for.
+    unsafe { glMultiDrawArrays(mode, first, count, drawcount) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiDrawElementsEXT(mode: GLenum, count: *const GLsizei, type_: GLenum, indices: *const *const GLvoid, drawcount: GLsizei) {
+    // SAFETY: the same contract as glMultiDrawElements, which this name stands for.
+    unsafe { glMultiDrawElements(mode, count, type_, indices, drawcount) }
+}
+#[unsafe(no_mangle)]
 pub unsafe extern "C" fn glPrioritizeTexturesEXT(n: GLsizei, textures: *const GLuint, priorities: *const GLfloat) {
     // SAFETY: the same contract as glPrioritizeTextures, which this name stands for.
     unsafe { glPrioritizeTextures(n, textures, priorities) }
@@ -149,6 +306,11 @@ pub unsafe extern "C" fn glPrioritizeTexturesEXT(n: GLsizei, textures: *const GL
 pub unsafe extern "C" fn glSampleCoverageARB(value: GLfloat, invert: GLboolean) {
     // SAFETY: the same contract as glSampleCoverage, which this name stands for.
     unsafe { glSampleCoverage(value, invert) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColorPointerEXT(size: GLint, type_: GLenum, stride: GLsizei, pointer: *const GLvoid) {
+    // SAFETY: the same contract as glSecondaryColorPointer, which this name stands for.
+    unsafe { glSecondaryColorPointer(size, type_, stride, pointer) }
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexImage3DEXT(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, type_: GLenum, pixels: *const GLvoid) {
@@ -169,4 +331,9 @@ pub unsafe extern "C" fn glTexSubImage2DEXT(target: GLenum, level: GLint, xoffse
 pub unsafe extern "C" fn glTexSubImage3DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, type_: GLenum, pixels: *const GLvoid) {
     // SAFETY: the same contract as glTexSubImage3D, which this name stands for.
     unsafe { glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type_, pixels) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glUnmapBufferARB(target: GLenum) -> GLboolean {
+    // SAFETY: the same contract as glUnmapBuffer, which this name stands for.
+    unsafe { glUnmapBuffer(target) }
 }

@@ -8,6 +8,8 @@
 // Generated: rustfmt would fight the generator over its layout.
 #[rustfmt::skip]
 pub mod aliases;
+pub mod arrays;
+pub mod buffers;
 pub mod eval;
 pub mod get;
 pub mod immediate;

@@ -5,6 +5,7 @@
 
 pub mod assemble;
 pub mod clip;
+pub mod component;
 pub mod feedback;
 pub mod lighting;
 pub mod texgen;
