@@ -222,6 +222,7 @@ impl Context {
             ops,
             texturing: self.texturing(),
             depth_max: fb.depth_max(),
+            prims: crate::raster::stipple::PrimRaster::new(st),
         }
     }
 

@@ -82,8 +82,7 @@ impl Context {
     /// The queries of the stages that keep their state in rooms of their own; each
     /// returns None for a pname that is not its own.
     fn get_more(&self, pname: GLenum) -> Option<Vec<Val>> {
-        let _ = pname;
-        None
+        self.get_primitive(pname)
     }
 
     fn get_values(&self, pname: GLenum) -> Option<Vec<Val>> {
@@ -124,11 +123,6 @@ impl Context {
             GL_CULL_FACE => one(B(s.polygon.cull_face_enabled)),
             GL_CULL_FACE_MODE => one(E(s.polygon.cull_face)),
             GL_FRONT_FACE => one(E(s.polygon.front_face)),
-            GL_POLYGON_MODE => Some(vec![E(s.polygon.mode_front), E(s.polygon.mode_back)]),
-            GL_POINT_SIZE => one(F(s.polygon.point_size as f64)),
-            GL_LINE_WIDTH => one(F(s.polygon.line_width as f64)),
-            GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE => Some(vec![F(1.0), F(1.0)]),
-            GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => one(F(0.0)),
             GL_SCISSOR_TEST => one(B(s.scissor.enabled)),
             GL_SCISSOR_BOX => {
                 let c = &s.scissor;

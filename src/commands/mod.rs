@@ -5,5 +5,6 @@ pub mod get;
 pub mod lists;
 pub mod matrix;
 pub mod pixels;
+pub mod primitive;
 pub mod state;
 pub mod texture;

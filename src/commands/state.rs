@@ -57,14 +57,6 @@ fn is_pending_cap(cap: GLenum) -> bool {
             | GL_COLOR_MATERIAL
             | GL_FOG
             | GL_COLOR_SUM
-            | GL_POINT_SMOOTH
-            | GL_LINE_SMOOTH
-            | GL_LINE_STIPPLE
-            | GL_POLYGON_SMOOTH
-            | GL_POLYGON_STIPPLE
-            | GL_POLYGON_OFFSET_FILL
-            | GL_POLYGON_OFFSET_LINE
-            | GL_POLYGON_OFFSET_POINT
             | GL_AUTO_NORMAL
             | GL_INDEX_LOGIC_OP
             | GL_MULTISAMPLE
@@ -87,6 +79,10 @@ impl Context {
     /// glEnable / glDisable (spec 2.8 and the sections of each capability).
     pub fn enable(&mut self, cap: GLenum, on: bool) {
         if !self.outside_begin() {
+            return;
+        }
+        if let Some(flag) = crate::commands::primitive::cap_flag(&mut self.state, cap) {
+            *flag = on;
             return;
         }
         let s = &mut self.state;
@@ -131,6 +127,9 @@ impl Context {
     /// The flag of capability `cap`; None when `cap` is not one.
     pub fn enabled(&self, cap: GLenum) -> Option<bool> {
         let s = &self.state;
+        if let Some(on) = crate::commands::primitive::cap_value(s, cap) {
+            return Some(on);
+        }
         let u = &s.texture.units[s.texture.active_unit];
         Some(match cap {
             GL_ALPHA_TEST => s.color.alpha_test,

@@ -636,3 +636,18 @@ macro_rules! rects {
     )*};
 }
 rects!(glRectd, glRectdv, GLdouble; glRectf, glRectfv, GLfloat; glRecti, glRectiv, GLint; glRects, glRectsv, GLshort);
+
+// ---- the edge flag (spec 2.6.2): a current value, legal inside Begin/End ----
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEdgeFlag(flag: GLboolean) {
+    listed(move |c| c.edge_flag(flag != 0))
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
+    // SAFETY: GL promises one boolean.
+    let Some([f]) = (unsafe { read::<GLboolean, 1>(flag) }) else {
+        return;
+    };
+    glEdgeFlag(f)
+}

@@ -8,6 +8,7 @@
 pub mod get;
 pub mod immediate;
 pub mod lists;
+pub mod primitive;
 pub mod texture;
 
 use glam::Mat4;

@@ -3,7 +3,10 @@
 //! rule), binned into 64×64 tiles, and drawn tile by tile in parallel. Inside a tile the
 //! primitives keep submission order, so the image is the same for any thread count.
 
+pub mod line;
 pub mod setup;
+pub mod smooth;
+pub mod stipple;
 
 use std::sync::{Arc, Mutex};
 
@@ -30,6 +33,8 @@ pub struct WinVertex {
     /// 1 / w_clip.
     pub inv_w: f32,
     pub attr: [f32; NATTR],
+    /// The derived point size (spec 3.3), for points.
+    pub size: f32,
 }
 
 /// What the fragment stages need, snapshotted when primitives are submitted.
@@ -40,6 +45,8 @@ pub struct DrawState {
     pub texturing: Texturing,
     /// Largest depth-buffer value (0 without a depth buffer).
     pub depth_max: u32,
+    /// Point, line and polygon rasterization parameters.
+    pub prims: stipple::PrimRaster,
 }
 
 #[allow(clippy::large_enum_variant)] // most primitives are triangles: boxing them would cost an allocation each
@@ -47,6 +54,7 @@ enum Prim {
     Tri(Triangle),
     Line(Line),
     Point(Point),
+    Smooth(Box<smooth::Smooth>),
     Clear(ClearOp),
 }
 
@@ -55,7 +63,8 @@ impl Prim {
         match self {
             Prim::Tri(t) => t.bbox,
             Prim::Line(l) => l.bbox,
-            Prim::Point(p) => [p.x, p.y, p.x + 1, p.y + 1],
+            Prim::Point(p) => p.bbox,
+            Prim::Smooth(s) => s.bbox,
             Prim::Clear(c) => c.rect,
         }
     }
@@ -67,6 +76,8 @@ pub struct Rasterizer {
     prims: Vec<(u32, Prim)>,
     /// Threads to draw tiles with; the image does not depend on it.
     pub threads: usize,
+    /// The line stipple counter s (spec 3.4.2).
+    stipple_counter: u32,
 }
 
 impl Default for Rasterizer {
@@ -75,6 +86,7 @@ impl Default for Rasterizer {
             states: Vec::new(),
             prims: Vec::new(),
             threads: default_threads(),
+            stipple_counter: 0,
         }
     }
 }
@@ -152,17 +164,11 @@ impl Rasterizer {
         v: [&WinVertex; 2],
         flat: Option<[f32; 4]>,
     ) {
-        if let Some(l) = Line::setup(v, state, flat) {
-            let s = self.state_index(state);
-            self.push(fb, s, Prim::Line(l));
-        }
+        self.submit_line(fb, state, v, flat);
     }
 
     pub fn point(&mut self, fb: &mut Framebuffer, state: &Arc<DrawState>, v: &WinVertex) {
-        if let Some(p) = Point::setup(v, state) {
-            let s = self.state_index(state);
-            self.push(fb, s, Prim::Point(p));
-        }
+        self.submit_point(fb, state, v);
     }
 
     pub fn clear(&mut self, fb: &mut Framebuffer, op: ClearOp) {
@@ -209,6 +215,7 @@ impl Rasterizer {
                             Prim::Tri(t) => t.rasterize(&mut tile, &states[*s as usize]),
                             Prim::Line(l) => l.rasterize(&mut tile, &states[*s as usize]),
                             Prim::Point(pt) => pt.rasterize(&mut tile, &states[*s as usize]),
+                            Prim::Smooth(sm) => sm.rasterize(&mut tile, &states[*s as usize]),
                             Prim::Clear(c) => tile.clear(c),
                         }
                     }

@@ -7,6 +7,7 @@
 //! same integer edge values, so attributes are interpolated exactly as the lecture's
 //! perspective-division formula says: a = Σ λᵢ aᵢ/wᵢ ÷ Σ λᵢ/wᵢ.
 
+use super::stipple::{LineStipple, PrimRaster};
 use super::{ATTR_COLOR, ATTR_TEX0, DrawState, NATTR, WinVertex};
 use crate::fragment::texturing::TexCoord;
 use crate::framebuffer::{TILE, TileMut};
@@ -32,7 +33,7 @@ fn pixel_span(lo: i64, hi: i64) -> (i32, i32) {
     (first as i32, last as i32 + 1)
 }
 
-fn intersect(a: [i32; 4], b: [i32; 4]) -> [i32; 4] {
+pub(super) fn intersect(a: [i32; 4], b: [i32; 4]) -> [i32; 4] {
     [
         a[0].max(b[0]),
         a[1].max(b[1]),
@@ -42,7 +43,7 @@ fn intersect(a: [i32; 4], b: [i32; 4]) -> [i32; 4] {
 }
 
 /// Attribute values at a pixel and their screen-space derivatives, for texturing.
-fn tex_coords(
+pub(super) fn tex_coords(
     units: usize,
     n: &[f32; NATTR],
     dx: &[f32; NATTR],
@@ -96,6 +97,8 @@ pub struct Triangle {
     ddy: [f32; NATTR],
     flat: Option<[f32; 4]>,
     units: usize,
+    /// Whether the polygon stipple masks it (not for the triangles of wide lines).
+    pub stippled: bool,
 }
 
 impl Triangle {
@@ -204,6 +207,7 @@ impl Triangle {
             ddy,
             flat,
             units,
+            stippled: state.prims.polygon_stipple.is_some(),
         })
     }
 
@@ -234,11 +238,18 @@ impl Triangle {
         let mut tc = [crate::fragment::texturing::TexCoord::default(); MAX_TEXTURE_UNITS];
         let mut n = [0.0f32; NATTR];
         let dl = &self.dl;
+        let stipple = state
+            .prims
+            .polygon_stipple
+            .as_ref()
+            .filter(|_| self.stippled);
         for y in r[1]..r[3] {
             let mut e = row;
             let dy = y as f64 + 0.5 - self.origin[1];
             for x in r[0]..r[2] {
-                if (e[0] | e[1] | e[2]) >= 0 {
+                if (e[0] | e[1] | e[2]) >= 0
+                    && stipple.is_none_or(|rows| PrimRaster::polygon_stipple_bit(rows, x, y))
+                {
                     let dx = x as f64 + 0.5 - self.origin[0];
                     let l1 = (dl[0][0] * dx + dl[0][1] * dy) as f32;
                     let l2 = (dl[1][0] * dx + dl[1][1] * dy) as f32;
@@ -291,9 +302,42 @@ pub struct Line {
     flat: Option<[f32; 4]>,
     x_major: bool,
     units: usize,
+    /// The line stipple and the counter's value at the first fragment.
+    pub stipple: Option<(LineStipple, u32)>,
+}
+
+/// The major-axis pixels [lo, hi) a one-pixel line produces (the diamond-exit rule:
+/// the first is drawn, the last not), and whether it runs towards +major.
+fn major_span(ma: f32, mb: f32) -> (i32, i32, bool) {
+    if mb > ma {
+        (
+            (ma - 1.0).floor() as i32 + 1,
+            (mb - 1.0).floor() as i32 + 1,
+            true,
+        )
+    } else {
+        (mb.ceil() as i32, ma.ceil() as i32, false)
+    }
 }
 
 impl Line {
+    /// How many fragments the one-pixel line produces, for the stipple counter.
+    pub fn fragments(v: [&WinVertex; 2]) -> u32 {
+        let [a, b] = v;
+        if !(a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite())
+            || a.x.abs().max(a.y.abs()).max(b.x.abs()).max(b.y.abs()) > MAX_COORD
+        {
+            return 0;
+        }
+        let (ma, mb) = if (b.x - a.x).abs() >= (b.y - a.y).abs() {
+            (a.x, b.x)
+        } else {
+            (a.y, b.y)
+        };
+        let (lo, hi, _) = major_span(ma, mb);
+        (hi - lo).max(0) as u32
+    }
+
     pub fn setup(v: [&WinVertex; 2], state: &DrawState, flat: Option<[f32; 4]>) -> Option<Line> {
         for p in v {
             if !(p.x.is_finite() && p.y.is_finite())
@@ -323,6 +367,7 @@ impl Line {
             flat,
             x_major: dx.abs() >= dy.abs(),
             units: state.texturing.coord_units(),
+            stipple: None,
         })
     }
 
@@ -348,11 +393,7 @@ impl Line {
         } else {
             (a.y, b.y, a.x, b.x)
         };
-        let (lo, hi) = if mb > ma {
-            ((ma - 1.0).floor() as i32 + 1, (mb - 1.0).floor() as i32 + 1)
-        } else {
-            (mb.ceil() as i32, ma.ceil() as i32)
-        };
+        let (lo, hi, forward) = major_span(ma, mb);
         let (rlo, rhi) = if self.x_major {
             (r[0], r[2])
         } else {
@@ -363,6 +404,12 @@ impl Line {
         let mut n = [0.0f32; NATTR];
         let zero = [0.0f32; NATTR];
         for i in lo.max(rlo)..hi.min(rhi) {
+            if let Some((st, s0)) = &self.stipple {
+                let k = if forward { i - lo } else { hi - 1 - i };
+                if !st.bit(s0.wrapping_add(k as u32)) {
+                    continue;
+                }
+            }
             let t = (i as f32 + 0.5 - ma) / (mb - ma);
             let minor = na + t * (nb - na);
             let j = minor.floor() as i32;
@@ -392,37 +439,49 @@ impl Line {
     }
 }
 
+/// A non-antialiased point: the w×w square of fragments of spec 3.3.1.
 pub struct Point {
-    pub x: i32,
-    pub y: i32,
+    pub bbox: [i32; 4],
     v: WinVertex,
     units: usize,
 }
 
 impl Point {
-    pub fn setup(v: &WinVertex, state: &DrawState) -> Option<Point> {
-        if !(v.x.is_finite() && v.y.is_finite()) || v.x.abs() > MAX_COORD || v.y.abs() > MAX_COORD {
-            return None;
-        }
-        let (x, y) = (v.x.floor() as i32, v.y.floor() as i32);
-        let c = state.clip_rect;
-        if x < c[0] || x >= c[2] || y < c[1] || y >= c[3] {
+    /// The square of `width` pixels: an odd width centred on the pixel holding the
+    /// point, an even one on the pixel corner nearest to it. Positions snap to 1/256
+    /// pixel first, as llvmpipe's do.
+    pub fn setup(v: &WinVertex, width: i32, state: &DrawState) -> Option<Point> {
+        let (sx, sy) = (snap(v.x)?, snap(v.y)?);
+        let corner = |s: i64| -> i32 {
+            if width % 2 == 1 {
+                (s.div_euclid(ONE) - (width as i64 - 1) / 2) as i32
+            } else {
+                ((s + HALF).div_euclid(ONE) - width as i64 / 2) as i32
+            }
+        };
+        let (x0, y0) = (corner(sx), corner(sy));
+        let bbox = intersect([x0, y0, x0 + width, y0 + width], state.clip_rect);
+        if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
             return None;
         }
         Some(Point {
-            x,
-            y,
+            bbox,
             v: *v,
             units: state.texturing.coord_units(),
         })
     }
 
     pub fn rasterize(&self, tile: &mut TileMut<'_>, state: &DrawState) {
-        if self.x < tile.x0
-            || self.y < tile.y0
-            || self.x >= tile.x0 + TILE as i32
-            || self.y >= tile.y0 + TILE as i32
-        {
+        let r = intersect(
+            self.bbox,
+            [
+                tile.x0,
+                tile.y0,
+                tile.x0 + TILE as i32,
+                tile.y0 + TILE as i32,
+            ],
+        );
+        if r[0] >= r[2] || r[1] >= r[3] {
             return;
         }
         let a = &self.v.attr;
@@ -436,8 +495,12 @@ impl Point {
             color
         };
         let zi = (self.v.z.clamp(0.0, 1.0) as f64 * state.depth_max as f64).round() as u32;
-        let o = tile.offset(self.x, self.y);
-        state.ops.process(tile, o, zi, color);
+        for y in r[1]..r[3] {
+            for x in r[0]..r[2] {
+                let o = tile.offset(x, y);
+                state.ops.process(tile, o, zi, color);
+            }
+        }
     }
 }
 

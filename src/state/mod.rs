@@ -2,11 +2,13 @@
 //! plain data with the spec's defaults so that a push/pop of a group is a copy.
 
 pub mod matrix;
+pub mod polygon;
 
 use glam::Mat4;
 
 use crate::gl::*;
 use matrix::*;
+pub use polygon::{Lines, Points, Polygon, PolygonStipple};
 
 /// Texture units softgl provides (GL_MAX_TEXTURE_UNITS).
 pub const MAX_TEXTURE_UNITS: usize = 4;
@@ -89,32 +91,6 @@ pub struct Viewport {
     pub height: i32,
     pub near: f64,
     pub far: f64,
-}
-
-/// Rasterization state for polygons (table 6.10) and lines/points (6.8, 6.9).
-#[derive(Clone, Debug)]
-pub struct Polygon {
-    pub cull_face_enabled: bool,
-    pub cull_face: GLenum,
-    pub front_face: GLenum,
-    pub mode_front: GLenum,
-    pub mode_back: GLenum,
-    pub point_size: f32,
-    pub line_width: f32,
-}
-
-impl Default for Polygon {
-    fn default() -> Self {
-        Polygon {
-            cull_face_enabled: false,
-            cull_face: GL_BACK,
-            front_face: GL_CCW,
-            mode_front: GL_FILL,
-            mode_back: GL_FILL,
-            point_size: 1.0,
-            line_width: 1.0,
-        }
-    }
 }
 
 /// Lighting group entries that exist before lighting itself does.
@@ -310,7 +286,10 @@ pub struct State {
     pub transform: Transform,
     pub matrices: Matrices,
     pub viewport: Viewport,
+    pub points: Points,
+    pub lines: Lines,
     pub polygon: Polygon,
+    pub polygon_stipple: PolygonStipple,
     pub lighting: Lighting,
     pub scissor: Scissor,
     pub color: ColorBuffer,

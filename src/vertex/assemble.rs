@@ -1,13 +1,105 @@
 //! Primitive assembly (spec 2.6.1): the vertices of one glBegin/glEnd become points,
-//! lines and triangles, which are clipped, culled by facing and handed to the rasterizer.
+//! lines and polygons, which are clipped, culled by facing, offset in depth (3.5.5) and
+//! handed to the rasterizer in their face's polygon mode (3.5.4): filled, as the edges
+//! their edge flags mark (2.6.2), or as the vertices that start such edges.
 
 use std::sync::Arc;
+
+use glam::{Mat4, Vec4};
 
 use super::VertexProgram;
 use super::clip::{ClipVertex, clip_line, clip_polygon, outcode};
 use crate::framebuffer::Framebuffer;
 use crate::gl::*;
 use crate::raster::{DrawState, Rasterizer, WinVertex};
+use crate::state::State;
+
+/// What assembly needs of the point, line and polygon state, snapshotted at glBegin.
+#[derive(Clone, Debug)]
+pub struct PrimSetup {
+    /// The modelview matrix and a, b, c when the size attenuates with distance.
+    attenuation: Option<(Mat4, [f32; 3])>,
+    size: f32,
+    size_min: f32,
+    size_max: f32,
+    /// Polygon mode of front and back faces.
+    mode: [GLenum; 2],
+    /// Polygon offset: factor and units, and whether it applies in POINT, LINE, FILL.
+    offset: (f32, f32),
+    offset_in: [bool; 3],
+}
+
+impl PrimSetup {
+    pub fn new(s: &State) -> PrimSetup {
+        let p = &s.points;
+        let pg = &s.polygon;
+        PrimSetup {
+            attenuation: (p.attenuation != [1.0, 0.0, 0.0])
+                .then(|| (*s.modelview(), p.attenuation)),
+            size: p.size,
+            size_min: p.size_min,
+            size_max: p.size_max,
+            mode: [pg.mode_front, pg.mode_back],
+            offset: (pg.offset_factor, pg.offset_units),
+            offset_in: [pg.offset_point, pg.offset_line, pg.offset_fill],
+        }
+    }
+
+    /// The derived point size of a vertex at `obj` (spec 3.3): the size times
+    /// √(1 / (a + b·d + c·d²)), d its distance from the eye, clamped to
+    /// [POINT_SIZE_MIN, POINT_SIZE_MAX]. (The fade threshold applies only with
+    /// multisampling, which softgl has not: the width is the derived size.)
+    pub fn point_size(&self, obj: Vec4) -> f32 {
+        let size = match &self.attenuation {
+            None => self.size,
+            Some((mv, [a, b, c])) => {
+                let d = (*mv * obj).truncate().length();
+                let f = a + b * d + c * d * d;
+                if f > 0.0 {
+                    self.size * (1.0 / f).sqrt()
+                } else {
+                    self.size
+                }
+            }
+        };
+        size.max(self.size_min).min(self.size_max)
+    }
+
+    fn offset_enabled(&self, mode: GLenum) -> bool {
+        match mode {
+            GL_POINT => self.offset_in[0],
+            GL_LINE => self.offset_in[1],
+            _ => self.offset_in[2],
+        }
+    }
+}
+
+/// Polygon offset (spec 3.5.5): o = m·factor + r·units, m the polygon's largest depth
+/// slope max(|∂z/∂x|, |∂z/∂y|) from its plane (Newell's normal, exact for a triangle),
+/// r the depth buffer's resolution as Mesa takes it: two steps of a 24-bit buffer
+/// (measured: units = 1 moves depth by 2 of 2^24 − 1).
+fn depth_offset(win: &[WinVertex], factor: f32, units: f32, depth_max: u32) -> f32 {
+    let mut n = [0.0f64; 3];
+    for i in 0..win.len() {
+        let (p, q) = (&win[i], &win[(i + 1) % win.len()]);
+        let (px, py, pz) = (p.x as f64, p.y as f64, p.z as f64);
+        let (qx, qy, qz) = (q.x as f64, q.y as f64, q.z as f64);
+        n[0] += (py - qy) * (pz + qz);
+        n[1] += (pz - qz) * (px + qx);
+        n[2] += (px - qx) * (py + qy);
+    }
+    let m = if n[2] != 0.0 {
+        (n[0] / n[2]).abs().max((n[1] / n[2]).abs())
+    } else {
+        0.0
+    };
+    let steps = if depth_max > 0 {
+        depth_max
+    } else {
+        (1 << 24) - 1
+    } as f64;
+    (m * factor as f64 + units as f64 * 2.0 / steps) as f32
+}
 
 /// Where assembled primitives go.
 pub struct Sink<'a> {
@@ -15,6 +107,12 @@ pub struct Sink<'a> {
     pub raster: &'a mut Rasterizer,
     pub fb: &'a mut Framebuffer,
     pub state: &'a Arc<DrawState>,
+}
+
+/// A vertex of a strip or fan: edge flags apply only to separate triangles, quads and
+/// polygons (spec 2.6.2), so every edge of the others is a boundary.
+fn boundary(v: &ClipVertex) -> ClipVertex {
+    ClipVertex { edge: true, ..*v }
 }
 
 impl Sink<'_> {
@@ -31,27 +129,43 @@ impl Sink<'_> {
         c: &ClipVertex,
         provoking: &ClipVertex,
     ) {
+        self.polygon(&[*a, *b, *c], provoking, false);
+    }
+
+    /// A polygon: clipped whole, its facing taken from its window-space area (spec
+    /// 2.14.1), culled, offset, then rasterized in its face's mode. `quad` fills an
+    /// unclipped quadrilateral a-b-c-d as a-b-d and b-c-d (sharing the b–d diagonal).
+    pub fn polygon(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, quad: bool) {
         let flat = self.flat_color(provoking);
         let g = self.vp.guard;
-        let codes = [a, b, c].map(|v| outcode(v.clip, g));
-        let win: Vec<WinVertex> = if codes.iter().all(|&c| c == 0) {
-            [a, b, c].iter().map(|v| self.vp.window(v)).collect()
-        } else if codes[0] & codes[1] & codes[2] != 0 {
-            return;
-        } else {
-            clip_polygon(&[*a, *b, *c], g, self.vp.nattr)
-                .iter()
-                .filter(|v| v.clip.w > 0.0)
-                .map(|v| self.vp.window(v))
-                .collect()
-        };
-        if win.len() < 3 {
+        let mut all_in = true;
+        let mut common = !0u8;
+        for v in poly {
+            let c = outcode(v.clip, g);
+            all_in &= c == 0;
+            common &= c;
+        }
+        if common != 0 {
             return;
         }
-        // Facing from the signed window-space area of the (clipped) polygon (spec 2.14.1).
+        let clipped: Vec<ClipVertex>;
+        let verts: &[ClipVertex] = if all_in {
+            poly
+        } else {
+            clipped = clip_polygon(poly, g, self.vp.nattr)
+                .into_iter()
+                .filter(|v| v.clip.w > 0.0)
+                .collect();
+            &clipped
+        };
+        let n = verts.len();
+        if n < 3 {
+            return;
+        }
+        let mut win: Vec<WinVertex> = verts.iter().map(|v| self.vp.window(v)).collect();
         let mut area2 = 0.0f64;
-        for i in 0..win.len() {
-            let (p, q) = (&win[i], &win[(i + 1) % win.len()]);
+        for i in 0..n {
+            let (p, q) = (&win[i], &win[(i + 1) % n]);
             area2 += p.x as f64 * q.y as f64 - q.x as f64 * p.y as f64;
         }
         let front = (area2 > 0.0) == self.vp.front_ccw;
@@ -61,9 +175,52 @@ impl Sink<'_> {
             Some(GL_BACK) if !front => return,
             _ => {}
         }
-        for i in 1..win.len() - 1 {
-            self.raster
-                .triangle(self.fb, self.state, [&win[0], &win[i], &win[i + 1]], flat);
+        let setup = &self.vp.prims;
+        let mode = setup.mode[if front { 0 } else { 1 }];
+        if setup.offset_enabled(mode) {
+            let (factor, units) = setup.offset;
+            let o = depth_offset(&win, factor, units, self.state.depth_max);
+            for w in &mut win {
+                w.z += o;
+            }
+        }
+        match mode {
+            GL_POINT => {
+                for (w, v) in win.iter().zip(verts) {
+                    if v.edge {
+                        let mut p = *w;
+                        if let Some(c) = flat {
+                            p.attr[..4].copy_from_slice(&c);
+                        }
+                        self.raster.point(self.fb, self.state, &p);
+                    }
+                }
+            }
+            GL_LINE => {
+                self.raster.reset_line_stipple();
+                for i in 0..n {
+                    if verts[i].edge {
+                        let (a, b) = (&win[i], &win[(i + 1) % n]);
+                        self.raster.line(self.fb, self.state, [a, b], flat);
+                    }
+                }
+            }
+            _ if quad && n == 4 && all_in => {
+                for [i, j, k] in [[0, 1, 3], [1, 2, 3]] {
+                    self.raster
+                        .triangle(self.fb, self.state, [&win[i], &win[j], &win[k]], flat);
+                }
+            }
+            _ => {
+                for i in 1..n - 1 {
+                    self.raster.triangle(
+                        self.fb,
+                        self.state,
+                        [&win[0], &win[i], &win[i + 1]],
+                        flat,
+                    );
+                }
+            }
         }
     }
 
@@ -89,10 +246,13 @@ impl Sink<'_> {
     /// Primitive assembly (spec 2.6.1) with the provoking vertices of table 2.12.
     pub fn assemble(&mut self, mode: GLenum, v: &[ClipVertex]) {
         let n = v.len();
+        // A Begin starts the line stipple again (spec 3.4.2).
+        self.raster.reset_line_stipple();
         match mode {
             GL_POINTS => v.iter().for_each(|p| self.point(p)),
             GL_LINES => {
                 for i in (0..n / 2 * 2).step_by(2) {
+                    self.raster.reset_line_stipple();
                     self.line(&v[i], &v[i + 1], &v[i + 1]);
                 }
             }
@@ -111,44 +271,84 @@ impl Sink<'_> {
             }
             GL_TRIANGLE_STRIP => {
                 for i in 2..n {
+                    let (a, b, c) = (boundary(&v[i - 2]), boundary(&v[i - 1]), boundary(&v[i]));
                     // Keep every triangle's winding the same as the first's.
                     if i % 2 == 0 {
-                        self.triangle(&v[i - 2], &v[i - 1], &v[i], &v[i]);
+                        self.triangle(&a, &b, &c, &v[i]);
                     } else {
-                        self.triangle(&v[i - 1], &v[i - 2], &v[i], &v[i]);
+                        self.triangle(&b, &a, &c, &v[i]);
                     }
                 }
             }
             GL_TRIANGLE_FAN => {
                 for i in 2..n {
-                    self.triangle(&v[0], &v[i - 1], &v[i], &v[i]);
+                    let (a, b, c) = (boundary(&v[0]), boundary(&v[i - 1]), boundary(&v[i]));
+                    self.triangle(&a, &b, &c, &v[i]);
                 }
             }
             GL_QUADS => {
                 for i in (0..n / 4 * 4).step_by(4) {
-                    self.quad(&v[i], &v[i + 1], &v[i + 2], &v[i + 3]);
+                    self.polygon(&v[i..i + 4], &v[i + 3], true);
                 }
             }
             GL_QUAD_STRIP => {
                 let mut i = 0;
                 while i + 3 < n {
-                    self.quad(&v[i], &v[i + 1], &v[i + 3], &v[i + 2]);
+                    let q = [v[i], v[i + 1], v[i + 3], v[i + 2]].map(|v| boundary(&v));
+                    self.polygon(&q, &v[i + 3], true);
                     i += 2;
                 }
             }
-            GL_POLYGON if n >= 3 => {
-                for i in 1..n - 1 {
-                    self.triangle(&v[0], &v[i], &v[i + 1], &v[0]);
-                }
-            }
+            GL_POLYGON if n >= 3 => self.polygon(v, &v[0], false),
             _ => {}
         }
     }
+}
 
-    /// A quad a-b-c-d as two triangles sharing the b–d diagonal; the caller names the
-    /// provoking vertex d.
-    fn quad(&mut self, a: &ClipVertex, b: &ClipVertex, c: &ClipVertex, d: &ClipVertex) {
-        self.triangle(a, b, d, d);
-        self.triangle(b, c, d, d);
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::NATTR;
+
+    fn w(x: f32, y: f32, z: f32) -> WinVertex {
+        WinVertex {
+            x,
+            y,
+            z,
+            inv_w: 1.0,
+            attr: [0.0; NATTR],
+            size: 1.0,
+        }
+    }
+
+    #[test]
+    fn offset_is_slope_times_factor_plus_units() {
+        // z rises by 1/128 per pixel in x and 1/256 in y.
+        let tri = [w(0.0, 0.0, 0.0), w(32.0, 0.0, 0.25), w(0.0, 32.0, 0.125)];
+        let o = depth_offset(&tri, 1.0, 0.0, (1 << 24) - 1);
+        assert!((o - 1.0 / 128.0).abs() < 1e-7, "{o}");
+        let o = depth_offset(&tri, 0.0, 1.0, (1 << 24) - 1);
+        assert!((o as f64 - 2.0 / 16777215.0).abs() < 1e-12, "{o}");
+        // Clockwise order gives the same slope.
+        let cw = [tri[0], tri[2], tri[1]];
+        assert!((depth_offset(&cw, 2.0, 0.0, 0) - 2.0 / 128.0).abs() < 1e-7);
+    }
+
+    #[test]
+    fn attenuation_scales_by_inverse_square_root() {
+        let mut s = State::new();
+        s.points.size = 40.0;
+        s.points.attenuation = [0.0, 0.0, 1.0];
+        let p = PrimSetup::new(&s);
+        assert!((p.point_size(Vec4::new(0.0, 0.0, -10.0, 1.0)) - 4.0).abs() < 1e-5);
+        s.points.size_max = 3.0;
+        assert_eq!(
+            PrimSetup::new(&s).point_size(Vec4::new(0.0, 0.0, -10.0, 1.0)),
+            3.0
+        );
+        // Without attenuation the size is still clamped to [min, max].
+        let mut s = State::new();
+        s.points.size_min = 5.0;
+        assert_eq!(PrimSetup::new(&s).point_size(Vec4::W), 5.0);
     }
 }

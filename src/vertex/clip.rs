@@ -11,6 +11,10 @@ use crate::raster::NATTR;
 pub struct ClipVertex {
     pub clip: Vec4,
     pub attr: [f32; NATTR],
+    /// The edge flag (spec 2.6.2): a boundary edge of the polygon starts here.
+    pub edge: bool,
+    /// The derived point size (spec 3.3), attenuated by the eye distance.
+    pub point_size: f32,
 }
 
 impl ClipVertex {
@@ -22,6 +26,8 @@ impl ClipVertex {
         ClipVertex {
             clip: self.clip + (other.clip - self.clip) * t,
             attr,
+            edge: self.edge,
+            point_size: self.point_size + t * (other.point_size - self.point_size),
         }
     }
 }
@@ -77,7 +83,12 @@ pub fn clip_polygon(poly: &[ClipVertex], guard: f32, nattr: usize) -> Vec<ClipVe
                     (b, a, db, da)
                 };
                 let t = di / (di - dout);
-                next.push(inside.lerp(outside, t, nattr));
+                let mut v = inside.lerp(outside, t, nattr);
+                // Edge flags as Mesa sets them: the edge along a view-volume plane is
+                // never a boundary; where the polygon comes back in, the rest of the
+                // original edge keeps its flag.
+                v.edge = da < 0.0 && a.edge;
+                next.push(v);
             }
         }
         cur = next;
@@ -132,6 +143,8 @@ mod tests {
         ClipVertex {
             clip: Vec4::new(x, y, z, w),
             attr: [0.0; NATTR],
+            edge: true,
+            point_size: 1.0,
         }
     }
 

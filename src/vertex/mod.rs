@@ -26,6 +26,8 @@ pub struct VertexProgram {
     pub flat: bool,
     pub cull: Option<GLenum>,
     pub front_ccw: bool,
+    /// Point sizes, polygon modes and depth offset.
+    pub prims: assemble::PrimSetup,
 }
 
 impl VertexProgram {
@@ -61,6 +63,7 @@ impl VertexProgram {
                 .cull_face_enabled
                 .then_some(state.polygon.cull_face),
             front_ccw: state.polygon.front_face == GL_CCW,
+            prims: assemble::PrimSetup::new(state),
         }
     }
 
@@ -79,6 +82,8 @@ impl VertexProgram {
         ClipVertex {
             clip: self.mvp * obj,
             attr,
+            edge: state.current.edge_flag,
+            point_size: self.prims.point_size(obj),
         }
     }
 
@@ -90,6 +95,7 @@ impl VertexProgram {
             z: c.clip.z * inv_w * self.vp[4] + self.vp[5],
             inv_w,
             attr: c.attr,
+            size: c.point_size,
         }
     }
 }

@@ -1,0 +1,163 @@
+//! Lines and points as the rasterizer receives them (spec 3.3, 3.4): the one-pixel
+//! fast paths of `setup`, wide aliased lines as parallelograms with ends parallel to
+//! the minor axis (the spec's column of w fragments per major-axis step, edge pixels
+//! decided by the triangle fill rule as llvmpipe does), antialiased ones in `smooth`,
+//! and the line stipple counter that runs on through strips and loops.
+
+use super::setup::{Line, Point, Triangle};
+use super::smooth::Smooth;
+use super::stipple::{aliased_point_width, smooth_point_diameter};
+use super::{DrawState, Prim, Rasterizer, WinVertex};
+use crate::framebuffer::Framebuffer;
+use std::sync::Arc;
+
+/// The vertex a fraction `t` of the way from `a` to `b` in window space: position, depth
+/// and 1/w linearly, the attributes perspective-correctly (equation 3.4).
+fn between(a: &WinVertex, b: &WinVertex, t: f32) -> WinVertex {
+    let mut v = *a;
+    v.x = a.x + t * (b.x - a.x);
+    v.y = a.y + t * (b.y - a.y);
+    v.z = a.z + t * (b.z - a.z);
+    v.inv_w = a.inv_w + t * (b.inv_w - a.inv_w);
+    let (wa, wb) = (a.inv_w * (1.0 - t), b.inv_w * t);
+    let tp = if wa + wb != 0.0 { wb / (wa + wb) } else { t };
+    for (k, o) in v.attr.iter_mut().enumerate() {
+        *o = a.attr[k] + tp * (b.attr[k] - a.attr[k]);
+    }
+    v
+}
+
+impl Rasterizer {
+    /// Line segments of one Begin/End continue the stipple; independent segments and
+    /// each polygon outlined in LINE mode start it again (spec 3.4.2, 3.5.4).
+    pub fn reset_line_stipple(&mut self) {
+        self.stipple_counter = 0;
+    }
+
+    pub(super) fn submit_line(
+        &mut self,
+        fb: &mut Framebuffer,
+        state: &Arc<DrawState>,
+        v: [&WinVertex; 2],
+        flat: Option<[f32; 4]>,
+    ) {
+        let p = &state.prims;
+        let s0 = self.stipple_counter;
+        if p.line_smooth {
+            let stipple = p.line_stipple;
+            let produced = |k: u32| stipple.is_none_or(|st| st.bit(s0.wrapping_add(k)));
+            let (prim, pieces) = Smooth::line(v, p.smooth_line_width, flat, state, produced);
+            self.stipple_counter = s0.wrapping_add(pieces);
+            if let Some(s) = prim {
+                let si = self.state_index(state);
+                self.push(fb, si, Prim::Smooth(Box::new(s)));
+            }
+            return;
+        }
+        if p.line_width == 1 {
+            self.stipple_counter = s0.wrapping_add(Line::fragments(v));
+            if let Some(mut l) = Line::setup(v, state, flat) {
+                l.stipple = p.line_stipple.map(|st| (st, s0));
+                let si = self.state_index(state);
+                self.push(fb, si, Prim::Line(l));
+            }
+            return;
+        }
+        self.wide_line(fb, state, v, flat);
+    }
+
+    /// A wide aliased line: the parallelogram reaching w/2 either side of the segment
+    /// along the minor axis, cut into the stretches of columns (rows, y-major) that the
+    /// stipple produces, each drawn as two triangles.
+    fn wide_line(
+        &mut self,
+        fb: &mut Framebuffer,
+        state: &Arc<DrawState>,
+        v: [&WinVertex; 2],
+        flat: Option<[f32; 4]>,
+    ) {
+        let [a, b] = v;
+        if !(a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite()) {
+            return;
+        }
+        let (dx, dy) = (b.x - a.x, b.y - a.y);
+        if dx == 0.0 && dy == 0.0 {
+            return;
+        }
+        let x_major = dx.abs() >= dy.abs();
+        let major = |p: &WinVertex| if x_major { p.x } else { p.y };
+        let (ma, mb) = (major(a), major(b));
+        // Columns whose centres lie in [lo edge, hi edge): the parallelogram's ends.
+        let (lo, hi) = (ma.min(mb), ma.max(mb));
+        let first = (lo - 0.5).ceil() as i64;
+        let end = (hi - 0.5).ceil() as i64;
+        let count = (end - first).clamp(0, u32::MAX as i64) as u32;
+        let s0 = self.stipple_counter;
+        self.stipple_counter = s0.wrapping_add(count);
+        let hw = state.prims.line_width as f32 / 2.0;
+        let mut draw = |r: &mut Rasterizer, m0: f32, m1: f32| {
+            // The stretch [m0, m1] of the major axis, as fractions of the segment.
+            let (t0, t1) = ((m0 - ma) / (mb - ma), (m1 - ma) / (mb - ma));
+            let (p, q) = (between(a, b, t0), between(a, b, t1));
+            let mut c = [p, q, q, p];
+            for (i, cv) in c.iter_mut().enumerate() {
+                let off = if i < 2 { -hw } else { hw };
+                if x_major {
+                    cv.y += off;
+                } else {
+                    cv.x += off;
+                }
+            }
+            for tri in [[0, 1, 2], [0, 2, 3]] {
+                if let Some(mut t) = Triangle::setup(tri.map(|i| &c[i]), state, flat) {
+                    // A line is never polygon-stippled.
+                    t.stippled = false;
+                    let si = r.state_index(state);
+                    r.push(fb, si, Prim::Tri(t));
+                }
+            }
+        };
+        let Some(st) = state.prims.line_stipple else {
+            draw(self, lo, hi);
+            return;
+        };
+        // Fragment k of the line is column first + k going forwards, end − 1 − k
+        // going backwards; draw each stretch of produced columns.
+        let forward = mb >= ma;
+        let mut k = 0u32;
+        while k < count {
+            if !st.bit(s0.wrapping_add(k)) {
+                k += 1;
+                continue;
+            }
+            let start = k;
+            while k < count && st.bit(s0.wrapping_add(k)) {
+                k += 1;
+            }
+            let (c0, c1) = if forward {
+                (first + start as i64, first + k as i64)
+            } else {
+                (end - k as i64, end - start as i64)
+            };
+            draw(self, (c0 as f32).max(lo), (c1 as f32).min(hi));
+        }
+    }
+
+    pub(super) fn submit_point(
+        &mut self,
+        fb: &mut Framebuffer,
+        state: &Arc<DrawState>,
+        v: &WinVertex,
+    ) {
+        let prim = if state.prims.point_smooth {
+            Smooth::point(v, smooth_point_diameter(v.size), state)
+                .map(|s| Prim::Smooth(Box::new(s)))
+        } else {
+            Point::setup(v, aliased_point_width(v.size), state).map(Prim::Point)
+        };
+        if let Some(p) = prim {
+            let si = self.state_index(state);
+            self.push(fb, si, p);
+        }
+    }
+}
