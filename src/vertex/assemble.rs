@@ -177,6 +177,23 @@ impl Sink<'_> {
         }
         let setup = &self.vp.prims;
         let mode = setup.mode[if front { 0 } else { 1 }];
+        let exact: Vec<ClipVertex>;
+        let verts = if mode != GL_FILL && poly.iter().any(|v| outcode(v.clip, 1.0) != 0) {
+            // Outlines and vertices show where the polygon meets the view volume
+            // itself, not the guard band: clip again, exactly.
+            exact = clip_polygon(poly, 1.0, self.vp.nattr)
+                .into_iter()
+                .filter(|v| v.clip.w > 0.0)
+                .collect();
+            win = exact.iter().map(|v| self.vp.window(v)).collect();
+            &exact[..]
+        } else {
+            verts
+        };
+        let n = verts.len();
+        if n < 3 {
+            return;
+        }
         if setup.offset_enabled(mode) {
             let (factor, units) = setup.offset;
             let o = depth_offset(&win, factor, units, self.state.depth_max);

@@ -84,10 +84,10 @@ pub fn clip_polygon(poly: &[ClipVertex], guard: f32, nattr: usize) -> Vec<ClipVe
                 };
                 let t = di / (di - dout);
                 let mut v = inside.lerp(outside, t, nattr);
-                // Edge flags as Mesa sets them: the edge along a view-volume plane is
-                // never a boundary; where the polygon comes back in, the rest of the
-                // original edge keeps its flag.
-                v.edge = da < 0.0 && a.edge;
+                // Edge flags as spec 2.12 sets them: the new edge along the clip plane
+                // is a boundary; where the polygon comes back in, the rest of the cut
+                // original edge keeps its flag. (Mesa flags the new edge non-boundary.)
+                v.edge = da >= 0.0 || a.edge;
                 next.push(v);
             }
         }
