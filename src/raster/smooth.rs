@@ -1,6 +1,9 @@
 //! Antialiased points and lines (spec 3.3.1, 3.4.2): a fragment for every pixel square the
-//! primitive's region touches, its coverage (the area of the intersection) multiplied
-//! into alpha (3.11), so that blending makes the edges soft.
+//! primitive's region touches, its coverage multiplied into alpha (3.11), so that
+//! blending makes the edges soft. Points take the exact area of the disc in the pixel
+//! square. Lines take the approximation spec 3.2 allows and llvmpipe uses (measured to
+//! within 1/255): a ramp of one pixel across each side and each end of the rectangle,
+//! 1 − clamp(distance outside the rectangle + ½), side and end ramps multiplied.
 
 use super::setup::{intersect, tex_coords};
 use super::{ATTR_COLOR, DrawState, NATTR, WinVertex};
@@ -235,54 +238,15 @@ fn disc_coverage(cx: f64, cy: f64, r: f64, px: f64, py: f64) -> f64 {
     area / STEPS as f64
 }
 
-/// Area of the rectangle around stretch [s0, s1] of the segment ∩ the unit square at
-/// (px, py): the rectangle clipped to the square's four sides (Sutherland–Hodgman).
+/// Coverage of the pixel at (px, py) by the rectangle around stretch [s0, s1] of the
+/// segment: one-pixel ramps on the pixel centre's distance across the line and past
+/// the stretch's ends.
 fn rect_coverage(a: [f64; 2], d: [f64; 2], hw: f64, run: [f64; 2], px: f64, py: f64) -> f64 {
-    let nrm = [-d[1] * hw, d[0] * hw];
-    let p0 = [a[0] + d[0] * run[0], a[1] + d[1] * run[0]];
-    let p1 = [a[0] + d[0] * run[1], a[1] + d[1] * run[1]];
-    let mut poly = vec![
-        [p0[0] - nrm[0], p0[1] - nrm[1]],
-        [p1[0] - nrm[0], p1[1] - nrm[1]],
-        [p1[0] + nrm[0], p1[1] + nrm[1]],
-        [p0[0] + nrm[0], p0[1] + nrm[1]],
-    ];
-    // Each side as (axis, bound, keep the side above the bound).
-    for (axis, bound, above) in [
-        (0, px, true),
-        (0, px + 1.0, false),
-        (1, py, true),
-        (1, py + 1.0, false),
-    ] {
-        let inside = |p: &[f64; 2]| {
-            if above {
-                p[axis] >= bound
-            } else {
-                p[axis] <= bound
-            }
-        };
-        let mut next = Vec::with_capacity(poly.len() + 1);
-        for i in 0..poly.len() {
-            let (p, q) = (poly[i], poly[(i + 1) % poly.len()]);
-            if inside(&p) {
-                next.push(p);
-            }
-            if inside(&p) != inside(&q) {
-                let t = (bound - p[axis]) / (q[axis] - p[axis]);
-                next.push([p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]);
-            }
-        }
-        poly = next;
-        if poly.len() < 3 {
-            return 0.0;
-        }
-    }
-    let mut area2 = 0.0;
-    for i in 0..poly.len() {
-        let (p, q) = (poly[i], poly[(i + 1) % poly.len()]);
-        area2 += p[0] * q[1] - q[0] * p[1];
-    }
-    area2.abs() / 2.0
+    let (cx, cy) = (px + 0.5 - a[0], py + 0.5 - a[1]);
+    let along = cx * d[0] + cy * d[1];
+    let across = -cx * d[1] + cy * d[0];
+    let ramp = |v: f64| v.clamp(0.0, 1.0);
+    ramp(hw + 0.5 - across.abs()) * ramp(0.5 + along - run[0]) * ramp(0.5 + run[1] - along)
 }
 
 #[cfg(test)]
@@ -299,7 +263,7 @@ mod tests {
     }
 
     #[test]
-    fn rect_coverage_is_area() {
+    fn rect_coverage_ramps_over_a_pixel() {
         // A horizontal line of width 2 along y = 20.5 covers half of rows 19 and 21.
         let (a, d) = ([0.0, 20.5], [1.0, 0.0]);
         let run = [0.0, 10.0];
