@@ -670,3 +670,104 @@ fn polygon_offset_moves_depth_by_slope_and_units() {
     }
     assert_eq!(error(), GL_NO_ERROR);
 }
+
+#[test]
+fn line_mode_stipple_restarts_per_polygon_and_runs_on_around_it() {
+    let mut c = setup(32, 32);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glEnable(GL_LINE_STIPPLE);
+    // 3 on, 1 off.
+    glLineStipple(1, 0x7777);
+    let on = |s: i32| s % 4 != 3;
+    quad(2.5, 2.5, 12.5, 10.5);
+    let mut want: Vec<(i32, i32)> = Vec::new();
+    // Bottom edge: fragments 0..9 at x = 2..11; the right edge goes on with 10..17.
+    want.extend((0..10).filter(|&s| on(s)).map(|s| (2 + s, 2)));
+    want.extend((0..8).filter(|&s| on(10 + s)).map(|s| (12, 2 + s)));
+    let got: Vec<(i32, i32)> = lit(&mut c)
+        .into_iter()
+        .filter(|&(x, y)| y == 2 || (x == 12 && y < 10))
+        .collect();
+    want.sort_by_key(|p| (p.1, p.0));
+    assert_eq!(got, want);
+    // A second polygon starts the count again.
+    clear();
+    quad(2.5, 2.5, 12.5, 10.5);
+    quad(2.5, 20.5, 12.5, 28.5);
+    let rows: Vec<Vec<i32>> = [2, 20]
+        .iter()
+        .map(|&y| {
+            lit(&mut c)
+                .into_iter()
+                .filter(|p| p.1 == y)
+                .map(|p| p.0)
+                .collect()
+        })
+        .collect();
+    assert_eq!(rows[0], rows[1]);
+}
+
+#[test]
+fn offset_applies_to_points_of_point_mode_polygons() {
+    let _c = setup(32, 32);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+    let tri = || {
+        // At window depth 0, where the depth buffer holds the offset exactly.
+        glBegin(GL_TRIANGLES);
+        glVertex3f(4.5, 4.5, 1.0);
+        glVertex3f(28.5, 4.5, 1.0);
+        glVertex3f(4.5, 28.5, 1.0);
+        glEnd();
+    };
+    clear();
+    tri();
+    let base = depth_at(4, 4) as i64;
+    glPolygonOffset(0.0, 8.0);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    clear();
+    tri();
+    assert_eq!(
+        depth_at(4, 4) as i64,
+        base,
+        "FILL offset is not POINT offset"
+    );
+    glEnable(GL_POLYGON_OFFSET_POINT);
+    clear();
+    tri();
+    assert_eq!(depth_at(4, 4) as i64 - base, 16);
+}
+
+#[test]
+fn stipple_survives_scissoring_and_smoothing() {
+    let mut c = setup(32, 32);
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(2, 0x0f0f);
+    glLineWidth(3.0);
+    let line = || {
+        glBegin(GL_LINES);
+        glVertex2f(30.5, 15.5);
+        glVertex2f(0.5, 15.5);
+        glEnd();
+    };
+    line();
+    let full: Vec<(i32, i32)> = lit(&mut c).into_iter().filter(|p| p.0 >= 10).collect();
+    clear();
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(10, 0, 32, 32);
+    line();
+    glDisable(GL_SCISSOR_TEST);
+    assert_eq!(lit(&mut c), full);
+    // A smooth stippled line drops whole pieces of its length.
+    clear();
+    glLineWidth(1.0);
+    glEnable(GL_LINE_SMOOTH);
+    glBegin(GL_LINES);
+    glVertex2f(0.0, 5.5);
+    glVertex2f(32.0, 5.5);
+    glEnd();
+    let row: Vec<i32> = lit(&mut c).into_iter().map(|p| p.0).collect();
+    let want: Vec<i32> = (0..32).filter(|x| (x / 8) % 2 == 0).collect();
+    assert_eq!(row, want);
+}

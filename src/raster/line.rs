@@ -44,9 +44,8 @@ impl Rasterizer {
         let p = &state.prims;
         let s0 = self.stipple_counter;
         if p.line_smooth {
-            let stipple = p.line_stipple;
-            let produced = |k: u32| stipple.is_none_or(|st| st.bit(s0.wrapping_add(k)));
-            let (prim, pieces) = Smooth::line(v, p.smooth_line_width, flat, state, produced);
+            let stipple = p.line_stipple.map(|st| (st, s0));
+            let (prim, pieces) = Smooth::line(v, p.smooth_line_width, flat, state, stipple);
             self.stipple_counter = s0.wrapping_add(pieces);
             if let Some(s) = prim {
                 let si = self.state_index(state);
@@ -124,7 +123,20 @@ impl Rasterizer {
         // Fragment k of the line is column first + k going forwards, end − 1 − k
         // going backwards; draw each stretch of produced columns.
         let forward = mb >= ma;
-        let mut k = 0u32;
+        // Only the columns inside the clip rectangle can produce fragments.
+        let cr = state.clip_rect;
+        let (clo, chi) = if x_major {
+            (cr[0], cr[2])
+        } else {
+            (cr[1], cr[3])
+        };
+        let (klo, khi) = if forward {
+            (clo as i64 - first, chi as i64 - first)
+        } else {
+            (end - chi as i64, end - clo as i64)
+        };
+        let mut k = klo.clamp(0, count as i64) as u32;
+        let count = khi.clamp(0, count as i64) as u32;
         while k < count {
             if !st.bit(s0.wrapping_add(k)) {
                 k += 1;

@@ -6,6 +6,7 @@
 //! 1 − clamp(distance outside the rectangle + ½), side and end ramps multiplied.
 
 use super::setup::{intersect, tex_coords};
+use super::stipple::LineStipple;
 use super::{ATTR_COLOR, DrawState, NATTR, WinVertex};
 use crate::fragment::texturing::TexCoord;
 use crate::framebuffer::{TILE, TileMut};
@@ -72,15 +73,16 @@ impl Smooth {
         })
     }
 
-    /// A smooth line of `width`; `produced(k)` says whether the line stipple keeps the
-    /// k-th one-pixel-long piece. Returns the primitive (None when nothing is visible)
-    /// and the number of pieces, by which the stipple counter advances.
+    /// A smooth line of `width`, stippled by `stipple` from counter value `s0`: each
+    /// one-pixel-long piece of the line is kept or dropped by its bit (3.4.2). Returns
+    /// the primitive (None when nothing is visible) and the number of pieces, by which
+    /// the stipple counter advances.
     pub fn line(
         v: [&WinVertex; 2],
         width: f32,
         flat: Option<[f32; 4]>,
         state: &DrawState,
-        produced: impl Fn(u32) -> bool,
+        stipple: Option<(LineStipple, u32)>,
     ) -> (Option<Smooth>, u32) {
         if !usable(v[0]) || !usable(v[1]) {
             return (None, 0);
@@ -92,17 +94,23 @@ impl Smooth {
             return (None, 0);
         }
         let pieces = len.ceil() as u32;
-        let mut runs: Vec<[f64; 2]> = Vec::new();
-        for k in 0..pieces {
-            if !produced(k) {
-                continue;
+        let runs: Vec<[f64; 2]> = match stipple {
+            None => vec![[0.0, len]],
+            Some((st, s0)) => {
+                let mut runs: Vec<[f64; 2]> = Vec::new();
+                for k in 0..pieces {
+                    if !st.bit(s0.wrapping_add(k)) {
+                        continue;
+                    }
+                    let (a, b) = (k as f64, ((k + 1) as f64).min(len));
+                    match runs.last_mut() {
+                        Some(r) if r[1] == a => r[1] = b,
+                        _ => runs.push([a, b]),
+                    }
+                }
+                runs
             }
-            let (s0, s1) = (k as f64, ((k + 1) as f64).min(len));
-            match runs.last_mut() {
-                Some(r) if r[1] == s0 => r[1] = s1,
-                _ => runs.push([s0, s1]),
-            }
-        }
+        };
         if runs.is_empty() {
             return (None, pieces);
         }
@@ -155,11 +163,10 @@ impl Smooth {
                 if across.abs() > hw + REACH || along < -REACH || along > len + REACH {
                     return (0.0, 0.0);
                 }
+                // The runs are in order along the line: visit those within reach.
+                let first = runs.partition_point(|r| r[1] < along - REACH);
                 let mut c = 0.0;
-                for r in runs {
-                    if r[1] < along - REACH || r[0] > along + REACH {
-                        continue;
-                    }
+                for r in runs[first..].iter().take_while(|r| r[0] <= along + REACH) {
                     c += rect_coverage(*a, *d, *hw, *r, px, py);
                 }
                 (c.min(1.0) as f32, (along / len).clamp(0.0, 1.0) as f32)
