@@ -11,7 +11,7 @@ use super::VertexProgram;
 use super::clip::{ClipVertex, clip_line, clip_polygon, outcode};
 use crate::framebuffer::Framebuffer;
 use crate::gl::*;
-use crate::raster::{DrawState, Rasterizer, WinVertex};
+use crate::raster::{ATTR_COLOR, DrawState, Rasterizer, WinVertex};
 use crate::state::State;
 
 /// What assembly needs of the point, line and polygon state, snapshotted at glBegin.
@@ -207,7 +207,7 @@ impl Sink<'_> {
                     if v.edge {
                         let mut p = *w;
                         if let Some(c) = flat {
-                            p.attr[..4].copy_from_slice(&c);
+                            p.attr[ATTR_COLOR..ATTR_COLOR + 4].copy_from_slice(&c);
                         }
                         self.raster.point(self.fb, self.state, &p);
                     }
