@@ -52,6 +52,8 @@ pub struct Context {
     pub shared: Arc<Mutex<Shared>>,
     /// The display list being defined, and how deep lists are executing.
     pub lists: crate::commands::lists::ListState,
+    /// glPushAttrib's stack.
+    pub attrib_stack: Vec<crate::commands::attrib::Saved>,
     /// The fragment snapshot, rebuilt after any state change.
     draw_state: Option<Arc<DrawState>>,
     /// The viewport and scissor take the drawable's size on first MakeCurrent.
@@ -78,6 +80,7 @@ impl Context {
             begin: None,
             shared: share.unwrap_or_default(),
             lists: Default::default(),
+            attrib_stack: Vec::new(),
             draw_state: None,
             sized: false,
             osmesa_target: None,
@@ -231,7 +234,11 @@ impl Context {
     fn texturing(&self) -> Texturing {
         let mut units = Vec::new();
         for (i, u) in self.state.texture.units.iter().enumerate() {
-            let target = if u.enabled_2d {
+            let target = if u.enabled_cube {
+                GL_TEXTURE_CUBE_MAP
+            } else if u.enabled_3d {
+                GL_TEXTURE_3D
+            } else if u.enabled_2d {
                 GL_TEXTURE_2D
             } else if u.enabled_1d {
                 GL_TEXTURE_1D
@@ -247,6 +254,7 @@ impl Context {
                     sampler,
                     env_mode: u.env_mode,
                     env_color: u.env_color,
+                    combine: u.combine,
                 });
             }
         }

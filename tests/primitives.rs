@@ -5,6 +5,7 @@
 mod common;
 use common::ctx::*;
 
+use softgl::ffi::aliases::*;
 use softgl::ffi::immediate::*;
 use softgl::ffi::lists::*;
 use softgl::ffi::primitive::*;
@@ -147,11 +148,11 @@ fn bad_input_records_the_spec_errors() {
     assert_eq!(integer(GL_LINE_STIPPLE_REPEAT), vec![256]);
     assert_eq!(integer(GL_LINE_STIPPLE_PATTERN), vec![0x1234]);
     // The ARB and EXT names are the same command.
-    glPointParameterfARB(GL_POINT_SIZE_MIN, 2.0);
+    unsafe { glPointParameterfARB(GL_POINT_SIZE_MIN, 2.0) };
     assert_eq!(float(GL_POINT_SIZE_MIN), vec![2.0]);
     unsafe { glPointParameterfvEXT(GL_POINT_SIZE_MAX, [9.0f32].as_ptr()) };
     assert_eq!(float(GL_POINT_SIZE_MAX), vec![9.0]);
-    glPointParameterfEXT(GL_POINT_FADE_THRESHOLD_SIZE, 3.0);
+    unsafe { glPointParameterfEXT(GL_POINT_FADE_THRESHOLD_SIZE, 3.0) };
     assert_eq!(float(GL_POINT_FADE_THRESHOLD_SIZE), vec![3.0]);
     unsafe { glPointParameterfvARB(GL_POINT_DISTANCE_ATTENUATION, [1.0f32, 2.0, 3.0].as_ptr()) };
     assert_eq!(float(GL_POINT_DISTANCE_ATTENUATION), vec![1.0, 2.0, 3.0]);

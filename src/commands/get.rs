@@ -172,6 +172,14 @@ impl Context {
             GL_TEXTURE_COMPRESSION_HINT => one(E(s.hints.texture_compression)),
             GL_TEXTURE_1D => one(B(tu.enabled_1d)),
             GL_TEXTURE_2D => one(B(tu.enabled_2d)),
+            GL_TEXTURE_3D => one(B(tu.enabled_3d)),
+            GL_TEXTURE_CUBE_MAP => one(B(tu.enabled_cube)),
+            GL_MAX_3D_TEXTURE_SIZE => one(I(crate::commands::texture::MAX_3D_TEXTURE_SIZE as i64)),
+            GL_MAX_CUBE_MAP_TEXTURE_SIZE => {
+                one(I(crate::commands::texture::MAX_CUBE_MAP_TEXTURE_SIZE as i64))
+            }
+            GL_NUM_COMPRESSED_TEXTURE_FORMATS => one(I(0)),
+            GL_COMPRESSED_TEXTURE_FORMATS => Some(Vec::new()),
             GL_TEXTURE_BINDING_1D => one(I(tu.binding_1d as i64)),
             GL_TEXTURE_BINDING_2D => one(I(tu.binding_2d as i64)),
             GL_TEXTURE_BINDING_3D => one(I(tu.binding_3d as i64)),
@@ -209,6 +217,18 @@ impl Context {
                         | GL_UNPACK_LSB_FIRST
                 );
                 one(if boolean { B(v != 0) } else { I(v as i64) })
+            }
+            GL_SAMPLE_BUFFERS | GL_SAMPLES => one(I(0)),
+            GL_SAMPLE_COVERAGE_VALUE => one(F(s.multisample.coverage_value as f64)),
+            GL_SAMPLE_COVERAGE_INVERT => one(B(s.multisample.coverage_invert)),
+            GL_INDEX_CLEAR_VALUE => one(F(s.index.clear as f64)),
+            GL_INDEX_WRITEMASK => one(I(s.index.write_mask as i32 as i64)),
+            GL_TRANSPOSE_MODELVIEW_MATRIX => Some(mat(&s.matrices.modelview.top().transpose())),
+            GL_TRANSPOSE_PROJECTION_MATRIX => Some(mat(&s.matrices.projection.top().transpose())),
+            GL_TRANSPOSE_TEXTURE_MATRIX => Some(mat(&s.matrices.texture[unit].top().transpose())),
+            GL_ATTRIB_STACK_DEPTH => one(I(self.attrib_stack_depth() as i64)),
+            GL_MAX_ATTRIB_STACK_DEPTH => {
+                one(I(crate::commands::attrib::MAX_ATTRIB_STACK_DEPTH as i64))
             }
             GL_LIST_BASE => one(I(s.list_base as i64)),
             GL_LIST_INDEX => one(I(self.list_index_mode().0 as i64)),

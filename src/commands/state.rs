@@ -53,22 +53,7 @@ fn is_stencil_op(op: GLenum) -> bool {
 fn is_pending_cap(cap: GLenum) -> bool {
     matches!(
         cap,
-        GL_LIGHTING
-            | GL_COLOR_MATERIAL
-            | GL_FOG
-            | GL_COLOR_SUM
-            | GL_AUTO_NORMAL
-            | GL_INDEX_LOGIC_OP
-            | GL_MULTISAMPLE
-            | GL_SAMPLE_ALPHA_TO_COVERAGE
-            | GL_SAMPLE_ALPHA_TO_ONE
-            | GL_SAMPLE_COVERAGE
-            | GL_TEXTURE_GEN_S
-            | GL_TEXTURE_GEN_T
-            | GL_TEXTURE_GEN_R
-            | GL_TEXTURE_GEN_Q
-            | GL_TEXTURE_3D
-            | GL_TEXTURE_CUBE_MAP
+        GL_LIGHTING | GL_COLOR_MATERIAL | GL_FOG | GL_COLOR_SUM | GL_AUTO_NORMAL
     ) || (GL_LIGHT0..GL_LIGHT0 + 8).contains(&cap)
         || (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + 6).contains(&cap)
         || (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&cap)
@@ -100,6 +85,16 @@ impl Context {
             GL_RESCALE_NORMAL => s.transform.rescale_normal = on,
             GL_TEXTURE_1D => s.texture.units[unit].enabled_1d = on,
             GL_TEXTURE_2D => s.texture.units[unit].enabled_2d = on,
+            GL_TEXTURE_3D => s.texture.units[unit].enabled_3d = on,
+            GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => {
+                s.texture.units[unit].gen_enabled[(cap - GL_TEXTURE_GEN_S) as usize] = on
+            }
+            GL_TEXTURE_CUBE_MAP => s.texture.units[unit].enabled_cube = on,
+            GL_MULTISAMPLE => s.multisample.enabled = on,
+            GL_SAMPLE_ALPHA_TO_COVERAGE => s.multisample.alpha_to_coverage = on,
+            GL_SAMPLE_ALPHA_TO_ONE => s.multisample.alpha_to_one = on,
+            GL_SAMPLE_COVERAGE => s.multisample.sample_coverage = on,
+            GL_INDEX_LOGIC_OP => s.index.logic_op = on,
             c if is_pending_cap(c) => {
                 if on {
                     s.pending_caps.insert(c);
@@ -144,6 +139,14 @@ impl Context {
             GL_RESCALE_NORMAL => s.transform.rescale_normal,
             GL_TEXTURE_1D => u.enabled_1d,
             GL_TEXTURE_2D => u.enabled_2d,
+            GL_TEXTURE_3D => u.enabled_3d,
+            GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => u.gen_enabled[(cap - GL_TEXTURE_GEN_S) as usize],
+            GL_TEXTURE_CUBE_MAP => u.enabled_cube,
+            GL_MULTISAMPLE => s.multisample.enabled,
+            GL_SAMPLE_ALPHA_TO_COVERAGE => s.multisample.alpha_to_coverage,
+            GL_SAMPLE_ALPHA_TO_ONE => s.multisample.alpha_to_one,
+            GL_SAMPLE_COVERAGE => s.multisample.sample_coverage,
+            GL_INDEX_LOGIC_OP => s.index.logic_op,
             c if is_pending_cap(c) => s.pending_caps.contains(&c),
             _ => return None,
         })
@@ -190,6 +193,28 @@ impl Context {
     pub fn clear_depth(&mut self, d: f64) {
         if self.outside_begin() {
             self.state.depth.clear = d.clamp(0.0, 1.0);
+        }
+    }
+
+    /// glSampleCoverage (spec 3.2.1): the value is clamped to [0, 1].
+    pub fn sample_coverage(&mut self, value: f32, invert: bool) {
+        if self.outside_begin() {
+            let m = &mut self.state.multisample;
+            m.coverage_value = value.clamp(0.0, 1.0);
+            m.coverage_invert = invert;
+        }
+    }
+
+    /// glClearIndex and glIndexMask: kept for queries; an RGBA context has no index buffer.
+    pub fn clear_index(&mut self, c: f32) {
+        if self.outside_begin() {
+            self.state.index.clear = c;
+        }
+    }
+
+    pub fn index_mask(&mut self, mask: u32) {
+        if self.outside_begin() {
+            self.state.index.write_mask = mask;
         }
     }
 

@@ -55,25 +55,6 @@ pub unsafe extern "C" fn glPointParameteriv(pname: GLenum, params: *const GLint)
     unsafe { point_parameter_v(pname, params) }
 }
 #[unsafe(no_mangle)]
-pub extern "C" fn glPointParameterfARB(pname: GLenum, param: GLfloat) {
-    glPointParameterf(pname, param)
-}
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glPointParameterfvARB(pname: GLenum, params: *const GLfloat) {
-    // SAFETY: as glPointParameterfv.
-    unsafe { glPointParameterfv(pname, params) }
-}
-#[unsafe(no_mangle)]
-pub extern "C" fn glPointParameterfEXT(pname: GLenum, param: GLfloat) {
-    glPointParameterf(pname, param)
-}
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glPointParameterfvEXT(pname: GLenum, params: *const GLfloat) {
-    // SAFETY: as glPointParameterfv.
-    unsafe { glPointParameterfv(pname, params) }
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn glLineWidth(width: GLfloat) {
     listed(move |c| c.line_width(width))
 }

@@ -163,6 +163,49 @@ impl Default for ColorBuffer {
     }
 }
 
+/// Multisampling (table 6.13). softgl has no multisample buffers (GL_SAMPLE_BUFFERS is
+/// 0), so, as the spec says, this state is kept but changes no fragment.
+#[derive(Clone, Debug)]
+pub struct Multisample {
+    pub enabled: bool,
+    pub alpha_to_coverage: bool,
+    pub alpha_to_one: bool,
+    pub sample_coverage: bool,
+    pub coverage_value: f32,
+    pub coverage_invert: bool,
+}
+
+impl Default for Multisample {
+    fn default() -> Self {
+        Multisample {
+            enabled: true,
+            alpha_to_coverage: false,
+            alpha_to_one: false,
+            sample_coverage: false,
+            coverage_value: 1.0,
+            coverage_invert: false,
+        }
+    }
+}
+
+/// Colour-index state an RGBA context keeps but never uses (tables 6.17, 6.20).
+#[derive(Clone, Debug)]
+pub struct IndexMode {
+    pub clear: f32,
+    pub write_mask: u32,
+    pub logic_op: bool,
+}
+
+impl Default for IndexMode {
+    fn default() -> Self {
+        IndexMode {
+            clear: 0.0,
+            write_mask: !0,
+            logic_op: false,
+        }
+    }
+}
+
 /// Depth buffer state (table 6.18).
 #[derive(Clone, Debug)]
 pub struct Depth {
@@ -239,6 +282,58 @@ impl Default for Hints {
     }
 }
 
+/// GL_COMBINE's settings of one unit (table 6.19, ARB_texture_env_combine in 1.3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Combine {
+    pub rgb: GLenum,
+    pub alpha: GLenum,
+    pub source_rgb: [GLenum; 3],
+    pub source_alpha: [GLenum; 3],
+    pub operand_rgb: [GLenum; 3],
+    pub operand_alpha: [GLenum; 3],
+    pub rgb_scale: f32,
+    pub alpha_scale: f32,
+}
+
+impl Default for Combine {
+    fn default() -> Self {
+        Combine {
+            rgb: GL_MODULATE,
+            alpha: GL_MODULATE,
+            source_rgb: [GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT],
+            source_alpha: [GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT],
+            operand_rgb: [GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA],
+            operand_alpha: [GL_SRC_ALPHA; 3],
+            rgb_scale: 1.0,
+            alpha_scale: 1.0,
+        }
+    }
+}
+
+/// Generation of one texture coordinate (table 6.16's TEXTURE_GEN_MODE and planes).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexGenCoord {
+    pub mode: GLenum,
+    pub object_plane: [f32; 4],
+    /// In eye coordinates: transformed by the inverse modelview when specified.
+    pub eye_plane: [f32; 4],
+}
+
+impl TexGenCoord {
+    /// The defaults of coordinate `i` (s, t, r, q): s and t planes pick x and y.
+    pub fn initial(i: usize) -> TexGenCoord {
+        let mut p = [0.0; 4];
+        if i < 2 {
+            p[i] = 1.0;
+        }
+        TexGenCoord {
+            mode: GL_EYE_LINEAR,
+            object_plane: p,
+            eye_plane: p,
+        }
+    }
+}
+
 /// Per-unit texture state (tables 6.15 and 6.19): enables, bindings and environment.
 #[derive(Clone, Debug)]
 pub struct TextureUnit {
@@ -252,7 +347,11 @@ pub struct TextureUnit {
     pub binding_cube: u32,
     pub env_mode: GLenum,
     pub env_color: [f32; 4],
+    pub combine: Combine,
     pub lod_bias: f32,
+    /// TEXTURE_GEN_S/T/R/Q enables and their generation.
+    pub gen_enabled: [bool; 4],
+    pub tex_gen: [TexGenCoord; 4],
 }
 
 impl Default for TextureUnit {
@@ -268,7 +367,10 @@ impl Default for TextureUnit {
             binding_cube: 0,
             env_mode: GL_MODULATE,
             env_color: [0.0; 4],
+            combine: Combine::default(),
             lod_bias: 0.0,
+            gen_enabled: [false; 4],
+            tex_gen: std::array::from_fn(TexGenCoord::initial),
         }
     }
 }
@@ -296,6 +398,8 @@ pub struct State {
     pub depth: Depth,
     pub stencil: Stencil,
     pub hints: Hints,
+    pub multisample: Multisample,
+    pub index: IndexMode,
     pub texture: Texture,
     /// glPixelStore: unpack (client to GL) and pack (GL to client) modes.
     pub unpack: crate::pixel::PixelStore,

@@ -311,8 +311,11 @@ impl Sink<'_> {
             GL_QUAD_STRIP => {
                 let mut i = 0;
                 while i + 3 < n {
+                    // Filled as a fan from v[i], so split along the i – i+3 diagonal as
+                    // llvmpipe and softpipe both do (measured: the other diagonal moves
+                    // texels on bumpy strips); i+3 is the provoking vertex (table 2.12).
                     let q = [v[i], v[i + 1], v[i + 3], v[i + 2]].map(|v| boundary(&v));
-                    self.polygon(&q, &v[i + 3], true);
+                    self.polygon(&q, &v[i + 3], false);
                     i += 2;
                 }
             }
