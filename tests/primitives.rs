@@ -772,3 +772,36 @@ fn stipple_survives_scissoring_and_smoothing() {
     let want: Vec<i32> = (0..32).filter(|x| (x / 8) % 2 == 0).collect();
     assert_eq!(row, want);
 }
+
+#[test]
+fn attribute_groups_save_point_line_polygon_and_stipple_state() {
+    let _c = Ctx::new(8, 8);
+    glPushAttrib(GL_POINT_BIT | GL_LINE_BIT | GL_POLYGON_BIT | GL_POLYGON_STIPPLE_BIT);
+    glPointSize(4.0);
+    glPointParameterf(GL_POINT_SIZE_MIN, 2.0);
+    glEnable(GL_POINT_SMOOTH);
+    glLineWidth(3.0);
+    glLineStipple(3, 0x0f0f);
+    glEnable(GL_LINE_STIPPLE);
+    glPolygonMode(GL_BACK, GL_POINT);
+    glPolygonOffset(1.0, 2.0);
+    glEnable(GL_POLYGON_OFFSET_LINE);
+    unsafe { glPolygonStipple([0x55u8; 128].as_ptr()) };
+    glPopAttrib();
+    assert_eq!(float(GL_POINT_SIZE), vec![1.0]);
+    assert_eq!(float(GL_POINT_SIZE_MIN), vec![0.0]);
+    assert_eq!(glIsEnabled(GL_POINT_SMOOTH), 0);
+    assert_eq!(float(GL_LINE_WIDTH), vec![1.0]);
+    assert_eq!(integer(GL_LINE_STIPPLE_REPEAT), vec![1]);
+    assert_eq!(glIsEnabled(GL_LINE_STIPPLE), 0);
+    assert_eq!(
+        integer(GL_POLYGON_MODE),
+        vec![GL_FILL as i32, GL_FILL as i32]
+    );
+    assert_eq!(float(GL_POLYGON_OFFSET_UNITS), vec![0.0]);
+    assert_eq!(glIsEnabled(GL_POLYGON_OFFSET_LINE), 0);
+    let mut back = [0u8; 128];
+    unsafe { glGetPolygonStipple(back.as_mut_ptr()) };
+    assert_eq!(back, [0xff; 128]);
+    assert_eq!(error(), GL_NO_ERROR);
+}

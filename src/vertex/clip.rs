@@ -175,6 +175,28 @@ mod tests {
     }
 
     #[test]
+    fn clipping_keeps_edge_flags_and_flags_new_edges_boundary() {
+        // Edge 0→1 leaves through x = −w, 1→2 is not a boundary, 2→0 comes back in.
+        let mut p = [
+            v(0.0, 0.0, 0.0, 1.0),
+            v(-3.0, 0.0, 0.0, 1.0),
+            v(0.0, 0.5, 0.0, 1.0),
+        ];
+        p[1].edge = false;
+        p[2].edge = false;
+        let out = clip_polygon(&p, 1.0, 4);
+        let flags: Vec<(f32, bool)> = out.iter().map(|c| (c.clip.x, c.edge)).collect();
+        // v0 keeps its flag; the vertex leaving at x = −1 begins the new edge along
+        // the plane (a boundary); the one coming back in continues the cut edge
+        // 1→2 (not a boundary); v2 keeps its flag.
+        assert_eq!(flags.len(), 4);
+        assert_eq!(flags[0], (0.0, true));
+        assert_eq!(flags[1], (-1.0, true));
+        assert_eq!(flags[2], (-1.0, false));
+        assert_eq!(flags[3], (0.0, false));
+    }
+
+    #[test]
     fn nan_vertex_is_dropped() {
         let p = [
             v(f32::NAN, 0.0, 0.0, 1.0),
