@@ -83,6 +83,7 @@ impl Context {
     /// returns None for a pname that is not its own.
     fn get_more(&self, pname: GLenum) -> Option<Vec<Val>> {
         self.get_primitive(pname)
+            .or_else(|| self.get_lighting(pname))
     }
 
     fn get_values(&self, pname: GLenum) -> Option<Vec<Val>> {
@@ -100,6 +101,8 @@ impl Context {
                     .collect(),
             ),
             GL_CURRENT_NORMAL => Some(colors(&s.current.normal)),
+            GL_CURRENT_INDEX => one(F(s.current.index as f64)),
+            GL_MAX_TEXTURE_LOD_BIAS => one(F(crate::texture::MAX_TEXTURE_LOD_BIAS as f64)),
             GL_MATRIX_MODE => one(E(s.transform.matrix_mode)),
             GL_MODELVIEW_MATRIX => Some(mat(s.matrices.modelview.top())),
             GL_PROJECTION_MATRIX => Some(mat(s.matrices.projection.top())),

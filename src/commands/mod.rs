@@ -3,6 +3,7 @@
 
 pub mod attrib;
 pub mod get;
+pub mod lighting;
 pub mod lists;
 pub mod matrix;
 pub mod pixels;

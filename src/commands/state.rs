@@ -51,11 +51,7 @@ fn is_stencil_op(op: GLenum) -> bool {
 /// Capabilities of GL 1.5 that softgl accepts but whose stage does not exist yet: the
 /// flag is kept (glIsEnabled answers it) and the README lists the stage as missing.
 fn is_pending_cap(cap: GLenum) -> bool {
-    matches!(
-        cap,
-        GL_LIGHTING | GL_COLOR_MATERIAL | GL_FOG | GL_COLOR_SUM | GL_AUTO_NORMAL
-    ) || (GL_LIGHT0..GL_LIGHT0 + 8).contains(&cap)
-        || (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + 6).contains(&cap)
+    matches!(cap, GL_AUTO_NORMAL)
         || (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&cap)
         || (GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4).contains(&cap)
 }
@@ -63,7 +59,7 @@ fn is_pending_cap(cap: GLenum) -> bool {
 impl Context {
     /// glEnable / glDisable (spec 2.8 and the sections of each capability).
     pub fn enable(&mut self, cap: GLenum, on: bool) {
-        if !self.outside_begin() {
+        if !self.outside_begin() || self.enable_lighting_cap(cap, on) {
             return;
         }
         if let Some(flag) = crate::commands::primitive::cap_flag(&mut self.state, cap) {
@@ -121,6 +117,9 @@ impl Context {
 
     /// The flag of capability `cap`; None when `cap` is not one.
     pub fn enabled(&self, cap: GLenum) -> Option<bool> {
+        if let Some(on) = self.lighting_cap(cap) {
+            return Some(on);
+        }
         let s = &self.state;
         if let Some(on) = crate::commands::primitive::cap_value(s, cap) {
             return Some(on);

@@ -10,6 +10,7 @@
 pub mod aliases;
 pub mod get;
 pub mod immediate;
+pub mod lighting;
 pub mod lists;
 pub mod primitive;
 pub mod texture;

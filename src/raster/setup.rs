@@ -8,7 +8,7 @@
 //! perspective-division formula says: a = Σ λᵢ aᵢ/wᵢ ÷ Σ λᵢ/wᵢ.
 
 use super::stipple::{LineStipple, PrimRaster};
-use super::{ATTR_COLOR, ATTR_TEX0, DrawState, NATTR, WinVertex};
+use super::{ATTR_COLOR, ATTR_TEX0, DrawState, NATTR, RASTER_ATTRS, WinVertex};
 use crate::fragment::texturing::TexCoord;
 use crate::framebuffer::{TILE, TileMut};
 use crate::state::MAX_TEXTURE_UNITS;
@@ -45,9 +45,9 @@ pub(super) fn intersect(a: [i32; 4], b: [i32; 4]) -> [i32; 4] {
 /// Attribute values at a pixel and their screen-space derivatives, for texturing.
 pub(super) fn tex_coords(
     units: usize,
-    n: &[f32; NATTR],
-    dx: &[f32; NATTR],
-    dy: &[f32; NATTR],
+    n: &[f32],
+    dx: &[f32],
+    dy: &[f32],
     out: &mut [TexCoord; MAX_TEXTURE_UNITS],
 ) {
     for (u, tc) in out.iter_mut().enumerate().take(units) {
@@ -89,12 +89,12 @@ pub struct Triangle {
     /// 1/w planes, normalised so that vertex 0 has 1; None when every w is equal.
     w: Option<[f32; 3]>,
     /// Attribute (times 1/w) at vertex 0 and its differences to vertices 1 and 2.
-    a0: [f32; NATTR],
-    d1: [f32; NATTR],
-    d2: [f32; NATTR],
+    a0: [f32; RASTER_ATTRS],
+    d1: [f32; RASTER_ATTRS],
+    d2: [f32; RASTER_ATTRS],
     /// Screen-space derivatives of each (attribute × 1/w) numerator.
-    ddx: [f32; NATTR],
-    ddy: [f32; NATTR],
+    ddx: [f32; RASTER_ATTRS],
+    ddy: [f32; RASTER_ATTRS],
     flat: Option<[f32; 4]>,
     units: usize,
     /// Whether the polygon stipple masks it (not for the triangles of wide lines).
@@ -166,7 +166,7 @@ impl Triangle {
         let (dl_dx, dl_dy) = ([dl[0][0], dl[1][0]], [dl[0][1], dl[1][1]]);
 
         let units = state.texturing.coord_units();
-        let nattr = ATTR_TEX0 + 4 * units;
+        let nattr = state.nattr();
         let perspective = !(v[0].inv_w == v[1].inv_w && v[0].inv_w == v[2].inv_w);
         let w = if perspective && v[0].inv_w != 0.0 && v.iter().all(|v| v.inv_w.is_finite()) {
             let w0 = v[0].inv_w;
@@ -175,11 +175,11 @@ impl Triangle {
             None
         };
         let ws = w.unwrap_or([1.0; 3]);
-        let mut a0 = [0.0; NATTR];
-        let mut d1 = [0.0; NATTR];
-        let mut d2 = [0.0; NATTR];
-        let mut ddx = [0.0; NATTR];
-        let mut ddy = [0.0; NATTR];
+        let mut a0 = [0.0; RASTER_ATTRS];
+        let mut d1 = [0.0; RASTER_ATTRS];
+        let mut d2 = [0.0; RASTER_ATTRS];
+        let mut ddx = [0.0; RASTER_ATTRS];
+        let mut ddy = [0.0; RASTER_ATTRS];
         for k in 0..nattr {
             let p = [
                 v[0].attr[k] * ws[0],
@@ -224,7 +224,7 @@ impl Triangle {
         if r[0] >= r[2] || r[1] >= r[3] {
             return;
         }
-        let nattr = ATTR_TEX0 + 4 * self.units;
+        let nattr = state.nattr();
         let px0 = r[0] as i64 * ONE + HALF;
         let mut row = [0i64; 3];
         let mut step_x = [0i64; 3];
@@ -258,29 +258,28 @@ impl Triangle {
                     for (k, nk) in n.iter_mut().enumerate().take(nattr) {
                         *nk = self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k];
                     }
+                    let inv = match self.w {
+                        Some(w) => 1.0 / (w[0] + l1 * w[1] + l2 * w[2]),
+                        None => 1.0,
+                    };
                     let color = match self.flat {
                         Some(c) => c,
-                        None => {
-                            let c = [
-                                n[ATTR_COLOR],
-                                n[ATTR_COLOR + 1],
-                                n[ATTR_COLOR + 2],
-                                n[ATTR_COLOR + 3],
-                            ];
-                            match self.w {
-                                Some(w) => {
-                                    let inv = 1.0 / (w[0] + l1 * w[1] + l2 * w[2]);
-                                    c.map(|c| c * inv)
-                                }
-                                None => c,
-                            }
-                        }
+                        None => [
+                            n[ATTR_COLOR] * inv,
+                            n[ATTR_COLOR + 1] * inv,
+                            n[ATTR_COLOR + 2] * inv,
+                            n[ATTR_COLOR + 3] * inv,
+                        ],
                     };
                     let color = if self.units > 0 {
                         tex_coords(self.units, &n, &self.ddx, &self.ddy, &mut tc);
                         state.texturing.apply(color, &tc)
                     } else {
                         color
+                    };
+                    let color = match &state.sum_fog {
+                        Some(sf) => sf.apply(color, &n, inv),
+                        None => color,
                     };
                     let o = tile.offset(x, y);
                     state.ops.process(tile, o, zi, color);
@@ -399,7 +398,7 @@ impl Line {
         } else {
             (r[1], r[3])
         };
-        let nattr = ATTR_TEX0 + 4 * self.units;
+        let nattr = state.nattr();
         let mut tc = [crate::fragment::texturing::TexCoord::default(); MAX_TEXTURE_UNITS];
         let mut n = [0.0f32; NATTR];
         let zero = [0.0f32; NATTR];
@@ -432,6 +431,10 @@ impl Line {
                 state.texturing.apply(color, &tc)
             } else {
                 color
+            };
+            let color = match &state.sum_fog {
+                Some(sf) => sf.apply(color, &n, 1.0),
+                None => color,
             };
             let o = tile.offset(x, y);
             state.ops.process(tile, o, zi, color);
@@ -493,6 +496,10 @@ impl Point {
             state.texturing.apply(color, &tc)
         } else {
             color
+        };
+        let color = match &state.sum_fog {
+            Some(sf) => sf.apply(color, a, 1.0),
+            None => color,
         };
         let zi = (self.v.z.clamp(0.0, 1.0) as f64 * state.depth_max as f64).round() as u32;
         for y in r[1]..r[3] {

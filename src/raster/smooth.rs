@@ -184,7 +184,7 @@ impl Smooth {
                 tile.y0 + TILE as i32,
             ],
         );
-        let nattr = super::ATTR_TEX0 + 4 * self.units;
+        let nattr = state.nattr();
         let zero = [0.0f32; NATTR];
         let mut tc = [TexCoord::default(); MAX_TEXTURE_UNITS];
         let mut n = [0.0f32; NATTR];
@@ -203,12 +203,17 @@ impl Smooth {
                 }
                 let c = ATTR_COLOR;
                 let color = self.flat.unwrap_or([n[c], n[c + 1], n[c + 2], n[c + 3]]);
-                let mut color = if self.units > 0 {
+                let color = if self.units > 0 {
                     tex_coords(self.units, &n, &zero, &zero, &mut tc);
                     state.texturing.apply(color, &tc)
                 } else {
                     color
                 };
+                let mut color = match &state.sum_fog {
+                    Some(sf) => sf.apply(color, &n, 1.0),
+                    None => color,
+                };
+                // Coverage applies last, after fog (spec 3.11).
                 color[3] *= cov;
                 let z = a.z + t * (b.z - a.z);
                 let zi = (z.clamp(0.0, 1.0) as f64 * state.depth_max as f64).round() as u32;

@@ -1,12 +1,14 @@
 //! GL state, grouped as the spec's glPushAttrib groups (table 6.x of the 1.5 spec), as
 //! plain data with the spec's defaults so that a push/pop of a group is a copy.
 
+pub mod lighting;
 pub mod matrix;
 pub mod polygon;
 
 use glam::Mat4;
 
 use crate::gl::*;
+pub use lighting::{ClipPlanes, Fog, Lighting};
 use matrix::*;
 pub use polygon::{Lines, Points, Polygon, PolygonStipple};
 
@@ -52,6 +54,7 @@ pub struct Transform {
     pub matrix_mode: GLenum,
     pub normalize: bool,
     pub rescale_normal: bool,
+    pub clip: ClipPlanes,
 }
 
 impl Default for Transform {
@@ -60,6 +63,7 @@ impl Default for Transform {
             matrix_mode: GL_MODELVIEW,
             normalize: false,
             rescale_normal: false,
+            clip: ClipPlanes::default(),
         }
     }
 }
@@ -91,20 +95,6 @@ pub struct Viewport {
     pub height: i32,
     pub near: f64,
     pub far: f64,
-}
-
-/// Lighting group entries that exist before lighting itself does.
-#[derive(Clone, Debug)]
-pub struct Lighting {
-    pub shade_model: GLenum,
-}
-
-impl Default for Lighting {
-    fn default() -> Self {
-        Lighting {
-            shade_model: GL_SMOOTH,
-        }
-    }
 }
 
 /// Scissor (table 6.17).
@@ -393,6 +383,7 @@ pub struct State {
     pub polygon: Polygon,
     pub polygon_stipple: PolygonStipple,
     pub lighting: Lighting,
+    pub fog: Fog,
     pub scissor: Scissor,
     pub color: ColorBuffer,
     pub depth: Depth,

@@ -109,6 +109,16 @@ pub struct Sink<'a> {
     pub state: &'a Arc<DrawState>,
 }
 
+/// How a filled polygon is cut into triangles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fill {
+    /// A fan from the first vertex: triangles, polygons, quad strips (whose quads come
+    /// as v0 v1 v3 v2, so the fan splits them along v0–v3 as llvmpipe does).
+    Fan,
+    /// A separate quad a-b-c-d as a-b-d and b-c-d.
+    QuadBD,
+}
+
 /// A vertex of a strip or fan: edge flags apply only to separate triangles, quads and
 /// polygons (spec 2.6.2), so every edge of the others is a boundary.
 fn boundary(v: &ClipVertex) -> ClipVertex {
@@ -129,30 +139,37 @@ impl Sink<'_> {
         c: &ClipVertex,
         provoking: &ClipVertex,
     ) {
-        self.polygon(&[*a, *b, *c], provoking, false);
+        self.polygon(&[*a, *b, *c], provoking, Fill::Fan);
     }
 
-    /// A polygon: clipped whole, its facing taken from its window-space area (spec
-    /// 2.14.1), culled, offset, then rasterized in its face's mode. `quad` fills an
-    /// unclipped quadrilateral a-b-c-d as a-b-d and b-c-d (sharing the b–d diagonal).
-    pub fn polygon(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, quad: bool) {
-        let flat = self.flat_color(provoking);
+    /// A polygon in its face's mode (spec 3.5.4). Filled, it is cut into triangles that
+    /// are clipped one by one, as Mesa does (with per-vertex colours the diagonal
+    /// shows). As points or outlines it is clipped whole, its facing taken from its
+    /// window-space area (2.14.1), culled and offset, and its edge flags say which
+    /// vertices and edges are drawn.
+    pub fn polygon(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, fill: Fill) {
+        let setup = &self.vp.prims;
+        if setup.mode == [GL_FILL, GL_FILL] {
+            return self.fill(poly, provoking, fill);
+        }
         let g = self.vp.guard;
         let mut all_in = true;
-        let mut common = !0u8;
+        let mut common = !0u16;
         for v in poly {
-            let c = outcode(v.clip, g);
+            let c = outcode(v, 1.0);
             all_in &= c == 0;
-            common &= c;
+            common &= outcode(v, g);
         }
         if common != 0 {
             return;
         }
+        // Outlines and vertices show where the polygon meets the view volume itself,
+        // not the guard band: clip exactly.
         let clipped: Vec<ClipVertex>;
         let verts: &[ClipVertex] = if all_in {
             poly
         } else {
-            clipped = clip_polygon(poly, g, self.vp.nattr)
+            clipped = clip_polygon(poly, 1.0, self.vp.nattr)
                 .into_iter()
                 .filter(|v| v.clip.w > 0.0)
                 .collect();
@@ -163,81 +180,106 @@ impl Sink<'_> {
             return;
         }
         let mut win: Vec<WinVertex> = verts.iter().map(|v| self.vp.window(v)).collect();
+        let Some(front) = self.facing(&win) else {
+            return;
+        };
+        let mode = setup.mode[if front { 0 } else { 1 }];
+        if mode == GL_FILL {
+            return self.fill(poly, provoking, fill);
+        }
+        // The colours of the side it shows, and the provoking vertex's when flat.
+        let flat = self.vp.face_colors(&mut win, provoking, front);
+        self.offset(&mut win, mode);
+        if mode == GL_POINT {
+            for (w, v) in win.iter().zip(verts) {
+                if v.edge {
+                    let mut p = *w;
+                    if let Some(c) = flat {
+                        p.attr[ATTR_COLOR..ATTR_COLOR + 4].copy_from_slice(&c);
+                    }
+                    self.raster.point(self.fb, self.state, &p);
+                }
+            }
+        } else {
+            self.raster.reset_line_stipple();
+            for i in 0..n {
+                if verts[i].edge {
+                    let (a, b) = (&win[i], &win[(i + 1) % n]);
+                    self.raster.line(self.fb, self.state, [a, b], flat);
+                }
+            }
+        }
+    }
+
+    /// Whether a window-space polygon faces front (spec 2.14.1); None when culled.
+    fn facing(&self, win: &[WinVertex]) -> Option<bool> {
         let mut area2 = 0.0f64;
-        for i in 0..n {
-            let (p, q) = (&win[i], &win[(i + 1) % n]);
+        for i in 0..win.len() {
+            let (p, q) = (&win[i], &win[(i + 1) % win.len()]);
             area2 += p.x as f64 * q.y as f64 - q.x as f64 * p.y as f64;
         }
         let front = (area2 > 0.0) == self.vp.front_ccw;
         match self.vp.cull {
-            Some(GL_FRONT_AND_BACK) => return,
-            Some(GL_FRONT) if front => return,
-            Some(GL_BACK) if !front => return,
-            _ => {}
+            Some(GL_FRONT_AND_BACK) => None,
+            Some(GL_FRONT) if front => None,
+            Some(GL_BACK) if !front => None,
+            _ => Some(front),
         }
+    }
+
+    /// Polygon offset (spec 3.5.5) of the polygon `win`, when enabled for `mode`.
+    fn offset(&self, win: &mut [WinVertex], mode: GLenum) {
         let setup = &self.vp.prims;
-        let mode = setup.mode[if front { 0 } else { 1 }];
-        let exact: Vec<ClipVertex>;
-        let verts = if mode != GL_FILL && poly.iter().any(|v| outcode(v.clip, 1.0) != 0) {
-            // Outlines and vertices show where the polygon meets the view volume
-            // itself, not the guard band: clip again, exactly.
-            exact = clip_polygon(poly, 1.0, self.vp.nattr)
-                .into_iter()
-                .filter(|v| v.clip.w > 0.0)
-                .collect();
-            win = exact.iter().map(|v| self.vp.window(v)).collect();
-            &exact[..]
-        } else {
-            verts
-        };
-        let n = verts.len();
-        if n < 3 {
-            return;
-        }
         if setup.offset_enabled(mode) {
             let (factor, units) = setup.offset;
-            let o = depth_offset(&win, factor, units, self.state.depth_max);
-            for w in &mut win {
+            let o = depth_offset(win, factor, units, self.state.depth_max);
+            for w in win {
                 w.z += o;
             }
         }
-        match mode {
-            GL_POINT => {
-                for (w, v) in win.iter().zip(verts) {
-                    if v.edge {
-                        let mut p = *w;
-                        if let Some(c) = flat {
-                            p.attr[ATTR_COLOR..ATTR_COLOR + 4].copy_from_slice(&c);
-                        }
-                        self.raster.point(self.fb, self.state, &p);
-                    }
-                }
-            }
-            GL_LINE => {
-                self.raster.reset_line_stipple();
-                for i in 0..n {
-                    if verts[i].edge {
-                        let (a, b) = (&win[i], &win[(i + 1) % n]);
-                        self.raster.line(self.fb, self.state, [a, b], flat);
-                    }
-                }
-            }
-            _ if quad && n == 4 && all_in => {
-                for [i, j, k] in [[0, 1, 3], [1, 2, 3]] {
-                    self.raster
-                        .triangle(self.fb, self.state, [&win[i], &win[j], &win[k]], flat);
-                }
+    }
+
+    fn fill(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, fill: Fill) {
+        let n = poly.len();
+        match fill {
+            Fill::QuadBD if n == 4 => {
+                self.fill_triangle([&poly[0], &poly[1], &poly[3]], provoking);
+                self.fill_triangle([&poly[1], &poly[2], &poly[3]], provoking);
             }
             _ => {
-                for i in 1..n - 1 {
-                    self.raster.triangle(
-                        self.fb,
-                        self.state,
-                        [&win[0], &win[i], &win[i + 1]],
-                        flat,
-                    );
+                for i in 1..n.saturating_sub(1) {
+                    self.fill_triangle([&poly[0], &poly[i], &poly[i + 1]], provoking);
                 }
             }
+        }
+    }
+
+    /// One filled triangle: clipped, culled, offset, rasterized.
+    fn fill_triangle(&mut self, t: [&ClipVertex; 3], provoking: &ClipVertex) {
+        let g = self.vp.guard;
+        let codes = t.map(|v| outcode(v, g));
+        let mut win: Vec<WinVertex> = if codes.iter().all(|&c| c == 0) {
+            t.iter().map(|v| self.vp.window(v)).collect()
+        } else if codes[0] & codes[1] & codes[2] != 0 {
+            return;
+        } else {
+            clip_polygon(&t.map(|v| *v), g, self.vp.nattr)
+                .iter()
+                .filter(|v| v.clip.w > 0.0)
+                .map(|v| self.vp.window(v))
+                .collect()
+        };
+        if win.len() < 3 {
+            return;
+        }
+        let Some(front) = self.facing(&win) else {
+            return;
+        };
+        let flat = self.vp.face_colors(&mut win, provoking, front);
+        self.offset(&mut win, GL_FILL);
+        for i in 1..win.len() - 1 {
+            self.raster
+                .triangle(self.fb, self.state, [&win[0], &win[i], &win[i + 1]], flat);
         }
     }
 
@@ -254,7 +296,7 @@ impl Sink<'_> {
 
     pub fn point(&mut self, a: &ClipVertex) {
         // Points are clipped against the exact view volume (spec 2.12).
-        if outcode(a.clip, 1.0) == 0 && a.clip.w > 0.0 {
+        if outcode(a, 1.0) == 0 && a.clip.w > 0.0 {
             let w = self.vp.window(a);
             self.raster.point(self.fb, self.state, &w);
         }
@@ -305,7 +347,7 @@ impl Sink<'_> {
             }
             GL_QUADS => {
                 for i in (0..n / 4 * 4).step_by(4) {
-                    self.polygon(&v[i..i + 4], &v[i + 3], true);
+                    self.polygon(&v[i..i + 4], &v[i + 3], Fill::QuadBD);
                 }
             }
             GL_QUAD_STRIP => {
@@ -315,11 +357,11 @@ impl Sink<'_> {
                     // llvmpipe and softpipe both do (measured: the other diagonal moves
                     // texels on bumpy strips); i+3 is the provoking vertex (table 2.12).
                     let q = [v[i], v[i + 1], v[i + 3], v[i + 2]].map(|v| boundary(&v));
-                    self.polygon(&q, &v[i + 3], false);
+                    self.polygon(&q, &v[i + 3], Fill::Fan);
                     i += 2;
                 }
             }
-            GL_POLYGON if n >= 3 => self.polygon(v, &v[0], false),
+            GL_POLYGON if n >= 3 => self.polygon(v, &v[0], Fill::Fan),
             _ => {}
         }
     }
