@@ -238,6 +238,7 @@ impl Context {
             texturing: self.texturing(),
             sum_fog: self.sum_fog(),
             depth_max: fb.depth_max(),
+            prims: crate::raster::stipple::PrimRaster::new(st),
         }
     }
 

@@ -79,19 +79,14 @@ type Restore = fn(&mut State, &State);
 
 /// The groups a pop copies back as plain data (ENABLE_BIT and the texture objects'
 /// parameters are handled apart). Groups whose state lives in one place are one copy.
-fn groups() -> [(GLbitfield, Restore); 16] {
+fn groups() -> [(GLbitfield, Restore); 17] {
     [
         (GL_CURRENT_BIT, |s, o| s.current = o.current.clone()),
-        (GL_POINT_BIT, |s, o| {
-            s.polygon.point_size = o.polygon.point_size
-        }),
-        (GL_LINE_BIT, |s, o| {
-            s.polygon.line_width = o.polygon.line_width
-        }),
-        (GL_POLYGON_BIT, |s, o| {
-            let (point, line) = (s.polygon.point_size, s.polygon.line_width);
-            s.polygon = o.polygon.clone();
-            (s.polygon.point_size, s.polygon.line_width) = (point, line);
+        (GL_POINT_BIT, |s, o| s.points = o.points.clone()),
+        (GL_LINE_BIT, |s, o| s.lines = o.lines.clone()),
+        (GL_POLYGON_BIT, |s, o| s.polygon = o.polygon.clone()),
+        (GL_POLYGON_STIPPLE_BIT, |s, o| {
+            s.polygon_stipple = o.polygon_stipple.clone()
         }),
         (GL_PIXEL_MODE_BIT, |s, o| s.transfer = o.transfer.clone()),
         (GL_LIGHTING_BIT, |s, o| s.lighting = o.lighting.clone()),

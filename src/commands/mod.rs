@@ -10,6 +10,7 @@ pub mod lighting;
 pub mod lists;
 pub mod matrix;
 pub mod pixels;
+pub mod primitive;
 pub mod queries;
 pub mod select;
 pub mod state;

@@ -211,6 +211,10 @@ impl Context {
     /// regardless of the setting of PolygonMode" (5.2).
     pub(crate) fn select_feedback_program(&self, units: usize) -> VertexProgram {
         let mut s = self.state.clone();
+        // Hit records and fed-back depths carry no polygon offset (5.2, 5.3).
+        s.polygon.offset_point = false;
+        s.polygon.offset_line = false;
+        s.polygon.offset_fill = false;
         if self.render.mode == GL_SELECT {
             s.polygon.mode_front = GL_FILL;
             s.polygon.mode_back = GL_FILL;

@@ -48,26 +48,14 @@ fn is_stencil_op(op: GLenum) -> bool {
     )
 }
 
-/// Capabilities of GL 1.5 that softgl accepts but whose stage does not exist yet: the
-/// flag is kept (glIsEnabled answers it) and the README lists the stage as missing.
-fn is_pending_cap(cap: GLenum) -> bool {
-    matches!(
-        cap,
-        GL_POINT_SMOOTH
-            | GL_LINE_SMOOTH
-            | GL_LINE_STIPPLE
-            | GL_POLYGON_SMOOTH
-            | GL_POLYGON_STIPPLE
-            | GL_POLYGON_OFFSET_FILL
-            | GL_POLYGON_OFFSET_LINE
-            | GL_POLYGON_OFFSET_POINT
-    )
-}
-
 impl Context {
     /// glEnable / glDisable (spec 2.8 and the sections of each capability).
     pub fn enable(&mut self, cap: GLenum, on: bool) {
         if !self.outside_begin() || self.enable_lighting_cap(cap, on) {
+            return;
+        }
+        if let Some(flag) = crate::commands::primitive::cap_flag(&mut self.state, cap) {
+            *flag = on;
             return;
         }
         let s = &mut self.state;
@@ -96,13 +84,6 @@ impl Context {
             GL_SAMPLE_COVERAGE => s.multisample.sample_coverage = on,
             GL_INDEX_LOGIC_OP => s.index.logic_op = on,
             c if s.eval.is_enabled(c).is_some() => s.eval.set(c, on),
-            c if is_pending_cap(c) => {
-                if on {
-                    s.pending_caps.insert(c);
-                } else {
-                    s.pending_caps.remove(&c);
-                }
-            }
             _ => self.error(GL_INVALID_ENUM),
         }
     }
@@ -126,6 +107,9 @@ impl Context {
             return Some(on);
         }
         let s = &self.state;
+        if let Some(on) = crate::commands::primitive::cap_value(s, cap) {
+            return Some(on);
+        }
         let u = &s.texture.units[s.texture.active_unit];
         Some(match cap {
             GL_ALPHA_TEST => s.color.alpha_test,
@@ -149,7 +133,6 @@ impl Context {
             GL_SAMPLE_COVERAGE => s.multisample.sample_coverage,
             GL_INDEX_LOGIC_OP => s.index.logic_op,
             c if s.eval.is_enabled(c).is_some() => s.eval.is_enabled(c) == Some(true),
-            c if is_pending_cap(c) => s.pending_caps.contains(&c),
             _ => return self.client_array_enabled(cap),
         })
     }

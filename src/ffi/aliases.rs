@@ -52,6 +52,11 @@ unsafe extern "C" {
     fn glMultTransposeMatrixf(m: *const GLfloat);
     fn glMultiDrawArrays(mode: GLenum, first: *const GLint, count: *const GLsizei, drawcount: GLsizei);
     fn glMultiDrawElements(mode: GLenum, count: *const GLsizei, type_: GLenum, indices: *const *const GLvoid, drawcount: GLsizei);
+    fn glPointParameterf(pname: GLenum, param: GLfloat);
+    fn glPointParameterfv(pname: GLenum, params: *const GLfloat);
+    fn glPointParameteri(pname: GLenum, param: GLint);
+    fn glPointParameteriv(pname: GLenum, params: *const GLint);
+    fn glPolygonMode(face: GLenum, mode: GLenum);
     fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLfloat);
     fn glSampleCoverage(value: GLfloat, invert: GLboolean);
     fn glSecondaryColorPointer(size: GLint, type_: GLenum, stride: GLsizei, pointer: *const GLvoid);
@@ -296,6 +301,51 @@ pub unsafe extern "C" fn glMultiDrawArraysEXT(mode: GLenum, first: *const GLint,
 pub unsafe extern "C" fn glMultiDrawElementsEXT(mode: GLenum, count: *const GLsizei, type_: GLenum, indices: *const *const GLvoid, drawcount: GLsizei) {
     // SAFETY: the same contract as glMultiDrawElements, which this name stands for.
     unsafe { glMultiDrawElements(mode, count, type_, indices, drawcount) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPointParameterfARB(pname: GLenum, param: GLfloat) {
+    // SAFETY: the same contract as glPointParameterf, which this name stands for.
+    unsafe { glPointParameterf(pname, param) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPointParameterfEXT(pname: GLenum, param: GLfloat) {
+    // SAFETY: the same contract as glPointParameterf, which this name stands for.
+    unsafe { glPointParameterf(pname, param) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPointParameterfSGIS(pname: GLenum, param: GLfloat) {
+    // SAFETY: the same contract as glPointParameterf, which this name stands for.
+    unsafe { glPointParameterf(pname, param) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPointParameterfvARB(pname: GLenum, params: *const GLfloat) {
+    // SAFETY: the same contract as glPointParameterfv, which this name stands for.
+    unsafe { glPointParameterfv(pname, params) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPointParameterfvEXT(pname: GLenum, params: *const GLfloat) {
+    // SAFETY: the same contract as glPointParameterfv, which this name stands for.
+    unsafe { glPointParameterfv(pname, params) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPointParameterfvSGIS(pname: GLenum, params: *const GLfloat) {
+    // SAFETY: the same contract as glPointParameterfv, which this name stands for.
+    unsafe { glPointParameterfv(pname, params) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPointParameteriNV(pname: GLenum, param: GLint) {
+    // SAFETY: the same contract as glPointParameteri, which this name stands for.
+    unsafe { glPointParameteri(pname, param) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPointParameterivNV(pname: GLenum, params: *const GLint) {
+    // SAFETY: the same contract as glPointParameteriv, which this name stands for.
+    unsafe { glPointParameteriv(pname, params) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPolygonModeNV(face: GLenum, mode: GLenum) {
+    // SAFETY: the same contract as glPolygonMode, which this name stands for.
+    unsafe { glPolygonMode(face, mode) }
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glPrioritizeTexturesEXT(n: GLsizei, textures: *const GLuint, priorities: *const GLfloat) {

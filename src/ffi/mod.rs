@@ -15,6 +15,7 @@ pub mod get;
 pub mod immediate;
 pub mod lighting;
 pub mod lists;
+pub mod primitive;
 pub mod select;
 pub mod texture;
 

@@ -17,6 +17,10 @@ const PLANES: usize = 6 + MAX_CLIP_PLANES;
 pub struct ClipVertex {
     pub clip: Vec4,
     pub attr: [f32; NATTR],
+    /// The edge flag (spec 2.6.2): a boundary edge of the polygon starts here.
+    pub edge: bool,
+    /// The derived point size (spec 3.3), attenuated by the eye distance.
+    pub point_size: f32,
 }
 
 impl ClipVertex {
@@ -28,6 +32,8 @@ impl ClipVertex {
         ClipVertex {
             clip: self.clip + (other.clip - self.clip) * t,
             attr,
+            edge: self.edge,
+            point_size: self.point_size + t * (other.point_size - self.point_size),
         }
     }
 }
@@ -88,7 +94,12 @@ pub fn clip_polygon(poly: &[ClipVertex], guard: f32, nattr: usize) -> Vec<ClipVe
                     (b, a, db, da)
                 };
                 let t = di / (di - dout);
-                next.push(inside.lerp(outside, t, nattr));
+                let mut v = inside.lerp(outside, t, nattr);
+                // Edge flags as spec 2.12 sets them: the new edge along the clip plane
+                // is a boundary; where the polygon comes back in, the rest of the cut
+                // original edge keeps its flag. (Mesa flags the new edge non-boundary.)
+                v.edge = da >= 0.0 || a.edge;
+                next.push(v);
             }
         }
         cur = next;
@@ -143,6 +154,8 @@ mod tests {
         ClipVertex {
             clip: Vec4::new(x, y, z, w),
             attr: [0.0; NATTR],
+            edge: true,
+            point_size: 1.0,
         }
     }
 
@@ -170,6 +183,28 @@ mod tests {
             assert!(c.clip.z >= -c.clip.w - 1e-5);
             assert!(c.clip.w > 0.0);
         }
+    }
+
+    #[test]
+    fn clipping_keeps_edge_flags_and_flags_new_edges_boundary() {
+        // Edge 0→1 leaves through x = −w, 1→2 is not a boundary, 2→0 comes back in.
+        let mut p = [
+            v(0.0, 0.0, 0.0, 1.0),
+            v(-3.0, 0.0, 0.0, 1.0),
+            v(0.0, 0.5, 0.0, 1.0),
+        ];
+        p[1].edge = false;
+        p[2].edge = false;
+        let out = clip_polygon(&p, 1.0, 4);
+        let flags: Vec<(f32, bool)> = out.iter().map(|c| (c.clip.x, c.edge)).collect();
+        // v0 keeps its flag; the vertex leaving at x = −1 begins the new edge along
+        // the plane (a boundary); the one coming back in continues the cut edge
+        // 1→2 (not a boundary); v2 keeps its flag.
+        assert_eq!(flags.len(), 4);
+        assert_eq!(flags[0], (0.0, true));
+        assert_eq!(flags[1], (-1.0, true));
+        assert_eq!(flags[2], (-1.0, false));
+        assert_eq!(flags[3], (0.0, false));
     }
 
     #[test]

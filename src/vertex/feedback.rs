@@ -289,8 +289,10 @@ impl Output<'_> {
     /// The line stipple counter restarts (spec 3.4.2): in feedback the next line is a
     /// LINE_RESET_TOKEN. (The rasterizer keeps no stipple counter yet.)
     pub fn reset_line_stipple(&mut self) {
-        if let Output::Feedback(f) = self {
-            f.line_reset = true;
+        match self {
+            Output::Render(r) => r.reset_line_stipple(),
+            Output::Feedback(f) => f.line_reset = true,
+            Output::Select(_) => {}
         }
     }
 }
