@@ -73,7 +73,8 @@ impl Context {
             state: State::new(),
             error: GL_NO_ERROR,
             visual,
-            fb: Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits),
+            fb: Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits)
+                .with_accum(visual.accum_bits),
             raster: Rasterizer::default(),
             begin: None,
             shared: share.unwrap_or_default(),
@@ -127,12 +128,7 @@ impl Context {
     pub fn resize(&mut self, width: i32, height: i32) {
         self.flush();
         if self.fb.width != width || self.fb.height != height {
-            self.fb = Framebuffer::new(
-                width,
-                height,
-                self.visual.depth_bits,
-                self.visual.stencil_bits,
-            );
+            self.fb = self.fb.resized(width, height);
         }
         if !self.sized {
             self.sized = true;
@@ -157,13 +153,14 @@ impl Context {
         if let Some(s) = &self.draw_state {
             return s.clone();
         }
+        self.sync_color_buffers();
         let s = Arc::new(self.build_draw_state());
         self.draw_state = Some(s.clone());
         s
     }
 
     /// The framebuffer, cut by the scissor box when the scissor test is on: [x0, y0, x1, y1).
-    fn scissor_rect(&self) -> [i32; 4] {
+    pub(crate) fn scissor_rect(&self) -> [i32; 4] {
         let (fb, sc) = (&self.fb, &self.state.scissor);
         let r = [0, 0, fb.width, fb.height];
         if !sc.enabled {
@@ -357,6 +354,10 @@ impl Context {
         }
         if !self.outside_begin() {
             return;
+        }
+        self.sync_color_buffers();
+        if mask & GL_ACCUM_BUFFER_BIT != 0 {
+            self.clear_accum_buffer();
         }
         let rect = self.scissor_rect();
         let st = &self.state;

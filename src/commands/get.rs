@@ -82,8 +82,7 @@ impl Context {
     /// The queries of the stages that keep their state in rooms of their own; each
     /// returns None for a pname that is not its own.
     fn get_more(&self, pname: GLenum) -> Option<Vec<Val>> {
-        let _ = pname;
-        None
+        self.get_pixels(pname)
     }
 
     fn get_values(&self, pname: GLenum) -> Option<Vec<Val>> {
@@ -155,7 +154,6 @@ impl Context {
             GL_COLOR_WRITEMASK => Some(s.color.color_mask.iter().map(|&m| B(m)).collect()),
             GL_COLOR_CLEAR_VALUE => Some(colors(&s.color.clear_color)),
             GL_DRAW_BUFFER => one(E(s.color.draw_buffer)),
-            GL_READ_BUFFER => one(E(GL_FRONT)),
             GL_DEPTH_TEST => one(B(s.depth.test)),
             GL_DEPTH_FUNC => one(E(s.depth.func)),
             GL_DEPTH_WRITEMASK => one(B(s.depth.mask)),
@@ -194,11 +192,8 @@ impl Context {
             GL_DEPTH_BITS => one(I(self.fb.depth_bits as i64)),
             GL_STENCIL_BITS => one(I(self.fb.stencil_bits as i64)),
             GL_INDEX_BITS => one(I(0)),
-            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
-                one(I(0))
-            }
             GL_RGBA_MODE => one(B(true)),
-            GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => one(B(false)),
+            GL_INDEX_MODE | GL_STEREO => one(B(false)),
             GL_AUX_BUFFERS => one(I(0)),
             p if crate::pixel::PixelStore::is_pack_pname(p).is_some() => {
                 let store = if crate::pixel::PixelStore::is_pack_pname(p) == Some(true) {

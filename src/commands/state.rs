@@ -358,26 +358,4 @@ impl Context {
         }
         *slot = mode;
     }
-
-    pub fn draw_buffer(&mut self, buf: GLenum) {
-        // A single-buffered context: the front buffers exist, the back ones do not.
-        let ok = matches!(
-            buf,
-            GL_NONE | GL_FRONT | GL_FRONT_LEFT | GL_LEFT | GL_FRONT_AND_BACK
-        );
-        let known =
-            ok || matches!(
-                buf,
-                GL_BACK | GL_BACK_LEFT | GL_BACK_RIGHT | GL_FRONT_RIGHT | GL_RIGHT
-            ) || (GL_AUX0..GL_AUX0 + 4).contains(&buf);
-        if !known {
-            return self.error(GL_INVALID_ENUM);
-        }
-        if !ok {
-            return self.error(GL_INVALID_OPERATION);
-        }
-        if self.outside_begin() {
-            self.state.color.draw_buffer = buf;
-        }
-    }
 }

@@ -8,6 +8,8 @@
 pub mod get;
 pub mod immediate;
 pub mod lists;
+pub mod pixels;
+pub use pixels::*;
 pub mod texture;
 
 use glam::Mat4;
@@ -167,11 +169,6 @@ pub extern "C" fn glStencilMask(mask: GLuint) {
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
     listed(move |c| c.hint(target, mode))
 }
-#[unsafe(no_mangle)]
-pub extern "C" fn glDrawBuffer(buf: GLenum) {
-    listed(move |c| c.draw_buffer(buf))
-}
-
 // ---- matrices ----
 
 #[unsafe(no_mangle)]
@@ -267,39 +264,4 @@ pub extern "C" fn glFrustum(
     f: GLdouble,
 ) {
     listed(move |c| c.frustum(l, r, b, t, n, f))
-}
-
-// ---- pixels ----
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
-    with_current((), |c| c.pixel_store(pname, param as f32))
-}
-#[unsafe(no_mangle)]
-pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
-    with_current((), |c| c.pixel_store(pname, param))
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glReadPixels(
-    x: GLint,
-    y: GLint,
-    width: GLsizei,
-    height: GLsizei,
-    format: GLenum,
-    type_: GLenum,
-    pixels: *mut GLvoid,
-) {
-    with_current((), |c| {
-        let Some(n) = c.read_pixels_size(width, height, format, type_) else {
-            return;
-        };
-        if n == 0 || pixels.is_null() {
-            return;
-        }
-        // SAFETY: GL's contract: `pixels` has room for the image the pack modes describe,
-        // which spans exactly `n` bytes.
-        let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, n) };
-        c.read_pixels(x, y, width, height, format, type_, dst);
-    })
 }

@@ -212,9 +212,19 @@ impl FragmentOps {
         self.write_color(tile, o, color);
     }
 
+    /// Write to each draw buffer (none for GL_NONE, two for FRONT_AND_BACK).
     #[inline(always)]
     fn write_color(&self, tile: &mut TileMut<'_>, o: usize, color: [f32; 4]) {
-        let dst = tile.color[o];
+        if let Some(dst) = tile.color.get(o).copied() {
+            tile.color[o] = self.color_out(dst, color);
+        }
+        if let Some(dst) = tile.color2.get(o).copied() {
+            tile.color2[o] = self.color_out(dst, color);
+        }
+    }
+
+    #[inline(always)]
+    fn color_out(&self, dst: Rgba8, color: [f32; 4]) -> Rgba8 {
         let color = match &self.blend {
             Some(b) => b.apply(color, dst),
             None => color,
@@ -226,7 +236,7 @@ impl FragmentOps {
             }
         }
         if self.color_mask == [true; 4] {
-            tile.color[o] = src;
+            src
         } else {
             let mut out = dst;
             for ch in 0..4 {
@@ -234,7 +244,7 @@ impl FragmentOps {
                     out[ch] = src[ch];
                 }
             }
-            tile.color[o] = out;
+            out
         }
     }
 }

@@ -1,6 +1,12 @@
 //! The framebuffer: colour, depth and stencil stored in 64×64 tiles, so that tiles are
 //! disjoint slices the rasterizer can hand to threads with no locking and no `unsafe`.
 //! Coordinates are GL window coordinates: (0, 0) is the lower-left pixel.
+//!
+//! Colour comes in a front buffer and, for a double-buffered visual, a back buffer;
+//! `draw` says which of them fragments are written to, `read_back` which one reads
+//! (ReadPixels, CopyPixels, Accum) take. The accumulation buffer lives in `accum`.
+
+pub mod accum;
 
 use rayon::prelude::*;
 
@@ -17,9 +23,25 @@ pub struct Framebuffer {
     pub tiles_y: usize,
     pub depth_bits: u32,
     pub stencil_bits: u32,
+    /// The front (left) colour buffer: what OSMesa shows the caller.
     pub color: Vec<Rgba8>,
+    /// The back (left) colour buffer; empty for a single-buffered visual.
+    pub back: Vec<Rgba8>,
     pub depth: Vec<u32>,
     pub stencil: Vec<u8>,
+    /// The accumulation buffer, 16 signed bits a channel; empty without one.
+    pub accum: Vec<accum::Accum16>,
+    /// The colour buffers fragments go to (glDrawBuffer).
+    pub draw: DrawBuffers,
+    /// glReadBuffer names the back buffer.
+    pub read_back: bool,
+}
+
+/// Which colour buffers a draw writes (both for FRONT_AND_BACK, neither for NONE).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DrawBuffers {
+    pub front: bool,
+    pub back: bool,
 }
 
 /// One tile's share of every buffer.
@@ -27,7 +49,10 @@ pub struct TileMut<'a> {
     /// Window coordinates of the tile's lower-left pixel.
     pub x0: i32,
     pub y0: i32,
+    /// The first colour buffer drawn to; empty when the draw buffer is NONE.
     pub color: &'a mut [Rgba8],
+    /// The back buffer when both front and back are drawn to, else empty.
+    pub color2: &'a mut [Rgba8],
     pub depth: &'a mut [u32],
     pub stencil: &'a mut [u8],
 }
@@ -52,13 +77,18 @@ impl TileMut<'_> {
         for y in y0..y1 {
             let o = self.offset(x0, y);
             if let Some((c, mask)) = op.color {
-                if mask == [true; 4] {
-                    self.color[o..o + n].fill(c);
-                } else {
-                    for p in &mut self.color[o..o + n] {
-                        for ch in 0..4 {
-                            if mask[ch] {
-                                p[ch] = c[ch];
+                for buf in [&mut *self.color, &mut *self.color2] {
+                    if buf.is_empty() {
+                        continue;
+                    }
+                    if mask == [true; 4] {
+                        buf[o..o + n].fill(c);
+                    } else {
+                        for p in &mut buf[o..o + n] {
+                            for ch in 0..4 {
+                                if mask[ch] {
+                                    p[ch] = c[ch];
+                                }
                             }
                         }
                     }
@@ -97,8 +127,71 @@ impl Framebuffer {
             depth_bits,
             stencil_bits,
             color: vec![[0; 4]; n],
+            back: Vec::new(),
             depth: vec![0; if depth_bits > 0 { n } else { 0 }],
             stencil: vec![0; if stencil_bits > 0 { n } else { 0 }],
+            accum: Vec::new(),
+            draw: DrawBuffers {
+                front: true,
+                back: false,
+            },
+            read_back: false,
+        }
+    }
+
+    /// The same framebuffer with an accumulation buffer (when `accum_bits` > 0).
+    pub fn with_accum(mut self, accum_bits: u32) -> Framebuffer {
+        if accum_bits > 0 {
+            self.accum = vec![[0; 4]; self.color.len()];
+        }
+        self
+    }
+
+    /// The same framebuffer with a back colour buffer, drawn to and read from by
+    /// default (as a double-buffered context starts, spec 4.2.1 and 4.3.2).
+    pub fn double_buffered(mut self) -> Framebuffer {
+        self.back = vec![[0; 4]; self.color.len()];
+        self.draw = DrawBuffers {
+            front: false,
+            back: true,
+        };
+        self.read_back = true;
+        self
+    }
+
+    pub fn has_back(&self) -> bool {
+        !self.back.is_empty()
+    }
+
+    pub fn has_accum(&self) -> bool {
+        !self.accum.is_empty()
+    }
+
+    /// A framebuffer of a new size with the same buffers and selections (contents lost).
+    pub fn resized(&self, width: i32, height: i32) -> Framebuffer {
+        let mut fb = Framebuffer::new(width, height, self.depth_bits, self.stencil_bits)
+            .with_accum(self.has_accum() as u32);
+        if self.has_back() {
+            fb = fb.double_buffered();
+        }
+        fb.draw = self.draw;
+        fb.read_back = self.read_back;
+        fb
+    }
+
+    /// Exchange the front and back buffers (a swap of a double-buffered drawable).
+    pub fn swap(&mut self) {
+        if self.has_back() {
+            std::mem::swap(&mut self.color, &mut self.back);
+        }
+    }
+
+    /// The colour buffer reads take (glReadBuffer).
+    pub fn read_buffer(&self) -> &[Rgba8] {
+        if self.read_back && self.has_back() {
+            &self.back
+        } else {
+            &self.color
         }
     }
 
@@ -121,15 +214,32 @@ impl Framebuffer {
     /// window pixels from ((i % tiles_x)·64, (i / tiles_x)·64).
     pub fn tiles_mut(&mut self) -> Vec<TileMut<'_>> {
         let tiles_x = self.tiles_x;
+        let n = self.tiles_x * self.tiles_y;
         let mut depth = self.depth.chunks_mut(TILE_PIXELS);
         let mut stencil = self.stencil.chunks_mut(TILE_PIXELS);
-        self.color
-            .chunks_mut(TILE_PIXELS)
-            .enumerate()
-            .map(|(i, color)| TileMut {
+        // The draw buffers: the first in `color`, the back one in `color2` when both.
+        let back = self.draw.back && !self.back.is_empty();
+        let (mut first, mut second) = match (self.draw.front, back) {
+            (true, true) => (
+                self.color.chunks_mut(TILE_PIXELS),
+                self.back.chunks_mut(TILE_PIXELS),
+            ),
+            (true, false) => (
+                self.color.chunks_mut(TILE_PIXELS),
+                [].chunks_mut(TILE_PIXELS),
+            ),
+            (false, true) => (
+                self.back.chunks_mut(TILE_PIXELS),
+                [].chunks_mut(TILE_PIXELS),
+            ),
+            (false, false) => ([].chunks_mut(TILE_PIXELS), [].chunks_mut(TILE_PIXELS)),
+        };
+        (0..n)
+            .map(|i| TileMut {
                 x0: ((i % tiles_x) * TILE) as i32,
                 y0: ((i / tiles_x) * TILE) as i32,
-                color,
+                color: first.next().unwrap_or(&mut []),
+                color2: second.next().unwrap_or(&mut []),
                 depth: depth.next().unwrap_or(&mut []),
                 stencil: stencil.next().unwrap_or(&mut []),
             })
@@ -143,13 +253,14 @@ impl Framebuffer {
             .for_each(|mut t| t.clear(op));
     }
 
-    /// Colour of the rectangle [x, x+w) × [y, y+h) (clipped to the buffer by the caller),
-    /// bottom row first.
+    /// Colour of the rectangle [x, x+w) × [y, y+h) of the read buffer (clipped to the
+    /// buffer by the caller), bottom row first.
     pub fn read_color(&self, x: i32, y: i32, w: i32, h: i32) -> Vec<Rgba8> {
         let mut out = Vec::with_capacity((w.max(0) * h.max(0)) as usize);
+        let buf = self.read_buffer();
         for yy in y..y + h {
             for xx in x..x + w {
-                out.push(self.color[self.index(xx, yy)]);
+                out.push(buf[self.index(xx, yy)]);
             }
         }
         out

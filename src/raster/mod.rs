@@ -3,6 +3,7 @@
 //! rule), binned into 64×64 tiles, and drawn tile by tile in parallel. Inside a tile the
 //! primitives keep submission order, so the image is the same for any thread count.
 
+pub mod pixels;
 pub mod setup;
 
 use std::sync::{Arc, Mutex};
@@ -48,6 +49,7 @@ enum Prim {
     Line(Line),
     Point(Point),
     Clear(ClearOp),
+    Pixels(pixels::PixelRect),
 }
 
 impl Prim {
@@ -57,6 +59,7 @@ impl Prim {
             Prim::Line(l) => l.bbox,
             Prim::Point(p) => [p.x, p.y, p.x + 1, p.y + 1],
             Prim::Clear(c) => c.rect,
+            Prim::Pixels(r) => r.rect,
         }
     }
 }
@@ -171,6 +174,14 @@ impl Rasterizer {
         }
     }
 
+    /// A pixel rectangle or bitmap (glDrawPixels, glCopyPixels, glBitmap).
+    pub fn pixels(&mut self, fb: &mut Framebuffer, state: &Arc<DrawState>, r: pixels::PixelRect) {
+        if r.rect[0] < r.rect[2] && r.rect[1] < r.rect[3] {
+            let s = self.state_index(state);
+            self.push(fb, s, Prim::Pixels(r));
+        }
+    }
+
     /// Draw everything pending into `fb`.
     pub fn flush(&mut self, fb: &mut Framebuffer) {
         if self.prims.is_empty() {
@@ -210,6 +221,7 @@ impl Rasterizer {
                             Prim::Line(l) => l.rasterize(&mut tile, &states[*s as usize]),
                             Prim::Point(pt) => pt.rasterize(&mut tile, &states[*s as usize]),
                             Prim::Clear(c) => tile.clear(c),
+                            Prim::Pixels(r) => r.rasterize(&mut tile, &states[*s as usize]),
                         }
                     }
                 });

@@ -2,6 +2,7 @@
 //! plain data with the spec's defaults so that a push/pop of a group is a copy.
 
 pub mod matrix;
+pub mod pixels;
 
 use glam::Mat4;
 
@@ -325,6 +326,8 @@ pub struct State {
     pub transfer: crate::pixel::PixelTransfer,
     /// Enables of stages not implemented yet (see commands::state::is_pending_cap).
     pub pending_caps: std::collections::BTreeSet<GLenum>,
+    /// Raster position, pixel zoom, read buffer, accumulation clear value.
+    pub pixels: pixels::Pixels,
     /// GL_LIST_BASE (the list attribute group).
     pub list_base: u32,
 }

@@ -1,0 +1,396 @@
+//! Entry points of pixel rectangles and the framebuffer's extra buffers (spec 2.13,
+//! 3.6, 3.7, 4.2, 4.3): raster and window positions, bitmaps, DrawPixels, CopyPixels,
+//! ReadPixels, pixel storage, transfer, maps and zoom, the draw and read buffers and
+//! the accumulation buffer.
+
+use glam::Vec4;
+
+use super::read;
+use crate::context::{Context, listed, with_current};
+use crate::gl::*;
+
+/// The client image behind `pixels` as a slice of the bytes the unpack modes say it
+/// spans; None for NULL or a shape the unpack modes reject (the command then records
+/// the precise error).
+///
+/// # Safety
+/// `pixels` is NULL or points to an image of this shape under the unpack modes.
+unsafe fn client_image<'a>(
+    c: &Context,
+    pixels: *const GLvoid,
+    w: i32,
+    h: i32,
+    format: GLenum,
+    type_: GLenum,
+) -> Option<&'a [u8]> {
+    if pixels.is_null() {
+        return None;
+    }
+    let n = c.unpack_bytes(w, h, format, type_)?;
+    // SAFETY: the caller's image spans n bytes (GL contract for glDrawPixels/glBitmap).
+    Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, n) })
+}
+
+/// Run a command that reads a client image now, or record it with a copy of the image
+/// and the unpack modes of compile time (spec 5.4).
+fn image_command(
+    c: &mut Context,
+    data: Option<&[u8]>,
+    f: impl Fn(&mut Context, Option<&[u8]>) + Send + Sync + 'static,
+) {
+    if !c.compiling() {
+        return f(c, data);
+    }
+    let data = data.map(|d| d.to_vec());
+    let unpack = c.state.unpack;
+    c.record(move |c| {
+        let saved = std::mem::replace(&mut c.state.unpack, unpack);
+        f(c, data.as_deref());
+        c.state.unpack = saved;
+    })
+}
+
+/// x, y, z, w with the defaults of the shorter forms (z = 0, w = 1).
+fn pad<const N: usize>(a: [f32; N]) -> Vec4 {
+    let mut v = [0.0, 0.0, 0.0, 1.0];
+    v[..N].copy_from_slice(&a);
+    Vec4::from_array(v)
+}
+
+// ---- raster position (2.13) ----
+
+macro_rules! raster_pos {
+    ($name:ident, $namev:ident, $t:ty, $n:literal, $($a:ident),+) => {
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $name($($a: $t),+) {
+            let v = pad([$($a as f32),+]);
+            listed(move |c| c.raster_pos(v))
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $namev(p: *const $t) {
+            // SAFETY: GL promises as many values as the name says.
+            let Some(a) = (unsafe { read::<$t, $n>(p) }) else {
+                return;
+            };
+            let v = pad(a.map(|x| x as f32));
+            listed(move |c| c.raster_pos(v))
+        }
+    };
+}
+
+raster_pos!(glRasterPos2s, glRasterPos2sv, GLshort, 2, x, y);
+raster_pos!(glRasterPos2i, glRasterPos2iv, GLint, 2, x, y);
+raster_pos!(glRasterPos2f, glRasterPos2fv, GLfloat, 2, x, y);
+raster_pos!(glRasterPos2d, glRasterPos2dv, GLdouble, 2, x, y);
+raster_pos!(glRasterPos3s, glRasterPos3sv, GLshort, 3, x, y, z);
+raster_pos!(glRasterPos3i, glRasterPos3iv, GLint, 3, x, y, z);
+raster_pos!(glRasterPos3f, glRasterPos3fv, GLfloat, 3, x, y, z);
+raster_pos!(glRasterPos3d, glRasterPos3dv, GLdouble, 3, x, y, z);
+raster_pos!(glRasterPos4s, glRasterPos4sv, GLshort, 4, x, y, z, w);
+raster_pos!(glRasterPos4i, glRasterPos4iv, GLint, 4, x, y, z, w);
+raster_pos!(glRasterPos4f, glRasterPos4fv, GLfloat, 4, x, y, z, w);
+raster_pos!(glRasterPos4d, glRasterPos4dv, GLdouble, 4, x, y, z, w);
+
+/// glWindowPos and its ARB_window_pos / MESA_window_pos aliases (gl.xml).
+macro_rules! window_pos {
+    ($name:ident, $namev:ident, $t:ty, $n:literal, $($a:ident),+) => {
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $name($($a: $t),+) {
+            let v = pad([$($a as f32),+]);
+            listed(move |c| c.window_pos(v.x, v.y, v.z))
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $namev(p: *const $t) {
+            // SAFETY: GL promises as many values as the name says.
+            let Some(a) = (unsafe { read::<$t, $n>(p) }) else {
+                return;
+            };
+            let v = pad(a.map(|x| x as f32));
+            listed(move |c| c.window_pos(v.x, v.y, v.z))
+        }
+    };
+    ([$($name:ident),+], [$($namev:ident),+], $t:ty, $n:literal, $args:tt) => {
+        $(window_pos!(@args $name, $namev, $t, $n, $args);)+
+    };
+    (@args $name:ident, $namev:ident, $t:ty, $n:literal, ($($a:ident),+)) => {
+        window_pos!($name, $namev, $t, $n, $($a),+);
+    };
+}
+
+window_pos!(
+    [glWindowPos2s, glWindowPos2sARB, glWindowPos2sMESA],
+    [glWindowPos2sv, glWindowPos2svARB, glWindowPos2svMESA],
+    GLshort,
+    2,
+    (x, y)
+);
+window_pos!(
+    [glWindowPos2i, glWindowPos2iARB, glWindowPos2iMESA],
+    [glWindowPos2iv, glWindowPos2ivARB, glWindowPos2ivMESA],
+    GLint,
+    2,
+    (x, y)
+);
+window_pos!(
+    [glWindowPos2f, glWindowPos2fARB, glWindowPos2fMESA],
+    [glWindowPos2fv, glWindowPos2fvARB, glWindowPos2fvMESA],
+    GLfloat,
+    2,
+    (x, y)
+);
+window_pos!(
+    [glWindowPos2d, glWindowPos2dARB, glWindowPos2dMESA],
+    [glWindowPos2dv, glWindowPos2dvARB, glWindowPos2dvMESA],
+    GLdouble,
+    2,
+    (x, y)
+);
+window_pos!(
+    [glWindowPos3s, glWindowPos3sARB, glWindowPos3sMESA],
+    [glWindowPos3sv, glWindowPos3svARB, glWindowPos3svMESA],
+    GLshort,
+    3,
+    (x, y, z)
+);
+window_pos!(
+    [glWindowPos3i, glWindowPos3iARB, glWindowPos3iMESA],
+    [glWindowPos3iv, glWindowPos3ivARB, glWindowPos3ivMESA],
+    GLint,
+    3,
+    (x, y, z)
+);
+window_pos!(
+    [glWindowPos3f, glWindowPos3fARB, glWindowPos3fMESA],
+    [glWindowPos3fv, glWindowPos3fvARB, glWindowPos3fvMESA],
+    GLfloat,
+    3,
+    (x, y, z)
+);
+window_pos!(
+    [glWindowPos3d, glWindowPos3dARB, glWindowPos3dMESA],
+    [glWindowPos3dv, glWindowPos3dvARB, glWindowPos3dvMESA],
+    GLdouble,
+    3,
+    (x, y, z)
+);
+
+// ---- bitmaps and pixel rectangles ----
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glBitmap(
+    width: GLsizei,
+    height: GLsizei,
+    xorig: GLfloat,
+    yorig: GLfloat,
+    xmove: GLfloat,
+    ymove: GLfloat,
+    bitmap: *const GLubyte,
+) {
+    with_current((), |c| {
+        // SAFETY: a non-NULL bitmap spans the image the unpack modes describe.
+        let data =
+            unsafe { client_image(c, bitmap.cast(), width, height, GL_COLOR_INDEX, GL_BITMAP) };
+        image_command(c, data, move |c, d| {
+            c.bitmap(width, height, xorig, yorig, xmove, ymove, d)
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawPixels(
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    with_current((), |c| {
+        // SAFETY: a non-NULL image spans what the unpack modes describe.
+        let data = unsafe { client_image(c, pixels, width, height, format, type_) };
+        image_command(c, data, move |c, d| {
+            c.draw_pixels(width, height, format, type_, d)
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, type_: GLenum) {
+    listed(move |c| c.copy_pixels(x, y, width, height, type_))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
+    listed(move |c| c.pixel_zoom(xfactor, yfactor))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
+    with_current((), |c| c.pixel_store(pname, param as f32))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
+    with_current((), |c| c.pixel_store(pname, param))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelTransferi(pname: GLenum, param: GLint) {
+    listed(move |c| c.pixel_transfer(pname, param as f32))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelTransferf(pname: GLenum, param: GLfloat) {
+    listed(move |c| c.pixel_transfer(pname, param))
+}
+
+/// Maps indexed by and holding indices take integers as they are; the colour maps
+/// take unsigned integers as fixed-point fractions (spec 3.6.3, table 2.9).
+fn is_index_map(map: GLenum) -> bool {
+    matches!(map, GL_PIXEL_MAP_I_TO_I | GL_PIXEL_MAP_S_TO_S)
+}
+
+/// The first `size` values of a C array when `size` is a legal map size, else none.
+///
+/// # Safety
+/// `p` is NULL or points to `size` values.
+unsafe fn map_values<T: Copy>(p: *const T, size: GLsizei) -> Vec<T> {
+    if p.is_null() || size < 1 || size as usize > crate::pixel::MAX_PIXEL_MAP_TABLE {
+        return Vec::new();
+    }
+    // SAFETY: the caller's array holds `size` values (GL contract).
+    unsafe { std::slice::from_raw_parts(p, size as usize) }.to_vec()
+}
+
+fn pixel_map(map: GLenum, size: GLsizei, values: Vec<f32>, null: bool) {
+    listed(move |c| {
+        // A NULL array with a legal size has nothing to load (no pixel buffer objects).
+        if null && size >= 1 && crate::pixel::PixelMapName::from_enum(map).is_some() {
+            return;
+        }
+        c.pixel_map(map, size, &values)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPixelMapfv(map: GLenum, mapsize: GLsizei, values: *const GLfloat) {
+    // SAFETY: GL promises mapsize values.
+    let v = unsafe { map_values(values, mapsize) };
+    pixel_map(map, mapsize, v, values.is_null())
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPixelMapuiv(map: GLenum, mapsize: GLsizei, values: *const GLuint) {
+    // SAFETY: GL promises mapsize values.
+    let v = unsafe { map_values(values, mapsize) };
+    let v = v
+        .into_iter()
+        .map(|x| {
+            if is_index_map(map) {
+                x as f32
+            } else {
+                (x as f64 / 4294967295.0) as f32
+            }
+        })
+        .collect();
+    pixel_map(map, mapsize, v, values.is_null())
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *const GLushort) {
+    // SAFETY: GL promises mapsize values.
+    let v = unsafe { map_values(values, mapsize) };
+    let v = v
+        .into_iter()
+        .map(|x| {
+            if is_index_map(map) {
+                x as f32
+            } else {
+                x as f32 / 65535.0
+            }
+        })
+        .collect();
+    pixel_map(map, mapsize, v, values.is_null())
+}
+
+/// glGetPixelMap*: write the map through `conv` into the caller's array.
+fn get_pixel_map<T>(map: GLenum, out: *mut T, conv: impl Fn(f32) -> T) {
+    with_current((), |c| {
+        let Some(values) = c.get_pixel_map(map) else {
+            return;
+        };
+        if out.is_null() {
+            return;
+        }
+        for (i, v) in values.into_iter().enumerate() {
+            // SAFETY: the caller's array holds GL_PIXEL_MAP_*_SIZE values (GL contract).
+            unsafe { out.add(i).write_unaligned(conv(v)) };
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPixelMapfv(map: GLenum, values: *mut GLfloat) {
+    get_pixel_map(map, values, |v| v)
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPixelMapuiv(map: GLenum, values: *mut GLuint) {
+    let index = is_index_map(map);
+    get_pixel_map(map, values, move |v| {
+        if index {
+            v.round() as u32
+        } else {
+            (v.clamp(0.0, 1.0) as f64 * 4294967295.0).round() as u32
+        }
+    })
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
+    let index = is_index_map(map);
+    get_pixel_map(map, values, move |v| {
+        if index {
+            v.round() as u16
+        } else {
+            (v.clamp(0.0, 1.0) * 65535.0).round() as u16
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glReadPixels(
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *mut GLvoid,
+) {
+    with_current((), |c| {
+        let Some(n) = c.read_pixels_size(width, height, format, type_) else {
+            return;
+        };
+        if n == 0 || pixels.is_null() {
+            return;
+        }
+        // SAFETY: GL's contract: `pixels` has room for the image the pack modes describe,
+        // which spans exactly `n` bytes.
+        let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, n) };
+        c.read_pixels(x, y, width, height, format, type_, dst);
+    })
+}
+
+// ---- colour buffers and the accumulation buffer ----
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawBuffer(buf: GLenum) {
+    listed(move |c| c.draw_buffer(buf))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glReadBuffer(buf: GLenum) {
+    listed(move |c| c.read_buffer(buf))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
+    listed(move |c| c.accum(op, value))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearAccum(r: GLfloat, g: GLfloat, b: GLfloat, a: GLfloat) {
+    listed(move |c| c.clear_accum([r, g, b, a]))
+}
