@@ -346,4 +346,45 @@ mod tests {
         assert_eq!(fb.read_depth(50, 50, 1, 1)[0], 5);
         assert_eq!(fb.read_stencil(50, 50, 1, 1)[0], 0x0f);
     }
+
+    #[test]
+    fn double_buffering_draws_the_selected_buffers_and_swaps() {
+        let mut fb = Framebuffer::new(8, 8, 0, 0).double_buffered();
+        assert!(fb.has_back() && fb.read_back);
+        let op = |c: u8| ClearOp {
+            rect: [0, 0, 8, 8],
+            color: Some(([c; 4], [true; 4])),
+            depth: None,
+            stencil: None,
+        };
+        fb.clear(&op(1));
+        assert_eq!(
+            (fb.color[0], fb.back[0]),
+            ([0; 4], [1; 4]),
+            "back by default"
+        );
+        fb.draw = DrawBuffers {
+            front: true,
+            back: true,
+        };
+        fb.clear(&op(2));
+        assert_eq!((fb.color[0], fb.back[0]), ([2; 4], [2; 4]));
+        fb.draw = DrawBuffers {
+            front: false,
+            back: false,
+        };
+        fb.clear(&op(3));
+        assert_eq!((fb.color[0], fb.back[0]), ([2; 4], [2; 4]), "NONE");
+        fb.draw.back = true;
+        fb.clear(&op(4));
+        fb.swap();
+        assert_eq!((fb.color[0], fb.back[0]), ([4; 4], [2; 4]));
+        assert_eq!(
+            fb.read_color(0, 0, 1, 1)[0],
+            [2; 4],
+            "reads the back buffer"
+        );
+        let r = fb.resized(16, 4);
+        assert!(r.has_back() && r.draw == fb.draw && r.width == 16);
+    }
 }

@@ -46,6 +46,9 @@ pub struct PixelRect {
 /// on its lower boundary, belongs to that group), cut to [lo, hi). Returns the first
 /// window coordinate and the group of each coordinate from there.
 pub fn zoom_span(origin: f32, zoom: f32, n: usize, lo: i32, hi: i32) -> (i32, Vec<u32>) {
+    if !(origin.is_finite() && zoom.is_finite()) || zoom == 0.0 || n == 0 {
+        return (lo, Vec::new());
+    }
     let (origin, zoom) = (origin as f64, zoom as f64);
     let far = origin + zoom * n as f64;
     let (a, b) = if zoom >= 0.0 {
