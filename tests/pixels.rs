@@ -1129,3 +1129,114 @@ fn accumulation_respects_scissor_and_colour_mask() {
     assert_eq!(c.pixel(0, 0), [255, 0, 0, 255]);
     assert_eq!(c.pixel(1, 1), [127, 127, 127, 127]);
 }
+
+/// ReadPixels of what DrawPixels wrote gives the client's bytes back, for every
+/// format without luminance and every type, when the values are exact in 8 bits.
+#[test]
+fn draw_then_read_round_trips_every_format_and_type() {
+    let _c = Ctx::new(8, 8);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    let k = |i: usize| ((i * 61 + 7) % 256) as u8;
+    // (type, bytes per element, encode of an 8-bit value, tolerance in code units)
+    type Enc = fn(u8) -> u64;
+    let types: [(GLenum, usize, Enc, u64); 7] = [
+        (GL_UNSIGNED_BYTE, 1, |v| v as u64, 0),
+        (GL_UNSIGNED_SHORT, 2, |v| v as u64 * 257, 0),
+        (GL_UNSIGNED_INT, 4, |v| v as u64 * 16843009, 0),
+        (GL_BYTE, 1, |v| (v / 2) as u64, 0),
+        (GL_SHORT, 2, |v| ((v as u64 * 257).saturating_sub(1) / 2), 1),
+        (
+            GL_INT,
+            4,
+            |v| ((v as u64 * 16843009).saturating_sub(1) / 2),
+            1,
+        ),
+        (GL_FLOAT, 4, |v| (v as f32 / 255.0).to_bits() as u64, 0),
+    ];
+    let formats = [
+        GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_RGB, GL_BGR, GL_RGBA, GL_BGRA,
+    ];
+    for format in formats {
+        let n = match format {
+            GL_RGB | GL_BGR => 3,
+            GL_RGBA | GL_BGRA => 4,
+            _ => 1,
+        };
+        for &(t, size, enc, tol) in &types {
+            let codes: Vec<u64> = (0..4 * n).map(|i| enc(k(i))).collect();
+            let data: Vec<u8> = codes
+                .iter()
+                .flat_map(|&c| c.to_ne_bytes()[..size].to_vec())
+                .collect();
+            glWindowPos2i(0, 0);
+            unsafe { glDrawPixels(4, 1, format, t, data.as_ptr().cast()) };
+            let mut back = vec![0u8; data.len()];
+            unsafe { glReadPixels(0, 0, 4, 1, format, t, back.as_mut_ptr().cast()) };
+            assert_eq!(error(), GL_NO_ERROR);
+            for (i, (a, b)) in data.chunks(size).zip(back.chunks(size)).enumerate() {
+                let mut x = [0u8; 8];
+                let mut y = [0u8; 8];
+                x[..size].copy_from_slice(a);
+                y[..size].copy_from_slice(b);
+                let (x, y) = (u64::from_ne_bytes(x), u64::from_ne_bytes(y));
+                assert!(
+                    x.abs_diff(y) <= tol,
+                    "{format:#x} {t:#x} element {i}: wrote {x:#x}, read {y:#x}"
+                );
+            }
+        }
+    }
+    // The packed types: every field value of the small fields, 8-bit-exact ones of
+    // the 10-bit fields.
+    let packed: [(GLenum, GLenum, usize); 12] = [
+        (GL_RGB, GL_UNSIGNED_BYTE_3_3_2, 1),
+        (GL_RGB, GL_UNSIGNED_BYTE_2_3_3_REV, 1),
+        (GL_RGB, GL_UNSIGNED_SHORT_5_6_5, 2),
+        (GL_RGB, GL_UNSIGNED_SHORT_5_6_5_REV, 2),
+        (GL_RGBA, GL_UNSIGNED_SHORT_4_4_4_4, 2),
+        (GL_BGRA, GL_UNSIGNED_SHORT_4_4_4_4_REV, 2),
+        (GL_RGBA, GL_UNSIGNED_SHORT_5_5_5_1, 2),
+        (GL_BGRA, GL_UNSIGNED_SHORT_1_5_5_5_REV, 2),
+        (GL_RGBA, GL_UNSIGNED_INT_8_8_8_8, 4),
+        (GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, 4),
+        (GL_RGBA, GL_UNSIGNED_INT_10_10_10_2, 4),
+        (GL_BGRA, GL_UNSIGNED_INT_2_10_10_10_REV, 4),
+    ];
+    for (format, t, size) in packed {
+        let ten = matches!(
+            t,
+            GL_UNSIGNED_INT_10_10_10_2 | GL_UNSIGNED_INT_2_10_10_10_REV
+        );
+        let data: Vec<u8> = (0..8u32)
+            .flat_map(|i| {
+                let mut w = i.wrapping_mul(0x9E37_79B9) >> (32 - 8 * size as u32);
+                if ten {
+                    // 10-bit fields holding round(k·1023/255): exact through 8 bits.
+                    let f = |k: u32| (k * 1023 + 127) / 255;
+                    let (a, b, c) = (f(i * 37 % 256), f(i * 91 % 256), f(i * 13 % 256));
+                    w = if t == GL_UNSIGNED_INT_10_10_10_2 {
+                        (a << 22) | (b << 12) | (c << 2) | (i % 4)
+                    } else {
+                        a | (b << 10) | (c << 20) | ((i % 4) << 30)
+                    };
+                }
+                w.to_ne_bytes()[..size].to_vec()
+            })
+            .collect();
+        let data: Vec<u8> = if size == 2 {
+            data.chunks(2)
+                .map(|c| u16::from_ne_bytes([c[0], c[1]]))
+                .flat_map(|v| v.to_ne_bytes())
+                .collect()
+        } else {
+            data
+        };
+        glWindowPos2i(0, 0);
+        unsafe { glDrawPixels(8, 1, format, t, data.as_ptr().cast()) };
+        let mut back = vec![0u8; data.len()];
+        unsafe { glReadPixels(0, 0, 8, 1, format, t, back.as_mut_ptr().cast()) };
+        assert_eq!(error(), GL_NO_ERROR);
+        assert_eq!(back, data, "{t:#x}");
+    }
+}

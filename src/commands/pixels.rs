@@ -79,6 +79,7 @@ impl Context {
         let win = program.window(&v);
         rp.position = [win.x, win.y, win.z, c.w];
         rp.valid = true;
+        rp.index = self.state.current.index;
         rp.color
             .copy_from_slice(&v.attr[ATTR_COLOR..ATTR_COLOR + 4]);
         rp.secondary_color = self.state.current.secondary_color;
@@ -181,18 +182,25 @@ impl Context {
         })
     }
 
+    /// Every glBitmap, glDrawPixels and glCopyPixels that gets past its errors with a
+    /// valid raster position passes here once, before any fragment: the one place
+    /// feedback and selection hook in (spec 5.3: they record `what`'s token with the
+    /// raster position and return false, so no fragments are made). In GL_RENDER mode
+    /// the fragments follow.
+    pub(crate) fn pixel_rect_at_raster_pos(&mut self, what: PixelCommand) -> bool {
+        let _ = what;
+        true
+    }
+
     /// Send a rectangle of `width` × `height` groups to the rasterizer, zoomed by `zoom`
-    /// from window position `origin`. Every pixel rectangle and bitmap passes here: the
-    /// one place feedback and selection hook in (they emit `what`'s token instead).
+    /// from window position `origin`.
     fn emit_pixel_rect(
         &mut self,
-        what: PixelCommand,
         origin: [f32; 2],
         zoom: [f32; 2],
         (width, height): (usize, usize),
         data: PixelData,
     ) {
-        let _ = what;
         if width == 0 || height == 0 {
             return;
         }
@@ -238,8 +246,10 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
+        let draw =
+            self.state.pixels.raster.valid && self.pixel_rect_at_raster_pos(PixelCommand::Bitmap);
         let rp = &self.state.pixels.raster;
-        if let (true, Some(data)) = (rp.valid, data) {
+        if let (true, Some(data)) = (draw, data) {
             let store = self.state.unpack.for_2d();
             match pixel::unpack_indices(w, h, 1, GL_COLOR_INDEX, GL_BITMAP, data, &store) {
                 Ok(bits) => {
@@ -250,7 +260,6 @@ impl Context {
                     let y = (rp.position[1] + EPSILON - yorig).floor();
                     let bits = bits.into_iter().map(|b| b != 0).collect();
                     self.emit_pixel_rect(
-                        PixelCommand::Bitmap,
                         [x, y],
                         [1.0, 1.0],
                         (w as usize, h as usize),
@@ -291,10 +300,15 @@ impl Context {
         if missing {
             return self.error(GL_INVALID_OPERATION);
         }
+        if !self.state.pixels.raster.valid
+            || !self.pixel_rect_at_raster_pos(PixelCommand::DrawPixels)
+        {
+            return;
+        }
         let Some(data) = data else {
             return;
         };
-        if !self.state.pixels.raster.valid || w == 0 || h == 0 {
+        if w == 0 || h == 0 {
             return;
         }
         let store = self.state.unpack.for_2d();
@@ -321,7 +335,7 @@ impl Context {
                 let origin = [rp.position[0], rp.position[1]];
                 let zoom = self.state.pixels.zoom;
                 let size = (w as usize, h as usize);
-                self.emit_pixel_rect(PixelCommand::DrawPixels, origin, zoom, size, d);
+                self.emit_pixel_rect(origin, zoom, size, d);
             }
             Err(e) => self.error(e),
         }
@@ -345,7 +359,9 @@ impl Context {
         {
             return self.error(GL_INVALID_OPERATION);
         }
-        if !self.state.pixels.raster.valid {
+        if !self.state.pixels.raster.valid
+            || !self.pixel_rect_at_raster_pos(PixelCommand::CopyPixels)
+        {
             return;
         }
         self.sync_color_buffers();
@@ -397,7 +413,7 @@ impl Context {
             rp.position[1] + zoom[1] * (sy0 - y) as f32,
         ];
         let size = (cw as usize, ch as usize);
-        self.emit_pixel_rect(PixelCommand::CopyPixels, origin, zoom, size, data);
+        self.emit_pixel_rect(origin, zoom, size, data);
     }
 
     // ---- colour buffers (4.2.1, 4.3.2) ----

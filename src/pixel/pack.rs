@@ -214,8 +214,56 @@ pub fn pack_rgba8(
         }
         return Ok(());
     }
+    if unorm8_to_component(type_, 0).is_some() {
+        // Integer types: exact from the byte, with no trip through f32 (whose k / 255
+        // is off by up to 256 units of a 32-bit integer).
+        let l = color_layout(
+            width,
+            height,
+            1,
+            format,
+            type_,
+            src.len(),
+            dst.len(),
+            &store,
+        )?;
+        let (w, s) = (l.width, l.element_size);
+        for y in 0..l.height {
+            let base = l.offset(0, y, 0);
+            for (x, p) in src[y * w..(y + 1) * w].iter().enumerate() {
+                let off = base + x * l.group_bytes;
+                for (e, &c) in element_sources(format).iter().enumerate() {
+                    let k = if c == 4 {
+                        (p[0] as u32 + p[1] as u32 + p[2] as u32).min(255) as u8
+                    } else {
+                        p[c]
+                    };
+                    let v = unorm8_to_component(type_, k).unwrap_or(0);
+                    write_raw(dst, off + e * s, s, store.swap_bytes, v);
+                }
+            }
+        }
+        return Ok(());
+    }
     let f: Vec<[f32; 4]> = src.iter().map(|p| p.map(|c| c as f32 / 255.0)).collect();
     pack_rgba_3d(width, height, 1, format, type_, &f, dst, &store)
+}
+
+/// An 8-bit colour value k in a non-packed integer type, exactly table 4.6's
+/// (2^b − 1)·k/255 (the byte's bits replicated) and, for the signed types,
+/// ((2^b − 1)·c − 1)/2 rounded to nearest with 0 kept at 0 (as Mesa does); None for
+/// the other types.
+fn unorm8_to_component(type_: GLenum, k: u8) -> Option<u32> {
+    let k = k as u32;
+    Some(match type_ {
+        GL_UNSIGNED_BYTE => k,
+        GL_BYTE => k >> 1,
+        GL_UNSIGNED_SHORT => k * 0x0101,
+        GL_SHORT => (k * 0x0101) >> 1,
+        GL_UNSIGNED_INT => k * 0x0101_0101,
+        GL_INT => (k * 0x0101_0101) >> 1,
+        _ => return None,
+    })
 }
 
 /// glReadPixels of DEPTH_COMPONENT: clamps each value to [0, 1] and converts by table
