@@ -1145,11 +1145,11 @@ fn draw_then_read_round_trips_every_format_and_type() {
         (GL_UNSIGNED_SHORT, 2, |v| v as u64 * 257, 0),
         (GL_UNSIGNED_INT, 4, |v| v as u64 * 16843009, 0),
         (GL_BYTE, 1, |v| (v / 2) as u64, 0),
-        (GL_SHORT, 2, |v| ((v as u64 * 257).saturating_sub(1) / 2), 1),
+        (GL_SHORT, 2, |v| (v as u64 * 257).saturating_sub(1) / 2, 1),
         (
             GL_INT,
             4,
-            |v| ((v as u64 * 16843009).saturating_sub(1) / 2),
+            |v| (v as u64 * 16843009).saturating_sub(1) / 2,
             1,
         ),
         (GL_FLOAT, 4, |v| (v as f32 / 255.0).to_bits() as u64, 0),
