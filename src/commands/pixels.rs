@@ -431,6 +431,26 @@ impl Context {
         }
     }
 
+    /// Give this context a back buffer (a double-buffered visual, as GLX will make):
+    /// drawing and reading then start on BACK (spec 4.2.1, 4.3.2).
+    pub fn make_double_buffered(&mut self) {
+        self.flush();
+        self.fb = std::mem::replace(
+            &mut self.fb,
+            crate::framebuffer::Framebuffer::new(0, 0, 0, 0),
+        )
+        .double_buffered();
+        self.state.color.draw_buffer = GL_BACK;
+        self.state.pixels.read_buffer = GL_BACK;
+        self.sync_color_buffers();
+    }
+
+    /// Swap the front and back buffers of a double-buffered context (glXSwapBuffers).
+    pub fn swap_buffers(&mut self) {
+        self.flush();
+        self.fb.swap();
+    }
+
     /// glDrawBuffer: INVALID_OPERATION when the constant names none of the colour
     /// buffers this context has (a single-buffered context has no BACK).
     pub fn draw_buffer(&mut self, buf: GLenum) {
@@ -668,4 +688,61 @@ impl Context {
 
 fn clamp4(c: [f32; 4]) -> [f32; 4] {
     c.map(|v| v.clamp(0.0, 1.0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::context::Visual;
+
+    fn context() -> Context {
+        let visual = Visual {
+            depth_bits: 24,
+            stencil_bits: 8,
+            accum_bits: 16,
+        };
+        let mut c = Context::new(visual, None);
+        c.resize(8, 8);
+        c
+    }
+
+    fn front_and_back(c: &mut Context) -> (crate::framebuffer::Rgba8, crate::framebuffer::Rgba8) {
+        c.flush();
+        let o = c.fb.index(1, 1);
+        (c.fb.color[o], c.fb.back[o])
+    }
+
+    #[test]
+    fn a_double_buffered_context_draws_to_back_and_swaps() {
+        let mut c = context();
+        c.make_double_buffered();
+        assert_eq!(c.get(GL_DRAW_BUFFER), Some(vec![Val::E(GL_BACK)]));
+        assert_eq!(c.get(GL_READ_BUFFER), Some(vec![Val::E(GL_BACK)]));
+        assert_eq!(c.get(GL_DOUBLEBUFFER), Some(vec![Val::B(true)]));
+        c.clear_color([1.0, 0.0, 0.0, 1.0]);
+        c.clear(GL_COLOR_BUFFER_BIT);
+        assert_eq!(front_and_back(&mut c), ([0, 0, 0, 0], [255, 0, 0, 255]));
+        c.draw_buffer(GL_FRONT_AND_BACK);
+        c.clear_color([0.0, 1.0, 0.0, 1.0]);
+        c.clear(GL_COLOR_BUFFER_BIT);
+        assert_eq!(front_and_back(&mut c), ([0, 255, 0, 255], [0, 255, 0, 255]));
+        c.draw_buffer(GL_FRONT);
+        c.window_pos(1.0, 1.0, 0.0);
+        c.draw_pixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, Some(&[9, 9, 9, 9]));
+        assert_eq!(front_and_back(&mut c), ([9; 4], [0, 255, 0, 255]));
+        // CopyPixels and Accum read the read buffer (BACK) and write the draw buffer.
+        c.window_pos(1.0, 1.0, 0.0);
+        c.copy_pixels(1, 1, 1, 1, GL_COLOR);
+        assert_eq!(front_and_back(&mut c), ([0, 255, 0, 255], [0, 255, 0, 255]));
+        c.read_buffer(GL_FRONT);
+        c.draw_buffer(GL_BACK);
+        c.accum(GL_LOAD, 1.0);
+        c.accum(GL_RETURN, 0.5);
+        assert_eq!(front_and_back(&mut c), ([0, 255, 0, 255], [0, 128, 0, 128]));
+        c.swap_buffers();
+        assert_eq!(front_and_back(&mut c), ([0, 128, 0, 128], [0, 255, 0, 255]));
+        assert_eq!(c.error, GL_NO_ERROR);
+        c.draw_buffer(GL_BACK_RIGHT);
+        assert_eq!(c.error, GL_INVALID_OPERATION);
+    }
 }
