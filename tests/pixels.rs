@@ -1240,3 +1240,33 @@ fn draw_then_read_round_trips_every_format_and_type() {
         assert_eq!(back, data, "{t:#x}");
     }
 }
+
+#[test]
+fn extreme_positions_and_zooms_are_harmless() {
+    let mut c = Ctx::new(8, 8);
+    let px = [[255u8, 0, 0, 255]; 4];
+    for (x, y, zx, zy) in [
+        (1e30f32, 0.0f32, 1.0f32, 1.0f32),
+        (-1e30, -1e30, 1.0, 1.0),
+        (0.0, 0.0, 1e30, -1e30),
+        (4.0, 4.0, f32::NAN, 1.0),
+        (f32::INFINITY, 0.0, 1.0, 1.0),
+        (0.0, 0.0, 0.0, 0.0),
+    ] {
+        glWindowPos2f(x, y);
+        glPixelZoom(zx, zy);
+        draw_rgba8(2, 2, &px);
+        glCopyPixels(0, 0, 8, 8, GL_COLOR);
+        unsafe { glBitmap(8, 1, 1e30, -1e30, 1e30, 0.0, [0xffu8].as_ptr()) };
+    }
+    glPixelZoom(1.0, 1.0);
+    glCopyPixels(i32::MAX - 1, i32::MIN, i32::MAX, i32::MAX, GL_COLOR);
+    assert_eq!(error(), GL_NO_ERROR);
+    // A huge zoom from inside the window fills what is right of and above it.
+    glClear(GL_COLOR_BUFFER_BIT);
+    glWindowPos2i(4, 4);
+    glPixelZoom(1e30, 1e30);
+    draw_rgba8(1, 1, &px[..1]);
+    glPixelZoom(1.0, 1.0);
+    assert_eq!(c.covered(), 16);
+}

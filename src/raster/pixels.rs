@@ -57,8 +57,9 @@ pub fn zoom_span(origin: f32, zoom: f32, n: usize, lo: i32, hi: i32) -> (i32, Ve
         (far, origin)
     };
     // Pixels whose centre c = p + ½ satisfies a ≤ c < b.
-    let first = ((a - 0.5).ceil().max(lo as f64)) as i64;
-    let last = ((b - 0.5).ceil().min(hi as f64)) as i64; // exclusive
+    let (l, h) = (lo as f64, (hi as f64).max(lo as f64));
+    let first = (a - 0.5).ceil().clamp(l, h) as i64;
+    let last = (b - 0.5).ceil().clamp(l, h) as i64; // exclusive
     let mut groups = Vec::with_capacity((last - first).max(0) as usize);
     for p in first..last {
         let t = (p as f64 + 0.5 - origin) / zoom;
@@ -142,5 +143,12 @@ mod tests {
         assert_eq!(zoom_span(0.0, 0.5, 4, 0, 100), (0, vec![1, 3]));
         // Cut to the window.
         assert_eq!(zoom_span(-2.0, 1.0, 4, 0, 100), (0, vec![2, 3]));
+        // Far outside, huge or degenerate: nothing, and no overflow.
+        assert!(zoom_span(-1e30, 1.0, 4, 0, 100).1.is_empty());
+        assert!(zoom_span(1e30, -1.0, 4, 0, 100).1.is_empty());
+        assert!(zoom_span(0.0, f32::NAN, 4, 0, 100).1.is_empty());
+        assert!(zoom_span(0.0, 0.0, 4, 0, 100).1.is_empty());
+        assert_eq!(zoom_span(0.0, 1e30, 2, 0, 3), (0, vec![0, 0, 0]));
+        assert_eq!(zoom_span(50.0, -1e30, 2, 0, 3), (0, vec![0, 0, 0]));
     }
 }
