@@ -142,6 +142,27 @@ fn defaults_of_tables_6_5_and_6_17_to_6_23() {
     ] {
         assert_eq!(float(p), vec![0.0]);
     }
+    // Pixel storage (table 6.21).
+    for (p, v) in [
+        (GL_UNPACK_SWAP_BYTES, 0),
+        (GL_UNPACK_LSB_FIRST, 0),
+        (GL_UNPACK_IMAGE_HEIGHT, 0),
+        (GL_UNPACK_SKIP_IMAGES, 0),
+        (GL_UNPACK_ROW_LENGTH, 0),
+        (GL_UNPACK_SKIP_ROWS, 0),
+        (GL_UNPACK_SKIP_PIXELS, 0),
+        (GL_UNPACK_ALIGNMENT, 4),
+        (GL_PACK_SWAP_BYTES, 0),
+        (GL_PACK_LSB_FIRST, 0),
+        (GL_PACK_IMAGE_HEIGHT, 0),
+        (GL_PACK_SKIP_IMAGES, 0),
+        (GL_PACK_ROW_LENGTH, 0),
+        (GL_PACK_SKIP_ROWS, 0),
+        (GL_PACK_SKIP_PIXELS, 0),
+        (GL_PACK_ALIGNMENT, 4),
+    ] {
+        assert_eq!(integer(p), vec![v], "{p:#x}");
+    }
     assert!(integer(GL_MAX_PIXEL_MAP_TABLE)[0] >= 32);
     for i in 0..10 {
         assert_eq!(integer(GL_PIXEL_MAP_I_TO_I_SIZE + i), vec![1]);
