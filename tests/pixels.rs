@@ -1291,3 +1291,27 @@ fn extreme_positions_and_zooms_are_harmless() {
     glPixelZoom(1.0, 1.0);
     assert_eq!(c.covered(), 16);
 }
+
+#[test]
+fn draw_pixels_honours_swap_bytes_and_skip_rows() {
+    let _c = Ctx::new(4, 4);
+    glWindowPos2i(0, 0);
+    glPixelStorei(GL_UNPACK_SWAP_BYTES, 1);
+    // 0x00ff byte-swapped is 0xff00 (65280/65535 -> 254); unswapped it would be 1.
+    let v: [u16; 4] = [0x00ff, 0xffff, 0x0000, 0x00ff];
+    unsafe { glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_SHORT, v.as_ptr().cast()) };
+    glPixelStorei(GL_UNPACK_SWAP_BYTES, 0);
+    assert_eq!(read_rgba(0, 0, 1, 1)[0], [254, 255, 0, 254]);
+    // SKIP_ROWS and ROW_LENGTH pick a sub-rectangle.
+    let img: Vec<[u8; 4]> = (0..12).map(|i| [i as u8 * 20, 0, 0, 255]).collect();
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 4);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 1);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 1);
+    unsafe { glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.as_ptr().cast()) };
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    let got: Vec<u8> = read_rgba(0, 0, 2, 2).iter().map(|p| p[0]).collect();
+    assert_eq!(got, [100, 120, 180, 200]);
+    assert_eq!(error(), GL_NO_ERROR);
+}

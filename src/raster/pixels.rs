@@ -44,7 +44,10 @@ pub struct PixelRect {
 /// The window columns (or rows) whose centres lie in the zoomed group spans of a row
 /// of `n` groups starting at `origin` (spec 3.6.4: a centre inside a group's span, or
 /// on its lower boundary, belongs to that group), cut to [lo, hi). Returns the first
-/// window coordinate and the group of each coordinate from there.
+/// window coordinate and the group of each coordinate from there. (Mesa rounds the
+/// raster position to an integer first, so it differs from this rule when a group
+/// edge falls exactly on a pixel centre, e.g. a raster x of 2.5 at zoom 1: measured,
+/// Mesa starts at pixel 3, the spec's rule at pixel 2.)
 pub fn zoom_span(origin: f32, zoom: f32, n: usize, lo: i32, hi: i32) -> (i32, Vec<u32>) {
     if !(origin.is_finite() && zoom.is_finite()) || zoom == 0.0 || n == 0 {
         return (lo, Vec::new());
