@@ -315,13 +315,15 @@ fn bitmaps_draw_set_bits_and_advance() {
     glPixelStorei(GL_UNPACK_LSB_FIRST, 0);
     glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    // NULL and an invalid raster position still advance it.
+    // A NULL bitmap still advances the raster position...
     glRasterPos2i(1, 1);
     unsafe { glBitmap(0, 0, 0.0, 0.0, 2.0, 3.0, std::ptr::null()) };
     assert_eq!(float(GL_CURRENT_RASTER_POSITION)[..2], [3.0, 4.0]);
+    // ...an invalid raster position ignores the whole bitmap (3.7), as Mesa does.
     glRasterPos2i(100, 1);
     unsafe { glBitmap(1, 1, 0.0, 0.0, 2.0, 0.0, [0xffu8].as_ptr()) };
     assert_eq!(integer(GL_CURRENT_RASTER_POSITION_VALID), vec![0]);
+    assert_eq!(float(GL_CURRENT_RASTER_POSITION)[..2], [3.0, 4.0]);
     unsafe { glBitmap(-1, 1, 0.0, 0.0, 0.0, 0.0, std::ptr::null()) };
     assert_eq!(error(), GL_INVALID_VALUE);
 }

@@ -227,8 +227,9 @@ impl Context {
     }
 
     /// glBitmap (3.7): the set bits become fragments at the raster position less the
-    /// origin; the raster position then moves by (xmove, ymove) whether or not anything
-    /// was drawn.
+    /// origin, and the raster position moves by (xmove, ymove), also for a NULL or
+    /// empty bitmap. With an invalid raster position "the bitmap is ignored": nothing
+    /// moves either (measured: Mesa agrees).
     #[allow(clippy::too_many_arguments)]
     pub fn bitmap(
         &mut self,
@@ -246,8 +247,10 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let draw =
-            self.state.pixels.raster.valid && self.pixel_rect_at_raster_pos(PixelCommand::Bitmap);
+        if !self.state.pixels.raster.valid {
+            return;
+        }
+        let draw = self.pixel_rect_at_raster_pos(PixelCommand::Bitmap);
         let rp = &self.state.pixels.raster;
         if let (true, Some(data)) = (draw, data) {
             let store = self.state.unpack.for_2d();
