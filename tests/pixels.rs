@@ -251,6 +251,15 @@ fn window_position_skips_the_transform() {
     glWindowPos2i(5, 6);
     assert_eq!(float(GL_CURRENT_RASTER_POSITION), vec![5.0, 6.0, 0.0, 1.0]);
     assert_eq!(float(GL_CURRENT_RASTER_COLOR), vec![0.0, 1.0, 0.0, 1.0]);
+    glColor4f(2.0, -1.0, 0.5, 1.5);
+    glWindowPos2i(5, 6);
+    assert_eq!(
+        float(GL_CURRENT_RASTER_COLOR),
+        vec![1.0, 0.0, 0.5, 1.0],
+        "clamped"
+    );
+    glColor3f(0.0, 1.0, 0.0);
+    glWindowPos2i(5, 6);
     assert_eq!(
         float(GL_CURRENT_RASTER_TEXTURE_COORDS),
         vec![0.5, 0.25, 0.0, 1.0]

@@ -80,9 +80,11 @@ impl Context {
         rp.position = [win.x, win.y, win.z, c.w];
         rp.valid = true;
         rp.index = self.state.current.index;
+        // Colours are clamped after lighting (2.14.6), as a vertex's would be.
         rp.color
             .copy_from_slice(&v.attr[ATTR_COLOR..ATTR_COLOR + 4]);
-        rp.secondary_color = self.state.current.secondary_color;
+        rp.color = clamp4(rp.color);
+        rp.secondary_color = clamp4(self.state.current.secondary_color);
         for u in 0..MAX_TEXTURE_UNITS {
             rp.tex_coords[u].copy_from_slice(&v.attr[ATTR_TEX0 + 4 * u..ATTR_TEX0 + 4 * u + 4]);
         }
@@ -109,8 +111,8 @@ impl Context {
         self.state.pixels.raster = RasterPos {
             position: [x, y, zw, 1.0],
             valid: true,
-            color: cur.color,
-            secondary_color: cur.secondary_color,
+            color: clamp4(cur.color),
+            secondary_color: clamp4(cur.secondary_color),
             tex_coords: cur.tex_coord,
             // The fog coordinate when that is the fog source; fog is not there yet.
             distance: 0.0,
@@ -218,7 +220,7 @@ impl Context {
             rows,
             width,
             data,
-            color: rp.color.map(|c| c.clamp(0.0, 1.0)),
+            color: rp.color,
             depth: (rp.position[2].clamp(0.0, 1.0) as f64 * dmax).round() as u32,
             tex: self.raster_tex_coords(),
         };
