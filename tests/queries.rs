@@ -6,6 +6,7 @@
 mod common;
 use common::ctx::*;
 
+use softgl::ffi::arrays::*;
 use softgl::ffi::get::*;
 use softgl::ffi::*;
 use softgl::gl::*;
@@ -70,21 +71,32 @@ fn every_capability_is_enabled_and_disabled() {
     let caps = list("EnableCap.txt");
     let mut failed = Vec::new();
     for (name, cap) in &caps {
+        // Client-side arrays are enabled with glEnableClientState; glEnable refuses them.
+        let client = name.ends_with("_ARRAY");
+        let (enable, disable): (extern "C" fn(GLenum), extern "C" fn(GLenum)) = if client {
+            (glEnableClientState, glDisableClientState)
+        } else {
+            (glEnable, glDisable)
+        };
         let was = glIsEnabled(*cap);
-        glEnable(*cap);
+        enable(*cap);
         let on = glIsEnabled(*cap);
-        glDisable(*cap);
+        disable(*cap);
         let off = glIsEnabled(*cap);
-        let e = glGetError();
+        let mut e = glGetError();
+        if client {
+            glEnable(*cap);
+            if glGetError() != GL_INVALID_ENUM {
+                e = 0xdead;
+            }
+        }
         if e != GL_NO_ERROR || on != 1 || off != 0 {
             failed.push(format!("{name} (error 0x{e:04x}, on {on}, off {off})"));
         }
         // Leave the context as it was (DITHER and MULTISAMPLE start enabled).
         if was == 1 {
-            glEnable(*cap);
+            enable(*cap);
         }
-        // Index-mode-only capabilities still answer in an RGBA context.
-        let _ = name;
     }
     assert!(
         failed.is_empty(),

@@ -4,6 +4,7 @@
 //! primitives keep submission order, so the image is the same for any thread count.
 
 pub mod line;
+pub mod pixels;
 pub mod setup;
 pub mod smooth;
 pub mod stipple;
@@ -88,6 +89,7 @@ enum Prim {
     Point(Point),
     Smooth(Box<smooth::Smooth>),
     Clear(ClearOp),
+    Pixels(pixels::PixelRect),
 }
 
 impl Prim {
@@ -98,6 +100,7 @@ impl Prim {
             Prim::Point(p) => p.bbox,
             Prim::Smooth(s) => s.bbox,
             Prim::Clear(c) => c.rect,
+            Prim::Pixels(r) => r.rect,
         }
     }
 }
@@ -209,6 +212,14 @@ impl Rasterizer {
         }
     }
 
+    /// A pixel rectangle or bitmap (glDrawPixels, glCopyPixels, glBitmap).
+    pub fn pixels(&mut self, fb: &mut Framebuffer, state: &Arc<DrawState>, r: pixels::PixelRect) {
+        if r.rect[0] < r.rect[2] && r.rect[1] < r.rect[3] {
+            let s = self.state_index(state);
+            self.push(fb, s, Prim::Pixels(r));
+        }
+    }
+
     /// Draw everything pending into `fb`.
     pub fn flush(&mut self, fb: &mut Framebuffer) {
         if self.prims.is_empty() {
@@ -249,6 +260,7 @@ impl Rasterizer {
                             Prim::Point(pt) => pt.rasterize(&mut tile, &states[*s as usize]),
                             Prim::Smooth(sm) => sm.rasterize(&mut tile, &states[*s as usize]),
                             Prim::Clear(c) => tile.clear(c),
+                            Prim::Pixels(r) => r.rasterize(&mut tile, &states[*s as usize]),
                         }
                     }
                 });

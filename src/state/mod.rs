@@ -4,6 +4,7 @@
 pub mod client;
 pub mod lighting;
 pub mod matrix;
+pub mod pixels;
 pub mod polygon;
 
 use glam::Mat4;
@@ -398,6 +399,8 @@ pub struct State {
     pub pack: crate::pixel::PixelStore,
     /// glPixelTransfer and glPixelMap.
     pub transfer: crate::pixel::PixelTransfer,
+    /// Raster position, pixel zoom, read buffer, accumulation clear value.
+    pub pixels: pixels::Pixels,
     /// GL_LIST_BASE (the list attribute group).
     pub list_base: u32,
     /// The eval attribute group, and the maps themselves (in no group).
