@@ -866,11 +866,14 @@ fn eval_mesh2_is_the_spec_code_fragment() {
     let u = |i: i32| if i == 4 { 1.0 } else { i as f64 * du };
     let v = |j: i32| if j == 3 { 1.0 } else { j as f64 * dv };
     let (p1, p2, q1, q2) = (1, 4, 0, 3);
+    // The spec's fragment is a quad strip; filled, softgl draws each row as the triangle
+    // strip of the same vertices (the diagonal Mesa's evaluator takes), so the same
+    // quads arrive as the same triangles.
     same_feedback(
         || glEvalMesh2(GL_FILL, p1, p2, q1, q2),
         || {
             for i in q1..q2 {
-                glBegin(GL_QUAD_STRIP);
+                glBegin(GL_TRIANGLE_STRIP);
                 for j in p1..=p2 {
                     glEvalCoord2d(u(j), v(i));
                     glEvalCoord2d(u(j), v(i + 1));
