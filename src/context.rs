@@ -63,6 +63,8 @@ pub struct Context {
     /// A linear copy of the depth buffer for OSMesaGetDepthBuffer.
     pub depth_export: Vec<u32>,
     pub osmesa_clamp: bool,
+    /// The GLX drawable a GLX context presents to while current.
+    pub glx_target: Option<crate::glx::present::Target>,
     /// Texture object 0 of each bind target: per context, not shared (spec 3.8.12).
     pub default_textures: [Arc<TextureObject>; 4],
     /// The proxy objects of PROXY_TEXTURE_1D/2D/3D/CUBE_MAP.
@@ -86,6 +88,7 @@ impl Context {
             osmesa_target: None,
             depth_export: Vec::new(),
             osmesa_clamp: true,
+            glx_target: None,
             default_textures: BIND_TARGETS.map(|t| Arc::new(TextureObject::with_target(0, t))),
             proxy_textures: [
                 GL_PROXY_TEXTURE_1D,

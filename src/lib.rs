@@ -12,6 +12,7 @@ pub mod fragment;
 pub mod framebuffer;
 pub mod gl;
 pub mod glu;
+pub mod glx;
 pub mod osmesa;
 pub mod pixel;
 pub mod raster;

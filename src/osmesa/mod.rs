@@ -160,6 +160,7 @@ impl Context {
         if let Some(t) = &self.osmesa_target {
             t.write(&self.fb);
         }
+        crate::glx::at_flush(self);
     }
 }
 

@@ -1,0 +1,403 @@
+//! GLXFBConfigs and GLX visuals. Each is an X server visual (TrueColor or DirectColor:
+//! its colour channels) paired with buffers softgl provides (double buffering, depth,
+//! stencil); selection and sorting follow GLX 1.4 section 3.3.3 (table 3.4).
+
+use std::collections::HashMap;
+use std::ffi::c_int;
+use std::sync::Mutex;
+
+use super::consts::*;
+use super::xlib::*;
+
+/// softgl has no accumulation buffer yet: configs say 0 bits, so requests for one fail.
+pub const ACCUM_BITS: i32 = 0;
+/// Largest pbuffer side (as the viewport's limit).
+pub const MAX_PBUFFER: i32 = crate::state::MAX_VIEWPORT;
+
+/// One GLXFBConfig. The handles C holds point at these; they live as long as the process.
+pub struct Config {
+    pub dpy: usize,
+    pub screen: c_int,
+    pub id: c_int,
+    pub visual: XVisualInfo,
+    pub double_buffer: bool,
+    pub depth: i32,
+    pub stencil: i32,
+}
+
+// SAFETY: the visual pointer inside XVisualInfo is only passed back to Xlib.
+unsafe impl Send for Config {}
+unsafe impl Sync for Config {}
+
+/// Bits of a channel mask.
+fn bits(mask: std::ffi::c_ulong) -> i32 {
+    mask.count_ones() as i32
+}
+
+impl Config {
+    pub fn red(&self) -> i32 {
+        bits(self.visual.red_mask)
+    }
+    pub fn green(&self) -> i32 {
+        bits(self.visual.green_mask)
+    }
+    pub fn blue(&self) -> i32 {
+        bits(self.visual.blue_mask)
+    }
+    /// softgl's colour buffer keeps alpha whatever the window can show.
+    pub fn alpha(&self) -> i32 {
+        8
+    }
+
+    /// The value of a GLX attribute (tables 3.1 and 3.4), or None for an unknown one.
+    pub fn attrib(&self, a: c_int) -> Option<c_int> {
+        let visual_type = if self.visual.class == DirectColor {
+            GLX_DIRECT_COLOR
+        } else {
+            GLX_TRUE_COLOR
+        };
+        Some(match a {
+            GLX_FBCONFIG_ID => self.id,
+            GLX_BUFFER_SIZE => self.red() + self.green() + self.blue() + self.alpha(),
+            GLX_LEVEL => 0,
+            GLX_DOUBLEBUFFER => self.double_buffer as c_int,
+            GLX_STEREO => 0,
+            GLX_AUX_BUFFERS => 0,
+            GLX_RED_SIZE => self.red(),
+            GLX_GREEN_SIZE => self.green(),
+            GLX_BLUE_SIZE => self.blue(),
+            GLX_ALPHA_SIZE => self.alpha(),
+            GLX_DEPTH_SIZE => self.depth,
+            GLX_STENCIL_SIZE => self.stencil,
+            GLX_ACCUM_RED_SIZE | GLX_ACCUM_GREEN_SIZE | GLX_ACCUM_BLUE_SIZE
+            | GLX_ACCUM_ALPHA_SIZE => ACCUM_BITS,
+            GLX_SAMPLE_BUFFERS | GLX_SAMPLES => 0,
+            GLX_RENDER_TYPE => GLX_RGBA_BIT,
+            GLX_DRAWABLE_TYPE => GLX_WINDOW_BIT | GLX_PIXMAP_BIT | GLX_PBUFFER_BIT,
+            GLX_X_RENDERABLE => 1,
+            GLX_X_VISUAL_TYPE => visual_type,
+            GLX_VISUAL_ID => self.visual.visualid as c_int,
+            GLX_SCREEN => self.screen,
+            GLX_CONFIG_CAVEAT => GLX_NONE,
+            GLX_TRANSPARENT_TYPE => GLX_NONE,
+            GLX_TRANSPARENT_INDEX_VALUE
+            | GLX_TRANSPARENT_RED_VALUE
+            | GLX_TRANSPARENT_GREEN_VALUE
+            | GLX_TRANSPARENT_BLUE_VALUE
+            | GLX_TRANSPARENT_ALPHA_VALUE => 0,
+            GLX_MAX_PBUFFER_WIDTH | GLX_MAX_PBUFFER_HEIGHT => MAX_PBUFFER,
+            GLX_MAX_PBUFFER_PIXELS => MAX_PBUFFER.saturating_mul(MAX_PBUFFER),
+            // GLX 1.2's GLX_USE_GL and GLX_RGBA for glXGetConfig.
+            GLX_USE_GL | GLX_RGBA => 1,
+            _ => return None,
+        })
+    }
+
+    pub fn visual(&self) -> crate::context::Visual {
+        crate::context::Visual {
+            depth_bits: self.depth as u32,
+            stencil_bits: self.stencil as u32,
+            accum_bits: ACCUM_BITS as u32,
+        }
+    }
+}
+
+/// The buffers softgl offers with each visual: (double buffered, depth, stencil).
+const BUFFERS: [(bool, i32, i32); 8] = [
+    (false, 0, 0),
+    (false, 16, 0),
+    (false, 24, 0),
+    (false, 24, 8),
+    (true, 0, 0),
+    (true, 16, 0),
+    (true, 24, 0),
+    (true, 24, 8),
+];
+
+/// A visual GL can draw to: true or direct colour, with up to 8 bits a channel.
+pub fn usable(v: &XVisualInfo) -> bool {
+    matches!(v.class, TrueColor | DirectColor)
+        && v.depth >= 15
+        && [v.red_mask, v.green_mask, v.blue_mask]
+            .iter()
+            .all(|&m| (1..=8).contains(&bits(m)))
+}
+
+struct Screen {
+    /// (visual id, Visual pointer) of the X visuals the list was built from.
+    key: Vec<(VisualID, usize)>,
+    configs: Vec<&'static Config>,
+}
+
+static SCREENS: Mutex<Option<HashMap<(usize, c_int), Screen>>> = Mutex::new(None);
+/// Every config handed out, to check handles from C.
+static LIVE: Mutex<Vec<usize>> = Mutex::new(Vec::new());
+
+/// The configs of a screen, in the order glXGetFBConfigs returns them. The list is
+/// rebuilt when the server's visuals differ from last time (a Display closed and
+/// another opened at the same address); old handles stay valid memory.
+pub(crate) fn configs(x: &Xlib, dpy: *mut Display, screen: c_int) -> Vec<&'static Config> {
+    // SAFETY: dpy is the program's live Display.
+    if dpy.is_null() || screen < 0 || screen >= unsafe { (x.XScreenCount)(dpy) } {
+        return Vec::new();
+    }
+    // SAFETY: zeroed XVisualInfo is a valid template (only the screen is read).
+    let mut tmpl: XVisualInfo = unsafe { std::mem::zeroed() };
+    tmpl.screen = screen;
+    let mut n: c_int = 0;
+    // SAFETY: live Display; the template and count are valid pointers.
+    let list = unsafe { (x.XGetVisualInfo)(dpy, VisualScreenMask, &mut tmpl, &mut n) };
+    let visuals: Vec<XVisualInfo> = if list.is_null() || n <= 0 {
+        Vec::new()
+    } else {
+        // SAFETY: Xlib returned n entries.
+        let v = unsafe { std::slice::from_raw_parts(list, n as usize) }.to_vec();
+        // SAFETY: the list came from XGetVisualInfo.
+        unsafe { (x.XFree)(list.cast()) };
+        v
+    };
+    let usable: Vec<XVisualInfo> = visuals.into_iter().filter(usable).collect();
+    let key: Vec<(VisualID, usize)> = usable
+        .iter()
+        .map(|v| (v.visualid, v.visual as usize))
+        .collect();
+    let mut g = SCREENS.lock().unwrap_or_else(|e| e.into_inner());
+    let map = g.get_or_insert_with(HashMap::new);
+    if let Some(s) = map.get(&(dpy as usize, screen))
+        && s.key == key
+    {
+        return s.configs.clone();
+    }
+    let mut configs = Vec::new();
+    for v in &usable {
+        for &(double_buffer, depth, stencil) in &BUFFERS {
+            let c: &'static Config = Box::leak(Box::new(Config {
+                dpy: dpy as usize,
+                screen,
+                id: configs.len() as c_int + 1,
+                visual: *v,
+                double_buffer,
+                depth,
+                stencil,
+            }));
+            configs.push(c);
+        }
+    }
+    LIVE.lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .extend(configs.iter().map(|c| *c as *const Config as usize));
+    map.insert(
+        (dpy as usize, screen),
+        Screen {
+            key,
+            configs: configs.clone(),
+        },
+    );
+    configs
+}
+
+/// The config behind a handle from C, if it is one softgl made for this display.
+pub(crate) fn lookup(dpy: *mut Display, p: *const Config) -> Option<&'static Config> {
+    if p.is_null() {
+        return None;
+    }
+    let live = LIVE.lock().unwrap_or_else(|e| e.into_inner());
+    if !live.contains(&(p as usize)) {
+        return None;
+    }
+    // SAFETY: p is one of the leaked, never freed configs.
+    let c: &'static Config = unsafe { &*p };
+    (c.dpy == dpy as usize).then_some(c)
+}
+
+/// How table 3.4 matches one attribute.
+#[derive(Clone, Copy, PartialEq)]
+enum Criterion {
+    AtLeast,
+    Exact,
+    Mask,
+    Ignored,
+}
+
+/// (attribute, default, criterion) of table 3.4.
+const TABLE: &[(c_int, c_int, Criterion)] = {
+    use Criterion::*;
+    &[
+        (GLX_FBCONFIG_ID, GLX_DONT_CARE, Exact),
+        (GLX_BUFFER_SIZE, 0, AtLeast),
+        (GLX_LEVEL, 0, Exact),
+        (GLX_DOUBLEBUFFER, GLX_DONT_CARE, Exact),
+        (GLX_STEREO, 0, Exact),
+        (GLX_AUX_BUFFERS, 0, AtLeast),
+        (GLX_RED_SIZE, 0, AtLeast),
+        (GLX_GREEN_SIZE, 0, AtLeast),
+        (GLX_BLUE_SIZE, 0, AtLeast),
+        (GLX_ALPHA_SIZE, 0, AtLeast),
+        (GLX_DEPTH_SIZE, 0, AtLeast),
+        (GLX_STENCIL_SIZE, 0, AtLeast),
+        (GLX_ACCUM_RED_SIZE, 0, AtLeast),
+        (GLX_ACCUM_GREEN_SIZE, 0, AtLeast),
+        (GLX_ACCUM_BLUE_SIZE, 0, AtLeast),
+        (GLX_ACCUM_ALPHA_SIZE, 0, AtLeast),
+        (GLX_SAMPLE_BUFFERS, 0, AtLeast),
+        (GLX_SAMPLES, 0, AtLeast),
+        (GLX_RENDER_TYPE, GLX_RGBA_BIT, Mask),
+        (GLX_DRAWABLE_TYPE, GLX_WINDOW_BIT, Mask),
+        (GLX_X_RENDERABLE, GLX_DONT_CARE, Exact),
+        (GLX_X_VISUAL_TYPE, GLX_DONT_CARE, Exact),
+        (GLX_CONFIG_CAVEAT, GLX_DONT_CARE, Exact),
+        (GLX_TRANSPARENT_TYPE, GLX_NONE, Exact),
+        (GLX_TRANSPARENT_INDEX_VALUE, GLX_DONT_CARE, Exact),
+        (GLX_TRANSPARENT_RED_VALUE, GLX_DONT_CARE, Exact),
+        (GLX_TRANSPARENT_GREEN_VALUE, GLX_DONT_CARE, Exact),
+        (GLX_TRANSPARENT_BLUE_VALUE, GLX_DONT_CARE, Exact),
+        (GLX_TRANSPARENT_ALPHA_VALUE, GLX_DONT_CARE, Exact),
+        (GLX_MAX_PBUFFER_WIDTH, GLX_DONT_CARE, Ignored),
+        (GLX_MAX_PBUFFER_HEIGHT, GLX_DONT_CARE, Ignored),
+        (GLX_MAX_PBUFFER_PIXELS, GLX_DONT_CARE, Ignored),
+        (GLX_VISUAL_ID, GLX_DONT_CARE, Ignored),
+    ]
+};
+
+/// What a program asked for: every attribute of table 3.4 with its value.
+pub struct Request {
+    values: HashMap<c_int, c_int>,
+    /// glXChooseVisual's rule: with GLX_DEPTH_SIZE 0, no depth buffer is preferred.
+    prefer_no_depth: bool,
+}
+
+impl Request {
+    /// From glXChooseFBConfig's (attribute, value) pairs; None for an unknown attribute.
+    pub fn from_pairs(pairs: &[(c_int, c_int)]) -> Option<Request> {
+        let mut values: HashMap<c_int, c_int> = TABLE.iter().map(|&(a, d, _)| (a, d)).collect();
+        for &(a, v) in pairs {
+            if !values.contains_key(&a) {
+                return None;
+            }
+            values.insert(a, v);
+        }
+        Some(Request {
+            values,
+            prefer_no_depth: false,
+        })
+    }
+
+    /// From glXChooseVisual's list (GLX 1.2 rules: booleans stand alone; without
+    /// GLX_RGBA a colour-index visual is asked for; without GLX_DOUBLEBUFFER a single-
+    /// buffered one). None for an unknown attribute.
+    pub fn from_visual_list(list: &[c_int]) -> Option<Request> {
+        let mut pairs = vec![
+            (GLX_RENDER_TYPE, GLX_COLOR_INDEX_BIT),
+            (GLX_DOUBLEBUFFER, 0),
+            (GLX_DRAWABLE_TYPE, GLX_WINDOW_BIT),
+        ];
+        let mut depth = 0;
+        let mut i = 0;
+        while i < list.len() {
+            let a = list[i];
+            let value = list.get(i + 1).copied();
+            i += 1;
+            match a {
+                GLX_USE_GL => continue,
+                GLX_RGBA => pairs.push((GLX_RENDER_TYPE, GLX_RGBA_BIT)),
+                GLX_DOUBLEBUFFER => pairs.push((GLX_DOUBLEBUFFER, 1)),
+                GLX_STEREO => pairs.push((GLX_STEREO, 1)),
+                // A colour-index size: ignored for RGBA visuals (the only kind softgl has).
+                GLX_BUFFER_SIZE => i += 1,
+                _ => {
+                    let v = value?;
+                    i += 1;
+                    if a == GLX_DEPTH_SIZE {
+                        depth = v;
+                    }
+                    pairs.push((a, v));
+                }
+            }
+        }
+        let mut r = Request::from_pairs(&pairs)?;
+        r.prefer_no_depth = depth == 0;
+        Some(r)
+    }
+
+    fn get(&self, a: c_int) -> c_int {
+        self.values.get(&a).copied().unwrap_or(GLX_DONT_CARE)
+    }
+
+    fn matches(&self, c: &Config) -> bool {
+        let drawable = self.get(GLX_DRAWABLE_TYPE);
+        for &(a, _, crit) in TABLE {
+            let want = self.get(a);
+            if want == GLX_DONT_CARE && a != GLX_LEVEL {
+                continue;
+            }
+            if a == GLX_X_VISUAL_TYPE && drawable & GLX_WINDOW_BIT == 0 {
+                continue;
+            }
+            if a != GLX_TRANSPARENT_TYPE
+                && (GLX_TRANSPARENT_TYPE..=GLX_TRANSPARENT_ALPHA_VALUE).contains(&a)
+                && self.get(GLX_TRANSPARENT_TYPE) == GLX_NONE
+            {
+                continue;
+            }
+            let have = c.attrib(a).unwrap_or(0);
+            let ok = match crit {
+                Criterion::AtLeast => have >= want,
+                Criterion::Exact => have == want,
+                Criterion::Mask => have & want == want,
+                Criterion::Ignored => true,
+            };
+            if !ok {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// Colour bits counted by sort rule 2 (or 10 for `accum`): only components asked for.
+    fn counted(&self, c: &Config, attrs: [c_int; 4]) -> i32 {
+        attrs
+            .iter()
+            .filter(|&&a| !matches!(self.get(a), 0 | GLX_DONT_CARE))
+            .map(|&a| c.attrib(a).unwrap_or(0))
+            .sum()
+    }
+
+    /// The matching configs, best first (the precedence rules after table 3.4).
+    pub fn choose(&self, configs: &[&'static Config]) -> Vec<&'static Config> {
+        let id = self.get(GLX_FBCONFIG_ID);
+        if id != GLX_DONT_CARE {
+            return configs.iter().copied().filter(|c| c.id == id).collect();
+        }
+        let mut out: Vec<&'static Config> = configs
+            .iter()
+            .copied()
+            .filter(|c| self.matches(c))
+            .collect();
+        let colour = [GLX_RED_SIZE, GLX_GREEN_SIZE, GLX_BLUE_SIZE, GLX_ALPHA_SIZE];
+        let accum = [
+            GLX_ACCUM_RED_SIZE,
+            GLX_ACCUM_GREEN_SIZE,
+            GLX_ACCUM_BLUE_SIZE,
+            GLX_ACCUM_ALPHA_SIZE,
+        ];
+        let at = |c: &Config, a| c.attrib(a).unwrap_or(0);
+        out.sort_by_key(|c| {
+            let depth = if self.prefer_no_depth {
+                c.depth
+            } else {
+                -c.depth
+            };
+            (
+                -self.counted(c, colour),
+                at(c, GLX_BUFFER_SIZE),
+                c.double_buffer,
+                depth,
+                c.stencil,
+                -self.counted(c, accum),
+                at(c, GLX_X_VISUAL_TYPE),
+                c.id,
+            )
+        });
+        out
+    }
+}
