@@ -148,7 +148,9 @@ thread_local! {
 /// The GLX binding, if the thread's current GL context is still the GLX one (an
 /// OSMesaMakeCurrent in between replaces it).
 fn current() -> Option<Current> {
-    let cur = CURRENT.with(|c| c.borrow().clone())?;
+    // try_with: at process exit (atexit handlers such as freeglut's) the thread's
+    // storage may be gone; there is no binding then.
+    let cur = CURRENT.try_with(|c| c.borrow().clone()).ok()??;
     let gl = context::current()?;
     Arc::ptr_eq(&gl, &cur.gc.ctx).then_some(cur)
 }
@@ -269,7 +271,7 @@ pub fn at_flush(c: &mut Context) {
 /// Let go of this thread's current context: show what single-buffered drawing is
 /// pending, give the drawable back its buffers, clear the thread's binding.
 fn release_current() {
-    let Some(cur) = CURRENT.with(|c| c.borrow_mut().take()) else {
+    let Some(cur) = CURRENT.try_with(|c| c.borrow_mut().take()).ok().flatten() else {
         return;
     };
     let parked = {
@@ -370,6 +372,10 @@ fn make_current(
     minor: u8,
 ) -> c_int {
     let Some(x) = xlib() else { return 0 };
+    if CURRENT.try_with(|_| ()).is_err() {
+        // The thread is exiting: nothing can be bound any more.
+        return 0;
+    }
     if h.is_null() {
         if draw != 0 || read != 0 {
             x_error(dpy, BadMatch, minor, draw);
@@ -400,7 +406,7 @@ fn make_current(
         && cur.draw == draw
         && cur.dpy == dpy
     {
-        CURRENT.with(|c| {
+        let _ = CURRENT.try_with(|c| {
             if let Some(c) = c.borrow_mut().as_mut() {
                 c.read = read;
             }
@@ -456,7 +462,7 @@ fn make_current(
     }
     *lock(&gc.thread) = Some(me);
     context::set_current(Some(gc.ctx.clone()));
-    CURRENT.with(|c| {
+    let _ = CURRENT.try_with(|c| {
         *c.borrow_mut() = Some(Current {
             handle: h as usize,
             gc: gc.clone(),

@@ -300,6 +300,10 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicU8, Ordering};
 
 static TRAPPED: AtomicU8 = AtomicU8::new(0);
+thread_local! {
+    /// This thread is inside `trapped`: errors it reports go to the trap.
+    static IN_TRAP: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
 /// Error handlers are process-wide: one trap at a time.
 static TRAP: Mutex<()> = Mutex::new(());
 
@@ -325,7 +329,9 @@ pub unsafe fn trapped<R>(x: &Xlib, dpy: *mut Display, f: impl FnOnce() -> R) -> 
     TRAPPED.store(0, Ordering::SeqCst);
     // SAFETY: installing a handler is always allowed; the old one is put back below.
     let old = unsafe { (x.XSetErrorHandler)(Some(trap_handler)) };
+    let _ = IN_TRAP.try_with(|t| t.set(true));
     let r = f();
+    let _ = IN_TRAP.try_with(|t| t.set(false));
     // SAFETY: as above: the errors of f's requests arrive by this XSync.
     unsafe {
         (x.XSync)(dpy, 0);
@@ -348,7 +354,10 @@ pub unsafe fn send_error(
     minor: u8,
     resource: XID,
 ) {
-    let handler = {
+    let handler = if IN_TRAP.try_with(|t| t.get()).unwrap_or(false) {
+        // Our own trap is the handler now (and holds TRAP).
+        Some(trap_handler as unsafe extern "C" fn(*mut Display, *mut XErrorEvent) -> c_int)
+    } else {
         let _one = TRAP.lock().unwrap_or_else(|e| e.into_inner());
         // SAFETY: reading the installed handler means replacing it; it is put back at once.
         unsafe {

@@ -1,0 +1,654 @@
+//! GLX: the Xlib structures against the C headers, bad input without an X server, and
+//! real programs under Xvfb servers these tests start themselves — c_tests/glx_basic.c
+//! (window, resize, single buffering, pixmap, pbuffer, ARB_create_context, errors;
+//! every frame compared with softgl's OSMesa), Debian's glxinfo and glxgears, a
+//! freeglut program, and one softgl behind every library name. A test whose tool is
+//! missing (Xvfb, cc, X headers, mesa-utils, freeglut) says so and passes; CI
+//! installs them all (.ci/run).
+
+use std::ffi::{CStr, c_int};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Output, Stdio};
+use std::sync::{Mutex, OnceLock};
+use std::time::{Duration, Instant};
+
+use softgl::glx::consts::*;
+use softgl::glx::xlib::*;
+use softgl::glx::*;
+
+// ---- paths and tools ----
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// `target/<profile>`, where cargo put libsoftgl.so.
+fn profile_dir() -> PathBuf {
+    let exe = std::env::current_exe().expect("current_exe");
+    exe.parent()
+        .and_then(Path::parent)
+        .expect("test executable in target/<profile>/deps")
+        .to_path_buf()
+}
+
+fn build_dir() -> PathBuf {
+    let d = profile_dir().join("glx_tests");
+    std::fs::create_dir_all(&d).expect("mkdir glx_tests");
+    d
+}
+
+/// A folder where every Mesa library name is softgl.
+fn names() -> &'static PathBuf {
+    static N: OnceLock<PathBuf> = OnceLock::new();
+    N.get_or_init(|| {
+        let lib = profile_dir().join("libsoftgl.so");
+        let dir = build_dir().join("names");
+        softgl::tools::lecture::make_names(&lib, &dir).expect("names folder");
+        dir
+    })
+}
+
+fn have(tool: &str) -> bool {
+    Command::new("sh")
+        .args(["-c", &format!("command -v {tool}")])
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+fn skip(why: &str) {
+    println!("SKIPPED: {why}");
+}
+
+/// `cc -O1 src -o out args…`, or the compiler's complaint.
+fn cc(src: &str, out: &str, args: &[&str]) -> Result<PathBuf, String> {
+    let out = build_dir().join(out);
+    let o = Command::new("cc")
+        .arg("-O1")
+        .arg(repo().join(src))
+        .arg("-o")
+        .arg(&out)
+        .args(args)
+        .output()
+        .map_err(|e| format!("cc: {e}"))?;
+    if !o.status.success() {
+        return Err(String::from_utf8_lossy(&o.stderr).into_owned());
+    }
+    Ok(out)
+}
+
+/// Flags that build against softgl by Mesa's names.
+fn softgl_flags() -> Vec<String> {
+    let n = names().display().to_string();
+    vec![
+        format!("-I{}", repo().join("include").display()),
+        format!("-L{n}"),
+        format!("-Wl,-rpath,{n}"),
+    ]
+}
+
+fn text(o: &Output) -> String {
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    )
+}
+
+// ---- an Xvfb of our own ----
+
+struct Xvfb {
+    child: Child,
+    display: String,
+}
+
+impl Xvfb {
+    /// Start `Xvfb :N -screen 0 640x480x24 extra…` on a free display number.
+    fn start(extra: &[&str]) -> Option<Xvfb> {
+        if !have("Xvfb") {
+            skip("Xvfb is not installed (apt-get install xvfb)");
+            return None;
+        }
+        // Parallel tests of this binary pick numbers one at a time.
+        static PICK: Mutex<u32> = Mutex::new(0);
+        let mut next = PICK.lock().unwrap_or_else(|e| e.into_inner());
+        let base = 200 + (std::process::id() % 300) * 10;
+        for _ in 0..40 {
+            let n = base + *next;
+            *next += 1;
+            let sock = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
+            if sock.exists() || Path::new(&format!("/tmp/.X{n}-lock")).exists() {
+                continue;
+            }
+            let mut child = Command::new("Xvfb")
+                .arg(format!(":{n}"))
+                .args(["-screen", "0", "640x480x24", "-nolisten", "tcp"])
+                .args(extra)
+                .stdout(Stdio::null())
+                .stderr(Stdio::null())
+                .spawn()
+                .ok()?;
+            let t = Instant::now();
+            while t.elapsed() < Duration::from_secs(10) {
+                if let Ok(Some(_)) = child.try_wait() {
+                    break; // lost a race for the number: try the next
+                }
+                if sock.exists() {
+                    return Some(Xvfb {
+                        child,
+                        display: format!(":{n}"),
+                    });
+                }
+                std::thread::sleep(Duration::from_millis(50));
+            }
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+        panic!("could not start Xvfb on any display number");
+    }
+
+    fn command(&self, program: &Path) -> Command {
+        let mut c = Command::new(program);
+        c.env("DISPLAY", &self.display)
+            .env_remove("LD_PRELOAD")
+            .env_remove("LD_LIBRARY_PATH");
+        c
+    }
+
+    /// Run until exit, or kill after `limit`; (output, whether it was still running).
+    /// Output goes through files: a pipe nobody reads would stall a chatty program.
+    fn run(&self, mut c: Command, limit: Duration) -> (Output, bool) {
+        static RUNS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let k = RUNS.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+        let (out, err) = (
+            build_dir().join(format!("run{k}.out")),
+            build_dir().join(format!("run{k}.err")),
+        );
+        let mut child = c
+            .stdout(std::fs::File::create(&out).expect("stdout file"))
+            .stderr(std::fs::File::create(&err).expect("stderr file"))
+            .spawn()
+            .expect("spawn");
+        let t = Instant::now();
+        let mut killed = false;
+        while child.try_wait().expect("wait").is_none() {
+            if t.elapsed() > limit {
+                let _ = child.kill();
+                killed = true;
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        let status = child.wait().expect("wait");
+        let o = Output {
+            status,
+            stdout: std::fs::read(&out).unwrap_or_default(),
+            stderr: std::fs::read(&err).unwrap_or_default(),
+        };
+        (o, killed)
+    }
+}
+
+impl Drop for Xvfb {
+    fn drop(&mut self) {
+        // SIGTERM lets the server remove its socket and lock file.
+        // SAFETY: kill(2) on the pid of our own child, which has not been reaped.
+        unsafe { libc::kill(self.child.id() as libc::pid_t, libc::SIGTERM) };
+        let t = Instant::now();
+        while matches!(self.child.try_wait(), Ok(None)) && t.elapsed() < Duration::from_secs(5) {
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+// ---- the structures softgl declares ----
+
+#[test]
+fn xlib_structures_are_laid_out_as_the_c_headers() {
+    if !Path::new("/usr/include/X11/extensions/XShm.h").exists() || !have("cc") {
+        return skip("no C compiler or X headers (libx11-dev, libxext-dev)");
+    }
+    let bin = cc("c_tests/xlib_layout.c", "xlib_layout", &[]).expect("compile xlib_layout.c");
+    let out = Command::new(&bin).output().expect("run xlib_layout");
+    let c: std::collections::HashMap<String, usize> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| {
+            let (k, v) = l.rsplit_once(' ')?;
+            Some((k.replace(" size", "#size"), v.parse().ok()?))
+        })
+        .collect();
+    use std::mem::{offset_of, size_of};
+    let rust: &[(&str, usize)] = &[
+        ("Visual#size", size_of::<Visual>()),
+        ("Visual.visualid", offset_of!(Visual, visualid)),
+        ("Visual.red_mask", offset_of!(Visual, red_mask)),
+        ("Visual.blue_mask", offset_of!(Visual, blue_mask)),
+        ("Visual.bits_per_rgb", offset_of!(Visual, bits_per_rgb)),
+        ("Visual.map_entries", offset_of!(Visual, map_entries)),
+        ("XVisualInfo#size", size_of::<XVisualInfo>()),
+        ("XVisualInfo.visual", offset_of!(XVisualInfo, visual)),
+        ("XVisualInfo.visualid", offset_of!(XVisualInfo, visualid)),
+        ("XVisualInfo.screen", offset_of!(XVisualInfo, screen)),
+        ("XVisualInfo.depth", offset_of!(XVisualInfo, depth)),
+        ("XVisualInfo.red_mask", offset_of!(XVisualInfo, red_mask)),
+        ("XVisualInfo.blue_mask", offset_of!(XVisualInfo, blue_mask)),
+        (
+            "XVisualInfo.colormap_size",
+            offset_of!(XVisualInfo, colormap_size),
+        ),
+        (
+            "XVisualInfo.bits_per_rgb",
+            offset_of!(XVisualInfo, bits_per_rgb),
+        ),
+        ("XImage#size", size_of::<XImage>()),
+        ("XImage.width", offset_of!(XImage, width)),
+        ("XImage.format", offset_of!(XImage, format)),
+        ("XImage.data", offset_of!(XImage, data)),
+        ("XImage.byte_order", offset_of!(XImage, byte_order)),
+        ("XImage.depth", offset_of!(XImage, depth)),
+        ("XImage.bytes_per_line", offset_of!(XImage, bytes_per_line)),
+        ("XImage.bits_per_pixel", offset_of!(XImage, bits_per_pixel)),
+        ("XImage.red_mask", offset_of!(XImage, red_mask)),
+        ("XImage.blue_mask", offset_of!(XImage, blue_mask)),
+        ("XImage.obdata", offset_of!(XImage, obdata)),
+        (
+            "XImage.f.destroy_image",
+            offset_of!(XImage, f.destroy_image),
+        ),
+        ("XImage.f.put_pixel", offset_of!(XImage, f.put_pixel)),
+        ("XImage.f.add_pixel", offset_of!(XImage, f.add_pixel)),
+        ("XShmSegmentInfo#size", size_of::<XShmSegmentInfo>()),
+        (
+            "XShmSegmentInfo.shmseg",
+            offset_of!(XShmSegmentInfo, shmseg),
+        ),
+        ("XShmSegmentInfo.shmid", offset_of!(XShmSegmentInfo, shmid)),
+        (
+            "XShmSegmentInfo.shmaddr",
+            offset_of!(XShmSegmentInfo, shmaddr),
+        ),
+        (
+            "XShmSegmentInfo.readOnly",
+            offset_of!(XShmSegmentInfo, readOnly),
+        ),
+        ("XErrorEvent#size", size_of::<XErrorEvent>()),
+        ("XErrorEvent.display", offset_of!(XErrorEvent, display)),
+        (
+            "XErrorEvent.resourceid",
+            offset_of!(XErrorEvent, resourceid),
+        ),
+        ("XErrorEvent.serial", offset_of!(XErrorEvent, serial)),
+        (
+            "XErrorEvent.error_code",
+            offset_of!(XErrorEvent, error_code),
+        ),
+        (
+            "XErrorEvent.request_code",
+            offset_of!(XErrorEvent, request_code),
+        ),
+        (
+            "XErrorEvent.minor_code",
+            offset_of!(XErrorEvent, minor_code),
+        ),
+    ];
+    assert_eq!(
+        c.len(),
+        rust.len(),
+        "xlib_layout.c prints every field checked"
+    );
+    for (k, v) in rust {
+        assert_eq!(c.get(*k), Some(v), "{k}: C says {:?}, Rust {v}", c.get(*k));
+    }
+}
+
+// ---- without any X server ----
+
+#[test]
+fn without_a_display_every_call_fails_cleanly() {
+    let null = std::ptr::null_mut();
+    // SAFETY (whole block): NULL displays and out-pointers are what is being tested.
+    unsafe {
+        assert_eq!(glXQueryExtension(null, null.cast(), null.cast()), 0);
+        let (mut a, mut b) = (0, 0);
+        assert_eq!(glXQueryVersion(null, &mut a, &mut b), 0);
+        assert!(glXChooseVisual(null, 0, null.cast()).is_null());
+        let mut n = 7;
+        assert!(glXGetFBConfigs(null, 0, &mut n).is_null());
+        assert_eq!(n, 0);
+        assert!(glXChooseFBConfig(null, 0, std::ptr::null(), &mut n).is_null());
+        assert!(glXCreateContext(null, null.cast(), null.cast(), 1).is_null());
+        assert!(
+            glXCreateNewContext(null, std::ptr::null(), GLX_RGBA_TYPE, null.cast(), 1).is_null()
+        );
+        // Releasing (no drawable, no context) needs nothing from the display.
+        assert_eq!(glXMakeCurrent(null, 0, null.cast()), 1);
+        assert_eq!(
+            glXMakeContextCurrent(null, 1, 1, std::ptr::without_provenance_mut(8)),
+            0
+        );
+        assert!(glXGetCurrentContext().is_null());
+        assert_eq!(glXGetCurrentDrawable(), 0);
+        assert!(glXGetCurrentDisplay().is_null());
+        glXSwapBuffers(null, 5);
+        glXWaitGL();
+        glXWaitX();
+        glXDestroyContext(null, std::ptr::without_provenance_mut(0x1234));
+        let mut v = 0;
+        assert_eq!(
+            glXGetFBConfigAttrib(
+                null,
+                std::ptr::without_provenance(0x10),
+                GLX_RED_SIZE,
+                &mut v
+            ),
+            GLX_BAD_VALUE
+        );
+        assert_eq!(
+            glXGetConfig(null, null.cast(), GLX_RGBA, &mut v),
+            GLX_NO_EXTENSION
+        );
+    }
+}
+
+#[test]
+fn strings_are_never_null() {
+    let null = std::ptr::null_mut();
+    for name in [GLX_VENDOR, GLX_VERSION, GLX_EXTENSIONS, 0, 99] {
+        let s = glXGetClientString(null, name);
+        assert!(!s.is_null());
+        assert!(!glXQueryServerString(null, 0, name).is_null());
+    }
+    // SAFETY: the strings are static and NUL-terminated.
+    let version = unsafe { CStr::from_ptr(glXGetClientString(null, GLX_VERSION)) };
+    assert_eq!(version.to_str().unwrap(), "1.4");
+    // SAFETY: as above.
+    let ext = unsafe { CStr::from_ptr(glXQueryExtensionsString(null, 0)) };
+    let ext = ext.to_str().unwrap();
+    assert!(ext.contains("GLX_ARB_create_context") && ext.contains("GLX_ARB_get_proc_address"));
+    // Swap control is not implemented, so not claimed.
+    assert!(!ext.contains("swap_control"), "{ext}");
+}
+
+#[test]
+fn get_proc_address_finds_gl_glu_and_glx_functions() {
+    // SAFETY: NUL-terminated names.
+    unsafe {
+        assert!(glXGetProcAddressARB(std::ptr::null()).is_none());
+        for name in [
+            c"glXSwapBuffers",
+            c"glXCreateContextAttribsARB",
+            c"glEnable",
+            c"gluPerspective",
+            c"OSMesaCreateContext",
+        ] {
+            // The test binary links softgl statically: its own symbols may not be in a
+            // dynamic table, so only the C program checks pointer identity.
+            let _ = glXGetProcAddress(name.as_ptr().cast());
+        }
+        assert!(glXGetProcAddress(c"glNoSuchCommand".as_ptr().cast()).is_none());
+        assert!(glXGetProcAddress(c"XOpenDisplay".as_ptr().cast()).is_none());
+    }
+}
+
+// ---- C programs under Xvfb ----
+
+fn run_glx_basic(extra: &[&str], env: &[(&str, &str)]) {
+    if !have("cc") || !Path::new("/usr/include/X11/Xlib.h").exists() {
+        return skip("no C compiler or X headers");
+    }
+    let Some(x) = Xvfb::start(extra) else { return };
+    let mut flags = softgl_flags();
+    flags.extend(["-lGL", "-lOSMesa", "-lX11"].map(String::from));
+    let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
+    let bin = cc("c_tests/glx_basic.c", "glx_basic", &flags).expect("compile glx_basic.c");
+    let mut c = x.command(&bin);
+    c.envs(env.iter().copied());
+    let (o, killed) = x.run(c, Duration::from_secs(60));
+    let t = text(&o);
+    println!("{t}");
+    assert!(!killed, "glx_basic hung");
+    assert!(
+        o.status.success() && t.contains("\nOK"),
+        "glx_basic failed:\n{t}"
+    );
+}
+
+#[test]
+fn glx_program_matches_osmesa() {
+    run_glx_basic(&[], &[]);
+}
+
+#[test]
+fn glx_program_without_server_glx_or_mit_shm() {
+    // The server has neither GLX nor MIT-SHM: GLX is all in the client, and frames
+    // go through XPutImage.
+    run_glx_basic(&["-extension", "GLX", "-extension", "MIT-SHM"], &[]);
+}
+
+#[test]
+fn glx_program_with_xputimage_forced() {
+    run_glx_basic(&[], &[("SOFTGL_NO_SHM", "1")]);
+}
+
+#[test]
+fn one_softgl_behind_every_name() {
+    if !have("cc") {
+        return skip("no C compiler");
+    }
+    let mut flags = softgl_flags();
+    flags.extend(["-lOSMesa", "-ldl"].map(String::from));
+    let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
+    let bin = cc("c_tests/glx_one_copy.c", "glx_one_copy", &flags).expect("compile");
+    let o = Command::new(&bin)
+        .arg("libsoftgl")
+        .env_remove("LD_PRELOAD")
+        .env("LD_LIBRARY_PATH", names())
+        .output()
+        .expect("run glx_one_copy");
+    let t = text(&o);
+    println!("{t}");
+    assert!(o.status.success() && t.contains("\nOK"), "{t}");
+}
+
+/// A GL function a program needs that softgl does not export yet, named by the loader.
+fn missing_symbol(t: &str) -> Option<String> {
+    let i = t.find("undefined symbol: gl")?;
+    Some(t[i + 18..].split_whitespace().next()?.to_string())
+}
+
+/// The distinct colours and the count of non-black pixels of the screen.
+fn grab(x: &Xvfb) -> (usize, usize) {
+    let bin = cc("c_tests/x_grab.c", "x_grab", &["-lX11"]).expect("compile x_grab.c");
+    let ppm = build_dir().join(format!("grab{}.ppm", &x.display[1..]));
+    let o = x.command(&bin).arg(&ppm).output().expect("x_grab");
+    assert!(o.status.success(), "x_grab: {}", text(&o));
+    let data = std::fs::read(&ppm).expect("read grab");
+    // "P6\nW H\n255\n" then RGB.
+    let mut lines = 0;
+    let start = data
+        .iter()
+        .position(|&b| {
+            lines += (b == b'\n') as i32;
+            lines == 3
+        })
+        .expect("PPM header")
+        + 1;
+    let px = &data[start..];
+    let colours: std::collections::HashSet<&[u8]> = px.chunks(3).collect();
+    let lit = px.chunks(3).filter(|p| p.iter().any(|&c| c > 0)).count();
+    (colours.len(), lit)
+}
+
+#[test]
+fn glxinfo_runs_on_softgl() {
+    if !have("glxinfo") {
+        return skip("glxinfo is not installed (apt-get install mesa-utils)");
+    }
+    let Some(x) = Xvfb::start(&[]) else { return };
+    let glxinfo = PathBuf::from("glxinfo");
+    for how in ["LD_LIBRARY_PATH", "LD_PRELOAD"] {
+        let mut c = x.command(&glxinfo);
+        match how {
+            "LD_PRELOAD" => c.env("LD_PRELOAD", names().join("libGL.so.1")),
+            _ => c.env("LD_LIBRARY_PATH", names()),
+        };
+        let (o, killed) = x.run(c, Duration::from_secs(60));
+        let t = text(&o);
+        assert!(!killed && o.status.success(), "glxinfo by {how}:\n{t}");
+        for want in [
+            "direct rendering: Yes",
+            "client glx vendor string: softgl",
+            "GLX version: 1.4",
+            "OpenGL vendor string: softgl",
+            "GLXFBConfigs",
+        ] {
+            assert!(t.contains(want), "glxinfo by {how} lacks {want:?}:\n{t}");
+        }
+        println!("glxinfo by {how}: {} lines", t.lines().count());
+    }
+}
+
+#[test]
+fn glxgears_runs_on_softgl() {
+    if !have("glxgears") {
+        return skip("glxgears is not installed (apt-get install mesa-utils)");
+    }
+    let Some(x) = Xvfb::start(&[]) else { return };
+    for how in ["LD_PRELOAD", "LD_LIBRARY_PATH"] {
+        let mut c = x.command(Path::new("glxgears"));
+        match how {
+            "LD_PRELOAD" => c.env("LD_PRELOAD", names().join("libGL.so.1")),
+            _ => c.env("LD_LIBRARY_PATH", names()),
+        };
+        let mut child = c
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("glxgears");
+        std::thread::sleep(Duration::from_secs(3));
+        let running = child.try_wait().expect("wait").is_none();
+        let shown = running.then(|| grab(&x));
+        let _ = child.kill();
+        let o = child.wait_with_output().expect("output");
+        let t = text(&o);
+        if !running {
+            // Until the lighting commands exist (issue 3), glxgears cannot bind them
+            // from softgl alone; by LD_PRELOAD they come from Mesa's libGL instead.
+            if let (Some(sym), "LD_LIBRARY_PATH") = (missing_symbol(&t), how) {
+                println!(
+                    "glxgears by {how}: stops at the loader, softgl does not export {sym} yet"
+                );
+                continue;
+            }
+            panic!("glxgears by {how} died ({}):\n{t}", o.status);
+        }
+        let (colours, lit) = shown.unwrap();
+        println!(
+            "glxgears by {how}: ran 3 s, the screen shows {colours} colours, {lit} lit pixels"
+        );
+        // The gears (flat white while lighting is not implemented) cover a good part
+        // of the 300×300 window.
+        assert!(
+            lit > 10_000,
+            "glxgears by {how} shows {lit} lit pixels:\n{t}"
+        );
+    }
+}
+
+#[test]
+fn freeglut_program_runs_on_softgl() {
+    if !have("cc") || !Path::new("/usr/include/GL/freeglut.h").exists() {
+        return skip("freeglut3-dev is not installed");
+    }
+    let Some(x) = Xvfb::start(&[]) else { return };
+    // Built against the system's libGL and libglut, as a user's program is; softgl is
+    // put in by LD_PRELOAD or by the library path.
+    let bin = cc("c_tests/glut_basic.c", "glut_basic", &["-lglut", "-lGL"])
+        .expect("compile glut_basic.c");
+    for how in ["LD_PRELOAD", "LD_LIBRARY_PATH"] {
+        let mut c = x.command(&bin);
+        match how {
+            "LD_PRELOAD" => c.env("LD_PRELOAD", names().join("libGL.so.1")),
+            _ => c.env("LD_LIBRARY_PATH", names()),
+        };
+        let (o, killed) = x.run(c, Duration::from_secs(60));
+        let t = text(&o);
+        assert!(!killed, "glut_basic by {how} hung:\n{t}");
+        if !o.status.success()
+            && how == "LD_LIBRARY_PATH"
+            && let Some(sym) = missing_symbol(&t)
+        {
+            // freeglut binds its font and geometry code's GL commands lazily; the
+            // vertex-array ones are issue 3's.
+            println!("glut_basic by {how}: stops at the loader, softgl does not export {sym} yet");
+            continue;
+        }
+        assert!(o.status.success(), "glut_basic by {how}:\n{t}");
+        assert!(t.contains("6 frames, last 120x90, 0 failures"), "{t}");
+        println!("glut_basic by {how}: {}", t.trim());
+    }
+}
+
+/// A context current on one thread cannot be made current on another (BadAccess),
+/// tested from Rust through the C entry points with a real Display.
+#[test]
+fn context_current_on_two_threads_is_refused() {
+    let Some(x) = Xvfb::start(&[]) else { return };
+    let Some(xl) = xlib() else {
+        return skip("libX11 is not installed");
+    };
+    type Open = unsafe extern "C" fn(*const std::ffi::c_char) -> *mut Display;
+    // SAFETY: libX11 is loaded (xlib() found it); XOpenDisplay has this signature.
+    let open: Open = unsafe {
+        let p = libc::dlsym(libc::RTLD_DEFAULT, c"XOpenDisplay".as_ptr());
+        let p = if p.is_null() {
+            let h = libc::dlopen(c"libX11.so.6".as_ptr(), libc::RTLD_LAZY);
+            libc::dlsym(h, c"XOpenDisplay".as_ptr())
+        } else {
+            p
+        };
+        assert!(!p.is_null());
+        std::mem::transmute::<*mut libc::c_void, Open>(p)
+    };
+    let name = std::ffi::CString::new(x.display.clone()).unwrap();
+    // SAFETY: a NUL-terminated display name.
+    let dpy = unsafe { open(name.as_ptr()) };
+    assert!(!dpy.is_null());
+    let attrs = [GLX_DRAWABLE_TYPE, GLX_PBUFFER_BIT, 0];
+    let mut n: c_int = 0;
+    // SAFETY: a live Display and a None-terminated list.
+    let cfgs = unsafe { glXChooseFBConfig(dpy, 0, attrs.as_ptr(), &mut n) };
+    assert!(n > 0 && !cfgs.is_null());
+    // SAFETY: n > 0 entries.
+    let cfg = unsafe { *cfgs };
+    let pb_attrs = [GLX_PBUFFER_WIDTH, 8, GLX_PBUFFER_HEIGHT, 8, 0];
+    // SAFETY: live Display, a config from it, a None-terminated list.
+    let pb = unsafe { glXCreatePbuffer(dpy, cfg, pb_attrs.as_ptr()) };
+    let ctx = glXCreateNewContext(dpy, cfg, GLX_RGBA_TYPE, std::ptr::null_mut(), 1);
+    assert!(pb != 0 && !ctx.is_null());
+    assert_eq!(glXMakeContextCurrent(dpy, pb, pb, ctx), 1);
+    let (dpy_u, ctx_u) = (dpy as usize, ctx as usize);
+    // The other thread's attempt reaches the X error handler, which by default would
+    // exit; softgl's own trap stands in for the program's handler here.
+    let other = std::thread::spawn(move || {
+        // SAFETY: the Display stays open until this thread is joined.
+        let (r, err) = unsafe {
+            trapped(xl, dpy_u as *mut Display, || {
+                glXMakeContextCurrent(dpy_u as *mut Display, pb, pb, ctx_u as GLXContext)
+            })
+        };
+        (r, err)
+    });
+    let (r, err) = other.join().unwrap();
+    assert_eq!(r, 0, "a context current elsewhere cannot be made current");
+    assert_eq!(err, Some(BadAccess));
+    assert_eq!(glXGetCurrentContext(), ctx, "this thread keeps it");
+    assert_eq!(glXMakeContextCurrent(dpy, 0, 0, std::ptr::null_mut()), 1);
+    glXDestroyContext(dpy, ctx);
+    // SAFETY: live Display.
+    unsafe {
+        glXDestroyPbuffer(dpy, pb);
+        (xl.XFree)(cfgs.cast());
+    }
+}
