@@ -360,6 +360,48 @@ int main(void)
               glXGetProcAddress((const GLubyte *)"glNoSuchFunction") == NULL,
           "glXGetProcAddress finds GL and GLX functions, not others");
 
+    /* GLX 1.3 windows, and a window destroyed while current. */
+    {
+        int wattr[] = {GLX_DRAWABLE_TYPE, GLX_WINDOW_BIT, GLX_DOUBLEBUFFER, True, GLX_DEPTH_SIZE, 24,
+                       None};
+        GLXFBConfig *cfgs = glXChooseFBConfig(dpy, DefaultScreen(dpy), wattr, &n);
+        XVisualInfo *fv = cfgs ? glXGetVisualFromFBConfig(dpy, cfgs[0]) : NULL;
+        if (fv) {
+            Window xw = make_window(dpy, fv, 64, 32);
+            GLXWindow gw = glXCreateWindow(dpy, cfgs[0], xw, NULL);
+            GLXContext wc = glXCreateNewContext(dpy, cfgs[0], GLX_RGBA_TYPE, ctx, True);
+            check(gw && wc && glXMakeContextCurrent(dpy, gw, gw, wc),
+                  "glXCreateWindow, glXCreateNewContext sharing, current");
+            uval = 0;
+            glXQueryDrawable(dpy, gw, GLX_HEIGHT, &uval);
+            check(uval == 32, "glXQueryDrawable GLX_HEIGHT of a GLXWindow");
+            last_error = 0;
+            glXCreateWindow(dpy, cfgs[0], xw, NULL);
+            XSync(dpy, False);
+            check(last_error == BadAlloc, "a second glXCreateWindow on one window: BadAlloc");
+            scene(64, 32);
+            glXSwapBuffers(dpy, gw);
+            XSync(dpy, False);
+            compare_with_osmesa(dpy, xw, fv->visual, 64, 32, "GLXWindow after glXSwapBuffers");
+            glXMakeContextCurrent(dpy, None, None, NULL);
+            glXDestroyWindow(dpy, gw);
+            /* Destroyed while current: the swap reports GLXBadCurrentWindow. */
+            glXMakeCurrent(dpy, xw, wc);
+            XDestroyWindow(dpy, xw);
+            XSync(dpy, False);
+            last_error = 0;
+            glXSwapBuffers(dpy, xw);
+            XSync(dpy, False);
+            check(last_error == error_base + 5,
+                  "glXSwapBuffers on a destroyed current window: GLXBadCurrentWindow");
+            glXMakeCurrent(dpy, None, NULL);
+            glXDestroyContext(dpy, wc);
+            XFree(fv);
+        } else
+            check(0, "glXGetVisualFromFBConfig(double, depth 24)");
+        XFree(cfgs);
+    }
+
     glXMakeCurrent(dpy, None, NULL);
     check(glXGetCurrentContext() == NULL, "released");
     glXDestroyContext(dpy, ctx);

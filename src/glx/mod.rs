@@ -485,22 +485,37 @@ fn unpark(dpy: *mut Display, d: GLXDrawable, fb: Option<Framebuffer>) {
     }
 }
 
-/// Give the context the window's current size (a resize since the last frame).
-fn follow_size(x: &Xlib, cur: &Current) -> bool {
+/// The size of the thread's draw drawable as the server has it now: `Some(None)` for a
+/// pbuffer (its size never changes), None when the drawable is gone.
+fn current_size(x: &Xlib, cur: &Current) -> Option<Option<(i32, i32)>> {
     let is_pbuffer = drawables()
         .as_ref()
         .and_then(|m| m.get(&(cur.dpy as usize, cur.draw)))
         .is_some_and(|r| r.kind == Kind::Pbuffer);
     if is_pbuffer {
-        return true;
+        return Some(None);
     }
-    let Some((w, h, _)) = geometry(x, cur.dpy, cur.draw) else {
-        return false;
-    };
-    let mut c = lock(&cur.gc.ctx);
-    if (c.fb.width, c.fb.height) != (w, h) && w > 0 && h > 0 {
+    let (w, h, _) = geometry(x, cur.dpy, cur.draw)?;
+    Some(Some((w, h)))
+}
+
+/// Give the context the window's size, if it changed (a resize since the last frame).
+fn resize_to(c: &mut Context, size: Option<(i32, i32)>) {
+    if let Some((w, h)) = size
+        && (c.fb.width, c.fb.height) != (w, h)
+        && w > 0
+        && h > 0
+    {
         c.resize(w, h);
     }
+}
+
+/// Follow the window's size; false when the window is gone.
+fn follow_size(x: &Xlib, cur: &Current) -> bool {
+    let Some(size) = current_size(x, cur) else {
+        return false;
+    };
+    resize_to(&mut lock(&cur.gc.ctx), size);
     true
 }
 
@@ -1170,10 +1185,16 @@ pub extern "C" fn glXSwapBuffers(dpy: *mut Display, drawable: GLXDrawable) {
             }
             return;
         };
-        present(&mut lock(&cur.gc.ctx), Moment::Swap);
-        if !follow_size(x, &cur) {
+        // A window destroyed while current is GLXBadCurrentWindow, not an X error
+        // from putting an image on it.
+        let Some(size) = current_size(x, &cur) else {
             glx_error(dpy, GLXBadCurrentWindow, X_GLXSwapBuffers, drawable);
-        }
+            return;
+        };
+        let mut c = lock(&cur.gc.ctx);
+        present(&mut c, Moment::Swap);
+        // The next frame has the window's new size.
+        resize_to(&mut c, size);
     })
 }
 
