@@ -20,6 +20,8 @@ mod aliases;
 mod glheaders;
 #[path = "build_support/glu.rs"]
 mod glu;
+#[path = "build_support/glx.rs"]
+mod glx;
 #[path = "build_support/osmesa.rs"]
 mod osmesa;
 #[path = "build_support/registry.rs"]
@@ -81,6 +83,24 @@ fn main() {
             Err(e) => println!(
                 "cargo:warning=softgl: {} not used ({e}); keeping the committed files",
                 xml.display()
+            ),
+        }
+    }
+
+    // include/GL/glx.h from glx.xml, beside gl.xml (or at SOFTGL_GLX_XML).
+    println!("cargo:rerun-if-env-changed=SOFTGL_GLX_XML");
+    let glx_xml = std::env::var_os("SOFTGL_GLX_XML")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| manifest.join("../shared/khronos/glx.xml"));
+    if glx_xml.exists() {
+        println!("cargo:rerun-if-changed={}", glx_xml.display());
+    }
+    if let Ok(text) = std::fs::read_to_string(&glx_xml) {
+        match registry::Registry::parse(&text).and_then(|reg| glx::glx_h(&reg)) {
+            Ok(h) => write_if_changed(&manifest.join("include/GL/glx.h"), &h),
+            Err(e) => println!(
+                "cargo:warning=softgl: {} not used ({e}); keeping include/GL/glx.h",
+                glx_xml.display()
             ),
         }
     }

@@ -184,6 +184,17 @@ impl Registry {
                         p.push('\n');
                         p.push_str(line);
                     } else if t.starts_with("<type") && !t.starts_with("<types") {
+                        if t.ends_with("/>") {
+                            // A placeholder (glx.xml's X and GL types): a name, no text.
+                            if let Some(name) = attr(t, "name") {
+                                types.push(TypeDef {
+                                    name: name.to_string(),
+                                    text: String::new(),
+                                    requires: attr(t, "requires").map(str::to_string),
+                                });
+                            }
+                            continue;
+                        }
                         pending_type = Some(t.to_string());
                     }
                     if pending_type
@@ -256,9 +267,11 @@ impl Registry {
                 "feature" | "extensions" => {
                     if t.starts_with("<feature ") || t.starts_with("<extension ") {
                         let ok = if t.starts_with("<feature ") {
-                            attr(t, "api") == Some("gl")
+                            // glx.xml's features are api="glx".
+                            matches!(attr(t, "api"), Some("gl" | "glx"))
                         } else {
-                            attr(t, "supported").is_some_and(|s| s.split('|').any(|x| x == "gl"))
+                            attr(t, "supported")
+                                .is_some_and(|s| s.split('|').any(|x| x == "gl" || x == "glx"))
                         };
                         let name = attr(t, "name").ok_or("unnamed feature")?.to_string();
                         let block = Block {

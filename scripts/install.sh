@@ -11,7 +11,7 @@
 #         PREFIX/lib/libsoftgl.so, libOSMesa.so.8, libOSMesa.so, libGL.so.1, libGL.so,
 #                    libGLU.so.1, libGLU.so  symlinks to libsoftgl.so.1, all in the same folder, so
 #                                            every name is one file and the loader maps one object
-#         PREFIX/include/GL/{gl,glext,glu,osmesa}.h
+#         PREFIX/include/GL/{gl,glext,glu,osmesa,glx}.h
 #         PREFIX/lib/pkgconfig/{osmesa,gl,glu}.pc  (-lOSMesa, -lGL, -lGLU; glu requires gl)
 #       An existing file under one of those names that is not already softgl's is left alone
 #       and the install fails, unless --force is given.
@@ -27,7 +27,7 @@
 set -eu
 
 NAMES="libsoftgl.so libOSMesa.so.8 libOSMesa.so libGL.so.1 libGL.so libGLU.so.1 libGLU.so"
-HEADERS="gl.h glext.h glu.h osmesa.h"
+HEADERS="gl.h glext.h glu.h osmesa.h glx.h"
 PCS="osmesa gl glu"
 
 here=$(cd "$(dirname "$0")" && pwd)

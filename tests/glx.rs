@@ -302,6 +302,90 @@ fn xlib_structures_are_laid_out_as_the_c_headers() {
     }
 }
 
+// ---- the header ----
+
+/// softgl's glx.h with its guards taken out: the `GLX_H` guard renamed, and the
+/// `#ifndef NAME` / `#define NAME 1` / `#endif /* NAME */` of each feature and
+/// extension removed, so every declaration meets Mesa's.
+fn unguarded_glx_h() -> String {
+    let h = std::fs::read_to_string(repo().join("include/GL/glx.h")).expect("include/GL/glx.h");
+    let blocks: Vec<String> = h
+        .lines()
+        .filter_map(|l| l.strip_prefix("#ifndef GLX_").map(|n| format!("GLX_{n}")))
+        .filter(|n| n != "GLX_H")
+        .collect();
+    h.lines()
+        .filter(|l| {
+            !blocks.iter().any(|b| {
+                *l == format!("#ifndef {b}")
+                    || *l == format!("#define {b} 1")
+                    || *l == format!("#endif /* {b} */")
+            })
+        })
+        .map(|l| l.replace("GLX_H", "SOFTGL_GLX_H_UNDER_TEST"))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// glx.h declares what Mesa's declares (glx.h with glxext.h), with the same types and
+/// values: our declarations (guards and macros taken out) follow Mesa's in one file,
+/// where a conflicting prototype or typedef is an error, and each of our macros is a
+/// `_Static_assert` against Mesa's of the same name.
+#[test]
+fn glx_h_agrees_with_mesa() {
+    if !Path::new("/usr/include/GL/glx.h").exists() || !have("cc") {
+        return skip("no Mesa glx.h (mesa-common-dev) or no C compiler");
+    }
+    let ours = unguarded_glx_h();
+    let mut tu = String::from("#define GLX_GLXEXT_PROTOTYPES\n#include </usr/include/GL/glx.h>\n");
+    let mut macros = 0;
+    for l in ours.lines() {
+        if let Some(def) = l.strip_prefix("#define ") {
+            let (name, value) = def.split_once(' ').unwrap_or((def, ""));
+            if name.starts_with("GLX_") && name != "GLX_EXTENSION_NAME" {
+                macros += 1;
+                tu.push_str(&format!(
+                    "#ifndef {name}\n#error \"{name} is not in Mesa's headers\"\n#else\n\
+                     _Static_assert(({name}) == ({value}), \"{name}\");\n#endif\n"
+                ));
+            }
+        } else {
+            tu.push_str(l);
+            tu.push('\n');
+        }
+    }
+    tu.push_str("int main(void) { return glXQueryExtension(0, 0, 0); }\n");
+    let src = build_dir().join("glx_h_against_mesa.c");
+    std::fs::write(&src, tu).unwrap();
+    let o = Command::new("cc")
+        .args(["-std=c11", "-Wall", "-Werror", "-fsyntax-only"])
+        .arg(format!("-I{}", repo().join("include").display()))
+        .arg(&src)
+        .output()
+        .expect("cc");
+    assert!(o.status.success(), "{}", text(&o));
+    let prototypes = ours.lines().filter(|l| l.starts_with("extern ")).count();
+    println!("glx.h: {prototypes} prototypes and {macros} values agree with Mesa's");
+    assert!(
+        prototypes >= 40 && macros >= 100,
+        "{prototypes} prototypes, {macros} macros"
+    );
+    // And a GLX program compiles against softgl's headers alone.
+    let flags = softgl_flags();
+    let mut args: Vec<&str> = flags.iter().map(String::as_str).collect();
+    args.extend(["-fsyntax-only", "-Wall", "-Werror"]);
+    let o = Command::new("cc")
+        .args(&args)
+        .arg(repo().join("c_tests/glx_basic.c"))
+        .output()
+        .expect("cc");
+    assert!(
+        o.status.success(),
+        "glx_basic.c against softgl's glx.h: {}",
+        text(&o)
+    );
+}
+
 // ---- without any X server ----
 
 #[test]
