@@ -520,6 +520,7 @@ fn one_softgl_behind_every_name() {
     if !have("cc") {
         return skip("no C compiler");
     }
+    // Linked by the names, softgl's folder on the library path.
     let mut flags = softgl_flags();
     flags.extend(["-lOSMesa", "-ldl"].map(String::from));
     let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
@@ -531,7 +532,27 @@ fn one_softgl_behind_every_name() {
         .output()
         .expect("run glx_one_copy");
     let t = text(&o);
-    println!("{t}");
+    println!("linked by name:\n{t}");
+    assert!(o.status.success() && t.contains("\nOK"), "{t}");
+    // Built against Mesa's OSMesa, softgl preloaded: dlopen("libGL.so.1") must still
+    // give softgl, not Mesa's library.
+    if !Path::new("/usr/include/GL/osmesa.h").exists() {
+        return skip("Mesa's OSMesa is not installed (libosmesa6-dev)");
+    }
+    let bin = cc(
+        "c_tests/glx_one_copy.c",
+        "glx_one_copy.mesa",
+        &["-lOSMesa", "-ldl"],
+    )
+    .expect("compile");
+    let o = Command::new(&bin)
+        .arg("libsoftgl")
+        .env_remove("LD_LIBRARY_PATH")
+        .env("LD_PRELOAD", names().join("libGL.so.1"))
+        .output()
+        .expect("run glx_one_copy.mesa");
+    let t = text(&o);
+    println!("preloaded into a program built against Mesa:\n{t}");
     assert!(o.status.success() && t.contains("\nOK"), "{t}");
 }
 

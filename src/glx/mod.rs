@@ -13,6 +13,7 @@
 
 pub mod config;
 pub mod consts;
+pub mod names;
 pub mod present;
 pub mod xlib;
 
