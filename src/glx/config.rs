@@ -401,3 +401,122 @@ impl Request {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A screen's configs for one TrueColor and one DirectColor visual.
+    fn screen() -> Vec<&'static Config> {
+        let mut out = Vec::new();
+        for (id, class) in [(0x21, TrueColor), (0x22, DirectColor)] {
+            let visual = XVisualInfo {
+                visual: std::ptr::null_mut(),
+                visualid: id,
+                screen: 0,
+                depth: 24,
+                class,
+                red_mask: 0xff0000,
+                green_mask: 0xff00,
+                blue_mask: 0xff,
+                colormap_size: 256,
+                bits_per_rgb: 8,
+            };
+            for &(double_buffer, depth, stencil) in &BUFFERS {
+                out.push(&*Box::leak(Box::new(Config {
+                    dpy: 1,
+                    screen: 0,
+                    id: out.len() as c_int + 1,
+                    visual,
+                    double_buffer,
+                    depth,
+                    stencil,
+                })));
+            }
+        }
+        out
+    }
+
+    fn first(list: &[c_int]) -> Option<&'static Config> {
+        Request::from_visual_list(list)?
+            .choose(&screen())
+            .first()
+            .copied()
+    }
+
+    #[test]
+    fn choose_visual_follows_glx_1_2_rules() {
+        // Without GLX_RGBA a colour-index visual is asked for: softgl has none.
+        assert!(first(&[GLX_DOUBLEBUFFER]).is_none());
+        // Single-buffered unless GLX_DOUBLEBUFFER; no depth buffer preferred for 0.
+        let c = first(&[GLX_RGBA]).unwrap();
+        assert!(!c.double_buffer && c.depth == 0 && c.stencil == 0);
+        // The largest depth buffer, the smallest stencil buffer, TrueColor first.
+        let c = first(&[GLX_RGBA, GLX_DOUBLEBUFFER, GLX_DEPTH_SIZE, 1]).unwrap();
+        assert!(c.double_buffer && c.depth == 24 && c.stencil == 0);
+        assert_eq!(c.visual.class, TrueColor);
+        let c = first(&[GLX_RGBA, GLX_STENCIL_SIZE, 1, GLX_RED_SIZE, 8]).unwrap();
+        assert_eq!(c.stencil, 8);
+        // What softgl cannot give is not chosen.
+        assert!(first(&[GLX_RGBA, GLX_ACCUM_RED_SIZE, 1]).is_none());
+        assert!(first(&[GLX_RGBA, GLX_RED_SIZE, 9]).is_none());
+        assert!(first(&[GLX_RGBA, GLX_AUX_BUFFERS, 1]).is_none());
+        assert!(first(&[GLX_RGBA, GLX_STEREO]).is_none());
+        assert!(first(&[GLX_RGBA, GLX_LEVEL, 1]).is_none());
+        // GLX_EXT_visual_info: the visual type.
+        let c = first(&[GLX_RGBA, GLX_X_VISUAL_TYPE_EXT, GLX_DIRECT_COLOR]).unwrap();
+        assert_eq!(c.visual.class, DirectColor);
+        // An unknown attribute, or one missing its value, fails the request.
+        assert!(Request::from_visual_list(&[GLX_RGBA, 0x7777, 1]).is_none());
+        assert!(Request::from_visual_list(&[GLX_RGBA, GLX_DEPTH_SIZE]).is_none());
+    }
+
+    #[test]
+    fn choose_fbconfig_selects_and_sorts_as_table_3_4() {
+        let all = screen();
+        let choose = |pairs: &[(c_int, c_int)]| Request::from_pairs(pairs).unwrap().choose(&all);
+        // Defaults: window-capable RGBA, double buffering don't-care; rule 4 puts the
+        // single-buffered first, rule 8 the larger depth, rule 9 the smaller stencil.
+        let v = choose(&[]);
+        assert_eq!(v.len(), all.len());
+        assert!(!v[0].double_buffer && v[0].depth == 24 && v[0].stencil == 0);
+        assert_eq!(v[0].visual.class, TrueColor);
+        let half = v.len() / 2;
+        assert!(v[..half].iter().all(|c| !c.double_buffer));
+        // Exact double buffering, at-least depth.
+        let v = choose(&[(GLX_DOUBLEBUFFER, 1), (GLX_DEPTH_SIZE, 16)]);
+        assert!(v.iter().all(|c| c.double_buffer && c.depth >= 16));
+        assert_eq!(v.len(), 6);
+        assert_eq!(v[0].depth, 24);
+        // GLX_DONT_CARE skips an attribute.
+        assert_eq!(choose(&[(GLX_DEPTH_SIZE, GLX_DONT_CARE)]).len(), all.len());
+        // GLX_FBCONFIG_ID picks exactly one, whatever else is asked.
+        let v = choose(&[(GLX_FBCONFIG_ID, 5), (GLX_DOUBLEBUFFER, 1)]);
+        assert_eq!(v.len(), 1);
+        assert_eq!(v[0].id, 5);
+        // Colour-index rendering and multisampling are not offered.
+        assert!(choose(&[(GLX_RENDER_TYPE, GLX_COLOR_INDEX_BIT)]).is_empty());
+        assert!(choose(&[(GLX_SAMPLE_BUFFERS, 1)]).is_empty());
+        // Pbuffers and pixmaps are drawable types of every config.
+        assert_eq!(
+            choose(&[(GLX_DRAWABLE_TYPE, GLX_PBUFFER_BIT | GLX_PIXMAP_BIT)]).len(),
+            all.len()
+        );
+        // An attribute outside table 3.4 fails the whole request.
+        assert!(Request::from_pairs(&[(0x7777, 0)]).is_none());
+    }
+
+    #[test]
+    fn attributes_describe_the_buffers() {
+        let c = screen()[7];
+        assert_eq!(c.attrib(GLX_BUFFER_SIZE), Some(32));
+        assert_eq!(c.attrib(GLX_DEPTH_SIZE), Some(24));
+        assert_eq!(c.attrib(GLX_STENCIL_SIZE), Some(8));
+        assert_eq!(c.attrib(GLX_DOUBLEBUFFER), Some(1));
+        assert_eq!(c.attrib(GLX_ACCUM_RED_SIZE), Some(ACCUM_BITS));
+        assert_eq!(c.attrib(GLX_VISUAL_ID), Some(0x21));
+        assert_eq!(c.attrib(GLX_X_VISUAL_TYPE), Some(GLX_TRUE_COLOR));
+        assert_eq!(c.attrib(GLX_CONFIG_CAVEAT), Some(GLX_NONE));
+        assert_eq!(c.attrib(0x7777), None);
+    }
+}

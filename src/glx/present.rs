@@ -374,3 +374,92 @@ fn encode(fb: &Framebuffer, xi: &mut XImage, vis: &XVisualInfo) {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::ffi::c_ulong;
+
+    fn image(w: i32, h: i32, bpp: i32, byte_order: c_int, data: &mut [u8]) -> XImage {
+        XImage {
+            width: w,
+            height: h,
+            xoffset: 0,
+            format: ZPixmap,
+            data: data.as_mut_ptr() as *mut c_char,
+            byte_order,
+            bitmap_unit: 32,
+            bitmap_bit_order: byte_order,
+            bitmap_pad: 32,
+            depth: 24,
+            bytes_per_line: w * bpp / 8,
+            bits_per_pixel: bpp,
+            red_mask: 0,
+            green_mask: 0,
+            blue_mask: 0,
+            obdata: std::ptr::null_mut(),
+            f: XImageFuncs {
+                create_image: std::ptr::null_mut(),
+                destroy_image: None,
+                get_pixel: std::ptr::null_mut(),
+                put_pixel: None,
+                sub_image: std::ptr::null_mut(),
+                add_pixel: std::ptr::null_mut(),
+            },
+        }
+    }
+
+    fn visual(depth: c_int, masks: [c_ulong; 3]) -> XVisualInfo {
+        XVisualInfo {
+            visual: std::ptr::null_mut(),
+            visualid: 1,
+            screen: 0,
+            depth,
+            class: TrueColor,
+            red_mask: masks[0],
+            green_mask: masks[1],
+            blue_mask: masks[2],
+            colormap_size: 256,
+            bits_per_rgb: 8,
+        }
+    }
+
+    /// A 2×2 framebuffer: bottom row red, green; top row blue, white.
+    fn fb() -> Framebuffer {
+        let mut fb = Framebuffer::new(2, 2, 0, 0);
+        fb.set_color_row(0, &[[255, 0, 0, 255], [0, 255, 0, 255]]);
+        fb.set_color_row(1, &[[0, 0, 255, 255], [255, 255, 255, 255]]);
+        fb
+    }
+
+    #[test]
+    fn x8r8g8b8_rows_go_top_down() {
+        let mut data = vec![0u8; 16];
+        let mut xi = image(2, 2, 32, LSBFirst, &mut data);
+        encode(&fb(), &mut xi, &visual(24, [0xff0000, 0xff00, 0xff]));
+        // X's first row is GL's top row: blue, white (B, G, R, X in memory).
+        assert_eq!(&data[..8], &[255, 0, 0, 0xff, 255, 255, 255, 0xff]);
+        assert_eq!(&data[8..], &[0, 0, 255, 0xff, 0, 255, 0, 0xff]);
+    }
+
+    #[test]
+    fn rgb565_and_msb_first_are_packed_by_the_masks() {
+        let mut data = vec![0u8; 8];
+        let mut xi = image(2, 2, 16, LSBFirst, &mut data);
+        encode(&fb(), &mut xi, &visual(16, [0xf800, 0x07e0, 0x001f]));
+        let px = |i: usize| u16::from_le_bytes([data[2 * i], data[2 * i + 1]]);
+        assert_eq!(
+            [px(0), px(1), px(2), px(3)],
+            [0x001f, 0xffff, 0xf800, 0x07e0]
+        );
+        // The same pixels big-endian, 32 bits, channels in another order.
+        let mut data = vec![0u8; 16];
+        let mut xi = image(2, 2, 32, 1, &mut data);
+        encode(&fb(), &mut xi, &visual(24, [0xff, 0xff00, 0xff0000]));
+        assert_eq!(
+            &data[8..12],
+            &[0, 0, 0, 255],
+            "red in the low byte, stored last"
+        );
+    }
+}
