@@ -278,7 +278,9 @@ fn release_current() {
     let parked = {
         let mut c = lock(&cur.gc.ctx);
         present(&mut c, Moment::Flush);
-        c.glx_target = None;
+        if let Some(mut t) = c.glx_target.take() {
+            t.release();
+        }
         let keeps = drawables()
             .as_ref()
             .and_then(|m| m.get(&(cur.dpy as usize, cur.draw)))

@@ -285,14 +285,19 @@ impl Target {
     }
 }
 
-impl Drop for Target {
-    fn drop(&mut self) {
+impl Target {
+    /// Free the X resources (when the context stops being current). A Target dropped
+    /// without this — its context freed by a thread's exit, perhaps after the program
+    /// closed the Display — leaves them alone rather than touch a closed Display; the
+    /// shared memory is already marked for removal, so the kernel frees it at exit.
+    pub fn release(&mut self) {
         self.drop_image();
         if !self.gc.is_null()
             && let Some(x) = xlib()
         {
             // SAFETY: a GC we created on this live Display.
             unsafe { (x.XFreeGC)(self.dpy, self.gc) };
+            self.gc = std::ptr::null_mut();
         }
     }
 }
