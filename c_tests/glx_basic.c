@@ -345,6 +345,47 @@ int main(void)
         XFree(cfgs);
     }
 
+    /* Bad visuals, configs, contexts and drawables: GLX's errors, NULL or False. */
+    {
+        XVisualInfo bogus = *vi;
+        int bad_attr[] = {0x7777, 1, None};
+        int pb_bad[] = {GLX_PBUFFER_WIDTH, 4, 0x7777, 1, None};
+        GLXFBConfig *cfgs = glXGetFBConfigs(dpy, DefaultScreen(dpy), &n);
+        bogus.visualid = 0x7fffffff;
+        check(glXGetConfig(dpy, &bogus, GLX_RGBA, &value) == GLX_BAD_VISUAL,
+              "glXGetConfig(unknown visual): GLX_BAD_VISUAL");
+        last_error = 0;
+        check(glXCreateContext(dpy, &bogus, NULL, True) == NULL && last_error == BadValue,
+              "glXCreateContext(unknown visual): NULL and BadValue");
+        last_error = 0;
+        check(glXCreateContext(dpy, vi, (GLXContext)&bogus, True) == NULL &&
+                  last_error == error_base + 0,
+              "glXCreateContext(bad share list): NULL and GLXBadContext");
+        last_error = 0;
+        check(glXCreateNewContext(dpy, (GLXFBConfig)&bogus, GLX_RGBA_TYPE, NULL, True) == NULL &&
+                  last_error == error_base + 9,
+              "glXCreateNewContext(bad config): NULL and GLXBadFBConfig");
+        check(glXChooseFBConfig(dpy, DefaultScreen(dpy), bad_attr, &n) == NULL,
+              "glXChooseFBConfig(unknown attribute): NULL");
+        check(glXChooseVisual(dpy, DefaultScreen(dpy), bad_attr) == NULL,
+              "glXChooseVisual(unknown attribute): NULL");
+        last_error = 0;
+        check(cfgs && glXCreatePbuffer(dpy, cfgs[0], pb_bad) == None && last_error == BadValue,
+              "glXCreatePbuffer(unknown attribute): None and BadValue");
+        last_error = 0;
+        glXDestroyPbuffer(dpy, (GLXPbuffer)0x7ffffff1);
+        XSync(dpy, False);
+        check(last_error == error_base + 10, "glXDestroyPbuffer(bad): GLXBadPbuffer");
+        last_error = 0;
+        glXQueryDrawable(dpy, (GLXDrawable)0x7ffffff2, GLX_WIDTH, &uval);
+        check(last_error == error_base + 2, "glXQueryDrawable(bad): GLXBadDrawable");
+        last_error = 0;
+        glXDestroyContext(dpy, (GLXContext)&bogus);
+        check(last_error == error_base + 0, "glXDestroyContext(bad): GLXBadContext");
+        check(glXGetFBConfigs(dpy, 99, &n) == NULL && n == 0, "glXGetFBConfigs(bad screen): NULL");
+        XFree(cfgs);
+    }
+
     /* Bad input reaches the error handler, never a crash. */
     glXMakeCurrent(dpy, win, ctx);
     last_error = 0;
