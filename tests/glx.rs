@@ -59,8 +59,23 @@ fn skip(why: &str) {
     println!("SKIPPED: {why}");
 }
 
-/// `cc -O1 src -o out args…`, or the compiler's complaint.
+/// `cc -O1 src -o out args…`, or the compiler's complaint. Each `out` is built once per
+/// run: parallel tests share it (a binary rewritten while another test runs it fails
+/// to start).
 fn cc(src: &str, out: &str, args: &[&str]) -> Result<PathBuf, String> {
+    type Built = std::collections::HashMap<String, Result<PathBuf, String>>;
+    static BUILT: Mutex<Option<Built>> = Mutex::new(None);
+    let mut built = BUILT.lock().unwrap_or_else(|e| e.into_inner());
+    let built = built.get_or_insert_with(Default::default);
+    if let Some(r) = built.get(out) {
+        return r.clone();
+    }
+    let r = compile(src, out, args);
+    built.insert(out.to_string(), r.clone());
+    r
+}
+
+fn compile(src: &str, out: &str, args: &[&str]) -> Result<PathBuf, String> {
     let out = build_dir().join(out);
     let o = Command::new("cc")
         .arg("-O1")
