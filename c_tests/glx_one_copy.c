@@ -7,7 +7,9 @@
  * GLU sonames, glXGetProcAddressARB and OSMesaGetProcAddress; and a context made
  * current through OSMesa must be the one GL calls through libGL.so.1 see (a clear
  * colour set through one name is read back through the other). /proc/self/maps
- * must show one file matching argv[1] (default "softgl"). Exits 0 only if all holds.
+ * must show one file matching argv[1] (default "softgl"). Every further argument names
+ * a function softgl exports: glXGetProcAddressARB must return it, as dlsym does.
+ * Exits 0 only if all holds.
  */
 #define _GNU_SOURCE
 #include <GL/osmesa.h>
@@ -98,6 +100,23 @@ int main(int argc, char **argv)
     if (cc[0] != 0.25f || cc[1] != 0.5f || cc[2] != 0.75f)
         failures++;
     OSMesaDestroyContext(c);
+
+    {
+        int i, found = 0;
+        for (i = 2; i < argc; i++) {
+            void *want = dlsym(gl, argv[i]);
+            void *got = (void *)get((const unsigned char *)argv[i]);
+            if (want && want == got)
+                found++;
+            else {
+                printf("glXGetProcAddressARB(%s) = %p, dlsym %p\n", argv[i], got, want);
+                failures++;
+            }
+        }
+        if (argc > 2)
+            printf("glXGetProcAddressARB returns all %d of %d exported functions asked for\n",
+                   found, argc - 2);
+    }
 
     copies = mapped_copies(needle);
     printf("files mapped matching \"%s\": %d (want 1)\n", needle, copies);

@@ -540,8 +540,23 @@ fn one_softgl_behind_every_name() {
     flags.extend(["-lOSMesa", "-ldl"].map(String::from));
     let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
     let bin = cc("c_tests/glx_one_copy.c", "glx_one_copy", &flags).expect("compile");
+    // Every GL, GLU, GLX and OSMesa function the library exports.
+    let exported: Vec<String> = Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(profile_dir().join("libsoftgl.so"))
+        .output()
+        .map(|o| {
+            String::from_utf8_lossy(&o.stdout)
+                .lines()
+                .filter_map(|l| l.split_whitespace().nth(2).map(String::from))
+                .filter(|n| n.starts_with("gl") || n.starts_with("OSMesa"))
+                .collect()
+        })
+        .unwrap_or_default();
+    println!("{} exported functions to look up", exported.len());
     let o = Command::new(&bin)
         .arg("libsoftgl")
+        .args(&exported)
         .env_remove("LD_PRELOAD")
         .env("LD_LIBRARY_PATH", names())
         .output()
