@@ -780,6 +780,19 @@ fn context_current_on_two_threads_is_refused() {
     assert_eq!(err, Some(BadAccess));
     assert_eq!(glXGetCurrentContext(), ctx, "this thread keeps it");
     assert_eq!(glXMakeContextCurrent(dpy, 0, 0, std::ptr::null_mut()), 1);
+    // A thread that ends with the context current lets it go.
+    std::thread::spawn(move || {
+        let d = dpy_u as *mut Display;
+        assert_eq!(glXMakeContextCurrent(d, pb, pb, ctx_u as GLXContext), 1);
+    })
+    .join()
+    .unwrap();
+    assert_eq!(
+        glXMakeContextCurrent(dpy, pb, pb, ctx),
+        1,
+        "free again after the thread ended"
+    );
+    assert_eq!(glXMakeContextCurrent(dpy, 0, 0, std::ptr::null_mut()), 1);
     glXDestroyContext(dpy, ctx);
     // SAFETY: live Display.
     unsafe {

@@ -144,6 +144,23 @@ struct Current {
 
 thread_local! {
     static CURRENT: RefCell<Option<Current>> = const { RefCell::new(None) };
+    static EXIT: ExitGuard = const { ExitGuard(RefCell::new(None)) };
+}
+
+/// A thread that ends with a context current lets go of it, so another thread may
+/// make it current (X is not touched: the Display may be gone by then).
+struct ExitGuard(RefCell<Option<Arc<GlxContext>>>);
+
+impl Drop for ExitGuard {
+    fn drop(&mut self) {
+        if let Some(gc) = self.0.borrow_mut().take() {
+            *lock(&gc.thread) = None;
+        }
+    }
+}
+
+fn set_exit_guard(gc: Option<Arc<GlxContext>>) {
+    let _ = EXIT.try_with(|e| *e.0.borrow_mut() = gc);
 }
 
 /// The GLX binding, if the thread's current GL context is still the GLX one (an
@@ -301,6 +318,7 @@ fn release_current() {
         r.parked = Some(fb);
     }
     *lock(&cur.gc.thread) = None;
+    set_exit_guard(None);
     if context::current().is_some_and(|c| Arc::ptr_eq(&c, &cur.gc.ctx)) {
         context::set_current(None);
     }
@@ -464,6 +482,7 @@ fn make_current(
         c.resize(bind.width.max(1), bind.height.max(1));
     }
     *lock(&gc.thread) = Some(me);
+    set_exit_guard(Some(gc.clone()));
     context::set_current(Some(gc.ctx.clone()));
     let _ = CURRENT.try_with(|c| {
         *c.borrow_mut() = Some(Current {
