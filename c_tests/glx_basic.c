@@ -167,7 +167,7 @@ int main(void)
     Display *dpy = XOpenDisplay(NULL);
     int major = 0, minor = 0, n = 0, error_base = 0, event_base = 0;
     int dbl[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 1, GLX_DEPTH_SIZE, 1, None};
-    int sgl[] = {GLX_RGBA, GLX_RED_SIZE, 1, GLX_DEPTH_SIZE, 1, None};
+    int sgl[] = {GLX_RGBA, GLX_RED_SIZE, 1, GLX_STENCIL_SIZE, 0, GLX_DEPTH_SIZE, 1, None};
     XVisualInfo *vi, *vs;
     GLXContext ctx, ctx2;
     Window win, win2;

@@ -660,11 +660,11 @@ fn visual_info(x: &Xlib, dpy: *mut Display, c: &Config) -> *mut XVisualInfo {
     unsafe { (x.XGetVisualInfo)(dpy, VisualIDMask | VisualScreenMask, &mut t, &mut n) }
 }
 
-/// A None-terminated list of at most `max` ints.
+/// A None-terminated list of (attribute, value) pairs, at most 2048 of them.
 ///
 /// # Safety
 /// `p` is NULL or None-terminated.
-unsafe fn int_list(p: *const c_int, pairs: bool) -> Vec<c_int> {
+unsafe fn int_list(p: *const c_int) -> Vec<c_int> {
     let mut v = Vec::new();
     if p.is_null() {
         return v;
@@ -672,10 +672,38 @@ unsafe fn int_list(p: *const c_int, pairs: bool) -> Vec<c_int> {
     for i in 0..4096 {
         // SAFETY: the list is None-terminated (GLX contract); we stop at None.
         let a = unsafe { p.add(i).read_unaligned() };
-        if a == 0 && (!pairs || i % 2 == 0) {
+        if a == 0 && i % 2 == 0 {
             break;
         }
         v.push(a);
+    }
+    v
+}
+
+/// glXChooseVisual's list: booleans stand alone, every other attribute is followed by
+/// its value (which may be 0), up to the attribute None.
+///
+/// # Safety
+/// `p` is NULL or such a list.
+unsafe fn visual_list(p: *const c_int) -> Vec<c_int> {
+    let mut v = Vec::new();
+    if p.is_null() {
+        return v;
+    }
+    let mut i = 0;
+    while i < 4096 {
+        // SAFETY: inside the list (GLX contract); we stop at None.
+        let a = unsafe { p.add(i).read_unaligned() };
+        if a == 0 {
+            break;
+        }
+        v.push(a);
+        i += 1;
+        if !matches!(a, GLX_USE_GL | GLX_RGBA | GLX_DOUBLEBUFFER | GLX_STEREO) {
+            // SAFETY: a valued attribute is followed by its value.
+            v.push(unsafe { p.add(i).read_unaligned() });
+            i += 1;
+        }
     }
     v
 }
@@ -693,8 +721,8 @@ pub unsafe extern "C" fn glXChooseVisual(
         if dpy.is_null() {
             return std::ptr::null_mut();
         }
-        // SAFETY: NULL or None-terminated.
-        let list = unsafe { int_list(attribList, false) };
+        // SAFETY: NULL or a None-terminated GLX 1.2 list.
+        let list = unsafe { visual_list(attribList) };
         let Some(req) = Request::from_visual_list(&list) else {
             return std::ptr::null_mut();
         };
@@ -798,7 +826,7 @@ pub unsafe extern "C" fn glXChooseFBConfig(
             return std::ptr::null_mut();
         };
         // SAFETY: NULL or None-terminated pairs.
-        let list = unsafe { int_list(attribList, true) };
+        let list = unsafe { int_list(attribList) };
         let pairs: Vec<(c_int, c_int)> = list
             .chunks(2)
             .map(|p| (p[0], p.get(1).copied().unwrap_or(0)))
@@ -956,7 +984,7 @@ pub unsafe extern "C" fn glXCreateContextAttribsARB(
     attribList: *const c_int,
 ) -> GLXContext {
     // SAFETY: NULL or None-terminated pairs.
-    let list = unsafe { int_list(attribList, true) };
+    let list = unsafe { int_list(attribList) };
     guard(std::ptr::null_mut(), || {
         const REQ: u8 = X_GLXCreateContextAttribsARB;
         let Some(c) = config::lookup(dpy, cfg) else {
@@ -1273,7 +1301,7 @@ pub unsafe extern "C" fn glXCreateWindow(
             return 0;
         };
         // SAFETY: NULL or None-terminated; no attributes are defined for windows.
-        if !unsafe { int_list(attribList, true) }.is_empty() {
+        if !unsafe { int_list(attribList) }.is_empty() {
             x_error(dpy, BadMatch, X_GLXCreateWindow, win);
             return 0;
         }
@@ -1335,7 +1363,7 @@ pub unsafe extern "C" fn glXCreatePixmap(
             return 0;
         };
         // SAFETY: NULL or None-terminated; no attributes are defined for pixmaps.
-        if !unsafe { int_list(attribList, true) }.is_empty() {
+        if !unsafe { int_list(attribList) }.is_empty() {
             x_error(dpy, BadMatch, X_GLXCreatePixmap, pixmap);
             return 0;
         }
@@ -1382,7 +1410,7 @@ pub unsafe extern "C" fn glXCreatePbuffer(
     attribList: *const c_int,
 ) -> GLXPbuffer {
     // SAFETY: NULL or None-terminated pairs.
-    let list = unsafe { int_list(attribList, true) };
+    let list = unsafe { int_list(attribList) };
     guard(0, || {
         const REQ: u8 = X_GLXCreatePbuffer;
         let Some(x) = xlib() else { return 0 };
