@@ -246,6 +246,10 @@ int main(void)
     glXCopyContext(dpy, ctx, ctx2, GL_ALL_ATTRIB_BITS); /* ctx2 is current: BadAccess */
     XSync(dpy, False);
     check(last_error == BadAccess, "glXCopyContext into a current context: BadAccess");
+    /* The colour-buffer group came from a double-buffered context, so it carried
+     * GL_DRAW_BUFFER = GL_BACK; this context's drawables have only a front buffer. */
+    glDrawBuffer(GL_FRONT);
+    glReadBuffer(GL_FRONT);
 
     /* A GLX pixmap. */
     {

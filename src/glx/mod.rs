@@ -259,22 +259,32 @@ pub enum Moment {
     Swap,
 }
 
-/// The one place where softgl's colour buffer reaches the drawable. Single-buffered
-/// drawables show what was drawn at every flush; double-buffered ones at a swap.
-/// softgl's framebuffer has one colour buffer for now, so a double-buffered drawable's
-/// "back buffer" is that buffer and the swap copies it to the window; once the
-/// framebuffer has front and back buffers, the swap exchanges them here first and
-/// a flush shows the front buffer when drawing went to it (glDrawBuffer(GL_FRONT)).
+/// The one place where softgl's colour buffer reaches the drawable: the front buffer
+/// is what the window shows. Single-buffered drawables show it at every flush;
+/// double-buffered ones exchange back and front at a swap, and show the front buffer
+/// at a flush too when drawing went to it (glDrawBuffer(GL_FRONT), spec 4.2.1).
 pub(crate) fn present(c: &mut Context, at: Moment) {
     c.flush();
-    let Some(t) = c.glx_target.as_mut() else {
+    let Some(double) = c.glx_target.as_ref().map(|t| t.double_buffered) else {
         return;
     };
+    let to_front = matches!(
+        c.state.color.draw_buffer,
+        crate::gl::GL_FRONT
+            | crate::gl::GL_FRONT_LEFT
+            | crate::gl::GL_LEFT
+            | crate::gl::GL_FRONT_AND_BACK
+    );
     let show = match at {
-        Moment::Swap => true,
-        Moment::Flush => !t.double_buffered,
+        Moment::Swap => {
+            if double {
+                c.swap_buffers();
+            }
+            true
+        }
+        Moment::Flush => !double || to_front,
     };
-    if show {
+    if show && let Some(t) = c.glx_target.as_mut() {
         t.show(&c.fb);
     }
 }
@@ -480,6 +490,10 @@ fn make_current(
         let double = gc.config.double_buffer && matches!(bind.kind, Kind::Window | Kind::GlxWindow);
         c.glx_target = Some(Target::new(dpy, draw, gc.config.visual, on_screen, double));
         c.resize(bind.width.max(1), bind.height.max(1));
+        // A double-buffered drawable gets a back buffer, which GL_BACK then names.
+        if double && !c.fb.has_back() {
+            c.make_double_buffered();
+        }
     }
     *lock(&gc.thread) = Some(me);
     set_exit_guard(Some(gc.clone()));
