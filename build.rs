@@ -27,6 +27,14 @@ mod osmesa;
 #[path = "build_support/registry.rs"]
 mod registry;
 
+/// The text of `pub const EXTENSIONS: &str = "…\\0";` in src/commands/get.rs.
+fn claimed_extensions(get_rs: &str) -> Option<String> {
+    let start =
+        get_rs.find("pub const EXTENSIONS: &str = \"")? + "pub const EXTENSIONS: &str = \"".len();
+    let end = get_rs[start..].find('"')? + start;
+    Some(get_rs[start..end].trim_end_matches("\\0").to_string())
+}
+
 /// The sources of `src/ffi` but the generated aliases, each watched for changes.
 fn ffi_sources(manifest: &Path) -> Vec<String> {
     let dir = manifest.join("src/ffi");
@@ -78,6 +86,19 @@ fn main() {
                     write_if_changed(
                         &manifest.join(format!("build_support/{group}.txt")),
                         &reg.core_enum_group_list(group),
+                    );
+                }
+                // The extensions src/commands/get.rs claims, and what each needs exported.
+                let get_rs = manifest.join("src/commands/get.rs");
+                println!("cargo:rerun-if-changed={}", get_rs.display());
+                if let Some(list) = std::fs::read_to_string(&get_rs)
+                    .ok()
+                    .and_then(|t| claimed_extensions(&t))
+                {
+                    let names: Vec<&str> = list.split_whitespace().collect();
+                    write_if_changed(
+                        &manifest.join("build_support/extension_commands.txt"),
+                        &reg.extension_command_list(&names),
                     );
                 }
                 let defined = aliases::defined_commands(&ffi_sources(&manifest));

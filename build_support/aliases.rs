@@ -14,23 +14,47 @@ const SUFFIXES: &[&str] = &[
     "ARB", "EXT", "SGIS", "SGIX", "MESA", "ATI", "NV", "IBM", "SUN",
 ];
 
-/// Every `gl*` function `src/ffi` exports, found by its `extern "C" fn` line.
+/// Every `gl*` function `src/ffi` exports: found by its `extern "C" fn` line, or as a
+/// name passed to a macro invocation (`attrib!(…, glVertex2f, …)`), the way the ffi
+/// stamps out families of entry points.
 pub fn defined_commands(ffi_sources: &[String]) -> BTreeSet<String> {
     let mut out = BTreeSet::new();
     for src in ffi_sources {
+        let mut in_macro = false;
         for line in src.lines() {
-            let Some(i) = line.find("extern \"C\" fn gl") else {
-                continue;
-            };
-            let rest = &line[i + "extern \"C\" fn ".len()..];
-            let name: String = rest
-                .chars()
-                .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
-                .collect();
-            out.insert(name);
+            let t = line.trim_start();
+            let starts_macro = line == t
+                && t.split('!').next().is_some_and(|m| {
+                    !m.is_empty() && m.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+                })
+                && t.contains("!(");
+            if starts_macro {
+                in_macro = true;
+            }
+            if let Some(i) = line.find("extern \"C\" fn gl") {
+                out.insert(ident(&line[i + "extern \"C\" fn ".len()..]));
+            } else if in_macro {
+                for (i, _) in line.match_indices("gl") {
+                    let word = ident(&line[i..]);
+                    let before = line[..i].chars().next_back();
+                    let boundary = before.is_none_or(|c| !c.is_ascii_alphanumeric() && c != '_');
+                    if boundary && word.len() > 2 && word.as_bytes()[2].is_ascii_uppercase() {
+                        out.insert(word);
+                    }
+                }
+            }
+            if in_macro && (t.starts_with(");") || t.ends_with(");")) {
+                in_macro = false;
+            }
         }
     }
     out
+}
+
+fn ident(s: &str) -> String {
+    s.chars()
+        .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+        .collect()
 }
 
 /// The Rust spelling of a registry C type, e.g. `const GLfloat *` → `*const GLfloat`.

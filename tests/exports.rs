@@ -101,3 +101,33 @@ fn extension_names_reach_the_core_commands() {
     }
     assert!(n >= 4);
 }
+
+#[test]
+fn every_claimed_extension_exports_its_commands() {
+    let lib = Lib::open();
+    let claimed: Vec<&str> = softgl::commands::get::EXTENSIONS
+        .trim_end_matches('\0')
+        .split_whitespace()
+        .collect();
+    assert!(claimed.len() >= 20);
+    let table = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("build_support/extension_commands.txt"),
+    )
+    .unwrap();
+    let mut missing = Vec::new();
+    for ext in &claimed {
+        // build.rs writes the line of every claimed extension (from gl.xml).
+        let line = table
+            .lines()
+            .find(|l| l.split(':').next() == Some(ext))
+            .unwrap_or_else(|| {
+                panic!("{ext} has no line in extension_commands.txt: rebuild with gl.xml")
+            });
+        for cmd in line.split(':').nth(1).unwrap().split_whitespace() {
+            if lib.sym(cmd) == 0 {
+                missing.push(format!("{ext}: {cmd}"));
+            }
+        }
+    }
+    assert!(missing.is_empty(), "claimed but not exported: {missing:?}");
+}

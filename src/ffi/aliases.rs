@@ -52,6 +52,38 @@ unsafe extern "C" {
     fn glMultTransposeMatrixf(m: *const GLfloat);
     fn glMultiDrawArrays(mode: GLenum, first: *const GLint, count: *const GLsizei, drawcount: GLsizei);
     fn glMultiDrawElements(mode: GLenum, count: *const GLsizei, type_: GLenum, indices: *const *const GLvoid, drawcount: GLsizei);
+    fn glMultiTexCoord1d(target: GLenum, s: GLdouble);
+    fn glMultiTexCoord1dv(target: GLenum, v: *const GLdouble);
+    fn glMultiTexCoord1f(target: GLenum, s: GLfloat);
+    fn glMultiTexCoord1fv(target: GLenum, v: *const GLfloat);
+    fn glMultiTexCoord1i(target: GLenum, s: GLint);
+    fn glMultiTexCoord1iv(target: GLenum, v: *const GLint);
+    fn glMultiTexCoord1s(target: GLenum, s: GLshort);
+    fn glMultiTexCoord1sv(target: GLenum, v: *const GLshort);
+    fn glMultiTexCoord2d(target: GLenum, s: GLdouble, t: GLdouble);
+    fn glMultiTexCoord2dv(target: GLenum, v: *const GLdouble);
+    fn glMultiTexCoord2f(target: GLenum, s: GLfloat, t: GLfloat);
+    fn glMultiTexCoord2fv(target: GLenum, v: *const GLfloat);
+    fn glMultiTexCoord2i(target: GLenum, s: GLint, t: GLint);
+    fn glMultiTexCoord2iv(target: GLenum, v: *const GLint);
+    fn glMultiTexCoord2s(target: GLenum, s: GLshort, t: GLshort);
+    fn glMultiTexCoord2sv(target: GLenum, v: *const GLshort);
+    fn glMultiTexCoord3d(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble);
+    fn glMultiTexCoord3dv(target: GLenum, v: *const GLdouble);
+    fn glMultiTexCoord3f(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat);
+    fn glMultiTexCoord3fv(target: GLenum, v: *const GLfloat);
+    fn glMultiTexCoord3i(target: GLenum, s: GLint, t: GLint, r: GLint);
+    fn glMultiTexCoord3iv(target: GLenum, v: *const GLint);
+    fn glMultiTexCoord3s(target: GLenum, s: GLshort, t: GLshort, r: GLshort);
+    fn glMultiTexCoord3sv(target: GLenum, v: *const GLshort);
+    fn glMultiTexCoord4d(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble);
+    fn glMultiTexCoord4dv(target: GLenum, v: *const GLdouble);
+    fn glMultiTexCoord4f(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat);
+    fn glMultiTexCoord4fv(target: GLenum, v: *const GLfloat);
+    fn glMultiTexCoord4i(target: GLenum, s: GLint, t: GLint, r: GLint, q: GLint);
+    fn glMultiTexCoord4iv(target: GLenum, v: *const GLint);
+    fn glMultiTexCoord4s(target: GLenum, s: GLshort, t: GLshort, r: GLshort, q: GLshort);
+    fn glMultiTexCoord4sv(target: GLenum, v: *const GLshort);
     fn glPointParameterf(pname: GLenum, param: GLfloat);
     fn glPointParameterfv(pname: GLenum, params: *const GLfloat);
     fn glPointParameteri(pname: GLenum, param: GLint);
@@ -301,6 +333,166 @@ pub unsafe extern "C" fn glMultiDrawArraysEXT(mode: GLenum, first: *const GLint,
 pub unsafe extern "C" fn glMultiDrawElementsEXT(mode: GLenum, count: *const GLsizei, type_: GLenum, indices: *const *const GLvoid, drawcount: GLsizei) {
     // SAFETY: the same contract as glMultiDrawElements, which this name stands for.
     unsafe { glMultiDrawElements(mode, count, type_, indices, drawcount) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1dARB(target: GLenum, s: GLdouble) {
+    // SAFETY: the same contract as glMultiTexCoord1d, which this name stands for.
+    unsafe { glMultiTexCoord1d(target, s) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1dvARB(target: GLenum, v: *const GLdouble) {
+    // SAFETY: the same contract as glMultiTexCoord1dv, which this name stands for.
+    unsafe { glMultiTexCoord1dv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1fARB(target: GLenum, s: GLfloat) {
+    // SAFETY: the same contract as glMultiTexCoord1f, which this name stands for.
+    unsafe { glMultiTexCoord1f(target, s) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1fvARB(target: GLenum, v: *const GLfloat) {
+    // SAFETY: the same contract as glMultiTexCoord1fv, which this name stands for.
+    unsafe { glMultiTexCoord1fv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1iARB(target: GLenum, s: GLint) {
+    // SAFETY: the same contract as glMultiTexCoord1i, which this name stands for.
+    unsafe { glMultiTexCoord1i(target, s) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1ivARB(target: GLenum, v: *const GLint) {
+    // SAFETY: the same contract as glMultiTexCoord1iv, which this name stands for.
+    unsafe { glMultiTexCoord1iv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1sARB(target: GLenum, s: GLshort) {
+    // SAFETY: the same contract as glMultiTexCoord1s, which this name stands for.
+    unsafe { glMultiTexCoord1s(target, s) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1svARB(target: GLenum, v: *const GLshort) {
+    // SAFETY: the same contract as glMultiTexCoord1sv, which this name stands for.
+    unsafe { glMultiTexCoord1sv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2dARB(target: GLenum, s: GLdouble, t: GLdouble) {
+    // SAFETY: the same contract as glMultiTexCoord2d, which this name stands for.
+    unsafe { glMultiTexCoord2d(target, s, t) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2dvARB(target: GLenum, v: *const GLdouble) {
+    // SAFETY: the same contract as glMultiTexCoord2dv, which this name stands for.
+    unsafe { glMultiTexCoord2dv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2fARB(target: GLenum, s: GLfloat, t: GLfloat) {
+    // SAFETY: the same contract as glMultiTexCoord2f, which this name stands for.
+    unsafe { glMultiTexCoord2f(target, s, t) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2fvARB(target: GLenum, v: *const GLfloat) {
+    // SAFETY: the same contract as glMultiTexCoord2fv, which this name stands for.
+    unsafe { glMultiTexCoord2fv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2iARB(target: GLenum, s: GLint, t: GLint) {
+    // SAFETY: the same contract as glMultiTexCoord2i, which this name stands for.
+    unsafe { glMultiTexCoord2i(target, s, t) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2ivARB(target: GLenum, v: *const GLint) {
+    // SAFETY: the same contract as glMultiTexCoord2iv, which this name stands for.
+    unsafe { glMultiTexCoord2iv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2sARB(target: GLenum, s: GLshort, t: GLshort) {
+    // SAFETY: the same contract as glMultiTexCoord2s, which this name stands for.
+    unsafe { glMultiTexCoord2s(target, s, t) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2svARB(target: GLenum, v: *const GLshort) {
+    // SAFETY: the same contract as glMultiTexCoord2sv, which this name stands for.
+    unsafe { glMultiTexCoord2sv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3dARB(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble) {
+    // SAFETY: the same contract as glMultiTexCoord3d, which this name stands for.
+    unsafe { glMultiTexCoord3d(target, s, t, r) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3dvARB(target: GLenum, v: *const GLdouble) {
+    // SAFETY: the same contract as glMultiTexCoord3dv, which this name stands for.
+    unsafe { glMultiTexCoord3dv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3fARB(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat) {
+    // SAFETY: the same contract as glMultiTexCoord3f, which this name stands for.
+    unsafe { glMultiTexCoord3f(target, s, t, r) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3fvARB(target: GLenum, v: *const GLfloat) {
+    // SAFETY: the same contract as glMultiTexCoord3fv, which this name stands for.
+    unsafe { glMultiTexCoord3fv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3iARB(target: GLenum, s: GLint, t: GLint, r: GLint) {
+    // SAFETY: the same contract as glMultiTexCoord3i, which this name stands for.
+    unsafe { glMultiTexCoord3i(target, s, t, r) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3ivARB(target: GLenum, v: *const GLint) {
+    // SAFETY: the same contract as glMultiTexCoord3iv, which this name stands for.
+    unsafe { glMultiTexCoord3iv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3sARB(target: GLenum, s: GLshort, t: GLshort, r: GLshort) {
+    // SAFETY: the same contract as glMultiTexCoord3s, which this name stands for.
+    unsafe { glMultiTexCoord3s(target, s, t, r) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3svARB(target: GLenum, v: *const GLshort) {
+    // SAFETY: the same contract as glMultiTexCoord3sv, which this name stands for.
+    unsafe { glMultiTexCoord3sv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4dARB(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble) {
+    // SAFETY: the same contract as glMultiTexCoord4d, which this name stands for.
+    unsafe { glMultiTexCoord4d(target, s, t, r, q) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4dvARB(target: GLenum, v: *const GLdouble) {
+    // SAFETY: the same contract as glMultiTexCoord4dv, which this name stands for.
+    unsafe { glMultiTexCoord4dv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4fARB(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
+    // SAFETY: the same contract as glMultiTexCoord4f, which this name stands for.
+    unsafe { glMultiTexCoord4f(target, s, t, r, q) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4fvARB(target: GLenum, v: *const GLfloat) {
+    // SAFETY: the same contract as glMultiTexCoord4fv, which this name stands for.
+    unsafe { glMultiTexCoord4fv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4iARB(target: GLenum, s: GLint, t: GLint, r: GLint, q: GLint) {
+    // SAFETY: the same contract as glMultiTexCoord4i, which this name stands for.
+    unsafe { glMultiTexCoord4i(target, s, t, r, q) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4ivARB(target: GLenum, v: *const GLint) {
+    // SAFETY: the same contract as glMultiTexCoord4iv, which this name stands for.
+    unsafe { glMultiTexCoord4iv(target, v) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4sARB(target: GLenum, s: GLshort, t: GLshort, r: GLshort, q: GLshort) {
+    // SAFETY: the same contract as glMultiTexCoord4s, which this name stands for.
+    unsafe { glMultiTexCoord4s(target, s, t, r, q) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4svARB(target: GLenum, v: *const GLshort) {
+    // SAFETY: the same contract as glMultiTexCoord4sv, which this name stands for.
+    unsafe { glMultiTexCoord4sv(target, v) }
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glPointParameterfARB(pname: GLenum, param: GLfloat) {
