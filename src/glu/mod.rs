@@ -5,6 +5,7 @@
 //! slice conversion in the exports and the GL calls themselves.
 
 pub mod mipmap;
+pub mod project;
 
 use std::ffi::{CStr, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -173,6 +174,8 @@ unsafe extern "C" {
     fn glMultMatrixd(m: *const GLdouble);
     fn glMultMatrixf(m: *const GLfloat);
     fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble);
+    fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat);
+    fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat);
     fn glOrtho(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble);
     fn glGetIntegerv(pname: GLenum, params: *mut GLint);
     fn glPixelStorei(pname: GLenum, param: GLint);
@@ -506,6 +509,156 @@ pub extern "C" fn gluBuild2DMipmaps(
         match r {
             Ok(()) => 0,
             Err(e) => e as GLint,
+        }
+    })
+}
+
+/// Reads a caller's 4×4 matrix; `None` for NULL.
+///
+/// # Safety
+/// `p` is NULL or points to 16 readable doubles.
+unsafe fn read_matrix(p: *const GLdouble) -> Option<[f64; 16]> {
+    // SAFETY: non-NULL `p` points to 16 doubles by the GLU contract (caller's promise).
+    (!p.is_null()).then(|| unsafe { std::ptr::read_unaligned(p as *const [f64; 16]) })
+}
+
+/// Reads a caller's viewport; `None` for NULL.
+///
+/// # Safety
+/// `p` is NULL or points to 4 readable GLints.
+unsafe fn read_viewport(p: *const GLint) -> Option<[i32; 4]> {
+    // SAFETY: non-NULL `p` points to 4 GLints by the GLU contract (caller's promise).
+    (!p.is_null()).then(|| unsafe { std::ptr::read_unaligned(p as *const [i32; 4]) })
+}
+
+/// Writes `vals` through the caller's output pointers; false if any is NULL.
+///
+/// # Safety
+/// Each pointer is NULL or points to a writable double.
+unsafe fn write_out(ptrs: &[*mut GLdouble], vals: &[f64]) -> bool {
+    if ptrs.iter().any(|p| p.is_null()) {
+        return false;
+    }
+    for (&p, &v) in ptrs.iter().zip(vals) {
+        // SAFETY: checked non-NULL above; writable by the caller's promise.
+        unsafe { p.write_unaligned(v) };
+    }
+    true
+}
+
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn gluProject(
+    objx: GLdouble,
+    objy: GLdouble,
+    objz: GLdouble,
+    model: *const GLdouble,
+    proj: *const GLdouble,
+    viewport: *const GLint,
+    winx: *mut GLdouble,
+    winy: *mut GLdouble,
+    winz: *mut GLdouble,
+) -> GLint {
+    guard(GL_FALSE as GLint, || {
+        // SAFETY: the GLU contract: 16 doubles, 16 doubles, 4 ints (or NULL, refused).
+        let (Some(m), Some(p), Some(v)) = (
+            unsafe { read_matrix(model) },
+            unsafe { read_matrix(proj) },
+            unsafe { read_viewport(viewport) },
+        ) else {
+            return GL_FALSE as GLint;
+        };
+        match project::project([objx, objy, objz], &m, &p, &v) {
+            // SAFETY: the outputs are the caller's writable doubles (NULL refused).
+            Some(w) => (unsafe { write_out(&[winx, winy, winz], &w) }) as GLint,
+            None => GL_FALSE as GLint,
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn gluUnProject(
+    winx: GLdouble,
+    winy: GLdouble,
+    winz: GLdouble,
+    model: *const GLdouble,
+    proj: *const GLdouble,
+    viewport: *const GLint,
+    objx: *mut GLdouble,
+    objy: *mut GLdouble,
+    objz: *mut GLdouble,
+) -> GLint {
+    guard(GL_FALSE as GLint, || {
+        // SAFETY: the GLU contract: 16 doubles, 16 doubles, 4 ints (or NULL, refused).
+        let (Some(m), Some(p), Some(v)) = (
+            unsafe { read_matrix(model) },
+            unsafe { read_matrix(proj) },
+            unsafe { read_viewport(viewport) },
+        ) else {
+            return GL_FALSE as GLint;
+        };
+        match project::unproject([winx, winy, winz], &m, &p, &v) {
+            // SAFETY: the outputs are the caller's writable doubles (NULL refused).
+            Some(o) => (unsafe { write_out(&[objx, objy, objz], &o) }) as GLint,
+            None => GL_FALSE as GLint,
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn gluUnProject4(
+    winx: GLdouble,
+    winy: GLdouble,
+    winz: GLdouble,
+    clipw: GLdouble,
+    model: *const GLdouble,
+    proj: *const GLdouble,
+    viewport: *const GLint,
+    near_val: GLdouble,
+    far_val: GLdouble,
+    objx: *mut GLdouble,
+    objy: *mut GLdouble,
+    objz: *mut GLdouble,
+    objw: *mut GLdouble,
+) -> GLint {
+    guard(GL_FALSE as GLint, || {
+        // SAFETY: the GLU contract: 16 doubles, 16 doubles, 4 ints (or NULL, refused).
+        let (Some(m), Some(p), Some(v)) = (
+            unsafe { read_matrix(model) },
+            unsafe { read_matrix(proj) },
+            unsafe { read_viewport(viewport) },
+        ) else {
+            return GL_FALSE as GLint;
+        };
+        match project::unproject4([winx, winy, winz], clipw, &m, &p, &v, near_val, far_val) {
+            // SAFETY: the outputs are the caller's writable doubles (NULL refused).
+            Some(o) => (unsafe { write_out(&[objx, objy, objz, objw], &o) }) as GLint,
+            None => GL_FALSE as GLint,
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluPickMatrix(
+    x: GLdouble,
+    y: GLdouble,
+    deltax: GLdouble,
+    deltay: GLdouble,
+    viewport: *mut GLint,
+) {
+    guard((), || {
+        // SAFETY: NULL or 4 GLints by the GLU contract.
+        let Some(v) = (unsafe { read_viewport(viewport) }) else {
+            return;
+        };
+        if let Some((t, s)) = project::pick_matrix(x, y, deltax, deltay, &v) {
+            // SAFETY: plain value calls into the GL.
+            unsafe {
+                glTranslatef(t[0], t[1], t[2]);
+                glScalef(s[0], s[1], s[2]);
+            }
         }
     })
 }
