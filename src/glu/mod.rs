@@ -6,6 +6,7 @@
 
 pub mod mipmap;
 pub mod project;
+pub mod quadric;
 
 use std::ffi::{CStr, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -176,6 +177,11 @@ unsafe extern "C" {
     fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble);
     fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat);
     fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat);
+    fn glBegin(mode: GLenum);
+    fn glEnd();
+    fn glVertex3f(x: GLfloat, y: GLfloat, z: GLfloat);
+    fn glNormal3f(x: GLfloat, y: GLfloat, z: GLfloat);
+    fn glTexCoord2f(s: GLfloat, t: GLfloat);
     fn glOrtho(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble);
     fn glGetIntegerv(pname: GLenum, params: *mut GLint);
     fn glPixelStorei(pname: GLenum, param: GLint);
@@ -660,6 +666,181 @@ pub extern "C" fn gluPickMatrix(
                 glScalef(s[0], s[1], s[2]);
             }
         }
+    })
+}
+
+/// Sends a quadric's commands to the GL.
+struct GlEmit;
+
+impl quadric::Emit for GlEmit {
+    fn begin(&mut self, mode: GLenum) {
+        // SAFETY: plain value call into the GL.
+        unsafe { glBegin(mode) }
+    }
+    fn end(&mut self) {
+        // SAFETY: plain call into the GL.
+        unsafe { glEnd() }
+    }
+    fn vertex(&mut self, x: f32, y: f32, z: f32) {
+        // SAFETY: plain value call into the GL.
+        unsafe { glVertex3f(x, y, z) }
+    }
+    fn normal(&mut self, x: f32, y: f32, z: f32) {
+        // SAFETY: plain value call into the GL.
+        unsafe { glNormal3f(x, y, z) }
+    }
+    fn tex_coord(&mut self, s: f32, t: f32) {
+        // SAFETY: plain value call into the GL.
+        unsafe { glTexCoord2f(s, t) }
+    }
+}
+
+/// The C handle of a quadric: the boxed state.
+pub type GLUquadric = quadric::Quadric;
+
+/// Runs `f` on the quadric behind `q` (nothing for NULL), then reports its error
+/// through the quadric's GLU_ERROR callback.
+fn with_quadric(q: *mut GLUquadric, f: impl FnOnce(&mut GLUquadric) -> Result<(), GLenum>) {
+    guard((), || {
+        // SAFETY: a non-NULL `q` is a pointer gluNewQuadric returned and the caller has
+        // not deleted (the GLU contract); nothing else borrows it during this call.
+        let Some(q) = (unsafe { q.as_mut() }) else {
+            return;
+        };
+        if let Err(code) = f(q)
+            && let Some(cb) = q.error_callback
+        {
+            // SAFETY: the application registered `cb` as its GLU_ERROR callback, a
+            // function taking the error code.
+            unsafe { cb(code) };
+        }
+    })
+}
+
+fn quadric_enum(value: GLenum, allowed: &[GLenum], field: &mut GLenum) -> Result<(), GLenum> {
+    if allowed.contains(&value) {
+        *field = value;
+        Ok(())
+    } else {
+        Err(GLU_INVALID_ENUM)
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNewQuadric() -> *mut GLUquadric {
+    guard(std::ptr::null_mut(), || {
+        Box::into_raw(Box::new(quadric::Quadric::default()))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluDeleteQuadric(q: *mut GLUquadric) {
+    guard((), || {
+        if !q.is_null() {
+            // SAFETY: a non-NULL `q` came from gluNewQuadric's Box::into_raw and is
+            // deleted once (the GLU contract).
+            drop(unsafe { Box::from_raw(q) });
+        }
+    })
+}
+
+/// The type C passes callbacks as (`_GLUfuncptr`).
+pub type GluFuncPtr = Option<unsafe extern "C" fn()>;
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricCallback(q: *mut GLUquadric, which: GLenum, f: GluFuncPtr) {
+    with_quadric(q, |q| {
+        if which != quadric::GLU_ERROR {
+            return Err(GLU_INVALID_ENUM);
+        }
+        // SAFETY: GLU_ERROR callbacks take one GLenum; the application cast its
+        // function to _GLUfuncptr as the GLU API requires, so casting back restores it.
+        q.error_callback = f.map(|f| unsafe {
+            std::mem::transmute::<unsafe extern "C" fn(), unsafe extern "C" fn(GLenum)>(f)
+        });
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricNormals(q: *mut GLUquadric, normals: GLenum) {
+    use quadric::{GLU_FLAT, GLU_NONE, GLU_SMOOTH};
+    with_quadric(q, |q| {
+        quadric_enum(normals, &[GLU_SMOOTH, GLU_FLAT, GLU_NONE], &mut q.normals)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricTexture(q: *mut GLUquadric, texture_coords: GLboolean) {
+    with_quadric(q, |q| {
+        q.texture = texture_coords != 0;
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricOrientation(q: *mut GLUquadric, orientation: GLenum) {
+    use quadric::{GLU_INSIDE, GLU_OUTSIDE};
+    with_quadric(q, |q| {
+        quadric_enum(orientation, &[GLU_OUTSIDE, GLU_INSIDE], &mut q.orientation)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricDrawStyle(q: *mut GLUquadric, style: GLenum) {
+    use quadric::{GLU_FILL, GLU_LINE, GLU_POINT, GLU_SILHOUETTE};
+    with_quadric(q, |q| {
+        quadric_enum(
+            style,
+            &[GLU_POINT, GLU_LINE, GLU_FILL, GLU_SILHOUETTE],
+            &mut q.draw_style,
+        )
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluSphere(q: *mut GLUquadric, radius: GLdouble, slices: GLint, stacks: GLint) {
+    with_quadric(q, |q| q.sphere(&mut GlEmit, radius, slices, stacks))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluCylinder(
+    q: *mut GLUquadric,
+    base: GLdouble,
+    top: GLdouble,
+    height: GLdouble,
+    slices: GLint,
+    stacks: GLint,
+) {
+    with_quadric(q, |q| {
+        q.cylinder(&mut GlEmit, base, top, height, slices, stacks)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluDisk(
+    q: *mut GLUquadric,
+    inner: GLdouble,
+    outer: GLdouble,
+    slices: GLint,
+    loops: GLint,
+) {
+    with_quadric(q, |q| q.disk(&mut GlEmit, inner, outer, slices, loops))
+}
+
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn gluPartialDisk(
+    q: *mut GLUquadric,
+    inner: GLdouble,
+    outer: GLdouble,
+    slices: GLint,
+    loops: GLint,
+    start: GLdouble,
+    sweep: GLdouble,
+) {
+    with_quadric(q, |q| {
+        q.partial_disk(&mut GlEmit, inner, outer, slices, loops, start, sweep)
     })
 }
 
