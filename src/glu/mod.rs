@@ -552,9 +552,12 @@ unsafe fn write_out(ptrs: &[*mut GLdouble], vals: &[f64]) -> bool {
     true
 }
 
+/// # Safety
+/// The matrices are NULL or 16 doubles, the viewport NULL or 4 GLints, the outputs
+/// NULL or writable doubles.
 #[unsafe(no_mangle)]
 #[allow(clippy::too_many_arguments)]
-pub extern "C" fn gluProject(
+pub unsafe extern "C" fn gluProject(
     objx: GLdouble,
     objy: GLdouble,
     objz: GLdouble,
@@ -582,9 +585,12 @@ pub extern "C" fn gluProject(
     })
 }
 
+/// # Safety
+/// The matrices are NULL or 16 doubles, the viewport NULL or 4 GLints, the outputs
+/// NULL or writable doubles.
 #[unsafe(no_mangle)]
 #[allow(clippy::too_many_arguments)]
-pub extern "C" fn gluUnProject(
+pub unsafe extern "C" fn gluUnProject(
     winx: GLdouble,
     winy: GLdouble,
     winz: GLdouble,
@@ -612,9 +618,12 @@ pub extern "C" fn gluUnProject(
     })
 }
 
+/// # Safety
+/// The matrices are NULL or 16 doubles, the viewport NULL or 4 GLints, the outputs
+/// NULL or writable doubles.
 #[unsafe(no_mangle)]
 #[allow(clippy::too_many_arguments)]
-pub extern "C" fn gluUnProject4(
+pub unsafe extern "C" fn gluUnProject4(
     winx: GLdouble,
     winy: GLdouble,
     winz: GLdouble,
@@ -646,8 +655,10 @@ pub extern "C" fn gluUnProject4(
     })
 }
 
+/// # Safety
+/// `viewport` is NULL or points to 4 GLints.
 #[unsafe(no_mangle)]
-pub extern "C" fn gluPickMatrix(
+pub unsafe extern "C" fn gluPickMatrix(
     x: GLdouble,
     y: GLdouble,
     deltax: GLdouble,
@@ -733,8 +744,10 @@ pub extern "C" fn gluNewQuadric() -> *mut GLUquadric {
     })
 }
 
+/// # Safety
+/// `q` is NULL or a quadric from gluNewQuadric not yet deleted.
 #[unsafe(no_mangle)]
-pub extern "C" fn gluDeleteQuadric(q: *mut GLUquadric) {
+pub unsafe extern "C" fn gluDeleteQuadric(q: *mut GLUquadric) {
     guard((), || {
         if !q.is_null() {
             // SAFETY: a non-NULL `q` came from gluNewQuadric's Box::into_raw and is

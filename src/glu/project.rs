@@ -406,58 +406,61 @@ mod tests {
 
     #[test]
     fn exports_refuse_null_pointers() {
-        use crate::glu::{gluProject, gluUnProject, gluUnProject4};
-        let null = std::ptr::null_mut::<f64>();
-        let (mut x, mut y, mut z, mut w) = (0.0, 0.0, 0.0, 0.0);
-        let (m, p, v) = (MODEL.as_ptr(), PROJ.as_ptr(), VP.as_ptr());
-        assert_eq!(
-            gluProject(
-                1.0,
-                2.0,
-                3.0,
-                std::ptr::null(),
-                p,
-                v,
-                &mut x,
-                &mut y,
-                &mut z
-            ),
-            0
-        );
-        assert_eq!(gluProject(1.0, 2.0, 3.0, m, p, v, null, &mut y, &mut z), 0);
-        assert_eq!(
-            gluProject(1.0, 2.0, 3.0, m, p, v, &mut x, &mut y, &mut z),
-            1
-        );
-        assert_eq!(
-            [x, y, z],
-            project([1.0, 2.0, 3.0], &MODEL, &PROJ, &VP).unwrap()
-        );
-        assert_eq!(
-            gluUnProject(
-                1.0,
-                2.0,
-                0.5,
-                m,
-                p,
-                std::ptr::null(),
-                &mut x,
-                &mut y,
-                &mut z
-            ),
-            0
-        );
-        assert_eq!(
-            gluUnProject(1.0, 2.0, 0.5, m, p, v, &mut x, &mut y, &mut z),
-            1
-        );
-        let r = gluUnProject4(
-            1.0, 2.0, 0.5, 1.0, m, p, v, 0.0, 1.0, &mut x, &mut y, &mut z, null,
-        );
-        assert_eq!(r, 0);
-        let r = gluUnProject4(
-            1.0, 2.0, 0.5, 1.0, m, p, v, 0.0, 1.0, &mut x, &mut y, &mut z, &mut w,
-        );
-        assert_eq!(r, 1);
+        // SAFETY: every pointer is NULL or points to live locals of the right size.
+        unsafe {
+            use crate::glu::{gluProject, gluUnProject, gluUnProject4};
+            let null = std::ptr::null_mut::<f64>();
+            let (mut x, mut y, mut z, mut w) = (0.0, 0.0, 0.0, 0.0);
+            let (m, p, v) = (MODEL.as_ptr(), PROJ.as_ptr(), VP.as_ptr());
+            assert_eq!(
+                gluProject(
+                    1.0,
+                    2.0,
+                    3.0,
+                    std::ptr::null(),
+                    p,
+                    v,
+                    &mut x,
+                    &mut y,
+                    &mut z
+                ),
+                0
+            );
+            assert_eq!(gluProject(1.0, 2.0, 3.0, m, p, v, null, &mut y, &mut z), 0);
+            assert_eq!(
+                gluProject(1.0, 2.0, 3.0, m, p, v, &mut x, &mut y, &mut z),
+                1
+            );
+            assert_eq!(
+                [x, y, z],
+                project([1.0, 2.0, 3.0], &MODEL, &PROJ, &VP).unwrap()
+            );
+            assert_eq!(
+                gluUnProject(
+                    1.0,
+                    2.0,
+                    0.5,
+                    m,
+                    p,
+                    std::ptr::null(),
+                    &mut x,
+                    &mut y,
+                    &mut z
+                ),
+                0
+            );
+            assert_eq!(
+                gluUnProject(1.0, 2.0, 0.5, m, p, v, &mut x, &mut y, &mut z),
+                1
+            );
+            let r = gluUnProject4(
+                1.0, 2.0, 0.5, 1.0, m, p, v, 0.0, 1.0, &mut x, &mut y, &mut z, null,
+            );
+            assert_eq!(r, 0);
+            let r = gluUnProject4(
+                1.0, 2.0, 0.5, 1.0, m, p, v, 0.0, 1.0, &mut x, &mut y, &mut z, &mut w,
+            );
+            assert_eq!(r, 1);
+        }
     }
 }

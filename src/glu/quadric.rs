@@ -8,6 +8,9 @@
 //! radii interpolate in f32. Where libGLU reads a cache it never filled (flat normals
 //! with the point or silhouette style) softgl uses the smooth normals instead.
 
+// Loops index several parallel caches by the same slice/stack number, as libGLU does.
+#![allow(clippy::needless_range_loop)]
+
 use std::f64::consts::PI;
 
 use super::GLU_INVALID_VALUE;
@@ -636,7 +639,7 @@ mod tests {
                             let mut log = Log::default();
                             draw(&q, &mut log).unwrap();
                             let all: Vec<&String> = log.0.iter().collect();
-                            let case = format!("{line}");
+                            let case = line.to_string();
                             assert_eq!(all.len().to_string(), w[5], "{case}: line count");
                             // libGLU reads never-filled normal caches for flat normals
                             // with these styles: compare all but the normals there.
@@ -726,7 +729,8 @@ mod tests {
         // NULL quadrics are ignored (libGLU would crash).
         gluQuadricDrawStyle(std::ptr::null_mut(), GLU_FILL);
         gluSphere(std::ptr::null_mut(), 1.0, 8, 8);
-        gluDeleteQuadric(std::ptr::null_mut());
+        // SAFETY: NULL is accepted.
+        unsafe { gluDeleteQuadric(std::ptr::null_mut()) };
         let q = gluNewQuadric();
         assert!(!q.is_null());
         // SAFETY: test-only cast of a fn(GLenum) to the C callback type, as C does.
@@ -767,6 +771,7 @@ mod tests {
             ),
             (GLU_FLAT, true, GLU_INSIDE, GLU_LINE)
         );
-        gluDeleteQuadric(q);
+        // SAFETY: `q` is live and deleted once.
+        unsafe { gluDeleteQuadric(q) };
     }
 }
