@@ -7,6 +7,7 @@
 pub mod mipmap;
 pub mod project;
 pub mod quadric;
+pub mod tess;
 
 use std::ffi::{CStr, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
