@@ -8,6 +8,7 @@ pub mod mipmap;
 pub mod project;
 pub mod quadric;
 pub mod tess;
+pub mod tess_api;
 
 use std::ffi::{CStr, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};

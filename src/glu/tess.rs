@@ -192,8 +192,10 @@ pub fn tessellate(
     g.split_all();
     let boundary = g.region_boundary(rule);
     let loops = trace(&g.nodes, &boundary);
-    let mut out = Output::default();
-    out.new_vertices = g.new_vertices.clone();
+    let mut out = Output {
+        new_vertices: g.new_vertices.clone(),
+        ..Output::default()
+    };
     let vid = |n: usize| g.node_vertex[n];
     if boundary_only {
         out.contours = loops
