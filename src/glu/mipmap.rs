@@ -975,6 +975,16 @@ pub fn closest_fit(
     }
 }
 
+/// GLU's computeLog as a signed number: log2 of a power of two, −1 otherwise.
+fn log_or_minus_one(v: i32) -> i32 {
+    compute_log(v.max(0) as u32).map_or(-1, |l| l as i32)
+}
+
+/// GLU's isLegalLevels: `user <= base <= max <= total`, `base >= 0`.
+pub fn legal_levels(user: i32, base: i32, max: i32, total: i32) -> bool {
+    !(base < 0 || base < user || max < base || total < max)
+}
+
 /// gluBuild2DMipmaps without a context. `data` is the caller's image under `unpack`
 /// (the slice spans [`crate::pixel::image_bytes`] bytes). Level 0 is sent as the
 /// caller's own data and modes when its size is already a power of two; every other
@@ -997,9 +1007,73 @@ pub fn build_2d_mipmaps(
         return Err(GLU_INVALID_VALUE);
     }
     let (nw, nh) = closest_fit(width, height, max_size, sink);
-    let levels = compute_log(nw as u32)
-        .unwrap_or(0)
-        .max(compute_log(nh as u32).unwrap_or(0)) as i32;
+    let levels = log_or_minus_one(nw).max(log_or_minus_one(nh));
+    let lv = LevelRange {
+        user: 0,
+        base: 0,
+        max: levels,
+    };
+    build_2d_core(width, height, nw, nh, format, type_, data, unpack, lv, sink)
+}
+
+/// The level numbers a gluBuild*MipmapLevels call makes: the caller's image is level
+/// `user`; only levels `base..=max` are sent to the GL.
+#[derive(Clone, Copy, Debug)]
+pub struct LevelRange {
+    pub user: i32,
+    pub base: i32,
+    pub max: i32,
+}
+
+impl LevelRange {
+    fn sends(&self, level: i32) -> bool {
+        self.base <= level && level <= self.max
+    }
+}
+
+/// gluBuild2DMipmapLevels without a context: no resizing (the sizes should be powers
+/// of two), the caller's image is level `user`, levels `base..=max` are sent.
+/// GLU_INVALID_VALUE unless `user <= base <= max <= user + log2(max(width, height))`.
+#[allow(clippy::too_many_arguments)]
+pub fn build_2d_mipmap_levels(
+    width: i32,
+    height: i32,
+    format: GLenum,
+    type_: GLenum,
+    lv: LevelRange,
+    data: &[u8],
+    unpack: &PixelStore,
+    sink: &mut dyn MipmapSink,
+) -> Result<(), GLenum> {
+    check_mipmap_args(format, type_)?;
+    if width < 1 || height < 1 {
+        return Err(GLU_INVALID_VALUE);
+    }
+    let total = log_or_minus_one(width).max(log_or_minus_one(height)) + lv.user;
+    if !legal_levels(lv.user, lv.base, lv.max, total) {
+        return Err(GLU_INVALID_VALUE);
+    }
+    build_2d_core(
+        width, height, width, height, format, type_, data, unpack, lv, sink,
+    )
+}
+
+/// GLU's 2-D level builder: the caller's `width × height` image made `nw × nh` at
+/// level `lv.user`, then halved down to 1 × 1.
+#[allow(clippy::too_many_arguments)]
+fn build_2d_core(
+    width: i32,
+    height: i32,
+    nw: i32,
+    nh: i32,
+    format: GLenum,
+    type_: GLenum,
+    data: &[u8],
+    unpack: &PixelStore,
+    lv: LevelRange,
+    sink: &mut dyn MipmapSink,
+) -> Result<(), GLenum> {
+    let levels = log_or_minus_one(nw).max(log_or_minus_one(nh)) + lv.user;
     let packed = PixelStore::packed();
     if type_ == GL_BITMAP {
         // GLU's bitmap path works on 16-bit components and uploads UNSIGNED_SHORT.
@@ -1007,22 +1081,24 @@ pub fn build_2d_mipmaps(
         let mut img = fill(width as usize, height as usize, format, type_, data, unpack);
         let (mut iw, mut ih) = (width as usize, height as usize);
         let (mut w, mut h) = (nw as usize, nh as usize);
-        for level in 0..=levels {
+        for level in lv.user..=levels {
             if iw != w || ih != h {
                 img = scale16(c, iw, ih, &img, w, h);
                 iw = w;
                 ih = h;
             }
             let bytes: Vec<u8> = img.iter().flat_map(|v| v.to_ne_bytes()).collect();
-            sink.tex_image_2d(
-                level,
-                w as i32,
-                h as i32,
-                format,
-                GL_UNSIGNED_SHORT,
-                &bytes,
-                &packed,
-            );
+            if lv.sends(level) {
+                sink.tex_image_2d(
+                    level,
+                    w as i32,
+                    h as i32,
+                    format,
+                    GL_UNSIGNED_SHORT,
+                    &bytes,
+                    &packed,
+                );
+            }
             w = (w / 2).max(1);
             h = (h / 2).max(1);
         }
@@ -1033,14 +1109,16 @@ pub fn build_2d_mipmaps(
     let mut cur: Vec<u8>;
     let mut level;
     if width == nw && height == nh {
-        sink.tex_image_2d(0, width, height, format, type_, data, unpack);
-        if levels == 0 {
+        if lv.sends(lv.user) {
+            sink.tex_image_2d(lv.user, width, height, format, type_, data, unpack);
+        }
+        if levels <= lv.user {
             return Ok(());
         }
         cur = halve(&user, width as usize, height as usize, format, type_);
         w = (width as usize / 2).max(1);
         h = (height as usize / 2).max(1);
-        level = 1;
+        level = lv.user + 1;
     } else {
         cur = scale_typed(
             &user,
@@ -1053,17 +1131,139 @@ pub fn build_2d_mipmaps(
         );
         w = nw as usize;
         h = nh as usize;
-        level = 0;
+        level = lv.user;
     }
-    sink.tex_image_2d(level, w as i32, h as i32, format, type_, &cur, &packed);
+    if lv.sends(level) {
+        sink.tex_image_2d(level, w as i32, h as i32, format, type_, &cur, &packed);
+    }
     while level < levels {
         let v = compact_view(&cur, w, format, type_);
         let next = halve(&v, w, h, format, type_);
         w = (w / 2).max(1);
         h = (h / 2).max(1);
         level += 1;
-        sink.tex_image_2d(level, w as i32, h as i32, format, type_, &next, &packed);
+        if lv.sends(level) {
+            sink.tex_image_2d(level, w as i32, h as i32, format, type_, &next, &packed);
+        }
         cur = next;
     }
     Ok(())
+}
+
+/// Where gluBuild1DMipmaps sends its levels (glTexImage1D), and its proxy probe.
+pub trait Mipmap1dSink {
+    /// glTexImage1D(target, level, internalFormat, width, 0, format, type_, data) with
+    /// `store` as the unpack modes.
+    #[allow(clippy::too_many_arguments)]
+    fn tex_image_1d(
+        &mut self,
+        level: i32,
+        width: i32,
+        format: GLenum,
+        type_: GLenum,
+        data: &[u8],
+        store: &PixelStore,
+    );
+    /// Would a level-1 image `width` wide be accepted (GL_PROXY_TEXTURE_1D)?
+    fn level_one_fits(&mut self, width: i32) -> bool;
+}
+
+/// GLU's closestFit1D: the nearest power of two, halved until the proxy accepts it.
+pub fn closest_fit_1d(width: i32, sink: &mut dyn Mipmap1dSink) -> i32 {
+    let mut w = nearest_power(width.max(1) as u32).unwrap_or(1).min(1 << 30) as i32;
+    loop {
+        let w1 = if w > 1 { w >> 1 } else { w };
+        if sink.level_one_fits(w1) {
+            return w;
+        }
+        if w == 1 {
+            return 1;
+        }
+        w = w1;
+    }
+}
+
+/// gluBuild1DMipmaps without a context: the image is resized to the closest power of
+/// two that fits and every level down to width 1 is sent.
+pub fn build_1d_mipmaps(
+    width: i32,
+    format: GLenum,
+    type_: GLenum,
+    data: &[u8],
+    unpack: &PixelStore,
+    sink: &mut dyn Mipmap1dSink,
+) -> Result<(), GLenum> {
+    check_mipmap_args(format, type_)?;
+    if width < 1 {
+        return Err(GLU_INVALID_VALUE);
+    }
+    let nw = closest_fit_1d(width, sink);
+    let levels = log_or_minus_one(nw);
+    let lv = LevelRange {
+        user: 0,
+        base: 0,
+        max: levels,
+    };
+    build_1d_core(width, nw, format, type_, data, unpack, lv, sink);
+    Ok(())
+}
+
+/// gluBuild1DMipmapLevels without a context (see [`build_2d_mipmap_levels`]).
+#[allow(clippy::too_many_arguments)]
+pub fn build_1d_mipmap_levels(
+    width: i32,
+    format: GLenum,
+    type_: GLenum,
+    lv: LevelRange,
+    data: &[u8],
+    unpack: &PixelStore,
+    sink: &mut dyn Mipmap1dSink,
+) -> Result<(), GLenum> {
+    check_mipmap_args(format, type_)?;
+    if width < 1 {
+        return Err(GLU_INVALID_VALUE);
+    }
+    if !legal_levels(lv.user, lv.base, lv.max, log_or_minus_one(width) + lv.user) {
+        return Err(GLU_INVALID_VALUE);
+    }
+    build_1d_core(width, width, format, type_, data, unpack, lv, sink);
+    Ok(())
+}
+
+/// GLU's 1-D level builder. Unlike the 2-D one it works on GLU's 16-bit components
+/// throughout: every level is sent as GL_UNSIGNED_SHORT (alignment 2), resized with
+/// gluScaleImage's box filter, each level from the previous one.
+#[allow(clippy::too_many_arguments)]
+fn build_1d_core(
+    width: i32,
+    nw: i32,
+    format: GLenum,
+    type_: GLenum,
+    data: &[u8],
+    unpack: &PixelStore,
+    lv: LevelRange,
+    sink: &mut dyn Mipmap1dSink,
+) {
+    let c = components_in_format(format).unwrap_or(1);
+    let levels = log_or_minus_one(nw) + lv.user;
+    let store = PixelStore {
+        alignment: 2,
+        ..PixelStore::packed()
+    };
+    let mut img = fill(width as usize, 1, format, type_, data, unpack);
+    let mut iw = width as usize;
+    let mut w = nw as usize;
+    for level in lv.user..=levels {
+        if iw != w {
+            img = scale16(c, iw, 1, &img, w, 1);
+            iw = w;
+        }
+        if lv.sends(level) {
+            let bytes: Vec<u8> = img.iter().flat_map(|v| v.to_ne_bytes()).collect();
+            sink.tex_image_1d(level, w as i32, format, GL_UNSIGNED_SHORT, &bytes, &store);
+        }
+        if w > 1 {
+            w /= 2;
+        }
+    }
 }

@@ -199,6 +199,17 @@ unsafe extern "C" {
         type_: GLenum,
         pixels: *const c_void,
     );
+    #[allow(clippy::too_many_arguments)]
+    fn glTexImage1D(
+        target: GLenum,
+        level: GLint,
+        internalformat: GLint,
+        width: GLsizei,
+        border: GLint,
+        format: GLenum,
+        type_: GLenum,
+        pixels: *const c_void,
+    );
     fn glGetTexLevelParameteriv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLint);
 }
 
@@ -856,6 +867,207 @@ pub extern "C" fn gluPartialDisk(
 ) {
     with_quadric(q, |q| {
         q.partial_disk(&mut GlEmit, inner, outer, slices, loops, start, sweep)
+    })
+}
+
+/// Uploads 1-D mipmap levels through glTexImage1D, tracking the unpack state it set.
+struct GlSink1d {
+    target: GLenum,
+    internal_format: GLint,
+    format: GLenum,
+    type_: GLenum,
+    current: PixelStore,
+}
+
+impl mipmap::Mipmap1dSink for GlSink1d {
+    fn tex_image_1d(
+        &mut self,
+        level: i32,
+        width: i32,
+        format: GLenum,
+        type_: GLenum,
+        data: &[u8],
+        store: &PixelStore,
+    ) {
+        set_unpack(&self.current, store);
+        self.current = *store;
+        // SAFETY: `data` is a tightly packed row of `width` groups that the GL reads
+        // only during this call.
+        unsafe {
+            glTexImage1D(
+                self.target,
+                level,
+                self.internal_format,
+                width,
+                0,
+                format,
+                type_,
+                data.as_ptr() as *const c_void,
+            )
+        };
+    }
+
+    fn level_one_fits(&mut self, width: i32) -> bool {
+        let mut w: GLint = 0;
+        // SAFETY: a NULL image is valid for a proxy target, and glGetTexLevelParameteriv
+        // writes one GLint to `w`.
+        unsafe {
+            glTexImage1D(
+                GL_PROXY_TEXTURE_1D,
+                1,
+                self.internal_format,
+                width,
+                0,
+                self.format,
+                self.type_,
+                std::ptr::null(),
+            );
+            glGetTexLevelParameteriv(GL_PROXY_TEXTURE_1D, 1, GL_TEXTURE_WIDTH, &mut w);
+        }
+        w != 0
+    }
+}
+
+/// The caller's image of `width × height` groups as a slice, after the argument
+/// checks every gluBuild* call makes first.
+///
+/// # Safety
+/// `data` is NULL or points to such an image under the current unpack modes.
+unsafe fn user_image<'a>(
+    width: i32,
+    height: i32,
+    format: GLenum,
+    type_: GLenum,
+    data: *const c_void,
+    unpack: &PixelStore,
+) -> Result<&'a [u8], GLint> {
+    mipmap::check_mipmap_args(format, type_).map_err(|e| e as GLint)?;
+    if width < 1 || height < 1 || data.is_null() {
+        return Err(GLU_INVALID_VALUE as GLint);
+    }
+    let n = mipmap::glu_image_bytes(width, height, format, type_, unpack)
+        .ok_or(GLU_OUT_OF_MEMORY as GLint)?;
+    // SAFETY: the caller's image spans exactly `n` bytes under `unpack`.
+    Ok(unsafe { std::slice::from_raw_parts(data as *const u8, n) })
+}
+
+fn glu_result(r: Result<(), GLenum>) -> GLint {
+    r.map_or_else(|e| e as GLint, |()| 0)
+}
+
+/// # Safety
+/// `data` is NULL or a `width`-group image of `format`/`type_` under the current
+/// unpack modes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild1DMipmaps(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    data: *const c_void,
+) -> GLint {
+    guard(GLU_OUT_OF_MEMORY as GLint, || {
+        let unpack = current_store(false);
+        // SAFETY: the caller's promise.
+        let src = match unsafe { user_image(width, 1, format, type_, data, &unpack) } {
+            Ok(s) => s,
+            Err(e) => return e,
+        };
+        let mut sink = GlSink1d {
+            target,
+            internal_format,
+            format,
+            type_,
+            current: unpack,
+        };
+        let r = mipmap::build_1d_mipmaps(width, format, type_, src, &unpack, &mut sink);
+        set_unpack(&sink.current, &unpack);
+        glu_result(r)
+    })
+}
+
+/// # Safety
+/// As [`gluBuild1DMipmaps`].
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn gluBuild1DMipmapLevels(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    level: GLint,
+    base: GLint,
+    max: GLint,
+    data: *const c_void,
+) -> GLint {
+    guard(GLU_OUT_OF_MEMORY as GLint, || {
+        let unpack = current_store(false);
+        // SAFETY: the caller's promise.
+        let src = match unsafe { user_image(width, 1, format, type_, data, &unpack) } {
+            Ok(s) => s,
+            Err(e) => return e,
+        };
+        let mut sink = GlSink1d {
+            target,
+            internal_format,
+            format,
+            type_,
+            current: unpack,
+        };
+        let lv = mipmap::LevelRange {
+            user: level,
+            base,
+            max,
+        };
+        let r = mipmap::build_1d_mipmap_levels(width, format, type_, lv, src, &unpack, &mut sink);
+        set_unpack(&sink.current, &unpack);
+        glu_result(r)
+    })
+}
+
+/// # Safety
+/// `data` is NULL or a `width × height` image of `format`/`type_` under the current
+/// unpack modes.
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn gluBuild2DMipmapLevels(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    level: GLint,
+    base: GLint,
+    max: GLint,
+    data: *const c_void,
+) -> GLint {
+    guard(GLU_OUT_OF_MEMORY as GLint, || {
+        let unpack = current_store(false);
+        // SAFETY: the caller's promise.
+        let src = match unsafe { user_image(width, height, format, type_, data, &unpack) } {
+            Ok(s) => s,
+            Err(e) => return e,
+        };
+        let mut sink = GlSink {
+            target,
+            internal_format,
+            format,
+            type_,
+            current: unpack,
+        };
+        let lv = mipmap::LevelRange {
+            user: level,
+            base,
+            max,
+        };
+        let r = mipmap::build_2d_mipmap_levels(
+            width, height, format, type_, lv, src, &unpack, &mut sink,
+        );
+        set_unpack(&sink.current, &unpack);
+        glu_result(r)
     })
 }
 

@@ -361,3 +361,243 @@ fn strings_and_matrices() {
         Some(4 + 4)
     );
 }
+
+/// What Mesa's libGLU sends to the GL for gluBuild1DMipmaps and the *MipmapLevels
+/// calls, logged by `testdata/glu_mipmap_log.c` (level, size, format, type, a hash of
+/// each row as the unpack alignment lays it out).
+const MESA_LEVELS: &str = include_str!("testdata/mesa_mipmap_levels.txt");
+
+fn fnv(bytes: &[u8]) -> u64 {
+    let mut h = 0xcbf29ce484222325u64;
+    for &b in bytes {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x100000001b3);
+    }
+    h
+}
+
+fn group_bytes(format: GLenum, type_: GLenum) -> usize {
+    let c = crate::pixel::components_in_format(format).unwrap_or(1);
+    let s = crate::pixel::bytes_per_element(type_).unwrap_or(1);
+    if crate::pixel::is_packed_type(type_) {
+        s
+    } else {
+        c * s
+    }
+}
+
+#[derive(Default)]
+struct LevelLog(Vec<String>);
+
+impl MipmapSink for LevelLog {
+    fn tex_image_2d(
+        &mut self,
+        level: i32,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        type_: GLenum,
+        data: &[u8],
+        store: &PixelStore,
+    ) {
+        let n = width as usize * group_bytes(format, type_);
+        let row = n.next_multiple_of(store.alignment as usize);
+        let mut h = 0u64;
+        for y in 0..height as usize {
+            h = h
+                .wrapping_mul(31)
+                .wrapping_add(fnv(&data[y * row..y * row + n]));
+        }
+        self.0.push(format!(
+            "2D {level} {width} {height} {format} {type_} {h:016x}"
+        ));
+    }
+    fn level_one_fits(&mut self, _: i32, _: i32) -> bool {
+        true
+    }
+}
+
+impl Mipmap1dSink for LevelLog {
+    fn tex_image_1d(
+        &mut self,
+        level: i32,
+        width: i32,
+        format: GLenum,
+        type_: GLenum,
+        data: &[u8],
+        _store: &PixelStore,
+    ) {
+        let n = width as usize * group_bytes(format, type_);
+        self.0.push(format!(
+            "1D {level} {width} {format} {type_} {:016x}",
+            fnv(&data[..n])
+        ));
+    }
+    fn level_one_fits(&mut self, _: i32) -> bool {
+        true
+    }
+}
+
+#[test]
+fn build_1d_mipmaps_and_levels_match_mesa_glu() {
+    let img = pattern(65536);
+    let d = PixelStore::default();
+    let ft = [
+        (GL_RGB, GL_UNSIGNED_BYTE),
+        (GL_RGBA, GL_UNSIGNED_BYTE),
+        (GL_LUMINANCE, GL_UNSIGNED_SHORT),
+        (GL_BGRA, GL_UNSIGNED_BYTE),
+        (GL_RGB, GL_UNSIGNED_SHORT_5_6_5),
+        (GL_RGBA, GL_FLOAT),
+    ];
+    let code = |r: Result<(), GLenum>| r.err().unwrap_or(0);
+    let mut log = LevelLog::default();
+    for (k, &(f, t)) in ft.iter().enumerate() {
+        for w in [1, 5, 8, 13, 64] {
+            log.0.push(format!("# b1 {k} {w}"));
+            let r = build_1d_mipmaps(w, f, t, &img, &d, &mut log);
+            log.0.push(format!("= {}", code(r)));
+        }
+    }
+    for (k, &(f, t)) in ft.iter().enumerate() {
+        log.0.push(format!("# l1 {k}"));
+        let lv = LevelRange {
+            user: 2,
+            base: 3,
+            max: 5,
+        };
+        let r = build_1d_mipmap_levels(16, f, t, lv, &img, &d, &mut log);
+        log.0.push(format!("= {}", code(r)));
+        log.0.push(format!("# l2 {k}"));
+        let lv = LevelRange {
+            user: 1,
+            base: 2,
+            max: 4,
+        };
+        let r = build_2d_mipmap_levels(16, 4, f, t, lv, &img, &d, &mut log);
+        log.0.push(format!("= {}", code(r)));
+    }
+    log.0.push("# bad".into());
+    let lv = |user, base, max| LevelRange { user, base, max };
+    for r in [
+        build_1d_mipmap_levels(
+            12,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            lv(0, 0, 0),
+            &img,
+            &d,
+            &mut log,
+        ),
+        build_1d_mipmap_levels(
+            16,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            lv(0, 1, 5),
+            &img,
+            &d,
+            &mut log,
+        ),
+        build_2d_mipmap_levels(
+            16,
+            16,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            lv(2, 1, 3),
+            &img,
+            &d,
+            &mut log,
+        ),
+        build_1d_mipmaps(0, GL_RGB, GL_UNSIGNED_BYTE, &img, &d, &mut log),
+        build_1d_mipmaps(4, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, &img, &d, &mut log),
+    ] {
+        log.0.push(format!("= {}", code(r)));
+    }
+    let want: Vec<&str> = MESA_LEVELS.lines().collect();
+    assert_eq!(log.0.len(), want.len());
+    // Two 1-D cases are compared by level, size and type only. Packed pixels: libGLU's
+    // 1-D builder resizes and halves them as if they had one component
+    // (elements_per_group counts a packed group as 1) and uploads uninitialised memory
+    // for the others; softgl filters every component. Floats: the byte pattern makes
+    // NaNs and huge values, which libGLU converts with C's undefined float-to-integer
+    // cast; softgl's conversion saturates.
+    let mut case = "";
+    let mut mismatches = Vec::new();
+    for (k, (got, want)) in log.0.iter().zip(want).enumerate() {
+        if want.starts_with('#') {
+            case = want;
+        }
+        let loose = ["# b1 4 ", "# b1 5 ", "# l1 4", "# l1 5"]
+            .iter()
+            .any(|c| case.starts_with(c));
+        let (g, w) = if loose && want.starts_with("1D") {
+            (&got[..got.len() - 17], &want[..want.len() - 17])
+        } else {
+            (got.as_str(), want)
+        };
+        if g != w {
+            mismatches.push(format!("line {}: {got} != {want}", k + 1));
+        }
+    }
+    assert!(mismatches.is_empty(), "{mismatches:#?}");
+}
+
+#[test]
+fn legal_levels_rules() {
+    assert!(legal_levels(0, 0, 4, 4));
+    assert!(legal_levels(1, 2, 3, 5));
+    assert!(!legal_levels(2, 1, 3, 5)); // base below user
+    assert!(!legal_levels(0, 3, 2, 5)); // max below base
+    assert!(!legal_levels(0, 0, 6, 5)); // max past the last level
+    assert!(!legal_levels(-1, -1, 0, 5)); // negative base
+}
+
+#[test]
+fn build_exports_refuse_bad_input_before_touching_the_gl() {
+    let img = pattern(256);
+    let p = img.as_ptr() as *const std::ffi::c_void;
+    let null = std::ptr::null();
+    let (t1, t2) = (GL_TEXTURE_1D, GL_TEXTURE_2D);
+    let (rgb, ub) = (GL_RGB, GL_UNSIGNED_BYTE);
+    // SAFETY: `p` points to 256 readable bytes, more than any call here reads; NULL is
+    // refused before any read.
+    unsafe {
+        assert_eq!(
+            gluBuild1DMipmaps(t1, 3, 0, rgb, ub, p),
+            GLU_INVALID_VALUE as GLint
+        );
+        assert_eq!(
+            gluBuild1DMipmaps(t1, 3, 4, rgb, ub, null),
+            GLU_INVALID_VALUE as GLint
+        );
+        assert_eq!(
+            gluBuild1DMipmaps(t1, 3, 4, 0x1234, ub, p),
+            GLU_INVALID_ENUM as GLint
+        );
+        assert_eq!(
+            gluBuild1DMipmaps(t1, 3, 4, GL_STENCIL_INDEX, ub, p),
+            GLU_INVALID_ENUM as GLint
+        );
+        let bad = gluBuild1DMipmaps(t1, 3, 4, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, p);
+        assert_eq!(bad, GLU_INVALID_OPERATION as GLint);
+        // Levels: 8 wide has levels 0..=3 above the user level.
+        assert_eq!(
+            gluBuild1DMipmapLevels(t1, 3, 8, rgb, ub, 0, 0, 4, p),
+            GLU_INVALID_VALUE as GLint
+        );
+        assert_eq!(
+            gluBuild1DMipmapLevels(t1, 3, 8, rgb, ub, 1, 0, 2, p),
+            GLU_INVALID_VALUE as GLint
+        );
+        assert_eq!(
+            gluBuild1DMipmapLevels(t1, 3, 6, rgb, ub, 0, 0, 0, p),
+            GLU_INVALID_VALUE as GLint
+        );
+        let r = gluBuild2DMipmapLevels(t2, 3, 4, 4, rgb, ub, 0, 2, 1, p);
+        assert_eq!(r, GLU_INVALID_VALUE as GLint);
+        let r = gluBuild2DMipmapLevels(t2, 3, 4, 0, rgb, ub, 0, 0, 0, p);
+        assert_eq!(r, GLU_INVALID_VALUE as GLint);
+        let r = gluBuild2DMipmapLevels(t2, 3, 4, 4, rgb, GL_BITMAP + 1000, 0, 0, 0, p);
+        assert_eq!(r, GLU_INVALID_ENUM as GLint);
+    }
+}
