@@ -601,3 +601,36 @@ fn build_exports_refuse_bad_input_before_touching_the_gl() {
         assert_eq!(r, GLU_INVALID_ENUM as GLint);
     }
 }
+
+/// gluScaleImage by Mesa's libGLU for every GLU 1.3 type (the 1.2 packed ones
+/// included) with RGB, BGR, RGBA, BGRA, LUMINANCE_ALPHA and ALPHA, 5×3 → 3×4:
+/// the return code and a hash of the output buffer (`testdata/glu_scale_types.c`).
+const MESA_SCALE_TYPES: &str = include_str!("testdata/mesa_scale_types.txt");
+
+#[test]
+fn scale_image_every_type_and_format_matches_mesa_glu() {
+    let d = PixelStore::default();
+    let mut checked = 0;
+    for line in MESA_SCALE_TYPES.lines() {
+        let w: Vec<&str> = line.split(' ').collect();
+        let (f, t): (GLenum, GLenum) = (w[0].parse().unwrap(), w[1].parse().unwrap());
+        let code: GLenum = w[2].parse().unwrap();
+        let mut input = pattern(8192);
+        if t == GL_FLOAT {
+            for i in 0..2048 {
+                let v = ((i * 37 + 11) % 256) as f32 / 255.0;
+                input[4 * i..4 * i + 4].copy_from_slice(&v.to_ne_bytes());
+            }
+        }
+        let mut out = vec![0xEEu8; 8192];
+        let r = scale_image(f, 5, 3, t, &input, 3, 4, t, &mut out, &d, &d);
+        assert_eq!(r.err().unwrap_or(0), code, "format {f:#x} type {t:#x}");
+        assert_eq!(
+            format!("{:016x}", fnv(&out[..512])),
+            w[3],
+            "format {f:#x} type {t:#x}"
+        );
+        checked += 1;
+    }
+    assert_eq!(checked, 19 * 6);
+}
