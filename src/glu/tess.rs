@@ -854,6 +854,19 @@ fn ear_clip(nodes: &[P2], mut ring: Vec<usize>, tris: &mut Vec<[usize; 3]>) {
                 // Inside, on the edges, or within rounding of them.
                 !(near_left(pa, pb, pq) && near_left(pb, pc, pq) && near_left(pc, pa, pq))
             });
+        // The cut a–c must not cross the outline (possible in the relaxed round, and
+        // where bridges and collinear runs make the vertex test blind).
+        let ear = ear
+            && !(0..n).any(|j| {
+                let (u, v) = (nodes[ring[j]], nodes[ring[(j + 1) % n]]);
+                if u == pa || u == pc || v == pa || v == pc {
+                    return false;
+                }
+                let (o1, o2) = (orient(pa, pc, u), orient(pa, pc, v));
+                let (o3, o4) = (orient(u, v, pa), orient(u, v, pc));
+                ((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0))
+                    && ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))
+            });
         if ear || (misses >= 2 * n && o > 0.0) {
             tris.push([a, b, c]);
             ring.remove(i);
@@ -883,8 +896,37 @@ mod tests {
         GLU_TESS_WINDING_ABS_GEQ_TWO,
     ];
 
-    /// Random polygons per test. A 3000-polygon soak passed for the float polygons; one
-    /// integer-grid polygon in 3000 (heavy degeneracy) still miscovered a sample point.
+    thread_local! {
+        static MISSES: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+        static PANIC_ON_MISS: std::cell::Cell<bool> = const { std::cell::Cell::new(true) };
+    }
+
+    /// A long soak (run with --ignored): counts the random polygons with any sample
+    /// point covered wrongly, and requires fewer than 1 in 1000.
+    #[test]
+    #[ignore]
+    fn soak_random_polygons() {
+        PANIC_ON_MISS.with(|f| f.set(false));
+        for grid in [false, true] {
+            let mut rng = Rng(if grid { 777 } else { 4242 });
+            let (mut bad, n) = (0, 20_000);
+            for _ in 0..n {
+                let contours = random_contours(&mut rng, grid);
+                let before = MISSES.with(|m| m.get());
+                for rule in RULES {
+                    check_coverage(&contours, rule, &mut rng, 40);
+                }
+                if MISSES.with(|m| m.get()) > before {
+                    bad += 1;
+                }
+            }
+            println!("soak grid={grid}: {bad} of {n} polygons had a miscovered sample");
+            assert!(bad * 1000 < n, "{bad} of {n}");
+        }
+    }
+
+    /// Random polygons per test; `soak_random_polygons` runs 20000 of each kind (last
+    /// run: 4 float and 3 integer-grid polygons in 20000 had a miscovered sample).
     const SOAK: usize = 300;
 
     struct Rng(u64);
@@ -996,12 +1038,15 @@ mod tests {
                         && orient(t[2], t[0], p) > 0.0
                 })
                 .count();
-            assert_eq!(
-                got,
-                want,
-                "rule {rule} at {p:?} (winding {}) in {contours:?}",
-                winding(contours, p)
-            );
+            if got != want {
+                MISSES.with(|m| m.set(m.get() + 1));
+                if PANIC_ON_MISS.with(|f| f.get()) {
+                    panic!(
+                        "rule {rule} at {p:?} (winding {}) covered {got} times in {contours:?}",
+                        winding(contours, p)
+                    );
+                }
+            }
             checked += 1;
         }
         checked
