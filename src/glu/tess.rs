@@ -697,38 +697,50 @@ fn ray_bridge(nodes: &[P2], ring: &[usize], hole: &[usize]) -> Option<(usize, us
         ka
     };
     if nodes[ring[p]] != i_pt {
-        // A reflex ring vertex inside triangle (m, i, P) may block the view: take the
-        // one closest in angle to the ray.
+        // Ring vertices inside triangle (m, i, P) may block the view of P: try them
+        // and P by their angle to the ray (then distance), taking the first whose
+        // bridge crosses no edge of the ring.
         let (a, b, c) = if m[1] < nodes[ring[p]][1] {
             (m, i_pt, nodes[ring[p]])
         } else {
             (m, nodes[ring[p]], i_pt)
         };
-        let mut best_tan = f64::INFINITY;
-        let mut best_d = f64::INFINITY;
+        let key = |q: P2| {
+            let d = q[0] - m[0];
+            ((q[1] - m[1]).abs() / d.max(f64::MIN_POSITIVE), d)
+        };
+        let mut cands: Vec<((f64, f64), usize)> = vec![(key(nodes[ring[p]]), p)];
         for j in 0..n {
             let q = nodes[ring[j]];
-            if q[0] < m[0] || j == p {
+            if q[0] < m[0] || j == p || q == m {
                 continue;
             }
             let inside = orient(a, b, q) >= 0.0 && orient(b, c, q) >= 0.0 && orient(c, a, q) >= 0.0;
-            if !inside {
-                continue;
-            }
             let prev = nodes[ring[(j + n - 1) % n]];
             let next = nodes[ring[(j + 1) % n]];
-            let reflex = orient(prev, q, next) <= 0.0;
-            if !reflex {
-                continue;
-            }
-            let tan = (q[1] - m[1]).abs() / (q[0] - m[0]).max(f64::MIN_POSITIVE);
-            let d = q[0] - m[0];
-            if tan < best_tan || (tan == best_tan && d < best_d) {
-                best_tan = tan;
-                best_d = d;
-                p = j;
+            if inside && orient(prev, q, next) <= 0.0 {
+                cands.push((key(q), j));
             }
         }
+        cands.sort_by(|x, y| x.0.0.total_cmp(&y.0.0).then(x.0.1.total_cmp(&y.0.1)));
+        let clear = |j: usize| {
+            let q = nodes[ring[j]];
+            !(0..n).any(|k| {
+                let (u, v) = (nodes[ring[k]], nodes[ring[(k + 1) % n]]);
+                if u == q || v == q || u == m || v == m {
+                    return false;
+                }
+                let (o1, o2) = (orient(m, q, u), orient(m, q, v));
+                let (o3, o4) = (orient(u, v, m), orient(u, v, q));
+                ((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0))
+                    && ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))
+            })
+        };
+        p = cands
+            .iter()
+            .find(|c| clear(c.1))
+            .or(cands.first())
+            .map_or(p, |c| c.1);
     }
     Some((hm, p))
 }
@@ -926,7 +938,7 @@ mod tests {
     }
 
     /// Random polygons per test; `soak_random_polygons` runs 20000 of each kind (last
-    /// run: 4 float and 3 integer-grid polygons in 20000 had a miscovered sample).
+    /// run: 3 float and 3 integer-grid polygons in 20000 had a miscovered sample).
     const SOAK: usize = 300;
 
     struct Rng(u64);
