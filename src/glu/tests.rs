@@ -634,3 +634,84 @@ fn scale_image_every_type_and_format_matches_mesa_glu() {
     }
     assert_eq!(checked, 19 * 6);
 }
+
+/// The builders through the GL: with a softgl context current, the levels arrive with
+/// the sizes GLU chose, and the *Levels calls send only their base..=max range.
+#[test]
+fn build_exports_upload_the_levels_to_the_gl() {
+    use crate::ffi::texture::{glBindTexture, glGenTextures, glGetTexLevelParameteriv};
+    use crate::osmesa::{
+        OSMESA_RGBA, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent,
+    };
+    let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, std::ptr::null_mut());
+    assert!(!ctx.is_null());
+    let mut buf = vec![0u8; 8 * 8 * 4];
+    let width_of = |target: GLenum, level: i32| {
+        let mut w = -1;
+        // SAFETY: writes one GLint.
+        unsafe { glGetTexLevelParameteriv(target, level, GL_TEXTURE_WIDTH, &mut w) };
+        w
+    };
+    let img = pattern(4096);
+    let p = img.as_ptr() as *const std::ffi::c_void;
+    let mut tex = [0u32; 3];
+    // SAFETY: `buf` outlives the context's use of it; `tex` has room for 3 names; `p`
+    // points to 4096 bytes, more than any image here.
+    unsafe {
+        assert_eq!(
+            OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 8, 8),
+            1
+        );
+        glGenTextures(3, tex.as_mut_ptr());
+        glBindTexture(GL_TEXTURE_1D, tex[0]);
+        assert_eq!(
+            gluBuild1DMipmaps(
+                GL_TEXTURE_1D,
+                GL_RGBA as i32,
+                5,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                p
+            ),
+            0
+        );
+        let widths: Vec<i32> = (0..4).map(|l| width_of(GL_TEXTURE_1D, l)).collect();
+        assert_eq!(widths, vec![4, 2, 1, 0]);
+        glBindTexture(GL_TEXTURE_1D, tex[1]);
+        let r = gluBuild1DMipmapLevels(
+            GL_TEXTURE_1D,
+            GL_RGB as i32,
+            8,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            1,
+            2,
+            3,
+            p,
+        );
+        assert_eq!(r, 0);
+        // The image is level 1 (8 wide): levels 2 (4 wide) and 3 (2 wide) are sent.
+        let widths: Vec<i32> = (0..5).map(|l| width_of(GL_TEXTURE_1D, l)).collect();
+        assert_eq!(widths, vec![0, 0, 4, 2, 0]);
+        glBindTexture(GL_TEXTURE_2D, tex[2]);
+        let r = gluBuild2DMipmapLevels(
+            GL_TEXTURE_2D,
+            GL_RGBA as i32,
+            4,
+            2,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            0,
+            1,
+            2,
+            p,
+        );
+        assert_eq!(r, 0);
+        let widths: Vec<i32> = (0..3).map(|l| width_of(GL_TEXTURE_2D, l)).collect();
+        assert_eq!(widths, vec![0, 2, 1]);
+        // The unpack modes GLU changed are back.
+        assert_eq!(get_int(GL_UNPACK_ALIGNMENT, 0), 4);
+        OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0);
+    }
+    OSMesaDestroyContext(ctx);
+}
