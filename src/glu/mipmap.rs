@@ -488,7 +488,7 @@ fn is_index(format: GLenum) -> bool {
 
 /// The caller's image as 16-bit components (GLU's fill_image), honouring the unpack
 /// modes. Packed types expand to their 3 or 4 components.
-fn fill(
+pub(crate) fn fill(
     width: usize,
     height: usize,
     format: GLenum,

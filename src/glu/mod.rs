@@ -5,6 +5,7 @@
 //! slice conversion in the exports and the GL calls themselves.
 
 pub mod mipmap;
+pub mod mipmap3d;
 pub mod project;
 pub mod quadric;
 pub mod tess;
