@@ -353,12 +353,26 @@ impl Graph {
                 ]
             })
             .collect();
-        for e in 0..m {
-            for f in e + 1..m {
+        // Candidate pairs: boxes overlapping, found by a sweep along x, then taken in
+        // index order (so the result does not depend on the sweep).
+        let mut order: Vec<usize> = (0..m).collect();
+        order.sort_by(|&x, &y| bbox[x][0].total_cmp(&bbox[y][0]));
+        let mut pairs = Vec::new();
+        for (i, &e) in order.iter().enumerate() {
+            for &f in &order[i + 1..] {
+                if bbox[f][0] > bbox[e][1] {
+                    break;
+                }
                 let (be, bf) = (bbox[e], bbox[f]);
-                if be[1] < bf[0] || bf[1] < be[0] || be[3] < bf[2] || bf[3] < be[2] {
+                if be[3] < bf[2] || bf[3] < be[2] {
                     continue;
                 }
+                pairs.push((e.min(f), e.max(f)));
+            }
+        }
+        pairs.sort_unstable();
+        for (e, f) in pairs {
+            {
                 let (a, b) = self.edges[e];
                 let (c, d) = self.edges[f];
                 let (pa, pb, pc, pd) = (self.nodes[a], self.nodes[b], self.nodes[c], self.nodes[d]);
@@ -834,6 +848,8 @@ fn ear_clip(nodes: &[P2], mut ring: Vec<usize>, tris: &mut Vec<[usize; 3]>) {
         // After a fruitless round, accept ears that only touch other vertices; after
         // two, cut any convex corner.
         let relaxed = misses >= n;
+        let lo = [pa[0].min(pb[0]).min(pc[0]), pa[1].min(pb[1]).min(pc[1])];
+        let hi = [pa[0].max(pb[0]).max(pc[0]), pa[1].max(pb[1]).max(pc[1])];
         let ear = o > 0.0
             && ring.iter().enumerate().all(|(j, &q)| {
                 if j == ip || j == i || j == inx {
@@ -863,14 +879,33 @@ fn ear_clip(nodes: &[P2], mut ring: Vec<usize>, tris: &mut Vec<[usize; 3]>) {
                     let next = nodes[ring[(j + 1) % n]];
                     return !into(prev) && !into(next);
                 }
-                // Inside, on the edges, or within rounding of them.
+                // Inside, on the edges, or within rounding of them (nothing outside the
+                // triangle's box, give or take rounding, can be).
+                let slack = 1e-9 * (lo[0].abs() + hi[0].abs() + lo[1].abs() + hi[1].abs());
+                if pq[0] < lo[0] - slack
+                    || pq[0] > hi[0] + slack
+                    || pq[1] < lo[1] - slack
+                    || pq[1] > hi[1] + slack
+                {
+                    return true;
+                }
                 !(near_left(pa, pb, pq) && near_left(pb, pc, pq) && near_left(pc, pa, pq))
             });
         // The cut a–c must not cross the outline (possible in the relaxed round, and
-        // where bridges and collinear runs make the vertex test blind).
+        // where bridges, repeated nodes and collinear runs make the vertex test blind).
         let ear = ear
             && !(0..n).any(|j| {
                 let (u, v) = (nodes[ring[j]], nodes[ring[(j + 1) % n]]);
+                // Only edges whose box meets the cut's box can cross it.
+                let (cx0, cx1) = (pa[0].min(pc[0]), pa[0].max(pc[0]));
+                let (cy0, cy1) = (pa[1].min(pc[1]), pa[1].max(pc[1]));
+                if u[0].max(v[0]) < cx0
+                    || u[0].min(v[0]) > cx1
+                    || u[1].max(v[1]) < cy0
+                    || u[1].min(v[1]) > cy1
+                {
+                    return false;
+                }
                 if u == pa || u == pc || v == pa || v == pc {
                     return false;
                 }
@@ -938,7 +973,7 @@ mod tests {
     }
 
     /// Random polygons per test; `soak_random_polygons` runs 20000 of each kind (last
-    /// run: 3 float and 3 integer-grid polygons in 20000 had a miscovered sample).
+    /// run: 3 float and 4 integer-grid polygons in 20000 had a miscovered sample).
     const SOAK: usize = 300;
 
     struct Rng(u64);
@@ -1342,6 +1377,24 @@ mod tests {
             .map(|p| [p[0] * 1e-300, p[1] * 1e-300, 0.0])
             .collect();
         let _ = tessellate(&[tiny], n, GLU_TESS_WINDING_ODD, false);
+    }
+
+    #[test]
+    fn twenty_thousand_vertices_in_reasonable_time() {
+        // A star-shaped (concave) outline: 20000 vertices, 19998 triangles.
+        let n = 20000;
+        let c: Vec<[f64; 3]> = (0..n)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / n as f64;
+                let r = 1.0 + 0.3 * ((k * 7919) % 13) as f64 / 13.0;
+                [r * a.cos(), r * a.sin(), 0.0]
+            })
+            .collect();
+        let t = std::time::Instant::now();
+        let out = tessellate(&[c], [0.0; 3], GLU_TESS_WINDING_ODD, false);
+        assert_eq!(out.triangles.len(), n - 2);
+        // About 1 s here (opt-level 2); a quadratic blow-up would take minutes.
+        assert!(t.elapsed().as_secs() < 60, "{:?}", t.elapsed());
     }
 
     #[test]
