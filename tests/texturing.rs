@@ -456,3 +456,116 @@ fn object_linear_texgen_replaces_the_current_coordinate() {
         assert_eq!(c.pixel(i, 0)[0], i as u8 * 32, "pixel {i}");
     }
 }
+
+#[test]
+fn glu_builds_3d_mipmaps() {
+    use softgl::glu::{gluBuild3DMipmapLevels, gluBuild3DMipmaps};
+    let _c = Ctx::new(4, 4);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_3D, t);
+    // 8×4×2 RGB, then its levels down to 1×1×1.
+    let vol: Vec<u8> = (0..8 * 4 * 2 * 3).map(|i| (i * 7 % 256) as u8).collect();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    let r = unsafe {
+        gluBuild3DMipmaps(
+            GL_TEXTURE_3D,
+            GL_RGB as i32,
+            8,
+            4,
+            2,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            vol.as_ptr().cast(),
+        )
+    };
+    assert_eq!(r, 0);
+    let size = |level: i32| {
+        let mut v = [0i32; 3];
+        for (k, p) in [GL_TEXTURE_WIDTH, GL_TEXTURE_HEIGHT, GL_TEXTURE_DEPTH]
+            .into_iter()
+            .enumerate()
+        {
+            unsafe { glGetTexLevelParameteriv(GL_TEXTURE_3D, level, p, &mut v[k]) };
+        }
+        v
+    };
+    assert_eq!(size(0), [8, 4, 2]);
+    assert_eq!(size(1), [4, 2, 1]);
+    assert_eq!(size(3), [1, 1, 1]);
+    // The unpack modes are left as they were.
+    assert_eq!(integer(GL_UNPACK_ALIGNMENT), vec![1]);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    // Bad input: zero size, NULL data, a bad type; levels outside the legal range.
+    let bad = unsafe {
+        gluBuild3DMipmaps(
+            GL_TEXTURE_3D,
+            GL_RGB as i32,
+            0,
+            4,
+            2,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            vol.as_ptr().cast(),
+        )
+    };
+    assert_ne!(bad, 0);
+    let bad = unsafe {
+        gluBuild3DMipmaps(
+            GL_TEXTURE_3D,
+            GL_RGB as i32,
+            8,
+            4,
+            2,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            std::ptr::null(),
+        )
+    };
+    assert_ne!(bad, 0);
+    let bad = unsafe {
+        gluBuild3DMipmaps(
+            GL_TEXTURE_3D,
+            GL_RGB as i32,
+            8,
+            4,
+            2,
+            GL_RGB,
+            0x1234,
+            vol.as_ptr().cast(),
+        )
+    };
+    assert_ne!(bad, 0);
+    let bad = unsafe {
+        gluBuild3DMipmapLevels(
+            GL_TEXTURE_3D,
+            GL_RGB as i32,
+            8,
+            4,
+            2,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            0,
+            2,
+            9,
+            vol.as_ptr().cast(),
+        )
+    };
+    assert_ne!(bad, 0);
+    let ok = unsafe {
+        gluBuild3DMipmapLevels(
+            GL_TEXTURE_3D,
+            GL_RGB as i32,
+            8,
+            4,
+            2,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            0,
+            1,
+            2,
+            vol.as_ptr().cast(),
+        )
+    };
+    assert_eq!(ok, 0);
+}

@@ -5,6 +5,11 @@
 //! slice conversion in the exports and the GL calls themselves.
 
 pub mod mipmap;
+pub mod mipmap3d;
+pub mod project;
+pub mod quadric;
+pub mod tess;
+pub mod tess_api;
 
 use std::ffi::{CStr, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -173,6 +178,13 @@ unsafe extern "C" {
     fn glMultMatrixd(m: *const GLdouble);
     fn glMultMatrixf(m: *const GLfloat);
     fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble);
+    fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat);
+    fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat);
+    fn glBegin(mode: GLenum);
+    fn glEnd();
+    fn glVertex3f(x: GLfloat, y: GLfloat, z: GLfloat);
+    fn glNormal3f(x: GLfloat, y: GLfloat, z: GLfloat);
+    fn glTexCoord2f(s: GLfloat, t: GLfloat);
     fn glOrtho(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble);
     fn glGetIntegerv(pname: GLenum, params: *mut GLint);
     fn glPixelStorei(pname: GLenum, param: GLint);
@@ -188,7 +200,31 @@ unsafe extern "C" {
         type_: GLenum,
         pixels: *const c_void,
     );
+    #[allow(clippy::too_many_arguments)]
+    fn glTexImage1D(
+        target: GLenum,
+        level: GLint,
+        internalformat: GLint,
+        width: GLsizei,
+        border: GLint,
+        format: GLenum,
+        type_: GLenum,
+        pixels: *const c_void,
+    );
     fn glGetTexLevelParameteriv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLint);
+    #[allow(clippy::too_many_arguments)]
+    fn glTexImage3D(
+        target: GLenum,
+        level: GLint,
+        internalformat: GLint,
+        width: GLsizei,
+        height: GLsizei,
+        depth: GLsizei,
+        border: GLint,
+        format: GLenum,
+        type_: GLenum,
+        pixels: *const c_void,
+    );
 }
 
 /// Runs an export's body, turning a panic into `on_panic` instead of unwinding into C.
@@ -506,6 +542,743 @@ pub extern "C" fn gluBuild2DMipmaps(
         match r {
             Ok(()) => 0,
             Err(e) => e as GLint,
+        }
+    })
+}
+
+/// Reads a caller's 4×4 matrix; `None` for NULL.
+///
+/// # Safety
+/// `p` is NULL or points to 16 readable doubles.
+unsafe fn read_matrix(p: *const GLdouble) -> Option<[f64; 16]> {
+    // SAFETY: non-NULL `p` points to 16 doubles by the GLU contract (caller's promise).
+    (!p.is_null()).then(|| unsafe { std::ptr::read_unaligned(p as *const [f64; 16]) })
+}
+
+/// Reads a caller's viewport; `None` for NULL.
+///
+/// # Safety
+/// `p` is NULL or points to 4 readable GLints.
+unsafe fn read_viewport(p: *const GLint) -> Option<[i32; 4]> {
+    // SAFETY: non-NULL `p` points to 4 GLints by the GLU contract (caller's promise).
+    (!p.is_null()).then(|| unsafe { std::ptr::read_unaligned(p as *const [i32; 4]) })
+}
+
+/// Writes `vals` through the caller's output pointers; false if any is NULL.
+///
+/// # Safety
+/// Each pointer is NULL or points to a writable double.
+unsafe fn write_out(ptrs: &[*mut GLdouble], vals: &[f64]) -> bool {
+    if ptrs.iter().any(|p| p.is_null()) {
+        return false;
+    }
+    for (&p, &v) in ptrs.iter().zip(vals) {
+        // SAFETY: checked non-NULL above; writable by the caller's promise.
+        unsafe { p.write_unaligned(v) };
+    }
+    true
+}
+
+/// # Safety
+/// The matrices are NULL or 16 doubles, the viewport NULL or 4 GLints, the outputs
+/// NULL or writable doubles.
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn gluProject(
+    objx: GLdouble,
+    objy: GLdouble,
+    objz: GLdouble,
+    model: *const GLdouble,
+    proj: *const GLdouble,
+    viewport: *const GLint,
+    winx: *mut GLdouble,
+    winy: *mut GLdouble,
+    winz: *mut GLdouble,
+) -> GLint {
+    guard(GL_FALSE as GLint, || {
+        // SAFETY: the GLU contract: 16 doubles, 16 doubles, 4 ints (or NULL, refused).
+        let (Some(m), Some(p), Some(v)) = (
+            unsafe { read_matrix(model) },
+            unsafe { read_matrix(proj) },
+            unsafe { read_viewport(viewport) },
+        ) else {
+            return GL_FALSE as GLint;
+        };
+        match project::project([objx, objy, objz], &m, &p, &v) {
+            // SAFETY: the outputs are the caller's writable doubles (NULL refused).
+            Some(w) => (unsafe { write_out(&[winx, winy, winz], &w) }) as GLint,
+            None => GL_FALSE as GLint,
+        }
+    })
+}
+
+/// # Safety
+/// The matrices are NULL or 16 doubles, the viewport NULL or 4 GLints, the outputs
+/// NULL or writable doubles.
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn gluUnProject(
+    winx: GLdouble,
+    winy: GLdouble,
+    winz: GLdouble,
+    model: *const GLdouble,
+    proj: *const GLdouble,
+    viewport: *const GLint,
+    objx: *mut GLdouble,
+    objy: *mut GLdouble,
+    objz: *mut GLdouble,
+) -> GLint {
+    guard(GL_FALSE as GLint, || {
+        // SAFETY: the GLU contract: 16 doubles, 16 doubles, 4 ints (or NULL, refused).
+        let (Some(m), Some(p), Some(v)) = (
+            unsafe { read_matrix(model) },
+            unsafe { read_matrix(proj) },
+            unsafe { read_viewport(viewport) },
+        ) else {
+            return GL_FALSE as GLint;
+        };
+        match project::unproject([winx, winy, winz], &m, &p, &v) {
+            // SAFETY: the outputs are the caller's writable doubles (NULL refused).
+            Some(o) => (unsafe { write_out(&[objx, objy, objz], &o) }) as GLint,
+            None => GL_FALSE as GLint,
+        }
+    })
+}
+
+/// # Safety
+/// The matrices are NULL or 16 doubles, the viewport NULL or 4 GLints, the outputs
+/// NULL or writable doubles.
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn gluUnProject4(
+    winx: GLdouble,
+    winy: GLdouble,
+    winz: GLdouble,
+    clipw: GLdouble,
+    model: *const GLdouble,
+    proj: *const GLdouble,
+    viewport: *const GLint,
+    near_val: GLdouble,
+    far_val: GLdouble,
+    objx: *mut GLdouble,
+    objy: *mut GLdouble,
+    objz: *mut GLdouble,
+    objw: *mut GLdouble,
+) -> GLint {
+    guard(GL_FALSE as GLint, || {
+        // SAFETY: the GLU contract: 16 doubles, 16 doubles, 4 ints (or NULL, refused).
+        let (Some(m), Some(p), Some(v)) = (
+            unsafe { read_matrix(model) },
+            unsafe { read_matrix(proj) },
+            unsafe { read_viewport(viewport) },
+        ) else {
+            return GL_FALSE as GLint;
+        };
+        match project::unproject4([winx, winy, winz], clipw, &m, &p, &v, near_val, far_val) {
+            // SAFETY: the outputs are the caller's writable doubles (NULL refused).
+            Some(o) => (unsafe { write_out(&[objx, objy, objz, objw], &o) }) as GLint,
+            None => GL_FALSE as GLint,
+        }
+    })
+}
+
+/// # Safety
+/// `viewport` is NULL or points to 4 GLints.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluPickMatrix(
+    x: GLdouble,
+    y: GLdouble,
+    deltax: GLdouble,
+    deltay: GLdouble,
+    viewport: *mut GLint,
+) {
+    guard((), || {
+        // SAFETY: NULL or 4 GLints by the GLU contract.
+        let Some(v) = (unsafe { read_viewport(viewport) }) else {
+            return;
+        };
+        if let Some((t, s)) = project::pick_matrix(x, y, deltax, deltay, &v) {
+            // SAFETY: plain value calls into the GL.
+            unsafe {
+                glTranslatef(t[0], t[1], t[2]);
+                glScalef(s[0], s[1], s[2]);
+            }
+        }
+    })
+}
+
+/// Sends a quadric's commands to the GL.
+struct GlEmit;
+
+impl quadric::Emit for GlEmit {
+    fn begin(&mut self, mode: GLenum) {
+        // SAFETY: plain value call into the GL.
+        unsafe { glBegin(mode) }
+    }
+    fn end(&mut self) {
+        // SAFETY: plain call into the GL.
+        unsafe { glEnd() }
+    }
+    fn vertex(&mut self, x: f32, y: f32, z: f32) {
+        // SAFETY: plain value call into the GL.
+        unsafe { glVertex3f(x, y, z) }
+    }
+    fn normal(&mut self, x: f32, y: f32, z: f32) {
+        // SAFETY: plain value call into the GL.
+        unsafe { glNormal3f(x, y, z) }
+    }
+    fn tex_coord(&mut self, s: f32, t: f32) {
+        // SAFETY: plain value call into the GL.
+        unsafe { glTexCoord2f(s, t) }
+    }
+}
+
+/// The C handle of a quadric: the boxed state.
+pub type GLUquadric = quadric::Quadric;
+
+/// Runs `f` on the quadric behind `q` (nothing for NULL), then reports its error
+/// through the quadric's GLU_ERROR callback.
+fn with_quadric(q: *mut GLUquadric, f: impl FnOnce(&mut GLUquadric) -> Result<(), GLenum>) {
+    guard((), || {
+        // SAFETY: a non-NULL `q` is a pointer gluNewQuadric returned and the caller has
+        // not deleted (the GLU contract); nothing else borrows it during this call.
+        let Some(q) = (unsafe { q.as_mut() }) else {
+            return;
+        };
+        if let Err(code) = f(q)
+            && let Some(cb) = q.error_callback
+        {
+            // SAFETY: the application registered `cb` as its GLU_ERROR callback, a
+            // function taking the error code.
+            unsafe { cb(code) };
+        }
+    })
+}
+
+fn quadric_enum(value: GLenum, allowed: &[GLenum], field: &mut GLenum) -> Result<(), GLenum> {
+    if allowed.contains(&value) {
+        *field = value;
+        Ok(())
+    } else {
+        Err(GLU_INVALID_ENUM)
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNewQuadric() -> *mut GLUquadric {
+    guard(std::ptr::null_mut(), || {
+        Box::into_raw(Box::new(quadric::Quadric::default()))
+    })
+}
+
+/// # Safety
+/// `q` is NULL or a quadric from gluNewQuadric not yet deleted.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluDeleteQuadric(q: *mut GLUquadric) {
+    guard((), || {
+        if !q.is_null() {
+            // SAFETY: a non-NULL `q` came from gluNewQuadric's Box::into_raw and is
+            // deleted once (the GLU contract).
+            drop(unsafe { Box::from_raw(q) });
+        }
+    })
+}
+
+/// The type C passes callbacks as (`_GLUfuncptr`).
+pub type GluFuncPtr = Option<unsafe extern "C" fn()>;
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricCallback(q: *mut GLUquadric, which: GLenum, f: GluFuncPtr) {
+    with_quadric(q, |q| {
+        if which != quadric::GLU_ERROR {
+            return Err(GLU_INVALID_ENUM);
+        }
+        // SAFETY: GLU_ERROR callbacks take one GLenum; the application cast its
+        // function to _GLUfuncptr as the GLU API requires, so casting back restores it.
+        q.error_callback = f.map(|f| unsafe {
+            std::mem::transmute::<unsafe extern "C" fn(), unsafe extern "C" fn(GLenum)>(f)
+        });
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricNormals(q: *mut GLUquadric, normals: GLenum) {
+    use quadric::{GLU_FLAT, GLU_NONE, GLU_SMOOTH};
+    with_quadric(q, |q| {
+        quadric_enum(normals, &[GLU_SMOOTH, GLU_FLAT, GLU_NONE], &mut q.normals)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricTexture(q: *mut GLUquadric, texture_coords: GLboolean) {
+    with_quadric(q, |q| {
+        q.texture = texture_coords != 0;
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricOrientation(q: *mut GLUquadric, orientation: GLenum) {
+    use quadric::{GLU_INSIDE, GLU_OUTSIDE};
+    with_quadric(q, |q| {
+        quadric_enum(orientation, &[GLU_OUTSIDE, GLU_INSIDE], &mut q.orientation)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricDrawStyle(q: *mut GLUquadric, style: GLenum) {
+    use quadric::{GLU_FILL, GLU_LINE, GLU_POINT, GLU_SILHOUETTE};
+    with_quadric(q, |q| {
+        quadric_enum(
+            style,
+            &[GLU_POINT, GLU_LINE, GLU_FILL, GLU_SILHOUETTE],
+            &mut q.draw_style,
+        )
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluSphere(q: *mut GLUquadric, radius: GLdouble, slices: GLint, stacks: GLint) {
+    with_quadric(q, |q| q.sphere(&mut GlEmit, radius, slices, stacks))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluCylinder(
+    q: *mut GLUquadric,
+    base: GLdouble,
+    top: GLdouble,
+    height: GLdouble,
+    slices: GLint,
+    stacks: GLint,
+) {
+    with_quadric(q, |q| {
+        q.cylinder(&mut GlEmit, base, top, height, slices, stacks)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluDisk(
+    q: *mut GLUquadric,
+    inner: GLdouble,
+    outer: GLdouble,
+    slices: GLint,
+    loops: GLint,
+) {
+    with_quadric(q, |q| q.disk(&mut GlEmit, inner, outer, slices, loops))
+}
+
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn gluPartialDisk(
+    q: *mut GLUquadric,
+    inner: GLdouble,
+    outer: GLdouble,
+    slices: GLint,
+    loops: GLint,
+    start: GLdouble,
+    sweep: GLdouble,
+) {
+    with_quadric(q, |q| {
+        q.partial_disk(&mut GlEmit, inner, outer, slices, loops, start, sweep)
+    })
+}
+
+/// Uploads 1-D mipmap levels through glTexImage1D, tracking the unpack state it set.
+struct GlSink1d {
+    target: GLenum,
+    internal_format: GLint,
+    format: GLenum,
+    type_: GLenum,
+    current: PixelStore,
+}
+
+impl mipmap::Mipmap1dSink for GlSink1d {
+    fn tex_image_1d(
+        &mut self,
+        level: i32,
+        width: i32,
+        format: GLenum,
+        type_: GLenum,
+        data: &[u8],
+        store: &PixelStore,
+    ) {
+        set_unpack(&self.current, store);
+        self.current = *store;
+        // SAFETY: `data` is a tightly packed row of `width` groups that the GL reads
+        // only during this call.
+        unsafe {
+            glTexImage1D(
+                self.target,
+                level,
+                self.internal_format,
+                width,
+                0,
+                format,
+                type_,
+                data.as_ptr() as *const c_void,
+            )
+        };
+    }
+
+    fn level_one_fits(&mut self, width: i32) -> bool {
+        let mut w: GLint = 0;
+        // SAFETY: a NULL image is valid for a proxy target, and glGetTexLevelParameteriv
+        // writes one GLint to `w`.
+        unsafe {
+            glTexImage1D(
+                GL_PROXY_TEXTURE_1D,
+                1,
+                self.internal_format,
+                width,
+                0,
+                self.format,
+                self.type_,
+                std::ptr::null(),
+            );
+            glGetTexLevelParameteriv(GL_PROXY_TEXTURE_1D, 1, GL_TEXTURE_WIDTH, &mut w);
+        }
+        w != 0
+    }
+}
+
+/// The caller's image of `width × height` groups as a slice, after the argument
+/// checks every gluBuild* call makes first.
+///
+/// # Safety
+/// `data` is NULL or points to such an image under the current unpack modes.
+unsafe fn user_image<'a>(
+    width: i32,
+    height: i32,
+    format: GLenum,
+    type_: GLenum,
+    data: *const c_void,
+    unpack: &PixelStore,
+) -> Result<&'a [u8], GLint> {
+    mipmap::check_mipmap_args(format, type_).map_err(|e| e as GLint)?;
+    if width < 1 || height < 1 || data.is_null() {
+        return Err(GLU_INVALID_VALUE as GLint);
+    }
+    let n = mipmap::glu_image_bytes(width, height, format, type_, unpack)
+        .ok_or(GLU_OUT_OF_MEMORY as GLint)?;
+    // SAFETY: the caller's image spans exactly `n` bytes under `unpack`.
+    Ok(unsafe { std::slice::from_raw_parts(data as *const u8, n) })
+}
+
+fn glu_result(r: Result<(), GLenum>) -> GLint {
+    r.map_or_else(|e| e as GLint, |()| 0)
+}
+
+/// # Safety
+/// `data` is NULL or a `width`-group image of `format`/`type_` under the current
+/// unpack modes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild1DMipmaps(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    data: *const c_void,
+) -> GLint {
+    guard(GLU_OUT_OF_MEMORY as GLint, || {
+        let unpack = current_store(false);
+        // SAFETY: the caller's promise.
+        let src = match unsafe { user_image(width, 1, format, type_, data, &unpack) } {
+            Ok(s) => s,
+            Err(e) => return e,
+        };
+        let mut sink = GlSink1d {
+            target,
+            internal_format,
+            format,
+            type_,
+            current: unpack,
+        };
+        let r = mipmap::build_1d_mipmaps(width, format, type_, src, &unpack, &mut sink);
+        set_unpack(&sink.current, &unpack);
+        glu_result(r)
+    })
+}
+
+/// # Safety
+/// As [`gluBuild1DMipmaps`].
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn gluBuild1DMipmapLevels(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    level: GLint,
+    base: GLint,
+    max: GLint,
+    data: *const c_void,
+) -> GLint {
+    guard(GLU_OUT_OF_MEMORY as GLint, || {
+        let unpack = current_store(false);
+        // SAFETY: the caller's promise.
+        let src = match unsafe { user_image(width, 1, format, type_, data, &unpack) } {
+            Ok(s) => s,
+            Err(e) => return e,
+        };
+        let mut sink = GlSink1d {
+            target,
+            internal_format,
+            format,
+            type_,
+            current: unpack,
+        };
+        let lv = mipmap::LevelRange {
+            user: level,
+            base,
+            max,
+        };
+        let r = mipmap::build_1d_mipmap_levels(width, format, type_, lv, src, &unpack, &mut sink);
+        set_unpack(&sink.current, &unpack);
+        glu_result(r)
+    })
+}
+
+/// # Safety
+/// `data` is NULL or a `width × height` image of `format`/`type_` under the current
+/// unpack modes.
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn gluBuild2DMipmapLevels(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    level: GLint,
+    base: GLint,
+    max: GLint,
+    data: *const c_void,
+) -> GLint {
+    guard(GLU_OUT_OF_MEMORY as GLint, || {
+        let unpack = current_store(false);
+        // SAFETY: the caller's promise.
+        let src = match unsafe { user_image(width, height, format, type_, data, &unpack) } {
+            Ok(s) => s,
+            Err(e) => return e,
+        };
+        let mut sink = GlSink {
+            target,
+            internal_format,
+            format,
+            type_,
+            current: unpack,
+        };
+        let lv = mipmap::LevelRange {
+            user: level,
+            base,
+            max,
+        };
+        let r = mipmap::build_2d_mipmap_levels(
+            width, height, format, type_, lv, src, &unpack, &mut sink,
+        );
+        set_unpack(&sink.current, &unpack);
+        glu_result(r)
+    })
+}
+
+/// Uploads 3-D mipmap levels through glTexImage3D, tracking the unpack state it set.
+struct GlSink3d {
+    target: GLenum,
+    internal_format: GLint,
+    format: GLenum,
+    type_: GLenum,
+    current: PixelStore,
+}
+
+impl mipmap3d::Mipmap3dSink for GlSink3d {
+    fn tex_image_3d(
+        &mut self,
+        level: i32,
+        width: i32,
+        height: i32,
+        depth: i32,
+        format: GLenum,
+        type_: GLenum,
+        data: &[u8],
+        store: &PixelStore,
+    ) {
+        set_unpack(&self.current, store);
+        self.current = *store;
+        // SAFETY: `data` is a tightly packed volume of width × height × depth groups
+        // that the GL reads only during this call.
+        unsafe {
+            glTexImage3D(
+                self.target,
+                level,
+                self.internal_format,
+                width,
+                height,
+                depth,
+                0,
+                format,
+                type_,
+                data.as_ptr() as *const c_void,
+            )
+        };
+    }
+
+    fn level_one_fits(&mut self, width: i32, height: i32, depth: i32) -> bool {
+        let mut w: GLint = 0;
+        // SAFETY: a NULL image is valid for a proxy target, and glGetTexLevelParameteriv
+        // writes one GLint to `w`.
+        unsafe {
+            glTexImage3D(
+                GL_PROXY_TEXTURE_3D,
+                1,
+                self.internal_format,
+                width,
+                height,
+                depth,
+                0,
+                self.format,
+                self.type_,
+                std::ptr::null(),
+            );
+            glGetTexLevelParameteriv(GL_PROXY_TEXTURE_3D, 1, GL_TEXTURE_WIDTH, &mut w);
+        }
+        w != 0
+    }
+}
+
+/// Run a 3-D builder: read the caller's volume under the unpack modes (with
+/// IMAGE_HEIGHT and SKIP_IMAGES), send the levels tightly packed, and leave every
+/// unpack mode as it was.
+///
+/// # Safety
+/// `data` is NULL or a `width × height × depth` image of `format`/`type_` under the
+/// current unpack modes.
+#[allow(clippy::too_many_arguments)]
+unsafe fn build_3d(
+    target: GLenum,
+    internal_format: GLint,
+    size: [GLsizei; 3],
+    format: GLenum,
+    type_: GLenum,
+    levels: Option<mipmap::LevelRange>,
+    data: *const c_void,
+) -> GLint {
+    if let Err(e) = mipmap::check_mipmap_args(format, type_) {
+        return e as GLint;
+    }
+    if size.iter().any(|&v| v < 1) || data.is_null() {
+        return GLU_INVALID_VALUE as GLint;
+    }
+    let mut unpack = current_store(false);
+    unpack.image_height = get_int(GL_UNPACK_IMAGE_HEIGHT, 0).max(0);
+    unpack.skip_images = get_int(GL_UNPACK_SKIP_IMAGES, 0).max(0);
+    let Ok(n) = crate::pixel::image_bytes(size[0], size[1], size[2], format, type_, &unpack) else {
+        return GLU_INVALID_ENUM as GLint;
+    };
+    // SAFETY: the caller's volume spans exactly `n` bytes under `unpack`.
+    let src = unsafe { std::slice::from_raw_parts(data as *const u8, n) };
+    // The levels are tight: no images skipped, no image height of the caller's.
+    // SAFETY: plain value calls into the GL.
+    unsafe {
+        glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
+        glPixelStorei(GL_UNPACK_SKIP_IMAGES, 0);
+    }
+    let plain = PixelStore {
+        image_height: 0,
+        skip_images: 0,
+        ..unpack
+    };
+    let mut sink = GlSink3d {
+        target,
+        internal_format,
+        format,
+        type_,
+        current: plain,
+    };
+    let [w, h, d] = size;
+    let r = match levels {
+        None => mipmap3d::build_3d_mipmaps(w, h, d, format, type_, src, &unpack, &mut sink),
+        Some(lv) => {
+            mipmap3d::build_3d_mipmap_levels(w, h, d, format, type_, lv, src, &unpack, &mut sink)
+        }
+    };
+    set_unpack(&sink.current, &plain);
+    // SAFETY: plain value calls into the GL.
+    unsafe {
+        glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, unpack.image_height);
+        glPixelStorei(GL_UNPACK_SKIP_IMAGES, unpack.skip_images);
+    }
+    glu_result(r)
+}
+
+/// # Safety
+/// `data` is NULL or a `width × height × depth` image of `format`/`type_` under the
+/// current unpack modes.
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn gluBuild3DMipmaps(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    data: *const c_void,
+) -> GLint {
+    guard(GLU_OUT_OF_MEMORY as GLint, || {
+        // SAFETY: the caller's promise.
+        unsafe {
+            build_3d(
+                target,
+                internal_format,
+                [width, height, depth],
+                format,
+                type_,
+                None,
+                data,
+            )
+        }
+    })
+}
+
+/// # Safety
+/// As for gluBuild3DMipmaps.
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn gluBuild3DMipmapLevels(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    level: GLint,
+    base: GLint,
+    max: GLint,
+    data: *const c_void,
+) -> GLint {
+    guard(GLU_OUT_OF_MEMORY as GLint, || {
+        let lv = mipmap::LevelRange {
+            user: level,
+            base,
+            max,
+        };
+        // SAFETY: the caller's promise.
+        unsafe {
+            build_3d(
+                target,
+                internal_format,
+                [width, height, depth],
+                format,
+                type_,
+                Some(lv),
+                data,
+            )
         }
     })
 }
