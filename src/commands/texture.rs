@@ -388,6 +388,47 @@ impl Context {
         Ok(texture::CopyData::Rgba(px))
     }
 
+    /// What every glCopyTex* command starts with: the bind target (a proxy or a target of
+    /// another dimension is INVALID_ENUM), the height (1 for 1D), and the source pixels,
+    /// colour and depth, read before the texture object is locked (reading flushes the
+    /// rasterizer). None when the command may not go ahead (the error is recorded).
+    #[allow(clippy::type_complexity)]
+    fn copy_source(
+        &mut self,
+        dims: u8,
+        target: GLenum,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+    ) -> Option<(
+        GLenum,
+        i32,
+        impl FnOnce(bool) -> Result<texture::CopyData, GLenum> + use<>,
+    )> {
+        let Some(bind) =
+            image_bind_target(target, dims).filter(|_| !texture::is_proxy_target(target))
+        else {
+            self.error(GL_INVALID_ENUM);
+            return None;
+        };
+        if !self.outside_begin() {
+            return None;
+        }
+        let height = if dims == 1 { 1 } else { height };
+        let (w, h) = (width.clamp(0, 1 << 14), height.clamp(0, 1 << 14));
+        let color = self.read_for_copy(x, y, w, h, false);
+        let depth = (self.fb.depth_bits > 0).then(|| self.read_for_copy(x, y, w, h, true));
+        let source = move |want_depth: bool| {
+            if want_depth {
+                depth.unwrap_or(Err(GL_INVALID_OPERATION))
+            } else {
+                color
+            }
+        };
+        Some((bind, height, source))
+    }
+
     /// glCopyTexImage1D/2D.
     #[allow(clippy::too_many_arguments)]
     pub fn copy_tex_image(
@@ -402,33 +443,9 @@ impl Context {
         height: i32,
         border: i32,
     ) {
-        let Some(bind) =
-            image_bind_target(target, dims).filter(|_| !texture::is_proxy_target(target))
+        let Some((bind, height, source)) = self.copy_source(dims, target, x, y, width, height)
         else {
-            return self.error(GL_INVALID_ENUM);
-        };
-        if !self.outside_begin() {
             return;
-        }
-        let height = if dims == 1 { 1 } else { height };
-        // Read first: the object's lock must not be held while the raster flushes.
-        let color = self.read_for_copy(
-            x,
-            y,
-            width.clamp(0, 1 << 14),
-            height.clamp(0, 1 << 14),
-            false,
-        );
-        let depth = if self.fb.depth_bits > 0 {
-            Some(self.read_for_copy(
-                x,
-                y,
-                width.clamp(0, 1 << 14),
-                height.clamp(0, 1 << 14),
-                true,
-            ))
-        } else {
-            None
         };
         let max = max_size(bind);
         let r = self
@@ -442,13 +459,7 @@ impl Context {
                     height,
                     border,
                     max,
-                    |want_depth| {
-                        if want_depth {
-                            depth.unwrap_or(Err(GL_INVALID_OPERATION))
-                        } else {
-                            color
-                        }
-                    },
+                    source,
                 )
             })
             .unwrap_or(Err(GL_INVALID_OPERATION));
@@ -468,38 +479,15 @@ impl Context {
         width: i32,
         height: i32,
     ) {
-        let Some(bind) =
-            image_bind_target(target, dims).filter(|_| !texture::is_proxy_target(target))
+        let Some((bind, height, source)) = self.copy_source(dims, target, x, y, width, height)
         else {
-            return self.error(GL_INVALID_ENUM);
-        };
-        if !self.outside_begin() {
             return;
-        }
-        let height = if dims == 1 { 1 } else { height };
-        let (w, h) = (width.clamp(0, 1 << 14), height.clamp(0, 1 << 14));
-        let color = self.read_for_copy(x, y, w, h, false);
-        let depth = (self.fb.depth_bits > 0).then(|| self.read_for_copy(x, y, w, h, true));
+        };
         let max = max_size(bind);
         let r = self
             .with_bound(bind, |obj| {
                 texture::copy_tex_sub_image(
-                    obj,
-                    target,
-                    level,
-                    offset[0],
-                    offset[1],
-                    offset[2],
-                    width,
-                    height,
-                    max,
-                    |want_depth| {
-                        if want_depth {
-                            depth.unwrap_or(Err(GL_INVALID_OPERATION))
-                        } else {
-                            color
-                        }
-                    },
+                    obj, target, level, offset[0], offset[1], offset[2], width, height, max, source,
                 )
             })
             .unwrap_or(Err(GL_INVALID_OPERATION));

@@ -23,7 +23,7 @@ pub mod texture;
 
 use glam::Mat4;
 
-use crate::context::{listed, with_current};
+use crate::context::{Context, listed, with_current};
 use crate::gl::*;
 
 /// Read `N` values from a C array; None for NULL.
@@ -38,6 +38,49 @@ pub(crate) unsafe fn read<T: Copy, const N: usize>(p: *const T) -> Option<[T; N]
     Some(std::array::from_fn(|i| unsafe {
         p.add(i).read_unaligned()
     }))
+}
+
+/// The client image behind `pixels` as a slice of the bytes the unpack modes say it
+/// spans; None for NULL (GL then defines the image without data) or for a shape the
+/// unpack modes reject (the texture room then records the precise error).
+///
+/// # Safety
+/// `pixels` is NULL or points to an image of this shape under the unpack modes.
+pub(crate) unsafe fn client_image<'a>(
+    c: &Context,
+    pixels: *const GLvoid,
+    dims: u8,
+    size: [i32; 3],
+    format: GLenum,
+    type_: GLenum,
+) -> Option<&'a [u8]> {
+    if pixels.is_null() {
+        return None;
+    }
+    let n = c.unpack_bytes(dims, size, format, type_)?;
+    // SAFETY: the caller's image spans n bytes (GL contract for glTexImage*).
+    Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, n) })
+}
+
+/// Run an image command now, or record it with a copy of the client image and the
+/// unpack modes in force now (a list unpacks with the modes of compile time, spec 5.4);
+/// `now` for the commands a list executes at once (proxy targets).
+pub(crate) fn image_command(
+    c: &mut Context,
+    now: bool,
+    data: Option<&[u8]>,
+    f: impl Fn(&mut Context, Option<&[u8]>) + Send + Sync + 'static,
+) {
+    if !c.compiling() || now {
+        return f(c, data);
+    }
+    let data = data.map(|d| d.to_vec());
+    let unpack = c.state.unpack;
+    c.record(move |c| {
+        let saved = std::mem::replace(&mut c.state.unpack, unpack);
+        f(c, data.as_deref());
+        c.state.unpack = saved;
+    })
 }
 
 fn b(v: GLboolean) -> bool {

@@ -5,50 +5,9 @@
 
 use glam::Vec4;
 
-use super::read;
-use crate::context::{Context, listed, with_current};
+use super::{client_image, image_command, read};
+use crate::context::{listed, with_current};
 use crate::gl::*;
-
-/// The client image behind `pixels` as a slice of the bytes the unpack modes say it
-/// spans; None for NULL or a shape the unpack modes reject (the command then records
-/// the precise error).
-///
-/// # Safety
-/// `pixels` is NULL or points to an image of this shape under the unpack modes.
-unsafe fn client_image<'a>(
-    c: &Context,
-    pixels: *const GLvoid,
-    w: i32,
-    h: i32,
-    format: GLenum,
-    type_: GLenum,
-) -> Option<&'a [u8]> {
-    if pixels.is_null() {
-        return None;
-    }
-    let n = c.unpack_bytes(2, [w, h, 1], format, type_)?;
-    // SAFETY: the caller's image spans n bytes (GL contract for glDrawPixels/glBitmap).
-    Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, n) })
-}
-
-/// Run a command that reads a client image now, or record it with a copy of the image
-/// and the unpack modes of compile time (spec 5.4).
-fn image_command(
-    c: &mut Context,
-    data: Option<&[u8]>,
-    f: impl Fn(&mut Context, Option<&[u8]>) + Send + Sync + 'static,
-) {
-    if !c.compiling() {
-        return f(c, data);
-    }
-    let data = data.map(|d| d.to_vec());
-    let unpack = c.state.unpack;
-    c.record(move |c| {
-        let saved = std::mem::replace(&mut c.state.unpack, unpack);
-        f(c, data.as_deref());
-        c.state.unpack = saved;
-    })
-}
 
 /// x, y, z, w with the defaults of the shorter forms (z = 0, w = 1).
 fn pad<const N: usize>(a: [f32; N]) -> Vec4 {
@@ -188,9 +147,17 @@ pub unsafe extern "C" fn glBitmap(
 ) {
     with_current((), |c| {
         // SAFETY: a non-NULL bitmap spans the image the unpack modes describe.
-        let data =
-            unsafe { client_image(c, bitmap.cast(), width, height, GL_COLOR_INDEX, GL_BITMAP) };
-        image_command(c, data, move |c, d| {
+        let data = unsafe {
+            client_image(
+                c,
+                bitmap.cast(),
+                2,
+                [width, height, 1],
+                GL_COLOR_INDEX,
+                GL_BITMAP,
+            )
+        };
+        image_command(c, false, data, move |c, d| {
             c.bitmap(width, height, xorig, yorig, xmove, ymove, d)
         })
     })
@@ -206,8 +173,8 @@ pub unsafe extern "C" fn glDrawPixels(
 ) {
     with_current((), |c| {
         // SAFETY: a non-NULL image spans what the unpack modes describe.
-        let data = unsafe { client_image(c, pixels, width, height, format, type_) };
-        image_command(c, data, move |c, d| {
+        let data = unsafe { client_image(c, pixels, 2, [width, height, 1], format, type_) };
+        image_command(c, false, data, move |c, d| {
             c.draw_pixels(width, height, format, type_, d)
         })
     })

@@ -1,30 +1,9 @@
 //! Texture entry points (spec 3.8). Client images become slices sized by the unpack
 //! modes before the context sees them.
 
+use super::{client_image, image_command};
 use crate::context::{Context, listed, with_current};
 use crate::gl::*;
-
-/// The client image behind `pixels` as a slice of the bytes the unpack modes say it
-/// spans; None for NULL (GL then defines the image without data) or for a shape the
-/// unpack modes reject (the texture room then records the precise error).
-///
-/// # Safety
-/// `pixels` is NULL or points to an image of this shape under the unpack modes.
-unsafe fn client_image<'a>(
-    c: &Context,
-    pixels: *const GLvoid,
-    dims: u8,
-    size: [i32; 3],
-    format: GLenum,
-    type_: GLenum,
-) -> Option<&'a [u8]> {
-    if pixels.is_null() {
-        return None;
-    }
-    let n = c.unpack_bytes(dims, size, format, type_)?;
-    // SAFETY: the caller's image spans n bytes (GL contract for glTexImage*).
-    Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, n) })
-}
 
 /// Proxy targets are executed at once even while a list is compiled (spec 5.4).
 fn is_proxy(target: GLenum) -> bool {
@@ -32,26 +11,6 @@ fn is_proxy(target: GLenum) -> bool {
         target,
         GL_PROXY_TEXTURE_1D | GL_PROXY_TEXTURE_2D | GL_PROXY_TEXTURE_3D | GL_PROXY_TEXTURE_CUBE_MAP
     )
-}
-
-/// Run an image command now, or record it with a copy of the client image and the
-/// unpack modes in force now (a list unpacks with the modes of compile time, spec 5.4).
-fn image_command(
-    c: &mut Context,
-    target: GLenum,
-    data: Option<&[u8]>,
-    f: impl Fn(&mut Context, Option<&[u8]>) + Send + Sync + 'static,
-) {
-    if !c.compiling() || is_proxy(target) {
-        return f(c, data);
-    }
-    let data = data.map(|d| d.to_vec());
-    let unpack = c.state.unpack;
-    c.record(move |c| {
-        let saved = std::mem::replace(&mut c.state.unpack, unpack);
-        f(c, data.as_deref());
-        c.state.unpack = saved;
-    })
 }
 
 /// A C array of `n` elements as a slice; empty for NULL or n ≤ 0.
@@ -118,7 +77,7 @@ pub unsafe extern "C" fn glTexImage1D(
     with_current((), |c| {
         // SAFETY: GL contract for glTexImage1D's pixels.
         let data = unsafe { client_image(c, pixels, 1, [width, 1, 1], format, type_) };
-        image_command(c, target, data, move |c, data| {
+        image_command(c, is_proxy(target), data, move |c, data| {
             c.tex_image(
                 1,
                 target,
@@ -151,7 +110,7 @@ pub unsafe extern "C" fn glTexImage2D(
     with_current((), |c| {
         // SAFETY: GL contract for glTexImage2D's pixels.
         let data = unsafe { client_image(c, pixels, 2, [width, height, 1], format, type_) };
-        image_command(c, target, data, move |c, data| {
+        image_command(c, is_proxy(target), data, move |c, data| {
             c.tex_image(
                 2,
                 target,
@@ -182,7 +141,7 @@ pub unsafe extern "C" fn glTexSubImage1D(
     with_current((), |c| {
         // SAFETY: GL contract for glTexSubImage1D's pixels.
         let data = unsafe { client_image(c, pixels, 1, [width, 1, 1], format, type_) };
-        image_command(c, target, data, move |c, data| {
+        image_command(c, is_proxy(target), data, move |c, data| {
             c.tex_sub_image(
                 1,
                 target,
@@ -212,7 +171,7 @@ pub unsafe extern "C" fn glTexSubImage2D(
     with_current((), |c| {
         // SAFETY: GL contract for glTexSubImage2D's pixels.
         let data = unsafe { client_image(c, pixels, 2, [width, height, 1], format, type_) };
-        image_command(c, target, data, move |c, data| {
+        image_command(c, is_proxy(target), data, move |c, data| {
             c.tex_sub_image(
                 2,
                 target,
@@ -434,7 +393,7 @@ pub unsafe extern "C" fn glTexImage3D(
     with_current((), |c| {
         // SAFETY: GL contract for glTexImage3D's pixels.
         let data = unsafe { client_image(c, pixels, 3, [width, height, depth], format, type_) };
-        image_command(c, target, data, move |c, data| {
+        image_command(c, is_proxy(target), data, move |c, data| {
             c.tex_image(
                 3,
                 target,
@@ -469,7 +428,7 @@ pub unsafe extern "C" fn glTexSubImage3D(
     with_current((), |c| {
         // SAFETY: GL contract for glTexSubImage3D's pixels.
         let data = unsafe { client_image(c, pixels, 3, [width, height, depth], format, type_) };
-        image_command(c, target, data, move |c, data| {
+        image_command(c, is_proxy(target), data, move |c, data| {
             c.tex_sub_image(
                 3,
                 target,
