@@ -579,6 +579,37 @@ unsafe fn write_out(ptrs: &[*mut GLdouble], vals: &[f64]) -> bool {
     true
 }
 
+/// The body gluProject, gluUnProject and gluUnProject4 share: read the matrices and the
+/// viewport, compute, write the results; GL_FALSE for NULL input or output pointers and
+/// for what `f` cannot compute (a singular matrix, w = 0).
+///
+/// # Safety
+/// The matrices are NULL or 16 doubles, the viewport NULL or 4 GLints, the outputs NULL
+/// or writable doubles.
+unsafe fn transform_call(
+    model: *const GLdouble,
+    proj: *const GLdouble,
+    viewport: *const GLint,
+    out: &[*mut GLdouble],
+    f: impl FnOnce(&[f64; 16], &[f64; 16], &[i32; 4]) -> Option<Vec<f64>>,
+) -> GLint {
+    guard(GL_FALSE as GLint, || {
+        // SAFETY: the GLU contract: 16 doubles, 16 doubles, 4 ints (or NULL, refused).
+        let (Some(m), Some(p), Some(v)) = (
+            unsafe { read_matrix(model) },
+            unsafe { read_matrix(proj) },
+            unsafe { read_viewport(viewport) },
+        ) else {
+            return GL_FALSE as GLint;
+        };
+        match f(&m, &p, &v) {
+            // SAFETY: the outputs are the caller's writable doubles (NULL refused).
+            Some(r) => (unsafe { write_out(out, &r) }) as GLint,
+            None => GL_FALSE as GLint,
+        }
+    })
+}
+
 /// # Safety
 /// The matrices are NULL or 16 doubles, the viewport NULL or 4 GLints, the outputs
 /// NULL or writable doubles.
@@ -595,21 +626,12 @@ pub unsafe extern "C" fn gluProject(
     winy: *mut GLdouble,
     winz: *mut GLdouble,
 ) -> GLint {
-    guard(GL_FALSE as GLint, || {
-        // SAFETY: the GLU contract: 16 doubles, 16 doubles, 4 ints (or NULL, refused).
-        let (Some(m), Some(p), Some(v)) = (
-            unsafe { read_matrix(model) },
-            unsafe { read_matrix(proj) },
-            unsafe { read_viewport(viewport) },
-        ) else {
-            return GL_FALSE as GLint;
-        };
-        match project::project([objx, objy, objz], &m, &p, &v) {
-            // SAFETY: the outputs are the caller's writable doubles (NULL refused).
-            Some(w) => (unsafe { write_out(&[winx, winy, winz], &w) }) as GLint,
-            None => GL_FALSE as GLint,
-        }
-    })
+    // SAFETY: forwarded GLU contract.
+    unsafe {
+        transform_call(model, proj, viewport, &[winx, winy, winz], |m, p, v| {
+            project::project([objx, objy, objz], m, p, v).map(|w| w.to_vec())
+        })
+    }
 }
 
 /// # Safety
@@ -628,21 +650,12 @@ pub unsafe extern "C" fn gluUnProject(
     objy: *mut GLdouble,
     objz: *mut GLdouble,
 ) -> GLint {
-    guard(GL_FALSE as GLint, || {
-        // SAFETY: the GLU contract: 16 doubles, 16 doubles, 4 ints (or NULL, refused).
-        let (Some(m), Some(p), Some(v)) = (
-            unsafe { read_matrix(model) },
-            unsafe { read_matrix(proj) },
-            unsafe { read_viewport(viewport) },
-        ) else {
-            return GL_FALSE as GLint;
-        };
-        match project::unproject([winx, winy, winz], &m, &p, &v) {
-            // SAFETY: the outputs are the caller's writable doubles (NULL refused).
-            Some(o) => (unsafe { write_out(&[objx, objy, objz], &o) }) as GLint,
-            None => GL_FALSE as GLint,
-        }
-    })
+    // SAFETY: forwarded GLU contract.
+    unsafe {
+        transform_call(model, proj, viewport, &[objx, objy, objz], |m, p, v| {
+            project::unproject([winx, winy, winz], m, p, v).map(|o| o.to_vec())
+        })
+    }
 }
 
 /// # Safety
@@ -665,21 +678,19 @@ pub unsafe extern "C" fn gluUnProject4(
     objz: *mut GLdouble,
     objw: *mut GLdouble,
 ) -> GLint {
-    guard(GL_FALSE as GLint, || {
-        // SAFETY: the GLU contract: 16 doubles, 16 doubles, 4 ints (or NULL, refused).
-        let (Some(m), Some(p), Some(v)) = (
-            unsafe { read_matrix(model) },
-            unsafe { read_matrix(proj) },
-            unsafe { read_viewport(viewport) },
-        ) else {
-            return GL_FALSE as GLint;
-        };
-        match project::unproject4([winx, winy, winz], clipw, &m, &p, &v, near_val, far_val) {
-            // SAFETY: the outputs are the caller's writable doubles (NULL refused).
-            Some(o) => (unsafe { write_out(&[objx, objy, objz, objw], &o) }) as GLint,
-            None => GL_FALSE as GLint,
-        }
-    })
+    // SAFETY: forwarded GLU contract.
+    unsafe {
+        transform_call(
+            model,
+            proj,
+            viewport,
+            &[objx, objy, objz, objw],
+            |m, p, v| {
+                project::unproject4([winx, winy, winz], clipw, m, p, v, near_val, far_val)
+                    .map(|o| o.to_vec())
+            },
+        )
+    }
 }
 
 /// # Safety
