@@ -456,3 +456,248 @@ fn object_linear_texgen_replaces_the_current_coordinate() {
         assert_eq!(c.pixel(i, 0)[0], i as u8 * 32, "pixel {i}");
     }
 }
+
+fn level_param(target: GLenum, pname: GLenum) -> i32 {
+    let mut v = [-1i32];
+    unsafe { glGetTexLevelParameteriv(target, 0, pname, v.as_mut_ptr()) };
+    v[0]
+}
+
+/// Every internal format reports its base format's components and the bits softgl
+/// stores them with: at most what was asked for where softgl quantises (so a format
+/// stored at fewer bits than 8 does not claim 8), 8 for colour formats asking more,
+/// and the depth sizes asked for.
+#[test]
+fn level_parameter_sizes_report_the_stored_precision() {
+    let _c = Ctx::new(4, 4);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    // (internal format, [r, g, b, a, l, i, d], reported internal format)
+    let cases: &[(GLenum, [i32; 7], GLenum)] = &[
+        (1, [0, 0, 0, 0, 8, 0, 0], 1),
+        (4, [8, 8, 8, 8, 0, 0, 0], 4),
+        (GL_ALPHA4, [0, 0, 0, 8, 0, 0, 0], GL_ALPHA4),
+        (GL_ALPHA16, [0, 0, 0, 8, 0, 0, 0], GL_ALPHA16),
+        (GL_LUMINANCE12, [0, 0, 0, 0, 8, 0, 0], GL_LUMINANCE12),
+        (
+            GL_LUMINANCE4_ALPHA4,
+            [0, 0, 0, 4, 4, 0, 0],
+            GL_LUMINANCE4_ALPHA4,
+        ),
+        (
+            GL_LUMINANCE16_ALPHA16,
+            [0, 0, 0, 8, 8, 0, 0],
+            GL_LUMINANCE16_ALPHA16,
+        ),
+        (GL_INTENSITY8, [0, 0, 0, 0, 0, 8, 0], GL_INTENSITY8),
+        (GL_R3_G3_B2, [3, 3, 2, 0, 0, 0, 0], GL_R3_G3_B2),
+        (GL_RGB5, [5, 5, 5, 0, 0, 0, 0], GL_RGB5),
+        (GL_RGB16, [8, 8, 8, 0, 0, 0, 0], GL_RGB16),
+        (GL_RGBA4, [4, 4, 4, 4, 0, 0, 0], GL_RGBA4),
+        (GL_RGB5_A1, [5, 5, 5, 1, 0, 0, 0], GL_RGB5_A1),
+        (GL_RGB10_A2, [8, 8, 8, 2, 0, 0, 0], GL_RGB10_A2),
+        (GL_RGBA12, [8, 8, 8, 8, 0, 0, 0], GL_RGBA12),
+        (GL_COMPRESSED_RGB, [8, 8, 8, 0, 0, 0, 0], GL_RGB),
+        (GL_COMPRESSED_INTENSITY, [0, 0, 0, 0, 0, 8, 0], GL_INTENSITY),
+        (
+            GL_DEPTH_COMPONENT16,
+            [0, 0, 0, 0, 0, 0, 16],
+            GL_DEPTH_COMPONENT16,
+        ),
+        (
+            GL_DEPTH_COMPONENT24,
+            [0, 0, 0, 0, 0, 0, 24],
+            GL_DEPTH_COMPONENT24,
+        ),
+        (
+            GL_DEPTH_COMPONENT32,
+            [0, 0, 0, 0, 0, 0, 32],
+            GL_DEPTH_COMPONENT32,
+        ),
+    ];
+    let pnames = [
+        GL_TEXTURE_RED_SIZE,
+        GL_TEXTURE_GREEN_SIZE,
+        GL_TEXTURE_BLUE_SIZE,
+        GL_TEXTURE_ALPHA_SIZE,
+        GL_TEXTURE_LUMINANCE_SIZE,
+        GL_TEXTURE_INTENSITY_SIZE,
+        GL_TEXTURE_DEPTH_SIZE,
+    ];
+    for &(ifmt, sizes, reported) in cases {
+        let depth = (GL_DEPTH_COMPONENT16..=GL_DEPTH_COMPONENT32).contains(&ifmt);
+        let format = if depth { GL_DEPTH_COMPONENT } else { GL_RGBA };
+        unsafe {
+            glTexImage2D(
+                GL_TEXTURE_2D,
+                0,
+                ifmt as i32,
+                2,
+                2,
+                0,
+                format,
+                GL_FLOAT,
+                std::ptr::null(),
+            )
+        };
+        assert_eq!(glGetError(), GL_NO_ERROR, "{ifmt:#x}");
+        let got: Vec<i32> = pnames
+            .iter()
+            .map(|&p| level_param(GL_TEXTURE_2D, p))
+            .collect();
+        assert_eq!(got, sizes, "sizes of {ifmt:#x}");
+        assert_eq!(
+            level_param(GL_TEXTURE_2D, GL_TEXTURE_INTERNAL_FORMAT),
+            reported as i32,
+            "internal format of {ifmt:#x}"
+        );
+        assert_eq!(level_param(GL_TEXTURE_2D, GL_TEXTURE_COMPRESSED), 0);
+    }
+}
+
+/// glGetTexImage returns what was stored, quantised to the stored precision, in any
+/// format and type, packed through the pack state.
+#[test]
+fn get_tex_image_round_trips_through_formats_types_and_pack_state() {
+    let _c = Ctx::new(4, 4);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    let src: Vec<u8> = (0..16u8).map(|i| i * 16 + 7).collect(); // 2×2 RGBA
+    let upload = |ifmt: GLenum, fmt: GLenum, ty: GLenum, data: &[u8]| unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            ifmt as i32,
+            2,
+            2,
+            0,
+            fmt,
+            ty,
+            data.as_ptr().cast(),
+        )
+    };
+    let fetch = |fmt: GLenum, ty: GLenum, n: usize| -> Vec<u8> {
+        let mut out = vec![0u8; n];
+        unsafe { glGetTexImage(GL_TEXTURE_2D, 0, fmt, ty, out.as_mut_ptr().cast()) };
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        out
+    };
+    // RGBA8: exact, also as BGRA and as UNSIGNED_INT_8_8_8_8_REV (= RGBA bytes on LE).
+    upload(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, &src);
+    assert_eq!(fetch(GL_RGBA, GL_UNSIGNED_BYTE, 16), src);
+    let bgra = fetch(GL_BGRA, GL_UNSIGNED_BYTE, 16);
+    for p in 0..4 {
+        assert_eq!(
+            bgra[4 * p..4 * p + 4],
+            [src[4 * p + 2], src[4 * p + 1], src[4 * p], src[4 * p + 3]]
+        );
+    }
+    let rev = fetch(GL_RGBA, GL_UNSIGNED_INT_8_8_8_8_REV, 16);
+    let word = |b: &[u8]| u32::from_ne_bytes([b[0], b[1], b[2], b[3]]);
+    for p in 0..4 {
+        let w = word(&rev[4 * p..]);
+        let expect = u32::from(src[4 * p])
+            | u32::from(src[4 * p + 1]) << 8
+            | u32::from(src[4 * p + 2]) << 16
+            | u32::from(src[4 * p + 3]) << 24;
+        assert_eq!(w, expect, "texel {p}");
+    }
+    // Float: c/255.
+    let mut f = [0f32; 16];
+    unsafe { glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, f.as_mut_ptr().cast()) };
+    for i in 0..16 {
+        assert!((f[i] - src[i] as f32 / 255.0).abs() < 1e-6, "{i}");
+    }
+    // Uploaded from 5_6_5, read back as 5_6_5 into RGB5: unchanged.
+    let packed: [u16; 4] = [0xF800, 0x07E0, 0x001F, 0x8410];
+    let bytes: Vec<u8> = packed.iter().flat_map(|w| w.to_ne_bytes()).collect();
+    upload(GL_RGB5, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, &bytes);
+    let back = fetch(GL_RGB, GL_UNSIGNED_SHORT_5_6_5, 8);
+    let words: Vec<u16> = back
+        .chunks(2)
+        .map(|c| u16::from_ne_bytes([c[0], c[1]]))
+        .collect();
+    // RGB5 keeps 5 bits of green: 0x07E0 (green 63/63) survives, 0x8410's green 32/63
+    // becomes 16/31 = 33/63 when re-expanded to 6 bits.
+    assert_eq!(words, [0xF800, 0x07E0, 0x001F, 0x8430]);
+    // RGBA4 quantises to 4 bits: 0x37 → 3/15 → 0x33 on the way back.
+    upload(GL_RGBA4, GL_RGBA, GL_UNSIGNED_BYTE, &src);
+    let q = fetch(GL_RGBA, GL_UNSIGNED_BYTE, 16);
+    for i in 0..16 {
+        let v = src[i] as f32 / 255.0;
+        let expect = ((v * 15.0).round() * 17.0) as u8;
+        assert_eq!(q[i], expect, "RGBA4 component {i}");
+    }
+    // LUMINANCE_ALPHA stores R and A; reading RGBA gives L in R only (table 3.15 on
+    // the way back: L goes to R, G and B are 0) .
+    upload(GL_LUMINANCE_ALPHA, GL_RGBA, GL_UNSIGNED_BYTE, &src);
+    let la = fetch(GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, 8);
+    for p in 0..4 {
+        assert_eq!(la[2 * p..2 * p + 2], [src[4 * p], src[4 * p + 3]]);
+    }
+    // Pack row length 3 and skip pixels 1: texels land at their rows' offsets and the
+    // bytes in between stay untouched.
+    upload(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, &src);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 3);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 1);
+    let mut out = vec![0xAAu8; 4 * 3 * 2];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            out.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(out[0..4], [0xAA; 4]);
+    assert_eq!(out[4..12], src[0..8]);
+    assert_eq!(out[12..16], [0xAA; 4]);
+    assert_eq!(out[16..24], src[8..16]);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+    // A depth texture round-trips as DEPTH_COMPONENT; asking a colour format of it,
+    // or DEPTH_COMPONENT of a colour texture, is INVALID_OPERATION.
+    let z = [0.0f32, 0.25, 0.5, 1.0];
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_COMPONENT32 as i32,
+            2,
+            2,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            z.as_ptr().cast(),
+        )
+    };
+    let mut zb = [9f32; 4];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            zb.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(zb, z);
+    unsafe { glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, zb.as_mut_ptr().cast()) };
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    upload(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, &src);
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            zb.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+}

@@ -122,8 +122,8 @@ pub fn recorded_internal_format(internalformat: i32) -> i32 {
 
 /// Storage precision per component. softgl keeps colour texels as 8-bit RGBA; formats
 /// that ask for fewer bits are quantised to those bits on upload (as llvmpipe stores
-/// R3_G3_B2, RGB4/RGB5, RGBA2/RGBA4, RGB5_A1 and LUMINANCE4_ALPHA4 in packed 16/8-bit
-/// formats), formats that ask for more get 8 bits and report 8. Depth keeps 16, 24 or
+/// R3_G3_B2, RGB4/RGB5, RGBA2/RGBA4, RGB5_A1, RGB10_A2's alpha and LUMINANCE4_ALPHA4 in
+/// packed formats), formats that ask for more get 8 bits and report 8. Depth keeps 16, 24 or
 /// 32 bits.
 pub fn component_sizes(internalformat: i32, base: BaseFormat) -> ComponentSizes {
     // [r, g, b, a, l, i, d]
@@ -134,6 +134,7 @@ pub fn component_sizes(internalformat: i32, base: BaseFormat) -> ComponentSizes 
         GL_RGB5 => rgba(5, 5, 5, 0),
         GL_RGBA2 | GL_RGBA4 => rgba(4, 4, 4, 4),
         GL_RGB5_A1 => rgba(5, 5, 5, 1),
+        GL_RGB10_A2 => rgba(8, 8, 8, 2),
         GL_LUMINANCE4_ALPHA4 => [0, 0, 0, 4, 4, 0, 0],
         GL_DEPTH_COMPONENT16 => [0, 0, 0, 0, 0, 0, 16],
         GL_DEPTH_COMPONENT32 => [0, 0, 0, 0, 0, 0, 32],
