@@ -47,11 +47,13 @@ impl Texturing {
         for u in &self.units {
             let c = &tc[u.unit];
             // λ is only worth computing when minification and magnification differ.
-            let lambda = if u.sampler.lod_matters() {
+            let lambda = if !u.sampler.lod_matters() {
+                0.0
+            } else if u.sampler.is_cube() {
+                u.sampler.cube_lambda([c.s, c.t, c.r], c.ds, c.dt, c.dr)
+            } else {
                 u.sampler
                     .lambda(c.ds[0], c.ds[1], c.dt[0], c.dt[1], c.dr[0], c.dr[1])
-            } else {
-                0.0
             };
             texels[u.unit] = u.sampler.sample(c.s, c.t, c.r, lambda);
         }

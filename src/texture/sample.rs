@@ -226,6 +226,29 @@ impl Sampler {
         self.lambda_from_rho(rx.max(ry))
     }
 
+    /// λ of a cube map (section 3.8.6: the face's s and t are used as a 2D texture's):
+    /// ρ from the window-space derivatives of the face coordinates ½(sc/|ma| + 1) and
+    /// ½(tc/|ma| + 1), by the quotient rule from those of the direction (s, t, r)
+    /// (`d[0]` in x, `d[1]` in y), on the face the fragment's direction selects.
+    pub fn cube_lambda(&self, dir: [f32; 3], ds: [f32; 2], dt: [f32; 2], dr: [f32; 2]) -> f32 {
+        let (_, [(si, ss), (ti, ts)], mi) = cube_axes(dir[0], dir[1], dir[2]);
+        let ma = dir[mi].abs();
+        if ma == 0.0 || !ma.is_finite() {
+            return self.lambda_from_rho(f32::NAN);
+        }
+        let sign_m = dir[mi].signum();
+        let [w, h, _] = self.base_size;
+        let d = |axis: usize| [ds[axis], dt[axis], dr[axis]];
+        let rho_along = |axis: usize| {
+            let dd = d(axis);
+            let dma = sign_m * dd[mi];
+            let face = |i: usize, sign: f32| 0.5 * sign * (dd[i] * ma - dir[i] * dma) / (ma * ma);
+            let (u, v) = (face(si, ss) * w, face(ti, ts) * h);
+            (u * u + v * v).sqrt()
+        };
+        self.lambda_from_rho(rho_along(0).max(rho_along(1)))
+    }
+
     /// λ for a precomputed scale factor ρ (points and pixel rectangles use ρ = 1).
     pub fn lambda_from_rho(&self, rho: f32) -> f32 {
         let l = rho.log2() + self.bias;
@@ -430,30 +453,44 @@ fn filter_of(f: GLenum) -> Filter {
     }
 }
 
-/// Table 3.20 and the (s, t) of section 3.8.6. Ties prefer X, then Y.
-fn cube_face(rx: f32, ry: f32, rz: f32) -> (usize, f32, f32, f32) {
+/// Table 3.20: the face a direction selects and how its sc, tc and ma come from
+/// (rx, ry, rz) — as (face, [index, sign] of sc, [index, sign] of tc, index of the
+/// major axis). Ties prefer X, then Y.
+fn cube_axes(rx: f32, ry: f32, rz: f32) -> (usize, [(usize, f32); 2], usize) {
     let (ax, ay, az) = (rx.abs(), ry.abs(), rz.abs());
-    let (face, sc, tc, ma) = if ax >= ay && ax >= az {
+    if ax >= ay && ax >= az {
         if rx >= 0.0 {
-            (0, -rz, -ry, ax)
+            (0, [(2, -1.0), (1, -1.0)], 0)
         } else {
-            (1, rz, -ry, ax)
+            (1, [(2, 1.0), (1, -1.0)], 0)
         }
     } else if ay >= az {
         if ry >= 0.0 {
-            (2, rx, rz, ay)
+            (2, [(0, 1.0), (2, 1.0)], 1)
         } else {
-            (3, rx, -rz, ay)
+            (3, [(0, 1.0), (2, -1.0)], 1)
         }
     } else if rz >= 0.0 {
-        (4, rx, -ry, az)
+        (4, [(0, 1.0), (1, -1.0)], 2)
     } else {
-        (5, -rx, -ry, az)
-    };
+        (5, [(0, -1.0), (1, -1.0)], 2)
+    }
+}
+
+/// Table 3.20 and the (s, t) of section 3.8.6: s = ½(sc/|ma| + 1), t = ½(tc/|ma| + 1).
+fn cube_face(rx: f32, ry: f32, rz: f32) -> (usize, f32, f32, f32) {
+    let r = [rx, ry, rz];
+    let (face, [(si, ss), (ti, ts)], mi) = cube_axes(rx, ry, rz);
+    let ma = r[mi].abs();
     if ma == 0.0 {
         return (face, 0.5, 0.5, 0.0);
     }
-    (face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0), 0.0)
+    (
+        face,
+        0.5 * (ss * r[si] / ma + 1.0),
+        0.5 * (ts * r[ti] / ma + 1.0),
+        0.0,
+    )
 }
 
 #[inline]

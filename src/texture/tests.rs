@@ -956,6 +956,23 @@ fn cube_maps() {
     assert_eq!(red(s.sample(0.1, 0.2, 1.0, 0.0)), 160);
     assert_eq!(red(s.sample(0.1, 0.2, -1.0, 0.0)), 200);
     let _ = s.sample(0.0, 0.0, 0.0, 0.0);
+
+    // λ of a cube map comes from the face's s = ½(sc/|ma| + 1), t = ½(tc/|ma| + 1)
+    // (2-texel faces here): on +Z at (0, 0, 1), dx = 0.5 per pixel moves s by 0.25,
+    // half a texel: ρ = 0.5, λ = −1, not the −0 the raw direction's dx would give.
+    let l = s.cube_lambda([0.0, 0.0, 1.0], [0.5, 0.0], [0.0, 0.0], [0.0, 0.0]);
+    assert!((l + 1.0).abs() < 1e-6, "{l}");
+    // Off the face's centre the major axis's change counts (quotient rule): at
+    // (0.5, 0, 1) moving r_z by dz changes s by −½·0.5·dz.
+    let l = s.cube_lambda([0.5, 0.0, 1.0], [0.0, 0.0], [0.0, 0.0], [2.0, 0.0]);
+    assert!((l - 0.0).abs() < 1e-6, "{l}");
+    // −X: sc = +rz, so the same rule applies on other faces; no direction gives MIN_LOD.
+    let l = s.cube_lambda([-1.0, 0.0, 0.0], [0.0, 0.0], [0.0, 4.0], [0.0, 0.0]);
+    assert!((l - 2.0).abs() < 1e-6, "{l}");
+    assert_eq!(
+        s.cube_lambda([0.0; 3], [1.0; 2], [1.0; 2], [1.0; 2]),
+        -1000.0
+    );
 }
 
 /// 4×1 texture with texels 0, 1/3·255.., distinct per channel.
