@@ -151,8 +151,14 @@ fn combine(c: &Combine, s: &Sources<'_>) -> [f32; 4] {
                     + (p[1] - 0.5) * (q[1] - 0.5)
                     + (p[2] - 0.5) * (q[2] - 0.5));
             let d = clamp(c.rgb_scale * dot);
-            // DOT3_RGBA puts the dot product in alpha too; the alpha function is unused.
-            [d, d, d, if c.rgb == GL_DOT3_RGBA { d } else { alpha }]
+            // DOT3_RGBA puts the dot product in alpha too; the alpha function is unused,
+            // but the alpha result is still scaled by ALPHA_SCALE (as Mesa does).
+            let a = if c.rgb == GL_DOT3_RGBA {
+                clamp(c.alpha_scale * dot)
+            } else {
+                alpha
+            };
+            [d, d, d, a]
         }
         f => {
             let ch = |k: usize| {
@@ -208,6 +214,19 @@ mod tests {
         // 4·((0.3)(0) + (0.1)(0) + (−0.1)(0.5)) = −0.2, clamped; alpha takes it too.
         c.rgb = GL_DOT3_RGBA;
         assert!(close(combine(&c, &s), [0.0; 4]));
+        // DOT3_RGBA's alpha is scaled by ALPHA_SCALE, its RGB by RGB_SCALE: with arg1
+        // = PRIMARY_COLOR (1, 1, 1), 4·(0.3 + 0.1 − 0.1)·0.5 = 0.6.
+        c.source_rgb[1] = GL_PRIMARY_COLOR;
+        c.rgb_scale = 1.0;
+        c.alpha_scale = 1.0;
+        assert!(close(combine(&c, &s), [0.6, 0.6, 0.6, 0.6]));
+        c.rgb_scale = 2.0;
+        assert!(close(combine(&c, &s), [1.0, 1.0, 1.0, 0.6]));
+        c.rgb_scale = 1.0;
+        c.alpha_scale = 4.0;
+        assert!(close(combine(&c, &s), [0.6, 0.6, 0.6, 1.0]));
+        c.alpha_scale = 1.0;
+        c.source_rgb[1] = GL_PREVIOUS;
         c.source_rgb[1] = GL_CONSTANT; // (0.1, 0.2, 0.3): 4·(0.3·−0.4 + 0.1·−0.3 − 0.1·−0.2)
         c.rgb = GL_DOT3_RGB;
         assert!(close(combine(&c, &s), [0.0, 0.0, 0.0, 0.25]));
