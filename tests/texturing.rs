@@ -701,3 +701,352 @@ fn get_tex_image_round_trips_through_formats_types_and_pack_state() {
     };
     assert_eq!(glGetError(), GL_INVALID_OPERATION);
 }
+
+/// Proxy targets of every dimension answer what glTexImage would store: the sizes of
+/// an image that fits, zeros (and no error) for one beyond the size or memory limits;
+/// the errors the size check does not cover still arise.
+#[test]
+fn proxies_of_every_dimension_answer_what_would_fit() {
+    let _c = Ctx::new(4, 4);
+    let max = integer(GL_MAX_TEXTURE_SIZE)[0];
+    let max3 = integer(GL_MAX_3D_TEXTURE_SIZE)[0];
+    let maxc = integer(GL_MAX_CUBE_MAP_TEXTURE_SIZE)[0];
+    let null = std::ptr::null();
+    let rgba = GL_RGBA as i32;
+    let check = |target: GLenum, w: i32, h: i32, d: i32| {
+        assert_eq!(glGetError(), GL_NO_ERROR, "{target:#x} {w}x{h}x{d}");
+        assert_eq!(
+            level_param(target, GL_TEXTURE_WIDTH),
+            w,
+            "{target:#x} width"
+        );
+        assert_eq!(
+            level_param(target, GL_TEXTURE_HEIGHT),
+            h,
+            "{target:#x} height"
+        );
+        assert_eq!(
+            level_param(target, GL_TEXTURE_DEPTH),
+            d,
+            "{target:#x} depth"
+        );
+        // A proxy that does not fit keeps no format: the null image's 1 (spec 3.8.11
+        // zeroes only the sizes, border and component resolutions).
+        let fmt = level_param(target, GL_TEXTURE_INTERNAL_FORMAT);
+        assert_eq!(fmt, if w > 0 { rgba } else { 1 }, "{target:#x} format");
+        let red = level_param(target, GL_TEXTURE_RED_SIZE);
+        assert_eq!(red, if w > 0 { 8 } else { 0 }, "{target:#x} red size");
+    };
+    unsafe {
+        glTexImage1D(
+            GL_PROXY_TEXTURE_1D,
+            0,
+            rgba,
+            max,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_1D, max, 1, 1);
+        glTexImage1D(
+            GL_PROXY_TEXTURE_1D,
+            0,
+            rgba,
+            2 * max,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_1D, 0, 0, 0);
+        // With a border the limit is 2^k + 2.
+        glTexImage1D(
+            GL_PROXY_TEXTURE_1D,
+            0,
+            rgba,
+            max + 2,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_1D, max + 2, 1, 1);
+        // Level 3 allows max/8.
+        glTexImage2D(
+            GL_PROXY_TEXTURE_2D,
+            3,
+            rgba,
+            max / 8,
+            2,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        let mut w = [0];
+        glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 3, GL_TEXTURE_WIDTH, w.as_mut_ptr());
+        assert_eq!(w[0], max / 8);
+        glTexImage2D(
+            GL_PROXY_TEXTURE_2D,
+            3,
+            rgba,
+            max / 4,
+            2,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 3, GL_TEXTURE_WIDTH, w.as_mut_ptr());
+        assert_eq!(w[0], 0);
+        glTexImage2D(
+            GL_PROXY_TEXTURE_2D,
+            0,
+            rgba,
+            max,
+            max,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_2D, max, max, 1);
+        glTexImage2D(
+            GL_PROXY_TEXTURE_2D,
+            0,
+            rgba,
+            1,
+            2 * max,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_2D, 0, 0, 0);
+        glTexImage3D(
+            GL_PROXY_TEXTURE_3D,
+            0,
+            rgba,
+            64,
+            32,
+            16,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_3D, 64, 32, 16);
+        glTexImage3D(
+            GL_PROXY_TEXTURE_3D,
+            0,
+            rgba,
+            2 * max3,
+            1,
+            1,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_3D, 0, 0, 0);
+        // The largest 3D size in every dimension is more than softgl stores: no fit,
+        // and the real target says OUT_OF_MEMORY rather than allocating it.
+        glTexImage3D(
+            GL_PROXY_TEXTURE_3D,
+            0,
+            rgba,
+            max3,
+            max3,
+            max3,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_3D, 0, 0, 0);
+        glTexImage3D(
+            GL_TEXTURE_3D,
+            0,
+            rgba,
+            max3,
+            max3,
+            max3,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        assert_eq!(glGetError(), GL_OUT_OF_MEMORY);
+        glTexImage2D(
+            GL_PROXY_TEXTURE_CUBE_MAP,
+            0,
+            rgba,
+            maxc,
+            maxc,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_CUBE_MAP, maxc, maxc, 1);
+        glTexImage2D(
+            GL_PROXY_TEXTURE_CUBE_MAP,
+            0,
+            rgba,
+            2 * maxc,
+            2 * maxc,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_CUBE_MAP, 0, 0, 0);
+        // Absurd sizes: a proxy answers "no" without error or allocation.
+        glTexImage2D(
+            GL_PROXY_TEXTURE_2D,
+            0,
+            rgba,
+            1 << 30,
+            1 << 30,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_2D, 0, 0, 0);
+        // Errors the proxies share with the real targets: a non-square cube face,
+        // a size that is not a power of two, a level beyond the maximum, a bad border.
+        glTexImage2D(
+            GL_PROXY_TEXTURE_CUBE_MAP,
+            0,
+            rgba,
+            8,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        assert_eq!(glGetError(), GL_INVALID_VALUE);
+        glTexImage3D(
+            GL_PROXY_TEXTURE_3D,
+            0,
+            rgba,
+            6,
+            4,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        assert_eq!(glGetError(), GL_INVALID_VALUE);
+        glTexImage1D(
+            GL_PROXY_TEXTURE_1D,
+            40,
+            rgba,
+            1,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        assert_eq!(glGetError(), GL_INVALID_VALUE);
+        glTexImage2D(
+            GL_PROXY_TEXTURE_2D,
+            0,
+            rgba,
+            4,
+            4,
+            2,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        assert_eq!(glGetError(), GL_INVALID_VALUE);
+        // A proxy has no image to fetch or copy into.
+        let mut px = [0u8; 4];
+        glGetTexImage(
+            GL_PROXY_TEXTURE_2D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_mut_ptr().cast(),
+        );
+        assert_eq!(glGetError(), GL_INVALID_ENUM);
+    }
+    glCopyTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 0, 0, 2, 2, 0);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+}
+
+/// glCopyTexSubImage3D copies a framebuffer rectangle into one slice of a 3D texture,
+/// leaving the other slices; regions outside the image are INVALID_VALUE.
+#[test]
+fn copy_tex_sub_image_3d_fills_one_slice() {
+    let mut c = Ctx::new(8, 8);
+    // The framebuffer: left half red, right half blue.
+    glClearColor(0.0, 0.0, 1.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(1.0, 0.0, 0.0);
+    ortho(&c);
+    glRectf(0.0, 0.0, 4.0, 8.0);
+    assert_eq!(c.pixel(1, 1), [255, 0, 0, 255]);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_3D, t);
+    let grey = vec![100u8; 4 * 4 * 4 * 4];
+    unsafe {
+        glTexImage3D(
+            GL_TEXTURE_3D,
+            0,
+            GL_RGBA as i32,
+            4,
+            4,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            grey.as_ptr().cast(),
+        )
+    };
+    // 2×2 from (3, 0) — a red column and a blue one — to (1, 2) of slice 2.
+    glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 1, 2, 2, 3, 0, 2, 2);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    let mut out = vec![0u8; 4 * 4 * 4 * 4];
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_3D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            out.as_mut_ptr().cast(),
+        )
+    };
+    let at = |i: usize, j: usize, k: usize| &out[4 * (i + 4 * (j + 4 * k))..][..4];
+    for k in 0..4 {
+        for j in 0..4 {
+            for i in 0..4 {
+                let expect: [u8; 4] = match (k, j, i) {
+                    (2, 2..=3, 1) => [255, 0, 0, 255],
+                    (2, 2..=3, 2) => [0, 0, 255, 255],
+                    _ => [100; 4],
+                };
+                assert_eq!(at(i, j, k), expect, "texel ({i}, {j}, {k})");
+            }
+        }
+    }
+    // Beyond the slices, beyond the width, and a 2D target: errors, nothing written.
+    glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 4, 0, 0, 1, 1);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 3, 0, 0, 0, 0, 2, 1);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glCopyTexSubImage3D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, 0, 1, 1);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glBegin(GL_POINTS);
+    glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 0, 0, 1, 1);
+    glEnd();
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+}

@@ -90,6 +90,10 @@ struct Shape {
 }
 
 #[allow(clippy::too_many_arguments)]
+/// The most texels softgl stores for one image (one level of one face): 2^27, 512 MiB
+/// of RGBA8 or 32-bit depth. MAX_3D_TEXTURE_SIZE allows 1024³, four times this.
+pub const MAX_IMAGE_TEXELS: u64 = 1 << 27;
+
 fn check_image(
     target: GLenum,
     level: i32,
@@ -142,6 +146,13 @@ fn check_image(
     if !fits && !proxy {
         return Err(GL_INVALID_VALUE);
     }
+    // Within the size limits but beyond the storage softgl will allocate for one image:
+    // a proxy answers that it does not fit, the real target runs out of memory.
+    let in_memory = width as u64 * h as u64 * d as u64 <= MAX_IMAGE_TEXELS;
+    if !in_memory && !proxy {
+        return Err(GL_OUT_OF_MEMORY);
+    }
+    let fits = fits && in_memory;
     Ok(Shape {
         dims,
         face: face_index(target),
