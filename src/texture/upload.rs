@@ -89,11 +89,11 @@ struct Shape {
     fits: bool,
 }
 
-#[allow(clippy::too_many_arguments)]
 /// The most texels softgl stores for one image (one level of one face): 2^27, 512 MiB
 /// of RGBA8 or 32-bit depth. MAX_3D_TEXTURE_SIZE allows 1024³, four times this.
 pub const MAX_IMAGE_TEXELS: u64 = 1 << 27;
 
+#[allow(clippy::too_many_arguments)]
 fn check_image(
     target: GLenum,
     level: i32,
