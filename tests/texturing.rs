@@ -1050,3 +1050,155 @@ fn copy_tex_sub_image_3d_fills_one_slice() {
     glEnd();
     assert_eq!(glGetError(), GL_INVALID_OPERATION);
 }
+
+/// glCopyTexSubImage2D and glCopyTexSubImage1D into a depth texture read the depth
+/// buffer (after DEPTH_SCALE/BIAS); into a colour texture they read colours.
+#[test]
+fn copy_tex_sub_image_into_a_depth_texture_reads_the_depth_buffer() {
+    let c = Ctx::new(4, 4);
+    glClearDepth(0.75);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    ortho(&c); // z = 0 in the window maps to depth 0.5
+    glRectf(0.0, 0.0, 2.0, 4.0);
+    glDisable(GL_DEPTH_TEST);
+    let mut t = [0; 2];
+    unsafe { glGenTextures(2, t.as_mut_ptr()) };
+    glBindTexture(GL_TEXTURE_2D, t[0]);
+    let zeros = [0f32; 16];
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_COMPONENT24 as i32,
+            4,
+            4,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            zeros.as_ptr().cast(),
+        )
+    };
+    // Window columns 1..3 of row 0 to texels (1..3, 2).
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 1, 2, 1, 0, 3, 1);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    let mut z = [9f32; 16];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            z.as_mut_ptr().cast(),
+        )
+    };
+    for (n, &v) in z.iter().enumerate() {
+        let expect = match (n % 4, n / 4) {
+            (1, 2) => 0.5,
+            (2..=3, 2) => 0.75,
+            _ => 0.0,
+        };
+        assert!((v - expect).abs() < 1e-6, "texel {n}: {v}");
+    }
+    // 1D, with the depth transfer applied: 0.75 · 0.5 + 0.1.
+    glBindTexture(GL_TEXTURE_1D, t[1]);
+    glPixelTransferf(GL_DEPTH_SCALE, 0.5);
+    glPixelTransferf(GL_DEPTH_BIAS, 0.1);
+    glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_DEPTH_COMPONENT, 0, 0, 4, 0);
+    glCopyTexSubImage1D(GL_TEXTURE_1D, 0, 0, 3, 3, 1);
+    glPixelTransferf(GL_DEPTH_SCALE, 1.0);
+    glPixelTransferf(GL_DEPTH_BIAS, 0.0);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    let mut z1 = [9f32; 4];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_1D,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            z1.as_mut_ptr().cast(),
+        )
+    };
+    let e = [0.75 * 0.5 + 0.1, 0.35, 0.475, 0.475];
+    for i in 0..4 {
+        assert!(
+            (z1[i] - e[i]).abs() < 1e-6,
+            "1D texel {i}: {} vs {}",
+            z1[i],
+            e[i]
+        );
+    }
+}
+
+/// A cube map whose faces differ in size (or format) is not cube complete: texturing
+/// behaves as if the unit were disabled.
+#[test]
+fn a_cube_map_with_faces_of_different_sizes_disables_texturing() {
+    let mut c = Ctx::new(4, 4);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_CUBE_MAP, t);
+    let red = [255u8, 0, 0, 255].repeat(16);
+    for f in 0..6 {
+        let n = if f == 4 { 2 } else { 4 };
+        unsafe {
+            glTexImage2D(
+                GL_TEXTURE_CUBE_MAP_POSITIVE_X + f,
+                0,
+                GL_RGBA as i32,
+                n,
+                n,
+                0,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                red.as_ptr().cast(),
+            )
+        };
+    }
+    nearest(GL_TEXTURE_CUBE_MAP);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE as i32);
+    glEnable(GL_TEXTURE_CUBE_MAP);
+    glColor3f(0.0, 1.0, 0.0);
+    glTexCoord3f(0.0, 0.0, 1.0);
+    ortho(&c);
+    glRectf(0.0, 0.0, 4.0, 4.0);
+    assert_eq!(
+        c.pixel(2, 2),
+        [0, 255, 0, 255],
+        "incomplete: the fragment colour"
+    );
+    // Making +Z match completes it: the texture replaces the colour.
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_CUBE_MAP_POSITIVE_Z,
+            0,
+            GL_RGBA as i32,
+            4,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            red.as_ptr().cast(),
+        )
+    };
+    glRectf(0.0, 0.0, 4.0, 4.0);
+    assert_eq!(c.pixel(2, 2), [255, 0, 0, 255]);
+    // A face of another internal format makes it incomplete again.
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_CUBE_MAP_NEGATIVE_X,
+            0,
+            GL_RGB as i32,
+            4,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            red.as_ptr().cast(),
+        )
+    };
+    glRectf(0.0, 0.0, 4.0, 4.0);
+    assert_eq!(c.pixel(2, 2), [0, 255, 0, 255]);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
