@@ -100,8 +100,8 @@ static void four_targets(void)
     static unsigned char ramp[16 * 3], checker[8 * 8 * 3], vol[8 * 8 * 8 * 3], face[8 * 8 * 3];
     static const unsigned char a[3] = {250, 250, 250}, b[3] = {90, 90, 160};
     GLfloat verts[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-    GLfloat tc0[4] = {0.0f, 1.0f, 1.0f, 0.0f};
-    GLfloat tc1[4][2] = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+    GLfloat tc0[4] = {0.011f, 1.011f, 1.011f, 0.011f};
+    GLfloat tc1[4][2] = {{0.013f, 0.021f}, {2.013f, 0.021f}, {2.013f, 2.021f}, {0.013f, 2.021f}}; /* off the texel edges */
     GLfloat normals[4][3] = {{-0.6f, -0.5f, 0.62f}, {0.7f, -0.4f, 0.59f}, {0.5f, 0.6f, 0.62f}, {-0.4f, 0.7f, -0.59f}};
     GLuint tex[4];
     int i, x, y, z, k;
