@@ -1202,3 +1202,114 @@ fn a_cube_map_with_faces_of_different_sizes_disables_texturing() {
     assert_eq!(c.pixel(2, 2), [0, 255, 0, 255]);
     assert_eq!(glGetError(), GL_NO_ERROR);
 }
+
+fn tex_param_f(target: GLenum, pname: GLenum) -> f32 {
+    let mut v = [f32::NAN; 4];
+    unsafe { glGetTexParameterfv(target, pname, v.as_mut_ptr()) };
+    v[0]
+}
+
+/// The level-of-detail state of table 6.16/6.19 and the 1.4 unit bias: defaults, per
+/// object and per unit, and the spec's errors.
+#[test]
+fn lod_state_defaults_per_object_and_per_unit() {
+    let _c = Ctx::new(4, 4);
+    let mut t = [0; 2];
+    unsafe { glGenTextures(2, t.as_mut_ptr()) };
+    glBindTexture(GL_TEXTURE_2D, t[0]);
+    let d = GL_TEXTURE_2D;
+    assert_eq!(tex_param_f(d, GL_TEXTURE_MIN_LOD), -1000.0);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_MAX_LOD), 1000.0);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_BASE_LEVEL), 0.0);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_MAX_LEVEL), 1000.0);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_LOD_BIAS), 0.0);
+    assert_eq!(tex_param_f(d, GL_GENERATE_MIPMAP), 0.0);
+    assert_eq!(tex_param_f(d, GL_DEPTH_TEXTURE_MODE), GL_LUMINANCE as f32);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_COMPARE_MODE), GL_NONE as f32);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_COMPARE_FUNC), GL_LEQUAL as f32);
+    assert!(float(GL_MAX_TEXTURE_LOD_BIAS)[0] >= 2.0);
+    // Per object: another object keeps its own values.
+    glTexParameterf(d, GL_TEXTURE_LOD_BIAS, 1.5);
+    glTexParameterf(d, GL_TEXTURE_MIN_LOD, -2.5);
+    glTexParameteri(d, GL_TEXTURE_BASE_LEVEL, 2);
+    glBindTexture(GL_TEXTURE_2D, t[1]);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_LOD_BIAS), 0.0);
+    glBindTexture(GL_TEXTURE_2D, t[0]);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_LOD_BIAS), 1.5);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_MIN_LOD), -2.5);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_BASE_LEVEL), 2.0);
+    // Negative levels are INVALID_VALUE; the LODs take any value.
+    glTexParameteri(d, GL_TEXTURE_BASE_LEVEL, -1);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glTexParameteri(d, GL_TEXTURE_MAX_LEVEL, -1);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glTexParameterf(d, GL_TEXTURE_MAX_LOD, -5.0);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    // Per unit (glTexEnv with TEXTURE_FILTER_CONTROL): each unit its own bias.
+    let env_bias = || {
+        let mut v = [f32::NAN; 4];
+        unsafe {
+            glGetTexEnvfv(
+                GL_TEXTURE_FILTER_CONTROL,
+                GL_TEXTURE_LOD_BIAS,
+                v.as_mut_ptr(),
+            )
+        };
+        v[0]
+    };
+    assert_eq!(env_bias(), 0.0);
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, -0.75);
+    glActiveTexture(GL_TEXTURE2);
+    assert_eq!(env_bias(), 0.0);
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 3.0);
+    glActiveTexture(GL_TEXTURE0);
+    assert_eq!(env_bias(), -0.75);
+    // TEXTURE_FILTER_CONTROL takes only LOD_BIAS; LOD_BIAS only there.
+    glTexEnvf(
+        GL_TEXTURE_FILTER_CONTROL,
+        GL_TEXTURE_ENV_MODE,
+        GL_REPLACE as f32,
+    );
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_LOD_BIAS, 1.0);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    // Inside glBegin/glEnd: INVALID_OPERATION, state unchanged.
+    glBegin(GL_POINTS);
+    glTexParameterf(d, GL_TEXTURE_LOD_BIAS, 9.0);
+    glEnd();
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_LOD_BIAS), 1.5);
+}
+
+/// glCopyTexImage2D applies the pixel transfer to the copied colours, as CopyPixels
+/// does (spec 3.8.2).
+#[test]
+fn copy_tex_image_applies_the_pixel_transfer() {
+    let _c = Ctx::new(4, 4);
+    glClearColor(0.8, 0.4, 0.2, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glPixelTransferf(GL_RED_SCALE, 0.5);
+    glPixelTransferf(GL_BLUE_BIAS, 0.5);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, 2, 2, 0);
+    glPixelTransferf(GL_RED_SCALE, 1.0);
+    glPixelTransferf(GL_BLUE_BIAS, 0.0);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    let mut px = [0u8; 16];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_mut_ptr().cast(),
+        )
+    };
+    // 0.8·0.5 = 0.4 → 102; 0.4 → 102; 0.2 + 0.5 = 0.7 → 179 (from the 8-bit buffer's
+    // 204 and 51: 204/255·0.5·255 = 102, 51 + 127.5 = 178.5 → 179).
+    for p in px.chunks(4) {
+        assert_eq!(p, [102, 102, 179, 255]);
+    }
+}
