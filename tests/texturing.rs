@@ -1313,3 +1313,37 @@ fn copy_tex_image_applies_the_pixel_transfer() {
         assert_eq!(p, [102, 102, 179, 255]);
     }
 }
+
+/// GL_COMBINE's bad values: the spec's errors, and the state keeps its value.
+#[test]
+fn bad_combine_values_are_refused() {
+    let _c = Ctx::new(4, 4);
+    let env_i = |pname: GLenum| {
+        let mut v = [-1i32; 4];
+        unsafe { glGetTexEnviv(GL_TEXTURE_ENV, pname, v.as_mut_ptr()) };
+        v[0]
+    };
+    let units = integer(GL_MAX_TEXTURE_UNITS)[0] as u32;
+    let cases: &[(GLenum, i32, GLenum)] = &[
+        (GL_COMBINE_ALPHA, GL_DOT3_RGB as i32, GL_INVALID_ENUM),
+        (GL_COMBINE_ALPHA, GL_DOT3_RGBA as i32, GL_INVALID_ENUM),
+        (GL_COMBINE_RGB, GL_DECAL as i32, GL_INVALID_ENUM),
+        (GL_SOURCE0_RGB, (GL_TEXTURE0 + units) as i32, GL_INVALID_ENUM),
+        (GL_SOURCE1_ALPHA, GL_ONE as i32, GL_INVALID_ENUM),
+        (GL_OPERAND0_ALPHA, GL_SRC_COLOR as i32, GL_INVALID_ENUM),
+        (GL_OPERAND2_RGB, GL_ZERO as i32, GL_INVALID_ENUM),
+        (GL_RGB_SCALE, 3, GL_INVALID_VALUE),
+        (GL_ALPHA_SCALE, 0, GL_INVALID_VALUE),
+    ];
+    for &(pname, value, err) in cases {
+        let before = env_i(pname);
+        glTexEnvi(GL_TEXTURE_ENV, pname, value);
+        assert_eq!(glGetError(), err, "{pname:#x} = {value:#x}");
+        assert_eq!(env_i(pname), before, "{pname:#x} unchanged");
+    }
+    // The last unit's TEXTUREn is fine, and so are scales 1, 2 and 4.
+    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_RGB, (GL_TEXTURE0 + units - 1) as i32);
+    glTexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, 4.0);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    assert_eq!(env_i(GL_SOURCE2_RGB), (GL_TEXTURE0 + units - 1) as i32);
+}
