@@ -1328,7 +1328,11 @@ fn bad_combine_values_are_refused() {
         (GL_COMBINE_ALPHA, GL_DOT3_RGB as i32, GL_INVALID_ENUM),
         (GL_COMBINE_ALPHA, GL_DOT3_RGBA as i32, GL_INVALID_ENUM),
         (GL_COMBINE_RGB, GL_DECAL as i32, GL_INVALID_ENUM),
-        (GL_SOURCE0_RGB, (GL_TEXTURE0 + units) as i32, GL_INVALID_ENUM),
+        (
+            GL_SOURCE0_RGB,
+            (GL_TEXTURE0 + units) as i32,
+            GL_INVALID_ENUM,
+        ),
         (GL_SOURCE1_ALPHA, GL_ONE as i32, GL_INVALID_ENUM),
         (GL_OPERAND0_ALPHA, GL_SRC_COLOR as i32, GL_INVALID_ENUM),
         (GL_OPERAND2_RGB, GL_ZERO as i32, GL_INVALID_ENUM),
@@ -1342,8 +1346,76 @@ fn bad_combine_values_are_refused() {
         assert_eq!(env_i(pname), before, "{pname:#x} unchanged");
     }
     // The last unit's TEXTUREn is fine, and so are scales 1, 2 and 4.
-    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_RGB, (GL_TEXTURE0 + units - 1) as i32);
+    glTexEnvi(
+        GL_TEXTURE_ENV,
+        GL_SOURCE2_RGB,
+        (GL_TEXTURE0 + units - 1) as i32,
+    );
     glTexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, 4.0);
     assert_eq!(glGetError(), GL_NO_ERROR);
     assert_eq!(env_i(GL_SOURCE2_RGB), (GL_TEXTURE0 + units - 1) as i32);
+}
+
+/// A one-pixel line takes λ from the texture coordinates' change along it (equation
+/// 3.18): a 64-texel texture run over 16 pixels is ρ = 4, level 2.
+#[test]
+fn textured_lines_take_lambda_along_the_segment() {
+    let mut c = Ctx::new(32, 4);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    // Level n is grey 30·n + 20.
+    let mut size = 64;
+    let mut level = 0;
+    while size >= 1 {
+        let img = vec![30 * level as u8 + 20; size * size];
+        unsafe {
+            glTexImage2D(
+                GL_TEXTURE_2D,
+                level,
+                GL_LUMINANCE as i32,
+                size as i32,
+                size as i32,
+                0,
+                GL_LUMINANCE,
+                GL_UNSIGNED_BYTE,
+                img.as_ptr().cast(),
+            )
+        };
+        size /= 2;
+        level += 1;
+    }
+    glTexParameteri(
+        GL_TEXTURE_2D,
+        GL_TEXTURE_MIN_FILTER,
+        GL_NEAREST_MIPMAP_NEAREST as i32,
+    );
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE as i32);
+    glEnable(GL_TEXTURE_2D);
+    ortho(&c);
+    glBegin(GL_LINES);
+    glTexCoord2f(0.0, 0.0);
+    glVertex2f(0.0, 1.5);
+    glTexCoord2f(0.0, 1.0);
+    glVertex2f(16.0, 1.5);
+    glEnd();
+    assert_eq!(c.pixel(8, 1)[0], 80, "ρ = 64/16 = 4: level 2");
+    // A diagonal run in (s, t) over 32 pixels.
+    glBegin(GL_LINES);
+    glTexCoord2f(0.0, 0.0);
+    glVertex2f(0.0, 2.5);
+    glTexCoord2f(1.0, 1.0);
+    glVertex2f(32.0, 2.5);
+    glEnd();
+    // ρ = 64·√2/32 = 2.83, λ = 1.5: level ceil(λ + ½) − 1 = 1.
+    assert_eq!(c.pixel(8, 2)[0], 50);
+    // ρ = 64/32 = 2 and a unit bias of 1: λ = 2, level 2.
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 1.0);
+    glBegin(GL_LINES);
+    glTexCoord2f(0.0, 0.0);
+    glVertex2f(0.0, 0.5);
+    glTexCoord2f(0.0, 1.0);
+    glVertex2f(32.0, 0.5);
+    glEnd();
+    assert_eq!(c.pixel(8, 0)[0], 80, "ρ = 2, λ = 1 + 1");
 }

@@ -427,7 +427,20 @@ impl Line {
             let z = a.z + t * (b.z - a.z);
             let zi = (z.clamp(0.0, 1.0) as f64 * state.depth_max as f64).round() as u32;
             let color = if self.units > 0 {
-                tex_coords(self.units, &n, &zero, &zero, &mut tc);
+                // The derivatives along the segment (per window-space length l) in the
+                // x slot: ρ is then equation 3.18's, the texture's λ for lines.
+                let len = (b.x - a.x).hypot(b.y - a.y);
+                let ws = wa + wb;
+                let dtp = if ws != 0.0 && len > 0.0 {
+                    a.inv_w * b.inv_w / (ws * ws) / len
+                } else {
+                    0.0
+                };
+                let mut along = [0.0f32; NATTR];
+                for (k, d) in along.iter_mut().enumerate().take(nattr) {
+                    *d = (b.attr[k] - a.attr[k]) * dtp;
+                }
+                tex_coords(self.units, &n, &along, &zero, &mut tc);
                 state.texturing.apply(color, &tc)
             } else {
                 color
