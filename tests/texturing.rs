@@ -457,6 +457,969 @@ fn object_linear_texgen_replaces_the_current_coordinate() {
     }
 }
 
+fn level_param(target: GLenum, pname: GLenum) -> i32 {
+    let mut v = [-1i32];
+    unsafe { glGetTexLevelParameteriv(target, 0, pname, v.as_mut_ptr()) };
+    v[0]
+}
+
+/// Every internal format reports its base format's components and the bits softgl
+/// stores them with: at most what was asked for where softgl quantises (so a format
+/// stored at fewer bits than 8 does not claim 8), 8 for colour formats asking more,
+/// and the depth sizes asked for.
+#[test]
+fn level_parameter_sizes_report_the_stored_precision() {
+    let _c = Ctx::new(4, 4);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    // (internal format, [r, g, b, a, l, i, d], reported internal format)
+    let cases: &[(GLenum, [i32; 7], GLenum)] = &[
+        (1, [0, 0, 0, 0, 8, 0, 0], 1),
+        (4, [8, 8, 8, 8, 0, 0, 0], 4),
+        (GL_ALPHA4, [0, 0, 0, 8, 0, 0, 0], GL_ALPHA4),
+        (GL_ALPHA16, [0, 0, 0, 8, 0, 0, 0], GL_ALPHA16),
+        (GL_LUMINANCE12, [0, 0, 0, 0, 8, 0, 0], GL_LUMINANCE12),
+        (
+            GL_LUMINANCE4_ALPHA4,
+            [0, 0, 0, 4, 4, 0, 0],
+            GL_LUMINANCE4_ALPHA4,
+        ),
+        (
+            GL_LUMINANCE16_ALPHA16,
+            [0, 0, 0, 8, 8, 0, 0],
+            GL_LUMINANCE16_ALPHA16,
+        ),
+        (GL_INTENSITY8, [0, 0, 0, 0, 0, 8, 0], GL_INTENSITY8),
+        (GL_R3_G3_B2, [3, 3, 2, 0, 0, 0, 0], GL_R3_G3_B2),
+        (GL_RGB5, [5, 5, 5, 0, 0, 0, 0], GL_RGB5),
+        (GL_RGB16, [8, 8, 8, 0, 0, 0, 0], GL_RGB16),
+        (GL_RGBA4, [4, 4, 4, 4, 0, 0, 0], GL_RGBA4),
+        (GL_RGB5_A1, [5, 5, 5, 1, 0, 0, 0], GL_RGB5_A1),
+        (GL_RGB10_A2, [8, 8, 8, 2, 0, 0, 0], GL_RGB10_A2),
+        (GL_RGBA12, [8, 8, 8, 8, 0, 0, 0], GL_RGBA12),
+        (GL_COMPRESSED_RGB, [8, 8, 8, 0, 0, 0, 0], GL_RGB),
+        (GL_COMPRESSED_INTENSITY, [0, 0, 0, 0, 0, 8, 0], GL_INTENSITY),
+        (
+            GL_DEPTH_COMPONENT16,
+            [0, 0, 0, 0, 0, 0, 16],
+            GL_DEPTH_COMPONENT16,
+        ),
+        (
+            GL_DEPTH_COMPONENT24,
+            [0, 0, 0, 0, 0, 0, 24],
+            GL_DEPTH_COMPONENT24,
+        ),
+        (
+            GL_DEPTH_COMPONENT32,
+            [0, 0, 0, 0, 0, 0, 32],
+            GL_DEPTH_COMPONENT32,
+        ),
+    ];
+    let pnames = [
+        GL_TEXTURE_RED_SIZE,
+        GL_TEXTURE_GREEN_SIZE,
+        GL_TEXTURE_BLUE_SIZE,
+        GL_TEXTURE_ALPHA_SIZE,
+        GL_TEXTURE_LUMINANCE_SIZE,
+        GL_TEXTURE_INTENSITY_SIZE,
+        GL_TEXTURE_DEPTH_SIZE,
+    ];
+    for &(ifmt, sizes, reported) in cases {
+        let depth = (GL_DEPTH_COMPONENT16..=GL_DEPTH_COMPONENT32).contains(&ifmt);
+        let format = if depth { GL_DEPTH_COMPONENT } else { GL_RGBA };
+        unsafe {
+            glTexImage2D(
+                GL_TEXTURE_2D,
+                0,
+                ifmt as i32,
+                2,
+                2,
+                0,
+                format,
+                GL_FLOAT,
+                std::ptr::null(),
+            )
+        };
+        assert_eq!(glGetError(), GL_NO_ERROR, "{ifmt:#x}");
+        let got: Vec<i32> = pnames
+            .iter()
+            .map(|&p| level_param(GL_TEXTURE_2D, p))
+            .collect();
+        assert_eq!(got, sizes, "sizes of {ifmt:#x}");
+        assert_eq!(
+            level_param(GL_TEXTURE_2D, GL_TEXTURE_INTERNAL_FORMAT),
+            reported as i32,
+            "internal format of {ifmt:#x}"
+        );
+        assert_eq!(level_param(GL_TEXTURE_2D, GL_TEXTURE_COMPRESSED), 0);
+    }
+}
+
+/// glGetTexImage returns what was stored, quantised to the stored precision, in any
+/// format and type, packed through the pack state.
+#[test]
+fn get_tex_image_round_trips_through_formats_types_and_pack_state() {
+    let _c = Ctx::new(4, 4);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    let src: Vec<u8> = (0..16u8).map(|i| i * 16 + 7).collect(); // 2×2 RGBA
+    let upload = |ifmt: GLenum, fmt: GLenum, ty: GLenum, data: &[u8]| unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            ifmt as i32,
+            2,
+            2,
+            0,
+            fmt,
+            ty,
+            data.as_ptr().cast(),
+        )
+    };
+    let fetch = |fmt: GLenum, ty: GLenum, n: usize| -> Vec<u8> {
+        let mut out = vec![0u8; n];
+        unsafe { glGetTexImage(GL_TEXTURE_2D, 0, fmt, ty, out.as_mut_ptr().cast()) };
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        out
+    };
+    // RGBA8: exact, also as BGRA and as UNSIGNED_INT_8_8_8_8_REV (= RGBA bytes on LE).
+    upload(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, &src);
+    assert_eq!(fetch(GL_RGBA, GL_UNSIGNED_BYTE, 16), src);
+    let bgra = fetch(GL_BGRA, GL_UNSIGNED_BYTE, 16);
+    for p in 0..4 {
+        assert_eq!(
+            bgra[4 * p..4 * p + 4],
+            [src[4 * p + 2], src[4 * p + 1], src[4 * p], src[4 * p + 3]]
+        );
+    }
+    let rev = fetch(GL_RGBA, GL_UNSIGNED_INT_8_8_8_8_REV, 16);
+    let word = |b: &[u8]| u32::from_ne_bytes([b[0], b[1], b[2], b[3]]);
+    for p in 0..4 {
+        let w = word(&rev[4 * p..]);
+        let expect = u32::from(src[4 * p])
+            | u32::from(src[4 * p + 1]) << 8
+            | u32::from(src[4 * p + 2]) << 16
+            | u32::from(src[4 * p + 3]) << 24;
+        assert_eq!(w, expect, "texel {p}");
+    }
+    // Float: c/255.
+    let mut f = [0f32; 16];
+    unsafe { glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, f.as_mut_ptr().cast()) };
+    for i in 0..16 {
+        assert!((f[i] - src[i] as f32 / 255.0).abs() < 1e-6, "{i}");
+    }
+    // Uploaded from 5_6_5, read back as 5_6_5 into RGB5: unchanged.
+    let packed: [u16; 4] = [0xF800, 0x07E0, 0x001F, 0x8410];
+    let bytes: Vec<u8> = packed.iter().flat_map(|w| w.to_ne_bytes()).collect();
+    upload(GL_RGB5, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, &bytes);
+    let back = fetch(GL_RGB, GL_UNSIGNED_SHORT_5_6_5, 8);
+    let words: Vec<u16> = back
+        .chunks(2)
+        .map(|c| u16::from_ne_bytes([c[0], c[1]]))
+        .collect();
+    // RGB5 keeps 5 bits of green: 0x07E0 (green 63/63) survives, 0x8410's green 32/63
+    // becomes 16/31 = 33/63 when re-expanded to 6 bits.
+    assert_eq!(words, [0xF800, 0x07E0, 0x001F, 0x8430]);
+    // RGBA4 quantises to 4 bits: 0x37 → 3/15 → 0x33 on the way back.
+    upload(GL_RGBA4, GL_RGBA, GL_UNSIGNED_BYTE, &src);
+    let q = fetch(GL_RGBA, GL_UNSIGNED_BYTE, 16);
+    for i in 0..16 {
+        let v = src[i] as f32 / 255.0;
+        let expect = ((v * 15.0).round() * 17.0) as u8;
+        assert_eq!(q[i], expect, "RGBA4 component {i}");
+    }
+    // LUMINANCE_ALPHA stores R and A; reading RGBA gives L in R only (table 3.15 on
+    // the way back: L goes to R, G and B are 0) .
+    upload(GL_LUMINANCE_ALPHA, GL_RGBA, GL_UNSIGNED_BYTE, &src);
+    let la = fetch(GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, 8);
+    for p in 0..4 {
+        assert_eq!(la[2 * p..2 * p + 2], [src[4 * p], src[4 * p + 3]]);
+    }
+    // Pack row length 3 and skip pixels 1: texels land at their rows' offsets and the
+    // bytes in between stay untouched.
+    upload(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, &src);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 3);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 1);
+    let mut out = vec![0xAAu8; 4 * 3 * 2];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            out.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(out[0..4], [0xAA; 4]);
+    assert_eq!(out[4..12], src[0..8]);
+    assert_eq!(out[12..16], [0xAA; 4]);
+    assert_eq!(out[16..24], src[8..16]);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+    // A depth texture round-trips as DEPTH_COMPONENT; asking a colour format of it,
+    // or DEPTH_COMPONENT of a colour texture, is INVALID_OPERATION.
+    let z = [0.0f32, 0.25, 0.5, 1.0];
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_COMPONENT32 as i32,
+            2,
+            2,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            z.as_ptr().cast(),
+        )
+    };
+    let mut zb = [9f32; 4];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            zb.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(zb, z);
+    unsafe { glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, zb.as_mut_ptr().cast()) };
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    upload(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, &src);
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            zb.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+}
+
+/// Proxy targets of every dimension answer what glTexImage would store: the sizes of
+/// an image that fits, zeros (and no error) for one beyond the size or memory limits;
+/// the errors the size check does not cover still arise.
+#[test]
+fn proxies_of_every_dimension_answer_what_would_fit() {
+    let _c = Ctx::new(4, 4);
+    let max = integer(GL_MAX_TEXTURE_SIZE)[0];
+    let max3 = integer(GL_MAX_3D_TEXTURE_SIZE)[0];
+    let maxc = integer(GL_MAX_CUBE_MAP_TEXTURE_SIZE)[0];
+    let null = std::ptr::null();
+    let rgba = GL_RGBA as i32;
+    let check = |target: GLenum, w: i32, h: i32, d: i32| {
+        assert_eq!(glGetError(), GL_NO_ERROR, "{target:#x} {w}x{h}x{d}");
+        assert_eq!(
+            level_param(target, GL_TEXTURE_WIDTH),
+            w,
+            "{target:#x} width"
+        );
+        assert_eq!(
+            level_param(target, GL_TEXTURE_HEIGHT),
+            h,
+            "{target:#x} height"
+        );
+        assert_eq!(
+            level_param(target, GL_TEXTURE_DEPTH),
+            d,
+            "{target:#x} depth"
+        );
+        // A proxy that does not fit keeps no format: the null image's 1 (spec 3.8.11
+        // zeroes only the sizes, border and component resolutions).
+        let fmt = level_param(target, GL_TEXTURE_INTERNAL_FORMAT);
+        assert_eq!(fmt, if w > 0 { rgba } else { 1 }, "{target:#x} format");
+        let red = level_param(target, GL_TEXTURE_RED_SIZE);
+        assert_eq!(red, if w > 0 { 8 } else { 0 }, "{target:#x} red size");
+    };
+    unsafe {
+        glTexImage1D(
+            GL_PROXY_TEXTURE_1D,
+            0,
+            rgba,
+            max,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_1D, max, 1, 1);
+        glTexImage1D(
+            GL_PROXY_TEXTURE_1D,
+            0,
+            rgba,
+            2 * max,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_1D, 0, 0, 0);
+        // With a border the limit is 2^k + 2.
+        glTexImage1D(
+            GL_PROXY_TEXTURE_1D,
+            0,
+            rgba,
+            max + 2,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_1D, max + 2, 1, 1);
+        // Level 3 allows max/8.
+        glTexImage2D(
+            GL_PROXY_TEXTURE_2D,
+            3,
+            rgba,
+            max / 8,
+            2,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        let mut w = [0];
+        glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 3, GL_TEXTURE_WIDTH, w.as_mut_ptr());
+        assert_eq!(w[0], max / 8);
+        glTexImage2D(
+            GL_PROXY_TEXTURE_2D,
+            3,
+            rgba,
+            max / 4,
+            2,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 3, GL_TEXTURE_WIDTH, w.as_mut_ptr());
+        assert_eq!(w[0], 0);
+        glTexImage2D(
+            GL_PROXY_TEXTURE_2D,
+            0,
+            rgba,
+            max,
+            max,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_2D, max, max, 1);
+        glTexImage2D(
+            GL_PROXY_TEXTURE_2D,
+            0,
+            rgba,
+            1,
+            2 * max,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_2D, 0, 0, 0);
+        glTexImage3D(
+            GL_PROXY_TEXTURE_3D,
+            0,
+            rgba,
+            64,
+            32,
+            16,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_3D, 64, 32, 16);
+        glTexImage3D(
+            GL_PROXY_TEXTURE_3D,
+            0,
+            rgba,
+            2 * max3,
+            1,
+            1,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_3D, 0, 0, 0);
+        // The largest 3D size in every dimension is more than softgl stores: no fit,
+        // and the real target says OUT_OF_MEMORY rather than allocating it.
+        glTexImage3D(
+            GL_PROXY_TEXTURE_3D,
+            0,
+            rgba,
+            max3,
+            max3,
+            max3,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_3D, 0, 0, 0);
+        glTexImage3D(
+            GL_TEXTURE_3D,
+            0,
+            rgba,
+            max3,
+            max3,
+            max3,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        assert_eq!(glGetError(), GL_OUT_OF_MEMORY);
+        glTexImage2D(
+            GL_PROXY_TEXTURE_CUBE_MAP,
+            0,
+            rgba,
+            maxc,
+            maxc,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_CUBE_MAP, maxc, maxc, 1);
+        glTexImage2D(
+            GL_PROXY_TEXTURE_CUBE_MAP,
+            0,
+            rgba,
+            2 * maxc,
+            2 * maxc,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_CUBE_MAP, 0, 0, 0);
+        // Absurd sizes: a proxy answers "no" without error or allocation.
+        glTexImage2D(
+            GL_PROXY_TEXTURE_2D,
+            0,
+            rgba,
+            1 << 30,
+            1 << 30,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        check(GL_PROXY_TEXTURE_2D, 0, 0, 0);
+        // Errors the proxies share with the real targets: a non-square cube face,
+        // a size that is not a power of two, a level beyond the maximum, a bad border.
+        glTexImage2D(
+            GL_PROXY_TEXTURE_CUBE_MAP,
+            0,
+            rgba,
+            8,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        assert_eq!(glGetError(), GL_INVALID_VALUE);
+        glTexImage3D(
+            GL_PROXY_TEXTURE_3D,
+            0,
+            rgba,
+            6,
+            4,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        assert_eq!(glGetError(), GL_INVALID_VALUE);
+        glTexImage1D(
+            GL_PROXY_TEXTURE_1D,
+            40,
+            rgba,
+            1,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        assert_eq!(glGetError(), GL_INVALID_VALUE);
+        glTexImage2D(
+            GL_PROXY_TEXTURE_2D,
+            0,
+            rgba,
+            4,
+            4,
+            2,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null,
+        );
+        assert_eq!(glGetError(), GL_INVALID_VALUE);
+        // A proxy has no image to fetch or copy into.
+        let mut px = [0u8; 4];
+        glGetTexImage(
+            GL_PROXY_TEXTURE_2D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_mut_ptr().cast(),
+        );
+        assert_eq!(glGetError(), GL_INVALID_ENUM);
+    }
+    glCopyTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 0, 0, 2, 2, 0);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+}
+
+/// glCopyTexSubImage3D copies a framebuffer rectangle into one slice of a 3D texture,
+/// leaving the other slices; regions outside the image are INVALID_VALUE.
+#[test]
+fn copy_tex_sub_image_3d_fills_one_slice() {
+    let mut c = Ctx::new(8, 8);
+    // The framebuffer: left half red, right half blue.
+    glClearColor(0.0, 0.0, 1.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(1.0, 0.0, 0.0);
+    ortho(&c);
+    glRectf(0.0, 0.0, 4.0, 8.0);
+    assert_eq!(c.pixel(1, 1), [255, 0, 0, 255]);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_3D, t);
+    let grey = vec![100u8; 4 * 4 * 4 * 4];
+    unsafe {
+        glTexImage3D(
+            GL_TEXTURE_3D,
+            0,
+            GL_RGBA as i32,
+            4,
+            4,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            grey.as_ptr().cast(),
+        )
+    };
+    // 2×2 from (3, 0) — a red column and a blue one — to (1, 2) of slice 2.
+    glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 1, 2, 2, 3, 0, 2, 2);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    let mut out = vec![0u8; 4 * 4 * 4 * 4];
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_3D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            out.as_mut_ptr().cast(),
+        )
+    };
+    let at = |i: usize, j: usize, k: usize| &out[4 * (i + 4 * (j + 4 * k))..][..4];
+    for k in 0..4 {
+        for j in 0..4 {
+            for i in 0..4 {
+                let expect: [u8; 4] = match (k, j, i) {
+                    (2, 2..=3, 1) => [255, 0, 0, 255],
+                    (2, 2..=3, 2) => [0, 0, 255, 255],
+                    _ => [100; 4],
+                };
+                assert_eq!(at(i, j, k), expect, "texel ({i}, {j}, {k})");
+            }
+        }
+    }
+    // Beyond the slices, beyond the width, and a 2D target: errors, nothing written.
+    glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 4, 0, 0, 1, 1);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 3, 0, 0, 0, 0, 2, 1);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glCopyTexSubImage3D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, 0, 1, 1);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glBegin(GL_POINTS);
+    glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 0, 0, 1, 1);
+    glEnd();
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+}
+
+/// glCopyTexSubImage2D and glCopyTexSubImage1D into a depth texture read the depth
+/// buffer (after DEPTH_SCALE/BIAS); into a colour texture they read colours.
+#[test]
+fn copy_tex_sub_image_into_a_depth_texture_reads_the_depth_buffer() {
+    let c = Ctx::new(4, 4);
+    glClearDepth(0.75);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    ortho(&c); // z = 0 in the window maps to depth 0.5
+    glRectf(0.0, 0.0, 2.0, 4.0);
+    glDisable(GL_DEPTH_TEST);
+    let mut t = [0; 2];
+    unsafe { glGenTextures(2, t.as_mut_ptr()) };
+    glBindTexture(GL_TEXTURE_2D, t[0]);
+    let zeros = [0f32; 16];
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_COMPONENT24 as i32,
+            4,
+            4,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            zeros.as_ptr().cast(),
+        )
+    };
+    // Window columns 1..3 of row 0 to texels (1..3, 2).
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 1, 2, 1, 0, 3, 1);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    let mut z = [9f32; 16];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            z.as_mut_ptr().cast(),
+        )
+    };
+    for (n, &v) in z.iter().enumerate() {
+        let expect = match (n % 4, n / 4) {
+            (1, 2) => 0.5,
+            (2..=3, 2) => 0.75,
+            _ => 0.0,
+        };
+        assert!((v - expect).abs() < 1e-6, "texel {n}: {v}");
+    }
+    // 1D, with the depth transfer applied: 0.75 · 0.5 + 0.1.
+    glBindTexture(GL_TEXTURE_1D, t[1]);
+    glPixelTransferf(GL_DEPTH_SCALE, 0.5);
+    glPixelTransferf(GL_DEPTH_BIAS, 0.1);
+    glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_DEPTH_COMPONENT, 0, 0, 4, 0);
+    glCopyTexSubImage1D(GL_TEXTURE_1D, 0, 0, 3, 3, 1);
+    glPixelTransferf(GL_DEPTH_SCALE, 1.0);
+    glPixelTransferf(GL_DEPTH_BIAS, 0.0);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    let mut z1 = [9f32; 4];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_1D,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            z1.as_mut_ptr().cast(),
+        )
+    };
+    let e = [0.75 * 0.5 + 0.1, 0.35, 0.475, 0.475];
+    for i in 0..4 {
+        assert!(
+            (z1[i] - e[i]).abs() < 1e-6,
+            "1D texel {i}: {} vs {}",
+            z1[i],
+            e[i]
+        );
+    }
+}
+
+/// A cube map whose faces differ in size (or format) is not cube complete: texturing
+/// behaves as if the unit were disabled.
+#[test]
+fn a_cube_map_with_faces_of_different_sizes_disables_texturing() {
+    let mut c = Ctx::new(4, 4);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_CUBE_MAP, t);
+    let red = [255u8, 0, 0, 255].repeat(16);
+    for f in 0..6 {
+        let n = if f == 4 { 2 } else { 4 };
+        unsafe {
+            glTexImage2D(
+                GL_TEXTURE_CUBE_MAP_POSITIVE_X + f,
+                0,
+                GL_RGBA as i32,
+                n,
+                n,
+                0,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                red.as_ptr().cast(),
+            )
+        };
+    }
+    nearest(GL_TEXTURE_CUBE_MAP);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE as i32);
+    glEnable(GL_TEXTURE_CUBE_MAP);
+    glColor3f(0.0, 1.0, 0.0);
+    glTexCoord3f(0.0, 0.0, 1.0);
+    ortho(&c);
+    glRectf(0.0, 0.0, 4.0, 4.0);
+    assert_eq!(
+        c.pixel(2, 2),
+        [0, 255, 0, 255],
+        "incomplete: the fragment colour"
+    );
+    // Making +Z match completes it: the texture replaces the colour.
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_CUBE_MAP_POSITIVE_Z,
+            0,
+            GL_RGBA as i32,
+            4,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            red.as_ptr().cast(),
+        )
+    };
+    glRectf(0.0, 0.0, 4.0, 4.0);
+    assert_eq!(c.pixel(2, 2), [255, 0, 0, 255]);
+    // A face of another internal format makes it incomplete again.
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_CUBE_MAP_NEGATIVE_X,
+            0,
+            GL_RGB as i32,
+            4,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            red.as_ptr().cast(),
+        )
+    };
+    glRectf(0.0, 0.0, 4.0, 4.0);
+    assert_eq!(c.pixel(2, 2), [0, 255, 0, 255]);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
+
+fn tex_param_f(target: GLenum, pname: GLenum) -> f32 {
+    let mut v = [f32::NAN; 4];
+    unsafe { glGetTexParameterfv(target, pname, v.as_mut_ptr()) };
+    v[0]
+}
+
+/// The level-of-detail state of table 6.16/6.19 and the 1.4 unit bias: defaults, per
+/// object and per unit, and the spec's errors.
+#[test]
+fn lod_state_defaults_per_object_and_per_unit() {
+    let _c = Ctx::new(4, 4);
+    let mut t = [0; 2];
+    unsafe { glGenTextures(2, t.as_mut_ptr()) };
+    glBindTexture(GL_TEXTURE_2D, t[0]);
+    let d = GL_TEXTURE_2D;
+    assert_eq!(tex_param_f(d, GL_TEXTURE_MIN_LOD), -1000.0);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_MAX_LOD), 1000.0);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_BASE_LEVEL), 0.0);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_MAX_LEVEL), 1000.0);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_LOD_BIAS), 0.0);
+    assert_eq!(tex_param_f(d, GL_GENERATE_MIPMAP), 0.0);
+    assert_eq!(tex_param_f(d, GL_DEPTH_TEXTURE_MODE), GL_LUMINANCE as f32);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_COMPARE_MODE), GL_NONE as f32);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_COMPARE_FUNC), GL_LEQUAL as f32);
+    assert!(float(GL_MAX_TEXTURE_LOD_BIAS)[0] >= 2.0);
+    // Per object: another object keeps its own values.
+    glTexParameterf(d, GL_TEXTURE_LOD_BIAS, 1.5);
+    glTexParameterf(d, GL_TEXTURE_MIN_LOD, -2.5);
+    glTexParameteri(d, GL_TEXTURE_BASE_LEVEL, 2);
+    glBindTexture(GL_TEXTURE_2D, t[1]);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_LOD_BIAS), 0.0);
+    glBindTexture(GL_TEXTURE_2D, t[0]);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_LOD_BIAS), 1.5);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_MIN_LOD), -2.5);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_BASE_LEVEL), 2.0);
+    // Negative levels are INVALID_VALUE; the LODs take any value.
+    glTexParameteri(d, GL_TEXTURE_BASE_LEVEL, -1);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glTexParameteri(d, GL_TEXTURE_MAX_LEVEL, -1);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glTexParameterf(d, GL_TEXTURE_MAX_LOD, -5.0);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    // Per unit (glTexEnv with TEXTURE_FILTER_CONTROL): each unit its own bias.
+    let env_bias = || {
+        let mut v = [f32::NAN; 4];
+        unsafe {
+            glGetTexEnvfv(
+                GL_TEXTURE_FILTER_CONTROL,
+                GL_TEXTURE_LOD_BIAS,
+                v.as_mut_ptr(),
+            )
+        };
+        v[0]
+    };
+    assert_eq!(env_bias(), 0.0);
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, -0.75);
+    glActiveTexture(GL_TEXTURE2);
+    assert_eq!(env_bias(), 0.0);
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 3.0);
+    glActiveTexture(GL_TEXTURE0);
+    assert_eq!(env_bias(), -0.75);
+    // TEXTURE_FILTER_CONTROL takes only LOD_BIAS; LOD_BIAS only there.
+    glTexEnvf(
+        GL_TEXTURE_FILTER_CONTROL,
+        GL_TEXTURE_ENV_MODE,
+        GL_REPLACE as f32,
+    );
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_LOD_BIAS, 1.0);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    // Inside glBegin/glEnd: INVALID_OPERATION, state unchanged.
+    glBegin(GL_POINTS);
+    glTexParameterf(d, GL_TEXTURE_LOD_BIAS, 9.0);
+    glEnd();
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    assert_eq!(tex_param_f(d, GL_TEXTURE_LOD_BIAS), 1.5);
+}
+
+/// glCopyTexImage2D applies the pixel transfer to the copied colours, as CopyPixels
+/// does (spec 3.8.2).
+#[test]
+fn copy_tex_image_applies_the_pixel_transfer() {
+    let _c = Ctx::new(4, 4);
+    glClearColor(0.8, 0.4, 0.2, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glPixelTransferf(GL_RED_SCALE, 0.5);
+    glPixelTransferf(GL_BLUE_BIAS, 0.5);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, 2, 2, 0);
+    glPixelTransferf(GL_RED_SCALE, 1.0);
+    glPixelTransferf(GL_BLUE_BIAS, 0.0);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    let mut px = [0u8; 16];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_mut_ptr().cast(),
+        )
+    };
+    // 0.8·0.5 = 0.4 → 102; 0.4 → 102; 0.2 + 0.5 = 0.7 → 179 (from the 8-bit buffer's
+    // 204 and 51: 204/255·0.5·255 = 102, 51 + 127.5 = 178.5 → 179).
+    for p in px.chunks(4) {
+        assert_eq!(p, [102, 102, 179, 255]);
+    }
+}
+
+/// GL_COMBINE's bad values: the spec's errors, and the state keeps its value.
+#[test]
+fn bad_combine_values_are_refused() {
+    let _c = Ctx::new(4, 4);
+    let env_i = |pname: GLenum| {
+        let mut v = [-1i32; 4];
+        unsafe { glGetTexEnviv(GL_TEXTURE_ENV, pname, v.as_mut_ptr()) };
+        v[0]
+    };
+    let units = integer(GL_MAX_TEXTURE_UNITS)[0] as u32;
+    let cases: &[(GLenum, i32, GLenum)] = &[
+        (GL_COMBINE_ALPHA, GL_DOT3_RGB as i32, GL_INVALID_ENUM),
+        (GL_COMBINE_ALPHA, GL_DOT3_RGBA as i32, GL_INVALID_ENUM),
+        (GL_COMBINE_RGB, GL_DECAL as i32, GL_INVALID_ENUM),
+        (
+            GL_SOURCE0_RGB,
+            (GL_TEXTURE0 + units) as i32,
+            GL_INVALID_ENUM,
+        ),
+        (GL_SOURCE1_ALPHA, GL_ONE as i32, GL_INVALID_ENUM),
+        (GL_OPERAND0_ALPHA, GL_SRC_COLOR as i32, GL_INVALID_ENUM),
+        (GL_OPERAND2_RGB, GL_ZERO as i32, GL_INVALID_ENUM),
+        (GL_RGB_SCALE, 3, GL_INVALID_VALUE),
+        (GL_ALPHA_SCALE, 0, GL_INVALID_VALUE),
+    ];
+    for &(pname, value, err) in cases {
+        let before = env_i(pname);
+        glTexEnvi(GL_TEXTURE_ENV, pname, value);
+        assert_eq!(glGetError(), err, "{pname:#x} = {value:#x}");
+        assert_eq!(env_i(pname), before, "{pname:#x} unchanged");
+    }
+    // The last unit's TEXTUREn is fine, and so are scales 1, 2 and 4.
+    glTexEnvi(
+        GL_TEXTURE_ENV,
+        GL_SOURCE2_RGB,
+        (GL_TEXTURE0 + units - 1) as i32,
+    );
+    glTexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, 4.0);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    assert_eq!(env_i(GL_SOURCE2_RGB), (GL_TEXTURE0 + units - 1) as i32);
+}
+
+/// A one-pixel line takes λ from the texture coordinates' change along it (equation
+/// 3.18): a 64-texel texture run over 16 pixels is ρ = 4, level 2.
+#[test]
+fn textured_lines_take_lambda_along_the_segment() {
+    let mut c = Ctx::new(32, 4);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    // Level n is grey 30·n + 20.
+    let mut size = 64;
+    let mut level = 0;
+    while size >= 1 {
+        let img = vec![30 * level as u8 + 20; size * size];
+        unsafe {
+            glTexImage2D(
+                GL_TEXTURE_2D,
+                level,
+                GL_LUMINANCE as i32,
+                size as i32,
+                size as i32,
+                0,
+                GL_LUMINANCE,
+                GL_UNSIGNED_BYTE,
+                img.as_ptr().cast(),
+            )
+        };
+        size /= 2;
+        level += 1;
+    }
+    glTexParameteri(
+        GL_TEXTURE_2D,
+        GL_TEXTURE_MIN_FILTER,
+        GL_NEAREST_MIPMAP_NEAREST as i32,
+    );
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE as i32);
+    glEnable(GL_TEXTURE_2D);
+    ortho(&c);
+    glBegin(GL_LINES);
+    glTexCoord2f(0.0, 0.0);
+    glVertex2f(0.0, 1.5);
+    glTexCoord2f(0.0, 1.0);
+    glVertex2f(16.0, 1.5);
+    glEnd();
+    assert_eq!(c.pixel(8, 1)[0], 80, "ρ = 64/16 = 4: level 2");
+    // A diagonal run in (s, t) over 32 pixels.
+    glBegin(GL_LINES);
+    glTexCoord2f(0.0, 0.0);
+    glVertex2f(0.0, 2.5);
+    glTexCoord2f(1.0, 1.0);
+    glVertex2f(32.0, 2.5);
+    glEnd();
+    // ρ = 64·√2/32 = 2.83, λ = 1.5: level ceil(λ + ½) − 1 = 1.
+    assert_eq!(c.pixel(8, 2)[0], 50);
+    // ρ = 64/32 = 2 and a unit bias of 1: λ = 2, level 2.
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 1.0);
+    glBegin(GL_LINES);
+    glTexCoord2f(0.0, 0.0);
+    glVertex2f(0.0, 0.5);
+    glTexCoord2f(0.0, 1.0);
+    glVertex2f(32.0, 0.5);
+    glEnd();
+    assert_eq!(c.pixel(8, 0)[0], 80, "ρ = 2, λ = 1 + 1");
+}
+
 #[test]
 fn glu_builds_3d_mipmaps() {
     use softgl::glu::{gluBuild3DMipmapLevels, gluBuild3DMipmaps};
