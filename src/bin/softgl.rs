@@ -15,10 +15,14 @@ fn find_library() -> Result<PathBuf, String> {
     }
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let dir = exe.parent().ok_or("no folder for the executable")?;
-    for cand in [dir.join("libsoftgl.so"), dir.join("deps/libsoftgl.so")] {
-        if cand.exists() {
-            return Ok(cand);
-        }
+    // `cargo run` builds the library into deps/ and refreshes the copy beside the
+    // executable only when the library itself is asked for: take the newer of the two.
+    let newest = [dir.join("libsoftgl.so"), dir.join("deps/libsoftgl.so")]
+        .into_iter()
+        .filter_map(|p| Some((std::fs::metadata(&p).ok()?.modified().ok()?, p)))
+        .max_by_key(|(t, _)| *t);
+    if let Some((_, p)) = newest {
+        return Ok(p);
     }
     Err(format!(
         "libsoftgl.so not found next to {} (run `cargo build --release` first)",
@@ -102,8 +106,8 @@ fn real_main() -> Result<(), String> {
                         " {:>12.1}  {} / {:.3}% / {:.3}% / {} dB",
                         t.as_secs_f64() * 1e3,
                         d.max,
-                        d.over2 * 100.0,
-                        d.over8 * 100.0,
+                        d.over2,
+                        d.over8,
                         fmt_psnr(d.psnr)
                     );
                 }
