@@ -24,6 +24,7 @@ pub struct Shared {
     pub textures: crate::commands::texture::TextureNames,
     pub lists: crate::commands::lists::ListNames,
     pub buffers: crate::commands::buffers::BufferNames,
+    pub renderbuffers: crate::framebuffer::fbo::RenderbufferNames,
 }
 
 /// The buffers a context was created to have (its visual).
@@ -77,6 +78,8 @@ pub struct Context {
     pub client: crate::state::client::ClientState,
     /// Occlusion query objects (per context: they are not shared).
     pub queries: crate::commands::queries::QueryState,
+    /// Framebuffer objects and which framebuffer draws and reads go to.
+    pub fbo: crate::framebuffer::fbo::FboState,
 }
 
 impl Context {
@@ -109,6 +112,7 @@ impl Context {
             render: RenderModes::default(),
             client: Default::default(),
             queries: Default::default(),
+            fbo: Default::default(),
         }
     }
 
@@ -144,8 +148,9 @@ impl Context {
     /// Give the context a framebuffer of this size (OSMesaMakeCurrent, a resize).
     pub fn resize(&mut self, width: i32, height: i32) {
         self.flush();
-        if self.fb.width != width || self.fb.height != height {
-            self.fb = self.fb.resized(width, height);
+        let fb = self.window_fb_mut();
+        if fb.width != width || fb.height != height {
+            *fb = fb.resized(width, height);
         }
         if !self.sized {
             self.sized = true;
@@ -281,7 +286,7 @@ impl Context {
             self.error(GL_INVALID_ENUM);
             return;
         }
-        if !self.outside_begin() {
+        if !self.outside_begin() || !self.draw_framebuffer_ready() {
             return;
         }
         let ds = self.draw_state();
@@ -380,7 +385,8 @@ impl Context {
             self.error(GL_INVALID_VALUE);
             return;
         }
-        if !self.outside_begin() || self.render.mode != GL_RENDER {
+        if !self.outside_begin() || !self.draw_framebuffer_ready() || self.render.mode != GL_RENDER
+        {
             // Selection and feedback write no pixels (spec 5.2, 5.3; as Mesa).
             return;
         }

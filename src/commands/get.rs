@@ -88,6 +88,7 @@ impl Context {
             .or_else(|| self.get_eval(pname))
             .or_else(|| self.get_arrays(pname))
             .or_else(|| self.get_pixels(pname))
+            .or_else(|| self.get_fbo(pname))
     }
 
     fn get_values(&self, pname: GLenum) -> Option<Vec<Val>> {

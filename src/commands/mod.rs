@@ -5,6 +5,7 @@ pub mod arrays;
 pub mod attrib;
 pub mod buffers;
 pub mod eval;
+pub mod fbo;
 pub mod get;
 pub mod lighting;
 pub mod lists;

@@ -315,7 +315,7 @@ impl Context {
         if let Err(e) = pixel::validate_format_type(format, type_) {
             return self.error(e);
         }
-        if !self.outside_begin() {
+        if !self.outside_begin() || !self.draw_framebuffer_ready() {
             return;
         }
         let missing = match format {
@@ -378,6 +378,9 @@ impl Context {
             return self.error(GL_INVALID_VALUE);
         }
         if !self.outside_begin() {
+            return;
+        }
+        if !self.draw_framebuffer_ready() {
             return;
         }
         if (type_ == GL_DEPTH && self.fb.depth_bits == 0)
@@ -447,6 +450,7 @@ impl Context {
     /// Point the framebuffer's draw and read selections at the buffers the state names,
     /// drawing what is pending into the old ones first.
     pub(crate) fn sync_color_buffers(&mut self) {
+        self.sync_framebuffer();
         let (front, back) = named_buffers(self.state.color.draw_buffer).unwrap_or((true, false));
         let draw = crate::framebuffer::DrawBuffers { front, back };
         let read_back = named_buffers(self.state.pixels.read_buffer) == Some((false, true));
@@ -461,11 +465,9 @@ impl Context {
     /// drawing and reading then start on BACK (spec 4.2.1, 4.3.2).
     pub fn make_double_buffered(&mut self) {
         self.flush();
-        self.fb = std::mem::replace(
-            &mut self.fb,
-            crate::framebuffer::Framebuffer::new(0, 0, 0, 0),
-        )
-        .double_buffered();
+        let window = self.window_fb_mut();
+        *window = std::mem::replace(window, crate::framebuffer::Framebuffer::new(0, 0, 0, 0))
+            .double_buffered();
         self.state.color.draw_buffer = GL_BACK;
         self.state.pixels.read_buffer = GL_BACK;
         self.sync_color_buffers();
@@ -474,12 +476,15 @@ impl Context {
     /// Swap the front and back buffers of a double-buffered context (glXSwapBuffers).
     pub fn swap_buffers(&mut self) {
         self.flush();
-        self.fb.swap();
+        self.window_fb_mut().swap();
     }
 
     /// glDrawBuffer: INVALID_OPERATION when the constant names none of the colour
     /// buffers this context has (a single-buffered context has no BACK).
     pub fn draw_buffer(&mut self, buf: GLenum) {
+        if self.fbo.draw != 0 {
+            return self.fbo_draw_buffer(buf);
+        }
         let Some((front, back)) = named_buffers(buf) else {
             return self.error(GL_INVALID_ENUM);
         };
@@ -495,6 +500,9 @@ impl Context {
 
     /// glReadBuffer: one existing buffer; NONE and FRONT_AND_BACK are not sources.
     pub fn read_buffer(&mut self, buf: GLenum) {
+        if self.fbo.read != 0 {
+            return self.fbo_read_buffer(buf);
+        }
         if matches!(buf, GL_NONE | GL_FRONT_AND_BACK) {
             return self.error(GL_INVALID_ENUM);
         }

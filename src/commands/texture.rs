@@ -126,7 +126,7 @@ impl Context {
 
     /// Run `f` on the object bound to `target` of the active unit, copying it first if a
     /// draw still holds the old version (copy-on-write through `Arc::make_mut`).
-    fn with_bound<R>(
+    pub(crate) fn with_bound<R>(
         &mut self,
         target: GLenum,
         f: impl FnOnce(&mut TextureObject) -> R,
@@ -352,6 +352,10 @@ impl Context {
         h: i32,
         depth: bool,
     ) -> Result<texture::CopyData, GLenum> {
+        if self.read_needs_swap() {
+            let e = Err(GL_INVALID_FRAMEBUFFER_OPERATION);
+            return self.with_read_framebuffer(e, |c| c.read_for_copy(x, y, w, h, depth));
+        }
         self.flush();
         let fb = &self.fb;
         let inside = |xx: i32, yy: i32| xx >= 0 && yy >= 0 && xx < fb.width && yy < fb.height;
@@ -524,6 +528,8 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
+        // Pixels drawn into an attached texture reach it first.
+        self.write_back_framebuffer();
         let Some(obj) = self.bound_texture(self.state.texture.active_unit, bind) else {
             return;
         };

@@ -11,6 +11,7 @@ pub mod aliases;
 pub mod arrays;
 pub mod buffers;
 pub mod eval;
+pub mod fbo;
 pub mod get;
 pub mod immediate;
 pub mod lighting;

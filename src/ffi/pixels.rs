@@ -362,16 +362,18 @@ pub unsafe extern "C" fn glReadPixels(
     pixels: *mut GLvoid,
 ) {
     with_current((), |c| {
-        let Some(n) = c.read_pixels_size(width, height, format, type_) else {
-            return;
-        };
-        if n == 0 || pixels.is_null() {
-            return;
-        }
-        // SAFETY: GL's contract: `pixels` has room for the image the pack modes describe,
-        // which spans exactly `n` bytes.
-        let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, n) };
-        c.read_pixels(x, y, width, height, format, type_, dst);
+        c.with_read_framebuffer((), |c| {
+            let Some(n) = c.read_pixels_size(width, height, format, type_) else {
+                return;
+            };
+            if n == 0 || pixels.is_null() {
+                return;
+            }
+            // SAFETY: GL's contract: `pixels` has room for the image the pack modes
+            // describe, which spans exactly `n` bytes.
+            let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, n) };
+            c.read_pixels(x, y, width, height, format, type_, dst);
+        })
     })
 }
 

@@ -7,6 +7,7 @@
 //! (ReadPixels, CopyPixels, Accum) take. The accumulation buffer lives in `accum`.
 
 pub mod accum;
+pub mod fbo;
 
 use rayon::prelude::*;
 

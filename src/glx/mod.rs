@@ -284,8 +284,9 @@ pub(crate) fn present(c: &mut Context, at: Moment) {
         }
         Moment::Flush => !double || to_front,
     };
-    if show && let Some(t) = c.glx_target.as_mut() {
-        t.show(&c.fb);
+    if show && let Some(mut t) = c.glx_target.take() {
+        t.show(c.window_fb());
+        c.glx_target = Some(t);
     }
 }
 
@@ -315,7 +316,7 @@ fn release_current() {
         keeps.then(|| {
             let v = c.visual;
             std::mem::replace(
-                &mut c.fb,
+                c.window_fb_mut(),
                 Framebuffer::new(0, 0, v.depth_bits, v.stencil_bits),
             )
         })
@@ -484,14 +485,14 @@ fn make_current(
     {
         let mut c = lock(&gc.ctx);
         if let Some(fb) = bind.parked {
-            c.fb = fb;
+            *c.window_fb_mut() = fb;
         }
         let on_screen = bind.kind != Kind::Pbuffer;
         let double = gc.config.double_buffer && matches!(bind.kind, Kind::Window | Kind::GlxWindow);
         c.glx_target = Some(Target::new(dpy, draw, gc.config.visual, on_screen, double));
         c.resize(bind.width.max(1), bind.height.max(1));
         // A double-buffered drawable gets a back buffer, which GL_BACK then names.
-        if double && !c.fb.has_back() {
+        if double && !c.window_fb().has_back() {
             c.make_double_buffered();
         }
     }
@@ -538,7 +539,7 @@ fn current_size(x: &Xlib, cur: &Current) -> Option<Option<(i32, i32)>> {
 /// Give the context the window's size, if it changed (a resize since the last frame).
 fn resize_to(c: &mut Context, size: Option<(i32, i32)>) {
     if let Some((w, h)) = size
-        && (c.fb.width, c.fb.height) != (w, h)
+        && (c.window_fb().width, c.window_fb().height) != (w, h)
         && w > 0
         && h > 0
     {

@@ -156,9 +156,10 @@ impl Target {
 impl Context {
     /// glFlush/glFinish: draw what is pending and show it in the caller's buffer.
     pub fn present(&mut self) {
+        self.write_back_framebuffer();
         self.flush();
         if let Some(t) = &self.osmesa_target {
-            t.write(&self.fb);
+            t.write(self.window_fb());
         }
         crate::glx::at_flush(self);
     }
@@ -422,13 +423,14 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     let r = guard(None, || {
         let (ctx, _) = lookup(c)?;
         let mut g = ctx.lock().unwrap_or_else(|e| e.into_inner());
-        if g.fb.depth_bits == 0 || g.osmesa_target.is_none() {
+        if g.window_fb().depth_bits == 0 || g.osmesa_target.is_none() {
             return None;
         }
         g.present();
-        let (w, h) = (g.fb.width, g.fb.height);
-        g.depth_export = g.fb.read_depth(0, 0, w, h);
-        let bpv = if g.fb.depth_bits <= 16 { 2 } else { 4 };
+        let fb = g.window_fb();
+        let (w, h) = (fb.width, fb.height);
+        let bpv = if fb.depth_bits <= 16 { 2 } else { 4 };
+        g.depth_export = fb.read_depth(0, 0, w, h);
         if bpv == 2 {
             // 16-bit values, packed two to a u32 slot of the export.
             let halves: Vec<u16> = g.depth_export.iter().map(|&d| d as u16).collect();

@@ -1,0 +1,696 @@
+//! Framebuffer objects and renderbuffers (GL_ARB_framebuffer_object,
+//! GL_EXT_framebuffer_object, GL_EXT_packed_depth_stencil).
+//!
+//! The images a framebuffer object draws into live in their attachments (texture
+//! levels, renderbuffers). While an object is the draw framebuffer, the context draws
+//! into a *mirror*: an ordinary tiled [`Framebuffer`] filled from the attachments, so
+//! the rasterizer needs nothing new. The mirror is written back into the attachments
+//! whenever their contents may be looked at (a binding or attachment change, glFlush,
+//! glGenerateMipmap, a read of another framebuffer), so sampling a texture after
+//! rendering into it sees the rendered pixels.
+
+use std::collections::{HashMap, HashSet};
+use std::sync::Arc;
+
+use super::{Framebuffer, Rgba8};
+use crate::gl::*;
+use crate::texture::TextureObject;
+use crate::texture::{BaseFormat, ComponentSizes, base_internal_format, component_sizes};
+use crate::texture::{TexImage, Texels, store_color};
+
+/// Colour attachment points (COLOR_ATTACHMENT0 … 3); one of them is drawn at a time.
+pub const MAX_COLOR_ATTACHMENTS: usize = 4;
+pub const MAX_RENDERBUFFER_SIZE: i32 = 4096;
+/// Samples a multisample renderbuffer may ask for.
+pub const MAX_SAMPLES: i32 = 4;
+
+/// What a renderbuffer holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RenderbufferKind {
+    Color(BaseFormat),
+    Depth,
+    Stencil,
+    DepthStencil,
+}
+
+/// A renderbuffer (shared between contexts): its storage, rows bottom to top.
+#[derive(Clone, Debug)]
+pub struct Renderbuffer {
+    pub internal_format: GLenum,
+    pub width: i32,
+    pub height: i32,
+    pub samples: i32,
+    pub kind: RenderbufferKind,
+    /// Red, green, blue, alpha, depth, stencil bits.
+    pub sizes: [u8; 6],
+    pub color: Vec<Rgba8>,
+    pub depth: Vec<u32>,
+    pub stencil: Vec<u8>,
+    /// Changes with every storage change and write-back, so a mirror knows it is stale.
+    pub generation: u64,
+}
+
+impl Default for Renderbuffer {
+    fn default() -> Self {
+        Renderbuffer {
+            internal_format: GL_RGBA,
+            width: 0,
+            height: 0,
+            samples: 0,
+            kind: RenderbufferKind::Color(BaseFormat::Rgba),
+            sizes: [0; 6],
+            color: Vec::new(),
+            depth: Vec::new(),
+            stencil: Vec::new(),
+            generation: 0,
+        }
+    }
+}
+
+/// The kind and bit sizes of a renderbuffer internal format (ARB_framebuffer_object
+/// table 4.x: colour-, depth- and stencil-renderable formats); None → INVALID_ENUM.
+pub fn renderbuffer_format(ifmt: GLenum) -> Option<(RenderbufferKind, [u8; 6])> {
+    Some(match ifmt {
+        GL_STENCIL_INDEX | GL_STENCIL_INDEX1 | GL_STENCIL_INDEX4 | GL_STENCIL_INDEX8
+        | GL_STENCIL_INDEX16 => (RenderbufferKind::Stencil, [0, 0, 0, 0, 0, 8]),
+        GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => {
+            (RenderbufferKind::DepthStencil, [0, 0, 0, 0, 24, 8])
+        }
+        GL_DEPTH_COMPONENT16 => (RenderbufferKind::Depth, [0, 0, 0, 0, 16, 0]),
+        GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 | GL_DEPTH_COMPONENT32 => {
+            (RenderbufferKind::Depth, [0, 0, 0, 0, 24, 0])
+        }
+        // 1–4 are texture-only spellings; compressed formats are not renderable.
+        1..=4 => return None,
+        _ => {
+            let base = base_internal_format(ifmt as i32)?;
+            if base == BaseFormat::DepthComponent || is_compressed(ifmt) {
+                return None;
+            }
+            let s = component_sizes(ifmt as i32, base);
+            (RenderbufferKind::Color(base), color_bits(base, &s))
+        }
+    })
+}
+
+fn is_compressed(ifmt: GLenum) -> bool {
+    matches!(
+        ifmt,
+        GL_COMPRESSED_ALPHA
+            | GL_COMPRESSED_LUMINANCE
+            | GL_COMPRESSED_LUMINANCE_ALPHA
+            | GL_COMPRESSED_INTENSITY
+            | GL_COMPRESSED_RGB
+            | GL_COMPRESSED_RGBA
+    )
+}
+
+/// Red, green, blue, alpha bits of a colour format (luminance and intensity count as red).
+fn color_bits(base: BaseFormat, s: &ComponentSizes) -> [u8; 6] {
+    match base {
+        BaseFormat::Luminance | BaseFormat::LuminanceAlpha => [s[4], 0, 0, s[3], 0, 0],
+        BaseFormat::Intensity => [s[5], 0, 0, 0, 0, 0],
+        _ => [s[0], s[1], s[2], s[3], 0, 0],
+    }
+}
+
+/// What an attachment point holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Attachment {
+    #[default]
+    None,
+    Renderbuffer(u32),
+    /// A level of a texture; `face` 0–5 for cube maps, `layer` the 3D slice.
+    Texture {
+        name: u32,
+        level: i32,
+        face: usize,
+        layer: i32,
+        /// The textarget given (TEXTURE_2D, a cube face …), 0 for FramebufferTextureLayer.
+        textarget: GLenum,
+    },
+}
+
+/// A framebuffer object (per context, not shared).
+#[derive(Clone, Debug)]
+pub struct FramebufferObject {
+    pub color: [Attachment; MAX_COLOR_ATTACHMENTS],
+    pub depth: Attachment,
+    pub stencil: Attachment,
+    pub draw_buffer: GLenum,
+    pub read_buffer: GLenum,
+}
+
+impl Default for FramebufferObject {
+    fn default() -> Self {
+        FramebufferObject {
+            color: [Attachment::None; MAX_COLOR_ATTACHMENTS],
+            depth: Attachment::None,
+            stencil: Attachment::None,
+            draw_buffer: GL_COLOR_ATTACHMENT0,
+            read_buffer: GL_COLOR_ATTACHMENT0,
+        }
+    }
+}
+
+/// The colour attachment index a draw or read buffer names.
+pub fn color_index(buf: GLenum) -> Option<usize> {
+    let i = buf.checked_sub(GL_COLOR_ATTACHMENT0)? as usize;
+    (i < MAX_COLOR_ATTACHMENTS).then_some(i)
+}
+
+/// Renderbuffer names, shared like textures.
+#[derive(Default)]
+pub struct RenderbufferNames {
+    pub objects: HashMap<u32, Renderbuffer>,
+    pub reserved: HashSet<u32>,
+    pub next: u32,
+}
+
+/// One attachment as the mirror was filled from it: the attachment and the identity of
+/// its storage then (image pointer or renderbuffer generation).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Mirrored {
+    pub att: Attachment,
+    pub ident: u64,
+}
+
+/// What the mirror in `Context::fb` was built from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct MirrorKey {
+    pub fbo: u32,
+    pub color: Option<Mirrored>,
+    pub depth: Option<Mirrored>,
+    pub stencil: Option<Mirrored>,
+    pub status: GLenum,
+}
+
+/// The context's framebuffer-object state.
+pub struct FboState {
+    pub objects: HashMap<u32, FramebufferObject>,
+    pub reserved: HashSet<u32>,
+    pub next: u32,
+    pub draw: u32,
+    pub read: u32,
+    pub renderbuffer: u32,
+    /// The window's framebuffer while an object is the draw framebuffer.
+    pub window: Option<Framebuffer>,
+    /// The window's draw and read buffers while objects own the state's.
+    pub window_draw_buffer: GLenum,
+    pub window_read_buffer: GLenum,
+    pub mirror: Option<MirrorKey>,
+    /// The mirror may hold pixels its attachments do not yet.
+    pub dirty: bool,
+    /// A read of another framebuffer is under way (its framebuffer is in `fb`).
+    pub reading: bool,
+}
+
+impl Default for FboState {
+    fn default() -> Self {
+        FboState {
+            objects: HashMap::new(),
+            reserved: HashSet::new(),
+            next: 1,
+            draw: 0,
+            read: 0,
+            renderbuffer: 0,
+            window: None,
+            window_draw_buffer: GL_FRONT,
+            window_read_buffer: GL_FRONT,
+            mirror: None,
+            dirty: false,
+            reading: false,
+        }
+    }
+}
+
+/// An attachment's image resolved: its size, format and samples.
+pub struct Resolved {
+    pub width: i32,
+    pub height: i32,
+    pub samples: i32,
+    pub color: Option<BaseFormat>,
+    pub depth_bits: u8,
+    pub stencil_bits: u8,
+    pub ident: u64,
+}
+
+/// The image a texture attachment names, if the texture and level exist.
+pub fn texture_image(
+    textures: &HashMap<u32, Arc<TextureObject>>,
+    att: &Attachment,
+) -> Option<Arc<TexImage>> {
+    let Attachment::Texture {
+        name, level, face, ..
+    } = *att
+    else {
+        return None;
+    };
+    textures.get(&name)?.image(face, level).cloned()
+}
+
+/// Resolve an attachment against the texture and renderbuffer names.
+pub fn resolve(
+    textures: &HashMap<u32, Arc<TextureObject>>,
+    rbs: &RenderbufferNames,
+    att: &Attachment,
+) -> Option<Resolved> {
+    match *att {
+        Attachment::None => None,
+        Attachment::Renderbuffer(n) => {
+            let rb = rbs.objects.get(&n)?;
+            Some(Resolved {
+                width: rb.width,
+                height: rb.height,
+                samples: rb.samples,
+                color: match rb.kind {
+                    RenderbufferKind::Color(b) => Some(b),
+                    _ => None,
+                },
+                depth_bits: rb.sizes[4],
+                stencil_bits: rb.sizes[5],
+                ident: rb.generation,
+            })
+        }
+        Attachment::Texture { layer, .. } => {
+            let img = texture_image(textures, att)?;
+            if matches!(img.texels, Texels::None) || layer >= img.inner_depth().max(1) {
+                return None;
+            }
+            let depth = img.base == BaseFormat::DepthComponent;
+            Some(Resolved {
+                width: img.inner_width(),
+                height: img.inner_height(),
+                samples: 0,
+                color: (!depth).then_some(img.base),
+                depth_bits: if depth { img.sizes[6].min(24) } else { 0 },
+                stencil_bits: 0,
+                ident: Arc::as_ptr(&img) as usize as u64,
+            })
+        }
+    }
+}
+
+/// Framebuffer completeness (ARB_framebuffer_object 4.4.4): the status of `fbo`, and
+/// the size the mirror gets (the intersection of the attachments).
+pub fn status(
+    textures: &HashMap<u32, Arc<TextureObject>>,
+    rbs: &RenderbufferNames,
+    fbo: &FramebufferObject,
+) -> (GLenum, i32, i32) {
+    let mut any = false;
+    let (mut w, mut h) = (i32::MAX, i32::MAX);
+    let mut samples = None;
+    let points = fbo
+        .color
+        .iter()
+        .map(|a| (a, 0))
+        .chain([(&fbo.depth, 1), (&fbo.stencil, 2)]);
+    for (att, point) in points {
+        if *att == Attachment::None {
+            continue;
+        }
+        let Some(r) = resolve(textures, rbs, att) else {
+            return (GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT, 0, 0);
+        };
+        // The image must be renderable at its attachment point and not empty.
+        let renderable = match point {
+            0 => r.color.is_some(),
+            1 => r.depth_bits > 0,
+            _ => r.stencil_bits > 0,
+        };
+        if !renderable || r.width < 1 || r.height < 1 {
+            return (GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT, 0, 0);
+        }
+        if *samples.get_or_insert(r.samples) != r.samples {
+            return (GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE, 0, 0);
+        }
+        any = true;
+        w = w.min(r.width);
+        h = h.min(r.height);
+    }
+    if !any {
+        return (GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT, 0, 0);
+    }
+    let names_none =
+        |buf: GLenum| color_index(buf).is_some_and(|i| fbo.color[i] == Attachment::None);
+    if names_none(fbo.draw_buffer) {
+        return (GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER, 0, 0);
+    }
+    if names_none(fbo.read_buffer) {
+        return (GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER, 0, 0);
+    }
+    (GL_FRAMEBUFFER_COMPLETE, w, h)
+}
+
+/// Build the tiled framebuffer that stands for `fbo`, with colour from attachment
+/// `color` and the depth and stencil attachments, filled from their storage. An
+/// incomplete object gives an empty framebuffer (nothing can be drawn into it).
+pub fn build_mirror(
+    textures: &HashMap<u32, Arc<TextureObject>>,
+    rbs: &RenderbufferNames,
+    name: u32,
+    fbo: &FramebufferObject,
+    color: Option<usize>,
+) -> (Framebuffer, MirrorKey) {
+    let (status, w, h) = status(textures, rbs, fbo);
+    let mirrored = |att: &Attachment| {
+        resolve(textures, rbs, att).map(|r| Mirrored {
+            att: *att,
+            ident: r.ident,
+        })
+    };
+    let color_att = color.map(|i| fbo.color[i]).unwrap_or_default();
+    let mut key = MirrorKey {
+        fbo: name,
+        color: mirrored(&color_att),
+        depth: mirrored(&fbo.depth),
+        stencil: mirrored(&fbo.stencil),
+        status,
+    };
+    if status != GL_FRAMEBUFFER_COMPLETE {
+        key.color = None;
+        key.depth = None;
+        key.stencil = None;
+        return (Framebuffer::new(0, 0, 0, 0), key);
+    }
+    let depth_bits = resolve(textures, rbs, &fbo.depth).map_or(0, |r| r.depth_bits as u32);
+    let stencil_bits = resolve(textures, rbs, &fbo.stencil).map_or(0, |r| r.stencil_bits as u32);
+    let mut fb = Framebuffer::new(w, h, depth_bits, stencil_bits);
+    // Colour: texels are stored expanded, so they copy as they are.
+    match color_att {
+        Attachment::Renderbuffer(n) => {
+            if let Some(rb) = rbs.objects.get(&n) {
+                for y in 0..h {
+                    for x in 0..w {
+                        let i = fb.index(x, y);
+                        fb.color[i] = rb.color[(y * rb.width + x) as usize];
+                    }
+                }
+            }
+        }
+        Attachment::Texture { layer, .. } => {
+            if let Some(img) = texture_image(textures, &color_att)
+                && let Texels::Color(t) = &img.texels
+            {
+                for y in 0..h {
+                    for x in 0..w {
+                        if let Some(n) = img.index(x, y, layer) {
+                            let i = fb.index(x, y);
+                            fb.color[i] = t[n];
+                        }
+                    }
+                }
+            }
+        }
+        Attachment::None => {}
+    }
+    let dmax = fb.depth_max() as f64;
+    match fbo.depth {
+        Attachment::Renderbuffer(n) => {
+            if let Some(rb) = rbs.objects.get(&n) {
+                for y in 0..h {
+                    for x in 0..w {
+                        let i = fb.index(x, y);
+                        fb.depth[i] = rb.depth[(y * rb.width + x) as usize];
+                    }
+                }
+            }
+        }
+        Attachment::Texture { layer, .. } => {
+            if let Some(img) = texture_image(textures, &fbo.depth)
+                && let Texels::Depth(t) = &img.texels
+            {
+                for y in 0..h {
+                    for x in 0..w {
+                        if let Some(n) = img.index(x, y, layer) {
+                            let i = fb.index(x, y);
+                            fb.depth[i] = (t[n] as f64 * dmax).round() as u32;
+                        }
+                    }
+                }
+            }
+        }
+        Attachment::None => {}
+    }
+    if let Attachment::Renderbuffer(n) = fbo.stencil
+        && let Some(rb) = rbs.objects.get(&n)
+    {
+        for y in 0..h {
+            for x in 0..w {
+                let i = fb.index(x, y);
+                fb.stencil[i] = rb.stencil[(y * rb.width + x) as usize];
+            }
+        }
+    }
+    (fb, key)
+}
+
+/// Copy the mirror's pixels into the attachments it was built from, where their
+/// storage is still what it was built from; returns the key with the new identities.
+pub fn write_back(
+    fb: &Framebuffer,
+    textures: &mut HashMap<u32, Arc<TextureObject>>,
+    rbs: &mut RenderbufferNames,
+    key: &MirrorKey,
+) -> MirrorKey {
+    let mut out = key.clone();
+    let (w, h) = (fb.width, fb.height);
+    let current =
+        |textures: &HashMap<u32, Arc<TextureObject>>, rbs: &RenderbufferNames, m: &Mirrored| {
+            resolve(textures, rbs, &m.att).is_some_and(|r| r.ident == m.ident)
+        };
+    let dmax = fb.depth_max().max(1) as f64;
+    for (slot, what) in [
+        (&mut out.color, 0),
+        (&mut out.depth, 1),
+        (&mut out.stencil, 2),
+    ] {
+        let Some(m) = slot.as_mut() else {
+            continue;
+        };
+        if !current(textures, rbs, m) {
+            continue;
+        }
+        match m.att {
+            Attachment::Renderbuffer(n) => {
+                let Some(rb) = rbs.objects.get_mut(&n) else {
+                    continue;
+                };
+                for y in 0..h.min(rb.height) {
+                    for x in 0..w.min(rb.width) {
+                        let i = fb.index(x, y);
+                        let o = (y * rb.width + x) as usize;
+                        match what {
+                            0 => rb.color[o] = restore(rb.kind, &rb.sizes, fb.color[i]),
+                            1 => rb.depth[o] = fb.depth[i],
+                            _ => rb.stencil[o] = fb.stencil[i],
+                        }
+                    }
+                }
+                // Depth and stencil of a packed renderbuffer are one storage: bump once
+                // per write-back pass is enough for either slot to stay current.
+                if what != 1 || rb.kind != RenderbufferKind::DepthStencil {
+                    rb.generation += 1;
+                }
+                m.ident = rb.generation;
+            }
+            Attachment::Texture {
+                name,
+                level,
+                face,
+                layer,
+                ..
+            } => {
+                let Some(obj) = textures.get_mut(&name) else {
+                    continue;
+                };
+                let Some(old) = obj.image(face, level) else {
+                    continue;
+                };
+                let mut img: TexImage = (**old).clone();
+                let (base, sizes) = (img.base, img.sizes);
+                for y in 0..h {
+                    for x in 0..w {
+                        let Some(n) = img.index(x, y, layer) else {
+                            continue;
+                        };
+                        let i = fb.index(x, y);
+                        match &mut img.texels {
+                            Texels::Color(t) if what == 0 => {
+                                let p = fb.color[i].map(|c| c as f32 / 255.0);
+                                t[n] = store_color(base, &sizes, p);
+                            }
+                            Texels::Depth(t) if what == 1 => {
+                                t[n] = (fb.depth[i] as f64 / dmax) as f32;
+                            }
+                            _ => {}
+                        }
+                    }
+                }
+                let img = Arc::new(img);
+                m.ident = Arc::as_ptr(&img) as usize as u64;
+                Arc::make_mut(obj).set_image(face, level as usize, Some(img));
+            }
+            Attachment::None => {}
+        }
+    }
+    // A packed depth-stencil renderbuffer in both slots: both carry the last generation.
+    if let (Some(d), Some(s)) = (out.depth.as_mut(), out.stencil.as_mut())
+        && d.att == s.att
+        && let Attachment::Renderbuffer(n) = d.att
+        && let Some(rb) = rbs.objects.get(&n)
+    {
+        d.ident = rb.generation;
+        s.ident = rb.generation;
+    }
+    out
+}
+
+/// A colour as a renderbuffer of `kind` stores it (components it lacks read as 0, a
+/// missing alpha as 1; luminance and intensity are taken from red).
+fn restore(kind: RenderbufferKind, sizes: &[u8; 6], p: Rgba8) -> Rgba8 {
+    let RenderbufferKind::Color(base) = kind else {
+        return p;
+    };
+    let s: ComponentSizes = match base {
+        BaseFormat::Luminance | BaseFormat::LuminanceAlpha => [0, 0, 0, sizes[3], sizes[0], 0, 0],
+        BaseFormat::Intensity => [0, 0, 0, 0, 0, sizes[0], 0],
+        _ => [sizes[0], sizes[1], sizes[2], sizes[3], 0, 0, 0],
+    };
+    store_color(base, &s, p.map(|c| c as f32 / 255.0))
+}
+
+/// A snapshot of one framebuffer's read buffer, depth and stencil, for glBlitFramebuffer.
+pub struct Surface {
+    pub width: i32,
+    pub height: i32,
+    pub color: Vec<Rgba8>,
+    pub depth: Vec<u32>,
+    pub depth_max: u32,
+    pub stencil: Vec<u8>,
+}
+
+impl Surface {
+    pub fn of(fb: &Framebuffer) -> Surface {
+        let (w, h) = (fb.width.max(0), fb.height.max(0));
+        Surface {
+            width: w,
+            height: h,
+            color: fb.read_color(0, 0, w, h),
+            depth: if fb.depth.is_empty() {
+                Vec::new()
+            } else {
+                fb.read_depth(0, 0, w, h)
+            },
+            depth_max: fb.depth_max(),
+            stencil: if fb.stencil.is_empty() {
+                Vec::new()
+            } else {
+                fb.read_stencil(0, 0, w, h)
+            },
+        }
+    }
+}
+
+/// What one glBlitFramebuffer copies.
+pub struct Blit {
+    pub src: [i32; 4],
+    pub dst: [i32; 4],
+    pub color: bool,
+    pub depth: bool,
+    pub stencil: bool,
+    pub linear: bool,
+    /// The scissor box the destination is cut by: [x0, y0, x1, y1).
+    pub clip: [i32; 4],
+}
+
+/// glBlitFramebuffer's copy (ARB_framebuffer_object 4.3.2): each destination pixel
+/// centre maps linearly into the source rectangle (flips when the corners are
+/// reversed); NEAREST takes the texel it lands in, LINEAR filters colour bilinearly,
+/// clamped to the source rectangle. Source pixels outside the read framebuffer leave
+/// the destination untouched (the spec leaves them undefined).
+pub fn blit(src: &Surface, dst: &mut Framebuffer, b: &Blit) {
+    let [sx0, sy0, sx1, sy1] = b.src.map(|v| v as f64);
+    let [dx0, dy0, dx1, dy1] = b.dst;
+    if dx0 == dx1 || dy0 == dy1 || sx0 == sx1 || sy0 == sy1 {
+        return;
+    }
+    let (xa, xb) = (dx0.min(dx1), dx0.max(dx1));
+    let (ya, yb) = (dy0.min(dy1), dy0.max(dy1));
+    let x_lo = xa.max(b.clip[0]).max(0);
+    let x_hi = xb.min(b.clip[2]).min(dst.width);
+    let y_lo = ya.max(b.clip[1]).max(0);
+    let y_hi = yb.min(b.clip[3]).min(dst.height);
+    let sx_scale = (sx1 - sx0) / (dx1 - dx0) as f64;
+    let sy_scale = (sy1 - sy0) / (dy1 - dy0) as f64;
+    let ddmax = dst.depth_max() as f64;
+    let sdmax = src.depth_max.max(1) as f64;
+    let draw_front = dst.draw.front;
+    let draw_back = dst.draw.back && dst.has_back();
+    // The source rectangle, for LINEAR's clamp.
+    let (rx_lo, rx_hi) = (sx0.min(sx1), sx0.max(sx1) - 1.0);
+    let (ry_lo, ry_hi) = (sy0.min(sy1), sy0.max(sy1) - 1.0);
+    let at = |x: i32, y: i32| -> Option<usize> {
+        (x >= 0 && y >= 0 && x < src.width && y < src.height).then(|| (y * src.width + x) as usize)
+    };
+    for y in y_lo..y_hi {
+        let sy = sy0 + (y as f64 + 0.5 - dy0 as f64) * sy_scale;
+        for x in x_lo..x_hi {
+            let sx = sx0 + (x as f64 + 0.5 - dx0 as f64) * sx_scale;
+            let (nx, ny) = (sx.floor() as i32, sy.floor() as i32);
+            let i = dst.index(x, y);
+            if b.color {
+                let c = if b.linear {
+                    bilinear(src, sx, sy, [rx_lo, rx_hi, ry_lo, ry_hi])
+                } else {
+                    at(nx, ny).map(|o| src.color[o])
+                };
+                if let Some(c) = c {
+                    if draw_front && !dst.color.is_empty() {
+                        dst.color[i] = c;
+                    }
+                    if draw_back {
+                        dst.back[i] = c;
+                    }
+                }
+            }
+            let Some(o) = at(nx, ny) else {
+                continue;
+            };
+            if b.depth && !dst.depth.is_empty() && !src.depth.is_empty() {
+                dst.depth[i] = ((src.depth[o] as f64 / sdmax) * ddmax).round() as u32;
+            }
+            if b.stencil && !dst.stencil.is_empty() && !src.stencil.is_empty() {
+                dst.stencil[i] = src.stencil[o];
+            }
+        }
+    }
+}
+
+fn bilinear(src: &Surface, sx: f64, sy: f64, r: [f64; 4]) -> Option<[u8; 4]> {
+    let (u, v) = (sx - 0.5, sy - 0.5);
+    let clamp = |p: f64, lo: f64, hi: f64| p.max(lo).min(hi.max(lo));
+    let (x0, y0) = (u.floor(), v.floor());
+    let (fx, fy) = (u - x0, v - y0);
+    let fetch = |x: f64, y: f64| -> Option<[f64; 4]> {
+        let (x, y) = (clamp(x, r[0], r[1]) as i32, clamp(y, r[2], r[3]) as i32);
+        if x < 0 || y < 0 || x >= src.width || y >= src.height {
+            return None;
+        }
+        Some(src.color[(y * src.width + x) as usize].map(|c| c as f64))
+    };
+    let (a, b, c, d) = (
+        fetch(x0, y0)?,
+        fetch(x0 + 1.0, y0)?,
+        fetch(x0, y0 + 1.0)?,
+        fetch(x0 + 1.0, y0 + 1.0)?,
+    );
+    let mut out = [0u8; 4];
+    for k in 0..4 {
+        let top = a[k] * (1.0 - fx) + b[k] * fx;
+        let bot = c[k] * (1.0 - fx) + d[k] * fx;
+        out[k] = (top * (1.0 - fy) + bot * fy).round().clamp(0.0, 255.0) as u8;
+    }
+    Some(out)
+}

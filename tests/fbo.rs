@@ -1,0 +1,775 @@
+//! Framebuffer objects (ARB/EXT_framebuffer_object, EXT_packed_depth_stencil) through
+//! the C entry points: names and bindings, completeness, errors, rendering into
+//! textures and renderbuffers and reading or sampling the result, blits and resolves.
+
+mod common;
+use common::ctx::*;
+
+use softgl::ffi::fbo::*;
+use softgl::ffi::immediate::*;
+use softgl::ffi::pixels::*;
+use softgl::ffi::texture::*;
+use softgl::ffi::*;
+use softgl::gl::*;
+
+fn error() -> GLenum {
+    glGetError()
+}
+
+fn gen_fbo() -> u32 {
+    let mut f = 0;
+    unsafe { glGenFramebuffers(1, &mut f) };
+    f
+}
+
+fn gen_rb() -> u32 {
+    let mut r = 0;
+    unsafe { glGenRenderbuffers(1, &mut r) };
+    r
+}
+
+/// A w×h RGBA texture with no filtering that needs a mipmap.
+fn texture_2d(w: i32, h: i32) -> u32 {
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST as i32);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST as i32);
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA8 as i32,
+            w,
+            h,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            std::ptr::null(),
+        )
+    };
+    t
+}
+
+fn read(x: i32, y: i32) -> [u8; 4] {
+    let mut p = [0u8; 4];
+    unsafe { glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p.as_mut_ptr().cast()) };
+    p
+}
+
+fn rect(x0: f32, y0: f32, x1: f32, y1: f32) {
+    glBegin(GL_QUADS);
+    glVertex2f(x0, y0);
+    glVertex2f(x1, y0);
+    glVertex2f(x1, y1);
+    glVertex2f(x0, y1);
+    glEnd();
+}
+
+fn clear(r: f32, g: f32, b: f32, a: f32) {
+    glClearColor(r, g, b, a);
+    glClear(GL_COLOR_BUFFER_BIT);
+}
+
+fn color_rb(w: i32, h: i32) -> u32 {
+    let rb = gen_rb();
+    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    rb
+}
+
+#[test]
+fn defaults_and_names() {
+    let _c = Ctx::new(8, 8);
+    assert_eq!(integer(GL_FRAMEBUFFER_BINDING), vec![0]);
+    assert_eq!(integer(GL_READ_FRAMEBUFFER_BINDING), vec![0]);
+    assert_eq!(integer(GL_RENDERBUFFER_BINDING), vec![0]);
+    assert!(integer(GL_MAX_COLOR_ATTACHMENTS)[0] >= 1);
+    assert!(integer(GL_MAX_RENDERBUFFER_SIZE)[0] >= 1024);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    let f = gen_fbo();
+    assert!(f != 0);
+    // A generated name is an object only once bound.
+    assert_eq!(glIsFramebuffer(f), 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    assert_eq!(glIsFramebuffer(f), 1);
+    assert_eq!(integer(GL_DRAW_FRAMEBUFFER_BINDING), vec![f as i32]);
+    assert_eq!(integer(GL_READ_FRAMEBUFFER_BINDING), vec![f as i32]);
+    assert_eq!(integer(GL_DRAW_BUFFER), vec![GL_COLOR_ATTACHMENT0 as i32]);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT
+    );
+    // Deleting the bound object binds the window again, with its draw buffer.
+    unsafe { glDeleteFramebuffers(1, &f) };
+    assert_eq!(glIsFramebuffer(f), 0);
+    assert_eq!(integer(GL_FRAMEBUFFER_BINDING), vec![0]);
+    assert_eq!(integer(GL_DRAW_BUFFER), vec![GL_FRONT as i32]);
+    let rb = gen_rb();
+    assert_eq!(glIsRenderbuffer(rb), 0);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    assert_eq!(glIsRenderbuffer(rb), 1);
+    let mut v = -1;
+    unsafe { glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &mut v) };
+    assert_eq!(v, 0);
+    unsafe {
+        glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_INTERNAL_FORMAT, &mut v)
+    };
+    assert_eq!(v, GL_RGBA as i32);
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+#[test]
+fn bad_input_records_the_specs_errors() {
+    let _c = Ctx::new(8, 8);
+    glBindFramebuffer(GL_TEXTURE_2D, 0);
+    assert_eq!(error(), GL_INVALID_ENUM);
+    unsafe { glGenFramebuffers(-1, std::ptr::null_mut()) };
+    assert_eq!(error(), GL_INVALID_VALUE);
+    unsafe { glGenRenderbuffers(-1, std::ptr::null_mut()) };
+    assert_eq!(error(), GL_INVALID_VALUE);
+    unsafe { glDeleteFramebuffers(-1, std::ptr::null()) };
+    assert_eq!(error(), GL_INVALID_VALUE);
+    // NULL out-pointers are ignored.
+    unsafe { glGenFramebuffers(2, std::ptr::null_mut()) };
+    assert_eq!(error(), GL_NO_ERROR);
+    assert_eq!(glCheckFramebufferStatus(GL_RENDERBUFFER), 0);
+    assert_eq!(error(), GL_INVALID_ENUM);
+    // Attaching to the window framebuffer.
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, 0);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    // Storage with no renderbuffer bound, bad targets, formats and sizes.
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 4, 4);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    let rb = gen_rb();
+    glBindRenderbuffer(GL_FRAMEBUFFER, rb);
+    assert_eq!(error(), GL_INVALID_ENUM);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, -1, 4);
+    assert_eq!(error(), GL_INVALID_VALUE);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 1 << 20, 4);
+    assert_eq!(error(), GL_INVALID_VALUE);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_UNSIGNED_BYTE, 4, 4);
+    assert_eq!(error(), GL_INVALID_ENUM);
+    glRenderbufferStorage(GL_RENDERBUFFER, 3, 4, 4);
+    assert_eq!(error(), GL_INVALID_ENUM);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 1000, GL_RGBA8, 4, 4);
+    assert_eq!(error(), GL_INVALID_VALUE);
+    let mut v = 0;
+    unsafe { glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_TEXTURE_2D, &mut v) };
+    assert_eq!(error(), GL_INVALID_ENUM);
+    let f = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    // Bad attachment points, renderbuffer targets, names that are not objects.
+    glFramebufferRenderbuffer(
+        GL_FRAMEBUFFER,
+        GL_COLOR_ATTACHMENT0 + 31,
+        GL_RENDERBUFFER,
+        rb,
+    );
+    assert_eq!(error(), GL_INVALID_ENUM);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, rb);
+    assert_eq!(error(), GL_INVALID_ENUM);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, 777);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, 999, 0);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    let t = texture_2d(4, 4);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_3D, t, 0);
+    assert_eq!(error(), GL_INVALID_ENUM);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, -1);
+    assert_eq!(error(), GL_INVALID_VALUE);
+    glFramebufferTexture2D(
+        GL_FRAMEBUFFER,
+        GL_COLOR_ATTACHMENT0,
+        GL_TEXTURE_CUBE_MAP_POSITIVE_X,
+        t,
+        0,
+    );
+    assert_eq!(
+        error(),
+        GL_INVALID_OPERATION,
+        "a 2D texture is not a cube map"
+    );
+    glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, t, 0, 0);
+    assert_eq!(error(), GL_INVALID_OPERATION, "layers need a 3D texture");
+    // The window's buffers are not draw buffers of an object.
+    glDrawBuffer(GL_BACK);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    glDrawBuffer(GL_TEXTURE_2D);
+    assert_eq!(error(), GL_INVALID_ENUM);
+    // Drawing into an incomplete framebuffer.
+    glClear(GL_COLOR_BUFFER_BIT);
+    assert_eq!(error(), GL_INVALID_FRAMEBUFFER_OPERATION);
+    glBegin(GL_POINTS);
+    assert_eq!(error(), GL_INVALID_FRAMEBUFFER_OPERATION);
+    glEnd();
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    let mut p = [0u8; 4];
+    unsafe { glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p.as_mut_ptr().cast()) };
+    assert_eq!(error(), GL_INVALID_FRAMEBUFFER_OPERATION);
+    // Blits: bad mask, filter, LINEAR with depth.
+    glBlitFramebuffer(0, 0, 1, 1, 0, 0, 1, 1, 0x8000_0000, GL_NEAREST);
+    assert_eq!(error(), GL_INVALID_VALUE);
+    glBlitFramebuffer(
+        0,
+        0,
+        1,
+        1,
+        0,
+        0,
+        1,
+        1,
+        GL_COLOR_BUFFER_BIT,
+        GL_LINEAR_MIPMAP_LINEAR,
+    );
+    assert_eq!(error(), GL_INVALID_ENUM);
+    glBlitFramebuffer(0, 0, 1, 1, 0, 0, 1, 1, GL_DEPTH_BUFFER_BIT, GL_LINEAR);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    // Inside glBegin/glEnd.
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBegin(GL_POINTS);
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    assert_eq!(glIsFramebuffer(f), 0);
+    glEnd();
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    assert_eq!(integer(GL_FRAMEBUFFER_BINDING), vec![0]);
+    glGenerateMipmap(GL_TEXTURE_RECTANGLE_NV_OR_BAD);
+    assert_eq!(error(), GL_INVALID_ENUM);
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+/// Not a target glGenerateMipmap accepts.
+const GL_TEXTURE_RECTANGLE_NV_OR_BAD: GLenum = 0x84F5;
+
+#[test]
+fn completeness_follows_the_attachments() {
+    let _c = Ctx::new(8, 8);
+    let f = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    let t = texture_2d(8, 8);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    // A level with no image is an incomplete attachment.
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 1);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT
+    );
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
+    // A colour image at the depth attachment is not depth-renderable.
+    let rb = color_rb(8, 8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT
+    );
+    let ds = gen_rb();
+    glBindRenderbuffer(GL_RENDERBUFFER, ds);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, 8, 8);
+    glFramebufferRenderbuffer(
+        GL_FRAMEBUFFER,
+        GL_DEPTH_STENCIL_ATTACHMENT,
+        GL_RENDERBUFFER,
+        ds,
+    );
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    assert_eq!(integer(GL_DEPTH_BITS), vec![24]);
+    assert_eq!(integer(GL_STENCIL_BITS), vec![8]);
+    let q = |a: GLenum, p: GLenum| {
+        let mut v = -7;
+        unsafe { glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, a, p, &mut v) };
+        v
+    };
+    assert_eq!(
+        q(GL_STENCIL_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE),
+        GL_RENDERBUFFER as i32
+    );
+    assert_eq!(
+        q(
+            GL_DEPTH_STENCIL_ATTACHMENT,
+            GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME
+        ),
+        ds as i32
+    );
+    assert_eq!(
+        q(GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE),
+        24
+    );
+    assert_eq!(
+        q(
+            GL_STENCIL_ATTACHMENT,
+            GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE
+        ),
+        8
+    );
+    assert_eq!(
+        q(GL_COLOR_ATTACHMENT0, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE),
+        GL_TEXTURE as i32
+    );
+    assert_eq!(
+        q(GL_COLOR_ATTACHMENT0, GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE),
+        8
+    );
+    assert_eq!(
+        q(
+            GL_COLOR_ATTACHMENT0,
+            GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL
+        ),
+        0
+    );
+    assert_eq!(
+        q(GL_COLOR_ATTACHMENT1, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE),
+        GL_NONE as i32
+    );
+    assert_eq!(error(), GL_NO_ERROR);
+    q(
+        GL_COLOR_ATTACHMENT1,
+        GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL,
+    );
+    assert_eq!(error(), GL_INVALID_ENUM);
+    // A draw buffer naming an empty attachment point; NONE draws and reads nothing.
+    glDrawBuffer(GL_COLOR_ATTACHMENT1);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER
+    );
+    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    glReadBuffer(GL_COLOR_ATTACHMENT2);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER
+    );
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    // Different sample counts.
+    let ms = gen_rb();
+    glBindRenderbuffer(GL_RENDERBUFFER, ms);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, 8, 8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE
+    );
+    // Deleting an attached renderbuffer detaches it from the bound framebuffer.
+    unsafe { glDeleteRenderbuffers(1, &ms) };
+    assert_eq!(
+        q(GL_COLOR_ATTACHMENT0, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE),
+        GL_NONE as i32
+    );
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+#[test]
+fn render_to_texture_then_sample_it() {
+    let mut c = Ctx::new(16, 16);
+    let t = texture_2d(8, 8);
+    let f = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    // The viewport stays the window's: set the texture's.
+    assert_eq!(integer(GL_VIEWPORT), vec![0, 0, 16, 16]);
+    glViewport(0, 0, 8, 8);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, 8.0, 0.0, 8.0, -1.0, 1.0);
+    clear(0.0, 0.0, 1.0, 1.0);
+    glColor3f(1.0, 0.0, 0.0);
+    rect(0.0, 0.0, 4.0, 8.0);
+    assert_eq!(read(1, 1), [255, 0, 0, 255]);
+    assert_eq!(read(6, 1), [0, 0, 255, 255]);
+    // Nothing reached the window.
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    assert_eq!(c.pixel(1, 1), [0, 0, 0, 0]);
+    // Sampling the texture sees what was drawn.
+    glViewport(0, 0, 16, 16);
+    ortho(&c);
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE as i32);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0.0, 0.0);
+    glVertex2f(0.0, 0.0);
+    glTexCoord2f(1.0, 0.0);
+    glVertex2f(16.0, 0.0);
+    glTexCoord2f(1.0, 1.0);
+    glVertex2f(16.0, 16.0);
+    glTexCoord2f(0.0, 1.0);
+    glVertex2f(0.0, 16.0);
+    glEnd();
+    assert_eq!(c.pixel(2, 8), [255, 0, 0, 255]);
+    assert_eq!(c.pixel(12, 8), [0, 0, 255, 255]);
+    // And glGetTexImage does too.
+    let mut img = vec![0u8; 8 * 8 * 4];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            img.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(&img[0..4], &[255, 0, 0, 255]);
+    assert_eq!(&img[7 * 4..8 * 4], &[0, 0, 255, 255]);
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+#[test]
+fn generate_mipmap_after_rendering() {
+    let _c = Ctx::new(8, 8);
+    let t = texture_2d(8, 8);
+    let f = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
+    clear(0.0, 1.0, 0.0, 1.0);
+    glGenerateMipmapEXT(GL_TEXTURE_2D);
+    let mut level = [0u8; 4];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            3,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            level.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(level, [0, 255, 0, 255]);
+    // The 1×1 level is an attachment of its own.
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 3);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    assert_eq!(read(0, 0), [0, 255, 0, 255]);
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+#[test]
+fn renderbuffers_with_depth_and_stencil() {
+    let _c = Ctx::new(8, 8);
+    let f = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER_EXT, f);
+    let col = color_rb(4, 4);
+    let ds = gen_rb();
+    glBindRenderbufferEXT(GL_RENDERBUFFER, ds);
+    glRenderbufferStorageEXT(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, 4, 4);
+    glFramebufferRenderbufferEXT(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, col);
+    glFramebufferRenderbufferEXT(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ds);
+    glFramebufferRenderbufferEXT(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_RENDERBUFFER, ds);
+    assert_eq!(
+        glCheckFramebufferStatusEXT(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    glViewport(0, 0, 4, 4);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, 4.0, 0.0, 4.0, -1.0, 1.0);
+    glClearDepth(1.0);
+    glClearColor(0.0, 0.0, 0.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    // A near green square over the left half, then a far red one over everything.
+    glColor3f(0.0, 1.0, 0.0);
+    glBegin(GL_QUADS);
+    glVertex3f(0.0, 0.0, 0.5);
+    glVertex3f(2.0, 0.0, 0.5);
+    glVertex3f(2.0, 4.0, 0.5);
+    glVertex3f(0.0, 4.0, 0.5);
+    glEnd();
+    glColor3f(1.0, 0.0, 0.0);
+    glBegin(GL_QUADS);
+    glVertex3f(0.0, 0.0, -0.5);
+    glVertex3f(4.0, 0.0, -0.5);
+    glVertex3f(4.0, 4.0, -0.5);
+    glVertex3f(0.0, 4.0, -0.5);
+    glEnd();
+    assert_eq!(
+        read(1, 1),
+        [0, 255, 0, 255],
+        "the depth test kept the near square"
+    );
+    assert_eq!(read(3, 1), [255, 0, 0, 255]);
+    // Storage survives rebinding: draw to the window, come back, read.
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    assert_eq!(read(1, 1), [0, 255, 0, 255]);
+    let mut d = 0f32;
+    unsafe {
+        glReadPixels(
+            1,
+            1,
+            1,
+            1,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            (&mut d as *mut f32).cast(),
+        )
+    };
+    assert!((d - 0.25).abs() < 1e-3, "depth {d}");
+    // The accumulation buffer is the window's only.
+    glAccum(GL_ACCUM, 1.0);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+#[test]
+fn cube_faces_and_3d_slices_are_attachments() {
+    let _c = Ctx::new(8, 8);
+    let mut t = [0u32; 2];
+    unsafe { glGenTextures(2, t.as_mut_ptr()) };
+    glBindTexture(GL_TEXTURE_CUBE_MAP, t[0]);
+    for face in 0..6 {
+        unsafe {
+            glTexImage2D(
+                GL_TEXTURE_CUBE_MAP_POSITIVE_X + face,
+                0,
+                GL_RGB as i32,
+                4,
+                4,
+                0,
+                GL_RGB,
+                GL_UNSIGNED_BYTE,
+                std::ptr::null(),
+            )
+        };
+    }
+    glBindTexture(GL_TEXTURE_3D, t[1]);
+    unsafe {
+        glTexImage3D(
+            GL_TEXTURE_3D,
+            0,
+            GL_RGBA as i32,
+            4,
+            4,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            std::ptr::null(),
+        )
+    };
+    let f = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    glFramebufferTexture2D(
+        GL_FRAMEBUFFER,
+        GL_COLOR_ATTACHMENT0,
+        GL_TEXTURE_CUBE_MAP_NEGATIVE_Y,
+        t[0],
+        0,
+    );
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    let mut face = 0;
+    unsafe {
+        glGetFramebufferAttachmentParameteriv(
+            GL_FRAMEBUFFER,
+            GL_COLOR_ATTACHMENT0,
+            GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE,
+            &mut face,
+        )
+    };
+    assert_eq!(face, GL_TEXTURE_CUBE_MAP_NEGATIVE_Y as i32);
+    // RGB storage: alpha reads back as 1 once stored.
+    clear(1.0, 1.0, 0.0, 0.5);
+    glFramebufferTexture3D(
+        GL_FRAMEBUFFER,
+        GL_COLOR_ATTACHMENT0,
+        GL_TEXTURE_3D,
+        t[1],
+        0,
+        2,
+    );
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    clear(0.0, 0.0, 1.0, 1.0);
+    glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, t[1], 0, 4);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT,
+        "slice 4 of a depth-4 texture"
+    );
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    let mut img = vec![0u8; 4 * 4 * 4];
+    glBindTexture(GL_TEXTURE_CUBE_MAP, t[0]);
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_CUBE_MAP_NEGATIVE_Y,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            img.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(&img[..4], &[255, 255, 0, 255]);
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_CUBE_MAP_POSITIVE_Y,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            img.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(&img[..4], &[0, 0, 0, 255], "other faces untouched");
+    let mut vol = vec![0u8; 4 * 4 * 4 * 4];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_3D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            vol.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(&vol[2 * 64..2 * 64 + 4], &[0, 0, 255, 255], "slice 2");
+    assert_eq!(&vol[64..68], &[0, 0, 0, 0], "slice 1 untouched");
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+#[test]
+fn blit_scales_flips_and_resolves() {
+    let mut c = Ctx::new(8, 8);
+    let src = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, src);
+    let rb = color_rb(2, 2);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    glViewport(0, 0, 2, 2);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, 2.0, 0.0, 2.0, -1.0, 1.0);
+    clear(0.0, 0.0, 1.0, 1.0);
+    glColor3f(1.0, 0.0, 0.0);
+    rect(0.0, 0.0, 1.0, 1.0);
+    // To the window, scaled ×4 with NEAREST.
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, 2, 2, 0, 0, 8, 8, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    assert_eq!(error(), GL_NO_ERROR);
+    assert_eq!(c.pixel(3, 3), [255, 0, 0, 255]);
+    assert_eq!(c.pixel(4, 3), [0, 0, 255, 255]);
+    assert_eq!(c.pixel(7, 7), [0, 0, 255, 255]);
+    // Flipped vertically: the red pixel lands at the top left.
+    glBlitFramebuffer(0, 0, 2, 2, 0, 8, 8, 0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    assert_eq!(c.pixel(1, 6), [255, 0, 0, 255]);
+    assert_eq!(c.pixel(1, 1), [0, 0, 255, 255]);
+    // LINEAR blends neighbours in the middle.
+    glBlitFramebuffer(0, 0, 2, 2, 0, 0, 8, 8, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    let mid = c.pixel(4, 1);
+    assert!(mid[0] > 60 && mid[0] < 200 && mid[2] > 60, "{mid:?}");
+    // The scissor cuts the destination.
+    clear(0.0, 0.0, 0.0, 0.0);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 4, 8);
+    glBlitFramebuffer(0, 0, 2, 2, 0, 0, 8, 8, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glDisable(GL_SCISSOR_TEST);
+    assert_eq!(c.pixel(6, 6), [0, 0, 0, 0]);
+    assert_eq!(c.pixel(2, 6), [0, 0, 255, 255]);
+    // Multisample resolve: equal rectangles only.
+    let ms_fb = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, ms_fb);
+    let ms = gen_rb();
+    glBindRenderbuffer(GL_RENDERBUFFER, ms);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, 2, 2);
+    let mut samples = 0;
+    unsafe { glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &mut samples) };
+    assert!(samples >= 4);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    clear(0.0, 1.0, 0.0, 1.0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, src);
+    glBlitFramebuffer(0, 0, 2, 2, 0, 0, 4, 4, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    assert_eq!(
+        error(),
+        GL_INVALID_OPERATION,
+        "a multisample source does not scale"
+    );
+    glBlitFramebuffer(0, 0, 2, 2, 0, 0, 2, 2, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    assert_eq!(error(), GL_NO_ERROR);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, src);
+    assert_eq!(read(0, 0), [0, 255, 0, 255]);
+    assert_eq!(read(1, 1), [0, 255, 0, 255]);
+    // Blitting into a multisample framebuffer is an error.
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ms_fb);
+    glBlitFramebuffer(0, 0, 2, 2, 0, 0, 2, 2, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    // Reading the window while drawing into an object.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    assert_eq!(read(2, 6), [0, 0, 255, 255]);
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+#[test]
+fn copy_tex_image_reads_the_read_framebuffer() {
+    let _c = Ctx::new(8, 8);
+    clear(1.0, 0.0, 0.0, 1.0);
+    let f = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    let rb = color_rb(4, 4);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    clear(0.0, 1.0, 0.0, 1.0);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA as GLenum, 0, 0, 4, 4, 0);
+    let mut img = vec![0u8; 4 * 4 * 4];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            img.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(&img[..4], &[0, 255, 0, 255]);
+    // From the window while drawing into the object.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA as GLenum, 0, 0, 4, 4, 0);
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            img.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(&img[..4], &[255, 0, 0, 255]);
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+#[test]
+fn no_current_context_is_harmless() {
+    softgl::osmesa::OSMesaMakeCurrent(
+        std::ptr::null_mut(),
+        std::ptr::null_mut(),
+        GL_UNSIGNED_BYTE,
+        0,
+        0,
+    );
+    let mut f = 0;
+    unsafe { glGenFramebuffers(1, &mut f) };
+    assert_eq!(f, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 1);
+    assert_eq!(glCheckFramebufferStatus(GL_FRAMEBUFFER), 0);
+    glBlitFramebuffer(0, 0, 1, 1, 0, 0, 1, 1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
