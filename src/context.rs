@@ -188,16 +188,19 @@ impl Context {
         if !sc.enabled {
             return r;
         }
+        // A multisample framebuffer object renders at `scale`× its size.
+        let k = |v: i32| v.saturating_mul(self.fbo.scale);
         [
-            r[0].max(sc.x),
-            r[1].max(sc.y),
-            r[2].min(sc.x.saturating_add(sc.width)),
-            r[3].min(sc.y.saturating_add(sc.height)),
+            r[0].max(k(sc.x)),
+            r[1].max(k(sc.y)),
+            r[2].min(k(sc.x.saturating_add(sc.width))),
+            r[3].min(k(sc.y.saturating_add(sc.height))),
         ]
     }
 
     fn build_draw_state(&self) -> DrawState {
-        let st = &self.state;
+        let rs = self.render_state();
+        let st: &State = &rs;
         let fb = &self.fb;
         // The guard band lets primitives past the viewport's edges; the spec's clip
         // volume ends at the viewport, so fragments are confined to it here.
@@ -291,7 +294,7 @@ impl Context {
         }
         let ds = self.draw_state();
         let program = match self.render.mode {
-            GL_RENDER => VertexProgram::new(&self.state, ds.texturing.coord_units()),
+            GL_RENDER => VertexProgram::new(&self.render_state(), ds.texturing.coord_units()),
             _ => self.select_feedback_program(ds.texturing.coord_units()),
         };
         self.begin = Some(Primitive {

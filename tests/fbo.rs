@@ -773,3 +773,47 @@ fn no_current_context_is_harmless() {
     assert_eq!(glCheckFramebufferStatus(GL_FRAMEBUFFER), 0);
     glBlitFramebuffer(0, 0, 1, 1, 0, 0, 1, 1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
+
+#[test]
+fn multisample_edges_resolve_to_partial_coverage() {
+    let _c = Ctx::new(8, 8);
+    let ms_fb = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, ms_fb);
+    let ms = gen_rb();
+    glBindRenderbuffer(GL_RENDERBUFFER, ms);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, 8, 8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms);
+    assert_eq!(integer(GL_MAX_SAMPLES), vec![4]);
+    glViewport(0, 0, 8, 8);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, 8.0, 0.0, 8.0, -1.0, 1.0);
+    clear(0.0, 0.0, 0.0, 1.0);
+    // A white rectangle whose right edge runs through the middle of column 4.
+    glColor3f(1.0, 1.0, 1.0);
+    rect(0.0, 0.0, 4.5, 8.0);
+    // Reading samples directly is an error; a blit resolves them.
+    let mut p = [0u8; 4];
+    unsafe { glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p.as_mut_ptr().cast()) };
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    let single = gen_fbo();
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, single);
+    let rb = color_rb(8, 8);
+    glFramebufferRenderbuffer(
+        GL_DRAW_FRAMEBUFFER,
+        GL_COLOR_ATTACHMENT0,
+        GL_RENDERBUFFER,
+        rb,
+    );
+    glBlitFramebuffer(0, 0, 8, 8, 0, 0, 8, 8, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    assert_eq!(error(), GL_NO_ERROR);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, single);
+    assert_eq!(read(3, 3), [255, 255, 255, 255]);
+    assert_eq!(read(5, 3), [0, 0, 0, 255]);
+    let edge = read(4, 3);
+    assert!(
+        edge[0] > 64 && edge[0] < 192,
+        "half the samples covered: {edge:?}"
+    );
+    assert_eq!(error(), GL_NO_ERROR);
+}

@@ -85,24 +85,8 @@ impl Context {
         };
         let color = color_index(obj.draw_buffer);
         let fresh = {
-            let shared = self.shared.clone();
-            let s = shared.lock().unwrap_or_else(|e| e.into_inner());
-            let color_att = color.map(|i| obj.color[i]).unwrap_or_default();
-            let m = |a: &Attachment| {
-                fbo::resolve(&s.textures.objects, &s.renderbuffers, a).map(|r| fbo::Mirrored {
-                    att: *a,
-                    ident: r.ident,
-                })
-            };
-            let (st, _, _) = fbo::status(&s.textures.objects, &s.renderbuffers, &obj);
-            let ok = st == GL_FRAMEBUFFER_COMPLETE;
-            fbo::MirrorKey {
-                fbo: name,
-                color: m(&color_att).filter(|_| ok),
-                depth: m(&obj.depth).filter(|_| ok),
-                stencil: m(&obj.stencil).filter(|_| ok),
-                status: st,
-            }
+            let s = self.shared();
+            fbo::mirror_key(&s.textures.objects, &s.renderbuffers, name, &obj, color)
         };
         if self.fbo.mirror.as_ref() == Some(&fresh) {
             return;
@@ -118,8 +102,31 @@ impl Context {
             back: false,
         };
         self.fb = fb;
+        self.fbo.scale = key.scale;
         self.fbo.mirror = Some(key);
         self.fbo.dirty = false;
+    }
+
+    /// The state primitives are drawn with: the GL state, except that a multisample
+    /// framebuffer object, rendered at `scale`× its size, scales the viewport, the
+    /// scissor box, point sizes and line widths with it.
+    pub(crate) fn render_state(&self) -> std::borrow::Cow<'_, crate::state::State> {
+        let k = self.fbo.scale;
+        if k <= 1 || self.fbo.draw == 0 {
+            return std::borrow::Cow::Borrowed(&self.state);
+        }
+        let mut s = self.state.clone();
+        let kf = k as f32;
+        let v = &mut s.viewport;
+        v.x = v.x.saturating_mul(k);
+        v.y = v.y.saturating_mul(k);
+        v.width = v.width.saturating_mul(k);
+        v.height = v.height.saturating_mul(k);
+        s.points.size *= kf;
+        s.points.size_min *= kf;
+        s.points.size_max *= kf;
+        s.lines.width *= kf;
+        std::borrow::Cow::Owned(s)
     }
 
     /// Copy what was drawn into the mirror back into its attachments.
@@ -198,6 +205,11 @@ impl Context {
             self.error(GL_INVALID_FRAMEBUFFER_OPERATION);
             return default;
         }
+        // Only a blit resolves samples; other reads of them are errors.
+        if !self.fbo.blitting && !self.fbo.reading && self.samples_of(name) > 0 {
+            self.error(GL_INVALID_OPERATION);
+            return default;
+        }
         if !self.reads_elsewhere() {
             return f(self);
         }
@@ -240,7 +252,8 @@ impl Context {
         self.reads_elsewhere()
             || (self.fbo.read != 0
                 && !self.fbo.reading
-                && self.status_of(self.fbo.read) != GL_FRAMEBUFFER_COMPLETE)
+                && (self.status_of(self.fbo.read) != GL_FRAMEBUFFER_COMPLETE
+                    || self.samples_of(self.fbo.read) > 0))
     }
 
     // ---- framebuffer object names ----
@@ -304,6 +317,7 @@ impl Context {
                 if let Some(w) = self.fbo.window.take() {
                     self.fb = w;
                 }
+                self.fbo.scale = 1;
                 self.state.color.draw_buffer = self.fbo.window_draw_buffer;
             } else {
                 self.state.color.draw_buffer = self.fbo.objects[&name].draw_buffer;
@@ -826,13 +840,14 @@ impl Context {
             return self.error(GL_INVALID_OPERATION);
         }
         self.write_back_framebuffer();
-        let n = (width * height) as usize;
+        let k = if samples > 0 { fbo::MSAA_SCALE } else { 1 };
+        let n = (width * k * height * k) as usize;
         let rb = Renderbuffer {
             internal_format: ifmt,
             width,
             height,
-            // Multisample storage keeps one sample a pixel: MAX_SAMPLES is what a
-            // request rounds up to, as a driver reports the count it chose.
+            // Any request of 1 to MAX_SAMPLES samples gets the 2×2 grid's 4, as a
+            // driver reports the count it chose.
             samples: if samples > 0 { MAX_SAMPLES } else { 0 },
             kind,
             sizes,
@@ -923,11 +938,14 @@ impl Context {
         }
         self.sync_color_buffers();
         self.write_back_framebuffer();
+        let k = if rs > 0 { fbo::MSAA_SCALE } else { 1 };
+        self.fbo.blitting = true;
         let surface = self.with_read_framebuffer(None, |c| {
             c.sync_color_buffers();
             c.flush();
-            Some(fbo::Surface::of(&c.fb))
+            Some(fbo::Surface::of(&c.fb).resolved(k))
         });
+        self.fbo.blitting = false;
         let Some(surface) = surface else {
             return;
         };

@@ -23,6 +23,10 @@ pub const MAX_COLOR_ATTACHMENTS: usize = 4;
 pub const MAX_RENDERBUFFER_SIZE: i32 = 4096;
 /// Samples a multisample renderbuffer may ask for.
 pub const MAX_SAMPLES: i32 = 4;
+/// A multisample renderbuffer stores MSAA_SCALE × MSAA_SCALE samples a pixel, on a
+/// regular grid: it is rendered at that many times its size and resolved by a box
+/// filter (glBlitFramebuffer).
+pub const MSAA_SCALE: i32 = 2;
 
 /// What a renderbuffer holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -48,6 +52,17 @@ pub struct Renderbuffer {
     pub stencil: Vec<u8>,
     /// Changes with every storage change and write-back, so a mirror knows it is stale.
     pub generation: u64,
+}
+
+impl Renderbuffer {
+    /// Samples along each axis of a pixel: the storage is `scale`× the size.
+    pub fn scale(&self) -> i32 {
+        if self.samples > 0 { MSAA_SCALE } else { 1 }
+    }
+    /// Storage row length and row count.
+    pub fn stored(&self) -> (i32, i32) {
+        (self.width * self.scale(), self.height * self.scale())
+    }
 }
 
 impl Default for Renderbuffer {
@@ -183,6 +198,8 @@ pub struct MirrorKey {
     pub depth: Option<Mirrored>,
     pub stencil: Option<Mirrored>,
     pub status: GLenum,
+    /// Samples along each axis: the mirror is this many times the object's size.
+    pub scale: i32,
 }
 
 /// The context's framebuffer-object state.
@@ -203,6 +220,10 @@ pub struct FboState {
     pub dirty: bool,
     /// A read of another framebuffer is under way (its framebuffer is in `fb`).
     pub reading: bool,
+    /// glBlitFramebuffer is reading: multisample sources are allowed.
+    pub blitting: bool,
+    /// The draw framebuffer renders at this many times its size (multisample).
+    pub scale: i32,
 }
 
 impl Default for FboState {
@@ -220,6 +241,8 @@ impl Default for FboState {
             mirror: None,
             dirty: false,
             reading: false,
+            blitting: false,
+            scale: 1,
         }
     }
 }
@@ -229,6 +252,7 @@ pub struct Resolved {
     pub width: i32,
     pub height: i32,
     pub samples: i32,
+    pub scale: i32,
     pub color: Option<BaseFormat>,
     pub depth_bits: u8,
     pub stencil_bits: u8,
@@ -263,6 +287,7 @@ pub fn resolve(
                 width: rb.width,
                 height: rb.height,
                 samples: rb.samples,
+                scale: rb.scale(),
                 color: match rb.kind {
                     RenderbufferKind::Color(b) => Some(b),
                     _ => None,
@@ -282,6 +307,7 @@ pub fn resolve(
                 width: img.inner_width(),
                 height: img.inner_height(),
                 samples: 0,
+                scale: 1,
                 color: (!depth).then_some(img.base),
                 depth_bits: if depth { img.sizes[6].min(24) } else { 0 },
                 stencil_bits: 0,
@@ -343,6 +369,42 @@ pub fn status(
     (GL_FRAMEBUFFER_COMPLETE, w, h)
 }
 
+/// What a mirror of `fbo` drawing to colour attachment `color` is built from now.
+pub fn mirror_key(
+    textures: &HashMap<u32, Arc<TextureObject>>,
+    rbs: &RenderbufferNames,
+    name: u32,
+    fbo: &FramebufferObject,
+    color: Option<usize>,
+) -> MirrorKey {
+    let (status, _, _) = status(textures, rbs, fbo);
+    let ok = status == GL_FRAMEBUFFER_COMPLETE;
+    let mirrored = |att: &Attachment| {
+        resolve(textures, rbs, att)
+            .filter(|_| ok)
+            .map(|r| Mirrored {
+                att: *att,
+                ident: r.ident,
+            })
+    };
+    let color_att = color.map(|i| fbo.color[i]).unwrap_or_default();
+    // Complete attachments share one sample count, so any gives the scale.
+    let scale = [&color_att, &fbo.depth, &fbo.stencil]
+        .iter()
+        .filter_map(|a| resolve(textures, rbs, a))
+        .map(|r| r.scale)
+        .max()
+        .unwrap_or(1);
+    MirrorKey {
+        fbo: name,
+        color: mirrored(&color_att),
+        depth: mirrored(&fbo.depth),
+        stencil: mirrored(&fbo.stencil),
+        status,
+        scale: if ok { scale } else { 1 },
+    }
+}
+
 /// Build the tiled framebuffer that stands for `fbo`, with colour from attachment
 /// `color` and the depth and stencil attachments, filled from their storage. An
 /// incomplete object gives an empty framebuffer (nothing can be drawn into it).
@@ -354,37 +416,24 @@ pub fn build_mirror(
     color: Option<usize>,
 ) -> (Framebuffer, MirrorKey) {
     let (status, w, h) = status(textures, rbs, fbo);
-    let mirrored = |att: &Attachment| {
-        resolve(textures, rbs, att).map(|r| Mirrored {
-            att: *att,
-            ident: r.ident,
-        })
-    };
-    let color_att = color.map(|i| fbo.color[i]).unwrap_or_default();
-    let mut key = MirrorKey {
-        fbo: name,
-        color: mirrored(&color_att),
-        depth: mirrored(&fbo.depth),
-        stencil: mirrored(&fbo.stencil),
-        status,
-    };
+    let key = mirror_key(textures, rbs, name, fbo, color);
     if status != GL_FRAMEBUFFER_COMPLETE {
-        key.color = None;
-        key.depth = None;
-        key.stencil = None;
         return (Framebuffer::new(0, 0, 0, 0), key);
     }
+    let color_att = color.map(|i| fbo.color[i]).unwrap_or_default();
+    let k = key.scale;
     let depth_bits = resolve(textures, rbs, &fbo.depth).map_or(0, |r| r.depth_bits as u32);
     let stencil_bits = resolve(textures, rbs, &fbo.stencil).map_or(0, |r| r.stencil_bits as u32);
-    let mut fb = Framebuffer::new(w, h, depth_bits, stencil_bits);
+    let mut fb = Framebuffer::new(w * k, h * k, depth_bits, stencil_bits);
     // Colour: texels are stored expanded, so they copy as they are.
     match color_att {
         Attachment::Renderbuffer(n) => {
             if let Some(rb) = rbs.objects.get(&n) {
-                for y in 0..h {
-                    for x in 0..w {
+                let (rw, _) = rb.stored();
+                for y in 0..h * k {
+                    for x in 0..w * k {
                         let i = fb.index(x, y);
-                        fb.color[i] = rb.color[(y * rb.width + x) as usize];
+                        fb.color[i] = rb.color[(y * rw + x) as usize];
                     }
                 }
             }
@@ -409,10 +458,11 @@ pub fn build_mirror(
     match fbo.depth {
         Attachment::Renderbuffer(n) => {
             if let Some(rb) = rbs.objects.get(&n) {
-                for y in 0..h {
-                    for x in 0..w {
+                let (rw, _) = rb.stored();
+                for y in 0..h * k {
+                    for x in 0..w * k {
                         let i = fb.index(x, y);
-                        fb.depth[i] = rb.depth[(y * rb.width + x) as usize];
+                        fb.depth[i] = rb.depth[(y * rw + x) as usize];
                     }
                 }
             }
@@ -436,10 +486,11 @@ pub fn build_mirror(
     if let Attachment::Renderbuffer(n) = fbo.stencil
         && let Some(rb) = rbs.objects.get(&n)
     {
-        for y in 0..h {
-            for x in 0..w {
+        let (rw, _) = rb.stored();
+        for y in 0..h * k {
+            for x in 0..w * k {
                 let i = fb.index(x, y);
-                fb.stencil[i] = rb.stencil[(y * rb.width + x) as usize];
+                fb.stencil[i] = rb.stencil[(y * rw + x) as usize];
             }
         }
     }
@@ -477,10 +528,11 @@ pub fn write_back(
                 let Some(rb) = rbs.objects.get_mut(&n) else {
                     continue;
                 };
-                for y in 0..h.min(rb.height) {
-                    for x in 0..w.min(rb.width) {
+                let (rw, rh) = rb.stored();
+                for y in 0..h.min(rh) {
+                    for x in 0..w.min(rw) {
                         let i = fb.index(x, y);
-                        let o = (y * rb.width + x) as usize;
+                        let o = (y * rw + x) as usize;
                         match what {
                             0 => rb.color[o] = restore(rb.kind, &rb.sizes, fb.color[i]),
                             1 => rb.depth[o] = fb.depth[i],
@@ -590,6 +642,49 @@ impl Surface {
                 fb.read_stencil(0, 0, w, h)
             },
         }
+    }
+}
+
+impl Surface {
+    /// The multisample resolve: each k×k block of samples becomes one pixel, its
+    /// colour the rounded mean; depth and stencil take the block's first sample.
+    pub fn resolved(self, k: i32) -> Surface {
+        if k <= 1 {
+            return self;
+        }
+        let (w, h) = (self.width / k, self.height / k);
+        let n = (w * h) as usize;
+        let mut out = Surface {
+            width: w,
+            height: h,
+            color: Vec::with_capacity(n),
+            depth: Vec::new(),
+            depth_max: self.depth_max,
+            stencil: Vec::new(),
+        };
+        for y in 0..h {
+            for x in 0..w {
+                let first = ((y * k) * self.width + x * k) as usize;
+                let mut sum = [0u32; 4];
+                for sy in 0..k {
+                    for sx in 0..k {
+                        let p = self.color[((y * k + sy) * self.width + x * k + sx) as usize];
+                        for c in 0..4 {
+                            sum[c] += p[c] as u32;
+                        }
+                    }
+                }
+                let m = (k * k) as u32;
+                out.color.push(sum.map(|s| ((s + m / 2) / m) as u8));
+                if !self.depth.is_empty() {
+                    out.depth.push(self.depth[first]);
+                }
+                if !self.stencil.is_empty() {
+                    out.stencil.push(self.stencil[first]);
+                }
+            }
+        }
+        out
     }
 }
 
