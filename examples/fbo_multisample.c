@@ -2,7 +2,9 @@
  * fbo_multisample.c -- a multisample renderbuffer (glRenderbufferStorageMultisample)
  * resolved with glBlitFramebuffer.
  *
- *   1. a framebuffer object whose colour renderbuffer has 4 samples a pixel,
+ *   1. a framebuffer object whose colour renderbuffer has 4 samples a pixel (or as
+ *      many as GL_MAX_SAMPLES allows: Mesa's softpipe has none, and then the picture
+ *      comes out aliased),
  *   2. a fan of thin triangles drawn into it (their edges are where samples matter),
  *   3. a blit of the same size into a single-sample framebuffer object resolves it,
  *   4. a second blit enlarges the resolved picture 2x with NEAREST into the window,
@@ -29,16 +31,17 @@ static GLuint make_fbo(int samples, GLuint *rb)
 int main(int argc, char **argv)
 {
     GLuint ms, ms_rb, single, single_rb;
-    GLint samples = 0;
+    GLint samples = 0, max_samples = 0;
     int i;
 
     lecture_open(2 * S, 2 * S);
 
     single = make_fbo(0, &single_rb);
-    ms = make_fbo(4, &ms_rb);
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    ms = make_fbo(max_samples < 4 ? max_samples : 4, &ms_rb);
     glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &samples);
-    if (samples < 1 || glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-        fprintf(stderr, "no multisample framebuffer (samples %d)\n", samples);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        fprintf(stderr, "framebuffer incomplete (samples %d)\n", samples);
         return 1;
     }
 
