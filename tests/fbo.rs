@@ -817,3 +817,94 @@ fn multisample_edges_resolve_to_partial_coverage() {
     );
     assert_eq!(error(), GL_NO_ERROR);
 }
+
+#[test]
+fn packed_depth_stencil_textures_are_depth_attachments() {
+    let _c = Ctx::new(8, 8);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    // DEPTH_STENCIL data needs UNSIGNED_INT_24_8, which needs DEPTH_STENCIL.
+    let tex = |ifmt: GLenum, format: GLenum, type_: GLenum, data: *const u32| unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            ifmt as i32,
+            2,
+            2,
+            0,
+            format,
+            type_,
+            data.cast(),
+        )
+    };
+    tex(
+        GL_DEPTH24_STENCIL8,
+        GL_DEPTH_STENCIL,
+        GL_FLOAT,
+        std::ptr::null(),
+    );
+    assert_eq!(error(), GL_INVALID_ENUM);
+    tex(
+        GL_DEPTH24_STENCIL8,
+        GL_DEPTH_COMPONENT,
+        GL_UNSIGNED_INT_24_8,
+        std::ptr::null(),
+    );
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    tex(
+        GL_RGBA8,
+        GL_DEPTH_STENCIL,
+        GL_UNSIGNED_INT_24_8,
+        std::ptr::null(),
+    );
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    // Depth 0.5 in the upper 24 bits, stencil 0x55 in the lower 8.
+    let half = (0x7f_ffff_u32 << 8) | 0x55;
+    let data = [half; 4];
+    tex(
+        GL_DEPTH24_STENCIL8,
+        GL_DEPTH_STENCIL,
+        GL_UNSIGNED_INT_24_8,
+        data.as_ptr(),
+    );
+    assert_eq!(error(), GL_NO_ERROR);
+    let f = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, t, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    let mut d = 0f32;
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            1,
+            1,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            (&mut d as *mut f32).cast(),
+        )
+    };
+    assert!((d - 0.5).abs() < 1e-4, "{d}");
+    // A depth-only pass into the texture, then the texture holds it.
+    glClearDepth(0.25);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    let mut z = [0f32; 4];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            z.as_mut_ptr().cast(),
+        )
+    };
+    assert!((z[3] - 0.25).abs() < 1e-4, "{z:?}");
+    assert_eq!(error(), GL_NO_ERROR);
+}

@@ -318,6 +318,10 @@ impl Context {
         if !self.outside_begin() || !self.draw_framebuffer_ready() {
             return;
         }
+        if format == GL_DEPTH_STENCIL {
+            // Packed depth-stencil pixel rectangles are not drawn yet.
+            return self.error(GL_INVALID_ENUM);
+        }
         let missing = match format {
             GL_DEPTH_COMPONENT => self.fb.depth_bits == 0,
             GL_STENCIL_INDEX => self.fb.stencil_bits == 0,
@@ -633,6 +637,11 @@ impl Context {
             return None;
         }
         if !self.outside_begin() {
+            return None;
+        }
+        if format == GL_DEPTH_STENCIL {
+            // Packed depth-stencil reads are not packed yet.
+            self.error(GL_INVALID_ENUM);
             return None;
         }
         let ok = match format {

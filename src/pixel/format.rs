@@ -9,6 +9,8 @@ pub fn components_in_format(format: GLenum) -> Option<usize> {
     Some(match format {
         GL_COLOR_INDEX | GL_STENCIL_INDEX | GL_DEPTH_COMPONENT | GL_RED | GL_GREEN | GL_BLUE
         | GL_ALPHA | GL_LUMINANCE => 1,
+        // EXT_packed_depth_stencil: one UNSIGNED_INT_24_8 element a group.
+        GL_DEPTH_STENCIL => 1,
         GL_LUMINANCE_ALPHA => 2,
         GL_RGB | GL_BGR => 3,
         GL_RGBA | GL_BGRA => 4,
@@ -79,7 +81,8 @@ pub fn bytes_per_element(type_: GLenum) -> Option<usize> {
         | GL_UNSIGNED_INT_8_8_8_8
         | GL_UNSIGNED_INT_8_8_8_8_REV
         | GL_UNSIGNED_INT_10_10_10_2
-        | GL_UNSIGNED_INT_2_10_10_10_REV => 4,
+        | GL_UNSIGNED_INT_2_10_10_10_REV
+        | GL_UNSIGNED_INT_24_8 => 4,
         _ => return None,
     })
 }
@@ -100,6 +103,14 @@ pub fn validate_format_type(format: GLenum, type_: GLenum) -> Result<(), GLenum>
     }
     if type_ == GL_BITMAP && !matches!(format, GL_COLOR_INDEX | GL_STENCIL_INDEX) {
         return Err(GL_INVALID_ENUM);
+    }
+    // EXT_packed_depth_stencil: DEPTH_STENCIL data is UNSIGNED_INT_24_8 and that type
+    // is DEPTH_STENCIL's only.
+    if format == GL_DEPTH_STENCIL && type_ != GL_UNSIGNED_INT_24_8 {
+        return Err(GL_INVALID_ENUM);
+    }
+    if type_ == GL_UNSIGNED_INT_24_8 && format != GL_DEPTH_STENCIL {
+        return Err(GL_INVALID_OPERATION);
     }
     if let Some(n) = packed_components(type_) {
         let ok = match n {

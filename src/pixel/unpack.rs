@@ -30,6 +30,8 @@ pub(crate) fn read_raw(data: &[u8], off: usize, size: usize, swap: bool) -> u32 
 #[inline]
 pub(crate) fn component_to_float(type_: GLenum, raw: u32) -> f32 {
     match type_ {
+        // DEPTH_STENCIL's depth: the upper 24 bits (EXT_packed_depth_stencil).
+        GL_UNSIGNED_INT_24_8 => (raw >> 8) as f32 / 16777215.0,
         GL_UNSIGNED_BYTE => raw as f32 / 255.0,
         GL_BYTE => (2.0 * (raw as u8 as i8) as f32 + 1.0) / 255.0,
         GL_UNSIGNED_SHORT => raw as f32 / 65535.0,
@@ -192,7 +194,13 @@ pub fn unpack_depth(
     data: &[u8],
     store: &PixelStore,
 ) -> Result<Vec<f32>, GLenum> {
-    let l = checked_layout(width, height, depth, GL_DEPTH_COMPONENT, type_, data, store)?;
+    // UNSIGNED_INT_24_8 is DEPTH_STENCIL data, whose depth is taken.
+    let format = if type_ == GL_UNSIGNED_INT_24_8 {
+        GL_DEPTH_STENCIL
+    } else {
+        GL_DEPTH_COMPONENT
+    };
+    let l = checked_layout(width, height, depth, format, type_, data, store)?;
     let s = l.element_size;
     let mut out = Vec::with_capacity(l.width * l.height * l.depth);
     for z in 0..l.depth {

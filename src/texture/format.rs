@@ -90,6 +90,8 @@ pub fn base_internal_format(internalformat: i32) -> Option<BaseFormat> {
         GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT16 | GL_DEPTH_COMPONENT24 | GL_DEPTH_COMPONENT32 => {
             DepthComponent
         }
+        // EXT_packed_depth_stencil: kept as a 24-bit depth texture.
+        GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => DepthComponent,
         _ => return None,
     })
 }

@@ -162,7 +162,9 @@ fn check_client_format(base: BaseFormat, format: GLenum, type_: GLenum) -> Resul
     if format == GL_STENCIL_INDEX {
         return Err(GL_INVALID_ENUM);
     }
-    let depth_data = format == GL_DEPTH_COMPONENT;
+    // DEPTH_STENCIL data (EXT_packed_depth_stencil) gives a depth texture its depth;
+    // softgl's textures keep no stencil.
+    let depth_data = matches!(format, GL_DEPTH_COMPONENT | GL_DEPTH_STENCIL);
     if depth_data != (base == BaseFormat::DepthComponent) {
         return Err(GL_INVALID_OPERATION);
     }
@@ -514,7 +516,7 @@ fn check_region(
         return Err(GL_INVALID_VALUE);
     }
     if let Some((format, _)) = client_format {
-        let depth_data = format == GL_DEPTH_COMPONENT;
+        let depth_data = matches!(format, GL_DEPTH_COMPONENT | GL_DEPTH_STENCIL);
         if depth_data != (img.base == BaseFormat::DepthComponent) {
             return Err(GL_INVALID_OPERATION);
         }
@@ -817,6 +819,10 @@ pub fn get_tex_image(
         return Ok(());
     };
     let depth_tex = img.base == BaseFormat::DepthComponent;
+    if format == GL_DEPTH_STENCIL {
+        // Packed depth-stencil texel reads are not packed yet.
+        return Err(GL_INVALID_ENUM);
+    }
     if (format == GL_DEPTH_COMPONENT) != depth_tex {
         return Err(GL_INVALID_OPERATION);
     }
