@@ -908,3 +908,75 @@ fn packed_depth_stencil_textures_are_depth_attachments() {
     assert!((z[3] - 0.25).abs() < 1e-4, "{z:?}");
     assert_eq!(error(), GL_NO_ERROR);
 }
+
+#[test]
+fn odd_sequences_do_not_crash() {
+    let _c = Ctx::new(8, 8);
+    let f = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    let t = texture_2d(4, 4);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
+    clear(1.0, 0.0, 0.0, 1.0);
+    // Deleting the attached texture detaches it from the bound framebuffer.
+    unsafe { glDeleteTextures(1, &t) };
+    let mut ty = -1;
+    unsafe {
+        glGetFramebufferAttachmentParameteriv(
+            GL_FRAMEBUFFER,
+            GL_COLOR_ATTACHMENT0,
+            GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE,
+            &mut ty,
+        )
+    };
+    assert_eq!(ty, GL_NONE as i32);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT
+    );
+    // Respecifying an attached image while bound: the new image is drawn into.
+    let t = texture_2d(4, 4);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
+    clear(0.0, 1.0, 0.0, 1.0);
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA8 as i32,
+            2,
+            2,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            std::ptr::null(),
+        )
+    };
+    clear(0.0, 0.0, 1.0, 1.0);
+    assert_eq!(read(1, 1), [0, 0, 255, 255]);
+    // Extreme blit rectangles and a renderbuffer too large to allocate.
+    glBlitFramebuffer(
+        i32::MIN,
+        i32::MIN,
+        i32::MAX,
+        i32::MAX,
+        i32::MAX,
+        i32::MIN,
+        i32::MIN,
+        i32::MAX,
+        GL_COLOR_BUFFER_BIT,
+        GL_LINEAR,
+    );
+    let rb = gen_rb();
+    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, 4096, 4096);
+    assert_eq!(error(), GL_OUT_OF_MEMORY);
+    // Rebinding, deleting what is bound, drawing in between.
+    for _ in 0..3 {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+        clear(0.5, 0.5, 0.5, 1.0);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, f);
+        clear(0.0, 0.0, 1.0, 1.0);
+    }
+    unsafe { glDeleteFramebuffers(1, &f) };
+    clear(0.0, 0.0, 0.0, 0.0);
+    assert_eq!(error(), GL_NO_ERROR);
+}

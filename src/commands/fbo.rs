@@ -804,6 +804,32 @@ impl Context {
         }
     }
 
+    /// A texture about to be deleted leaves the bound framebuffers' attachment points
+    /// (ARB_framebuffer_object 4.4.2.3); what was drawn into it is written back first.
+    pub(crate) fn detach_texture(&mut self, name: u32) {
+        let bound = [self.fbo.draw, self.fbo.read];
+        let attached =
+            |a: &Attachment| matches!(*a, Attachment::Texture { name: n, .. } if n == name);
+        if !bound.iter().any(|f| {
+            self.fbo
+                .objects
+                .get(f)
+                .is_some_and(|o| o.color.iter().chain([&o.depth, &o.stencil]).any(attached))
+        }) {
+            return;
+        }
+        self.write_back_framebuffer();
+        for f in bound {
+            if let Some(o) = self.fbo.objects.get_mut(&f) {
+                for a in o.color.iter_mut().chain([&mut o.depth, &mut o.stencil]) {
+                    if attached(a) {
+                        *a = Attachment::None;
+                    }
+                }
+            }
+        }
+    }
+
     pub fn is_renderbuffer(&mut self, name: u32) -> bool {
         if !self.outside_begin() {
             return false;
@@ -841,7 +867,11 @@ impl Context {
         }
         self.write_back_framebuffer();
         let k = if samples > 0 { fbo::MSAA_SCALE } else { 1 };
-        let n = (width * k * height * k) as usize;
+        let n = (width * k) as usize * (height * k) as usize;
+        // Storage of up to 9 bytes a sample: refuse more than 2^25 samples (288 MiB).
+        if n > (1 << 25) {
+            return self.error(GL_OUT_OF_MEMORY);
+        }
         let rb = Renderbuffer {
             internal_format: ifmt,
             width,

@@ -194,6 +194,7 @@ impl Context {
             return;
         }
         for &name in names.iter().filter(|&&n| n != 0) {
+            self.detach_texture(name);
             let removed = {
                 let mut shared = self.shared();
                 shared.textures.reserved.remove(&name);

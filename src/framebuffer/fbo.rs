@@ -717,8 +717,8 @@ pub fn blit(src: &Surface, dst: &mut Framebuffer, b: &Blit) {
     let x_hi = xb.min(b.clip[2]).min(dst.width);
     let y_lo = ya.max(b.clip[1]).max(0);
     let y_hi = yb.min(b.clip[3]).min(dst.height);
-    let sx_scale = (sx1 - sx0) / (dx1 - dx0) as f64;
-    let sy_scale = (sy1 - sy0) / (dy1 - dy0) as f64;
+    let sx_scale = (sx1 - sx0) / (dx1 as f64 - dx0 as f64);
+    let sy_scale = (sy1 - sy0) / (dy1 as f64 - dy0 as f64);
     let ddmax = dst.depth_max() as f64;
     let sdmax = src.depth_max.max(1) as f64;
     let draw_front = dst.draw.front;
