@@ -980,3 +980,71 @@ fn odd_sequences_do_not_crash() {
     clear(0.0, 0.0, 0.0, 0.0);
     assert_eq!(error(), GL_NO_ERROR);
 }
+
+#[test]
+fn read_pixels_packs_depth_and_stencil() {
+    let _c = Ctx::new(4, 4);
+    glClearDepth(0.5);
+    glClearStencil(0x5a);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    let mut v = [0u32; 2];
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            2,
+            1,
+            GL_DEPTH_STENCIL,
+            GL_UNSIGNED_INT_24_8,
+            v.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(error(), GL_NO_ERROR);
+    assert_eq!(v[1] & 0xff, 0x5a);
+    assert!(((v[1] >> 8) as i64 - 0x80_0000).abs() <= 1, "{:x}", v[1]);
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            1,
+            1,
+            GL_DEPTH_STENCIL,
+            GL_FLOAT,
+            v.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(error(), GL_INVALID_ENUM);
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            1,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_INT_24_8,
+            v.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    // An object with depth but no stencil has nothing to pack.
+    let f = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    let d = gen_rb();
+    glBindRenderbuffer(GL_RENDERBUFFER, d);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, 4, 4);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, d);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            1,
+            1,
+            GL_DEPTH_STENCIL,
+            GL_UNSIGNED_INT_24_8,
+            v.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(error(), GL_INVALID_OPERATION);
+}

@@ -639,13 +639,9 @@ impl Context {
         if !self.outside_begin() {
             return None;
         }
-        if format == GL_DEPTH_STENCIL {
-            // Packed depth-stencil reads are not packed yet.
-            self.error(GL_INVALID_ENUM);
-            return None;
-        }
         let ok = match format {
             GL_COLOR_INDEX => false, // an RGBA context has no colour indices
+            GL_DEPTH_STENCIL => self.fb.depth_bits > 0 && self.fb.stencil_bits > 0,
             GL_DEPTH_COMPONENT => self.fb.depth_bits > 0,
             GL_STENCIL_INDEX => self.fb.stencil_bits > 0,
             _ => true,
@@ -712,6 +708,26 @@ impl Context {
                     .map(|&s| s as u32)
                     .collect();
                 pixel::pack_stencil(cw, ch, type_, &s, dst, &store)
+            }
+            GL_DEPTH_STENCIL => {
+                // EXT_packed_depth_stencil: depth in the upper 24 bits, stencil below.
+                let max = fb.depth_max() as f64;
+                let mut z: Vec<f32> = fb
+                    .read_depth(x0, y0, cw, ch)
+                    .iter()
+                    .map(|&d| (d as f64 / max) as f32)
+                    .collect();
+                self.state.transfer.apply_depth(&mut z);
+                let s = fb.read_stencil(x0, y0, cw, ch);
+                let packed: Vec<u32> = z
+                    .iter()
+                    .zip(&s)
+                    .map(|(&z, &s)| {
+                        let d = (z.clamp(0.0, 1.0) as f64 * 16777215.0).round() as u32;
+                        d << 8 | s as u32
+                    })
+                    .collect();
+                pixel::pack_stencil(cw, ch, GL_UNSIGNED_INT, &packed, dst, &store)
             }
             _ => {
                 let c = fb.read_color(x0, y0, cw, ch);
