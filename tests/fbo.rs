@@ -1048,3 +1048,29 @@ fn read_pixels_packs_depth_and_stencil() {
     };
     assert_eq!(error(), GL_INVALID_OPERATION);
 }
+
+#[test]
+fn copy_pixels_reads_the_read_framebuffer() {
+    let mut c = Ctx::new(8, 8);
+    clear(1.0, 0.0, 0.0, 1.0);
+    let f = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    let rb = color_rb(8, 8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    clear(0.0, 0.0, 1.0, 1.0);
+    ortho(&c);
+    // Window → object: the red window pixels land in the object.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glRasterPos2i(4, 4);
+    glCopyPixels(0, 0, 2, 2, GL_COLOR);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, f);
+    assert_eq!(read(4, 4), [255, 0, 0, 255]);
+    assert_eq!(read(1, 1), [0, 0, 255, 255]);
+    // Object → window.
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glRasterPos2i(6, 6);
+    glCopyPixels(0, 0, 2, 2, GL_COLOR);
+    assert_eq!(c.pixel(6, 6), [0, 0, 255, 255]);
+    assert_eq!(c.pixel(1, 1), [255, 0, 0, 255]);
+    assert_eq!(error(), GL_NO_ERROR);
+}

@@ -399,13 +399,50 @@ impl Context {
         }
         self.sync_color_buffers();
         self.flush();
+        // The source is the read framebuffer, which may not be the one drawn into.
+        let source = if self.read_needs_swap() {
+            self.with_read_framebuffer(None, |c| c.copy_pixels_source(x, y, w, h, type_))
+        } else {
+            self.copy_pixels_source(x, y, w, h, type_)
+        };
+        let Some((sx0, sy0, cw, ch, data)) = source else {
+            return;
+        };
+        let rp = &self.state.pixels.raster;
+        let zoom = self.state.pixels.zoom;
+        let origin = [
+            rp.position[0] + zoom[0] * (sx0 - x) as f32,
+            rp.position[1] + zoom[1] * (sy0 - y) as f32,
+        ];
+        let size = (cw as usize, ch as usize);
+        self.emit_pixel_rect(origin, zoom, size, data);
+    }
+
+    /// CopyPixels' source rectangle from the framebuffer `fb` holds, read as
+    /// ReadPixels would: its corner, size and pixels. None when nothing is inside.
+    fn copy_pixels_source(
+        &mut self,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        type_: GLenum,
+    ) -> Option<(i32, i32, i32, i32, PixelData)> {
+        if (type_ == GL_DEPTH && self.fb.depth_bits == 0)
+            || (type_ == GL_STENCIL && self.fb.stencil_bits == 0)
+        {
+            self.error(GL_INVALID_OPERATION);
+            return None;
+        }
+        self.sync_color_buffers();
+        self.flush();
         // Source pixels outside the window are undefined: copy only those inside,
         // keeping each where it belongs relative to the raster position.
         let (sx0, sy0) = (x.max(0), y.max(0));
         let sx1 = x.saturating_add(w).min(self.fb.width);
         let sy1 = y.saturating_add(h).min(self.fb.height);
         if sx0 >= sx1 || sy0 >= sy1 {
-            return;
+            return None;
         }
         let (cw, ch) = (sx1 - sx0, sy1 - sy0);
         let fb = &self.fb;
@@ -439,14 +476,7 @@ impl Context {
                 PixelData::Color(c.into_iter().map(clamp4).collect())
             }
         };
-        let rp = &self.state.pixels.raster;
-        let zoom = self.state.pixels.zoom;
-        let origin = [
-            rp.position[0] + zoom[0] * (sx0 - x) as f32,
-            rp.position[1] + zoom[1] * (sy0 - y) as f32,
-        ];
-        let size = (cw as usize, ch as usize);
-        self.emit_pixel_rect(origin, zoom, size, data);
+        Some((sx0, sy0, cw, ch, data))
     }
 
     // ---- colour buffers (4.2.1, 4.3.2) ----
