@@ -24,6 +24,7 @@ pub struct Shared {
     pub textures: crate::commands::texture::TextureNames,
     pub lists: crate::commands::lists::ListNames,
     pub buffers: crate::commands::buffers::BufferNames,
+    pub renderbuffers: crate::framebuffer::fbo::RenderbufferNames,
 }
 
 /// The buffers a context was created to have (its visual).
@@ -77,6 +78,8 @@ pub struct Context {
     pub client: crate::state::client::ClientState,
     /// Occlusion query objects (per context: they are not shared).
     pub queries: crate::commands::queries::QueryState,
+    /// Framebuffer objects and which framebuffer draws and reads go to.
+    pub fbo: crate::framebuffer::fbo::FboState,
 }
 
 impl Context {
@@ -109,6 +112,7 @@ impl Context {
             render: RenderModes::default(),
             client: Default::default(),
             queries: Default::default(),
+            fbo: Default::default(),
         }
     }
 
@@ -144,8 +148,9 @@ impl Context {
     /// Give the context a framebuffer of this size (OSMesaMakeCurrent, a resize).
     pub fn resize(&mut self, width: i32, height: i32) {
         self.flush();
-        if self.fb.width != width || self.fb.height != height {
-            self.fb = self.fb.resized(width, height);
+        let fb = self.window_fb_mut();
+        if fb.width != width || fb.height != height {
+            *fb = fb.resized(width, height);
         }
         if !self.sized {
             self.sized = true;
@@ -183,16 +188,19 @@ impl Context {
         if !sc.enabled {
             return r;
         }
+        // A multisample framebuffer object renders at `scale`× its size.
+        let k = |v: i32| v.saturating_mul(self.fbo.scale);
         [
-            r[0].max(sc.x),
-            r[1].max(sc.y),
-            r[2].min(sc.x.saturating_add(sc.width)),
-            r[3].min(sc.y.saturating_add(sc.height)),
+            r[0].max(k(sc.x)),
+            r[1].max(k(sc.y)),
+            r[2].min(k(sc.x.saturating_add(sc.width))),
+            r[3].min(k(sc.y.saturating_add(sc.height))),
         ]
     }
 
     fn build_draw_state(&self) -> DrawState {
-        let st = &self.state;
+        let rs = self.render_state();
+        let st: &State = &rs;
         let fb = &self.fb;
         // The guard band lets primitives past the viewport's edges; the spec's clip
         // volume ends at the viewport, so fragments are confined to it here.
@@ -281,12 +289,12 @@ impl Context {
             self.error(GL_INVALID_ENUM);
             return;
         }
-        if !self.outside_begin() {
+        if !self.outside_begin() || !self.draw_framebuffer_ready() {
             return;
         }
         let ds = self.draw_state();
         let program = match self.render.mode {
-            GL_RENDER => VertexProgram::new(&self.state, ds.texturing.coord_units()),
+            GL_RENDER => VertexProgram::new(&self.render_state(), ds.texturing.coord_units()),
             _ => self.select_feedback_program(ds.texturing.coord_units()),
         };
         self.begin = Some(Primitive {
@@ -380,7 +388,8 @@ impl Context {
             self.error(GL_INVALID_VALUE);
             return;
         }
-        if !self.outside_begin() || self.render.mode != GL_RENDER {
+        if !self.outside_begin() || !self.draw_framebuffer_ready() || self.render.mode != GL_RENDER
+        {
             // Selection and feedback write no pixels (spec 5.2, 5.3; as Mesa).
             return;
         }

@@ -315,8 +315,12 @@ impl Context {
         if let Err(e) = pixel::validate_format_type(format, type_) {
             return self.error(e);
         }
-        if !self.outside_begin() {
+        if !self.outside_begin() || !self.draw_framebuffer_ready() {
             return;
+        }
+        if format == GL_DEPTH_STENCIL {
+            // Packed depth-stencil pixel rectangles are not drawn yet.
+            return self.error(GL_INVALID_ENUM);
         }
         let missing = match format {
             GL_DEPTH_COMPONENT => self.fb.depth_bits == 0,
@@ -380,6 +384,9 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
+        if !self.draw_framebuffer_ready() {
+            return;
+        }
         if (type_ == GL_DEPTH && self.fb.depth_bits == 0)
             || (type_ == GL_STENCIL && self.fb.stencil_bits == 0)
         {
@@ -392,13 +399,50 @@ impl Context {
         }
         self.sync_color_buffers();
         self.flush();
+        // The source is the read framebuffer, which may not be the one drawn into.
+        let source = if self.read_needs_swap() {
+            self.with_read_framebuffer(None, |c| c.copy_pixels_source(x, y, w, h, type_))
+        } else {
+            self.copy_pixels_source(x, y, w, h, type_)
+        };
+        let Some((sx0, sy0, cw, ch, data)) = source else {
+            return;
+        };
+        let rp = &self.state.pixels.raster;
+        let zoom = self.state.pixels.zoom;
+        let origin = [
+            rp.position[0] + zoom[0] * (sx0 - x) as f32,
+            rp.position[1] + zoom[1] * (sy0 - y) as f32,
+        ];
+        let size = (cw as usize, ch as usize);
+        self.emit_pixel_rect(origin, zoom, size, data);
+    }
+
+    /// CopyPixels' source rectangle from the framebuffer `fb` holds, read as
+    /// ReadPixels would: its corner, size and pixels. None when nothing is inside.
+    fn copy_pixels_source(
+        &mut self,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        type_: GLenum,
+    ) -> Option<(i32, i32, i32, i32, PixelData)> {
+        if (type_ == GL_DEPTH && self.fb.depth_bits == 0)
+            || (type_ == GL_STENCIL && self.fb.stencil_bits == 0)
+        {
+            self.error(GL_INVALID_OPERATION);
+            return None;
+        }
+        self.sync_color_buffers();
+        self.flush();
         // Source pixels outside the window are undefined: copy only those inside,
         // keeping each where it belongs relative to the raster position.
         let (sx0, sy0) = (x.max(0), y.max(0));
         let sx1 = x.saturating_add(w).min(self.fb.width);
         let sy1 = y.saturating_add(h).min(self.fb.height);
         if sx0 >= sx1 || sy0 >= sy1 {
-            return;
+            return None;
         }
         let (cw, ch) = (sx1 - sx0, sy1 - sy0);
         let fb = &self.fb;
@@ -432,14 +476,7 @@ impl Context {
                 PixelData::Color(c.into_iter().map(clamp4).collect())
             }
         };
-        let rp = &self.state.pixels.raster;
-        let zoom = self.state.pixels.zoom;
-        let origin = [
-            rp.position[0] + zoom[0] * (sx0 - x) as f32,
-            rp.position[1] + zoom[1] * (sy0 - y) as f32,
-        ];
-        let size = (cw as usize, ch as usize);
-        self.emit_pixel_rect(origin, zoom, size, data);
+        Some((sx0, sy0, cw, ch, data))
     }
 
     // ---- colour buffers (4.2.1, 4.3.2) ----
@@ -447,6 +484,7 @@ impl Context {
     /// Point the framebuffer's draw and read selections at the buffers the state names,
     /// drawing what is pending into the old ones first.
     pub(crate) fn sync_color_buffers(&mut self) {
+        self.sync_framebuffer();
         let (front, back) = named_buffers(self.state.color.draw_buffer).unwrap_or((true, false));
         let draw = crate::framebuffer::DrawBuffers { front, back };
         let read_back = named_buffers(self.state.pixels.read_buffer) == Some((false, true));
@@ -461,11 +499,9 @@ impl Context {
     /// drawing and reading then start on BACK (spec 4.2.1, 4.3.2).
     pub fn make_double_buffered(&mut self) {
         self.flush();
-        self.fb = std::mem::replace(
-            &mut self.fb,
-            crate::framebuffer::Framebuffer::new(0, 0, 0, 0),
-        )
-        .double_buffered();
+        let window = self.window_fb_mut();
+        *window = std::mem::replace(window, crate::framebuffer::Framebuffer::new(0, 0, 0, 0))
+            .double_buffered();
         self.state.color.draw_buffer = GL_BACK;
         self.state.pixels.read_buffer = GL_BACK;
         self.sync_color_buffers();
@@ -474,12 +510,15 @@ impl Context {
     /// Swap the front and back buffers of a double-buffered context (glXSwapBuffers).
     pub fn swap_buffers(&mut self) {
         self.flush();
-        self.fb.swap();
+        self.window_fb_mut().swap();
     }
 
     /// glDrawBuffer: INVALID_OPERATION when the constant names none of the colour
     /// buffers this context has (a single-buffered context has no BACK).
     pub fn draw_buffer(&mut self, buf: GLenum) {
+        if self.fbo.draw != 0 {
+            return self.fbo_draw_buffer(buf);
+        }
         let Some((front, back)) = named_buffers(buf) else {
             return self.error(GL_INVALID_ENUM);
         };
@@ -495,6 +534,9 @@ impl Context {
 
     /// glReadBuffer: one existing buffer; NONE and FRONT_AND_BACK are not sources.
     pub fn read_buffer(&mut self, buf: GLenum) {
+        if self.fbo.read != 0 {
+            return self.fbo_read_buffer(buf);
+        }
         if matches!(buf, GL_NONE | GL_FRONT_AND_BACK) {
             return self.error(GL_INVALID_ENUM);
         }
@@ -629,6 +671,7 @@ impl Context {
         }
         let ok = match format {
             GL_COLOR_INDEX => false, // an RGBA context has no colour indices
+            GL_DEPTH_STENCIL => self.fb.depth_bits > 0 && self.fb.stencil_bits > 0,
             GL_DEPTH_COMPONENT => self.fb.depth_bits > 0,
             GL_STENCIL_INDEX => self.fb.stencil_bits > 0,
             _ => true,
@@ -695,6 +738,26 @@ impl Context {
                     .map(|&s| s as u32)
                     .collect();
                 pixel::pack_stencil(cw, ch, type_, &s, dst, &store)
+            }
+            GL_DEPTH_STENCIL => {
+                // EXT_packed_depth_stencil: depth in the upper 24 bits, stencil below.
+                let max = fb.depth_max() as f64;
+                let mut z: Vec<f32> = fb
+                    .read_depth(x0, y0, cw, ch)
+                    .iter()
+                    .map(|&d| (d as f64 / max) as f32)
+                    .collect();
+                self.state.transfer.apply_depth(&mut z);
+                let s = fb.read_stencil(x0, y0, cw, ch);
+                let packed: Vec<u32> = z
+                    .iter()
+                    .zip(&s)
+                    .map(|(&z, &s)| {
+                        let d = (z.clamp(0.0, 1.0) as f64 * 16777215.0).round() as u32;
+                        d << 8 | s as u32
+                    })
+                    .collect();
+                pixel::pack_stencil(cw, ch, GL_UNSIGNED_INT, &packed, dst, &store)
             }
             _ => {
                 let c = fb.read_color(x0, y0, cw, ch);
