@@ -7,6 +7,7 @@ use common::ctx::*;
 
 use softgl::ffi::aliases::*;
 use softgl::ffi::immediate::*;
+use softgl::ffi::lighting::glClipPlane;
 use softgl::ffi::lists::*;
 use softgl::ffi::primitive::*;
 use softgl::ffi::*;
@@ -803,5 +804,43 @@ fn attribute_groups_save_point_line_polygon_and_stipple_state() {
     let mut back = [0u8; 128];
     unsafe { glGetPolygonStipple(back.as_mut_ptr()) };
     assert_eq!(back, [0xff; 128]);
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+/// A full-window quad with four vertex colours: red, green, blue, white.
+fn colour_quad() {
+    glBegin(GL_QUADS);
+    glColor3f(1.0, 0.0, 0.0);
+    glVertex2f(-1.0, -1.0);
+    glColor3f(0.0, 1.0, 0.0);
+    glVertex2f(1.0, -1.0);
+    glColor3f(0.0, 0.0, 1.0);
+    glVertex2f(1.0, 1.0);
+    glColor3f(1.0, 1.0, 1.0);
+    glVertex2f(-1.0, 1.0);
+    glEnd();
+}
+
+#[test]
+fn separate_quads_split_where_llvmpipe_splits_them() {
+    let mut c = Ctx::new(64, 64);
+    // Unclipped: along v0–v2, so (40, 20) mixes red, green and blue only (Mesa
+    // llvmpipe reads 94 80 82 there).
+    colour_quad();
+    let p = c.pixel(40, 20);
+    assert!(p[0].abs_diff(94) <= 1 && p[1].abs_diff(80) <= 1 && p[2].abs_diff(82) <= 1);
+    // Cut by a clip plane: llvmpipe's clipping pipeline splits along v1–v3 (94 243 82).
+    let plane = [1.0f64, 0.0, 0.0, 0.9];
+    unsafe { glClipPlane(GL_CLIP_PLANE0, plane.as_ptr()) };
+    glEnable(GL_CLIP_PLANE0);
+    colour_quad();
+    let p = c.pixel(40, 20);
+    assert!(p[1].abs_diff(243) <= 1, "{p:?}");
+    glDisable(GL_CLIP_PLANE0);
+    // Flat: the whole quad takes v3's colour (table 2.12), on either diagonal.
+    glShadeModel(GL_FLAT);
+    colour_quad();
+    assert_eq!(&c.pixel(40, 20)[..3], &[255, 255, 255]);
+    assert_eq!(&c.pixel(20, 40)[..3], &[255, 255, 255]);
     assert_eq!(error(), GL_NO_ERROR);
 }

@@ -28,6 +28,9 @@ pub struct PrimSetup {
     /// Polygon offset: factor and units, and whether it applies in POINT, LINE, FILL.
     offset: (f32, f32),
     offset_in: [bool; 3],
+    /// Polygon stipple enabled: with a non-fill mode, it sends quads through llvmpipe's
+    /// primitive pipeline (see `Sink::assemble`, GL_QUADS).
+    stipple: bool,
 }
 
 impl PrimSetup {
@@ -43,6 +46,7 @@ impl PrimSetup {
             mode: [pg.mode_front, pg.mode_back],
             offset: (pg.offset_factor, pg.offset_units),
             offset_in: [pg.offset_point, pg.offset_line, pg.offset_fill],
+            stipple: pg.stipple,
         }
     }
 
@@ -112,16 +116,6 @@ pub struct Sink<'a> {
     pub state: &'a Arc<DrawState>,
 }
 
-/// How a filled polygon is cut into triangles.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Fill {
-    /// A fan from the first vertex: triangles, polygons, quad strips (whose quads come
-    /// as v0 v1 v3 v2, so the fan splits them along v0–v3 as llvmpipe does).
-    Fan,
-    /// A separate quad a-b-c-d as a-b-d and b-c-d.
-    QuadBD,
-}
-
 /// A vertex of a strip or fan: edge flags apply only to separate triangles, quads and
 /// polygons (spec 2.6.2), so every edge of the others is a boundary.
 fn boundary(v: &ClipVertex) -> ClipVertex {
@@ -142,18 +136,19 @@ impl Sink<'_> {
         c: &ClipVertex,
         provoking: &ClipVertex,
     ) {
-        self.polygon(&[*a, *b, *c], provoking, Fill::Fan);
+        self.polygon(&[*a, *b, *c], provoking, false);
     }
 
     /// A polygon in its face's mode (spec 3.5.4). Filled, it is cut into triangles that
     /// are clipped one by one, as Mesa does (with per-vertex colours the diagonal
-    /// shows). As points or outlines it is clipped whole, its facing taken from its
-    /// window-space area (2.14.1), culled and offset, and its edge flags say which
-    /// vertices and edges are drawn.
-    pub fn polygon(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, fill: Fill) {
+    /// shows): a fan from its first vertex, or, when `bd`, a separate quad a-b-c-d as
+    /// a-b-d and b-c-d. As points or outlines it is clipped whole, its facing taken
+    /// from its window-space area (2.14.1), culled and offset, and its edge flags say
+    /// which vertices and edges are drawn.
+    pub fn polygon(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, bd: bool) {
         let setup = &self.vp.prims;
         if setup.mode == [GL_FILL, GL_FILL] {
-            return self.fill(poly, provoking, fill);
+            return self.fill(poly, provoking, bd);
         }
         let g = self.vp.guard;
         let mut all_in = true;
@@ -188,7 +183,7 @@ impl Sink<'_> {
         };
         let mode = setup.mode[if front { 0 } else { 1 }];
         if mode == GL_FILL {
-            return self.fill(poly, provoking, fill);
+            return self.fill(poly, provoking, bd);
         }
         // The colours of the side it shows, and the provoking vertex's when flat.
         let flat = self.vp.face_colors(&mut win, provoking, front);
@@ -242,18 +237,14 @@ impl Sink<'_> {
         }
     }
 
-    fn fill(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, fill: Fill) {
-        let n = poly.len();
-        match fill {
-            Fill::QuadBD if n == 4 => {
-                self.fill_triangle([&poly[0], &poly[1], &poly[3]], provoking);
-                self.fill_triangle([&poly[1], &poly[2], &poly[3]], provoking);
-            }
-            _ => {
-                for i in 1..n.saturating_sub(1) {
-                    self.fill_triangle([&poly[0], &poly[i], &poly[i + 1]], provoking);
-                }
-            }
+    fn fill(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, bd: bool) {
+        if bd && poly.len() == 4 {
+            self.fill_triangle([&poly[0], &poly[1], &poly[3]], provoking);
+            self.fill_triangle([&poly[1], &poly[2], &poly[3]], provoking);
+            return;
+        }
+        for i in 1..poly.len().saturating_sub(1) {
+            self.fill_triangle([&poly[0], &poly[i], &poly[i + 1]], provoking);
         }
     }
 
@@ -349,8 +340,17 @@ impl Sink<'_> {
                 }
             }
             GL_QUADS => {
+                // llvmpipe's draw module hands quads that need no clipping, outlines or
+                // stipple straight to its rasterizer, split along v0–v2; otherwise its
+                // primitive pipeline splits them along v1–v3 (softpipe always does).
+                // Measured: one vertex outside the view volume or an enabled clip plane
+                // anywhere in the Begin/End moves every quad of it to v1–v3.
+                let setup = &self.vp.prims;
+                let bd = setup.mode != [GL_FILL, GL_FILL]
+                    || setup.stipple
+                    || v.iter().any(|p| outcode(p, 1.0) != 0);
                 for i in (0..n / 4 * 4).step_by(4) {
-                    self.polygon(&v[i..i + 4], &v[i + 3], Fill::QuadBD);
+                    self.polygon(&v[i..i + 4], &v[i + 3], bd);
                 }
             }
             GL_QUAD_STRIP => {
@@ -360,11 +360,11 @@ impl Sink<'_> {
                     // llvmpipe and softpipe both do (measured: the other diagonal moves
                     // texels on bumpy strips); i+3 is the provoking vertex (table 2.12).
                     let q = [v[i], v[i + 1], v[i + 3], v[i + 2]].map(|v| boundary(&v));
-                    self.polygon(&q, &v[i + 3], Fill::Fan);
+                    self.polygon(&q, &v[i + 3], false);
                     i += 2;
                 }
             }
-            GL_POLYGON if n >= 3 => self.polygon(v, &v[0], Fill::Fan),
+            GL_POLYGON if n >= 3 => self.polygon(v, &v[0], false),
             _ => {}
         }
     }
