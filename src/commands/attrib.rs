@@ -78,19 +78,36 @@ pub struct Saved {
 type Restore = fn(&mut State, &State);
 
 /// The groups a pop copies back as plain data (ENABLE_BIT and the texture objects'
-/// parameters are handled apart). Groups whose state lives in one place are one copy.
-fn groups() -> [(GLbitfield, Restore); 17] {
+/// parameters are handled apart), each the state whose attribute column in the spec's
+/// tables 6.5-6.31 names it. State in no group (pixel maps, evaluator maps, matrices,
+/// pixel store) is never restored.
+fn groups() -> [(GLbitfield, Restore); 20] {
     [
-        (GL_CURRENT_BIT, |s, o| s.current = o.current.clone()),
+        (GL_CURRENT_BIT, |s, o| {
+            s.current = o.current.clone();
+            // The current raster position and everything it carries (table 6.5).
+            s.pixels.raster = o.pixels.raster.clone();
+        }),
         (GL_POINT_BIT, |s, o| s.points = o.points.clone()),
         (GL_LINE_BIT, |s, o| s.lines = o.lines.clone()),
         (GL_POLYGON_BIT, |s, o| s.polygon = o.polygon.clone()),
         (GL_POLYGON_STIPPLE_BIT, |s, o| {
             s.polygon_stipple = o.polygon_stipple.clone()
         }),
-        (GL_PIXEL_MODE_BIT, |s, o| s.transfer = o.transfer.clone()),
+        (GL_PIXEL_MODE_BIT, |s, o| {
+            // The transfer modes, zoom and read buffer; the pixel maps are in no group.
+            let maps = std::mem::take(&mut s.transfer.maps);
+            s.transfer = o.transfer.clone();
+            s.transfer.maps = maps;
+            s.pixels.zoom = o.pixels.zoom;
+            s.pixels.read_buffer = o.pixels.read_buffer;
+        }),
         (GL_LIGHTING_BIT, |s, o| s.lighting = o.lighting.clone()),
+        (GL_FOG_BIT, |s, o| s.fog = o.fog.clone()),
         (GL_DEPTH_BUFFER_BIT, |s, o| s.depth = o.depth.clone()),
+        (GL_ACCUM_BUFFER_BIT, |s, o| {
+            s.pixels.accum_clear = o.pixels.accum_clear
+        }),
         (GL_STENCIL_BUFFER_BIT, |s, o| s.stencil = o.stencil.clone()),
         (GL_VIEWPORT_BIT, |s, o| s.viewport = o.viewport),
         (GL_TRANSFORM_BIT, |s, o| s.transform = o.transform.clone()),
@@ -99,6 +116,7 @@ fn groups() -> [(GLbitfield, Restore); 17] {
             s.index = o.index.clone();
         }),
         (GL_HINT_BIT, |s, o| s.hints = o.hints.clone()),
+        (GL_EVAL_BIT, |s, o| s.eval = o.eval.clone()),
         (GL_LIST_BIT, |s, o| s.list_base = o.list_base),
         (GL_TEXTURE_BIT, |s, o| s.texture = o.texture.clone()),
         (GL_SCISSOR_BIT, |s, o| s.scissor = o.scissor),
