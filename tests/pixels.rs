@@ -1326,3 +1326,79 @@ fn draw_pixels_honours_swap_bytes_and_skip_rows() {
     assert_eq!(got, [100, 120, 180, 200]);
     assert_eq!(error(), GL_NO_ERROR);
 }
+
+#[test]
+fn pixel_rectangles_are_fogged_by_the_raster_distance() {
+    use softgl::ffi::lighting::*;
+    let mut c = ctx_with(16, 16, 24, 8, 0);
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR as i32);
+    glFogf(GL_FOG_START, 0.0);
+    glFogf(GL_FOG_END, 10.0);
+    let blue = [0.0f32, 0.0, 1.0, 1.0];
+    unsafe { glFogfv(GL_FOG_COLOR, blue.as_ptr()) };
+    // Eye distance 4 (spec 3.6.4: the fog coordinate is the raster distance): f = 0.6.
+    glMatrixMode(GL_PROJECTION);
+    glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 20.0);
+    glMatrixMode(GL_MODELVIEW);
+    glRasterPos3f(0.0, 0.0, -4.0);
+    assert_eq!(float(GL_CURRENT_RASTER_DISTANCE), vec![4.0]);
+    draw_rgba8(2, 2, &[[255; 4]; 4]);
+    assert_eq!(c.pixel(8, 8), [153, 153, 255, 255]);
+    // A bitmap's fragments take the raster colour, then fog.
+    glColor3f(1.0, 1.0, 0.0);
+    glRasterPos3f(-1.0, -1.0, -4.0);
+    let d = 18f32.sqrt();
+    let bits = [0xffu8; 8];
+    unsafe { glBitmap(8, 1, 0.0, 0.0, 0.0, 0.0, bits.as_ptr()) };
+    let f = (10.0 - d) / 10.0;
+    let want = [
+        (255.0 * f).round() as u8,
+        (255.0 * f).round() as u8,
+        (255.0 * (1.0 - f)).round() as u8,
+    ];
+    let p = c.pixel(6, 6);
+    assert!(
+        p[..3].iter().zip(want).all(|(a, b)| a.abs_diff(b) <= 1),
+        "{p:?} {want:?}"
+    );
+    // With the fog coordinate as source, the raster distance is that coordinate.
+    glFogi(GL_FOG_COORD_SRC, GL_FOG_COORD as i32);
+    glFogCoordf(2.0);
+    glRasterPos3f(0.5, 0.5, -4.0);
+    draw_rgba8(1, 1, &[[255; 4]]);
+    assert_eq!(c.pixel(9, 9), [204, 204, 255, 255]);
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+#[test]
+fn accum_does_nothing_in_selection_or_feedback() {
+    use softgl::ffi::select::*;
+    let mut c = ctx_with(4, 4, 0, 0, 16);
+    glClearColor(1.0, 0.0, 0.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_ACCUM_BUFFER_BIT);
+    let mut sel = [0u32; 8];
+    glSelectBuffer(8, sel.as_mut_ptr());
+    glRenderMode(GL_SELECT);
+    glAccum(GL_LOAD, 1.0);
+    glRenderMode(GL_RENDER);
+    glAccum(GL_RETURN, 1.0);
+    // The accumulation buffer kept its clear value 0 (Mesa: the same).
+    assert_eq!(c.pixel(1, 1), [0, 0, 0, 0]);
+    // Errors are still given.
+    glRenderMode(GL_SELECT);
+    glAccum(0x1234, 1.0);
+    assert_eq!(error(), GL_INVALID_ENUM);
+    glRenderMode(GL_RENDER);
+}
+
+#[test]
+fn accum_clear_value_as_integers_follows_table_4_6() {
+    let _c = ctx_with(4, 4, 0, 0, 16);
+    glClearAccum(-1.0, 0.5, 1.0, -0.5);
+    // i = ((2^32 - 1) c - 1) / 2 (spec 6.1.2, table 4.6); Mesa gives c * (2^31 - 1)
+    // truncated instead: -2147483647 1073741823 2147483647 -1073741823.
+    let mut v = [0i32; 4];
+    unsafe { softgl::ffi::get::glGetIntegerv(GL_ACCUM_CLEAR_VALUE, v.as_mut_ptr()) };
+    assert_eq!(v, [i32::MIN, 1073741823, i32::MAX, -1073741824]);
+}

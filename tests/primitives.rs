@@ -844,3 +844,23 @@ fn separate_quads_split_where_llvmpipe_splits_them() {
     assert_eq!(&c.pixel(20, 40)[..3], &[255, 255, 255]);
     assert_eq!(error(), GL_NO_ERROR);
 }
+
+#[test]
+fn flat_lines_take_the_provoking_secondary_colour() {
+    let mut c = Ctx::new(64, 64);
+    glShadeModel(GL_FLAT);
+    glEnable(GL_COLOR_SUM);
+    glBegin(GL_LINES);
+    glColor3f(0.2, 0.0, 0.0);
+    glSecondaryColor3f(0.0, 0.8, 0.0);
+    glVertex2f(-1.0, 0.01);
+    glColor3f(0.0, 0.0, 0.4);
+    glSecondaryColor3f(0.0, 0.0, 0.2);
+    glVertex2f(1.0, 0.01);
+    glEnd();
+    // Both colours of the second vertex along the whole line: 0.4 + 0.2 blue (Mesa
+    // llvmpipe and softpipe read 0 0 153 at both ends).
+    assert_eq!(c.pixel(5, 32), [0, 0, 153, 255]);
+    assert_eq!(c.pixel(58, 32), [0, 0, 153, 255]);
+    assert_eq!(error(), GL_NO_ERROR);
+}

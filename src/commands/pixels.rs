@@ -244,6 +244,7 @@ impl Context {
             color: rp.color,
             depth: (rp.position[2].clamp(0.0, 1.0) as f64 * dmax).round() as u32,
             tex: self.raster_tex_coords(),
+            fog_coord: rp.distance,
         };
         let ds = self.draw_state();
         self.raster.pixels(&mut self.fb, &ds, rect);
@@ -524,6 +525,10 @@ impl Context {
         }
         if !self.fb.has_accum() {
             return self.error(GL_INVALID_OPERATION);
+        }
+        if self.render.mode != GL_RENDER {
+            // Selection and feedback touch no buffer, as glClear there (as Mesa).
+            return;
         }
         self.sync_color_buffers();
         self.flush();

@@ -39,6 +39,8 @@ pub struct PixelRect {
     pub depth: u32,
     /// The raster position's texture coordinates after the divide by q.
     pub tex: [TexCoord; MAX_TEXTURE_UNITS],
+    /// The fog coordinate: the raster distance (spec 3.6.4, 3.7).
+    pub fog_coord: f32,
 }
 
 /// The window columns (or rows) whose centres lie in the zoomed group spans of a row
@@ -85,11 +87,18 @@ impl PixelRect {
         let x1 = rx1.min(tile.x0 + TILE as i32);
         let y1 = ry1.min(tile.y0 + TILE as i32);
         let units = state.texturing.coord_units();
+        let fog = state.sum_fog.as_ref().and_then(|s| s.fog.as_ref());
+        // Texturing, then fog with the raster distance (Mesa's gallium drivers take a
+        // fog coordinate of 0 here instead; measured with linear fog ending below 0).
         let shade = |c: [f32; 4]| {
-            if units > 0 {
+            let c = if units > 0 {
                 state.texturing.apply(c, &self.tex)
             } else {
                 c
+            };
+            match fog {
+                Some(f) => f.apply(c, self.fog_coord),
+                None => c,
             }
         };
         // Bitmaps and depth images share one colour: texture it once.

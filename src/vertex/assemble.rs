@@ -12,7 +12,7 @@ use super::clip::{ClipVertex, clip_line, clip_polygon, outcode};
 use super::feedback::Output;
 use crate::framebuffer::Framebuffer;
 use crate::gl::*;
-use crate::raster::{ATTR_COLOR, DrawState, WinVertex};
+use crate::raster::{ATTR_COLOR, ATTR_SECONDARY, DrawState, WinVertex};
 use crate::state::State;
 
 /// What assembly needs of the point, line and polygon state, snapshotted at glBegin.
@@ -283,7 +283,13 @@ impl Sink<'_> {
             && a.clip.w > 0.0
             && b.clip.w > 0.0
         {
-            let (wa, wb) = (self.vp.window(&a), self.vp.window(&b));
+            let (mut wa, mut wb) = (self.vp.window(&a), self.vp.window(&b));
+            if flat.is_some() {
+                // Flat shading takes the provoking vertex's secondary colour too (2.14.7).
+                let sec = &provoking.attr[ATTR_SECONDARY..ATTR_SECONDARY + 3];
+                wa.attr[ATTR_SECONDARY..ATTR_SECONDARY + 3].copy_from_slice(sec);
+                wb.attr[ATTR_SECONDARY..ATTR_SECONDARY + 3].copy_from_slice(sec);
+            }
             self.raster.line(self.fb, self.state, [&wa, &wb], flat);
         }
     }
