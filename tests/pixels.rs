@@ -676,7 +676,8 @@ fn draw_pixels_transfer_scale_bias_and_maps() {
     let got = read_rgba(0, 0, 3, 1);
     assert_eq!(got[0], [153, 96, 0, 255]);
     assert_eq!(got[1], [255, 159, 0, 255]);
-    assert_eq!(got[2], [77, 223, 0, 255]);
+    // 0.3 · 255 is 76.5 in f32: the tie rounds to even, 76, as in both Mesa drivers.
+    assert_eq!(got[2], [76, 223, 0, 255]);
     glPixelTransferi(GL_INDEX_SHIFT, 0);
     glPixelTransferi(GL_INDEX_OFFSET, 0);
     // ReadPixels applies the transfer too.

@@ -64,10 +64,12 @@ pub fn compare<T: PartialOrd>(func: GLenum, value: T, reference: T) -> bool {
 }
 
 /// Float colour to an 8-bit unsigned normalised value, rounding to nearest (spec 2.14.9).
+/// A tie (c·255 exactly k + ½ in f32, as for 0.3 or 0.7) goes to the even k, as both
+/// Mesa drivers round (measured: glColor3f(0.3, ..) gives 76 in llvmpipe and softpipe).
 #[inline(always)]
 pub fn to_unorm8(c: f32) -> u8 {
     // NaN becomes 0 through the saturating cast.
-    (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+    (c.clamp(0.0, 1.0) * 255.0).round_ties_even() as u8
 }
 
 #[inline(always)]
