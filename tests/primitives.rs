@@ -864,3 +864,34 @@ fn flat_lines_take_the_provoking_secondary_colour() {
     assert_eq!(c.pixel(58, 32), [0, 0, 153, 255]);
     assert_eq!(error(), GL_NO_ERROR);
 }
+
+#[test]
+fn quads_reach_feedback_as_mesa_cuts_them() {
+    use softgl::ffi::select::*;
+    let _c = Ctx::new(64, 64);
+    let mut fb = [0f32; 64];
+    glFeedbackBuffer(64, GL_2D, fb.as_mut_ptr());
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_QUADS);
+    for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+        glVertex2f(x, y);
+    }
+    glEnd();
+    glBegin(GL_QUAD_STRIP);
+    for (x, y) in [(-0.5, -0.5), (0.5, -0.5), (-0.5, 0.5), (0.5, 0.5)] {
+        glVertex2f(x, y);
+    }
+    glEnd();
+    let n = glRenderMode(GL_RENDER);
+    // Mesa llvmpipe and softpipe write exactly this: a quad as v0 v1 v3, v1 v2 v3
+    // (feedback takes their primitive pipeline), a strip's quad as v2 v0 v3, v0 v1 v3.
+    let p = GL_POLYGON_TOKEN as f32;
+    #[rustfmt::skip]
+    let want = [
+        p, 3.0, 0.0, 0.0, 64.0, 0.0, 0.0, 64.0,
+        p, 3.0, 64.0, 0.0, 64.0, 64.0, 0.0, 64.0,
+        p, 3.0, 16.0, 48.0, 16.0, 16.0, 48.0, 48.0,
+        p, 3.0, 16.0, 16.0, 48.0, 16.0, 48.0, 48.0,
+    ];
+    assert_eq!(&fb[..n as usize], &want[..]);
+}

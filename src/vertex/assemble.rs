@@ -116,6 +116,18 @@ pub struct Sink<'a> {
     pub state: &'a Arc<DrawState>,
 }
 
+/// How a filled polygon is cut into triangles, in Mesa's order (which feedback shows).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cut {
+    /// A fan from the first vertex.
+    Fan,
+    /// A separate quad a-b-c-d as a-b-d, b-c-d (llvmpipe's primitive pipeline).
+    QuadBD,
+    /// A quad strip's quad, given as v0 v1 v3 v2: v2-v0-v3, v0-v1-v3 (Mesa's order for
+    /// the last vertex provoking; the same triangles as the fan).
+    Strip,
+}
+
 /// A vertex of a strip or fan: edge flags apply only to separate triangles, quads and
 /// polygons (spec 2.6.2), so every edge of the others is a boundary.
 fn boundary(v: &ClipVertex) -> ClipVertex {
@@ -136,19 +148,18 @@ impl Sink<'_> {
         c: &ClipVertex,
         provoking: &ClipVertex,
     ) {
-        self.polygon(&[*a, *b, *c], provoking, false);
+        self.polygon(&[*a, *b, *c], provoking, Cut::Fan);
     }
 
     /// A polygon in its face's mode (spec 3.5.4). Filled, it is cut into triangles that
     /// are clipped one by one, as Mesa does (with per-vertex colours the diagonal
-    /// shows): a fan from its first vertex, or, when `bd`, a separate quad a-b-c-d as
-    /// a-b-d and b-c-d. As points or outlines it is clipped whole, its facing taken
+    /// shows), as `cut` says. As points or outlines it is clipped whole, its facing taken
     /// from its window-space area (2.14.1), culled and offset, and its edge flags say
     /// which vertices and edges are drawn.
-    pub fn polygon(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, bd: bool) {
+    pub fn polygon(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, cut: Cut) {
         let setup = &self.vp.prims;
         if setup.mode == [GL_FILL, GL_FILL] {
-            return self.fill(poly, provoking, bd);
+            return self.fill(poly, provoking, cut);
         }
         let g = self.vp.guard;
         let mut all_in = true;
@@ -183,7 +194,7 @@ impl Sink<'_> {
         };
         let mode = setup.mode[if front { 0 } else { 1 }];
         if mode == GL_FILL {
-            return self.fill(poly, provoking, bd);
+            return self.fill(poly, provoking, cut);
         }
         // The colours of the side it shows, and the provoking vertex's when flat.
         let flat = self.vp.face_colors(&mut win, provoking, front);
@@ -237,11 +248,19 @@ impl Sink<'_> {
         }
     }
 
-    fn fill(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, bd: bool) {
-        if bd && poly.len() == 4 {
-            self.fill_triangle([&poly[0], &poly[1], &poly[3]], provoking);
-            self.fill_triangle([&poly[1], &poly[2], &poly[3]], provoking);
-            return;
+    fn fill(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, cut: Cut) {
+        if let [a, b, c, d] = poly {
+            match cut {
+                Cut::QuadBD => {
+                    self.fill_triangle([a, b, d], provoking);
+                    return self.fill_triangle([b, c, d], provoking);
+                }
+                Cut::Strip => {
+                    self.fill_triangle([d, a, c], provoking);
+                    return self.fill_triangle([a, b, c], provoking);
+                }
+                Cut::Fan => {}
+            }
         }
         for i in 1..poly.len().saturating_sub(1) {
             self.fill_triangle([&poly[0], &poly[i], &poly[i + 1]], provoking);
@@ -348,29 +367,35 @@ impl Sink<'_> {
             GL_QUADS => {
                 // llvmpipe's draw module hands quads that need no clipping, outlines or
                 // stipple straight to its rasterizer, split along v0–v2; otherwise its
-                // primitive pipeline splits them along v1–v3 (softpipe always does).
+                // primitive pipeline splits them along v1–v3 (softpipe always does, and
+                // so do feedback and selection, which always take that pipeline).
                 // Measured: one vertex outside the view volume or an enabled clip plane
                 // anywhere in the Begin/End moves every quad of it to v1–v3.
                 let setup = &self.vp.prims;
-                let bd = setup.mode != [GL_FILL, GL_FILL]
+                let bd = !matches!(self.raster, Output::Render(_))
+                    || setup.mode != [GL_FILL, GL_FILL]
                     || setup.stipple
                     || v.iter().any(|p| outcode(p, 1.0) != 0);
                 for i in (0..n / 4 * 4).step_by(4) {
-                    self.polygon(&v[i..i + 4], &v[i + 3], bd);
+                    self.polygon(
+                        &v[i..i + 4],
+                        &v[i + 3],
+                        if bd { Cut::QuadBD } else { Cut::Fan },
+                    );
                 }
             }
             GL_QUAD_STRIP => {
                 let mut i = 0;
                 while i + 3 < n {
-                    // Filled as a fan from v[i], so split along the i – i+3 diagonal as
-                    // llvmpipe and softpipe both do (measured: the other diagonal moves
-                    // texels on bumpy strips); i+3 is the provoking vertex (table 2.12).
+                    // Filled along the i – i+3 diagonal as llvmpipe and softpipe both do
+                    // (measured: the other diagonal moves texels on bumpy strips), in
+                    // Mesa's triangle order; i+3 is the provoking vertex (table 2.12).
                     let q = [v[i], v[i + 1], v[i + 3], v[i + 2]].map(|v| boundary(&v));
-                    self.polygon(&q, &v[i + 3], false);
+                    self.polygon(&q, &v[i + 3], Cut::Strip);
                     i += 2;
                 }
             }
-            GL_POLYGON if n >= 3 => self.polygon(v, &v[0], false),
+            GL_POLYGON if n >= 3 => self.polygon(v, &v[0], Cut::Fan),
             _ => {}
         }
     }
