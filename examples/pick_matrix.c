@@ -3,9 +3,9 @@
  *
  * Six overlapping shapes (quads, a triangle fan, a quad strip) are named with
  * glLoadName, two of them inside a glPushName'd group. For three "mouse clicks" the
- * scene is drawn in GL_SELECT mode through a pick matrix (what gluPickMatrix makes:
- * a translate and scale that blows a 6x6-pixel window around the cursor up to the
- * whole viewport, applied before the projection). The hit records are then drawn:
+ * scene is drawn in GL_SELECT mode through gluPickMatrix (a translate and scale
+ * that blows a 6x6-pixel window around the cursor up to the whole viewport, applied
+ * before the projection). The hit records are then drawn:
  *   - the scene, every shape a hit hit outlined in white,
  *   - under each click, one bar per hit, as long as its name stack is deep, shaded
  *     by its nearest depth,
@@ -16,13 +16,6 @@
 
 #define W 320
 #define H 240
-
-/* gluPickMatrix(x, y, w, h, viewport), multiplied onto the current matrix. */
-static void pick_matrix(double x, double y, double w, double h, const GLint vp[4])
-{
-    glTranslated((vp[2] - 2 * (x - vp[0])) / w, (vp[3] - 2 * (y - vp[1])) / h, 0);
-    glScaled(vp[2] / w, vp[3] / h, 1.0);
-}
 
 static void shape(int i, GLenum mode)
 {
@@ -113,7 +106,7 @@ int main(int argc, char **argv)
         glRenderMode(GL_SELECT);
         glMatrixMode(GL_PROJECTION);
         glLoadIdentity();
-        pick_matrix(clicks[c][0], clicks[c][1], 6, 6, vp);
+        gluPickMatrix(clicks[c][0], clicks[c][1], 6, 6, vp);
         projection();
         scene(GL_FILL);
         hits = glRenderMode(GL_RENDER);
@@ -154,7 +147,7 @@ int main(int argc, char **argv)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glViewport(W - 80, H - 80, 80, 80);
     glLoadIdentity();
-    pick_matrix(clicks[0][0], clicks[0][1], 6, 6, vp);
+    gluPickMatrix(clicks[0][0], clicks[0][1], 6, 6, vp);
     projection();
     glEnable(GL_DEPTH_TEST);
     scene(GL_FILL);

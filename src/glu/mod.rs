@@ -5,6 +5,7 @@
 //! slice conversion in the exports and the GL calls themselves.
 
 pub mod mipmap;
+pub mod project;
 
 use std::ffi::{CStr, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
