@@ -895,3 +895,47 @@ fn quads_reach_feedback_as_mesa_cuts_them() {
     ];
     assert_eq!(&fb[..n as usize], &want[..]);
 }
+
+#[test]
+fn polygons_and_clipped_triangles_reach_feedback_in_mesas_order() {
+    use softgl::ffi::select::*;
+    let _c = Ctx::new(64, 64);
+    let mut fb = [0f32; 64];
+    glFeedbackBuffer(64, GL_2D, fb.as_mut_ptr());
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_POLYGON);
+    for (x, y) in [
+        (-1.0, -1.0),
+        (1.0, -1.0),
+        (1.0, 0.0),
+        (0.0, 1.0),
+        (-1.0, 0.0),
+    ] {
+        glVertex2f(x, y);
+    }
+    glEnd();
+    // v1 lies outside x = 1: the first triangle v0 v1 v3 is cut into a quadrilateral.
+    glBegin(GL_QUADS);
+    for (x, y) in [(-1.0, -1.0), (1.5, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+        glVertex2f(x, y);
+    }
+    glEnd();
+    let n = glRenderMode(GL_RENDER);
+    // Mesa llvmpipe writes exactly this: a polygon as v1 v2 v0, v2 v3 v0, v3 v4 v0,
+    // and a clipped triangle as a fan with its first vertex last.
+    let p = GL_POLYGON_TOKEN as f32;
+    #[rustfmt::skip]
+    let want = [
+        p, 3.0, 64.0, 0.0, 64.0, 32.0, 0.0, 0.0,
+        p, 3.0, 64.0, 32.0, 32.0, 64.0, 0.0, 0.0,
+        p, 3.0, 32.0, 64.0, 0.0, 32.0, 0.0, 0.0,
+        p, 3.0, 64.0, 0.0, 64.0, 12.8, 0.0, 0.0,
+        p, 3.0, 64.0, 12.8, 0.0, 64.0, 0.0, 0.0,
+    ];
+    let got = &fb[..(n as usize).min(want.len())];
+    assert!(
+        got.iter().zip(&want).all(|(a, b)| (a - b).abs() < 1e-4),
+        "{got:?}"
+    );
+    assert_eq!(got.len(), want.len());
+}

@@ -126,6 +126,9 @@ pub enum Cut {
     /// A quad strip's quad, given as v0 v1 v3 v2: v2-v0-v3, v0-v1-v3 (Mesa's order for
     /// the last vertex provoking; the same triangles as the fan).
     Strip,
+    /// A fan from the first vertex with that vertex last in each triangle: v1-v2-v0,
+    /// v2-v3-v0, … (Mesa's primitive pipeline, which feedback and selection take).
+    FanLast,
 }
 
 /// A vertex of a strip or fan: edge flags apply only to separate triangles, quads and
@@ -259,8 +262,14 @@ impl Sink<'_> {
                     self.fill_triangle([d, a, c], provoking);
                     return self.fill_triangle([a, b, c], provoking);
                 }
-                Cut::Fan => {}
+                Cut::Fan | Cut::FanLast => {}
             }
+        }
+        if cut == Cut::FanLast {
+            for i in 1..poly.len().saturating_sub(1) {
+                self.fill_triangle([&poly[i], &poly[i + 1], &poly[0]], provoking);
+            }
+            return;
         }
         for i in 1..poly.len().saturating_sub(1) {
             self.fill_triangle([&poly[0], &poly[i], &poly[i + 1]], provoking);
@@ -290,9 +299,16 @@ impl Sink<'_> {
         };
         let flat = self.vp.face_colors(&mut win, provoking, front);
         self.offset(&mut win, GL_FILL);
+        // Mesa's clipper hands a cut triangle on as a fan with its first vertex last,
+        // which feedback shows (measured); the rasterizer fills the same triangles.
+        let last = codes.iter().any(|&c| c != 0) && !matches!(self.raster, Output::Render(_));
         for i in 1..win.len() - 1 {
-            self.raster
-                .triangle(self.fb, self.state, [&win[0], &win[i], &win[i + 1]], flat);
+            let tri = if last {
+                [&win[i], &win[i + 1], &win[0]]
+            } else {
+                [&win[0], &win[i], &win[i + 1]]
+            };
+            self.raster.triangle(self.fb, self.state, tri, flat);
         }
     }
 
@@ -395,7 +411,11 @@ impl Sink<'_> {
                     i += 2;
                 }
             }
-            GL_POLYGON if n >= 3 => self.polygon(v, &v[0], Cut::Fan),
+            GL_POLYGON if n >= 3 => {
+                // The same triangles either way; feedback shows Mesa's vertex order.
+                let render = matches!(self.raster, Output::Render(_));
+                self.polygon(v, &v[0], if render { Cut::Fan } else { Cut::FanLast })
+            }
             _ => {}
         }
     }
