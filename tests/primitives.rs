@@ -7,6 +7,7 @@ use common::ctx::*;
 
 use softgl::ffi::aliases::*;
 use softgl::ffi::immediate::*;
+use softgl::ffi::lighting::glClipPlane;
 use softgl::ffi::lists::*;
 use softgl::ffi::primitive::*;
 use softgl::ffi::*;
@@ -804,4 +805,137 @@ fn attribute_groups_save_point_line_polygon_and_stipple_state() {
     unsafe { glGetPolygonStipple(back.as_mut_ptr()) };
     assert_eq!(back, [0xff; 128]);
     assert_eq!(error(), GL_NO_ERROR);
+}
+
+/// A full-window quad with four vertex colours: red, green, blue, white.
+fn colour_quad() {
+    glBegin(GL_QUADS);
+    glColor3f(1.0, 0.0, 0.0);
+    glVertex2f(-1.0, -1.0);
+    glColor3f(0.0, 1.0, 0.0);
+    glVertex2f(1.0, -1.0);
+    glColor3f(0.0, 0.0, 1.0);
+    glVertex2f(1.0, 1.0);
+    glColor3f(1.0, 1.0, 1.0);
+    glVertex2f(-1.0, 1.0);
+    glEnd();
+}
+
+#[test]
+fn separate_quads_split_where_llvmpipe_splits_them() {
+    let mut c = Ctx::new(64, 64);
+    // Unclipped: along v0–v2, so (40, 20) mixes red, green and blue only (Mesa
+    // llvmpipe reads 94 80 82 there).
+    colour_quad();
+    let p = c.pixel(40, 20);
+    assert!(p[0].abs_diff(94) <= 1 && p[1].abs_diff(80) <= 1 && p[2].abs_diff(82) <= 1);
+    // Cut by a clip plane: llvmpipe's clipping pipeline splits along v1–v3 (94 243 82).
+    let plane = [1.0f64, 0.0, 0.0, 0.9];
+    unsafe { glClipPlane(GL_CLIP_PLANE0, plane.as_ptr()) };
+    glEnable(GL_CLIP_PLANE0);
+    colour_quad();
+    let p = c.pixel(40, 20);
+    assert!(p[1].abs_diff(243) <= 1, "{p:?}");
+    glDisable(GL_CLIP_PLANE0);
+    // Flat: the whole quad takes v3's colour (table 2.12), on either diagonal.
+    glShadeModel(GL_FLAT);
+    colour_quad();
+    assert_eq!(&c.pixel(40, 20)[..3], &[255, 255, 255]);
+    assert_eq!(&c.pixel(20, 40)[..3], &[255, 255, 255]);
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+#[test]
+fn flat_lines_take_the_provoking_secondary_colour() {
+    let mut c = Ctx::new(64, 64);
+    glShadeModel(GL_FLAT);
+    glEnable(GL_COLOR_SUM);
+    glBegin(GL_LINES);
+    glColor3f(0.2, 0.0, 0.0);
+    glSecondaryColor3f(0.0, 0.8, 0.0);
+    glVertex2f(-1.0, 0.01);
+    glColor3f(0.0, 0.0, 0.4);
+    glSecondaryColor3f(0.0, 0.0, 0.2);
+    glVertex2f(1.0, 0.01);
+    glEnd();
+    // Both colours of the second vertex along the whole line: 0.4 + 0.2 blue (Mesa
+    // llvmpipe and softpipe read 0 0 153 at both ends).
+    assert_eq!(c.pixel(5, 32), [0, 0, 153, 255]);
+    assert_eq!(c.pixel(58, 32), [0, 0, 153, 255]);
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+#[test]
+fn quads_reach_feedback_as_mesa_cuts_them() {
+    use softgl::ffi::select::*;
+    let _c = Ctx::new(64, 64);
+    let mut fb = [0f32; 64];
+    glFeedbackBuffer(64, GL_2D, fb.as_mut_ptr());
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_QUADS);
+    for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+        glVertex2f(x, y);
+    }
+    glEnd();
+    glBegin(GL_QUAD_STRIP);
+    for (x, y) in [(-0.5, -0.5), (0.5, -0.5), (-0.5, 0.5), (0.5, 0.5)] {
+        glVertex2f(x, y);
+    }
+    glEnd();
+    let n = glRenderMode(GL_RENDER);
+    // Mesa llvmpipe and softpipe write exactly this: a quad as v0 v1 v3, v1 v2 v3
+    // (feedback takes their primitive pipeline), a strip's quad as v2 v0 v3, v0 v1 v3.
+    let p = GL_POLYGON_TOKEN as f32;
+    #[rustfmt::skip]
+    let want = [
+        p, 3.0, 0.0, 0.0, 64.0, 0.0, 0.0, 64.0,
+        p, 3.0, 64.0, 0.0, 64.0, 64.0, 0.0, 64.0,
+        p, 3.0, 16.0, 48.0, 16.0, 16.0, 48.0, 48.0,
+        p, 3.0, 16.0, 16.0, 48.0, 16.0, 48.0, 48.0,
+    ];
+    assert_eq!(&fb[..n as usize], &want[..]);
+}
+
+#[test]
+fn polygons_and_clipped_triangles_reach_feedback_in_mesas_order() {
+    use softgl::ffi::select::*;
+    let _c = Ctx::new(64, 64);
+    let mut fb = [0f32; 64];
+    glFeedbackBuffer(64, GL_2D, fb.as_mut_ptr());
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_POLYGON);
+    for (x, y) in [
+        (-1.0, -1.0),
+        (1.0, -1.0),
+        (1.0, 0.0),
+        (0.0, 1.0),
+        (-1.0, 0.0),
+    ] {
+        glVertex2f(x, y);
+    }
+    glEnd();
+    // v1 lies outside x = 1: the first triangle v0 v1 v3 is cut into a quadrilateral.
+    glBegin(GL_QUADS);
+    for (x, y) in [(-1.0, -1.0), (1.5, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+        glVertex2f(x, y);
+    }
+    glEnd();
+    let n = glRenderMode(GL_RENDER);
+    // Mesa llvmpipe writes exactly this: a polygon as v1 v2 v0, v2 v3 v0, v3 v4 v0,
+    // and a clipped triangle as a fan with its first vertex last.
+    let p = GL_POLYGON_TOKEN as f32;
+    #[rustfmt::skip]
+    let want = [
+        p, 3.0, 64.0, 0.0, 64.0, 32.0, 0.0, 0.0,
+        p, 3.0, 64.0, 32.0, 32.0, 64.0, 0.0, 0.0,
+        p, 3.0, 32.0, 64.0, 0.0, 32.0, 0.0, 0.0,
+        p, 3.0, 64.0, 0.0, 64.0, 12.8, 0.0, 0.0,
+        p, 3.0, 64.0, 12.8, 0.0, 64.0, 0.0, 0.0,
+    ];
+    let got = &fb[..(n as usize).min(want.len())];
+    assert!(
+        got.iter().zip(&want).all(|(a, b)| (a - b).abs() < 1e-4),
+        "{got:?}"
+    );
+    assert_eq!(got.len(), want.len());
 }

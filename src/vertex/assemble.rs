@@ -12,7 +12,7 @@ use super::clip::{ClipVertex, clip_line, clip_polygon, outcode};
 use super::feedback::Output;
 use crate::framebuffer::Framebuffer;
 use crate::gl::*;
-use crate::raster::{ATTR_COLOR, DrawState, WinVertex};
+use crate::raster::{ATTR_COLOR, ATTR_SECONDARY, DrawState, WinVertex};
 use crate::state::State;
 
 /// What assembly needs of the point, line and polygon state, snapshotted at glBegin.
@@ -28,6 +28,9 @@ pub struct PrimSetup {
     /// Polygon offset: factor and units, and whether it applies in POINT, LINE, FILL.
     offset: (f32, f32),
     offset_in: [bool; 3],
+    /// Polygon stipple enabled: with a non-fill mode, it sends quads through llvmpipe's
+    /// primitive pipeline (see `Sink::assemble`, GL_QUADS).
+    stipple: bool,
 }
 
 impl PrimSetup {
@@ -43,6 +46,7 @@ impl PrimSetup {
             mode: [pg.mode_front, pg.mode_back],
             offset: (pg.offset_factor, pg.offset_units),
             offset_in: [pg.offset_point, pg.offset_line, pg.offset_fill],
+            stipple: pg.stipple,
         }
     }
 
@@ -112,14 +116,19 @@ pub struct Sink<'a> {
     pub state: &'a Arc<DrawState>,
 }
 
-/// How a filled polygon is cut into triangles.
+/// How a filled polygon is cut into triangles, in Mesa's order (which feedback shows).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Fill {
-    /// A fan from the first vertex: triangles, polygons, quad strips (whose quads come
-    /// as v0 v1 v3 v2, so the fan splits them along v0–v3 as llvmpipe does).
+pub enum Cut {
+    /// A fan from the first vertex.
     Fan,
-    /// A separate quad a-b-c-d as a-b-d and b-c-d.
+    /// A separate quad a-b-c-d as a-b-d, b-c-d (llvmpipe's primitive pipeline).
     QuadBD,
+    /// A quad strip's quad, given as v0 v1 v3 v2: v2-v0-v3, v0-v1-v3 (Mesa's order for
+    /// the last vertex provoking; the same triangles as the fan).
+    Strip,
+    /// A fan from the first vertex with that vertex last in each triangle: v1-v2-v0,
+    /// v2-v3-v0, … (Mesa's primitive pipeline, which feedback and selection take).
+    FanLast,
 }
 
 /// A vertex of a strip or fan: edge flags apply only to separate triangles, quads and
@@ -142,18 +151,18 @@ impl Sink<'_> {
         c: &ClipVertex,
         provoking: &ClipVertex,
     ) {
-        self.polygon(&[*a, *b, *c], provoking, Fill::Fan);
+        self.polygon(&[*a, *b, *c], provoking, Cut::Fan);
     }
 
     /// A polygon in its face's mode (spec 3.5.4). Filled, it is cut into triangles that
     /// are clipped one by one, as Mesa does (with per-vertex colours the diagonal
-    /// shows). As points or outlines it is clipped whole, its facing taken from its
-    /// window-space area (2.14.1), culled and offset, and its edge flags say which
-    /// vertices and edges are drawn.
-    pub fn polygon(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, fill: Fill) {
+    /// shows), as `cut` says. As points or outlines it is clipped whole, its facing taken
+    /// from its window-space area (2.14.1), culled and offset, and its edge flags say
+    /// which vertices and edges are drawn.
+    pub fn polygon(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, cut: Cut) {
         let setup = &self.vp.prims;
         if setup.mode == [GL_FILL, GL_FILL] {
-            return self.fill(poly, provoking, fill);
+            return self.fill(poly, provoking, cut);
         }
         let g = self.vp.guard;
         let mut all_in = true;
@@ -188,7 +197,7 @@ impl Sink<'_> {
         };
         let mode = setup.mode[if front { 0 } else { 1 }];
         if mode == GL_FILL {
-            return self.fill(poly, provoking, fill);
+            return self.fill(poly, provoking, cut);
         }
         // The colours of the side it shows, and the provoking vertex's when flat.
         let flat = self.vp.face_colors(&mut win, provoking, front);
@@ -242,18 +251,28 @@ impl Sink<'_> {
         }
     }
 
-    fn fill(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, fill: Fill) {
-        let n = poly.len();
-        match fill {
-            Fill::QuadBD if n == 4 => {
-                self.fill_triangle([&poly[0], &poly[1], &poly[3]], provoking);
-                self.fill_triangle([&poly[1], &poly[2], &poly[3]], provoking);
-            }
-            _ => {
-                for i in 1..n.saturating_sub(1) {
-                    self.fill_triangle([&poly[0], &poly[i], &poly[i + 1]], provoking);
+    fn fill(&mut self, poly: &[ClipVertex], provoking: &ClipVertex, cut: Cut) {
+        if let [a, b, c, d] = poly {
+            match cut {
+                Cut::QuadBD => {
+                    self.fill_triangle([a, b, d], provoking);
+                    return self.fill_triangle([b, c, d], provoking);
                 }
+                Cut::Strip => {
+                    self.fill_triangle([d, a, c], provoking);
+                    return self.fill_triangle([a, b, c], provoking);
+                }
+                Cut::Fan | Cut::FanLast => {}
             }
+        }
+        if cut == Cut::FanLast {
+            for i in 1..poly.len().saturating_sub(1) {
+                self.fill_triangle([&poly[i], &poly[i + 1], &poly[0]], provoking);
+            }
+            return;
+        }
+        for i in 1..poly.len().saturating_sub(1) {
+            self.fill_triangle([&poly[0], &poly[i], &poly[i + 1]], provoking);
         }
     }
 
@@ -280,9 +299,16 @@ impl Sink<'_> {
         };
         let flat = self.vp.face_colors(&mut win, provoking, front);
         self.offset(&mut win, GL_FILL);
+        // Mesa's clipper hands a cut triangle on as a fan with its first vertex last,
+        // which feedback shows (measured); the rasterizer fills the same triangles.
+        let last = codes.iter().any(|&c| c != 0) && !matches!(self.raster, Output::Render(_));
         for i in 1..win.len() - 1 {
-            self.raster
-                .triangle(self.fb, self.state, [&win[0], &win[i], &win[i + 1]], flat);
+            let tri = if last {
+                [&win[i], &win[i + 1], &win[0]]
+            } else {
+                [&win[0], &win[i], &win[i + 1]]
+            };
+            self.raster.triangle(self.fb, self.state, tri, flat);
         }
     }
 
@@ -292,7 +318,13 @@ impl Sink<'_> {
             && a.clip.w > 0.0
             && b.clip.w > 0.0
         {
-            let (wa, wb) = (self.vp.window(&a), self.vp.window(&b));
+            let (mut wa, mut wb) = (self.vp.window(&a), self.vp.window(&b));
+            if flat.is_some() {
+                // Flat shading takes the provoking vertex's secondary colour too (2.14.7).
+                let sec = &provoking.attr[ATTR_SECONDARY..ATTR_SECONDARY + 3];
+                wa.attr[ATTR_SECONDARY..ATTR_SECONDARY + 3].copy_from_slice(sec);
+                wb.attr[ATTR_SECONDARY..ATTR_SECONDARY + 3].copy_from_slice(sec);
+            }
             self.raster.line(self.fb, self.state, [&wa, &wb], flat);
         }
     }
@@ -349,22 +381,41 @@ impl Sink<'_> {
                 }
             }
             GL_QUADS => {
+                // llvmpipe's draw module hands quads that need no clipping, outlines or
+                // stipple straight to its rasterizer, split along v0–v2; otherwise its
+                // primitive pipeline splits them along v1–v3 (softpipe always does, and
+                // so do feedback and selection, which always take that pipeline).
+                // Measured: one vertex outside the view volume or an enabled clip plane
+                // anywhere in the Begin/End moves every quad of it to v1–v3.
+                let setup = &self.vp.prims;
+                let bd = !matches!(self.raster, Output::Render(_))
+                    || setup.mode != [GL_FILL, GL_FILL]
+                    || setup.stipple
+                    || v.iter().any(|p| outcode(p, 1.0) != 0);
                 for i in (0..n / 4 * 4).step_by(4) {
-                    self.polygon(&v[i..i + 4], &v[i + 3], Fill::QuadBD);
+                    self.polygon(
+                        &v[i..i + 4],
+                        &v[i + 3],
+                        if bd { Cut::QuadBD } else { Cut::Fan },
+                    );
                 }
             }
             GL_QUAD_STRIP => {
                 let mut i = 0;
                 while i + 3 < n {
-                    // Filled as a fan from v[i], so split along the i – i+3 diagonal as
-                    // llvmpipe and softpipe both do (measured: the other diagonal moves
-                    // texels on bumpy strips); i+3 is the provoking vertex (table 2.12).
+                    // Filled along the i – i+3 diagonal as llvmpipe and softpipe both do
+                    // (measured: the other diagonal moves texels on bumpy strips), in
+                    // Mesa's triangle order; i+3 is the provoking vertex (table 2.12).
                     let q = [v[i], v[i + 1], v[i + 3], v[i + 2]].map(|v| boundary(&v));
-                    self.polygon(&q, &v[i + 3], Fill::Fan);
+                    self.polygon(&q, &v[i + 3], Cut::Strip);
                     i += 2;
                 }
             }
-            GL_POLYGON if n >= 3 => self.polygon(v, &v[0], Fill::Fan),
+            GL_POLYGON if n >= 3 => {
+                // The same triangles either way; feedback shows Mesa's vertex order.
+                let render = matches!(self.raster, Output::Render(_));
+                self.polygon(v, &v[0], if render { Cut::Fan } else { Cut::FanLast })
+            }
             _ => {}
         }
     }
