@@ -349,6 +349,11 @@ impl Context {
         stride: i32,
         pointer: usize,
     ) {
+        // Inside Begin/End INVALID_OPERATION wins over a bad format, as in Mesa (the spec
+        // leaves which of two errors is recorded open).
+        if !self.client_outside_begin() {
+            return;
+        }
         let r = match which {
             Array::Vertex => check_format(&[2, 3, 4], POS_TYPES, size, type_, stride),
             Array::Normal => check_format(&[3], NORMAL_TYPES, size, type_, stride),
@@ -361,9 +366,6 @@ impl Context {
         };
         if let Err(e) = r {
             return self.error(e);
-        }
-        if !self.client_outside_begin() {
-            return;
         }
         let a = &mut self.client.arrays;
         let buffer = a.array_buffer;

@@ -238,6 +238,10 @@ impl Context {
 
     /// glLightModel (spec 2.13.2).
     pub fn light_model(&mut self, pname: GLenum, p: &[f32], vector: bool) {
+        // Inside Begin/End INVALID_OPERATION wins over a bad pname, as in Mesa.
+        if !self.outside_begin() {
+            return;
+        }
         let Some(sh) = light_model_param(pname) else {
             return self.error(GL_INVALID_ENUM);
         };
@@ -250,9 +254,6 @@ impl Context {
             {
                 return self.error(GL_INVALID_ENUM);
             }
-        }
-        if !self.outside_begin() {
-            return;
         }
         let l = &mut self.state.lighting;
         match pname {

@@ -559,6 +559,10 @@ impl Context {
     /// glTexGen{ifd}[v] (spec 2.11.4) for the active unit. `vector` is false for the
     /// scalar forms, which may only set TEXTURE_GEN_MODE.
     pub fn tex_gen(&mut self, coord: GLenum, pname: GLenum, values: &[f32], vector: bool) {
+        // Inside Begin/End INVALID_OPERATION wins over a bad enum, as in Mesa.
+        if !self.outside_begin() {
+            return;
+        }
         let Some(i) = (GL_S..=GL_Q)
             .contains(&coord)
             .then(|| (coord - GL_S) as usize)
@@ -580,15 +584,10 @@ impl Context {
                 if !ok || first != mode as f32 {
                     return self.error(GL_INVALID_ENUM);
                 }
-                if self.outside_begin() {
-                    let u = self.state.texture.active_unit;
-                    self.state.texture.units[u].tex_gen[i].mode = mode;
-                }
+                let u = self.state.texture.active_unit;
+                self.state.texture.units[u].tex_gen[i].mode = mode;
             }
             GL_OBJECT_PLANE | GL_EYE_PLANE if vector && values.len() >= 4 => {
-                if !self.outside_begin() {
-                    return;
-                }
                 let p = glam::Vec4::new(values[0], values[1], values[2], values[3]);
                 let u = self.state.texture.active_unit;
                 if pname == GL_OBJECT_PLANE {

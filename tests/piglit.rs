@@ -1,0 +1,292 @@
+//! Conformance: the piglit tests listed in c_tests/piglit_pass.txt, run on softgl through
+//! GLX under an Xvfb this test starts, each with its own timeout; any result other than
+//! pass (fail, skip, crash, timeout) fails the run, so a regression is caught. Without
+//! piglit (apt-get install piglit) or Xvfb the test says so and passes; CI installs both.
+//! Also the fixes piglit's runs led to, checked through the C entry points.
+
+mod common;
+use common::ctx::*;
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use softgl::ffi::arrays::*;
+use softgl::ffi::immediate::*;
+use softgl::ffi::lighting::*;
+use softgl::ffi::texture::*;
+use softgl::ffi::*;
+use softgl::gl::*;
+
+// ---- what piglit's gl-1.0-beginend-coverage found ----
+
+/// Runs `f` between glBegin and glEnd and returns the error it left.
+fn error_inside_begin(f: impl FnOnce()) -> GLenum {
+    glBegin(GL_POINTS);
+    f();
+    glEnd();
+    let e = glGetError();
+    assert_eq!(glGetError(), GL_NO_ERROR, "only one error is recorded");
+    e
+}
+
+/// When a command is both illegal inside Begin/End and has a bad argument, the spec
+/// records one of the two errors; softgl records INVALID_OPERATION, as Mesa does (piglit
+/// expects it). Outside Begin/End the bad argument still gives INVALID_ENUM.
+#[test]
+fn begin_end_error_wins_over_a_bad_enum() {
+    let _c = Ctx::new(4, 4);
+    let junk = [0u8; 64];
+    // Scalar forms with a vector pname, and an index type IndexPointer does not take.
+    assert_eq!(
+        error_inside_begin(|| glLightModelf(GL_LIGHT_MODEL_AMBIENT, 0.0)),
+        GL_INVALID_OPERATION
+    );
+    assert_eq!(
+        error_inside_begin(|| glLightModeli(GL_LIGHT_MODEL_AMBIENT, 0)),
+        GL_INVALID_OPERATION
+    );
+    assert_eq!(
+        error_inside_begin(|| glTexGenf(GL_S, GL_OBJECT_PLANE, 0.0)),
+        GL_INVALID_OPERATION
+    );
+    assert_eq!(
+        error_inside_begin(|| glTexGeni(GL_S, GL_OBJECT_PLANE, 0)),
+        GL_INVALID_OPERATION
+    );
+    assert_eq!(
+        error_inside_begin(|| glIndexPointer(GL_BYTE, 0, junk.as_ptr().cast())),
+        GL_INVALID_OPERATION
+    );
+    // The same calls outside Begin/End.
+    glLightModelf(GL_LIGHT_MODEL_AMBIENT, 0.0);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glTexGenf(GL_S, GL_OBJECT_PLANE, 0.0);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glIndexPointer(GL_BYTE, 0, junk.as_ptr().cast());
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    // And legal ones still work inside Begin/End where allowed, outside where not.
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR as GLint);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+    glIndexPointer(GL_SHORT, 0, junk.as_ptr().cast());
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    assert_eq!(integer(GL_LIGHT_MODEL_TWO_SIDE), vec![1]);
+    assert_eq!(integer(GL_INDEX_ARRAY_TYPE), vec![GL_SHORT as i32]);
+    assert_eq!(
+        error_inside_begin(|| glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 0)),
+        GL_INVALID_OPERATION
+    );
+    assert_eq!(integer(GL_LIGHT_MODEL_TWO_SIDE), vec![1], "left unchanged");
+}
+
+// ---- piglit under Xvfb ----
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// `target/<profile>`, where cargo put libsoftgl.so.
+fn profile_dir() -> PathBuf {
+    let exe = std::env::current_exe().expect("current_exe");
+    exe.parent()
+        .and_then(Path::parent)
+        .expect("test executable in target/<profile>/deps")
+        .to_path_buf()
+}
+
+fn have(tool: &str) -> bool {
+    Command::new("sh")
+        .args(["-c", &format!("command -v {tool}")])
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+/// Where Debian's piglit package puts its tests (PIGLIT_DIR overrides it).
+fn piglit_dir() -> PathBuf {
+    std::env::var_os("PIGLIT_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from("/usr/lib/x86_64-linux-gnu/piglit"))
+}
+
+struct Xvfb {
+    child: Child,
+    display: String,
+}
+
+impl Xvfb {
+    /// `Xvfb :N` on a free display number (the range is apart from tests/glx.rs').
+    fn start() -> Xvfb {
+        let base = 3000 + (std::process::id() % 500) * 4;
+        for n in base..base + 40 {
+            let sock = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
+            if sock.exists() || Path::new(&format!("/tmp/.X{n}-lock")).exists() {
+                continue;
+            }
+            let mut child = Command::new("Xvfb")
+                .arg(format!(":{n}"))
+                .args(["-screen", "0", "1024x768x24", "-nolisten", "tcp"])
+                .stdout(Stdio::null())
+                .stderr(Stdio::null())
+                .spawn()
+                .expect("spawn Xvfb");
+            let t = Instant::now();
+            while t.elapsed() < Duration::from_secs(10) {
+                if let Ok(Some(_)) = child.try_wait() {
+                    break; // lost the number to another server: try the next
+                }
+                if sock.exists() {
+                    return Xvfb {
+                        child,
+                        display: format!(":{n}"),
+                    };
+                }
+                std::thread::sleep(Duration::from_millis(50));
+            }
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+        panic!("could not start Xvfb on any display number");
+    }
+}
+
+impl Drop for Xvfb {
+    fn drop(&mut self) {
+        // SIGTERM lets the server remove its socket and lock file.
+        // SAFETY: kill(2) on the pid of our own child, which has not been reaped.
+        unsafe { libc::kill(self.child.id() as libc::pid_t, libc::SIGTERM) };
+        let t = Instant::now();
+        while matches!(self.child.try_wait(), Ok(None)) && t.elapsed() < Duration::from_secs(5) {
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// One line of c_tests/piglit_pass.txt.
+struct Listed {
+    timeout: Duration,
+    name: String,
+    command: Vec<String>,
+}
+
+fn listed_tests() -> Vec<Listed> {
+    let path = repo().join("c_tests/piglit_pass.txt");
+    let text = std::fs::read_to_string(&path).expect("c_tests/piglit_pass.txt");
+    text.lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with('#'))
+        .map(|l| {
+            let f: Vec<&str> = l.split(" | ").collect();
+            assert_eq!(f.len(), 3, "bad line in piglit_pass.txt: {l}");
+            Listed {
+                timeout: Duration::from_secs(f[0].parse().expect("timeout in seconds")),
+                name: f[1].to_string(),
+                command: f[2].split_whitespace().map(String::from).collect(),
+            }
+        })
+        .collect()
+}
+
+/// What a run of a piglit binary came to: piglit's last reported result, or how the
+/// process ended without one.
+fn run_piglit(x: &Xvfb, names: &Path, command: &[String], limit: Duration) -> (String, String) {
+    let dir = piglit_dir();
+    let out_path = profile_dir().join(format!("piglit_run_{}.txt", std::process::id()));
+    let out = std::fs::File::create(&out_path).expect("output file");
+    let mut child = Command::new(dir.join("bin").join(&command[0]))
+        .args(&command[1..])
+        .arg("-auto")
+        .current_dir(&dir)
+        .env("DISPLAY", &x.display)
+        .env("PIGLIT_PLATFORM", "glx")
+        .env("LD_LIBRARY_PATH", names)
+        .env_remove("LD_PRELOAD")
+        .stdin(Stdio::null())
+        .stdout(out.try_clone().expect("dup"))
+        .stderr(out)
+        .spawn()
+        .expect("spawn piglit test");
+    let t = Instant::now();
+    let mut timed_out = false;
+    while child.try_wait().expect("wait").is_none() {
+        if t.elapsed() > limit {
+            let _ = child.kill();
+            timed_out = true;
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let status = child.wait().expect("wait");
+    let text = std::fs::read_to_string(&out_path).unwrap_or_default();
+    let result = if timed_out {
+        format!("timeout after {} s", limit.as_secs())
+    } else if let Some(r) = text
+        .rsplit("PIGLIT: {\"result\": \"")
+        .next()
+        .filter(|_| text.contains("PIGLIT: {\"result\": \""))
+        .and_then(|r| r.split('"').next())
+    {
+        r.to_string()
+    } else {
+        format!("no result ({status})")
+    };
+    (result, text)
+}
+
+#[test]
+fn listed_piglit_tests_pass_on_softgl() {
+    let tests = listed_tests();
+    assert!(!tests.is_empty(), "piglit_pass.txt lists no test");
+    if !piglit_dir().join("bin").is_dir() {
+        return println!("SKIPPED: piglit is not installed (apt-get install piglit)");
+    }
+    if !have("Xvfb") {
+        return println!("SKIPPED: Xvfb is not installed (apt-get install xvfb)");
+    }
+    let names = profile_dir().join("piglit_names");
+    softgl::tools::lecture::make_names(&profile_dir().join("libsoftgl.so"), &names)
+        .expect("names folder");
+    let x = Xvfb::start();
+
+    // First make sure the GL piglit gets is softgl, not the system's libGL.
+    let (r, text) = run_piglit(&x, &names, &["glinfo".into()], Duration::from_secs(30));
+    assert!(
+        text.contains("GL_RENDERER = softgl"),
+        "piglit's glinfo did not reach softgl ({r}):\n{text}"
+    );
+
+    let started = Instant::now();
+    let mut failed = Vec::new();
+    for t in &tests {
+        let (mut r, mut text) = run_piglit(&x, &names, &t.command, t.timeout);
+        // A connection refused by a busy X server is not softgl's doing: try once more.
+        if text.contains("XOpenDisplay failed") {
+            (r, text) = run_piglit(&x, &names, &t.command, t.timeout);
+        }
+        if r != "pass" {
+            let tail: String = text
+                .lines()
+                .rev()
+                .take(15)
+                .collect::<Vec<_>>()
+                .into_iter()
+                .rev()
+                .collect::<Vec<_>>()
+                .join("\n");
+            failed.push(format!("{}: {r}\n{tail}", t.name));
+        }
+    }
+    println!(
+        "piglit: {} of {} listed tests passed in {:.1} s",
+        tests.len() - failed.len(),
+        tests.len(),
+        started.elapsed().as_secs_f64()
+    );
+    assert!(
+        failed.is_empty(),
+        "{} piglit test(s) no longer pass:\n\n{}",
+        failed.len(),
+        failed.join("\n\n")
+    );
+}
