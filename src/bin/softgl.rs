@@ -3,6 +3,10 @@
 //! time on Mesa llvmpipe and its difference from it.
 //!
 //! Usage: `softgl [lecture] [--out DIR]` (default DIR: `out/`).
+//!
+//! `softgl info` prints what glxinfo would about softgl — vendor, renderer, version and
+//! extension strings, the implementation limits and the buffer bits — from an OSMesa
+//! context it creates.
 
 use std::path::{Path, PathBuf};
 
@@ -35,6 +39,13 @@ fn main() {
 
 fn real_main() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().is_some_and(|a| a == "info") {
+        if let Some(extra) = args.get(1) {
+            return Err(format!("info takes no arguments, not {extra:?}"));
+        }
+        print!("{}", softgl::tools::info::report()?);
+        return Ok(());
+    }
     let mut out = PathBuf::from("out");
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -43,7 +54,7 @@ fn real_main() -> Result<(), String> {
             "--out" => out = PathBuf::from(it.next().ok_or("--out needs a folder")?),
             "-h" | "--help" => {
                 println!(
-                    "usage: softgl [lecture] [--out DIR]\nRenders the lecture programs (examples/*.c) through softgl into DIR as PNG."
+                    "usage: softgl [lecture] [--out DIR]\nRenders the lecture programs (examples/*.c) through softgl into DIR as PNG.\n\nusage: softgl info\nPrints softgl's GL strings, limits and buffer bits, as glxinfo does."
                 );
                 return Ok(());
             }
