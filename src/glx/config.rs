@@ -9,8 +9,8 @@ use std::sync::Mutex;
 use super::consts::*;
 use super::xlib::*;
 
-/// softgl has no accumulation buffer yet: configs say 0 bits, so requests for one fail.
-pub const ACCUM_BITS: i32 = 0;
+/// Bits per channel of the accumulation buffer a config has (as OSMesa's, 16 signed).
+pub const ACCUM_BITS: i32 = 16;
 /// Largest pbuffer side (as the viewport's limit).
 pub const MAX_PBUFFER: i32 = crate::state::MAX_VIEWPORT;
 
@@ -23,6 +23,8 @@ pub struct Config {
     pub double_buffer: bool,
     pub depth: i32,
     pub stencil: i32,
+    /// Bits per accumulation channel: 0 (none) or ACCUM_BITS.
+    pub accum: i32,
 }
 
 // SAFETY: the visual pointer inside XVisualInfo is only passed back to Xlib.
@@ -70,7 +72,7 @@ impl Config {
             GLX_DEPTH_SIZE => self.depth,
             GLX_STENCIL_SIZE => self.stencil,
             GLX_ACCUM_RED_SIZE | GLX_ACCUM_GREEN_SIZE | GLX_ACCUM_BLUE_SIZE
-            | GLX_ACCUM_ALPHA_SIZE => ACCUM_BITS,
+            | GLX_ACCUM_ALPHA_SIZE => self.accum,
             GLX_SAMPLE_BUFFERS | GLX_SAMPLES => 0,
             GLX_RENDER_TYPE => GLX_RGBA_BIT,
             GLX_DRAWABLE_TYPE => GLX_WINDOW_BIT | GLX_PIXMAP_BIT | GLX_PBUFFER_BIT,
@@ -97,21 +99,25 @@ impl Config {
         crate::context::Visual {
             depth_bits: self.depth as u32,
             stencil_bits: self.stencil as u32,
-            accum_bits: ACCUM_BITS as u32,
+            accum_bits: self.accum as u32,
         }
     }
 }
 
-/// The buffers softgl offers with each visual: (double buffered, depth, stencil).
-const BUFFERS: [(bool, i32, i32); 8] = [
-    (false, 0, 0),
-    (false, 16, 0),
-    (false, 24, 0),
-    (false, 24, 8),
-    (true, 0, 0),
-    (true, 16, 0),
-    (true, 24, 0),
-    (true, 24, 8),
+/// The buffers softgl offers with each visual: (double buffered, depth, stencil, accum).
+/// Those with an accumulation buffer come last, so that among equals (table 3.4 puts
+/// accumulation bits after depth and stencil) a program that asks for none gets none.
+const BUFFERS: [(bool, i32, i32, i32); 10] = [
+    (false, 0, 0, 0),
+    (false, 16, 0, 0),
+    (false, 24, 0, 0),
+    (false, 24, 8, 0),
+    (true, 0, 0, 0),
+    (true, 16, 0, 0),
+    (true, 24, 0, 0),
+    (true, 24, 8, 0),
+    (false, 24, 8, ACCUM_BITS),
+    (true, 24, 8, ACCUM_BITS),
 ];
 
 /// A visual GL can draw to: true or direct colour, with up to 8 bits a channel.
@@ -170,7 +176,7 @@ pub(crate) fn configs(x: &Xlib, dpy: *mut Display, screen: c_int) -> Vec<&'stati
     }
     let mut configs = Vec::new();
     for v in &usable {
-        for &(double_buffer, depth, stencil) in &BUFFERS {
+        for &(double_buffer, depth, stencil, accum) in &BUFFERS {
             let c: &'static Config = Box::leak(Box::new(Config {
                 dpy: dpy as usize,
                 screen,
@@ -179,6 +185,7 @@ pub(crate) fn configs(x: &Xlib, dpy: *mut Display, screen: c_int) -> Vec<&'stati
                 double_buffer,
                 depth,
                 stencil,
+                accum,
             }));
             configs.push(c);
         }
@@ -422,7 +429,7 @@ mod tests {
                 colormap_size: 256,
                 bits_per_rgb: 8,
             };
-            for &(double_buffer, depth, stencil) in &BUFFERS {
+            for &(double_buffer, depth, stencil, accum) in &BUFFERS {
                 out.push(&*Box::leak(Box::new(Config {
                     dpy: 1,
                     screen: 0,
@@ -431,6 +438,7 @@ mod tests {
                     double_buffer,
                     depth,
                     stencil,
+                    accum,
                 })));
             }
         }
@@ -458,7 +466,16 @@ mod tests {
         let c = first(&[GLX_RGBA, GLX_STENCIL_SIZE, 1, GLX_RED_SIZE, 8]).unwrap();
         assert_eq!(c.stencil, 8);
         // What softgl cannot give is not chosen.
-        assert!(first(&[GLX_RGBA, GLX_ACCUM_RED_SIZE, 1]).is_none());
+        // An accumulation buffer only when asked for, then the one with depth and stencil.
+        assert_eq!(
+            first(&[GLX_RGBA, GLX_DEPTH_SIZE, 24, GLX_STENCIL_SIZE, 8])
+                .unwrap()
+                .accum,
+            0
+        );
+        let c = first(&[GLX_RGBA, GLX_ACCUM_RED_SIZE, 1]).unwrap();
+        assert!(c.accum == ACCUM_BITS && c.depth == 24 && c.stencil == 8);
+        assert!(first(&[GLX_RGBA, GLX_ACCUM_RED_SIZE, ACCUM_BITS + 1]).is_none());
         assert!(first(&[GLX_RGBA, GLX_RED_SIZE, 9]).is_none());
         assert!(first(&[GLX_RGBA, GLX_AUX_BUFFERS, 1]).is_none());
         assert!(first(&[GLX_RGBA, GLX_STEREO]).is_none());
@@ -486,7 +503,8 @@ mod tests {
         // Exact double buffering, at-least depth.
         let v = choose(&[(GLX_DOUBLEBUFFER, 1), (GLX_DEPTH_SIZE, 16)]);
         assert!(v.iter().all(|c| c.double_buffer && c.depth >= 16));
-        assert_eq!(v.len(), 6);
+        // Per visual: 16, 24, 24+8 and 24+8 with accumulation.
+        assert_eq!(v.len(), 8);
         assert_eq!(v[0].depth, 24);
         // GLX_DONT_CARE skips an attribute.
         assert_eq!(choose(&[(GLX_DEPTH_SIZE, GLX_DONT_CARE)]).len(), all.len());
@@ -513,7 +531,9 @@ mod tests {
         assert_eq!(c.attrib(GLX_DEPTH_SIZE), Some(24));
         assert_eq!(c.attrib(GLX_STENCIL_SIZE), Some(8));
         assert_eq!(c.attrib(GLX_DOUBLEBUFFER), Some(1));
-        assert_eq!(c.attrib(GLX_ACCUM_RED_SIZE), Some(ACCUM_BITS));
+        assert_eq!(c.attrib(GLX_ACCUM_RED_SIZE), Some(0));
+        assert_eq!(screen()[9].attrib(GLX_ACCUM_ALPHA_SIZE), Some(ACCUM_BITS));
+        assert_eq!(screen()[9].visual().accum_bits, ACCUM_BITS as u32);
         assert_eq!(c.attrib(GLX_VISUAL_ID), Some(0x21));
         assert_eq!(c.attrib(GLX_X_VISUAL_TYPE), Some(GLX_TRUE_COLOR));
         assert_eq!(c.attrib(GLX_CONFIG_CAVEAT), Some(GLX_NONE));
