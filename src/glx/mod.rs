@@ -1049,9 +1049,18 @@ pub unsafe extern "C" fn glXCreateContextAttribsARB(
             glx_error(dpy, GLXBadFBConfig, REQ, 0);
             return std::ptr::null_mut();
         }
-        if render_type != GLX_RGBA_TYPE {
-            x_error(dpy, BadMatch, REQ, render_type as XID);
-            return std::ptr::null_mut();
+        // As glXCreateNewContext: colour index is a render type no softgl config
+        // supports (BadMatch); anything else is no render type at all (BadValue).
+        match render_type {
+            GLX_RGBA_TYPE => {}
+            GLX_COLOR_INDEX_TYPE => {
+                x_error(dpy, BadMatch, REQ, render_type as XID);
+                return std::ptr::null_mut();
+            }
+            _ => {
+                x_error(dpy, BadValue, REQ, render_type as XID);
+                return std::ptr::null_mut();
+            }
         }
         new_context(dpy, c, shareContext, render_type, REQ)
     })
