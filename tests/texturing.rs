@@ -1532,3 +1532,40 @@ fn glu_builds_3d_mipmaps() {
     };
     assert_eq!(ok, 0);
 }
+
+#[test]
+fn get_tex_image_luminance_is_red_and_scalar_border_is_refused() {
+    let _c = Ctx::new(4, 4);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    let rgba = [128u8, 64, 32, 255];
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            1,
+            1,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            rgba.as_ptr().cast(),
+        )
+    };
+    let mut l = [0u8; 4];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_LUMINANCE_ALPHA,
+            GL_UNSIGNED_BYTE,
+            l.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(&l[..2], &[128, 255]);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, 0.5);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, 1);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+}

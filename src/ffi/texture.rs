@@ -188,11 +188,22 @@ pub unsafe extern "C" fn glTexSubImage2D(
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
-    listed(move |c| c.tex_parameter(target, pname, &[param], None))
+    listed(move |c| {
+        // The border colour has four values: the scalar forms cannot set it (3.8.4).
+        if pname == GL_TEXTURE_BORDER_COLOR {
+            return c.error(GL_INVALID_ENUM);
+        }
+        c.tex_parameter(target, pname, &[param], None)
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
-    listed(move |c| c.tex_parameter(target, pname, &[param as f32], Some(&[param])))
+    listed(move |c| {
+        if pname == GL_TEXTURE_BORDER_COLOR {
+            return c.error(GL_INVALID_ENUM);
+        }
+        c.tex_parameter(target, pname, &[param as f32], Some(&[param]))
+    })
 }
 /// Values a texture parameter takes: four for the border colour, one otherwise.
 fn param_count(pname: GLenum) -> usize {

@@ -844,7 +844,14 @@ pub fn get_tex_image(
         let rows = img.height * img.depth;
         return crate::pixel::pack_depth(img.width, rows, type_, &z, dst, &store);
     }
-    let px: Vec<[f32; 4]> = (0..n).map(|i| img.texel_for_get(i)).collect();
+    let mut px: Vec<[f32; 4]> = (0..n).map(|i| img.texel_for_get(i)).collect();
+    // Luminance from a texture is its R (as Mesa and later GL specs say): GetTexImage
+    // does no pixel transfer, so ReadPixels' L = R + G + B does not apply.
+    if matches!(format, GL_LUMINANCE | GL_LUMINANCE_ALPHA) {
+        for p in &mut px {
+            (p[1], p[2]) = (0.0, 0.0);
+        }
+    }
     crate::pixel::pack_rgba_3d(
         img.width, img.height, img.depth, format, type_, &px, dst, &store,
     )
