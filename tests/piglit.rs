@@ -245,8 +245,18 @@ fn listed_piglit_tests_pass_on_softgl() {
         return println!("SKIPPED: Xvfb is not installed (apt-get install xvfb)");
     }
     let names = profile_dir().join("piglit_names");
-    softgl::tools::lecture::make_names(&profile_dir().join("libsoftgl.so"), &names)
-        .expect("names folder");
+    // `cargo test` refreshes deps/libsoftgl.so; the copy beside it only `cargo build`
+    // does: take the newer.
+    let lib = [
+        profile_dir().join("libsoftgl.so"),
+        profile_dir().join("deps/libsoftgl.so"),
+    ]
+    .into_iter()
+    .filter_map(|p| Some((std::fs::metadata(&p).ok()?.modified().ok()?, p)))
+    .max_by_key(|(t, _)| *t)
+    .map(|(_, p)| p)
+    .expect("libsoftgl.so is built beside the tests");
+    softgl::tools::lecture::make_names(&lib, &names).expect("names folder");
     let x = Xvfb::start();
 
     // First make sure the GL piglit gets is softgl, not the system's libGL.
