@@ -335,15 +335,17 @@ fn release_current() {
     }
 }
 
-/// Buffers of two configs can be used together (spec 2.1: "compatible").
+/// A context of config `b` may draw to a drawable made for config `a` (GLX 1.4 §2.1,
+/// "compatible"): the same screen and the same X colour layout. The ancillary buffers
+/// and double buffering are softgl's, and follow the context, as Mesa's Xlib driver
+/// lets them: softgl's configs share the X server's visuals (several per visual), so a
+/// program that maps a visual back to a config by GLX_VISUAL_ID must still get a
+/// drawable its context can use.
 fn compatible(a: &Config, b: &Config) -> bool {
     a.screen == b.screen
         && a.visual.depth == b.visual.depth
         && (a.visual.red_mask, a.visual.green_mask, a.visual.blue_mask)
             == (b.visual.red_mask, b.visual.green_mask, b.visual.blue_mask)
-        && a.double_buffer == b.double_buffer
-        && a.depth == b.depth
-        && a.stencil == b.stencil
 }
 
 /// What MakeCurrent learns about a drawable.
