@@ -646,11 +646,15 @@ impl Context {
         if self.begin.is_none() {
             return;
         }
+        // An array colour is a glColor: GL_COLOR_MATERIAL follows it (decided once, not
+        // per vertex).
+        let track = self.state.lighting.color_material;
         for k in 0..range.len() {
             let v = src.apply(range.get(k), &mut self.state.current, mem);
-            // An array colour is a glColor: GL_COLOR_MATERIAL follows it.
-            let c = self.state.current.color;
-            self.state.lighting.track_color(c);
+            if track {
+                let c = self.state.current.color;
+                self.state.lighting.track_color(c);
+            }
             if let Some(v) = v {
                 self.vertex(v[0], v[1], v[2], v[3]);
             }

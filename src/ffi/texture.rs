@@ -248,6 +248,20 @@ unsafe fn put<T>(out: *mut T, vals: Option<Vec<T>>) {
     }
 }
 
+/// [`put`] of a float query's values in the integer form `to_int` gives them.
+///
+/// # Safety
+/// As for [`put`].
+unsafe fn put_ints(out: *mut GLint, pname: GLenum, vals: Option<Vec<f32>>) {
+    // SAFETY: the caller's promise.
+    unsafe {
+        put(
+            out,
+            vals.map(|v| v.into_iter().map(|x| to_int(pname, x)).collect()),
+        )
+    }
+}
+
 /// Integer form of a texture query: colours map like glGetIntegerv's, enums stay exact.
 fn to_int(pname: GLenum, v: f32) -> GLint {
     if matches!(pname, GL_TEXTURE_BORDER_COLOR | GL_TEXTURE_ENV_COLOR) {
@@ -267,12 +281,7 @@ pub unsafe extern "C" fn glGetTexParameterfv(target: GLenum, pname: GLenum, para
 pub unsafe extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
     let v = with_current(None, |c| c.get_tex_parameter(target, pname));
     // SAFETY: forwarded GL contract.
-    unsafe {
-        put(
-            params,
-            v.map(|v| v.into_iter().map(|x| to_int(pname, x)).collect()),
-        )
-    }
+    unsafe { put_ints(params, pname, v) }
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetTexLevelParameterfv(
@@ -347,12 +356,7 @@ pub unsafe extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *m
 pub unsafe extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) {
     let v = with_current(None, |c| c.get_tex_env(target, pname));
     // SAFETY: forwarded GL contract.
-    unsafe {
-        put(
-            params,
-            v.map(|v| v.into_iter().map(|x| to_int(pname, x)).collect()),
-        )
-    }
+    unsafe { put_ints(params, pname, v) }
 }
 
 #[unsafe(no_mangle)]
