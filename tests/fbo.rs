@@ -6,6 +6,7 @@ mod common;
 use common::ctx::*;
 
 use softgl::ffi::fbo::*;
+use softgl::ffi::get::glGetString;
 use softgl::ffi::immediate::*;
 use softgl::ffi::pixels::*;
 use softgl::ffi::texture::*;
@@ -1073,4 +1074,404 @@ fn copy_pixels_reads_the_read_framebuffer() {
     assert_eq!(c.pixel(6, 6), [0, 0, 255, 255]);
     assert_eq!(c.pixel(1, 1), [255, 0, 0, 255]);
     assert_eq!(error(), GL_NO_ERROR);
+}
+
+// ---- EXT_packed_depth_stencil: every path that carries depth and stencil together ----
+
+/// Depth `d` (0–1) in the upper 24 bits, stencil `s` below.
+fn packed(d: f64, s: u8) -> u32 {
+    ((d * 16777215.0).round() as u32) << 8 | s as u32
+}
+
+fn tex_ds(w: i32, h: i32, data: Option<&[u32]>) -> u32 {
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST as i32);
+    let p = data.map_or(std::ptr::null(), |d| d.as_ptr().cast());
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH24_STENCIL8 as i32,
+            w,
+            h,
+            0,
+            GL_DEPTH_STENCIL,
+            GL_UNSIGNED_INT_24_8,
+            p,
+        )
+    };
+    t
+}
+
+fn get_tex_ds(n: usize) -> Vec<u32> {
+    let mut v = vec![0u32; n];
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_STENCIL,
+            GL_UNSIGNED_INT_24_8,
+            v.as_mut_ptr().cast(),
+        )
+    };
+    v
+}
+
+fn read_ds(x: i32, y: i32, w: i32, h: i32) -> Vec<u32> {
+    let mut v = vec![0u32; (w * h) as usize];
+    unsafe {
+        glReadPixels(
+            x,
+            y,
+            w,
+            h,
+            GL_DEPTH_STENCIL,
+            GL_UNSIGNED_INT_24_8,
+            v.as_mut_ptr().cast(),
+        )
+    };
+    v
+}
+
+fn near(a: u32, b: u32) -> bool {
+    a & 0xff == b & 0xff && ((a >> 8) as i64 - (b >> 8) as i64).abs() <= 1
+}
+
+#[test]
+fn extensions_claim_arb_fbo_and_packed_depth_stencil() {
+    let _c = Ctx::new(4, 4);
+    // SAFETY: GL_EXTENSIONS is a static NUL-terminated string.
+    let ext = unsafe { std::ffi::CStr::from_ptr(glGetString(GL_EXTENSIONS).cast()) };
+    let ext = ext.to_str().unwrap();
+    for name in ["GL_ARB_framebuffer_object", "GL_EXT_packed_depth_stencil"] {
+        assert!(ext.split(' ').any(|e| e == name), "{name} missing");
+    }
+    assert_eq!(integer(GL_MAX_SAMPLES), vec![4]);
+}
+
+#[test]
+fn depth_stencil_textures_keep_their_stencil() {
+    let mut c = Ctx::new(4, 4);
+    let data: Vec<u32> = (0..4)
+        .map(|i| packed(0.25 * i as f64, 0x50 + i as u8))
+        .collect();
+    let t = tex_ds(2, 2, Some(&data));
+    assert_eq!(error(), GL_NO_ERROR);
+    let mut bits = 0;
+    unsafe { glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_STENCIL_SIZE, &mut bits) };
+    assert_eq!(bits, 8);
+    let back = get_tex_ds(4);
+    for (a, b) in back.iter().zip(&data) {
+        assert!(near(*a, *b), "{a:x} vs {b:x}");
+    }
+    // Only a depth/stencil image has stencil to give.
+    let rgba = texture_2d(2, 2);
+    glBindTexture(GL_TEXTURE_2D, rgba);
+    get_tex_ds(4);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    let mut depth = 0;
+    unsafe { glGenTextures(1, &mut depth) };
+    glBindTexture(GL_TEXTURE_2D, depth);
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_COMPONENT24 as i32,
+            2,
+            2,
+            0,
+            GL_DEPTH_STENCIL,
+            GL_UNSIGNED_INT_24_8,
+            data.as_ptr().cast(),
+        )
+    };
+    assert_eq!(
+        error(),
+        GL_NO_ERROR,
+        "depth textures take depth/stencil data"
+    );
+    get_tex_ds(4);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    unsafe { glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_STENCIL_SIZE, &mut bits) };
+    assert_eq!(bits, 0);
+    // TexSubImage with DEPTH_STENCIL data replaces both; DEPTH_COMPONENT data keeps the
+    // stencil.
+    glBindTexture(GL_TEXTURE_2D, t);
+    let one = [packed(1.0, 0x99)];
+    unsafe {
+        glTexSubImage2D(
+            GL_TEXTURE_2D,
+            0,
+            1,
+            1,
+            1,
+            1,
+            GL_DEPTH_STENCIL,
+            GL_UNSIGNED_INT_24_8,
+            one.as_ptr().cast(),
+        )
+    };
+    let z = [0.5f32];
+    unsafe {
+        glTexSubImage2D(
+            GL_TEXTURE_2D,
+            0,
+            0,
+            0,
+            1,
+            1,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            z.as_ptr().cast(),
+        )
+    };
+    assert_eq!(error(), GL_NO_ERROR);
+    let back = get_tex_ds(4);
+    assert!(near(back[3], one[0]), "{:x}", back[3]);
+    assert!(near(back[0], packed(0.5, 0x50)), "{:x}", back[0]);
+
+    // Attached at DEPTH_STENCIL_ATTACHMENT, the texture's stencil drives the test.
+    let t = tex_ds(4, 4, Some(&[packed(0.5, 7); 16]));
+    let f = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    let rb = color_rb(4, 4);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    glFramebufferTexture2D(
+        GL_FRAMEBUFFER,
+        GL_DEPTH_STENCIL_ATTACHMENT,
+        GL_TEXTURE_2D,
+        t,
+        0,
+    );
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    let mut sb = 0;
+    unsafe {
+        glGetFramebufferAttachmentParameteriv(
+            GL_FRAMEBUFFER,
+            GL_STENCIL_ATTACHMENT,
+            GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE,
+            &mut sb,
+        )
+    };
+    assert_eq!(sb, 8);
+    assert_eq!(integer(GL_STENCIL_BITS), vec![8]);
+    clear(0.0, 0.0, 0.0, 1.0);
+    ortho(&c);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 7, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    glColor3f(0.0, 1.0, 0.0);
+    rect(0.0, 0.0, 2.0, 4.0);
+    glDisable(GL_STENCIL_TEST);
+    assert_eq!(read(1, 1), [0, 255, 0, 255]);
+    glStencilFunc(GL_EQUAL, 9, 0xff);
+    glEnable(GL_STENCIL_TEST);
+    rect(2.0, 0.0, 4.0, 4.0);
+    glDisable(GL_STENCIL_TEST);
+    assert_eq!(read(3, 1), [0, 0, 0, 255], "stencil 7 fails EQUAL 9");
+    // What the stencil test wrote is in the texture once it is looked at.
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    let back = get_tex_ds(16);
+    assert_eq!(back[0] & 0xff, 8, "INCR where drawn");
+    assert_eq!(back[3] & 0xff, 7);
+    // The same texture at the STENCIL attachment alone is a stencil buffer too.
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    glFramebufferTexture2D(
+        GL_FRAMEBUFFER,
+        GL_DEPTH_STENCIL_ATTACHMENT,
+        GL_TEXTURE_2D,
+        0,
+        0,
+    );
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_TEXTURE_2D, t, 0);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    glClearStencil(0x33);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    let back = get_tex_ds(16);
+    assert!(near(back[5], packed(0.5, 0x33)), "{:x}", back[5]);
+    // A depth-only texture is no stencil attachment.
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    glFramebufferTexture2D(
+        GL_FRAMEBUFFER,
+        GL_STENCIL_ATTACHMENT,
+        GL_TEXTURE_2D,
+        depth,
+        0,
+    );
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT
+    );
+    glClear(GL_STENCIL_BUFFER_BIT);
+    assert_eq!(error(), GL_INVALID_FRAMEBUFFER_OPERATION);
+    let _ = c.pixel(0, 0);
+}
+
+#[test]
+fn draw_and_copy_pixels_carry_depth_and_stencil() {
+    let mut c = Ctx::new(8, 8);
+    ortho(&c);
+    glClearDepth(1.0);
+    glClearStencil(0);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    let src: Vec<u32> = (0..4)
+        .map(|i| packed(0.125 * (i + 1) as f64, 0x10 * (i + 1) as u8))
+        .collect();
+    let draw = |x: i32, y: i32, data: &[u32]| {
+        glRasterPos2i(x, y);
+        unsafe {
+            glDrawPixels(
+                2,
+                2,
+                GL_DEPTH_STENCIL,
+                GL_UNSIGNED_INT_24_8,
+                data.as_ptr().cast(),
+            )
+        };
+    };
+    // The depth test is ignored: these depths are written though LESS fails nowhere…
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_NEVER);
+    draw(1, 1, &src);
+    assert_eq!(error(), GL_NO_ERROR);
+    let got = read_ds(1, 1, 2, 2);
+    for (a, b) in got.iter().zip(&src) {
+        assert!(near(*a, *b), "{a:x} vs {b:x}");
+    }
+    // …the stencil write mask applies, and the depth mask.
+    glStencilMask(0x0f);
+    glDepthMask(0);
+    draw(1, 1, &[packed(0.0, 0xff); 4]);
+    glStencilMask(0xff);
+    glDepthMask(1);
+    let got = read_ds(1, 1, 1, 1);
+    assert!(near(got[0], packed(0.125, 0x1f)), "{:x}", got[0]);
+    let src: Vec<u32> = src.iter().map(|&p| p | 0x0f).collect();
+    // The scissor applies.
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 5, 8);
+    draw(4, 4, &[packed(0.75, 0x42); 4]);
+    glDisable(GL_SCISSOR_TEST);
+    assert!(near(read_ds(4, 4, 1, 1)[0], packed(0.75, 0x42)));
+    assert!(near(read_ds(5, 4, 1, 1)[0], packed(1.0, 0)));
+    // Stencil index arithmetic applies to the stencil of each pair.
+    glPixelTransferi(GL_INDEX_OFFSET, 1);
+    draw(6, 6, &[packed(0.5, 0x20); 4]);
+    glPixelTransferi(GL_INDEX_OFFSET, 0);
+    assert!(near(read_ds(6, 6, 1, 1)[0], packed(0.5, 0x21)));
+    // CopyPixels(DEPTH_STENCIL) copies both.
+    glRasterPos2i(5, 0);
+    glCopyPixels(1, 1, 2, 2, GL_DEPTH_STENCIL);
+    assert_eq!(error(), GL_NO_ERROR);
+    let got = read_ds(5, 0, 2, 2);
+    assert!(near(got[1], src[1]), "{:x}", got[1]);
+    assert!(near(got[2], src[2]), "{:x}", got[2]);
+    glDisable(GL_DEPTH_TEST);
+
+    // Bad input.
+    let d = [0u32; 4];
+    unsafe { glDrawPixels(1, 1, GL_DEPTH_STENCIL, GL_FLOAT, d.as_ptr().cast()) };
+    assert_eq!(error(), GL_INVALID_ENUM);
+    unsafe {
+        glDrawPixels(
+            1,
+            1,
+            GL_DEPTH_COMPONENT,
+            GL_UNSIGNED_INT_24_8,
+            d.as_ptr().cast(),
+        )
+    };
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    glCopyPixels(0, 0, 1, 1, GL_DEPTH_STENCIL + 1);
+    assert_eq!(error(), GL_INVALID_ENUM);
+    // An object with depth but no stencil: DEPTH_STENCIL pixels need both.
+    let f = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    let rb = color_rb(8, 8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    let z = gen_rb();
+    glBindRenderbuffer(GL_RENDERBUFFER, z);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, 8, 8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, z);
+    glRasterPos2i(0, 0);
+    unsafe {
+        glDrawPixels(
+            1,
+            1,
+            GL_DEPTH_STENCIL,
+            GL_UNSIGNED_INT_24_8,
+            d.as_ptr().cast(),
+        )
+    };
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    glCopyPixels(0, 0, 1, 1, GL_DEPTH_STENCIL);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    // CopyTexImage of a DEPTH_STENCIL format needs a stencil buffer to copy from.
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, 0, 0, 2, 2, 0);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, 0, 0, 2, 2, 0);
+    assert_eq!(error(), GL_NO_ERROR, "depth alone is there");
+    // From the window (depth and stencil): the texture gets both.
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, 1, 1, 2, 2, 0);
+    assert_eq!(error(), GL_NO_ERROR);
+    let got = get_tex_ds(4);
+    assert!(near(got[0], packed(0.125, 0x1f)), "{:x}", got[0]);
+    assert!(near(got[3], src[3]), "{:x}", got[3]);
+    let _ = c.pixel(0, 0);
+}
+
+#[test]
+fn pixel_rectangles_land_alike_in_multisample_objects() {
+    let mut c = Ctx::new(8, 8);
+    ortho(&c);
+    // One single-sample and one multisample object, drawn alike, compared after the
+    // resolve: raster positions, DrawPixels and Bitmap scale with the samples.
+    let target = |samples: i32| {
+        let f = gen_fbo();
+        glBindFramebuffer(GL_FRAMEBUFFER, f);
+        let rb = gen_rb();
+        glBindRenderbuffer(GL_RENDERBUFFER, rb);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, 8, 8);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+        clear(0.0, 0.0, 0.0, 1.0);
+        let red = [[255u8, 0, 0, 255]; 4];
+        glRasterPos2i(1, 1);
+        unsafe { glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, red.as_ptr().cast()) };
+        glColor3f(0.0, 1.0, 0.0);
+        glRasterPos2i(5, 5);
+        let bits = [0b1010_0000u8, 0b0100_0000];
+        unsafe { glBitmap(3, 2, 0.0, 0.0, 0.0, 0.0, bits.as_ptr()) };
+        f
+    };
+    let single = target(0);
+    let multi = target(4);
+    let resolved = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, resolved);
+    let rb = color_rb(8, 8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, multi);
+    glBlitFramebuffer(0, 0, 8, 8, 0, 0, 8, 8, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    assert_eq!(error(), GL_NO_ERROR);
+    let pixels = |f: u32| {
+        glBindFramebuffer(GL_FRAMEBUFFER, f);
+        (0..64).map(|i| read(i % 8, i / 8)).collect::<Vec<_>>()
+    };
+    let (a, b) = (pixels(single), pixels(resolved));
+    assert_eq!(a[8 + 1], [255, 0, 0, 255]);
+    assert_eq!(a[5 * 8 + 5], [0, 255, 0, 255]);
+    assert_eq!(a, b);
+    let _ = c.pixel(0, 0);
 }

@@ -227,6 +227,10 @@ impl Context {
         if width == 0 || height == 0 {
             return;
         }
+        // A multisample framebuffer object renders at `scale`× its size: so do the
+        // raster position and the zoom (each pixel covers its k×k samples).
+        let k = self.fbo.scale as f32;
+        let (origin, zoom) = (origin.map(|v| v * k), zoom.map(|v| v * k));
         let [cx0, cy0, cx1, cy1] = self.scissor_rect();
         let (x0, cols) = zoom_span(origin[0], zoom[0], width, cx0, cx1);
         let (y0, rows) = zoom_span(origin[1], zoom[1], height, cy0, cy1);
@@ -319,13 +323,11 @@ impl Context {
         if !self.outside_begin() || !self.draw_framebuffer_ready() {
             return;
         }
-        if format == GL_DEPTH_STENCIL {
-            // Packed depth-stencil pixel rectangles are not drawn yet.
-            return self.error(GL_INVALID_ENUM);
-        }
         let missing = match format {
             GL_DEPTH_COMPONENT => self.fb.depth_bits == 0,
             GL_STENCIL_INDEX => self.fb.stencil_bits == 0,
+            // EXT_packed_depth_stencil: both buffers are needed.
+            GL_DEPTH_STENCIL => self.fb.depth_bits == 0 || self.fb.stencil_bits == 0,
             _ => false,
         };
         if missing {
@@ -349,6 +351,18 @@ impl Context {
                 tr.apply_depth(&mut z);
                 PixelData::Depth(z.into_iter().map(|v| v.clamp(0.0, 1.0)).collect())
             }),
+            GL_DEPTH_STENCIL => {
+                pixel::unpack_depth(w, h, 1, type_, data, &store).and_then(|mut z| {
+                    tr.apply_depth(&mut z);
+                    let s = pixel::unpack_packed_stencil(w, h, 1, data, &store)?;
+                    Ok(PixelData::DepthStencil {
+                        depth: z.into_iter().map(|v| v.clamp(0.0, 1.0)).collect(),
+                        stencil: s.into_iter().map(|i| tr.stencil(i) as u8).collect(),
+                        write_mask: self.state.stencil.write_mask as u8,
+                        depth_write: self.state.depth.mask,
+                    })
+                })
+            }
             GL_STENCIL_INDEX => {
                 pixel::unpack_indices(w, h, 1, format, type_, data, &store).map(|s| {
                     PixelData::Stencil {
@@ -376,7 +390,7 @@ impl Context {
     /// ReadPixels would, then draw it as DrawPixels would. The whole source is read
     /// before anything is written, so overlapping rectangles copy correctly.
     pub fn copy_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, type_: GLenum) {
-        if !matches!(type_, GL_COLOR | GL_DEPTH | GL_STENCIL) {
+        if !matches!(type_, GL_COLOR | GL_DEPTH | GL_STENCIL | GL_DEPTH_STENCIL) {
             return self.error(GL_INVALID_ENUM);
         }
         if w < 0 || h < 0 {
@@ -388,8 +402,10 @@ impl Context {
         if !self.draw_framebuffer_ready() {
             return;
         }
-        if (type_ == GL_DEPTH && self.fb.depth_bits == 0)
-            || (type_ == GL_STENCIL && self.fb.stencil_bits == 0)
+        let (no_depth, no_stencil) = (self.fb.depth_bits == 0, self.fb.stencil_bits == 0);
+        if (type_ == GL_DEPTH && no_depth)
+            || (type_ == GL_STENCIL && no_stencil)
+            || (type_ == GL_DEPTH_STENCIL && (no_depth || no_stencil))
         {
             return self.error(GL_INVALID_OPERATION);
         }
@@ -429,8 +445,10 @@ impl Context {
         h: i32,
         type_: GLenum,
     ) -> Option<(i32, i32, i32, i32, PixelData)> {
-        if (type_ == GL_DEPTH && self.fb.depth_bits == 0)
-            || (type_ == GL_STENCIL && self.fb.stencil_bits == 0)
+        let (no_depth, no_stencil) = (self.fb.depth_bits == 0, self.fb.stencil_bits == 0);
+        if (type_ == GL_DEPTH && no_depth)
+            || (type_ == GL_STENCIL && no_stencil)
+            || (type_ == GL_DEPTH_STENCIL && (no_depth || no_stencil))
         {
             self.error(GL_INVALID_OPERATION);
             return None;
@@ -458,6 +476,25 @@ impl Context {
                     .collect();
                 tr.apply_depth(&mut z);
                 PixelData::Depth(z.into_iter().map(|v| v.clamp(0.0, 1.0)).collect())
+            }
+            GL_DEPTH_STENCIL => {
+                let max = fb.depth_max() as f64;
+                let mut z: Vec<f32> = fb
+                    .read_depth(sx0, sy0, cw, ch)
+                    .iter()
+                    .map(|&d| (d as f64 / max) as f32)
+                    .collect();
+                tr.apply_depth(&mut z);
+                PixelData::DepthStencil {
+                    depth: z.into_iter().map(|v| v.clamp(0.0, 1.0)).collect(),
+                    stencil: fb
+                        .read_stencil(sx0, sy0, cw, ch)
+                        .iter()
+                        .map(|&s| tr.stencil(s as i64) as u8)
+                        .collect(),
+                    write_mask: self.state.stencil.write_mask as u8,
+                    depth_write: self.state.depth.mask,
+                }
             }
             GL_STENCIL => PixelData::Stencil {
                 values: fb
@@ -754,12 +791,13 @@ impl Context {
                     .collect();
                 self.state.transfer.apply_depth(&mut z);
                 let s = fb.read_stencil(x0, y0, cw, ch);
+                let tr = &self.state.transfer;
                 let packed: Vec<u32> = z
                     .iter()
                     .zip(&s)
                     .map(|(&z, &s)| {
                         let d = (z.clamp(0.0, 1.0) as f64 * 16777215.0).round() as u32;
-                        d << 8 | s as u32
+                        d << 8 | (tr.stencil(s as i64) as u32 & 0xff)
                     })
                     .collect();
                 pixel::pack_stencil(cw, ch, GL_UNSIGNED_INT, &packed, dst, &store)

@@ -377,7 +377,23 @@ impl Context {
                 }
             }
             self.state.transfer.apply_depth(&mut z);
-            return Ok(texture::CopyData::Depth(z));
+            if fb.stencil_bits == 0 {
+                return Ok(texture::CopyData::Depth(z));
+            }
+            // With a stencil buffer, its indices come too (for DEPTH_STENCIL textures).
+            let tr = &self.state.transfer;
+            let mut st = Vec::with_capacity(n);
+            for yy in y..y + h {
+                for xx in x..x + w {
+                    let v = if inside(xx, yy) {
+                        fb.read_stencil(xx, yy, 1, 1)[0] as i64
+                    } else {
+                        0
+                    };
+                    st.push(tr.stencil(v) as u8);
+                }
+            }
+            return Ok(texture::CopyData::DepthStencil(z, st));
         }
         let mut px = Vec::with_capacity(n);
         for yy in y..y + h {

@@ -310,7 +310,7 @@ pub fn resolve(
                 scale: 1,
                 color: (!depth).then_some(img.base),
                 depth_bits: if depth { img.sizes[6].min(24) } else { 0 },
-                stencil_bits: 0,
+                stencil_bits: if img.has_stencil() { 8 } else { 0 },
                 ident: Arc::as_ptr(&img) as usize as u64,
             })
         }
@@ -483,16 +483,32 @@ pub fn build_mirror(
         }
         Attachment::None => {}
     }
-    if let Attachment::Renderbuffer(n) = fbo.stencil
-        && let Some(rb) = rbs.objects.get(&n)
-    {
-        let (rw, _) = rb.stored();
-        for y in 0..h * k {
-            for x in 0..w * k {
-                let i = fb.index(x, y);
-                fb.stencil[i] = rb.stencil[(y * rw + x) as usize];
+    match fbo.stencil {
+        Attachment::Renderbuffer(n) => {
+            if let Some(rb) = rbs.objects.get(&n) {
+                let (rw, _) = rb.stored();
+                for y in 0..h * k {
+                    for x in 0..w * k {
+                        let i = fb.index(x, y);
+                        fb.stencil[i] = rb.stencil[(y * rw + x) as usize];
+                    }
+                }
             }
         }
+        // A DEPTH_STENCIL texture's stencil indices.
+        Attachment::Texture { layer, .. } => {
+            if let Some(img) = texture_image(textures, &fbo.stencil) {
+                for y in 0..h {
+                    for x in 0..w {
+                        if let Some(&s) = img.index(x, y, layer).and_then(|n| img.stencil.get(n)) {
+                            let i = fb.index(x, y);
+                            fb.stencil[i] = s;
+                        }
+                    }
+                }
+            }
+        }
+        Attachment::None => {}
     }
     (fb, key)
 }
@@ -512,6 +528,15 @@ pub fn write_back(
             resolve(textures, rbs, &m.att).is_some_and(|r| r.ident == m.ident)
         };
     let dmax = fb.depth_max().max(1) as f64;
+    // One DEPTH_STENCIL texture in both slots is written once, depth and stencil
+    // together, since each write gives the texture a new image.
+    let shared_texture = matches!(
+        out.depth,
+        Some(Mirrored {
+            att: Attachment::Texture { .. },
+            ..
+        })
+    ) && out.depth.map(|m| m.att) == out.stencil.map(|m| m.att);
     for (slot, what) in [
         (&mut out.color, 0),
         (&mut out.depth, 1),
@@ -554,6 +579,9 @@ pub fn write_back(
                 layer,
                 ..
             } => {
+                if shared_texture && what == 2 {
+                    continue;
+                }
                 let Some(obj) = textures.get_mut(&name) else {
                     continue;
                 };
@@ -578,6 +606,10 @@ pub fn write_back(
                             }
                             _ => {}
                         }
+                        let stencil = what == 2 || (what == 1 && shared_texture);
+                        if stencil && let Some(s) = img.stencil.get_mut(n) {
+                            *s = fb.stencil.get(i).copied().unwrap_or(0);
+                        }
                     }
                 }
                 let img = Arc::new(img);
@@ -586,6 +618,9 @@ pub fn write_back(
             }
             Attachment::None => {}
         }
+    }
+    if shared_texture && let (Some(d), Some(s)) = (out.depth, out.stencil.as_mut()) {
+        s.ident = d.ident;
     }
     // A packed depth-stencil renderbuffer in both slots: both carry the last generation.
     if let (Some(d), Some(s)) = (out.depth.as_mut(), out.stencil.as_mut())

@@ -24,7 +24,9 @@ pub use format::{
 pub use pack::{pack_depth, pack_rgba, pack_rgba_3d, pack_rgba8, pack_stencil};
 pub use store::PixelStore;
 pub use transfer::{MAX_PIXEL_MAP_TABLE, PixelMapName, PixelTransfer};
-pub use unpack::{unpack_depth, unpack_indices, unpack_rgba, unpack_rgba_with};
+pub use unpack::{
+    unpack_depth, unpack_indices, unpack_packed_stencil, unpack_rgba, unpack_rgba_with,
+};
 
 #[cfg(test)]
 mod tests;

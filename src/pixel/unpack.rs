@@ -214,6 +214,36 @@ pub fn unpack_depth(
     Ok(out)
 }
 
+/// The stencil indices of DEPTH_STENCIL / UNSIGNED_INT_24_8 data: each element's low
+/// 8 bits (EXT_packed_depth_stencil table 3.11), before shift/offset/maps.
+pub fn unpack_packed_stencil(
+    width: i32,
+    height: i32,
+    depth: i32,
+    data: &[u8],
+    store: &PixelStore,
+) -> Result<Vec<i64>, GLenum> {
+    let l = checked_layout(
+        width,
+        height,
+        depth,
+        GL_DEPTH_STENCIL,
+        GL_UNSIGNED_INT_24_8,
+        data,
+        store,
+    )?;
+    let mut out = Vec::with_capacity(l.width * l.height * l.depth);
+    for z in 0..l.depth {
+        for y in 0..l.height {
+            for x in 0..l.width {
+                let raw = read_raw(data, l.offset(x, y, z), 4, store.swap_bytes);
+                out.push((raw & 0xff) as i64);
+            }
+        }
+    }
+    Ok(out)
+}
+
 /// Unpacks COLOR_INDEX or STENCIL_INDEX data (including BITMAP) to integer indices,
 /// before shift/offset/maps. FLOAT indices keep their integer part.
 pub fn unpack_indices(

@@ -19,6 +19,15 @@ pub enum PixelData {
     /// Stencil indices, written straight to the stencil buffer through the write mask
     /// (only the scissor applies, spec 4.3.1).
     Stencil { values: Vec<u8>, write_mask: u8 },
+    /// Depth/stencil pairs (EXT_packed_depth_stencil 4.3.1): like stencil indices,
+    /// only the scissor applies; the depth is written when the depth mask allows it,
+    /// whatever the depth test.
+    DepthStencil {
+        depth: Vec<f32>,
+        stencil: Vec<u8>,
+        write_mask: u8,
+        depth_write: bool,
+    },
     /// A bitmap: a fragment of the raster colour and depth for each set bit.
     Bitmap(Vec<bool>),
 }
@@ -125,6 +134,19 @@ impl PixelRect {
                     PixelData::Stencil { values, write_mask } => {
                         if let Some(s) = tile.stencil.get_mut(o) {
                             *s = (*s & !write_mask) | (values[g] & write_mask);
+                        }
+                    }
+                    PixelData::DepthStencil {
+                        depth,
+                        stencil,
+                        write_mask,
+                        depth_write,
+                    } => {
+                        if let Some(s) = tile.stencil.get_mut(o) {
+                            *s = (*s & !write_mask) | (stencil[g] & write_mask);
+                        }
+                        if *depth_write && let Some(d) = tile.depth.get_mut(o) {
+                            *d = (depth[g] as f64 * state.depth_max as f64).round() as u32;
                         }
                     }
                 }

@@ -2,6 +2,7 @@
 //! and its texels.
 
 use super::format::{BaseFormat, ComponentSizes, quantize_depth, quantize_to_u8};
+use crate::gl::*;
 
 /// Texel storage. Colour texels are kept already expanded to the texture source colour
 /// of table 3.21 (LUMINANCE L as (L, L, L, 1), ALPHA as (0, 0, 0, A), INTENSITY as
@@ -29,9 +30,26 @@ pub struct TexImage {
     /// 1, 2 or 3: which of height/depth carry the border.
     pub dims: u8,
     pub texels: Texels,
+    /// Stencil indices, indexed as `texels`, of a DEPTH_STENCIL image
+    /// (EXT_packed_depth_stencil); empty for every other base format. Texturing
+    /// ignores them; a framebuffer object's stencil attachment draws into them.
+    pub stencil: Vec<u8>,
+}
+
+/// Whether an internal format is EXT_packed_depth_stencil's (base DEPTH_STENCIL).
+pub fn is_depth_stencil_format(internal_format: i32) -> bool {
+    matches!(
+        internal_format as GLenum,
+        GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8
+    )
 }
 
 impl TexImage {
+    /// The image keeps stencil indices (its base internal format is DEPTH_STENCIL).
+    pub fn has_stencil(&self) -> bool {
+        is_depth_stencil_format(self.internal_format)
+    }
+
     /// Width without the border (2^n).
     #[inline]
     pub fn inner_width(&self) -> i32 {

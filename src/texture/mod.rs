@@ -18,7 +18,7 @@ pub use format::{
     BaseFormat, ComponentSizes, base_internal_format, base_internal_format_for_copy,
     component_sizes, recorded_internal_format,
 };
-pub use image::{TexImage, Texels, store_color};
+pub use image::{TexImage, Texels, is_depth_stencil_format, store_color};
 pub use object::{
     TexParams, TextureObject, face_index, faces_for_target, get_tex_level_parameter,
     get_tex_parameter, get_tex_parameter_i, is_complete, is_mipmap_filter, max_level_for,

@@ -399,6 +399,7 @@ pub fn get_tex_level_parameter(
         GL_TEXTURE_LUMINANCE_SIZE => sizes[4] as i32,
         GL_TEXTURE_INTENSITY_SIZE => sizes[5] as i32,
         GL_TEXTURE_DEPTH_SIZE => sizes[6] as i32,
+        GL_TEXTURE_STENCIL_SIZE => img.map_or(0, |i| 8 * i.has_stencil() as i32),
         GL_TEXTURE_COMPRESSED => 0,
         GL_TEXTURE_COMPRESSED_IMAGE_SIZE => return Err(GL_INVALID_OPERATION),
         _ => return Err(GL_INVALID_ENUM),

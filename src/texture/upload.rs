@@ -7,11 +7,14 @@ use super::format::{
     BaseFormat, base_internal_format, base_internal_format_for_copy, component_sizes,
     recorded_internal_format,
 };
-use super::image::{TexImage, Texels, restore_color, store_color, store_depth};
+use super::image::{
+    TexImage, Texels, is_depth_stencil_format, restore_color, store_color, store_depth,
+};
 use super::object::{TextureObject, face_index, max_level_for, next_size};
 use crate::gl::*;
 use crate::pixel::{
-    PixelStore, PixelTransfer, image_layout, unpack_depth, unpack_rgba_with, validate_format_type,
+    PixelStore, PixelTransfer, image_layout, unpack_depth, unpack_packed_stencil, unpack_rgba_with,
+    validate_format_type,
 };
 
 static IDENTITY: LazyLock<PixelTransfer> = LazyLock::new(PixelTransfer::default);
@@ -60,7 +63,10 @@ fn valid_size(size: i32, border: i32) -> bool {
 #[derive(Clone, Debug, PartialEq)]
 pub enum CopyData {
     Rgba(Vec<[f32; 4]>),
+    /// Depth from a framebuffer without a stencil buffer.
     Depth(Vec<f32>),
+    /// Depth and stencil indices (after the index transfer), from one with both.
+    DepthStencil(Vec<f32>, Vec<u8>),
 }
 
 enum Source<'a> {
@@ -173,8 +179,8 @@ fn check_client_format(base: BaseFormat, format: GLenum, type_: GLenum) -> Resul
     if format == GL_STENCIL_INDEX {
         return Err(GL_INVALID_ENUM);
     }
-    // DEPTH_STENCIL data (EXT_packed_depth_stencil) gives a depth texture its depth;
-    // softgl's textures keep no stencil.
+    // Depth textures (DEPTH_COMPONENT or DEPTH_STENCIL base) take depth or
+    // depth/stencil data, all others colour data (EXT_packed_depth_stencil 3.8.1).
     let depth_data = matches!(format, GL_DEPTH_COMPONENT | GL_DEPTH_STENCIL);
     if depth_data != (base == BaseFormat::DepthComponent) {
         return Err(GL_INVALID_OPERATION);
@@ -309,6 +315,7 @@ fn define(obj: &mut TextureObject, s: &Shape, src: Source) -> Result<(), GLenum>
                 sizes,
                 dims: s.dims,
                 texels: Texels::None,
+                stencil: Vec::new(),
             })
         });
         obj.set_image(s.face, s.level, img);
@@ -316,6 +323,30 @@ fn define(obj: &mut TextureObject, s: &Shape, src: Source) -> Result<(), GLenum>
     }
     let count = s.w as usize * s.h as usize * s.d as usize;
     let depth_tex = s.base == BaseFormat::DepthComponent;
+    // A DEPTH_STENCIL image keeps stencil indices: from DEPTH_STENCIL data or a copy,
+    // 0 otherwise (the spec leaves them undefined for DEPTH_COMPONENT data).
+    let stencil = if !is_depth_stencil_format(s.internal_format) {
+        Vec::new()
+    } else {
+        match &src {
+            Source::Client {
+                format: GL_DEPTH_STENCIL,
+                data: Some(data),
+                store,
+                transfer,
+                ..
+            } => {
+                let store = if s.dims == 3 { **store } else { store.for_2d() };
+                packed_stencil(s.w, s.h, s.d, data, &store, transfer)?
+            }
+            // A copy needs a stencil buffer to copy stencil from.
+            Source::Copy(CopyData::Depth(_)) => return Err(GL_INVALID_OPERATION),
+            Source::Copy(CopyData::DepthStencil(_, st)) if st.len() >= count => {
+                st[..count].to_vec()
+            }
+            _ => vec![0; count],
+        }
+    };
     let texels = match src {
         Source::Client {
             format,
@@ -345,12 +376,29 @@ fn define(obj: &mut TextureObject, s: &Shape, src: Source) -> Result<(), GLenum>
         sizes,
         dims: s.dims,
         texels,
+        stencil,
     };
     obj.set_image(s.face, s.level, Some(Arc::new(img)));
     if obj.params.generate_mipmap && s.level as i32 == obj.params.base_level {
         generate_mipmaps(obj, s.face);
     }
     Ok(())
+}
+
+/// DEPTH_STENCIL client data's stencil indices through the index transfer, masked to
+/// the texture's 8 stencil bits.
+fn packed_stencil(
+    w: i32,
+    h: i32,
+    d: i32,
+    data: &[u8],
+    store: &PixelStore,
+    transfer: &PixelTransfer,
+) -> Result<Vec<u8>, GLenum> {
+    Ok(unpack_packed_stencil(w, h, d, data, store)?
+        .into_iter()
+        .map(|i| transfer.stencil(i) as u8)
+        .collect())
 }
 
 fn empty_texels(base: BaseFormat, sizes: &[u8; 7], count: usize) -> Texels {
@@ -368,9 +416,9 @@ fn convert_copy(
     data: CopyData,
 ) -> Result<Texels, GLenum> {
     match (base == BaseFormat::DepthComponent, data) {
-        (true, CopyData::Depth(z)) if z.len() >= count => Ok(Texels::Depth(
-            z[..count].iter().map(|&d| store_depth(sizes, d)).collect(),
-        )),
+        (true, CopyData::Depth(z) | CopyData::DepthStencil(z, _)) if z.len() >= count => Ok(
+            Texels::Depth(z[..count].iter().map(|&d| store_depth(sizes, d)).collect()),
+        ),
         (false, CopyData::Rgba(p)) if p.len() >= count => Ok(Texels::Color(
             p[..count]
                 .iter()
@@ -615,11 +663,19 @@ pub fn tex_sub_image_transfer(
     }
     let dims = target_dims(target).unwrap_or(2);
     let store = if dims == 3 { *unpack } else { unpack.for_2d() };
-    let sizes = obj.image(r.face, level).map(|i| i.sizes).unwrap_or([8; 7]);
+    let img = obj.image(r.face, level);
+    let sizes = img.map(|i| i.sizes).unwrap_or([8; 7]);
+    let has_stencil = img.is_some_and(|i| i.has_stencil());
     let texels = convert_client(
         base, &sizes, r.w, r.h, r.d, format, type_, data, &store, transfer,
     )?;
-    write_region(obj, &r, texels);
+    // DEPTH_COMPONENT data leaves a depth/stencil image's stencil as it was.
+    let stencil = if has_stencil && format == GL_DEPTH_STENCIL {
+        Some(packed_stencil(r.w, r.h, r.d, data, &store, transfer)?)
+    } else {
+        None
+    };
+    write_region(obj, &r, texels, stencil);
     Ok(())
 }
 
@@ -645,14 +701,22 @@ pub fn copy_tex_sub_image(
         return Ok(());
     }
     let data = read(base == BaseFormat::DepthComponent)?;
-    let sizes = obj.image(r.face, level).map(|i| i.sizes).unwrap_or([8; 7]);
+    let img = obj.image(r.face, level);
+    let sizes = img.map(|i| i.sizes).unwrap_or([8; 7]);
+    let has_stencil = img.is_some_and(|i| i.has_stencil());
     let count = r.w as usize * r.h as usize;
+    let stencil = match &data {
+        _ if !has_stencil => None,
+        CopyData::DepthStencil(_, st) if st.len() >= count => Some(st[..count].to_vec()),
+        // Stencil is required and there is no stencil buffer.
+        _ => return Err(GL_INVALID_OPERATION),
+    };
     let texels = convert_copy(base, &sizes, count, data)?;
-    write_region(obj, &r, texels);
+    write_region(obj, &r, texels, stencil);
     Ok(())
 }
 
-fn write_region(obj: &mut TextureObject, r: &Region, texels: Texels) {
+fn write_region(obj: &mut TextureObject, r: &Region, texels: Texels, stencil: Option<Vec<u8>>) {
     let base_level = obj.params.base_level;
     let regen = obj.params.generate_mipmap && r.level as i32 == base_level;
     {
@@ -678,6 +742,11 @@ fn write_region(obj: &mut TextureObject, r: &Region, texels: Texels) {
                                 }
                             }
                             _ => {}
+                        }
+                        if let Some(s) = &stencil
+                            && let (Some(d), Some(s)) = (img.stencil.get_mut(dst), s.get(n))
+                        {
+                            *d = *s;
                         }
                     }
                     n += 1;
@@ -794,6 +863,24 @@ fn halve(src: &TexImage) -> TexImage {
         }
         Texels::None => {}
     }
+    // Stencil indices do not average: each texel takes its block's first.
+    if !src.stencil.is_empty() {
+        let mut v = vec![0u8; count];
+        for k in -bz..nd + bz {
+            for j in -by..nh + by {
+                for i in -b..nw + b {
+                    let at = |x: i32, n: i32, size: i32| taps(x, n, size)[0];
+                    if let (Some(dst), Some(t)) = (
+                        out.index(i, j, k),
+                        src.index(at(i, nw, sw), at(j, nh, sh), at(k, nd, sd)),
+                    ) {
+                        v[dst] = src.stencil.get(t).copied().unwrap_or(0);
+                    }
+                }
+            }
+        }
+        out.stencil = v;
+    }
     out
 }
 
@@ -830,15 +917,27 @@ pub fn get_tex_image(
         return Ok(());
     };
     let depth_tex = img.base == BaseFormat::DepthComponent;
-    if format == GL_DEPTH_STENCIL {
-        // Packed depth-stencil texel reads are not packed yet.
-        return Err(GL_INVALID_ENUM);
+    // DEPTH_STENCIL needs a depth/stencil image; DEPTH_COMPONENT any depth image.
+    if format == GL_DEPTH_STENCIL && !img.has_stencil() {
+        return Err(GL_INVALID_OPERATION);
     }
-    if (format == GL_DEPTH_COMPONENT) != depth_tex {
+    if matches!(format, GL_DEPTH_COMPONENT | GL_DEPTH_STENCIL) != depth_tex {
         return Err(GL_INVALID_OPERATION);
     }
     let store = if dims == 3 { *pack } else { pack.for_2d() };
     let n = img.texel_count();
+    if format == GL_DEPTH_STENCIL {
+        // Depth in the upper 24 bits, the stencil index below (table 3.11).
+        let packed: Vec<u32> = (0..n)
+            .map(|i| {
+                let z = img.texel_for_get(i)[0].clamp(0.0, 1.0) as f64;
+                let d = (z * 16777215.0).round() as u32;
+                d << 8 | img.stencil.get(i).copied().unwrap_or(0) as u32
+            })
+            .collect();
+        let rows = img.height * img.depth;
+        return crate::pixel::pack_stencil(img.width, rows, GL_UNSIGNED_INT, &packed, dst, &store);
+    }
     if depth_tex {
         let z: Vec<f32> = (0..n).map(|i| img.texel_for_get(i)[0]).collect();
         let rows = img.height * img.depth;
