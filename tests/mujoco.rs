@@ -1,0 +1,129 @@
+//! A real program on softgl: MuJoCo's renderer (python `mujoco`, MUJOCO_GL=osmesa),
+//! which needs GL 1.5, ARB_framebuffer_object and ARB_vertex_buffer_object. It draws
+//! c_tests/mujoco_scene.py's scene (a checkered reflective floor, lit boxes, spheres
+//! and a capsule, a shadow-casting spot light: a depth texture rendered into a
+//! framebuffer object, a 4-sample main buffer resolved by glBlitFramebuffer) through
+//! softgl and through Mesa's OSMesa (llvmpipe), and compares the two images.
+//!
+//! Without python3, the mujoco module (`pip install mujoco`) or Mesa's libOSMesa the
+//! test says so and passes.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use softgl::tools::images::{Diff, Img};
+
+/// Mesa's OSMesa, the reference.
+const MESA_OSMESA: &str = "/usr/lib/x86_64-linux-gnu/libOSMesa.so.8";
+
+// Measured (320×240): llvmpipe vs softpipe differ by PSNR 38.97 dB, max 98, 4.37% of
+// pixels > 2: the 4-sample resolve at every silhouette and the floor's texture
+// filtering. softgl vs llvmpipe: 33.96 dB, max 149, 8.05% > 2 — the same places (a
+// 2×2 ordered sample grid instead of llvmpipe's rotated one, at every edge) plus the
+// floor's checker edges near the camera (level of detail); see the report of the
+// change that added this test. The bounds leave a little room below those figures.
+const MIN_PSNR: f64 = 32.5;
+const MAX_OVER2: f64 = 10.0;
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// `target/<profile>`, where cargo put libsoftgl.so.
+fn profile_dir() -> PathBuf {
+    let exe = std::env::current_exe().expect("current_exe");
+    exe.parent()
+        .and_then(Path::parent)
+        .expect("test executable in target/<profile>/deps")
+        .to_path_buf()
+}
+
+fn skip(why: &str) {
+    println!("SKIPPED: {why}");
+}
+
+/// Runs the scene script with `env`, returning the image or what went wrong.
+fn render(out: &Path, env: &[(&str, &str)]) -> Result<Img, String> {
+    let script = repo().join("c_tests/mujoco_scene.py");
+    let mut cmd = Command::new("python3");
+    cmd.arg(&script).arg(out).args(["320", "240"]);
+    cmd.env("MUJOCO_GL", "osmesa")
+        .env_remove("PYOPENGL_PLATFORM");
+    for (k, v) in env {
+        cmd.env(k, v);
+    }
+    let o = cmd.output().map_err(|e| format!("python3: {e}"))?;
+    if !o.status.success() {
+        return Err(format!(
+            "{} failed ({}):\n{}",
+            script.display(),
+            o.status,
+            String::from_utf8_lossy(&o.stderr)
+        ));
+    }
+    Img::load_ppm(out)
+}
+
+#[test]
+fn mujoco_renders_like_llvmpipe() {
+    let has_mujoco = Command::new("python3")
+        .args(["-c", "import mujoco"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !has_mujoco {
+        return skip("python3 with the mujoco module is needed (pip install mujoco)");
+    }
+    if !Path::new(MESA_OSMESA).exists() {
+        return skip("Mesa's libOSMesa.so.8 is needed as the reference (libosmesa6-dev)");
+    }
+    let dir = profile_dir().join("mujoco_tests");
+    std::fs::create_dir_all(&dir).expect("mkdir mujoco_tests");
+    // `cargo test` refreshes deps/libsoftgl.so, `cargo build` the copy beside it: take
+    // the newer. PyOpenGL loads "libOSMesa.so" (then .so.8) by name: both are softgl
+    // in the names folder, first on the library path.
+    let lib = [
+        profile_dir().join("libsoftgl.so"),
+        profile_dir().join("deps/libsoftgl.so"),
+    ]
+    .into_iter()
+    .filter_map(|p| Some((std::fs::metadata(&p).ok()?.modified().ok()?, p)))
+    .max_by_key(|(t, _)| *t)
+    .map(|(_, p)| p)
+    .expect("libsoftgl.so is built beside the tests");
+    let names = dir.join("names");
+    softgl::tools::lecture::make_names(&lib, &names).expect("names folder");
+    let names_s = names.display().to_string();
+
+    let mesa = render(
+        &dir.join("llvmpipe.ppm"),
+        &[("PYOPENGL_OSMESA_LIBRARY", MESA_OSMESA)],
+    )
+    .expect("MuJoCo on Mesa's OSMesa");
+    let ours = render(
+        &dir.join("softgl.ppm"),
+        &[
+            ("LD_LIBRARY_PATH", &names_s),
+            (
+                "PYOPENGL_OSMESA_LIBRARY",
+                &format!("{names_s}/libOSMesa.so.8"),
+            ),
+        ],
+    )
+    .expect("MuJoCo on softgl");
+    // Make sure softgl drew it, not Mesa found some other way.
+    assert!(
+        ours != mesa,
+        "softgl's image is byte-identical to Mesa's: was softgl loaded?"
+    );
+    let d = Diff::between(&ours, &mesa).expect("same size");
+    println!("MuJoCo scene, softgl vs llvmpipe (max / >2 / >8 / PSNR): {d}");
+    if let Some(a) = ours.amplified_difference(&mesa) {
+        let _ = a.save_png(&dir.join("difference.png"));
+    }
+    assert!(
+        d.psnr >= MIN_PSNR && d.over2 <= MAX_OVER2,
+        "softgl vs llvmpipe: {d} (need PSNR ≥ {MIN_PSNR} dB, ≤ {MAX_OVER2}% > 2); \
+         images in {}",
+        dir.display()
+    );
+}
