@@ -800,3 +800,54 @@ fn context_current_on_two_threads_is_refused() {
         (xl.XFree)(cfgs.cast());
     }
 }
+
+/// glXUseXFont: c_tests/glx_font.c draws text from the "fixed" and "cursor" fonts and
+/// checks every pixel against the X server's own XDrawString. The same program on
+/// Mesa's libGL (llvmpipe) is run for comparison and its figures printed, not
+/// asserted: Mesa 22.3 records a display-listed glBitmap(0, 0, …, NULL) as
+/// GL_OUT_OF_MEMORY, so its spaces do not advance, and its glyphs land a row higher
+/// than the X server draws them.
+#[test]
+fn use_x_font_draws_what_the_x_server_draws() {
+    if !have("cc") || !Path::new("/usr/include/X11/Xlib.h").exists() {
+        return skip("no C compiler or X headers");
+    }
+    let Some(x) = Xvfb::start(&[]) else { return };
+    let mut flags = softgl_flags();
+    flags.extend(["-lGL", "-lX11"].map(String::from));
+    let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
+    let bin = cc("c_tests/glx_font.c", "glx_font", &flags).expect("compile glx_font.c");
+    let mut c = x.command(&bin);
+    c.arg("softgl");
+    let (o, killed) = x.run(c, Duration::from_secs(60));
+    let t = text(&o);
+    println!("{t}");
+    assert!(!killed, "glx_font hung");
+    assert!(
+        o.status.success() && t.contains("\nOK"),
+        "glx_font failed:\n{t}"
+    );
+    // Mesa's, when its libGL is installed.
+    if let Ok(mesa) = cc("c_tests/glx_font.c", "glx_font_mesa", &["-lGL", "-lX11"]) {
+        let mut c = x.command(&mesa);
+        c.env("LIBGL_ALWAYS_SOFTWARE", "1");
+        let (o, _) = x.run(c, Duration::from_secs(60));
+        let m = text(&o);
+        let frame = |s: &str| -> Vec<String> {
+            s.lines()
+                .skip_while(|l| *l != "pixels:")
+                .take_while(|l| *l != "end")
+                .map(String::from)
+                .collect()
+        };
+        let (a, b) = (frame(&t), frame(&m));
+        let rows = a.iter().zip(&b).filter(|(p, q)| p != q).count();
+        println!(
+            "Mesa llvmpipe: {rows} of {} rows differ from softgl",
+            a.len()
+        );
+        for l in m.lines().filter(|l| l.starts_with("lit by X")) {
+            println!("Mesa llvmpipe: {l}");
+        }
+    }
+}

@@ -15,6 +15,7 @@ pub mod config;
 pub mod consts;
 pub mod names;
 pub mod present;
+pub mod xfont;
 pub mod xlib;
 
 use std::cell::RefCell;
@@ -46,6 +47,7 @@ const X_GLXMakeCurrent: u8 = 5;
 const X_GLXIsDirect: u8 = 6;
 const X_GLXCopyContext: u8 = 10;
 const X_GLXSwapBuffers: u8 = 11;
+const X_GLXUseXFont: u8 = 12;
 const X_GLXCreateGLXPixmap: u8 = 13;
 const X_GLXDestroyGLXPixmap: u8 = 15;
 const X_GLXCreatePixmap: u8 = 22;
@@ -63,6 +65,7 @@ const X_GLXCreateContextAttribsARB: u8 = 34;
 
 // GLX errors, added to the error base.
 const GLXBadContext: u8 = 0;
+const GLXBadContextState: u8 = 1;
 const GLXBadDrawable: u8 = 2;
 const GLXBadPixmap: u8 = 3;
 const GLXBadCurrentWindow: u8 = 5;
@@ -1271,6 +1274,46 @@ pub extern "C" fn glXSwapBuffers(dpy: *mut Display, drawable: GLXDrawable) {
         present(&mut c, Moment::Swap);
         // The next frame has the window's new size.
         resize_to(&mut c, size);
+    })
+}
+
+// ---- fonts ----
+
+/// glXUseXFont: display lists `listBase ..` draw glyphs `first ..` of an X font with
+/// glBitmap. Without a current context it does nothing (the spec leaves it undefined).
+#[unsafe(no_mangle)]
+pub extern "C" fn glXUseXFont(font: XID, first: c_int, count: c_int, listBase: c_int) {
+    guard((), || {
+        let (Some(x), Some(cur)) = (xlib(), current()) else {
+            return;
+        };
+        let mut compiling = 0;
+        // SAFETY: room for one integer.
+        unsafe { crate::ffi::get::glGetIntegerv(crate::gl::GL_LIST_INDEX, &mut compiling) };
+        if compiling != 0 {
+            glx_error(cur.dpy, GLXBadContextState, X_GLXUseXFont, 0);
+            return;
+        }
+        if current_size(x, &cur).is_none() {
+            glx_error(cur.dpy, GLXBadCurrentWindow, X_GLXUseXFont, cur.draw);
+            return;
+        }
+        // SAFETY: the current binding's live Display and its config's screen.
+        let ok = unsafe {
+            xfont::use_x_font(
+                x,
+                cur.dpy,
+                cur.gc.config.screen,
+                font,
+                first,
+                count,
+                listBase,
+            )
+        };
+        if !ok {
+            // Xlib's XQueryFont swallows the server's BadFont; GLX reports it.
+            x_error(cur.dpy, BadFont, X_GLXUseXFont, font);
+        }
     })
 }
 

@@ -306,7 +306,7 @@ impl Target {
 ///
 /// # Safety
 /// `xi` is a live image whose `data` is NULL or Xlib-allocated.
-unsafe fn destroy(xi: *mut XImage) {
+pub(crate) unsafe fn destroy(xi: *mut XImage) {
     // SAFETY: per the function's contract.
     unsafe {
         if let Some(f) = (*xi).f.destroy_image {

@@ -21,6 +21,7 @@ pub type ShmSeg = c_ulong;
 pub const None_: XID = 0;
 pub const Success: c_int = 0;
 pub const BadValue: u8 = 2;
+pub const BadFont: u8 = 7;
 pub const BadMatch: u8 = 8;
 pub const BadAccess: u8 = 10;
 pub const BadAlloc: u8 = 11;
@@ -114,6 +115,48 @@ pub struct XErrorEvent {
     pub minor_code: u8,
 }
 
+/// Xlib.h `XCharStruct`: one glyph's metrics.
+#[repr(C)]
+#[derive(Clone, Copy, Default)]
+pub struct XCharStruct {
+    pub lbearing: i16,
+    pub rbearing: i16,
+    pub width: i16,
+    pub ascent: i16,
+    pub descent: i16,
+    pub attributes: u16,
+}
+
+/// Xlib.h `XFontStruct`, as XQueryFont returns it.
+#[repr(C)]
+pub struct XFontStruct {
+    pub ext_data: *mut c_void,
+    pub fid: XID,
+    pub direction: c_uint,
+    pub min_char_or_byte2: c_uint,
+    pub max_char_or_byte2: c_uint,
+    pub min_byte1: c_uint,
+    pub max_byte1: c_uint,
+    pub all_chars_exist: Bool,
+    pub default_char: c_uint,
+    pub n_properties: c_int,
+    pub properties: *mut c_void,
+    pub min_bounds: XCharStruct,
+    pub max_bounds: XCharStruct,
+    pub per_char: *mut XCharStruct,
+    pub ascent: c_int,
+    pub descent: c_int,
+}
+
+/// Xlib.h `XChar2b`, a glyph index of a two-byte font.
+#[repr(C)]
+pub struct XChar2b {
+    pub byte1: u8,
+    pub byte2: u8,
+}
+
+pub const XYPixmap: c_int = 1;
+
 pub type XErrorHandler = Option<unsafe extern "C" fn(*mut Display, *mut XErrorEvent) -> c_int>;
 
 /// The libX11 functions, resolved once.
@@ -179,6 +222,41 @@ pub struct Xlib {
         unsafe extern "C" fn(*mut Display, Drawable, c_uint, c_uint, c_uint) -> Pixmap,
     pub XFreePixmap: unsafe extern "C" fn(*mut Display, Pixmap) -> c_int,
     pub XNextRequest: unsafe extern "C" fn(*mut Display) -> c_ulong,
+    pub XQueryFont: unsafe extern "C" fn(*mut Display, XID) -> *mut XFontStruct,
+    pub XFreeFontInfo: unsafe extern "C" fn(*mut *mut c_char, *mut XFontStruct, c_int) -> c_int,
+    pub XSetForeground: unsafe extern "C" fn(*mut Display, GC, c_ulong) -> c_int,
+    pub XSetFont: unsafe extern "C" fn(*mut Display, GC, XID) -> c_int,
+    pub XFillRectangle:
+        unsafe extern "C" fn(*mut Display, Drawable, GC, c_int, c_int, c_uint, c_uint) -> c_int,
+    pub XDrawString: unsafe extern "C" fn(
+        *mut Display,
+        Drawable,
+        GC,
+        c_int,
+        c_int,
+        *const c_char,
+        c_int,
+    ) -> c_int,
+    pub XDrawString16: unsafe extern "C" fn(
+        *mut Display,
+        Drawable,
+        GC,
+        c_int,
+        c_int,
+        *const XChar2b,
+        c_int,
+    ) -> c_int,
+    pub XGetImage: unsafe extern "C" fn(
+        *mut Display,
+        Drawable,
+        c_int,
+        c_int,
+        c_uint,
+        c_uint,
+        c_ulong,
+        c_int,
+    ) -> *mut XImage,
+    pub XGetPixel: unsafe extern "C" fn(*mut XImage, c_int, c_int) -> c_ulong,
 }
 
 /// The MIT-SHM functions of libXext, when it can be found.
@@ -269,6 +347,15 @@ pub fn xlib() -> Option<&'static Xlib> {
                 XCreatePixmap,
                 XFreePixmap,
                 XNextRequest,
+                XQueryFont,
+                XFreeFontInfo,
+                XSetForeground,
+                XSetFont,
+                XFillRectangle,
+                XDrawString,
+                XDrawString16,
+                XGetImage,
+                XGetPixel,
             }
         )
     })
