@@ -120,6 +120,21 @@ const BUFFERS: [(bool, i32, i32, i32); 10] = [
     (true, 24, 8, ACCUM_BITS),
 ];
 
+/// BUFFERS in the order visuals of one layout are given them when each config has a
+/// visual of its own: most capable first.
+const BY_VISUAL: [(bool, i32, i32, i32); 10] = [
+    (true, 24, 8, ACCUM_BITS),
+    (true, 24, 8, 0),
+    (false, 24, 8, ACCUM_BITS),
+    (false, 24, 8, 0),
+    (true, 24, 0, 0),
+    (true, 16, 0, 0),
+    (true, 0, 0, 0),
+    (false, 24, 0, 0),
+    (false, 16, 0, 0),
+    (false, 0, 0, 0),
+];
+
 /// A visual GL can draw to: true or direct colour, with up to 8 bits a channel.
 pub fn usable(v: &XVisualInfo) -> bool {
     matches!(v.class, TrueColor | DirectColor)
@@ -174,9 +189,31 @@ pub(crate) fn configs(x: &Xlib, dpy: *mut Display, screen: c_int) -> Vec<&'stati
     {
         return s.configs.clone();
     }
+    // Visuals of one colour layout: a server with GLX exports one per server config,
+    // so there are usually enough to give each of softgl's configs a visual of its
+    // own, and a visual then stands for exactly one config (glXGetConfig and
+    // glXCreateContext on it agree with glXGetVisualFromFBConfig). A server with
+    // fewer (no GLX, or few visuals) has its visuals shared by several configs.
+    let layout = |v: &XVisualInfo| (v.class, v.depth, v.red_mask, v.green_mask, v.blue_mask);
+    let mut total: HashMap<_, usize> = HashMap::new();
+    for v in &usable {
+        *total.entry(layout(v)).or_default() += 1;
+    }
+    let mut seen: HashMap<_, usize> = HashMap::new();
     let mut configs = Vec::new();
     for v in &usable {
-        for &(double_buffer, depth, stencil, accum) in &BUFFERS {
+        let i = seen.entry(layout(v)).or_default();
+        let own = total[&layout(v)] >= BUFFERS.len();
+        let variants: &[(bool, i32, i32, i32)] = if own {
+            // The first visual (often the default one) gets the most capable buffers,
+            // as do those beyond the ten.
+            let k = if *i < BY_VISUAL.len() { *i } else { 0 };
+            std::slice::from_ref(&BY_VISUAL[k])
+        } else {
+            &BUFFERS
+        };
+        *i += 1;
+        for &(double_buffer, depth, stencil, accum) in variants {
             let c: &'static Config = Box::leak(Box::new(Config {
                 dpy: dpy as usize,
                 screen,

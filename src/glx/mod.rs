@@ -288,7 +288,14 @@ pub(crate) fn present(c: &mut Context, at: Moment) {
         Moment::Flush => !double || to_front,
     };
     if show && let Some(mut t) = c.glx_target.take() {
-        t.show(c.window_fb());
+        // A window destroyed while current (glXSwapBuffers checked already) shows
+        // nothing: drawing into it must not become an X error.
+        let gone = at == Moment::Flush
+            && t.on_screen
+            && xlib().is_none_or(|x| geometry(x, t.dpy, t.drawable).is_none());
+        if !gone {
+            t.show(c.window_fb());
+        }
         c.glx_target = Some(t);
     }
 }
@@ -424,7 +431,11 @@ fn make_current(
     if dpy.is_null() {
         return 0;
     }
-    let Some(gc) = lookup_context(h) else {
+    // A context destroyed while current lives until released, and may be bound again
+    // meanwhile by the thread it is current on.
+    let gc =
+        lookup_context(h).or_else(|| current().filter(|c| c.handle == h as usize).map(|c| c.gc));
+    let Some(gc) = gc else {
         glx_error(dpy, GLXBadContext, minor, h as XID);
         return 0;
     };
@@ -657,6 +668,11 @@ fn visual_config(x: &Xlib, dpy: *mut Display, vis: *const XVisualInfo) -> Option
     // SAFETY: the program passes an XVisualInfo (from glXChooseVisual or XGetVisualInfo).
     let v = unsafe { vis.read_unaligned() };
     let configs = config::configs(x, dpy, v.screen);
+    let mut of_visual = configs.iter().filter(|c| c.visual.visualid == v.visualid);
+    if let (Some(only), None) = (of_visual.next(), of_visual.next()) {
+        // The visual's own config.
+        return Some(only);
+    }
     if let Some(&p) = lock(&CHOSEN)
         .as_ref()
         .and_then(|m| m.get(&(dpy as usize, v.visualid)))
@@ -1078,7 +1094,9 @@ pub extern "C" fn glXDestroyContext(dpy: *mut Display, ctx: GLXContext) {
         let removed = lock(&CONTEXTS)
             .as_mut()
             .and_then(|m| m.remove(&(ctx as usize)));
-        if removed.is_none() {
+        // Destroying again a context destroyed while current changes nothing.
+        let pending = current().is_some_and(|c| c.handle == ctx as usize);
+        if removed.is_none() && !pending {
             glx_error(dpy, GLXBadContext, X_GLXDestroyContext, ctx as XID);
         }
         // The context lives on while it is current (the binding holds an Arc).
