@@ -122,6 +122,9 @@ struct DrawableRec {
     width: i32,
     height: i32,
     reserved: Pixmap,
+    /// The X window or pixmap behind a GLXWindow or GLXPixmap (whose own XID is
+    /// `reserved`), a bare window's own id, 0 for a pbuffer.
+    x: Drawable,
     preserved: bool,
     largest: bool,
     event_mask: c_ulong,
@@ -358,6 +361,26 @@ fn compatible(a: &Config, b: &Config) -> bool {
             == (b.visual.red_mask, b.visual.green_mask, b.visual.blue_mask)
 }
 
+/// The X drawable behind GLX drawable `d`: a GLXWindow's window, a GLXPixmap's
+/// pixmap, else `d` itself.
+fn x_of(dpy: *mut Display, d: GLXDrawable) -> Drawable {
+    drawables()
+        .as_ref()
+        .and_then(|m| m.get(&(dpy as usize, d)))
+        .filter(|r| matches!(r.kind, Kind::GlxWindow | Kind::GlxPixmap))
+        .map_or(d, |r| r.x)
+}
+
+/// A new XID of this client for a GLX drawable, reserved by a 1×1 pixmap so that it
+/// cannot clash with any other resource; 0 when the server refuses.
+fn reserve_xid(x: &Xlib, dpy: *mut Display, c: &Config) -> XID {
+    // SAFETY: live Display; the root window of the config's screen.
+    unsafe {
+        let root = (x.XRootWindow)(dpy, c.screen);
+        (x.XCreatePixmap)(dpy, root, 1, 1, c.visual.depth as c_uint)
+    }
+}
+
 /// What MakeCurrent learns about a drawable.
 struct Bind {
     kind: Kind,
@@ -380,7 +403,7 @@ fn resolve(x: &Xlib, dpy: *mut Display, d: GLXDrawable, cfg: &Config) -> Result<
         let (w, h) = if kind == Kind::Pbuffer {
             (w, h)
         } else {
-            let (w, h, _) = geometry(x, dpy, d).ok_or(128 + GLXBadDrawable)?;
+            let (w, h, _) = geometry(x, dpy, x_of(dpy, d)).ok_or(128 + GLXBadDrawable)?;
             (w, h)
         };
         let parked = drawables()
@@ -505,7 +528,8 @@ fn make_current(
         }
         let on_screen = bind.kind != Kind::Pbuffer;
         let double = gc.config.double_buffer && matches!(bind.kind, Kind::Window | Kind::GlxWindow);
-        c.glx_target = Some(Target::new(dpy, draw, gc.config.visual, on_screen, double));
+        let target = Target::new(dpy, x_of(dpy, draw), gc.config.visual, on_screen, double);
+        c.glx_target = Some(target);
         c.resize(bind.width.max(1), bind.height.max(1));
         // A double-buffered drawable gets a back buffer, which GL_BACK then names.
         if double && !c.window_fb().has_back() {
@@ -548,7 +572,7 @@ fn current_size(x: &Xlib, cur: &Current) -> Option<Option<(i32, i32)>> {
     if is_pbuffer {
         return Some(None);
     }
-    let (w, h, _) = geometry(x, cur.dpy, cur.draw)?;
+    let (w, h, _) = geometry(x, cur.dpy, x_of(cur.dpy, cur.draw))?;
     Some(Some((w, h)))
 }
 
@@ -1354,6 +1378,7 @@ fn record(kind: Kind, config: &'static Config) -> DrawableRec {
         width: 0,
         height: 0,
         reserved: 0,
+        x: 0,
         preserved: true,
         largest: false,
         event_mask: 0,
@@ -1401,19 +1426,36 @@ pub unsafe extern "C" fn glXCreateWindow(
             x_error(dpy, BadMatch, X_GLXCreateWindow, win);
             return 0;
         }
-        // The GLXWindow is named by the window's own XID.
-        if !add_drawable(dpy, win, record(Kind::GlxWindow, c)) {
+        // A window has one GLXWindow at most.
+        let taken = drawables().as_ref().is_some_and(|m| {
+            m.iter()
+                .any(|(&(d, _), r)| d == dpy as usize && r.kind == Kind::GlxWindow && r.x == win)
+        });
+        let id = if taken { 0 } else { reserve_xid(x, dpy, c) };
+        if id == 0 {
             x_error(dpy, BadAlloc, X_GLXCreateWindow, win);
             return 0;
         }
-        win
+        let mut rec = record(Kind::GlxWindow, c);
+        (rec.reserved, rec.x) = (id, win);
+        add_drawable(dpy, id, rec);
+        id
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glXDestroyWindow(dpy: *mut Display, win: GLXWindow) {
     guard((), || {
-        if remove_drawable(dpy, win, &[Kind::GlxWindow]).is_none() {
+        let Some(x) = xlib() else { return };
+        let Some(rec) = remove_drawable(dpy, win, &[Kind::GlxWindow]) else {
+            glx_error(dpy, GLXBadWindow, X_GLXDestroyWindow, win);
+            return;
+        };
+        // SAFETY: the pixmap that reserved the GLXWindow's XID, on this live Display.
+        unsafe { (x.XFreePixmap)(dpy, rec.reserved) };
+        // Destroying the X window destroyed its GLXWindow already (piglit's
+        // glx-window-life): that one is no longer a GLXWindow.
+        if geometry(x, dpy, rec.x).is_none() {
             glx_error(dpy, GLXBadWindow, X_GLXDestroyWindow, win);
         }
     })
@@ -1430,11 +1472,16 @@ fn create_pixmap(dpy: *mut Display, c: &'static Config, pixmap: Pixmap, minor: u
         x_error(dpy, BadMatch, minor, pixmap);
         return 0;
     }
-    if !add_drawable(dpy, pixmap, record(Kind::GlxPixmap, c)) {
+    // Each GLXPixmap has an XID of its own: one X pixmap may have several.
+    let id = reserve_xid(x, dpy, c);
+    if id == 0 {
         x_error(dpy, BadAlloc, minor, pixmap);
         return 0;
     }
-    pixmap
+    let mut rec = record(Kind::GlxPixmap, c);
+    (rec.reserved, rec.x) = (id, pixmap);
+    add_drawable(dpy, id, rec);
+    id
 }
 
 #[unsafe(no_mangle)]
@@ -1475,8 +1522,14 @@ pub extern "C" fn glXCreateGLXPixmap(
 }
 
 fn destroy_pixmap(dpy: *mut Display, p: GLXPixmap, minor: u8) {
-    if remove_drawable(dpy, p, &[Kind::GlxPixmap]).is_none() {
-        glx_error(dpy, GLXBadPixmap, minor, p);
+    match remove_drawable(dpy, p, &[Kind::GlxPixmap]) {
+        Some(rec) => {
+            if let Some(x) = xlib() {
+                // SAFETY: the pixmap that reserved the GLXPixmap's XID.
+                unsafe { (x.XFreePixmap)(dpy, rec.reserved) };
+            }
+        }
+        None => glx_error(dpy, GLXBadPixmap, minor, p),
     }
 }
 
@@ -1608,7 +1661,7 @@ pub unsafe extern "C" fn glXQueryDrawable(
             }
         };
         if kind != Kind::Pbuffer {
-            match geometry(x, dpy, draw) {
+            match geometry(x, dpy, x_of(dpy, draw)) {
                 Some((gw, gh, _)) => (w, h) = (gw, gh),
                 None => {
                     glx_error(dpy, GLXBadDrawable, X_GLXGetDrawableAttributes, draw);
