@@ -7,6 +7,9 @@
 //! `softgl info` prints what glxinfo would about softgl — vendor, renderer, version and
 //! extension strings, the implementation limits and the buffer bits — from an OSMesa
 //! context it creates.
+//!
+//! `softgl run [--frames N] [--dump DIR] -- PROGRAM ARGS…` runs any program on softgl,
+//! optionally writing its frames as PNG and ending it after N (`softgl::tools::run`).
 
 use std::path::{Path, PathBuf};
 
@@ -42,6 +45,16 @@ fn main() {
 }
 
 fn real_main() -> Result<(), String> {
+    if std::env::args_os().nth(1).is_some_and(|a| a == "run") {
+        // Program arguments need not be UTF-8.
+        let rest: Vec<_> = std::env::args_os().skip(2).collect();
+        if rest.first().is_some_and(|a| a == "-h" || a == "--help") {
+            println!("{}", softgl::tools::run::USAGE);
+            return Ok(());
+        }
+        let o = softgl::tools::run::parse(&rest)?;
+        std::process::exit(softgl::tools::run::run(&find_library()?, &o)?);
+    }
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args.first().is_some_and(|a| a == "info") {
         if let Some(extra) = args.get(1) {
@@ -58,7 +71,8 @@ fn real_main() -> Result<(), String> {
             "--out" => out = PathBuf::from(it.next().ok_or("--out needs a folder")?),
             "-h" | "--help" => {
                 println!(
-                    "usage: softgl [lecture] [--out DIR]\nRenders the lecture programs (examples/*.c) through softgl into DIR as PNG.\n\nusage: softgl info\nPrints softgl's GL strings, limits and buffer bits, as glxinfo does."
+                    "usage: softgl [lecture] [--out DIR]\nRenders the lecture programs (examples/*.c) through softgl into DIR as PNG.\n\nusage: softgl info\nPrints softgl's GL strings, limits and buffer bits, as glxinfo does.\n\n{}",
+                    softgl::tools::run::USAGE
                 );
                 return Ok(());
             }

@@ -13,6 +13,7 @@
 
 pub mod config;
 pub mod consts;
+pub(crate) mod dump;
 pub mod names;
 pub mod present;
 pub mod xlib;
@@ -286,6 +287,7 @@ pub(crate) fn present(c: &mut Context, at: Moment) {
     };
     if show && let Some(mut t) = c.glx_target.take() {
         t.show(c.window_fb());
+        dump::glx_presented(&t, c.window_fb());
         c.glx_target = Some(t);
     }
 }

@@ -160,6 +160,7 @@ impl Context {
         self.flush();
         if let Some(t) = &self.osmesa_target {
             t.write(self.window_fb());
+            crate::glx::dump::osmesa_presented(self.window_fb());
         }
         crate::glx::at_flush(self);
     }

@@ -1,7 +1,8 @@
 //! Tools for softgl's own harnesses (the C tests and the `softgl` command): reading the
 //! lecture programs' images and measuring their difference from a reference; what
-//! `softgl info` prints. Not part of the GL ABI.
+//! `softgl info` prints; `softgl run`. Not part of the GL ABI.
 
 pub mod images;
 pub mod info;
 pub mod lecture;
+pub mod run;
