@@ -276,6 +276,8 @@ struct Replay {
     name: &'static str,
     program: &'static str,
     keys: &'static str,
+    /// Frames presented per key: one per window drawn each time.
+    windows: usize,
     limit: Limit,
 }
 
@@ -286,6 +288,7 @@ const REPLAYS: &[Replay] = &[
         name: "quad_env_wrap",
         program: "texture_demo",
         keys: "1eeeeettwww",
+        windows: 1,
         // Measured: every frame equal to llvmpipe's byte for byte (softpipe too).
         limit: Limit {
             max: 2,
@@ -299,6 +302,7 @@ const REPLAYS: &[Replay] = &[
         name: "plane_filters",
         program: "texture_demo",
         keys: "2ffffffgx",
+        windows: 1,
         // Measured worst: 181 / 5.400% / 32.66 dB (NEAREST_MIPMAP_LINEAR), 156 / 4.460% /
         // 31.37 dB (NEAREST_MIPMAP_NEAREST): where the nearest level changes across the
         // plane (llvmpipe takes one LOD per 2x2 quad). The linear filters: under 1%,
@@ -314,6 +318,7 @@ const REPLAYS: &[Replay] = &[
         name: "floor_mipmaps",
         program: "texture_demo",
         keys: "3fffffft",
+        windows: 1,
         // Measured worst: 94 / 3.716% / 34.76 dB, 95 / 1.424% / 30.57 dB (the nearest-
         // level filters at the horizon); LINEAR_MIPMAP_LINEAR 7 / 2.029% / 52.64 dB.
         // Mesa's own llvmpipe vs softpipe: up to 85 / 4.792% / 37.22 dB.
@@ -328,6 +333,7 @@ const REPLAYS: &[Replay] = &[
         name: "cube",
         program: "texture_demo",
         keys: "4..le.e",
+        windows: 1,
         // Measured worst: 7 / 1.263% / 54.93 dB (lit, MIP-mapped). Mesa's own llvmpipe
         // vs softpipe: up to 147 / 0.600% / 53.97 dB.
         limit: Limit {
@@ -341,12 +347,32 @@ const REPLAYS: &[Replay] = &[
         name: "teapot",
         program: "texture_demo",
         keys: "5..lh",
+        windows: 1,
         // Measured worst: 16 / 0.158% / 62.89 dB. Mesa's own llvmpipe vs softpipe: up
         // to 168 / 0.717% / 51.56 dB.
         limit: Limit {
             max: 32,
             over2: 0.5,
             psnr: 55.0,
+        },
+    },
+    // Two windows (a double-buffered view, a single-buffered info window flushed
+    // after each view frame), GLUT's shapes, bitmap and stroke fonts, the menu's
+    // callback, a resize.
+    Replay {
+        name: "glut_styles",
+        program: "glut_styles",
+        keys: "swr..ss.ws",
+        windows: 2,
+        // Measured worst: 191 / 1.219% / 23.33 dB, the info window's first frame, whose
+        // wire cube is still axis-aligned: its edges lie exactly on pixel boundaries,
+        // where which row or column a line takes is a tie (llvmpipe and softpipe also
+        // differ there: 191 / 0.620% / 26.26 dB). Every other frame: at most 0.021%,
+        // >= 41 dB, against Mesa's own spread of up to 0.688% / 25.81 dB.
+        limit: Limit {
+            max: 255,
+            over2: 1.5,
+            psnr: 22.0,
         },
     },
 ];
@@ -359,7 +385,7 @@ fn replay(r: &Replay) {
     let src = format!("examples/glut/{}.c", r.program);
     let bin = cc(&dir(), &src, r.program, &["-lglut", "-lGLU", "-lGL", "-lm"])
         .unwrap_or_else(|e| panic!("compile {src}: {e}"));
-    let n = r.keys.len() + 1;
+    let n = (r.keys.len() + 1) * r.windows;
     let args = ["--keys", r.keys];
     let out = dir().join(format!("{}.softgl", r.name));
     let (t, killed, code) = softgl_run(&x, &bin, &args, n, &out, None);
@@ -398,4 +424,9 @@ fn texture_demo_cube_matches_llvmpipe() {
 #[test]
 fn texture_demo_teapot_matches_llvmpipe() {
     replay(&REPLAYS[4]);
+}
+
+#[test]
+fn glut_styles_matches_llvmpipe() {
+    replay(&REPLAYS[5]);
 }

@@ -2,9 +2,11 @@
 //! `SOFTGL_FRAMES`, and every frame the program presents is counted here.
 //!
 //! A frame is presented when a window shows a new picture: glXSwapBuffers on a
-//! double-buffered window, and glFlush/glFinish/glXWaitGL (or the context's release)
-//! that show a single-buffered window or a double-buffered one drawn through its front
-//! buffer. For an OSMesa context a frame is every glFlush/glFinish: the moment the
+//! double-buffered window, and the program's glFlush/glFinish that show a
+//! single-buffered window or a double-buffered one drawn through its front buffer. The
+//! flush GLX does itself when a context stops being current (glXMakeCurrent to another
+//! window, as GLUT does between its windows) shows the window too but is no frame: it
+//! shows nothing new that the program finished. For an OSMesa context a frame is every glFlush/glFinish: the moment the
 //! caller's buffer is brought up to date. Pixmaps and pbuffers show nothing, so they
 //! present no frames.
 //!
@@ -43,9 +45,25 @@ fn settings() -> &'static Settings {
 /// Frames presented so far by the whole process.
 static PRESENTED: AtomicU64 = AtomicU64::new(0);
 
-/// A GLX drawable showed `fb`: a frame unless the drawable is a GLX pixmap or pbuffer.
-pub(crate) fn glx_presented(t: &super::present::Target, fb: &Framebuffer) {
+thread_local! {
+    /// Inside the program's glFlush/glFinish.
+    static PROGRAM_FLUSH: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Run `present` as the program's own glFlush/glFinish.
+pub(crate) fn program_flush(present: impl FnOnce()) {
+    let was = PROGRAM_FLUSH.replace(true);
+    present();
+    PROGRAM_FLUSH.set(was);
+}
+
+/// A GLX drawable showed `fb` at a swap or a flush: a frame unless the drawable is a
+/// GLX pixmap or pbuffer, or the flush was not the program's.
+pub(crate) fn glx_presented(t: &super::present::Target, fb: &Framebuffer, swap: bool) {
     if settings().dir.is_none() && settings().frames.is_none() || !t.on_screen {
+        return;
+    }
+    if !swap && !PROGRAM_FLUSH.get() {
         return;
     }
     let pixmap = super::drawables()

@@ -287,7 +287,7 @@ pub(crate) fn present(c: &mut Context, at: Moment) {
     };
     if show && let Some(mut t) = c.glx_target.take() {
         t.show(c.window_fb());
-        dump::glx_presented(&t, c.window_fb());
+        dump::glx_presented(&t, c.window_fb(), at == Moment::Swap);
         c.glx_target = Some(t);
     }
 }

@@ -162,7 +162,7 @@ impl Context {
             t.write(self.window_fb());
             crate::glx::dump::osmesa_presented(self.window_fb());
         }
-        crate::glx::at_flush(self);
+        crate::glx::dump::program_flush(|| crate::glx::at_flush(self));
     }
 }
 
