@@ -430,3 +430,47 @@ fn texture_demo_teapot_matches_llvmpipe() {
 fn glut_styles_matches_llvmpipe() {
     replay(&REPLAYS[5]);
 }
+
+/// An OSMesa program (a lecture program built against Mesa's libOSMesa): each
+/// glFlush/glFinish is a frame, and the last is the picture the program saves.
+#[test]
+fn softgl_run_dumps_osmesa_frames() {
+    let Ok(flags) = Command::new("pkg-config")
+        .args(["--cflags", "--libs", "osmesa", "glu"])
+        .output()
+    else {
+        return skip("no pkg-config");
+    };
+    if !flags.status.success() || !have("cc") {
+        return skip("Mesa's OSMesa (libosmesa6-dev) or cc is not installed");
+    }
+    let flags = String::from_utf8_lossy(&flags.stdout).into_owned();
+    let mut args: Vec<&str> = flags.split_whitespace().collect();
+    args.push("-lm");
+    let bin = cc(
+        &dir(),
+        "examples/textured_quad.c",
+        "textured_quad.mesa",
+        &args,
+    )
+    .expect("compile textured_quad.c");
+    let out = dir().join("textured_quad.frames");
+    let ppm = dir().join("textured_quad.ppm");
+    let o = Command::new(softgl_exe())
+        .env("SOFTGL_LIB", library())
+        .args(["run", "--dump"])
+        .arg(&out)
+        .arg(&bin)
+        .arg(&ppm)
+        .output()
+        .expect("softgl run");
+    assert!(o.status.success(), "{}", text(&o));
+    let f = frames(&out, "png");
+    let saved = Img::load_ppm(&ppm).expect("the program's picture");
+    println!("textured_quad on OSMesa: {} frames", f.len());
+    assert!(!f.is_empty());
+    assert!(
+        f.last() == Some(&saved),
+        "the last frame is the saved picture"
+    );
+}
