@@ -13,6 +13,7 @@
 
 pub mod config;
 pub mod consts;
+pub(crate) mod dump;
 pub mod names;
 pub mod present;
 pub mod xfont;
@@ -298,6 +299,7 @@ pub(crate) fn present(c: &mut Context, at: Moment) {
             && xlib().is_none_or(|x| geometry(x, t.dpy, t.drawable).is_none());
         if !gone {
             t.show(c.window_fb());
+            dump::glx_presented(&t, c.window_fb(), at == Moment::Swap);
         }
         c.glx_target = Some(t);
     }

@@ -160,8 +160,9 @@ impl Context {
         self.flush();
         if let Some(t) = &self.osmesa_target {
             t.write(self.window_fb());
+            crate::glx::dump::osmesa_presented(self.window_fb());
         }
-        crate::glx::at_flush(self);
+        crate::glx::dump::program_flush(|| crate::glx::at_flush(self));
     }
 }
 
