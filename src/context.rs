@@ -80,6 +80,8 @@ pub struct Context {
     pub queries: crate::commands::queries::QueryState,
     /// Framebuffer objects and which framebuffer draws and reads go to.
     pub fbo: crate::framebuffer::fbo::FboState,
+    /// `SOFTGL_QUALITY`, read when the context is created.
+    pub quality: crate::raster::quality::Quality,
 }
 
 impl Context {
@@ -113,6 +115,7 @@ impl Context {
             client: Default::default(),
             queries: Default::default(),
             fbo: Default::default(),
+            quality: crate::raster::quality::Quality::from_env(),
         }
     }
 
@@ -247,6 +250,7 @@ impl Context {
             sum_fog: self.sum_fog(),
             depth_max: fb.depth_max(),
             prims: crate::raster::stipple::PrimRaster::new(st),
+            quality: self.quality,
         }
     }
 
@@ -272,7 +276,7 @@ impl Context {
             if let Some(sampler) = Sampler::new(&obj, u.lod_bias) {
                 units.push(UnitStage {
                     unit: i,
-                    sampler,
+                    sampler: sampler.with_quality(self.quality),
                     env_mode: u.env_mode,
                     env_color: u.env_color,
                     combine: u.combine,

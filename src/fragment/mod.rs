@@ -68,8 +68,20 @@ pub fn compare<T: PartialOrd>(func: GLenum, value: T, reference: T) -> bool {
 /// Mesa drivers round (measured: glColor3f(0.3, ..) gives 76 in llvmpipe and softpipe).
 #[inline(always)]
 pub fn to_unorm8(c: f32) -> u8 {
-    // NaN becomes 0 through the saturating cast.
-    (c.clamp(0.0, 1.0) * 255.0).round_ties_even() as u8
+    // Adding and taking away 2^23 rounds a value in [0, 255] to the nearest integer,
+    // ties to even, in the default rounding mode (round_ties_even without SSE4.1 is a
+    // libm call). NaN stays NaN and becomes 0 through the saturating cast.
+    const ROUND: f32 = 8_388_608.0;
+    ((c.clamp(0.0, 1.0) * 255.0 + ROUND) - ROUND) as u8
+}
+
+/// A window depth in [0, 1] (NaN → 0) as a depth-buffer value of at most `max`, rounded
+/// to nearest (half away from zero, as f64::round, without its libm call).
+#[inline(always)]
+pub fn depth_value(z: f32, max: u32) -> u32 {
+    let v = z.clamp(0.0, 1.0) as f64 * max as f64;
+    let t = v as u64;
+    (if v - t as f64 >= 0.5 { t + 1 } else { t }) as u32
 }
 
 #[inline(always)]
@@ -128,9 +140,25 @@ fn blend_equation(eq: GLenum, s: f32, sf: f32, d: f32, df: f32) -> f32 {
 }
 
 impl BlendOps {
+    /// The usual transparency blend, worth a path of its own.
+    #[inline(always)]
+    fn is_over(&self) -> bool {
+        self.src_rgb == GL_SRC_ALPHA
+            && self.src_alpha == GL_SRC_ALPHA
+            && self.dst_rgb == GL_ONE_MINUS_SRC_ALPHA
+            && self.dst_alpha == GL_ONE_MINUS_SRC_ALPHA
+            && self.eq_rgb == GL_FUNC_ADD
+            && self.eq_alpha == GL_FUNC_ADD
+    }
+
     /// Blend (spec 4.1.8) in floating point; colours are already clamped to [0, 1].
     pub fn apply(&self, src: [f32; 4], dst: Rgba8) -> [f32; 4] {
         let dst = dst.map(from_unorm8);
+        if self.is_over() {
+            // SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ADD: the same products as below.
+            let (sf, df) = (src[3], 1.0 - src[3]);
+            return std::array::from_fn(|ch| src[ch] * sf + dst[ch] * df);
+        }
         let mut out = [0.0; 4];
         for (ch, o) in out.iter_mut().enumerate() {
             let (sf, df, eq) = if ch < 3 {
@@ -219,6 +247,17 @@ impl FragmentOps {
             }
         }
         self.write_color(tile, o, color);
+    }
+
+    /// Whether only the depth test (if any) stands between a fragment and a plain
+    /// write of its colour: no alpha, stencil, blending, logic op, masks or query.
+    pub fn is_plain(&self) -> bool {
+        self.alpha_test.is_none()
+            && self.stencil.is_none()
+            && self.blend.is_none()
+            && self.logic_op.is_none()
+            && self.color_mask == [true; 4]
+            && self.samples_passed.is_none()
     }
 
     /// Write to each draw buffer (none for GL_NONE, two for FRONT_AND_BACK).

@@ -28,6 +28,21 @@ pub struct UnitStage {
     pub combine: Combine,
 }
 
+impl UnitStage {
+    /// λ at a fragment; only worth computing when minification and magnification differ.
+    #[inline]
+    pub fn lambda(&self, c: &TexCoord) -> f32 {
+        if !self.sampler.lod_matters() {
+            0.0
+        } else if self.sampler.is_cube() {
+            self.sampler.cube_lambda([c.s, c.t, c.r], c.ds, c.dt, c.dr)
+        } else {
+            self.sampler
+                .lambda(c.ds[0], c.ds[1], c.dt[0], c.dt[1], c.dr[0], c.dr[1])
+        }
+    }
+}
+
 /// The enabled texture units of a draw, in order.
 #[derive(Default)]
 pub struct Texturing {
@@ -41,21 +56,32 @@ impl Texturing {
     }
 
     pub fn apply(&self, primary: [f32; 4], tc: &[TexCoord]) -> [f32; 4] {
+        self.apply_lod(primary, tc, &self.lambdas(tc))
+    }
+
+    /// Each unit's level of detail λ at a fragment (indexed by unit).
+    pub fn lambdas(&self, tc: &[TexCoord]) -> [f32; MAX_TEXTURE_UNITS] {
+        let mut l = [0.0f32; MAX_TEXTURE_UNITS];
+        for u in &self.units {
+            l[u.unit] = u.lambda(&tc[u.unit]);
+        }
+        l
+    }
+
+    /// [`Texturing::apply`] with each unit's λ given (computed once for many fragments
+    /// where the derivatives do not change, or per span at `SOFTGL_QUALITY=fast`).
+    pub fn apply_lod(
+        &self,
+        primary: [f32; 4],
+        tc: &[TexCoord],
+        lambdas: &[f32; MAX_TEXTURE_UNITS],
+    ) -> [f32; 4] {
         // Every unit's texel first: GL_COMBINE's TEXTUREn sources (the 1.4 crossbar)
         // read other units' texels.
         let mut texels = [[0.0f32; 4]; MAX_TEXTURE_UNITS];
         for u in &self.units {
             let c = &tc[u.unit];
-            // λ is only worth computing when minification and magnification differ.
-            let lambda = if !u.sampler.lod_matters() {
-                0.0
-            } else if u.sampler.is_cube() {
-                u.sampler.cube_lambda([c.s, c.t, c.r], c.ds, c.dt, c.dr)
-            } else {
-                u.sampler
-                    .lambda(c.ds[0], c.ds[1], c.dt[0], c.dt[1], c.dr[0], c.dr[1])
-            };
-            texels[u.unit] = u.sampler.sample(c.s, c.t, c.r, lambda);
+            texels[u.unit] = u.sampler.sample(c.s, c.t, c.r, lambdas[u.unit]);
         }
         let mut color = primary;
         for u in &self.units {

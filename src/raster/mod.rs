@@ -5,6 +5,8 @@
 
 pub mod line;
 pub mod pixels;
+pub mod program;
+pub mod quality;
 pub mod setup;
 pub mod smooth;
 pub mod stipple;
@@ -73,6 +75,8 @@ pub struct DrawState {
     pub depth_max: u32,
     /// Point, line and polygon rasterization parameters.
     pub prims: stipple::PrimRaster,
+    /// `SOFTGL_QUALITY` of the context.
+    pub quality: quality::Quality,
 }
 
 impl DrawState {

@@ -7,8 +7,9 @@
 //! same integer edge values, so attributes are interpolated exactly as the lecture's
 //! perspective-division formula says: a = Σ λᵢ aᵢ/wᵢ ÷ Σ λᵢ/wᵢ.
 
+use super::program::Program;
 use super::stipple::{LineStipple, PrimRaster};
-use super::{ATTR_COLOR, ATTR_TEX0, DrawState, NATTR, RASTER_ATTRS, WinVertex};
+use super::{ATTR_TEX0, DrawState, NATTR, RASTER_ATTRS, WinVertex};
 use crate::fragment::texturing::TexCoord;
 use crate::framebuffer::{TILE, TileMut};
 use crate::state::MAX_TEXTURE_UNITS;
@@ -43,7 +44,7 @@ pub(super) fn intersect(a: [i32; 4], b: [i32; 4]) -> [i32; 4] {
 }
 
 /// Attribute values at a pixel and their screen-space derivatives, for texturing.
-pub(super) fn tex_coords(
+pub(crate) fn tex_coords(
     units: usize,
     n: &[f32],
     dx: &[f32],
@@ -82,23 +83,25 @@ pub struct Triangle {
     bias: [i64; 3],
     /// Vertex 0's unsnapped position: attributes are planes through the float
     /// vertices (as llvmpipe sets them up), coverage uses the snapped ones.
-    origin: [f64; 2],
+    pub(super) origin: [f64; 2],
     /// λ1 and λ2 as linear functions of (x − x0, y − y0): [[∂λ1/∂x, ∂λ1/∂y], [∂λ2/∂x, ∂λ2/∂y]].
-    dl: [[f64; 2]; 2],
-    z: [f32; 3],
+    pub(super) dl: [[f64; 2]; 2],
+    pub(super) z: [f32; 3],
     /// 1/w planes, normalised so that vertex 0 has 1; None when every w is equal.
-    w: Option<[f32; 3]>,
+    pub(super) w: Option<[f32; 3]>,
     /// Attribute (times 1/w) at vertex 0 and its differences to vertices 1 and 2.
-    a0: [f32; RASTER_ATTRS],
-    d1: [f32; RASTER_ATTRS],
-    d2: [f32; RASTER_ATTRS],
+    pub(super) a0: [f32; RASTER_ATTRS],
+    pub(super) d1: [f32; RASTER_ATTRS],
+    pub(super) d2: [f32; RASTER_ATTRS],
     /// Screen-space derivatives of each (attribute × 1/w) numerator.
-    ddx: [f32; RASTER_ATTRS],
-    ddy: [f32; RASTER_ATTRS],
-    flat: Option<[f32; 4]>,
-    units: usize,
+    pub(super) ddx: [f32; RASTER_ATTRS],
+    pub(super) ddy: [f32; RASTER_ATTRS],
+    pub(super) flat: Option<[f32; 4]>,
+    pub(super) units: usize,
     /// Whether the polygon stipple masks it (not for the triangles of wide lines).
     pub stippled: bool,
+    /// The fragment stages this triangle runs.
+    pub(super) program: Program,
 }
 
 impl Triangle {
@@ -192,7 +195,23 @@ impl Triangle {
             ddx[k] = (dl_dx[0] * d1[k] as f64 + dl_dx[1] * d2[k] as f64) as f32;
             ddy[k] = (dl_dy[0] * d1[k] as f64 + dl_dy[1] * d2[k] as f64) as f32;
         }
+        // Without perspective and with a constant q the coordinates' derivatives are
+        // the same at every fragment, and so is λ.
+        let constant_lod = w.is_none()
+            && (0..units).all(|u| {
+                let b = ATTR_TEX0 + 4 * u;
+                d1[b + 3] == 0.0
+                    && d2[b + 3] == 0.0
+                    && (b..b + 4)
+                        .all(|k| a0[k].is_finite() && d1[k].is_finite() && d2[k].is_finite())
+            });
+        let mut tc = [TexCoord::default(); MAX_TEXTURE_UNITS];
+        if constant_lod {
+            tex_coords(units, &a0, &ddx, &ddy, &mut tc);
+        }
+        let program = Program::new(state, constant_lod, &tc);
         Some(Triangle {
+            program,
             bbox,
             edge,
             bias,
@@ -224,7 +243,6 @@ impl Triangle {
         if r[0] >= r[2] || r[1] >= r[3] {
             return;
         }
-        let nattr = state.nattr();
         let px0 = r[0] as i64 * ONE + HALF;
         let mut row = [0i64; 3];
         let mut step_x = [0i64; 3];
@@ -235,64 +253,60 @@ impl Triangle {
             step_x[k] = a * ONE;
             step_y[k] = b * ONE;
         }
-        let mut tc = [crate::fragment::texturing::TexCoord::default(); MAX_TEXTURE_UNITS];
-        let mut n = [0.0f32; NATTR];
-        let dl = &self.dl;
         let stipple = state
             .prims
             .polygon_stipple
             .as_ref()
             .filter(|_| self.stippled);
         for y in r[1]..r[3] {
-            let mut e = row;
-            let dy = y as f64 + 0.5 - self.origin[1];
-            for x in r[0]..r[2] {
-                if (e[0] | e[1] | e[2]) >= 0
-                    && stipple.is_none_or(|rows| PrimRaster::polygon_stipple_bit(rows, x, y))
-                {
-                    let dx = x as f64 + 0.5 - self.origin[0];
-                    let l1 = (dl[0][0] * dx + dl[0][1] * dy) as f32;
-                    let l2 = (dl[1][0] * dx + dl[1][1] * dy) as f32;
-                    let z = self.z[0] + l1 * self.z[1] + l2 * self.z[2];
-                    let zi = (z.clamp(0.0, 1.0) as f64 * state.depth_max as f64).round() as u32;
-                    for (k, nk) in n.iter_mut().enumerate().take(nattr) {
-                        *nk = self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k];
-                    }
-                    let inv = match self.w {
-                        Some(w) => 1.0 / (w[0] + l1 * w[1] + l2 * w[2]),
-                        None => 1.0,
-                    };
-                    let color = match self.flat {
-                        Some(c) => c,
-                        None => [
-                            n[ATTR_COLOR] * inv,
-                            n[ATTR_COLOR + 1] * inv,
-                            n[ATTR_COLOR + 2] * inv,
-                            n[ATTR_COLOR + 3] * inv,
-                        ],
-                    };
-                    let color = if self.units > 0 {
-                        tex_coords(self.units, &n, &self.ddx, &self.ddy, &mut tc);
-                        state.texturing.apply(color, &tc)
-                    } else {
-                        color
-                    };
-                    let color = match &state.sum_fog {
-                        Some(sf) => sf.apply(color, &n, inv),
-                        None => color,
-                    };
-                    let o = tile.offset(x, y);
-                    state.ops.process(tile, o, zi, color);
-                }
-                for k in 0..3 {
-                    e[k] += step_x[k];
+            // Covered pixels of a row of a convex triangle are one run: where each
+            // edge function, linear in x, is non-negative.
+            let width = (r[2] - r[0]) as i64;
+            let (mut lo, mut hi) = (0i64, width);
+            for k in 0..3 {
+                let (e, s) = (row[k], step_x[k]);
+                if s > 0 {
+                    // e + s·i ≥ 0 ⇔ i ≥ ⌈−e / s⌉
+                    lo = lo.max(ceil_div(-e, s));
+                } else if s < 0 {
+                    // e + s·i ≥ 0 ⇔ i ≤ ⌊e / −s⌋
+                    hi = hi.min(e.div_euclid(-s) + 1);
+                } else if e < 0 {
+                    hi = 0;
                 }
             }
+            let (xa, xb) = (r[0] + lo.min(width) as i32, r[0] + hi.max(0) as i32);
             for k in 0..3 {
                 row[k] += step_y[k];
             }
+            if xa >= xb {
+                continue;
+            }
+            match stipple {
+                None => self.shade_span(tile, state, y, xa, xb),
+                Some(rows) => {
+                    // Runs of pixels the stipple lets through.
+                    let mut x = xa;
+                    while x < xb {
+                        if !PrimRaster::polygon_stipple_bit(rows, x, y) {
+                            x += 1;
+                            continue;
+                        }
+                        let start = x;
+                        while x < xb && PrimRaster::polygon_stipple_bit(rows, x, y) {
+                            x += 1;
+                        }
+                        self.shade_span(tile, state, y, start, x);
+                    }
+                }
+            }
         }
     }
+}
+
+/// ⌈a / b⌉ for b > 0.
+fn ceil_div(a: i64, b: i64) -> i64 {
+    -((-a).div_euclid(b))
 }
 
 pub struct Line {
@@ -425,7 +439,7 @@ impl Line {
             }
             let color = self.flat.unwrap_or([n[0], n[1], n[2], n[3]]);
             let z = a.z + t * (b.z - a.z);
-            let zi = (z.clamp(0.0, 1.0) as f64 * state.depth_max as f64).round() as u32;
+            let zi = crate::fragment::depth_value(z, state.depth_max);
             let color = if self.units > 0 {
                 // The derivatives along the segment (per window-space length l) in the
                 // x slot: ρ is then equation 3.18's, the texture's λ for lines.
@@ -514,7 +528,7 @@ impl Point {
             Some(sf) => sf.apply(color, a, 1.0),
             None => color,
         };
-        let zi = (self.v.z.clamp(0.0, 1.0) as f64 * state.depth_max as f64).round() as u32;
+        let zi = crate::fragment::depth_value(self.v.z, state.depth_max);
         for y in r[1]..r[3] {
             for x in r[0]..r[2] {
                 let o = tile.offset(x, y);

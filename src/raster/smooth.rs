@@ -216,7 +216,7 @@ impl Smooth {
                 // Coverage applies last, after fog (spec 3.11).
                 color[3] *= cov;
                 let z = a.z + t * (b.z - a.z);
-                let zi = (z.clamp(0.0, 1.0) as f64 * state.depth_max as f64).round() as u32;
+                let zi = crate::fragment::depth_value(z, state.depth_max);
                 let o = tile.offset(x, y);
                 state.ops.process(tile, o, zi, color);
             }

@@ -62,6 +62,10 @@ pub struct Sampler {
     depth: Option<DepthMode>,
     env_base: BaseFormat,
     fast: bool,
+    /// A 3D colour texture without border: texels read straight from the level.
+    fast3d: bool,
+    /// Bilinear weights in 8-bit fixed point (`SOFTGL_QUALITY=fast`).
+    fixed_weights: bool,
 }
 
 fn dims_of(target: GLenum) -> Option<(u8, bool)> {
@@ -141,6 +145,11 @@ impl Sampler {
             && faces[0]
                 .iter()
                 .all(|l| l.img.border == 0 && matches!(l.img.texels, Texels::Color(_)));
+        let fast3d = dims == 3
+            && !depth_tex
+            && faces[0]
+                .iter()
+                .all(|l| l.img.border == 0 && matches!(l.img.texels, Texels::Color(_)));
         let base_size = [
             base_img.inner_width() as f32,
             if dims >= 2 {
@@ -173,7 +182,24 @@ impl Sampler {
             depth,
             env_base,
             fast,
+            fast3d,
+            fixed_weights: false,
         })
+    }
+
+    /// Follow `SOFTGL_QUALITY`: `exact` takes the spec's f64 formulas for every
+    /// texture, `fast` bilinear weights in 8-bit fixed point on the f32 path.
+    pub fn with_quality(mut self, q: crate::raster::quality::Quality) -> Sampler {
+        use crate::raster::quality::Quality;
+        match q {
+            Quality::Exact => {
+                self.fast = false;
+                self.fast3d = false;
+            }
+            Quality::Balanced => {}
+            Quality::Fast => self.fixed_weights = true,
+        }
+        self
     }
 
     /// The texture object this sampler reads (kept alive by it).
@@ -367,7 +393,16 @@ impl Sampler {
         if self.fast
             && let Texels::Color(tx) = &lv.img.texels
         {
-            return fast_filter(f, lv, tx, self.wrap[0], self.wrap[1], s, t);
+            return if self.fixed_weights && f == Filter::Linear {
+                fast_linear_fixed(lv, tx, self.wrap[0], self.wrap[1], s, t)
+            } else {
+                fast_filter(f, lv, tx, self.wrap[0], self.wrap[1], s, t)
+            };
+        }
+        if self.fast3d
+            && let Texels::Color(tx) = &lv.img.texels
+        {
+            return self.filter_3d(f, lv, tx, s, t, r);
         }
         let rref = r.clamp(0.0, 1.0);
         match f {
@@ -409,6 +444,42 @@ impl Sampler {
                 if self.dims == 2 {
                     return slice0;
                 }
+                let row2 = lerp(fe(i0, j0, k1), fe(i1, j0, k1), a);
+                let slice1 = lerp(row2, lerp(fe(i0, j1, k1), fe(i1, j1, k1), a), b);
+                lerp(slice0, slice1, g)
+            }
+        }
+    }
+
+    /// [`Sampler::filter`] for a 3D colour level without border: the same wrap and
+    /// weights, texels read directly (the border colour outside the array).
+    fn filter_3d(&self, f: Filter, lv: &Level, tx: &[[u8; 4]], s: f32, t: f32, r: f32) -> [f32; 4] {
+        let (w, h, d) = (lv.w as u32, lv.h as u32, lv.d as u32);
+        let fe = |i: i32, j: i32, k: i32| -> [f32; 4] {
+            let (i, j, k) = (i as u32, j as u32, k as u32);
+            if i < w && j < h && k < d {
+                let n = ((k * h + j) * w + i) as usize;
+                tx.get(n)
+                    .map_or(self.border, |p| p.map(|c| c as f32 * (1.0 / 255.0)))
+            } else {
+                self.border
+            }
+        };
+        match f {
+            Filter::Nearest => fe(
+                wrap_nearest(self.wrap[0], s, lv.w),
+                wrap_nearest(self.wrap[1], t, lv.h),
+                wrap_nearest(self.wrap[2], r, lv.d),
+            ),
+            Filter::Linear => {
+                let (i0, i1, a) = wrap_linear(self.wrap[0], s, lv.w);
+                let (j0, j1, b) = wrap_linear(self.wrap[1], t, lv.h);
+                let (k0, k1, g) = wrap_linear(self.wrap[2], r, lv.d);
+                let lerp = |x: [f32; 4], y: [f32; 4], w: f32| -> [f32; 4] {
+                    std::array::from_fn(|c| (1.0 - w) * x[c] + w * y[c])
+                };
+                let row0 = lerp(fe(i0, j0, k0), fe(i1, j0, k0), a);
+                let slice0 = lerp(row0, lerp(fe(i0, j1, k0), fe(i1, j1, k0), a), b);
                 let row2 = lerp(fe(i0, j0, k1), fe(i1, j0, k1), a);
                 let slice1 = lerp(row2, lerp(fe(i0, j1, k1), fe(i1, j1, k1), a), b);
                 lerp(slice0, slice1, g)
@@ -608,6 +679,36 @@ fn fast_filter(
             })
         }
     }
+}
+
+/// Bilinear filtering with the weights rounded to 8 bits (as llvmpipe's fixed-point
+/// path): four integer products per channel instead of float lerps.
+#[inline]
+fn fast_linear_fixed(
+    lv: &Level,
+    tx: &[[u8; 4]],
+    ws: GLenum,
+    wt: GLenum,
+    s: f32,
+    t: f32,
+) -> [f32; 4] {
+    let (w, h) = (lv.w.max(1), lv.h.max(1));
+    let at = |i: i32, j: i32| -> [u8; 4] {
+        tx.get(j as usize * w as usize + i as usize)
+            .copied()
+            .unwrap_or([0; 4])
+    };
+    let (i0, i1, a) = fast_linear(ws, s, w);
+    let (j0, j1, b) = fast_linear(wt, t, h);
+    let a = (a * 256.0) as u32;
+    let b = (b * 256.0) as u32;
+    let (t00, t10, t01, t11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
+    const INV: f32 = 1.0 / (255.0 * 65536.0);
+    std::array::from_fn(|c| {
+        let r0 = t00[c] as u32 * (256 - a) + t10[c] as u32 * a;
+        let r1 = t01[c] as u32 * (256 - a) + t11[c] as u32 * a;
+        (r0 * (256 - b) + r1 * b) as f32 * INV
+    })
 }
 
 #[inline]

@@ -1,0 +1,284 @@
+//! The fragment program of a triangle: the stages its state needs, chosen once at setup
+//! (the [`Program`] key), each run over a span of up to a tile's width of pixels in
+//! structure-of-arrays form, with no per-pixel branch on state.
+//!
+//! Stages, in order: barycentrics → depth (only with the depth test: writes happen only
+//! then) → 1/w (only when the w differ) → colour (flat: a constant) → the attributes later
+//! stages read → texturing (one unit with a λ fixed for the whole triangle, or the general
+//! per-fragment path) → colour sum and fog → the per-fragment operations (a plain
+//! depth-test-and-write loop, monomorphised on the depth test, when nothing else runs).
+//!
+//! Every stage computes what the per-pixel formulas of `setup.rs` compute, in the same
+//! order, so the image does not depend on which path drew it; `SOFTGL_QUALITY=fast`
+//! alone changes values (1/w and λ per 8 pixels).
+
+use super::quality::{FAST_SPAN, Quality};
+use super::setup::{Triangle, tex_coords};
+use super::{ATTR_COLOR, ATTR_FOG, ATTR_SECONDARY, ATTR_TEX0, DrawState, NATTR};
+use crate::fragment::texturing::TexCoord;
+use crate::fragment::{compare, depth_value, to_unorm8};
+use crate::framebuffer::{TILE, TileMut};
+use crate::gl::*;
+use crate::state::MAX_TEXTURE_UNITS;
+use crate::texture::tex_env;
+
+/// How a triangle's fragments get their texture colour.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TexStage {
+    None,
+    /// One unit, not GL_COMBINE, whose λ is the same at every fragment (no perspective
+    /// and a constant q, or a filter that ignores λ): sample and apply directly.
+    Single {
+        lambda: f32,
+    },
+    /// Every unit through [`crate::fragment::texturing::Texturing`]; `lambdas` when
+    /// they are constant over the triangle.
+    General {
+        lambdas: Option<[f32; MAX_TEXTURE_UNITS]>,
+    },
+}
+
+/// The key of a triangle's fragment program.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Program {
+    /// The depth test runs (the only case the window z is read).
+    pub depth: bool,
+    pub tex: TexStage,
+    pub sum_fog: bool,
+    /// Attribute slots after the colour that texturing, colour sum or fog read.
+    pub attrs: (usize, usize),
+    /// Only the depth test before a plain colour write.
+    pub plain_ops: bool,
+    pub quality: Quality,
+}
+
+impl Program {
+    /// The program for a set-up triangle under `state`. `constant_lod` says whether the
+    /// screen-space derivatives of every coordinate are constant over the triangle;
+    /// `tc` holds them (at any fragment) when they are.
+    pub fn new(
+        state: &DrawState,
+        constant_lod: bool,
+        tc: &[TexCoord; MAX_TEXTURE_UNITS],
+    ) -> Program {
+        let units = &state.texturing.units;
+        let lambdas = constant_lod.then(|| state.texturing.lambdas(tc));
+        let tex = match units.as_slice() {
+            [] => TexStage::None,
+            [u] if u.env_mode != GL_COMBINE && (constant_lod || !u.sampler.lod_matters()) => {
+                TexStage::Single {
+                    lambda: lambdas.map_or(0.0, |l| l[u.unit]),
+                }
+            }
+            _ => TexStage::General { lambdas },
+        };
+        // The slots after the colour that later stages read: the secondary colour
+        // and fog coordinate for colour sum and fog, s, t, r, q of the units in use.
+        let coord_units = state.texturing.coord_units();
+        let sum_fog = state.sum_fog.as_ref();
+        let lo = match (sum_fog, units.first()) {
+            (Some(sf), _) if sf.color_sum => ATTR_SECONDARY,
+            (Some(_), _) => ATTR_FOG,
+            (None, Some(u)) => ATTR_TEX0 + 4 * u.unit,
+            (None, None) => 0,
+        };
+        let hi = if coord_units > 0 {
+            ATTR_TEX0 + 4 * coord_units
+        } else if sum_fog.is_some() {
+            ATTR_FOG + 1
+        } else {
+            0
+        };
+        Program {
+            depth: state.ops.depth_func.is_some(),
+            tex,
+            sum_fog: sum_fog.is_some(),
+            attrs: (lo, hi),
+            plain_ops: state.ops.is_plain(),
+            quality: state.quality,
+        }
+    }
+}
+
+/// One span's fragments, structure of arrays.
+struct Frags {
+    l1: [f32; TILE],
+    l2: [f32; TILE],
+    inv: [f32; TILE],
+    z: [u32; TILE],
+    color: [[f32; 4]; TILE],
+}
+
+impl Triangle {
+    /// Shade pixels `xa..xb` of row `y` (all covered, inside `tile`, at most TILE).
+    pub(super) fn shade_span(
+        &self,
+        tile: &mut TileMut<'_>,
+        state: &DrawState,
+        y: i32,
+        xa: i32,
+        xb: i32,
+    ) {
+        let n = (xb - xa) as usize;
+        debug_assert!(n <= TILE);
+        let p = &self.program;
+        let mut f = Frags {
+            l1: [0.0; TILE],
+            l2: [0.0; TILE],
+            inv: [1.0; TILE],
+            z: [0; TILE],
+            color: [[0.0; 4]; TILE],
+        };
+        // Barycentrics λ1, λ2 from the float vertex positions (the row's y term once).
+        let dl = &self.dl;
+        let dy = y as f64 + 0.5 - self.origin[1];
+        let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
+        for i in 0..n {
+            let dx = (xa + i as i32) as f64 + 0.5 - self.origin[0];
+            f.l1[i] = (dl[0][0] * dx + r1) as f32;
+            f.l2[i] = (dl[1][0] * dx + r2) as f32;
+        }
+        if p.depth {
+            let z = &self.z;
+            for i in 0..n {
+                let zf = z[0] + f.l1[i] * z[1] + f.l2[i] * z[2];
+                f.z[i] = depth_value(zf, state.depth_max);
+            }
+        }
+        if let Some(w) = self.w {
+            let exact = |i: usize| 1.0 / (w[0] + f.l1[i] * w[1] + f.l2[i] * w[2]);
+            if p.quality == Quality::Fast && n > 2 {
+                // 1/w exact every FAST_SPAN pixels and at the end, linear between.
+                let mut j0 = 0;
+                while j0 < n - 1 {
+                    let j1 = (j0 + FAST_SPAN).min(n - 1);
+                    let (a, b) = (exact(j0), exact(j1));
+                    let step = (b - a) / (j1 - j0) as f32;
+                    for i in j0..j1 {
+                        f.inv[i] = a + step * (i - j0) as f32;
+                    }
+                    j0 = j1;
+                }
+                f.inv[n - 1] = exact(n - 1);
+            } else {
+                for i in 0..n {
+                    f.inv[i] = exact(i);
+                }
+            }
+        }
+        match self.flat {
+            Some(c) => f.color[..n].fill(c),
+            None => {
+                for i in 0..n {
+                    let (l1, l2, inv) = (f.l1[i], f.l2[i], f.inv[i]);
+                    f.color[i] = std::array::from_fn(|k| {
+                        let k = ATTR_COLOR + k;
+                        (self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k]) * inv
+                    });
+                }
+            }
+        }
+        if p.attrs.0 < p.attrs.1 {
+            self.texture_and_fog(state, &mut f, n);
+        }
+        let o = tile.offset(xa, y);
+        let color2 = !tile.color2.is_empty();
+        let stencil = state.ops.stencil.is_some() && !tile.stencil.is_empty();
+        if p.plain_ops && !color2 && !stencil {
+            match state.ops.depth_func {
+                Some(func) => plain_ops::<true>(tile, o, &f, n, func, state.ops.depth_write),
+                None => plain_ops::<false>(tile, o, &f, n, GL_ALWAYS, false),
+            }
+        } else {
+            for i in 0..n {
+                state.ops.process(tile, o + i, f.z[i], f.color[i]);
+            }
+        }
+    }
+
+    /// Interpolate the slots texturing, colour sum and fog read, and run those stages.
+    fn texture_and_fog(&self, state: &DrawState, f: &mut Frags, n: usize) {
+        let p = &self.program;
+        let (lo, hi) = p.attrs;
+        let mut a = [0.0f32; NATTR];
+        let mut tc = [TexCoord::default(); MAX_TEXTURE_UNITS];
+        let mut span_lambdas = [0.0f32; MAX_TEXTURE_UNITS];
+        for i in 0..n {
+            let (l1, l2) = (f.l1[i], f.l2[i]);
+            for k in lo..hi {
+                a[k] = self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k];
+            }
+            let mut color = f.color[i];
+            match p.tex {
+                TexStage::None => {}
+                TexStage::Single { lambda } => {
+                    let u = &state.texturing.units[0];
+                    let b = ATTR_TEX0 + 4 * u.unit;
+                    let q = a[b + 3];
+                    let inv_q = if q != 0.0 { 1.0 / q } else { 0.0 };
+                    let (s, t, r) = (a[b] * inv_q, a[b + 1] * inv_q, a[b + 2] * inv_q);
+                    let texel = u.sampler.sample(s, t, r, lambda);
+                    color = tex_env(u.env_mode, u.sampler.env_base(), color, texel, u.env_color);
+                }
+                TexStage::General { lambdas } => {
+                    tex_coords(self.units, &a, &self.ddx, &self.ddy, &mut tc);
+                    let l = match lambdas {
+                        Some(l) => l,
+                        None if p.quality == Quality::Fast => {
+                            if i % FAST_SPAN == 0 {
+                                span_lambdas = state.texturing.lambdas(&tc);
+                            }
+                            span_lambdas
+                        }
+                        None => state.texturing.lambdas(&tc),
+                    };
+                    color = state.texturing.apply_lod(color, &tc, &l);
+                }
+            }
+            if let Some(sf) = &state.sum_fog {
+                color = sf.apply(color, &a, f.inv[i]);
+            }
+            f.color[i] = color;
+        }
+    }
+}
+
+/// The per-fragment operations when only the depth test may run: test, write depth,
+/// write the colour (FragmentOps::process gives the same for this state).
+#[inline(always)]
+fn plain_ops<const DEPTH: bool>(
+    tile: &mut TileMut<'_>,
+    o: usize,
+    f: &Frags,
+    n: usize,
+    func: GLenum,
+    write: bool,
+) {
+    if tile.color.len() < o + n {
+        // GL_NONE: only depth.
+        if DEPTH && write {
+            for i in 0..n {
+                if compare(func, f.z[i], tile.depth[o + i]) {
+                    tile.depth[o + i] = f.z[i];
+                }
+            }
+        }
+        return;
+    }
+    let color = &mut tile.color[o..o + n];
+    if DEPTH {
+        let depth = &mut tile.depth[o..o + n];
+        for i in 0..n {
+            if compare(func, f.z[i], depth[i]) {
+                if write {
+                    depth[i] = f.z[i];
+                }
+                color[i] = f.color[i].map(to_unorm8);
+            }
+        }
+    } else {
+        for i in 0..n {
+            color[i] = f.color[i].map(to_unorm8);
+        }
+    }
+}
