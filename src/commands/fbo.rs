@@ -5,6 +5,7 @@
 
 use std::sync::atomic::{AtomicU64, Ordering};
 
+use super::buffers::MAX_GEN_NAMES;
 use super::get::Val;
 use crate::context::Context;
 use crate::framebuffer::Framebuffer;
@@ -263,7 +264,11 @@ impl Context {
             self.error(GL_INVALID_VALUE);
             return None;
         }
-        let mut out = Vec::with_capacity(n.min(1 << 16) as usize);
+        let mut out = Vec::new();
+        if n as usize > MAX_GEN_NAMES || out.try_reserve_exact(n as usize).is_err() {
+            self.error(GL_OUT_OF_MEMORY);
+            return None;
+        }
         for _ in 0..n {
             while self.fbo.reserved.contains(&self.fbo.next)
                 || self.fbo.objects.contains_key(&self.fbo.next)
@@ -745,9 +750,13 @@ impl Context {
             self.error(GL_INVALID_VALUE);
             return None;
         }
+        let mut out = Vec::new();
+        if n as usize > MAX_GEN_NAMES || out.try_reserve_exact(n as usize).is_err() {
+            self.error(GL_OUT_OF_MEMORY);
+            return None;
+        }
         let mut s = self.shared();
         let r = &mut s.renderbuffers;
-        let mut out = Vec::with_capacity(n.min(1 << 16) as usize);
         for _ in 0..n {
             while r.next == 0 || r.reserved.contains(&r.next) || r.objects.contains_key(&r.next) {
                 r.next = r.next.wrapping_add(1);

@@ -9,6 +9,7 @@
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
+use super::buffers::MAX_GEN_NAMES;
 use crate::context::Context;
 use crate::gl::*;
 
@@ -139,6 +140,12 @@ impl Context {
             return 0;
         }
         if !self.outside_begin() || range == 0 {
+            return 0;
+        }
+        // Each name of the range is an entry in the list table: a range of billions
+        // would take minutes and gigabytes, so it is refused as Gen* calls are.
+        if range as usize > MAX_GEN_NAMES {
+            self.error(GL_OUT_OF_MEMORY);
             return 0;
         }
         let mut shared = self.shared();

@@ -4,6 +4,7 @@
 
 use std::sync::Arc;
 
+use super::buffers::MAX_GEN_NAMES;
 use crate::context::Context;
 use crate::gl::*;
 use crate::state::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS};
@@ -150,9 +151,14 @@ impl Context {
         if !self.outside_begin() {
             return None;
         }
+        // glGenTextures(INT_MAX) would take minutes and gigabytes: refuse it.
+        let mut names = Vec::new();
+        if n as usize > MAX_GEN_NAMES || names.try_reserve_exact(n as usize).is_err() {
+            self.error(GL_OUT_OF_MEMORY);
+            return None;
+        }
         let mut shared = self.shared();
         let t = &mut shared.textures;
-        let mut names = Vec::with_capacity(n as usize);
         while names.len() < n as usize {
             t.next = t.next.wrapping_add(1).max(1);
             if !t.objects.contains_key(&t.next) && t.reserved.insert(t.next) {

@@ -9,7 +9,7 @@
 
 use super::stipple::{LineStipple, PrimRaster};
 use super::{ATTR_COLOR, ATTR_TEX0, DrawState, NATTR, RASTER_ATTRS, WinVertex};
-use crate::fragment::texturing::TexCoord;
+use crate::fragment::texturing::{TexCoord, Texturing};
 use crate::framebuffer::{TILE, TileMut};
 use crate::state::MAX_TEXTURE_UNITS;
 
@@ -72,6 +72,40 @@ pub(super) fn tex_coords(
             dr: [ddx[2], ddy[2]],
         };
     }
+}
+
+/// Texture coordinates of a primitive's vertices moved by the whole number of wrap
+/// periods they share (DESIGN.md, Numbers): with REPEAT or MIRRORED_REPEAT, s and
+/// s − N (N a multiple of the period) sample alike, and interpolating 0.3 instead of
+/// 1e6 + 0.3 keeps f32's sub-texel precision. Coordinates are homogeneous, so each
+/// vertex's s becomes s − N·q, making s/q exactly N less everywhere on the primitive
+/// (derivatives, and so λ, are unchanged). N is taken from vertex 0. None when no
+/// coordinate needs moving (the common case: no copy).
+fn rebase_repeating_coords<const N: usize>(
+    v: [&WinVertex; N],
+    texturing: &Texturing,
+) -> Option<[WinVertex; N]> {
+    let mut out: Option<[WinVertex; N]> = None;
+    for u in &texturing.units {
+        let b = ATTR_TEX0 + 4 * u.unit;
+        let q0 = v[0].attr[b + 3];
+        for axis in 0..3 {
+            let Some(period) = u.sampler.wrap_period(axis) else {
+                continue;
+            };
+            let c0 = v[0].attr[b + axis] / q0;
+            let n = (c0 / period).floor() * period;
+            // Within the first period nothing is gained.
+            if !n.is_finite() || n == 0.0 {
+                continue;
+            }
+            let o = out.get_or_insert_with(|| v.map(|v| *v));
+            for w in o.iter_mut() {
+                w.attr[b + axis] -= n * w.attr[b + 3];
+            }
+        }
+    }
+    out
 }
 
 pub struct Triangle {
@@ -165,6 +199,8 @@ impl Triangle {
         };
         let (dl_dx, dl_dy) = ([dl[0][0], dl[1][0]], [dl[0][1], dl[1][1]]);
 
+        let rebased = rebase_repeating_coords(v, &state.texturing);
+        let v = rebased.as_ref().map_or(v, |r| r.each_ref());
         let units = state.texturing.coord_units();
         let nattr = state.nattr();
         let perspective = !(v[0].inv_w == v[1].inv_w && v[0].inv_w == v[2].inv_w);
@@ -362,7 +398,7 @@ impl Line {
         }
         Some(Line {
             bbox,
-            v: [*v[0], *v[1]],
+            v: rebase_repeating_coords(v, &state.texturing).unwrap_or([*v[0], *v[1]]),
             flat,
             x_major: dx.abs() >= dy.abs(),
             units: state.texturing.coord_units(),

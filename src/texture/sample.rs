@@ -196,6 +196,21 @@ impl Sampler {
         self.cube
     }
 
+    /// The whole number of units by which coordinate `axis` (0 = s, 1 = t, 2 = r) may
+    /// move without changing any sample: 1 with REPEAT, 2 with MIRRORED_REPEAT; None
+    /// for the clamping modes, for cube maps (directions, not wrapped), and for a
+    /// coordinate the texture's dimensions do not index (r may be a depth reference).
+    pub fn wrap_period(&self, axis: usize) -> Option<f32> {
+        if self.cube || axis >= self.dims as usize {
+            return None;
+        }
+        match self.wrap[axis] {
+            GL_REPEAT => Some(1.0),
+            GL_MIRRORED_REPEAT => Some(2.0),
+            _ => None,
+        }
+    }
+
     /// False when the result cannot depend on λ (same non-mipmap filter for
     /// minification and magnification): the rasterizer may then skip derivatives.
     pub fn lod_matters(&self) -> bool {
