@@ -365,8 +365,11 @@ impl Context {
         }
         self.flush();
         let fb = &self.fb;
-        let inside = |xx: i32, yy: i32| xx >= 0 && yy >= 0 && xx < fb.width && yy < fb.height;
         let n = w.max(0) as usize * h.max(0) as usize;
+        // In i64: x + w may pass i32::MAX (a source rectangle off the framebuffer).
+        let (x, y, w, h) = (x as i64, y as i64, w as i64, h as i64);
+        let inside =
+            |xx: i64, yy: i64| xx >= 0 && yy >= 0 && xx < fb.width as i64 && yy < fb.height as i64;
         if depth {
             if fb.depth_bits == 0 {
                 return Err(GL_INVALID_OPERATION);
@@ -376,7 +379,7 @@ impl Context {
             for yy in y..y + h {
                 for xx in x..x + w {
                     z.push(if inside(xx, yy) {
-                        (fb.read_depth(xx, yy, 1, 1)[0] as f64 / max) as f32
+                        (fb.read_depth(xx as i32, yy as i32, 1, 1)[0] as f64 / max) as f32
                     } else {
                         0.0
                     });
@@ -389,7 +392,7 @@ impl Context {
         for yy in y..y + h {
             for xx in x..x + w {
                 px.push(if inside(xx, yy) {
-                    fb.read_color(xx, yy, 1, 1)[0].map(|c| c as f32 / 255.0)
+                    fb.read_color(xx as i32, yy as i32, 1, 1)[0].map(|c| c as f32 / 255.0)
                 } else {
                     [0.0; 4]
                 });

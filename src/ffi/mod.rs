@@ -58,7 +58,10 @@ pub(crate) unsafe fn client_image<'a>(
     if pixels.is_null() {
         return None;
     }
-    let n = c.unpack_bytes(dims, size, format, type_)?;
+    // An image whose layout fails (bad enums, or a span beyond the address space) is
+    // passed as no bytes, not as NULL: the command then finds the layout's error
+    // itself and records it, instead of defining an image without texels.
+    let n = c.unpack_bytes(dims, size, format, type_).unwrap_or(0);
     // SAFETY: the caller's image spans n bytes (GL contract for glTexImage*).
     Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, n) })
 }
