@@ -4,6 +4,7 @@
 
 use std::sync::Arc;
 
+use super::buffers::MAX_GEN_NAMES;
 use crate::context::Context;
 use crate::gl::*;
 use crate::state::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS};
@@ -150,9 +151,14 @@ impl Context {
         if !self.outside_begin() {
             return None;
         }
+        // glGenTextures(INT_MAX) would take minutes and gigabytes: refuse it.
+        let mut names = Vec::new();
+        if n as usize > MAX_GEN_NAMES || names.try_reserve_exact(n as usize).is_err() {
+            self.error(GL_OUT_OF_MEMORY);
+            return None;
+        }
         let mut shared = self.shared();
         let t = &mut shared.textures;
-        let mut names = Vec::with_capacity(n as usize);
         while names.len() < n as usize {
             t.next = t.next.wrapping_add(1).max(1);
             if !t.objects.contains_key(&t.next) && t.reserved.insert(t.next) {
@@ -359,8 +365,11 @@ impl Context {
         }
         self.flush();
         let fb = &self.fb;
-        let inside = |xx: i32, yy: i32| xx >= 0 && yy >= 0 && xx < fb.width && yy < fb.height;
         let n = w.max(0) as usize * h.max(0) as usize;
+        // In i64: x + w may pass i32::MAX (a source rectangle off the framebuffer).
+        let (x, y, w, h) = (x as i64, y as i64, w as i64, h as i64);
+        let inside =
+            |xx: i64, yy: i64| xx >= 0 && yy >= 0 && xx < fb.width as i64 && yy < fb.height as i64;
         if depth {
             if fb.depth_bits == 0 {
                 return Err(GL_INVALID_OPERATION);
@@ -370,7 +379,7 @@ impl Context {
             for yy in y..y + h {
                 for xx in x..x + w {
                     z.push(if inside(xx, yy) {
-                        (fb.read_depth(xx, yy, 1, 1)[0] as f64 / max) as f32
+                        (fb.read_depth(xx as i32, yy as i32, 1, 1)[0] as f64 / max) as f32
                     } else {
                         0.0
                     });
@@ -386,7 +395,7 @@ impl Context {
             for yy in y..y + h {
                 for xx in x..x + w {
                     let v = if inside(xx, yy) {
-                        fb.read_stencil(xx, yy, 1, 1)[0] as i64
+                        fb.read_stencil(xx as i32, yy as i32, 1, 1)[0] as i64
                     } else {
                         0
                     };
@@ -399,7 +408,7 @@ impl Context {
         for yy in y..y + h {
             for xx in x..x + w {
                 px.push(if inside(xx, yy) {
-                    fb.read_color(xx, yy, 1, 1)[0].map(|c| c as f32 / 255.0)
+                    fb.read_color(xx as i32, yy as i32, 1, 1)[0].map(|c| c as f32 / 255.0)
                 } else {
                     [0.0; 4]
                 });
