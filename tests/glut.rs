@@ -364,15 +364,15 @@ const REPLAYS: &[Replay] = &[
         program: "glut_styles",
         keys: "swr..ss.ws",
         windows: 2,
-        // Measured worst: 191 / 1.219% / 23.33 dB, the info window's first frame, whose
-        // wire cube is still axis-aligned: its edges lie exactly on pixel boundaries,
-        // where which row or column a line takes is a tie (llvmpipe and softpipe also
-        // differ there: 191 / 0.620% / 26.26 dB). Every other frame: at most 0.021%,
-        // >= 41 dB, against Mesa's own spread of up to 0.688% / 25.81 dB.
+        // Measured: the info window's frames equal llvmpipe's (before softgl's thin
+        // lines on pixel boundaries took llvmpipe's side, its axis-aligned wire cube was
+        // 191 / 1.219% / 23.33 dB off); the view's worst 229 / 0.277% / 36.79 dB and
+        // 229 / 0.107% / 34.26 dB (the wide stroke-font lines' ends). Mesa's own
+        // llvmpipe vs softpipe: up to 235 / 5.703% / 24.19 dB.
         limit: Limit {
             max: 255,
-            over2: 1.5,
-            psnr: 22.0,
+            over2: 0.5,
+            psnr: 32.0,
         },
     },
 ];

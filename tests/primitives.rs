@@ -311,6 +311,32 @@ fn smooth_points_cover_a_disc_with_alpha() {
 }
 
 #[test]
+fn thin_lines_on_pixel_boundaries_take_the_lower_or_left_pixel() {
+    let mut c = setup(32, 32);
+    // y = 10 exactly lies between rows 9 and 10; x = 7 between columns 6 and 7. The
+    // spec perturbs such lines without saying which way (3.4.1); llvmpipe draws them
+    // in row 9 and column 6 (GLUT's glutWireCube in a 2D projection does this).
+    glBegin(GL_LINES);
+    glVertex2f(2.0, 10.0);
+    glVertex2f(20.0, 10.0);
+    glEnd();
+    assert_eq!(lit(&mut c), rect(2, 9, 20, 10));
+    clear();
+    glBegin(GL_LINES);
+    glVertex2f(7.0, 3.0);
+    glVertex2f(7.0, 25.0);
+    glEnd();
+    assert_eq!(lit(&mut c), rect(6, 3, 7, 25));
+    // Off the boundary nothing changes: y = 10.25 is in row 10.
+    clear();
+    glBegin(GL_LINES);
+    glVertex2f(2.0, 10.25);
+    glVertex2f(20.0, 10.25);
+    glEnd();
+    assert_eq!(lit(&mut c), rect(2, 10, 20, 11));
+}
+
+#[test]
 fn wide_lines_replicate_along_the_minor_axis() {
     let mut c = setup(32, 32);
     // A horizontal line of width 3 on y = 10: the rows whose centres lie in [8.5, 11.5).
@@ -635,12 +661,13 @@ fn polygon_offset_moves_depth_by_slope_and_units() {
     let _c = setup(32, 32);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_ALWAYS);
-    // Window z falls 1/128 per pixel in x (the ortho view flips z).
+    // Window z falls 1/128 per pixel in x (the ortho view flips z). The bottom edge
+    // runs through row 0's centres: an outline exactly on y = 0 would fall in row −1.
     let tri = || {
         glBegin(GL_TRIANGLES);
-        glVertex3f(0.0, 0.0, 0.0);
-        glVertex3f(32.0, 0.0, 0.5);
-        glVertex3f(0.0, 32.0, 0.25);
+        glVertex3f(0.0, 0.5, 0.0);
+        glVertex3f(32.0, 0.5, 0.5);
+        glVertex3f(0.0, 32.5, 0.25);
         glEnd();
     };
     clear();

@@ -411,7 +411,10 @@ impl Line {
             }
             let t = (i as f32 + 0.5 - ma) / (mb - ma);
             let minor = na + t * (nb - na);
-            let j = minor.floor() as i32;
+            // A line exactly on a pixel boundary touches two diamonds only at their
+            // corners; the spec perturbs it (3.4.1) without saying which way. Like
+            // llvmpipe, the lower (left) pixel takes it: the interval (j, j + 1].
+            let j = minor.ceil() as i32 - 1;
             let (x, y) = if self.x_major { (i, j) } else { (j, i) };
             if x < r[0] || x >= r[2] || y < r[1] || y >= r[3] {
                 continue;
