@@ -391,6 +391,14 @@ fn replay(r: &Replay) {
     let (t, killed, code) = softgl_run(&x, &bin, &args, n, &out, None);
     assert!(!killed && code == 0, "{} on softgl ({code}):\n{t}", r.name);
     let soft = frames(&out, "png");
+    // The keys change the picture: most frames differ from the one before.
+    let changed = soft.windows(2).filter(|w| w[0] != w[1]).count();
+    assert!(
+        changed * 2 >= soft.len(),
+        "{}: only {changed} of {} frames changed",
+        r.name,
+        soft.len()
+    );
     let mout = dir().join(format!("{}.llvmpipe", r.name));
     mesa_run(&x, &bin, &args, n, &mout, "llvmpipe", &[]).expect("Mesa llvmpipe run");
     let mesa = frames(&mout, "ppm");
