@@ -1372,7 +1372,7 @@ fn pixel_rectangles_at_extreme_positions_stay_in_bounds() {
         glRasterPos2i(1, 1);
         glCopyPixels(x, y, 4, 4, GL_COLOR);
         glCopyPixels(1, 1, big, big, GL_COLOR);
-        unsafe { glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, x, y, 4, 4, 0) };
+        glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, x, y, 4, 4, 0);
         glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, x, y, 4, 4);
         glWindowPos2i(x, y);
         let px = [200u8; 64];
