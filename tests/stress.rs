@@ -1353,7 +1353,7 @@ fn pixel_rectangles_at_extreme_positions_stay_in_bounds() {
     let mut cases = 0;
     for &(x, y) in &corners {
         // glReadPixels into a 4 × 4 RGBA block with canaries either side.
-        let mut out = vec![CANARY; 64 + 2 * 64];
+        let mut out = [CANARY; 64 + 2 * 64];
         unsafe {
             glReadPixels(
                 x,
