@@ -40,6 +40,10 @@ GROUPS = [
     "arb_texture_env_crossbar",
     "arb_point_parameters",
     "arb_occlusion_query",
+    "arb_framebuffer_object",
+    "ext_framebuffer_object",
+    "ext_framebuffer_blit",
+    "ext_packed_depth_stencil",
 ]
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 

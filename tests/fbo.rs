@@ -333,11 +333,15 @@ fn completeness_follows_the_attachments() {
         GL_NONE as i32
     );
     assert_eq!(error(), GL_NO_ERROR);
+    // ARB_framebuffer_object 6.1.3: with nothing attached, any query but the type and
+    // the name is INVALID_OPERATION.
     q(
         GL_COLOR_ATTACHMENT1,
         GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL,
     );
-    assert_eq!(error(), GL_INVALID_ENUM);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    q(GL_COLOR_ATTACHMENT1, GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE);
+    assert_eq!(error(), GL_INVALID_OPERATION);
     // A draw buffer naming an empty attachment point; NONE draws and reads nothing.
     glDrawBuffer(GL_COLOR_ATTACHMENT1);
     assert_eq!(

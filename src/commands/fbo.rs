@@ -581,8 +581,9 @@ impl Context {
         match pname {
             GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE => return Some(ty as i32),
             GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME => return Some(oname as i32),
+            // ARB_framebuffer_object 6.1.3 (EXT_framebuffer_object said INVALID_ENUM).
             _ if ty == GL_NONE => {
-                self.error(GL_INVALID_ENUM);
+                self.error(GL_INVALID_OPERATION);
                 return None;
             }
             _ => {}

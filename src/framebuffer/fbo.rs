@@ -799,6 +799,18 @@ pub fn blit(src: &Surface, dst: &mut Framebuffer, b: &Blit) {
 }
 
 fn bilinear(src: &Surface, sx: f64, sy: f64, r: [f64; 4]) -> Option<[u8; 4]> {
+    // A sample centre outside the read framebuffer is left alone (as NEAREST does);
+    // inside, taps clamp to the source rectangle and to the framebuffer's edge.
+    let (cx, cy) = (sx.floor(), sy.floor());
+    if cx < 0.0 || cy < 0.0 || cx >= src.width as f64 || cy >= src.height as f64 {
+        return None;
+    }
+    let r = [
+        r[0].max(0.0),
+        r[1].min(src.width as f64 - 1.0),
+        r[2].max(0.0),
+        r[3].min(src.height as f64 - 1.0),
+    ];
     let (u, v) = (sx - 0.5, sy - 0.5);
     let clamp = |p: f64, lo: f64, hi: f64| p.max(lo).min(hi.max(lo));
     let (x0, y0) = (u.floor(), v.floor());
