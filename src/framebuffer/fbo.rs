@@ -433,7 +433,7 @@ pub fn build_mirror(
                 for y in 0..h * k {
                     for x in 0..w * k {
                         let i = fb.index(x, y);
-                        fb.color[i] = rb.color[(y * rw + x) as usize];
+                        fb.color[i] = as_drawn(rb.kind, rb.color[(y * rw + x) as usize]);
                     }
                 }
             }
@@ -446,7 +446,7 @@ pub fn build_mirror(
                     for x in 0..w {
                         if let Some(n) = img.index(x, y, layer) {
                             let i = fb.index(x, y);
-                            fb.color[i] = t[n];
+                            fb.color[i] = as_drawn(RenderbufferKind::Color(img.base), t[n]);
                         }
                     }
                 }
@@ -632,6 +632,19 @@ pub fn write_back(
         s.ident = rb.generation;
     }
     out
+}
+
+/// A stored colour as the framebuffer holds it: luminance (and luminance-alpha) buffers
+/// read back as (L, 0, 0, A), as Mesa's glReadPixels gives them (piglit's
+/// getteximage-luminance and fbo-luminance-alpha check it); textures keep L expanded
+/// to (L, L, L) for sampling.
+fn as_drawn(kind: RenderbufferKind, p: Rgba8) -> Rgba8 {
+    match kind {
+        RenderbufferKind::Color(BaseFormat::Luminance | BaseFormat::LuminanceAlpha) => {
+            [p[0], 0, 0, p[3]]
+        }
+        _ => p,
+    }
 }
 
 /// A colour as a renderbuffer of `kind` stores it (components it lacks read as 0, a
