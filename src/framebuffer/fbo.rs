@@ -433,7 +433,7 @@ pub fn build_mirror(
                 for y in 0..h * k {
                     for x in 0..w * k {
                         let i = fb.index(x, y);
-                        fb.color[i] = rb.color[(y * rw + x) as usize];
+                        fb.color[i] = as_drawn(rb.kind, rb.color[(y * rw + x) as usize]);
                     }
                 }
             }
@@ -446,7 +446,7 @@ pub fn build_mirror(
                     for x in 0..w {
                         if let Some(n) = img.index(x, y, layer) {
                             let i = fb.index(x, y);
-                            fb.color[i] = t[n];
+                            fb.color[i] = as_drawn(RenderbufferKind::Color(img.base), t[n]);
                         }
                     }
                 }
@@ -634,6 +634,19 @@ pub fn write_back(
     out
 }
 
+/// A stored colour as the framebuffer holds it: luminance (and luminance-alpha) buffers
+/// read back as (L, 0, 0, A), as Mesa's glReadPixels gives them (piglit's
+/// getteximage-luminance and fbo-luminance-alpha check it); textures keep L expanded
+/// to (L, L, L) for sampling.
+fn as_drawn(kind: RenderbufferKind, p: Rgba8) -> Rgba8 {
+    match kind {
+        RenderbufferKind::Color(BaseFormat::Luminance | BaseFormat::LuminanceAlpha) => {
+            [p[0], 0, 0, p[3]]
+        }
+        _ => p,
+    }
+}
+
 /// A colour as a renderbuffer of `kind` stores it (components it lacks read as 0, a
 /// missing alpha as 1; luminance and intensity are taken from red).
 fn restore(kind: RenderbufferKind, sizes: &[u8; 6], p: Rgba8) -> Rgba8 {
@@ -799,6 +812,18 @@ pub fn blit(src: &Surface, dst: &mut Framebuffer, b: &Blit) {
 }
 
 fn bilinear(src: &Surface, sx: f64, sy: f64, r: [f64; 4]) -> Option<[u8; 4]> {
+    // A sample centre outside the read framebuffer is left alone (as NEAREST does);
+    // inside, taps clamp to the source rectangle and to the framebuffer's edge.
+    let (cx, cy) = (sx.floor(), sy.floor());
+    if cx < 0.0 || cy < 0.0 || cx >= src.width as f64 || cy >= src.height as f64 {
+        return None;
+    }
+    let r = [
+        r[0].max(0.0),
+        r[1].min(src.width as f64 - 1.0),
+        r[2].max(0.0),
+        r[3].min(src.height as f64 - 1.0),
+    ];
     let (u, v) = (sx - 0.5, sy - 0.5);
     let clamp = |p: f64, lo: f64, hi: f64| p.max(lo).min(hi.max(lo));
     let (x0, y0) = (u.floor(), v.floor());
