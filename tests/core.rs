@@ -483,6 +483,75 @@ fn images_are_identical_for_any_thread_count() {
     assert_eq!(one, render_fan(5));
 }
 
+/// A perspective, depth-tested, mipmapped, fogged and blended scene at one quality.
+fn render_textured(threads: usize, quality: softgl::raster::quality::Quality) -> Vec<u8> {
+    let mut c = Ctx::new(150, 130);
+    softgl::context::with_current((), |ctx| {
+        ctx.raster.threads = threads;
+        ctx.quality = quality;
+    });
+    let tex: Vec<u8> = (0..64 * 64 * 4).map(|i| (i * 37 % 251) as u8).collect();
+    unsafe {
+        glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE as i32);
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            64,
+            64,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            tex.as_ptr().cast(),
+        );
+    }
+    glTexParameteri(
+        GL_TEXTURE_2D,
+        GL_TEXTURE_MIN_FILTER,
+        GL_LINEAR_MIPMAP_LINEAR as i32,
+    );
+    glEnable(GL_TEXTURE_2D);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_FOG);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glMatrixMode(GL_PROJECTION);
+    glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glBegin(GL_TRIANGLES);
+    for i in 0..60 {
+        let f = i as f32;
+        glColor4f(
+            (f * 0.37).fract(),
+            (f * 0.11).fract(),
+            (f * 0.73).fract(),
+            0.8,
+        );
+        for k in 0..3 {
+            let g = f * 3.0 + k as f32;
+            glTexCoord2f((g * 0.71).fract() * 4.0, (g * 0.29).fract() * 4.0);
+            glVertex3f(
+                (g * 1.37).fract() * 4.0 - 2.0,
+                (g * 0.53).fract() * 4.0 - 2.0,
+                -1.5 - (g * 0.17).fract() * 6.0,
+            );
+        }
+    }
+    glEnd();
+    glFinish();
+    std::mem::take(&mut c.buf)
+}
+
+#[test]
+fn textured_images_are_identical_for_any_thread_count_at_every_quality() {
+    use softgl::raster::quality::Quality;
+    for q in [Quality::Exact, Quality::Balanced, Quality::Fast] {
+        let one = render_textured(1, q);
+        assert!(one.iter().any(|&b| b != 0), "{q:?} drew nothing");
+        assert_eq!(one, render_textured(3, q), "{q:?}");
+    }
+}
+
 #[test]
 fn contexts_render_on_several_threads_at_once() {
     let handles: Vec<_> = (0..4)

@@ -205,8 +205,8 @@ impl Triangle {
         let mut span_lambdas = [0.0f32; MAX_TEXTURE_UNITS];
         for i in 0..n {
             let (l1, l2) = (f.l1[i], f.l2[i]);
-            for k in lo..hi {
-                a[k] = self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k];
+            for (k, ak) in a.iter_mut().enumerate().take(hi).skip(lo) {
+                *ak = self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k];
             }
             let mut color = f.color[i];
             match p.tex {
@@ -277,8 +277,8 @@ fn plain_ops<const DEPTH: bool>(
             }
         }
     } else {
-        for i in 0..n {
-            color[i] = f.color[i].map(to_unorm8);
+        for (c, src) in color.iter_mut().zip(&f.color[..n]) {
+            *c = src.map(to_unorm8);
         }
     }
 }

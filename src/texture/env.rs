@@ -4,6 +4,11 @@
 use super::format::BaseFormat;
 use crate::gl::*;
 
+#[inline(always)]
+fn rgb(f: impl Fn(usize) -> f32) -> [f32; 3] {
+    [f(0), f(1), f(2)]
+}
+
 #[inline]
 fn sat(v: f32) -> f32 {
     if v > 0.0 { v.min(1.0) } else { 0.0 }
@@ -27,7 +32,6 @@ pub fn tex_env(
     let [rs, gs, bs, a_s] = ct;
     let cs = [rs, gs, bs];
     let cfv = [rf, gf, bf];
-    let rgb = |f: &dyn Fn(usize) -> f32| [f(0), f(1), f(2)];
     let out = |c: [f32; 3], a: f32| [c[0], c[1], c[2], a];
     let base = if base == DepthComponent {
         Luminance
@@ -43,17 +47,17 @@ pub fn tex_env(
         },
         GL_MODULATE => match base {
             Alpha => out(cfv, af * a_s),
-            Luminance | Rgb => out(rgb(&|i| cfv[i] * cs[i]), af),
-            LuminanceAlpha | Intensity | Rgba => out(rgb(&|i| cfv[i] * cs[i]), af * a_s),
+            Luminance | Rgb => out(rgb(|i| cfv[i] * cs[i]), af),
+            LuminanceAlpha | Intensity | Rgba => out(rgb(|i| cfv[i] * cs[i]), af * a_s),
             DepthComponent => cf,
         },
         GL_DECAL => match base {
             Rgb => out(cs, af),
-            Rgba => out(rgb(&|i| cfv[i] * (1.0 - a_s) + cs[i] * a_s), af),
+            Rgba => out(rgb(|i| cfv[i] * (1.0 - a_s) + cs[i] * a_s), af),
             _ => cf,
         },
         GL_BLEND => {
-            let blend = rgb(&|i| cfv[i] * (1.0 - cs[i]) + cc[i] * cs[i]);
+            let blend = rgb(|i| cfv[i] * (1.0 - cs[i]) + cc[i] * cs[i]);
             match base {
                 Alpha => out(cfv, af * a_s),
                 Luminance | Rgb => out(blend, af),
@@ -63,7 +67,7 @@ pub fn tex_env(
             }
         }
         GL_ADD => {
-            let add = rgb(&|i| sat(cfv[i] + cs[i]));
+            let add = rgb(|i| sat(cfv[i] + cs[i]));
             match base {
                 Alpha => out(cfv, af * a_s),
                 Luminance | Rgb => out(add, af),

@@ -564,14 +564,26 @@ fn cube_face(rx: f32, ry: f32, rz: f32) -> (usize, f32, f32, f32) {
     )
 }
 
+/// f64::floor without its libm call: the same value for every input (values of 2^52
+/// and beyond are integers already; NaN stays NaN).
+#[inline(always)]
+fn floor_f64(x: f64) -> f64 {
+    if x.abs() < 4_503_599_627_370_496.0 {
+        let i = x as i64 as f64;
+        if i > x { i - 1.0 } else { i }
+    } else {
+        x
+    }
+}
+
 #[inline]
 fn frac64(x: f64) -> f64 {
-    x - x.floor()
+    x - floor_f64(x)
 }
 
 #[inline]
 fn mirror(x: f64) -> f64 {
-    let fl = x.floor();
+    let fl = floor_f64(x);
     let f = x - fl;
     if (fl as i64) & 1 == 0 { f } else { 1.0 - f }
 }
@@ -583,10 +595,10 @@ fn wrap_nearest(mode: GLenum, s: f32, n: i32) -> i32 {
     let nf = n as f64;
     let s = s as f64;
     let i = match mode {
-        GL_REPEAT => return ((frac64(s) * nf).floor() as i64).rem_euclid(n as i64) as i32,
+        GL_REPEAT => return (floor_f64(frac64(s) * nf) as i64).rem_euclid(n as i64) as i32,
         GL_CLAMP => {
             let s = s.clamp(0.0, 1.0);
-            (s * nf).floor() as i64
+            floor_f64(s * nf) as i64
         }
         GL_CLAMP_TO_BORDER => {
             let h = 0.5 / nf;
@@ -594,11 +606,11 @@ fn wrap_nearest(mode: GLenum, s: f32, n: i32) -> i32 {
             if s == 1.0 {
                 n as i64 - 1
             } else {
-                (s * nf).floor() as i64
+                floor_f64(s * nf) as i64
             }
         }
-        GL_MIRRORED_REPEAT => (mirror(s) * nf).floor() as i64,
-        _ => (s * nf).floor() as i64, // CLAMP_TO_EDGE
+        GL_MIRRORED_REPEAT => floor_f64(mirror(s) * nf) as i64,
+        _ => floor_f64(s * nf) as i64, // CLAMP_TO_EDGE
     };
     match mode {
         GL_CLAMP_TO_BORDER => i.clamp(-1, n as i64) as i32,
@@ -622,7 +634,7 @@ fn wrap_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
         _ => s.clamp(half, 1.0 - half) * nf, // CLAMP_TO_EDGE
     };
     let x = u - 0.5;
-    let fl = x.floor();
+    let fl = floor_f64(x);
     let a = (x - fl) as f32;
     let i0 = fl as i64;
     let n64 = n as i64;
@@ -711,13 +723,25 @@ fn fast_linear_fixed(
     })
 }
 
+/// f32::floor without its libm call (no SSE4.1 in the baseline target): the same value
+/// for every input (values of 2^23 and beyond are integers already; NaN stays NaN).
+#[inline(always)]
+fn floor_f32(x: f32) -> f32 {
+    if x.abs() < 8_388_608.0 {
+        let i = x as i32 as f32;
+        if i > x { i - 1.0 } else { i }
+    } else {
+        x
+    }
+}
+
 #[inline]
 fn fast_nearest(mode: GLenum, s: f32, n: i32) -> i32 {
     if mode == GL_REPEAT {
-        let i = ((s - s.floor()) * n as f32) as i32;
+        let i = ((s - floor_f32(s)) * n as f32) as i32;
         i.clamp(0, n - 1)
     } else {
-        ((s * n as f32).floor() as i32).clamp(0, n - 1)
+        (floor_f32(s * n as f32) as i32).clamp(0, n - 1)
     }
 }
 
@@ -725,8 +749,8 @@ fn fast_nearest(mode: GLenum, s: f32, n: i32) -> i32 {
 fn fast_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
     let nf = n as f32;
     if mode == GL_REPEAT {
-        let u = (s - s.floor()) * nf - 0.5;
-        let fl = u.floor();
+        let u = (s - floor_f32(s)) * nf - 0.5;
+        let fl = floor_f32(u);
         let mut i0 = fl as i32;
         if i0 < 0 {
             i0 += n;
@@ -737,7 +761,7 @@ fn fast_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
     } else {
         let half = 0.5 / nf;
         let u = s.clamp(half, 1.0 - half) * nf - 0.5;
-        let fl = u.floor();
+        let fl = floor_f32(u);
         let i0 = (fl as i32).clamp(0, n - 1);
         (i0, (i0 + 1).min(n - 1), u - fl)
     }
