@@ -3,6 +3,7 @@
 
 use softgl::ffi::get::*;
 use softgl::ffi::immediate::*;
+use softgl::ffi::lighting::glFogf;
 use softgl::ffi::texture::*;
 use softgl::ffi::*;
 use softgl::gl::*;
@@ -511,8 +512,10 @@ fn render_textured(threads: usize, quality: softgl::raster::quality::Quality) ->
         GL_LINEAR_MIPMAP_LINEAR as i32,
     );
     glEnable(GL_TEXTURE_2D);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_FOG);
+    glFogf(GL_FOG_DENSITY, 0.2);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glMatrixMode(GL_PROJECTION);
