@@ -7,6 +7,9 @@
 //! `softgl info` prints what glxinfo would about softgl — vendor, renderer, version and
 //! extension strings, the implementation limits and the buffer bits — from an OSMesa
 //! context it creates.
+//!
+//! `softgl bench [--quick] [--scenes RE] [--reps N] [--out DIR]` runs the benchmark
+//! scenes on softgl, llvmpipe and softpipe (see `softgl::tools::bench`).
 
 use std::path::{Path, PathBuf};
 
@@ -50,6 +53,9 @@ fn real_main() -> Result<(), String> {
         print!("{}", softgl::tools::info::report()?);
         return Ok(());
     }
+    if args.first().is_some_and(|a| a == "bench") {
+        return softgl::tools::bench::main(&args[1..], &find_library()?);
+    }
     let mut out = PathBuf::from("out");
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -58,7 +64,7 @@ fn real_main() -> Result<(), String> {
             "--out" => out = PathBuf::from(it.next().ok_or("--out needs a folder")?),
             "-h" | "--help" => {
                 println!(
-                    "usage: softgl [lecture] [--out DIR]\nRenders the lecture programs (examples/*.c) through softgl into DIR as PNG.\n\nusage: softgl info\nPrints softgl's GL strings, limits and buffer bits, as glxinfo does."
+                    "usage: softgl [lecture] [--out DIR]\nRenders the lecture programs (examples/*.c) through softgl into DIR as PNG.\n\nusage: softgl info\nPrints softgl's GL strings, limits and buffer bits, as glxinfo does.\n\nusage: softgl bench [--quick] [--scenes RE] [--reps N] [--threads N] [--out DIR]\nBenchmarks softgl against Mesa llvmpipe and softpipe (softgl bench --help)."
                 );
                 return Ok(());
             }

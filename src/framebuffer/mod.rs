@@ -259,9 +259,17 @@ impl Framebuffer {
     pub fn read_color(&self, x: i32, y: i32, w: i32, h: i32) -> Vec<Rgba8> {
         let mut out = Vec::with_capacity((w.max(0) * h.max(0)) as usize);
         let buf = self.read_buffer();
+        // A row is a run of contiguous pixels in each tile it crosses: copy runs, not
+        // pixels (glReadPixels of a whole frame spent most of its time indexing here).
+        let end = (x + w).max(x) as usize;
         for yy in y..y + h {
-            for xx in x..x + w {
-                out.push(buf[self.index(xx, yy)]);
+            let row = self.index(0, yy);
+            let mut xx = x as usize;
+            while xx < end {
+                let run = (TILE - xx % TILE).min(end - xx);
+                let start = row + (xx / TILE) * TILE_PIXELS + xx % TILE;
+                out.extend_from_slice(&buf[start..start + run]);
+                xx += run;
             }
         }
         out

@@ -2,6 +2,7 @@
 //! lecture programs' images and measuring their difference from a reference; what
 //! `softgl info` prints. Not part of the GL ABI.
 
+pub mod bench;
 pub mod images;
 pub mod info;
 pub mod lecture;

@@ -1,0 +1,1584 @@
+//! `softgl bench`: run time against error, softgl side by side with Mesa's llvmpipe and
+//! softpipe in one run.
+//!
+//! Scenes are the synthetic loads of `examples/bench/bench.c` (one C program, a scene
+//! argument) and the lecture programs `examples/*.c`. Each is built once against Mesa's
+//! headers and run, alternating, on softgl (through a names folder first on
+//! `LD_LIBRARY_PATH`, at the default quality and at every `SOFTGL_QUALITY`), on llvmpipe
+//! and on softpipe (`GALLIUM_DRIVER`), with the same thread count (`SOFTGL_THREADS`,
+//! `LP_NUM_THREADS`). The synthetic scenes time each frame themselves (draw + glFinish);
+//! the harness times whole processes. Images are compared with softpipe's and, where the
+//! scene allows, with an exact image computed here in f64 from the spec's formulas.
+//!
+//! Outputs: `DIR/bench.md` (tables) and `DIR/bench.png` (time against error per scene).
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+use crate::tools::images::{Diff, Img, fmt_psnr};
+use crate::tools::lecture;
+
+// ---------------------------------------------------------------------------------
+// Renderers
+// ---------------------------------------------------------------------------------
+
+/// Who renders a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Renderer {
+    /// softgl; `None` leaves `SOFTGL_QUALITY` unset (the default quality).
+    Softgl(Option<&'static str>),
+    Llvmpipe,
+    Softpipe,
+}
+
+/// The quality settings `SOFTGL_QUALITY` takes.
+pub const QUALITIES: [&str; 3] = ["exact", "balanced", "fast"];
+
+impl Renderer {
+    pub fn label(self) -> String {
+        match self {
+            Renderer::Softgl(None) => "softgl".into(),
+            Renderer::Softgl(Some(q)) => format!("softgl {q}"),
+            Renderer::Llvmpipe => "llvmpipe".into(),
+            Renderer::Softpipe => "softpipe".into(),
+        }
+    }
+
+    /// The environment of a run on this renderer with `threads` threads.
+    fn command(self, bin: &Path, names: &Path, threads: usize) -> Command {
+        let mut c = Command::new(bin);
+        for v in [
+            "LD_LIBRARY_PATH",
+            "LD_PRELOAD",
+            "GALLIUM_DRIVER",
+            "SOFTGL_QUALITY",
+            "SOFTGL_THREADS",
+            "LP_NUM_THREADS",
+        ] {
+            c.env_remove(v);
+        }
+        let t = threads.to_string();
+        match self {
+            Renderer::Softgl(q) => {
+                c.env("LD_LIBRARY_PATH", names).env("SOFTGL_THREADS", &t);
+                if let Some(q) = q {
+                    c.env("SOFTGL_QUALITY", q);
+                }
+            }
+            Renderer::Llvmpipe => {
+                c.env("GALLIUM_DRIVER", "llvmpipe")
+                    .env("LP_NUM_THREADS", &t);
+            }
+            Renderer::Softpipe => {
+                c.env("GALLIUM_DRIVER", "softpipe");
+            }
+        }
+        c
+    }
+}
+
+// ---------------------------------------------------------------------------------
+// Scenes
+// ---------------------------------------------------------------------------------
+
+/// A synthetic scene: `bench <scene> FRAMES W H PARAM out.ppm`.
+#[derive(Clone, Debug)]
+pub struct Scene {
+    pub name: String,
+    /// The scene argument of bench.c.
+    pub scene: &'static str,
+    pub width: u32,
+    pub height: u32,
+    /// Triangles, texture size or layers (see bench.c).
+    pub param: u32,
+}
+
+fn scene(name: &str, scene: &'static str, width: u32, height: u32, param: u32) -> Scene {
+    Scene {
+        name: name.into(),
+        scene,
+        width,
+        height,
+        param,
+    }
+}
+
+/// The fixed set of synthetic scenes.
+pub fn scenes() -> Vec<Scene> {
+    vec![
+        scene("clear_1080p", "clear", 1920, 1080, 0),
+        scene("clear_4096", "clear", 4096, 4096, 0),
+        scene("fill_flat", "fill_flat", 1024, 1024, 1),
+        scene("fill_smooth", "fill_smooth", 1024, 1024, 1),
+        scene("fill_bilinear", "fill_bilinear", 1024, 1024, 1),
+        scene("fill_trilinear", "fill_trilinear", 1024, 1024, 1),
+        scene("fill_depth", "fill_depth", 1024, 1024, 2),
+        scene("fill_blend", "fill_blend", 1024, 1024, 2),
+        scene("fill_fog", "fill_fog", 1024, 1024, 1),
+        scene("tex_persp", "tex_persp", 1024, 1024, 1),
+        scene("tris_250k", "tris", 1024, 1024, 250_000),
+        scene("mesh_list_250k", "mesh_list", 1024, 1024, 250_000),
+        scene("upload_1024", "upload", 512, 512, 1024),
+        scene("upload_2048", "upload", 512, 512, 2048),
+        scene("readpixels_1080p", "readpixels", 1920, 1080, 0),
+    ]
+}
+
+/// The scaling series: the frame size (tex_persp) and the triangle count (tris) growing
+/// by 4x a step.
+pub fn scaling(quick: bool) -> Vec<(&'static str, Vec<Scene>)> {
+    let steps = if quick { 2 } else { 4 };
+    let px = (0..steps)
+        .map(|i| {
+            let s = 128 << i;
+            scene(&format!("scale_px_{s}"), "tex_persp", s, s, 1)
+        })
+        .collect();
+    let tris = (0..steps)
+        .map(|i| {
+            let n = 15_625 << (2 * i);
+            scene(&format!("scale_tris_{n}"), "tris", 1024, 1024, n)
+        })
+        .collect();
+    vec![("frame size (tex_persp)", px), ("triangles (tris)", tris)]
+}
+
+// ---------------------------------------------------------------------------------
+// Options
+// ---------------------------------------------------------------------------------
+
+pub struct Options {
+    pub quick: bool,
+    pub filter: Option<Filter>,
+    pub reps: usize,
+    pub out: PathBuf,
+    pub threads: usize,
+}
+
+/// `--scenes RE`: alternatives separated by `|`, each a substring of the scene name,
+/// `^` and `$` anchoring it (a small subset of regular expressions, enough to pick scenes).
+pub struct Filter(Vec<String>);
+
+impl Filter {
+    pub fn new(re: &str) -> Filter {
+        Filter(re.split('|').map(String::from).collect())
+    }
+
+    pub fn matches(&self, name: &str) -> bool {
+        self.0.iter().any(|alt| {
+            let (start, rest) = match alt.strip_prefix('^') {
+                Some(r) => (true, r),
+                None => (false, alt.as_str()),
+            };
+            let (end, pat) = match rest.strip_suffix('$') {
+                Some(p) => (true, p),
+                None => (false, rest),
+            };
+            match (start, end) {
+                (true, true) => name == pat,
+                (true, false) => name.starts_with(pat),
+                (false, true) => name.ends_with(pat),
+                (false, false) => name.contains(pat),
+            }
+        })
+    }
+}
+
+const USAGE: &str =
+    "usage: softgl bench [--quick] [--scenes RE] [--reps N] [--threads N] [--out DIR]
+Runs the benchmark scenes on softgl (every SOFTGL_QUALITY), Mesa llvmpipe and softpipe,
+alternating, and writes DIR/bench.md and DIR/bench.png (default DIR: bench-out).
+  --quick      one rep, two frames, two scaling steps (a smoke test)
+  --scenes RE  only scenes whose name matches RE (alternatives with |, ^ and $ anchors)
+  --reps N     runs of each scene on each renderer (default 3)
+  --threads N  SOFTGL_THREADS and LP_NUM_THREADS (default 2)";
+
+pub fn parse(args: &[String]) -> Result<Option<Options>, String> {
+    let mut o = Options {
+        quick: false,
+        filter: None,
+        reps: 3,
+        out: PathBuf::from("bench-out"),
+        threads: 2,
+    };
+    let mut reps = None;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let mut value = |what: &str| it.next().ok_or(format!("{a} needs {what}")).cloned();
+        match a.as_str() {
+            "--quick" => o.quick = true,
+            "--scenes" => o.filter = Some(Filter::new(&value("a pattern")?)),
+            "--reps" => {
+                let v = value("a count")?;
+                reps = Some(
+                    v.parse::<usize>()
+                        .ok()
+                        .filter(|&n| n > 0)
+                        .ok_or(format!("--reps wants a positive count, not {v:?}"))?,
+                );
+            }
+            "--threads" => {
+                let v = value("a count")?;
+                o.threads = v
+                    .parse::<usize>()
+                    .ok()
+                    .filter(|&n| n > 0)
+                    .ok_or(format!("--threads wants a positive count, not {v:?}"))?;
+            }
+            "--out" => o.out = PathBuf::from(value("a folder")?),
+            "-h" | "--help" => {
+                println!("{USAGE}");
+                return Ok(None);
+            }
+            other => return Err(format!("bench: unknown argument {other:?}\n{USAGE}")),
+        }
+    }
+    o.reps = reps.unwrap_or(if o.quick { 1 } else { 3 });
+    Ok(Some(o))
+}
+
+// ---------------------------------------------------------------------------------
+// Runs
+// ---------------------------------------------------------------------------------
+
+/// One process run.
+#[derive(Clone, Debug, Default)]
+pub struct Run {
+    /// Per-frame times the program printed, ms.
+    pub frames: Vec<f64>,
+    /// memset of the bytes a frame writes: (ms, bytes), per line printed.
+    pub memset: Vec<(f64, u64)>,
+    /// The whole process, ms.
+    pub process: f64,
+}
+
+impl Run {
+    /// Frame time: the median of the frames after the first (the first pays for
+    /// compiles and first touches); the only frame when there is one.
+    pub fn frame(&self) -> f64 {
+        median(
+            self.frames
+                .get(1..)
+                .filter(|f| !f.is_empty())
+                .unwrap_or(&self.frames),
+        )
+    }
+}
+
+/// Parses what bench.c prints.
+pub fn parse_output(text: &str) -> Result<Run, String> {
+    let mut r = Run::default();
+    for line in text.lines() {
+        let mut w = line.split_whitespace();
+        let num = |s: Option<&str>| {
+            s.and_then(|s| s.parse::<f64>().ok())
+                .ok_or(format!("bad line {line:?}"))
+        };
+        match w.next() {
+            Some("frame") => r.frames.push(num(w.next())?),
+            Some("memset") => {
+                let ms = num(w.next())?;
+                r.memset.push((ms, num(w.next())? as u64));
+            }
+            _ => {}
+        }
+    }
+    if r.frames.is_empty() {
+        return Err("no frame times printed".into());
+    }
+    Ok(r)
+}
+
+fn run_process(mut cmd: Command) -> Result<(std::process::Output, f64), String> {
+    let t = Instant::now();
+    let o = cmd.output().map_err(|e| e.to_string())?;
+    let ms = t.elapsed().as_secs_f64() * 1e3;
+    if !o.status.success() {
+        return Err(format!(
+            "exit {}: {}",
+            o.status,
+            String::from_utf8_lossy(&o.stderr).trim()
+        ));
+    }
+    Ok((o, ms))
+}
+
+pub fn median(v: &[f64]) -> f64 {
+    let mut s: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
+    if s.is_empty() {
+        return f64::NAN;
+    }
+    s.sort_by(f64::total_cmp);
+    let n = s.len();
+    if n % 2 == 1 {
+        s[n / 2]
+    } else {
+        0.5 * (s[n / 2 - 1] + s[n / 2])
+    }
+}
+
+pub fn geomean(v: &[f64]) -> f64 {
+    let l: Vec<f64> = v
+        .iter()
+        .copied()
+        .filter(|x| x.is_finite() && *x > 0.0)
+        .collect();
+    if l.is_empty() {
+        return f64::NAN;
+    }
+    (l.iter().map(|x| x.ln()).sum::<f64>() / l.len() as f64).exp()
+}
+
+/// What a scene gave on one renderer, over the reps.
+#[derive(Clone, Debug, Default)]
+pub struct Cell {
+    pub runs: Vec<Run>,
+    pub failed: Option<String>,
+    pub vs_softpipe: Option<Diff>,
+    pub vs_exact: Option<Diff>,
+}
+
+impl Cell {
+    pub fn frame(&self) -> f64 {
+        median(&self.runs.iter().map(Run::frame).collect::<Vec<_>>())
+    }
+    pub fn process(&self) -> f64 {
+        median(&self.runs.iter().map(|r| r.process).collect::<Vec<_>>())
+    }
+    /// The first frame's time beyond a later frame's: compiles and first touches.
+    pub fn first_extra(&self) -> f64 {
+        median(
+            &self
+                .runs
+                .iter()
+                .filter(|r| r.frames.len() > 1)
+                .map(|r| r.frames[0] - r.frame())
+                .collect::<Vec<_>>(),
+        )
+    }
+    /// The process's time outside the frames: loading, context creation, setup, the
+    /// image written, teardown.
+    pub fn outside(&self) -> f64 {
+        median(
+            &self
+                .runs
+                .iter()
+                .map(|r| r.process - r.frames.iter().sum::<f64>())
+                .collect::<Vec<_>>(),
+        )
+    }
+    pub fn memset(&self) -> Option<(f64, u64)> {
+        let ms: Vec<f64> = self
+            .runs
+            .iter()
+            .flat_map(|r| r.memset.iter().map(|m| m.0))
+            .collect();
+        let bytes = self.runs.iter().flat_map(|r| r.memset.first()).next()?.1;
+        Some((median(&ms), bytes))
+    }
+}
+
+// ---------------------------------------------------------------------------------
+// The exact references, in f64 from the spec's formulas
+// ---------------------------------------------------------------------------------
+
+/// Colour to 8 bits (spec 2.14.9: c·(2^8 − 1), rounded to nearest; ties up, as Mesa).
+fn unorm8(c: f64) -> u8 {
+    (c.clamp(0.0, 1.0) * 255.0 + 0.5).floor() as u8
+}
+
+/// bench.c's test texture with its mipmaps (texture_level0, texture_halve).
+pub struct Texture {
+    /// (size, RGB texels, bottom row first), level 0 first.
+    levels: Vec<(usize, Vec<u8>)>,
+}
+
+impl Texture {
+    pub fn new(size: usize, mip: bool) -> Texture {
+        let mut l0 = vec![0u8; size * size * 3];
+        for j in 0..size {
+            for i in 0..size {
+                let p = &mut l0[3 * (j * size + i)..][..3];
+                p[0] = (i * 255 / (size - 1)) as u8;
+                p[1] = (j * 255 / (size - 1)) as u8;
+                p[2] = if ((i >> 3) ^ (j >> 3)) & 1 == 1 {
+                    220
+                } else {
+                    40
+                };
+            }
+        }
+        let mut levels = vec![(size, l0)];
+        while mip && levels.last().unwrap().0 > 1 {
+            let (s, src) = levels.last().unwrap();
+            let (s, h) = (*s, s / 2);
+            let mut dst = vec![0u8; h * h * 3];
+            for j in 0..h {
+                for i in 0..h {
+                    for c in 0..3 {
+                        let at = |y: usize, x: usize| u32::from(src[3 * (y * s + x) + c]);
+                        let sum = at(2 * j, 2 * i)
+                            + at(2 * j, 2 * i + 1)
+                            + at(2 * j + 1, 2 * i)
+                            + at(2 * j + 1, 2 * i + 1);
+                        dst[3 * (j * h + i) + c] = ((sum + 2) >> 2) as u8;
+                    }
+                }
+            }
+            levels.push((h, dst));
+        }
+        Texture { levels }
+    }
+
+    /// GL_LINEAR on one level with GL_REPEAT (spec 3.8.8, equation 3.19).
+    fn linear(&self, level: usize, s: f64, t: f64) -> [f64; 3] {
+        let (n, texels) = &self.levels[level];
+        let n = *n as i64;
+        let (u, v) = (s * n as f64 - 0.5, t * n as f64 - 0.5);
+        let (i0, j0) = (u.floor(), v.floor());
+        let (a, b) = (u - i0, v - j0);
+        let texel = |i: i64, j: i64| {
+            let (i, j) = (i.rem_euclid(n) as usize, j.rem_euclid(n) as usize);
+            let p = &texels[3 * (j * n as usize + i)..][..3];
+            [p[0], p[1], p[2]].map(|c| f64::from(c) / 255.0)
+        };
+        let (i0, j0) = (i0 as i64, j0 as i64);
+        let (t00, t10, t01, t11) = (
+            texel(i0, j0),
+            texel(i0 + 1, j0),
+            texel(i0, j0 + 1),
+            texel(i0 + 1, j0 + 1),
+        );
+        std::array::from_fn(|c| {
+            (1.0 - a) * (1.0 - b) * t00[c]
+                + a * (1.0 - b) * t10[c]
+                + (1.0 - a) * b * t01[c]
+                + a * b * t11[c]
+        })
+    }
+
+    /// MAG_FILTER LINEAR; MIN_FILTER LINEAR_MIPMAP_LINEAR (mipmapped) or LINEAR.
+    /// `rho` is the scale factor of equation 3.16 in level-0 texels per pixel.
+    fn sample(&self, s: f64, t: f64, rho: f64) -> [f64; 3] {
+        let lambda = rho.log2();
+        // c = 0: MAG_FILTER is LINEAR.
+        if lambda <= 0.0 || self.levels.len() == 1 {
+            return self.linear(0, s, t);
+        }
+        let q = (self.levels.len() - 1) as f64;
+        if lambda >= q {
+            return self.linear(q as usize, s, t);
+        }
+        let d1 = lambda.floor();
+        let f = lambda - d1;
+        let (t1, t2) = (
+            self.linear(d1 as usize, s, t),
+            self.linear(d1 as usize + 1, s, t),
+        );
+        std::array::from_fn(|c| (1.0 - f) * t1[c] + f * t2[c])
+    }
+}
+
+/// Where a window position (pixel centre) lands on bench.c's ground plane (plane_view,
+/// plane_quad): the eye-space point and the texture coordinates there. The coordinates
+/// are affine on the plane, so perspective-correct interpolation over either triangle
+/// gives them exactly.
+fn plane_at(x: f64, y: f64, w: f64, h: f64) -> ([f64; 3], f64, f64) {
+    // Window → NDC → a point on the near plane of glFrustum(-0.5, 0.5, -0.5, 0.5, 0.5, …).
+    let d = [0.5 * (2.0 * x / w - 1.0), 0.5 * (2.0 * y / h - 1.0), -0.5];
+    // The plane y + 1.15 z = −2.15.
+    let k = -2.15 / (d[1] + 1.15 * d[2]);
+    let p = d.map(|c| c * k);
+    let s = (p[0] + 20.0) / 40.0 * 16.0;
+    let t = (-p[2] - 0.8) / 15.2 * 24.0;
+    (p, s, t)
+}
+
+/// Texture coordinates at a window position and ρ (equation 3.16) from their exact
+/// derivatives (central differences in f64).
+fn with_rho(st: impl Fn(f64, f64) -> (f64, f64), x: f64, y: f64, size: f64) -> (f64, f64, f64) {
+    let e = 1e-3;
+    let (s, t) = st(x, y);
+    let d = |dx: f64, dy: f64| {
+        let (s1, t1) = st(x + dx, y + dy);
+        let (s0, t0) = st(x - dx, y - dy);
+        ((s1 - s0) * size / (2.0 * e), (t1 - t0) * size / (2.0 * e))
+    };
+    let (ux, vx) = d(e, 0.0);
+    let (uy, vy) = d(0.0, e);
+    let rho = (ux * ux + vx * vx).sqrt().max((uy * uy + vy * vy).sqrt());
+    (s, t, rho)
+}
+
+/// bench.c's smooth_vertex colour of layer k at a window position.
+fn smooth(k: u32, x: f64, y: f64, w: f64, h: f64) -> [f64; 3] {
+    let c = [x / w, y / h, 1.0 - 0.5 * (x / w + y / h)];
+    let k = k as usize;
+    [c[k % 3], c[(k + 1) % 3], c[(k + 2) % 3]]
+}
+
+fn f32s(c: [f32; 3]) -> [f64; 3] {
+    c.map(f64::from)
+}
+
+/// The exact image of a scene, where its formulas allow one.
+pub fn exact(sc: &Scene) -> Option<Img> {
+    let (w, h) = (f64::from(sc.width), f64::from(sc.height));
+    let last = sc.param.max(1) - 1;
+    let per_pixel: Box<dyn Fn(f64, f64) -> [f64; 3] + Sync> = match sc.scene {
+        "clear" => Box::new(|_, _| f32s([0.25, 0.55, 0.75])),
+        "fill_flat" => {
+            const C: [[f32; 3]; 4] = [
+                [0.85, 0.35, 0.15],
+                [0.15, 0.62, 0.27],
+                [0.27, 0.27, 0.93],
+                [0.2, 0.62, 0.85],
+            ];
+            let c = f32s(C[last as usize % 4]);
+            Box::new(move |_, _| c)
+        }
+        "fill_smooth" => Box::new(move |x, y| smooth(last, x, y, w, h)),
+        "readpixels" => Box::new(move |x, y| smooth(0, x, y, w, h)),
+        "fill_bilinear" | "fill_trilinear" => {
+            let k = f64::from(last);
+            let (tex, s0, ds, t0, dt, size) = if sc.scene == "fill_bilinear" {
+                (
+                    Texture::new(256, false),
+                    0.1 + 0.01 * k,
+                    1.0 / 1024.0,
+                    0.2,
+                    1.0 / 1024.0,
+                    256.0,
+                )
+            } else {
+                (
+                    Texture::new(1024, true),
+                    0.05 + 0.01 * k,
+                    2.5 / 1024.0,
+                    0.3,
+                    2.5 / 1024.0,
+                    1024.0,
+                )
+            };
+            Box::new(move |x, y| {
+                let (s, t, rho) = with_rho(|x, y| (s0 + ds * x, t0 + dt * y), x, y, size);
+                tex.sample(s, t, rho)
+            })
+        }
+        "tex_persp" => {
+            let tex = Texture::new(256, true);
+            Box::new(move |x, y| {
+                let st = |x, y| {
+                    let (_, s, t) = plane_at(x, y, w, h);
+                    (s, t)
+                };
+                let (s, t, rho) = with_rho(st, x, y, 256.0);
+                tex.sample(s, t, rho)
+            })
+        }
+        "fill_fog" => Box::new(move |x, y| {
+            // Linear fog (equation 3.24) on the eye distance, approximated by |z_e| as the
+            // spec allows (and Mesa does).
+            let (p, _, _) = plane_at(x, y, w, h);
+            let f = ((15.0 - p[2].abs()) / (15.0 - 1.0)).clamp(0.0, 1.0);
+            let (cf, fog) = (f32s([0.9, 0.5, 0.2]), f32s([0.6, 0.7, 0.9]));
+            std::array::from_fn(|c| f * cf[c] + (1.0 - f) * fog[c])
+        }),
+        "fill_blend" => {
+            let layers = sc.param.max(1);
+            let clear = f64::from(unorm8(f64::from(0.12f32)));
+            // SRC_ALPHA, ONE_MINUS_SRC_ALPHA with alpha 0.5, the destination stored in
+            // 8 bits between layers.
+            Box::new(move |x, y| {
+                let mut dst = [clear / 255.0; 3];
+                for k in 0..layers {
+                    let src = smooth(k, x, y, w, h);
+                    dst = std::array::from_fn(|c| {
+                        f64::from(unorm8(0.5 * src[c] + 0.5 * dst[c])) / 255.0
+                    });
+                }
+                dst
+            })
+        }
+        _ => return None,
+    };
+    let (wu, hu) = (sc.width as usize, sc.height as usize);
+    let mut rgb = vec![0u8; wu * hu * 3];
+    // Rows in parallel: the reference of a 4096² clear or a trilinear fill is 16M samples.
+    use rayon::prelude::*;
+    rgb.par_chunks_mut(wu * 3)
+        .enumerate()
+        .for_each(|(row, out)| {
+            let y = (hu - 1 - row) as f64 + 0.5;
+            for (col, px) in out.chunks_exact_mut(3).enumerate() {
+                let c = per_pixel(col as f64 + 0.5, y);
+                for (o, v) in px.iter_mut().zip(c) {
+                    *o = unorm8(v);
+                }
+            }
+        });
+    Some(Img {
+        width: sc.width,
+        height: sc.height,
+        rgb,
+    })
+}
+
+// ---------------------------------------------------------------------------------
+// The run
+// ---------------------------------------------------------------------------------
+
+/// Results of the synthetic scenes (and the lecture programs), per scene and renderer.
+pub type Table = BTreeMap<String, BTreeMap<Renderer, Cell>>;
+
+pub struct Results {
+    pub renderers: Vec<Renderer>,
+    pub scenes: Vec<Scene>,
+    pub synthetic: Table,
+    pub lecture: Table,
+    /// Per series: (step scene, renderer, threads) → cell.
+    pub scaling: Vec<(
+        &'static str,
+        Vec<Scene>,
+        BTreeMap<(String, Renderer, usize), Cell>,
+    )>,
+    pub threads: usize,
+    pub reps: usize,
+    pub command: String,
+    pub mesa: bool,
+}
+
+struct Env {
+    names: PathBuf,
+    build: PathBuf,
+    threads: usize,
+}
+
+impl Env {
+    fn run_scene(
+        &self,
+        bin: &Path,
+        sc: &Scene,
+        r: Renderer,
+        frames: usize,
+        threads: usize,
+    ) -> Result<Run, String> {
+        let ppm = self.ppm(&sc.name, r);
+        let mut cmd = r.command(bin, &self.names, threads);
+        cmd.arg(sc.scene)
+            .arg(frames.to_string())
+            .arg(sc.width.to_string())
+            .arg(sc.height.to_string())
+            .arg(sc.param.to_string())
+            .arg(&ppm);
+        let (o, ms) = run_process(cmd)?;
+        let mut run = parse_output(&String::from_utf8_lossy(&o.stdout))?;
+        run.process = ms;
+        Ok(run)
+    }
+
+    fn run_program(&self, bin: &Path, name: &str, r: Renderer) -> Result<Run, String> {
+        let mut cmd = r.command(bin, &self.names, self.threads);
+        cmd.arg(self.ppm(name, r));
+        let (_, ms) = run_process(cmd)?;
+        Ok(Run {
+            frames: Vec::new(),
+            memset: Vec::new(),
+            process: ms,
+        })
+    }
+
+    fn ppm(&self, name: &str, r: Renderer) -> PathBuf {
+        self.build
+            .join(format!("{name}.{}.ppm", r.label().replace(' ', "_")))
+    }
+
+    /// Compare every renderer's image of a scene with softpipe's and the exact one;
+    /// keep PNGs of the small ones for people to look at, drop the PPMs.
+    fn judge(
+        &self,
+        name: &str,
+        cells: &mut BTreeMap<Renderer, Cell>,
+        exact: Option<&Img>,
+        images: Option<&Path>,
+    ) {
+        let load = |r: Renderer| Img::load_ppm(&self.ppm(name, r)).ok();
+        let soft = load(Renderer::Softpipe);
+        for (&r, cell) in cells.iter_mut() {
+            let Some(img) = load(r) else { continue };
+            cell.vs_softpipe = soft.as_ref().and_then(|s| Diff::between(&img, s).ok());
+            cell.vs_exact = exact.and_then(|e| Diff::between(&img, e).ok());
+            if let Some(dir) = images.filter(|_| img.width * img.height <= 1 << 20) {
+                let _ =
+                    img.save_png(&dir.join(format!("{name}.{}.png", r.label().replace(' ', "_"))));
+            }
+        }
+        for &r in cells.keys() {
+            let _ = std::fs::remove_file(self.ppm(name, r));
+        }
+    }
+}
+
+fn record(cell: &mut Cell, res: Result<Run, String>) {
+    match res {
+        Ok(run) => cell.runs.push(run),
+        Err(e) => cell.failed = Some(e),
+    }
+}
+
+pub fn main(args: &[String], lib: &Path) -> Result<(), String> {
+    let Some(opt) = parse(args)? else {
+        return Ok(());
+    };
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let build = opt.out.join("build");
+    let names = build.join("names");
+    std::fs::create_dir_all(&build).map_err(|e| format!("{}: {e}", build.display()))?;
+    lecture::make_names(lib, &names)?;
+    // One binary for every renderer: built against Mesa's headers when Mesa is there,
+    // pointed at softgl by LD_LIBRARY_PATH.
+    let mesa = lecture::mesa_flags();
+    let flags = match &mesa {
+        Some(f) => f.clone(),
+        None => lecture::softgl_flags(repo, &names)
+            .into_iter()
+            .filter(|f| !f.starts_with("-Wl,-rpath"))
+            .collect(),
+    };
+    let mut renderers = vec![Renderer::Softgl(None)];
+    if mesa.is_some() {
+        renderers.extend([Renderer::Llvmpipe, Renderer::Softpipe]);
+    }
+    renderers.extend(QUALITIES.map(|q| Renderer::Softgl(Some(q))));
+    let env = Env {
+        names,
+        build: build.clone(),
+        threads: opt.threads,
+    };
+    let images = opt.out.join("images");
+    let images =
+        (!opt.quick && std::fs::create_dir_all(&images).is_ok()).then_some(images.as_path());
+    let bench_bin = build.join("bench");
+    lecture::compile(&repo.join("examples/bench/bench.c"), &bench_bin, &flags)?;
+    println!("softgl: {}", lib.display());
+    println!(
+        "Mesa: {}",
+        if mesa.is_some() {
+            "llvmpipe and softpipe"
+        } else {
+            "not installed: softgl only"
+        }
+    );
+    let wanted = |n: &str| opt.filter.as_ref().is_none_or(|f| f.matches(n));
+    let frames = if opt.quick { 2 } else { 4 };
+    // The quality sweep runs once a scene (rep 0); the default and Mesa every rep.
+    let in_rep = |r: Renderer, rep: usize| rep == 0 || !matches!(r, Renderer::Softgl(Some(_)));
+
+    let scenes: Vec<Scene> = scenes().into_iter().filter(|s| wanted(&s.name)).collect();
+    let mut synthetic: Table = BTreeMap::new();
+    let mut lecture_tab: Table = BTreeMap::new();
+    let programs: Vec<(String, PathBuf)> = lecture::programs(repo)
+        .into_iter()
+        .filter_map(|p| {
+            let n = p.file_stem()?.to_string_lossy().into_owned();
+            wanted(&n).then_some((n, p))
+        })
+        .collect();
+    let mut built = Vec::new();
+    for (name, src) in &programs {
+        let bin = build.join(name);
+        match lecture::compile(src, &bin, &flags) {
+            Ok(()) => built.push((name.clone(), bin)),
+            Err(e) => println!("{name}: not built: {e}"),
+        }
+    }
+    let exacts: Vec<Option<Img>> = scenes.iter().map(exact).collect();
+
+    for rep in 0..opt.reps {
+        for (sc, ex) in scenes.iter().zip(&exacts) {
+            let cells = synthetic.entry(sc.name.clone()).or_default();
+            for &r in renderers.iter().filter(|&&r| in_rep(r, rep)) {
+                let res = env.run_scene(&bench_bin, sc, r, frames, opt.threads);
+                if let Err(e) = &res {
+                    println!("{} on {}: {e}", sc.name, r.label());
+                }
+                record(cells.entry(r).or_default(), res);
+            }
+            if rep == 0 {
+                env.judge(&sc.name, cells, ex.as_ref(), images);
+            }
+            let c = &cells[&Renderer::Softgl(None)];
+            println!(
+                "rep {} {:<18} softgl {:>9.2} ms{}",
+                rep + 1,
+                sc.name,
+                c.frame(),
+                cells
+                    .get(&Renderer::Llvmpipe)
+                    .map(|l| format!("  llvmpipe {:>9.2} ms", l.frame()))
+                    .unwrap_or_default()
+            );
+        }
+        for (name, bin) in &built {
+            let cells = lecture_tab.entry(name.clone()).or_default();
+            for &r in renderers.iter().filter(|&&r| in_rep(r, rep)) {
+                let res = env.run_program(bin, name, r);
+                if let Err(e) = &res {
+                    println!("{name} on {}: {e}", r.label());
+                }
+                record(cells.entry(r).or_default(), res);
+            }
+            if rep == 0 {
+                env.judge(name, cells, None, None);
+            }
+        }
+        if !built.is_empty() {
+            println!("rep {} lecture programs: {} run", rep + 1, built.len());
+        }
+    }
+
+    let scale_renderers: Vec<Renderer> = renderers
+        .iter()
+        .copied()
+        .filter(|r| matches!(r, Renderer::Softgl(None) | Renderer::Llvmpipe))
+        .collect();
+    let mut scaling_res = Vec::new();
+    for (series, steps) in scaling(opt.quick) {
+        let steps: Vec<Scene> = steps.into_iter().filter(|s| wanted(&s.name)).collect();
+        let mut cells: BTreeMap<(String, Renderer, usize), Cell> = BTreeMap::new();
+        for _ in 0..opt.reps {
+            for sc in &steps {
+                for threads in [1, 2] {
+                    for &r in &scale_renderers {
+                        let res = env.run_scene(&bench_bin, sc, r, frames.min(3), threads);
+                        record(cells.entry((sc.name.clone(), r, threads)).or_default(), res);
+                    }
+                }
+            }
+        }
+        for sc in &steps {
+            for &r in &scale_renderers {
+                let _ = std::fs::remove_file(env.ppm(&sc.name, r));
+            }
+        }
+        if !steps.is_empty() {
+            println!("scaling: {series} done");
+            scaling_res.push((series, steps, cells));
+        }
+    }
+
+    let results = Results {
+        renderers,
+        scenes,
+        synthetic,
+        lecture: lecture_tab,
+        scaling: scaling_res,
+        threads: opt.threads,
+        reps: opt.reps,
+        command: std::iter::once("softgl bench".to_string())
+            .chain(args.iter().map(|a| {
+                if a.contains(['|', '^', '$', ' ']) {
+                    format!("'{a}'")
+                } else {
+                    a.clone()
+                }
+            }))
+            .collect::<Vec<_>>()
+            .join(" "),
+        mesa: mesa.is_some(),
+    };
+    let md = report(&results);
+    let md_path = opt.out.join("bench.md");
+    std::fs::write(&md_path, &md).map_err(|e| format!("{}: {e}", md_path.display()))?;
+    let png_path = opt.out.join("bench.png");
+    chart(&results).save_png(&png_path)?;
+    println!("wrote {} and {}", md_path.display(), png_path.display());
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------
+// The report
+// ---------------------------------------------------------------------------------
+
+fn ms(v: f64) -> String {
+    if !v.is_finite() {
+        "–".into()
+    } else if v >= 100.0 {
+        format!("{v:.0}")
+    } else if v >= 10.0 {
+        format!("{v:.1}")
+    } else {
+        format!("{v:.2}")
+    }
+}
+
+fn ratio(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:.2}")
+    } else {
+        "–".into()
+    }
+}
+
+/// "PSNR dB / max / >2 %" of a difference.
+fn err(d: Option<Diff>) -> String {
+    match d {
+        Some(d) => format!("{} / {} / {:.2}%", fmt_psnr(d.psnr), d.max, d.over2),
+        None => "–".into(),
+    }
+}
+
+/// Root-mean-square channel error from a PSNR.
+pub fn rmse(d: &Diff) -> f64 {
+    if d.psnr.is_infinite() {
+        0.0
+    } else {
+        255.0 / 10f64.powf(d.psnr / 20.0)
+    }
+}
+
+impl Results {
+    fn cell<'a>(&self, t: &'a Table, scene: &str, r: Renderer) -> Option<&'a Cell> {
+        t.get(scene)?.get(&r).filter(|c| !c.runs.is_empty())
+    }
+
+    /// The reference the time-against-error chart and table measure against: the exact
+    /// image where there is one, else softpipe.
+    fn reference_err(&self, c: &Cell) -> Option<Diff> {
+        c.vs_exact.or(c.vs_softpipe)
+    }
+}
+
+pub fn report(res: &Results) -> String {
+    let mut o = String::new();
+    let d = Renderer::Softgl(None);
+    let (l, s) = (Renderer::Llvmpipe, Renderer::Softpipe);
+    let _ = writeln!(o, "# softgl benchmark\n");
+    let _ = writeln!(
+        o,
+        "`{}` — {} thread(s) for softgl (SOFTGL_THREADS) and llvmpipe (LP_NUM_THREADS), softpipe single-threaded; {} rep(s) alternating softgl, llvmpipe, softpipe; the SOFTGL_QUALITY sweep (exact, balanced, fast) runs once. Frame time: the median, over reps, of each run's median frame after the first (draw + glFinish, timed by the program). Process: the whole process's wall time, median over reps. Errors: PSNR dB / largest channel difference / share of pixels off by more than 2.\n",
+        res.command, res.threads, res.reps
+    );
+    if !res.mesa {
+        let _ = writeln!(o, "Mesa's OSMesa was not installed: softgl only.\n");
+    }
+
+    // Frame times.
+    let _ = writeln!(o, "## Frame time\n");
+    let _ = writeln!(
+        o,
+        "| scene | size | softgl ms | llvmpipe ms | softpipe ms | softgl / llvmpipe | process ms softgl / llvmpipe / softpipe | outside frames softgl / llvmpipe | 1st-frame extra softgl / llvmpipe |"
+    );
+    let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|---:|");
+    let mut ratios = Vec::new();
+    for sc in &res.scenes {
+        let get = |r| res.cell(&res.synthetic, &sc.name, r);
+        let f = |r| get(r).map_or(f64::NAN, Cell::frame);
+        let p = |r| get(r).map_or(f64::NAN, Cell::process);
+        let ou = |r| get(r).map_or(f64::NAN, Cell::outside);
+        let fe = |r| get(r).map_or(f64::NAN, Cell::first_extra);
+        let q = f(d) / f(l);
+        if q.is_finite() {
+            ratios.push((sc.name.clone(), q));
+        }
+        let failed = res.synthetic.get(&sc.name).map(|m| {
+            m.iter()
+                .filter_map(|(r, c)| c.failed.as_ref().map(|_| r.label()))
+                .collect::<Vec<_>>()
+        });
+        let note = match failed {
+            Some(v) if !v.is_empty() => format!(" (failed: {})", v.join(", ")),
+            _ => String::new(),
+        };
+        let _ = writeln!(
+            o,
+            "| {}{} | {}×{}{} | {} | {} | {} | {} | {} / {} / {} | {} / {} | {} / {} |",
+            sc.name,
+            note,
+            sc.width,
+            sc.height,
+            if matches!(sc.scene, "tris" | "mesh_list" | "upload") || sc.param > 1 {
+                format!(" ({})", sc.param)
+            } else {
+                String::new()
+            },
+            ms(f(d)),
+            ms(f(l)),
+            ms(f(s)),
+            ratio(q),
+            ms(p(d)),
+            ms(p(l)),
+            ms(p(s)),
+            ms(ou(d)),
+            ms(ou(l)),
+            ms(fe(d)),
+            ms(fe(l)),
+        );
+    }
+    let gm = geomean(&ratios.iter().map(|r| r.1).collect::<Vec<_>>());
+    let _ = writeln!(
+        o,
+        "\nGeometric mean of softgl / llvmpipe frame time over {} scenes: **{}**.\n",
+        ratios.len(),
+        ratio(gm)
+    );
+    let _ = writeln!(
+        o,
+        "\"outside frames\" is the process time not spent in frames (loading the library, context creation, setup, writing the image, teardown); \"1st-frame extra\" is the first frame's time beyond a later one's (for llvmpipe: LLVM compiling the scene's shaders).\n"
+    );
+
+    // Memory bandwidth.
+    let _ = writeln!(o, "## Against memory bandwidth\n");
+    let _ = writeln!(
+        o,
+        "| scene | bytes a frame | memset ms (GB/s) | softgl ms (× memset) | llvmpipe ms (× memset) |"
+    );
+    let _ = writeln!(o, "|---|---:|---:|---:|---:|");
+    let mut bandwidth = Vec::new();
+    for sc in &res.scenes {
+        let Some(c) = res.cell(&res.synthetic, &sc.name, d) else {
+            continue;
+        };
+        let Some((m, bytes)) = c.memset() else {
+            continue;
+        };
+        let x = |r| {
+            res.cell(&res.synthetic, &sc.name, r)
+                .map_or(f64::NAN, |c| c.frame() / m)
+        };
+        bandwidth.push((sc.name.clone(), x(d)));
+        let _ = writeln!(
+            o,
+            "| {} | {} | {} ({:.1}) | {} ({}) | {} ({}) |",
+            sc.name,
+            bytes,
+            ms(m),
+            bytes as f64 / m / 1e6,
+            ms(c.frame()),
+            ratio(x(d)),
+            ms(res
+                .cell(&res.synthetic, &sc.name, l)
+                .map_or(f64::NAN, Cell::frame)),
+            ratio(x(l)),
+        );
+    }
+    let _ = writeln!(
+        o,
+        "\nmemset of the same bytes in the same process (pages touched first), median of its runs.\n"
+    );
+
+    // Error.
+    let _ = writeln!(o, "## Error\n");
+    let _ = writeln!(
+        o,
+        "Against Mesa softpipe, and against the exact image computed in f64 from the spec's formulas where the scene allows one (textures: perspective-correct coordinates, ρ from their exact derivatives, the LINEAR / LINEAR_MIPMAP_LINEAR filters; colours and fog from the vertex values; blending with an 8-bit destination between layers). Cells: PSNR dB / max / >2 %.\n"
+    );
+    let _ = writeln!(
+        o,
+        "| scene | softgl vs softpipe | llvmpipe vs softpipe | softgl vs exact | llvmpipe vs exact | softpipe vs exact |"
+    );
+    let _ = writeln!(o, "|---|---|---|---|---|---|");
+    let mut err_goal = Vec::new();
+    let tables = [(&res.synthetic, true), (&res.lecture, false)];
+    for (t, _) in tables {
+        for name in t.keys() {
+            let c = |r| res.cell(t, name, r);
+            let vs = |r| c(r).and_then(|c| c.vs_softpipe);
+            let ex = |r| c(r).and_then(|c| c.vs_exact);
+            if let (Some(a), Some(b)) = (vs(d), vs(l)) {
+                err_goal.push((name.clone(), a.psnr, b.psnr));
+            }
+            let _ = writeln!(
+                o,
+                "| {} | {} | {} | {} | {} | {} |",
+                name,
+                err(vs(d)),
+                err(vs(l)),
+                err(ex(d)),
+                err(ex(l)),
+                err(ex(s))
+            );
+        }
+    }
+
+    // Time against error.
+    let _ = writeln!(o, "\n## Run time against error\n");
+    let _ = writeln!(
+        o,
+        "Per scene and renderer: frame ms (process ms for the lecture programs) / RMS channel error against the reference (exact where there is one, else softpipe). The chart is bench.png.\n"
+    );
+    let cols: Vec<Renderer> = res.renderers.clone();
+    let _ = writeln!(
+        o,
+        "| scene | reference | {} |",
+        cols.iter()
+            .map(|r| r.label())
+            .collect::<Vec<_>>()
+            .join(" | ")
+    );
+    let _ = writeln!(o, "|---|---|{}", "---|".repeat(cols.len()));
+    for (t, synthetic) in tables {
+        for name in t.keys() {
+            let has_exact = t[name].values().any(|c| c.vs_exact.is_some());
+            let cells: Vec<String> = cols
+                .iter()
+                .map(|&r| match res.cell(t, name, r) {
+                    Some(c) => format!(
+                        "{} / {}",
+                        ms(if synthetic { c.frame() } else { c.process() }),
+                        res.reference_err(c)
+                            .map_or("–".into(), |e| format!("{:.2}", rmse(&e)))
+                    ),
+                    None => "–".into(),
+                })
+                .collect();
+            let _ = writeln!(
+                o,
+                "| {} | {} | {} |",
+                name,
+                if has_exact { "exact" } else { "softpipe" },
+                cells.join(" | ")
+            );
+        }
+    }
+
+    // Lecture programs.
+    let mut proc_goal = Vec::new();
+    if !res.lecture.is_empty() {
+        let _ = writeln!(o, "\n## Lecture programs: whole process\n");
+        let _ = writeln!(
+            o,
+            "| program | softgl ms | llvmpipe ms | softpipe ms | softgl / llvmpipe |"
+        );
+        let _ = writeln!(o, "|---|---:|---:|---:|---:|");
+        for name in res.lecture.keys() {
+            let p = |r| {
+                res.cell(&res.lecture, name, r)
+                    .map_or(f64::NAN, Cell::process)
+            };
+            let q = p(d) / p(l);
+            if q.is_finite() {
+                proc_goal.push((name.clone(), q));
+            }
+            let _ = writeln!(
+                o,
+                "| {} | {} | {} | {} | {} |",
+                name,
+                ms(p(d)),
+                ms(p(l)),
+                ms(p(s)),
+                ratio(q)
+            );
+        }
+        let _ = writeln!(
+            o,
+            "\nGeometric mean of softgl / llvmpipe process time: **{}**.",
+            ratio(geomean(&proc_goal.iter().map(|r| r.1).collect::<Vec<_>>()))
+        );
+    }
+
+    // Scaling.
+    if !res.scaling.is_empty() {
+        let _ = writeln!(o, "\n## Scaling\n");
+        let _ = writeln!(
+            o,
+            "Frame time (ms) and throughput; \"step ×\" is the cost against the step before (the load grows 4× a step); \"2T speed-up\" is 1-thread over 2-thread time.\n"
+        );
+    }
+    for (series, steps, cells) in &res.scaling {
+        let _ = writeln!(o, "### {series}\n");
+        let per_px = steps.first().is_some_and(|s| s.scene != "tris");
+        let unit = if per_px { "Mpixel/s" } else { "Mtri/s" };
+        let _ = writeln!(
+            o,
+            "| step | softgl 1T | softgl 2T | llvmpipe 1T | llvmpipe 2T | softgl 2T {unit} | llvmpipe 2T {unit} | softgl step × | llvmpipe step × | softgl 2T speed-up | llvmpipe 2T speed-up |"
+        );
+        let _ = writeln!(o, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+        let f = |sc: &Scene, r: Renderer, t: usize| {
+            cells
+                .get(&(sc.name.clone(), r, t))
+                .filter(|c| !c.runs.is_empty())
+                .map_or(f64::NAN, Cell::frame)
+        };
+        for (i, sc) in steps.iter().enumerate() {
+            let load = if per_px {
+                f64::from(sc.width) * f64::from(sc.height)
+            } else {
+                f64::from(sc.param)
+            };
+            let step = |r| match i {
+                0 => f64::NAN,
+                _ => f(sc, r, 2) / f(&steps[i - 1], r, 2),
+            };
+            let _ = writeln!(
+                o,
+                "| {} | {} | {} | {} | {} | {:.1} | {:.1} | {} | {} | {} | {} |",
+                if per_px {
+                    format!("{}×{}", sc.width, sc.height)
+                } else {
+                    format!("{} tris", sc.param)
+                },
+                ms(f(sc, d, 1)),
+                ms(f(sc, d, 2)),
+                ms(f(sc, l, 1)),
+                ms(f(sc, l, 2)),
+                load / f(sc, d, 2) / 1e3,
+                load / f(sc, l, 2) / 1e3,
+                ratio(step(d)),
+                ratio(step(l)),
+                ratio(f(sc, d, 1) / f(sc, d, 2)),
+                ratio(f(sc, l, 1) / f(sc, l, 2)),
+            );
+        }
+        let _ = writeln!(o);
+    }
+
+    // Goals.
+    let _ = writeln!(o, "## Goals\n");
+    let slower: Vec<String> = ratios
+        .iter()
+        .filter(|r| r.1 > 1.0)
+        .map(|(n, q)| format!("{n} {q:.2}"))
+        .collect();
+    let _ = writeln!(
+        o,
+        "- frame time ≤ llvmpipe's on every scene: {} of {} met{}",
+        ratios.len() - slower.len(),
+        ratios.len(),
+        if slower.is_empty() {
+            String::new()
+        } else {
+            format!("; slower: {}", slower.join(", "))
+        }
+    );
+    let _ = writeln!(
+        o,
+        "- geometric mean ≤ 0.70× llvmpipe: {} ({})",
+        ratio(gm),
+        if gm <= 0.7 { "met" } else { "missed" }
+    );
+    let proc_missed: Vec<String> = proc_goal
+        .iter()
+        .filter(|r| r.1 > 0.5)
+        .map(|(n, q)| format!("{n} {q:.2}"))
+        .collect();
+    let _ = writeln!(
+        o,
+        "- whole-process time ≤ half llvmpipe's per lecture program: {} of {} met{}",
+        proc_goal.len() - proc_missed.len(),
+        proc_goal.len(),
+        if proc_missed.is_empty() {
+            String::new()
+        } else {
+            format!("; missed: {}", proc_missed.join(", "))
+        }
+    );
+    let _ = writeln!(
+        o,
+        "- glClear and flat fill within 2× memset: {}",
+        bandwidth
+            .iter()
+            .map(|(n, x)| format!("{n} {x:.2}× ({})", if *x <= 2.0 { "met" } else { "missed" }))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let worse: Vec<String> = err_goal
+        .iter()
+        .filter(|(_, a, b)| a + 0.005 < *b)
+        .map(|(n, a, b)| format!("{n} {} < {} dB", fmt_psnr(*a), fmt_psnr(*b)))
+        .collect();
+    let _ = writeln!(
+        o,
+        "- default-quality error vs softpipe ≤ llvmpipe's (PSNR ≥) on every scene: {} of {} met{}",
+        err_goal.len() - worse.len(),
+        err_goal.len(),
+        if worse.is_empty() {
+            String::new()
+        } else {
+            format!("; worse: {}", worse.join(", "))
+        }
+    );
+    o
+}
+
+// ---------------------------------------------------------------------------------
+// The chart
+// ---------------------------------------------------------------------------------
+
+/// A 5×7 bitmap font: rows top first, bit 4 the leftmost column. Lower case is drawn
+/// as upper case.
+fn glyph(c: char) -> [u8; 7] {
+    match c.to_ascii_uppercase() {
+        'A' => [0x0E, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11],
+        'B' => [0x1E, 0x11, 0x11, 0x1E, 0x11, 0x11, 0x1E],
+        'C' => [0x0E, 0x11, 0x10, 0x10, 0x10, 0x11, 0x0E],
+        'D' => [0x1C, 0x12, 0x11, 0x11, 0x11, 0x12, 0x1C],
+        'E' => [0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x1F],
+        'F' => [0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x10],
+        'G' => [0x0E, 0x11, 0x10, 0x17, 0x11, 0x11, 0x0F],
+        'H' => [0x11, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11],
+        'I' => [0x0E, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E],
+        'J' => [0x07, 0x02, 0x02, 0x02, 0x02, 0x12, 0x0C],
+        'K' => [0x11, 0x12, 0x14, 0x18, 0x14, 0x12, 0x11],
+        'L' => [0x10, 0x10, 0x10, 0x10, 0x10, 0x10, 0x1F],
+        'M' => [0x11, 0x1B, 0x15, 0x15, 0x11, 0x11, 0x11],
+        'N' => [0x11, 0x11, 0x19, 0x15, 0x13, 0x11, 0x11],
+        'O' => [0x0E, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E],
+        'P' => [0x1E, 0x11, 0x11, 0x1E, 0x10, 0x10, 0x10],
+        'Q' => [0x0E, 0x11, 0x11, 0x11, 0x15, 0x12, 0x0D],
+        'R' => [0x1E, 0x11, 0x11, 0x1E, 0x14, 0x12, 0x11],
+        'S' => [0x0F, 0x10, 0x10, 0x0E, 0x01, 0x01, 0x1E],
+        'T' => [0x1F, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04],
+        'U' => [0x11, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E],
+        'V' => [0x11, 0x11, 0x11, 0x11, 0x11, 0x0A, 0x04],
+        'W' => [0x11, 0x11, 0x11, 0x15, 0x15, 0x15, 0x0A],
+        'X' => [0x11, 0x11, 0x0A, 0x04, 0x0A, 0x11, 0x11],
+        'Y' => [0x11, 0x11, 0x0A, 0x04, 0x04, 0x04, 0x04],
+        'Z' => [0x1F, 0x01, 0x02, 0x04, 0x08, 0x10, 0x1F],
+        '0' => [0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E],
+        '1' => [0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E],
+        '2' => [0x0E, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1F],
+        '3' => [0x1F, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0E],
+        '4' => [0x02, 0x06, 0x0A, 0x12, 0x1F, 0x02, 0x02],
+        '5' => [0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E],
+        '6' => [0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E],
+        '7' => [0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08],
+        '8' => [0x0E, 0x11, 0x11, 0x0E, 0x11, 0x11, 0x0E],
+        '9' => [0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C],
+        '.' => [0, 0, 0, 0, 0, 0x0C, 0x0C],
+        ',' => [0, 0, 0, 0, 0x0C, 0x04, 0x08],
+        '_' => [0, 0, 0, 0, 0, 0, 0x1F],
+        '-' => [0, 0, 0, 0x1F, 0, 0, 0],
+        '/' => [0x01, 0x01, 0x02, 0x04, 0x08, 0x10, 0x10],
+        ':' => [0, 0x0C, 0x0C, 0, 0x0C, 0x0C, 0],
+        '=' => [0, 0, 0x1F, 0, 0x1F, 0, 0],
+        '(' => [0x02, 0x04, 0x08, 0x08, 0x08, 0x04, 0x02],
+        ')' => [0x08, 0x04, 0x02, 0x02, 0x02, 0x04, 0x08],
+        '%' => [0x18, 0x19, 0x02, 0x04, 0x08, 0x13, 0x03],
+        '<' => [0x02, 0x04, 0x08, 0x10, 0x08, 0x04, 0x02],
+        '>' => [0x08, 0x04, 0x02, 0x01, 0x02, 0x04, 0x08],
+        _ => [0; 7],
+    }
+}
+
+pub struct Canvas {
+    img: Img,
+}
+
+impl Canvas {
+    fn new(w: u32, h: u32) -> Canvas {
+        Canvas {
+            img: Img {
+                width: w,
+                height: h,
+                rgb: vec![255; (w * h * 3) as usize],
+            },
+        }
+    }
+
+    fn put(&mut self, x: i64, y: i64, c: [u8; 3]) {
+        if x >= 0 && y >= 0 && (x as u32) < self.img.width && (y as u32) < self.img.height {
+            let i = 3 * (y as usize * self.img.width as usize + x as usize);
+            self.img.rgb[i..i + 3].copy_from_slice(&c);
+        }
+    }
+
+    fn rect(&mut self, x: i64, y: i64, w: i64, h: i64, c: [u8; 3]) {
+        for yy in y..y + h {
+            for xx in x..x + w {
+                self.put(xx, yy, c);
+            }
+        }
+    }
+
+    fn text(&mut self, x: i64, y: i64, s: &str, c: [u8; 3]) {
+        for (i, ch) in s.chars().enumerate() {
+            for (row, bits) in glyph(ch).iter().enumerate() {
+                for col in 0..5 {
+                    if bits >> (4 - col) & 1 == 1 {
+                        self.put(x + 6 * i as i64 + col, y + row as i64, c);
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn colour(r: Renderer) -> [u8; 3] {
+    match r {
+        Renderer::Softgl(None) => [220, 40, 40],
+        Renderer::Softgl(Some("exact")) => [120, 0, 120],
+        Renderer::Softgl(Some("balanced")) => [240, 130, 0],
+        Renderer::Softgl(Some(_)) => [200, 170, 0],
+        Renderer::Llvmpipe => [30, 90, 220],
+        Renderer::Softpipe => [20, 150, 60],
+    }
+}
+
+/// Time against error, one panel a synthetic scene: frame time on a log axis, RMS error
+/// against the reference on a log axis (an identical image sits on the floor, 0.01).
+pub fn chart(res: &Results) -> Canvas {
+    let (pw, ph) = (300i64, 210i64);
+    let cols = 4i64;
+    let n = res.scenes.len().max(1) as i64;
+    let rows = n.div_ceil(cols);
+    let legend = 40i64;
+    let mut c = Canvas::new((cols * pw) as u32, (legend + rows * ph) as u32);
+    c.text(8, 6, "SOFTGL BENCH: FRAME MS (LOG, X) AGAINST RMS ERROR VS REFERENCE (LOG, Y; EXACT WHERE THERE IS ONE, ELSE SOFTPIPE)", [0, 0, 0]);
+    let mut lx = 8;
+    for &r in &res.renderers {
+        c.rect(lx, 22, 7, 7, colour(r));
+        c.text(lx + 10, 22, &r.label(), [0, 0, 0]);
+        lx += 16 + 6 * r.label().len() as i64 + 12;
+    }
+    let floor = 0.01f64;
+    for (i, sc) in res.scenes.iter().enumerate() {
+        let (ox, oy) = ((i as i64 % cols) * pw, legend + (i as i64 / cols) * ph);
+        let Some(cells) = res.synthetic.get(&sc.name) else {
+            continue;
+        };
+        let pts: Vec<(Renderer, f64, f64)> = cells
+            .iter()
+            .filter(|(_, c)| !c.runs.is_empty())
+            .filter_map(|(&r, cell)| {
+                let e = res.reference_err(cell).map(|d| rmse(&d).max(floor))?;
+                Some((r, cell.frame(), e))
+            })
+            .filter(|p| p.1.is_finite() && p.1 > 0.0)
+            .collect();
+        let exact = cells.values().any(|c| c.vs_exact.is_some());
+        c.text(
+            ox + 10,
+            oy + 4,
+            &format!(
+                "{} ({})",
+                sc.name,
+                if exact { "vs exact" } else { "vs softpipe" }
+            ),
+            [0, 0, 0],
+        );
+        // The plot area.
+        let (ax, ay, aw, ah) = (ox + 46, oy + 16, pw - 62, ph - 44);
+        c.rect(ax, ay + ah, aw, 1, [0, 0, 0]);
+        c.rect(ax, ay, 1, ah, [0, 0, 0]);
+        if pts.is_empty() {
+            continue;
+        }
+        let lg = |v: f64| v.log10();
+        let (mut x0, mut x1) = pts.iter().fold((f64::MAX, f64::MIN), |(a, b), p| {
+            (a.min(lg(p.1)), b.max(lg(p.1)))
+        });
+        x0 = (x0 - 0.1).floor();
+        x1 = (x1 + 0.1).ceil();
+        let (mut y0, mut y1) = pts.iter().fold((f64::MAX, f64::MIN), |(a, b), p| {
+            (a.min(lg(p.2)), b.max(lg(p.2)))
+        });
+        y0 = y0.floor().min(lg(floor));
+        y1 = (y1 + 0.1).ceil().max(y0 + 1.0);
+        let px = |v: f64| ax + ((lg(v) - x0) / (x1 - x0) * aw as f64) as i64;
+        let py = |v: f64| ay + ah - ((lg(v) - y0) / (y1 - y0) * ah as f64) as i64;
+        let tick = |e: f64| {
+            let v = 10f64.powf(e);
+            if v >= 1.0 {
+                format!("{v:.0}")
+            } else {
+                format!("{v}")
+            }
+        };
+        let mut e = x0;
+        while e <= x1 + 1e-9 {
+            let x = px(10f64.powf(e));
+            c.rect(x, ay + ah, 1, 4, [0, 0, 0]);
+            let t = tick(e);
+            c.text(x - 3 * t.len() as i64, ay + ah + 6, &t, [0, 0, 0]);
+            e += 1.0;
+        }
+        c.text(ax + aw - 48, ay + ah + 16, "FRAME MS", [90, 90, 90]);
+        let mut e = y0;
+        while e <= y1 + 1e-9 {
+            let y = py(10f64.powf(e));
+            c.rect(ax - 4, y, 4, 1, [0, 0, 0]);
+            let t = tick(e);
+            c.text(ax - 6 - 6 * t.len() as i64, y - 3, &t, [0, 0, 0]);
+            e += 1.0;
+        }
+        c.text(ox + 4, ay + ah + 16, "RMS ERR", [90, 90, 90]);
+        for (r, t, e) in pts {
+            let (x, y) = (px(t), py(e));
+            c.rect(x - 3, y - 3, 7, 7, colour(r));
+        }
+    }
+    c
+}
+
+impl Canvas {
+    pub fn save_png(&self, path: &Path) -> Result<(), String> {
+        self.img.save_png(path)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn filter_alternatives_and_anchors() {
+        let f = Filter::new("^fill_flat$|persp|^clear");
+        assert!(f.matches("fill_flat"));
+        assert!(!f.matches("fill_flat2"));
+        assert!(f.matches("tex_persp"));
+        assert!(f.matches("clear_4096"));
+        assert!(!f.matches("fill_smooth"));
+    }
+
+    #[test]
+    fn output_parsing_and_medians() {
+        let r = parse_output("frame 9.0\nframe 2.0\nframe 4.0\nframe 3.0\nmemset 1.5 1024 0\n")
+            .unwrap();
+        assert_eq!(r.frames.len(), 4);
+        assert_eq!(r.frame(), 3.0);
+        assert_eq!(r.memset, vec![(1.5, 1024)]);
+        assert!(parse_output("nothing\n").is_err());
+        assert_eq!(median(&[1.0, 4.0]), 2.5);
+        assert!((geomean(&[1.0, 4.0]) - 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn texture_filters_follow_the_spec() {
+        let t = Texture::new(256, true);
+        assert_eq!(t.levels.len(), 9);
+        // At a texel centre GL_LINEAR returns the texel.
+        let c = t.linear(0, 10.5 / 256.0, 20.5 / 256.0);
+        assert_eq!(c.map(|v| (v * 255.0).round() as u32), [10, 20, 40]);
+        // Halfway between two texels (wrapping at the edge): their mean.
+        let c = t.linear(0, 0.0, 0.5 / 256.0);
+        assert!((c[0] * 255.0 - 127.5).abs() < 1e-9);
+        // LOD 1.5 mixes levels 1 and 2 equally.
+        let (a, b) = (t.linear(1, 0.3, 0.4), t.linear(2, 0.3, 0.4));
+        let m = t.sample(0.3, 0.4, 2f64.powf(1.5));
+        for ((m, a), b) in m.iter().zip(a).zip(b) {
+            assert!((m - 0.5 * (a + b)).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn the_plane_fills_the_view() {
+        // Bottom edge: eye depth 1; top edge: 14.3; texture coordinates grow upwards.
+        let (p, _, t0) = plane_at(512.0, 0.0, 1024.0, 1024.0);
+        assert!((p[2] + 1.0).abs() < 1e-12);
+        let (p, _, t1) = plane_at(512.0, 1024.0, 1024.0, 1024.0);
+        assert!((p[2] + 2.15 / 0.15).abs() < 1e-9 && t1 > t0);
+    }
+
+    #[test]
+    fn exact_images_of_constant_scenes() {
+        let img = exact(&scene("c", "clear", 4, 2, 0)).unwrap();
+        assert_eq!(&img.rgb[..3], &[64, 140, 191]);
+        let img = exact(&scene("f", "fill_flat", 2, 2, 1)).unwrap();
+        assert_eq!(&img.rgb[..3], &[217, 89, 38]);
+        assert!(exact(&scene("t", "tris", 2, 2, 100)).is_none());
+    }
+}
