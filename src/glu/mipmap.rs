@@ -274,26 +274,29 @@ fn halve(v: &View, width: usize, height: usize, format: GLenum, type_: GLenum) -
     let (nw, nh) = ((width / 2).max(1), (height / 2).max(1));
     let mut out = Vec::with_capacity(nw * nh * v.group);
     let one_d = width == 1 || height == 1;
-    // Sample positions of the 2 or 4 source groups for destination (j, i).
-    let taps = |j: usize, i: usize| -> Vec<(i64, i64)> {
+    // Sample positions of the 2 or 4 source groups for destination (j, i), in a fixed
+    // array: this runs per texel of every level, where a Vec each was most of its time.
+    let taps = |j: usize, i: usize| -> ([(i64, i64); 4], usize) {
         let (x, y) = (2 * j as i64, 2 * i as i64);
         if !one_d {
-            vec![(x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1)]
+            ([(x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1)], 4)
         } else if height == 1 {
-            vec![(x, 0), (x + 1, 0)]
+            ([(x, 0), (x + 1, 0), (0, 0), (0, 0)], 2)
         } else {
-            vec![(0, y), (0, y + 1)]
+            ([(0, y), (0, y + 1), (0, 0), (0, 0)], 2)
         }
     };
     for i in 0..nh {
         for j in 0..nw {
-            let t = taps(j, i);
+            let (taps, count) = taps(j, i);
+            let t = &taps[..count];
             if is_packed_type(type_) {
                 let n = packed_count(type_);
-                let px: Vec<[f32; 4]> = t
-                    .iter()
-                    .map(|&(x, y)| extract_packed(type_, format, v.raw(x, y, 0)))
-                    .collect();
+                let mut px = [[0.0f32; 4]; 4];
+                for (p, &(x, y)) in px.iter_mut().zip(t) {
+                    *p = extract_packed(type_, format, v.raw(x, y, 0));
+                }
+                let px = &px[..count];
                 let mut c = [0.0f32; 4];
                 for (k, ck) in c.iter_mut().enumerate().take(n) {
                     let s: f32 = px.iter().map(|p| p[k]).sum();
@@ -302,8 +305,11 @@ fn halve(v: &View, width: usize, height: usize, format: GLenum, type_: GLenum) -
                 put(&mut out, v.elem, shove_packed(type_, format, c));
             } else {
                 for k in 0..v.group / v.elem {
-                    let r: Vec<u32> = t.iter().map(|&(x, y)| v.raw(x, y, k)).collect();
-                    let val = if r.len() == 4 {
+                    let mut r = [0u32; 4];
+                    for (r, &(x, y)) in r.iter_mut().zip(t) {
+                        *r = v.raw(x, y, k);
+                    }
+                    let val = if count == 4 {
                         combine4(type_, r[0], r[1], r[2], r[3])
                     } else {
                         combine2(type_, r[0], r[1])

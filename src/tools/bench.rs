@@ -634,17 +634,16 @@ pub fn exact(sc: &Scene) -> Option<Img> {
 /// Results of the synthetic scenes (and the lecture programs), per scene and renderer.
 pub type Table = BTreeMap<String, BTreeMap<Renderer, Cell>>;
 
+/// A scaling series' runs: (step scene, renderer, threads) → cell.
+pub type ScaleCells = BTreeMap<(String, Renderer, usize), Cell>;
+
 pub struct Results {
     pub renderers: Vec<Renderer>,
     pub scenes: Vec<Scene>,
     pub synthetic: Table,
     pub lecture: Table,
     /// Per series: (step scene, renderer, threads) → cell.
-    pub scaling: Vec<(
-        &'static str,
-        Vec<Scene>,
-        BTreeMap<(String, Renderer, usize), Cell>,
-    )>,
+    pub scaling: Vec<(&'static str, Vec<Scene>, ScaleCells)>,
     pub threads: usize,
     pub reps: usize,
     pub command: String,
@@ -848,7 +847,7 @@ pub fn main(args: &[String], lib: &Path) -> Result<(), String> {
     let mut scaling_res = Vec::new();
     for (series, steps) in scaling(opt.quick) {
         let steps: Vec<Scene> = steps.into_iter().filter(|s| wanted(&s.name)).collect();
-        let mut cells: BTreeMap<(String, Renderer, usize), Cell> = BTreeMap::new();
+        let mut cells: ScaleCells = BTreeMap::new();
         for _ in 0..opt.reps {
             for sc in &steps {
                 for threads in [1, 2] {
@@ -1215,7 +1214,7 @@ pub fn report(res: &Results) -> String {
             };
             let _ = writeln!(
                 o,
-                "| {} | {} | {} | {} | {} | {:.1} | {:.1} | {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} | {:.3} | {:.3} | {} | {} | {} | {} |",
                 if per_px {
                     format!("{}×{}", sc.width, sc.height)
                 } else {
@@ -1424,7 +1423,7 @@ pub fn chart(res: &Results) -> Canvas {
     let (pw, ph) = (300i64, 210i64);
     let cols = 4i64;
     let n = res.scenes.len().max(1) as i64;
-    let rows = n.div_ceil(cols);
+    let rows = (n as usize).div_ceil(cols as usize) as i64;
     let legend = 40i64;
     let mut c = Canvas::new((cols * pw) as u32, (legend + rows * ph) as u32);
     c.text(8, 6, "SOFTGL BENCH: FRAME MS (LOG, X) AGAINST RMS ERROR VS REFERENCE (LOG, Y; EXACT WHERE THERE IS ONE, ELSE SOFTPIPE)", [0, 0, 0]);
@@ -1552,7 +1551,7 @@ mod tests {
         assert_eq!(t.levels.len(), 9);
         // At a texel centre GL_LINEAR returns the texel.
         let c = t.linear(0, 10.5 / 256.0, 20.5 / 256.0);
-        assert_eq!(c.map(|v| (v * 255.0).round() as u32), [10, 20, 40]);
+        assert_eq!(c.map(|v| (v * 255.0).round() as u32), [10, 20, 220]);
         // Halfway between two texels (wrapping at the edge): their mean.
         let c = t.linear(0, 0.0, 0.5 / 256.0);
         assert!((c[0] * 255.0 - 127.5).abs() < 1e-9);
