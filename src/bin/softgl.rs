@@ -10,6 +10,9 @@
 //!
 //! `softgl run [--frames N] [--dump DIR] -- PROGRAM ARGS…` runs any program on softgl,
 //! optionally writing its frames as PNG and ending it after N (`softgl::tools::run`).
+//!
+//! `softgl bench [--quick] [--scenes RE] [--reps N] [--out DIR]` runs the benchmark
+//! scenes on softgl, llvmpipe and softpipe (see `softgl::tools::bench`).
 
 use std::path::{Path, PathBuf};
 
@@ -63,6 +66,9 @@ fn real_main() -> Result<(), String> {
         print!("{}", softgl::tools::info::report()?);
         return Ok(());
     }
+    if args.first().is_some_and(|a| a == "bench") {
+        return softgl::tools::bench::main(&args[1..], &find_library()?);
+    }
     let mut out = PathBuf::from("out");
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -71,7 +77,7 @@ fn real_main() -> Result<(), String> {
             "--out" => out = PathBuf::from(it.next().ok_or("--out needs a folder")?),
             "-h" | "--help" => {
                 println!(
-                    "usage: softgl [lecture] [--out DIR]\nRenders the lecture programs (examples/*.c) through softgl into DIR as PNG.\n\nusage: softgl info\nPrints softgl's GL strings, limits and buffer bits, as glxinfo does.\n\n{}",
+                    "usage: softgl [lecture] [--out DIR]\nRenders the lecture programs (examples/*.c) through softgl into DIR as PNG.\n\nusage: softgl info\nPrints softgl's GL strings, limits and buffer bits, as glxinfo does.\n\nusage: softgl bench [--quick] [--scenes RE] [--reps N] [--threads N] [--out DIR]\nBenchmarks softgl against Mesa llvmpipe and softpipe (softgl bench --help).\n\n{}",
                     softgl::tools::run::USAGE
                 );
                 return Ok(());
