@@ -457,6 +457,12 @@ pub fn with_current<R>(default: R, f: impl FnOnce(&mut Context) -> R) -> R {
             let cur = c.borrow();
             let ctx = cur.as_ref()?;
             let mut guard = ctx.lock().unwrap_or_else(|e| e.into_inner());
+            if guard.glx_target.as_ref().is_some_and(|t| t.evicted()) {
+                // Another GLX context drew to this drawable since: take its buffers back.
+                drop(guard);
+                crate::glx::reclaim(ctx);
+                guard = ctx.lock().unwrap_or_else(|e| e.into_inner());
+            }
             Some(f(&mut guard))
         })
     }));

@@ -128,8 +128,147 @@ struct DrawableRec {
     preserved: bool,
     largest: bool,
     event_mask: c_ulong,
-    /// The drawable's buffers while no context holds them.
+    /// The drawable's buffers.
+    home: Arc<Home>,
+}
+
+/// The buffers of one drawable (colour, depth, stencil, accumulation), shared by every
+/// context bound to it: parked here while no context holds them, else in the window
+/// framebuffer of the one context that drew last. Another context bound to the
+/// drawable, on any thread, takes them over at its next command (`reclaim`), so all
+/// of them draw into the same buffers, as with a server's drawable.
+///
+/// Locks are taken in one order: the slot, then a context.
+pub struct Home {
+    /// The address of the holding context's mutex (its `Target::token`), 0 when parked.
+    holder: std::sync::atomic::AtomicUsize,
+    slot: Mutex<Slot>,
+}
+
+struct Slot {
     parked: Option<Framebuffer>,
+    holder: std::sync::Weak<Mutex<Context>>,
+}
+
+impl Home {
+    fn new(parked: Option<Framebuffer>) -> Arc<Home> {
+        Arc::new(Home {
+            holder: Default::default(),
+            slot: Mutex::new(Slot {
+                parked,
+                holder: std::sync::Weak::new(),
+            }),
+        })
+    }
+
+    /// A home no drawable has (a Target's until MakeCurrent sets it).
+    pub fn detached() -> Arc<Home> {
+        Home::new(None)
+    }
+
+    /// Whether the context of `token` holds the buffers now.
+    pub fn held_by(&self, token: usize) -> bool {
+        self.holder.load(std::sync::atomic::Ordering::Acquire) == token
+    }
+}
+
+fn token(ctx: &ContextRef) -> usize {
+    Arc::as_ptr(ctx) as usize
+}
+
+/// Give `ctx` the buffers of `home`: from where they are parked, else from the
+/// context holding them (which gets them back at its own next command), else fresh
+/// ones of the context's visual. No context lock may be held by the caller.
+fn acquire(home: &Home, ctx: &ContextRef) {
+    use std::sync::atomic::Ordering;
+    let mut slot = lock(&home.slot);
+    if home.holder.load(Ordering::Acquire) == token(ctx) {
+        return;
+    }
+    let fb = slot.parked.take().or_else(|| {
+        let h = slot.holder.upgrade().filter(|h| !Arc::ptr_eq(h, ctx))?;
+        let mut hc = lock(&h);
+        hc.flush();
+        let v = hc.visual;
+        Some(std::mem::replace(
+            hc.window_fb_mut(),
+            Framebuffer::new(0, 0, v.depth_bits, v.stencil_bits),
+        ))
+    });
+    let mut c = lock(ctx);
+    c.flush();
+    let v = c.visual;
+    *c.window_fb_mut() = fb.unwrap_or_else(|| {
+        Framebuffer::new(0, 0, v.depth_bits, v.stencil_bits).with_accum(v.accum_bits)
+    });
+    // A double-buffered context draws and reads BACK from its first binding on
+    // (spec 4.2.1, 4.3.2); later the buffers follow its own glDrawBuffer and
+    // glReadBuffer, whichever context drew to them before.
+    let double = c.glx_target.as_ref().is_some_and(|t| t.double_buffered);
+    let first = !c.sized;
+    let kept = (c.state.color.draw_buffer, c.state.pixels.read_buffer);
+    if double && !c.window_fb().has_back() {
+        c.make_double_buffered();
+        if !first {
+            (c.state.color.draw_buffer, c.state.pixels.read_buffer) = kept;
+        }
+    } else if double && first {
+        c.state.color.draw_buffer = crate::gl::GL_BACK;
+        c.state.pixels.read_buffer = crate::gl::GL_BACK;
+    }
+    c.sync_color_buffers();
+    if !first {
+        // Other buffers: the derived drawing state is rebuilt for them.
+        let (w, h) = (c.window_fb().width, c.window_fb().height);
+        c.resize(w.max(1), h.max(1));
+    }
+    slot.holder = Arc::downgrade(ctx);
+    home.holder.store(token(ctx), Ordering::Release);
+}
+
+/// Put the buffers `ctx` holds back into their drawable's home (when it is let go).
+/// `present` shows pending single-buffered drawing first (not at a thread's exit,
+/// when the Display may be gone).
+fn park(ctx: &ContextRef, show: bool) {
+    let Some(home) = lock(ctx).glx_target.as_ref().map(|t| t.home.clone()) else {
+        return;
+    };
+    let mut slot = lock(&home.slot);
+    let mut c = lock(ctx);
+    if show && home.held_by(token(ctx)) {
+        present(&mut c, Moment::Flush);
+    }
+    if let Some(mut t) = c.glx_target.take()
+        && show
+    {
+        t.release();
+    }
+    if home.held_by(token(ctx)) {
+        c.flush();
+        let v = c.visual;
+        slot.parked = Some(std::mem::replace(
+            c.window_fb_mut(),
+            Framebuffer::new(0, 0, v.depth_bits, v.stencil_bits),
+        ));
+        slot.holder = std::sync::Weak::new();
+        home.holder.store(0, std::sync::atomic::Ordering::Release);
+    }
+}
+
+/// Called by `context::with_current` when the current context's drawable buffers
+/// were taken by another context: take them back.
+pub fn reclaim(ctx: &ContextRef) {
+    let home = lock(ctx).glx_target.as_ref().map(|t| t.home.clone());
+    if let Some(home) = home {
+        acquire(&home, ctx);
+    }
+}
+
+/// Lock a GLX context for a GLX command that draws or shows, with its drawable's
+/// buffers in it.
+fn lock_bound(gc: &GlxContext) -> MutexGuard<'_, Context> {
+    reclaim(&gc.ctx);
+    lock(&gc.ctx)
 }
 
 static DRAWABLES: Mutex<Option<HashMap<(usize, XID), DrawableRec>>> = Mutex::new(None);
@@ -160,6 +299,8 @@ struct ExitGuard(RefCell<Option<Arc<GlxContext>>>);
 impl Drop for ExitGuard {
     fn drop(&mut self) {
         if let Some(gc) = self.0.borrow_mut().take() {
+            // The drawable keeps what was drawn, for the contexts still bound to it.
+            park(&gc.ctx, false);
             *lock(&gc.thread) = None;
         }
     }
@@ -316,31 +457,7 @@ fn release_current() {
     let Some(cur) = CURRENT.try_with(|c| c.borrow_mut().take()).ok().flatten() else {
         return;
     };
-    let parked = {
-        let mut c = lock(&cur.gc.ctx);
-        present(&mut c, Moment::Flush);
-        if let Some(mut t) = c.glx_target.take() {
-            t.release();
-        }
-        let keeps = drawables()
-            .as_ref()
-            .and_then(|m| m.get(&(cur.dpy as usize, cur.draw)))
-            .is_some_and(|r| r.kind != Kind::Window);
-        keeps.then(|| {
-            let v = c.visual;
-            std::mem::replace(
-                c.window_fb_mut(),
-                Framebuffer::new(0, 0, v.depth_bits, v.stencil_bits),
-            )
-        })
-    };
-    if let Some(fb) = parked
-        && let Some(r) = drawables()
-            .as_mut()
-            .and_then(|m| m.get_mut(&(cur.dpy as usize, cur.draw)))
-    {
-        r.parked = Some(fb);
-    }
+    park(&cur.gc.ctx, true);
     *lock(&cur.gc.thread) = None;
     set_exit_guard(None);
     if context::current().is_some_and(|c| Arc::ptr_eq(&c, &cur.gc.ctx)) {
@@ -381,17 +498,25 @@ fn reserve_xid(x: &Xlib, dpy: *mut Display, c: &Config) -> XID {
     }
 }
 
+/// Free the pixmap that reserved a GLX drawable's XID.
+fn free_reserved(x: &Xlib, dpy: *mut Display, id: XID) {
+    if !dpy.is_null() && id != 0 {
+        // SAFETY: a pixmap reserve_xid made on this live Display.
+        unsafe { (x.XFreePixmap)(dpy, id) };
+    }
+}
+
 /// What MakeCurrent learns about a drawable.
 struct Bind {
     kind: Kind,
     width: i32,
     height: i32,
-    parked: Option<Framebuffer>,
+    home: Arc<Home>,
 }
 
 /// Find `d` as a GLX drawable of `dpy` for a context of config `cfg`, or the error to
 /// report.
-fn resolve(x: &Xlib, dpy: *mut Display, d: GLXDrawable, cfg: &Config) -> Result<Bind, u8> {
+fn resolve(x: &Xlib, dpy: *mut Display, d: GLXDrawable, cfg: &'static Config) -> Result<Bind, u8> {
     let known = drawables()
         .as_ref()
         .and_then(|m| m.get(&(dpy as usize, d)))
@@ -406,15 +531,16 @@ fn resolve(x: &Xlib, dpy: *mut Display, d: GLXDrawable, cfg: &Config) -> Result<
             let (w, h, _) = geometry(x, dpy, x_of(dpy, d)).ok_or(128 + GLXBadDrawable)?;
             (w, h)
         };
-        let parked = drawables()
-            .as_mut()
-            .and_then(|m| m.get_mut(&(dpy as usize, d)))
-            .and_then(|r| r.parked.take());
+        let home = drawables()
+            .as_ref()
+            .and_then(|m| m.get(&(dpy as usize, d)))
+            .map(|r| r.home.clone())
+            .ok_or(128 + GLXBadDrawable)?;
         return Ok(Bind {
             kind,
             width: w,
             height: h,
-            parked,
+            home,
         });
     }
     // A bare X window: its depth must be the visual's.
@@ -422,11 +548,28 @@ fn resolve(x: &Xlib, dpy: *mut Display, d: GLXDrawable, cfg: &Config) -> Result<
     if depth != cfg.visual.depth {
         return Err(BadMatch);
     }
+    // Its buffers are kept for it from now on; those of bare windows that are gone
+    // are dropped (X tells GLX nothing when a window is destroyed).
+    let bare: Vec<XID> = drawables().as_ref().map_or(Vec::new(), |m| {
+        m.iter()
+            .filter(|(k, r)| k.0 == dpy as usize && r.kind == Kind::Window)
+            .map(|(k, _)| k.1)
+            .collect()
+    });
+    for w in bare {
+        if geometry(x, dpy, w).is_none() {
+            remove_drawable(dpy, w, &[Kind::Window]);
+        }
+    }
+    let mut rec = record(Kind::Window, cfg);
+    rec.x = d;
+    let home = rec.home.clone();
+    add_drawable(dpy, d, rec);
     Ok(Bind {
         kind: Kind::Window,
         width: w,
         height: h,
-        parked: None,
+        home,
     })
 }
 
@@ -494,7 +637,7 @@ fn make_current(
             x_error(dpy, code, minor, d);
         }
     };
-    let mut bind = match resolve(x, dpy, draw, gc.config) {
+    let bind = match resolve(x, dpy, draw, gc.config) {
         Ok(b) => b,
         Err(code) => {
             report(code, draw);
@@ -504,37 +647,25 @@ fn make_current(
     if read != draw {
         // The read drawable must exist too; reads come from the draw drawable's
         // buffers (softgl's context has one framebuffer).
-        match resolve(x, dpy, read, gc.config) {
-            Ok(b) => unpark(dpy, read, b.parked),
-            Err(code) => {
-                unpark(dpy, draw, bind.parked);
-                report(code, read);
-                return 0;
-            }
+        if let Err(code) = resolve(x, dpy, read, gc.config) {
+            report(code, read);
+            return 0;
         }
     }
     release_current();
-    if bind.parked.is_none() {
-        // The previous context of this thread may just have given the buffers back.
-        bind.parked = drawables()
-            .as_mut()
-            .and_then(|m| m.get_mut(&(dpy as usize, draw)))
-            .and_then(|r| r.parked.take());
-    }
     {
-        let mut c = lock(&gc.ctx);
-        if let Some(fb) = bind.parked {
-            *c.window_fb_mut() = fb;
-        }
         let on_screen = bind.kind != Kind::Pbuffer;
         let double = gc.config.double_buffer && matches!(bind.kind, Kind::Window | Kind::GlxWindow);
-        let target = Target::new(dpy, x_of(dpy, draw), gc.config.visual, on_screen, double);
-        c.glx_target = Some(target);
-        c.resize(bind.width.max(1), bind.height.max(1));
-        // A double-buffered drawable gets a back buffer, which GL_BACK then names.
-        if double && !c.window_fb().has_back() {
-            c.make_double_buffered();
+        let mut target = Target::new(dpy, x_of(dpy, draw), gc.config.visual, on_screen, double);
+        target.home = bind.home.clone();
+        target.token = token(&gc.ctx);
+        let old = lock(&gc.ctx).glx_target.replace(target);
+        if let Some(mut t) = old {
+            t.release();
         }
+        // A double-buffered drawable gets a back buffer, which GL_BACK then names.
+        acquire(&bind.home, &gc.ctx);
+        lock(&gc.ctx).resize(bind.width.max(1), bind.height.max(1));
     }
     *lock(&gc.thread) = Some(me);
     set_exit_guard(Some(gc.clone()));
@@ -549,17 +680,6 @@ fn make_current(
         })
     });
     1
-}
-
-/// Put buffers back into their drawable's record.
-fn unpark(dpy: *mut Display, d: GLXDrawable, fb: Option<Framebuffer>) {
-    if let Some(fb) = fb
-        && let Some(r) = drawables()
-            .as_mut()
-            .and_then(|m| m.get_mut(&(dpy as usize, d)))
-    {
-        r.parked = Some(fb);
-    }
 }
 
 /// The size of the thread's draw drawable as the server has it now: `Some(None)` for a
@@ -1272,7 +1392,7 @@ pub unsafe extern "C" fn glXQueryContext(
 pub extern "C" fn glXWaitGL() {
     guard((), || {
         if let Some(cur) = current() {
-            present(&mut lock(&cur.gc.ctx), Moment::Flush);
+            present(&mut lock_bound(&cur.gc), Moment::Flush);
         }
     })
 }
@@ -1312,7 +1432,7 @@ pub extern "C" fn glXSwapBuffers(dpy: *mut Display, drawable: GLXDrawable) {
             glx_error(dpy, GLXBadCurrentWindow, X_GLXSwapBuffers, drawable);
             return;
         };
-        let mut c = lock(&cur.gc.ctx);
+        let mut c = lock_bound(&cur.gc);
         present(&mut c, Moment::Swap);
         // The next frame has the window's new size.
         resize_to(&mut c, size);
@@ -1382,7 +1502,7 @@ fn record(kind: Kind, config: &'static Config) -> DrawableRec {
         preserved: true,
         largest: false,
         event_mask: 0,
-        parked: None,
+        home: Home::new(None),
     }
 }
 
@@ -1451,8 +1571,7 @@ pub extern "C" fn glXDestroyWindow(dpy: *mut Display, win: GLXWindow) {
             glx_error(dpy, GLXBadWindow, X_GLXDestroyWindow, win);
             return;
         };
-        // SAFETY: the pixmap that reserved the GLXWindow's XID, on this live Display.
-        unsafe { (x.XFreePixmap)(dpy, rec.reserved) };
+        free_reserved(x, dpy, rec.reserved);
         // Destroying the X window destroyed its GLXWindow already (piglit's
         // glx-window-life): that one is no longer a GLXWindow.
         if geometry(x, dpy, rec.x).is_none() {
@@ -1598,12 +1717,12 @@ pub unsafe extern "C" fn glXCreatePbuffer(
             return 0;
         }
         rec.reserved = id;
-        rec.parked = Some(Framebuffer::new(
+        rec.home = Home::new(Some(Framebuffer::new(
             rec.width.max(1),
             rec.height.max(1),
             c.depth as u32,
             c.stencil as u32,
-        ));
+        )));
         add_drawable(dpy, id, rec);
         id
     })

@@ -52,6 +52,9 @@ pub struct Target {
     image: Option<Image>,
     /// MIT-SHM failed once on this drawable: XPutImage from now on.
     no_shm: bool,
+    /// The drawable's buffers, and the context's token there (see `glx::Home`).
+    pub home: std::sync::Arc<super::Home>,
+    pub token: usize,
 }
 
 // SAFETY: the Display and the X resources are used only while the owning context's
@@ -76,7 +79,15 @@ impl Target {
             gc: std::ptr::null_mut(),
             image: None,
             no_shm: std::env::var_os("SOFTGL_NO_SHM").is_some(),
+            home: super::Home::detached(),
+            token: 0,
         }
+    }
+
+    /// Another context took the drawable's buffers since this one last drew.
+    #[inline]
+    pub fn evicted(&self) -> bool {
+        !self.home.held_by(self.token)
     }
 
     /// Send the framebuffer's colour to the drawable.
