@@ -851,3 +851,48 @@ fn use_x_font_draws_what_the_x_server_draws() {
         }
     }
 }
+
+/// c_tests/glx_bad.c: GLX's documented errors reach the program's X error handler
+/// (or come back as NULL/False), a window destroyed while current crashes nothing, a
+/// resize is followed, GL_FRONT drawing shows at glFlush, and two contexts share one
+/// window's buffers. Run with MIT-SHM and, on a server without it (nor GLX), with
+/// XPutImage.
+#[test]
+fn bad_input_reaches_the_error_handler_and_never_crashes() {
+    if !have("cc") || !Path::new("/usr/include/X11/Xlib.h").exists() {
+        return skip("no C compiler or X headers");
+    }
+    let mut flags = softgl_flags();
+    flags.extend(["-lGL", "-lX11"].map(String::from));
+    let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
+    let bin = cc("c_tests/glx_bad.c", "glx_bad", &flags).expect("compile glx_bad.c");
+    for extra in [&[][..], &["-extension", "GLX", "-extension", "MIT-SHM"][..]] {
+        let Some(x) = Xvfb::start(extra) else { return };
+        let (o, killed) = x.run(x.command(&bin), Duration::from_secs(60));
+        let t = text(&o);
+        println!("{extra:?}\n{t}");
+        assert!(!killed, "glx_bad hung");
+        assert!(
+            o.status.success() && t.contains("\nOK"),
+            "glx_bad failed:\n{t}"
+        );
+    }
+}
+
+/// softgl has no retrace to pace swaps to, so it claims none of the swap-control
+/// extensions, and glXGetProcAddress agrees with the extension string.
+#[test]
+fn swap_control_is_not_claimed() {
+    let ext = EXTENSIONS.to_str().unwrap();
+    for (e, f) in [
+        ("GLX_EXT_swap_control", c"glXSwapIntervalEXT"),
+        ("GLX_MESA_swap_control", c"glXSwapIntervalMESA"),
+        ("GLX_SGI_swap_control", c"glXSwapIntervalSGI"),
+        ("GLX_INTEL_swap_event", c"glXGetSwapIntervalMESA"),
+    ] {
+        assert!(!ext.split(' ').any(|x| x == e), "{e} claimed");
+        // SAFETY: a NUL-terminated name.
+        let p = unsafe { glXGetProcAddress(f.as_ptr().cast()) };
+        assert!(p.is_none(), "{f:?} found without its extension");
+    }
+}
