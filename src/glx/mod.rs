@@ -1532,11 +1532,9 @@ pub unsafe extern "C" fn glXCreateWindow(
             glx_error(dpy, GLXBadFBConfig, X_GLXCreateWindow, 0);
             return 0;
         };
-        // SAFETY: NULL or None-terminated; no attributes are defined for windows.
-        if !unsafe { int_list(attribList) }.is_empty() {
-            x_error(dpy, BadMatch, X_GLXCreateWindow, win);
-            return 0;
-        }
+        // GLX 1.4 defines no attributes for windows: those given are ignored, as the X
+        // server's GLX ignores them (piglit's glx-swap-event passes its config list).
+        let _ = attribList;
         let Some((_, _, depth)) = geometry(x, dpy, win) else {
             // BadWindow
             x_error(dpy, 3, X_GLXCreateWindow, win);
@@ -1615,11 +1613,9 @@ pub unsafe extern "C" fn glXCreatePixmap(
             glx_error(dpy, GLXBadFBConfig, X_GLXCreatePixmap, 0);
             return 0;
         };
-        // SAFETY: NULL or None-terminated; no attributes are defined for pixmaps.
-        if !unsafe { int_list(attribList) }.is_empty() {
-            x_error(dpy, BadMatch, X_GLXCreatePixmap, pixmap);
-            return 0;
-        }
+        // GLX 1.4 defines no attributes for pixmaps: those given are ignored, as the X
+        // server's GLX ignores them (piglit's glx-swap-event passes its config list).
+        let _ = attribList;
         create_pixmap(dpy, c, pixmap, X_GLXCreatePixmap)
     })
 }
