@@ -5,10 +5,16 @@
 //! where there is no X. Errors reach the program's X error handler as a GLX server's
 //! error replies would, with the server's GLX error base when it has the extension.
 //!
-//! A drawable's buffers belong to the drawable: GLX windows, pixmaps and pbuffers keep
-//! theirs while no context is bound to them (a context holds them while current), so a
-//! pbuffer's pixels outlive a switch to another drawable. A bare X window (GLX 1.2
-//! style) keeps no buffers apart from the context.
+//! A drawable's buffers belong to the drawable (`Home`): windows (bare X windows too),
+//! GLX pixmaps and pbuffers keep theirs while no context is bound to them, and every
+//! context bound to one draws into the same buffers, whichever thread it is current
+//! on, so a pbuffer's pixels outlive a switch to another drawable and several contexts
+//! can build one frame.
+//!
+//! Swap control (GLX_EXT/MESA/SGI_swap_control) is not offered: there is no retrace
+//! to pace glXSwapBuffers to (an Xvfb has none either), so a swap interval could only
+//! be an invented sleep; programs that look for the extensions run unthrottled, and
+//! glXGetProcAddress finds none of their functions.
 #![allow(non_snake_case, non_upper_case_globals, clippy::missing_safety_doc)]
 
 pub mod config;
