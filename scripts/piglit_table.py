@@ -3,13 +3,18 @@
 this script starts) and writes a Markdown table: test, softgl result, llvmpipe result.
 
 Usage: scripts/piglit_table.py [--lib FILE] [--out FILE] [--jobs N] [--timeout S] [--only RE]
+       scripts/piglit_table.py --write-list
 
-The tests are those of issue 5's list, read from Debian's piglit package (apt-get install
-piglit xvfb): every test under spec@!opengl 1.0 ... 1.5 and the groups in GROUPS. Each test
+The tests are those of issue 5's list, committed as c_tests/piglit_list.txt (one name a
+line; --write-list regenerates it from Debian's piglit package, apt-get install piglit
+xvfb: every test under spec@!opengl 1.0 ... 1.5 and the groups in GROUPS), their commands
+read from the package's opengl.xml. Each test
 binary runs with -auto, PIGLIT_PLATFORM=glx, and for softgl LD_LIBRARY_PATH pointing at a
 folder where libGL.so.1 is softgl (FILE, default target/release/libsoftgl.so, else
 target/debug/libsoftgl.so). A test still running after the timeout counts as "timeout"; one
 killed by a signal as "crash". c_tests/piglit_pass.txt is the subset tests/piglit.rs runs.
+After the table comes each test llvmpipe passes and softgl does not, with the reason given
+for it in c_tests/piglit_reasons.txt (lines `test -- reason`).
 """
 
 import argparse
@@ -44,17 +49,48 @@ GROUPS = [
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def tests(only):
-    """(name, argv) of the listed tests, in opengl.xml's order."""
-    want = re.compile(r"^spec@(%s)@" % "|".join(GROUPS))
+LIST = os.path.join(ROOT, "c_tests", "piglit_list.txt")
+REASONS = os.path.join(ROOT, "c_tests", "piglit_reasons.txt")
+
+
+def all_tests():
+    """(name, argv) of every test in piglit's opengl.xml, in its order."""
     tree = ET.parse(gzip.open(os.path.join(PIGLIT, "tests", "opengl.xml.gz")))
-    out = []
     for t in tree.getroot():
-        name = t.get("name")
-        if not want.match(name) or (only and not re.search(only, name)):
-            continue
         opts = {o.get("name"): o.get("value") for o in t.findall("option")}
-        out.append((name, ast.literal_eval(opts["command"])))
+        yield t.get("name"), ast.literal_eval(opts["command"])
+
+
+def write_list():
+    want = re.compile(r"^spec@(%s)@" % "|".join(GROUPS))
+    names = [n for n, _ in all_tests() if want.match(n)]
+    with open(LIST, "w") as f:
+        f.write("# issue 5's piglit tests (scripts/piglit_table.py --write-list), one a line\n")
+        f.write("".join(n + "\n" for n in names))
+    print("piglit_table.py: wrote %s (%d tests)" % (LIST, len(names)))
+
+
+def tests(only):
+    """(name, argv) of the committed list's tests, in opengl.xml's order."""
+    with open(LIST) as f:
+        listed = {l.rstrip("\n") for l in f if l.strip() and not l.startswith("#")}
+    out = [(n, a) for n, a in all_tests() if n in listed and not (only and not re.search(only, n))]
+    missing = listed - {n for n, _ in all_tests()}
+    for n in sorted(missing):
+        if not only or re.search(only, n):
+            out.append((n, ["(not in this piglit)"]))
+    return out
+
+
+def reasons():
+    """test name -> why softgl does not pass it, from c_tests/piglit_reasons.txt."""
+    out = {}
+    if os.path.exists(REASONS):
+        with open(REASONS) as f:
+            for line in f:
+                if line.strip() and not line.startswith("#") and " -- " in line:
+                    name, why = line.rstrip("\n").split(" -- ", 1)
+                    out[name.strip()] = why.strip()
     return out
 
 
@@ -111,7 +147,10 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--timeout", type=float, default=60)
     ap.add_argument("--only", help="regular expression the test names must match")
+    ap.add_argument("--write-list", action="store_true", help="regenerate %s" % LIST)
     a = ap.parse_args()
+    if a.write_list:
+        return write_list()
     lib = a.lib
     if not lib:
         for cand in ("target/release/libsoftgl.so", "target/debug/libsoftgl.so"):
@@ -163,6 +202,18 @@ def main():
         for name, s, m in rows:
             f.write("| %s | %s | %s |\n" % (name.replace("|", "\\|"), s, m))
         f.write("\n" + "\n\n".join(summary) + "\n")
+        why = reasons()
+        behind = [(n, s) for n, s, m in rows if m == "pass" and s != "pass"]
+        f.write(
+            "\n## Tests llvmpipe passes and softgl does not (%d)\n\n"
+            "Reasons from c_tests/piglit_reasons.txt.\n\n"
+            "| test | softgl | reason |\n|---|---|---|\n" % len(behind)
+        )
+        for name, s in behind:
+            f.write(
+                "| %s | %s | %s |\n"
+                % (name.replace("|", "\\|"), s, why.get(name, "(no reason recorded)").replace("|", "\\|"))
+            )
     print("\n".join(summary))
     print("piglit_table.py: wrote %s (%d tests)" % (a.out, len(rows)))
 

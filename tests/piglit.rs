@@ -14,6 +14,7 @@ use std::time::{Duration, Instant};
 use softgl::ffi::arrays::*;
 use softgl::ffi::immediate::*;
 use softgl::ffi::lighting::*;
+use softgl::ffi::pixels::glPixelStorei;
 use softgl::ffi::texture::*;
 use softgl::ffi::*;
 use softgl::gl::*;
@@ -77,6 +78,110 @@ fn begin_end_error_wins_over_a_bad_enum() {
         GL_INVALID_OPERATION
     );
     assert_eq!(integer(GL_LIGHT_MODEL_TWO_SIDE), vec![1], "left unchanged");
+}
+
+// ---- what gl-1.1-color-material-array, line-flat-clip-color and others needed ----
+
+/// Mesa's compatibility contexts take glEnable(GL_VERTEX_ARRAY) and the other client
+/// arrays as glEnableClientState (the spec says INVALID_ENUM); programs rely on it, and so
+/// does softgl. TEXTURE_COORD_ARRAY is the client active unit's.
+#[test]
+fn enable_takes_the_client_arrays() {
+    let _c = Ctx::new(4, 4);
+    for cap in [
+        GL_VERTEX_ARRAY,
+        GL_COLOR_ARRAY,
+        GL_NORMAL_ARRAY,
+        GL_EDGE_FLAG_ARRAY,
+    ] {
+        glEnable(cap);
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        assert_eq!(glIsEnabled(cap), 1);
+        glDisable(cap);
+        assert_eq!(glIsEnabled(cap), 0);
+    }
+    glClientActiveTexture(GL_TEXTURE1);
+    glEnable(GL_TEXTURE_COORD_ARRAY);
+    assert_eq!(glIsEnabled(GL_TEXTURE_COORD_ARRAY), 1);
+    glClientActiveTexture(GL_TEXTURE0);
+    assert_eq!(glIsEnabled(GL_TEXTURE_COORD_ARRAY), 0);
+    // Still INVALID_ENUM for what is neither.
+    glEnable(GL_VERTEX_ARRAY_SIZE);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+}
+
+/// EXT_vertex_array's pointer commands set the GL 1.1 arrays; a negative count is
+/// INVALID_VALUE and changes nothing.
+#[test]
+fn ext_vertex_array_pointers() {
+    let _c = Ctx::new(4, 4);
+    let v = [0.0f32; 12];
+    glVertexPointerEXT(3, GL_FLOAT, 12, -1, v.as_ptr().cast());
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    assert_eq!(integer(GL_VERTEX_ARRAY_SIZE), vec![4], "unchanged");
+    glVertexPointerEXT(3, GL_FLOAT, 12, 4, v.as_ptr().cast());
+    glColorPointerEXT(4, GL_UNSIGNED_BYTE, 0, 4, v.as_ptr().cast());
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    assert_eq!(integer(GL_VERTEX_ARRAY_SIZE), vec![3]);
+    assert_eq!(integer(GL_VERTEX_ARRAY_STRIDE), vec![12]);
+    assert_eq!(integer(GL_COLOR_ARRAY_TYPE), vec![GL_UNSIGNED_BYTE as i32]);
+    let mut p: *mut GLvoid = std::ptr::null_mut();
+    unsafe { glGetPointerv(GL_VERTEX_ARRAY_POINTER, &mut p) };
+    assert_eq!(p as usize, v.as_ptr() as usize);
+}
+
+/// ARB_texture_non_power_of_two: a 3×1 texture is accepted and each texel lands on its
+/// own pixel with NEAREST; a size smaller than its border is still INVALID_VALUE.
+#[test]
+fn npot_texture_draws_each_texel() {
+    let mut c = Ctx::new(3, 1);
+    ortho(&c);
+    let texels: [u8; 9] = [255, 0, 0, 0, 255, 0, 0, 0, 255];
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGB as i32,
+            3,
+            1,
+            0,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            texels.as_ptr().cast(),
+        );
+    }
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    unsafe {
+        glTexImage2D(
+            GL_PROXY_TEXTURE_2D,
+            0,
+            GL_RGB as i32,
+            1,
+            3,
+            1,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            std::ptr::null(),
+        );
+    }
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST as i32);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST as i32);
+    glEnable(GL_TEXTURE_2D);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0.0, 0.0);
+    glVertex2f(0.0, 0.0);
+    glTexCoord2f(1.0, 0.0);
+    glVertex2f(3.0, 0.0);
+    glTexCoord2f(1.0, 1.0);
+    glVertex2f(3.0, 1.0);
+    glTexCoord2f(0.0, 1.0);
+    glVertex2f(0.0, 1.0);
+    glEnd();
+    assert_eq!(c.pixel(0, 0), [255, 0, 0, 255]);
+    assert_eq!(c.pixel(1, 0), [0, 255, 0, 255]);
+    assert_eq!(c.pixel(2, 0), [0, 0, 255, 255]);
 }
 
 // ---- piglit under Xvfb ----

@@ -188,7 +188,7 @@ fn copy_tex_image_reads_the_framebuffer_and_get_tex_image_returns_it() {
     assert_eq!(glGetError(), GL_INVALID_ENUM);
     glCopyTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 0);
     assert_eq!(glGetError(), GL_INVALID_ENUM);
-    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 3, 4, 0);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 1, 4, 1);
     assert_eq!(glGetError(), GL_INVALID_VALUE);
     glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 1, 1, 0, 0, 4, 4);
     assert_eq!(glGetError(), GL_INVALID_VALUE);
@@ -917,7 +917,7 @@ fn proxies_of_every_dimension_answer_what_would_fit() {
         );
         check(GL_PROXY_TEXTURE_2D, 0, 0, 0);
         // Errors the proxies share with the real targets: a non-square cube face,
-        // a size that is not a power of two, a level beyond the maximum, a bad border.
+        // a size smaller than its borders, a level beyond the maximum, a bad border.
         glTexImage2D(
             GL_PROXY_TEXTURE_CUBE_MAP,
             0,
@@ -934,10 +934,10 @@ fn proxies_of_every_dimension_answer_what_would_fit() {
             GL_PROXY_TEXTURE_3D,
             0,
             rgba,
-            6,
             4,
             4,
-            0,
+            1,
+            1,
             GL_RGBA,
             GL_UNSIGNED_BYTE,
             null,

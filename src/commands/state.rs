@@ -84,6 +84,14 @@ impl Context {
             GL_SAMPLE_COVERAGE => s.multisample.sample_coverage = on,
             GL_INDEX_LOGIC_OP => s.index.logic_op = on,
             c if s.eval.is_enabled(c).is_some() => s.eval.set(c, on),
+            // The client arrays are not server capabilities in the spec (INVALID_ENUM),
+            // but Mesa's compatibility contexts take glEnable(GL_VERTEX_ARRAY) as
+            // glEnableClientState, and programs (piglit's among them) rely on it.
+            c if self.client.arrays.get(c).is_some() => {
+                if let Some(p) = self.client.arrays.by_cap(c) {
+                    p.enabled = on;
+                }
+            }
             _ => self.error(GL_INVALID_ENUM),
         }
     }

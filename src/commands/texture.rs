@@ -207,6 +207,12 @@ impl Context {
                         self.set_binding(unit, obj.target, 0);
                     }
                 }
+                // Draws still pending hold the object's images through their state
+                // snapshots: draw them now, so that its storage is freed with the name
+                // (a program streaming through new textures must not keep them all).
+                if Arc::strong_count(&obj) > 1 && !self.raster.is_empty() {
+                    self.flush();
+                }
             }
         }
     }
@@ -421,7 +427,15 @@ impl Context {
             return None;
         }
         let height = if dims == 1 { 1 } else { height };
-        let (w, h) = (width.clamp(0, 1 << 14), height.clamp(0, 1 << 14));
+        // A rectangle larger than any image of the target (borders included) fails the
+        // size checks, which come after this read: read nothing for it rather than
+        // gigabytes.
+        let limit = max_size(bind).saturating_add(2);
+        let (w, h) = if width > limit || height > limit {
+            (0, 0)
+        } else {
+            (width.max(0), height.max(0))
+        };
         let color = self.read_for_copy(x, y, w, h, false);
         let depth = (self.fb.depth_bits > 0).then(|| self.read_for_copy(x, y, w, h, true));
         let source = move |want_depth: bool| {

@@ -84,6 +84,84 @@ pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, p: *const GLvoid) {
     pointer(Array::EdgeFlag, 1, GL_UNSIGNED_BYTE, stride, p)
 }
 
+// EXT_vertex_array's forms (the pre-1.1 arrays): the same arrays with a `count` of
+// "static" elements that GL 1.1 dropped; like Mesa, softgl only checks it, since it
+// reads the caller's arrays at each draw anyway.
+
+fn pointer_ext(
+    which: Array,
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    p: *const GLvoid,
+) {
+    if count < 0 {
+        return with_current((), |c| c.error(GL_INVALID_VALUE));
+    }
+    pointer(which, size, type_, stride, p)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertexPointerEXT(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    p: *const GLvoid,
+) {
+    pointer_ext(Array::Vertex, size, type_, stride, count, p)
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormalPointerEXT(
+    type_: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    p: *const GLvoid,
+) {
+    pointer_ext(Array::Normal, 3, type_, stride, count, p)
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorPointerEXT(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    p: *const GLvoid,
+) {
+    pointer_ext(Array::Color, size, type_, stride, count, p)
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexPointerEXT(
+    type_: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    p: *const GLvoid,
+) {
+    pointer_ext(Array::Index, 1, type_, stride, count, p)
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoordPointerEXT(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    p: *const GLvoid,
+) {
+    pointer_ext(Array::TexCoord, size, type_, stride, count, p)
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glEdgeFlagPointerEXT(stride: GLsizei, count: GLsizei, p: *const GLboolean) {
+    pointer_ext(
+        Array::EdgeFlag,
+        1,
+        GL_UNSIGNED_BYTE,
+        stride,
+        count,
+        p.cast(),
+    )
+}
+
 #[unsafe(no_mangle)]
 pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, p: *const GLvoid) {
     let addr = p as usize;

@@ -133,18 +133,17 @@ fn tex_image_errors() {
         call(GL_TEXTURE_2D, 0, rgba, 2, 2, 2, rgba, ub),
         Err(GL_INVALID_VALUE)
     );
+    // ARB_texture_non_power_of_two: any size of at least the border texels.
+    assert_eq!(call(GL_TEXTURE_2D, 0, rgba, 3, 2, 0, rgba, ub), Ok(()));
     assert_eq!(
-        call(GL_TEXTURE_2D, 0, rgba, 3, 2, 0, rgba, ub),
+        call(GL_TEXTURE_2D, 0, rgba, 1, 3, 1, rgba, ub),
         Err(GL_INVALID_VALUE)
     );
     assert_eq!(
         call(GL_TEXTURE_2D, 0, rgba, -2, 2, 0, rgba, ub),
         Err(GL_INVALID_VALUE)
     );
-    assert_eq!(
-        call(GL_TEXTURE_2D, 0, rgba, 2, 2, 1, rgba, ub),
-        Err(GL_INVALID_VALUE)
-    );
+    assert_eq!(call(GL_TEXTURE_2D, 0, rgba, 2, 2, 1, rgba, ub), Ok(()));
     assert_eq!(
         call(GL_TEXTURE_2D, 0, rgba, 4096, 1, 0, rgba, ub),
         Err(GL_INVALID_VALUE)
@@ -159,7 +158,7 @@ fn tex_image_errors() {
     );
     assert_eq!(
         call(GL_TEXTURE_2D, 0, rgba, 2, 2, 0, GL_STENCIL_INDEX, ub),
-        Err(GL_INVALID_ENUM)
+        Err(GL_INVALID_OPERATION)
     );
     assert_eq!(
         call(
@@ -191,7 +190,7 @@ fn tex_image_errors() {
         call(GL_TEXTURE_2D, 0, rgba, 8, 4, 0, rgba, ub),
         Err(GL_INVALID_OPERATION)
     );
-    // Good ones: 2^n + 2·border, and the null texture.
+    // Good ones: sizes with a border, and the null texture.
     assert_eq!(
         call(GL_TEXTURE_2D, 0, rgba, 4, 3, 1, GL_LUMINANCE, ub),
         Ok(())
@@ -228,7 +227,7 @@ fn tex_image_errors() {
             3,
             2,
             2,
-            3,
+            -3,
             0,
             GL_RGB,
             ub,
@@ -355,7 +354,7 @@ fn proxies() {
             GL_PROXY_TEXTURE_2D,
             0,
             4,
-            3,
+            -3,
             4,
             1,
             0,
@@ -642,9 +641,9 @@ fn sub_image_and_copy_on_write() {
         GL_TEXTURE_2D,
         0,
         GL_RGB as i32,
-        2,
+        1,
         3,
-        0,
+        1,
         MAX,
         |_| {
             called = true;

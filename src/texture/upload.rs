@@ -46,13 +46,11 @@ fn is_cube_face(target: GLenum) -> bool {
         || target == GL_PROXY_TEXTURE_CUBE_MAP
 }
 
-/// Checks one specified dimension against equation 3.13: 0, or 2^n + 2·border.
+/// Checks one specified dimension. Equation 3.13 asks for 0 or 2^n + 2·border;
+/// ARB_texture_non_power_of_two (claimed) lifts the power of two, leaving any size of at
+/// least the two border texels (a zero inner size makes the texture incomplete).
 fn valid_size(size: i32, border: i32) -> bool {
-    if size == 0 {
-        return true;
-    }
-    let inner = size - 2 * border;
-    inner >= 1 && (inner as u32).is_power_of_two()
+    size == 0 || size >= 2 * border
 }
 
 /// Pixel data for the texture from the framebuffer (glCopyTex*), already through pixel
@@ -89,9 +87,11 @@ struct Shape {
     fits: bool,
 }
 
-/// The most texels softgl stores for one image (one level of one face): 2^27, 512 MiB
-/// of RGBA8 or 32-bit depth. MAX_3D_TEXTURE_SIZE allows 1024³, four times this.
-pub const MAX_IMAGE_TEXELS: u64 = 1 << 27;
+/// The most texels softgl stores for one image (one level of one face): 2^25, 128 MiB
+/// of RGBA8 or 32-bit depth, so that what a proxy accepts can really be allocated and
+/// filled on a machine shared with other work. A 4096² 2D texture (MAX_TEXTURE_SIZE)
+/// fits; MAX_3D_TEXTURE_SIZE allows 1024³, of which a proxy accepts up to 256×256×512.
+pub const MAX_IMAGE_TEXELS: u64 = 1 << 25;
 
 #[allow(clippy::too_many_arguments)]
 fn check_image(
@@ -170,8 +170,11 @@ fn check_image(
 
 fn check_client_format(base: BaseFormat, format: GLenum, type_: GLenum) -> Result<(), GLenum> {
     validate_format_type(format, type_)?;
+    // Section 3.8.1: "the format STENCIL_INDEX is not allowed". The spec names no
+    // error; no texture takes stencil indices, so this is the depth/colour mismatch
+    // rule's INVALID_OPERATION, as Mesa records.
     if format == GL_STENCIL_INDEX {
-        return Err(GL_INVALID_ENUM);
+        return Err(GL_INVALID_OPERATION);
     }
     // DEPTH_STENCIL data (EXT_packed_depth_stencil) gives a depth texture its depth;
     // softgl's textures keep no stencil.
@@ -395,6 +398,21 @@ fn ubyte_slots(format: GLenum) -> Option<&'static [usize]> {
     })
 }
 
+/// One row of 8-bit groups of `format` (one of `ubyte_slots`) as RGBA, L copied to
+/// R, G and B: the loop is chosen once per row, not per texel.
+fn ubyte_row(format: GLenum, row: &[u8], out: &mut Vec<[u8; 4]>) {
+    match format {
+        GL_RGBA => out.extend_from_slice(row.as_chunks::<4>().0),
+        GL_RGB => out.extend(row.chunks_exact(3).map(|g| [g[0], g[1], g[2], 255])),
+        GL_BGRA => out.extend(row.chunks_exact(4).map(|g| [g[2], g[1], g[0], g[3]])),
+        GL_BGR => out.extend(row.chunks_exact(3).map(|g| [g[2], g[1], g[0], 255])),
+        GL_LUMINANCE => out.extend(row.iter().map(|&l| [l, l, l, 255])),
+        GL_LUMINANCE_ALPHA => out.extend(row.chunks_exact(2).map(|g| [g[0], g[0], g[0], g[1]])),
+        GL_ALPHA => out.extend(row.iter().map(|&a| [0, 0, 0, a])),
+        _ => {}
+    }
+}
+
 #[allow(clippy::too_many_arguments)]
 fn convert_client(
     base: BaseFormat,
@@ -422,27 +440,23 @@ fn convert_client(
     if type_ == GL_UNSIGNED_BYTE
         && transfer.is_rgba_identity()
         && full_precision
-        && let Some(slots) = ubyte_slots(format)
+        && ubyte_slots(format).is_some()
     {
         // Fast path: ubyte c/255 stored at 8 bits is c again, so skip the floats.
         let l = image_layout(w, h, d, format, type_, store)?;
         if data.len() < l.span {
             return Err(GL_INVALID_OPERATION);
         }
-        let mut out = Vec::with_capacity(l.width * l.height * l.depth);
+        let mut out: Vec<[u8; 4]> = Vec::with_capacity(l.width * l.height * l.depth);
         for z in 0..l.depth {
             for y in 0..l.height {
                 let row = &data[l.offset(0, y, z)..][..l.width * l.group_bytes];
-                for g in row.chunks_exact(l.group_bytes) {
-                    let mut p = [0u8, 0, 0, 255];
-                    for (e, &slot) in slots.iter().enumerate() {
-                        p[slot] = g[e];
+                let start = out.len();
+                ubyte_row(format, row, &mut out);
+                if base != BaseFormat::Rgba {
+                    for p in &mut out[start..] {
+                        *p = expand_u8(base, *p);
                     }
-                    if format == GL_LUMINANCE || format == GL_LUMINANCE_ALPHA {
-                        p[1] = p[0];
-                        p[2] = p[0];
-                    }
-                    out.push(expand_u8(base, p));
                 }
             }
         }
@@ -510,7 +524,7 @@ fn check_region(
     if let Some((format, type_)) = client_format {
         validate_format_type(format, type_)?;
         if format == GL_STENCIL_INDEX {
-            return Err(GL_INVALID_ENUM);
+            return Err(GL_INVALID_OPERATION);
         }
     }
     let face = face_index(target);
@@ -661,27 +675,32 @@ fn write_region(obj: &mut TextureObject, r: &Region, texels: Texels) {
             return;
         };
         let img = Arc::make_mut(arc);
+        // Row by row: check_region kept the region inside the image, so each row is one
+        // run of storage; a row that is not (never expected) is left out.
+        let w = r.w.max(0) as usize;
         let mut n = 0usize;
         for k in 0..r.d {
             for j in 0..r.h {
-                for i in 0..r.w {
-                    if let Some(dst) = img.index(r.x + i, r.y + j, r.z + k) {
-                        match (&mut img.texels, &texels) {
-                            (Texels::Color(v), Texels::Color(s)) => {
-                                if let (Some(d), Some(s)) = (v.get_mut(dst), s.get(n)) {
-                                    *d = *s;
-                                }
+                let dst = img.index(r.x, r.y + j, r.z + k);
+                let last = img.index(r.x + r.w - 1, r.y + j, r.z + k);
+                if let (Some(dst), Some(last)) = (dst, last)
+                    && last + 1 == dst + w
+                {
+                    match (&mut img.texels, &texels) {
+                        (Texels::Color(v), Texels::Color(s)) => {
+                            if let (Some(d), Some(s)) = (v.get_mut(dst..dst + w), s.get(n..n + w)) {
+                                d.copy_from_slice(s);
                             }
-                            (Texels::Depth(v), Texels::Depth(s)) => {
-                                if let (Some(d), Some(s)) = (v.get_mut(dst), s.get(n)) {
-                                    *d = *s;
-                                }
-                            }
-                            _ => {}
                         }
+                        (Texels::Depth(v), Texels::Depth(s)) => {
+                            if let (Some(d), Some(s)) = (v.get_mut(dst..dst + w), s.get(n..n + w)) {
+                                d.copy_from_slice(s);
+                            }
+                        }
+                        _ => {}
                     }
-                    n += 1;
                 }
+                n += w;
             }
         }
     }
