@@ -140,6 +140,45 @@ def run(argv, env, timeout):
     return found[-1] if found else "noresult"
 
 
+def write_table(out, rows):
+    """Writes the Markdown table of `rows` (test, softgl, llvmpipe) to `out`."""
+    count = collections.Counter()
+    for _, s, m in rows:
+        count["softgl " + s] += 1
+        count["llvmpipe " + m] += 1
+    summary = [
+        "%s: %s"
+        % (
+            who,
+            ", ".join(
+                "%d %s" % (v, k.split(" ", 1)[1])
+                for k, v in sorted(count.items())
+                if k.startswith(who + " ")
+            ),
+        )
+        for who in ("softgl", "llvmpipe")
+    ]
+    with open(out, "w") as f:
+        f.write("| test | softgl | llvmpipe |\n|---|---|---|\n")
+        for name, s, m in rows:
+            f.write("| %s | %s | %s |\n" % (name.replace("|", "\\|"), s, m))
+        f.write("\n" + "\n\n".join(summary) + "\n")
+        why = reasons()
+        behind = [(n, s) for n, s, m in rows if m == "pass" and s != "pass"]
+        f.write(
+            "\n## Tests llvmpipe passes and softgl does not (%d)\n\n"
+            "Reasons from c_tests/piglit_reasons.txt.\n\n"
+            "| test | softgl | reason |\n|---|---|---|\n" % len(behind)
+        )
+        for name, s in behind:
+            f.write(
+                "| %s | %s | %s |\n"
+                % (name.replace("|", "\\|"), s, why.get(name, "(no reason recorded)").replace("|", "\\|"))
+            )
+    print("\n".join(summary))
+    print("piglit_table.py: wrote %s (%d tests)" % (out, len(rows)))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--lib", help="softgl library (default: target/release, else target/debug)")
@@ -148,9 +187,20 @@ def main():
     ap.add_argument("--timeout", type=float, default=60)
     ap.add_argument("--only", help="regular expression the test names must match")
     ap.add_argument("--write-list", action="store_true", help="regenerate %s" % LIST)
+    ap.add_argument(
+        "--reasons-only", action="store_true", help="rewrite --out's table with the current reasons, running nothing"
+    )
     a = ap.parse_args()
     if a.write_list:
         return write_list()
+    if a.reasons_only:
+        with open(a.out) as f:
+            rows = [
+                tuple(c.strip().replace("\\|", "|") for c in re.split(r" (?<!\\)\| ", l.strip()[2:-2]))
+                for l in f.read().split("\n## ")[0].splitlines()
+                if l.startswith("| spec@") or l.startswith("| glx@")
+            ]
+        return write_table(a.out, rows)
     lib = a.lib
     if not lib:
         for cand in ("target/release/libsoftgl.so", "target/debug/libsoftgl.so"):
@@ -181,41 +231,7 @@ def main():
         xvfb.wait()
         shutil.rmtree(names, ignore_errors=True)
 
-    count = collections.Counter()
-    for _, s, m in rows:
-        count["softgl " + s] += 1
-        count["llvmpipe " + m] += 1
-    summary = [
-        "%s: %s"
-        % (
-            who,
-            ", ".join(
-                "%d %s" % (v, k.split(" ", 1)[1])
-                for k, v in sorted(count.items())
-                if k.startswith(who + " ")
-            ),
-        )
-        for who in ("softgl", "llvmpipe")
-    ]
-    with open(a.out, "w") as f:
-        f.write("| test | softgl | llvmpipe |\n|---|---|---|\n")
-        for name, s, m in rows:
-            f.write("| %s | %s | %s |\n" % (name.replace("|", "\\|"), s, m))
-        f.write("\n" + "\n\n".join(summary) + "\n")
-        why = reasons()
-        behind = [(n, s) for n, s, m in rows if m == "pass" and s != "pass"]
-        f.write(
-            "\n## Tests llvmpipe passes and softgl does not (%d)\n\n"
-            "Reasons from c_tests/piglit_reasons.txt.\n\n"
-            "| test | softgl | reason |\n|---|---|---|\n" % len(behind)
-        )
-        for name, s in behind:
-            f.write(
-                "| %s | %s | %s |\n"
-                % (name.replace("|", "\\|"), s, why.get(name, "(no reason recorded)").replace("|", "\\|"))
-            )
-    print("\n".join(summary))
-    print("piglit_table.py: wrote %s (%d tests)" % (a.out, len(rows)))
+    write_table(a.out, rows)
 
 
 if __name__ == "__main__":
