@@ -34,6 +34,64 @@ fn find_library() -> Result<PathBuf, String> {
     ))
 }
 
+/// `softgl fuzz [--seconds N] [--seed S] [--corpus DIR] [--save] [--out DIR] [FILE…]`:
+/// replays the corpus (c_tests/fuzz_corpus) and mutates it for N seconds (default 60);
+/// with FILEs, replays just them. Exits 1 when softgl panicked.
+fn fuzz(args: &[String]) -> Result<(), String> {
+    use softgl::tools::fuzz;
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut opt = fuzz::Options {
+        seconds: 60.0,
+        seed: std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(1, |d| d.as_nanos() as u64),
+        corpus: repo.join("c_tests/fuzz_corpus"),
+        save: false,
+        out: PathBuf::from("fuzz_out"),
+    };
+    let mut files = Vec::new();
+    let mut it = args.iter();
+    let num = |v: Option<&String>, what: &str| -> Result<f64, String> {
+        v.and_then(|s| s.parse().ok())
+            .ok_or(format!("{what} needs a number"))
+    };
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--seconds" => opt.seconds = num(it.next(), "--seconds")?,
+            "--seed" => opt.seed = num(it.next(), "--seed")? as u64,
+            "--corpus" => opt.corpus = PathBuf::from(it.next().ok_or("--corpus needs a folder")?),
+            "--out" => opt.out = PathBuf::from(it.next().ok_or("--out needs a folder")?),
+            "--save" => opt.save = true,
+            f => files.push(PathBuf::from(f)),
+        }
+    }
+    if !files.is_empty() {
+        let mut bad = 0;
+        for f in &files {
+            let (n, msg) = fuzz::replay(f)?;
+            println!("{}: {}", f.display(), if n == 0 { "ok".into() } else { format!("{n} panic(s), last {msg}") });
+            bad += (n > 0) as usize;
+        }
+        return if bad == 0 { Ok(()) } else { Err(format!("{bad} input(s) panicked")) };
+    }
+    println!("seed {}", opt.seed);
+    let r = fuzz::fuzz(&opt)?;
+    println!(
+        "{} executions in {:.1} s ({:.0}/s), {} replayed from the corpus, corpus {} inputs, {} features, {} finding(s)",
+        r.executions,
+        r.seconds,
+        r.executions as f64 / r.seconds,
+        r.replayed,
+        r.corpus,
+        r.features,
+        r.findings.len()
+    );
+    for (p, msg) in &r.findings {
+        println!("panic: {} ({msg})", p.display());
+    }
+    if r.findings.is_empty() { Ok(()) } else { Err("softgl panicked".into()) }
+}
+
 fn main() {
     if let Err(e) = real_main() {
         eprintln!("softgl: {e}");
@@ -50,6 +108,9 @@ fn real_main() -> Result<(), String> {
         print!("{}", softgl::tools::info::report()?);
         return Ok(());
     }
+    if args.first().is_some_and(|a| a == "fuzz") {
+        return fuzz(&args[1..]);
+    }
     let mut out = PathBuf::from("out");
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -58,7 +119,7 @@ fn real_main() -> Result<(), String> {
             "--out" => out = PathBuf::from(it.next().ok_or("--out needs a folder")?),
             "-h" | "--help" => {
                 println!(
-                    "usage: softgl [lecture] [--out DIR]\nRenders the lecture programs (examples/*.c) through softgl into DIR as PNG.\n\nusage: softgl info\nPrints softgl's GL strings, limits and buffer bits, as glxinfo does."
+                    "usage: softgl [lecture] [--out DIR]\nRenders the lecture programs (examples/*.c) through softgl into DIR as PNG.\n\nusage: softgl info\nPrints softgl's GL strings, limits and buffer bits, as glxinfo does.\n\nusage: softgl fuzz [--seconds N] [--seed S] [--corpus DIR] [--save] [--out DIR] [FILE...]\nRuns random GL/GLU/OSMesa call sequences through softgl for N seconds (replaying the corpus first), or replays FILEs; fails on any panic."
                 );
                 return Ok(());
             }

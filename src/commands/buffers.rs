@@ -64,10 +64,13 @@ fn is_usage(u: GLenum) -> bool {
 
 /// A zero-filled store of `size` bytes, or OUT_OF_MEMORY.
 fn new_store(size: usize) -> Result<Vec<u8>, GLenum> {
-    let mut v = Vec::new();
-    v.try_reserve_exact(size).map_err(|_| GL_OUT_OF_MEMORY)?;
-    v.resize(size, 0);
-    Ok(v)
+    // Ask first, so an impossible size is GL_OUT_OF_MEMORY rather than an abort; then
+    // take zeroed memory, which the system hands out untouched: a huge store costs
+    // nothing until written (zeroing it here took seconds and its whole size in RAM).
+    Vec::<u8>::new()
+        .try_reserve_exact(size)
+        .map_err(|_| GL_OUT_OF_MEMORY)?;
+    Ok(vec![0; size])
 }
 
 /// Most names one Gen call hands out: each costs memory in the name table, so a

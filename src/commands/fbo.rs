@@ -263,6 +263,12 @@ impl Context {
             self.error(GL_INVALID_VALUE);
             return None;
         }
+        if n as usize > crate::commands::buffers::MAX_GEN_NAMES {
+            // Names cost memory in the name table: a request beyond this would take
+            // minutes (glGenTextures(INT_MAX) hung) — the spec's out-of-memory instead.
+            self.error(GL_OUT_OF_MEMORY);
+            return None;
+        }
         let mut out = Vec::with_capacity(n.min(1 << 16) as usize);
         for _ in 0..n {
             while self.fbo.reserved.contains(&self.fbo.next)
@@ -743,6 +749,12 @@ impl Context {
     pub fn gen_renderbuffers(&mut self, n: i32) -> Option<Vec<u32>> {
         if n < 0 {
             self.error(GL_INVALID_VALUE);
+            return None;
+        }
+        if n as usize > crate::commands::buffers::MAX_GEN_NAMES {
+            // Names cost memory in the name table: a request beyond this would take
+            // minutes (glGenTextures(INT_MAX) hung) — the spec's out-of-memory instead.
+            self.error(GL_OUT_OF_MEMORY);
             return None;
         }
         let mut s = self.shared();

@@ -43,6 +43,9 @@ pub struct Compiling {
     pub cmds: Vec<ListCmd>,
 }
 
+/// Most names one glGenLists call hands out.
+pub const MAX_GEN_LISTS: i32 = 1 << 20;
+
 /// The nesting limit of glCallList (GL_MAX_LIST_NESTING; the spec asks for at least 64).
 pub const MAX_LIST_NESTING: u32 = 64;
 
@@ -139,6 +142,12 @@ impl Context {
             return 0;
         }
         if !self.outside_begin() || range == 0 {
+            return 0;
+        }
+        if range > MAX_GEN_LISTS {
+            // Each name is an entry in the name table: beyond this, minutes of work and
+            // gigabytes (glGenLists(INT_MAX) hung): the spec's out-of-memory instead.
+            self.error(GL_OUT_OF_MEMORY);
             return 0;
         }
         let mut shared = self.shared();

@@ -150,6 +150,12 @@ impl Context {
         if !self.outside_begin() {
             return None;
         }
+        if n as usize > crate::commands::buffers::MAX_GEN_NAMES {
+            // Names cost memory in the name table: a request beyond this would take
+            // minutes (glGenTextures(INT_MAX) hung) — the spec's out-of-memory instead.
+            self.error(GL_OUT_OF_MEMORY);
+            return None;
+        }
         let mut shared = self.shared();
         let t = &mut shared.textures;
         let mut names = Vec::with_capacity(n as usize);

@@ -5,3 +5,6 @@
 pub mod images;
 pub mod info;
 pub mod lecture;
+pub mod fuzz;
+#[rustfmt::skip]
+pub mod fuzz_table;
