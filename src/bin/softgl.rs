@@ -69,10 +69,22 @@ fn fuzz(args: &[String]) -> Result<(), String> {
         let mut bad = 0;
         for f in &files {
             let (n, msg) = fuzz::replay(f)?;
-            println!("{}: {}", f.display(), if n == 0 { "ok".into() } else { format!("{n} panic(s), last {msg}") });
+            println!(
+                "{}: {}",
+                f.display(),
+                if n == 0 {
+                    "ok".into()
+                } else {
+                    format!("{n} panic(s), last {msg}")
+                }
+            );
             bad += (n > 0) as usize;
         }
-        return if bad == 0 { Ok(()) } else { Err(format!("{bad} input(s) panicked")) };
+        return if bad == 0 {
+            Ok(())
+        } else {
+            Err(format!("{bad} input(s) panicked"))
+        };
     }
     println!("seed {}", opt.seed);
     let r = fuzz::fuzz(&opt)?;
@@ -89,7 +101,11 @@ fn fuzz(args: &[String]) -> Result<(), String> {
     for (p, msg) in &r.findings {
         println!("panic: {} ({msg})", p.display());
     }
-    if r.findings.is_empty() { Ok(()) } else { Err("softgl panicked".into()) }
+    if r.findings.is_empty() {
+        Ok(())
+    } else {
+        Err("softgl panicked".into())
+    }
 }
 
 fn main() {

@@ -293,11 +293,11 @@ impl<'a> Fuzz<'a> {
     /// or NULL; at the arena's end half the time, so an overread hits the guard page.
     pub fn ptr_in(&mut self, need: usize, align: usize) -> *mut u8 {
         let sel = self.byte();
-        if sel % 32 == 0 || need > self.arena.len {
+        if sel.is_multiple_of(32) || need > self.arena.len {
             return std::ptr::null_mut();
         }
         let room = self.arena.len - need;
-        let off = if sel % 2 == 0 {
+        let off = if sel.is_multiple_of(2) {
             room
         } else {
             self.u32() as usize % (room + 1)
@@ -360,7 +360,10 @@ impl<'a> Fuzz<'a> {
                 if stride < 1 || order < 1 {
                     return 4 * el;
                 }
-                ((order - 1) as usize).saturating_mul(stride as usize).saturating_add(4) * el
+                ((order - 1) as usize)
+                    .saturating_mul(stride as usize)
+                    .saturating_add(4)
+                    * el
             }
             "glMap2f" | "glMap2d" => {
                 let el = if cmd.ends_with('d') { 8 } else { 4 };
@@ -395,7 +398,14 @@ impl<'a> Fuzz<'a> {
         let t0 = self.trace.then(Instant::now);
         if self.trace {
             let id = u16::from_le_bytes([self.peek(0), self.peek(1)]) as usize % NAMES.len();
-            eprintln!("  next: {}", if op < OP_GL { NAMES[id] } else { "(hand operation)" });
+            eprintln!(
+                "  next: {}",
+                if op < OP_GL {
+                    NAMES[id]
+                } else {
+                    "(hand operation)"
+                }
+            );
         }
         let name = if op < OP_GL {
             let id = self.u16() as usize % NAMES.len();
@@ -505,7 +515,12 @@ impl<'a> Fuzz<'a> {
         let mut data = vec![0u8; size_b as usize];
         // SAFETY: data spans size_b bytes.
         unsafe {
-            t::glGetBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, size_b as isize, data.as_mut_ptr().cast())
+            t::glGetBufferSubData(
+                GL_ELEMENT_ARRAY_BUFFER,
+                0,
+                size_b as isize,
+                data.as_mut_ptr().cast(),
+            )
         };
         let off = indices as usize;
         if off >= data.len() {
@@ -539,7 +554,7 @@ impl<'a> Fuzz<'a> {
                     let (start, end) = (self.int() as u32, self.int() as u32);
                     let count = self.count();
                     let type_ = self.enum_(t::G_DrawElementsType);
-                    let p = if self.byte() % 4 == 0 {
+                    let p = if self.byte().is_multiple_of(4) {
                         (self.byte() as usize * 2) as *mut u8
                     } else {
                         self.indices(count.max(0) as usize, type_)
@@ -652,7 +667,11 @@ impl<'a> Fuzz<'a> {
                         t::glCallList(self.uint() % 64);
                         return;
                     }
-                    let n = if self.compiling { 1 } else { self.count().min(64) };
+                    let n = if self.compiling {
+                        1
+                    } else {
+                        self.count().min(64)
+                    };
                     let type_ = self.enum_(t::G_ListNameType);
                     let p = self.ptr_in(4 * n.max(0) as usize, 4);
                     t::glCallLists(n, type_, p.cast());
@@ -668,16 +687,12 @@ impl<'a> Fuzz<'a> {
         match self.byte() % 8 {
             0 => std::ptr::null_mut(),
             1 if !self.dead.is_empty() => {
-                {
-                    let i = self.byte() as usize % self.dead.len();
-                    self.dead[i] as OSMesaContext
-                }
+                let i = self.byte() as usize % self.dead.len();
+                self.dead[i] as OSMesaContext
             }
             _ if !self.contexts.is_empty() => {
-                {
-                    let i = self.byte() as usize % self.contexts.len();
-                    self.contexts[i].handle
-                }
+                let i = self.byte() as usize % self.contexts.len();
+                self.contexts[i].handle
             }
             _ => std::ptr::null_mut(),
         }
@@ -754,7 +769,7 @@ impl<'a> Fuzz<'a> {
             .find(|c| c.handle == ctx)
             .map_or(0, |c| c.row_length);
         let bytes = (w.max(0) as usize).max(rl).max(512) * h.max(0) as usize * 16;
-        let buf = if self.byte() % 16 == 0 || bytes > 64 << 20 {
+        let buf = if self.byte().is_multiple_of(16) || bytes > 64 << 20 {
             std::ptr::null_mut()
         } else {
             let mut b = vec![0u8; bytes];
@@ -816,7 +831,11 @@ impl<'a> Fuzz<'a> {
             t::glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter as i32);
             t::glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, 1);
             let s = image_bytes(false, [size, size, 1], GL_RGBA, GL_UNSIGNED_BYTE);
-            let p = if s <= size * size * 4 { p } else { std::ptr::null_mut() };
+            let p = if s <= size * size * 4 {
+                p
+            } else {
+                std::ptr::null_mut()
+            };
             t::glTexImage2D(
                 GL_TEXTURE_2D,
                 0,
@@ -887,10 +906,30 @@ impl<'a> Fuzz<'a> {
                     } else {
                         (o, o.add(1), o.add(2))
                     };
-                    if self.byte() % 2 == 0 {
-                        gluProject(d(self), d(self), d(self), m.cast(), p.cast(), v.cast(), ox, oy, oz);
+                    if self.byte().is_multiple_of(2) {
+                        gluProject(
+                            d(self),
+                            d(self),
+                            d(self),
+                            m.cast(),
+                            p.cast(),
+                            v.cast(),
+                            ox,
+                            oy,
+                            oz,
+                        );
                     } else {
-                        gluUnProject(d(self), d(self), d(self), m.cast(), p.cast(), v.cast(), ox, oy, oz);
+                        gluUnProject(
+                            d(self),
+                            d(self),
+                            d(self),
+                            m.cast(),
+                            p.cast(),
+                            v.cast(),
+                            ox,
+                            oy,
+                            oz,
+                        );
                     }
                 }
                 5 => {
@@ -898,8 +937,18 @@ impl<'a> Fuzz<'a> {
                     let (ti, to) = (self.enum_(t::G_PixelType), self.enum_(t::G_PixelType));
                     let dim = |f: &mut Self| [0, 1, 2, 3, 5, 16, 33, -1][f.byte() as usize % 8];
                     let (wi, hi, wo, ho) = (dim(self), dim(self), dim(self), dim(self));
-                    let ni = image_bytes(false, [wi.max(0) as usize, hi.max(0) as usize, 1], format, ti);
-                    let no = image_bytes(true, [wo.max(0) as usize, ho.max(0) as usize, 1], format, to);
+                    let ni = image_bytes(
+                        false,
+                        [wi.max(0) as usize, hi.max(0) as usize, 1],
+                        format,
+                        ti,
+                    );
+                    let no = image_bytes(
+                        true,
+                        [wo.max(0) as usize, ho.max(0) as usize, 1],
+                        format,
+                        to,
+                    );
                     let (pi, po) = (self.ptr_in(ni, 8), self.ptr_out(no, 8));
                     gluScaleImage(format, wi, hi, ti, pi.cast(), wo, ho, to, po.cast());
                 }
@@ -910,7 +959,12 @@ impl<'a> Fuzz<'a> {
                     let type_ = self.enum_(t::G_PixelType);
                     let dim = |f: &mut Self| [0, 1, 2, 3, 5, 16, 33, -1][f.byte() as usize % 8];
                     let (w, h) = (dim(self), if which == 6 { 1 } else { dim(self) });
-                    let n = image_bytes(false, [w.max(0) as usize, h.max(0) as usize, 1], format, type_);
+                    let n = image_bytes(
+                        false,
+                        [w.max(0) as usize, h.max(0) as usize, 1],
+                        format,
+                        type_,
+                    );
                     let p = self.ptr_in(n, 8);
                     if which == 6 {
                         gluBuild1DMipmaps(target, internal, w, format, type_, p.cast());
@@ -958,14 +1012,15 @@ impl<'a> Fuzz<'a> {
                     }
                 }
                 11 => {
-                    let s = [gluErrorString, gluGetString][self.byte() as usize % 2](self.enum_(&[
-                        GLU_VERSION,
-                        GLU_EXTENSIONS,
-                        GLU_INVALID_ENUM,
-                        GLU_OUT_OF_MEMORY,
-                        GLU_TESS_ERROR1,
-                        GL_INVALID_VALUE,
-                    ]));
+                    let s =
+                        [gluErrorString, gluGetString][self.byte() as usize % 2](self.enum_(&[
+                            GLU_VERSION,
+                            GLU_EXTENSIONS,
+                            GLU_INVALID_ENUM,
+                            GLU_OUT_OF_MEMORY,
+                            GLU_TESS_ERROR1,
+                            GL_INVALID_VALUE,
+                        ]));
                     if !s.is_null() {
                         std::hint::black_box(CStr::from_ptr(s.cast()).to_bytes().len());
                     }
@@ -1030,20 +1085,24 @@ impl<'a> Fuzz<'a> {
                             unsafe extern "C" fn(GLenum),
                             unsafe extern "C" fn(),
                         >(t::glBegin)),
-                        GLU_TESS_VERTEX | GLU_TESS_VERTEX_DATA => Some(std::mem::transmute::<
-                            unsafe extern "C" fn(*const GLdouble),
-                            unsafe extern "C" fn(),
-                        >(t::glVertex3dv)),
+                        GLU_TESS_VERTEX | GLU_TESS_VERTEX_DATA => {
+                            Some(std::mem::transmute::<
+                                unsafe extern "C" fn(*const GLdouble),
+                                unsafe extern "C" fn(),
+                            >(t::glVertex3dv))
+                        }
                         GLU_TESS_END => Some(t::glEnd),
-                        GLU_TESS_COMBINE | GLU_TESS_COMBINE_DATA => Some(std::mem::transmute::<
-                            unsafe extern "C" fn(
-                                *const f64,
-                                *const *mut c_void,
-                                *const f32,
-                                *mut *mut c_void,
-                            ),
-                            unsafe extern "C" fn(),
-                        >(tess_combine)),
+                        GLU_TESS_COMBINE | GLU_TESS_COMBINE_DATA => {
+                            Some(std::mem::transmute::<
+                                unsafe extern "C" fn(
+                                    *const f64,
+                                    *const *mut c_void,
+                                    *const f32,
+                                    *mut *mut c_void,
+                                ),
+                                unsafe extern "C" fn(),
+                            >(tess_combine))
+                        }
                         _ => None,
                     };
                     gluTessCallback(tess, which, f);
@@ -1088,7 +1147,10 @@ impl<'a> Fuzz<'a> {
             2 => self.destroy_context(),
             3 => {
                 let (pname, v) = match self.byte() % 3 {
-                    0 => (OSMESA_ROW_LENGTH, [0, 1, 7, 512, -1][self.byte() as usize % 5]),
+                    0 => (
+                        OSMESA_ROW_LENGTH,
+                        [0, 1, 7, 512, -1][self.byte() as usize % 5],
+                    ),
                     1 => (OSMESA_Y_UP, self.byte() as i32 % 2),
                     _ => (self.int(), self.int()),
                 };
@@ -1210,7 +1272,11 @@ fn tex_level(target: GLenum, level: i32, pname: GLenum) -> usize {
     let mut v = i32::MIN;
     // SAFETY: one GLint out.
     unsafe { t::glGetTexLevelParameteriv(target, level, pname, &mut v) };
-    if v == i32::MIN { usize::MAX } else { v.max(0) as usize }
+    if v == i32::MIN {
+        usize::MAX
+    } else {
+        v.max(0) as usize
+    }
 }
 
 /// The bytes an image of `size` spans in client memory under the current pack or unpack
@@ -1430,8 +1496,9 @@ pub struct Options {
 }
 
 fn hash(data: &[u8]) -> u64 {
-    data.iter()
-        .fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x100_0000_01b3))
+    data.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
+    })
 }
 
 /// Replays the corpus, then mutates it for `seconds`. Each input runs in a fresh context;
