@@ -29,5 +29,9 @@ fn fuzz_corpus_and_bounded_run() {
     );
     assert!(r.replayed > 0, "the corpus c_tests/fuzz_corpus is empty");
     assert!(r.executions > r.replayed as u64, "no mutated input ran");
-    assert!(r.findings.is_empty(), "softgl panicked on: {:?}", r.findings);
+    assert!(
+        r.findings.is_empty(),
+        "softgl panicked on: {:?}",
+        r.findings
+    );
 }

@@ -2,9 +2,9 @@
 //! lecture programs' images and measuring their difference from a reference; what
 //! `softgl info` prints. Not part of the GL ABI.
 
+pub mod fuzz;
 pub mod images;
 pub mod info;
 pub mod lecture;
-pub mod fuzz;
 #[rustfmt::skip]
 pub mod fuzz_table;
