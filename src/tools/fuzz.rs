@@ -937,13 +937,13 @@ impl<'a> Fuzz<'a> {
                     let (ti, to) = (self.enum_(t::G_PixelType), self.enum_(t::G_PixelType));
                     let dim = |f: &mut Self| [0, 1, 2, 3, 5, 16, 33, -1][f.byte() as usize % 8];
                     let (wi, hi, wo, ho) = (dim(self), dim(self), dim(self), dim(self));
-                    let ni = image_bytes(
+                    let ni = glu_image_bytes(
                         false,
                         [wi.max(0) as usize, hi.max(0) as usize, 1],
                         format,
                         ti,
                     );
-                    let no = image_bytes(
+                    let no = glu_image_bytes(
                         true,
                         [wo.max(0) as usize, ho.max(0) as usize, 1],
                         format,
@@ -959,7 +959,7 @@ impl<'a> Fuzz<'a> {
                     let type_ = self.enum_(t::G_PixelType);
                     let dim = |f: &mut Self| [0, 1, 2, 3, 5, 16, 33, -1][f.byte() as usize % 8];
                     let (w, h) = (dim(self), if which == 6 { 1 } else { dim(self) });
-                    let n = image_bytes(
+                    let n = glu_image_bytes(
                         false,
                         [w.max(0) as usize, h.max(0) as usize, 1],
                         format,
@@ -1285,6 +1285,18 @@ fn tex_level(target: GLenum, level: i32, pname: GLenum) -> usize {
 /// list being compiled and executed still takes the image.
 fn image_bytes(pack: bool, size: [usize; 3], format: GLenum, type_: GLenum) -> usize {
     image_bytes_of(pack, size, format, type_).unwrap_or(usize::MAX)
+}
+
+/// As `image_bytes` for GLU, which (as Mesa's GLU) takes GL_BITMAP with any format,
+/// one bit per component: up to 4 bits a pixel.
+fn glu_image_bytes(pack: bool, size: [usize; 3], format: GLenum, type_: GLenum) -> usize {
+    let [w, h, d] = size;
+    let w = if type_ == GL_BITMAP {
+        w.saturating_mul(4)
+    } else {
+        w
+    };
+    image_bytes(pack, [w, h, d], format, type_)
 }
 
 fn image_bytes_of(pack: bool, size: [usize; 3], format: GLenum, type_: GLenum) -> Option<usize> {
