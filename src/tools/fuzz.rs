@@ -355,25 +355,22 @@ impl<'a> Fuzz<'a> {
                 tex_level(a[0] as u32, a[1] as i32, GL_TEXTURE_COMPRESSED_IMAGE_SIZE).max(64)
             }
             "glMap1f" | "glMap1d" => {
+                // The last point read is (order − 1)·stride + k (k ≤ 4), whatever the
+                // command then accepts.
                 let el = if cmd.ends_with('d') { 8 } else { 4 };
-                let (stride, order) = (a[1], a[2]);
-                if stride < 1 || order < 1 {
-                    return 4 * el;
-                }
-                ((order - 1) as usize)
-                    .saturating_mul(stride as usize)
+                let (stride, order) = (pos(a[1]), pos(a[2]));
+                order
+                    .saturating_sub(1)
+                    .saturating_mul(stride)
                     .saturating_add(4)
-                    * el
+                    .saturating_mul(el)
             }
             "glMap2f" | "glMap2d" => {
                 let el = if cmd.ends_with('d') { 8 } else { 4 };
-                let (us, uo, vs, vo) = (a[1], a[2], a[3], a[4]);
-                if us < 1 || uo < 1 || vs < 1 || vo < 1 {
-                    return 4 * el;
-                }
-                ((uo - 1) as usize)
-                    .saturating_mul(us as usize)
-                    .saturating_add(((vo - 1) as usize).saturating_mul(vs as usize))
+                let (us, uo, vs, vo) = (pos(a[1]), pos(a[2]), pos(a[3]), pos(a[4]));
+                uo.saturating_sub(1)
+                    .saturating_mul(us)
+                    .saturating_add(vo.saturating_sub(1).saturating_mul(vs))
                     .saturating_add(4)
                     .saturating_mul(el)
             }
