@@ -1151,6 +1151,13 @@ impl<'a> Fuzz<'a> {
                     1 => (OSMESA_Y_UP, self.byte() as i32 % 2),
                     _ => (self.int(), self.int()),
                 };
+                // Every colour buffer the fuzzer hands OSMesa is 512 pixels a row: a
+                // longer row length would be the caller's lie.
+                let v = if pname == OSMESA_ROW_LENGTH {
+                    v.min(512)
+                } else {
+                    v
+                };
                 OSMesaPixelStore(pname, v);
             }
             4 => {
