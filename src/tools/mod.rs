@@ -3,6 +3,9 @@
 //! `softgl info` prints; `softgl run`. Not part of the GL ABI.
 
 pub mod bench;
+pub mod fuzz;
+#[rustfmt::skip]
+pub mod fuzz_table;
 pub mod images;
 pub mod info;
 pub mod lecture;
