@@ -595,7 +595,8 @@ fn texture_commands_reject_bad_input() {
             GL_UNSIGNED_BYTE,
             p,
         );
-        assert_eq!(glGetError(), GL_INVALID_VALUE, "not a power of two");
+        // ARB_texture_non_power_of_two (claimed) lifts the power-of-two rule.
+        assert_eq!(glGetError(), GL_NO_ERROR, "a 3×4 image is accepted");
         glTexImage2D(
             GL_TEXTURE_2D,
             0,
