@@ -586,7 +586,7 @@ fn texture_commands_reject_bad_input() {
         assert_eq!(glGetError(), GL_INVALID_ENUM, "2D image into a 1D target");
         glTexImage2D(
             GL_TEXTURE_2D,
-            0,
+            3, // level 0 stays undefined for the glTexSubImage2D check below
             GL_RGBA as i32,
             3,
             4,

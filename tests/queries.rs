@@ -71,7 +71,8 @@ fn every_capability_is_enabled_and_disabled() {
     let caps = list("EnableCap.txt");
     let mut failed = Vec::new();
     for (name, cap) in &caps {
-        // Client-side arrays are enabled with glEnableClientState; glEnable refuses them.
+        // Client-side arrays are enabled with glEnableClientState; glEnable takes them
+        // too, as Mesa does (real programs rely on it; the spec says INVALID_ENUM).
         let client = name.ends_with("_ARRAY");
         let (enable, disable): (extern "C" fn(GLenum), extern "C" fn(GLenum)) = if client {
             (glEnableClientState, glDisableClientState)
@@ -86,7 +87,9 @@ fn every_capability_is_enabled_and_disabled() {
         let mut e = glGetError();
         if client {
             glEnable(*cap);
-            if glGetError() != GL_INVALID_ENUM {
+            let by_enable = glIsEnabled(*cap);
+            glDisable(*cap);
+            if glGetError() != GL_NO_ERROR || by_enable != 1 || glIsEnabled(*cap) != 0 {
                 e = 0xdead;
             }
         }
