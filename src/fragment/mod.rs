@@ -68,11 +68,12 @@ pub fn compare<T: PartialOrd>(func: GLenum, value: T, reference: T) -> bool {
 /// Mesa drivers round (measured: glColor3f(0.3, ..) gives 76 in llvmpipe and softpipe).
 #[inline(always)]
 pub fn to_unorm8(c: f32) -> u8 {
-    // Adding and taking away 2^23 rounds a value in [0, 255] to the nearest integer,
-    // ties to even, in the default rounding mode (round_ties_even without SSE4.1 is a
-    // libm call). NaN stays NaN and becomes 0 through the saturating cast.
+    // Adding 2^23 rounds a value in [0, 255] to the nearest integer, ties to even, in
+    // the default rounding mode (round_ties_even without SSE4.1 is a libm call), and
+    // leaves that integer in the low mantissa bits: no float-to-int conversion (whose
+    // saturation costs more than the rest). max() takes NaN (any payload) to 0.
     const ROUND: f32 = 8_388_608.0;
-    ((c.clamp(0.0, 1.0) * 255.0 + ROUND) - ROUND) as u8
+    ((c.max(0.0).min(1.0) * 255.0 + ROUND).to_bits() & 0xff) as u8
 }
 
 /// A window depth in [0, 1] (NaN → 0) as a depth-buffer value of at most `max`, rounded
@@ -313,6 +314,21 @@ mod tests {
         assert_eq!(to_unorm8(-1.0), 0);
         assert_eq!(to_unorm8(f32::NAN), 0);
         assert_eq!(to_unorm8(127.0 / 255.0), 127);
+    }
+
+    #[test]
+    fn unorm8_is_round_ties_even_of_the_clamped_product() {
+        // Every f32 from just below 0 to just above 1 (and a sample of the rest).
+        let lo = (-0.01f32).to_bits();
+        let (a, b) = (0.0f32.to_bits(), 1.01f32.to_bits());
+        let want = |c: f32| (c.clamp(0.0, 1.0) * 255.0).round_ties_even() as u8;
+        for bits in (a..=b)
+            .chain((0x8000_0000..=lo).step_by(97))
+            .chain((0..u32::MAX).step_by(4099))
+        {
+            let c = f32::from_bits(bits);
+            assert_eq!(to_unorm8(c), want(c), "{c:e}");
+        }
     }
 
     #[test]

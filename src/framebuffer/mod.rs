@@ -285,6 +285,18 @@ impl Framebuffer {
         }
     }
 
+    /// The first `w` pixels of front-buffer row `y` as runs of contiguous pixels, one
+    /// per tile crossed: (x of the run's first pixel, its pixels).
+    pub fn color_runs(&self, y: i32, w: usize) -> impl Iterator<Item = (usize, &[Rgba8])> {
+        let ty = y as usize / TILE;
+        let base_row = (y as usize % TILE) * TILE;
+        (0..w.div_ceil(TILE)).map(move |tx| {
+            let start = (ty * self.tiles_x + tx) * TILE_PIXELS + base_row;
+            let n = TILE.min(w - tx * TILE);
+            (tx * TILE, &self.color[start..start + n])
+        })
+    }
+
     /// Overwrite one row of colour from `row` (length `width`).
     pub fn set_color_row(&mut self, y: i32, row: &[Rgba8]) {
         let ty = y as usize / TILE;

@@ -126,8 +126,11 @@ fn encode(p: Rgba8, format: GLenum, type_: GLenum, out: &mut [u8]) {
 }
 
 impl Target {
-    /// Write the framebuffer into the caller's buffer.
+    /// Write the framebuffer into the caller's buffer: the caller's rows are disjoint,
+    /// so they are written in parallel, each straight from the tiles it crosses (at
+    /// glFinish of a plain frame this copy was most of the time, on one thread).
     fn write(&self, fb: &Framebuffer) {
+        use rayon::prelude::*;
         let Some(bpp) = bytes_per_pixel(self.format, self.type_) else {
             return;
         };
@@ -137,19 +140,32 @@ impl Target {
         // `row_length` (at least `width`) pixels of this format and type.
         let dst = unsafe { std::slice::from_raw_parts_mut(self.buffer as *mut u8, len) };
         let w = self.width.min(fb.width) as usize;
-        let mut row = vec![[0u8; 4]; fb.width as usize];
-        for y in 0..self.height.min(fb.height) {
-            fb.color_row(y, &mut row);
-            let r = if self.y_up { y } else { self.height - 1 - y } as usize;
-            let line = &mut dst[r * stride..r * stride + w * bpp];
-            if (self.format, self.type_) == (OSMESA_RGBA, GL_UNSIGNED_BYTE) {
-                line.copy_from_slice(row[..w].as_flattened());
-            } else {
-                for (px, out) in row[..w].iter().zip(line.chunks_exact_mut(bpp)) {
-                    encode(*px, self.format, self.type_, out);
+        let rows = self.height.min(fb.height);
+        let (format, type_, height, y_up) = (self.format, self.type_, self.height, self.y_up);
+        let plain = (format, type_) == (OSMESA_RGBA, GL_UNSIGNED_BYTE);
+        dst.par_chunks_mut(stride)
+            .enumerate()
+            .for_each(|(r, line)| {
+                let y = if y_up {
+                    r as i32
+                } else {
+                    height - 1 - r as i32
+                };
+                if !(0..rows).contains(&y) {
+                    return;
                 }
-            }
-        }
+                let line = &mut line[..w * bpp];
+                for (x0, src) in fb.color_runs(y, w) {
+                    let out = &mut line[x0 * bpp..(x0 + src.len()) * bpp];
+                    if plain {
+                        out.copy_from_slice(src.as_flattened());
+                    } else {
+                        for (px, o) in src.iter().zip(out.chunks_exact_mut(bpp)) {
+                            encode(*px, format, type_, o);
+                        }
+                    }
+                }
+            });
     }
 }
 

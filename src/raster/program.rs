@@ -20,7 +20,7 @@ use crate::fragment::{compare, depth_value, to_unorm8};
 use crate::framebuffer::{TILE, TileMut};
 use crate::gl::*;
 use crate::state::MAX_TEXTURE_UNITS;
-use crate::texture::tex_env;
+use crate::texture::{BaseFormat, FastPick, tex_env};
 
 /// How a triangle's fragments get their texture colour.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -200,6 +200,23 @@ impl Triangle {
     fn texture_and_fog(&self, state: &DrawState, f: &mut Frags, n: usize) {
         let p = &self.program;
         let (lo, hi) = p.attrs;
+        if let TexStage::Single { lambda } = p.tex
+            && self.fused_texture(state, f, n, lambda)
+        {
+            // Texturing done; colour sum and fog as below, from the slots before the
+            // texture coordinates.
+            if let Some(sf) = &state.sum_fog {
+                let mut a = [0.0f32; NATTR];
+                for i in 0..n {
+                    let (l1, l2) = (f.l1[i], f.l2[i]);
+                    for (k, ak) in a.iter_mut().enumerate().take(ATTR_TEX0).skip(lo) {
+                        *ak = self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k];
+                    }
+                    f.color[i] = sf.apply(f.color[i], &a, f.inv[i]);
+                }
+            }
+            return;
+        }
         let mut a = [0.0f32; NATTR];
         let mut tc = [TexCoord::default(); MAX_TEXTURE_UNITS];
         let mut span_lambdas = [0.0f32; MAX_TEXTURE_UNITS];
@@ -240,6 +257,87 @@ impl Triangle {
             }
             f.color[i] = color;
         }
+    }
+}
+
+impl Triangle {
+    /// The common single texture (2D, RGBA or RGB texels, NEAREST or LINEAR, REPEAT or
+    /// CLAMP_TO_EDGE, REPLACE or MODULATE) at the triangle's constant λ: the levels and
+    /// filter chosen once, then a loop with filter, wrap and function as constants.
+    /// False (nothing done) for any other case. Same values as `Sampler::sample` and
+    /// `tex_env`, in the same order.
+    fn fused_texture(&self, state: &DrawState, f: &mut Frags, n: usize, lambda: f32) -> bool {
+        let u = &state.texturing.units[0];
+        let alpha = match u.sampler.env_base() {
+            BaseFormat::Rgba => true,
+            BaseFormat::Rgb => false,
+            _ => return false,
+        };
+        let modulate = match u.env_mode {
+            GL_MODULATE => true,
+            GL_REPLACE => false,
+            _ => return false,
+        };
+        let Some(pick) = u.sampler.fast_pick(lambda) else {
+            return false;
+        };
+        let b = ATTR_TEX0 + 4 * u.unit;
+        let run = match (pick.linear, modulate) {
+            (false, false) => fused_wrap::<false, false>,
+            (false, true) => fused_wrap::<false, true>,
+            (true, false) => fused_wrap::<true, false>,
+            (true, true) => fused_wrap::<true, true>,
+        };
+        run(self, &pick, f, n, b, alpha);
+        true
+    }
+}
+
+/// [`Triangle::fused_texture`]'s loop for each pair of wrap modes.
+fn fused_wrap<const LINEAR: bool, const MODULATE: bool>(
+    tri: &Triangle,
+    pick: &FastPick<'_>,
+    f: &mut Frags,
+    n: usize,
+    b: usize,
+    alpha: bool,
+) {
+    let run = match pick.repeat {
+        [false, false] => fused::<LINEAR, MODULATE, false, false>,
+        [false, true] => fused::<LINEAR, MODULATE, false, true>,
+        [true, false] => fused::<LINEAR, MODULATE, true, false>,
+        [true, true] => fused::<LINEAR, MODULATE, true, true>,
+    };
+    run(tri, pick, f, n, b, alpha);
+}
+
+fn fused<const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: bool>(
+    tri: &Triangle,
+    pick: &FastPick<'_>,
+    f: &mut Frags,
+    n: usize,
+    b: usize,
+    alpha: bool,
+) {
+    let at = |k: usize, l1: f32, l2: f32| tri.a0[k] + l1 * tri.d1[k] + l2 * tri.d2[k];
+    for i in 0..n {
+        let (l1, l2) = (f.l1[i], f.l2[i]);
+        let q = at(b + 3, l1, l2);
+        let inv_q = if q != 0.0 { 1.0 / q } else { 0.0 };
+        let (s, t) = (at(b, l1, l2) * inv_q, at(b + 1, l1, l2) * inv_q);
+        let [rs, gs, bs, a_s] = pick.sample::<LINEAR, RS, RT>(s, t);
+        let [rf, gf, bf, af] = f.color[i];
+        // Table 3.22: REPLACE and MODULATE for RGB and RGBA textures.
+        let a = if alpha {
+            if MODULATE { af * a_s } else { a_s }
+        } else {
+            af
+        };
+        f.color[i] = if MODULATE {
+            [rf * rs, gf * gs, bf * bs, a]
+        } else {
+            [rs, gs, bs, a]
+        };
     }
 }
 

@@ -348,7 +348,7 @@ impl Sampler {
                     return t1;
                 }
                 let t2 = self.filter(f, face, d2, s, t, r);
-                let fr = lambda - lambda.floor();
+                let fr = lambda - floor_f32(lambda);
                 std::array::from_fn(|c| (1.0 - fr) * t1[c] + fr * t2[c])
             }
         }
@@ -373,6 +373,64 @@ impl Sampler {
         }
     }
 
+    /// When every [`Sampler::sample`] at this `lambda` reads at most two levels through
+    /// the f32 fast path (2D colour texture, REPEAT or CLAMP_TO_EDGE, float weights):
+    /// those levels, their filter and the weight between them, for [`FastPick::sample`].
+    pub fn fast_pick(&self, lambda: f32) -> Option<FastPick<'_>> {
+        if !self.fast {
+            return None;
+        }
+        // The choices sample() makes, once.
+        let lambda = if lambda.is_nan() {
+            self.lod_min
+        } else {
+            lambda
+        };
+        let (f, d1, second) = if lambda <= self.c {
+            (filter_of(self.mag_filter), 0, None)
+        } else {
+            match self.min_filter {
+                GL_NEAREST | GL_LINEAR => (filter_of(self.min_filter), 0, None),
+                GL_NEAREST_MIPMAP_NEAREST => (Filter::Nearest, self.nearest_level(lambda), None),
+                GL_LINEAR_MIPMAP_NEAREST => (Filter::Linear, self.nearest_level(lambda), None),
+                _ => {
+                    let f = if self.min_filter == GL_NEAREST_MIPMAP_LINEAR {
+                        Filter::Nearest
+                    } else {
+                        Filter::Linear
+                    };
+                    let (d1, d2) = self.linear_levels(lambda);
+                    let second = (d1 != d2).then(|| (d2, lambda - floor_f32(lambda)));
+                    (f, d1, second)
+                }
+            }
+        };
+        if self.fixed_weights && f == Filter::Linear {
+            return None;
+        }
+        let level = |li: usize| -> Option<FastLevel<'_>> {
+            let lv = self.faces.first()?.get(li)?;
+            match &lv.img.texels {
+                Texels::Color(tx) => Some(FastLevel {
+                    w: lv.w.max(1),
+                    h: lv.h.max(1),
+                    tx,
+                }),
+                _ => None,
+            }
+        };
+        let second = match second {
+            Some((d2, fr)) => Some((level(d2)?, fr)),
+            None => None,
+        };
+        Some(FastPick {
+            linear: f == Filter::Linear,
+            repeat: [self.wrap[0] == GL_REPEAT, self.wrap[1] == GL_REPEAT],
+            first: level(d1)?,
+            second,
+        })
+    }
+
     /// Equation 3.23 as an index into the level list (0 = level base).
     fn nearest_level(&self, lambda: f32) -> usize {
         let (b, q) = (self.base_level as f64, self.q as f64);
@@ -380,7 +438,7 @@ impl Sampler {
         let d = if l <= 0.5 {
             b
         } else if b + l <= q + 0.5 {
-            (b + l + 0.5).ceil() - 1.0
+            -floor_f64(-(b + l + 0.5)) - 1.0
         } else {
             q
         };
@@ -395,7 +453,7 @@ impl Sampler {
             let i = (q - b) as usize;
             (i, i)
         } else {
-            let d1 = l.floor().clamp(b, q);
+            let d1 = floor_f64(l).clamp(b, q);
             let i = (d1 - b) as usize;
             (i, (i + 1).min((q - b) as usize))
         }
@@ -411,7 +469,7 @@ impl Sampler {
             return if self.fixed_weights && f == Filter::Linear {
                 fast_linear_fixed(lv, tx, self.wrap[0], self.wrap[1], s, t)
             } else {
-                fast_filter(f, lv, tx, self.wrap[0], self.wrap[1], s, t)
+                fast_filter(f, lv.w, lv.h, tx, self.wrap[0], self.wrap[1], s, t)
             };
         }
         if self.fast3d
@@ -526,6 +584,56 @@ impl Sampler {
                     dt
                 };
                 dm.mode.expand([v, v, v, v])
+            }
+        }
+    }
+}
+
+/// One level of a [`FastPick`].
+#[derive(Clone, Copy, Debug)]
+pub struct FastLevel<'a> {
+    w: i32,
+    h: i32,
+    tx: &'a [[u8; 4]],
+}
+
+/// What [`Sampler::sample`] does at one λ on the fast path, decided once per triangle.
+#[derive(Clone, Copy, Debug)]
+pub struct FastPick<'a> {
+    /// LINEAR (else NEAREST) within each level.
+    pub linear: bool,
+    /// REPEAT (else CLAMP_TO_EDGE) for s and t.
+    pub repeat: [bool; 2],
+    first: FastLevel<'a>,
+    /// The second level of a LINEAR mipmap filter and its weight.
+    second: Option<(FastLevel<'a>, f32)>,
+}
+
+impl FastPick<'_> {
+    /// [`Sampler::sample`] at (s, t) for the λ of the pick: the same value, with the
+    /// filter and wrap modes as constants (`LINEAR` = `self.linear`, `RS`, `RT` =
+    /// `self.repeat`).
+    #[inline(always)]
+    pub fn sample<const LINEAR: bool, const RS: bool, const RT: bool>(
+        &self,
+        s: f32,
+        t: f32,
+    ) -> [f32; 4] {
+        let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
+        let (s, t) = (fin(s), fin(t));
+        let f = if LINEAR {
+            Filter::Linear
+        } else {
+            Filter::Nearest
+        };
+        let wrap = |repeat: bool| if repeat { GL_REPEAT } else { GL_CLAMP_TO_EDGE };
+        let at = |l: &FastLevel<'_>| fast_filter(f, l.w, l.h, l.tx, wrap(RS), wrap(RT), s, t);
+        let t1 = at(&self.first);
+        match &self.second {
+            None => t1,
+            Some((l2, fr)) => {
+                let (t2, fr) = (at(l2), *fr);
+                std::array::from_fn(|c| (1.0 - fr) * t1[c] + fr * t2[c])
             }
         }
     }
@@ -673,17 +781,19 @@ fn wrap_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
 }
 
 /// The fast path: 2D colour level without border, REPEAT or CLAMP_TO_EDGE, in f32.
-#[inline]
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn fast_filter(
     f: Filter,
-    lv: &Level,
+    w: i32,
+    h: i32,
     tx: &[[u8; 4]],
     ws: GLenum,
     wt: GLenum,
     s: f32,
     t: f32,
 ) -> [f32; 4] {
-    let (w, h) = (lv.w.max(1), lv.h.max(1));
+    let (w, h) = (w.max(1), h.max(1));
     let at = |i: i32, j: i32| -> [f32; 4] {
         let idx = j as usize * w as usize + i as usize;
         tx.get(idx).copied().unwrap_or([0; 4]).map(|c| c as f32)

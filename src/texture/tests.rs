@@ -1720,3 +1720,96 @@ fn get_tex_image_round_trip() {
         Ok(())
     );
 }
+
+#[test]
+fn fast_pick_samples_as_sample_does() {
+    // Every filter, wrap pair and λ region the fused single-texture loop takes must give
+    // the bits Sampler::sample gives (the images must not depend on the path).
+    let mut o = mip_chain();
+    let px: Vec<[u8; 4]> = (0..8u8)
+        .map(|i| [i * 30, 255 - i * 20, i * 7, 100 + i])
+        .collect();
+    tex_image(
+        &mut o,
+        GL_TEXTURE_2D,
+        0,
+        GL_RGBA as i32,
+        4,
+        2,
+        1,
+        0,
+        GL_RGBA,
+        GL_UNSIGNED_BYTE,
+        Some(px.as_flattened()),
+        &packed(),
+        MAX,
+    )
+    .unwrap();
+    let coords = [
+        -1.3f32,
+        -0.01,
+        0.0,
+        0.12,
+        0.5,
+        0.77,
+        1.0,
+        2.6,
+        1e7,
+        f32::NAN,
+    ];
+    let lambdas = [-1.0f32, 0.0, 0.25, 0.5, 0.6, 1.4, 1.6, 50.0, f32::NAN];
+    let filters = [
+        GL_NEAREST,
+        GL_LINEAR,
+        GL_NEAREST_MIPMAP_NEAREST,
+        GL_LINEAR_MIPMAP_NEAREST,
+        GL_NEAREST_MIPMAP_LINEAR,
+        GL_LINEAR_MIPMAP_LINEAR,
+    ];
+    let mut picked = 0;
+    for min in filters {
+        for mag in [GL_NEAREST, GL_LINEAR] {
+            for (ws, wt) in [
+                (GL_REPEAT, GL_REPEAT),
+                (GL_REPEAT, GL_CLAMP_TO_EDGE),
+                (GL_CLAMP_TO_EDGE, GL_REPEAT),
+                (GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE),
+            ] {
+                set(&mut o, GL_TEXTURE_MIN_FILTER, min);
+                set(&mut o, GL_TEXTURE_MAG_FILTER, mag);
+                set(&mut o, GL_TEXTURE_WRAP_S, ws);
+                set(&mut o, GL_TEXTURE_WRAP_T, wt);
+                let smp = sampler(&o);
+                for &l in &lambdas {
+                    let pick = smp.fast_pick(l).expect("fast path");
+                    assert_eq!(pick.repeat, [ws == GL_REPEAT, wt == GL_REPEAT]);
+                    picked += 1;
+                    for &s in &coords {
+                        for &t in &coords {
+                            let got = match (pick.linear, pick.repeat) {
+                                (false, [true, true]) => pick.sample::<false, true, true>(s, t),
+                                (false, [true, false]) => pick.sample::<false, true, false>(s, t),
+                                (false, [false, true]) => pick.sample::<false, false, true>(s, t),
+                                (false, [false, false]) => pick.sample::<false, false, false>(s, t),
+                                (true, [true, true]) => pick.sample::<true, true, true>(s, t),
+                                (true, [true, false]) => pick.sample::<true, true, false>(s, t),
+                                (true, [false, true]) => pick.sample::<true, false, true>(s, t),
+                                (true, [false, false]) => pick.sample::<true, false, false>(s, t),
+                            };
+                            let want = smp.sample(s, t, 0.0, l);
+                            assert_eq!(
+                                got.map(f32::to_bits),
+                                want.map(f32::to_bits),
+                                "min {min:#x} mag {mag:#x} wrap {ws:#x}/{wt:#x} λ {l} at ({s}, {t})"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert_eq!(picked, 6 * 2 * 4 * lambdas.len());
+    // Not on the fast path: CLAMP, or a 3D texture.
+    set(&mut o, GL_TEXTURE_WRAP_S, GL_CLAMP);
+    assert!(sampler(&o).fast_pick(0.0).is_none());
+}
