@@ -67,6 +67,7 @@ pub fn compare<T: PartialOrd>(func: GLenum, value: T, reference: T) -> bool {
 /// A tie (c·255 exactly k + ½ in f32, as for 0.3 or 0.7) goes to the even k, as both
 /// Mesa drivers round (measured: glColor3f(0.3, ..) gives 76 in llvmpipe and softpipe).
 #[inline(always)]
+#[allow(clippy::manual_clamp)] // clamp keeps NaN, max() does not
 pub fn to_unorm8(c: f32) -> u8 {
     // Adding 2^23 rounds a value in [0, 255] to the nearest integer, ties to even, in
     // the default rounding mode (round_ties_even without SSE4.1 is a libm call), and
