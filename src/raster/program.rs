@@ -220,6 +220,14 @@ impl Triangle {
         let mut a = [0.0f32; NATTR];
         let mut tc = [TexCoord::default(); MAX_TEXTURE_UNITS];
         let mut span_lambdas = [0.0f32; MAX_TEXTURE_UNITS];
+        // One unit with REPLACE or MODULATE of an RGB(A) texture: apply_lod is then
+        // sample + tex_env, which the fast pick at each fragment's λ does in fewer steps.
+        let single_env = match state.texturing.units.as_slice() {
+            [u] if matches!(p.tex, TexStage::General { .. }) => {
+                simple_env(u.env_mode, u.sampler.env_base()).map(|(m, a)| (u.unit, m, a))
+            }
+            _ => None,
+        };
         for i in 0..n {
             let (l1, l2) = (f.l1[i], f.l2[i]);
             for (k, ak) in a.iter_mut().enumerate().take(hi).skip(lo) {
@@ -249,7 +257,18 @@ impl Triangle {
                         }
                         None => state.texturing.lambdas(&tc),
                     };
-                    color = state.texturing.apply_lod(color, &tc, &l);
+                    color = match single_env {
+                        Some((unit, modulate, alpha)) => {
+                            match state.texturing.units[0].sampler.fast_pick(l[unit]) {
+                                Some(pick) => {
+                                    let c = &tc[unit];
+                                    env_rgb(modulate, alpha, color, sample_pick(&pick, c.s, c.t))
+                                }
+                                None => state.texturing.apply_lod(color, &tc, &l),
+                            }
+                        }
+                        None => state.texturing.apply_lod(color, &tc, &l),
+                    };
                 }
             }
             if let Some(sf) = &state.sum_fog {
@@ -268,15 +287,8 @@ impl Triangle {
     /// `tex_env`, in the same order.
     fn fused_texture(&self, state: &DrawState, f: &mut Frags, n: usize, lambda: f32) -> bool {
         let u = &state.texturing.units[0];
-        let alpha = match u.sampler.env_base() {
-            BaseFormat::Rgba => true,
-            BaseFormat::Rgb => false,
-            _ => return false,
-        };
-        let modulate = match u.env_mode {
-            GL_MODULATE => true,
-            GL_REPLACE => false,
-            _ => return false,
+        let Some((modulate, alpha)) = simple_env(u.env_mode, u.sampler.env_base()) else {
+            return false;
         };
         let Some(pick) = u.sampler.fast_pick(lambda) else {
             return false;
@@ -290,6 +302,52 @@ impl Triangle {
         };
         run(self, &pick, f, n, b, alpha);
         true
+    }
+}
+
+/// (MODULATE, texture has alpha) for REPLACE or MODULATE of an RGB or RGBA texture.
+fn simple_env(mode: GLenum, base: BaseFormat) -> Option<(bool, bool)> {
+    let alpha = match base {
+        BaseFormat::Rgba => true,
+        BaseFormat::Rgb => false,
+        _ => return None,
+    };
+    match mode {
+        GL_MODULATE => Some((true, alpha)),
+        GL_REPLACE => Some((false, alpha)),
+        _ => None,
+    }
+}
+
+/// Table 3.22: REPLACE and MODULATE for RGB and RGBA textures (as `tex_env`).
+#[inline(always)]
+fn env_rgb(modulate: bool, alpha: bool, cf: [f32; 4], ct: [f32; 4]) -> [f32; 4] {
+    let [rs, gs, bs, a_s] = ct;
+    let [rf, gf, bf, af] = cf;
+    let a = match (alpha, modulate) {
+        (true, true) => af * a_s,
+        (true, false) => a_s,
+        (false, _) => af,
+    };
+    if modulate {
+        [rf * rs, gf * gs, bf * bs, a]
+    } else {
+        [rs, gs, bs, a]
+    }
+}
+
+/// A pick's sample with its filter and wraps as constants.
+#[inline(always)]
+fn sample_pick(pick: &FastPick<'_>, s: f32, t: f32) -> [f32; 4] {
+    match (pick.linear, pick.repeat) {
+        (false, [false, false]) => pick.sample::<false, false, false>(s, t),
+        (false, [false, true]) => pick.sample::<false, false, true>(s, t),
+        (false, [true, false]) => pick.sample::<false, true, false>(s, t),
+        (false, [true, true]) => pick.sample::<false, true, true>(s, t),
+        (true, [false, false]) => pick.sample::<true, false, false>(s, t),
+        (true, [false, true]) => pick.sample::<true, false, true>(s, t),
+        (true, [true, false]) => pick.sample::<true, true, false>(s, t),
+        (true, [true, true]) => pick.sample::<true, true, true>(s, t),
     }
 }
 
@@ -325,19 +383,8 @@ fn fused<const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: boo
         let q = at(b + 3, l1, l2);
         let inv_q = if q != 0.0 { 1.0 / q } else { 0.0 };
         let (s, t) = (at(b, l1, l2) * inv_q, at(b + 1, l1, l2) * inv_q);
-        let [rs, gs, bs, a_s] = pick.sample::<LINEAR, RS, RT>(s, t);
-        let [rf, gf, bf, af] = f.color[i];
-        // Table 3.22: REPLACE and MODULATE for RGB and RGBA textures.
-        let a = if alpha {
-            if MODULATE { af * a_s } else { a_s }
-        } else {
-            af
-        };
-        f.color[i] = if MODULATE {
-            [rf * rs, gf * gs, bf * bs, a]
-        } else {
-            [rs, gs, bs, a]
-        };
+        let texel = pick.sample::<LINEAR, RS, RT>(s, t);
+        f.color[i] = env_rgb(MODULATE, alpha, f.color[i], texel);
     }
 }
 
@@ -378,5 +425,30 @@ fn plain_ops<const DEPTH: bool>(
         for (c, src) in color.iter_mut().zip(&f.color[..n]) {
             *c = src.map(to_unorm8);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn env_rgb_is_tex_env() {
+        let vals = [0.0f32, 0.2, 0.5, 0.77, 1.0];
+        for mode in [GL_REPLACE, GL_MODULATE] {
+            for base in [BaseFormat::Rgb, BaseFormat::Rgba] {
+                let (m, a) = simple_env(mode, base).unwrap();
+                for &x in &vals {
+                    for &y in &vals {
+                        let cf = [x, y, 1.0 - x, y * 0.5];
+                        let ct = [y, x, x * y, 1.0 - y];
+                        let want = tex_env(mode, base, cf, ct, [0.3; 4]);
+                        assert_eq!(env_rgb(m, a, cf, ct), want, "{mode:#x} {base:?}");
+                    }
+                }
+            }
+        }
+        assert!(simple_env(GL_DECAL, BaseFormat::Rgba).is_none());
+        assert!(simple_env(GL_MODULATE, BaseFormat::Luminance).is_none());
     }
 }
