@@ -22,7 +22,18 @@ fn fuzz_corpus_and_bounded_run() {
         save: false,
         out: repo.join("target/fuzz_out"),
     };
-    let r = fuzz::fuzz(&opt).expect("fuzz run");
+    // The fuzzer's panic hook records panics instead of printing them, so a failure is
+    // reported with eprintln before the test fails.
+    let r = match fuzz::fuzz(&opt) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("the fuzz run could not start: {e}");
+            panic!("fuzz run: {e}");
+        }
+    };
+    for (input, msg) in &r.findings {
+        eprintln!("softgl panicked on {}: {msg}", input.display());
+    }
     println!(
         "{} executions in {:.1} s, {} replayed, corpus {}, {} features",
         r.executions, r.seconds, r.replayed, r.corpus, r.features

@@ -64,7 +64,10 @@ impl Context {
             domain[0] == domain[1] || bad_order(order[0]) || bad_stride(stride[0]),
             dim == 2 && (domain[2] == domain[3] || bad_order(order[1]) || bad_stride(stride[1])),
         );
-        let count = (order[0].max(0) * order[1].max(0)) as usize * k;
+        // In usize with saturation: bad orders (refused below) may be as large as i32 allows.
+        let count = (order[0].max(0) as usize)
+            .saturating_mul(order[1].max(0) as usize)
+            .saturating_mul(k);
         if u_bad || v_bad || points.len() != count {
             return self.error(GL_INVALID_VALUE);
         }

@@ -1318,11 +1318,17 @@ fn image_bytes_of(pack: bool, size: [usize; 3], format: GLenum, type_: GLenum) -
     let l = if row_length > 0 { row_length } else { w }.max(w);
     let rows = if image_height > 0 { image_height } else { h }.max(h);
     let (row, first) = if type_ == GL_BITMAP {
-        let row = (l + skip_pixels).div_ceil(8 * align) * align;
+        let row = l
+            .saturating_add(skip_pixels)
+            .div_ceil(8 * align)
+            .saturating_mul(align);
         (row, skip_pixels / 8)
     } else {
         let group = group_bytes(format, type_);
-        let row = (l.saturating_mul(group)).div_ceil(align) * align;
+        let row = l
+            .saturating_mul(group)
+            .div_ceil(align)
+            .saturating_mul(align);
         (row, skip_pixels.saturating_mul(group))
     };
     let image = row.saturating_mul(rows);

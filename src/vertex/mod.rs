@@ -67,7 +67,7 @@ impl VertexProgram {
         let (hw, hh) = (v.width as f32 / 2.0, v.height as f32 / 2.0);
         // Keep window coordinates within ±2^21 pixels whatever the viewport.
         let guard = ((1 << 21) as f32
-            / (hw.max(hh).max(1.0) * 2.0 + v.x.abs().max(v.y.abs()) as f32))
+            / (hw.max(hh).max(1.0) * 2.0 + v.x.unsigned_abs().max(v.y.unsigned_abs()) as f32))
             .max(1.0);
         let texgen = std::array::from_fn(|u| {
             let tu = &state.texture.units[u];
