@@ -47,12 +47,8 @@ impl Rng {
 }
 
 const CAPS: [u32; 6] = [0x0B71, 0x0BE2, 0x0B44, 0x0B60, 0x0DE1, 0x0BC0];
-const BLEND_SRC: [u32; 10] = [
-    0, 1, 0x306, 0x307, 0x302, 0x303, 0x304, 0x305, 0x308, 0x300,
-];
-const BLEND_DST: [u32; 10] = [
-    0, 1, 0x300, 0x301, 0x302, 0x303, 0x304, 0x305, 0x306, 0x307,
-];
+const BLEND_SRC: [u32; 10] = [0, 1, 0x306, 0x307, 0x302, 0x303, 0x304, 0x305, 0x308, 0x300];
+const BLEND_DST: [u32; 10] = [0, 1, 0x300, 0x301, 0x302, 0x303, 0x304, 0x305, 0x306, 0x307];
 const MODES: [u32; 10] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9];
 const MIN_FILTERS: [u32; 6] = [0x2600, 0x2601, 0x2700, 0x2701, 0x2702, 0x2703];
 const MAG_FILTERS: [u32; 2] = [0x2600, 0x2601];
@@ -130,11 +126,7 @@ fn program(rng: &mut Rng) -> String {
             12 => match rng.below(4) {
                 0 => o(format!("rotate {} 0 0 1", rng.below(360))),
                 1 => o(format!("rotate {} 1 1 0", rng.below(360))),
-                2 => o(format!(
-                    "scale {} {} 1",
-                    rng.f(0.25, 1.5),
-                    rng.f(0.25, 1.5)
-                )),
+                2 => o(format!("scale {} {} 1", rng.f(0.25, 1.5), rng.f(0.25, 1.5))),
                 _ => o(format!(
                     "translate {} {} {}",
                     rng.f(-0.5, 0.5),

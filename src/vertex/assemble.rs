@@ -123,9 +123,13 @@ pub enum Cut {
     Fan,
     /// A separate quad a-b-c-d as a-b-d, b-c-d (llvmpipe's primitive pipeline).
     QuadBD,
-    /// A quad strip's quad, given as v0 v1 v3 v2: v2-v0-v3, v0-v1-v3 (Mesa's order for
-    /// the last vertex provoking; the same triangles as the fan).
+    /// A quad strip's quad, given as v0 v1 v3 v2: v2-v0-v3, v0-v1-v3 (Mesa's order in
+    /// feedback and selection, the last vertex provoking; the same triangles as the fan).
     Strip,
+    /// The same triangles in the other order, v0-v1-v3 then v2-v0-v3, as llvmpipe's
+    /// rasterizer takes them (measured on bow-tie quads, where the two overlap and the
+    /// last one shows; the spec leaves non-convex quads undefined).
+    StripRender,
     /// A fan from the first vertex with that vertex last in each triangle: v1-v2-v0,
     /// v2-v3-v0, … (Mesa's primitive pipeline, which feedback and selection take).
     FanLast,
@@ -138,6 +142,17 @@ fn boundary(v: &ClipVertex) -> ClipVertex {
 }
 
 impl Sink<'_> {
+    /// Whether llvmpipe's draw module would send these quads through its primitive
+    /// pipeline rather than straight to its rasterizer: always for feedback and
+    /// selection, and for outlines, stipple, or any vertex outside the view volume.
+    fn takes_pipeline(&self, v: &[ClipVertex]) -> bool {
+        let setup = &self.vp.prims;
+        !matches!(self.raster, Output::Render(_))
+            || setup.mode != [GL_FILL, GL_FILL]
+            || setup.stipple
+            || v.iter().any(|p| outcode(p, 1.0) != 0)
+    }
+
     fn flat_color(&self, v: &ClipVertex) -> Option<[f32; 4]> {
         self.vp
             .flat
@@ -261,6 +276,10 @@ impl Sink<'_> {
                 Cut::Strip => {
                     self.fill_triangle([d, a, c], provoking);
                     return self.fill_triangle([a, b, c], provoking);
+                }
+                Cut::StripRender => {
+                    self.fill_triangle([a, b, c], provoking);
+                    return self.fill_triangle([d, a, c], provoking);
                 }
                 Cut::Fan | Cut::FanLast => {}
             }
@@ -387,11 +406,8 @@ impl Sink<'_> {
                 // so do feedback and selection, which always take that pipeline).
                 // Measured: one vertex outside the view volume or an enabled clip plane
                 // anywhere in the Begin/End moves every quad of it to v1–v3.
-                let setup = &self.vp.prims;
-                let bd = !matches!(self.raster, Output::Render(_))
-                    || setup.mode != [GL_FILL, GL_FILL]
-                    || setup.stipple
-                    || v.iter().any(|p| outcode(p, 1.0) != 0);
+                // Mesa trims the vertices no quad uses before it looks.
+                let bd = self.takes_pipeline(&v[..n / 4 * 4]);
                 for i in (0..n / 4 * 4).step_by(4) {
                     self.polygon(
                         &v[i..i + 4],
@@ -401,13 +417,21 @@ impl Sink<'_> {
                 }
             }
             GL_QUAD_STRIP => {
+                // The two triangles overlap only in a bow-tie quad, where the last one
+                // shows: llvmpipe's rasterizer and its primitive pipeline (as for
+                // GL_QUADS above) draw them in opposite orders.
+                let cut = if self.takes_pipeline(&v[..n / 2 * 2]) {
+                    Cut::Strip
+                } else {
+                    Cut::StripRender
+                };
                 let mut i = 0;
                 while i + 3 < n {
                     // Filled along the i – i+3 diagonal as llvmpipe and softpipe both do
                     // (measured: the other diagonal moves texels on bumpy strips), in
                     // Mesa's triangle order; i+3 is the provoking vertex (table 2.12).
                     let q = [v[i], v[i + 1], v[i + 3], v[i + 2]].map(|v| boundary(&v));
-                    self.polygon(&q, &v[i + 3], Cut::Strip);
+                    self.polygon(&q, &v[i + 3], cut);
                     i += 2;
                 }
             }
