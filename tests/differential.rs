@@ -2,10 +2,11 @@
 //! c_tests/diff_player.c on softgl (through a names folder) and on Mesa's OSMesa
 //! (llvmpipe); the glGetError sequences must match exactly and the images must be
 //! within the thresholds below. An image disagreement is replayed on softpipe: when
-//! Mesa's two drivers also disagree beyond the same thresholds the program is in the
-//! spec's latitude (edges, LOD selection, ...), otherwise softgl is the suspect.
+//! Mesa's two drivers also disagree beyond the same thresholds, and softpipe is at
+//! least as far from llvmpipe as softgl is, the program is in the spec's latitude
+//! (line and polygon edges, LOD selection, ...); otherwise softgl is the suspect.
 //!
-//! Default: 150 programs from seed 1 (SOFTGL_DIFF_PROGRAMS=N, SOFTGL_DIFF_SEED=S).
+//! Default: 300 programs from seed 1 (SOFTGL_DIFF_PROGRAMS=N, SOFTGL_DIFF_SEED=S).
 //! Each disagreement is written to target/<profile>/differential/findings.txt, with
 //! its script kept beside it; c_tests/differential_findings.md classifies them.
 
@@ -14,9 +15,13 @@ use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 /// Thresholds: a program disagrees when PSNR drops below this...
+/// (Measured with SOFTGL_DIFF_SPREAD=1 on the 500 programs of seed 1: llvmpipe vs
+/// softpipe differ at all on 204 and beyond these thresholds on 111, worst 17.55 dB
+/// and 17.6% over 2; softgl vs llvmpipe beyond them on 3, all lines. So these are far
+/// tighter than Mesa's own spread.)
 const MIN_PSNR: f64 = 30.0;
 /// ...or more than this share (percent) of pixels differ by more than 2.
 const MAX_OVER2: f64 = 5.0;
@@ -298,7 +303,7 @@ fn softgl_agrees_with_mesa_on_random_programs() {
     let n: usize = std::env::var("SOFTGL_DIFF_PROGRAMS")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(150);
+        .unwrap_or(300);
     let seed: u64 = std::env::var("SOFTGL_DIFF_SEED")
         .ok()
         .and_then(|v| v.parse().ok())
@@ -333,8 +338,12 @@ fn softgl_agrees_with_mesa_on_random_programs() {
     let ops: usize = results.iter().map(|r| r.1.lines().count()).sum();
     let mut report = String::new();
     let (mut agree, mut latitude, mut suspect, mut errors, mut failed) = (0, 0, 0, 0, 0);
-    let mut worst_spread: Option<Diff> = None;
+    let mut spreads: Vec<Diff> = Vec::new();
     for (i, text, outcome) in &results {
+        match outcome {
+            Outcome::Agree(Some(s)) | Outcome::Image { spread: s, .. } => spreads.push(*s),
+            _ => {}
+        }
         let line = match outcome {
             Outcome::Agree(_) => {
                 agree += 1;
@@ -349,11 +358,9 @@ fn softgl_agrees_with_mesa_on_random_programs() {
                 format!("program {i}: ERROR SEQUENCE differs: {e}")
             }
             Outcome::Image { diff, spread } => {
-                if disagrees(spread) {
+                // Latitude only when softpipe is at least as far from llvmpipe.
+                if disagrees(spread) && spread.psnr <= diff.psnr {
                     latitude += 1;
-                    if worst_spread.is_none_or(|w| spread.psnr < w.psnr) {
-                        worst_spread = Some(*spread);
-                    }
                     format!(
                         "program {i}: image, latitude (llvmpipe vs softpipe {spread}): softgl vs llvmpipe {diff}"
                     )
@@ -379,16 +386,31 @@ fn softgl_agrees_with_mesa_on_random_programs() {
         results.len(),
         started.elapsed().as_secs_f64()
     );
+    if spread_wanted() {
+        let beyond = spreads.iter().filter(|d| disagrees(d)).count();
+        let differ = spreads.iter().filter(|d| d.max > 0).count();
+        let worst_over2 = spreads.iter().map(|d| d.over2).fold(0.0, f64::max);
+        let worst_psnr = spreads.iter().map(|d| d.psnr).fold(f64::INFINITY, f64::min);
+        eprintln!(
+            "llvmpipe vs softpipe on {} programs: {differ} differ at all, {beyond} beyond \
+             the thresholds; worst over2 {worst_over2:.3}%, worst PSNR {worst_psnr:.2} dB",
+            spreads.len()
+        );
+    }
     assert_eq!(failed, 0, "a program failed to run");
     assert_eq!(errors, 0, "glGetError sequences differ from Mesa's");
     assert_eq!(suspect, 0, "images differ where Mesa's own drivers agree");
 }
 
 enum Outcome {
-    Agree(Diff),
+    /// With the llvmpipe-vs-softpipe spread when SOFTGL_DIFF_SPREAD=1 asked for it.
+    Agree(Option<Diff>),
     Failed(String),
     Errors(String),
-    Image { diff: Diff, spread: Diff },
+    Image {
+        diff: Diff,
+        spread: Diff,
+    },
 }
 
 fn compare(i: usize, text: &str, dir: &Path, bin: &Path, names: &Path) -> Outcome {
@@ -407,12 +429,12 @@ fn compare(i: usize, text: &str, dir: &Path, bin: &Path, names: &Path) -> Outcom
         (Err(e), _) => return Outcome::Failed(format!("softgl: {e}")),
         (_, Err(e)) => return Outcome::Failed(format!("llvmpipe: {e}")),
     };
-    let out = if soft.errors != mesa.errors {
+    if soft.errors != mesa.errors {
         Outcome::Errors(first_error_difference(&soft.errors, &mesa.errors))
     } else {
         let diff = Diff::between(&soft.img, &mesa.img).unwrap();
-        if !disagrees(&diff) {
-            Outcome::Agree(diff)
+        if !disagrees(&diff) && !spread_wanted() {
+            Outcome::Agree(None)
         } else {
             match play(
                 bin,
@@ -420,14 +442,22 @@ fn compare(i: usize, text: &str, dir: &Path, bin: &Path, names: &Path) -> Outcom
                 &ppm("softpipe"),
                 &[("GALLIUM_DRIVER", Path::new("softpipe"))],
             ) {
-                Ok(sp) => Outcome::Image {
-                    diff,
-                    spread: Diff::between(&sp.img, &mesa.img).unwrap(),
-                },
+                Ok(sp) => {
+                    let spread = Diff::between(&sp.img, &mesa.img).unwrap();
+                    if disagrees(&diff) {
+                        Outcome::Image { diff, spread }
+                    } else {
+                        Outcome::Agree(Some(spread))
+                    }
+                }
                 Err(e) => Outcome::Failed(format!("softpipe: {e}")),
             }
         }
-    };
-    let _ = Duration::ZERO;
-    out
+    }
+}
+
+/// SOFTGL_DIFF_SPREAD=1 replays every program on softpipe, to measure how far Mesa's
+/// two drivers are apart on these scripts (what the thresholds rest on).
+fn spread_wanted() -> bool {
+    std::env::var_os("SOFTGL_DIFF_SPREAD").is_some_and(|v| v == "1")
 }
