@@ -406,8 +406,9 @@ impl Sink<'_> {
                 // so do feedback and selection, which always take that pipeline).
                 // Measured: one vertex outside the view volume or an enabled clip plane
                 // anywhere in the Begin/End moves every quad of it to v1–v3.
-                // Mesa trims the vertices no quad uses before it looks.
-                let bd = self.takes_pipeline(&v[..n / 4 * 4]);
+                // Mesa trims the vertices no quad uses before it looks. Flat shading
+                // takes v1–v3 too (measured on a bow-tie quad, tests/differential.rs).
+                let bd = self.vp.flat || self.takes_pipeline(&v[..n / 4 * 4]);
                 for i in (0..n / 4 * 4).step_by(4) {
                     self.polygon(
                         &v[i..i + 4],
