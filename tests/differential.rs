@@ -151,12 +151,14 @@ fn program(rng: &mut Rng) -> String {
                 }
             }
             // Invalid calls: the errors must match.
-            14 => o(match rng.below(6) {
+            14 => o(match rng.below(7) {
                 0 => "enable 0x1234".into(),
                 1 => "blend 0x9999 1".into(),
                 2 => "depthfunc 0x1234".into(),
                 3 => "pointsize -1".into(),
                 4 => "polygonmode 0x408 0x1234".into(),
+                5 if pushed == 0 => "pop".into(), // stack underflow
+                5 => "linewidth 0".into(),
                 _ => "shade 0x1234".into(),
             }),
             _ => {
