@@ -8,9 +8,9 @@
 
 use std::ffi::{CStr, c_int};
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Output, Stdio};
+use std::process::{Command, Output, Stdio};
 use std::sync::{Mutex, OnceLock};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use softgl::glx::consts::*;
 use softgl::glx::xlib::*;
@@ -109,113 +109,11 @@ fn text(o: &Output) -> String {
     )
 }
 
-// ---- an Xvfb of our own ----
+// ---- an Xvfb of our own (the one tests/glut.rs uses) ----
 
-struct Xvfb {
-    child: Child,
-    display: String,
-}
-
-impl Xvfb {
-    /// Start `Xvfb :N -screen 0 640x480x24 extra…` on a free display number.
-    fn start(extra: &[&str]) -> Option<Xvfb> {
-        if !have("Xvfb") {
-            skip("Xvfb is not installed (apt-get install xvfb)");
-            return None;
-        }
-        // Parallel tests of this binary pick numbers one at a time.
-        static PICK: Mutex<u32> = Mutex::new(0);
-        let mut next = PICK.lock().unwrap_or_else(|e| e.into_inner());
-        let base = 200 + (std::process::id() % 300) * 10;
-        for _ in 0..40 {
-            let n = base + *next;
-            *next += 1;
-            let sock = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
-            if sock.exists() || Path::new(&format!("/tmp/.X{n}-lock")).exists() {
-                continue;
-            }
-            let mut child = Command::new("Xvfb")
-                .arg(format!(":{n}"))
-                .args(["-screen", "0", "640x480x24", "-nolisten", "tcp"])
-                .args(extra)
-                .stdout(Stdio::null())
-                .stderr(Stdio::null())
-                .spawn()
-                .ok()?;
-            let t = Instant::now();
-            while t.elapsed() < Duration::from_secs(10) {
-                if let Ok(Some(_)) = child.try_wait() {
-                    break; // lost a race for the number: try the next
-                }
-                if sock.exists() {
-                    return Some(Xvfb {
-                        child,
-                        display: format!(":{n}"),
-                    });
-                }
-                std::thread::sleep(Duration::from_millis(50));
-            }
-            let _ = child.kill();
-            let _ = child.wait();
-        }
-        panic!("could not start Xvfb on any display number");
-    }
-
-    fn command(&self, program: &Path) -> Command {
-        let mut c = Command::new(program);
-        c.env("DISPLAY", &self.display)
-            .env_remove("LD_PRELOAD")
-            .env_remove("LD_LIBRARY_PATH");
-        c
-    }
-
-    /// Run until exit, or kill after `limit`; (output, whether it was still running).
-    /// Output goes through files: a pipe nobody reads would stall a chatty program.
-    fn run(&self, mut c: Command, limit: Duration) -> (Output, bool) {
-        static RUNS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-        let k = RUNS.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-        let (out, err) = (
-            build_dir().join(format!("run{k}.out")),
-            build_dir().join(format!("run{k}.err")),
-        );
-        let mut child = c
-            .stdout(std::fs::File::create(&out).expect("stdout file"))
-            .stderr(std::fs::File::create(&err).expect("stderr file"))
-            .spawn()
-            .expect("spawn");
-        let t = Instant::now();
-        let mut killed = false;
-        while child.try_wait().expect("wait").is_none() {
-            if t.elapsed() > limit {
-                let _ = child.kill();
-                killed = true;
-                break;
-            }
-            std::thread::sleep(Duration::from_millis(50));
-        }
-        let status = child.wait().expect("wait");
-        let o = Output {
-            status,
-            stdout: std::fs::read(&out).unwrap_or_default(),
-            stderr: std::fs::read(&err).unwrap_or_default(),
-        };
-        (o, killed)
-    }
-}
-
-impl Drop for Xvfb {
-    fn drop(&mut self) {
-        // SIGTERM lets the server remove its socket and lock file.
-        // SAFETY: kill(2) on the pid of our own child, which has not been reaped.
-        unsafe { libc::kill(self.child.id() as libc::pid_t, libc::SIGTERM) };
-        let t = Instant::now();
-        while matches!(self.child.try_wait(), Ok(None)) && t.elapsed() < Duration::from_secs(5) {
-            std::thread::sleep(Duration::from_millis(20));
-        }
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
+#[path = "common/xvfb.rs"]
+mod xvfb;
+use xvfb::Xvfb;
 
 // ---- the structures softgl declares ----
 

@@ -1,6 +1,5 @@
 //! Helpers for tests that run C programs under an Xvfb of their own: where the build
-//! is, compiling a program once per run, and the server. (tests/glx.rs has its own
-//! copy of the same server helper.)
+//! is, compiling a program once per run, and the server (tests/glut.rs and tests/glx.rs).
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
