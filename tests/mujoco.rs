@@ -8,7 +8,7 @@
 //! Without python3, the mujoco module (`pip install mujoco`) or Mesa's libOSMesa the
 //! test says so and passes.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 use softgl::tools::images::{Diff, Img};
@@ -28,24 +28,11 @@ const MESA_OSMESA: &str = "/usr/lib/x86_64-linux-gnu/libOSMesa.so.8";
 const MIN_PSNR: f64 = 32.5;
 const MAX_OVER2: f64 = 10.0;
 
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
+// The repository, the build folder and the skip message of the other process tests.
+#[path = "common/xvfb.rs"]
+mod xvfb;
+use xvfb::{profile_dir, repo, skip};
 
-/// `target/<profile>`, where cargo put libsoftgl.so.
-fn profile_dir() -> PathBuf {
-    let exe = std::env::current_exe().expect("current_exe");
-    exe.parent()
-        .and_then(Path::parent)
-        .expect("test executable in target/<profile>/deps")
-        .to_path_buf()
-}
-
-fn skip(why: &str) {
-    println!("SKIPPED: {why}");
-}
-
-/// Runs the scene script with `env`, returning the image or what went wrong.
 fn render(out: &Path, env: &[(&str, &str)]) -> Result<Img, String> {
     let script = repo().join("c_tests/mujoco_scene.py");
     let mut cmd = Command::new("python3");

@@ -466,36 +466,29 @@ impl Context {
         let (cw, ch) = (sx1 - sx0, sy1 - sy0);
         let fb = &self.fb;
         let tr = &self.state.transfer;
+        // The rectangle's depths in [0, 1] after the depth transfer (spec 4.3.2).
+        let depth = || -> Vec<f32> {
+            let max = fb.depth_max() as f64;
+            let mut z: Vec<f32> = fb
+                .read_depth(sx0, sy0, cw, ch)
+                .iter()
+                .map(|&d| (d as f64 / max) as f32)
+                .collect();
+            tr.apply_depth(&mut z);
+            z.into_iter().map(|v| v.clamp(0.0, 1.0)).collect()
+        };
         let data = match type_ {
-            GL_DEPTH => {
-                let max = fb.depth_max() as f64;
-                let mut z: Vec<f32> = fb
-                    .read_depth(sx0, sy0, cw, ch)
+            GL_DEPTH => PixelData::Depth(depth()),
+            GL_DEPTH_STENCIL => PixelData::DepthStencil {
+                depth: depth(),
+                stencil: fb
+                    .read_stencil(sx0, sy0, cw, ch)
                     .iter()
-                    .map(|&d| (d as f64 / max) as f32)
-                    .collect();
-                tr.apply_depth(&mut z);
-                PixelData::Depth(z.into_iter().map(|v| v.clamp(0.0, 1.0)).collect())
-            }
-            GL_DEPTH_STENCIL => {
-                let max = fb.depth_max() as f64;
-                let mut z: Vec<f32> = fb
-                    .read_depth(sx0, sy0, cw, ch)
-                    .iter()
-                    .map(|&d| (d as f64 / max) as f32)
-                    .collect();
-                tr.apply_depth(&mut z);
-                PixelData::DepthStencil {
-                    depth: z.into_iter().map(|v| v.clamp(0.0, 1.0)).collect(),
-                    stencil: fb
-                        .read_stencil(sx0, sy0, cw, ch)
-                        .iter()
-                        .map(|&s| tr.stencil(s as i64) as u8)
-                        .collect(),
-                    write_mask: self.state.stencil.write_mask as u8,
-                    depth_write: self.state.depth.mask,
-                }
-            }
+                    .map(|&s| tr.stencil(s as i64) as u8)
+                    .collect(),
+                write_mask: self.state.stencil.write_mask as u8,
+                depth_write: self.state.depth.mask,
+            },
             GL_STENCIL => PixelData::Stencil {
                 values: fb
                     .read_stencil(sx0, sy0, cw, ch)
