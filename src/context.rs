@@ -323,6 +323,7 @@ impl Context {
             raster: self.render.output(&mut self.raster, mode),
             fb: &mut self.fb,
             state: &ds,
+            in_list: self.lists.depth > 0,
         };
         sink.assemble(mode, vertices);
     }

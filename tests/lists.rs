@@ -224,3 +224,40 @@ fn lists_are_shared_by_a_share_group() {
     OSMesaDestroyContext(b);
     drop(a);
 }
+
+/// A smooth quad whose four corners differ: red, green, blue, white counter-clockwise
+/// from the lower left of a 64×64 window.
+fn corner_quad() {
+    glBegin(GL_QUADS);
+    glColor3f(1.0, 0.0, 0.0);
+    glVertex2f(-1.0, -1.0);
+    glColor3f(0.0, 1.0, 0.0);
+    glVertex2f(-1.0, 1.0);
+    glColor3f(0.0, 0.0, 1.0);
+    glVertex2f(1.0, 1.0);
+    glColor3f(1.0, 1.0, 1.0);
+    glVertex2f(1.0, -1.0);
+    glEnd();
+}
+
+#[test]
+fn quads_from_a_list_are_cut_as_mesa_compiles_them() {
+    // Mesa 22.3 turns a list's quads into triangles cut along v1–v3 (llvmpipe and
+    // softpipe alike: green at (16, 44) is 243), while llvmpipe draws the same quad
+    // in immediate mode along v0–v2 (112). Values measured on both drivers.
+    let mut c = Ctx::new(64, 64);
+    glShadeModel(GL_SMOOTH);
+    glClear(GL_COLOR_BUFFER_BIT);
+    corner_quad();
+    let immediate = c.pixel(16, 44);
+    let l = glGenLists(1);
+    glNewList(l, GL_COMPILE);
+    corner_quad();
+    glEndList();
+    glClear(GL_COLOR_BUFFER_BIT);
+    glCallList(l);
+    let listed = c.pixel(16, 44);
+    assert_eq!(&immediate[..3], &[78, 112, 66]);
+    assert_eq!(&listed[..3], &[78, 243, 66]);
+    assert_eq!(error(), GL_NO_ERROR);
+}

@@ -114,6 +114,9 @@ pub struct Sink<'a> {
     pub raster: Output<'a>,
     pub fb: &'a mut Framebuffer,
     pub state: &'a Arc<DrawState>,
+    /// Drawn by glCallList: Mesa compiles a list's quads into triangles cut along
+    /// v1–v3 (llvmpipe and softpipe alike), where its immediate quads may take v0–v2.
+    pub in_list: bool,
 }
 
 /// How a filled polygon is cut into triangles, in Mesa's order (which feedback shows).
@@ -408,7 +411,9 @@ impl Sink<'_> {
                 // anywhere in the Begin/End moves every quad of it to v1–v3.
                 // Mesa trims the vertices no quad uses before it looks. Flat shading
                 // takes v1–v3 too (measured on a bow-tie quad, tests/differential.rs).
-                let bd = self.vp.flat || self.takes_pipeline(&v[..n / 4 * 4]);
+                // A display list's quads were made triangles when Mesa compiled it, cut
+                // along v1–v3 on both drivers (measured, tests/lists.rs).
+                let bd = self.in_list || self.vp.flat || self.takes_pipeline(&v[..n / 4 * 4]);
                 for i in (0..n / 4 * 4).step_by(4) {
                     self.polygon(
                         &v[i..i + 4],
