@@ -43,6 +43,8 @@ impl Rasterizer {
     ) {
         let p = &state.prims;
         let s0 = self.stipple_counter;
+        let ends = v.map(super::setup::snap_line_end);
+        let v = [&ends[0], &ends[1]];
         if p.line_smooth {
             let stipple = p.line_stipple.map(|st| (st, s0));
             let (prim, pieces) = Smooth::line(v, p.smooth_line_width, flat, state, stipple);

@@ -27,6 +27,22 @@ fn snap(v: f32) -> Option<i64> {
     Some((v * ONE as f32).round() as i64)
 }
 
+/// A line's endpoint on the 1/256-pixel grid that triangles snap to, as llvmpipe snaps
+/// every primitive: a horizontal line at y = 125 reached through an orthographic
+/// projection arrives as 125.00001 and would otherwise leave the row the tie rule of
+/// `Line::rasterize` gives it. Out-of-range positions are left for setup to reject.
+pub fn snap_line_end(v: &WinVertex) -> WinVertex {
+    let grid = |c: f32| match snap(c) {
+        Some(i) => i as f32 / ONE as f32,
+        None => c,
+    };
+    WinVertex {
+        x: grid(v.x),
+        y: grid(v.y),
+        ..*v
+    }
+}
+
 /// The pixels whose centres may lie in [lo, hi] (fixed point), as a half-open range.
 fn pixel_span(lo: i64, hi: i64) -> (i32, i32) {
     let first = (lo - HALF + ONE - 1).div_euclid(ONE);
