@@ -19,6 +19,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_ARB_framebuffer_object",
     "GL_EXT_framebuffer_object",
     "GL_EXT_packed_depth_stencil",
+    "GL_ARB_point_sprite",
 ];
 
 /// The core features softgl implements, in order.

@@ -33,6 +33,7 @@ fn context_caps() -> impl Iterator<Item = GLenum> {
         GL_MULTISAMPLE,
         GL_NORMALIZE,
         GL_POINT_SMOOTH,
+        GL_POINT_SPRITE_ARB,
         GL_POLYGON_OFFSET_FILL,
         GL_POLYGON_OFFSET_LINE,
         GL_POLYGON_OFFSET_POINT,

@@ -14,6 +14,7 @@ use crate::state::polygon::{MAX_LINE_WIDTH, MAX_POINT_SIZE, SIZE_GRANULARITY};
 pub(crate) fn cap_flag(s: &mut State, cap: GLenum) -> Option<&mut bool> {
     Some(match cap {
         GL_POINT_SMOOTH => &mut s.points.smooth,
+        GL_POINT_SPRITE_ARB => &mut s.points.sprite,
         GL_LINE_SMOOTH => &mut s.lines.smooth,
         GL_LINE_STIPPLE => &mut s.lines.stipple,
         GL_POLYGON_SMOOTH => &mut s.polygon.smooth,
@@ -29,6 +30,7 @@ pub(crate) fn cap_flag(s: &mut State, cap: GLenum) -> Option<&mut bool> {
 pub(crate) fn cap_value(s: &State, cap: GLenum) -> Option<bool> {
     Some(match cap {
         GL_POINT_SMOOTH => s.points.smooth,
+        GL_POINT_SPRITE_ARB => s.points.sprite,
         GL_LINE_SMOOTH => s.lines.smooth,
         GL_LINE_STIPPLE => s.lines.stipple,
         GL_POLYGON_SMOOTH => s.polygon.smooth,
@@ -193,6 +195,7 @@ impl Context {
             GL_EDGE_FLAG => one(B(s.current.edge_flag)),
             GL_POINT_SIZE => one(f(pt.size)),
             GL_POINT_SMOOTH => one(B(pt.smooth)),
+            GL_POINT_SPRITE_ARB => one(B(pt.sprite)),
             GL_POINT_SIZE_MIN => one(f(pt.size_min)),
             GL_POINT_SIZE_MAX => one(f(pt.size_max)),
             GL_POINT_FADE_THRESHOLD_SIZE => one(f(pt.fade_threshold)),

@@ -755,7 +755,8 @@ impl Context {
     }
 
     /// glTexEnv{if}[v] (spec 3.8.13): GL_TEXTURE_ENV's mode, colour and combine
-    /// settings, and GL_TEXTURE_FILTER_CONTROL's LOD bias.
+    /// settings, GL_TEXTURE_FILTER_CONTROL's LOD bias, and GL_POINT_SPRITE_ARB's
+    /// coordinate replacement of the active unit (ARB_point_sprite).
     pub fn tex_env(&mut self, target: GLenum, pname: GLenum, values: &[f32]) {
         if let Err(e) = texture::validate_tex_env(target, pname, values) {
             return self.error(e);
@@ -779,7 +780,12 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let u = &mut self.state.texture.units[self.state.texture.active_unit];
+        let unit = self.state.texture.active_unit;
+        if target == GL_POINT_SPRITE_ARB {
+            self.state.points.coord_replace[unit] = values[0].trunc() == 1.0;
+            return;
+        }
+        let u = &mut self.state.texture.units[unit];
         let c = &mut u.combine;
         match pname {
             GL_TEXTURE_ENV_MODE => u.env_mode = e,
@@ -834,6 +840,10 @@ impl Context {
             (GL_TEXTURE_ENV, GL_RGB_SCALE) => Some(vec![c.rgb_scale]),
             (GL_TEXTURE_ENV, GL_ALPHA_SCALE) => Some(vec![c.alpha_scale]),
             (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => Some(vec![u.lod_bias]),
+            (GL_POINT_SPRITE_ARB, GL_COORD_REPLACE_ARB) => {
+                let on = self.state.points.coord_replace[self.state.texture.active_unit];
+                Some(vec![if on { 1.0 } else { 0.0 }])
+            }
             _ => None,
         };
         if v.is_none() {

@@ -6,6 +6,7 @@
 
 use super::setup::{Line, Point, Triangle};
 use super::smooth::Smooth;
+use super::sprite::Sprite;
 use super::stipple::{aliased_point_width, smooth_point_diameter};
 use super::{DrawState, Prim, Rasterizer, WinVertex};
 use crate::framebuffer::Framebuffer;
@@ -161,7 +162,10 @@ impl Rasterizer {
         state: &Arc<DrawState>,
         v: &WinVertex,
     ) {
-        let prim = if state.prims.point_smooth {
+        let prim = if let Some(replace) = state.prims.point_sprite {
+            // A sprite ignores POINT_SMOOTH; its sizes are those of smooth points.
+            Sprite::setup(v, smooth_point_diameter(v.size), replace, state).map(Prim::Sprite)
+        } else if state.prims.point_smooth {
             Smooth::point(v, smooth_point_diameter(v.size), state)
                 .map(|s| Prim::Smooth(Box::new(s)))
         } else {

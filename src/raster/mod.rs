@@ -9,6 +9,7 @@ pub mod program;
 pub mod quality;
 pub mod setup;
 pub mod smooth;
+pub mod sprite;
 pub mod stipple;
 
 use std::sync::{Arc, Mutex};
@@ -92,6 +93,7 @@ enum Prim {
     Line(Line),
     Point(Point),
     Smooth(Box<smooth::Smooth>),
+    Sprite(sprite::Sprite),
     Clear(ClearOp),
     Pixels(pixels::PixelRect),
 }
@@ -103,6 +105,7 @@ impl Prim {
             Prim::Line(l) => l.bbox,
             Prim::Point(p) => p.bbox,
             Prim::Smooth(s) => s.bbox,
+            Prim::Sprite(s) => s.bbox,
             Prim::Clear(c) => c.rect,
             Prim::Pixels(r) => r.rect,
         }
@@ -262,6 +265,7 @@ impl Rasterizer {
                             Prim::Tri(t) => t.rasterize(&mut tile, &states[*s as usize]),
                             Prim::Line(l) => l.rasterize(&mut tile, &states[*s as usize]),
                             Prim::Point(pt) => pt.rasterize(&mut tile, &states[*s as usize]),
+                            Prim::Sprite(sp) => sp.rasterize(&mut tile, &states[*s as usize]),
                             Prim::Smooth(sm) => sm.rasterize(&mut tile, &states[*s as usize]),
                             Prim::Clear(c) => tile.clear(c),
                             Prim::Pixels(r) => r.rasterize(&mut tile, &states[*s as usize]),

@@ -20,7 +20,7 @@ const HALF: i64 = ONE / 2;
 /// Window coordinates beyond this many pixels are never produced by the clipper.
 const MAX_COORD: f32 = (1 << 22) as f32;
 
-fn snap(v: f32) -> Option<i64> {
+pub(super) fn snap(v: f32) -> Option<i64> {
     if !v.is_finite() || v.abs() > MAX_COORD {
         return None;
     }
@@ -32,6 +32,14 @@ fn pixel_span(lo: i64, hi: i64) -> (i32, i32) {
     let first = (lo - HALF + ONE - 1).div_euclid(ONE);
     let last = (hi - HALF).div_euclid(ONE);
     (first as i32, last as i32 + 1)
+}
+
+/// The pixels whose centres lie in [lo, hi) (fixed point), as a half-open range: the
+/// low side in, the high one out, as the fill rule decides edges through centres.
+pub(super) fn pixels_from(lo: i64, hi: i64) -> (i32, i32) {
+    let first = (lo - HALF + ONE - 1).div_euclid(ONE);
+    let end = (hi - HALF + ONE - 1).div_euclid(ONE);
+    (first as i32, end as i32)
 }
 
 pub(super) fn intersect(a: [i32; 4], b: [i32; 4]) -> [i32; 4] {

@@ -2,8 +2,8 @@
 //! snapshotted into `DrawState`, and the two stipples: the line stipple's counter
 //! (3.4.2) and the polygon stipple's window-aligned 32×32 mask (3.5.2).
 
-use crate::state::State;
 use crate::state::polygon::{MAX_LINE_WIDTH, MAX_POINT_SIZE};
+use crate::state::{MAX_TEXTURE_UNITS, State};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LineStipple {
@@ -24,6 +24,8 @@ impl LineStipple {
 #[derive(Clone, Debug)]
 pub struct PrimRaster {
     pub point_smooth: bool,
+    /// With GL_POINT_SPRITE_ARB on, each unit's GL_COORD_REPLACE_ARB.
+    pub point_sprite: Option<[bool; MAX_TEXTURE_UNITS]>,
     /// Width of aliased lines: rounded to an integer in [1, MAX] (3.4.2).
     pub line_width: i32,
     /// Width of antialiased lines, clamped to the supported range.
@@ -46,6 +48,7 @@ impl PrimRaster {
         let l = &s.lines;
         PrimRaster {
             point_smooth: s.points.smooth,
+            point_sprite: s.points.sprite.then_some(s.points.coord_replace),
             // Mesa rounds halves up for lines (2.5 draws as 3, measured).
             line_width: (l.width.round().clamp(1.0, MAX_LINE_WIDTH)) as i32,
             smooth_line_width: l.width.clamp(1.0, MAX_LINE_WIDTH),

@@ -2,6 +2,7 @@
 //! of 6.11), as the POINT_BIT, LINE_BIT, POLYGON_BIT and POLYGON_STIPPLE_BIT groups.
 
 use crate::gl::*;
+use crate::state::MAX_TEXTURE_UNITS;
 
 /// Largest point size and line width (aliased and smooth alike), as Mesa reports.
 pub const MAX_POINT_SIZE: f32 = 255.0;
@@ -19,6 +20,11 @@ pub struct Points {
     pub fade_threshold: f32,
     /// a, b, c of the distance attenuation 1 / (a + b·d + c·d²).
     pub attenuation: [f32; 3],
+    /// GL_POINT_SPRITE_ARB: points are textured squares (ARB_point_sprite).
+    pub sprite: bool,
+    /// GL_COORD_REPLACE_ARB of each texture unit: its s, t vary across a sprite. Set
+    /// through glTexEnv, but point state: POINT_BIT saves it, TEXTURE_BIT does not.
+    pub coord_replace: [bool; MAX_TEXTURE_UNITS],
 }
 
 impl Default for Points {
@@ -30,6 +36,8 @@ impl Default for Points {
             size_max: MAX_POINT_SIZE,
             fade_threshold: 1.0,
             attenuation: [1.0, 0.0, 0.0],
+            sprite: false,
+            coord_replace: [false; MAX_TEXTURE_UNITS],
         }
     }
 }

@@ -92,6 +92,13 @@ pub fn validate_tex_env(target: GLenum, pname: GLenum, values: &[f32]) -> Result
         None
     };
     match target {
+        // ARB_point_sprite: FALSE or TRUE (Mesa converts the value to an integer first,
+        // and reports INVALID_VALUE for anything else).
+        GL_POINT_SPRITE_ARB => match pname {
+            GL_COORD_REPLACE_ARB if first.trunc() == 0.0 || first.trunc() == 1.0 => Ok(()),
+            GL_COORD_REPLACE_ARB => Err(GL_INVALID_VALUE),
+            _ => Err(GL_INVALID_ENUM),
+        },
         GL_TEXTURE_FILTER_CONTROL => {
             if pname == GL_TEXTURE_LOD_BIAS {
                 Ok(())
