@@ -852,7 +852,7 @@ impl Context {
         let entry = ClientAttribs {
             arrays: (mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0).then(|| self.client.arrays.clone()),
             pixel_store: (mask & GL_CLIENT_PIXEL_STORE_BIT != 0)
-                .then_some((self.state.pack, self.state.unpack)),
+                .then_some((self.state.pack, self.state.unpack, self.client.pixel_buffers)),
         };
         self.client.stack.push(entry);
     }
@@ -867,9 +867,10 @@ impl Context {
         if let Some(a) = entry.arrays {
             self.client.arrays = a;
         }
-        if let Some((pack, unpack)) = entry.pixel_store {
+        if let Some((pack, unpack, buffers)) = entry.pixel_store {
             self.state.pack = pack;
             self.state.unpack = unpack;
+            self.client.pixel_buffers = buffers;
         }
     }
 
@@ -903,6 +904,8 @@ impl Context {
             GL_CLIENT_ACTIVE_TEXTURE => one(E(GL_TEXTURE0 + a.client_active_texture as u32)),
             GL_ARRAY_BUFFER_BINDING => one(I(a.array_buffer as i64)),
             GL_ELEMENT_ARRAY_BUFFER_BINDING => one(I(a.element_array_buffer as i64)),
+            GL_PIXEL_PACK_BUFFER_BINDING_ARB => one(I(self.client.pixel_buffers.pack as i64)),
+            GL_PIXEL_UNPACK_BUFFER_BINDING_ARB => one(I(self.client.pixel_buffers.unpack as i64)),
             GL_VERTEX_ARRAY_BUFFER_BINDING => one(I(a.vertex.buffer as i64)),
             GL_NORMAL_ARRAY_BUFFER_BINDING => one(I(a.normal.buffer as i64)),
             GL_COLOR_ARRAY_BUFFER_BINDING => one(I(a.color.buffer as i64)),

@@ -1,8 +1,12 @@
-//! Buffer objects (spec 2.9): names, binding to ARRAY_BUFFER / ELEMENT_ARRAY_BUFFER,
-//! data stores, mapping, and their parameters (table 2.6). The objects live in the
-//! share group (appendix D); the bindings are client state of each context.
+//! Buffer objects (spec 2.9): names, binding to ARRAY_BUFFER / ELEMENT_ARRAY_BUFFER and
+//! (ARB_pixel_buffer_object) PIXEL_PACK_BUFFER / PIXEL_UNPACK_BUFFER, data stores,
+//! mapping whole or in part (ARB_map_buffer_range), and their parameters (table 2.6).
+//! The objects live in the share group (appendix D); the bindings are client state of
+//! each context. Pixel commands reach the pixel buffers through [`Context::unpack_buffer`]
+//! and [`Context::pack_buffer`], which check the range the command touches.
 
 use std::collections::{BTreeMap, BTreeSet};
+use std::ops::{Deref, Range};
 use std::sync::Arc;
 
 use super::arrays::ClientMemory;
@@ -17,10 +21,30 @@ pub struct BufferObject {
     pub data: Arc<Vec<u8>>,
     pub usage: GLenum,
     pub access: GLenum,
-    /// BUFFER_MAP_POINTER while mapped: the address of `data`'s bytes, which stay put
-    /// until UnmapBuffer since nothing writes the store of a mapped buffer.
+    /// BUFFER_MAP_POINTER while mapped: the address of the mapped range in `data`'s
+    /// bytes, which stay put until UnmapBuffer since nothing writes the store of a
+    /// mapped buffer.
     pub map_pointer: Option<usize>,
+    /// BUFFER_ACCESS_FLAGS, BUFFER_MAP_OFFSET and BUFFER_MAP_LENGTH of the mapping
+    /// (ARB_map_buffer_range; all zero when unmapped).
+    pub access_flags: GLbitfield,
+    pub map_offset: usize,
+    pub map_length: usize,
 }
+
+/// The buffer queries GL 3.0 names for ARB_map_buffer_range's mapping state (gl.xml
+/// lists them under GL_VERSION_3_0 only, so they are not among the generated enums).
+pub const GL_BUFFER_ACCESS_FLAGS: GLenum = 0x911F;
+pub const GL_BUFFER_MAP_LENGTH: GLenum = 0x9120;
+pub const GL_BUFFER_MAP_OFFSET: GLenum = 0x9121;
+
+/// The access bits MapBufferRange knows.
+const MAP_BITS: GLbitfield = GL_MAP_READ_BIT
+    | GL_MAP_WRITE_BIT
+    | GL_MAP_INVALIDATE_RANGE_BIT
+    | GL_MAP_INVALIDATE_BUFFER_BIT
+    | GL_MAP_FLUSH_EXPLICIT_BIT
+    | GL_MAP_UNSYNCHRONIZED_BIT;
 
 impl Default for BufferObject {
     fn default() -> Self {
@@ -29,7 +53,33 @@ impl Default for BufferObject {
             usage: GL_STATIC_DRAW,
             access: GL_READ_WRITE,
             map_pointer: None,
+            access_flags: 0,
+            map_offset: 0,
+            map_length: 0,
         }
+    }
+}
+
+impl BufferObject {
+    fn unmap(&mut self) {
+        self.map_pointer = None;
+        self.access_flags = 0;
+        self.map_offset = 0;
+        self.map_length = 0;
+    }
+}
+
+/// The bytes a pixel command unpacks from the pixel unpack buffer: the store as it was
+/// when the command began, and the range the command reads.
+pub struct BufferImage {
+    data: Arc<Vec<u8>>,
+    range: Range<usize>,
+}
+
+impl Deref for BufferImage {
+    type Target = [u8];
+    fn deref(&self) -> &[u8] {
+        &self.data[self.range.clone()]
     }
 }
 
@@ -81,9 +131,12 @@ impl Context {
     /// The name bound to a buffer target; INVALID_ENUM for another target.
     fn buffer_binding(&self, target: GLenum) -> Result<u32, GLenum> {
         let a = &self.client.arrays;
+        let p = &self.client.pixel_buffers;
         match target {
             GL_ARRAY_BUFFER => Ok(a.array_buffer),
             GL_ELEMENT_ARRAY_BUFFER => Ok(a.element_array_buffer),
+            GL_PIXEL_PACK_BUFFER_ARB => Ok(p.pack),
+            GL_PIXEL_UNPACK_BUFFER_ARB => Ok(p.unpack),
             _ => Err(GL_INVALID_ENUM),
         }
     }
@@ -153,7 +206,14 @@ impl Context {
             }
         }
         let a = &mut self.client.arrays;
+        let p = &mut self.client.pixel_buffers;
         for &name in names.iter().filter(|&&n| n != 0) {
+            if p.pack == name {
+                p.pack = 0;
+            }
+            if p.unpack == name {
+                p.unpack = 0;
+            }
             if a.array_buffer == name {
                 a.array_buffer = 0;
             }
@@ -182,9 +242,12 @@ impl Context {
             shared.buffers.objects.entry(name).or_default();
         }
         let a = &mut self.client.arrays;
+        let p = &mut self.client.pixel_buffers;
         match target {
             GL_ARRAY_BUFFER => a.array_buffer = name,
-            _ => a.element_array_buffer = name,
+            GL_ELEMENT_ARRAY_BUFFER => a.element_array_buffer = name,
+            GL_PIXEL_PACK_BUFFER_ARB => p.pack = name,
+            _ => p.unpack = name,
         }
     }
 
@@ -224,8 +287,7 @@ impl Context {
                 *b = BufferObject {
                     data: Arc::new(store),
                     usage,
-                    access: GL_READ_WRITE,
-                    map_pointer: None,
+                    ..BufferObject::default()
                 };
                 Ok(())
             })
@@ -298,11 +360,12 @@ impl Context {
                 if b.map_pointer.is_some() || b.data.is_empty() {
                     return Err(GL_INVALID_OPERATION);
                 }
-                // Make the store this object's own, so the address stays with it.
-                let p = Arc::make_mut(&mut b.data).as_mut_ptr() as usize;
-                b.map_pointer = Some(p);
-                b.access = access;
-                Ok(p)
+                let flags = match access {
+                    GL_READ_ONLY => GL_MAP_READ_BIT,
+                    GL_WRITE_ONLY => GL_MAP_WRITE_BIT,
+                    _ => GL_MAP_READ_BIT | GL_MAP_WRITE_BIT,
+                };
+                Ok(Self::map_range(b, 0, b.data.len(), flags))
             })
         })();
         r.unwrap_or_else(|e| {
@@ -311,9 +374,92 @@ impl Context {
         })
     }
 
+    /// Map bytes [offset, offset + length) of `b`'s store; its address.
+    fn map_range(b: &mut BufferObject, offset: usize, length: usize, flags: GLbitfield) -> usize {
+        // Make the store this object's own, so the address stays with it.
+        let p = Arc::make_mut(&mut b.data).as_mut_ptr() as usize + offset;
+        b.map_pointer = Some(p);
+        b.access = match flags & (GL_MAP_READ_BIT | GL_MAP_WRITE_BIT) {
+            GL_MAP_READ_BIT => GL_READ_ONLY,
+            GL_MAP_WRITE_BIT => GL_WRITE_ONLY,
+            _ => GL_READ_WRITE,
+        };
+        b.access_flags = flags;
+        b.map_offset = offset;
+        b.map_length = length;
+        p
+    }
+
+    /// glMapBufferRange (ARB_map_buffer_range): the address of the range, or 0 with the
+    /// error recorded. The store is the GL's only copy and every command finishes before
+    /// it returns, so UNSYNCHRONIZED has nothing to skip and the INVALIDATE bits leave
+    /// the old bytes (the spec makes them undefined).
+    pub fn map_buffer_range(
+        &mut self,
+        target: GLenum,
+        offset: isize,
+        length: isize,
+        access: GLbitfield,
+    ) -> usize {
+        let r = (|| {
+            self.buffer_binding(target)?;
+            // A length of zero maps nothing: INVALID_VALUE as GL 4.5 and Mesa have it.
+            if offset < 0 || length <= 0 || access & !MAP_BITS != 0 {
+                return Err(GL_INVALID_VALUE);
+            }
+            let read = access & GL_MAP_READ_BIT != 0;
+            let no_read = GL_MAP_INVALIDATE_RANGE_BIT
+                | GL_MAP_INVALIDATE_BUFFER_BIT
+                | GL_MAP_UNSYNCHRONIZED_BIT;
+            if access & (GL_MAP_READ_BIT | GL_MAP_WRITE_BIT) == 0
+                || (read && access & no_read != 0)
+                || (access & GL_MAP_FLUSH_EXPLICIT_BIT != 0 && access & GL_MAP_WRITE_BIT == 0)
+            {
+                return Err(GL_INVALID_OPERATION);
+            }
+            let (o, l) = (offset as usize, length as usize);
+            self.with_bound_buffer(target, |b| {
+                if o.checked_add(l).is_none_or(|end| end > b.data.len()) {
+                    return Err(GL_INVALID_VALUE);
+                }
+                if b.map_pointer.is_some() {
+                    return Err(GL_INVALID_OPERATION);
+                }
+                Ok(Self::map_range(b, o, l, access))
+            })
+        })();
+        r.unwrap_or_else(|e| {
+            self.error(e);
+            0
+        })
+    }
+
+    /// glFlushMappedBufferRange: the mapping is the store itself, so flushing is only
+    /// checked (offsets are relative to the mapped range).
+    pub fn flush_mapped_buffer_range(&mut self, target: GLenum, offset: isize, length: isize) {
+        let r = (|| {
+            self.buffer_binding(target)?;
+            if offset < 0 || length < 0 {
+                return Err(GL_INVALID_VALUE);
+            }
+            self.with_bound_buffer(target, |b| {
+                if b.map_pointer.is_none() || b.access_flags & GL_MAP_FLUSH_EXPLICIT_BIT == 0 {
+                    return Err(GL_INVALID_OPERATION);
+                }
+                let end = (offset as usize).checked_add(length as usize);
+                if end.is_none_or(|e| e > b.map_length) {
+                    return Err(GL_INVALID_VALUE);
+                }
+                Ok(())
+            })
+        })();
+        self.check(r);
+    }
+
     pub fn unmap_buffer(&mut self, target: GLenum) -> bool {
         let r = self.with_bound_buffer(target, |b| {
-            b.map_pointer.take().ok_or(GL_INVALID_OPERATION)?;
+            b.map_pointer.ok_or(GL_INVALID_OPERATION)?;
+            b.unmap();
             Ok(())
         });
         r.map_err(|e| self.error(e)).is_ok()
@@ -325,7 +471,13 @@ impl Context {
             self.buffer_binding(target)?;
             if !matches!(
                 pname,
-                GL_BUFFER_SIZE | GL_BUFFER_USAGE | GL_BUFFER_ACCESS | GL_BUFFER_MAPPED
+                GL_BUFFER_SIZE
+                    | GL_BUFFER_USAGE
+                    | GL_BUFFER_ACCESS
+                    | GL_BUFFER_MAPPED
+                    | GL_BUFFER_ACCESS_FLAGS
+                    | GL_BUFFER_MAP_OFFSET
+                    | GL_BUFFER_MAP_LENGTH
             ) {
                 return Err(GL_INVALID_ENUM);
             }
@@ -334,6 +486,9 @@ impl Context {
                     GL_BUFFER_SIZE => b.data.len() as i64,
                     GL_BUFFER_USAGE => b.usage as i64,
                     GL_BUFFER_ACCESS => b.access as i64,
+                    GL_BUFFER_ACCESS_FLAGS => b.access_flags as i64,
+                    GL_BUFFER_MAP_OFFSET => b.map_offset as i64,
+                    GL_BUFFER_MAP_LENGTH => b.map_length as i64,
                     _ => b.map_pointer.is_some() as i64,
                 })
             })
@@ -351,5 +506,74 @@ impl Context {
             self.with_bound_buffer(target, |b| Ok(b.map_pointer.unwrap_or(0)))
         })();
         r.map_err(|e| self.error(e)).ok()
+    }
+
+    // ---- pixel buffer objects (ARB_pixel_buffer_object) ----
+
+    /// The pixel buffer `name`'s store, checked for a pixel command that touches bytes
+    /// [offset, offset + n) of it: INVALID_OPERATION while mapped, past the store's end,
+    /// or for an offset that is not a multiple of `datum`, the size of one element of
+    /// the command's type (1 for the byte-addressed bitmaps).
+    fn pixel_buffer(&self, name: u32, offset: usize, n: usize, datum: usize) -> Result<Arc<Vec<u8>>, GLenum> {
+        let shared = self.shared();
+        // A name another context deleted: undefined (spec 2.9); nothing to read.
+        let b = shared.buffers.objects.get(&name).ok_or(GL_INVALID_OPERATION)?;
+        let fits = offset.checked_add(n).is_some_and(|end| end <= b.data.len());
+        if b.map_pointer.is_some() || !fits || offset % datum.max(1) != 0 {
+            return Err(GL_INVALID_OPERATION);
+        }
+        Ok(b.data.clone())
+    }
+
+    /// The `n` bytes a pixel command unpacks from `offset` in the pixel unpack buffer;
+    /// None when no unpack buffer is bound (the pointer then addresses client memory).
+    pub fn unpack_buffer(
+        &self,
+        offset: usize,
+        n: usize,
+        datum: usize,
+    ) -> Option<Result<BufferImage, GLenum>> {
+        let name = self.client.pixel_buffers.unpack;
+        (name != 0).then(|| {
+            // An empty image reads nothing, wherever the offset points.
+            if n == 0 {
+                let data = Arc::default();
+                return Ok(BufferImage { data, range: 0..0 });
+            }
+            let data = self.pixel_buffer(name, offset, n, datum)?;
+            Ok(BufferImage { data, range: offset..offset + n })
+        })
+    }
+
+    /// Whether a pixel pack buffer is bound: pixel commands then pack into it.
+    pub fn pixel_pack_bound(&self) -> bool {
+        self.client.pixel_buffers.pack != 0
+    }
+
+    /// Run `f` on the `n` bytes a pixel command packs at `offset` in the pixel pack
+    /// buffer, then store them there. `f` gets the bytes as they are, for the parts a
+    /// pack leaves untouched; it is not run for an empty image.
+    pub fn pack_buffer(
+        &mut self,
+        offset: usize,
+        n: usize,
+        datum: usize,
+        f: impl FnOnce(&mut Context, &mut [u8]),
+    ) -> Result<(), GLenum> {
+        let name = self.client.pixel_buffers.pack;
+        if n == 0 {
+            return Ok(());
+        }
+        let data = self.pixel_buffer(name, offset, n, datum)?;
+        let mut bytes = data[offset..offset + n].to_vec();
+        drop(data);
+        f(self, &mut bytes);
+        let mut shared = self.shared();
+        if let Some(b) = shared.buffers.objects.get_mut(&name)
+            && b.data.len() >= offset + n
+        {
+            Arc::make_mut(&mut b.data)[offset..offset + n].copy_from_slice(&bytes);
+        }
+        Ok(())
     }
 }

@@ -538,13 +538,15 @@ impl Context {
         self.check(r);
     }
 
-    /// glGetTexImage: `dst` gives the caller's memory once the byte count is known.
+    /// glGetTexImage: `dst` gives the caller's memory once the byte count is known;
+    /// with a pixel pack buffer bound the image goes there instead, at offset `pixels`.
     pub fn get_tex_image<'a>(
         &mut self,
         target: GLenum,
         level: i32,
         format: GLenum,
         type_: GLenum,
+        pixels: usize,
         dst: impl FnOnce(usize) -> Option<&'a mut [u8]>,
     ) {
         let Some(bind) = texture::target_dims(target)
@@ -568,6 +570,15 @@ impl Context {
             .map_or([0, 0, 0], |i| [i.width, i.height, i.depth]);
         let n =
             crate::pixel::image_bytes(size[0], size[1], size[2], format, type_, &pack).unwrap_or(0);
+        let datum = crate::pixel::bytes_per_element(type_).unwrap_or(1);
+        if n > 0 && self.pixel_pack_bound() {
+            let mut r = Ok(());
+            let limit = max_size(bind);
+            let packed = self.pack_buffer(pixels, n, datum, |_, buf| {
+                r = texture::get_tex_image(&obj, target, level, format, type_, buf, &pack, limit)
+            });
+            return self.check(packed.and(r));
+        }
         // A NULL pointer still has its arguments validated: pack into scratch memory.
         let mut scratch = Vec::new();
         let buf = match if n > 0 { dst(n) } else { None } {

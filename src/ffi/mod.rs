@@ -22,7 +22,11 @@ pub mod select;
 pub use pixels::*;
 pub mod texture;
 
+use std::ops::Deref;
+
 use glam::Mat4;
+
+use crate::commands::buffers::BufferImage;
 
 use crate::context::{Context, listed, with_current};
 use crate::gl::*;
@@ -41,12 +45,59 @@ pub(crate) unsafe fn read<T: Copy, const N: usize>(p: *const T) -> Option<[T; N]
     }))
 }
 
-/// The client image behind `pixels` as a slice of the bytes the unpack modes say it
-/// spans; None for NULL (GL then defines the image without data) or for a shape the
-/// unpack modes reject (the texture room then records the precise error).
+/// The bytes a pixel command reads: in the caller's memory or in the pixel unpack buffer.
+pub(crate) enum Pixels<'a> {
+    Client(&'a [u8]),
+    Buffer(BufferImage),
+}
+
+impl Deref for Pixels<'_> {
+    type Target = [u8];
+    fn deref(&self) -> &[u8] {
+        match self {
+            Pixels::Client(b) => b,
+            Pixels::Buffer(b) => b,
+        }
+    }
+}
+
+/// Bytes of one element of `type_`, to which a pixel buffer offset must be aligned
+/// (ARB_pixel_buffer_object issue 14); 1 for bitmaps, which are byte-addressed.
+pub(crate) fn datum_size(type_: GLenum) -> usize {
+    crate::pixel::bytes_per_element(type_).unwrap_or(1)
+}
+
+/// The `n` bytes a pixel command reads at `pixels`. With a pixel unpack buffer bound,
+/// `pixels` is an offset into it, checked there (INVALID_OPERATION for a range it
+/// cannot give); otherwise it addresses client memory and NULL gives None.
 ///
 /// # Safety
-/// `pixels` is NULL or points to an image of this shape under the unpack modes.
+/// Without an unpack buffer, `pixels` is NULL or points to `n` readable bytes.
+pub(crate) unsafe fn unpack_source<'a>(
+    c: &Context,
+    pixels: *const GLvoid,
+    n: usize,
+    datum: usize,
+) -> Result<Option<Pixels<'a>>, GLenum> {
+    if let Some(image) = c.unpack_buffer(pixels as usize, n, datum) {
+        return image.map(|b| Some(Pixels::Buffer(b)));
+    }
+    if pixels.is_null() {
+        return Ok(None);
+    }
+    // SAFETY: the caller's memory spans n bytes (GL contract of the pixel command).
+    Ok(Some(Pixels::Client(unsafe {
+        std::slice::from_raw_parts(pixels as *const u8, n)
+    })))
+}
+
+/// The client image behind `pixels` as the bytes the unpack modes say it spans (see
+/// [`unpack_source`]); None for NULL in client memory (GL then defines the image
+/// without data).
+///
+/// # Safety
+/// Without an unpack buffer, `pixels` is NULL or points to an image of this shape
+/// under the unpack modes.
 pub(crate) unsafe fn client_image<'a>(
     c: &Context,
     pixels: *const GLvoid,
@@ -54,27 +105,56 @@ pub(crate) unsafe fn client_image<'a>(
     size: [i32; 3],
     format: GLenum,
     type_: GLenum,
-) -> Option<&'a [u8]> {
-    if pixels.is_null() {
-        return None;
-    }
+) -> Result<Option<Pixels<'a>>, GLenum> {
     // An image whose layout fails (bad enums, or a span beyond the address space) is
     // passed as no bytes, not as NULL: the command then finds the layout's error
     // itself and records it, instead of defining an image without texels.
     let n = c.unpack_bytes(dims, size, format, type_).unwrap_or(0);
-    // SAFETY: the caller's image spans n bytes (GL contract for glTexImage*).
-    Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, n) })
+    // SAFETY: forwarded (GL contract for glTexImage*, glDrawPixels, glBitmap).
+    unsafe { unpack_source(c, pixels, n, datum_size(type_)) }
 }
 
-/// Run an image command now, or record it with a copy of the client image and the
-/// unpack modes in force now (a list unpacks with the modes of compile time, spec 5.4);
-/// `now` for the commands a list executes at once (proxy targets).
+/// Run `f` on the `n` bytes a pixel command packs at `pixels`. With a pixel pack buffer
+/// bound, `pixels` is an offset into it and the bytes are stored there (an error for a
+/// range it cannot hold); otherwise they are the caller's memory (nothing for NULL).
+///
+/// # Safety
+/// Without a pack buffer, `pixels` is NULL or points to `n` writable bytes.
+pub(crate) unsafe fn pack_into(
+    c: &mut Context,
+    pixels: *mut GLvoid,
+    n: usize,
+    datum: usize,
+    f: impl FnOnce(&mut Context, &mut [u8]),
+) {
+    if c.pixel_pack_bound() {
+        let r = c.pack_buffer(pixels as usize, n, datum, f);
+        return c.check(r);
+    }
+    if n == 0 || pixels.is_null() {
+        return;
+    }
+    // SAFETY: the caller's memory has room for n bytes (GL contract of the command).
+    f(c, unsafe {
+        std::slice::from_raw_parts_mut(pixels as *mut u8, n)
+    })
+}
+
+/// Run an image command now, or record it with a copy of the image and the unpack
+/// modes in force now (a list unpacks with the modes of compile time, and reads a pixel
+/// unpack buffer at compile time too: spec 5.4, GL 2.1); `now` for the commands a list
+/// executes at once (proxy targets). An error finding the image is recorded at once.
 pub(crate) fn image_command(
     c: &mut Context,
     now: bool,
-    data: Option<&[u8]>,
+    data: Result<Option<Pixels<'_>>, GLenum>,
     f: impl Fn(&mut Context, Option<&[u8]>) + Send + Sync + 'static,
 ) {
+    let data = match data {
+        Ok(d) => d,
+        Err(e) => return c.error(e),
+    };
+    let data = data.as_deref();
     if !c.compiling() || now {
         return f(c, data);
     }

@@ -5,7 +5,7 @@
 
 use glam::Vec4;
 
-use super::{client_image, image_command, read};
+use super::{client_image, datum_size, image_command, pack_into, read, unpack_source};
 use crate::context::{listed, with_current};
 use crate::gl::*;
 
@@ -214,108 +214,114 @@ fn is_index_map(map: GLenum) -> bool {
     matches!(map, GL_PIXEL_MAP_I_TO_I | GL_PIXEL_MAP_S_TO_S)
 }
 
-/// The first `size` values of a C array when `size` is a legal map size, else none.
+/// glPixelMap{f,ui,us}v: the `mapsize` values of `N` bytes each at `values`, read from
+/// client memory or the pixel unpack buffer and converted to floats by `conv`, then
+/// loaded now or recorded. Values are read only when the size is legal.
 ///
 /// # Safety
-/// `p` is NULL or points to `size` values.
-unsafe fn map_values<T: Copy>(p: *const T, size: GLsizei) -> Vec<T> {
-    if p.is_null() || size < 1 || size as usize > crate::pixel::MAX_PIXEL_MAP_TABLE {
-        return Vec::new();
-    }
-    // SAFETY: the caller's array holds `size` values (GL contract).
-    unsafe { std::slice::from_raw_parts(p, size as usize) }.to_vec()
-}
-
-fn pixel_map(map: GLenum, size: GLsizei, values: Vec<f32>, null: bool) {
-    listed(move |c| {
-        // A NULL array with a legal size has nothing to load (no pixel buffer objects).
-        if null && size >= 1 && crate::pixel::PixelMapName::from_enum(map).is_some() {
-            return;
-        }
-        c.pixel_map(map, size, &values)
+/// Without a pixel unpack buffer, `values` is NULL or points to `mapsize` values.
+unsafe fn pixel_map<const N: usize>(
+    map: GLenum,
+    size: GLsizei,
+    values: *const GLvoid,
+    conv: impl Fn([u8; N]) -> f32,
+) {
+    with_current((), |c| {
+        let legal = size >= 1 && size as usize <= crate::pixel::MAX_PIXEL_MAP_TABLE;
+        let n = if legal { size as usize * N } else { 0 };
+        // SAFETY: forwarded: the caller's array holds `size` values.
+        let v: Vec<f32> = match unsafe { unpack_source(c, values, n, N) } {
+            Err(e) => return c.error(e),
+            // A NULL array with a legal size has nothing to load.
+            Ok(None) if legal && crate::pixel::PixelMapName::from_enum(map).is_some() => return,
+            Ok(None) => Vec::new(),
+            Ok(Some(bytes)) => bytes
+                .chunks_exact(N)
+                .map(|b| conv(std::array::from_fn(|i| b[i])))
+                .collect(),
+        };
+        c.record(move |c| c.pixel_map(map, size, &v))
     })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glPixelMapfv(map: GLenum, mapsize: GLsizei, values: *const GLfloat) {
     // SAFETY: GL promises mapsize values.
-    let v = unsafe { map_values(values, mapsize) };
-    pixel_map(map, mapsize, v, values.is_null())
+    unsafe { pixel_map(map, mapsize, values.cast(), f32::from_ne_bytes) }
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glPixelMapuiv(map: GLenum, mapsize: GLsizei, values: *const GLuint) {
+    let index = is_index_map(map);
+    let conv = move |b| {
+        let x = u32::from_ne_bytes(b);
+        if index {
+            x as f32
+        } else {
+            (x as f64 / 4294967295.0) as f32
+        }
+    };
     // SAFETY: GL promises mapsize values.
-    let v = unsafe { map_values(values, mapsize) };
-    let v = v
-        .into_iter()
-        .map(|x| {
-            if is_index_map(map) {
-                x as f32
-            } else {
-                (x as f64 / 4294967295.0) as f32
-            }
-        })
-        .collect();
-    pixel_map(map, mapsize, v, values.is_null())
+    unsafe { pixel_map(map, mapsize, values.cast(), conv) }
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *const GLushort) {
+    let index = is_index_map(map);
+    let conv = move |b| {
+        let x = u16::from_ne_bytes(b);
+        if index { x as f32 } else { x as f32 / 65535.0 }
+    };
     // SAFETY: GL promises mapsize values.
-    let v = unsafe { map_values(values, mapsize) };
-    let v = v
-        .into_iter()
-        .map(|x| {
-            if is_index_map(map) {
-                x as f32
-            } else {
-                x as f32 / 65535.0
-            }
-        })
-        .collect();
-    pixel_map(map, mapsize, v, values.is_null())
+    unsafe { pixel_map(map, mapsize, values.cast(), conv) }
 }
 
-/// glGetPixelMap*: write the map through `conv` into the caller's array.
-fn get_pixel_map<T>(map: GLenum, out: *mut T, conv: impl Fn(f32) -> T) {
+/// glGetPixelMap*: write the map through `conv` into the caller's array, or into the
+/// pixel pack buffer.
+///
+/// # Safety
+/// Without a pixel pack buffer, `out` is NULL or has room for the map's values.
+unsafe fn get_pixel_map<const N: usize>(map: GLenum, out: *mut GLvoid, conv: impl Fn(f32) -> [u8; N]) {
     with_current((), |c| {
         let Some(values) = c.get_pixel_map(map) else {
             return;
         };
-        if out.is_null() {
-            return;
-        }
-        for (i, v) in values.into_iter().enumerate() {
-            // SAFETY: the caller's array holds GL_PIXEL_MAP_*_SIZE values (GL contract).
-            unsafe { out.add(i).write_unaligned(conv(v)) };
-        }
+        let bytes: Vec<u8> = values.into_iter().flat_map(conv).collect();
+        // SAFETY: forwarded: room for GL_PIXEL_MAP_*_SIZE values.
+        unsafe { pack_into(c, out, bytes.len(), N, |_, dst| dst.copy_from_slice(&bytes)) }
     })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetPixelMapfv(map: GLenum, values: *mut GLfloat) {
-    get_pixel_map(map, values, |v| v)
+    // SAFETY: forwarded GL contract.
+    unsafe { get_pixel_map(map, values.cast(), f32::to_ne_bytes) }
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetPixelMapuiv(map: GLenum, values: *mut GLuint) {
     let index = is_index_map(map);
-    get_pixel_map(map, values, move |v| {
+    let conv = move |v: f32| {
         if index {
             v.round() as u32
         } else {
             (v.clamp(0.0, 1.0) as f64 * 4294967295.0).round() as u32
         }
-    })
+        .to_ne_bytes()
+    };
+    // SAFETY: forwarded GL contract.
+    unsafe { get_pixel_map(map, values.cast(), conv) }
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
     let index = is_index_map(map);
-    get_pixel_map(map, values, move |v| {
+    let conv = move |v: f32| {
         if index {
             v.round() as u16
         } else {
             (v.clamp(0.0, 1.0) * 65535.0).round() as u16
         }
-    })
+        .to_ne_bytes()
+    };
+    // SAFETY: forwarded GL contract.
+    unsafe { get_pixel_map(map, values.cast(), conv) }
 }
 
 #[unsafe(no_mangle)]
@@ -333,13 +339,13 @@ pub unsafe extern "C" fn glReadPixels(
             let Some(n) = c.read_pixels_size(width, height, format, type_) else {
                 return;
             };
-            if n == 0 || pixels.is_null() {
-                return;
+            // SAFETY: GL's contract: without a pixel pack buffer, `pixels` has room for
+            // the image the pack modes describe, which spans exactly `n` bytes.
+            unsafe {
+                pack_into(c, pixels, n, datum_size(type_), |c, dst| {
+                    c.read_pixels(x, y, width, height, format, type_, dst)
+                })
             }
-            // SAFETY: GL's contract: `pixels` has room for the image the pack modes
-            // describe, which spans exactly `n` bytes.
-            let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, n) };
-            c.read_pixels(x, y, width, height, format, type_, dst);
         })
     })
 }

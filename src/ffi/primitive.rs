@@ -81,12 +81,13 @@ pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
             Ok(n) => n,
             Err(e) => return c.error(e),
         };
-        if mask.is_null() {
-            return;
-        }
-        // SAFETY: GL's contract: `mask` holds the 32×32 bitmap the unpack modes describe,
-        // which spans n bytes.
-        let data = unsafe { std::slice::from_raw_parts(mask, n) }.to_vec();
+        // SAFETY: GL's contract: without a pixel unpack buffer, `mask` holds the 32×32
+        // bitmap the unpack modes describe, which spans n bytes.
+        let data = match unsafe { super::unpack_source(c, mask.cast(), n, 1) } {
+            Ok(Some(d)) => d.to_vec(),
+            Ok(None) => return,
+            Err(e) => return c.error(e),
+        };
         c.record(move |c| c.polygon_stipple(&data, &store));
     })
 }
@@ -101,12 +102,8 @@ pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
             Ok(n) => n,
             Err(e) => return c.error(e),
         };
-        if mask.is_null() {
-            return;
-        }
-        // SAFETY: GL's contract: `mask` has room for the bitmap the pack modes describe,
-        // which spans n bytes.
-        let dst = unsafe { std::slice::from_raw_parts_mut(mask, n) };
-        c.get_polygon_stipple(dst);
+        // SAFETY: GL's contract: without a pixel pack buffer, `mask` has room for the
+        // bitmap the pack modes describe, which spans n bytes.
+        unsafe { super::pack_into(c, mask.cast(), n, 1, |c, dst| c.get_polygon_stipple(dst)) }
     })
 }

@@ -568,9 +568,9 @@ pub unsafe extern "C" fn glGetTexImage(
     pixels: *mut GLvoid,
 ) {
     with_current((), |c| {
-        c.get_tex_image(target, level, format, type_, |n| {
-            // SAFETY: GL's contract: `pixels` has room for the level's image under the
-            // pack modes, which spans exactly n bytes.
+        c.get_tex_image(target, level, format, type_, pixels as usize, |n| {
+            // SAFETY: GL's contract: without a pixel pack buffer, `pixels` has room for
+            // the level's image under the pack modes, which spans exactly n bytes.
             (!pixels.is_null())
                 .then(|| unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, n) })
         })

@@ -145,12 +145,20 @@ impl VertexArrays {
     }
 }
 
+/// GL_PIXEL_PACK_BUFFER_BINDING and GL_PIXEL_UNPACK_BUFFER_BINDING
+/// (ARB_pixel_buffer_object): part of the pixel-store client attributes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PixelBuffers {
+    pub pack: u32,
+    pub unpack: u32,
+}
+
 /// One entry of the client attribute stack: the groups PushClientAttrib's mask named.
 #[derive(Clone, Debug)]
 pub struct ClientAttribs {
     pub arrays: Option<VertexArrays>,
-    /// (pack, unpack)
-    pub pixel_store: Option<(PixelStore, PixelStore)>,
+    /// (pack, unpack, the pixel buffer bindings)
+    pub pixel_store: Option<(PixelStore, PixelStore, PixelBuffers)>,
 }
 
 /// The client state of a context besides the pixel-store modes (which live in
@@ -158,5 +166,6 @@ pub struct ClientAttribs {
 #[derive(Clone, Debug, Default)]
 pub struct ClientState {
     pub arrays: VertexArrays,
+    pub pixel_buffers: PixelBuffers,
     pub stack: Vec<ClientAttribs>,
 }
