@@ -851,8 +851,11 @@ impl Context {
         }
         let entry = ClientAttribs {
             arrays: (mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0).then(|| self.client.arrays.clone()),
-            pixel_store: (mask & GL_CLIENT_PIXEL_STORE_BIT != 0)
-                .then_some((self.state.pack, self.state.unpack, self.client.pixel_buffers)),
+            pixel_store: (mask & GL_CLIENT_PIXEL_STORE_BIT != 0).then_some((
+                self.state.pack,
+                self.state.unpack,
+                self.client.pixel_buffers,
+            )),
         };
         self.client.stack.push(entry);
     }

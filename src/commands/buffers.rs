@@ -514,12 +514,22 @@ impl Context {
     /// [offset, offset + n) of it: INVALID_OPERATION while mapped, past the store's end,
     /// or for an offset that is not a multiple of `datum`, the size of one element of
     /// the command's type (1 for the byte-addressed bitmaps).
-    fn pixel_buffer(&self, name: u32, offset: usize, n: usize, datum: usize) -> Result<Arc<Vec<u8>>, GLenum> {
+    fn pixel_buffer(
+        &self,
+        name: u32,
+        offset: usize,
+        n: usize,
+        datum: usize,
+    ) -> Result<Arc<Vec<u8>>, GLenum> {
         let shared = self.shared();
         // A name another context deleted: undefined (spec 2.9); nothing to read.
-        let b = shared.buffers.objects.get(&name).ok_or(GL_INVALID_OPERATION)?;
+        let b = shared
+            .buffers
+            .objects
+            .get(&name)
+            .ok_or(GL_INVALID_OPERATION)?;
         let fits = offset.checked_add(n).is_some_and(|end| end <= b.data.len());
-        if b.map_pointer.is_some() || !fits || offset % datum.max(1) != 0 {
+        if b.map_pointer.is_some() || !fits || !offset.is_multiple_of(datum.max(1)) {
             return Err(GL_INVALID_OPERATION);
         }
         Ok(b.data.clone())
@@ -541,7 +551,10 @@ impl Context {
                 return Ok(BufferImage { data, range: 0..0 });
             }
             let data = self.pixel_buffer(name, offset, n, datum)?;
-            Ok(BufferImage { data, range: offset..offset + n })
+            Ok(BufferImage {
+                data,
+                range: offset..offset + n,
+            })
         })
     }
 

@@ -279,7 +279,11 @@ pub unsafe extern "C" fn glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *c
 ///
 /// # Safety
 /// Without a pixel pack buffer, `out` is NULL or has room for the map's values.
-unsafe fn get_pixel_map<const N: usize>(map: GLenum, out: *mut GLvoid, conv: impl Fn(f32) -> [u8; N]) {
+unsafe fn get_pixel_map<const N: usize>(
+    map: GLenum,
+    out: *mut GLvoid,
+    conv: impl Fn(f32) -> [u8; N],
+) {
     with_current((), |c| {
         let Some(values) = c.get_pixel_map(map) else {
             return;
