@@ -309,6 +309,19 @@ fn texture_images_unpack_from_and_pack_to_buffers() {
         );
         assert_eq!(glGetError(), GL_INVALID_OPERATION);
         glUnmapBuffer(UNPACK);
+        // A proxy reads no image, so the offset is no error.
+        glTexImage2D(
+            GL_PROXY_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            2,
+            2,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            at(99),
+        );
+        assert_eq!(glGetError(), GL_NO_ERROR);
         // A bad enum is still the command's own error.
         glTexImage2D(
             GL_TEXTURE_2D,

@@ -143,7 +143,8 @@ pub(crate) unsafe fn pack_into(
 /// Run an image command now, or record it with a copy of the image and the unpack
 /// modes in force now (a list unpacks with the modes of compile time, and reads a pixel
 /// unpack buffer at compile time too: spec 5.4, GL 2.1); `now` for the commands a list
-/// executes at once (proxy targets). An error finding the image is recorded at once.
+/// executes at once (proxy targets). An error finding the image is recorded at once,
+/// except for a proxy, which reads no image.
 pub(crate) fn image_command(
     c: &mut Context,
     now: bool,
@@ -152,6 +153,7 @@ pub(crate) fn image_command(
 ) {
     let data = match data {
         Ok(d) => d,
+        Err(_) if now => None,
         Err(e) => return c.error(e),
     };
     let data = data.as_deref();
