@@ -228,6 +228,9 @@ impl Triangle {
             }
             _ => None,
         };
+        // Its levels gathered once for the span: each fragment's pick is then only the
+        // level choice at its λ.
+        let levels = single_env.and_then(|_| state.texturing.units[0].sampler.fast_levels());
         for i in 0..n {
             let (l1, l2) = (f.l1[i], f.l2[i]);
             for (k, ak) in a.iter_mut().enumerate().take(hi).skip(lo) {
@@ -257,9 +260,9 @@ impl Triangle {
                         }
                         None => state.texturing.lambdas(&tc),
                     };
-                    color = match single_env {
-                        Some((unit, modulate, alpha)) => {
-                            match state.texturing.units[0].sampler.fast_pick(l[unit]) {
+                    color = match (single_env, &levels) {
+                        (Some((unit, modulate, alpha)), Some(levels)) => {
+                            match levels.pick(l[unit]) {
                                 Some(pick) => {
                                     let c = &tc[unit];
                                     env_rgb(modulate, alpha, color, sample_pick(&pick, c.s, c.t))
@@ -267,7 +270,7 @@ impl Triangle {
                                 None => state.texturing.apply_lod(color, &tc, &l),
                             }
                         }
-                        None => state.texturing.apply_lod(color, &tc, &l),
+                        _ => state.texturing.apply_lod(color, &tc, &l),
                     };
                 }
             }
@@ -322,18 +325,21 @@ fn simple_env(mode: GLenum, base: BaseFormat) -> Option<(bool, bool)> {
 /// Table 3.22: REPLACE and MODULATE for RGB and RGBA textures (as `tex_env`).
 #[inline(always)]
 fn env_rgb(modulate: bool, alpha: bool, cf: [f32; 4], ct: [f32; 4]) -> [f32; 4] {
-    let [rs, gs, bs, a_s] = ct;
-    let [rf, gf, bf, af] = cf;
+    let (a_s, af) = (ct[3], cf[3]);
     let a = match (alpha, modulate) {
         (true, true) => af * a_s,
         (true, false) => a_s,
         (false, _) => af,
     };
+    let mut out = ct;
     if modulate {
-        [rf * rs, gf * gs, bf * bs, a]
-    } else {
-        [rs, gs, bs, a]
+        // One 4-wide product (the alpha lane is replaced below).
+        for (o, c) in out.iter_mut().zip(cf) {
+            *o *= c;
+        }
     }
+    out[3] = a;
+    out
 }
 
 /// A pick's sample with its filter and wraps as constants.
@@ -378,10 +384,17 @@ fn fused<const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: boo
     alpha: bool,
 ) {
     let at = |k: usize, l1: f32, l2: f32| tri.a0[k] + l1 * tri.d1[k] + l2 * tri.d2[k];
+    let recip = |q: f32| if q != 0.0 { 1.0 / q } else { 0.0 };
+    // A q the same at every vertex is a0 at every fragment (a0 + l·0 + l·0; a −0 turning
+    // +0 gives 1/q = 0 either way, a non-finite l makes s non-finite either way): one
+    // divide for the span.
+    let const_q = (tri.d1[b + 3] == 0.0 && tri.d2[b + 3] == 0.0).then(|| recip(tri.a0[b + 3]));
     for i in 0..n {
         let (l1, l2) = (f.l1[i], f.l2[i]);
-        let q = at(b + 3, l1, l2);
-        let inv_q = if q != 0.0 { 1.0 / q } else { 0.0 };
+        let inv_q = match const_q {
+            Some(inv_q) => inv_q,
+            None => recip(at(b + 3, l1, l2)),
+        };
         let (s, t) = (at(b, l1, l2) * inv_q, at(b + 1, l1, l2) * inv_q);
         let texel = pick.sample::<LINEAR, RS, RT>(s, t);
         f.color[i] = env_rgb(MODULATE, alpha, f.color[i], texel);

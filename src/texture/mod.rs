@@ -24,7 +24,7 @@ pub use object::{
     get_tex_parameter, get_tex_parameter_i, is_complete, is_mipmap_filter, max_level_for,
     object_target, tex_parameter, tex_parameter_i,
 };
-pub use sample::{FastPick, MAX_TEXTURE_LOD_BIAS, Sampler};
+pub use sample::{FastLevels, FastPick, MAX_TEXTURE_LOD_BIAS, Sampler};
 pub use upload::{
     CopyData, copy_tex_image, copy_tex_sub_image, generate_mipmaps, get_tex_image, is_proxy_target,
     target_dims, tex_image, tex_image_transfer, tex_sub_image, tex_sub_image_transfer,

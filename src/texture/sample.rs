@@ -377,57 +377,38 @@ impl Sampler {
     /// the f32 fast path (2D colour texture, REPEAT or CLAMP_TO_EDGE, float weights):
     /// those levels, their filter and the weight between them, for [`FastPick::sample`].
     pub fn fast_pick(&self, lambda: f32) -> Option<FastPick<'_>> {
+        self.fast_levels()?.pick(lambda)
+    }
+
+    /// The fast path's levels gathered once, for a [`FastLevels::pick`] at each
+    /// fragment's λ that costs only the level choice. None off the fast path.
+    pub fn fast_levels(&self) -> Option<FastLevels<'_>> {
         if !self.fast {
             return None;
         }
-        // The choices sample() makes, once.
-        let lambda = if lambda.is_nan() {
-            self.lod_min
-        } else {
-            lambda
-        };
-        let (f, d1, second) = if lambda <= self.c {
-            (filter_of(self.mag_filter), 0, None)
-        } else {
-            match self.min_filter {
-                GL_NEAREST | GL_LINEAR => (filter_of(self.min_filter), 0, None),
-                GL_NEAREST_MIPMAP_NEAREST => (Filter::Nearest, self.nearest_level(lambda), None),
-                GL_LINEAR_MIPMAP_NEAREST => (Filter::Linear, self.nearest_level(lambda), None),
-                _ => {
-                    let f = if self.min_filter == GL_NEAREST_MIPMAP_LINEAR {
-                        Filter::Nearest
-                    } else {
-                        Filter::Linear
-                    };
-                    let (d1, d2) = self.linear_levels(lambda);
-                    let second = (d1 != d2).then(|| (d2, lambda - floor_f32(lambda)));
-                    (f, d1, second)
-                }
-            }
-        };
-        if self.fixed_weights && f == Filter::Linear {
+        let list = self.faces.first()?;
+        if list.is_empty() || list.len() > FAST_LEVELS {
             return None;
         }
-        let level = |li: usize| -> Option<FastLevel<'_>> {
-            let lv = self.faces.first()?.get(li)?;
-            match &lv.img.texels {
-                Texels::Color(tx) => Some(FastLevel {
-                    w: lv.w.max(1),
-                    h: lv.h.max(1),
-                    tx,
-                }),
-                _ => None,
-            }
-        };
-        let second = match second {
-            Some((d2, fr)) => Some((level(d2)?, fr)),
-            None => None,
-        };
-        Some(FastPick {
-            linear: f == Filter::Linear,
-            repeat: [self.wrap[0] == GL_REPEAT, self.wrap[1] == GL_REPEAT],
-            first: level(d1)?,
-            second,
+        let mut levels = [FastLevel {
+            w: 1,
+            h: 1,
+            tx: &[],
+        }; FAST_LEVELS];
+        for (o, lv) in levels.iter_mut().zip(list) {
+            let Texels::Color(tx) = &lv.img.texels else {
+                return None;
+            };
+            *o = FastLevel {
+                w: lv.w.max(1),
+                h: lv.h.max(1),
+                tx,
+            };
+        }
+        Some(FastLevels {
+            smp: self,
+            levels,
+            last: list.len() - 1,
         })
     }
 
@@ -609,11 +590,74 @@ pub struct FastPick<'a> {
     second: Option<(FastLevel<'a>, f32)>,
 }
 
+/// Levels of a fast-path texture (4096² has 13).
+const FAST_LEVELS: usize = 16;
+
+/// A fast-path [`Sampler`]'s levels, from [`Sampler::fast_levels`].
+#[derive(Clone, Copy, Debug)]
+pub struct FastLevels<'a> {
+    smp: &'a Sampler,
+    levels: [FastLevel<'a>; FAST_LEVELS],
+    /// q − level base: the index of the last level.
+    last: usize,
+}
+
+impl<'a> FastLevels<'a> {
+    /// [`Sampler::fast_pick`]: the choices [`Sampler::sample`] makes at `lambda`, once.
+    #[inline]
+    pub fn pick(&self, lambda: f32) -> Option<FastPick<'a>> {
+        let smp = self.smp;
+        let lambda = if lambda.is_nan() { smp.lod_min } else { lambda };
+        let (f, d1, second) = if lambda <= smp.c {
+            (filter_of(smp.mag_filter), 0, None)
+        } else {
+            match smp.min_filter {
+                GL_NEAREST | GL_LINEAR => (filter_of(smp.min_filter), 0, None),
+                GL_NEAREST_MIPMAP_NEAREST => (Filter::Nearest, smp.nearest_level(lambda), None),
+                GL_LINEAR_MIPMAP_NEAREST => (Filter::Linear, smp.nearest_level(lambda), None),
+                _ => {
+                    let f = if smp.min_filter == GL_NEAREST_MIPMAP_LINEAR {
+                        Filter::Nearest
+                    } else {
+                        Filter::Linear
+                    };
+                    // Equations 3.24 and 3.25 as `linear_levels` in f64, in f32: here
+                    // λ > c ≥ 0 (or NaN), so ⌊base + λ⌋ − base is λ truncated, and
+                    // base + λ ≥ q is λ ≥ q − base.
+                    let last = self.last;
+                    let d1 = if lambda >= last as f32 {
+                        last
+                    } else {
+                        (lambda as usize).min(last)
+                    };
+                    let d2 = (d1 + 1).min(last);
+                    let second = (d1 != d2).then(|| (d2, lambda - floor_f32(lambda)));
+                    (f, d1, second)
+                }
+            }
+        };
+        if smp.fixed_weights && f == Filter::Linear {
+            return None;
+        }
+        let second = match second {
+            Some((d2, fr)) => Some((*self.levels.get(d2)?, fr)),
+            None => None,
+        };
+        Some(FastPick {
+            linear: f == Filter::Linear,
+            repeat: [smp.wrap[0] == GL_REPEAT, smp.wrap[1] == GL_REPEAT],
+            first: *self.levels.get(d1)?,
+            second,
+        })
+    }
+}
+
 impl FastPick<'_> {
     /// [`Sampler::sample`] at (s, t) for the λ of the pick: the same value, with the
     /// filter and wrap modes as constants (`LINEAR` = `self.linear`, `RS`, `RT` =
     /// `self.repeat`).
     #[inline(always)]
+    #[allow(clippy::needless_range_loop)]
     pub fn sample<const LINEAR: bool, const RS: bool, const RT: bool>(
         &self,
         s: f32,
@@ -633,7 +677,12 @@ impl FastPick<'_> {
             None => t1,
             Some((l2, fr)) => {
                 let (t2, fr) = (at(l2), *fr);
-                std::array::from_fn(|c| (1.0 - fr) * t1[c] + fr * t2[c])
+                // A plain loop over the channels: LLVM makes it one 4-wide operation.
+                let mut out = [0.0f32; 4];
+                for c in 0..4 {
+                    out[c] = (1.0 - fr) * t1[c] + fr * t2[c];
+                }
+                out
             }
         }
     }
@@ -782,7 +831,7 @@ fn wrap_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
 
 /// The fast path: 2D colour level without border, REPEAT or CLAMP_TO_EDGE, in f32.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
+#[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
 fn fast_filter(
     f: Filter,
     w: i32,
@@ -809,11 +858,15 @@ fn fast_filter(
             let (i0, i1, a) = fast_linear(ws, s, w);
             let (j0, j1, b) = fast_linear(wt, t, h);
             let (t00, t10, t01, t11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
-            std::array::from_fn(|c| {
+            // A plain loop over the channels: LLVM makes each step one 4-wide operation
+            // (the same IEEE operations in the same order as per channel).
+            let mut out = [0.0f32; 4];
+            for c in 0..4 {
                 let r0 = t00[c] + a * (t10[c] - t00[c]);
                 let r1 = t01[c] + a * (t11[c] - t01[c]);
-                (r0 + b * (r1 - r0)) * INV
-            })
+                out[c] = (r0 + b * (r1 - r0)) * INV;
+            }
+            out
         }
     }
 }
@@ -852,9 +905,14 @@ fn fast_linear_fixed(
 /// for every input (values of 2^23 and beyond are integers already; NaN stays NaN).
 #[inline(always)]
 fn floor_f32(x: f32) -> f32 {
-    if x.abs() < 8_388_608.0 {
-        let i = x as i32 as f32;
-        if i > x { i - 1.0 } else { i }
+    const M: f32 = 8_388_608.0; // 2^23
+    if x.abs() < M {
+        // x ± 2^23 rounds to the nearest integer (the f32 spacing there is 1) and
+        // subtracting it back is exact: no float→int conversion, whose saturation
+        // costs more than the rounding. ±0 and (−1, 0) give +0 and −1 as before.
+        let m = M.copysign(x);
+        let r = (x + m) - m;
+        if r > x { r - 1.0 } else { r }
     } else {
         x
     }
@@ -889,6 +947,62 @@ fn fast_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
         let fl = floor_f32(u);
         let i0 = (fl as i32).clamp(0, n - 1);
         (i0, (i0 + 1).min(n - 1), u - fl)
+    }
+}
+
+#[cfg(test)]
+mod floor_tests {
+    /// The float→int→float floor `floor_f32` replaced, as the reference.
+    fn floor_by_cast(x: f32) -> f32 {
+        if x.abs() < 8_388_608.0 {
+            let i = x as i32 as f32;
+            if i > x { i - 1.0 } else { i }
+        } else {
+            x
+        }
+    }
+
+    #[test]
+    fn floor_f32_is_the_cast_floor() {
+        let mut vals = vec![
+            0.0f32,
+            -0.0,
+            0.5,
+            -0.5,
+            1.5,
+            -1.5,
+            2.5,
+            0.49999997,
+            -0.49999997,
+            0.99999994,
+            -0.99999994,
+            1e-30,
+            -1e-30,
+            4_194_303.5,
+            -4_194_303.5,
+            8_388_607.5,
+            -8_388_607.5,
+            8_388_608.0,
+            1e20,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+        ];
+        // A spread of magnitudes and fractions.
+        let mut x = 1.0e-6f32;
+        while x < 2.0e7 {
+            for v in [x, -x, x + 0.5, -x - 0.5, x.next_up(), (-x).next_down()] {
+                vals.push(v);
+            }
+            x *= 1.37;
+        }
+        for v in vals {
+            assert_eq!(
+                super::floor_f32(v).to_bits(),
+                floor_by_cast(v).to_bits(),
+                "{v}"
+            );
+        }
     }
 }
 

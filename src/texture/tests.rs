@@ -1756,7 +1756,24 @@ fn fast_pick_samples_as_sample_does() {
         1e7,
         f32::NAN,
     ];
-    let lambdas = [-1.0f32, 0.0, 0.25, 0.5, 0.6, 1.4, 1.6, 50.0, f32::NAN];
+    let lambdas = [
+        -1.0f32,
+        0.0,
+        1e-30,
+        0.25,
+        0.5,
+        0.6,
+        0.99999994,
+        1.0,
+        1.4,
+        1.6,
+        2.0,
+        2.99999976,
+        3.0,
+        50.0,
+        f32::INFINITY,
+        f32::NAN,
+    ];
     let filters = [
         GL_NEAREST,
         GL_LINEAR,
