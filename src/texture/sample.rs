@@ -843,32 +843,45 @@ fn fast_filter(
     t: f32,
 ) -> [f32; 4] {
     let (w, h) = (w.max(1), h.max(1));
-    let at = |i: i32, j: i32| -> [f32; 4] {
+    let texel = |i: i32, j: i32| -> [u8; 4] {
         let idx = j as usize * w as usize + i as usize;
-        tx.get(idx).copied().unwrap_or([0; 4]).map(|c| c as f32)
+        tx.get(idx).copied().unwrap_or([0; 4])
     };
     const INV: f32 = 1.0 / 255.0;
     match f {
         Filter::Nearest => {
             let i = fast_nearest(ws, s, w);
             let j = fast_nearest(wt, t, h);
-            at(i, j).map(|c| c * INV)
+            texel(i, j).map(|c| c as f32 * INV)
         }
         Filter::Linear => {
             let (i0, i1, a) = fast_linear(ws, s, w);
             let (j0, j1, b) = fast_linear(wt, t, h);
-            let (t00, t10, t01, t11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
-            // A plain loop over the channels: LLVM makes each step one 4-wide operation
-            // (the same IEEE operations in the same order as per channel).
-            let mut out = [0.0f32; 4];
-            for c in 0..4 {
-                let r0 = t00[c] + a * (t10[c] - t00[c]);
-                let r1 = t01[c] + a * (t11[c] - t01[c]);
-                out[c] = (r0 + b * (r1 - r0)) * INV;
-            }
-            out
+            bilerp(
+                [texel(i0, j0), texel(i1, j0), texel(i0, j1), texel(i1, j1)],
+                a,
+                b,
+            )
         }
     }
+}
+
+/// The bilinear blend of texels t00, t10, t01, t11 with weight `a` along s and `b`
+/// along t, scaled to [0, 1]. Kept out of line: alone, LLVM makes each step one 4-wide
+/// operation (the same IEEE operations, in the same order, as per channel); inlined
+/// into the span loops it was scheduled channel by channel, at twice the instructions.
+#[inline(never)]
+#[allow(clippy::needless_range_loop)]
+fn bilerp(t: [[u8; 4]; 4], a: f32, b: f32) -> [f32; 4] {
+    const INV: f32 = 1.0 / 255.0;
+    let [t00, t10, t01, t11] = t.map(|p| p.map(|c| c as f32));
+    let mut out = [0.0f32; 4];
+    for c in 0..4 {
+        let r0 = t00[c] + a * (t10[c] - t00[c]);
+        let r1 = t01[c] + a * (t11[c] - t01[c]);
+        out[c] = (r0 + b * (r1 - r0)) * INV;
+    }
+    out
 }
 
 /// Bilinear filtering with the weights rounded to 8 bits (as llvmpipe's fixed-point
@@ -918,10 +931,23 @@ fn floor_f32(x: f32) -> f32 {
     }
 }
 
+/// ⌊x⌋ as a float and an integer for |x| < 2^22 (texel coordinates: at most a level's
+/// size): x + 1.5·2^23 rounds to an integer whose value sits in the low mantissa bits,
+/// so neither needs a (saturating) float→int conversion. The float is `floor_f32(x)`.
+#[inline(always)]
+fn floor_small(x: f32) -> (f32, i32) {
+    const M: f32 = 12_582_912.0; // 1.5·2^23
+    let big = x + M;
+    let r = big - M;
+    let k = big.to_bits() as i32 - M.to_bits() as i32;
+    if r > x { (r - 1.0, k - 1) } else { (r, k) }
+}
+
 #[inline]
 fn fast_nearest(mode: GLenum, s: f32, n: i32) -> i32 {
     if mode == GL_REPEAT {
-        let i = ((s - floor_f32(s)) * n as f32) as i32;
+        // (s − ⌊s⌋)·n is in [0, n]: truncation is ⌊⌋.
+        let i = floor_small((s - floor_f32(s)) * n as f32).1;
         i.clamp(0, n - 1)
     } else {
         (floor_f32(s * n as f32) as i32).clamp(0, n - 1)
@@ -932,9 +958,9 @@ fn fast_nearest(mode: GLenum, s: f32, n: i32) -> i32 {
 fn fast_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
     let nf = n as f32;
     if mode == GL_REPEAT {
+        // u in [−½, n − ½].
         let u = (s - floor_f32(s)) * nf - 0.5;
-        let fl = floor_f32(u);
-        let mut i0 = fl as i32;
+        let (fl, mut i0) = floor_small(u);
         if i0 < 0 {
             i0 += n;
         }
@@ -942,10 +968,11 @@ fn fast_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
         let i1 = if i0 + 1 >= n { 0 } else { i0 + 1 };
         (i0, i1, u - fl)
     } else {
+        // u in [0, n − 1] (s is finite here).
         let half = 0.5 / nf;
         let u = s.clamp(half, 1.0 - half) * nf - 0.5;
-        let fl = floor_f32(u);
-        let i0 = (fl as i32).clamp(0, n - 1);
+        let (fl, i0) = floor_small(u);
+        let i0 = i0.clamp(0, n - 1);
         (i0, (i0 + 1).min(n - 1), u - fl)
     }
 }
@@ -996,12 +1023,26 @@ mod floor_tests {
             }
             x *= 1.37;
         }
-        for v in vals {
+        for &v in &vals {
             assert_eq!(
                 super::floor_f32(v).to_bits(),
                 floor_by_cast(v).to_bits(),
                 "{v}"
             );
+            if v.abs() < 4_194_304.0 {
+                let (f, i) = super::floor_small(v);
+                assert_eq!(f.to_bits(), floor_by_cast(v).to_bits(), "{v}");
+                assert_eq!(i, floor_by_cast(v) as i32, "{v}");
+            }
+        }
+        // Every quarter texel over a 4096 level, and the neighbours of each integer.
+        for k in -8 * 4096..=8 * 4096 {
+            let v = k as f32 * 0.25;
+            for v in [v, v.next_up(), v.next_down()] {
+                let (f, i) = super::floor_small(v);
+                assert_eq!(f.to_bits(), floor_by_cast(v).to_bits(), "{v}");
+                assert_eq!(i, floor_by_cast(v) as i32, "{v}");
+            }
         }
     }
 }
