@@ -978,6 +978,16 @@ fn fast_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
 }
 
 #[cfg(test)]
+pub(crate) fn general_only(s: &mut Sampler) {
+    s.fast = false;
+}
+
+#[cfg(test)]
+pub(crate) fn is_fast(s: &Sampler) -> bool {
+    s.fast
+}
+
+#[cfg(test)]
 mod floor_tests {
     /// The float→int→float floor `floor_f32` replaced, as the reference.
     fn floor_by_cast(x: f32) -> f32 {
@@ -1045,14 +1055,4 @@ mod floor_tests {
             }
         }
     }
-}
-
-#[cfg(test)]
-pub(crate) fn general_only(s: &mut Sampler) {
-    s.fast = false;
-}
-
-#[cfg(test)]
-pub(crate) fn is_fast(s: &Sampler) -> bool {
-    s.fast
 }

@@ -1768,7 +1768,7 @@ fn fast_pick_samples_as_sample_does() {
         1.4,
         1.6,
         2.0,
-        2.99999976,
+        3.0f32.next_down(),
         3.0,
         50.0,
         f32::INFINITY,
