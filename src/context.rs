@@ -25,6 +25,7 @@ pub struct Shared {
     pub lists: crate::commands::lists::ListNames,
     pub buffers: crate::commands::buffers::BufferNames,
     pub renderbuffers: crate::framebuffer::fbo::RenderbufferNames,
+    pub samplers: crate::commands::samplers::SamplerNames,
 }
 
 /// The buffers a context was created to have (its visual).
@@ -82,6 +83,9 @@ pub struct Context {
     pub fbo: crate::framebuffer::fbo::FboState,
     /// `SOFTGL_QUALITY`, read when the context is created.
     pub quality: crate::raster::quality::Quality,
+    /// The sampler object bound to each texture unit (0: none). Not in `state`: no
+    /// glPushAttrib group holds sampler bindings (ARB_sampler_objects).
+    pub sampler_bindings: [u32; crate::state::MAX_TEXTURE_UNITS],
 }
 
 impl Context {
@@ -116,6 +120,7 @@ impl Context {
             queries: Default::default(),
             fbo: Default::default(),
             quality: crate::raster::quality::Quality::from_env(),
+            sampler_bindings: [0; crate::state::MAX_TEXTURE_UNITS],
         }
     }
 
@@ -270,9 +275,17 @@ impl Context {
             } else {
                 continue;
             };
-            let Some(obj) = self.bound_texture(i, target) else {
+            let Some(mut obj) = self.bound_texture(i, target) else {
                 continue;
             };
+            // A bound sampler object's state supersedes the texture's sampling state,
+            // completeness included (ARB_sampler_objects).
+            if let Some(s) = self.bound_sampler(i) {
+                let params = obj.params.with_sampler(&s.params);
+                if params != obj.params {
+                    Arc::make_mut(&mut obj).params = params;
+                }
+            }
             if let Some(sampler) = Sampler::new(&obj, u.lod_bias) {
                 units.push(UnitStage {
                     unit: i,
@@ -280,6 +293,7 @@ impl Context {
                     env_mode: u.env_mode,
                     env_color: u.env_color,
                     combine: u.combine,
+                    swizzle: crate::texture::Swizzle::new(obj.params.swizzle),
                 });
             }
         }

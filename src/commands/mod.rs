@@ -13,6 +13,7 @@ pub mod matrix;
 pub mod pixels;
 pub mod primitive;
 pub mod queries;
+pub mod samplers;
 pub mod select;
 pub mod state;
 pub mod texture;

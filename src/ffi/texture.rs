@@ -189,8 +189,9 @@ pub unsafe extern "C" fn glTexSubImage2D(
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
     listed(move |c| {
-        // The border colour has four values: the scalar forms cannot set it (3.8.4).
-        if pname == GL_TEXTURE_BORDER_COLOR {
+        // The border colour and TEXTURE_SWIZZLE_RGBA have four values: the scalar
+        // forms cannot set them (3.8.4).
+        if param_count(pname) != 1 {
             return c.error(GL_INVALID_ENUM);
         }
         c.tex_parameter(target, pname, &[param], None)
@@ -199,15 +200,16 @@ pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat)
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
     listed(move |c| {
-        if pname == GL_TEXTURE_BORDER_COLOR {
+        if param_count(pname) != 1 {
             return c.error(GL_INVALID_ENUM);
         }
         c.tex_parameter(target, pname, &[param as f32], Some(&[param]))
     })
 }
-/// Values a texture parameter takes: four for the border colour, one otherwise.
+/// Values a texture parameter takes: four for the border colour and
+/// TEXTURE_SWIZZLE_RGBA, one otherwise.
 fn param_count(pname: GLenum) -> usize {
-    if pname == GL_TEXTURE_BORDER_COLOR {
+    if matches!(pname, GL_TEXTURE_BORDER_COLOR | GL_TEXTURE_SWIZZLE_RGBA) {
         4
     } else {
         1
@@ -863,4 +865,174 @@ pub unsafe extern "C" fn glGetTexGendv(coord: GLenum, pname: GLenum, params: *mu
     let v = with_current(None, |c| c.get_tex_gen(coord, pname));
     // SAFETY: forwarded GL contract.
     unsafe { put(params, v) }
+}
+
+// ---- sampler objects (ARB_sampler_objects) ----
+// GenSamplers and DeleteSamplers are never compiled into display lists (the extension's
+// chapter 5 addition), nor are the queries; BindSampler and SamplerParameter are.
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGenSamplers(count: GLsizei, samplers: *mut GLuint) {
+    with_current((), |c| {
+        let Some(names) = c.gen_samplers(count) else {
+            return;
+        };
+        if samplers.is_null() {
+            return;
+        }
+        for (i, name) in names.into_iter().enumerate() {
+            // SAFETY: the caller's array holds count names (GL contract).
+            unsafe { samplers.add(i).write_unaligned(name) };
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDeleteSamplers(count: GLsizei, samplers: *const GLuint) {
+    // SAFETY: the caller's array holds count names (GL contract).
+    let names: Vec<u32> = unsafe { array(samplers, count) }.to_vec();
+    with_current((), |c| c.delete_samplers(count, &names))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsSampler(sampler: GLuint) -> GLboolean {
+    with_current(0, |c| c.is_sampler(sampler) as GLboolean)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBindSampler(unit: GLuint, sampler: GLuint) {
+    listed(move |c| c.bind_sampler(unit, sampler))
+}
+
+use crate::commands::samplers::ParamKind;
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glSamplerParameterf(sampler: GLuint, pname: GLenum, param: GLfloat) {
+    listed(move |c| {
+        if param_count(pname) != 1 {
+            return c.error(GL_INVALID_ENUM);
+        }
+        c.sampler_parameter(sampler, pname, &[param], &[], ParamKind::Float)
+    })
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glSamplerParameteri(sampler: GLuint, pname: GLenum, param: GLint) {
+    listed(move |c| {
+        if param_count(pname) != 1 {
+            return c.error(GL_INVALID_ENUM);
+        }
+        c.sampler_parameter(sampler, pname, &[], &[param], ParamKind::Int)
+    })
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSamplerParameterfv(
+    sampler: GLuint,
+    pname: GLenum,
+    params: *const GLfloat,
+) {
+    // SAFETY: GL promises the parameter's values behind params.
+    let v = unsafe { array(params, param_count(pname) as GLsizei) }.to_vec();
+    if v.is_empty() {
+        return;
+    }
+    listed(move |c| c.sampler_parameter(sampler, pname, &v, &[], ParamKind::Float))
+}
+/// SamplerParameteriv and SamplerParameterI{i,ui}v.
+///
+/// # Safety
+/// `params` is NULL or holds the parameter's values.
+unsafe fn sampler_parameter_ints(
+    sampler: GLuint,
+    pname: GLenum,
+    params: *const GLint,
+    kind: ParamKind,
+) {
+    // SAFETY: the caller's promise.
+    let v = unsafe { array(params, param_count(pname) as GLsizei) }.to_vec();
+    if v.is_empty() {
+        return;
+    }
+    listed(move |c| c.sampler_parameter(sampler, pname, &[], &v, kind))
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSamplerParameteriv(
+    sampler: GLuint,
+    pname: GLenum,
+    params: *const GLint,
+) {
+    // SAFETY: GL promises the parameter's values behind params.
+    unsafe { sampler_parameter_ints(sampler, pname, params, ParamKind::Int) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSamplerParameterIiv(
+    sampler: GLuint,
+    pname: GLenum,
+    params: *const GLint,
+) {
+    // SAFETY: GL promises the parameter's values behind params.
+    unsafe { sampler_parameter_ints(sampler, pname, params, ParamKind::PureInt) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSamplerParameterIuiv(
+    sampler: GLuint,
+    pname: GLenum,
+    params: *const GLuint,
+) {
+    // SAFETY: GL promises the parameter's values behind params; u32 and i32 share a
+    // layout (values past i32::MAX are invalid enums either way).
+    unsafe { sampler_parameter_ints(sampler, pname, params.cast(), ParamKind::PureInt) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetSamplerParameterfv(
+    sampler: GLuint,
+    pname: GLenum,
+    params: *mut GLfloat,
+) {
+    let v = with_current(None, |c| c.get_sampler_parameter(sampler, pname, false));
+    // SAFETY: forwarded GL contract.
+    unsafe { put(params, v.and_then(|r| r.ok())) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetSamplerParameteriv(
+    sampler: GLuint,
+    pname: GLenum,
+    params: *mut GLint,
+) {
+    let v = with_current(None, |c| c.get_sampler_parameter(sampler, pname, false));
+    // SAFETY: forwarded GL contract.
+    unsafe { put_ints(params, pname, v.and_then(|r| r.ok())) }
+}
+/// GetSamplerParameterI{i,ui}v: the border colour as SamplerParameterI*v stored it,
+/// the rest as GetSamplerParameteriv.
+fn sampler_parameter_pure_ints(sampler: GLuint, pname: GLenum) -> Option<Vec<GLint>> {
+    let v = with_current(None, |c| c.get_sampler_parameter(sampler, pname, true))?;
+    Some(match v {
+        Err(ints) => ints,
+        Ok(f) => f.into_iter().map(|x| to_int(pname, x)).collect(),
+    })
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetSamplerParameterIiv(
+    sampler: GLuint,
+    pname: GLenum,
+    params: *mut GLint,
+) {
+    // SAFETY: forwarded GL contract.
+    unsafe { put(params, sampler_parameter_pure_ints(sampler, pname)) }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetSamplerParameterIuiv(
+    sampler: GLuint,
+    pname: GLenum,
+    params: *mut GLuint,
+) {
+    let v = sampler_parameter_pure_ints(sampler, pname);
+    // SAFETY: forwarded GL contract.
+    unsafe {
+        put(
+            params,
+            v.map(|v| v.into_iter().map(|x| x as GLuint).collect()),
+        )
+    }
 }

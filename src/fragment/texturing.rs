@@ -4,7 +4,7 @@
 
 use crate::gl::*;
 use crate::state::{Combine, MAX_TEXTURE_UNITS};
-use crate::texture::{Sampler, tex_env};
+use crate::texture::{Sampler, Swizzle, tex_env};
 
 /// A unit's texture coordinates at a fragment (after the divide by q) and their
 /// derivatives in window x and y, for the level of detail.
@@ -26,6 +26,9 @@ pub struct UnitStage {
     pub env_color: [f32; 4],
     /// The unit's GL_COMBINE settings, used when `env_mode` is GL_COMBINE.
     pub combine: Combine,
+    /// The texture's TEXTURE_SWIZZLE, None for the identity. Only the general path
+    /// ([`Texturing::apply_lod`]) applies it: the rasterizer sends swizzled units there.
+    pub swizzle: Option<Swizzle>,
 }
 
 impl UnitStage {
@@ -81,7 +84,11 @@ impl Texturing {
         let mut texels = [[0.0f32; 4]; MAX_TEXTURE_UNITS];
         for u in &self.units {
             let c = &tc[u.unit];
-            texels[u.unit] = u.sampler.sample(c.s, c.t, c.r, lambdas[u.unit]);
+            let texel = u.sampler.sample(c.s, c.t, c.r, lambdas[u.unit]);
+            texels[u.unit] = match &u.swizzle {
+                None => texel,
+                Some(sw) => sw.apply(texel),
+            };
         }
         let mut color = primary;
         for u in &self.units {

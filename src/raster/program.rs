@@ -26,8 +26,9 @@ use crate::texture::{BaseFormat, FastPick, tex_env};
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum TexStage {
     None,
-    /// One unit, not GL_COMBINE, whose λ is the same at every fragment (no perspective
-    /// and a constant q, or a filter that ignores λ): sample and apply directly.
+    /// One unit, not GL_COMBINE and not swizzled, whose λ is the same at every fragment
+    /// (no perspective and a constant q, or a filter that ignores λ): sample and apply
+    /// directly.
     Single {
         lambda: f32,
     },
@@ -65,7 +66,10 @@ impl Program {
         let lambdas = constant_lod.then(|| state.texturing.lambdas(tc));
         let tex = match units.as_slice() {
             [] => TexStage::None,
-            [u] if u.env_mode != GL_COMBINE && (constant_lod || !u.sampler.lod_matters()) => {
+            [u] if u.env_mode != GL_COMBINE
+                && u.swizzle.is_none()
+                && (constant_lod || !u.sampler.lod_matters()) =>
+            {
                 TexStage::Single {
                     lambda: lambdas.map_or(0.0, |l| l[u.unit]),
                 }
@@ -223,7 +227,7 @@ impl Triangle {
         // One unit with REPLACE or MODULATE of an RGB(A) texture: apply_lod is then
         // sample + tex_env, which the fast pick at each fragment's λ does in fewer steps.
         let single_env = match state.texturing.units.as_slice() {
-            [u] if matches!(p.tex, TexStage::General { .. }) => {
+            [u] if matches!(p.tex, TexStage::General { .. }) && u.swizzle.is_none() => {
                 simple_env(u.env_mode, u.sampler.env_base()).map(|(m, a)| (u.unit, m, a))
             }
             _ => None,

@@ -11,6 +11,7 @@ mod format;
 mod image;
 mod object;
 mod sample;
+mod swizzle;
 mod upload;
 
 pub use env::{tex_env, validate_tex_env};
@@ -20,11 +21,13 @@ pub use format::{
 };
 pub use image::{TexImage, Texels, is_depth_stencil_format, store_color};
 pub use object::{
-    TexParams, TextureObject, face_index, faces_for_target, get_tex_level_parameter,
-    get_tex_parameter, get_tex_parameter_i, is_complete, is_mipmap_filter, max_level_for,
-    object_target, tex_parameter, tex_parameter_i,
+    IDENTITY_SWIZZLE, SAMPLER_PNAMES, TexParams, TextureObject, face_index, faces_for_target,
+    get_param, get_tex_level_parameter, get_tex_parameter, get_tex_parameter_i, is_complete,
+    is_mipmap_filter, max_level_for, object_target, set_param, set_param_i, tex_parameter,
+    tex_parameter_i,
 };
 pub use sample::{FastPick, MAX_TEXTURE_LOD_BIAS, Sampler};
+pub use swizzle::Swizzle;
 pub use upload::{
     CopyData, copy_tex_image, copy_tex_sub_image, generate_mipmaps, get_tex_image, is_proxy_target,
     target_dims, tex_image, tex_image_transfer, tex_sub_image, tex_sub_image_transfer,

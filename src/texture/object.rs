@@ -26,6 +26,9 @@ pub struct TexParams {
     pub compare_mode: GLenum,
     pub compare_func: GLenum,
     pub generate_mipmap: bool,
+    /// TEXTURE_SWIZZLE_R/G/B/A (ARB_texture_swizzle): RED, GREEN, BLUE, ALPHA, ZERO or
+    /// ONE for each component of the texture source colour.
+    pub swizzle: [GLenum; 4],
 }
 
 impl Default for TexParams {
@@ -47,7 +50,59 @@ impl Default for TexParams {
             compare_mode: GL_NONE,
             compare_func: GL_LEQUAL,
             generate_mipmap: false,
+            swizzle: IDENTITY_SWIZZLE,
         }
+    }
+}
+
+/// The initial TEXTURE_SWIZZLE_RGBA: each component from itself.
+pub const IDENTITY_SWIZZLE: [GLenum; 4] = [GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA];
+
+/// The parameters a sampler object holds (ARB_sampler_objects, table 6.23): when a
+/// sampler is bound to a unit, these come from it instead of from the texture.
+pub const SAMPLER_PNAMES: [GLenum; 11] = [
+    GL_TEXTURE_WRAP_S,
+    GL_TEXTURE_WRAP_T,
+    GL_TEXTURE_WRAP_R,
+    GL_TEXTURE_MIN_FILTER,
+    GL_TEXTURE_MAG_FILTER,
+    GL_TEXTURE_BORDER_COLOR,
+    GL_TEXTURE_MIN_LOD,
+    GL_TEXTURE_MAX_LOD,
+    GL_TEXTURE_LOD_BIAS,
+    GL_TEXTURE_COMPARE_MODE,
+    GL_TEXTURE_COMPARE_FUNC,
+];
+
+impl TexParams {
+    /// These parameters with the sampling state of `sampler` in place of their own
+    /// (the texture keeps levels, priority, DEPTH_TEXTURE_MODE, swizzle, mipmap
+    /// generation).
+    pub fn with_sampler(&self, sampler: &TexParams) -> TexParams {
+        TexParams {
+            min_filter: sampler.min_filter,
+            mag_filter: sampler.mag_filter,
+            wrap_s: sampler.wrap_s,
+            wrap_t: sampler.wrap_t,
+            wrap_r: sampler.wrap_r,
+            border_color: sampler.border_color,
+            min_lod: sampler.min_lod,
+            max_lod: sampler.max_lod,
+            lod_bias: sampler.lod_bias,
+            compare_mode: sampler.compare_mode,
+            compare_func: sampler.compare_func,
+            ..*self
+        }
+    }
+}
+
+/// A swizzle source: RED, GREEN, BLUE, ALPHA, ZERO or ONE.
+fn swizzle_source(v: Option<GLenum>) -> Result<GLenum, GLenum> {
+    match v {
+        Some(s @ (GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_ZERO | GL_ONE)) => Ok(s),
+        // ARB_texture_swizzle's Errors section says INVALID_OPERATION, but GL 3.3's
+        // TexParameter (which took it in), Mesa and piglit say INVALID_ENUM.
+        _ => Err(GL_INVALID_ENUM),
     }
 }
 
@@ -209,9 +264,13 @@ fn level_value(v: f32) -> Result<i32, GLenum> {
 /// INVALID_ENUM. Border colour and priority are clamped to [0, 1]. On error nothing
 /// changes.
 pub fn tex_parameter(obj: &mut TextureObject, pname: GLenum, values: &[f32]) -> Result<(), GLenum> {
+    set_param(&mut obj.params, pname, values)
+}
+
+/// [`tex_parameter`] on the parameters themselves (texture or sampler object).
+pub fn set_param(p: &mut TexParams, pname: GLenum, values: &[f32]) -> Result<(), GLenum> {
     let first = *values.first().ok_or(GL_INVALID_VALUE)?;
     let e = enum_value(first);
-    let p = &mut obj.params;
     match pname {
         GL_TEXTURE_MIN_FILTER => match e {
             Some(
@@ -272,6 +331,19 @@ pub fn tex_parameter(obj: &mut TextureObject, pname: GLenum, values: &[f32]) -> 
             _ => return Err(GL_INVALID_ENUM),
         },
         GL_GENERATE_MIPMAP => p.generate_mipmap = first != 0.0,
+        GL_TEXTURE_SWIZZLE_R..=GL_TEXTURE_SWIZZLE_A => {
+            p.swizzle[(pname - GL_TEXTURE_SWIZZLE_R) as usize] = swizzle_source(e)?
+        }
+        GL_TEXTURE_SWIZZLE_RGBA => {
+            if values.len() < 4 {
+                return Err(GL_INVALID_VALUE);
+            }
+            let mut sw = [0; 4];
+            for (dst, &v) in sw.iter_mut().zip(values) {
+                *dst = swizzle_source(enum_value(v))?;
+            }
+            p.swizzle = sw;
+        }
         _ => return Err(GL_INVALID_ENUM),
     }
     Ok(())
@@ -285,6 +357,15 @@ pub fn tex_parameter_i(
     pname: GLenum,
     values: &[i32],
 ) -> Result<(), GLenum> {
+    set_param_i(&mut obj.params, pname, values)
+}
+
+/// [`tex_parameter_i`] on the parameters themselves (texture or sampler object).
+pub fn set_param_i(p: &mut TexParams, pname: GLenum, values: &[i32]) -> Result<(), GLenum> {
+    if pname == GL_TEXTURE_SWIZZLE_RGBA {
+        let f: Vec<f32> = values.iter().take(4).map(|&v| v as f32).collect();
+        return set_param(p, pname, &f);
+    }
     if pname == GL_TEXTURE_BORDER_COLOR {
         if values.len() < 4 {
             return Err(GL_INVALID_VALUE);
@@ -293,7 +374,7 @@ pub fn tex_parameter_i(
             .iter()
             .map(|&c| ((2.0 * c as f64 + 1.0) / 4294967295.0) as f32)
             .collect();
-        return tex_parameter(obj, pname, &f);
+        return set_param(p, pname, &f);
     }
     let first = *values.first().ok_or(GL_INVALID_VALUE)?;
     match pname {
@@ -302,22 +383,26 @@ pub fn tex_parameter_i(
                 return Err(GL_INVALID_VALUE);
             }
             if pname == GL_TEXTURE_BASE_LEVEL {
-                obj.params.base_level = first;
+                p.base_level = first;
             } else {
-                obj.params.max_level = first;
+                p.max_level = first;
             }
             Ok(())
         }
         // Enums above 2^24 do not survive f32, but no valid value is that large, and a
         // rounded invalid value is still invalid.
-        _ => tex_parameter(obj, pname, &[first as f32]),
+        _ => set_param(p, pname, &[first as f32]),
     }
 }
 
 /// `glGetTexParameterfv`: all of table 6.16 including TEXTURE_RESIDENT (always TRUE: a
 /// software GL has every texture resident). INVALID_ENUM for other pnames.
 pub fn get_tex_parameter(obj: &TextureObject, pname: GLenum) -> Result<Vec<f32>, GLenum> {
-    let p = &obj.params;
+    get_param(&obj.params, pname)
+}
+
+/// [`get_tex_parameter`] of the parameters themselves (texture or sampler object).
+pub fn get_param(p: &TexParams, pname: GLenum) -> Result<Vec<f32>, GLenum> {
     let e = |v: GLenum| vec![v as f32];
     Ok(match pname {
         GL_TEXTURE_MIN_FILTER => e(p.min_filter),
@@ -337,6 +422,10 @@ pub fn get_tex_parameter(obj: &TextureObject, pname: GLenum) -> Result<Vec<f32>,
         GL_TEXTURE_COMPARE_MODE => e(p.compare_mode),
         GL_TEXTURE_COMPARE_FUNC => e(p.compare_func),
         GL_GENERATE_MIPMAP => vec![p.generate_mipmap as i32 as f32],
+        GL_TEXTURE_SWIZZLE_R..=GL_TEXTURE_SWIZZLE_A => {
+            e(p.swizzle[(pname - GL_TEXTURE_SWIZZLE_R) as usize])
+        }
+        GL_TEXTURE_SWIZZLE_RGBA => p.swizzle.iter().map(|&s| s as f32).collect(),
         _ => return Err(GL_INVALID_ENUM),
     })
 }
