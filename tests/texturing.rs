@@ -6,6 +6,7 @@ mod common;
 use common::ctx::*;
 
 use softgl::ffi::immediate::*;
+use softgl::ffi::lists::*;
 use softgl::ffi::texture::*;
 use softgl::ffi::*;
 use softgl::gl::*;
@@ -1568,4 +1569,196 @@ fn get_tex_image_luminance_is_red_and_scalar_border_is_refused() {
     assert_eq!(glGetError(), GL_INVALID_ENUM);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, 1);
     assert_eq!(glGetError(), GL_INVALID_ENUM);
+}
+
+// ---- immutable-format textures (ARB_texture_storage) ----
+
+fn tex_param(target: GLenum, pname: GLenum) -> i32 {
+    let mut v = -99;
+    unsafe { glGetTexParameteriv(target, pname, &mut v) };
+    v
+}
+
+fn storage_level(target: GLenum, level: i32, pname: GLenum) -> i32 {
+    let mut v = -99;
+    unsafe { glGetTexLevelParameteriv(target, level, pname, &mut v) };
+    v
+}
+
+fn new_texture(target: GLenum) -> u32 {
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(target, t);
+    t
+}
+
+#[test]
+fn tex_storage_specifies_every_level_and_freezes_them() {
+    let mut c = Ctx::new(8, 8);
+    new_texture(GL_TEXTURE_2D);
+    assert_eq!(tex_param(GL_TEXTURE_2D, GL_TEXTURE_IMMUTABLE_FORMAT), 0);
+    glTexStorage2D(GL_TEXTURE_2D, 3, GL_RGBA8, 8, 4);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    assert_eq!(tex_param(GL_TEXTURE_2D, GL_TEXTURE_IMMUTABLE_FORMAT), 1);
+    for (l, (w, h)) in [(8, 4), (4, 2), (2, 1)].into_iter().enumerate() {
+        assert_eq!(storage_level(GL_TEXTURE_2D, l as i32, GL_TEXTURE_WIDTH), w);
+        assert_eq!(storage_level(GL_TEXTURE_2D, l as i32, GL_TEXTURE_HEIGHT), h);
+        assert_eq!(
+            storage_level(GL_TEXTURE_2D, l as i32, GL_TEXTURE_INTERNAL_FORMAT),
+            GL_RGBA8 as i32
+        );
+    }
+    assert_eq!(storage_level(GL_TEXTURE_2D, 3, GL_TEXTURE_WIDTH), 0);
+    // Contents still change; the mipmap of 3 levels is complete for the default
+    // filter because MAX_LEVEL is clamped to levels − 1.
+    assert_eq!(tex_param(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL), 1000);
+    for (l, (w, h)) in [(8, 4), (4, 2), (2, 1)].into_iter().enumerate() {
+        let px = vec![[0u8, 200, 0, 255]; (w * h) as usize];
+        unsafe {
+            glTexSubImage2D(
+                GL_TEXTURE_2D,
+                l as i32,
+                0,
+                0,
+                w,
+                h,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                px.as_ptr().cast(),
+            )
+        };
+    }
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE as i32);
+    glEnable(GL_TEXTURE_2D);
+    ortho(&c);
+    glBegin(GL_QUADS);
+    for (x, y) in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+        glTexCoord2f(x, y);
+        glVertex2f(x * 8.0, y * 8.0);
+    }
+    glEnd();
+    assert_eq!(c.pixel(2, 2), [0, 200, 0, 255]);
+    // Level parameters are clamped into the storage's levels as they are set.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 10);
+    assert_eq!(tex_param(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL), 2);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 7);
+    assert_eq!(tex_param(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL), 2);
+    // Format and sizes are immutable: TexImage, CopyTexImage, TexStorage again.
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            8,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            std::ptr::null(),
+        )
+    };
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    glCopyTexImage2D(GL_TEXTURE_2D, 1, GL_RGBA8, 0, 0, 4, 2, 0);
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, 8, 4);
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    assert_eq!(storage_level(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 8);
+    assert_eq!(storage_level(GL_TEXTURE_2D, 2, GL_TEXTURE_WIDTH), 2);
+    // Executed at once while a list is compiled (as Mesa does).
+    new_texture(GL_TEXTURE_2D);
+    let list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGB8, 2, 2);
+    glEndList();
+    assert_eq!(tex_param(GL_TEXTURE_2D, GL_TEXTURE_IMMUTABLE_FORMAT), 1);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
+
+#[test]
+fn tex_storage_1d_3d_cube_depth_and_proxies() {
+    let _c = Ctx::new(4, 4);
+    new_texture(GL_TEXTURE_1D);
+    glTexStorage1D(GL_TEXTURE_1D, 5, GL_LUMINANCE8, 16);
+    assert_eq!(storage_level(GL_TEXTURE_1D, 4, GL_TEXTURE_WIDTH), 1);
+    new_texture(GL_TEXTURE_3D);
+    glTexStorage3D(GL_TEXTURE_3D, 2, GL_RGBA8, 4, 2, 8);
+    assert_eq!(storage_level(GL_TEXTURE_3D, 1, GL_TEXTURE_DEPTH), 4);
+    assert_eq!(storage_level(GL_TEXTURE_3D, 1, GL_TEXTURE_HEIGHT), 1);
+    new_texture(GL_TEXTURE_CUBE_MAP);
+    glTexStorage2D(GL_TEXTURE_CUBE_MAP, 2, GL_RGB8, 4, 4);
+    for face in GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z {
+        assert_eq!(storage_level(face, 1, GL_TEXTURE_WIDTH), 2);
+    }
+    new_texture(GL_TEXTURE_2D);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_DEPTH_COMPONENT24, 4, 4);
+    assert_eq!(storage_level(GL_TEXTURE_2D, 0, GL_TEXTURE_DEPTH_SIZE), 24);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    // Cube faces must be square: TexImage's INVALID_VALUE, and nothing changes.
+    new_texture(GL_TEXTURE_CUBE_MAP);
+    glTexStorage2D(GL_TEXTURE_CUBE_MAP, 1, GL_RGB8, 4, 2);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    assert_eq!(
+        tex_param(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_IMMUTABLE_FORMAT),
+        0
+    );
+    // A proxy answers the size query and stays mutable; too large a proxy is empty.
+    glTexStorage2D(GL_PROXY_TEXTURE_2D, 2, GL_RGBA8, 64, 32);
+    assert_eq!(storage_level(GL_PROXY_TEXTURE_2D, 1, GL_TEXTURE_WIDTH), 32);
+    glTexStorage2D(GL_PROXY_TEXTURE_2D, 1, GL_RGBA8, 1 << 20, 1);
+    assert_eq!(storage_level(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 0);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
+
+#[test]
+fn tex_storage_errors() {
+    let _c = Ctx::new(4, 4);
+    // The default texture: INVALID_OPERATION.
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, 4, 4);
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    new_texture(GL_TEXTURE_2D);
+    // A target of another dimensionality: INVALID_ENUM.
+    glTexStorage2D(GL_TEXTURE_3D, 1, GL_RGBA8, 4, 4);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glTexStorage1D(GL_TEXTURE_2D, 1, GL_RGBA8, 4);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glTexStorage3D(GL_TEXTURE_CUBE_MAP_POSITIVE_X, 1, GL_RGBA8, 4, 4, 4);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    // Unsized, generic compressed or unknown internal formats: INVALID_ENUM.
+    for f in [
+        GL_RGBA,
+        GL_RGB,
+        GL_LUMINANCE,
+        GL_DEPTH_COMPONENT,
+        4,
+        GL_COMPRESSED_RGBA,
+        0,
+        GL_FLOAT,
+    ] {
+        glTexStorage2D(GL_TEXTURE_2D, 1, f, 4, 4);
+        assert_eq!(glGetError(), GL_INVALID_ENUM, "{f:#x}");
+    }
+    // Levels or sizes below 1: INVALID_VALUE.
+    for (l, w, h) in [(0, 4, 4), (-1, 4, 4), (1, 0, 4), (1, 4, -3)] {
+        glTexStorage2D(GL_TEXTURE_2D, l, GL_RGBA8, w, h);
+        assert_eq!(glGetError(), GL_INVALID_VALUE, "{l} {w} {h}");
+    }
+    glTexStorage3D(GL_TEXTURE_3D, 1, GL_RGBA8, 4, 4, 0);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    // More levels than log2(largest size) + 1: INVALID_OPERATION.
+    glTexStorage2D(GL_TEXTURE_2D, 4, GL_RGBA8, 4, 2);
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    glTexStorage2D(GL_TEXTURE_2D, 3, GL_RGBA8, 4, 2);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    // Sizes past the limit: TexImage's INVALID_VALUE, the object unchanged.
+    new_texture(GL_TEXTURE_2D);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, 1 << 20, 1);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    assert_eq!(tex_param(GL_TEXTURE_2D, GL_TEXTURE_IMMUTABLE_FORMAT), 0);
+    // Inside glBegin/glEnd.
+    glBegin(GL_POINTS);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, 4, 4);
+    glEnd();
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    assert_eq!(tex_param(GL_TEXTURE_2D, GL_TEXTURE_IMMUTABLE_FORMAT), 0);
 }

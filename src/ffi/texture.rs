@@ -1036,3 +1036,44 @@ pub unsafe extern "C" fn glGetSamplerParameterIuiv(
         )
     }
 }
+
+// ---- immutable-format textures (ARB_texture_storage) ----
+// Executed at once even while a list is compiled, as Mesa does (its display lists have
+// no TexStorage opcode).
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexStorage1D(
+    target: GLenum,
+    levels: GLsizei,
+    internalformat: GLenum,
+    width: GLsizei,
+) {
+    with_current((), |c| {
+        c.tex_storage(1, target, levels, internalformat, width, 1, 1)
+    })
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexStorage2D(
+    target: GLenum,
+    levels: GLsizei,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    with_current((), |c| {
+        c.tex_storage(2, target, levels, internalformat, width, height, 1)
+    })
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexStorage3D(
+    target: GLenum,
+    levels: GLsizei,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+) {
+    with_current((), |c| {
+        c.tex_storage(3, target, levels, internalformat, width, height, depth)
+    })
+}
