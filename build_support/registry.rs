@@ -21,7 +21,6 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_packed_depth_stencil",
     "GL_ARB_texture_swizzle",
     "GL_ARB_sampler_objects",
-    "GL_ARB_texture_storage",
 ];
 
 /// The core features softgl implements, in order.

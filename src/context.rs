@@ -279,14 +279,12 @@ impl Context {
                 continue;
             };
             // A bound sampler object's state supersedes the texture's sampling state,
-            // completeness included (ARB_sampler_objects); immutable-format textures
-            // clamp their level range (ARB_texture_storage).
-            let mut params = obj.effective_params();
+            // completeness included (ARB_sampler_objects).
             if let Some(s) = self.bound_sampler(i) {
-                params = params.with_sampler(&s.params);
-            }
-            if params != obj.params {
-                Arc::make_mut(&mut obj).params = params;
+                let params = obj.params.with_sampler(&s.params);
+                if params != obj.params {
+                    Arc::make_mut(&mut obj).params = params;
+                }
             }
             if let Some(sampler) = Sampler::new(&obj, u.lod_bias) {
                 units.push(UnitStage {

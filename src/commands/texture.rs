@@ -230,160 +230,6 @@ impl Context {
         name != 0 && self.shared().textures.objects.contains_key(&name)
     }
 
-    /// True (INVALID_OPERATION recorded) when the texture bound to `bind` on the active
-    /// unit is immutable-format: TexImage*, CopyTexImage* and TexStorage* may not
-    /// change it (ARB_texture_storage).
-    fn immutable(&mut self, bind: GLenum) -> bool {
-        let unit = self.state.texture.active_unit;
-        let imm = self
-            .bound_texture(unit, bind)
-            .is_some_and(|o| o.immutable_levels > 0);
-        if imm {
-            self.error(GL_INVALID_OPERATION);
-        }
-        imm
-    }
-
-    /// glTexStorage1D/2D/3D (ARB_texture_storage): every level of the texture (each
-    /// face of a cube map) specified at once, as TexImage with no data would, then the
-    /// format and sizes frozen. Errors: INVALID_ENUM for a target of another
-    /// dimensionality or an unsized (table 3.16) or generic compressed internal format;
-    /// INVALID_VALUE for levels or sizes below 1; INVALID_OPERATION for more levels than
-    /// the largest size has, for the default texture or an already immutable one; and
-    /// TexImage's errors. On error nothing changes.
-    #[allow(clippy::too_many_arguments)]
-    pub fn tex_storage(
-        &mut self,
-        dims: u8,
-        target: GLenum,
-        levels: i32,
-        internalformat: GLenum,
-        width: i32,
-        height: i32,
-        depth: i32,
-    ) {
-        let targets: &[GLenum] = match dims {
-            1 => &[GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D],
-            2 => &[
-                GL_TEXTURE_2D,
-                GL_PROXY_TEXTURE_2D,
-                GL_TEXTURE_CUBE_MAP,
-                GL_PROXY_TEXTURE_CUBE_MAP,
-            ],
-            _ => &[GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D],
-        };
-        if !targets.contains(&target) {
-            return self.error(GL_INVALID_ENUM);
-        }
-        if !self.outside_begin() {
-            return;
-        }
-        let unsized_or_generic = matches!(
-            internalformat,
-            1..=4
-                | GL_ALPHA
-                | GL_LUMINANCE
-                | GL_LUMINANCE_ALPHA
-                | GL_INTENSITY
-                | GL_RGB
-                | GL_RGBA
-                | GL_DEPTH_COMPONENT
-                | GL_DEPTH_STENCIL
-                | GL_COMPRESSED_ALPHA
-                | GL_COMPRESSED_LUMINANCE
-                | GL_COMPRESSED_LUMINANCE_ALPHA
-                | GL_COMPRESSED_INTENSITY
-                | GL_COMPRESSED_RGB
-                | GL_COMPRESSED_RGBA
-        );
-        let Some(base) =
-            texture::base_internal_format(internalformat as i32).filter(|_| !unsized_or_generic)
-        else {
-            return self.error(GL_INVALID_ENUM);
-        };
-        if levels < 1 || width < 1 || height < 1 || depth < 1 {
-            return self.error(GL_INVALID_VALUE);
-        }
-        let largest = match dims {
-            1 => width,
-            2 => width.max(height),
-            _ => width.max(height).max(depth),
-        };
-        if levels > texture::max_level_for(largest) + 1 {
-            return self.error(GL_INVALID_OPERATION);
-        }
-        let bind = bind_target_of(target);
-        let proxy = texture::is_proxy_target(target);
-        if !proxy {
-            if self.binding(self.state.texture.active_unit, bind) == 0 {
-                return self.error(GL_INVALID_OPERATION);
-            }
-            if self.immutable(bind) {
-                return;
-            }
-        }
-        // No data: any format and type TexImage accepts with the internal format.
-        let (format, type_) = match (base, internalformat) {
-            (_, GL_DEPTH24_STENCIL8) => (GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8),
-            (texture::BaseFormat::DepthComponent, _) => (GL_DEPTH_COMPONENT, GL_FLOAT),
-            _ => (GL_RGBA, GL_UNSIGNED_BYTE),
-        };
-        let faces: Vec<GLenum> = if target == GL_TEXTURE_CUBE_MAP {
-            (0..6).map(|i| GL_TEXTURE_CUBE_MAP_POSITIVE_X + i).collect()
-        } else {
-            vec![target]
-        };
-        let unpack = store_for(dims, self.state.unpack);
-        let transfer = self.state.transfer.clone();
-        let max = max_size(bind);
-        // Build the new object aside, so that an error part-way leaves the old one.
-        let old = if proxy {
-            Some(self.proxy_textures[bind_index(bind).unwrap_or(0)].clone())
-        } else {
-            self.bound_texture(self.state.texture.active_unit, bind)
-        };
-        let Some(old) = old else {
-            return self.error(GL_INVALID_OPERATION);
-        };
-        let mut obj = (*old).clone();
-        obj.levels.clear();
-        obj.cube_faces.clear();
-        let (mut w, mut h, mut d) = (width, height, depth);
-        for level in 0..levels {
-            for &face in &faces {
-                let r = texture::tex_image_transfer(
-                    &mut obj,
-                    face,
-                    level,
-                    internalformat as i32,
-                    w,
-                    if dims >= 2 { h } else { 1 },
-                    if dims >= 3 { d } else { 1 },
-                    0,
-                    format,
-                    type_,
-                    None,
-                    &unpack,
-                    &transfer,
-                    max,
-                );
-                if let Err(e) = r {
-                    return self.error(e);
-                }
-            }
-            w = (w / 2).max(1);
-            h = (h / 2).max(1);
-            d = (d / 2).max(1);
-        }
-        if proxy {
-            // A proxy stays mutable (the extension): it only answers the size query.
-            self.proxy_textures[bind_index(bind).unwrap_or(0)] = Arc::new(obj);
-            return;
-        }
-        obj.immutable_levels = levels;
-        let _ = self.with_bound(bind, |o| *o = obj);
-    }
-
     /// glTexImage1D/2D/3D.
     #[allow(clippy::too_many_arguments)]
     pub fn tex_image(
@@ -406,13 +252,10 @@ impl Context {
         if !self.outside_begin() {
             return;
         }
-        let proxy = texture::is_proxy_target(target);
-        if !proxy && self.immutable(bind) {
-            return;
-        }
         let unpack = store_for(dims, self.state.unpack);
         let transfer = self.state.transfer.clone();
         let max = max_size(bind);
+        let proxy = texture::is_proxy_target(target);
         let r = if proxy {
             let i = bind_index(bind).unwrap_or(0);
             let obj = Arc::make_mut(&mut self.proxy_textures[i]);
@@ -648,9 +491,6 @@ impl Context {
         else {
             return;
         };
-        if self.immutable(bind) {
-            return;
-        }
         let max = max_size(bind);
         let r = self
             .with_bound(bind, |obj| {

@@ -885,7 +885,6 @@ pub const GL_TEXTURE_GEN_S: GLenum = 0x0C60;
 pub const GL_TEXTURE_GEN_T: GLenum = 0x0C61;
 pub const GL_TEXTURE_GREEN_SIZE: GLenum = 0x805D;
 pub const GL_TEXTURE_HEIGHT: GLenum = 0x1001;
-pub const GL_TEXTURE_IMMUTABLE_FORMAT: GLenum = 0x912F;
 pub const GL_TEXTURE_INTENSITY_SIZE: GLenum = 0x8061;
 pub const GL_TEXTURE_INTERNAL_FORMAT: GLenum = 0x1003;
 pub const GL_TEXTURE_LOD_BIAS: GLenum = 0x8501;

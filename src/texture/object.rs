@@ -160,9 +160,6 @@ pub struct TextureObject {
     /// Faces −X, +Y, −Y, +Z, −Z of a cube map (empty otherwise).
     pub cube_faces: Vec<Vec<Option<Arc<TexImage>>>>,
     pub params: TexParams,
-    /// The `levels` of the TexStorage* call that made the texture immutable-format
-    /// (ARB_texture_storage); 0 while it is mutable.
-    pub immutable_levels: i32,
 }
 
 impl TextureObject {
@@ -173,7 +170,6 @@ impl TextureObject {
             levels: Vec::new(),
             cube_faces: Vec::new(),
             params: TexParams::default(),
-            immutable_levels: 0,
         }
     }
 
@@ -230,29 +226,6 @@ impl TextureObject {
         }
     }
 
-    /// The parameters sampling uses: for an immutable-format texture, level_base clamped
-    /// to [0, levels − 1] and level_max to [level_base, levels − 1] (ARB_texture_storage).
-    pub fn effective_params(&self) -> TexParams {
-        let mut o = TextureObject {
-            levels: Vec::new(),
-            cube_faces: Vec::new(),
-            ..*self
-        };
-        o.clamp_immutable_levels();
-        o.params
-    }
-
-    /// Keep BASE_LEVEL and MAX_LEVEL of an immutable-format texture in its level range,
-    /// as Mesa stores them (so the queries return the clamped values).
-    pub(crate) fn clamp_immutable_levels(&mut self) {
-        if self.immutable_levels > 0 {
-            let last = self.immutable_levels - 1;
-            let p = &mut self.params;
-            p.base_level = p.base_level.clamp(0, last);
-            p.max_level = p.max_level.clamp(p.base_level, last);
-        }
-    }
-
     /// The base format of the level-base image (what the texture environment uses), or
     /// `None` when it is not specified.
     pub fn base_format(&self) -> Option<BaseFormat> {
@@ -291,9 +264,7 @@ fn level_value(v: f32) -> Result<i32, GLenum> {
 /// INVALID_ENUM. Border colour and priority are clamped to [0, 1]. On error nothing
 /// changes.
 pub fn tex_parameter(obj: &mut TextureObject, pname: GLenum, values: &[f32]) -> Result<(), GLenum> {
-    set_param(&mut obj.params, pname, values)?;
-    obj.clamp_immutable_levels();
-    Ok(())
+    set_param(&mut obj.params, pname, values)
 }
 
 /// [`tex_parameter`] on the parameters themselves (texture or sampler object).
@@ -386,9 +357,7 @@ pub fn tex_parameter_i(
     pname: GLenum,
     values: &[i32],
 ) -> Result<(), GLenum> {
-    set_param_i(&mut obj.params, pname, values)?;
-    obj.clamp_immutable_levels();
-    Ok(())
+    set_param_i(&mut obj.params, pname, values)
 }
 
 /// [`tex_parameter_i`] on the parameters themselves (texture or sampler object).
@@ -429,9 +398,6 @@ pub fn set_param_i(p: &mut TexParams, pname: GLenum, values: &[i32]) -> Result<(
 /// `glGetTexParameterfv`: all of table 6.16 including TEXTURE_RESIDENT (always TRUE: a
 /// software GL has every texture resident). INVALID_ENUM for other pnames.
 pub fn get_tex_parameter(obj: &TextureObject, pname: GLenum) -> Result<Vec<f32>, GLenum> {
-    if pname == GL_TEXTURE_IMMUTABLE_FORMAT {
-        return Ok(vec![(obj.immutable_levels > 0) as i32 as f32]);
-    }
     get_param(&obj.params, pname)
 }
 
