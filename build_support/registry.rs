@@ -22,6 +22,8 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_ARB_point_sprite",
     "GL_ARB_pixel_buffer_object",
     "GL_ARB_map_buffer_range",
+    "GL_ARB_texture_swizzle",
+    "GL_ARB_sampler_objects",
 ];
 
 /// The core features softgl implements, in order.
