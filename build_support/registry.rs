@@ -19,6 +19,8 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_ARB_framebuffer_object",
     "GL_EXT_framebuffer_object",
     "GL_EXT_packed_depth_stencil",
+    "GL_ARB_texture_rectangle",
+    "GL_ARB_texture_rg",
 ];
 
 /// The core features softgl implements, in order.

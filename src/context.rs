@@ -69,9 +69,9 @@ pub struct Context {
     /// The GLX drawable a GLX context presents to while current.
     pub glx_target: Option<crate::glx::present::Target>,
     /// Texture object 0 of each bind target: per context, not shared (spec 3.8.12).
-    pub default_textures: [Arc<TextureObject>; 4],
-    /// The proxy objects of PROXY_TEXTURE_1D/2D/3D/CUBE_MAP.
-    pub proxy_textures: [Arc<TextureObject>; 4],
+    pub default_textures: [Arc<TextureObject>; 5],
+    /// The proxy objects of PROXY_TEXTURE_1D/2D/3D/CUBE_MAP/RECTANGLE_ARB.
+    pub proxy_textures: [Arc<TextureObject>; 5],
     /// GL_RENDER, GL_SELECT or GL_FEEDBACK, and the selection and feedback state.
     pub render: RenderModes,
     /// Vertex arrays, buffer bindings, the client attribute stack.
@@ -109,6 +109,7 @@ impl Context {
                 GL_PROXY_TEXTURE_2D,
                 GL_PROXY_TEXTURE_3D,
                 GL_PROXY_TEXTURE_CUBE_MAP,
+                GL_PROXY_TEXTURE_RECTANGLE_ARB,
             ]
             .map(|t| Arc::new(TextureObject::with_target(0, t))),
             render: RenderModes::default(),
@@ -255,7 +256,7 @@ impl Context {
     }
 
     /// The enabled, complete units (spec 3.8.15: the highest-dimension enabled target
-    /// wins; an incomplete texture disables its unit, 3.8.10).
+    /// wins, ARB_texture_rectangle's between 3D and 2D; an incomplete texture disables its unit, 3.8.10).
     fn texturing(&self) -> Texturing {
         let mut units = Vec::new();
         for (i, u) in self.state.texture.units.iter().enumerate() {
@@ -263,6 +264,8 @@ impl Context {
                 GL_TEXTURE_CUBE_MAP
             } else if u.enabled_3d {
                 GL_TEXTURE_3D
+            } else if u.enabled_rect {
+                GL_TEXTURE_RECTANGLE_ARB
             } else if u.enabled_2d {
                 GL_TEXTURE_2D
             } else if u.enabled_1d {

@@ -53,11 +53,12 @@ fn context_caps() -> impl Iterator<Item = GLenum> {
 }
 
 /// Capabilities of each texture unit.
-const UNIT_CAPS: [GLenum; 8] = [
+const UNIT_CAPS: [GLenum; 9] = [
     GL_TEXTURE_1D,
     GL_TEXTURE_2D,
     GL_TEXTURE_3D,
     GL_TEXTURE_CUBE_MAP,
+    GL_TEXTURE_RECTANGLE_ARB,
     GL_TEXTURE_GEN_S,
     GL_TEXTURE_GEN_T,
     GL_TEXTURE_GEN_R,

@@ -467,7 +467,7 @@ impl Context {
             (GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z).contains(&textarget);
         let textarget_ok = match dims {
             1 => textarget == GL_TEXTURE_1D,
-            2 => textarget == GL_TEXTURE_2D || is_cube_face,
+            2 => matches!(textarget, GL_TEXTURE_2D | GL_TEXTURE_RECTANGLE_ARB) || is_cube_face,
             3 => textarget == GL_TEXTURE_3D,
             _ => true,
         };
@@ -496,7 +496,13 @@ impl Context {
             GL_TEXTURE_CUBE_MAP => super::texture::MAX_CUBE_MAP_TEXTURE_SIZE,
             _ => crate::state::MAX_TEXTURE_SIZE,
         };
-        if level < 0 || level >= mip_levels(max) {
+        // A rectangle texture has only level 0.
+        let levels = if want == GL_TEXTURE_RECTANGLE_ARB {
+            1
+        } else {
+            mip_levels(max)
+        };
+        if level < 0 || level >= levels {
             return self.error(GL_INVALID_VALUE);
         }
         if want == GL_TEXTURE_3D && !(0..max).contains(&layer) {

@@ -64,7 +64,7 @@ pub const RENDERER: &str = "softgl software rasterizer\0";
 /// lists where softgl follows the spec rather than Mesa).
 pub const VERSION: &str = "1.5 softgl 0.1.0\0";
 /// Only extensions whose every part works.
-pub const EXTENSIONS: &str = "GL_ARB_depth_texture GL_ARB_framebuffer_object GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_point_parameters GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_compression GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_copy_texture GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_framebuffer_blit GL_EXT_framebuffer_object GL_EXT_multi_draw_arrays GL_EXT_packed_depth_stencil GL_EXT_packed_pixels GL_EXT_point_parameters GL_EXT_rescale_normal GL_EXT_secondary_color GL_EXT_separate_specular_color GL_EXT_shadow_funcs GL_EXT_stencil_wrap GL_EXT_subtexture GL_EXT_texture3D GL_EXT_texture_env_add GL_EXT_texture_env_combine GL_EXT_texture_lod_bias GL_EXT_vertex_array GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod\0";
+pub const EXTENSIONS: &str = "GL_ARB_depth_texture GL_ARB_framebuffer_object GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_point_parameters GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_compression GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat GL_ARB_texture_non_power_of_two GL_ARB_texture_rectangle GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_copy_texture GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_framebuffer_blit GL_EXT_framebuffer_object GL_EXT_multi_draw_arrays GL_EXT_packed_depth_stencil GL_EXT_packed_pixels GL_EXT_point_parameters GL_EXT_rescale_normal GL_EXT_secondary_color GL_EXT_separate_specular_color GL_EXT_shadow_funcs GL_EXT_stencil_wrap GL_EXT_subtexture GL_EXT_texture3D GL_EXT_texture_env_add GL_EXT_texture_env_combine GL_EXT_texture_lod_bias GL_EXT_vertex_array GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod\0";
 
 impl Context {
     /// The values of `pname`, or None (GL_INVALID_ENUM recorded) when it is not a state.
@@ -182,6 +182,10 @@ impl Context {
             GL_TEXTURE_2D => one(B(tu.enabled_2d)),
             GL_TEXTURE_3D => one(B(tu.enabled_3d)),
             GL_TEXTURE_CUBE_MAP => one(B(tu.enabled_cube)),
+            GL_TEXTURE_RECTANGLE_ARB => one(B(tu.enabled_rect)),
+            GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB => one(I(
+                crate::commands::texture::MAX_RECTANGLE_TEXTURE_SIZE as i64,
+            )),
             GL_MAX_3D_TEXTURE_SIZE => one(I(crate::commands::texture::MAX_3D_TEXTURE_SIZE as i64)),
             GL_MAX_CUBE_MAP_TEXTURE_SIZE => {
                 one(I(crate::commands::texture::MAX_CUBE_MAP_TEXTURE_SIZE as i64))
@@ -192,6 +196,7 @@ impl Context {
             GL_TEXTURE_BINDING_2D => one(I(tu.binding_2d as i64)),
             GL_TEXTURE_BINDING_3D => one(I(tu.binding_3d as i64)),
             GL_TEXTURE_BINDING_CUBE_MAP => one(I(tu.binding_cube as i64)),
+            GL_TEXTURE_BINDING_RECTANGLE_ARB => one(I(tu.binding_rect as i64)),
             GL_ACTIVE_TEXTURE => one(E(GL_TEXTURE0 + unit as u32)),
             GL_MAX_TEXTURE_UNITS => one(I(MAX_TEXTURE_UNITS as i64)),
             GL_MAX_TEXTURE_SIZE => one(I(MAX_TEXTURE_SIZE as i64)),

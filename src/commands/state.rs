@@ -78,6 +78,7 @@ impl Context {
                 s.texture.units[unit].gen_enabled[(cap - GL_TEXTURE_GEN_S) as usize] = on
             }
             GL_TEXTURE_CUBE_MAP => s.texture.units[unit].enabled_cube = on,
+            GL_TEXTURE_RECTANGLE_ARB => s.texture.units[unit].enabled_rect = on,
             GL_MULTISAMPLE => s.multisample.enabled = on,
             GL_SAMPLE_ALPHA_TO_COVERAGE => s.multisample.alpha_to_coverage = on,
             GL_SAMPLE_ALPHA_TO_ONE => s.multisample.alpha_to_one = on,
@@ -135,6 +136,7 @@ impl Context {
             GL_TEXTURE_3D => u.enabled_3d,
             GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => u.gen_enabled[(cap - GL_TEXTURE_GEN_S) as usize],
             GL_TEXTURE_CUBE_MAP => u.enabled_cube,
+            GL_TEXTURE_RECTANGLE_ARB => u.enabled_rect,
             GL_MULTISAMPLE => s.multisample.enabled,
             GL_SAMPLE_ALPHA_TO_COVERAGE => s.multisample.alpha_to_coverage,
             GL_SAMPLE_ALPHA_TO_ONE => s.multisample.alpha_to_one,

@@ -11,17 +11,21 @@ use crate::state::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS};
 use crate::texture::{self, TextureObject};
 
 /// Targets texture objects bind to, in the order of `Context::default_textures`.
-pub const BIND_TARGETS: [GLenum; 4] = [
+pub const BIND_TARGETS: [GLenum; 5] = [
     GL_TEXTURE_1D,
     GL_TEXTURE_2D,
     GL_TEXTURE_3D,
     GL_TEXTURE_CUBE_MAP,
+    GL_TEXTURE_RECTANGLE_ARB,
 ];
 
 /// GL_MAX_3D_TEXTURE_SIZE: a 1024³ RGBA texture is 4 GiB, as much as anyone will ask.
 pub const MAX_3D_TEXTURE_SIZE: i32 = 1024;
 /// GL_MAX_CUBE_MAP_TEXTURE_SIZE.
 pub const MAX_CUBE_MAP_TEXTURE_SIZE: i32 = 4096;
+/// GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB: as MAX_TEXTURE_SIZE (a 4096² image fits the
+/// per-image storage limit of `texture::MAX_IMAGE_TEXELS`).
+pub const MAX_RECTANGLE_TEXTURE_SIZE: i32 = 4096;
 
 /// Which bind target an image target of a glTexImage{dims}D-family command belongs to;
 /// None when the target does not belong to that command (INVALID_ENUM).
@@ -36,6 +40,7 @@ fn bind_target_of(target: GLenum) -> GLenum {
         GL_PROXY_TEXTURE_2D => GL_TEXTURE_2D,
         GL_PROXY_TEXTURE_3D => GL_TEXTURE_3D,
         GL_PROXY_TEXTURE_CUBE_MAP => GL_TEXTURE_CUBE_MAP,
+        GL_PROXY_TEXTURE_RECTANGLE_ARB => GL_TEXTURE_RECTANGLE_ARB,
         t => texture::object_target(t),
     }
 }
@@ -45,6 +50,7 @@ fn max_size(bind: GLenum) -> i32 {
     match bind {
         GL_TEXTURE_3D => MAX_3D_TEXTURE_SIZE,
         GL_TEXTURE_CUBE_MAP => MAX_CUBE_MAP_TEXTURE_SIZE,
+        GL_TEXTURE_RECTANGLE_ARB => MAX_RECTANGLE_TEXTURE_SIZE,
         _ => MAX_TEXTURE_SIZE,
     }
 }
@@ -74,6 +80,7 @@ impl Context {
             GL_TEXTURE_1D => u.binding_1d,
             GL_TEXTURE_2D => u.binding_2d,
             GL_TEXTURE_3D => u.binding_3d,
+            GL_TEXTURE_RECTANGLE_ARB => u.binding_rect,
             _ => u.binding_cube,
         }
     }
@@ -84,6 +91,7 @@ impl Context {
             GL_TEXTURE_1D => u.binding_1d = name,
             GL_TEXTURE_2D => u.binding_2d = name,
             GL_TEXTURE_3D => u.binding_3d = name,
+            GL_TEXTURE_RECTANGLE_ARB => u.binding_rect = name,
             _ => u.binding_cube = name,
         }
     }
@@ -735,6 +743,7 @@ impl Context {
             GL_PROXY_TEXTURE_2D => Some(self.proxy_textures[1].clone()),
             GL_PROXY_TEXTURE_3D => Some(self.proxy_textures[2].clone()),
             GL_PROXY_TEXTURE_CUBE_MAP => Some(self.proxy_textures[3].clone()),
+            GL_PROXY_TEXTURE_RECTANGLE_ARB => Some(self.proxy_textures[4].clone()),
             t if texture::target_dims(t).is_some() => {
                 self.bound_texture(self.state.texture.active_unit, bind_target_of(t))
             }

@@ -7,10 +7,7 @@ use crate::gl::*;
 
 /// Proxy targets are executed at once even while a list is compiled (spec 5.4).
 fn is_proxy(target: GLenum) -> bool {
-    matches!(
-        target,
-        GL_PROXY_TEXTURE_1D | GL_PROXY_TEXTURE_2D | GL_PROXY_TEXTURE_3D | GL_PROXY_TEXTURE_CUBE_MAP
-    )
+    crate::texture::is_proxy_target(target)
 }
 
 /// A C array of `n` elements as a slice; empty for NULL or n ≤ 0.
@@ -666,7 +663,10 @@ fn compressed_image(
     border: GLint,
     image_size: GLsizei,
 ) {
-    let e = if crate::texture::target_dims(target) != Some(dims) {
+    // ARB_texture_rectangle 3.8.3: rectangle textures are never compressed.
+    let e = if crate::texture::target_dims(target) != Some(dims)
+        || crate::texture::is_rectangle_target(target)
+    {
         GL_INVALID_ENUM
     } else if level < 0 || size.iter().any(|&s| s < 0) || border != 0 || image_size < 0 {
         GL_INVALID_VALUE

@@ -21,8 +21,8 @@ pub use format::{
 pub use image::{TexImage, Texels, is_depth_stencil_format, store_color};
 pub use object::{
     TexParams, TextureObject, face_index, faces_for_target, get_tex_level_parameter,
-    get_tex_parameter, get_tex_parameter_i, is_complete, is_mipmap_filter, max_level_for,
-    object_target, tex_parameter, tex_parameter_i,
+    get_tex_parameter, get_tex_parameter_i, is_complete, is_mipmap_filter, is_rectangle_target,
+    max_level_for, object_target, tex_parameter, tex_parameter_i,
 };
 pub use sample::{FastPick, MAX_TEXTURE_LOD_BIAS, Sampler};
 pub use upload::{

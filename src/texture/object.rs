@@ -119,9 +119,19 @@ impl TextureObject {
     }
 
     /// A texture object already bound to `target` (the default textures, proxies).
+    /// Rectangle textures start with min filter LINEAR and wrap modes CLAMP_TO_EDGE
+    /// (ARB_texture_rectangle, 3.8.11).
     pub fn with_target(name: u32, target: GLenum) -> TextureObject {
+        let mut params = TexParams::default();
+        if is_rectangle_target(target) {
+            params.min_filter = GL_LINEAR;
+            params.wrap_s = GL_CLAMP_TO_EDGE;
+            params.wrap_t = GL_CLAMP_TO_EDGE;
+            params.wrap_r = GL_CLAMP_TO_EDGE;
+        }
         TextureObject {
             target,
+            params,
             ..TextureObject::new(name)
         }
     }
@@ -211,6 +221,9 @@ fn level_value(v: f32) -> Result<i32, GLenum> {
 pub fn tex_parameter(obj: &mut TextureObject, pname: GLenum, values: &[f32]) -> Result<(), GLenum> {
     let first = *values.first().ok_or(GL_INVALID_VALUE)?;
     let e = enum_value(first);
+    if is_rectangle_target(obj.target) {
+        rectangle_parameter_allowed(pname, e, first)?;
+    }
     let p = &mut obj.params;
     match pname {
         GL_TEXTURE_MIN_FILTER => match e {
@@ -277,6 +290,22 @@ pub fn tex_parameter(obj: &mut TextureObject, pname: GLenum, values: &[f32]) -> 
     Ok(())
 }
 
+/// ARB_texture_rectangle 3.8.4: the values a rectangle texture may not take, each
+/// INVALID_ENUM — wrap modes that repeat, minification filters that need a mipmap, and
+/// a base level other than 0.
+fn rectangle_parameter_allowed(pname: GLenum, e: Option<GLenum>, v: f32) -> Result<(), GLenum> {
+    let bad = match pname {
+        GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R => {
+            matches!(e, Some(GL_REPEAT | GL_MIRRORED_REPEAT))
+        }
+        GL_TEXTURE_MIN_FILTER => e.is_some_and(is_mipmap_filter),
+        // Negative levels stay INVALID_VALUE (checked after this).
+        GL_TEXTURE_BASE_LEVEL => v >= 0.5,
+        _ => false,
+    };
+    if bad { Err(GL_INVALID_ENUM) } else { Ok(()) }
+}
+
 /// `glTexParameter{i,iv}`: as [`tex_parameter`], except that TEXTURE_BORDER_COLOR
 /// integers map to [−1, 1] by table 2.9's signed rule (then clamp to [0, 1]) and
 /// enums/levels are taken exactly.
@@ -300,6 +329,9 @@ pub fn tex_parameter_i(
         GL_TEXTURE_BASE_LEVEL | GL_TEXTURE_MAX_LEVEL => {
             if first < 0 {
                 return Err(GL_INVALID_VALUE);
+            }
+            if is_rectangle_target(obj.target) {
+                rectangle_parameter_allowed(pname, None, first as f32)?;
             }
             if pname == GL_TEXTURE_BASE_LEVEL {
                 obj.params.base_level = first;
@@ -381,7 +413,7 @@ pub fn get_tex_level_parameter(
     pname: GLenum,
     max_size: i32,
 ) -> Result<i32, GLenum> {
-    if level < 0 || level > max_level_for(max_size) {
+    if level < 0 || level > level_limit(target, max_size) {
         return Err(GL_INVALID_VALUE);
     }
     let img = obj.image(face_index(target), level);
@@ -404,6 +436,25 @@ pub fn get_tex_level_parameter(
         GL_TEXTURE_COMPRESSED_IMAGE_SIZE => return Err(GL_INVALID_OPERATION),
         _ => return Err(GL_INVALID_ENUM),
     })
+}
+
+/// True for TEXTURE_RECTANGLE_ARB and its proxy.
+pub fn is_rectangle_target(target: GLenum) -> bool {
+    matches!(
+        target,
+        GL_TEXTURE_RECTANGLE_ARB | GL_PROXY_TEXTURE_RECTANGLE_ARB
+    )
+}
+
+/// The largest level an image of `target` may have: log2(max_size), or 0 for a
+/// rectangle texture, which has only level 0 (ARB_texture_rectangle: INVALID_VALUE
+/// for any other level).
+pub fn level_limit(target: GLenum, max_size: i32) -> i32 {
+    if is_rectangle_target(target) {
+        0
+    } else {
+        max_level_for(max_size)
+    }
 }
 
 /// σ of section 3.8.8: the next mipmap dimension.
@@ -480,7 +531,7 @@ fn face_complete(levels: &[Option<Arc<TexImage>>], params: &TexParams, mipmapped
 pub fn is_complete(obj: &TextureObject) -> bool {
     let mipmapped = is_mipmap_filter(obj.params.min_filter);
     match obj.target {
-        GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D => {
+        GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_RECTANGLE_ARB => {
             face_complete(&obj.levels, &obj.params, mipmapped)
         }
         GL_TEXTURE_CUBE_MAP => {

@@ -46,6 +46,8 @@ pub struct Sampler {
     obj: Arc<TextureObject>,
     dims: u8,
     cube: bool,
+    /// A rectangle texture (ARB_texture_rectangle): s and t address texels unnormalized.
+    rect: bool,
     /// `faces[face][level − base_level]` for levels base … q.
     faces: Vec<Vec<Level>>,
     base_level: i32,
@@ -74,6 +76,7 @@ fn dims_of(target: GLenum) -> Option<(u8, bool)> {
         GL_TEXTURE_2D => (2, false),
         GL_TEXTURE_3D => (3, false),
         GL_TEXTURE_CUBE_MAP => (2, true),
+        GL_TEXTURE_RECTANGLE_ARB => (2, false),
         _ => return None,
     })
 }
@@ -137,8 +140,10 @@ impl Sampler {
         let bias = (p.lod_bias + unit_lod_bias).clamp(-MAX_TEXTURE_LOD_BIAS, MAX_TEXTURE_LOD_BIAS);
         let wrap = [p.wrap_s, p.wrap_t, p.wrap_r];
         let simple_wrap = |m: GLenum| m == GL_REPEAT || m == GL_CLAMP_TO_EDGE;
+        let rect = obj.target == GL_TEXTURE_RECTANGLE_ARB;
         let fast = dims == 2
             && !cube
+            && !rect
             && !depth_tex
             && simple_wrap(wrap[0])
             && simple_wrap(wrap[1])
@@ -150,23 +155,30 @@ impl Sampler {
             && faces[0]
                 .iter()
                 .all(|l| l.img.border == 0 && matches!(l.img.texels, Texels::Color(_)));
-        let base_size = [
-            base_img.inner_width() as f32,
-            if dims >= 2 {
-                base_img.inner_height() as f32
-            } else {
-                0.0
-            },
-            if dims >= 3 {
-                base_img.inner_depth() as f32
-            } else {
-                0.0
-            },
-        ];
+        // Rectangle textures: u = s, v = t (ARB_texture_rectangle 3.8.8), so ρ needs no
+        // scale (and λ only picks the magnification or minification filter).
+        let base_size = if rect {
+            [1.0, 1.0, 0.0]
+        } else {
+            [
+                base_img.inner_width() as f32,
+                if dims >= 2 {
+                    base_img.inner_height() as f32
+                } else {
+                    0.0
+                },
+                if dims >= 3 {
+                    base_img.inner_depth() as f32
+                } else {
+                    0.0
+                },
+            ]
+        };
         Some(Sampler {
             obj: obj.clone(),
             dims,
             cube,
+            rect,
             faces,
             base_level: p.base_level,
             q,
@@ -478,6 +490,9 @@ impl Sampler {
             return self.filter_3d(f, lv, tx, s, t, r);
         }
         let rref = r.clamp(0.0, 1.0);
+        if self.rect {
+            return self.filter_rect(f, lv, s, t, rref);
+        }
         match f {
             Filter::Nearest => {
                 let i = wrap_nearest(self.wrap[0], s, lv.w);
@@ -520,6 +535,28 @@ impl Sampler {
                 let row2 = lerp(fe(i0, j0, k1), fe(i1, j0, k1), a);
                 let slice1 = lerp(row2, lerp(fe(i0, j1, k1), fe(i1, j1, k1), a), b);
                 lerp(slice0, slice1, g)
+            }
+        }
+    }
+
+    /// [`Sampler::filter`] for a rectangle texture: s in [0, w] and t in [0, h] address
+    /// texels directly, clamped by ARB_texture_rectangle 3.8.7's ranges (the only wrap
+    /// modes it allows), then filtered as a 2D texture (equations 3.19, 3.20).
+    fn filter_rect(&self, f: Filter, lv: &Level, s: f32, t: f32, rref: f32) -> [f32; 4] {
+        let fe = |i, j| self.fetch(&lv.img, i, j, 0, rref);
+        match f {
+            Filter::Nearest => fe(
+                rect_nearest(self.wrap[0], s, lv.w),
+                rect_nearest(self.wrap[1], t, lv.h),
+            ),
+            Filter::Linear => {
+                let (i0, i1, a) = rect_linear(self.wrap[0], s, lv.w);
+                let (j0, j1, b) = rect_linear(self.wrap[1], t, lv.h);
+                let lerp = |x: [f32; 4], y: [f32; 4], w: f32| -> [f32; 4] {
+                    std::array::from_fn(|c| (1.0 - w) * x[c] + w * y[c])
+                };
+                let row0 = lerp(fe(i0, j0), fe(i1, j0), a);
+                lerp(row0, lerp(fe(i0, j1), fe(i1, j1), a), b)
             }
         }
     }
@@ -767,6 +804,53 @@ fn wrap_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
             (i0 + 1).rem_euclid(n64) as i32,
             a,
         ),
+        GL_CLAMP | GL_CLAMP_TO_BORDER => (
+            i0.clamp(-1, n64) as i32,
+            (i0 + 1).clamp(-1, n64 + 1) as i32,
+            a,
+        ),
+        _ => (
+            i0.clamp(0, n64 - 1) as i32,
+            (i0 + 1).clamp(0, n64 - 1) as i32,
+            a,
+        ),
+    }
+}
+
+/// The unnormalized coordinate u of a rectangle texture of size `n` after the wrap
+/// mode's clamp (ARB_texture_rectangle 3.8.7): CLAMP to [0, n], CLAMP_TO_BORDER to
+/// [−½, n + ½], CLAMP_TO_EDGE (and anything else) to [½, n − ½].
+fn rect_clamp(mode: GLenum, s: f32, n: i32) -> f64 {
+    let nf = n as f64;
+    let s = s as f64;
+    match mode {
+        GL_CLAMP => s.clamp(0.0, nf),
+        GL_CLAMP_TO_BORDER => s.clamp(-0.5, nf + 0.5),
+        _ => s.clamp(0.5, nf - 0.5),
+    }
+}
+
+/// NEAREST texel index along one axis of a rectangle texture: floor(u), with u = n
+/// (reached by CLAMP) giving n − 1; CLAMP_TO_BORDER may give −1 or n (border texels).
+fn rect_nearest(mode: GLenum, s: f32, n: i32) -> i32 {
+    let n = n.max(1);
+    let i = floor_f64(rect_clamp(mode, s, n)) as i64;
+    match mode {
+        GL_CLAMP_TO_BORDER => i.clamp(-1, n as i64) as i32,
+        _ => i.clamp(0, n as i64 - 1) as i32,
+    }
+}
+
+/// LINEAR texel pair and weight along one axis of a rectangle texture, as
+/// [`wrap_linear`] does with u = s·n: CLAMP and CLAMP_TO_BORDER reach the border
+/// texels −1 and n (CLAMP_TO_BORDER's i1 may be n + 1 with α = 0).
+fn rect_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
+    let n = n.max(1);
+    let x = rect_clamp(mode, s, n) - 0.5;
+    let fl = floor_f64(x);
+    let a = (x - fl) as f32;
+    let (i0, n64) = (fl as i64, n as i64);
+    match mode {
         GL_CLAMP | GL_CLAMP_TO_BORDER => (
             i0.clamp(-1, n64) as i32,
             (i0 + 1).clamp(-1, n64 + 1) as i32,

@@ -10,7 +10,7 @@ use super::format::{
 use super::image::{
     TexImage, Texels, is_depth_stencil_format, restore_color, store_color, store_depth,
 };
-use super::object::{TextureObject, face_index, max_level_for, next_size};
+use super::object::{TextureObject, face_index, is_rectangle_target, level_limit, next_size};
 use crate::gl::*;
 use crate::pixel::{
     PixelStore, PixelTransfer, image_layout, unpack_depth, unpack_packed_stencil, unpack_rgba_with,
@@ -29,6 +29,8 @@ pub fn target_dims(target: GLenum) -> Option<u8> {
         GL_TEXTURE_1D | GL_PROXY_TEXTURE_1D => 1,
         GL_TEXTURE_2D
         | GL_PROXY_TEXTURE_2D
+        | GL_TEXTURE_RECTANGLE_ARB
+        | GL_PROXY_TEXTURE_RECTANGLE_ARB
         | GL_PROXY_TEXTURE_CUBE_MAP
         | GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z => 2,
         GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D => 3,
@@ -36,11 +38,15 @@ pub fn target_dims(target: GLenum) -> Option<u8> {
     })
 }
 
-/// True for the four proxy targets.
+/// True for the five proxy targets.
 pub fn is_proxy_target(target: GLenum) -> bool {
     matches!(
         target,
-        GL_PROXY_TEXTURE_1D | GL_PROXY_TEXTURE_2D | GL_PROXY_TEXTURE_3D | GL_PROXY_TEXTURE_CUBE_MAP
+        GL_PROXY_TEXTURE_1D
+            | GL_PROXY_TEXTURE_2D
+            | GL_PROXY_TEXTURE_3D
+            | GL_PROXY_TEXTURE_CUBE_MAP
+            | GL_PROXY_TEXTURE_RECTANGLE_ARB
     )
 }
 
@@ -116,7 +122,7 @@ fn check_image(
     if copy && (proxy || dims == 3) {
         return Err(GL_INVALID_ENUM);
     }
-    if level < 0 || level > max_level_for(max_size) {
+    if level < 0 || level > level_limit(target, max_size) {
         return Err(GL_INVALID_VALUE);
     }
     let base = if copy {
@@ -126,7 +132,8 @@ fn check_image(
     };
     let h = if dims >= 2 { height } else { 1 };
     let d = if dims >= 3 { depth } else { 1 };
-    if border != 0 && border != 1 {
+    // ARB_texture_rectangle: a rectangle texture has no border.
+    if (border != 0 && border != 1) || (border != 0 && is_rectangle_target(target)) {
         return Err(GL_INVALID_VALUE);
     }
     if width < 0 || h < 0 || d < 0 {
@@ -561,7 +568,7 @@ fn check_region(
     if is_proxy_target(target) {
         return Err(GL_INVALID_ENUM);
     }
-    if level < 0 || level > max_level_for(max_size) {
+    if level < 0 || level > level_limit(target, max_size) {
         return Err(GL_INVALID_VALUE);
     }
     let (y, h) = if dims >= 2 { (yoffset, height) } else { (0, 1) };
@@ -784,6 +791,10 @@ fn write_region(obj: &mut TextureObject, r: &Region, texels: Texels, stencil: Op
 /// the storage precision). Thin dimensions of 1 average only along the others. Border
 /// texels of derived levels copy the nearest interior texel.
 pub fn generate_mipmaps(obj: &mut TextureObject, face: usize) {
+    // A rectangle texture has only level 0 (GENERATE_MIPMAP leaves it alone, as Mesa).
+    if is_rectangle_target(obj.target) {
+        return;
+    }
     let base_level = obj.params.base_level;
     let Some(base) = obj.image(face, base_level).cloned() else {
         return;
@@ -926,7 +937,7 @@ pub fn get_tex_image(
     if is_proxy_target(target) {
         return Err(GL_INVALID_ENUM);
     }
-    if level < 0 || level > max_level_for(max_size) {
+    if level < 0 || level > level_limit(target, max_size) {
         return Err(GL_INVALID_VALUE);
     }
     validate_format_type(format, type_)?;
