@@ -1098,6 +1098,8 @@ fn color_size(b: BaseFormat, i: usize) -> i32 {
         BaseFormat::Rgb => i < 3,
         BaseFormat::Rgba => true,
         BaseFormat::DepthComponent => false,
+        BaseFormat::Red => i == 0,
+        BaseFormat::Rg => i < 2,
     };
     has as i32 * 8
 }

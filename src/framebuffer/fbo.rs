@@ -117,6 +117,8 @@ fn is_compressed(ifmt: GLenum) -> bool {
             | GL_COMPRESSED_INTENSITY
             | GL_COMPRESSED_RGB
             | GL_COMPRESSED_RGBA
+            | crate::texture::GL_COMPRESSED_RED
+            | crate::texture::GL_COMPRESSED_RG
     )
 }
 

@@ -11,7 +11,8 @@ pub fn components_in_format(format: GLenum) -> Option<usize> {
         | GL_ALPHA | GL_LUMINANCE => 1,
         // EXT_packed_depth_stencil: one UNSIGNED_INT_24_8 element a group.
         GL_DEPTH_STENCIL => 1,
-        GL_LUMINANCE_ALPHA => 2,
+        // ARB_texture_rg: R, G.
+        GL_LUMINANCE_ALPHA | GL_RG => 2,
         GL_RGB | GL_BGR => 3,
         GL_RGBA | GL_BGRA => 4,
         _ => return None,

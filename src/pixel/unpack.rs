@@ -51,6 +51,7 @@ fn element_slots(format: GLenum) -> &'static [&'static [usize]] {
         GL_GREEN => &[&[1]],
         GL_BLUE => &[&[2]],
         GL_ALPHA => &[&[3]],
+        GL_RG => &[&[0], &[1]],
         GL_RGB => &[&[0], &[1], &[2]],
         GL_BGR => &[&[2], &[1], &[0]],
         GL_RGBA => &[&[0], &[1], &[2], &[3]],

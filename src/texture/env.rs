@@ -33,6 +33,8 @@ pub fn tex_env(
     let cs = [rs, gs, bs];
     let cfv = [rf, gf, bf];
     let out = |c: [f32; 3], a: f32| [c[0], c[1], c[2], a];
+    // RED and RG sample as (R, 0, 0, 1) and (R, G, 0, 1) and take the RGB rows
+    // (ARB_texture_rg table 3.20, as Mesa).
     let base = if base == DepthComponent {
         Luminance
     } else {
@@ -41,18 +43,18 @@ pub fn tex_env(
     match mode {
         GL_REPLACE => match base {
             Alpha => out(cfv, a_s),
-            Luminance | Rgb => out(cs, af),
+            Luminance | Rgb | Red | Rg => out(cs, af),
             LuminanceAlpha | Intensity | Rgba => out(cs, a_s),
             DepthComponent => cf,
         },
         GL_MODULATE => match base {
             Alpha => out(cfv, af * a_s),
-            Luminance | Rgb => out(rgb(|i| cfv[i] * cs[i]), af),
+            Luminance | Rgb | Red | Rg => out(rgb(|i| cfv[i] * cs[i]), af),
             LuminanceAlpha | Intensity | Rgba => out(rgb(|i| cfv[i] * cs[i]), af * a_s),
             DepthComponent => cf,
         },
         GL_DECAL => match base {
-            Rgb => out(cs, af),
+            Rgb | Red | Rg => out(cs, af),
             Rgba => out(rgb(|i| cfv[i] * (1.0 - a_s) + cs[i] * a_s), af),
             _ => cf,
         },
@@ -60,7 +62,7 @@ pub fn tex_env(
             let blend = rgb(|i| cfv[i] * (1.0 - cs[i]) + cc[i] * cs[i]);
             match base {
                 Alpha => out(cfv, af * a_s),
-                Luminance | Rgb => out(blend, af),
+                Luminance | Rgb | Red | Rg => out(blend, af),
                 LuminanceAlpha | Rgba => out(blend, af * a_s),
                 Intensity => out(blend, af * (1.0 - a_s) + cc[3] * a_s),
                 DepthComponent => cf,
@@ -70,7 +72,7 @@ pub fn tex_env(
             let add = rgb(|i| sat(cfv[i] + cs[i]));
             match base {
                 Alpha => out(cfv, af * a_s),
-                Luminance | Rgb => out(add, af),
+                Luminance | Rgb | Red | Rg => out(add, af),
                 LuminanceAlpha | Rgba => out(add, af * a_s),
                 Intensity => out(add, sat(af + a_s)),
                 DepthComponent => cf,

@@ -2,6 +2,11 @@
 
 use crate::gl::*;
 
+/// ARB_texture_rg's generic compressed formats (table 3.17), numbered by the extension
+/// (gl.xml files them under GL 3.0, so the generated enums do not have them).
+pub const GL_COMPRESSED_RED: GLenum = 0x8225;
+pub const GL_COMPRESSED_RG: GLenum = 0x8226;
+
 /// The base internal formats of table 3.15.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum BaseFormat {
@@ -12,6 +17,9 @@ pub enum BaseFormat {
     Rgb,
     Rgba,
     DepthComponent,
+    /// ARB_texture_rg's RED and RG.
+    Red,
+    Rg,
 }
 
 impl BaseFormat {
@@ -25,6 +33,8 @@ impl BaseFormat {
             BaseFormat::Rgb => GL_RGB,
             BaseFormat::Rgba => GL_RGBA,
             BaseFormat::DepthComponent => GL_DEPTH_COMPONENT,
+            BaseFormat::Red => GL_RED,
+            BaseFormat::Rg => GL_RG,
         }
     }
 
@@ -40,6 +50,8 @@ impl BaseFormat {
             BaseFormat::Intensity => [p[0], p[0], p[0], p[0]],
             BaseFormat::Rgb => [p[0], p[1], p[2], 1.0],
             BaseFormat::Rgba => p,
+            BaseFormat::Red => [p[0], 0.0, 0.0, 1.0],
+            BaseFormat::Rg => [p[0], p[1], 0.0, 1.0],
         }
     }
 }
@@ -90,6 +102,10 @@ pub fn base_internal_format(internalformat: i32) -> Option<BaseFormat> {
         GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT16 | GL_DEPTH_COMPONENT24 | GL_DEPTH_COMPONENT32 => {
             DepthComponent
         }
+        // ARB_texture_rg without ARB_texture_float or EXT_texture_integer: the
+        // normalized formats only (R16F, R8I, … stay INVALID_VALUE).
+        GL_RED | GL_R8 | GL_R16 | GL_COMPRESSED_RED => Red,
+        GL_RG | GL_RG8 | GL_RG16 | GL_COMPRESSED_RG => Rg,
         // EXT_packed_depth_stencil: kept as a 24-bit depth texture.
         GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => DepthComponent,
         _ => return None,
@@ -118,6 +134,8 @@ pub fn recorded_internal_format(internalformat: i32) -> i32 {
         GL_COMPRESSED_INTENSITY => GL_INTENSITY as i32,
         GL_COMPRESSED_RGB => GL_RGB as i32,
         GL_COMPRESSED_RGBA => GL_RGBA as i32,
+        GL_COMPRESSED_RED => GL_RED as i32,
+        GL_COMPRESSED_RG => GL_RG as i32,
         _ => internalformat,
     }
 }
@@ -148,6 +166,8 @@ pub fn component_sizes(internalformat: i32, base: BaseFormat) -> ComponentSizes 
             BaseFormat::Rgb => rgba(8, 8, 8, 0),
             BaseFormat::Rgba => rgba(8, 8, 8, 8),
             BaseFormat::DepthComponent => [0, 0, 0, 0, 0, 0, 24],
+            BaseFormat::Red => rgba(8, 0, 0, 0),
+            BaseFormat::Rg => rgba(8, 8, 0, 0),
         },
     }
 }

@@ -126,6 +126,8 @@ impl TexImage {
                     BaseFormat::LuminanceAlpha => [p[0], 0.0, 0.0, p[3]],
                     BaseFormat::Rgb => [p[0], p[1], p[2], 1.0],
                     BaseFormat::Rgba | BaseFormat::DepthComponent => p,
+                    BaseFormat::Red => [p[0], 0.0, 0.0, 1.0],
+                    BaseFormat::Rg => [p[0], p[1], 0.0, 1.0],
                 }
             }
             Texels::Depth(v) => {
@@ -169,6 +171,13 @@ pub fn store_color(base: BaseFormat, sizes: &ComponentSizes, p: [f32; 4]) -> [u8
             quantize_to_u8(p[0], sizes[0]),
             quantize_to_u8(p[1], sizes[1]),
             quantize_to_u8(p[2], sizes[2]),
+            255,
+        ],
+        BaseFormat::Red => [quantize_to_u8(p[0], sizes[0]), 0, 0, 255],
+        BaseFormat::Rg => [
+            quantize_to_u8(p[0], sizes[0]),
+            quantize_to_u8(p[1], sizes[1]),
+            0,
             255,
         ],
         BaseFormat::Rgba | BaseFormat::DepthComponent => [

@@ -15,8 +15,8 @@ mod upload;
 
 pub use env::{tex_env, validate_tex_env};
 pub use format::{
-    BaseFormat, ComponentSizes, base_internal_format, base_internal_format_for_copy,
-    component_sizes, recorded_internal_format,
+    BaseFormat, ComponentSizes, GL_COMPRESSED_RED, GL_COMPRESSED_RG, base_internal_format,
+    base_internal_format_for_copy, component_sizes, recorded_internal_format,
 };
 pub use image::{TexImage, Texels, is_depth_stencil_format, store_color};
 pub use object::{

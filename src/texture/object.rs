@@ -270,7 +270,8 @@ pub fn tex_parameter(obj: &mut TextureObject, pname: GLenum, values: &[f32]) -> 
         GL_TEXTURE_BASE_LEVEL => p.base_level = level_value(first)?,
         GL_TEXTURE_MAX_LEVEL => p.max_level = level_value(first)?,
         GL_DEPTH_TEXTURE_MODE => match e {
-            Some(m @ (GL_LUMINANCE | GL_INTENSITY | GL_ALPHA)) => p.depth_texture_mode = m,
+            // RED from ARB_texture_rg.
+            Some(m @ (GL_LUMINANCE | GL_INTENSITY | GL_ALPHA | GL_RED)) => p.depth_texture_mode = m,
             _ => return Err(GL_INVALID_ENUM),
         },
         GL_TEXTURE_COMPARE_MODE => match e {

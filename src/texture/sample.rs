@@ -128,6 +128,7 @@ impl Sampler {
             mode: match p.depth_texture_mode {
                 GL_INTENSITY => BaseFormat::Intensity,
                 GL_ALPHA => BaseFormat::Alpha,
+                GL_RED => BaseFormat::Red,
                 _ => BaseFormat::Luminance,
             },
         });

@@ -535,6 +535,8 @@ fn expand_u8(base: BaseFormat, p: [u8; 4]) -> [u8; 4] {
         BaseFormat::Intensity => [p[0]; 4],
         BaseFormat::Rgb => [p[0], p[1], p[2], 255],
         BaseFormat::Rgba => p,
+        BaseFormat::Red => [p[0], 0, 0, 255],
+        BaseFormat::Rg => [p[0], p[1], 0, 255],
     }
 }
 
