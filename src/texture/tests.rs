@@ -114,7 +114,7 @@ fn tex_image_errors() {
     };
     let (rgba, ub) = (GL_RGBA, GL_UNSIGNED_BYTE);
     assert_eq!(
-        call(GL_TEXTURE_RECTANGLE_NV_LIKE, 0, rgba, 2, 2, 0, rgba, ub),
+        call(GL_TEXTURE_1D_ARRAY_LIKE, 0, rgba, 2, 2, 0, rgba, ub),
         Err(GL_INVALID_ENUM)
     );
     assert_eq!(
@@ -257,8 +257,9 @@ fn tex_image_errors() {
     );
 }
 
-// Not a GL 1.5 target (NV_texture_rectangle's value).
-const GL_TEXTURE_RECTANGLE_NV_LIKE: GLenum = 0x84F5;
+// Not a target softgl has (EXT_texture_array's TEXTURE_1D_ARRAY; the rectangle
+// target this test once used is ARB_texture_rectangle's now).
+const GL_TEXTURE_1D_ARRAY_LIKE: GLenum = 0x8C18;
 
 #[test]
 fn proxies() {

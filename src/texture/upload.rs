@@ -133,7 +133,8 @@ fn check_image(
     let h = if dims >= 2 { height } else { 1 };
     let d = if dims >= 3 { depth } else { 1 };
     // ARB_texture_rectangle: a rectangle texture has no border.
-    if (border != 0 && border != 1) || (border != 0 && is_rectangle_target(target)) {
+    let max_border = if is_rectangle_target(target) { 0 } else { 1 };
+    if !(0..=max_border).contains(&border) {
         return Err(GL_INVALID_VALUE);
     }
     if width < 0 || h < 0 || d < 0 {
