@@ -24,6 +24,8 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_ARB_map_buffer_range",
     "GL_ARB_texture_swizzle",
     "GL_ARB_sampler_objects",
+    "GL_ARB_texture_rectangle",
+    "GL_ARB_texture_rg",
 ];
 
 /// The core features softgl implements, in order.

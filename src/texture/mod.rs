@@ -16,15 +16,15 @@ mod upload;
 
 pub use env::{tex_env, validate_tex_env};
 pub use format::{
-    BaseFormat, ComponentSizes, base_internal_format, base_internal_format_for_copy,
-    component_sizes, recorded_internal_format,
+    BaseFormat, ComponentSizes, GL_COMPRESSED_RED, GL_COMPRESSED_RG, base_internal_format,
+    base_internal_format_for_copy, component_sizes, recorded_internal_format,
 };
 pub use image::{TexImage, Texels, is_depth_stencil_format, store_color};
 pub use object::{
     IDENTITY_SWIZZLE, SAMPLER_PNAMES, TexParams, TextureObject, face_index, faces_for_target,
     get_param, get_tex_level_parameter, get_tex_parameter, get_tex_parameter_i, is_complete,
-    is_mipmap_filter, max_level_for, object_target, set_param, set_param_i, tex_parameter,
-    tex_parameter_i,
+    is_mipmap_filter, is_rectangle_target, max_level_for, object_target, set_param, set_param_i,
+    tex_parameter, tex_parameter_i,
 };
 pub use sample::{FastLevels, FastPick, MAX_TEXTURE_LOD_BIAS, Sampler};
 pub use swizzle::Swizzle;

@@ -174,9 +174,19 @@ impl TextureObject {
     }
 
     /// A texture object already bound to `target` (the default textures, proxies).
+    /// Rectangle textures start with min filter LINEAR and wrap modes CLAMP_TO_EDGE
+    /// (ARB_texture_rectangle, 3.8.11).
     pub fn with_target(name: u32, target: GLenum) -> TextureObject {
+        let mut params = TexParams::default();
+        if is_rectangle_target(target) {
+            params.min_filter = GL_LINEAR;
+            params.wrap_s = GL_CLAMP_TO_EDGE;
+            params.wrap_t = GL_CLAMP_TO_EDGE;
+            params.wrap_r = GL_CLAMP_TO_EDGE;
+        }
         TextureObject {
             target,
+            params,
             ..TextureObject::new(name)
         }
     }
@@ -264,6 +274,10 @@ fn level_value(v: f32) -> Result<i32, GLenum> {
 /// INVALID_ENUM. Border colour and priority are clamped to [0, 1]. On error nothing
 /// changes.
 pub fn tex_parameter(obj: &mut TextureObject, pname: GLenum, values: &[f32]) -> Result<(), GLenum> {
+    if is_rectangle_target(obj.target) {
+        let first = *values.first().ok_or(GL_INVALID_VALUE)?;
+        rectangle_parameter_allowed(pname, enum_value(first), first)?;
+    }
     set_param(&mut obj.params, pname, values)
 }
 
@@ -316,7 +330,8 @@ pub fn set_param(p: &mut TexParams, pname: GLenum, values: &[f32]) -> Result<(),
         GL_TEXTURE_BASE_LEVEL => p.base_level = level_value(first)?,
         GL_TEXTURE_MAX_LEVEL => p.max_level = level_value(first)?,
         GL_DEPTH_TEXTURE_MODE => match e {
-            Some(m @ (GL_LUMINANCE | GL_INTENSITY | GL_ALPHA)) => p.depth_texture_mode = m,
+            // RED from ARB_texture_rg.
+            Some(m @ (GL_LUMINANCE | GL_INTENSITY | GL_ALPHA | GL_RED)) => p.depth_texture_mode = m,
             _ => return Err(GL_INVALID_ENUM),
         },
         GL_TEXTURE_COMPARE_MODE => match e {
@@ -349,6 +364,22 @@ pub fn set_param(p: &mut TexParams, pname: GLenum, values: &[f32]) -> Result<(),
     Ok(())
 }
 
+/// ARB_texture_rectangle 3.8.4: the values a rectangle texture may not take, each
+/// INVALID_ENUM — wrap modes that repeat, minification filters that need a mipmap, and
+/// a base level other than 0.
+fn rectangle_parameter_allowed(pname: GLenum, e: Option<GLenum>, v: f32) -> Result<(), GLenum> {
+    let bad = match pname {
+        GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R => {
+            matches!(e, Some(GL_REPEAT | GL_MIRRORED_REPEAT))
+        }
+        GL_TEXTURE_MIN_FILTER => e.is_some_and(is_mipmap_filter),
+        // Negative levels stay INVALID_VALUE (checked after this).
+        GL_TEXTURE_BASE_LEVEL => v >= 0.5,
+        _ => false,
+    };
+    if bad { Err(GL_INVALID_ENUM) } else { Ok(()) }
+}
+
 /// `glTexParameter{i,iv}`: as [`tex_parameter`], except that TEXTURE_BORDER_COLOR
 /// integers map to [−1, 1] by table 2.9's signed rule (then clamp to [0, 1]) and
 /// enums/levels are taken exactly.
@@ -357,6 +388,15 @@ pub fn tex_parameter_i(
     pname: GLenum,
     values: &[i32],
 ) -> Result<(), GLenum> {
+    if is_rectangle_target(obj.target) {
+        let first = *values.first().ok_or(GL_INVALID_VALUE)?;
+        // Levels are taken exactly, not as enums.
+        let e = match pname {
+            GL_TEXTURE_BASE_LEVEL | GL_TEXTURE_MAX_LEVEL => None,
+            _ => enum_value(first as f32),
+        };
+        rectangle_parameter_allowed(pname, e, first as f32)?;
+    }
     set_param_i(&mut obj.params, pname, values)
 }
 
@@ -470,7 +510,7 @@ pub fn get_tex_level_parameter(
     pname: GLenum,
     max_size: i32,
 ) -> Result<i32, GLenum> {
-    if level < 0 || level > max_level_for(max_size) {
+    if level < 0 || level > level_limit(target, max_size) {
         return Err(GL_INVALID_VALUE);
     }
     let img = obj.image(face_index(target), level);
@@ -493,6 +533,25 @@ pub fn get_tex_level_parameter(
         GL_TEXTURE_COMPRESSED_IMAGE_SIZE => return Err(GL_INVALID_OPERATION),
         _ => return Err(GL_INVALID_ENUM),
     })
+}
+
+/// True for TEXTURE_RECTANGLE_ARB and its proxy.
+pub fn is_rectangle_target(target: GLenum) -> bool {
+    matches!(
+        target,
+        GL_TEXTURE_RECTANGLE_ARB | GL_PROXY_TEXTURE_RECTANGLE_ARB
+    )
+}
+
+/// The largest level an image of `target` may have: log2(max_size), or 0 for a
+/// rectangle texture, which has only level 0 (ARB_texture_rectangle: INVALID_VALUE
+/// for any other level).
+pub fn level_limit(target: GLenum, max_size: i32) -> i32 {
+    if is_rectangle_target(target) {
+        0
+    } else {
+        max_level_for(max_size)
+    }
 }
 
 /// σ of section 3.8.8: the next mipmap dimension.
@@ -569,7 +628,7 @@ fn face_complete(levels: &[Option<Arc<TexImage>>], params: &TexParams, mipmapped
 pub fn is_complete(obj: &TextureObject) -> bool {
     let mipmapped = is_mipmap_filter(obj.params.min_filter);
     match obj.target {
-        GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D => {
+        GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_RECTANGLE_ARB => {
             face_complete(&obj.levels, &obj.params, mipmapped)
         }
         GL_TEXTURE_CUBE_MAP => {
