@@ -50,7 +50,12 @@ impl FogStage {
     /// C = f·Cr + (1 − f)·Cf for R, G and B; alpha is unchanged.
     #[inline(always)]
     pub fn apply(&self, color: [f32; 4], c: f32) -> [f32; 4] {
-        let f = self.factor(c);
+        self.blend(color, self.factor(c))
+    }
+
+    /// C = f·Cr + (1 − f)·Cf with a factor already computed.
+    #[inline(always)]
+    pub fn blend(&self, color: [f32; 4], f: f32) -> [f32; 4] {
         let mut out = color;
         for k in 0..3 {
             out[k] = f * color[k] + (1.0 - f) * self.color[k];

@@ -96,9 +96,17 @@ impl PixelRect {
         let x1 = rx1.min(tile.x0 + TILE as i32);
         let y1 = ry1.min(tile.y0 + TILE as i32);
         let units = state.texturing.coord_units();
-        let fog = state.sum_fog.as_ref().and_then(|s| s.fog.as_ref());
         // Texturing, then fog with the raster distance (Mesa's gallium drivers take a
         // fog coordinate of 0 here instead; measured with linear fog ending below 0).
+        // The distance is the same for every fragment, so the factor is computed once,
+        // here, and only when fog is on: inside the loop LLVM hoisted both `exp`s out
+        // of it unconditionally, on the unset payload of a `None` fog, and memcheck
+        // (rightly, libm branches on its argument) reported the uninitialised use.
+        let fog = state
+            .sum_fog
+            .as_ref()
+            .and_then(|s| s.fog.as_ref())
+            .map(|f| (f, f.factor(self.fog_coord)));
         let shade = |c: [f32; 4]| {
             let c = if units > 0 {
                 state.texturing.apply(c, &self.tex)
@@ -106,7 +114,7 @@ impl PixelRect {
                 c
             };
             match fog {
-                Some(f) => f.apply(c, self.fog_coord),
+                Some((f, factor)) => f.blend(c, factor),
                 None => c,
             }
         };
