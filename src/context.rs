@@ -9,7 +9,7 @@ use glam::Vec4;
 use crate::commands::texture::BIND_TARGETS;
 use crate::fragment::texturing::{Texturing, UnitStage};
 use crate::fragment::{BlendOps, FragmentOps, StencilOps};
-use crate::framebuffer::{ClearOp, Framebuffer};
+use crate::framebuffer::{ClearOp, Framebuffer, OutOfMemory};
 use crate::gl::*;
 use crate::raster::{DrawState, Rasterizer};
 use crate::state::State;
@@ -149,11 +149,12 @@ impl Context {
     }
 
     /// Give the context a framebuffer of this size (OSMesaMakeCurrent, a resize).
-    pub fn resize(&mut self, width: i32, height: i32) {
+    /// Err when its memory cannot be had: the framebuffer and state stay as they were.
+    pub fn resize(&mut self, width: i32, height: i32) -> Result<(), OutOfMemory> {
         self.flush();
         let fb = self.window_fb_mut();
         if fb.width != width || fb.height != height {
-            *fb = fb.resized(width, height);
+            *fb = fb.resized(width, height)?;
         }
         if !self.sized {
             self.sized = true;
@@ -165,6 +166,7 @@ impl Context {
             s.height = height;
         }
         self.draw_state = None;
+        Ok(())
     }
 
     /// Draw everything pending.

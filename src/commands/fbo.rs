@@ -882,6 +882,15 @@ impl Context {
         if n > (1 << 25) {
             return self.error(GL_OUT_OF_MEMORY);
         }
+        // The stores, or GL_OUT_OF_MEMORY with the renderbuffer's old storage kept.
+        let store = |on: bool| if on { n } else { 0 };
+        let color =
+            crate::framebuffer::zeroed(store(matches!(kind, RenderbufferKind::Color(_))), [0; 4]);
+        let depth = crate::framebuffer::zeroed(store(sizes[4] > 0), 0);
+        let stencil = crate::framebuffer::zeroed(store(sizes[5] > 0), 0);
+        let (Ok(color), Ok(depth), Ok(stencil)) = (color, depth, stencil) else {
+            return self.error(GL_OUT_OF_MEMORY);
+        };
         let rb = Renderbuffer {
             internal_format: ifmt,
             width,
@@ -891,13 +900,9 @@ impl Context {
             samples: if samples > 0 { MAX_SAMPLES } else { 0 },
             kind,
             sizes,
-            color: if matches!(kind, RenderbufferKind::Color(_)) {
-                vec![[0; 4]; n]
-            } else {
-                Vec::new()
-            },
-            depth: if sizes[4] > 0 { vec![0; n] } else { Vec::new() },
-            stencil: if sizes[5] > 0 { vec![0; n] } else { Vec::new() },
+            color,
+            depth,
+            stencil,
             generation: GENERATION.fetch_add(1, Ordering::Relaxed),
         };
         self.shared().renderbuffers.objects.insert(name, rb);

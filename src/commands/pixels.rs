@@ -528,11 +528,16 @@ impl Context {
 
     /// Give this context a back buffer (a double-buffered visual, as GLX will make):
     /// drawing and reading then start on BACK (spec 4.2.1, 4.3.2).
+    /// Without the memory for it the context stays single-buffered and records
+    /// GL_OUT_OF_MEMORY.
     pub fn make_double_buffered(&mut self) {
         self.flush();
         let window = self.window_fb_mut();
+        let Some(back) = crate::framebuffer::zeroed(window.color.len(), [0; 4]).ok() else {
+            return self.error(GL_OUT_OF_MEMORY);
+        };
         *window = std::mem::replace(window, crate::framebuffer::Framebuffer::new(0, 0, 0, 0))
-            .double_buffered();
+            .double_buffered_with(back);
         self.state.color.draw_buffer = GL_BACK;
         self.state.pixels.read_buffer = GL_BACK;
         self.sync_color_buffers();
@@ -827,7 +832,7 @@ mod tests {
             accum_bits: 16,
         };
         let mut c = Context::new(visual, None);
-        c.resize(8, 8);
+        c.resize(8, 8).unwrap();
         c
     }
 

@@ -115,43 +115,88 @@ pub struct ClearOp {
     pub stencil: Option<(u8, u8)>,
 }
 
+/// The memory for a buffer could not be had (a size from the caller: OSMesa and GLX
+/// drawables, renderbuffers); the command reports GL_OUT_OF_MEMORY, GL_FALSE or
+/// BadAlloc instead of the process aborting, as `vec!` would.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct OutOfMemory;
+
+/// `n` copies of `zero` (an all-zero value), or OutOfMemory. Asks first, so an
+/// impossible size fails cleanly; then takes zeroed memory, which the system hands out
+/// untouched (a large buffer costs nothing until drawn to), as glBufferData does.
+pub fn zeroed<T: Clone>(n: usize, zero: T) -> Result<Vec<T>, OutOfMemory> {
+    Vec::<T>::new()
+        .try_reserve_exact(n)
+        .map_err(|_| OutOfMemory)?;
+    Ok(vec![zero; n])
+}
+
 impl Framebuffer {
+    /// A framebuffer of a size softgl chose (empty ones, internal copies). Sizes from
+    /// the caller go through `try_new`.
     pub fn new(width: i32, height: i32, depth_bits: u32, stencil_bits: u32) -> Framebuffer {
+        Framebuffer::try_new(width, height, depth_bits, stencil_bits).expect("framebuffer memory")
+    }
+
+    pub fn try_new(
+        width: i32,
+        height: i32,
+        depth_bits: u32,
+        stencil_bits: u32,
+    ) -> Result<Framebuffer, OutOfMemory> {
         let tiles_x = (width.max(1) as usize).div_ceil(TILE);
         let tiles_y = (height.max(1) as usize).div_ceil(TILE);
-        let n = tiles_x * tiles_y * TILE_PIXELS;
-        Framebuffer {
+        let n = tiles_x
+            .checked_mul(tiles_y)
+            .and_then(|t| t.checked_mul(TILE_PIXELS))
+            .ok_or(OutOfMemory)?;
+        Ok(Framebuffer {
             width,
             height,
             tiles_x,
             tiles_y,
             depth_bits,
             stencil_bits,
-            color: vec![[0; 4]; n],
+            color: zeroed(n, [0; 4])?,
             back: Vec::new(),
-            depth: vec![0; if depth_bits > 0 { n } else { 0 }],
-            stencil: vec![0; if stencil_bits > 0 { n } else { 0 }],
+            depth: zeroed(if depth_bits > 0 { n } else { 0 }, 0)?,
+            stencil: zeroed(if stencil_bits > 0 { n } else { 0 }, 0)?,
             accum: Vec::new(),
             draw: DrawBuffers {
                 front: true,
                 back: false,
             },
             read_back: false,
-        }
+        })
     }
 
     /// The same framebuffer with an accumulation buffer (when `accum_bits` > 0).
-    pub fn with_accum(mut self, accum_bits: u32) -> Framebuffer {
+    pub fn with_accum(self, accum_bits: u32) -> Framebuffer {
+        self.try_with_accum(accum_bits)
+            .expect("accumulation buffer memory")
+    }
+
+    pub fn try_with_accum(mut self, accum_bits: u32) -> Result<Framebuffer, OutOfMemory> {
         if accum_bits > 0 {
-            self.accum = vec![[0; 4]; self.color.len()];
+            self.accum = zeroed(self.color.len(), [0; 4])?;
         }
-        self
+        Ok(self)
     }
 
     /// The same framebuffer with a back colour buffer, drawn to and read from by
     /// default (as a double-buffered context starts, spec 4.2.1 and 4.3.2).
-    pub fn double_buffered(mut self) -> Framebuffer {
-        self.back = vec![[0; 4]; self.color.len()];
+    pub fn double_buffered(self) -> Framebuffer {
+        self.try_double_buffered().expect("back buffer memory")
+    }
+
+    pub fn try_double_buffered(self) -> Result<Framebuffer, OutOfMemory> {
+        let back = zeroed(self.color.len(), [0; 4])?;
+        Ok(self.double_buffered_with(back))
+    }
+
+    /// With `back` (of the colour buffer's length) as the back buffer.
+    pub fn double_buffered_with(mut self, back: Vec<Rgba8>) -> Framebuffer {
+        self.back = back;
         self.draw = DrawBuffers {
             front: false,
             back: true,
@@ -169,15 +214,16 @@ impl Framebuffer {
     }
 
     /// A framebuffer of a new size with the same buffers and selections (contents lost).
-    pub fn resized(&self, width: i32, height: i32) -> Framebuffer {
-        let mut fb = Framebuffer::new(width, height, self.depth_bits, self.stencil_bits)
-            .with_accum(self.has_accum() as u32);
+    /// Or OutOfMemory, with nothing kept allocated.
+    pub fn resized(&self, width: i32, height: i32) -> Result<Framebuffer, OutOfMemory> {
+        let mut fb = Framebuffer::try_new(width, height, self.depth_bits, self.stencil_bits)?
+            .try_with_accum(self.has_accum() as u32)?;
         if self.has_back() {
-            fb = fb.double_buffered();
+            fb = fb.try_double_buffered()?;
         }
         fb.draw = self.draw;
         fb.read_back = self.read_back;
-        fb
+        Ok(fb)
     }
 
     /// Exchange the front and back buffers (a swap of a double-buffered drawable).
@@ -405,7 +451,7 @@ mod tests {
             [2; 4],
             "reads the back buffer"
         );
-        let r = fb.resized(16, 4);
+        let r = fb.resized(16, 4).unwrap();
         assert!(r.has_back() && r.draw == fb.draw && r.width == 16);
     }
 }

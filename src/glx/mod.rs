@@ -227,7 +227,9 @@ fn acquire(home: &Home, ctx: &ContextRef) {
     if !first {
         // Other buffers: the derived drawing state is rebuilt for them.
         let (w, h) = (c.window_fb().width, c.window_fb().height);
-        c.resize(w.max(1), h.max(1));
+        if c.resize(w.max(1), h.max(1)).is_err() {
+            c.error(crate::gl::GL_OUT_OF_MEMORY);
+        }
     }
     slot.holder = Arc::downgrade(ctx);
     home.holder.store(token(ctx), Ordering::Release);
@@ -673,7 +675,16 @@ fn make_current(
         }
         // A double-buffered drawable gets a back buffer, which GL_BACK then names.
         acquire(&bind.home, &gc.ctx);
-        lock(&gc.ctx).resize(bind.width.max(1), bind.height.max(1));
+        // No memory for the drawable's buffers: BadAlloc (GLX 1.4, 3.3.7), and the
+        // context is let go again rather than left current without them.
+        if lock(&gc.ctx)
+            .resize(bind.width.max(1), bind.height.max(1))
+            .is_err()
+        {
+            park(&gc.ctx, false);
+            x_error(dpy, BadAlloc, minor, draw);
+            return 0;
+        }
     }
     *lock(&gc.thread) = Some(me);
     set_exit_guard(Some(gc.clone()));
@@ -711,7 +722,11 @@ fn resize_to(c: &mut Context, size: Option<(i32, i32)>) {
         && w > 0
         && h > 0
     {
-        c.resize(w, h);
+        // Without the memory for the new size the old buffers stay (drawing is cut
+        // to them) and the context records GL_OUT_OF_MEMORY.
+        if c.resize(w, h).is_err() {
+            c.error(crate::gl::GL_OUT_OF_MEMORY);
+        }
     }
 }
 
@@ -1720,13 +1735,19 @@ pub unsafe extern "C" fn glXCreatePbuffer(
             x_error(dpy, BadAlloc, REQ, 0);
             return 0;
         }
-        rec.reserved = id;
-        rec.home = Home::new(Some(Framebuffer::new(
+        let Ok(fb) = Framebuffer::try_new(
             rec.width.max(1),
             rec.height.max(1),
             c.depth as u32,
             c.stencil as u32,
-        )));
+        ) else {
+            // SAFETY: live Display; the pixmap just created.
+            unsafe { (x.XFreePixmap)(dpy, id) };
+            x_error(dpy, BadAlloc, REQ, 0);
+            return 0;
+        };
+        rec.reserved = id;
+        rec.home = Home::new(Some(fb));
         add_drawable(dpy, id, rec);
         id
     })

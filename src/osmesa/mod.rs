@@ -341,6 +341,11 @@ pub extern "C" fn OSMesaMakeCurrent(
                 .osmesa_target
                 .as_ref()
                 .map_or((0, true), |t| (t.row_length, t.y_up));
+            // Buffers too large to allocate (depth, stencil, accumulation at the
+            // largest size): GL_FALSE, the context as it was and still usable.
+            if g.resize(width, height).is_err() {
+                return GL_FALSE as GLboolean;
+            }
             g.osmesa_target = Some(Target {
                 buffer,
                 format,
@@ -350,7 +355,6 @@ pub extern "C" fn OSMesaMakeCurrent(
                 row_length,
                 y_up,
             });
-            g.resize(width, height);
         }
         context::set_current(Some(c));
         GL_TRUE as GLboolean
