@@ -1,6 +1,8 @@
 /* diff_player: plays an op script (one GL op a line) into a 64x64 OSMesa RGBA
  * buffer, prints glGetError after every op outside Begin/End, and writes the
  * image as PPM. tests/differential.rs runs it on softgl and on Mesa.
+ * DIFF_STRIP_BORDER=1 uploads bordered textures without their border, as Mesa's
+ * gallium drivers store them.
  * usage: diff_player SCRIPT OUT.ppm */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -26,6 +28,7 @@ int main(int argc, char **argv) {
         fprintf(stderr, "no OSMesa context\n");
         return 2;
     }
+    int strip = getenv("DIFF_STRIP_BORDER") != NULL;
     char line[512], op[32];
     int inside = 0, lineno = 0;
     while (fgets(line, sizeof line, in)) {
@@ -99,6 +102,53 @@ int main(int argc, char **argv) {
                     }
                 glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, w, h, 0, GL_RGBA,
                              GL_UNSIGNED_BYTE, texels);
+                if (w == 1 && h == 1) break;
+                w = w > 1 ? w / 2 : 1;
+                h = h > 1 ? h / 2 : 1;
+                level++;
+            }
+        } else if (!strcmp(op, "texborder")) {
+            /* texborder W H MIN MAG WRAP ENV SEED R G B A: like texture, but every
+             * level has a one-texel border (images of W+2 x H+2) of its own colour,
+             * and the texture a border colour R G B A. With DIFF_STRIP_BORDER set
+             * in the environment the border texels are left out. */
+            int w = (int)a[0], h = (int)a[1], seed = (int)a[6];
+            if (w < 1 || w > 32 || h < 1 || h > 32) w = h = 8;
+            int level = 0;
+            GLfloat bc[4] = {a[7], a[8], a[9], a[10]};
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, (GLint)a[2]);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, (GLint)a[3]);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, (GLint)a[4]);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, (GLint)a[4]);
+            glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, bc);
+            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, (GLint)a[5]);
+            for (;;) {
+                int bw = w + 2, bh = h + 2;
+                for (int y = 0; y < bh; y++)
+                    for (int x = 0; x < bw; x++) {
+                        GLubyte *t = texels + 4 * (y * bw + x);
+                        int edge = x == 0 || y == 0 || x == bw - 1 || y == bh - 1;
+                        int odd = (((x - 1) >> 1) ^ ((y - 1) >> 1) ^ level) & 1;
+                        t[0] = edge ? (seed * 29 + 100) & 255 : odd ? (seed * 37) & 255 : 230;
+                        t[1] = edge ? 255 - ((seed * 13) & 255) : odd ? 60 : (level * 60) & 255;
+                        t[2] = edge ? 0 : odd ? 200 : (seed * 53) & 255;
+                        t[3] = edge ? 200 : 255;
+                    }
+                if (strip) {
+                    /* What Mesa's gallium drivers do (StripTextureBorder): the
+                     * inner image, no border. */
+                    glPixelStorei(GL_UNPACK_ROW_LENGTH, bw);
+                    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 1);
+                    glPixelStorei(GL_UNPACK_SKIP_ROWS, 1);
+                    glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, w, h, 0, GL_RGBA,
+                                 GL_UNSIGNED_BYTE, texels);
+                    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+                    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+                    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+                } else {
+                    glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, bw, bh, 1, GL_RGBA,
+                                 GL_UNSIGNED_BYTE, texels);
+                }
                 if (w == 1 && h == 1) break;
                 w = w > 1 ? w / 2 : 1;
                 h = h > 1 ? h / 2 : 1;

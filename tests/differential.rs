@@ -1,4 +1,5 @@
-//! Differential fuzzing against Mesa: random valid GL 1.x op scripts are played by
+//! Differential fuzzing against Mesa: random valid GL 1.x op scripts (among them wide
+//! and smooth lines and textures with borders) are played by
 //! c_tests/diff_player.c on softgl (through a names folder) and on Mesa's OSMesa
 //! (llvmpipe); the glGetError sequences must match exactly and the images must be
 //! within the thresholds below. An image disagreement is replayed on softpipe: when
@@ -51,7 +52,13 @@ impl Rng {
     }
 }
 
-const CAPS: [u32; 6] = [0x0B71, 0x0BE2, 0x0B44, 0x0B60, 0x0DE1, 0x0BC0];
+/// DEPTH_TEST, BLEND, CULL_FACE, FOG, TEXTURE_2D, ALPHA_TEST, LINE_SMOOTH.
+const CAPS: [u32; 7] = [0x0B71, 0x0BE2, 0x0B44, 0x0B60, 0x0DE1, 0x0BC0, 0x0B20];
+/// Line widths: 1, fractional, and wide (aliased and, with LINE_SMOOTH, smooth).
+const LINE_WIDTHS: [f64; 7] = [1.0, 1.5, 2.0, 2.5, 3.0, 4.5, 7.0];
+/// REPEAT, CLAMP, CLAMP_TO_EDGE, CLAMP_TO_BORDER: with a border, CLAMP and
+/// CLAMP_TO_BORDER sample the border texels.
+const BORDER_WRAPS: [u32; 4] = [0x2901, 0x2900, 0x812F, 0x812D];
 const BLEND_SRC: [u32; 10] = [0, 1, 0x306, 0x307, 0x302, 0x303, 0x304, 0x305, 0x308, 0x300];
 const BLEND_DST: [u32; 10] = [0, 1, 0x300, 0x301, 0x302, 0x303, 0x304, 0x305, 0x306, 0x307];
 const MODES: [u32; 10] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9];
@@ -86,7 +93,7 @@ fn program(rng: &mut Rng) -> String {
     o("matrixmode 0x1700".into());
     let mut pushed = 0;
     for _ in 0..rng.below(12) + 3 {
-        match rng.below(17) {
+        match rng.below(20) {
             0 => o(format!("enable 0x{:04X}", rng.pick(&CAPS))),
             1 => o(format!("disable 0x{:04X}", rng.pick(&CAPS))),
             2 => o(format!(
@@ -150,6 +157,20 @@ fn program(rng: &mut Rng) -> String {
                     o("identity".into());
                 }
             }
+            15 => o(format!("linewidth {}", rng.pick(&LINE_WIDTHS))),
+            16 => o(format!(
+                "texborder {} {} 0x{:X} 0x{:X} 0x{:X} 0x{:X} {} {} {} {} 1",
+                1 << rng.below(5),
+                1 << rng.below(5),
+                rng.pick(&MIN_FILTERS),
+                rng.pick(&MAG_FILTERS),
+                rng.pick(&BORDER_WRAPS),
+                rng.pick(&ENVS),
+                rng.below(256),
+                rng.f(0.0, 1.0),
+                rng.f(0.0, 1.0),
+                rng.f(0.0, 1.0)
+            )),
             // Invalid calls: the errors must match.
             14 => o(match rng.below(7) {
                 0 => "enable 0x1234".into(),
@@ -340,6 +361,7 @@ fn softgl_agrees_with_mesa_on_random_programs() {
     let ops: usize = results.iter().map(|r| r.1.lines().count()).sum();
     let mut report = String::new();
     let (mut agree, mut latitude, mut suspect, mut errors, mut failed) = (0, 0, 0, 0, 0);
+    let mut border = 0;
     let mut spreads: Vec<Diff> = Vec::new();
     for (i, text, outcome) in &results {
         match outcome {
@@ -350,6 +372,13 @@ fn softgl_agrees_with_mesa_on_random_programs() {
             Outcome::Agree(_) => {
                 agree += 1;
                 continue;
+            }
+            Outcome::MesaStripsBorder { diff, stripped } => {
+                border += 1;
+                format!(
+                    "program {i}: image, Mesa strips texture borders: softgl vs llvmpipe {diff}; \
+                     with the border stripped {stripped}"
+                )
             }
             Outcome::Failed(e) => {
                 failed += 1;
@@ -382,9 +411,9 @@ fn softgl_agrees_with_mesa_on_random_programs() {
     eprint!("{report}");
     eprintln!(
         "differential: {} programs, {ops} ops, seed {seed}, {:.1} s; agree {agree}, \
-         image latitude {latitude}, image softgl-suspect {suspect}, error sequences differ \
-         {errors}, failed {failed} (max/over2%/over8%/PSNR thresholds: PSNR < {MIN_PSNR} dB \
-         or over2 > {MAX_OVER2}%)",
+         image latitude {latitude}, Mesa strips the texture border {border}, image \
+         softgl-suspect {suspect}, error sequences differ {errors}, failed {failed} \
+         (max/over2%/over8%/PSNR thresholds: PSNR < {MIN_PSNR} dB or over2 > {MAX_OVER2}%)",
         results.len(),
         started.elapsed().as_secs_f64()
     );
@@ -413,6 +442,13 @@ enum Outcome {
         diff: Diff,
         spread: Diff,
     },
+    /// softgl disagrees, but agrees once its bordered textures are uploaded without
+    /// their border, as Mesa's gallium drivers store them (StripTextureBorder, see
+    /// c_tests/differential_findings.md): Mesa's deviation from the spec.
+    MesaStripsBorder {
+        diff: Diff,
+        stripped: Diff,
+    },
 }
 
 fn compare(i: usize, text: &str, dir: &Path, bin: &Path, names: &Path) -> Outcome {
@@ -435,6 +471,26 @@ fn compare(i: usize, text: &str, dir: &Path, bin: &Path, names: &Path) -> Outcom
         Outcome::Errors(first_error_difference(&soft.errors, &mesa.errors))
     } else {
         let diff = Diff::between(&soft.img, &mesa.img).unwrap();
+        if disagrees(&diff) && text.contains("texborder") {
+            let stripped = play(
+                bin,
+                &script,
+                &ppm("softgl_stripped"),
+                &[
+                    ("LD_LIBRARY_PATH", names),
+                    ("DIFF_STRIP_BORDER", Path::new("1")),
+                ],
+            );
+            match stripped {
+                Ok(st) => {
+                    let stripped = Diff::between(&st.img, &mesa.img).unwrap();
+                    if !disagrees(&stripped) {
+                        return Outcome::MesaStripsBorder { diff, stripped };
+                    }
+                }
+                Err(e) => return Outcome::Failed(format!("softgl, border stripped: {e}")),
+            }
+        }
         if !disagrees(&diff) && !spread_wanted() {
             Outcome::Agree(None)
         } else {

@@ -86,10 +86,18 @@ impl Rasterizer {
         let x_major = dx.abs() >= dy.abs();
         let major = |p: &WinVertex| if x_major { p.x } else { p.y };
         let (ma, mb) = (major(a), major(b));
-        // Columns whose centres lie in [lo edge, hi edge): the parallelogram's ends.
+        // The columns from the first vertex up to, not including, the last: centres in
+        // [ma, mb) going forwards, in (mb, ma] going backwards (as llvmpipe draws them,
+        // measured with an end exactly on a column centre; the spec's diamond-exit
+        // rule likewise keeps the start and drops the end). The parallelogram is cut
+        // at those columns' outer edges, so the fill rule never decides an end column.
         let (lo, hi) = (ma.min(mb), ma.max(mb));
-        let first = (lo - 0.5).ceil() as i64;
-        let end = (hi - 0.5).ceil() as i64;
+        let forward = mb >= ma;
+        let (first, end) = if forward {
+            ((lo - 0.5).ceil() as i64, (hi - 0.5).ceil() as i64)
+        } else {
+            ((lo - 0.5).floor() as i64 + 1, (hi - 0.5).floor() as i64 + 1)
+        };
         let count = (end - first).clamp(0, u32::MAX as i64) as u32;
         let s0 = self.stipple_counter;
         self.stipple_counter = s0.wrapping_add(count);
@@ -117,12 +125,13 @@ impl Rasterizer {
             }
         };
         let Some(st) = state.prims.line_stipple else {
-            draw(self, lo, hi);
+            if end > first {
+                draw(self, first as f32, end as f32);
+            }
             return;
         };
         // Fragment k of the line is column first + k going forwards, end − 1 − k
         // going backwards; draw each stretch of produced columns.
-        let forward = mb >= ma;
         // Only the columns inside the clip rectangle can produce fragments.
         let cr = state.clip_rect;
         let (clo, chi) = if x_major {
@@ -151,7 +160,7 @@ impl Rasterizer {
             } else {
                 (end - k as i64, end - start as i64)
             };
-            draw(self, (c0 as f32).max(lo), (c1 as f32).min(hi));
+            draw(self, c0 as f32, c1 as f32);
         }
     }
 
