@@ -821,6 +821,75 @@ fn copy_pixels_handles_overlap_zoom_and_every_buffer() {
     assert_eq!(error(), GL_NO_ERROR);
 }
 
+/// RGBA and BGRA bytes are copied from the colour buffer row by row: across tiles, with
+/// the pack modes, clipped to the window, and with rows that overlap (ROW_LENGTH below
+/// the width, where later rows win).
+#[test]
+fn read_pixels_byte_rows_with_pack_modes() {
+    let (w, h) = (150, 90);
+    let _c = Ctx::new(w, h);
+    let px: Vec<[u8; 4]> = (0..w * h)
+        .map(|i| [i as u8, (i / 7) as u8, (i / w) as u8, (i * 3 + 1) as u8])
+        .collect();
+    glWindowPos2i(0, 0);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    draw_rgba8(w, h, &px);
+    let at = |x: i32, y: i32| px[(y * w + x) as usize];
+    // (x, y, width, height, row length, skip pixels, skip rows, alignment)
+    for (x, y, rw, rh, row_length, skip_px, skip_rows, align) in [
+        (0, 0, w, h, 0, 0, 0, 1),
+        (5, 3, 130, 70, 141, 3, 2, 8),
+        (-4, -2, 70, 20, 0, 1, 0, 4),
+        (100, 60, 80, 40, 0, 0, 1, 2),
+        (7, 1, 40, 5, 17, 0, 0, 1),
+    ] {
+        for format in [GL_RGBA, GL_BGRA] {
+            let len = row_length.max(rw) as usize;
+            let stride = (len * 4).next_multiple_of(align as usize);
+            let size = (skip_rows + rh) as usize * stride + (skip_px + rw) as usize * 4;
+            let mut out = vec![0xEEu8; size + 64];
+            let mut want = out.clone();
+            for j in 0..rh {
+                for i in 0..rw {
+                    let (wx, wy) = (x + i, y + j);
+                    if wx < 0 || wy < 0 || wx >= w || wy >= h {
+                        continue;
+                    }
+                    let mut p = at(wx, wy);
+                    if format == GL_BGRA {
+                        p.swap(0, 2);
+                    }
+                    let o = (skip_rows + j) as usize * stride + (skip_px + i) as usize * 4;
+                    want[o..o + 4].copy_from_slice(&p);
+                }
+            }
+            glPixelStorei(GL_PACK_ROW_LENGTH, row_length);
+            glPixelStorei(GL_PACK_SKIP_PIXELS, skip_px);
+            glPixelStorei(GL_PACK_SKIP_ROWS, skip_rows);
+            glPixelStorei(GL_PACK_ALIGNMENT, align);
+            unsafe {
+                glReadPixels(
+                    x,
+                    y,
+                    rw,
+                    rh,
+                    format,
+                    GL_UNSIGNED_BYTE,
+                    out.as_mut_ptr().cast(),
+                )
+            };
+            assert_eq!(error(), GL_NO_ERROR);
+            assert!(
+                out == want,
+                "{format:#x} at {x},{y} {rw}x{rh} row {row_length}"
+            );
+        }
+    }
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+}
+
 #[test]
 fn read_pixels_formats_and_types() {
     let _c = Ctx::new(4, 4);

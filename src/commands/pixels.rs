@@ -795,6 +795,14 @@ impl Context {
                     .collect();
                 pixel::pack_stencil(cw, ch, GL_UNSIGNED_INT, &packed, dst, &store)
             }
+            GL_RGBA | GL_BGRA
+                if type_ == GL_UNSIGNED_BYTE && self.state.transfer.is_rgba_identity() =>
+            {
+                // The colour buffer's bytes, row by row into the caller's memory.
+                pixel::pack_rgba8_rows(cw, ch, format, dst, &store, |r, out| {
+                    fb.read_color_row(x0, y0 + r as i32, out)
+                })
+            }
             _ => {
                 let c = fb.read_color(x0, y0, cw, ch);
                 if self.state.transfer.is_rgba_identity() {

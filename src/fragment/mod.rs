@@ -82,7 +82,9 @@ pub fn to_unorm8(c: f32) -> u8 {
 #[inline(always)]
 pub fn depth_value(z: f32, max: u32) -> u32 {
     let v = z.clamp(0.0, 1.0) as f64 * max as f64;
-    let t = v as u64;
+    // v is in [0, 2^32) (or NaN → 0): the signed conversion is one instruction where
+    // the unsigned one is a branchy sequence, with the same result.
+    let t = v as i64;
     (if v - t as f64 >= 0.5 { t + 1 } else { t }) as u32
 }
 
@@ -144,7 +146,7 @@ fn blend_equation(eq: GLenum, s: f32, sf: f32, d: f32, df: f32) -> f32 {
 impl BlendOps {
     /// The usual transparency blend, worth a path of its own.
     #[inline(always)]
-    fn is_over(&self) -> bool {
+    pub(crate) fn is_over(&self) -> bool {
         self.src_rgb == GL_SRC_ALPHA
             && self.src_alpha == GL_SRC_ALPHA
             && self.dst_rgb == GL_ONE_MINUS_SRC_ALPHA

@@ -275,6 +275,22 @@ impl Framebuffer {
         out
     }
 
+    /// `out.len()` pixels of read-buffer row `y` from column `x` (inside the buffer), as
+    /// runs copied from each tile crossed.
+    pub fn read_color_row(&self, x: i32, y: i32, out: &mut [Rgba8]) {
+        let buf = self.read_buffer();
+        let row = self.index(0, y);
+        let mut xx = x as usize;
+        let mut done = 0;
+        while done < out.len() {
+            let run = (TILE - xx % TILE).min(out.len() - done);
+            let start = row + (xx / TILE) * TILE_PIXELS + xx % TILE;
+            out[done..done + run].copy_from_slice(&buf[start..start + run]);
+            xx += run;
+            done += run;
+        }
+    }
+
     /// One row of colour, left to right, into `row` (length `width`).
     pub fn color_row(&self, y: i32, row: &mut [Rgba8]) {
         let ty = y as usize / TILE;

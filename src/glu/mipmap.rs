@@ -268,9 +268,65 @@ fn combine2(type_: GLenum, a: u32, b: u32) -> u32 {
     }
 }
 
+/// One destination row of the 2×2 box on bytes (`(a+b+c+d+2)/4`, as `combine4`) from
+/// source rows `r0` and `r1`, groups of `G` bytes: fixed-size chunks so the loop unrolls
+/// and vectorizes.
+fn halve_row_u8<const G: usize>(r0: &[u8], r1: &[u8], out: &mut [u8]) {
+    let pairs0 = r0.chunks_exact(2 * G);
+    let pairs1 = r1.chunks_exact(2 * G);
+    for ((o, a), b) in out.chunks_exact_mut(G).zip(pairs0).zip(pairs1) {
+        for k in 0..G {
+            let s = a[k] as u16 + a[G + k] as u16 + b[k] as u16 + b[G + k] as u16;
+            o[k] = ((s + 2) >> 2) as u8;
+        }
+    }
+}
+
+/// [`halve`] of an UNSIGNED_BYTE image at least 2×2 whose taps all lie inside `v.data`
+/// (the common gluBuild2DMipmaps case): row by row, rows in parallel for large levels.
+/// None when the image is not of that kind.
+fn halve_u8(v: &View, width: usize, height: usize, type_: GLenum) -> Option<Vec<u8>> {
+    use rayon::prelude::*;
+    let g = v.group;
+    if type_ != GL_UNSIGNED_BYTE || width < 2 || height < 2 || !(1..=4).contains(&g) {
+        return None;
+    }
+    let (nw, nh) = (width / 2, height / 2);
+    let last = v.start + (2 * nh - 1) * v.rowsize + 2 * nw * g;
+    if last > v.data.len() {
+        return None;
+    }
+    let mut out = vec![0u8; nw * nh * g];
+    let row = |(i, o): (usize, &mut [u8])| {
+        let r0 = &v.data[v.start + 2 * i * v.rowsize..][..2 * nw * g];
+        let r1 = &v.data[v.start + (2 * i + 1) * v.rowsize..][..2 * nw * g];
+        match g {
+            1 => halve_row_u8::<1>(r0, r1, o),
+            2 => halve_row_u8::<2>(r0, r1, o),
+            3 => halve_row_u8::<3>(r0, r1, o),
+            _ => halve_row_u8::<4>(r0, r1, o),
+        }
+    };
+    // Below this many bytes a level is done before the threads would have started.
+    if out.len() >= 1 << 16 {
+        crate::raster::in_pool(|| out.par_chunks_mut(nw * g).enumerate().for_each(row));
+    } else {
+        out.chunks_mut(nw * g).enumerate().for_each(row);
+    }
+    Some(out)
+}
+
 /// Halves a `width × height` image (not 1×1) into a compact image of
 /// max(w/2,1) × max(h/2,1) groups, in the same format and type.
 fn halve(v: &View, width: usize, height: usize, format: GLenum, type_: GLenum) -> Vec<u8> {
+    match halve_u8(v, width, height, type_) {
+        Some(out) => out,
+        None => halve_any(v, width, height, format, type_),
+    }
+}
+
+/// [`halve`] for any type and size, a group at a time.
+fn halve_any(v: &View, width: usize, height: usize, format: GLenum, type_: GLenum) -> Vec<u8> {
     let (nw, nh) = ((width / 2).max(1), (height / 2).max(1));
     let mut out = Vec::with_capacity(nw * nh * v.group);
     let one_d = width == 1 || height == 1;
@@ -1270,6 +1326,39 @@ fn build_1d_core(
         }
         if w > 1 {
             w /= 2;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The byte path gives what the general one does, for every group size, odd and
+    /// even sizes, row padding and skipped rows and pixels, small levels and large
+    /// (parallel) ones.
+    #[test]
+    fn byte_halving_matches_the_general_path() {
+        let formats = [GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_RGB, GL_RGBA];
+        let sizes = [(2, 2), (3, 2), (2, 5), (7, 9), (64, 33), (300, 257)];
+        for (g, format) in formats.into_iter().enumerate() {
+            for &(w, h) in &sizes {
+                for (align, skip) in [(1, 0), (4, 0), (8, 3)] {
+                    let store = PixelStore {
+                        alignment: align,
+                        skip_rows: skip,
+                        skip_pixels: skip,
+                        ..PixelStore::default()
+                    };
+                    let v0 = user_view(&[], w as i32, format, GL_UNSIGNED_BYTE, &store);
+                    let len = v0.start + h * v0.rowsize + w * (g + 1);
+                    let data: Vec<u8> = (0..len).map(|i| (i * 131 + i / 7) as u8).collect();
+                    let v = user_view(&data, w as i32, format, GL_UNSIGNED_BYTE, &store);
+                    let fast = halve_u8(&v, w, h, GL_UNSIGNED_BYTE).expect("byte path");
+                    let slow = halve_any(&v, w, h, format, GL_UNSIGNED_BYTE);
+                    assert_eq!(fast, slow, "{format:#x} {w}x{h} align {align} skip {skip}");
+                }
+            }
         }
     }
 }

@@ -21,7 +21,7 @@ pub use format::{
     ImageLayout, bytes_per_element, components_in_format, image_bytes, image_layout,
     is_packed_type, validate_format_type,
 };
-pub use pack::{pack_depth, pack_rgba, pack_rgba_3d, pack_rgba8, pack_stencil};
+pub use pack::{pack_depth, pack_rgba, pack_rgba_3d, pack_rgba8, pack_rgba8_rows, pack_stencil};
 pub use store::PixelStore;
 pub use transfer::{MAX_PIXEL_MAP_TABLE, PixelMapName, PixelTransfer};
 pub use unpack::{

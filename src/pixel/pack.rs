@@ -249,6 +249,64 @@ pub fn pack_rgba8(
     pack_rgba_3d(width, height, 1, format, type_, &f, dst, &store)
 }
 
+/// [`pack_rgba8`] of RGBA or BGRA / UNSIGNED_BYTE with the source rows supplied by
+/// `row(y, out)` (`out` has `width` pixels) straight into `dst`: no intermediate image,
+/// rows in parallel. For glReadPixels of the colour buffer when pixel transfer is
+/// identity.
+pub fn pack_rgba8_rows(
+    width: i32,
+    height: i32,
+    format: GLenum,
+    dst: &mut [u8],
+    store: &PixelStore,
+    row: impl Fn(usize, &mut [[u8; 4]]) + Sync,
+) -> Result<(), GLenum> {
+    use rayon::prelude::*;
+    let store = store.for_2d();
+    let n = width.max(0) as usize * height.max(0) as usize;
+    let l = color_layout(
+        width,
+        height,
+        1,
+        format,
+        GL_UNSIGNED_BYTE,
+        n,
+        dst.len(),
+        &store,
+    )?;
+    if l.span == 0 {
+        return Ok(());
+    }
+    let w = l.width;
+    let bgra = format == GL_BGRA;
+    let put = |y: usize, out: &mut [[u8; 4]]| {
+        row(y, out);
+        if bgra {
+            for p in out {
+                p.swap(0, 2);
+            }
+        }
+    };
+    if l.row_stride < 4 * w {
+        // PACK_ROW_LENGTH below the width: rows overlap, later ones win, in order.
+        let mut line = vec![[0u8; 4]; w];
+        for y in 0..l.height {
+            put(y, &mut line);
+            let o = l.offset(0, y, 0);
+            dst[o..o + 4 * w].copy_from_slice(line.as_flattened());
+        }
+        return Ok(());
+    }
+    // Rows at `row_stride` from `start`; each writes only its own 4·w bytes.
+    let rows = dst[l.start..l.span].par_chunks_mut(l.row_stride);
+    crate::raster::in_pool(|| {
+        rows.take(l.height)
+            .enumerate()
+            .for_each(|(y, line)| put(y, line[..4 * w].as_chunks_mut::<4>().0))
+    });
+    Ok(())
+}
+
 /// An 8-bit colour value k in a non-packed integer type, exactly table 4.6's
 /// (2^b − 1)·k/255 (the byte's bits replicated) and, for the signed types,
 /// ((2^b − 1)·c − 1)/2 rounded to nearest with 0 kept at 0 (as Mesa does); None for

@@ -142,6 +142,12 @@ pub fn default_threads() -> usize {
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }
 
+/// Runs `f` in the rasterizer's pool (`SOFTGL_THREADS` threads), so the parallel loops
+/// of texture uploads and pixel reads inside it share the rasterizer's threads.
+pub(crate) fn in_pool<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    pool(default_threads()).install(f)
+}
+
 /// One pool per thread count asked for (in practice one or two), kept for the process.
 fn pool(threads: usize) -> &'static rayon::ThreadPool {
     static POOLS: Mutex<Vec<(usize, &'static rayon::ThreadPool)>> = Mutex::new(Vec::new());

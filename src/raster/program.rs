@@ -15,8 +15,9 @@
 use super::quality::{FAST_SPAN, Quality};
 use super::setup::{Triangle, tex_coords};
 use super::{ATTR_COLOR, ATTR_FOG, ATTR_SECONDARY, ATTR_TEX0, DrawState, NATTR};
+use crate::fragment::fog::FogStage;
 use crate::fragment::texturing::TexCoord;
-use crate::fragment::{compare, depth_value, to_unorm8};
+use crate::fragment::{compare, depth_value, from_unorm8, to_unorm8};
 use crate::framebuffer::{TILE, TileMut};
 use crate::gl::*;
 use crate::state::MAX_TEXTURE_UNITS;
@@ -98,6 +99,28 @@ impl Program {
             quality: state.quality,
         }
     }
+}
+
+/// Runs `$run(test)` with the depth test `$func` as a closure `(z, stored) -> pass`:
+/// the common LESS and LEQUAL as plain comparisons the span loops inline, the others
+/// through [`compare`].
+macro_rules! with_depth_test {
+    ($func:expr, |$t:ident| $run:expr) => {
+        match $func {
+            GL_LESS => {
+                let $t = |z: u32, d: u32| z < d;
+                $run
+            }
+            GL_LEQUAL => {
+                let $t = |z: u32, d: u32| z <= d;
+                $run
+            }
+            func => {
+                let $t = move |z: u32, d: u32| compare(func, z, d);
+                $run
+            }
+        }
+    };
 }
 
 /// One span's fragments, structure of arrays.
@@ -184,10 +207,30 @@ impl Triangle {
         let o = tile.offset(xa, y);
         let color2 = !tile.color2.is_empty();
         let stencil = state.ops.stencil.is_some() && !tile.stencil.is_empty();
+        let ops = &state.ops;
         if p.plain_ops && !color2 && !stencil {
-            match state.ops.depth_func {
-                Some(func) => plain_ops::<true>(tile, o, &f, n, func, state.ops.depth_write),
-                None => plain_ops::<false>(tile, o, &f, n, GL_ALWAYS, false),
+            match ops.depth_func {
+                Some(func) => with_depth_test!(func, |t| plain_ops::<true>(
+                    tile,
+                    o,
+                    &f,
+                    n,
+                    t,
+                    ops.depth_write
+                )),
+                None => plain_ops::<false>(tile, o, &f, n, |_, _| true, false),
+            }
+        } else if !color2 && !stencil && is_over_only(ops) && tile.color.len() >= o + n {
+            match ops.depth_func {
+                Some(func) => with_depth_test!(func, |t| over_ops::<true>(
+                    tile,
+                    o,
+                    &f,
+                    n,
+                    t,
+                    ops.depth_write
+                )),
+                None => over_ops::<false>(tile, o, &f, n, |_, _| true, false),
             }
         } else {
             for i in 0..n {
@@ -200,6 +243,14 @@ impl Triangle {
     fn texture_and_fog(&self, state: &DrawState, f: &mut Frags, n: usize) {
         let p = &self.program;
         let (lo, hi) = p.attrs;
+        if p.tex == TexStage::None
+            && let Some(sf) = &state.sum_fog
+            && !sf.color_sum
+            && let Some(fog) = &sf.fog
+        {
+            self.fog_span(fog, f, n);
+            return;
+        }
         if let TexStage::Single { lambda } = p.tex
             && self.fused_texture(state, f, n, lambda)
         {
@@ -280,6 +331,32 @@ impl Triangle {
 }
 
 impl Triangle {
+    /// Fog alone (no texturing, no colour sum), a stage at a time over the span: the
+    /// coordinate, the factor, the blend, with the values `ColorSumFog::apply` gives.
+    fn fog_span(&self, fog: &FogStage, f: &mut Frags, n: usize) {
+        let (a0, d1, d2) = (self.a0[ATTR_FOG], self.d1[ATTR_FOG], self.d2[ATTR_FOG]);
+        let mut factor = [0.0f32; TILE];
+        for i in 0..n {
+            factor[i] = (a0 + f.l1[i] * d1 + f.l2[i] * d2) * f.inv[i];
+        }
+        if fog.mode == GL_LINEAR {
+            // FogStage::factor's LINEAR arm, the mode outside the loop so it vectorizes.
+            let (end, scale) = (fog.end, fog.scale);
+            for c in &mut factor[..n] {
+                let k = (end - *c) * scale;
+                *c = if k.is_nan() { 0.0 } else { k.clamp(0.0, 1.0) };
+            }
+        } else {
+            factor[..n].iter_mut().for_each(|c| *c = fog.factor(*c));
+        }
+        let fc = fog.color;
+        for (c, &k) in f.color[..n].iter_mut().zip(&factor[..n]) {
+            for ch in 0..3 {
+                c[ch] = k * c[ch] + (1.0 - k) * fc[ch];
+            }
+        }
+    }
+
     /// The common single texture (2D, RGBA or RGB texels, NEAREST or LINEAR, REPEAT or
     /// CLAMP_TO_EDGE, REPLACE or MODULATE) at the triangle's constant λ: the levels and
     /// filter chosen once, then a loop with filter, wrap and function as constants.
@@ -388,23 +465,35 @@ fn fused<const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: boo
     }
 }
 
+/// Blending is SRC_ALPHA, ONE_MINUS_SRC_ALPHA with FUNC_ADD and nothing else but the
+/// depth test runs: [`over_ops`] does the fragment operations.
+fn is_over_only(ops: &crate::fragment::FragmentOps) -> bool {
+    ops.blend.as_ref().is_some_and(|b| b.is_over())
+        && ops.alpha_test.is_none()
+        && ops.stencil.is_none()
+        && ops.logic_op.is_none()
+        && ops.color_mask == [true; 4]
+        && ops.samples_passed.is_none()
+}
+
 /// The per-fragment operations when only the depth test may run: test, write depth,
-/// write the colour (FragmentOps::process gives the same for this state).
+/// write the colour (FragmentOps::process gives the same for this state). The loop
+/// selects rather than branches, so it vectorizes.
 #[inline(always)]
 fn plain_ops<const DEPTH: bool>(
     tile: &mut TileMut<'_>,
     o: usize,
     f: &Frags,
     n: usize,
-    func: GLenum,
+    test: impl Fn(u32, u32) -> bool,
     write: bool,
 ) {
     if tile.color.len() < o + n {
         // GL_NONE: only depth.
         if DEPTH && write {
-            for i in 0..n {
-                if compare(func, f.z[i], tile.depth[o + i]) {
-                    tile.depth[o + i] = f.z[i];
+            for (d, &z) in tile.depth[o..o + n].iter_mut().zip(&f.z[..n]) {
+                if test(z, *d) {
+                    *d = z;
                 }
             }
         }
@@ -414,17 +503,51 @@ fn plain_ops<const DEPTH: bool>(
     if DEPTH {
         let depth = &mut tile.depth[o..o + n];
         for i in 0..n {
-            if compare(func, f.z[i], depth[i]) {
-                if write {
-                    depth[i] = f.z[i];
-                }
-                color[i] = f.color[i].map(to_unorm8);
-            }
+            let (z, d) = (f.z[i], depth[i]);
+            let pass = test(z, d);
+            depth[i] = if pass && write { z } else { d };
+            let c = f.color[i].map(to_unorm8);
+            color[i] = if pass { c } else { color[i] };
         }
     } else {
         for (c, src) in color.iter_mut().zip(&f.color[..n]) {
             *c = src.map(to_unorm8);
         }
+    }
+}
+
+/// The per-fragment operations for [`is_over_only`] state (the colour buffer present):
+/// the depth test when `DEPTH`, then C = Cs·As + Cd·(1 − As) in f32 as
+/// `BlendOps::apply` computes it, rounded to 8 bits: FragmentOps::process's values.
+#[inline(always)]
+fn over_ops<const DEPTH: bool>(
+    tile: &mut TileMut<'_>,
+    o: usize,
+    f: &Frags,
+    n: usize,
+    test: impl Fn(u32, u32) -> bool,
+    write: bool,
+) {
+    let color = &mut tile.color[o..o + n];
+    let depth: &mut [u32] = if DEPTH {
+        &mut tile.depth[o..o + n]
+    } else {
+        &mut []
+    };
+    for i in 0..n {
+        let pass = if DEPTH {
+            let (z, d) = (f.z[i], depth[i]);
+            let pass = test(z, d);
+            depth[i] = if pass && write { z } else { d };
+            pass
+        } else {
+            true
+        };
+        let src = f.color[i].map(|c| c.clamp(0.0, 1.0));
+        let dst = color[i].map(from_unorm8);
+        let (sf, df) = (src[3], 1.0 - src[3]);
+        let out: [u8; 4] = std::array::from_fn(|ch| to_unorm8(src[ch] * sf + dst[ch] * df));
+        color[i] = if pass { out } else { color[i] };
     }
 }
 

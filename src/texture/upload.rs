@@ -446,18 +446,48 @@ fn ubyte_slots(format: GLenum) -> Option<&'static [usize]> {
     })
 }
 
-/// One row of 8-bit groups of `format` (one of `ubyte_slots`) as RGBA, L copied to
-/// R, G and B: the loop is chosen once per row, not per texel.
-fn ubyte_row(format: GLenum, row: &[u8], out: &mut Vec<[u8; 4]>) {
+/// One row of 8-bit groups of `format` (one of `ubyte_slots`) as RGBA into `out` (as
+/// many texels as the row has groups), L copied to R, G and B, then expanded to `base`
+/// (table 3.15): the loop is chosen once per row, not per texel.
+fn ubyte_row(format: GLenum, base: BaseFormat, row: &[u8], out: &mut [[u8; 4]]) {
     match format {
-        GL_RGBA => out.extend_from_slice(row.as_chunks::<4>().0),
-        GL_RGB => out.extend(row.chunks_exact(3).map(|g| [g[0], g[1], g[2], 255])),
-        GL_BGRA => out.extend(row.chunks_exact(4).map(|g| [g[2], g[1], g[0], g[3]])),
-        GL_BGR => out.extend(row.chunks_exact(3).map(|g| [g[2], g[1], g[0], 255])),
-        GL_LUMINANCE => out.extend(row.iter().map(|&l| [l, l, l, 255])),
-        GL_LUMINANCE_ALPHA => out.extend(row.chunks_exact(2).map(|g| [g[0], g[0], g[0], g[1]])),
-        GL_ALPHA => out.extend(row.iter().map(|&a| [0, 0, 0, a])),
+        GL_RGBA => out.copy_from_slice(row.as_chunks::<4>().0),
+        GL_RGB => {
+            for (o, g) in out.iter_mut().zip(row.as_chunks::<3>().0) {
+                *o = [g[0], g[1], g[2], 255];
+            }
+        }
+        GL_BGRA => {
+            for (o, g) in out.iter_mut().zip(row.as_chunks::<4>().0) {
+                *o = [g[2], g[1], g[0], g[3]];
+            }
+        }
+        GL_BGR => {
+            for (o, g) in out.iter_mut().zip(row.as_chunks::<3>().0) {
+                *o = [g[2], g[1], g[0], 255];
+            }
+        }
+        GL_LUMINANCE => {
+            for (o, &l) in out.iter_mut().zip(row) {
+                *o = [l, l, l, 255];
+            }
+        }
+        GL_LUMINANCE_ALPHA => {
+            for (o, g) in out.iter_mut().zip(row.as_chunks::<2>().0) {
+                *o = [g[0], g[0], g[0], g[1]];
+            }
+        }
+        GL_ALPHA => {
+            for (o, &a) in out.iter_mut().zip(row) {
+                *o = [0, 0, 0, a];
+            }
+        }
         _ => {}
+    }
+    if base != BaseFormat::Rgba {
+        for p in out {
+            *p = expand_u8(base, *p);
+        }
     }
 }
 
@@ -495,18 +525,18 @@ fn convert_client(
         if data.len() < l.span {
             return Err(GL_INVALID_OPERATION);
         }
-        let mut out: Vec<[u8; 4]> = Vec::with_capacity(l.width * l.height * l.depth);
-        for z in 0..l.depth {
-            for y in 0..l.height {
-                let row = &data[l.offset(0, y, z)..][..l.width * l.group_bytes];
-                let start = out.len();
-                ubyte_row(format, row, &mut out);
-                if base != BaseFormat::Rgba {
-                    for p in &mut out[start..] {
-                        *p = expand_u8(base, *p);
-                    }
-                }
-            }
+        use rayon::prelude::*;
+        let mut out = vec![[0u8; 4]; l.width * l.height * l.depth];
+        let row = |(r, o): (usize, &mut [[u8; 4]])| {
+            let (z, y) = (r / l.height, r % l.height);
+            let row = &data[l.offset(0, y, z)..][..l.width * l.group_bytes];
+            ubyte_row(format, base, row, o);
+        };
+        // Rows are independent: large images convert on the rasterizer's threads.
+        if out.len() >= 1 << 16 {
+            crate::raster::in_pool(|| out.par_chunks_mut(l.width).enumerate().for_each(row));
+        } else {
+            out.chunks_mut(l.width).enumerate().for_each(row);
         }
         return Ok(Texels::Color(out));
     }
