@@ -88,6 +88,16 @@ pub fn depth_value(z: f32, max: u32) -> u32 {
     (if v - t as f64 >= 0.5 { t + 1 } else { t }) as u32
 }
 
+/// [`depth_value`] for a buffer of at most 31 bits (`max` ≤ i32::MAX, the 16- and
+/// 24-bit buffers): the same value through a 32-bit conversion, which vectorizes.
+#[inline(always)]
+pub fn depth_value_31(z: f32, max: u32) -> u32 {
+    debug_assert!(max <= i32::MAX as u32);
+    let v = z.clamp(0.0, 1.0) as f64 * max as f64;
+    let t = v as i32;
+    (if v - t as f64 >= 0.5 { t + 1 } else { t }) as u32
+}
+
 #[inline(always)]
 pub fn from_unorm8(c: u8) -> f32 {
     c as f32 * (1.0 / 255.0)

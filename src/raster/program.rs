@@ -17,7 +17,7 @@ use super::setup::{Triangle, tex_coords};
 use super::{ATTR_COLOR, ATTR_FOG, ATTR_SECONDARY, ATTR_TEX0, DrawState, NATTR};
 use crate::fragment::fog::FogStage;
 use crate::fragment::texturing::TexCoord;
-use crate::fragment::{compare, depth_value, from_unorm8, to_unorm8};
+use crate::fragment::{compare, depth_value, depth_value_31, from_unorm8, to_unorm8};
 use crate::framebuffer::{TILE, TileMut};
 use crate::gl::*;
 use crate::state::MAX_TEXTURE_UNITS;
@@ -162,10 +162,16 @@ impl Triangle {
             f.l2[i] = (dl[1][0] * dx + r2) as f32;
         }
         if p.depth {
-            let z = &self.z;
-            for i in 0..n {
-                let zf = z[0] + f.l1[i] * z[1] + f.l2[i] * z[2];
-                f.z[i] = depth_value(zf, state.depth_max);
+            let (z, max) = (&self.z, state.depth_max);
+            let zf = |i: usize| z[0] + f.l1[i] * z[1] + f.l2[i] * z[2];
+            if max <= i32::MAX as u32 {
+                for i in 0..n {
+                    f.z[i] = depth_value_31(zf(i), max);
+                }
+            } else {
+                for i in 0..n {
+                    f.z[i] = depth_value(zf(i), max);
+                }
             }
         }
         if let Some(w) = self.w {
@@ -192,12 +198,24 @@ impl Triangle {
         match self.flat {
             Some(c) => f.color[..n].fill(c),
             None => {
-                for i in 0..n {
-                    let (l1, l2, inv) = (f.l1[i], f.l2[i], f.inv[i]);
-                    f.color[i] = std::array::from_fn(|k| {
-                        let k = ATTR_COLOR + k;
-                        (self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k]) * inv
-                    });
+                let c = ATTR_COLOR..ATTR_COLOR + 4;
+                let a0: [f32; 4] = self.a0[c.clone()].try_into().unwrap_or_default();
+                let d1: [f32; 4] = self.d1[c.clone()].try_into().unwrap_or_default();
+                let d2: [f32; 4] = self.d2[c].try_into().unwrap_or_default();
+                let at = |i: usize| -> [f32; 4] {
+                    let (l1, l2) = (f.l1[i], f.l2[i]);
+                    std::array::from_fn(|k| a0[k] + l1 * d1[k] + l2 * d2[k])
+                };
+                if self.w.is_some() {
+                    for i in 0..n {
+                        let inv = f.inv[i];
+                        f.color[i] = at(i).map(|v| v * inv);
+                    }
+                } else {
+                    // 1/w is 1: the product would be the value itself.
+                    for i in 0..n {
+                        f.color[i] = at(i);
+                    }
                 }
             }
         }
@@ -502,12 +520,12 @@ fn plain_ops<const DEPTH: bool>(
     let color = &mut tile.color[o..o + n];
     if DEPTH {
         let depth = &mut tile.depth[o..o + n];
-        for i in 0..n {
-            let (z, d) = (f.z[i], depth[i]);
-            let pass = test(z, d);
-            depth[i] = if pass && write { z } else { d };
-            let c = f.color[i].map(to_unorm8);
-            color[i] = if pass { c } else { color[i] };
+        let frags = f.z[..n].iter().zip(&f.color[..n]);
+        for ((c, d), (&z, src)) in color.iter_mut().zip(depth).zip(frags) {
+            let pass = test(z, *d);
+            *d = if pass && write { z } else { *d };
+            let new = src.map(to_unorm8);
+            *c = if pass { new } else { *c };
         }
     } else {
         for (c, src) in color.iter_mut().zip(&f.color[..n]) {
@@ -529,31 +547,110 @@ fn over_ops<const DEPTH: bool>(
     write: bool,
 ) {
     let color = &mut tile.color[o..o + n];
-    let depth: &mut [u32] = if DEPTH {
-        &mut tile.depth[o..o + n]
-    } else {
-        &mut []
-    };
-    for i in 0..n {
-        let pass = if DEPTH {
-            let (z, d) = (f.z[i], depth[i]);
-            let pass = test(z, d);
-            depth[i] = if pass && write { z } else { d };
-            pass
-        } else {
-            true
-        };
-        let src = f.color[i].map(|c| c.clamp(0.0, 1.0));
-        let dst = color[i].map(from_unorm8);
+    let mut pass = [true; TILE];
+    if DEPTH {
+        let depth = &mut tile.depth[o..o + n];
+        for ((p, d), &z) in pass.iter_mut().zip(depth).zip(&f.z[..n]) {
+            *p = test(z, *d);
+            *d = if *p && write { z } else { *d };
+        }
+    }
+    for ((c, src), &p) in color.iter_mut().zip(&f.color[..n]).zip(&pass[..n]) {
+        let src = src.map(|v| v.clamp(0.0, 1.0));
+        let dst = c.map(from_unorm8);
         let (sf, df) = (src[3], 1.0 - src[3]);
         let out: [u8; 4] = std::array::from_fn(|ch| to_unorm8(src[ch] * sf + dst[ch] * df));
-        color[i] = if pass { out } else { color[i] };
+        *c = if p { out } else { *c };
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fragment::{BlendOps, FragmentOps};
+
+    /// A span of fragments with colours in and out of [0, 1] and depths about the
+    /// stored ones, over a tile of varied colour and depth.
+    fn span() -> (Frags, Vec<[u8; 4]>, Vec<u32>) {
+        let mut f = Frags {
+            l1: [0.0; TILE],
+            l2: [0.0; TILE],
+            inv: [1.0; TILE],
+            z: [0; TILE],
+            color: [[0.0; 4]; TILE],
+        };
+        for i in 0..TILE {
+            let x = i as f32 / TILE as f32;
+            f.color[i] = [x, 1.0 - x, x * 1.3 - 0.1, (i % 7) as f32 / 6.0];
+            f.z[i] = 1000 + (i as u32 * 37) % 64;
+        }
+        let color = (0..TILE).map(|i| [i as u8 * 4, 255 - i as u8, 77, 200]).collect();
+        let depth = (0..TILE).map(|i| 1000 + (i as u32 * 11) % 64).collect();
+        (f, color, depth)
+    }
+
+    /// The span loops give FragmentOps::process's bytes, depth test on and off.
+    #[test]
+    fn span_ops_match_process() {
+        let over = BlendOps {
+            src_rgb: GL_SRC_ALPHA,
+            dst_rgb: GL_ONE_MINUS_SRC_ALPHA,
+            src_alpha: GL_SRC_ALPHA,
+            dst_alpha: GL_ONE_MINUS_SRC_ALPHA,
+            eq_rgb: GL_FUNC_ADD,
+            eq_alpha: GL_FUNC_ADD,
+            color: [0.0; 4],
+        };
+        for blend in [None, Some(over)] {
+            for func in [None, Some(GL_LESS), Some(GL_LEQUAL), Some(GL_GREATER)] {
+                let ops = FragmentOps {
+                    alpha_test: None,
+                    stencil: None,
+                    depth_func: func,
+                    depth_write: true,
+                    blend: blend.clone(),
+                    logic_op: None,
+                    color_mask: [true; 4],
+                    samples_passed: None,
+                };
+                let (f, c0, z0) = span();
+                let (mut c1, mut z1, mut c2, mut z2) = (c0.clone(), z0.clone(), c0, z0);
+                let mut t1 = TileMut {
+                    x0: 0,
+                    y0: 0,
+                    color: &mut c1,
+                    color2: &mut [],
+                    depth: &mut z1,
+                    stencil: &mut [],
+                };
+                for i in 0..TILE {
+                    ops.process(&mut t1, i, f.z[i], f.color[i]);
+                }
+                let mut t2 = TileMut {
+                    x0: 0,
+                    y0: 0,
+                    color: &mut c2,
+                    color2: &mut [],
+                    depth: &mut z2,
+                    stencil: &mut [],
+                };
+                let (b, n) = (blend.is_some(), TILE);
+                assert_eq!(b, is_over_only(&ops));
+                match (func, b) {
+                    (Some(func), false) => {
+                        with_depth_test!(func, |t| plain_ops::<true>(&mut t2, 0, &f, n, t, true))
+                    }
+                    (Some(func), true) => {
+                        with_depth_test!(func, |t| over_ops::<true>(&mut t2, 0, &f, n, t, true))
+                    }
+                    (None, false) => plain_ops::<false>(&mut t2, 0, &f, n, |_, _| true, false),
+                    (None, true) => over_ops::<false>(&mut t2, 0, &f, n, |_, _| true, false),
+                }
+                assert_eq!(c1, c2, "{func:?} blend {b}");
+                assert_eq!(z1, z2, "{func:?} blend {b}");
+            }
+        }
+    }
 
     #[test]
     fn env_rgb_is_tex_env() {

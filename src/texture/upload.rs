@@ -484,10 +484,20 @@ fn ubyte_row(format: GLenum, base: BaseFormat, row: &[u8], out: &mut [[u8; 4]]) 
         }
         _ => {}
     }
-    if base != BaseFormat::Rgba {
+    // Table 3.15 with the base outside the loop (RGB groups already are RGB texels).
+    fn each(out: &mut [[u8; 4]], f: impl Fn([u8; 4]) -> [u8; 4]) {
         for p in out {
-            *p = expand_u8(base, *p);
+            *p = f(*p);
         }
+    }
+    match (base, format) {
+        (BaseFormat::Rgba, _) | (BaseFormat::Rgb, GL_RGB | GL_BGR) => {}
+        (BaseFormat::Alpha, _) => each(out, |p| expand_u8(BaseFormat::Alpha, p)),
+        (BaseFormat::Luminance, _) => each(out, |p| expand_u8(BaseFormat::Luminance, p)),
+        (BaseFormat::LuminanceAlpha, _) => each(out, |p| expand_u8(BaseFormat::LuminanceAlpha, p)),
+        (BaseFormat::Intensity, _) => each(out, |p| expand_u8(BaseFormat::Intensity, p)),
+        (BaseFormat::Rgb, _) => each(out, |p| expand_u8(BaseFormat::Rgb, p)),
+        (b, _) => each(out, |p| expand_u8(b, p)),
     }
 }
 
