@@ -844,7 +844,7 @@ fn read_pixels_byte_rows_with_pack_modes() {
         (7, 1, 40, 5, 17, 0, 0, 1),
     ] {
         for format in [GL_RGBA, GL_BGRA] {
-            let len = row_length.max(rw) as usize;
+            let len = if row_length > 0 { row_length } else { rw } as usize;
             let stride = (len * 4).next_multiple_of(align as usize);
             let size = (skip_rows + rh) as usize * stride + (skip_px + rw) as usize * 4;
             let mut out = vec![0xEEu8; size + 64];

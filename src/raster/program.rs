@@ -261,10 +261,14 @@ impl Triangle {
     fn texture_and_fog(&self, state: &DrawState, f: &mut Frags, n: usize) {
         let p = &self.program;
         let (lo, hi) = p.attrs;
+        // Fog without colour sum runs after texturing as a pass of its own.
+        let fog_only = state
+            .sum_fog
+            .as_ref()
+            .filter(|sf| !sf.color_sum)
+            .and_then(|sf| sf.fog.as_ref());
         if p.tex == TexStage::None
-            && let Some(sf) = &state.sum_fog
-            && !sf.color_sum
-            && let Some(fog) = &sf.fog
+            && let Some(fog) = fog_only
         {
             self.fog_span(fog, f, n);
             return;
@@ -273,8 +277,10 @@ impl Triangle {
             && self.fused_texture(state, f, n, lambda)
         {
             // Texturing done; colour sum and fog as below, from the slots before the
-            // texture coordinates.
-            if let Some(sf) = &state.sum_fog {
+            // texture coordinates (fog alone a stage at a time).
+            if let Some(fog) = fog_only {
+                self.fog_span(fog, f, n);
+            } else if let Some(sf) = &state.sum_fog {
                 let mut a = [0.0f32; NATTR];
                 for i in 0..n {
                     let (l1, l2) = (f.l1[i], f.l2[i]);
@@ -340,10 +346,15 @@ impl Triangle {
                     };
                 }
             }
-            if let Some(sf) = &state.sum_fog {
+            if fog_only.is_none()
+                && let Some(sf) = &state.sum_fog
+            {
                 color = sf.apply(color, &a, f.inv[i]);
             }
             f.color[i] = color;
+        }
+        if let Some(fog) = fog_only {
+            self.fog_span(fog, f, n);
         }
     }
 }
@@ -584,7 +595,9 @@ mod tests {
             f.color[i] = [x, 1.0 - x, x * 1.3 - 0.1, (i % 7) as f32 / 6.0];
             f.z[i] = 1000 + (i as u32 * 37) % 64;
         }
-        let color = (0..TILE).map(|i| [i as u8 * 4, 255 - i as u8, 77, 200]).collect();
+        let color = (0..TILE)
+            .map(|i| [i as u8 * 4, 255 - i as u8, 77, 200])
+            .collect();
         let depth = (0..TILE).map(|i| 1000 + (i as u32 * 11) % 64).collect();
         (f, color, depth)
     }
