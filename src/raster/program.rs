@@ -365,8 +365,9 @@ impl Triangle {
     fn fog_span(&self, fog: &FogStage, f: &mut Frags, n: usize) {
         let (a0, d1, d2) = (self.a0[ATTR_FOG], self.d1[ATTR_FOG], self.d2[ATTR_FOG]);
         let mut factor = [0.0f32; TILE];
-        for i in 0..n {
-            factor[i] = (a0 + f.l1[i] * d1 + f.l2[i] * d2) * f.inv[i];
+        let bary = f.l1[..n].iter().zip(&f.l2[..n]).zip(&f.inv[..n]);
+        for (c, ((&l1, &l2), &inv)) in factor[..n].iter_mut().zip(bary) {
+            *c = (a0 + l1 * d1 + l2 * d2) * inv;
         }
         if fog.mode == GL_LINEAR {
             // FogStage::factor's LINEAR arm, the mode outside the loop so it vectorizes.
