@@ -15,8 +15,9 @@
 use super::quality::{FAST_SPAN, Quality};
 use super::setup::{Triangle, tex_coords};
 use super::{ATTR_COLOR, ATTR_FOG, ATTR_SECONDARY, ATTR_TEX0, DrawState, NATTR};
+use crate::fragment::fog::FogStage;
 use crate::fragment::texturing::TexCoord;
-use crate::fragment::{compare, depth_value, to_unorm8};
+use crate::fragment::{compare, depth_value, depth_value_31, from_unorm8, to_unorm8};
 use crate::framebuffer::{TILE, TileMut};
 use crate::gl::*;
 use crate::state::MAX_TEXTURE_UNITS;
@@ -104,6 +105,28 @@ impl Program {
     }
 }
 
+/// Runs `$run(test)` with the depth test `$func` as a closure `(z, stored) -> pass`:
+/// the common LESS and LEQUAL as plain comparisons the span loops inline, the others
+/// through [`compare`].
+macro_rules! with_depth_test {
+    ($func:expr, |$t:ident| $run:expr) => {
+        match $func {
+            GL_LESS => {
+                let $t = |z: u32, d: u32| z < d;
+                $run
+            }
+            GL_LEQUAL => {
+                let $t = |z: u32, d: u32| z <= d;
+                $run
+            }
+            func => {
+                let $t = move |z: u32, d: u32| compare(func, z, d);
+                $run
+            }
+        }
+    };
+}
+
 /// One span's fragments, structure of arrays.
 struct Frags {
     l1: [f32; TILE],
@@ -143,10 +166,16 @@ impl Triangle {
             f.l2[i] = (dl[1][0] * dx + r2) as f32;
         }
         if p.depth {
-            let z = &self.z;
-            for i in 0..n {
-                let zf = z[0] + f.l1[i] * z[1] + f.l2[i] * z[2];
-                f.z[i] = depth_value(zf, state.depth_max);
+            let (z, max) = (&self.z, state.depth_max);
+            let zf = |i: usize| z[0] + f.l1[i] * z[1] + f.l2[i] * z[2];
+            if max <= i32::MAX as u32 {
+                for i in 0..n {
+                    f.z[i] = depth_value_31(zf(i), max);
+                }
+            } else {
+                for i in 0..n {
+                    f.z[i] = depth_value(zf(i), max);
+                }
             }
         }
         if let Some(w) = self.w {
@@ -173,12 +202,24 @@ impl Triangle {
         match self.flat {
             Some(c) => f.color[..n].fill(c),
             None => {
-                for i in 0..n {
-                    let (l1, l2, inv) = (f.l1[i], f.l2[i], f.inv[i]);
-                    f.color[i] = std::array::from_fn(|k| {
-                        let k = ATTR_COLOR + k;
-                        (self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k]) * inv
-                    });
+                let c = ATTR_COLOR..ATTR_COLOR + 4;
+                let a0: [f32; 4] = self.a0[c.clone()].try_into().unwrap_or_default();
+                let d1: [f32; 4] = self.d1[c.clone()].try_into().unwrap_or_default();
+                let d2: [f32; 4] = self.d2[c].try_into().unwrap_or_default();
+                let at = |i: usize| -> [f32; 4] {
+                    let (l1, l2) = (f.l1[i], f.l2[i]);
+                    std::array::from_fn(|k| a0[k] + l1 * d1[k] + l2 * d2[k])
+                };
+                if self.w.is_some() {
+                    for i in 0..n {
+                        let inv = f.inv[i];
+                        f.color[i] = at(i).map(|v| v * inv);
+                    }
+                } else {
+                    // 1/w is 1: the product would be the value itself.
+                    for i in 0..n {
+                        f.color[i] = at(i);
+                    }
                 }
             }
         }
@@ -188,10 +229,30 @@ impl Triangle {
         let o = tile.offset(xa, y);
         let color2 = !tile.color2.is_empty();
         let stencil = state.ops.stencil.is_some() && !tile.stencil.is_empty();
+        let ops = &state.ops;
         if p.plain_ops && !color2 && !stencil {
-            match state.ops.depth_func {
-                Some(func) => plain_ops::<true>(tile, o, &f, n, func, state.ops.depth_write),
-                None => plain_ops::<false>(tile, o, &f, n, GL_ALWAYS, false),
+            match ops.depth_func {
+                Some(func) => with_depth_test!(func, |t| plain_ops::<true>(
+                    tile,
+                    o,
+                    &f,
+                    n,
+                    t,
+                    ops.depth_write
+                )),
+                None => plain_ops::<false>(tile, o, &f, n, |_, _| true, false),
+            }
+        } else if !color2 && !stencil && is_over_only(ops) && tile.color.len() >= o + n {
+            match ops.depth_func {
+                Some(func) => with_depth_test!(func, |t| over_ops::<true>(
+                    tile,
+                    o,
+                    &f,
+                    n,
+                    t,
+                    ops.depth_write
+                )),
+                None => over_ops::<false>(tile, o, &f, n, |_, _| true, false),
             }
         } else {
             for i in 0..n {
@@ -204,12 +265,26 @@ impl Triangle {
     fn texture_and_fog(&self, state: &DrawState, f: &mut Frags, n: usize) {
         let p = &self.program;
         let (lo, hi) = p.attrs;
+        // Fog without colour sum runs after texturing as a pass of its own.
+        let fog_only = state
+            .sum_fog
+            .as_ref()
+            .filter(|sf| !sf.color_sum)
+            .and_then(|sf| sf.fog.as_ref());
+        if p.tex == TexStage::None
+            && let Some(fog) = fog_only
+        {
+            self.fog_span(fog, f, n);
+            return;
+        }
         if let TexStage::Single { lambda } = p.tex
             && self.fused_texture(state, f, n, lambda)
         {
             // Texturing done; colour sum and fog as below, from the slots before the
-            // texture coordinates.
-            if let Some(sf) = &state.sum_fog {
+            // texture coordinates (fog alone a stage at a time).
+            if let Some(fog) = fog_only {
+                self.fog_span(fog, f, n);
+            } else if let Some(sf) = &state.sum_fog {
                 let mut a = [0.0f32; NATTR];
                 for i in 0..n {
                     let (l1, l2) = (f.l1[i], f.l2[i]);
@@ -278,15 +353,47 @@ impl Triangle {
                     };
                 }
             }
-            if let Some(sf) = &state.sum_fog {
+            if fog_only.is_none()
+                && let Some(sf) = &state.sum_fog
+            {
                 color = sf.apply(color, &a, f.inv[i]);
             }
             f.color[i] = color;
+        }
+        if let Some(fog) = fog_only {
+            self.fog_span(fog, f, n);
         }
     }
 }
 
 impl Triangle {
+    /// Fog alone (no texturing, no colour sum), a stage at a time over the span: the
+    /// coordinate, the factor, the blend, with the values `ColorSumFog::apply` gives.
+    fn fog_span(&self, fog: &FogStage, f: &mut Frags, n: usize) {
+        let (a0, d1, d2) = (self.a0[ATTR_FOG], self.d1[ATTR_FOG], self.d2[ATTR_FOG]);
+        let mut factor = [0.0f32; TILE];
+        let bary = f.l1[..n].iter().zip(&f.l2[..n]).zip(&f.inv[..n]);
+        for (c, ((&l1, &l2), &inv)) in factor[..n].iter_mut().zip(bary) {
+            *c = (a0 + l1 * d1 + l2 * d2) * inv;
+        }
+        if fog.mode == GL_LINEAR {
+            // FogStage::factor's LINEAR arm, the mode outside the loop so it vectorizes.
+            let (end, scale) = (fog.end, fog.scale);
+            for c in &mut factor[..n] {
+                let k = (end - *c) * scale;
+                *c = if k.is_nan() { 0.0 } else { k.clamp(0.0, 1.0) };
+            }
+        } else {
+            factor[..n].iter_mut().for_each(|c| *c = fog.factor(*c));
+        }
+        let fc = fog.color;
+        for (c, &k) in f.color[..n].iter_mut().zip(&factor[..n]) {
+            for ch in 0..3 {
+                c[ch] = k * c[ch] + (1.0 - k) * fc[ch];
+            }
+        }
+    }
+
     /// The common single texture (2D, RGBA or RGB texels, NEAREST or LINEAR, REPEAT or
     /// CLAMP_TO_EDGE, REPLACE or MODULATE) at the triangle's constant λ: the levels and
     /// filter chosen once, then a loop with filter, wrap and function as constants.
@@ -405,23 +512,35 @@ fn fused<const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: boo
     }
 }
 
+/// Blending is SRC_ALPHA, ONE_MINUS_SRC_ALPHA with FUNC_ADD and nothing else but the
+/// depth test runs: [`over_ops`] does the fragment operations.
+fn is_over_only(ops: &crate::fragment::FragmentOps) -> bool {
+    ops.blend.as_ref().is_some_and(|b| b.is_over())
+        && ops.alpha_test.is_none()
+        && ops.stencil.is_none()
+        && ops.logic_op.is_none()
+        && ops.color_mask == [true; 4]
+        && ops.samples_passed.is_none()
+}
+
 /// The per-fragment operations when only the depth test may run: test, write depth,
-/// write the colour (FragmentOps::process gives the same for this state).
+/// write the colour (FragmentOps::process gives the same for this state). The loop
+/// selects rather than branches, so it vectorizes.
 #[inline(always)]
 fn plain_ops<const DEPTH: bool>(
     tile: &mut TileMut<'_>,
     o: usize,
     f: &Frags,
     n: usize,
-    func: GLenum,
+    test: impl Fn(u32, u32) -> bool,
     write: bool,
 ) {
     if tile.color.len() < o + n {
         // GL_NONE: only depth.
         if DEPTH && write {
-            for i in 0..n {
-                if compare(func, f.z[i], tile.depth[o + i]) {
-                    tile.depth[o + i] = f.z[i];
+            for (d, &z) in tile.depth[o..o + n].iter_mut().zip(&f.z[..n]) {
+                if test(z, *d) {
+                    *d = z;
                 }
             }
         }
@@ -430,13 +549,12 @@ fn plain_ops<const DEPTH: bool>(
     let color = &mut tile.color[o..o + n];
     if DEPTH {
         let depth = &mut tile.depth[o..o + n];
-        for i in 0..n {
-            if compare(func, f.z[i], depth[i]) {
-                if write {
-                    depth[i] = f.z[i];
-                }
-                color[i] = f.color[i].map(to_unorm8);
-            }
+        let frags = f.z[..n].iter().zip(&f.color[..n]);
+        for ((c, d), (&z, src)) in color.iter_mut().zip(depth).zip(frags) {
+            let pass = test(z, *d);
+            *d = if pass && write { z } else { *d };
+            let new = src.map(to_unorm8);
+            *c = if pass { new } else { *c };
         }
     } else {
         for (c, src) in color.iter_mut().zip(&f.color[..n]) {
@@ -445,9 +563,125 @@ fn plain_ops<const DEPTH: bool>(
     }
 }
 
+/// The per-fragment operations for [`is_over_only`] state (the colour buffer present):
+/// the depth test when `DEPTH`, then C = Cs·As + Cd·(1 − As) in f32 as
+/// `BlendOps::apply` computes it, rounded to 8 bits: FragmentOps::process's values.
+#[inline(always)]
+fn over_ops<const DEPTH: bool>(
+    tile: &mut TileMut<'_>,
+    o: usize,
+    f: &Frags,
+    n: usize,
+    test: impl Fn(u32, u32) -> bool,
+    write: bool,
+) {
+    let color = &mut tile.color[o..o + n];
+    let mut pass = [true; TILE];
+    if DEPTH {
+        let depth = &mut tile.depth[o..o + n];
+        for ((p, d), &z) in pass.iter_mut().zip(depth).zip(&f.z[..n]) {
+            *p = test(z, *d);
+            *d = if *p && write { z } else { *d };
+        }
+    }
+    for ((c, src), &p) in color.iter_mut().zip(&f.color[..n]).zip(&pass[..n]) {
+        let src = src.map(|v| v.clamp(0.0, 1.0));
+        let dst = c.map(from_unorm8);
+        let (sf, df) = (src[3], 1.0 - src[3]);
+        let out: [u8; 4] = std::array::from_fn(|ch| to_unorm8(src[ch] * sf + dst[ch] * df));
+        *c = if p { out } else { *c };
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fragment::{BlendOps, FragmentOps};
+
+    /// A span of fragments with colours in and out of [0, 1] and depths about the
+    /// stored ones, over a tile of varied colour and depth.
+    fn span() -> (Frags, Vec<[u8; 4]>, Vec<u32>) {
+        let mut f = Frags {
+            l1: [0.0; TILE],
+            l2: [0.0; TILE],
+            inv: [1.0; TILE],
+            z: [0; TILE],
+            color: [[0.0; 4]; TILE],
+        };
+        for i in 0..TILE {
+            let x = i as f32 / TILE as f32;
+            f.color[i] = [x, 1.0 - x, x * 1.3 - 0.1, (i % 7) as f32 / 6.0];
+            f.z[i] = 1000 + (i as u32 * 37) % 64;
+        }
+        let color = (0..TILE)
+            .map(|i| [i as u8 * 4, 255 - i as u8, 77, 200])
+            .collect();
+        let depth = (0..TILE).map(|i| 1000 + (i as u32 * 11) % 64).collect();
+        (f, color, depth)
+    }
+
+    /// The span loops give FragmentOps::process's bytes, depth test on and off.
+    #[test]
+    fn span_ops_match_process() {
+        let over = BlendOps {
+            src_rgb: GL_SRC_ALPHA,
+            dst_rgb: GL_ONE_MINUS_SRC_ALPHA,
+            src_alpha: GL_SRC_ALPHA,
+            dst_alpha: GL_ONE_MINUS_SRC_ALPHA,
+            eq_rgb: GL_FUNC_ADD,
+            eq_alpha: GL_FUNC_ADD,
+            color: [0.0; 4],
+        };
+        for blend in [None, Some(over)] {
+            for func in [None, Some(GL_LESS), Some(GL_LEQUAL), Some(GL_GREATER)] {
+                let ops = FragmentOps {
+                    alpha_test: None,
+                    stencil: None,
+                    depth_func: func,
+                    depth_write: true,
+                    blend: blend.clone(),
+                    logic_op: None,
+                    color_mask: [true; 4],
+                    samples_passed: None,
+                };
+                let (f, c0, z0) = span();
+                let (mut c1, mut z1, mut c2, mut z2) = (c0.clone(), z0.clone(), c0, z0);
+                let mut t1 = TileMut {
+                    x0: 0,
+                    y0: 0,
+                    color: &mut c1,
+                    color2: &mut [],
+                    depth: &mut z1,
+                    stencil: &mut [],
+                };
+                for i in 0..TILE {
+                    ops.process(&mut t1, i, f.z[i], f.color[i]);
+                }
+                let mut t2 = TileMut {
+                    x0: 0,
+                    y0: 0,
+                    color: &mut c2,
+                    color2: &mut [],
+                    depth: &mut z2,
+                    stencil: &mut [],
+                };
+                let (b, n) = (blend.is_some(), TILE);
+                assert_eq!(b, is_over_only(&ops));
+                match (func, b) {
+                    (Some(func), false) => {
+                        with_depth_test!(func, |t| plain_ops::<true>(&mut t2, 0, &f, n, t, true))
+                    }
+                    (Some(func), true) => {
+                        with_depth_test!(func, |t| over_ops::<true>(&mut t2, 0, &f, n, t, true))
+                    }
+                    (None, false) => plain_ops::<false>(&mut t2, 0, &f, n, |_, _| true, false),
+                    (None, true) => over_ops::<false>(&mut t2, 0, &f, n, |_, _| true, false),
+                }
+                assert_eq!(c1, c2, "{func:?} blend {b}");
+                assert_eq!(z1, z2, "{func:?} blend {b}");
+            }
+        }
+    }
 
     #[test]
     fn env_rgb_is_tex_env() {
