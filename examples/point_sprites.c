@@ -16,9 +16,9 @@
  *               sprites off the pixel grid show s, t follow the exact position
  *   middle row: replacement off, GL_POINT_SMOOTH on: still squares (a sprite ignores
  *               smoothing), each one flat colour, the texel at its glTexCoord
- *   bottom:     in perspective, a row of sprites going away from the eye with the
- *               distance attenuation of GL 1.4 (size 32 * sqrt(1 / (0.1 d^2)),
- *               d = |z_eye|), and below it the same row at a constant size 10
+ *   bottom:     in perspective, sprites going away from the eye along the view axis
+ *               with the distance attenuation of GL 1.4 (size 32 * sqrt(1 / (0.1 d^2)):
+ *               concentric rings), and below, a row going away at a constant size 10
  */
 #define GL_GLEXT_PROTOTYPES /* glPointParameterfv is OpenGL 1.4 */
 #include "lecture.h"
@@ -135,12 +135,13 @@ int main(int argc, char **argv)
     glColor3f(1, 1, 1);
     glPointSize(32);
     glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, atten);
-    /* Far to near, so nearer sprites are drawn over farther ones. */
+    /* Near to far, each on the view axis, so every farther (smaller) sprite lands on
+       the nearer ones: concentric rings, one a sprite. On the axis the eye distance is
+       |z|, which Mesa takes for every point, where GL 1.5 section 3.3 asks for the
+       distance from the eye (softgl's choice) -- off the axis the two differ. */
     glBegin(GL_POINTS);
-    for (i = 9; i >= 0; i--) {
-        float d = 2.4f + 2.2f * i, ndc_x = -0.85f + 1.7f * i / 9;
-        glVertex3f(ndc_x * 0.5f * d, 0.35f * 0.2f * d, -d);
-    }
+    for (i = 0; i < 10; i++)
+        glVertex3f(0, 0, -(2.4f + 2.2f * i));
     glEnd();
     glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, no_atten);
     glPointSize(10);

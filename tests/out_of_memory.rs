@@ -143,6 +143,47 @@ fn out_of_memory_cases() {
         failed_at + 1
     ));
 
+    // Texture images: 4096² RGBA8 (64 MiB each, within the 2^25-texel cap) until the
+    // limit is reached: GL_OUT_OF_MEMORY, the level keeps its old (empty) image.
+    let mut texs = [0u32; 32];
+    unsafe { glGenTextures(32, texs.as_mut_ptr()) };
+    let mut failed_at = None;
+    for (i, &t) in texs.iter().enumerate() {
+        let mut w = -1;
+        unsafe {
+            glBindTexture(GL_TEXTURE_2D, t);
+            glTexImage2D(
+                GL_TEXTURE_2D,
+                0,
+                GL_RGBA8 as i32,
+                4096,
+                4096,
+                0,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                std::ptr::null(),
+            );
+        }
+        let e = errors();
+        if e == [GL_OUT_OF_MEMORY] {
+            failed_at = Some(i);
+            unsafe { glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &mut w) };
+            assert_eq!(w, 0, "a failed glTexImage2D leaves the old (empty) image");
+            break;
+        }
+        assert_eq!(e, vec![], "texture {i}");
+    }
+    let failed_at = failed_at.expect("32 × 64 MiB of textures fit under 1 GiB");
+    unsafe {
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glDeleteTextures(32, texs.as_ptr());
+    }
+    assert_usable("after the textures", &buf);
+    report.push(format!(
+        "glTexImage2D 4096x4096 RGBA8: GL_OUT_OF_MEMORY at the {}th",
+        failed_at + 1
+    ));
+
     // A buffer object of 2 GiB: within what glBufferData accepts, beyond the limit.
     let mut b = 0;
     unsafe {

@@ -332,7 +332,17 @@ fn define(obj: &mut TextureObject, s: &Shape, src: Source) -> Result<(), GLenum>
         obj.set_image(s.face, s.level, img);
         return Ok(());
     }
+    // Ask for the image's memory before converting into it: its texels, a stencil
+    // index each, and a conversion's RGBA f32 intermediate. A size the system cannot
+    // give (the cap of 2^25 texels still allows 2.5 GiB of it) is GL_OUT_OF_MEMORY and
+    // leaves the old image, where `vec!` would abort the program.
     let count = s.w as usize * s.h as usize * s.d as usize;
+    if Vec::<u8>::new()
+        .try_reserve_exact(count.saturating_mul(4 + 1 + 16))
+        .is_err()
+    {
+        return Err(GL_OUT_OF_MEMORY);
+    }
     let depth_tex = s.base == BaseFormat::DepthComponent;
     // A DEPTH_STENCIL image keeps stencil indices: from DEPTH_STENCIL data or a copy,
     // 0 otherwise (the spec leaves them undefined for DEPTH_COMPONENT data).

@@ -51,17 +51,16 @@ impl PrimSetup {
     }
 
     /// The derived point size of a vertex at `obj` (spec 3.3): the size times
-    /// √(1 / (a + b·d + c·d²)), clamped to [POINT_SIZE_MIN, POINT_SIZE_MAX]. For the
-    /// distance d from the eye Mesa takes |z_eye| (the fixed-function vertex program's
-    /// ABS of the eye z; piglit's point-attenuation expects the same), not the length
-    /// of the eye-space position: a point off the axis attenuates as one on it.
+    /// √(1 / (a + b·d + c·d²)), d its eye-coordinate distance from the eye (spec 3.3;
+    /// Mesa approximates it by |z_eye|, as the spec allows only for fog, and piglit's
+    /// point-attenuation expects that), clamped to [POINT_SIZE_MIN, POINT_SIZE_MAX].
     /// (The fade threshold applies only with multisampling, which softgl has not: the
     /// width is the derived size.)
     pub fn point_size(&self, obj: Vec4) -> f32 {
         let size = match &self.attenuation {
             None => self.size,
             Some((mv, [a, b, c])) => {
-                let d = (*mv * obj).z.abs();
+                let d = (*mv * obj).truncate().length();
                 let f = a + b * d + c * d * d;
                 if f > 0.0 {
                     self.size * (1.0 / f).sqrt()
@@ -495,10 +494,12 @@ mod tests {
             PrimSetup::new(&s).point_size(Vec4::new(0.0, 0.0, -10.0, 1.0)),
             3.0
         );
-        // The distance is |z_eye|: x and y do not attenuate.
+        // The distance is the eye-space length: (6, 0, -8) is 10 from the eye.
         s.points.size_max = 100.0;
-        let off_axis = Vec4::new(7.0, -3.0, -10.0, 1.0);
-        assert!((PrimSetup::new(&s).point_size(off_axis) - 4.0).abs() < 1e-5);
+        let off_axis = Vec4::new(6.0, 0.0, -8.0, 1.0);
+        let on_axis = Vec4::new(0.0, 0.0, -10.0, 1.0);
+        let setup = PrimSetup::new(&s);
+        assert!((setup.point_size(off_axis) - setup.point_size(on_axis)).abs() < 1e-5);
         // Without attenuation the size is still clamped to [min, max].
         let mut s = State::new();
         s.points.size_min = 5.0;
