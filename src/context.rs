@@ -33,6 +33,9 @@ pub struct Visual {
     pub depth_bits: u32,
     pub stencil_bits: u32,
     pub accum_bits: u32,
+    /// Samples along each axis of a pixel: 1, or `fbo::MSAA_SCALE` for a multisample
+    /// visual (its window holds scale × scale samples a pixel).
+    pub scale: i32,
 }
 
 /// Between glBegin and glEnd.
@@ -91,7 +94,8 @@ impl Context {
             error: GL_NO_ERROR,
             visual,
             fb: Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits)
-                .with_accum(visual.accum_bits),
+                .with_accum(visual.accum_bits)
+                .with_scale(visual.scale),
             raster: Rasterizer::default(),
             begin: None,
             shared: share.unwrap_or_default(),
@@ -152,7 +156,7 @@ impl Context {
     pub fn resize(&mut self, width: i32, height: i32) {
         self.flush();
         let fb = self.window_fb_mut();
-        if fb.width != width || fb.height != height {
+        if fb.pixel_size() != (width, height) {
             *fb = fb.resized(width, height);
         }
         if !self.sized {
@@ -191,8 +195,8 @@ impl Context {
         if !sc.enabled {
             return r;
         }
-        // A multisample framebuffer object renders at `scale`× its size.
-        let k = |v: i32| v.saturating_mul(self.fbo.scale);
+        // A multisample framebuffer renders at `scale`× its size.
+        let k = |v: i32| v.saturating_mul(self.fb.scale);
         [
             r[0].max(k(sc.x)),
             r[1].max(k(sc.y)),

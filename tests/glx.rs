@@ -794,3 +794,27 @@ fn swap_control_is_not_claimed() {
         assert!(p.is_none(), "{f:?} found without its extension");
     }
 }
+
+/// c_tests/glx_multisample.c: multisample visuals and configs, GL_SAMPLES, and a
+/// multisample window's resolved edges in glReadPixels, glCopyPixels,
+/// glCopyTexImage2D, glBlitFramebuffer and the window shown after a swap.
+#[test]
+fn multisample_window_resolves_its_samples() {
+    if !have("cc") || !Path::new("/usr/include/X11/Xlib.h").exists() {
+        return skip("no C compiler or X headers");
+    }
+    let Some(x) = Xvfb::start(&[]) else { return };
+    let mut flags = softgl_flags();
+    flags.extend(["-lGL", "-lX11"].map(String::from));
+    let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
+    let bin = cc("c_tests/glx_multisample.c", "glx_multisample", &flags)
+        .expect("compile glx_multisample.c");
+    let (o, killed) = x.run(x.command(&bin), Duration::from_secs(60));
+    let t = text(&o);
+    println!("{t}");
+    assert!(!killed, "glx_multisample hung");
+    assert!(
+        o.status.success() && t.contains("\nOK"),
+        "glx_multisample failed:\n{t}"
+    );
+}

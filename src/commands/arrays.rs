@@ -942,6 +942,7 @@ mod tests {
                 depth_bits: 0,
                 stencil_bits: 0,
                 accum_bits: 0,
+                scale: 1,
             },
             None,
         )

@@ -103,17 +103,16 @@ impl Context {
             back: false,
         };
         self.fb = fb;
-        self.fbo.scale = key.scale;
         self.fbo.mirror = Some(key);
         self.fbo.dirty = false;
     }
 
     /// The state primitives are drawn with: the GL state, except that a multisample
-    /// framebuffer object, rendered at `scale`× its size, scales the viewport, the
-    /// scissor box, point sizes and line widths with it.
+    /// framebuffer (object or window), rendered at `scale`× its size, scales the
+    /// viewport, the scissor box, point sizes and line widths with it.
     pub(crate) fn render_state(&self) -> std::borrow::Cow<'_, crate::state::State> {
-        let k = self.fbo.scale;
-        if k <= 1 || self.fbo.draw == 0 {
+        let k = self.fb.scale;
+        if k <= 1 {
             return std::borrow::Cow::Borrowed(&self.state);
         }
         let mut s = self.state.clone();
@@ -206,13 +205,21 @@ impl Context {
             self.error(GL_INVALID_FRAMEBUFFER_OPERATION);
             return default;
         }
-        // Only a blit resolves samples; other reads of them are errors.
-        if !self.fbo.blitting && !self.fbo.reading && self.samples_of(name) > 0 {
+        // Only a blit resolves an object's samples; other reads of them are errors
+        // (ARB_framebuffer_object 4.3.1). A multisample window's reads resolve.
+        if name != 0 && !self.fbo.blitting && !self.fbo.reading && self.samples_of(name) > 0 {
             self.error(GL_INVALID_OPERATION);
             return default;
         }
         if !self.reads_elsewhere() {
-            return f(self);
+            if self.fbo.reading || self.fb.scale <= 1 || self.fbo.raw_samples {
+                return f(self);
+            }
+            // A multisample window read while drawn to: reads see its resolve.
+            self.flush();
+            let resolved = self.fb.resolved();
+            let draw_fb = std::mem::replace(&mut self.fb, resolved);
+            return self.reading_from(draw_fb, f).0;
         }
         self.write_back_framebuffer();
         self.flush();
@@ -235,22 +242,40 @@ impl Context {
         let Some(read_fb) = read_fb else {
             return f(self);
         };
+        // Multisample sources (a window, or an object a blit reads) are read resolved.
+        let resolve = read_fb.scale > 1 && !self.fbo.raw_samples;
+        let (read_fb, window) = match (resolve, name == 0) {
+            (false, _) => (read_fb, None),
+            (true, true) => (read_fb.resolved(), Some(read_fb)),
+            (true, false) => (read_fb.resolved(), None),
+        };
         let draw_fb = std::mem::replace(&mut self.fb, read_fb);
+        let (r, read_fb) = self.reading_from(draw_fb, f);
+        if name == 0 {
+            self.fbo.window = Some(window.unwrap_or(read_fb));
+        }
+        r
+    }
+
+    /// Run `f` on the read framebuffer now in `fb`, then put `draw_fb` back; gives
+    /// `f`'s result and the read framebuffer.
+    fn reading_from<R>(
+        &mut self,
+        draw_fb: Framebuffer,
+        f: impl FnOnce(&mut Self) -> R,
+    ) -> (R, Framebuffer) {
         self.fbo.reading = true;
         let r = f(self);
         self.flush();
         self.fbo.reading = false;
-        let read_fb = std::mem::replace(&mut self.fb, draw_fb);
-        if name == 0 {
-            self.fbo.window = Some(read_fb);
-        }
-        r
+        (r, std::mem::replace(&mut self.fb, draw_fb))
     }
 
     /// Whether a read must go through `with_read_framebuffer`: it reads another
     /// framebuffer than `fb` holds, or an incomplete one (an error).
     pub(crate) fn read_needs_swap(&self) -> bool {
         self.reads_elsewhere()
+            || (!self.fbo.reading && self.fbo.read == 0 && self.window_fb().scale > 1)
             || (self.fbo.read != 0
                 && !self.fbo.reading
                 && (self.status_of(self.fbo.read) != GL_FRAMEBUFFER_COMPLETE
@@ -322,7 +347,6 @@ impl Context {
                 if let Some(w) = self.fbo.window.take() {
                     self.fb = w;
                 }
-                self.fbo.scale = 1;
                 self.state.color.draw_buffer = self.fbo.window_draw_buffer;
             } else {
                 self.state.color.draw_buffer = self.fbo.objects[&name].draw_buffer;
@@ -972,20 +996,36 @@ impl Context {
             self.samples_of(self.fbo.draw),
         );
         // Multisample sources resolve only to an equal rectangle; multisample
-        // destinations cannot be blitted into (ARB_framebuffer_object 4.3.2).
-        if ds > 0 || (rs > 0 && src != dst) {
+        // destinations cannot be blitted into (ARB_framebuffer_object 4.3.2), except
+        // from a source of the same samples and an equal-sized rectangle, whose
+        // samples are copied as they are (OpenGL 3.2's rule, which Mesa follows).
+        let size = |r: [i32; 4]| ((r[2] - r[0]).abs(), (r[3] - r[1]).abs());
+        let samples_copy = rs > 0 && ds > 0;
+        if samples_copy && (rs != ds || size(src) != size(dst)) {
+            return self.error(GL_INVALID_OPERATION);
+        }
+        if !samples_copy && (ds > 0 || (rs > 0 && src != dst)) {
             return self.error(GL_INVALID_OPERATION);
         }
         self.sync_color_buffers();
         self.write_back_framebuffer();
-        let k = if rs > 0 { fbo::MSAA_SCALE } else { 1 };
+        // A multisample read framebuffer (object or window) reaches `f` resolved,
+        // unless its samples are copied.
         self.fbo.blitting = true;
+        self.fbo.raw_samples = samples_copy;
         let surface = self.with_read_framebuffer(None, |c| {
             c.sync_color_buffers();
             c.flush();
-            Some(fbo::Surface::of(&c.fb).resolved(k))
+            Some(fbo::Surface::of(&c.fb))
         });
         self.fbo.blitting = false;
+        self.fbo.raw_samples = false;
+        // A samples copy works on the samples' grid, `scale` times the pixels'.
+        let k = if samples_copy { self.fb.scale } else { 1 };
+        let (src, dst) = (
+            src.map(|v| v.saturating_mul(k)),
+            dst.map(|v| v.saturating_mul(k)),
+        );
         let Some(surface) = surface else {
             return;
         };
@@ -1013,7 +1053,12 @@ impl Context {
         self.fbo.dirty = true;
     }
 
-    fn samples_of(&self, name: u32) -> i32 {
+    /// SAMPLES of framebuffer `name`: the window's for 0.
+    pub(crate) fn samples_of(&self, name: u32) -> i32 {
+        if name == 0 {
+            let k = self.window_fb().scale;
+            return if k > 1 { k * k } else { 0 };
+        }
         let Some(o) = self.fbo_object(name) else {
             return 0;
         };

@@ -223,7 +223,9 @@ impl Context {
                 );
                 one(if boolean { B(v != 0) } else { I(v as i64) })
             }
-            GL_SAMPLE_BUFFERS | GL_SAMPLES => one(I(0)),
+            // Of the draw framebuffer (ARB_framebuffer_object 6.1.3).
+            GL_SAMPLE_BUFFERS => one(I((self.samples_of(self.fbo.draw) > 0) as i64)),
+            GL_SAMPLES => one(I(self.samples_of(self.fbo.draw) as i64)),
             GL_SAMPLE_COVERAGE_VALUE => one(F(s.multisample.coverage_value as f64)),
             GL_SAMPLE_COVERAGE_INVERT => one(B(s.multisample.coverage_invert)),
             GL_INDEX_CLEAR_VALUE => one(F(s.index.clear as f64)),

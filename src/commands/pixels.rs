@@ -227,9 +227,9 @@ impl Context {
         if width == 0 || height == 0 {
             return;
         }
-        // A multisample framebuffer object renders at `scale`× its size: so do the
-        // raster position and the zoom (each pixel covers its k×k samples).
-        let k = self.fbo.scale as f32;
+        // A multisample framebuffer renders at `scale`× its size: so do the raster
+        // position and the zoom (each pixel covers its k×k samples).
+        let k = self.fb.scale as f32;
         let (origin, zoom) = (origin.map(|v| v * k), zoom.map(|v| v * k));
         let [cx0, cy0, cx1, cy1] = self.scissor_rect();
         let (x0, cols) = zoom_span(origin[0], zoom[0], width, cx0, cx1);
@@ -825,6 +825,7 @@ mod tests {
             depth_bits: 24,
             stencil_bits: 8,
             accum_bits: 16,
+            scale: 1,
         };
         let mut c = Context::new(visual, None);
         c.resize(8, 8);

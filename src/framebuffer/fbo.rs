@@ -25,7 +25,7 @@ pub const MAX_RENDERBUFFER_SIZE: i32 = 4096;
 pub const MAX_SAMPLES: i32 = 4;
 /// A multisample renderbuffer stores MSAA_SCALE × MSAA_SCALE samples a pixel, on a
 /// regular grid: it is rendered at that many times its size and resolved by a box
-/// filter (glBlitFramebuffer).
+/// filter (glBlitFramebuffer; `Framebuffer::resolved`). A multisample window is the same.
 pub const MSAA_SCALE: i32 = 2;
 
 /// What a renderbuffer holds.
@@ -222,8 +222,8 @@ pub struct FboState {
     pub reading: bool,
     /// glBlitFramebuffer is reading: multisample sources are allowed.
     pub blitting: bool,
-    /// The draw framebuffer renders at this many times its size (multisample).
-    pub scale: i32,
+    /// A blit between multisample framebuffers: reads take the samples unresolved.
+    pub raw_samples: bool,
 }
 
 impl Default for FboState {
@@ -242,7 +242,7 @@ impl Default for FboState {
             dirty: false,
             reading: false,
             blitting: false,
-            scale: 1,
+            raw_samples: false,
         }
     }
 }
@@ -425,6 +425,7 @@ pub fn build_mirror(
     let depth_bits = resolve(textures, rbs, &fbo.depth).map_or(0, |r| r.depth_bits as u32);
     let stencil_bits = resolve(textures, rbs, &fbo.stencil).map_or(0, |r| r.stencil_bits as u32);
     let mut fb = Framebuffer::new(w * k, h * k, depth_bits, stencil_bits);
+    fb.scale = k;
     // Colour: texels are stored expanded, so they copy as they are.
     match color_att {
         Attachment::Renderbuffer(n) => {
@@ -690,49 +691,6 @@ impl Surface {
                 fb.read_stencil(0, 0, w, h)
             },
         }
-    }
-}
-
-impl Surface {
-    /// The multisample resolve: each k×k block of samples becomes one pixel, its
-    /// colour the rounded mean; depth and stencil take the block's first sample.
-    pub fn resolved(self, k: i32) -> Surface {
-        if k <= 1 {
-            return self;
-        }
-        let (w, h) = (self.width / k, self.height / k);
-        let n = (w * h) as usize;
-        let mut out = Surface {
-            width: w,
-            height: h,
-            color: Vec::with_capacity(n),
-            depth: Vec::new(),
-            depth_max: self.depth_max,
-            stencil: Vec::new(),
-        };
-        for y in 0..h {
-            for x in 0..w {
-                let first = ((y * k) * self.width + x * k) as usize;
-                let mut sum = [0u32; 4];
-                for sy in 0..k {
-                    for sx in 0..k {
-                        let p = self.color[((y * k + sy) * self.width + x * k + sx) as usize];
-                        for c in 0..4 {
-                            sum[c] += p[c] as u32;
-                        }
-                    }
-                }
-                let m = (k * k) as u32;
-                out.color.push(sum.map(|s| ((s + m / 2) / m) as u8));
-                if !self.depth.is_empty() {
-                    out.depth.push(self.depth[first]);
-                }
-                if !self.stencil.is_empty() {
-                    out.stencil.push(self.stencil[first]);
-                }
-            }
-        }
-        out
     }
 }
 

@@ -36,6 +36,11 @@ pub struct Framebuffer {
     pub draw: DrawBuffers,
     /// glReadBuffer names the back buffer.
     pub read_back: bool,
+    /// Samples along each axis of a pixel: a multisample framebuffer (a window of a
+    /// multisample visual, a multisample framebuffer object) holds scale × scale
+    /// samples a pixel on a regular grid, so `width` and `height` count samples and
+    /// the rasterizer draws it as an image `scale` times the size. 1 otherwise.
+    pub scale: i32,
 }
 
 /// Which colour buffers a draw writes (both for FRONT_AND_BACK, neither for NONE).
@@ -137,7 +142,20 @@ impl Framebuffer {
                 back: false,
             },
             read_back: false,
+            scale: 1,
         }
+    }
+
+    /// The same framebuffer (of the same size in pixels, buffers and selections;
+    /// contents lost) holding `k` × `k` samples a pixel.
+    pub fn with_scale(&self, k: i32) -> Framebuffer {
+        let (w, h) = self.pixel_size();
+        self.reshaped(w, h, k.max(1))
+    }
+
+    /// The size in pixels (the samples' size divided by the scale).
+    pub fn pixel_size(&self) -> (i32, i32) {
+        (self.width / self.scale, self.height / self.scale)
     }
 
     /// The same framebuffer with an accumulation buffer (when `accum_bits` > 0).
@@ -168,16 +186,86 @@ impl Framebuffer {
         !self.accum.is_empty()
     }
 
-    /// A framebuffer of a new size with the same buffers and selections (contents lost).
+    /// A framebuffer of a new size in pixels with the same buffers, samples and
+    /// selections (contents lost).
     pub fn resized(&self, width: i32, height: i32) -> Framebuffer {
-        let mut fb = Framebuffer::new(width, height, self.depth_bits, self.stencil_bits)
-            .with_accum(self.has_accum() as u32);
+        self.reshaped(width, height, self.scale)
+    }
+
+    fn reshaped(&self, width: i32, height: i32, k: i32) -> Framebuffer {
+        let mut fb = Framebuffer::new(
+            width.saturating_mul(k),
+            height.saturating_mul(k),
+            self.depth_bits,
+            self.stencil_bits,
+        )
+        .with_accum(self.has_accum() as u32);
+        fb.scale = k;
         if self.has_back() {
             fb = fb.double_buffered();
         }
         fb.draw = self.draw;
         fb.read_back = self.read_back;
         fb
+    }
+
+    /// The multisample resolve (spec 3.2.1: the colour a multisample pixel shows is
+    /// the mean of its samples): a single-sample framebuffer of the pixel size, each
+    /// colour buffer the rounded mean of each pixel's samples, depth and stencil the
+    /// pixel's first sample (as Mesa resolves them). Selections are kept; no
+    /// accumulation buffer. Reads, blits and presentation go through this.
+    pub fn resolved(&self) -> Framebuffer {
+        self.resolve(true)
+    }
+
+    /// `resolved`, with the front colour buffer alone (what a window shows).
+    pub fn resolved_front(&self) -> Framebuffer {
+        self.resolve(false)
+    }
+
+    fn resolve(&self, all: bool) -> Framebuffer {
+        let k = self.scale.max(1);
+        let (w, h) = self.pixel_size();
+        let (depth_bits, stencil_bits) = if all {
+            (self.depth_bits, self.stencil_bits)
+        } else {
+            (0, 0)
+        };
+        let mut out = Framebuffer::new(w, h, depth_bits, stencil_bits);
+        if all && self.has_back() {
+            out = out.double_buffered();
+        }
+        out.draw = self.draw;
+        out.read_back = self.read_back;
+        let m = (k * k) as u32;
+        let mean = |buf: &[Rgba8], x: i32, y: i32| -> Rgba8 {
+            let mut sum = [0u32; 4];
+            for sy in 0..k {
+                for sx in 0..k {
+                    let p = buf[self.index(x * k + sx, y * k + sy)];
+                    for c in 0..4 {
+                        sum[c] += p[c] as u32;
+                    }
+                }
+            }
+            sum.map(|s| ((s + m / 2) / m) as u8)
+        };
+        for y in 0..h {
+            for x in 0..w {
+                let (i, first) = (out.index(x, y), self.index(x * k, y * k));
+                out.color[i] = mean(&self.color, x, y);
+                if !out.back.is_empty() {
+                    out.back[i] = mean(&self.back, x, y);
+                }
+                if !out.depth.is_empty() {
+                    out.depth[i] = self.depth[first];
+                }
+                if !out.stencil.is_empty() {
+                    out.stencil[i] = self.stencil[first];
+                }
+            }
+        }
+        out
     }
 
     /// Exchange the front and back buffers (a swap of a double-buffered drawable).
@@ -407,5 +495,32 @@ mod tests {
         );
         let r = fb.resized(16, 4);
         assert!(r.has_back() && r.draw == fb.draw && r.width == 16);
+    }
+
+    #[test]
+    fn a_multisample_framebuffer_resolves_to_the_mean_of_its_samples() {
+        let mut fb = Framebuffer::new(3, 2, 24, 8).double_buffered().with_scale(2);
+        assert_eq!((fb.width, fb.height, fb.pixel_size()), (6, 4, (3, 2)));
+        assert!(fb.has_back() && fb.read_back);
+        // Pixel (1, 0): 3 of its 4 samples white; its first sample has depth 7.
+        for (x, y) in [(2, 0), (3, 0), (2, 1)] {
+            let i = fb.index(x, y);
+            fb.back[i] = [255; 4];
+        }
+        let (first, other) = (fb.index(2, 0), fb.index(3, 1));
+        fb.depth[first] = 7;
+        fb.depth[other] = 9;
+        fb.stencil[first] = 3;
+        let r = fb.resolved();
+        assert_eq!((r.width, r.height, r.scale), (3, 2, 1));
+        assert!(r.read_back && r.has_back());
+        assert_eq!(r.read_color(0, 0, 3, 1), [[0; 4], [191; 4], [0; 4]]);
+        assert_eq!(r.read_depth(1, 0, 1, 1), [7]);
+        assert_eq!(r.read_stencil(1, 0, 1, 1), [3]);
+        // What a window shows: the front buffer alone.
+        let f = fb.resolved_front();
+        assert!(!f.has_back() && f.depth.is_empty() && f.width == 3);
+        // A resize keeps the samples.
+        assert_eq!(fb.resized(5, 5).width, 10);
     }
 }

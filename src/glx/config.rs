@@ -11,6 +11,10 @@ use super::xlib::*;
 
 /// Bits per channel of the accumulation buffer a config has (as OSMesa's, 16 signed).
 pub const ACCUM_BITS: i32 = 16;
+/// Samples a pixel of a multisample config: the 2×2 grid of softgl's multisample
+/// framebuffers (as its multisample renderbuffers; Mesa's GLX on Xvfb offers 4 too).
+pub const SAMPLES: i32 = 4;
+const MSAA_SCALE: i32 = crate::framebuffer::fbo::MSAA_SCALE;
 /// Largest pbuffer side (as the viewport's limit).
 pub const MAX_PBUFFER: i32 = crate::state::MAX_VIEWPORT;
 
@@ -25,6 +29,8 @@ pub struct Config {
     pub stencil: i32,
     /// Bits per accumulation channel: 0 (none) or ACCUM_BITS.
     pub accum: i32,
+    /// Samples a pixel: 0 (single-sample) or SAMPLES.
+    pub samples: i32,
 }
 
 // SAFETY: the visual pointer inside XVisualInfo is only passed back to Xlib.
@@ -73,7 +79,8 @@ impl Config {
             GLX_STENCIL_SIZE => self.stencil,
             GLX_ACCUM_RED_SIZE | GLX_ACCUM_GREEN_SIZE | GLX_ACCUM_BLUE_SIZE
             | GLX_ACCUM_ALPHA_SIZE => self.accum,
-            GLX_SAMPLE_BUFFERS | GLX_SAMPLES => 0,
+            GLX_SAMPLE_BUFFERS => (self.samples > 0) as c_int,
+            GLX_SAMPLES => self.samples,
             GLX_RENDER_TYPE => GLX_RGBA_BIT,
             GLX_DRAWABLE_TYPE => GLX_WINDOW_BIT | GLX_PIXMAP_BIT | GLX_PBUFFER_BIT,
             GLX_X_RENDERABLE => 1,
@@ -100,39 +107,59 @@ impl Config {
             depth_bits: self.depth as u32,
             stencil_bits: self.stencil as u32,
             accum_bits: self.accum as u32,
+            scale: if self.samples > 0 { MSAA_SCALE } else { 1 },
         }
     }
 }
 
-/// The buffers softgl offers with each visual: (double buffered, depth, stencil, accum).
-/// Those with an accumulation buffer come last, so that among equals (table 3.4 puts
-/// accumulation bits after depth and stencil) a program that asks for none gets none.
-const BUFFERS: [(bool, i32, i32, i32); 10] = [
-    (false, 0, 0, 0),
-    (false, 16, 0, 0),
-    (false, 24, 0, 0),
-    (false, 24, 8, 0),
-    (true, 0, 0, 0),
-    (true, 16, 0, 0),
-    (true, 24, 0, 0),
-    (true, 24, 8, 0),
-    (false, 24, 8, ACCUM_BITS),
-    (true, 24, 8, ACCUM_BITS),
+/// The buffers softgl offers with each visual: (double buffered, depth, stencil, accum,
+/// samples). Those with an accumulation buffer come after the others, so that among
+/// equals (table 3.4 puts accumulation bits after depth and stencil) a program that
+/// asks for none gets none; the multisample ones (no accumulation buffer, as Mesa's)
+/// come last, and sort after single-sample ones (table 3.4's rules 6 and 7).
+type Buffers = (bool, i32, i32, i32, i32);
+const BUFFERS: [Buffers; 18] = [
+    (false, 0, 0, 0, 0),
+    (false, 16, 0, 0, 0),
+    (false, 24, 0, 0, 0),
+    (false, 24, 8, 0, 0),
+    (true, 0, 0, 0, 0),
+    (true, 16, 0, 0, 0),
+    (true, 24, 0, 0, 0),
+    (true, 24, 8, 0, 0),
+    (false, 24, 8, ACCUM_BITS, 0),
+    (true, 24, 8, ACCUM_BITS, 0),
+    (false, 0, 0, 0, SAMPLES),
+    (false, 16, 0, 0, SAMPLES),
+    (false, 24, 0, 0, SAMPLES),
+    (false, 24, 8, 0, SAMPLES),
+    (true, 0, 0, 0, SAMPLES),
+    (true, 16, 0, 0, SAMPLES),
+    (true, 24, 0, 0, SAMPLES),
+    (true, 24, 8, 0, SAMPLES),
 ];
 
 /// BUFFERS in the order visuals of one layout are given them when each config has a
-/// visual of its own: most capable first.
-const BY_VISUAL: [(bool, i32, i32, i32); 10] = [
-    (true, 24, 8, ACCUM_BITS),
-    (true, 24, 8, 0),
-    (false, 24, 8, ACCUM_BITS),
-    (false, 24, 8, 0),
-    (true, 24, 0, 0),
-    (true, 16, 0, 0),
-    (true, 0, 0, 0),
-    (false, 24, 0, 0),
-    (false, 16, 0, 0),
-    (false, 0, 0, 0),
+/// visual of its own: most capable first, multisample ones after the others.
+const BY_VISUAL: [Buffers; 18] = [
+    (true, 24, 8, ACCUM_BITS, 0),
+    (true, 24, 8, 0, 0),
+    (false, 24, 8, ACCUM_BITS, 0),
+    (false, 24, 8, 0, 0),
+    (true, 24, 0, 0, 0),
+    (true, 16, 0, 0, 0),
+    (true, 0, 0, 0, 0),
+    (false, 24, 0, 0, 0),
+    (false, 16, 0, 0, 0),
+    (false, 0, 0, 0, 0),
+    (true, 24, 8, 0, SAMPLES),
+    (false, 24, 8, 0, SAMPLES),
+    (true, 24, 0, 0, SAMPLES),
+    (true, 16, 0, 0, SAMPLES),
+    (true, 0, 0, 0, SAMPLES),
+    (false, 24, 0, 0, SAMPLES),
+    (false, 16, 0, 0, SAMPLES),
+    (false, 0, 0, 0, SAMPLES),
 ];
 
 /// A visual GL can draw to: true or direct colour, with up to 8 bits a channel.
@@ -204,16 +231,16 @@ pub(crate) fn configs(x: &Xlib, dpy: *mut Display, screen: c_int) -> Vec<&'stati
     for v in &usable {
         let i = seen.entry(layout(v)).or_default();
         let own = total[&layout(v)] >= BUFFERS.len();
-        let variants: &[(bool, i32, i32, i32)] = if own {
+        let variants: &[Buffers] = if own {
             // The first visual (often the default one) gets the most capable buffers,
-            // as do those beyond the ten.
+            // as do those beyond the eighteen.
             let k = if *i < BY_VISUAL.len() { *i } else { 0 };
             std::slice::from_ref(&BY_VISUAL[k])
         } else {
             &BUFFERS
         };
         *i += 1;
-        for &(double_buffer, depth, stencil, accum) in variants {
+        for &(double_buffer, depth, stencil, accum, samples) in variants {
             let c: &'static Config = Box::leak(Box::new(Config {
                 dpy: dpy as usize,
                 screen,
@@ -223,6 +250,7 @@ pub(crate) fn configs(x: &Xlib, dpy: *mut Display, screen: c_int) -> Vec<&'stati
                 depth,
                 stencil,
                 accum,
+                samples,
             }));
             configs.push(c);
         }
@@ -435,6 +463,8 @@ impl Request {
                 -self.counted(c, colour),
                 at(c, GLX_BUFFER_SIZE),
                 c.double_buffer,
+                at(c, GLX_SAMPLE_BUFFERS),
+                c.samples,
                 depth,
                 c.stencil,
                 -self.counted(c, accum),
@@ -466,7 +496,7 @@ mod tests {
                 colormap_size: 256,
                 bits_per_rgb: 8,
             };
-            for &(double_buffer, depth, stencil, accum) in &BUFFERS {
+            for &(double_buffer, depth, stencil, accum, samples) in &BUFFERS {
                 out.push(&*Box::leak(Box::new(Config {
                     dpy: 1,
                     screen: 0,
@@ -476,6 +506,7 @@ mod tests {
                     depth,
                     stencil,
                     accum,
+                    samples,
                 })));
             }
         }
@@ -502,6 +533,19 @@ mod tests {
         assert_eq!(c.visual.class, TrueColor);
         let c = first(&[GLX_RGBA, GLX_STENCIL_SIZE, 1, GLX_RED_SIZE, 8]).unwrap();
         assert_eq!(c.stencil, 8);
+        assert_eq!(c.samples, 0);
+        // GLX_ARB_multisample's attributes take values.
+        let ms = [
+            GLX_RGBA,
+            GLX_DOUBLEBUFFER,
+            GLX_DEPTH_SIZE,
+            24,
+            GLX_SAMPLE_BUFFERS,
+            1,
+        ];
+        let c = first(&[&ms[..], &[GLX_SAMPLES, 2]].concat()).unwrap();
+        assert!(c.samples == SAMPLES && c.double_buffer && c.depth == 24);
+        assert_eq!(first(&[GLX_RGBA, GLX_SAMPLES, 0]).unwrap().samples, 0);
         // What softgl cannot give is not chosen.
         // An accumulation buffer only when asked for, then the one with depth and stencil.
         assert_eq!(
@@ -540,18 +584,36 @@ mod tests {
         // Exact double buffering, at-least depth.
         let v = choose(&[(GLX_DOUBLEBUFFER, 1), (GLX_DEPTH_SIZE, 16)]);
         assert!(v.iter().all(|c| c.double_buffer && c.depth >= 16));
-        // Per visual: 16, 24, 24+8 and 24+8 with accumulation.
-        assert_eq!(v.len(), 8);
-        assert_eq!(v[0].depth, 24);
+        // Per visual: 16, 24, 24+8 and 24+8 with accumulation, and 16, 24, 24+8 with
+        // samples; single-sample ones first (rules 6 and 7 before depth).
+        assert_eq!(v.len(), 14);
+        assert_eq!((v[0].depth, v[0].samples), (24, 0));
+        assert!(v[..8].iter().all(|c| c.samples == 0));
         // GLX_DONT_CARE skips an attribute.
         assert_eq!(choose(&[(GLX_DEPTH_SIZE, GLX_DONT_CARE)]).len(), all.len());
         // GLX_FBCONFIG_ID picks exactly one, whatever else is asked.
         let v = choose(&[(GLX_FBCONFIG_ID, 5), (GLX_DOUBLEBUFFER, 1)]);
         assert_eq!(v.len(), 1);
         assert_eq!(v[0].id, 5);
-        // Colour-index rendering and multisampling are not offered.
+        // Colour-index rendering is not offered.
         assert!(choose(&[(GLX_RENDER_TYPE, GLX_COLOR_INDEX_BIT)]).is_empty());
-        assert!(choose(&[(GLX_SAMPLE_BUFFERS, 1)]).is_empty());
+        // Multisampling: 4 samples, which a request of 2 gets too (at least); none
+        // has more; no accumulation buffer with samples.
+        let v = choose(&[(GLX_SAMPLE_BUFFERS, 1), (GLX_SAMPLES, 2)]);
+        assert_eq!(v.len(), 16);
+        assert!(v.iter().all(|c| c.samples == SAMPLES && c.accum == 0));
+        assert_eq!(v[0].attrib(GLX_SAMPLE_BUFFERS), Some(1));
+        assert_eq!(v[0].attrib(GLX_SAMPLES), Some(4));
+        assert_eq!(v[0].visual().scale, 2);
+        assert!(choose(&[(GLX_SAMPLES, SAMPLES + 1)]).is_empty());
+        // Unasked, samples sort after none (within single buffering: rule 4 first).
+        let v = choose(&[(GLX_DEPTH_SIZE, 24)]);
+        let single: Vec<i32> = v
+            .iter()
+            .filter(|c| !c.double_buffer)
+            .map(|c| c.samples)
+            .collect();
+        assert_eq!(single, [0, 0, 0, 0, 0, 0, 4, 4, 4, 4]);
         // Pbuffers and pixmaps are drawable types of every config.
         assert_eq!(
             choose(&[(GLX_DRAWABLE_TYPE, GLX_PBUFFER_BIT | GLX_PIXMAP_BIT)]).len(),
@@ -574,6 +636,9 @@ mod tests {
         assert_eq!(c.attrib(GLX_VISUAL_ID), Some(0x21));
         assert_eq!(c.attrib(GLX_X_VISUAL_TYPE), Some(GLX_TRUE_COLOR));
         assert_eq!(c.attrib(GLX_CONFIG_CAVEAT), Some(GLX_NONE));
+        assert_eq!(c.attrib(GLX_SAMPLE_BUFFERS), Some(0));
+        assert_eq!(c.attrib(GLX_SAMPLES), Some(0));
+        assert_eq!(c.visual().scale, 1);
         assert_eq!(c.attrib(0x7777), None);
     }
 }

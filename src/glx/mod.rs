@@ -89,7 +89,7 @@ const OWN_EVENT_BASE: c_int = 128 - 2;
 pub const VENDOR: &CStr = c"softgl";
 pub const VERSION: &CStr = c"1.4";
 /// Only extensions whose every entry point and token works.
-pub const EXTENSIONS: &CStr = c"GLX_ARB_create_context GLX_ARB_create_context_profile GLX_ARB_get_proc_address GLX_EXT_visual_info GLX_EXT_visual_rating";
+pub const EXTENSIONS: &CStr = c"GLX_ARB_create_context GLX_ARB_create_context_profile GLX_ARB_get_proc_address GLX_ARB_multisample GLX_EXT_visual_info GLX_EXT_visual_rating";
 
 /// The GLX handle C programs hold.
 pub struct GlxContext {
@@ -206,7 +206,9 @@ fn acquire(home: &Home, ctx: &ContextRef) {
     c.flush();
     let v = c.visual;
     *c.window_fb_mut() = fb.unwrap_or_else(|| {
-        Framebuffer::new(0, 0, v.depth_bits, v.stencil_bits).with_accum(v.accum_bits)
+        Framebuffer::new(0, 0, v.depth_bits, v.stencil_bits)
+            .with_accum(v.accum_bits)
+            .with_scale(v.scale)
     });
     // A double-buffered context draws and reads BACK from its first binding on
     // (spec 4.2.1, 4.3.2); later the buffers follow its own glDrawBuffer and
@@ -226,7 +228,7 @@ fn acquire(home: &Home, ctx: &ContextRef) {
     c.sync_color_buffers();
     if !first {
         // Other buffers: the derived drawing state is rebuilt for them.
-        let (w, h) = (c.window_fb().width, c.window_fb().height);
+        let (w, h) = c.window_fb().pixel_size();
         c.resize(w.max(1), h.max(1));
     }
     slot.holder = Arc::downgrade(ctx);
@@ -445,8 +447,12 @@ pub(crate) fn present(c: &mut Context, at: Moment) {
             && t.on_screen
             && xlib().is_none_or(|x| geometry(x, t.dpy, t.drawable).is_none());
         if !gone {
-            t.show(c.window_fb());
-            dump::glx_presented(&t, c.window_fb(), at == Moment::Swap);
+            // A multisample window shows its resolve.
+            let fb = c.window_fb();
+            let resolved = (fb.scale > 1).then(|| fb.resolved_front());
+            let fb = resolved.as_ref().unwrap_or(fb);
+            t.show(fb);
+            dump::glx_presented(&t, fb, at == Moment::Swap);
         }
         c.glx_target = Some(t);
     }
@@ -707,7 +713,7 @@ fn current_size(x: &Xlib, cur: &Current) -> Option<Option<(i32, i32)>> {
 /// Give the context the window's size, if it changed (a resize since the last frame).
 fn resize_to(c: &mut Context, size: Option<(i32, i32)>) {
     if let Some((w, h)) = size
-        && (c.window_fb().width, c.window_fb().height) != (w, h)
+        && c.window_fb().pixel_size() != (w, h)
         && w > 0
         && h > 0
     {
@@ -1721,12 +1727,15 @@ pub unsafe extern "C" fn glXCreatePbuffer(
             return 0;
         }
         rec.reserved = id;
-        rec.home = Home::new(Some(Framebuffer::new(
-            rec.width.max(1),
-            rec.height.max(1),
-            c.depth as u32,
-            c.stencil as u32,
-        )));
+        rec.home = Home::new(Some(
+            Framebuffer::new(
+                rec.width.max(1),
+                rec.height.max(1),
+                c.depth as u32,
+                c.stencil as u32,
+            )
+            .with_scale(c.visual().scale),
+        ));
         add_drawable(dpy, id, rec);
         id
     })

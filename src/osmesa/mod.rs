@@ -218,6 +218,7 @@ fn create(
         depth_bits,
         stencil_bits: if stencil > 0 { 8 } else { 0 },
         accum_bits: if accum > 0 { 16 } else { 0 },
+        scale: 1,
     };
     let ctx = Arc::new(Mutex::new(Context::new(visual, shared)));
     let h = Box::into_raw(Box::new(osmesa_context { ctx, format }));

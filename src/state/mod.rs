@@ -155,8 +155,11 @@ impl Default for ColorBuffer {
     }
 }
 
-/// Multisampling (table 6.13). softgl has no multisample buffers (GL_SAMPLE_BUFFERS is
-/// 0), so, as the spec says, this state is kept but changes no fragment.
+/// Multisampling (table 6.13). Multisample framebuffers (a window of a multisample
+/// visual, a multisample framebuffer object) are drawn at twice their size with every
+/// sample its own fragment, whatever this state says: it is kept and queried, but
+/// MULTISAMPLE off does not yet make such a framebuffer draw single-sample, and the
+/// coverage enables change no fragment.
 #[derive(Clone, Debug)]
 pub struct Multisample {
     pub enabled: bool,
