@@ -797,6 +797,9 @@ fn multisample_edges_resolve_to_partial_coverage() {
     // A white rectangle whose right edge runs through the middle of column 4.
     glColor3f(1.0, 1.0, 1.0);
     rect(0.0, 0.0, 4.5, 8.0);
+    // GL_SAMPLE_BUFFERS and GL_SAMPLES are the draw framebuffer's.
+    assert_eq!(integer(GL_SAMPLE_BUFFERS), vec![1]);
+    assert_eq!(integer(GL_SAMPLES), vec![4]);
     // Reading samples directly is an error; a blit resolves them.
     let mut p = [0u8; 4];
     unsafe { glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p.as_mut_ptr().cast()) };
@@ -820,6 +823,31 @@ fn multisample_edges_resolve_to_partial_coverage() {
         edge[0] > 64 && edge[0] < 192,
         "half the samples covered: {edge:?}"
     );
+    assert_eq!(integer(GL_SAMPLE_BUFFERS), vec![0]);
+    assert_eq!(integer(GL_SAMPLES), vec![0]);
+    // Between multisample objects of equal samples, an equal-sized rectangle copies
+    // the samples as they are (GL 3.2, Mesa); another size is an error.
+    let ms2_fb = gen_fbo();
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ms2_fb);
+    let ms2 = gen_rb();
+    glBindRenderbuffer(GL_RENDERBUFFER, ms2);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, 8, 8);
+    glFramebufferRenderbuffer(
+        GL_DRAW_FRAMEBUFFER,
+        GL_COLOR_ATTACHMENT0,
+        GL_RENDERBUFFER,
+        ms2,
+    );
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fb);
+    glBlitFramebuffer(0, 0, 8, 8, 0, 0, 4, 4, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    glBlitFramebuffer(0, 0, 8, 8, 0, 0, 8, 8, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    assert_eq!(error(), GL_NO_ERROR);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms2_fb);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, single);
+    glBlitFramebuffer(0, 0, 8, 8, 0, 0, 8, 8, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, single);
+    assert_eq!(read(4, 3), edge, "the copied samples resolve alike");
     assert_eq!(error(), GL_NO_ERROR);
 }
 
