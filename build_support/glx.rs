@@ -21,6 +21,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GLX_ARB_create_context",
     "GLX_ARB_create_context_profile",
     "GLX_ARB_get_proc_address",
+    "GLX_ARB_multisample",
     "GLX_EXT_visual_info",
     "GLX_EXT_visual_rating",
 ];

@@ -204,6 +204,12 @@ typedef __GLXextFuncPtr ( *PFNGLXGETPROCADDRESSARBPROC) (const GLubyte *procName
 extern __GLXextFuncPtr glXGetProcAddressARB (const GLubyte *procName);
 #endif /* GLX_ARB_get_proc_address */
 
+#ifndef GLX_ARB_multisample
+#define GLX_ARB_multisample 1
+#define GLX_SAMPLE_BUFFERS_ARB 100000
+#define GLX_SAMPLES_ARB 100001
+#endif /* GLX_ARB_multisample */
+
 #ifndef GLX_EXT_visual_info
 #define GLX_EXT_visual_info 1
 #define GLX_X_VISUAL_TYPE_EXT 0x22

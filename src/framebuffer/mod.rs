@@ -499,7 +499,9 @@ mod tests {
 
     #[test]
     fn a_multisample_framebuffer_resolves_to_the_mean_of_its_samples() {
-        let mut fb = Framebuffer::new(3, 2, 24, 8).double_buffered().with_scale(2);
+        let mut fb = Framebuffer::new(3, 2, 24, 8)
+            .double_buffered()
+            .with_scale(2);
         assert_eq!((fb.width, fb.height, fb.pixel_size()), (6, 4, (3, 2)));
         assert!(fb.has_back() && fb.read_back);
         // Pixel (1, 0): 3 of its 4 samples white; its first sample has depth 7.
