@@ -1,6 +1,7 @@
 //! GLXFBConfigs and GLX visuals. Each is an X server visual (TrueColor or DirectColor:
 //! its colour channels) paired with buffers softgl provides (double buffering, depth,
-//! stencil); selection and sorting follow GLX 1.4 section 3.3.3 (table 3.4).
+//! stencil, accumulation, 4 samples a pixel: GLX_ARB_multisample); selection and
+//! sorting follow GLX 1.4 section 3.3.3 (table 3.4).
 
 use std::collections::HashMap;
 use std::ffi::c_int;
