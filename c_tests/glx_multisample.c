@@ -10,10 +10,14 @@
  * the multisample window's edge pixels are partly covered (the half-covered column
  * reads 128), the single-sample window's are 0 or 255. The resolve is seen by
  * glReadPixels, glCopyPixels, glCopyTexImage2D, glBlitFramebuffer into a framebuffer
- * object, and by the window itself after glXSwapBuffers (XGetImage). Prints one line
+ * object, and by the window itself after glXSwapBuffers (XGetImage). Then, in the
+ * multisample window, glDisable(GL_MULTISAMPLE) must draw the single-sample window's
+ * image exactly, and alpha to coverage / sample coverage keep 2 and 3 of the 4 samples
+ * (the counts llvmpipe keeps in 4-sample framebuffer objects). Prints one line
  * per check; exits 0 only if all pass. Measured on Mesa 22.3's llvmpipe: it passes
- * all but the glReadPixels and glCopyPixels checks straight after drawing, where its
- * back buffer still reads 0 or 255 (glCopyTexImage2D after them sees 128).
+ * all but the checks that glReadPixels or glCopyPixels straight after drawing, where
+ * its back buffer still reads one sample, 0 or 255 (glCopyTexImage2D after them sees
+ * 128); that includes the coverage check (255 and 0: sample 0 kept, then dropped).
  */
 #include <GL/glx.h>
 #include <GL/glext.h>
@@ -158,6 +162,8 @@ int main(void)
     static unsigned char img[W * H * 4];
     scene();
     glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    static unsigned char ss_img[W * H * 4];
+    memcpy(ss_img, img, sizeof img);
     int ss_partial = partial(img, 20, 0, W);
     snprintf(line, sizeof line, "single-sample edges: %d partly covered pixels (0)", ss_partial);
     check(ss_partial == 0, line);
@@ -241,6 +247,31 @@ int main(void)
     }
     snprintf(line, sizeof line, "the swapped window shows the resolve: %d (128)", shown);
     check(shown == 128, line);
+
+    /* GL_MULTISAMPLE disabled: the multisample window draws as the single-sample one. */
+    glDisable(GL_MULTISAMPLE);
+    scene();
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glEnable(GL_MULTISAMPLE);
+    check(memcmp(img, ss_img, sizeof img) == 0,
+          "MULTISAMPLE disabled draws the single-sample window's image");
+
+    /* The multisample fragment operations: alpha 0.5 covers 2 of 4 samples, sample
+     * coverage 0.25 inverted 3 of 4 (128 and 191 on llvmpipe's 4-sample objects). */
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glColor4f(1, 1, 1, 0.5f);
+    glRectf(0, 0, 8, 8);
+    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glSampleCoverage(0.25f, GL_TRUE);
+    glEnable(GL_SAMPLE_COVERAGE);
+    glColor4f(1, 1, 1, 1);
+    glRectf(8, 0, 16, 8);
+    glDisable(GL_SAMPLE_COVERAGE);
+    int a2c = red_at(4, 4), cov = red_at(12, 4);
+    snprintf(line, sizeof line, "alpha to coverage %d (128), sample coverage 0.25 inverted %d (191)",
+             a2c, cov);
+    check(a2c == 128 && cov == 191, line);
 
     glXMakeCurrent(dpy, None, NULL);
     glXDestroyContext(dpy, mc);

@@ -247,14 +247,32 @@ impl Context {
             color_mask: c.color_mask,
             samples_passed: self.queries.active_counter(),
         };
+        // MULTISAMPLE disabled on a multisample framebuffer: primitives rasterize as on
+        // a single-sample one, their widths whole pixels of `scale` samples.
+        let pixel_grid = if fb.scale > 1 && !st.multisample.enabled {
+            fb.scale
+        } else {
+            1
+        };
+        let prims = if pixel_grid > 1 {
+            let mut p = crate::raster::stipple::PrimRaster::new(&self.state);
+            p.line_width *= pixel_grid;
+            p.smooth_line_width *= pixel_grid as f32;
+            p
+        } else {
+            crate::raster::stipple::PrimRaster::new(st)
+        };
         DrawState {
             clip_rect,
             ops,
             texturing: self.texturing(),
             sum_fog: self.sum_fog(),
             depth_max: fb.depth_max(),
-            prims: crate::raster::stipple::PrimRaster::new(st),
+            prims,
             quality: self.quality,
+            scale: fb.scale,
+            pixel_grid,
+            multisample: crate::raster::multisample::Coverage::new(&st.multisample, fb.scale),
         }
     }
 

@@ -9,6 +9,7 @@ use softgl::ffi::fbo::*;
 use softgl::ffi::get::glGetString;
 use softgl::ffi::immediate::*;
 use softgl::ffi::pixels::*;
+use softgl::ffi::primitive::*;
 use softgl::ffi::texture::*;
 use softgl::ffi::*;
 use softgl::gl::*;
@@ -1506,4 +1507,183 @@ fn pixel_rectangles_land_alike_in_multisample_objects() {
     assert_eq!(a[5 * 8 + 5], [0, 255, 0, 255]);
     assert_eq!(a, b);
     let _ = c.pixel(0, 0);
+}
+
+/// A framebuffer object with a 4-sample colour renderbuffer of w×h, bound for drawing
+/// with a pixel-aligned orthographic projection.
+fn multisample_fbo(w: i32, h: i32) -> u32 {
+    let fb = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    let rb = gen_rb();
+    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    glViewport(0, 0, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, w as f64, 0.0, h as f64, -1.0, 1.0);
+    fb
+}
+
+/// Resolve the multisample `src` into a new single-sample object and read it all.
+fn resolve(src: u32, w: i32, h: i32) -> Vec<u8> {
+    let single = gen_fbo();
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, single);
+    let rb = color_rb(w, h);
+    glFramebufferRenderbuffer(
+        GL_DRAW_FRAMEBUFFER,
+        GL_COLOR_ATTACHMENT0,
+        GL_RENDERBUFFER,
+        rb,
+    );
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, src);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, single);
+    let img = read_all(w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, src);
+    img
+}
+
+fn read_all(w: i32, h: i32) -> Vec<u8> {
+    let mut img = vec![0u8; (w * h * 4) as usize];
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            w,
+            h,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            img.as_mut_ptr().cast(),
+        )
+    };
+    img
+}
+
+#[test]
+fn multisample_coverage_operations_keep_a_share_of_the_samples() {
+    let _c = Ctx::new(4, 4);
+    let fb = multisample_fbo(4, 4);
+    // A half-transparent white square over opaque black, drawn with `enables` on.
+    let draw = |enables: &[GLenum]| {
+        clear(0.0, 0.0, 0.0, 1.0);
+        for &e in enables {
+            glEnable(e);
+        }
+        glColor4f(1.0, 1.0, 1.0, 0.5);
+        rect(0.0, 0.0, 4.0, 4.0);
+        for &e in enables {
+            glDisable(e);
+        }
+        let img = resolve(fb, 4, 4);
+        assert!(img.chunks(4).all(|p| p == &img[..4]), "every pixel alike");
+        [img[0], img[1], img[2], img[3]]
+    };
+    // Nothing on: every sample white with alpha 0.5.
+    assert_eq!(draw(&[]), [255, 255, 255, 128]);
+    // Alpha 0.5 covers 2 of the 4 samples: half white, half the black background.
+    let p = draw(&[GL_SAMPLE_ALPHA_TO_COVERAGE]);
+    assert!((127..=128).contains(&p[0]), "alpha to coverage: {p:?}");
+    assert!(
+        (191..=192).contains(&p[3]),
+        "alpha 0.5 and 1 averaged: {p:?}"
+    );
+    // SAMPLE_COVERAGE 0.25 inverted keeps 3 of 4 samples.
+    glSampleCoverage(0.25, GL_TRUE as GLboolean);
+    let p = draw(&[GL_SAMPLE_COVERAGE]);
+    assert!((191..=192).contains(&p[0]), "coverage 0.25 inverted: {p:?}");
+    // ANDed with alpha to coverage's first 2 samples: 1 of 4.
+    let p = draw(&[GL_SAMPLE_COVERAGE, GL_SAMPLE_ALPHA_TO_COVERAGE]);
+    assert!((63..=64).contains(&p[0]), "both masks: {p:?}");
+    glSampleCoverage(0.25, GL_FALSE as GLboolean);
+    let p = draw(&[GL_SAMPLE_COVERAGE]);
+    assert!((63..=64).contains(&p[0]), "coverage 0.25: {p:?}");
+    glSampleCoverage(1.0, GL_FALSE as GLboolean);
+    // Alpha to one: every sample kept, alpha 1.
+    assert_eq!(draw(&[GL_SAMPLE_ALPHA_TO_ONE]), [255; 4]);
+    // Alpha to one after alpha to coverage: the coverage comes from alpha 0.5.
+    let p = draw(&[GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE]);
+    assert!((127..=128).contains(&p[0]) && p[3] == 255, "{p:?}");
+    // MULTISAMPLE off: the coverage operations do not run (spec 4.1.3).
+    glDisable(GL_MULTISAMPLE);
+    assert_eq!(draw(&[GL_SAMPLE_ALPHA_TO_COVERAGE]), [255, 255, 255, 128]);
+    glEnable(GL_MULTISAMPLE);
+    assert_eq!(error(), GL_NO_ERROR);
+    // A single-sample framebuffer has no samples to drop.
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, 4, 4);
+    clear(0.0, 0.0, 0.0, 1.0);
+    glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glSampleCoverage(0.0, GL_FALSE as GLboolean);
+    glEnable(GL_SAMPLE_COVERAGE);
+    rect(0.0, 0.0, 4.0, 4.0);
+    assert_eq!(read(1, 1), [255, 255, 255, 128]);
+}
+
+/// Slanted edges, an interpolated colour, a point, a thin and a wide line and a
+/// bitmap: what MULTISAMPLE off must draw as a single-sample framebuffer does.
+fn slanted_scene() {
+    clear(0.0, 0.0, 0.2, 1.0);
+    glBegin(GL_TRIANGLES);
+    glColor3f(1.0, 0.0, 0.0);
+    glVertex2f(1.3, 2.1);
+    glColor3f(0.0, 1.0, 0.0);
+    glVertex2f(29.7, 9.35);
+    glColor3f(0.0, 0.0, 1.0);
+    glVertex2f(11.2, 30.6);
+    glEnd();
+    glColor3f(1.0, 1.0, 0.0);
+    glPointSize(3.0);
+    glBegin(GL_POINTS);
+    glVertex2f(25.3, 25.6);
+    glVertex2f(4.5, 28.5);
+    glEnd();
+    glBegin(GL_LINES);
+    glVertex2f(2.2, 31.0);
+    glVertex2f(30.6, 18.3);
+    glEnd();
+    glLineWidth(3.0);
+    glBegin(GL_LINES);
+    glVertex2f(18.0, 1.2);
+    glVertex2f(31.0, 14.7);
+    glEnd();
+    glLineWidth(1.0);
+    glPointSize(1.0);
+    glColor3f(1.0, 1.0, 1.0);
+    glRasterPos2f(20.0, 27.0);
+    let bits = [0b1010_0101u8, 0b0101_1010, 0b1111_0000];
+    unsafe { glBitmap(8, 3, 0.0, 0.0, 0.0, 0.0, bits.as_ptr()) };
+}
+
+#[test]
+fn multisample_disabled_draws_as_single_sample() {
+    let (w, h) = (32, 32);
+    let _c = Ctx::new(w, h);
+    let fb = multisample_fbo(w, h);
+    slanted_scene();
+    let smooth = resolve(fb, w, h);
+    glDisable(GL_MULTISAMPLE);
+    slanted_scene();
+    let hard = resolve(fb, w, h);
+    glEnable(GL_MULTISAMPLE);
+    // The same scene into a single-sample object.
+    let single = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, single);
+    let rb = color_rb(w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    slanted_scene();
+    let want = read_all(w, h);
+    assert_eq!(error(), GL_NO_ERROR);
+    let differ = |a: &[u8], b: &[u8]| a.chunks(4).zip(b.chunks(4)).filter(|(p, q)| p != q).count();
+    let first = hard.chunks(4).zip(want.chunks(4)).position(|(p, q)| p != q);
+    let at = first.map(|i| (i as i32 % w, i as i32 / w));
+    assert_eq!(
+        first, None,
+        "MULTISAMPLE off draws single-sample; differs at {at:?}"
+    );
+    assert!(
+        differ(&smooth, &want) > 20,
+        "MULTISAMPLE on softens the edges ({} pixels differ)",
+        differ(&smooth, &want)
+    );
 }

@@ -53,8 +53,10 @@ impl Rasterizer {
             }
             return;
         }
-        if p.line_width == 1 {
-            self.stipple_counter = s0.wrapping_add(Line::fragments(v));
+        // One pixel wide (of `pixel_grid` samples when MULTISAMPLE is off on a
+        // multisample framebuffer).
+        if p.line_width == state.pixel_grid {
+            self.stipple_counter = s0.wrapping_add(Line::fragments(v, state.pixel_grid));
             if let Some(mut l) = Line::setup(v, state, flat) {
                 l.stipple = p.line_stipple.map(|st| (st, s0));
                 let si = self.state_index(state);
@@ -165,7 +167,9 @@ impl Rasterizer {
             Smooth::point(v, smooth_point_diameter(v.size), state)
                 .map(|s| Prim::Smooth(Box::new(s)))
         } else {
-            Point::setup(v, aliased_point_width(v.size), state).map(Prim::Point)
+            // With whole pixels the width counts pixels (the size was scaled to samples).
+            let width = aliased_point_width(v.size / state.pixel_grid as f32);
+            Point::setup(v, width, state).map(Prim::Point)
         };
         if let Some(p) = prim {
             let si = self.state_index(state);

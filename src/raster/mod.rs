@@ -4,6 +4,7 @@
 //! primitives keep submission order, so the image is the same for any thread count.
 
 pub mod line;
+pub mod multisample;
 pub mod pixels;
 pub mod program;
 pub mod quality;
@@ -17,7 +18,7 @@ use rayon::prelude::*;
 
 use crate::fragment::texturing::Texturing;
 use crate::fragment::{ColorSumFog, FragmentOps};
-use crate::framebuffer::{ClearOp, Framebuffer, TILE};
+use crate::framebuffer::{ClearOp, Framebuffer, TILE, TileMut};
 use crate::state::MAX_TEXTURE_UNITS;
 pub use setup::{Line, Point, Triangle};
 
@@ -77,12 +78,44 @@ pub struct DrawState {
     pub prims: stipple::PrimRaster,
     /// `SOFTGL_QUALITY` of the context.
     pub quality: quality::Quality,
+    /// Samples along each axis of a pixel of the draw framebuffer (1: single-sample).
+    pub scale: i32,
+    /// `scale` when MULTISAMPLE is disabled on a multisample framebuffer, else 1: the
+    /// samples of a pixel then take one fragment, decided at the pixel's centre as a
+    /// single-sample framebuffer decides it (spec 3.2.1).
+    pub pixel_grid: i32,
+    /// The multisample fragment operations (spec 4.1.3), when one of them runs.
+    pub multisample: Option<multisample::Coverage>,
 }
 
 impl DrawState {
     /// How many attribute slots primitives interpolate.
     pub fn nattr(&self) -> usize {
         raster_attrs(self.texturing.coord_units(), self.sum_fog.is_some())
+    }
+
+    /// The fragment at sample-grid position (x, y) through the multisample fragment
+    /// operations (when they run) and the per-fragment operations.
+    #[inline]
+    pub fn fragment(&self, tile: &mut TileMut<'_>, x: i32, y: i32, z: u32, mut color: [f32; 4]) {
+        if let Some(ms) = &self.multisample
+            && !ms.apply(x, y, &mut color)
+        {
+            return;
+        }
+        let o = tile.offset(x, y);
+        self.ops.process(tile, o, z, color);
+    }
+
+    /// The polygon stipple's window coordinates of the fragment at sample-grid
+    /// position (x, y): those of its pixel.
+    #[inline]
+    pub fn pixel_of(&self, x: i32, y: i32) -> (i32, i32) {
+        if self.scale == 1 {
+            (x, y)
+        } else {
+            (x.div_euclid(self.scale), y.div_euclid(self.scale))
+        }
     }
 }
 

@@ -121,14 +121,14 @@ impl PixelRect {
                 let g = row + self.cols[(x - rx0) as usize] as usize;
                 let o = tile.offset(x, y);
                 match &self.data {
-                    PixelData::Color(c) => state.ops.process(tile, o, self.depth, shade(c[g])),
+                    PixelData::Color(c) => state.fragment(tile, x, y, self.depth, shade(c[g])),
                     PixelData::Depth(z) => {
                         let zi = (z[g] as f64 * state.depth_max as f64).round() as u32;
-                        state.ops.process(tile, o, zi, fixed);
+                        state.fragment(tile, x, y, zi, fixed);
                     }
                     PixelData::Bitmap(bits) => {
                         if bits[g] {
-                            state.ops.process(tile, o, self.depth, fixed);
+                            state.fragment(tile, x, y, self.depth, fixed);
                         }
                     }
                     PixelData::Stencil { values, write_mask } => {

@@ -131,12 +131,24 @@ impl Triangle {
         };
         // Barycentrics λ1, λ2 from the float vertex positions (the row's y term once).
         let dl = &self.dl;
-        let dy = y as f64 + 0.5 - self.origin[1];
+        let g = state.pixel_grid;
+        // The sample's centre; with whole pixels (MULTISAMPLE off on a multisample
+        // framebuffer) its pixel's, so every sample of a pixel shades alike.
+        let centre = |v: i32| (v.div_euclid(g) * g) as f64 + 0.5 * g as f64;
+        let dy = if g == 1 { y as f64 + 0.5 } else { centre(y) } - self.origin[1];
         let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
-        for i in 0..n {
-            let dx = (xa + i as i32) as f64 + 0.5 - self.origin[0];
-            f.l1[i] = (dl[0][0] * dx + r1) as f32;
-            f.l2[i] = (dl[1][0] * dx + r2) as f32;
+        if g == 1 {
+            for i in 0..n {
+                let dx = (xa + i as i32) as f64 + 0.5 - self.origin[0];
+                f.l1[i] = (dl[0][0] * dx + r1) as f32;
+                f.l2[i] = (dl[1][0] * dx + r2) as f32;
+            }
+        } else {
+            for i in 0..n {
+                let dx = centre(xa + i as i32) - self.origin[0];
+                f.l1[i] = (dl[0][0] * dx + r1) as f32;
+                f.l2[i] = (dl[1][0] * dx + r2) as f32;
+            }
         }
         if p.depth {
             let z = &self.z;
@@ -182,6 +194,14 @@ impl Triangle {
             self.texture_and_fog(state, &mut f, n);
         }
         let o = tile.offset(xa, y);
+        if let Some(ms) = &state.multisample {
+            // The multisample fragment operations (spec 4.1.3), a stage of their own.
+            let keep = ms.span(xa, y, &mut f.color[..n]);
+            for i in (0..n).filter(|i| (keep >> i) & 1 != 0) {
+                state.ops.process(tile, o + i, f.z[i], f.color[i]);
+            }
+            return;
+        }
         let color2 = !tile.color2.is_empty();
         let stencil = state.ops.stencil.is_some() && !tile.stencil.is_empty();
         if p.plain_ops && !color2 && !stencil {

@@ -34,6 +34,45 @@ fn pixel_span(lo: i64, hi: i64) -> (i32, i32) {
     (first as i32, last as i32 + 1)
 }
 
+/// A position snapped to 1/256 of a pixel of `k` × `k` samples, in the fixed point of
+/// the sample grid: with k = 1 `snap`; with a larger k exactly k times the snapped
+/// position of the single-sample framebuffer, so that edge functions (k² times theirs)
+/// cover the same pixel centres.
+fn snap_grid(v: f32, k: i32) -> Option<i64> {
+    if k == 1 {
+        return snap(v);
+    }
+    Some(snap(v / k as f32)? * k as i64)
+}
+
+/// The samples of the pixels of `k` × `k` samples whose centres may lie in [lo, hi]
+/// (fixed point of the sample grid), as a half-open range.
+fn whole_pixel_span(lo: i64, hi: i64, k: i32) -> (i32, i32) {
+    let (kone, khalf) = (k as i64 * ONE, k as i64 * HALF);
+    let first = (lo - khalf + kone - 1).div_euclid(kone);
+    let last = (hi - khalf).div_euclid(kone);
+    (first as i32 * k, (last as i32 + 1) * k)
+}
+
+/// The run [lo, hi) of steps i in [0, width) where every edge function e + s·i is
+/// non-negative (one run, the triangle being convex).
+fn covered_run(row: &[i64; 3], step: &[i64; 3], width: i64) -> (i64, i64) {
+    let (mut lo, mut hi) = (0i64, width);
+    for k in 0..3 {
+        let (e, s) = (row[k], step[k]);
+        if s > 0 {
+            // e + s·i ≥ 0 ⇔ i ≥ ⌈−e / s⌉
+            lo = lo.max(ceil_div(-e, s));
+        } else if s < 0 {
+            // e + s·i ≥ 0 ⇔ i ≤ ⌊e / −s⌋
+            hi = hi.min(e.div_euclid(-s) + 1);
+        } else if e < 0 {
+            hi = 0;
+        }
+    }
+    (lo.min(width), hi.max(0))
+}
+
 pub(super) fn intersect(a: [i32; 4], b: [i32; 4]) -> [i32; 4] {
     [
         a[0].max(b[0]),
@@ -146,9 +185,10 @@ impl Triangle {
     ) -> Option<Triangle> {
         let mut xs = [0i64; 3];
         let mut ys = [0i64; 3];
+        let g = state.pixel_grid;
         for i in 0..3 {
-            xs[i] = snap(v[i].x)?;
-            ys[i] = snap(v[i].y)?;
+            xs[i] = snap_grid(v[i].x, g)?;
+            ys[i] = snap_grid(v[i].y, g)?;
         }
         let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
         if area == 0 {
@@ -161,8 +201,15 @@ impl Triangle {
         let xs = order.map(|i| xs[i]);
         let ys = order.map(|i| ys[i]);
 
-        let (bx0, bx1) = pixel_span(*xs.iter().min().unwrap(), *xs.iter().max().unwrap());
-        let (by0, by1) = pixel_span(*ys.iter().min().unwrap(), *ys.iter().max().unwrap());
+        let span = |c: &[i64; 3]| {
+            let (lo, hi) = (*c.iter().min().unwrap(), *c.iter().max().unwrap());
+            if g == 1 {
+                pixel_span(lo, hi)
+            } else {
+                whole_pixel_span(lo, hi, g)
+            }
+        };
+        let ((bx0, bx1), (by0, by1)) = (span(&xs), span(&ys));
         let bbox = intersect([bx0, by0, bx1, by1], state.clip_rect);
         if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
             return None;
@@ -200,7 +247,13 @@ impl Triangle {
                 [edge[2][0] as f64 * inv, edge[2][1] as f64 * inv],
             ]
         };
-        let (dl_dx, dl_dy) = ([dl[0][0], dl[1][0]], [dl[0][1], dl[1][1]]);
+        // Texture derivatives are per pixel (window coordinates, spec 3.8.8), a
+        // multisample framebuffer's pixel being `scale` samples wide.
+        let ls = state.scale as f64;
+        let (dl_dx, dl_dy) = (
+            [dl[0][0] * ls, dl[1][0] * ls],
+            [dl[0][1] * ls, dl[1][1] * ls],
+        );
 
         let rebased = rebase_repeating_coords(v, &state.texturing);
         let v = rebased.as_ref().map_or(v, |r| r.each_ref());
@@ -279,6 +332,10 @@ impl Triangle {
         if r[0] >= r[2] || r[1] >= r[3] {
             return;
         }
+        if state.pixel_grid > 1 {
+            self.rasterize_whole_pixels(tile, state, r, state.pixel_grid);
+            return;
+        }
         let px0 = r[0] as i64 * ONE + HALF;
         let mut row = [0i64; 3];
         let mut step_x = [0i64; 3];
@@ -289,51 +346,75 @@ impl Triangle {
             step_x[k] = a * ONE;
             step_y[k] = b * ONE;
         }
+        for y in r[1]..r[3] {
+            // Covered pixels of a row of a convex triangle are one run: where each
+            // edge function, linear in x, is non-negative.
+            let width = (r[2] - r[0]) as i64;
+            let (lo, hi) = covered_run(&row, &step_x, width);
+            let (xa, xb) = (r[0] + lo as i32, r[0] + hi as i32);
+            for k in 0..3 {
+                row[k] += step_y[k];
+            }
+            self.emit_run(tile, state, y, xa, xb);
+        }
+    }
+
+    /// MULTISAMPLE disabled on a framebuffer of `k` × `k` samples a pixel: each
+    /// pixel's coverage is decided at its centre, and a covered pixel's samples (those
+    /// inside `r`) are all drawn, shaded at that centre (`shade_span`).
+    fn rasterize_whole_pixels(
+        &self,
+        tile: &mut TileMut<'_>,
+        state: &DrawState,
+        r: [i32; 4],
+        k: i32,
+    ) {
+        let (kone, khalf) = (k as i64 * ONE, k as i64 * HALF);
+        let (p0, p1) = (r[0].div_euclid(k), (r[2] - 1).div_euclid(k) + 1);
+        let cx0 = p0 as i64 * kone + khalf;
+        let step_x = self.edge.map(|[a, _, _]| a * kone);
+        for y in r[1]..r[3] {
+            let cy = y.div_euclid(k) as i64 * kone + khalf;
+            let row: [i64; 3] = std::array::from_fn(|i| {
+                self.edge[i][0] * cx0 + self.edge[i][1] * cy + self.edge[i][2] + self.bias[i]
+            });
+            let (lo, hi) = covered_run(&row, &step_x, (p1 - p0) as i64);
+            let xa = r[0].max((p0 + lo as i32) * k);
+            let xb = r[2].min((p0 + hi as i32) * k);
+            self.emit_run(tile, state, y, xa, xb);
+        }
+    }
+
+    /// Shade the covered run xa..xb of row y, less what the polygon stipple masks.
+    fn emit_run(&self, tile: &mut TileMut<'_>, state: &DrawState, y: i32, xa: i32, xb: i32) {
+        if xa >= xb {
+            return;
+        }
         let stipple = state
             .prims
             .polygon_stipple
             .as_ref()
             .filter(|_| self.stippled);
-        for y in r[1]..r[3] {
-            // Covered pixels of a row of a convex triangle are one run: where each
-            // edge function, linear in x, is non-negative.
-            let width = (r[2] - r[0]) as i64;
-            let (mut lo, mut hi) = (0i64, width);
-            for k in 0..3 {
-                let (e, s) = (row[k], step_x[k]);
-                if s > 0 {
-                    // e + s·i ≥ 0 ⇔ i ≥ ⌈−e / s⌉
-                    lo = lo.max(ceil_div(-e, s));
-                } else if s < 0 {
-                    // e + s·i ≥ 0 ⇔ i ≤ ⌊e / −s⌋
-                    hi = hi.min(e.div_euclid(-s) + 1);
-                } else if e < 0 {
-                    hi = 0;
-                }
-            }
-            let (xa, xb) = (r[0] + lo.min(width) as i32, r[0] + hi.max(0) as i32);
-            for k in 0..3 {
-                row[k] += step_y[k];
-            }
-            if xa >= xb {
-                continue;
-            }
-            match stipple {
-                None => self.shade_span(tile, state, y, xa, xb),
-                Some(rows) => {
-                    // Runs of pixels the stipple lets through.
-                    let mut x = xa;
-                    while x < xb {
-                        if !PrimRaster::polygon_stipple_bit(rows, x, y) {
-                            x += 1;
-                            continue;
-                        }
-                        let start = x;
-                        while x < xb && PrimRaster::polygon_stipple_bit(rows, x, y) {
-                            x += 1;
-                        }
-                        self.shade_span(tile, state, y, start, x);
+        match stipple {
+            None => self.shade_span(tile, state, y, xa, xb),
+            Some(rows) => {
+                // Runs of pixels the stipple lets through (the pixel's bit for each of
+                // its samples).
+                let bit = |x: i32| {
+                    let (px, py) = state.pixel_of(x, y);
+                    PrimRaster::polygon_stipple_bit(rows, px, py)
+                };
+                let mut x = xa;
+                while x < xb {
+                    if !bit(x) {
+                        x += 1;
+                        continue;
                     }
+                    let start = x;
+                    while x < xb && bit(x) {
+                        x += 1;
+                    }
+                    self.shade_span(tile, state, y, start, x);
                 }
             }
         }
@@ -347,7 +428,10 @@ fn ceil_div(a: i64, b: i64) -> i64 {
 
 pub struct Line {
     pub bbox: [i32; 4],
+    /// The end points, in pixels of `grid` × `grid` samples.
     v: [WinVertex; 2],
+    /// `DrawState::pixel_grid`: each fragment of the line is a whole pixel of samples.
+    grid: i32,
     flat: Option<[f32; 4]>,
     x_major: bool,
     units: usize,
@@ -370,9 +454,10 @@ fn major_span(ma: f32, mb: f32) -> (i32, i32, bool) {
 }
 
 impl Line {
-    /// How many fragments the one-pixel line produces, for the stipple counter.
-    pub fn fragments(v: [&WinVertex; 2]) -> u32 {
-        let [a, b] = v;
+    /// How many fragments the one-pixel line produces, for the stipple counter
+    /// (`grid` as `DrawState::pixel_grid`).
+    pub fn fragments(v: [&WinVertex; 2], grid: i32) -> u32 {
+        let [a, b] = v.map(|p| in_pixels(p, grid));
         if !(a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite())
             || a.x.abs().max(a.y.abs()).max(b.x.abs()).max(b.y.abs()) > MAX_COORD
         {
@@ -400,19 +485,23 @@ impl Line {
         if dx == 0.0 && dy == 0.0 {
             return None;
         }
+        let g = state.pixel_grid;
+        let v = v.map(|p| in_pixels(p, g));
+        let v = [&v[0], &v[1]];
         let bbox = [
             v[0].x.min(v[1].x).floor() as i32 - 1,
             v[0].y.min(v[1].y).floor() as i32 - 1,
             v[0].x.max(v[1].x).ceil() as i32 + 1,
             v[0].y.max(v[1].y).ceil() as i32 + 1,
         ];
-        let bbox = intersect(bbox, state.clip_rect);
+        let bbox = intersect(bbox.map(|c| c.saturating_mul(g)), state.clip_rect);
         if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
             return None;
         }
         Some(Line {
             bbox,
             v: rebase_repeating_coords(v, &state.texturing).unwrap_or([*v[0], *v[1]]),
+            grid: g,
             flat,
             x_major: dx.abs() >= dy.abs(),
             units: state.texturing.coord_units(),
@@ -436,6 +525,15 @@ impl Line {
         if r[0] >= r[2] || r[1] >= r[3] {
             return;
         }
+        // The samples r holds, and the pixels they belong to.
+        let rs = r;
+        let g = self.grid;
+        let r = [
+            r[0].div_euclid(g),
+            r[1].div_euclid(g),
+            (r[2] - 1).div_euclid(g) + 1,
+            (r[3] - 1).div_euclid(g) + 1,
+        ];
         let [a, b] = &self.v;
         let (ma, mb, na, nb) = if self.x_major {
             (a.x, b.x, a.y, b.y)
@@ -502,10 +600,23 @@ impl Line {
                 Some(sf) => sf.apply(color, &n, 1.0),
                 None => color,
             };
-            let o = tile.offset(x, y);
-            state.ops.process(tile, o, zi, color);
+            for sy in (y * g).max(rs[1])..((y + 1) * g).min(rs[3]) {
+                for sx in (x * g).max(rs[0])..((x + 1) * g).min(rs[2]) {
+                    state.fragment(tile, sx, sy, zi, color);
+                }
+            }
         }
     }
+}
+
+/// A window position in pixels of `grid` × `grid` samples (the vertex itself for 1).
+fn in_pixels(v: &WinVertex, grid: i32) -> WinVertex {
+    let mut p = *v;
+    if grid > 1 {
+        p.x /= grid as f32;
+        p.y /= grid as f32;
+    }
+    p
 }
 
 /// A non-antialiased point: the w×w square of fragments of spec 3.3.1.
@@ -519,8 +630,13 @@ impl Point {
     /// The square of `width` pixels: an odd width centred on the pixel holding the
     /// point, an even one on the pixel corner nearest to it. Positions snap to 1/256
     /// pixel first, as llvmpipe's do.
+    ///
+    /// With whole pixels (`DrawState::pixel_grid` > 1) `width` counts pixels and the
+    /// square covers all their samples.
     pub fn setup(v: &WinVertex, width: i32, state: &DrawState) -> Option<Point> {
-        let (sx, sy) = (snap(v.x)?, snap(v.y)?);
+        let g = state.pixel_grid;
+        let p = in_pixels(v, g);
+        let (sx, sy) = (snap(p.x)?, snap(p.y)?);
         let corner = |s: i64| -> i32 {
             if width % 2 == 1 {
                 (s.div_euclid(ONE) - (width as i64 - 1) / 2) as i32
@@ -529,7 +645,8 @@ impl Point {
             }
         };
         let (x0, y0) = (corner(sx), corner(sy));
-        let bbox = intersect([x0, y0, x0 + width, y0 + width], state.clip_rect);
+        let square = [x0, y0, x0 + width, y0 + width].map(|c| c.saturating_mul(g));
+        let bbox = intersect(square, state.clip_rect);
         if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
             return None;
         }
@@ -570,8 +687,7 @@ impl Point {
         let zi = crate::fragment::depth_value(self.v.z, state.depth_max);
         for y in r[1]..r[3] {
             for x in r[0]..r[2] {
-                let o = tile.offset(x, y);
-                state.ops.process(tile, o, zi, color);
+                state.fragment(tile, x, y, zi, color);
             }
         }
     }

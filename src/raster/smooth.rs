@@ -217,8 +217,7 @@ impl Smooth {
                 color[3] *= cov;
                 let z = a.z + t * (b.z - a.z);
                 let zi = crate::fragment::depth_value(z, state.depth_max);
-                let o = tile.offset(x, y);
-                state.ops.process(tile, o, zi, color);
+                state.fragment(tile, x, y, zi, color);
             }
         }
     }
