@@ -1651,7 +1651,21 @@ fn slanted_scene() {
     glPointSize(1.0);
     glColor3f(1.0, 1.0, 1.0);
     glRasterPos2f(20.0, 27.0);
-    let bits = [0b1010_0101u8, 0b0101_1010, 0b1111_0000];
+    // Three rows of 8 bits, each padded to GL_UNPACK_ALIGNMENT's 4 bytes.
+    let bits = [
+        0b1010_0101u8,
+        0,
+        0,
+        0,
+        0b0101_1010,
+        0,
+        0,
+        0,
+        0b1111_0000,
+        0,
+        0,
+        0,
+    ];
     unsafe { glBitmap(8, 3, 0.0, 0.0, 0.0, 0.0, bits.as_ptr()) };
 }
 
