@@ -1701,3 +1701,64 @@ fn multisample_disabled_draws_as_single_sample() {
         differ(&smooth, &want)
     );
 }
+
+#[test]
+fn multisample_points_are_discs_and_lines_rectangles() {
+    let (w, h) = (16, 16);
+    let _c = Ctx::new(w, h);
+    let fb = multisample_fbo(w, h);
+    // A point of size 6 at a pixel corner and a 3-wide line from x = 9 to 15 along
+    // y = 4, with and without antialiasing (spec 3.3.3, 3.4.4: it does not matter).
+    let scene = |smooth: bool| {
+        clear(0.0, 0.0, 0.0, 1.0);
+        if smooth {
+            glEnable(GL_POINT_SMOOTH);
+            glEnable(GL_LINE_SMOOTH);
+        }
+        glColor3f(1.0, 1.0, 1.0);
+        glPointSize(6.0);
+        glBegin(GL_POINTS);
+        glVertex2f(5.0, 9.0);
+        glEnd();
+        glLineWidth(3.0);
+        glBegin(GL_LINES);
+        glVertex2f(9.0, 4.0);
+        glVertex2f(15.0, 4.0);
+        glEnd();
+        glDisable(GL_POINT_SMOOTH);
+        glDisable(GL_LINE_SMOOTH);
+        resolve(fb, w, h)
+    };
+    let img = scene(false);
+    let red = |x: i32, y: i32| img[((y * w + x) * 4) as usize];
+    // The disc of radius 3 around (5, 9): the centre pixels full, the corner pixels of
+    // the bounding square hold no sample inside it, the pixels the edge crosses some.
+    assert_eq!((red(4, 8), red(5, 9), red(3, 10)), (255, 255, 255));
+    assert_eq!((red(2, 6), red(7, 11), red(2, 11)), (0, 0, 0));
+    assert!(
+        (1..255).contains(&red(3, 6)),
+        "an edge pixel: {}",
+        red(3, 6)
+    );
+    // The rectangle y in [2.5, 5.5], x in [9, 15]: rows 2 and 5 half covered.
+    assert_eq!(
+        (red(9, 3), red(14, 4), red(15, 4), red(8, 4)),
+        (255, 255, 0, 0)
+    );
+    assert_eq!((red(11, 2), red(11, 5), red(11, 1)), (128, 128, 0));
+    assert_eq!(scene(true), img, "antialiasing changes nothing");
+    // A stippled line keeps the unit-length pieces its pattern keeps.
+    clear(0.0, 0.0, 0.0, 1.0);
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(1, 0b0101);
+    glLineWidth(1.0);
+    glBegin(GL_LINES);
+    glVertex2f(0.0, 12.5);
+    glVertex2f(4.0, 12.5);
+    glEnd();
+    glDisable(GL_LINE_STIPPLE);
+    let img = resolve(fb, w, h);
+    let row: Vec<u8> = (0..5).map(|x| img[((12 * w + x) * 4) as usize]).collect();
+    assert_eq!(row, [255, 0, 255, 0, 0]);
+    assert_eq!(error(), GL_NO_ERROR);
+}

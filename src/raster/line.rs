@@ -43,6 +43,10 @@ impl Rasterizer {
     ) {
         let p = &state.prims;
         let s0 = self.stipple_counter;
+        if state.multisample_rasterization() {
+            self.multisample_line(fb, state, v, flat);
+            return;
+        }
         if p.line_smooth {
             let stipple = p.line_stipple.map(|st| (st, s0));
             let (prim, pieces) = Smooth::line(v, p.smooth_line_width, flat, state, stipple);
@@ -157,13 +161,79 @@ impl Rasterizer {
         }
     }
 
+    /// A line on a multisample framebuffer (spec 3.4.4): the antialiasing rectangle
+    /// (the line's width across, its length along), cut into the unit-length pieces
+    /// the stipple keeps, each piece two triangles covering the samples inside it.
+    fn multisample_line(
+        &mut self,
+        fb: &mut Framebuffer,
+        state: &Arc<DrawState>,
+        v: [&WinVertex; 2],
+        flat: Option<[f32; 4]>,
+    ) {
+        let [a, b] = v;
+        if !(a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite()) {
+            return;
+        }
+        let (dx, dy) = (b.x - a.x, b.y - a.y);
+        let len = dx.hypot(dy);
+        if len == 0.0 || !len.is_finite() {
+            return;
+        }
+        // The width of antialiased lines, and unit lengths, in samples.
+        let k = state.scale as f32;
+        let hw = state.prims.smooth_line_width / 2.0;
+        let (nx, ny) = (-dy / len * hw, dx / len * hw);
+        let pieces = (len / k).ceil() as u32;
+        let s0 = self.stipple_counter;
+        self.stipple_counter = s0.wrapping_add(pieces);
+        let mut draw = |r: &mut Rasterizer, t0: f32, t1: f32| {
+            let (p, q) = (between(a, b, t0), between(a, b, t1));
+            let mut c = [p, q, q, p];
+            for (i, cv) in c.iter_mut().enumerate() {
+                let side = if i == 0 || i == 1 { -1.0 } else { 1.0 };
+                cv.x += side * nx;
+                cv.y += side * ny;
+            }
+            for tri in [[0, 1, 2], [0, 2, 3]] {
+                if let Some(mut t) = Triangle::setup(tri.map(|i| &c[i]), state, flat) {
+                    t.stippled = false;
+                    let si = r.state_index(state);
+                    r.push(fb, si, Prim::Tri(t));
+                }
+            }
+        };
+        let Some(st) = state.prims.line_stipple else {
+            draw(self, 0.0, 1.0);
+            return;
+        };
+        let unit = k / len;
+        let mut i = 0;
+        while i < pieces {
+            if !st.bit(s0.wrapping_add(i)) {
+                i += 1;
+                continue;
+            }
+            let start = i;
+            while i < pieces && st.bit(s0.wrapping_add(i)) {
+                i += 1;
+            }
+            draw(self, start as f32 * unit, (i as f32 * unit).min(1.0));
+        }
+    }
+
     pub(super) fn submit_point(
         &mut self,
         fb: &mut Framebuffer,
         state: &Arc<DrawState>,
         v: &WinVertex,
     ) {
-        let prim = if state.prims.point_smooth {
+        let prim = if state.multisample_rasterization() {
+            // A disc of the antialiased point's diameter (spec 3.3.3), in samples.
+            let k = state.scale as f32;
+            let diameter = smooth_point_diameter(v.size / k) * k;
+            Point::disc(v, diameter, state).map(Prim::Point)
+        } else if state.prims.point_smooth {
             Smooth::point(v, smooth_point_diameter(v.size), state)
                 .map(|s| Prim::Smooth(Box::new(s)))
         } else {

@@ -107,6 +107,14 @@ impl DrawState {
         self.ops.process(tile, o, z, color);
     }
 
+    /// Multisample rasterization (spec 3.3.3, 3.4.4): a multisample framebuffer with
+    /// MULTISAMPLE enabled draws points as discs and lines as rectangles on its sample
+    /// grid, whether or not they are antialiased.
+    #[inline]
+    pub fn multisample_rasterization(&self) -> bool {
+        self.scale > 1 && self.pixel_grid == 1
+    }
+
     /// The polygon stipple's window coordinates of the fragment at sample-grid
     /// position (x, y): those of its pixel.
     #[inline]

@@ -624,6 +624,9 @@ pub struct Point {
     pub bbox: [i32; 4],
     v: WinVertex,
     units: usize,
+    /// A multisample point (spec 3.3.3): only the samples whose centres lie in the
+    /// disc of this radius around the point.
+    radius: Option<f32>,
 }
 
 impl Point {
@@ -654,6 +657,31 @@ impl Point {
             bbox,
             v: *v,
             units: state.texturing.coord_units(),
+            radius: None,
+        })
+    }
+
+    /// A point on a multisample framebuffer: the disc of `diameter` samples.
+    pub fn disc(v: &WinVertex, diameter: f32, state: &DrawState) -> Option<Point> {
+        if !(v.x.is_finite() && v.y.is_finite()) || v.x.abs().max(v.y.abs()) > MAX_COORD {
+            return None;
+        }
+        let r = diameter / 2.0;
+        let bbox = [
+            (v.x - r).floor() as i32,
+            (v.y - r).floor() as i32,
+            (v.x + r).ceil() as i32 + 1,
+            (v.y + r).ceil() as i32 + 1,
+        ];
+        let bbox = intersect(bbox, state.clip_rect);
+        if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
+            return None;
+        }
+        Some(Point {
+            bbox,
+            v: *v,
+            units: state.texturing.coord_units(),
+            radius: Some(r),
         })
     }
 
@@ -687,6 +715,12 @@ impl Point {
         let zi = crate::fragment::depth_value(self.v.z, state.depth_max);
         for y in r[1]..r[3] {
             for x in r[0]..r[2] {
+                if let Some(radius) = self.radius {
+                    let (dx, dy) = (x as f32 + 0.5 - self.v.x, y as f32 + 0.5 - self.v.y);
+                    if dx * dx + dy * dy > radius * radius {
+                        continue;
+                    }
+                }
                 state.fragment(tile, x, y, zi, color);
             }
         }
