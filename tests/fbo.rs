@@ -1178,7 +1178,11 @@ fn extensions_claim_arb_fbo_and_packed_depth_stencil() {
     // SAFETY: GL_EXTENSIONS is a static NUL-terminated string.
     let ext = unsafe { std::ffi::CStr::from_ptr(glGetString(GL_EXTENSIONS).cast()) };
     let ext = ext.to_str().unwrap();
-    for name in ["GL_ARB_framebuffer_object", "GL_EXT_packed_depth_stencil"] {
+    for name in [
+        "GL_ARB_framebuffer_object",
+        "GL_EXT_packed_depth_stencil",
+        "GL_ARB_multisample",
+    ] {
         assert!(ext.split(' ').any(|e| e == name), "{name} missing");
     }
     assert_eq!(integer(GL_MAX_SAMPLES), vec![4]);

@@ -157,9 +157,9 @@ impl Default for ColorBuffer {
 
 /// Multisampling (table 6.13). Multisample framebuffers (a window of a multisample
 /// visual, a multisample framebuffer object) are drawn at twice their size with every
-/// sample its own fragment, whatever this state says: it is kept and queried, but
-/// MULTISAMPLE off does not yet make such a framebuffer draw single-sample, and the
-/// coverage enables change no fragment.
+/// sample its own fragment; MULTISAMPLE off draws them single-sample (whole pixels,
+/// `DrawState::pixel_grid`), and the coverage enables run as the multisample fragment
+/// operations of `raster::multisample`.
 #[derive(Clone, Debug)]
 pub struct Multisample {
     pub enabled: bool,
