@@ -34,6 +34,9 @@ pub struct Visual {
     pub depth_bits: u32,
     pub stencil_bits: u32,
     pub accum_bits: u32,
+    /// Samples along each axis of a pixel: 1, or `fbo::MSAA_SCALE` for a multisample
+    /// visual (its window holds scale × scale samples a pixel).
+    pub scale: i32,
 }
 
 /// Between glBegin and glEnd.
@@ -95,7 +98,8 @@ impl Context {
             error: GL_NO_ERROR,
             visual,
             fb: Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits)
-                .with_accum(visual.accum_bits),
+                .with_accum(visual.accum_bits)
+                .with_scale(visual.scale),
             raster: Rasterizer::default(),
             begin: None,
             shared: share.unwrap_or_default(),
@@ -159,7 +163,7 @@ impl Context {
     pub fn resize(&mut self, width: i32, height: i32) -> Result<(), OutOfMemory> {
         self.flush();
         let fb = self.window_fb_mut();
-        if fb.width != width || fb.height != height {
+        if fb.pixel_size() != (width, height) {
             *fb = fb.resized(width, height)?;
         }
         if !self.sized {
@@ -199,8 +203,8 @@ impl Context {
         if !sc.enabled {
             return r;
         }
-        // A multisample framebuffer object renders at `scale`× its size.
-        let k = |v: i32| v.saturating_mul(self.fbo.scale);
+        // A multisample framebuffer renders at `scale`× its size.
+        let k = |v: i32| v.saturating_mul(self.fb.scale);
         [
             r[0].max(k(sc.x)),
             r[1].max(k(sc.y)),
@@ -251,14 +255,32 @@ impl Context {
             color_mask: c.color_mask,
             samples_passed: self.queries.active_counter(),
         };
+        // MULTISAMPLE disabled on a multisample framebuffer: primitives rasterize as on
+        // a single-sample one, their widths whole pixels of `scale` samples.
+        let pixel_grid = if fb.scale > 1 && !st.multisample.enabled {
+            fb.scale
+        } else {
+            1
+        };
+        let prims = if pixel_grid > 1 {
+            let mut p = crate::raster::stipple::PrimRaster::new(&self.state);
+            p.line_width *= pixel_grid;
+            p.smooth_line_width *= pixel_grid as f32;
+            p
+        } else {
+            crate::raster::stipple::PrimRaster::new(st)
+        };
         DrawState {
             clip_rect,
             ops,
             texturing: self.texturing(),
             sum_fog: self.sum_fog(),
             depth_max: fb.depth_max(),
-            prims: crate::raster::stipple::PrimRaster::new(st),
+            prims,
             quality: self.quality,
+            scale: fb.scale,
+            pixel_grid,
+            multisample: crate::raster::multisample::Coverage::new(&st.multisample, fb.scale),
         }
     }
 

@@ -9,6 +9,7 @@ use softgl::ffi::fbo::*;
 use softgl::ffi::get::glGetString;
 use softgl::ffi::immediate::*;
 use softgl::ffi::pixels::*;
+use softgl::ffi::primitive::*;
 use softgl::ffi::texture::*;
 use softgl::ffi::*;
 use softgl::gl::*;
@@ -797,6 +798,9 @@ fn multisample_edges_resolve_to_partial_coverage() {
     // A white rectangle whose right edge runs through the middle of column 4.
     glColor3f(1.0, 1.0, 1.0);
     rect(0.0, 0.0, 4.5, 8.0);
+    // GL_SAMPLE_BUFFERS and GL_SAMPLES are the draw framebuffer's.
+    assert_eq!(integer(GL_SAMPLE_BUFFERS), vec![1]);
+    assert_eq!(integer(GL_SAMPLES), vec![4]);
     // Reading samples directly is an error; a blit resolves them.
     let mut p = [0u8; 4];
     unsafe { glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p.as_mut_ptr().cast()) };
@@ -820,6 +824,31 @@ fn multisample_edges_resolve_to_partial_coverage() {
         edge[0] > 64 && edge[0] < 192,
         "half the samples covered: {edge:?}"
     );
+    assert_eq!(integer(GL_SAMPLE_BUFFERS), vec![0]);
+    assert_eq!(integer(GL_SAMPLES), vec![0]);
+    // Between multisample objects of equal samples, an equal-sized rectangle copies
+    // the samples as they are (GL 3.2, Mesa); another size is an error.
+    let ms2_fb = gen_fbo();
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ms2_fb);
+    let ms2 = gen_rb();
+    glBindRenderbuffer(GL_RENDERBUFFER, ms2);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, 8, 8);
+    glFramebufferRenderbuffer(
+        GL_DRAW_FRAMEBUFFER,
+        GL_COLOR_ATTACHMENT0,
+        GL_RENDERBUFFER,
+        ms2,
+    );
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fb);
+    glBlitFramebuffer(0, 0, 8, 8, 0, 0, 4, 4, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    glBlitFramebuffer(0, 0, 8, 8, 0, 0, 8, 8, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    assert_eq!(error(), GL_NO_ERROR);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms2_fb);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, single);
+    glBlitFramebuffer(0, 0, 8, 8, 0, 0, 8, 8, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, single);
+    assert_eq!(read(4, 3), edge, "the copied samples resolve alike");
     assert_eq!(error(), GL_NO_ERROR);
 }
 
@@ -1149,7 +1178,11 @@ fn extensions_claim_arb_fbo_and_packed_depth_stencil() {
     // SAFETY: GL_EXTENSIONS is a static NUL-terminated string.
     let ext = unsafe { std::ffi::CStr::from_ptr(glGetString(GL_EXTENSIONS).cast()) };
     let ext = ext.to_str().unwrap();
-    for name in ["GL_ARB_framebuffer_object", "GL_EXT_packed_depth_stencil"] {
+    for name in [
+        "GL_ARB_framebuffer_object",
+        "GL_EXT_packed_depth_stencil",
+        "GL_ARB_multisample",
+    ] {
         assert!(ext.split(' ').any(|e| e == name), "{name} missing");
     }
     assert_eq!(integer(GL_MAX_SAMPLES), vec![4]);
@@ -1478,4 +1511,258 @@ fn pixel_rectangles_land_alike_in_multisample_objects() {
     assert_eq!(a[5 * 8 + 5], [0, 255, 0, 255]);
     assert_eq!(a, b);
     let _ = c.pixel(0, 0);
+}
+
+/// A framebuffer object with a 4-sample colour renderbuffer of w×h, bound for drawing
+/// with a pixel-aligned orthographic projection.
+fn multisample_fbo(w: i32, h: i32) -> u32 {
+    let fb = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    let rb = gen_rb();
+    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    glViewport(0, 0, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, w as f64, 0.0, h as f64, -1.0, 1.0);
+    fb
+}
+
+/// Resolve the multisample `src` into a new single-sample object and read it all.
+fn resolve(src: u32, w: i32, h: i32) -> Vec<u8> {
+    let single = gen_fbo();
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, single);
+    let rb = color_rb(w, h);
+    glFramebufferRenderbuffer(
+        GL_DRAW_FRAMEBUFFER,
+        GL_COLOR_ATTACHMENT0,
+        GL_RENDERBUFFER,
+        rb,
+    );
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, src);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, single);
+    let img = read_all(w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, src);
+    img
+}
+
+fn read_all(w: i32, h: i32) -> Vec<u8> {
+    let mut img = vec![0u8; (w * h * 4) as usize];
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            w,
+            h,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            img.as_mut_ptr().cast(),
+        )
+    };
+    img
+}
+
+#[test]
+fn multisample_coverage_operations_keep_a_share_of_the_samples() {
+    let _c = Ctx::new(4, 4);
+    let fb = multisample_fbo(4, 4);
+    // A half-transparent white square over opaque black, drawn with `enables` on.
+    let draw = |enables: &[GLenum]| {
+        clear(0.0, 0.0, 0.0, 1.0);
+        for &e in enables {
+            glEnable(e);
+        }
+        glColor4f(1.0, 1.0, 1.0, 0.5);
+        rect(0.0, 0.0, 4.0, 4.0);
+        for &e in enables {
+            glDisable(e);
+        }
+        let img = resolve(fb, 4, 4);
+        assert!(img.chunks(4).all(|p| p == &img[..4]), "every pixel alike");
+        [img[0], img[1], img[2], img[3]]
+    };
+    // Nothing on: every sample white with alpha 0.5.
+    assert_eq!(draw(&[]), [255, 255, 255, 128]);
+    // Alpha 0.5 covers 2 of the 4 samples: half white, half the black background.
+    let p = draw(&[GL_SAMPLE_ALPHA_TO_COVERAGE]);
+    assert!((127..=128).contains(&p[0]), "alpha to coverage: {p:?}");
+    assert!(
+        (191..=192).contains(&p[3]),
+        "alpha 0.5 and 1 averaged: {p:?}"
+    );
+    // SAMPLE_COVERAGE 0.25 inverted keeps 3 of 4 samples.
+    glSampleCoverage(0.25, GL_TRUE as GLboolean);
+    let p = draw(&[GL_SAMPLE_COVERAGE]);
+    assert!((191..=192).contains(&p[0]), "coverage 0.25 inverted: {p:?}");
+    // ANDed with alpha to coverage's first 2 samples: 1 of 4.
+    let p = draw(&[GL_SAMPLE_COVERAGE, GL_SAMPLE_ALPHA_TO_COVERAGE]);
+    assert!((63..=64).contains(&p[0]), "both masks: {p:?}");
+    glSampleCoverage(0.25, GL_FALSE as GLboolean);
+    let p = draw(&[GL_SAMPLE_COVERAGE]);
+    assert!((63..=64).contains(&p[0]), "coverage 0.25: {p:?}");
+    glSampleCoverage(1.0, GL_FALSE as GLboolean);
+    // Alpha to one: every sample kept, alpha 1.
+    assert_eq!(draw(&[GL_SAMPLE_ALPHA_TO_ONE]), [255; 4]);
+    // Alpha to one after alpha to coverage: the coverage comes from alpha 0.5.
+    let p = draw(&[GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE]);
+    assert!((127..=128).contains(&p[0]) && p[3] == 255, "{p:?}");
+    // MULTISAMPLE off: the coverage operations do not run (spec 4.1.3).
+    glDisable(GL_MULTISAMPLE);
+    assert_eq!(draw(&[GL_SAMPLE_ALPHA_TO_COVERAGE]), [255, 255, 255, 128]);
+    glEnable(GL_MULTISAMPLE);
+    assert_eq!(error(), GL_NO_ERROR);
+    // A single-sample framebuffer has no samples to drop.
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, 4, 4);
+    clear(0.0, 0.0, 0.0, 1.0);
+    glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glSampleCoverage(0.0, GL_FALSE as GLboolean);
+    glEnable(GL_SAMPLE_COVERAGE);
+    rect(0.0, 0.0, 4.0, 4.0);
+    assert_eq!(read(1, 1), [255, 255, 255, 128]);
+}
+
+/// Slanted edges, an interpolated colour, a point, a thin and a wide line and a
+/// bitmap: what MULTISAMPLE off must draw as a single-sample framebuffer does.
+fn slanted_scene() {
+    clear(0.0, 0.0, 0.2, 1.0);
+    glBegin(GL_TRIANGLES);
+    glColor3f(1.0, 0.0, 0.0);
+    glVertex2f(1.3, 2.1);
+    glColor3f(0.0, 1.0, 0.0);
+    glVertex2f(29.7, 9.35);
+    glColor3f(0.0, 0.0, 1.0);
+    glVertex2f(11.2, 30.6);
+    glEnd();
+    glColor3f(1.0, 1.0, 0.0);
+    glPointSize(3.0);
+    glBegin(GL_POINTS);
+    glVertex2f(25.3, 25.6);
+    glVertex2f(4.5, 28.5);
+    glEnd();
+    glBegin(GL_LINES);
+    glVertex2f(2.2, 31.0);
+    glVertex2f(30.6, 18.3);
+    glEnd();
+    glLineWidth(3.0);
+    glBegin(GL_LINES);
+    glVertex2f(18.0, 1.2);
+    glVertex2f(31.0, 14.7);
+    glEnd();
+    glLineWidth(1.0);
+    glPointSize(1.0);
+    glColor3f(1.0, 1.0, 1.0);
+    glRasterPos2f(20.0, 27.0);
+    // Three rows of 8 bits, each padded to GL_UNPACK_ALIGNMENT's 4 bytes.
+    let bits = [
+        0b1010_0101u8,
+        0,
+        0,
+        0,
+        0b0101_1010,
+        0,
+        0,
+        0,
+        0b1111_0000,
+        0,
+        0,
+        0,
+    ];
+    unsafe { glBitmap(8, 3, 0.0, 0.0, 0.0, 0.0, bits.as_ptr()) };
+}
+
+#[test]
+fn multisample_disabled_draws_as_single_sample() {
+    let (w, h) = (32, 32);
+    let _c = Ctx::new(w, h);
+    let fb = multisample_fbo(w, h);
+    slanted_scene();
+    let smooth = resolve(fb, w, h);
+    glDisable(GL_MULTISAMPLE);
+    slanted_scene();
+    let hard = resolve(fb, w, h);
+    glEnable(GL_MULTISAMPLE);
+    // The same scene into a single-sample object.
+    let single = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, single);
+    let rb = color_rb(w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    slanted_scene();
+    let want = read_all(w, h);
+    assert_eq!(error(), GL_NO_ERROR);
+    let differ = |a: &[u8], b: &[u8]| a.chunks(4).zip(b.chunks(4)).filter(|(p, q)| p != q).count();
+    let first = hard.chunks(4).zip(want.chunks(4)).position(|(p, q)| p != q);
+    let at = first.map(|i| (i as i32 % w, i as i32 / w));
+    assert_eq!(
+        first, None,
+        "MULTISAMPLE off draws single-sample; differs at {at:?}"
+    );
+    assert!(
+        differ(&smooth, &want) > 20,
+        "MULTISAMPLE on softens the edges ({} pixels differ)",
+        differ(&smooth, &want)
+    );
+}
+
+#[test]
+fn multisample_points_are_discs_and_lines_rectangles() {
+    let (w, h) = (16, 16);
+    let _c = Ctx::new(w, h);
+    let fb = multisample_fbo(w, h);
+    // A point of size 6 at a pixel corner and a 3-wide line from x = 9 to 15 along
+    // y = 4, with and without antialiasing (spec 3.3.3, 3.4.4: it does not matter).
+    let scene = |smooth: bool| {
+        clear(0.0, 0.0, 0.0, 1.0);
+        if smooth {
+            glEnable(GL_POINT_SMOOTH);
+            glEnable(GL_LINE_SMOOTH);
+        }
+        glColor3f(1.0, 1.0, 1.0);
+        glPointSize(6.0);
+        glBegin(GL_POINTS);
+        glVertex2f(5.0, 9.0);
+        glEnd();
+        glLineWidth(3.0);
+        glBegin(GL_LINES);
+        glVertex2f(9.0, 4.0);
+        glVertex2f(15.0, 4.0);
+        glEnd();
+        glDisable(GL_POINT_SMOOTH);
+        glDisable(GL_LINE_SMOOTH);
+        resolve(fb, w, h)
+    };
+    let img = scene(false);
+    let red = |x: i32, y: i32| img[((y * w + x) * 4) as usize];
+    // The disc of radius 3 around (5, 9): the centre pixels full, the corner pixels of
+    // the bounding square hold no sample inside it, the pixels the edge crosses some.
+    assert_eq!((red(4, 8), red(5, 9), red(3, 10)), (255, 255, 255));
+    assert_eq!((red(2, 6), red(7, 11), red(2, 11)), (0, 0, 0));
+    assert!(
+        (1..255).contains(&red(3, 6)),
+        "an edge pixel: {}",
+        red(3, 6)
+    );
+    // The rectangle y in [2.5, 5.5], x in [9, 15]: rows 2 and 5 half covered.
+    assert_eq!(
+        (red(9, 3), red(14, 4), red(15, 4), red(8, 4)),
+        (255, 255, 0, 0)
+    );
+    assert_eq!((red(11, 2), red(11, 5), red(11, 1)), (128, 128, 0));
+    assert_eq!(scene(true), img, "antialiasing changes nothing");
+    // A stippled line keeps the unit-length pieces its pattern keeps.
+    clear(0.0, 0.0, 0.0, 1.0);
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(1, 0b0101);
+    glLineWidth(1.0);
+    glBegin(GL_LINES);
+    glVertex2f(0.0, 12.5);
+    glVertex2f(4.0, 12.5);
+    glEnd();
+    glDisable(GL_LINE_STIPPLE);
+    let img = resolve(fb, w, h);
+    let row: Vec<u8> = (0..5).map(|x| img[((12 * w + x) * 4) as usize]).collect();
+    assert_eq!(row, [255, 0, 255, 0, 0]);
+    assert_eq!(error(), GL_NO_ERROR);
 }
