@@ -44,7 +44,7 @@ impl Rasterizer {
     ) {
         let p = &state.prims;
         let s0 = self.stipple_counter;
-        let ends = v.map(super::setup::snap_line_end);
+        let ends = v.map(|e| super::setup::snap_line_end(e, state.scale));
         let v = [&ends[0], &ends[1]];
         if state.multisample_rasterization() {
             self.multisample_line(fb, state, v, flat);
@@ -95,13 +95,17 @@ impl Rasterizer {
         let x_major = dx.abs() >= dy.abs();
         let major = |p: &WinVertex| if x_major { p.x } else { p.y };
         let (ma, mb) = (major(a), major(b));
+        // Columns are whole pixels: of `g` samples when MULTISAMPLE is off on a
+        // multisample framebuffer, so the cuts fall where a single-sample one has them.
+        let g = state.pixel_grid.max(1);
+        let (pa, pb) = (ma / g as f32, mb / g as f32);
         // The columns from the first vertex up to, not including, the last: centres in
         // [ma, mb) going forwards, in (mb, ma] going backwards (as llvmpipe draws them,
         // measured with an end exactly on a column centre; the spec's diamond-exit
         // rule likewise keeps the start and drops the end). The parallelogram is cut
         // at those columns' outer edges, so the fill rule never decides an end column.
-        let (lo, hi) = (ma.min(mb), ma.max(mb));
-        let forward = mb >= ma;
+        let (lo, hi) = (pa.min(pb), pa.max(pb));
+        let forward = pb >= pa;
         let (first, end) = if forward {
             ((lo - 0.5).ceil() as i64, (hi - 0.5).ceil() as i64)
         } else {
@@ -112,7 +116,9 @@ impl Rasterizer {
         self.stipple_counter = s0.wrapping_add(count);
         let hw = state.prims.line_width as f32 / 2.0;
         let mut draw = |r: &mut Rasterizer, m0: f32, m1: f32| {
-            // The stretch [m0, m1] of the major axis, as fractions of the segment.
+            // The stretch [m0, m1] of the major axis (in pixels), as fractions of the
+            // segment.
+            let (m0, m1) = (m0 * g as f32, m1 * g as f32);
             let (t0, t1) = ((m0 - ma) / (mb - ma), (m1 - ma) / (mb - ma));
             let (p, q) = (between(a, b, t0), between(a, b, t1));
             let mut c = [p, q, q, p];
@@ -148,6 +154,7 @@ impl Rasterizer {
         } else {
             (cr[1], cr[3])
         };
+        let (clo, chi) = (clo.div_euclid(g), (chi + g - 1).div_euclid(g));
         let (klo, khi) = if forward {
             (clo as i64 - first, chi as i64 - first)
         } else {

@@ -30,9 +30,10 @@ pub(super) fn snap(v: f32) -> Option<i64> {
 /// A line's endpoint on the 1/256-pixel grid that triangles snap to, as llvmpipe snaps
 /// every primitive: a horizontal line at y = 125 reached through an orthographic
 /// projection arrives as 125.00001 and would otherwise leave the row the tie rule of
-/// `Line::rasterize` gives it. Out-of-range positions are left for setup to reject.
-pub fn snap_line_end(v: &WinVertex) -> WinVertex {
-    let grid = |c: f32| match snap(c) {
+/// `Line::rasterize` gives it. `k` is the draw framebuffer's samples per pixel along an
+/// axis (positions are in samples). Out-of-range positions are left for setup to reject.
+pub fn snap_line_end(v: &WinVertex, k: i32) -> WinVertex {
+    let grid = |c: f32| match snap_grid(c, k) {
         Some(i) => i as f32 / ONE as f32,
         None => c,
     };
