@@ -184,6 +184,25 @@ fn out_of_memory_cases() {
         failed_at + 1
     ));
 
+    // A display list's own copy of client pixels: 600 MiB of them cannot be copied
+    // beside the caller's 600 MiB under the limit: GL_OUT_OF_MEMORY, nothing compiled.
+    // (The caller's buffer is calloc'd and never touched, so it costs no memory.)
+    let pixels = vec![0u8; 600 << 20];
+    let l = unsafe { glGenLists(1) };
+    unsafe {
+        glNewList(l, GL_COMPILE);
+        glDrawPixels(10240, 15360, GL_RGBA, GL_UNSIGNED_BYTE, pixels.as_ptr().cast());
+        glEndList();
+    }
+    assert_eq!(errors(), vec![GL_OUT_OF_MEMORY], "glDrawPixels 600 MiB in a list");
+    drop(pixels);
+    unsafe {
+        glCallList(l);
+        glDeleteLists(l, 1);
+    }
+    assert_usable("after the display list", &buf);
+    report.push("glDrawPixels of 600 MiB compiled into a list: GL_OUT_OF_MEMORY".into());
+
     // A buffer object of 2 GiB: within what glBufferData accepts, beyond the limit.
     let mut b = 0;
     unsafe {

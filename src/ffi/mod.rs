@@ -160,7 +160,19 @@ pub(crate) fn image_command(
     if !c.compiling() || now {
         return f(c, data);
     }
-    let data = data.map(|d| d.to_vec());
+    // The list keeps its own copy of the client's pixels (spec 5.4); a copy the system
+    // cannot give is GL_OUT_OF_MEMORY rather than an abort, and nothing is compiled.
+    let data = match data {
+        Some(d) => {
+            let mut copy = Vec::new();
+            if copy.try_reserve_exact(d.len()).is_err() {
+                return c.error(crate::gl::GL_OUT_OF_MEMORY);
+            }
+            copy.extend_from_slice(d);
+            Some(copy)
+        }
+        None => None,
+    };
     let unpack = c.state.unpack;
     c.record(move |c| {
         let saved = std::mem::replace(&mut c.state.unpack, unpack);
