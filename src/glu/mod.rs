@@ -6,6 +6,8 @@
 
 pub mod mipmap;
 pub mod mipmap3d;
+pub mod nurbs;
+pub mod nurbs_api;
 pub mod project;
 pub mod quadric;
 pub mod tess;
