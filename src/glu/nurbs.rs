@@ -118,7 +118,7 @@ impl Kind {
 
 /// Checks a knot vector against its order: SGI's errors 1–5.
 pub fn check_knots(knots: &[f64], order: usize) -> Result<(), u32> {
-    if order < 1 || order > MAX_ORDER {
+    if !(1..=MAX_ORDER).contains(&order) {
         return Err(err::ORDER);
     }
     if knots.len() < 2 * order {
@@ -657,9 +657,14 @@ impl SurfaceJob<'_> {
                             i += 1;
                         }
                         if outline_polygon {
+                            // Whole cells outline as quads, as the GL's line meshes
+                            // SGI's libGLU draws them with.
                             for c in start..i {
-                                tri(sink, at(c, j + 1), at(c, j), at(c + 1, j + 1));
-                                tri(sink, at(c + 1, j + 1), at(c, j), at(c + 1, j));
+                                sink.begin(GL_LINE_LOOP);
+                                for (x, y) in [(c, j), (c + 1, j), (c + 1, j + 1), (c, j + 1)] {
+                                    sink.vertex(at(x, y));
+                                }
+                                sink.end();
                             }
                         } else {
                             // Counter-clockwise in (u, v): front facing along Su × Sv.
