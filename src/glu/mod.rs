@@ -36,9 +36,9 @@ pub const GLU_NURBS_ERROR37: GLenum = 100287;
 
 /// GLU_VERSION: GLU 1.3, the version whose interfaces are provided.
 pub const VERSION_STRING: &CStr = c"1.3 softgl";
-/// GLU_EXTENSIONS: softgl's GLU implements no GLU extensions (no NURBS tessellator,
-/// no object-space tessellation), so it claims none.
-pub const EXTENSIONS_STRING: &CStr = c"";
+/// GLU_EXTENSIONS: the NURBS tessellator callbacks (GLU_NURBS_MODE) and the
+/// object-space sampling methods, both in GLU 1.3 and both implemented (nurbs.rs).
+pub const EXTENSIONS_STRING: &CStr = c"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess";
 
 /// The message for a GL or GLU error code, as a static NUL-terminated string, or
 /// `None` for an unknown code (gluErrorString then returns NULL).
@@ -74,17 +74,46 @@ static TESS_ERRORS: [&CStr; 8] = [
     c"tessellation error 8",
 ];
 
-macro_rules! nurbs_errors {
-    ($($n:literal)*) => { [$( {
-        const S: &str = concat!("NURBS error ", $n, "\0");
-        match CStr::from_bytes_with_nul(S.as_bytes()) { Ok(s) => s, Err(_) => c"NURBS error" }
-    }, )*] };
-}
-
-static NURBS_ERRORS: [&CStr; 37] = nurbs_errors!(
-    1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33
-    34 35 36 37
-);
+/// SGI's NURBS error messages (Mesa's gluErrorString text), GLU_NURBS_ERROR1 first.
+static NURBS_ERRORS: [&CStr; 37] = [
+    c"spline order un-supported",
+    c"too few knots",
+    c"valid knot range is empty",
+    c"decreasing knot sequence knot",
+    c"knot multiplicity greater than order of spline",
+    c"gluEndCurve() must follow gluBeginCurve()",
+    c"gluBeginCurve() must precede gluEndCurve()",
+    c"missing or extra geometric data",
+    c"can't draw piecewise linear trimming curves",
+    c"missing or extra domain data",
+    c"missing or extra domain data",
+    c"gluEndTrim() must precede gluEndSurface()",
+    c"gluBeginSurface() must precede gluEndSurface()",
+    c"curve of improper type passed as trim curve",
+    c"gluBeginSurface() must precede gluBeginTrim()",
+    c"gluEndTrim() must follow gluBeginTrim()",
+    c"gluBeginTrim() must precede gluEndTrim()",
+    c"invalid or missing trim curve",
+    c"gluBeginTrim() must precede gluPwlCurve()",
+    c"piecewise linear trimming curve referenced twice",
+    c"piecewise linear trimming curve and nurbs curve mixed",
+    c"improper usage of trim data type",
+    c"nurbs curve referenced twice",
+    c"nurbs curve and piecewise linear trimming curve mixed",
+    c"nurbs surface referenced twice",
+    c"invalid property",
+    c"gluEndSurface() must follow gluBeginSurface()",
+    c"intersecting or misoriented trim curves",
+    c"intersecting trim curves",
+    c"UNUSED",
+    c"unconnected trim curves",
+    c"unknown knot error",
+    c"negative vertex count encountered",
+    c"negative byte-stride encounteed",
+    c"unknown type descriptor",
+    c"null control point reference",
+    c"duplicate point on piecewise linear trimming curve",
+];
 
 /// The string gluGetString returns for `name`, or `None` (NULL) for other names.
 pub fn get_string(name: GLenum) -> Option<&'static CStr> {

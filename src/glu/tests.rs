@@ -308,13 +308,20 @@ fn strings_and_matrices() {
     assert_eq!(error_string(GL_OUT_OF_MEMORY), Some(c"out of memory"));
     assert_eq!(error_string(GL_NO_ERROR), Some(c"no error"));
     assert!(error_string(GLU_NURBS_ERROR37).is_some());
+    assert_eq!(
+        error_string(GLU_NURBS_ERROR1),
+        Some(c"spline order un-supported")
+    );
     assert!(error_string(GLU_TESS_ERROR1).is_some());
     assert_eq!(error_string(12345), None);
     assert_eq!(
         get_string(GLU_VERSION).map(|s| &s.to_bytes()[..3]),
         Some(&b"1.3"[..])
     );
-    assert_eq!(get_string(GLU_EXTENSIONS), Some(c""));
+    assert_eq!(
+        get_string(GLU_EXTENSIONS),
+        Some(c"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess")
+    );
     assert_eq!(get_string(GL_VERSION), None);
     // Same pointer every call: static strings.
     assert_eq!(
