@@ -609,3 +609,57 @@ fn renderer_draws_trimmed_plane_and_path_length_refines() {
     // SAFETY: from gluNewNurbsRenderer.
     unsafe { gluDeleteNurbsRenderer(n) };
 }
+
+#[test]
+fn culling_discards_surfaces_outside_the_view() {
+    let n = tessellator(2.0, 2.0);
+    let ident = [
+        1.0f32, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+    ];
+    let vp = [0, 0, 100, 100];
+    gluNurbsProperty(n, GLU_AUTO_LOAD_MATRIX, 0.0);
+    // SAFETY: 16, 16 and 4 values.
+    unsafe { gluLoadSamplingMatrices(n, ident.as_ptr(), ident.as_ptr(), vp.as_ptr()) };
+    gluNurbsProperty(n, GLU_CULLING, 1.0);
+    let draw = |dx: f32| {
+        let mut ctl = [
+            dx,
+            0.0,
+            0.0,
+            dx,
+            0.5,
+            0.0,
+            dx + 0.5,
+            0.0,
+            0.0,
+            dx + 0.5,
+            0.5,
+            0.0,
+        ];
+        let mut k = [0.0f32, 0.0, 1.0, 1.0];
+        let mut k2 = k;
+        gluBeginSurface(n);
+        // SAFETY: 4 knots each way, 2×2 points.
+        unsafe {
+            gluNurbsSurface(
+                n,
+                4,
+                k.as_mut_ptr(),
+                4,
+                k2.as_mut_ptr(),
+                6,
+                3,
+                ctl.as_mut_ptr(),
+                2,
+                2,
+                GL_MAP2_VERTEX_3,
+            )
+        };
+        gluEndSurface(n);
+        take().prims.len()
+    };
+    assert_eq!(draw(0.0), 2, "inside the clip volume: drawn");
+    assert_eq!(draw(3.0), 0, "all control points beyond x = w: culled");
+    gluNurbsProperty(n, GLU_CULLING, 0.0);
+    assert_eq!(draw(3.0), 2);
+}
