@@ -191,10 +191,20 @@ fn out_of_memory_cases() {
     let l = unsafe { glGenLists(1) };
     unsafe {
         glNewList(l, GL_COMPILE);
-        glDrawPixels(10240, 15360, GL_RGBA, GL_UNSIGNED_BYTE, pixels.as_ptr().cast());
+        glDrawPixels(
+            10240,
+            15360,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            pixels.as_ptr().cast(),
+        );
         glEndList();
     }
-    assert_eq!(errors(), vec![GL_OUT_OF_MEMORY], "glDrawPixels 600 MiB in a list");
+    assert_eq!(
+        errors(),
+        vec![GL_OUT_OF_MEMORY],
+        "glDrawPixels 600 MiB in a list"
+    );
     drop(pixels);
     unsafe {
         glCallList(l);
