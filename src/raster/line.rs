@@ -74,6 +74,23 @@ impl Rasterizer {
         self.wide_line(fb, state, v, flat);
     }
 
+    /// One stretch of a line drawn as a quad's two triangles, never polygon-stippled.
+    fn line_quad(
+        &mut self,
+        fb: &mut Framebuffer,
+        state: &Arc<DrawState>,
+        c: &[WinVertex; 4],
+        flat: Option<[f32; 4]>,
+    ) {
+        for tri in [[0, 1, 2], [0, 2, 3]] {
+            if let Some(mut t) = Triangle::setup(tri.map(|i| &c[i]), state, flat) {
+                t.stippled = false;
+                let si = self.state_index(state);
+                self.push(fb, si, Prim::Tri(t));
+            }
+        }
+    }
+
     /// A wide aliased line: the parallelogram reaching w/2 either side of the segment
     /// along the minor axis, cut into the stretches of columns (rows, y-major) that the
     /// stipple produces, each drawn as two triangles.
@@ -130,14 +147,7 @@ impl Rasterizer {
                     cv.x += off;
                 }
             }
-            for tri in [[0, 1, 2], [0, 2, 3]] {
-                if let Some(mut t) = Triangle::setup(tri.map(|i| &c[i]), state, flat) {
-                    // A line is never polygon-stippled.
-                    t.stippled = false;
-                    let si = r.state_index(state);
-                    r.push(fb, si, Prim::Tri(t));
-                }
-            }
+            r.line_quad(fb, state, &c, flat);
         };
         let Some(st) = state.prims.line_stipple else {
             if end > first {
@@ -214,13 +224,7 @@ impl Rasterizer {
                 cv.x += side * nx;
                 cv.y += side * ny;
             }
-            for tri in [[0, 1, 2], [0, 2, 3]] {
-                if let Some(mut t) = Triangle::setup(tri.map(|i| &c[i]), state, flat) {
-                    t.stippled = false;
-                    let si = r.state_index(state);
-                    r.push(fb, si, Prim::Tri(t));
-                }
-            }
+            r.line_quad(fb, state, &c, flat);
         };
         let Some(st) = state.prims.line_stipple else {
             draw(self, 0.0, 1.0);

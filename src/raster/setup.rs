@@ -98,6 +98,13 @@ fn covered_run(row: &[i64; 3], step: &[i64; 3], width: i64) -> (i64, i64) {
     (lo.min(width), hi.max(0))
 }
 
+/// The part of `bbox` inside `tile`, or None when they do not meet.
+pub(super) fn in_tile(bbox: [i32; 4], tile: &TileMut<'_>) -> Option<[i32; 4]> {
+    let t = tile.x0 + TILE as i32;
+    let r = intersect(bbox, [tile.x0, tile.y0, t, tile.y0 + TILE as i32]);
+    (r[0] < r[2] && r[1] < r[3]).then_some(r)
+}
+
 pub(super) fn intersect(a: [i32; 4], b: [i32; 4]) -> [i32; 4] {
     [
         a[0].max(b[0]),
@@ -345,18 +352,9 @@ impl Triangle {
     }
 
     pub fn rasterize(&self, tile: &mut TileMut<'_>, state: &DrawState) {
-        let r = intersect(
-            self.bbox,
-            [
-                tile.x0,
-                tile.y0,
-                tile.x0 + TILE as i32,
-                tile.y0 + TILE as i32,
-            ],
-        );
-        if r[0] >= r[2] || r[1] >= r[3] {
+        let Some(r) = in_tile(self.bbox, tile) else {
             return;
-        }
+        };
         if state.pixel_grid > 1 {
             self.rasterize_whole_pixels(tile, state, r, state.pixel_grid);
             return;
@@ -538,18 +536,9 @@ impl Line {
     /// the line leaves pixel i's diamond at i+1 going forwards (at i going backwards), so
     /// the first pixel is drawn and the last is not.
     pub fn rasterize(&self, tile: &mut TileMut<'_>, state: &DrawState) {
-        let r = intersect(
-            self.bbox,
-            [
-                tile.x0,
-                tile.y0,
-                tile.x0 + TILE as i32,
-                tile.y0 + TILE as i32,
-            ],
-        );
-        if r[0] >= r[2] || r[1] >= r[3] {
+        let Some(r) = in_tile(self.bbox, tile) else {
             return;
-        }
+        };
         // The samples r holds, and the pixels they belong to.
         let rs = r;
         let g = self.grid;
@@ -711,18 +700,9 @@ impl Point {
     }
 
     pub fn rasterize(&self, tile: &mut TileMut<'_>, state: &DrawState) {
-        let r = intersect(
-            self.bbox,
-            [
-                tile.x0,
-                tile.y0,
-                tile.x0 + TILE as i32,
-                tile.y0 + TILE as i32,
-            ],
-        );
-        if r[0] >= r[2] || r[1] >= r[3] {
+        let Some(r) = in_tile(self.bbox, tile) else {
             return;
-        }
+        };
         let a = &self.v.attr;
         let color = [a[0], a[1], a[2], a[3]];
         let zero = [0.0f32; NATTR];

@@ -5,11 +5,11 @@
 //! within 1/255): a ramp of one pixel across each side and each end of the rectangle,
 //! 1 − clamp(distance outside the rectangle + ½), side and end ramps multiplied.
 
-use super::setup::{intersect, tex_coords};
+use super::setup::{in_tile, intersect, tex_coords};
 use super::stipple::LineStipple;
 use super::{ATTR_COLOR, DrawState, NATTR, WinVertex};
 use crate::fragment::texturing::TexCoord;
-use crate::framebuffer::{TILE, TileMut};
+use crate::framebuffer::TileMut;
 use crate::state::MAX_TEXTURE_UNITS;
 
 /// The region whose intersection with each pixel square is the coverage.
@@ -175,15 +175,9 @@ impl Smooth {
     }
 
     pub fn rasterize(&self, tile: &mut TileMut<'_>, state: &DrawState) {
-        let r = intersect(
-            self.bbox,
-            [
-                tile.x0,
-                tile.y0,
-                tile.x0 + TILE as i32,
-                tile.y0 + TILE as i32,
-            ],
-        );
+        let Some(r) = in_tile(self.bbox, tile) else {
+            return;
+        };
         let nattr = state.nattr();
         let zero = [0.0f32; NATTR];
         let mut tc = [TexCoord::default(); MAX_TEXTURE_UNITS];

@@ -9,10 +9,10 @@
 //! ∂s/∂x = 1/size and ∂t/∂y = −1/size, so the level of detail is that of a quad of the
 //! same size (λ = log2(texture size / point size)), as llvmpipe computes it.
 
-use super::setup::{intersect, pixels_from, snap, tex_coords};
+use super::setup::{in_tile, intersect, pixels_from, snap, tex_coords};
 use super::{DrawState, NATTR, WinVertex};
 use crate::fragment::texturing::TexCoord;
-use crate::framebuffer::{TILE, TileMut};
+use crate::framebuffer::TileMut;
 use crate::state::MAX_TEXTURE_UNITS;
 
 pub struct Sprite {
@@ -48,18 +48,9 @@ impl Sprite {
     }
 
     pub fn rasterize(&self, tile: &mut TileMut<'_>, state: &DrawState) {
-        let r = intersect(
-            self.bbox,
-            [
-                tile.x0,
-                tile.y0,
-                tile.x0 + TILE as i32,
-                tile.y0 + TILE as i32,
-            ],
-        );
-        if r[0] >= r[2] || r[1] >= r[3] {
+        let Some(r) = in_tile(self.bbox, tile) else {
             return;
-        }
+        };
         let a = &self.v.attr;
         let primary = [a[0], a[1], a[2], a[3]];
         let zero = [0.0f32; NATTR];
