@@ -128,6 +128,17 @@ fn new_store(size: usize) -> Result<Vec<u8>, GLenum> {
 pub const MAX_GEN_NAMES: usize = 1 << 24;
 
 impl Context {
+    /// Room for the `n` (≥ 0) names a glGen* call hands out, or None with
+    /// GL_OUT_OF_MEMORY recorded: glGen*(INT_MAX) would take minutes and gigabytes.
+    pub(crate) fn name_room(&mut self, n: i32) -> Option<Vec<u32>> {
+        let mut names = Vec::new();
+        if n as usize > MAX_GEN_NAMES || names.try_reserve_exact(n as usize).is_err() {
+            self.error(GL_OUT_OF_MEMORY);
+            return None;
+        }
+        Some(names)
+    }
+
     /// The name bound to a buffer target; INVALID_ENUM for another target.
     fn buffer_binding(&self, target: GLenum) -> Result<u32, GLenum> {
         let a = &self.client.arrays;
@@ -171,11 +182,7 @@ impl Context {
         if !self.outside_begin() {
             return None;
         }
-        let mut names = Vec::new();
-        if n as usize > MAX_GEN_NAMES || names.try_reserve_exact(n as usize).is_err() {
-            self.error(GL_OUT_OF_MEMORY);
-            return None;
-        }
+        let mut names = self.name_room(n)?;
         let mut shared = self.shared();
         let b = &mut shared.buffers;
         let mut next: u32 = 1;

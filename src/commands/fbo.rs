@@ -5,7 +5,6 @@
 
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use super::buffers::MAX_GEN_NAMES;
 use super::get::Val;
 use crate::context::Context;
 use crate::framebuffer::Framebuffer;
@@ -289,11 +288,7 @@ impl Context {
             self.error(GL_INVALID_VALUE);
             return None;
         }
-        let mut out = Vec::new();
-        if n as usize > MAX_GEN_NAMES || out.try_reserve_exact(n as usize).is_err() {
-            self.error(GL_OUT_OF_MEMORY);
-            return None;
-        }
+        let mut out = self.name_room(n)?;
         for _ in 0..n {
             while self.fbo.reserved.contains(&self.fbo.next)
                 || self.fbo.objects.contains_key(&self.fbo.next)
@@ -781,11 +776,7 @@ impl Context {
             self.error(GL_INVALID_VALUE);
             return None;
         }
-        let mut out = Vec::new();
-        if n as usize > MAX_GEN_NAMES || out.try_reserve_exact(n as usize).is_err() {
-            self.error(GL_OUT_OF_MEMORY);
-            return None;
-        }
+        let mut out = self.name_room(n)?;
         let mut s = self.shared();
         let r = &mut s.renderbuffers;
         for _ in 0..n {

@@ -35,10 +35,6 @@ impl QueryState {
     }
 }
 
-/// Most names one Gen call hands out: each costs memory in the name table, so a
-/// request beyond this is GL_OUT_OF_MEMORY rather than minutes of work.
-pub const MAX_GEN_NAMES: usize = 1 << 24;
-
 impl Context {
     pub fn gen_queries(&mut self, n: i32) -> Option<Vec<u32>> {
         if n < 0 {
@@ -49,11 +45,7 @@ impl Context {
             self.error(GL_INVALID_OPERATION);
             return None;
         }
-        let mut names = Vec::new();
-        if n as usize > MAX_GEN_NAMES || names.try_reserve_exact(n as usize).is_err() {
-            self.error(GL_OUT_OF_MEMORY);
-            return None;
-        }
+        let mut names = self.name_room(n)?;
         let q = &mut self.queries;
         let mut next: u32 = 1;
         while names.len() < n as usize {

@@ -6,7 +6,6 @@
 use std::collections::HashMap;
 use std::sync::Arc;
 
-use super::buffers::MAX_GEN_NAMES;
 use crate::context::Context;
 use crate::gl::*;
 use crate::state::MAX_TEXTURE_UNITS;
@@ -53,11 +52,7 @@ impl Context {
         if !self.outside_begin() {
             return None;
         }
-        let mut names = Vec::new();
-        if n as usize > MAX_GEN_NAMES || names.try_reserve_exact(n as usize).is_err() {
-            self.error(GL_OUT_OF_MEMORY);
-            return None;
-        }
+        let mut names = self.name_room(n)?;
         let mut shared = self.shared();
         let s = &mut shared.samplers;
         while names.len() < n as usize {

@@ -4,7 +4,6 @@
 
 use std::sync::Arc;
 
-use super::buffers::MAX_GEN_NAMES;
 use crate::context::Context;
 use crate::gl::*;
 use crate::state::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS};
@@ -159,12 +158,7 @@ impl Context {
         if !self.outside_begin() {
             return None;
         }
-        // glGenTextures(INT_MAX) would take minutes and gigabytes: refuse it.
-        let mut names = Vec::new();
-        if n as usize > MAX_GEN_NAMES || names.try_reserve_exact(n as usize).is_err() {
-            self.error(GL_OUT_OF_MEMORY);
-            return None;
-        }
+        let mut names = self.name_room(n)?;
         let mut shared = self.shared();
         let t = &mut shared.textures;
         while names.len() < n as usize {
