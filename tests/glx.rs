@@ -8,87 +8,33 @@
 
 use std::ffi::{CStr, c_int};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
-use std::sync::{Mutex, OnceLock};
+use std::process::{Command, Stdio};
+use std::sync::OnceLock;
 use std::time::Duration;
 
 use softgl::glx::consts::*;
 use softgl::glx::xlib::*;
 use softgl::glx::*;
 
-// ---- paths and tools ----
-
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// `target/<profile>`, where cargo put libsoftgl.so.
-fn profile_dir() -> PathBuf {
-    let exe = std::env::current_exe().expect("current_exe");
-    exe.parent()
-        .and_then(Path::parent)
-        .expect("test executable in target/<profile>/deps")
-        .to_path_buf()
-}
+// ---- paths and tools (tests/common/xvfb.rs) ----
 
 fn build_dir() -> PathBuf {
-    let d = profile_dir().join("glx_tests");
-    std::fs::create_dir_all(&d).expect("mkdir glx_tests");
-    d
+    xvfb::build_dir("glx_tests")
 }
 
 /// A folder where every Mesa library name is softgl.
 fn names() -> &'static PathBuf {
     static N: OnceLock<PathBuf> = OnceLock::new();
     N.get_or_init(|| {
-        let lib = profile_dir().join("libsoftgl.so");
         let dir = build_dir().join("names");
-        softgl::tools::lecture::make_names(&lib, &dir).expect("names folder");
+        softgl::tools::lecture::make_names(&library(), &dir).expect("names folder");
         dir
     })
 }
 
-fn have(tool: &str) -> bool {
-    Command::new("sh")
-        .args(["-c", &format!("command -v {tool}")])
-        .output()
-        .is_ok_and(|o| o.status.success())
-}
-
-fn skip(why: &str) {
-    println!("SKIPPED: {why}");
-}
-
-/// `cc -O1 src -o out args…`, or the compiler's complaint. Each `out` is built once per
-/// run: parallel tests share it (a binary rewritten while another test runs it fails
-/// to start).
+/// `cc -O1 src -o out args…` into the glx_tests folder, once per run.
 fn cc(src: &str, out: &str, args: &[&str]) -> Result<PathBuf, String> {
-    type Built = std::collections::HashMap<String, Result<PathBuf, String>>;
-    static BUILT: Mutex<Option<Built>> = Mutex::new(None);
-    let mut built = BUILT.lock().unwrap_or_else(|e| e.into_inner());
-    let built = built.get_or_insert_with(Default::default);
-    if let Some(r) = built.get(out) {
-        return r.clone();
-    }
-    let r = compile(src, out, args);
-    built.insert(out.to_string(), r.clone());
-    r
-}
-
-fn compile(src: &str, out: &str, args: &[&str]) -> Result<PathBuf, String> {
-    let out = build_dir().join(out);
-    let o = Command::new("cc")
-        .arg("-O1")
-        .arg(repo().join(src))
-        .arg("-o")
-        .arg(&out)
-        .args(args)
-        .output()
-        .map_err(|e| format!("cc: {e}"))?;
-    if !o.status.success() {
-        return Err(String::from_utf8_lossy(&o.stderr).into_owned());
-    }
-    Ok(out)
+    xvfb::cc(&build_dir(), src, out, args)
 }
 
 /// Flags that build against softgl by Mesa's names.
@@ -101,19 +47,11 @@ fn softgl_flags() -> Vec<String> {
     ]
 }
 
-fn text(o: &Output) -> String {
-    format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    )
-}
-
 // ---- an Xvfb of our own (the one tests/glut.rs uses) ----
 
 #[path = "common/xvfb.rs"]
 mod xvfb;
-use xvfb::Xvfb;
+use xvfb::{Xvfb, have, library, repo, skip, text};
 
 // ---- the structures softgl declares ----
 
@@ -441,7 +379,7 @@ fn one_softgl_behind_every_name() {
     // Every GL, GLU, GLX and OSMesa function the library exports.
     let exported: Vec<String> = Command::new("nm")
         .args(["-D", "--defined-only"])
-        .arg(profile_dir().join("libsoftgl.so"))
+        .arg(library())
         .output()
         .map(|o| {
             String::from_utf8_lossy(&o.stdout)

@@ -6,9 +6,12 @@
 
 mod common;
 use common::ctx::*;
+#[path = "common/xvfb.rs"]
+mod xvfb;
+use xvfb::{Xvfb, have, library, profile_dir, repo};
 
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use softgl::ffi::arrays::*;
@@ -186,93 +189,11 @@ fn npot_texture_draws_each_texel() {
 
 // ---- piglit under Xvfb ----
 
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// `target/<profile>`, where cargo put libsoftgl.so.
-fn profile_dir() -> PathBuf {
-    let exe = std::env::current_exe().expect("current_exe");
-    exe.parent()
-        .and_then(Path::parent)
-        .expect("test executable in target/<profile>/deps")
-        .to_path_buf()
-}
-
-fn have(tool: &str) -> bool {
-    Command::new("sh")
-        .args(["-c", &format!("command -v {tool}")])
-        .output()
-        .is_ok_and(|o| o.status.success())
-}
-
 /// Where Debian's piglit package puts its tests (PIGLIT_DIR overrides it).
 fn piglit_dir() -> PathBuf {
     std::env::var_os("PIGLIT_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from("/usr/lib/x86_64-linux-gnu/piglit"))
-}
-
-struct Xvfb {
-    child: Child,
-    display: String,
-}
-
-impl Xvfb {
-    /// `Xvfb :N` on a free display number (the range is apart from tests/glx.rs').
-    fn start() -> Xvfb {
-        let base = 3000 + (std::process::id() % 500) * 4;
-        for n in base..base + 40 {
-            let sock = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
-            if sock.exists() || Path::new(&format!("/tmp/.X{n}-lock")).exists() {
-                continue;
-            }
-            let mut child = Command::new("Xvfb")
-                .arg(format!(":{n}"))
-                .args([
-                    "-screen",
-                    "0",
-                    "1024x768x24",
-                    "-nolisten",
-                    "tcp",
-                    "-noreset",
-                ])
-                .stdout(Stdio::null())
-                .stderr(Stdio::null())
-                .spawn()
-                .expect("spawn Xvfb");
-            let t = Instant::now();
-            while t.elapsed() < Duration::from_secs(10) {
-                if let Ok(Some(_)) = child.try_wait() {
-                    break; // lost the number to another server: try the next
-                }
-                if sock.exists() {
-                    return Xvfb {
-                        child,
-                        display: format!(":{n}"),
-                    };
-                }
-                std::thread::sleep(Duration::from_millis(50));
-            }
-            let _ = child.kill();
-            let _ = child.wait();
-        }
-        panic!("could not start Xvfb on any display number");
-    }
-}
-
-impl Drop for Xvfb {
-    fn drop(&mut self) {
-        // SIGTERM lets the server remove its socket and lock file.
-        // SAFETY: kill(2) on the pid of our own child, which has not been reaped.
-        unsafe { libc::kill(self.child.id() as libc::pid_t, libc::SIGTERM) };
-        let t = Instant::now();
-        while matches!(self.child.try_wait(), Ok(None)) && t.elapsed() < Duration::from_secs(5) {
-            std::thread::sleep(Duration::from_millis(20));
-        }
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
 }
 
 /// One line of c_tests/piglit_pass.txt.
@@ -357,19 +278,12 @@ fn listed_piglit_tests_pass_on_softgl() {
         return println!("SKIPPED: Xvfb is not installed (apt-get install xvfb)");
     }
     let names = profile_dir().join("piglit_names");
-    // `cargo test` refreshes deps/libsoftgl.so; the copy beside it only `cargo build`
-    // does: take the newer.
-    let lib = [
-        profile_dir().join("libsoftgl.so"),
-        profile_dir().join("deps/libsoftgl.so"),
-    ]
-    .into_iter()
-    .filter_map(|p| Some((std::fs::metadata(&p).ok()?.modified().ok()?, p)))
-    .max_by_key(|(t, _)| *t)
-    .map(|(_, p)| p)
-    .expect("libsoftgl.so is built beside the tests");
-    softgl::tools::lecture::make_names(&lib, &names).expect("names folder");
-    let x = Xvfb::start();
+    softgl::tools::lecture::make_names(&library(), &names).expect("names folder");
+    // piglit's windows reach 1024 pixels; -noreset keeps the server up between the
+    // tests' connections.
+    let Some(x) = Xvfb::start_screen("1024x768x24", &["-noreset"]) else {
+        return;
+    };
 
     // First make sure the GL piglit gets is softgl, not the system's libGL.
     let (r, text) = run_piglit(&x, &names, &["glinfo".into()], Duration::from_secs(30));

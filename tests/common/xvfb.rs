@@ -1,5 +1,6 @@
 //! Helpers for tests that run C programs under an Xvfb of their own: where the build
-//! is, compiling a program once per run, and the server (tests/glut.rs and tests/glx.rs).
+//! is, compiling a program once per run, and the server (tests/glut.rs, glx.rs, mujoco.rs
+//! and piglit.rs).
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
@@ -97,6 +98,11 @@ pub struct Xvfb {
 impl Xvfb {
     /// Start `Xvfb :N -screen 0 640x480x24 extra…` on a free display number.
     pub fn start(extra: &[&str]) -> Option<Xvfb> {
+        Xvfb::start_screen("640x480x24", extra)
+    }
+
+    /// `start` with a screen of `screen` (WxHxD).
+    pub fn start_screen(screen: &str, extra: &[&str]) -> Option<Xvfb> {
         if !have("Xvfb") {
             skip("Xvfb is not installed (apt-get install xvfb)");
             return None;
@@ -114,7 +120,7 @@ impl Xvfb {
             }
             let mut child = Command::new("Xvfb")
                 .arg(format!(":{n}"))
-                .args(["-screen", "0", "640x480x24", "-nolisten", "tcp"])
+                .args(["-screen", "0", screen, "-nolisten", "tcp"])
                 .args(extra)
                 .stdout(Stdio::null())
                 .stderr(Stdio::null())
