@@ -190,8 +190,9 @@ impl Context {
         if !self.state.eval.vertex_map_enabled(2) {
             return;
         }
-        // FILL evaluates inner rows twice, LINE every point twice.
-        if 2 * span(i1, i2) * span(j1, j2) > MAX_MESH_VERTICES {
+        // FILL evaluates inner rows twice, LINE every point twice. Saturating: two spans
+        // of 2^32 points overflow i64 (and a wrapped product would pass the check).
+        if span(i1, i2).saturating_mul(span(j1, j2)).saturating_mul(2) > MAX_MESH_VERTICES {
             return self.error(GL_OUT_OF_MEMORY);
         }
         let g = self.state.eval.grid2;
