@@ -376,10 +376,28 @@ impl Context {
             return;
         };
         let v = prim.program.vertex(&self.state, Vec4::new(x, y, z, w));
+        self.push_vertex(v);
+    }
+
+    /// A vertex the vertex stage has already processed (the same element of a
+    /// DrawElements again): it joins the primitive as it is.
+    pub(crate) fn push_vertex(&mut self, v: ClipVertex) {
+        let Some(prim) = self.begin.as_mut() else {
+            return;
+        };
         prim.vertices.push(v);
         if prim.vertices.len() >= MAX_BATCH_VERTICES {
             self.split_batch();
         }
+    }
+
+    /// glVertex with the current attributes, returning the processed vertex (for the
+    /// vertex cache of DrawElements).
+    pub(crate) fn vertex_processed(&mut self, obj: Vec4) -> Option<ClipVertex> {
+        let prim = self.begin.as_mut()?;
+        let v = prim.program.vertex(&self.state, obj);
+        self.push_vertex(v);
+        Some(v)
     }
 
     /// Draw what a long glBegin/glEnd holds so far, keeping what the next

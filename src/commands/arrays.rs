@@ -19,7 +19,9 @@ use crate::state::MAX_TEXTURE_UNITS;
 use crate::state::client::{
     ArrayPointer, ClientAttribs, MAX_CLIENT_ATTRIB_STACK_DEPTH, VertexArrays,
 };
+use crate::vertex::clip::ClipVertex;
 use crate::vertex::component::{decode, type_size};
+use glam::Vec4;
 
 /// The caller's memory that array pointers, index pointers and buffer-data pointers
 /// point into. Reading it needs the caller's promise that the bytes are there, so only
@@ -287,6 +289,35 @@ impl Range<'_> {
             Range::Sequential(f, _) => f + k as u32,
             Range::Indexed(ix) => ix[k],
         }
+    }
+}
+
+/// The post-transform vertex cache of one DrawElements: element i in slot i mod size.
+struct VertexCache {
+    slots: Vec<Option<(u32, ClipVertex)>>,
+    mask: usize,
+}
+
+impl VertexCache {
+    /// Room for the vertices a mesh's neighbouring rows share, and no more slots than
+    /// the draw has elements (each slot is cleared up front).
+    fn new(elements: usize) -> VertexCache {
+        let size = elements.next_power_of_two().clamp(16, 4096);
+        VertexCache {
+            slots: vec![None; size],
+            mask: size - 1,
+        }
+    }
+
+    fn get(&self, i: u32) -> Option<&ClipVertex> {
+        match &self.slots[i as usize & self.mask] {
+            Some((j, v)) if *j == i => Some(v),
+            _ => None,
+        }
+    }
+
+    fn put(&mut self, i: u32, v: ClipVertex) {
+        self.slots[i as usize & self.mask] = Some((i, v));
     }
 }
 
@@ -649,6 +680,31 @@ impl Context {
         // An array colour is a glColor: GL_COLOR_MATERIAL follows it (decided once, not
         // per vertex).
         let track = self.state.lighting.color_material;
+        // DrawElements names most vertices several times (a mesh's vertex is in about
+        // six triangles). The vertex stage's result depends only on the element, the
+        // rest of its input being constant during the draw, so each is processed once
+        // and reused while it stays in a small cache. Not with COLOR_MATERIAL: each
+        // element's colour must reach the material in order.
+        if let Range::Indexed(ix) = &range
+            && !track
+            && src.vertex.is_some()
+        {
+            let mut cache = VertexCache::new(ix.len());
+            for &i in ix.iter() {
+                if let Some(v) = cache.get(i) {
+                    self.push_vertex(*v);
+                    continue;
+                }
+                if let Some(v) = src.apply(i, &mut self.state.current, mem)
+                    && let Some(p) = self.vertex_processed(Vec4::from_array(v))
+                {
+                    cache.put(i, p);
+                }
+            }
+            self.end();
+            self.state.current = saved;
+            return;
+        }
         for k in 0..range.len() {
             let v = src.apply(range.get(k), &mut self.state.current, mem);
             if track {

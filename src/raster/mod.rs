@@ -161,6 +161,8 @@ pub struct Rasterizer {
     pub threads: usize,
     /// The line stipple counter s (spec 3.4.2).
     stipple_counter: u32,
+    /// Each tile's primitives, kept between flushes so the lists need not grow again.
+    bins: Vec<Vec<u32>>,
 }
 
 impl Default for Rasterizer {
@@ -170,6 +172,7 @@ impl Default for Rasterizer {
             prims: Vec::new(),
             threads: default_threads(),
             stipple_counter: 0,
+            bins: Vec::new(),
         }
     }
 }
@@ -282,7 +285,9 @@ impl Rasterizer {
         let tiles_x = fb.tiles_x;
         let tiles_y = fb.tiles_y;
         // Bin: each tile lists the primitives that touch it, in submission order.
-        let mut bins: Vec<Vec<u32>> = vec![Vec::new(); tiles_x * tiles_y];
+        let mut bins = std::mem::take(&mut self.bins);
+        bins.iter_mut().for_each(Vec::clear);
+        bins.resize_with(tiles_x * tiles_y, Vec::new);
         for (i, (_, p)) in self.prims.iter().enumerate() {
             let [x0, y0, x1, y1] = p.bbox();
             if x0 >= x1 || y0 >= y1 {
@@ -322,5 +327,6 @@ impl Rasterizer {
         });
         self.prims.clear();
         self.states.clear();
+        self.bins = bins;
     }
 }

@@ -24,7 +24,12 @@ pub(super) fn snap(v: f32) -> Option<i64> {
     if !v.is_finite() || v.abs() > MAX_COORD {
         return None;
     }
-    Some((v * ONE as f32).round() as i64)
+    // Rounded half away from zero, as f32::round, without its library call (baseline
+    // x86_64 has no rounding instruction): |v|·256 < 2^31 plus ½ is exact in f64
+    // whenever the sum can reach the next integer, and the cast truncates.
+    let s = v * ONE as f32;
+    let r = (s.abs() as f64 + 0.5) as i64;
+    Some(if s < 0.0 { -r } else { r })
 }
 
 /// A line's endpoint on the 1/256-pixel grid that triangles snap to, as llvmpipe snaps
@@ -743,5 +748,29 @@ mod tests {
         // [0.6, 2.4]: only pixel 1's centre.
         assert_eq!(pixel_span(154, 614), (1, 2));
         assert_eq!(pixel_span(-300, -100), (-1, 0));
+    }
+
+    #[test]
+    fn snap_rounds_as_f32_round() {
+        let mut vals = vec![0.0f32, -0.0, 1e-30, -1e-30, MAX_COORD, -MAX_COORD];
+        // Ties (k/512 ± nothing), their neighbours, and values far from the origin.
+        for k in -4000i32..4000 {
+            let t = k as f32 / 512.0;
+            vals.extend([
+                t,
+                f32::from_bits(t.to_bits() + 1),
+                f32::from_bits(t.to_bits().wrapping_sub(1)),
+            ]);
+            let far = k as f32 * 1048.5731;
+            vals.extend([far, far + 1.0 / 512.0, far - 1.0 / 512.0]);
+        }
+        for v in vals
+            .into_iter()
+            .filter(|v| v.is_finite() && v.abs() <= MAX_COORD)
+        {
+            assert_eq!(snap(v), Some((v * ONE as f32).round() as i64), "{v}");
+        }
+        assert_eq!(snap(f32::NAN), None);
+        assert_eq!(snap(MAX_COORD * 2.0), None);
     }
 }

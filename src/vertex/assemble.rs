@@ -171,6 +171,10 @@ impl Sink<'_> {
         c: &ClipVertex,
         provoking: &ClipVertex,
     ) {
+        if self.vp.prims.mode == [GL_FILL, GL_FILL] {
+            // What `polygon` would do, without copying the vertices.
+            return self.fill_triangle([a, b, c], provoking);
+        }
         self.polygon(&[*a, *b, *c], provoking, Cut::Fan);
     }
 
@@ -304,28 +308,35 @@ impl Sink<'_> {
     fn fill_triangle(&mut self, t: [&ClipVertex; 3], provoking: &ClipVertex) {
         let g = self.vp.guard;
         let codes = t.map(|v| outcode(v, g));
-        let mut win: Vec<WinVertex> = if codes.iter().all(|&c| c == 0) {
-            t.iter().map(|v| self.vp.window(v)).collect()
-        } else if codes[0] & codes[1] & codes[2] != 0 {
-            return;
-        } else {
-            clip_polygon(&t.map(|v| *v), g, self.vp.nattr)
-                .iter()
-                .filter(|v| v.clip.w > 0.0)
-                .map(|v| self.vp.window(v))
-                .collect()
-        };
-        if win.len() < 3 {
+        if codes.iter().all(|&c| c == 0) {
+            // The common case, inside the guard band: no clipping, no allocation.
+            let mut win = t.map(|v| self.vp.window(v));
+            return self.fill_window(&mut win, provoking, false);
+        }
+        if codes[0] & codes[1] & codes[2] != 0 {
             return;
         }
-        let Some(front) = self.facing(&win) else {
+        let mut win: Vec<WinVertex> = clip_polygon(&t.map(|v| *v), g, self.vp.nattr)
+            .iter()
+            .filter(|v| v.clip.w > 0.0)
+            .map(|v| self.vp.window(v))
+            .collect();
+        if win.len() >= 3 {
+            self.fill_window(&mut win, provoking, true);
+        }
+    }
+
+    /// A filled triangle after clipping (`clipped`: cut into the convex polygon
+    /// `win`): culled, offset, rasterized as a fan.
+    fn fill_window(&mut self, win: &mut [WinVertex], provoking: &ClipVertex, clipped: bool) {
+        let Some(front) = self.facing(win) else {
             return;
         };
-        let flat = self.vp.face_colors(&mut win, provoking, front);
-        self.offset(&mut win, GL_FILL);
+        let flat = self.vp.face_colors(win, provoking, front);
+        self.offset(win, GL_FILL);
         // Mesa's clipper hands a cut triangle on as a fan with its first vertex last,
         // which feedback shows (measured); the rasterizer fills the same triangles.
-        let last = codes.iter().any(|&c| c != 0) && !matches!(self.raster, Output::Render(_));
+        let last = clipped && !matches!(self.raster, Output::Render(_));
         for i in 1..win.len() - 1 {
             let tri = if last {
                 [&win[i], &win[i + 1], &win[0]]
