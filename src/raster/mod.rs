@@ -131,6 +131,12 @@ impl DrawState {
 #[allow(clippy::large_enum_variant)] // most primitives are triangles: boxing them would cost an allocation each
 enum Prim {
     Tri(Triangle),
+    /// A filled triangle's window vertices, set up when the batch is flushed: setup
+    /// is a pure function of the vertices and the state, so the flush runs it on every
+    /// thread (in submission order all the same) instead of the thread issuing vertices.
+    Unset([WinVertex; 3], Option<[f32; 4]>),
+    /// A triangle setup rejected (no area, outside the clip rectangle).
+    Culled,
     Line(Line),
     Point(Point),
     Smooth(Box<smooth::Smooth>),
@@ -143,6 +149,7 @@ impl Prim {
     fn bbox(&self) -> [i32; 4] {
         match self {
             Prim::Tri(t) => t.bbox,
+            Prim::Unset(..) | Prim::Culled => [0; 4],
             Prim::Line(l) => l.bbox,
             Prim::Point(p) => p.bbox,
             Prim::Smooth(s) => s.bbox,
@@ -163,6 +170,8 @@ pub struct Rasterizer {
     stipple_counter: u32,
     /// Each tile's primitives, kept between flushes so the lists need not grow again.
     bins: Vec<Vec<u32>>,
+    /// The primitives' bounding boxes, compact for binning.
+    boxes: Vec<[i32; 4]>,
 }
 
 impl Default for Rasterizer {
@@ -173,6 +182,7 @@ impl Default for Rasterizer {
             threads: default_threads(),
             stipple_counter: 0,
             bins: Vec::new(),
+            boxes: Vec::new(),
         }
     }
 }
@@ -243,10 +253,8 @@ impl Rasterizer {
         v: [&WinVertex; 3],
         flat: Option<[f32; 4]>,
     ) {
-        if let Some(t) = Triangle::setup(v, state, flat) {
-            let s = self.state_index(state);
-            self.push(fb, s, Prim::Tri(t));
-        }
+        let s = self.state_index(state);
+        self.push(fb, s, Prim::Unset(v.map(|v| *v), flat));
     }
 
     pub fn line(
@@ -284,12 +292,29 @@ impl Rasterizer {
         }
         let tiles_x = fb.tiles_x;
         let tiles_y = fb.tiles_y;
+        let states = &self.states;
+        let mut boxes = std::mem::take(&mut self.boxes);
+        pool(self.threads).install(|| {
+            self.prims
+                .par_iter_mut()
+                .with_min_len(256)
+                .map(|(s, p)| {
+                    if let Prim::Unset(v, flat) = p {
+                        let state = &states[*s as usize];
+                        *p = match Triangle::setup(v.each_ref(), state, *flat) {
+                            Some(t) => Prim::Tri(t),
+                            None => Prim::Culled,
+                        };
+                    }
+                    p.bbox()
+                })
+                .collect_into_vec(&mut boxes)
+        });
         // Bin: each tile lists the primitives that touch it, in submission order.
         let mut bins = std::mem::take(&mut self.bins);
         bins.iter_mut().for_each(Vec::clear);
         bins.resize_with(tiles_x * tiles_y, Vec::new);
-        for (i, (_, p)) in self.prims.iter().enumerate() {
-            let [x0, y0, x1, y1] = p.bbox();
+        for (i, &[x0, y0, x1, y1]) in boxes.iter().enumerate() {
             if x0 >= x1 || y0 >= y1 {
                 continue;
             }
@@ -310,11 +335,15 @@ impl Rasterizer {
             tiles
                 .into_par_iter()
                 .zip(bins.par_iter())
+                // One tile a job: a small scene's work sits in a few tiles, and halves
+                // of the tile list would leave a thread idle.
+                .with_max_len(1)
                 .for_each(|(mut tile, bin)| {
                     for &i in bin {
                         let (s, p) = &prims[i as usize];
                         match p {
                             Prim::Tri(t) => t.rasterize(&mut tile, &states[*s as usize]),
+                            Prim::Unset(..) | Prim::Culled => {}
                             Prim::Line(l) => l.rasterize(&mut tile, &states[*s as usize]),
                             Prim::Point(pt) => pt.rasterize(&mut tile, &states[*s as usize]),
                             Prim::Sprite(sp) => sp.rasterize(&mut tile, &states[*s as usize]),
@@ -328,5 +357,6 @@ impl Rasterizer {
         self.prims.clear();
         self.states.clear();
         self.bins = bins;
+        self.boxes = boxes;
     }
 }

@@ -375,6 +375,7 @@ impl Sink<'_> {
     /// Primitive assembly (spec 2.6.1) with the provoking vertices of table 2.12.
     pub fn assemble(&mut self, mode: GLenum, v: &[ClipVertex]) {
         let n = v.len();
+        let fill = self.vp.prims.mode == [GL_FILL, GL_FILL];
         // A Begin starts the line stipple again (spec 3.4.2).
         self.raster.reset_line_stipple();
         match mode {
@@ -396,6 +397,19 @@ impl Sink<'_> {
             GL_TRIANGLES => {
                 for i in (0..n / 3 * 3).step_by(3) {
                     self.triangle(&v[i], &v[i + 1], &v[i + 2], &v[i + 2]);
+                }
+            }
+            // Filled, edge flags are not read: no boundary copies.
+            GL_TRIANGLE_STRIP if fill => {
+                for i in 2..n {
+                    let (a, b, c) = (&v[i - 2], &v[i - 1], &v[i]);
+                    let t = if i % 2 == 0 { [a, b, c] } else { [b, a, c] };
+                    self.fill_triangle(t, &v[i]);
+                }
+            }
+            GL_TRIANGLE_FAN if fill => {
+                for i in 2..n {
+                    self.fill_triangle([&v[0], &v[i - 1], &v[i]], &v[i]);
                 }
             }
             GL_TRIANGLE_STRIP => {
@@ -449,8 +463,20 @@ impl Sink<'_> {
                     // Filled along the i – i+3 diagonal as llvmpipe and softpipe both do
                     // (measured: the other diagonal moves texels on bumpy strips), in
                     // Mesa's triangle order; i+3 is the provoking vertex (table 2.12).
-                    let q = [v[i], v[i + 1], v[i + 3], v[i + 2]].map(|v| boundary(&v));
-                    self.polygon(&q, &v[i + 3], cut);
+                    if fill {
+                        // `fill`'s two triangles of the quad a b c d, without copies.
+                        let (a, b, c, d) = (&v[i], &v[i + 1], &v[i + 3], &v[i + 2]);
+                        if cut == Cut::Strip {
+                            self.fill_triangle([d, a, c], c);
+                            self.fill_triangle([a, b, c], c);
+                        } else {
+                            self.fill_triangle([a, b, c], c);
+                            self.fill_triangle([d, a, c], c);
+                        }
+                    } else {
+                        let q = [v[i], v[i + 1], v[i + 3], v[i + 2]].map(|v| boundary(&v));
+                        self.polygon(&q, &v[i + 3], cut);
+                    }
                     i += 2;
                 }
             }
