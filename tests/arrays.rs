@@ -13,7 +13,9 @@ use softgl::ffi::arrays::*;
 use softgl::ffi::buffers::*;
 use softgl::ffi::get::*;
 use softgl::ffi::immediate::*;
+use softgl::ffi::lighting::glLightfv;
 use softgl::ffi::lists::*;
+use softgl::ffi::select::{glFeedbackBuffer, glRenderMode};
 use softgl::ffi::*;
 use softgl::gl::*;
 use softgl::osmesa::*;
@@ -1207,4 +1209,113 @@ fn every_interleaved_format_decodes_its_vertices_and_colours() {
         }
     }
     assert_eq!(error(), GL_NO_ERROR);
+}
+
+/// DrawElements processes each element once (a post-transform vertex cache) and hands
+/// separate triangles to assembly straight from it: the image and the feedback are
+/// those of the same vertices given one by one, with lighting, perspective, triangles
+/// cut by the near plane, and triangles two of whose elements share a cache slot.
+#[test]
+fn draw_elements_draws_what_immediate_mode_draws() {
+    let mut c = Ctx::new(48, 40);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslatef(0.0, 0.0, -2.5);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_DEPTH_TEST);
+    let light = [0.3f32, 0.5, 1.0, 0.0];
+    unsafe { glLightfv(GL_LIGHT0, GL_POSITION, light.as_ptr()) };
+    // A 33 × 33 grid tilted through the near plane (z_eye from −5.5 to 0.5).
+    let g = 33;
+    let (mut pos, mut nrm, mut col) = (Vec::new(), Vec::new(), Vec::new());
+    for j in 0..g {
+        for i in 0..g {
+            let (x, y) = (
+                3.0 * i as f32 / (g - 1) as f32 - 1.5,
+                3.0 * j as f32 / (g - 1) as f32 - 1.5,
+            );
+            pos.extend([x, y, 2.0 * y + 0.2 * (4.0 * x).sin()]);
+            nrm.extend([-0.8 * (4.0 * x).cos(), -2.0, 1.0]);
+            col.extend([i as f32 / g as f32, j as f32 / g as f32, 0.5, 1.0]);
+        }
+    }
+    // Element 4096 + k is vertex k + g, the one a row above k: it takes k's slot in
+    // a cache of 4096.
+    let n = g * g;
+    pos.resize(3 * 4096, 0.0);
+    nrm.resize(3 * 4096, 0.0);
+    col.resize(4 * 4096, 0.0);
+    pos.extend_from_within(3 * g..3 * n);
+    nrm.extend_from_within(3 * g..3 * n);
+    col.extend_from_within(4 * g..4 * n);
+    let mut tris: Vec<u32> = Vec::new();
+    for j in 0..g - 1 {
+        for i in 0..g - 1 {
+            let a = (j * g + i) as u32;
+            let (b, cc, d) = (a + 1, a + g as u32, a + g as u32 + 1);
+            // Every fifth quad names d as 4096 + b, which shares b's slot.
+            let d2 = if (i + j) % 5 == 0 { b + 4096 } else { d };
+            tris.extend([a, b, d2, a, d, cc]);
+        }
+    }
+    // One strip along the first two rows, through the cached path of other modes.
+    let strip: Vec<u32> = (0..g as u32).flat_map(|i| [i + 4096, i]).collect();
+    let draw_arrays = |mode: GLenum, ix: &[u32]| {
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_NORMAL_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, pos.as_ptr().cast());
+        glNormalPointer(GL_FLOAT, 0, nrm.as_ptr().cast());
+        glColorPointer(4, GL_FLOAT, 0, col.as_ptr().cast());
+        glDrawElements(mode, ix.len() as i32, GL_UNSIGNED_INT, ix.as_ptr().cast());
+        glDisableClientState(GL_VERTEX_ARRAY);
+        glDisableClientState(GL_NORMAL_ARRAY);
+        glDisableClientState(GL_COLOR_ARRAY);
+    };
+    let draw_immediate = |mode: GLenum, ix: &[u32]| {
+        glBegin(mode);
+        for &i in ix {
+            let i = i as usize;
+            glColor4f(col[4 * i], col[4 * i + 1], col[4 * i + 2], col[4 * i + 3]);
+            glNormal3f(nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2]);
+            glVertex3f(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
+        }
+        glEnd();
+    };
+    // Lit colours come from the material: the colour array matters only with
+    // COLOR_MATERIAL, which the cache leaves to the per-element path.
+    for color_material in [false, true] {
+        if color_material {
+            glEnable(GL_COLOR_MATERIAL);
+        }
+        let mut images = Vec::new();
+        let mut feedback = Vec::new();
+        for draw in [&draw_arrays as &dyn Fn(GLenum, &[u32]), &draw_immediate] {
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            draw(GL_TRIANGLES, &tris);
+            draw(GL_TRIANGLE_STRIP, &strip);
+            glFinish();
+            images.push(c.buf.clone());
+            let mut fb = vec![0.0f32; 200_000];
+            glFeedbackBuffer(fb.len() as i32, GL_3D_COLOR, fb.as_mut_ptr());
+            glRenderMode(GL_FEEDBACK);
+            draw(GL_TRIANGLES, &tris);
+            draw(GL_TRIANGLE_STRIP, &strip);
+            let values = glRenderMode(GL_RENDER);
+            assert!(values > 1000, "{values}");
+            fb.truncate(values as usize);
+            feedback.push(fb);
+        }
+        assert_eq!(error(), GL_NO_ERROR);
+        assert!(c.covered() > 200);
+        assert!(images[0] == images[1], "COLOR_MATERIAL {color_material}");
+        assert!(
+            feedback[0] == feedback[1],
+            "COLOR_MATERIAL {color_material}"
+        );
+    }
 }

@@ -12,13 +12,15 @@
 use std::sync::Arc;
 
 use crate::commands::get::Val;
-use crate::context::Context;
+use crate::context::{Context, Primitive};
 use crate::gl::*;
+use crate::raster::DrawState;
 use crate::state::Current;
 use crate::state::MAX_TEXTURE_UNITS;
 use crate::state::client::{
     ArrayPointer, ClientAttribs, MAX_CLIENT_ATTRIB_STACK_DEPTH, VertexArrays,
 };
+use crate::vertex::Sink;
 use crate::vertex::clip::ClipVertex;
 use crate::vertex::component::{decode, type_size};
 use glam::Vec4;
@@ -689,6 +691,12 @@ impl Context {
             && !track
             && src.vertex.is_some()
         {
+            if mode == GL_TRIANGLES {
+                self.indexed_triangles(ix, &src, mem);
+                self.end();
+                self.state.current = saved;
+                return;
+            }
             let mut cache = VertexCache::new(ix.len());
             for &i in ix.iter() {
                 if let Some(v) = cache.get(i) {
@@ -717,6 +725,66 @@ impl Context {
         }
         self.end();
         self.state.current = saved;
+    }
+
+    /// DrawElements of separate triangles inside its Begin: each triangle goes to
+    /// assembly straight from the vertex cache (what `Sink::assemble` does for
+    /// GL_TRIANGLES, without gathering the vertices first). `src` holds every index
+    /// (checked by `draw_range`), so each element has its vertex.
+    fn indexed_triangles(&mut self, ix: &[u32], src: &Sources, mem: &impl ClientMemory) {
+        let Some(prim) = self.begin.take() else {
+            return;
+        };
+        let ds = self.draw_state();
+        self.assemble_indexed_triangles(&prim, &ds, ix, src, mem);
+        self.begin = Some(prim);
+    }
+
+    fn assemble_indexed_triangles(
+        &mut self,
+        prim: &Primitive,
+        ds: &Arc<DrawState>,
+        ix: &[u32],
+        src: &Sources,
+        mem: &impl ClientMemory,
+    ) {
+        let mut sink = Sink {
+            vp: &prim.program,
+            raster: self.render.output(&mut self.raster, GL_TRIANGLES),
+            fb: &mut self.fb,
+            state: ds,
+            in_list: self.lists.depth > 0,
+        };
+        // A Begin starts the line stipple again (spec 3.4.2), as `assemble` does.
+        sink.raster.reset_line_stipple();
+        let mut cache = VertexCache::new(ix.len());
+        let state = &mut self.state;
+        let mut process = |i: u32, cache: &mut VertexCache| {
+            if cache.get(i).is_none()
+                && let Some(v) = src.apply(i, &mut state.current, mem)
+            {
+                cache.put(i, prim.program.vertex(state, Vec4::from_array(v)));
+            }
+        };
+        for t in ix.chunks_exact(3) {
+            let t = [t[0], t[1], t[2]];
+            let slots = t.map(|i| i as usize & cache.mask);
+            if slots[0] != slots[1] && slots[0] != slots[2] && slots[1] != slots[2] {
+                t.iter().for_each(|&i| process(i, &mut cache));
+                if let [Some(a), Some(b), Some(c)] = t.map(|i| cache.get(i)) {
+                    sink.triangle(a, b, c, c);
+                }
+            } else {
+                // Two of its elements share a slot: keep copies.
+                let v = t.map(|i| {
+                    process(i, &mut cache);
+                    cache.get(i).copied()
+                });
+                if let [Some(a), Some(b), Some(c)] = &v {
+                    sink.triangle(a, b, c, c);
+                }
+            }
+        }
     }
 
     /// A compiled Draw* command: its fetched elements between Begin and End.
