@@ -253,8 +253,19 @@ impl Rasterizer {
         v: [&WinVertex; 3],
         flat: Option<[f32; 4]>,
     ) {
+        self.triangle_owned(fb, state, v.map(|v| *v), flat);
+    }
+
+    /// `triangle` with the vertices given over.
+    pub fn triangle_owned(
+        &mut self,
+        fb: &mut Framebuffer,
+        state: &Arc<DrawState>,
+        v: [WinVertex; 3],
+        flat: Option<[f32; 4]>,
+    ) {
         let s = self.state_index(state);
-        self.push(fb, s, Prim::Unset(v.map(|v| *v), flat));
+        self.push(fb, s, Prim::Unset(v, flat));
     }
 
     pub fn line(

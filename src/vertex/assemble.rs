@@ -309,9 +309,13 @@ impl Sink<'_> {
         let g = self.vp.guard;
         let codes = t.map(|v| outcode(v, g));
         if codes.iter().all(|&c| c == 0) {
-            // The common case, inside the guard band: no clipping, no allocation.
+            // The common case, inside the guard band: no clipping, no allocation, and
+            // the window vertices handed on, not copied.
             let mut win = t.map(|v| self.vp.window(v));
-            return self.fill_window(&mut win, provoking, false);
+            if let Some(flat) = self.face_and_offset(&mut win, provoking) {
+                self.raster.triangle_owned(self.fb, self.state, win, flat);
+            }
+            return;
         }
         if codes[0] & codes[1] & codes[2] != 0 {
             return;
@@ -326,14 +330,25 @@ impl Sink<'_> {
         }
     }
 
+    /// Culling, the colours of the side a filled polygon shows, and polygon offset:
+    /// None when culled, else the flat colour (`VertexProgram::face_colors`).
+    fn face_and_offset(
+        &self,
+        win: &mut [WinVertex],
+        provoking: &ClipVertex,
+    ) -> Option<Option<[f32; 4]>> {
+        let front = self.facing(win)?;
+        let flat = self.vp.face_colors(win, provoking, front);
+        self.offset(win, GL_FILL);
+        Some(flat)
+    }
+
     /// A filled triangle after clipping (`clipped`: cut into the convex polygon
     /// `win`): culled, offset, rasterized as a fan.
     fn fill_window(&mut self, win: &mut [WinVertex], provoking: &ClipVertex, clipped: bool) {
-        let Some(front) = self.facing(win) else {
+        let Some(flat) = self.face_and_offset(win, provoking) else {
             return;
         };
-        let flat = self.vp.face_colors(win, provoking, front);
-        self.offset(win, GL_FILL);
         // Mesa's clipper hands a cut triangle on as a fan with its first vertex last,
         // which feedback shows (measured); the rasterizer fills the same triangles.
         let last = clipped && !matches!(self.raster, Output::Render(_));
