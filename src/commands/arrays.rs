@@ -12,14 +12,18 @@
 use std::sync::Arc;
 
 use crate::commands::get::Val;
-use crate::context::Context;
+use crate::context::{Context, Primitive};
 use crate::gl::*;
+use crate::raster::DrawState;
 use crate::state::Current;
 use crate::state::MAX_TEXTURE_UNITS;
 use crate::state::client::{
     ArrayPointer, ClientAttribs, MAX_CLIENT_ATTRIB_STACK_DEPTH, VertexArrays,
 };
+use crate::vertex::Sink;
+use crate::vertex::clip::ClipVertex;
 use crate::vertex::component::{decode, type_size};
+use glam::Vec4;
 
 /// The caller's memory that array pointers, index pointers and buffer-data pointers
 /// point into. Reading it needs the caller's promise that the bytes are there, so only
@@ -287,6 +291,35 @@ impl Range<'_> {
             Range::Sequential(f, _) => f + k as u32,
             Range::Indexed(ix) => ix[k],
         }
+    }
+}
+
+/// The post-transform vertex cache of one DrawElements: element i in slot i mod size.
+struct VertexCache {
+    slots: Vec<Option<(u32, ClipVertex)>>,
+    mask: usize,
+}
+
+impl VertexCache {
+    /// Room for the vertices a mesh's neighbouring rows share, and no more slots than
+    /// the draw has elements (each slot is cleared up front).
+    fn new(elements: usize) -> VertexCache {
+        let size = elements.next_power_of_two().clamp(16, 4096);
+        VertexCache {
+            slots: vec![None; size],
+            mask: size - 1,
+        }
+    }
+
+    fn get(&self, i: u32) -> Option<&ClipVertex> {
+        match &self.slots[i as usize & self.mask] {
+            Some((j, v)) if *j == i => Some(v),
+            _ => None,
+        }
+    }
+
+    fn put(&mut self, i: u32, v: ClipVertex) {
+        self.slots[i as usize & self.mask] = Some((i, v));
     }
 }
 
@@ -649,6 +682,37 @@ impl Context {
         // An array colour is a glColor: GL_COLOR_MATERIAL follows it (decided once, not
         // per vertex).
         let track = self.state.lighting.color_material;
+        // DrawElements names most vertices several times (a mesh's vertex is in about
+        // six triangles). The vertex stage's result depends only on the element, the
+        // rest of its input being constant during the draw, so each is processed once
+        // and reused while it stays in a small cache. Not with COLOR_MATERIAL: each
+        // element's colour must reach the material in order.
+        if let Range::Indexed(ix) = &range
+            && !track
+            && src.vertex.is_some()
+        {
+            if mode == GL_TRIANGLES {
+                self.indexed_triangles(ix, &src, mem);
+                self.end();
+                self.state.current = saved;
+                return;
+            }
+            let mut cache = VertexCache::new(ix.len());
+            for &i in ix.iter() {
+                if let Some(v) = cache.get(i) {
+                    self.push_vertex(*v);
+                    continue;
+                }
+                if let Some(v) = src.apply(i, &mut self.state.current, mem)
+                    && let Some(p) = self.vertex_processed(Vec4::from_array(v))
+                {
+                    cache.put(i, p);
+                }
+            }
+            self.end();
+            self.state.current = saved;
+            return;
+        }
         for k in 0..range.len() {
             let v = src.apply(range.get(k), &mut self.state.current, mem);
             if track {
@@ -661,6 +725,66 @@ impl Context {
         }
         self.end();
         self.state.current = saved;
+    }
+
+    /// DrawElements of separate triangles inside its Begin: each triangle goes to
+    /// assembly straight from the vertex cache (what `Sink::assemble` does for
+    /// GL_TRIANGLES, without gathering the vertices first). `src` holds every index
+    /// (checked by `draw_range`), so each element has its vertex.
+    fn indexed_triangles(&mut self, ix: &[u32], src: &Sources, mem: &impl ClientMemory) {
+        let Some(prim) = self.begin.take() else {
+            return;
+        };
+        let ds = self.draw_state();
+        self.assemble_indexed_triangles(&prim, &ds, ix, src, mem);
+        self.begin = Some(prim);
+    }
+
+    fn assemble_indexed_triangles(
+        &mut self,
+        prim: &Primitive,
+        ds: &Arc<DrawState>,
+        ix: &[u32],
+        src: &Sources,
+        mem: &impl ClientMemory,
+    ) {
+        let mut sink = Sink {
+            vp: &prim.program,
+            raster: self.render.output(&mut self.raster, GL_TRIANGLES),
+            fb: &mut self.fb,
+            state: ds,
+            in_list: self.lists.depth > 0,
+        };
+        // A Begin starts the line stipple again (spec 3.4.2), as `assemble` does.
+        sink.raster.reset_line_stipple();
+        let mut cache = VertexCache::new(ix.len());
+        let state = &mut self.state;
+        let mut process = |i: u32, cache: &mut VertexCache| {
+            if cache.get(i).is_none()
+                && let Some(v) = src.apply(i, &mut state.current, mem)
+            {
+                cache.put(i, prim.program.vertex(state, Vec4::from_array(v)));
+            }
+        };
+        for t in ix.chunks_exact(3) {
+            let t = [t[0], t[1], t[2]];
+            let slots = t.map(|i| i as usize & cache.mask);
+            if slots[0] != slots[1] && slots[0] != slots[2] && slots[1] != slots[2] {
+                t.iter().for_each(|&i| process(i, &mut cache));
+                if let [Some(a), Some(b), Some(c)] = t.map(|i| cache.get(i)) {
+                    sink.triangle(a, b, c, c);
+                }
+            } else {
+                // Two of its elements share a slot: keep copies.
+                let v = t.map(|i| {
+                    process(i, &mut cache);
+                    cache.get(i).copied()
+                });
+                if let [Some(a), Some(b), Some(c)] = &v {
+                    sink.triangle(a, b, c, c);
+                }
+            }
+        }
     }
 
     /// A compiled Draw* command: its fetched elements between Begin and End.

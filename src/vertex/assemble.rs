@@ -171,6 +171,10 @@ impl Sink<'_> {
         c: &ClipVertex,
         provoking: &ClipVertex,
     ) {
+        if self.vp.prims.mode == [GL_FILL, GL_FILL] {
+            // What `polygon` would do, without copying the vertices.
+            return self.fill_triangle([a, b, c], provoking);
+        }
         self.polygon(&[*a, *b, *c], provoking, Cut::Fan);
     }
 
@@ -304,28 +308,50 @@ impl Sink<'_> {
     fn fill_triangle(&mut self, t: [&ClipVertex; 3], provoking: &ClipVertex) {
         let g = self.vp.guard;
         let codes = t.map(|v| outcode(v, g));
-        let mut win: Vec<WinVertex> = if codes.iter().all(|&c| c == 0) {
-            t.iter().map(|v| self.vp.window(v)).collect()
-        } else if codes[0] & codes[1] & codes[2] != 0 {
-            return;
-        } else {
-            clip_polygon(&t.map(|v| *v), g, self.vp.nattr)
-                .iter()
-                .filter(|v| v.clip.w > 0.0)
-                .map(|v| self.vp.window(v))
-                .collect()
-        };
-        if win.len() < 3 {
+        if codes.iter().all(|&c| c == 0) {
+            // The common case, inside the guard band: no clipping, no allocation, and
+            // the window vertices handed on, not copied.
+            let mut win = t.map(|v| self.vp.window(v));
+            if let Some(flat) = self.face_and_offset(&mut win, provoking) {
+                self.raster.triangle_owned(self.fb, self.state, win, flat);
+            }
             return;
         }
-        let Some(front) = self.facing(&win) else {
+        if codes[0] & codes[1] & codes[2] != 0 {
+            return;
+        }
+        let mut win: Vec<WinVertex> = clip_polygon(&t.map(|v| *v), g, self.vp.nattr)
+            .iter()
+            .filter(|v| v.clip.w > 0.0)
+            .map(|v| self.vp.window(v))
+            .collect();
+        if win.len() >= 3 {
+            self.fill_window(&mut win, provoking, true);
+        }
+    }
+
+    /// Culling, the colours of the side a filled polygon shows, and polygon offset:
+    /// None when culled, else the flat colour (`VertexProgram::face_colors`).
+    fn face_and_offset(
+        &self,
+        win: &mut [WinVertex],
+        provoking: &ClipVertex,
+    ) -> Option<Option<[f32; 4]>> {
+        let front = self.facing(win)?;
+        let flat = self.vp.face_colors(win, provoking, front);
+        self.offset(win, GL_FILL);
+        Some(flat)
+    }
+
+    /// A filled triangle after clipping (`clipped`: cut into the convex polygon
+    /// `win`): culled, offset, rasterized as a fan.
+    fn fill_window(&mut self, win: &mut [WinVertex], provoking: &ClipVertex, clipped: bool) {
+        let Some(flat) = self.face_and_offset(win, provoking) else {
             return;
         };
-        let flat = self.vp.face_colors(&mut win, provoking, front);
-        self.offset(&mut win, GL_FILL);
         // Mesa's clipper hands a cut triangle on as a fan with its first vertex last,
         // which feedback shows (measured); the rasterizer fills the same triangles.
-        let last = codes.iter().any(|&c| c != 0) && !matches!(self.raster, Output::Render(_));
+        let last = clipped && !matches!(self.raster, Output::Render(_));
         for i in 1..win.len() - 1 {
             let tri = if last {
                 [&win[i], &win[i + 1], &win[0]]
@@ -364,6 +390,7 @@ impl Sink<'_> {
     /// Primitive assembly (spec 2.6.1) with the provoking vertices of table 2.12.
     pub fn assemble(&mut self, mode: GLenum, v: &[ClipVertex]) {
         let n = v.len();
+        let fill = self.vp.prims.mode == [GL_FILL, GL_FILL];
         // A Begin starts the line stipple again (spec 3.4.2).
         self.raster.reset_line_stipple();
         match mode {
@@ -385,6 +412,19 @@ impl Sink<'_> {
             GL_TRIANGLES => {
                 for i in (0..n / 3 * 3).step_by(3) {
                     self.triangle(&v[i], &v[i + 1], &v[i + 2], &v[i + 2]);
+                }
+            }
+            // Filled, edge flags are not read: no boundary copies.
+            GL_TRIANGLE_STRIP if fill => {
+                for i in 2..n {
+                    let (a, b, c) = (&v[i - 2], &v[i - 1], &v[i]);
+                    let t = if i % 2 == 0 { [a, b, c] } else { [b, a, c] };
+                    self.fill_triangle(t, &v[i]);
+                }
+            }
+            GL_TRIANGLE_FAN if fill => {
+                for i in 2..n {
+                    self.fill_triangle([&v[0], &v[i - 1], &v[i]], &v[i]);
                 }
             }
             GL_TRIANGLE_STRIP => {
@@ -438,8 +478,20 @@ impl Sink<'_> {
                     // Filled along the i – i+3 diagonal as llvmpipe and softpipe both do
                     // (measured: the other diagonal moves texels on bumpy strips), in
                     // Mesa's triangle order; i+3 is the provoking vertex (table 2.12).
-                    let q = [v[i], v[i + 1], v[i + 3], v[i + 2]].map(|v| boundary(&v));
-                    self.polygon(&q, &v[i + 3], cut);
+                    if fill {
+                        // `fill`'s two triangles of the quad a b c d, without copies.
+                        let (a, b, c, d) = (&v[i], &v[i + 1], &v[i + 3], &v[i + 2]);
+                        if cut == Cut::Strip {
+                            self.fill_triangle([d, a, c], c);
+                            self.fill_triangle([a, b, c], c);
+                        } else {
+                            self.fill_triangle([a, b, c], c);
+                            self.fill_triangle([d, a, c], c);
+                        }
+                    } else {
+                        let q = [v[i], v[i + 1], v[i + 3], v[i + 2]].map(|v| boundary(&v));
+                        self.polygon(&q, &v[i + 3], cut);
+                    }
                     i += 2;
                 }
             }
