@@ -21,7 +21,7 @@ use crate::fragment::{compare, depth_value, depth_value_31, from_unorm8, to_unor
 use crate::framebuffer::{TILE, TileMut};
 use crate::gl::*;
 use crate::state::MAX_TEXTURE_UNITS;
-use crate::texture::{BaseFormat, FastPick, tex_env};
+use crate::texture::{BaseFormat, Fast3dPick, FastPick, tex_env};
 
 /// How a triangle's fragments get their texture colour.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -421,6 +421,10 @@ impl Triangle {
     /// `tex_env`, in the same order.
     fn fused_texture(&self, state: &DrawState, f: &mut Frags, n: usize, lambda: f32) -> bool {
         let u = &state.texturing.units[0];
+        if let Some(pick) = u.sampler.fast3d_pick(lambda) {
+            fused_3d(self, u, &pick, f, n);
+            return true;
+        }
         let Some((modulate, alpha)) = simple_env(u.env_mode, u.sampler.env_base()) else {
             return false;
         };
@@ -529,6 +533,45 @@ fn fused<const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: boo
         let (s, t) = (at(b, l1, l2) * inv_q, at(b + 1, l1, l2) * inv_q);
         let texel = pick.sample::<LINEAR, RS, RT>(s, t);
         f.color[i] = env_rgb(MODULATE, alpha, f.color[i], texel);
+    }
+}
+
+/// [`Triangle::fused_texture`] for a 3D texture: s, t, r as the general loop computes
+/// them, the pick's sample, then the texture function (REPLACE and MODULATE of RGB(A)
+/// inline, any other through `tex_env`).
+fn fused_3d(
+    tri: &Triangle,
+    u: &crate::fragment::texturing::UnitStage,
+    pick: &Fast3dPick<'_>,
+    f: &mut Frags,
+    n: usize,
+) {
+    let b = ATTR_TEX0 + 4 * u.unit;
+    let at = |k: usize, l1: f32, l2: f32| tri.a0[k] + l1 * tri.d1[k] + l2 * tri.d2[k];
+    let recip = |q: f32| if q != 0.0 { 1.0 / q } else { 0.0 };
+    // A constant q: one divide for the span (as in `fused`).
+    let const_q = (tri.d1[b + 3] == 0.0 && tri.d2[b + 3] == 0.0).then(|| recip(tri.a0[b + 3]));
+    let mut texels = [[0.0f32; 4]; TILE];
+    for (i, texel) in texels[..n].iter_mut().enumerate() {
+        let (l1, l2) = (f.l1[i], f.l2[i]);
+        let inv_q = match const_q {
+            Some(inv_q) => inv_q,
+            None => recip(at(b + 3, l1, l2)),
+        };
+        let (s, t, r) = (
+            at(b, l1, l2) * inv_q,
+            at(b + 1, l1, l2) * inv_q,
+            at(b + 2, l1, l2) * inv_q,
+        );
+        *texel = pick.sample(s, t, r);
+    }
+    let base = u.sampler.env_base();
+    let colors = f.color[..n].iter_mut().zip(&texels[..n]);
+    match simple_env(u.env_mode, base) {
+        Some((modulate, alpha)) => {
+            colors.for_each(|(c, &t)| *c = env_rgb(modulate, alpha, *c, t));
+        }
+        None => colors.for_each(|(c, &t)| *c = tex_env(u.env_mode, base, *c, t, u.env_color)),
     }
 }
 

@@ -26,7 +26,7 @@ pub use object::{
     is_mipmap_filter, is_rectangle_target, max_level_for, object_target, set_param, set_param_i,
     tex_parameter, tex_parameter_i,
 };
-pub use sample::{FastLevels, FastPick, MAX_TEXTURE_LOD_BIAS, Sampler};
+pub use sample::{Fast3dPick, FastLevels, FastPick, MAX_TEXTURE_LOD_BIAS, Sampler};
 pub use swizzle::Swizzle;
 pub use upload::{
     CopyData, copy_tex_image, copy_tex_sub_image, generate_mipmaps, get_tex_image, is_proxy_target,

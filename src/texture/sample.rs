@@ -15,6 +15,9 @@ use super::image::{TexImage, Texels};
 use super::object::{TextureObject, is_complete, last_level};
 use crate::gl::*;
 
+mod fast3d;
+pub use fast3d::Fast3dPick;
+
 /// MAX_TEXTURE_LOD_BIAS (llvmpipe reports 16 as well).
 pub const MAX_TEXTURE_LOD_BIAS: f32 = 16.0;
 
