@@ -551,20 +551,19 @@ fn fused_3d(
     let recip = |q: f32| if q != 0.0 { 1.0 / q } else { 0.0 };
     // A constant q: one divide for the span (as in `fused`).
     let const_q = (tri.d1[b + 3] == 0.0 && tri.d2[b + 3] == 0.0).then(|| recip(tri.a0[b + 3]));
-    let mut texels = [[0.0f32; 4]; TILE];
-    for (i, texel) in texels[..n].iter_mut().enumerate() {
+    let (mut s, mut t, mut r) = ([0.0f32; TILE], [0.0f32; TILE], [0.0f32; TILE]);
+    for i in 0..n {
         let (l1, l2) = (f.l1[i], f.l2[i]);
         let inv_q = match const_q {
             Some(inv_q) => inv_q,
             None => recip(at(b + 3, l1, l2)),
         };
-        let (s, t, r) = (
-            at(b, l1, l2) * inv_q,
-            at(b + 1, l1, l2) * inv_q,
-            at(b + 2, l1, l2) * inv_q,
-        );
-        *texel = pick.sample(s, t, r);
+        s[i] = at(b, l1, l2) * inv_q;
+        t[i] = at(b + 1, l1, l2) * inv_q;
+        r[i] = at(b + 2, l1, l2) * inv_q;
     }
+    let mut texels = [[0.0f32; 4]; TILE];
+    pick.sample_span(&s[..n], &t[..n], &r[..n], &mut texels[..n]);
     let base = u.sampler.env_base();
     let colors = f.color[..n].iter_mut().zip(&texels[..n]);
     match simple_env(u.env_mode, base) {

@@ -9,7 +9,7 @@
 //! through one such texture, where the general path's per-axis `match` on the wrap mode,
 //! Option-returning fetches and per-texel border checks cost most of the frame.
 
-use super::{Filter, Sampler, filter_of, floor_f32, frac64, mirror, wrap_nearest};
+use super::{Filter, Sampler, filter_of, floor_f32, floor_small, frac64, mirror, wrap_nearest};
 use crate::gl::*;
 use crate::texture::image::Texels;
 
@@ -116,6 +116,129 @@ fn floor_small64(x: f64) -> (f64, i32) {
     if r > x { (r - 1.0, k - 1) } else { (r, k) }
 }
 
+/// Fragments a span stage handles at a time (a tile's width).
+const SPAN: usize = 64;
+
+/// One axis's part of a span's trilinear footprints: for each fragment, the offsets of
+/// its two texel positions into the level (0 outside it), which of the eight texels of
+/// the 2×2×2 footprint lie inside the array along this axis (bit i + 2j + 4k), and the
+/// weight.
+struct AxisSpan {
+    off0: [u32; SPAN],
+    off1: [u32; SPAN],
+    inside: [u32; SPAN],
+    weight: [f32; SPAN],
+}
+
+impl AxisSpan {
+    fn new() -> AxisSpan {
+        AxisSpan {
+            off0: [0; SPAN],
+            off1: [0; SPAN],
+            inside: [0; SPAN],
+            weight: [0.0; SPAN],
+        }
+    }
+
+    /// Record fragment k's texel positions i0, i1 (of an axis of size n, offsets
+    /// scaled by `stride`) and weight.
+    #[inline(always)]
+    fn put(&mut self, k: usize, (i0, i1, a): (i32, i32, f32), n: u32, stride: u32, bits: [u32; 2]) {
+        let ok = [(i0 as u32) < n, (i1 as u32) < n];
+        self.off0[k] = if ok[0] { i0 as u32 * stride } else { 0 };
+        self.off1[k] = if ok[1] { i1 as u32 * stride } else { 0 };
+        self.inside[k] = (if ok[0] { bits[0] } else { 0 }) | (if ok[1] { bits[1] } else { 0 });
+        self.weight[k] = a;
+    }
+}
+
+/// The eight-texel masks of the lower and upper texel position along axes s, t and r.
+const FOOTPRINT: [[u32; 2]; 3] = [[0x55, 0xaa], [0x33, 0xcc], [0x0f, 0xf0]];
+
+impl Axis {
+    /// [`Axis::linear`] over a span of coordinates (non-finite ones as 0, as
+    /// `Sampler::sample`), with the mode a constant so the loop has no branch on it.
+    fn span<const MODE: GLenum>(&self, s: &[f32], stride: u32, bits: [u32; 2], out: &mut AxisSpan) {
+        let ax = Axis {
+            pre: match MODE {
+                GL_REPEAT => Pre::Frac,
+                GL_MIRRORED_REPEAT => Pre::Mirror,
+                _ => Pre::None,
+            },
+            ..*self
+        };
+        for (k, &s) in s.iter().enumerate().take(SPAN) {
+            let s = if s.is_finite() { s } else { 0.0 };
+            out.put(k, ax.linear(s), ax.n as u32, stride, bits);
+        }
+    }
+
+    /// [`Axis::span`] for CLAMP, CLAMP_TO_EDGE (`EDGE`) and CLAMP_TO_BORDER at a
+    /// power-of-two size of at most 2^21, in f32 lanes LLVM makes 4-wide. The same values: the clamp bounds (±½/n, 1 ± ½/n,
+    /// 0, 1) are f32 values, so the clamped s and u = s·n are exact in f32 as in f64;
+    /// for u ≥ ½, x = u − ½ and its fraction are exact too, and below ½ (x in [−1, 0))
+    /// the fraction u + ½ is one f32 rounding of the exact value, as the f64 path's
+    /// final rounding is. The clamp of s bounds x to [−1, n] (CLAMP_TO_BORDER),
+    /// [−½, n − ½] (CLAMP) or [0, n − 1] (CLAMP_TO_EDGE), so of the index clamps only
+    /// CLAMP_TO_EDGE's i1 ≤ n − 1 can change a value.
+    #[allow(clippy::needless_range_loop)]
+    fn span_clamp_pot<const EDGE: bool>(
+        &self,
+        s: &[f32],
+        stride: u32,
+        bits: [u32; 2],
+        out: &mut AxisSpan,
+    ) {
+        let (lo, hi, nf, n) = (self.lo as f32, self.hi as f32, self.n as f32, self.n);
+        // A whole span at a time (a fixed trip count LLVM vectorizes without a scalar
+        // tail); lanes past the fragments compute from 0 and are not read.
+        let mut v = [0.0f32; SPAN];
+        for (v, &s) in v.iter_mut().zip(s) {
+            *v = s;
+        }
+        for k in 0..SPAN {
+            let s = v[k];
+            let s = if s.is_finite() { s } else { 0.0 };
+            let s = if s < lo { lo } else { s };
+            let s = if s > hi { hi } else { s };
+            let u = s * nf;
+            let x = u - 0.5;
+            let (fl, i0) = floor_small(x);
+            out.weight[k] = if u < 0.5 { u + 0.5 } else { x - fl };
+            let i1 = if EDGE { (i0 + 1).min(n - 1) } else { i0 + 1 };
+            let ok = [(i0 >= 0) & (i0 < n), (i1 >= 0) & (i1 < n)];
+            out.off0[k] = if ok[0] { i0 as u32 * stride } else { 0 };
+            out.off1[k] = if ok[1] { i1 as u32 * stride } else { 0 };
+            out.inside[k] = (if ok[0] { bits[0] } else { 0 }) | (if ok[1] { bits[1] } else { 0 });
+        }
+    }
+
+    /// Whether [`Axis::span_clamp_pot`] computes this axis.
+    fn clamp_pot(&self) -> bool {
+        matches!(self.mode, GL_CLAMP | GL_CLAMP_TO_EDGE | GL_CLAMP_TO_BORDER)
+            && (self.n as u32).is_power_of_two()
+            && self.n <= 1 << 21
+    }
+
+    /// [`Axis::span`] with this axis's mode.
+    fn span_of(&self, s: &[f32], stride: u32, bits: [u32; 2], out: &mut AxisSpan) {
+        if self.clamp_pot() {
+            return if self.mode == GL_CLAMP_TO_EDGE {
+                self.span_clamp_pot::<true>(s, stride, bits, out)
+            } else {
+                self.span_clamp_pot::<false>(s, stride, bits, out)
+            };
+        }
+        match self.mode {
+            GL_REPEAT => self.span::<GL_REPEAT>(s, stride, bits, out),
+            GL_MIRRORED_REPEAT => self.span::<GL_MIRRORED_REPEAT>(s, stride, bits, out),
+            GL_CLAMP => self.span::<GL_CLAMP>(s, stride, bits, out),
+            GL_CLAMP_TO_BORDER => self.span::<GL_CLAMP_TO_BORDER>(s, stride, bits, out),
+            _ => self.span::<GL_CLAMP_TO_EDGE>(s, stride, bits, out),
+        }
+    }
+}
+
 /// One level of a [`Fast3dPick`].
 #[derive(Clone, Copy, Debug)]
 struct Level3d<'a> {
@@ -137,52 +260,136 @@ impl Level3d<'_> {
         }
     }
 
-    /// [`Sampler::filter`] on this level.
-    #[inline(always)]
-    fn filter(&self, linear: bool, border: [u8; 4], s: f32, t: f32, r: f32) -> [f32; 4] {
+    /// [`Sampler::filter`] on this level for each fragment of a span (at most SPAN).
+    fn filter_span(
+        &self,
+        linear: bool,
+        border: [u8; 4],
+        [s, t, r]: [&[f32]; 3],
+        out: &mut [[f32; 4]],
+    ) {
         const INV: f32 = 1.0 / 255.0;
         let [ax, ay, az] = &self.axes;
         if !linear {
-            let i = wrap_nearest(ax.mode, s, ax.n);
-            let j = wrap_nearest(ay.mode, t, ay.n);
-            let k = wrap_nearest(az.mode, r, az.n);
-            return self.texel(i, j, k, border).map(|c| c as f32 * INV);
+            let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
+            for (((o, &s), &t), &r) in out.iter_mut().zip(s).zip(t).zip(r) {
+                let i = wrap_nearest(ax.mode, fin(s), ax.n);
+                let j = wrap_nearest(ay.mode, fin(t), ay.n);
+                let k = wrap_nearest(az.mode, fin(r), az.n);
+                *o = self.texel(i, j, k, border).map(|c| c as f32 * INV);
+            }
+            return;
         }
-        let (i0, i1, a) = ax.linear(s);
-        let (j0, j1, b) = ay.linear(t);
-        let (k0, k1, g) = az.linear(r);
-        // Per axis: which of the two texel positions are inside the array, and their
-        // offsets into it (0 outside, so every sum below indexes the array).
+        let border = u32::from_ne_bytes(border);
+        // With a transparent black border, a fragment whose s, t or r lies at or beyond
+        // the clamp of CLAMP_TO_BORDER (s ≤ −½/n or s ≥ 1 + ½/n) samples +0 exactly:
+        // along that axis both texels are the border, or the border has weight 1 and
+        // the texel inside weight 0 ((1 − 0)·0 + 0·T = +0), and every later lerp
+        // blends zeros. Only the others (`live`) go through the wrap and the fetches.
+        let n = out.len().min(SPAN);
+        if border == 0 && self.axes.iter().any(|a| a.mode == GL_CLAMP_TO_BORDER) {
+            // Whole spans, for loops LLVM vectorizes: the finite coordinates and which
+            // fragments are culled (bounds ±∞ on the axes that never cull).
+            let mut v = [[0.0f32; SPAN]; 3];
+            let mut culled = [false; SPAN];
+            for (a, (v, c)) in v.iter_mut().zip([s, t, r]).enumerate() {
+                let ax = &self.axes[a];
+                let (lo, hi) = if ax.mode == GL_CLAMP_TO_BORDER {
+                    // f32 bounds inside the f64 ones (a size not a power of two makes
+                    // ½/n inexact): a fragment they cull is beyond the f64 clamp.
+                    let (lo, hi) = (ax.lo as f32, ax.hi as f32);
+                    (
+                        if lo as f64 > ax.lo {
+                            lo.next_down()
+                        } else {
+                            lo
+                        },
+                        if (hi as f64) < ax.hi {
+                            hi.next_up()
+                        } else {
+                            hi
+                        },
+                    )
+                } else {
+                    (f32::NEG_INFINITY, f32::INFINITY)
+                };
+                for (v, &c) in v.iter_mut().zip(c) {
+                    *v = c;
+                }
+                for (v, cu) in v.iter_mut().zip(&mut culled) {
+                    let x = if v.is_finite() { *v } else { 0.0 };
+                    *v = x;
+                    *cu |= (x <= lo) | (x >= hi);
+                }
+            }
+            let live_count = culled[..n].iter().filter(|&&c| !c).count();
+            if live_count < n {
+                out[..n].fill([0.0; 4]);
+                if live_count == 0 {
+                    return;
+                }
+                // The live fragments packed, filtered, put back.
+                let mut packed = [[0.0f32; SPAN]; 3];
+                let mut live = [0u8; SPAN];
+                let mut m = 0;
+                for k in 0..n {
+                    for a in 0..3 {
+                        packed[a][m] = v[a][k];
+                    }
+                    live[m] = k as u8;
+                    m += !culled[k] as usize;
+                }
+                let mut texels = [[0.0f32; 4]; SPAN];
+                let [ps, pt, pr] = &packed;
+                self.blend_span(border, [&ps[..m], &pt[..m], &pr[..m]], &mut texels[..m]);
+                for (&k, t) in live[..m].iter().zip(&texels[..m]) {
+                    out[k as usize] = *t;
+                }
+                return;
+            }
+        }
+        self.blend_span(border, [s, t, r], &mut out[..n]);
+    }
+
+    /// LINEAR filtering of the level for each fragment of a span (at most SPAN).
+    fn blend_span(&self, border: u32, [s, t, r]: [&[f32]; 3], out: &mut [[f32; 4]]) {
+        let [ax, ay, az] = &self.axes;
+        let (mut x, mut y, mut z) = (AxisSpan::new(), AxisSpan::new(), AxisSpan::new());
         let (w, h) = (ax.n as u32, ay.n as u32);
-        let side = |p: [i32; 2], n: i32, stride: u32| {
-            let ok = p.map(|p| (p as u32) < n as u32);
-            let off = [0, 1].map(|e| if ok[e] { p[e] as u32 * stride } else { 0 });
-            (ok, off)
-        };
-        let (okx, ox) = side([i0, i1], ax.n, 1);
-        let (oky, oy) = side([j0, j1], ay.n, w);
-        let (okz, oz) = side([k0, k1], az.n, w * h);
-        let border32 = u32::from_ne_bytes(border);
-        let outside = !(okx[0] | okx[1]) || !(oky[0] | oky[1]) || !(okz[0] | okz[1]);
-        if outside && border32 == 0 {
-            // Every texel is the transparent border: see below.
-            return [0.0; 4];
+        ax.span_of(s, 1, FOOTPRINT[0], &mut x);
+        ay.span_of(t, w, FOOTPRINT[1], &mut y);
+        az.span_of(r, w * h, FOOTPRINT[2], &mut z);
+        for (k, o) in out.iter_mut().enumerate().take(SPAN) {
+            let inside = x.inside[k] & y.inside[k] & z.inside[k];
+            if inside == 0 && border == 0 {
+                // Every texel is the transparent border: see below.
+                *o = [0.0; 4];
+                continue;
+            }
+            let ox = [x.off0[k], x.off1[k]];
+            let oy = [y.off0[k], y.off1[k]];
+            let oz = [z.off0[k], z.off1[k]];
+            let mut ts = [0u32; 8];
+            let mut any = 0;
+            for (c, t) in ts.iter_mut().enumerate() {
+                let n = (ox[c & 1] + oy[(c >> 1) & 1] + oz[c >> 2]) as usize;
+                let v = self.tx.get(n).map_or(border, |p| u32::from_ne_bytes(*p));
+                *t = if (inside >> c) & 1 != 0 { v } else { border };
+                any |= *t;
+            }
+            // Eight zero texels blend to +0 whatever the weights (empty space in a
+            // volume, a transparent border): skip the blend.
+            *o = if any == 0 {
+                [0.0; 4]
+            } else {
+                trilerp(
+                    ts.map(u32::to_ne_bytes),
+                    x.weight[k],
+                    y.weight[k],
+                    z.weight[k],
+                )
+            };
         }
-        let mut ts = [0u32; 8];
-        let mut any = 0u32;
-        for (c, t) in ts.iter_mut().enumerate() {
-            let (dx, dy, dz) = (c & 1, (c >> 1) & 1, c >> 2);
-            let n = (ox[dx] + oy[dy] + oz[dz]) as usize;
-            let v = self.tx.get(n).map_or(border32, |p| u32::from_ne_bytes(*p));
-            *t = if okx[dx] & oky[dy] & okz[dz] { v } else { border32 };
-            any |= *t;
-        }
-        // Eight zero texels blend to +0 whatever the weights (empty space in a volume,
-        // a transparent border): skip the blend.
-        if any == 0 {
-            return [0.0; 4];
-        }
-        trilerp(ts.map(u32::to_ne_bytes), a, b, g)
     }
 }
 
@@ -304,22 +511,35 @@ fn border_bytes(border: [f32; 4]) -> Option<[u8; 4]> {
 
 impl Fast3dPick<'_> {
     /// [`Sampler::sample`] at (s, t, r) for the λ of the pick: the same value.
-    #[inline(always)]
-    #[allow(clippy::needless_range_loop)]
     pub fn sample(&self, s: f32, t: f32, r: f32) -> [f32; 4] {
-        let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
-        let (s, t, r) = (fin(s), fin(t), fin(r));
-        let t1 = self.first.filter(self.linear, self.border, s, t, r);
-        match &self.second {
-            None => t1,
-            Some((l2, fr)) => {
-                let t2 = l2.filter(self.linear, self.border, s, t, r);
-                let mut out = [0.0f32; 4];
-                for c in 0..4 {
-                    out[c] = (1.0 - fr) * t1[c] + fr * t2[c];
+        let mut out = [[0.0; 4]];
+        self.sample_span(&[s], &[t], &[r], &mut out);
+        out[0]
+    }
+
+    /// [`Fast3dPick::sample`] for each fragment of a span (structure of arrays): the
+    /// wrap of each axis a loop of its own, then the fetches and blends.
+    #[allow(clippy::needless_range_loop)]
+    pub fn sample_span(&self, s: &[f32], t: &[f32], r: &[f32], out: &mut [[f32; 4]]) {
+        let n = out.len().min(s.len()).min(t.len()).min(r.len());
+        let mut at = 0;
+        while at < n {
+            let end = (at + SPAN).min(n);
+            let coords = [&s[at..end], &t[at..end], &r[at..end]];
+            let out = &mut out[at..end];
+            self.first
+                .filter_span(self.linear, self.border, coords, out);
+            if let Some((l2, fr)) = &self.second {
+                let mut t2 = [[0.0f32; 4]; SPAN];
+                let t2 = &mut t2[..end - at];
+                l2.filter_span(self.linear, self.border, coords, t2);
+                for (o, t2) in out.iter_mut().zip(t2.iter()) {
+                    for c in 0..4 {
+                        o[c] = (1.0 - fr) * o[c] + fr * t2[c];
+                    }
                 }
-                out
             }
+            at = end;
         }
     }
 }
@@ -340,7 +560,14 @@ mod tests {
             }
             x += 0.125;
         }
-        for v in [-0.0, 0.0, 1e-300, -1e-300, 0.49999999999999994, -0.5000000000000001] {
+        for v in [
+            -0.0,
+            0.0,
+            1e-300,
+            -1e-300,
+            0.49999999999999994,
+            -0.5000000000000001,
+        ] {
             let (f, i) = floor_small64(v);
             assert_eq!(f.to_bits(), floor_f64(v).to_bits(), "{v}");
             assert_eq!(i as f64, floor_f64(v), "{v}");
@@ -378,10 +605,179 @@ mod tests {
                 for &s in &coords {
                     let (i0, i1, a) = ax.linear(s);
                     let (j0, j1, b) = super::super::wrap_linear(mode, s, n);
-                    assert_eq!((i0, i1, a.to_bits()), (j0, j1, b.to_bits()), "{mode:#x} n {n} s {s}");
+                    assert_eq!(
+                        (i0, i1, a.to_bits()),
+                        (j0, j1, b.to_bits()),
+                        "{mode:#x} n {n} s {s}"
+                    );
                 }
             }
         }
+    }
+
+    /// A 3D RGBA texture of `w`×`h`×`d` texels, a quarter of them zero (empty space),
+    /// with its mipmaps when `mip`.
+    fn volume(w: i32, h: i32, d: i32, mip: bool) -> crate::texture::TextureObject {
+        use crate::texture::{TextureObject, tex_image};
+        let mut o = TextureObject::with_target(1, GL_TEXTURE_3D);
+        let (mut w, mut h, mut d, mut level) = (w, h, d, 0);
+        loop {
+            let px: Vec<u8> = (0..w * h * d)
+                .flat_map(|i| {
+                    let v = (i as u32).wrapping_mul(2_654_435_761) >> 8;
+                    if v.is_multiple_of(4) {
+                        [0; 4]
+                    } else {
+                        [v as u8, (v >> 8) as u8, (v >> 16) as u8, (v >> 3) as u8]
+                    }
+                })
+                .collect();
+            tex_image(
+                &mut o,
+                GL_TEXTURE_3D,
+                level,
+                GL_RGBA as i32,
+                w,
+                h,
+                d,
+                0,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                Some(&px),
+                &crate::pixel::PixelStore::packed(),
+                256,
+            )
+            .unwrap();
+            if !mip || (w == 1 && h == 1 && d == 1) {
+                return o;
+            }
+            (w, h, d, level) = ((w / 2).max(1), (h / 2).max(1), (d / 2).max(1), level + 1);
+        }
+    }
+
+    /// Coordinates about every texel edge and centre of sizes up to 8, the clamp bounds
+    /// ±½/n and 1 ± ½/n of sizes up to 32, far outside, and non-finite.
+    fn coords() -> Vec<f32> {
+        let mut v = vec![
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            1e30,
+            -1e30,
+            -0.0,
+        ];
+        for n in [1.0f32, 2.0, 3.0, 4.0, 5.0, 8.0, 16.0, 32.0] {
+            for x in [-0.5 / n, 1.0 + 0.5 / n, 0.5 / n, 1.0 - 0.5 / n] {
+                v.extend([x, x.next_up(), x.next_down()]);
+            }
+        }
+        for k in -12..=36 {
+            let x = k as f32 / 24.0;
+            v.extend([x, x.next_up(), x.next_down()]);
+        }
+        let mut seed = 7u32;
+        for _ in 0..200 {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            v.push((seed >> 8) as f32 / (1 << 24) as f32 * 2.6 - 0.8);
+        }
+        v
+    }
+
+    /// Every filter, wrap mode, border colour and λ region the fused 3D loop takes gives
+    /// the bits `Sampler::sample` gives, in spans of every length.
+    #[test]
+    fn fast3d_pick_samples_as_sample_does() {
+        use crate::texture::{Sampler, tex_parameter};
+        use std::sync::Arc;
+        let modes = [
+            GL_REPEAT,
+            GL_CLAMP,
+            GL_CLAMP_TO_EDGE,
+            GL_CLAMP_TO_BORDER,
+            GL_MIRRORED_REPEAT,
+        ];
+        let mut wraps: Vec<[GLenum; 3]> = modes.iter().map(|&m| [m; 3]).collect();
+        wraps.extend([
+            [GL_CLAMP_TO_BORDER, GL_CLAMP_TO_EDGE, GL_REPEAT],
+            [GL_REPEAT, GL_CLAMP_TO_BORDER, GL_CLAMP],
+            [GL_MIRRORED_REPEAT, GL_CLAMP, GL_CLAMP_TO_BORDER],
+        ]);
+        let filters = [
+            (GL_LINEAR, GL_LINEAR),
+            (GL_NEAREST, GL_NEAREST),
+            (GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR),
+            (GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST),
+            (GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR),
+        ];
+        let v = |c: u8| c as f32 * (1.0 / 255.0);
+        let borders = [
+            [0.0; 4],
+            [v(255), v(0), v(128), v(51)],
+            [0.3, 0.0, 0.0, 0.0],
+        ];
+        let cs = coords();
+        // (s, t, r) triples: each coordinate list against shifted copies of itself.
+        let triples: Vec<[f32; 3]> = (0..cs.len())
+            .flat_map(|i| {
+                let c = &cs;
+                [0usize, 5, 17].map(move |k| {
+                    [
+                        c[i],
+                        c[(i + 7 + k) % c.len()],
+                        c[(i * 3 + 11 + k) % c.len()],
+                    ]
+                })
+            })
+            .collect();
+        let mut checked = 0;
+        for (w, h, d) in [(8, 4, 2), (4, 4, 4), (1, 2, 1), (3, 5, 2), (32, 2, 8)] {
+            for (min, mag) in filters {
+                let mip = min != GL_LINEAR && min != GL_NEAREST;
+                let mut o = volume(w, h, d, mip);
+                let set = |o: &mut crate::texture::TextureObject, p: GLenum, x: GLenum| {
+                    tex_parameter(o, p, &[x as f32]).unwrap()
+                };
+                set(&mut o, GL_TEXTURE_MIN_FILTER, min);
+                set(&mut o, GL_TEXTURE_MAG_FILTER, mag);
+                for wrap in &wraps {
+                    set(&mut o, GL_TEXTURE_WRAP_S, wrap[0]);
+                    set(&mut o, GL_TEXTURE_WRAP_T, wrap[1]);
+                    set(&mut o, GL_TEXTURE_WRAP_R, wrap[2]);
+                    for border in borders {
+                        tex_parameter(&mut o, GL_TEXTURE_BORDER_COLOR, &border).unwrap();
+                        let smp = Sampler::new(&Arc::new(o.clone()), 0.0).unwrap();
+                        let reach = wrap
+                            .iter()
+                            .any(|&m| m == GL_CLAMP || m == GL_CLAMP_TO_BORDER);
+                        for lambda in [-1.0f32, 0.0, 0.4, 1.0, 1.5, 2.7, 9.0, f32::NAN] {
+                            let Some(pick) = smp.fast3d_pick(lambda) else {
+                                assert!(reach && border[0] == 0.3, "{wrap:x?} {border:?}");
+                                continue;
+                            };
+                            // Spans of 1, 3, 64 and 100 fragments, from varied starts.
+                            for (start, len) in [(0, 1), (9, 3), (30, 64), (100, 100)] {
+                                let span = &triples[start..start + len];
+                                let [s, t, r] = [0, 1, 2]
+                                    .map(|a| span.iter().map(|c| c[a]).collect::<Vec<_>>());
+                                let mut got = vec![[0.0f32; 4]; len];
+                                pick.sample_span(&s, &t, &r, &mut got);
+                                for (c, g) in span.iter().zip(&got) {
+                                    let want = smp.sample(c[0], c[1], c[2], lambda);
+                                    assert_eq!(
+                                        g.map(f32::to_bits),
+                                        want.map(f32::to_bits),
+                                        "{w}x{h}x{d} {min:#x}/{mag:#x} {wrap:x?} {border:?} \
+                                         λ {lambda} at {c:?}: {g:?} != {want:?}"
+                                    );
+                                    checked += 1;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(checked > 600_000, "{checked}");
     }
 
     #[test]
