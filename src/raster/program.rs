@@ -552,15 +552,24 @@ fn fused_3d(
     // A constant q: one divide for the span (as in `fused`).
     let const_q = (tri.d1[b + 3] == 0.0 && tri.d2[b + 3] == 0.0).then(|| recip(tri.a0[b + 3]));
     let (mut s, mut t, mut r) = ([0.0f32; TILE], [0.0f32; TILE], [0.0f32; TILE]);
-    for i in 0..n {
-        let (l1, l2) = (f.l1[i], f.l2[i]);
-        let inv_q = match const_q {
-            Some(inv_q) => inv_q,
-            None => recip(at(b + 3, l1, l2)),
-        };
-        s[i] = at(b, l1, l2) * inv_q;
-        t[i] = at(b + 1, l1, l2) * inv_q;
-        r[i] = at(b + 2, l1, l2) * inv_q;
+    let bary = f.l1[..n].iter().zip(&f.l2[..n]);
+    match const_q {
+        // Loops without a branch, so they vectorize.
+        Some(inv_q) => {
+            for (((s, t), r), (&l1, &l2)) in s.iter_mut().zip(&mut t).zip(&mut r).zip(bary) {
+                *s = at(b, l1, l2) * inv_q;
+                *t = at(b + 1, l1, l2) * inv_q;
+                *r = at(b + 2, l1, l2) * inv_q;
+            }
+        }
+        None => {
+            for (((s, t), r), (&l1, &l2)) in s.iter_mut().zip(&mut t).zip(&mut r).zip(bary) {
+                let inv_q = recip(at(b + 3, l1, l2));
+                *s = at(b, l1, l2) * inv_q;
+                *t = at(b + 1, l1, l2) * inv_q;
+                *r = at(b + 2, l1, l2) * inv_q;
+            }
+        }
     }
     let mut texels = [[0.0f32; 4]; TILE];
     pick.sample_span(&s[..n], &t[..n], &r[..n], &mut texels[..n]);

@@ -190,13 +190,14 @@ impl Axis {
         out: &mut AxisSpan,
     ) {
         let (lo, hi, nf, n) = (self.lo as f32, self.hi as f32, self.n as f32, self.n);
-        // A whole span at a time (a fixed trip count LLVM vectorizes without a scalar
-        // tail); lanes past the fragments compute from 0 and are not read.
+        // Lanes in fours (LLVM's vector width) up to the span's end; lanes past the
+        // fragments compute from 0 and are not read.
         let mut v = [0.0f32; SPAN];
         for (v, &s) in v.iter_mut().zip(s) {
             *v = s;
         }
-        for k in 0..SPAN {
+        let lanes = (s.len().min(SPAN) + 3) & !3;
+        for k in 0..lanes.min(SPAN) {
             let s = v[k];
             let s = if s.is_finite() { s } else { 0.0 };
             let s = if s < lo { lo } else { s };
@@ -206,7 +207,14 @@ impl Axis {
             let (fl, i0) = floor_small(x);
             out.weight[k] = if u < 0.5 { u + 0.5 } else { x - fl };
             let i1 = if EDGE { (i0 + 1).min(n - 1) } else { i0 + 1 };
-            let ok = [(i0 >= 0) & (i0 < n), (i1 >= 0) & (i1 < n)];
+            // Inside the array: x ≥ 0 (u ≥ ½; x is exact there and negative below)
+            // and x < n for i0; x < n − 1 for i1 (i0 ≥ −1 always). CLAMP_TO_EDGE
+            // keeps both inside.
+            let ok = if EDGE {
+                [true; 2]
+            } else {
+                [(u >= 0.5) & (u < nf + 0.5), u < nf - 0.5]
+            };
             out.off0[k] = if ok[0] { i0 as u32 * stride } else { 0 };
             out.off1[k] = if ok[1] { i1 as u32 * stride } else { 0 };
             out.inside[k] = (if ok[0] { bits[0] } else { 0 }) | (if ok[1] { bits[1] } else { 0 });
