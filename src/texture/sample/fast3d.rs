@@ -377,25 +377,29 @@ impl Level3d<'_> {
             let ox = [x.off0[k], x.off1[k]];
             let oy = [y.off0[k], y.off1[k]];
             let oz = [z.off0[k], z.off1[k]];
+            let at = |c: usize| (ox[c & 1] + oy[(c >> 1) & 1] + oz[c >> 2]) as usize;
             let mut ts = [0u32; 8];
-            let mut any = 0;
-            for (c, t) in ts.iter_mut().enumerate() {
-                let n = (ox[c & 1] + oy[(c >> 1) & 1] + oz[c >> 2]) as usize;
-                let v = self.tx.get(n).map_or(border, |p| u32::from_ne_bytes(*p));
-                *t = if (inside >> c) & 1 != 0 { v } else { border };
-                any |= *t;
+            if inside == 0xff {
+                // The whole footprint inside the array: no border to select.
+                for (c, t) in ts.iter_mut().enumerate() {
+                    *t = self.tx.get(at(c)).map_or(0, |p| u32::from_ne_bytes(*p));
+                }
+            } else {
+                for (c, t) in ts.iter_mut().enumerate() {
+                    let v = self
+                        .tx
+                        .get(at(c))
+                        .map_or(border, |p| u32::from_ne_bytes(*p));
+                    *t = if (inside >> c) & 1 != 0 { v } else { border };
+                }
             }
+            let any = ts.iter().fold(0, |a, &t| a | t);
             // Eight zero texels blend to +0 whatever the weights (empty space in a
             // volume, a transparent border): skip the blend.
             *o = if any == 0 {
                 [0.0; 4]
             } else {
-                trilerp(
-                    ts.map(u32::to_ne_bytes),
-                    x.weight[k],
-                    y.weight[k],
-                    z.weight[k],
-                )
+                trilerp(ts, x.weight[k], y.weight[k], z.weight[k])
             };
         }
     }
@@ -406,9 +410,15 @@ impl Level3d<'_> {
 /// line so that LLVM makes each step one 4-wide operation (see `bilerp`).
 #[inline(never)]
 #[allow(clippy::needless_range_loop)]
-fn trilerp(t: [[u8; 4]; 8], a: f32, b: f32, g: f32) -> [f32; 4] {
+fn trilerp(ts: [u32; 8], a: f32, b: f32, g: f32) -> [f32; 4] {
     const INV: f32 = 1.0 / 255.0;
-    let t = t.map(|p| p.map(|c| c as f32 * INV));
+    let mut t = [[0.0f32; 4]; 8];
+    for (t, p) in t.iter_mut().zip(ts) {
+        let p = p.to_ne_bytes();
+        for c in 0..4 {
+            t[c] = p[c] as f32 * INV;
+        }
+    }
     let lerp = |x: [f32; 4], y: [f32; 4], w: f32| -> [f32; 4] {
         let mut o = [0.0f32; 4];
         for c in 0..4 {
