@@ -129,7 +129,10 @@ impl Target {
     /// Write the framebuffer into the caller's buffer: the caller's rows are disjoint,
     /// so they are written in parallel, each straight from the tiles it crosses (at
     /// glFinish of a plain frame this copy was most of the time, on one thread).
-    fn write(&self, fb: &Framebuffer) {
+    /// With `solid`, every pixel of the framebuffer is that colour: the caller's rows
+    /// are filled with it rather than copied from the tiles (a glClear then glFinish
+    /// reads no tile memory).
+    fn write(&self, fb: &Framebuffer, solid: Option<Rgba8>) {
         use rayon::prelude::*;
         let Some(bpp) = bytes_per_pixel(self.format, self.type_) else {
             return;
@@ -155,6 +158,15 @@ impl Target {
                     return;
                 }
                 let line = &mut line[..w * bpp];
+                if let Some(c) = solid {
+                    if plain {
+                        line.chunks_exact_mut(4).for_each(|o| o.copy_from_slice(&c));
+                    } else {
+                        line.chunks_exact_mut(bpp)
+                            .for_each(|o| encode(c, format, type_, o));
+                    }
+                    return;
+                }
                 for (x0, src) in fb.color_runs(y, w) {
                     let out = &mut line[x0 * bpp..(x0 + src.len()) * bpp];
                     if plain {
@@ -173,9 +185,16 @@ impl Context {
     /// glFlush/glFinish: draw what is pending and show it in the caller's buffer.
     pub fn present(&mut self) {
         self.write_back_framebuffer();
+        // Pending primitives draw into the window framebuffer when no framebuffer
+        // object's mirror has taken its place.
+        let solid = if self.fbo.window.is_none() {
+            self.raster.pending_solid_color(&self.fb)
+        } else {
+            None
+        };
         self.flush();
         if let Some(t) = &self.osmesa_target {
-            t.write(self.window_fb());
+            t.write(self.window_fb(), solid);
             crate::glx::dump::osmesa_presented(self.window_fb());
         }
         crate::glx::dump::program_flush(|| crate::glx::at_flush(self));

@@ -274,6 +274,23 @@ impl Rasterizer {
         }
     }
 
+    /// The colour every pixel of `fb`'s front buffer will have once the pending
+    /// primitives are drawn, when the last of them clears all of it (full rectangle,
+    /// every channel): a present may then fill the caller's buffer with that colour
+    /// instead of copying the tiles back.
+    pub fn pending_solid_color(&self, fb: &Framebuffer) -> Option<[u8; 4]> {
+        match self.prims.last() {
+            Some((_, Prim::Clear(op)))
+                if op.rect == [0, 0, fb.width, fb.height] && fb.draw.front && fb.scale == 1 =>
+            {
+                op.color
+                    .filter(|(_, mask)| *mask == [true; 4])
+                    .map(|(c, _)| c)
+            }
+            _ => None,
+        }
+    }
+
     /// Draw everything pending into `fb`.
     pub fn flush(&mut self, fb: &mut Framebuffer) {
         if self.prims.is_empty() {
@@ -322,5 +339,56 @@ impl Rasterizer {
         });
         self.prims.clear();
         self.states.clear();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A present fills the caller's buffer with the clear colour only when the last
+    /// pending primitive clears every pixel and channel of the front buffer, and what
+    /// it fills is what the tiles then hold.
+    #[test]
+    fn pending_solid_color_only_after_a_whole_clear() {
+        let clear = |rect: [i32; 4], mask: [bool; 4]| ClearOp {
+            rect,
+            color: Some(([10, 20, 30, 40], mask)),
+            depth: Some(7),
+            stencil: None,
+        };
+        let mut fb = Framebuffer::new(100, 70, 24, 8);
+        let mut r = Rasterizer::default();
+        assert_eq!(r.pending_solid_color(&fb), None, "nothing pending");
+        r.clear(&mut fb, clear([0, 0, 100, 70], [true; 4]));
+        assert_eq!(r.pending_solid_color(&fb), Some([10, 20, 30, 40]));
+        r.flush(&mut fb);
+        let all = fb.read_color(0, 0, 100, 70);
+        assert!(all.iter().all(|&p| p == [10, 20, 30, 40]));
+        assert_eq!(r.pending_solid_color(&fb), None, "drawn already");
+        r.clear(&mut fb, clear([0, 0, 100, 69], [true; 4]));
+        assert_eq!(r.pending_solid_color(&fb), None, "scissored");
+        r.clear(&mut fb, clear([0, 0, 100, 70], [true, true, false, true]));
+        assert_eq!(r.pending_solid_color(&fb), None, "masked");
+        r.clear(&mut fb, clear([0, 0, 100, 70], [true; 4]));
+        assert_eq!(
+            r.pending_solid_color(&fb),
+            Some([10, 20, 30, 40]),
+            "last wins"
+        );
+        r.clear(
+            &mut fb,
+            ClearOp {
+                rect: [0, 0, 100, 70],
+                color: None,
+                depth: Some(1),
+                stencil: None,
+            },
+        );
+        assert_eq!(r.pending_solid_color(&fb), None, "a depth-only clear last");
+        r.flush(&mut fb);
+        let mut back = Framebuffer::new(8, 8, 0, 0).double_buffered();
+        r.clear(&mut back, clear([0, 0, 8, 8], [true; 4]));
+        assert_eq!(r.pending_solid_color(&back), None, "clears the back buffer");
     }
 }
