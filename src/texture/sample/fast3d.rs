@@ -300,6 +300,8 @@ impl Level3d<'_> {
             // fragments are culled (bounds ±∞ on the axes that never cull).
             let mut v = [[0.0f32; SPAN]; 3];
             let mut culled = [false; SPAN];
+            // Lanes in fours up to the span's end (past it: 0, never read).
+            let lanes = ((n + 3) & !3).min(SPAN);
             for (a, (v, c)) in v.iter_mut().zip([s, t, r]).enumerate() {
                 let ax = &self.axes[a];
                 let (lo, hi) = if ax.mode == GL_CLAMP_TO_BORDER {
@@ -324,7 +326,7 @@ impl Level3d<'_> {
                 for (v, &c) in v.iter_mut().zip(c) {
                     *v = c;
                 }
-                for (v, cu) in v.iter_mut().zip(&mut culled) {
+                for (v, cu) in v.iter_mut().zip(&mut culled).take(lanes) {
                     let x = if v.is_finite() { *v } else { 0.0 };
                     *v = x;
                     *cu |= (x <= lo) | (x >= hi);
