@@ -520,15 +520,27 @@ fn fused<const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: boo
     // +0 gives 1/q = 0 either way, a non-finite l makes s non-finite either way): one
     // divide for the span.
     let const_q = (tri.d1[b + 3] == 0.0 && tri.d2[b + 3] == 0.0).then(|| recip(tri.a0[b + 3]));
-    for i in 0..n {
-        let (l1, l2) = (f.l1[i], f.l2[i]);
-        let inv_q = match const_q {
-            Some(inv_q) => inv_q,
-            None => recip(at(b + 3, l1, l2)),
-        };
-        let (s, t) = (at(b, l1, l2) * inv_q, at(b + 1, l1, l2) * inv_q);
-        let texel = pick.sample::<LINEAR, RS, RT>(s, t);
-        f.color[i] = env_rgb(MODULATE, alpha, f.color[i], texel);
+    // A stage at a time over the span: s and t, the samples, the texture function.
+    let (mut s, mut t) = ([0.0f32; TILE], [0.0f32; TILE]);
+    let bary = f.l1[..n].iter().zip(&f.l2[..n]);
+    let st = s[..n].iter_mut().zip(&mut t[..n]);
+    match const_q {
+        Some(inv_q) => {
+            for ((s, t), (&l1, &l2)) in st.zip(bary) {
+                (*s, *t) = (at(b, l1, l2) * inv_q, at(b + 1, l1, l2) * inv_q);
+            }
+        }
+        None => {
+            for ((s, t), (&l1, &l2)) in st.zip(bary) {
+                let inv_q = recip(at(b + 3, l1, l2));
+                (*s, *t) = (at(b, l1, l2) * inv_q, at(b + 1, l1, l2) * inv_q);
+            }
+        }
+    }
+    let mut texel = [[0.0f32; 4]; TILE];
+    pick.sample_span::<LINEAR, RS, RT>(&s[..n], &t[..n], &mut texel[..n]);
+    for (c, &tx) in f.color[..n].iter_mut().zip(&texel[..n]) {
+        *c = env_rgb(MODULATE, alpha, *c, tx);
     }
 }
 

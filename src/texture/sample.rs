@@ -461,7 +461,7 @@ impl Sampler {
             && let Texels::Color(tx) = &lv.img.texels
         {
             return if self.fixed_weights && f == Filter::Linear {
-                fast_linear_fixed(lv, tx, self.wrap[0], self.wrap[1], s, t)
+                fixed_filter(lv.w, lv.h, tx, self.wrap[0], self.wrap[1], s, t)
             } else {
                 fast_filter(f, lv.w, lv.h, tx, self.wrap[0], self.wrap[1], s, t)
             };
@@ -623,6 +623,9 @@ pub struct FastPick<'a> {
     pub linear: bool,
     /// REPEAT (else CLAMP_TO_EDGE) for s and t.
     pub repeat: [bool; 2],
+    /// Bilinear weights in 8-bit fixed point (`SOFTGL_QUALITY=fast`), as
+    /// [`Sampler::sample`] then filters.
+    fixed: bool,
     first: FastLevel<'a>,
     /// The second level of a LINEAR mipmap filter and its weight.
     second: Option<(FastLevel<'a>, f32)>,
@@ -674,9 +677,6 @@ impl<'a> FastLevels<'a> {
                 }
             }
         };
-        if smp.fixed_weights && f == Filter::Linear {
-            return None;
-        }
         let second = match second {
             Some((d2, fr)) => Some((*self.levels.get(d2)?, fr)),
             None => None,
@@ -684,6 +684,7 @@ impl<'a> FastLevels<'a> {
         Some(FastPick {
             linear: f == Filter::Linear,
             repeat: [smp.wrap[0] == GL_REPEAT, smp.wrap[1] == GL_REPEAT],
+            fixed: smp.fixed_weights,
             first: *self.levels.get(d1)?,
             second,
         })
@@ -709,7 +710,13 @@ impl FastPick<'_> {
             Filter::Nearest
         };
         let wrap = |repeat: bool| if repeat { GL_REPEAT } else { GL_CLAMP_TO_EDGE };
-        let at = |l: &FastLevel<'_>| fast_filter(f, l.w, l.h, l.tx, wrap(RS), wrap(RT), s, t);
+        let at = |l: &FastLevel<'_>| {
+            if LINEAR && self.fixed {
+                fixed_filter(l.w, l.h, l.tx, wrap(RS), wrap(RT), s, t)
+            } else {
+                fast_filter(f, l.w, l.h, l.tx, wrap(RS), wrap(RT), s, t)
+            }
+        };
         let t1 = at(&self.first);
         match &self.second {
             None => t1,
@@ -723,6 +730,94 @@ impl FastPick<'_> {
                 out
             }
         }
+    }
+
+    /// [`FastPick::sample`] at every (s[i], t[i]) of a span, into `out[i]`: the same
+    /// values, a stage at a time (coordinates and texel addresses of the whole span,
+    /// then the fetches and filters, then the blend of two levels) so that the
+    /// coordinate arithmetic runs 4 fragments at once. `out.len()` fragments (at most
+    /// those of `s` and `t`).
+    #[inline(always)]
+    pub fn sample_span<const LINEAR: bool, const RS: bool, const RT: bool>(
+        &self,
+        s: &[f32],
+        t: &[f32],
+        out: &mut [[f32; 4]],
+    ) {
+        // The scratch arrays hold a tile's row; a longer span goes by rows.
+        let chunks = out.chunks_mut(SPAN).zip(s.chunks(SPAN).zip(t.chunks(SPAN)));
+        for (out, (s, t)) in chunks {
+            let n = out.len().min(s.len()).min(t.len());
+            let (out, s, t) = (&mut out[..n], &s[..n], &t[..n]);
+            level_span::<LINEAR, RS, RT>(&self.first, self.fixed, s, t, out);
+            if let Some((l2, fr)) = &self.second {
+                let mut t2 = [[0.0f32; 4]; SPAN];
+                let t2 = &mut t2[..n];
+                level_span::<LINEAR, RS, RT>(l2, self.fixed, s, t, t2);
+                let fr = *fr;
+                for (o, t2) in out.iter_mut().zip(t2.iter()) {
+                    *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c]);
+                }
+            }
+        }
+    }
+}
+
+/// The most fragments [`FastPick::sample_span`] takes at once (a tile's row).
+const SPAN: usize = crate::framebuffer::TILE;
+
+/// One level of [`FastPick::sample_span`]: `fast_filter` (or `fixed_filter`) at each
+/// (s[i], t[i]), its address arithmetic in a loop of its own.
+#[inline(always)]
+fn level_span<const LINEAR: bool, const RS: bool, const RT: bool>(
+    l: &FastLevel<'_>,
+    fixed: bool,
+    s: &[f32],
+    t: &[f32],
+    out: &mut [[f32; 4]],
+) {
+    let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
+    let wrap = |repeat: bool| if repeat { GL_REPEAT } else { GL_CLAMP_TO_EDGE };
+    let (ws, wt) = (wrap(RS), wrap(RT));
+    let (w, h, tx) = (l.w.max(1), l.h.max(1), l.tx);
+    // The texel at an address: within the level by the wraps' clamps (the fallback
+    // only keeps a bad index from panicking).
+    let texel = |k: u32| tx.get(k as usize).copied().unwrap_or([0; 4]);
+    let addr = |i: i32, j: i32| (j as u32).wrapping_mul(w as u32).wrapping_add(i as u32);
+    const INV: f32 = 1.0 / 255.0;
+    let n = out.len();
+    if !LINEAR {
+        let mut k = [0u32; SPAN];
+        for ((k, &s), &t) in k[..n].iter_mut().zip(s).zip(t) {
+            *k = addr(fast_nearest(ws, fin(s), w), fast_nearest(wt, fin(t), h));
+        }
+        for (o, &k) in out.iter_mut().zip(&k[..n]) {
+            *o = texel(k).map(|c| c as f32 * INV);
+        }
+        return;
+    }
+    // The four texels' addresses and the two weights of each fragment.
+    let mut k = [[0u32; 4]; SPAN];
+    let mut ab = [[0.0f32; 2]; SPAN];
+    let (ka, aba) = (&mut k[..n], &mut ab[..n]);
+    let frags = ka.iter_mut().zip(aba.iter_mut()).zip(s.iter().zip(t));
+    macro_rules! addresses {
+        ($linear:ident) => {
+            for ((k, ab), (&s, &t)) in frags {
+                let (i0, i1, a) = $linear(ws, fin(s), w);
+                let (j0, j1, b) = $linear(wt, fin(t), h);
+                *k = [addr(i0, j0), addr(i1, j0), addr(i0, j1), addr(i1, j1)];
+                *ab = [a, b];
+            }
+        };
+    }
+    if fixed {
+        addresses!(fast_linear_8bit);
+    } else {
+        addresses!(fast_linear);
+    }
+    for (o, (k, &[a, b])) in out.iter_mut().zip(k[..n].iter().zip(&ab[..n])) {
+        *o = bilerp(k.map(texel), a, b);
     }
 }
 
@@ -969,34 +1064,30 @@ fn bilerp(t: [[u8; 4]; 4], a: f32, b: f32) -> [f32; 4] {
     out
 }
 
-/// Bilinear filtering with the weights rounded to 8 bits (as llvmpipe's fixed-point
-/// path): four integer products per channel instead of float lerps.
-#[inline]
-fn fast_linear_fixed(
-    lv: &Level,
+/// Bilinear filtering with the weights truncated to 8 bits (as llvmpipe's fixed-point
+/// path), for `SOFTGL_QUALITY=fast`: [`bilerp`] of weights that are multiples of
+/// 1/256, where every product and sum is exact in f32, is the integer blend
+/// (t00·(256 − a) + t10·a)·(256 − b) + (…)·b of 8-bit weights a, b, scaled by
+/// 1/(255·65536) (`bilerp_of_8_bit_weights_is_the_integer_blend`).
+#[inline(always)]
+fn fixed_filter(
+    w: i32,
+    h: i32,
     tx: &[[u8; 4]],
     ws: GLenum,
     wt: GLenum,
     s: f32,
     t: f32,
 ) -> [f32; 4] {
-    let (w, h) = (lv.w.max(1), lv.h.max(1));
+    let (w, h) = (w.max(1), h.max(1));
     let at = |i: i32, j: i32| -> [u8; 4] {
         tx.get(j as usize * w as usize + i as usize)
             .copied()
             .unwrap_or([0; 4])
     };
-    let (i0, i1, a) = fast_linear(ws, s, w);
-    let (j0, j1, b) = fast_linear(wt, t, h);
-    let a = (a * 256.0) as u32;
-    let b = (b * 256.0) as u32;
-    let (t00, t10, t01, t11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
-    const INV: f32 = 1.0 / (255.0 * 65536.0);
-    std::array::from_fn(|c| {
-        let r0 = t00[c] as u32 * (256 - a) + t10[c] as u32 * a;
-        let r1 = t01[c] as u32 * (256 - a) + t11[c] as u32 * a;
-        (r0 * (256 - b) + r1 * b) as f32 * INV
-    })
+    let (i0, i1, a) = fast_linear_8bit(ws, s, w);
+    let (j0, j1, b) = fast_linear_8bit(wt, t, h);
+    bilerp([at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1)], a, b)
 }
 
 /// f32::floor without its libm call (no SSE4.1 in the baseline target): the same value
@@ -1028,7 +1119,7 @@ fn floor_small(x: f32) -> (f32, i32) {
     if r > x { (r - 1.0, k - 1) } else { (r, k) }
 }
 
-#[inline]
+#[inline(always)]
 fn fast_nearest(mode: GLenum, s: f32, n: i32) -> i32 {
     if mode == GL_REPEAT {
         // (s − ⌊s⌋)·n is in [0, n]: truncation is ⌊⌋.
@@ -1039,7 +1130,7 @@ fn fast_nearest(mode: GLenum, s: f32, n: i32) -> i32 {
     }
 }
 
-#[inline]
+#[inline(always)]
 fn fast_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
     let nf = n as f32;
     if mode == GL_REPEAT {
@@ -1062,6 +1153,34 @@ fn fast_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
     }
 }
 
+/// [`fast_linear`] with the weight α truncated to a multiple of 1/256 (the 8-bit
+/// weights of `SOFTGL_QUALITY=fast`): the coordinate is taken 256 times over (the
+/// same roundings scaled by a power of two, so ⌊256u⌋ is exact), and its floor holds
+/// the texel in the high bits and the weight in the low 8.
+#[inline(always)]
+fn fast_linear_8bit(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
+    let nf = n as f32;
+    let u = if mode == GL_REPEAT {
+        (s - floor_f32(s)) * (nf * 256.0) - 128.0
+    } else {
+        let half = 0.5 / nf;
+        s.clamp(half, 1.0 - half) * (nf * 256.0) - 128.0
+    };
+    let k = floor_small(u).1;
+    let (mut i0, a) = (k >> 8, (k & 255) as f32 * (1.0 / 256.0));
+    if mode == GL_REPEAT {
+        if i0 < 0 {
+            i0 += n;
+        }
+        let i0 = i0.clamp(0, n - 1);
+        let i1 = if i0 + 1 >= n { 0 } else { i0 + 1 };
+        (i0, i1, a)
+    } else {
+        let i0 = i0.clamp(0, n - 1);
+        (i0, (i0 + 1).min(n - 1), a)
+    }
+}
+
 #[cfg(test)]
 pub(crate) fn general_only(s: &mut Sampler) {
     s.fast = false;
@@ -1081,6 +1200,47 @@ mod floor_tests {
             if i > x { i - 1.0 } else { i }
         } else {
             x
+        }
+    }
+
+    /// `bilerp` of the 8-bit weights `fast_linear_8bit` gives is the integer
+    /// blend of llvmpipe's fixed-point filter, and those weights are the float
+    /// weights truncated to multiples of 1/256, with the same texels.
+    #[test]
+    fn bilerp_of_8_bit_weights_is_the_integer_blend() {
+        use crate::gl::{GL_CLAMP_TO_EDGE, GL_REPEAT};
+        let texels = [
+            [0u8, 255, 17, 128],
+            [255, 0, 200, 1],
+            [3, 254, 99, 77],
+            [128, 127, 255, 0],
+        ];
+        let mut coords = vec![
+            -1.3f32, -0.01, 0.0, 1e-9, 0.5, 0.77, 0.99999994, 1.0, 2.6, 1e7,
+        ];
+        coords.extend((0..700).map(|k| k as f32 * 0.00731 - 1.1));
+        for mode in [GL_REPEAT, GL_CLAMP_TO_EDGE] {
+            for n in [1, 2, 3, 7, 64, 256, 4096] {
+                for &s in &coords {
+                    let (i0, i1, a) = super::fast_linear(mode, s, n);
+                    let (q0, q1, aq) = super::fast_linear_8bit(mode, s, n);
+                    assert_eq!((q0, q1), (i0, i1), "{mode:#x} {n} {s}");
+                    let ai = (a * 256.0) as u32;
+                    assert_eq!(aq, ai as f32 / 256.0, "{mode:#x} {n} {s}");
+                }
+            }
+        }
+        for ai in 0..256u32 {
+            for bi in (0..256u32).step_by(3) {
+                let [t00, t10, t01, t11] = texels;
+                let want: [f32; 4] = std::array::from_fn(|c| {
+                    let r0 = t00[c] as u32 * (256 - ai) + t10[c] as u32 * ai;
+                    let r1 = t01[c] as u32 * (256 - ai) + t11[c] as u32 * ai;
+                    (r0 * (256 - bi) + r1 * bi) as f32 * (1.0 / (255.0 * 65536.0))
+                });
+                let got = super::bilerp(texels, ai as f32 / 256.0, bi as f32 / 256.0);
+                assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "{ai} {bi}");
+            }
         }
     }
 

@@ -4,6 +4,7 @@ use super::sample::{general_only, is_fast};
 use super::*;
 use crate::gl::*;
 use crate::pixel::PixelStore;
+use crate::raster::quality::Quality;
 
 const MAX: i32 = 2048;
 
@@ -1796,36 +1797,51 @@ fn fast_pick_samples_as_sample_does() {
                 set(&mut o, GL_TEXTURE_MAG_FILTER, mag);
                 set(&mut o, GL_TEXTURE_WRAP_S, ws);
                 set(&mut o, GL_TEXTURE_WRAP_T, wt);
-                let smp = sampler(&o);
-                for &l in &lambdas {
-                    let pick = smp.fast_pick(l).expect("fast path");
-                    assert_eq!(pick.repeat, [ws == GL_REPEAT, wt == GL_REPEAT]);
-                    picked += 1;
-                    for &s in &coords {
-                        for &t in &coords {
-                            let got = match (pick.linear, pick.repeat) {
-                                (false, [true, true]) => pick.sample::<false, true, true>(s, t),
-                                (false, [true, false]) => pick.sample::<false, true, false>(s, t),
-                                (false, [false, true]) => pick.sample::<false, false, true>(s, t),
-                                (false, [false, false]) => pick.sample::<false, false, false>(s, t),
-                                (true, [true, true]) => pick.sample::<true, true, true>(s, t),
-                                (true, [true, false]) => pick.sample::<true, true, false>(s, t),
-                                (true, [false, true]) => pick.sample::<true, false, true>(s, t),
-                                (true, [false, false]) => pick.sample::<true, false, false>(s, t),
-                            };
-                            let want = smp.sample(s, t, 0.0, l);
-                            assert_eq!(
-                                got.map(f32::to_bits),
-                                want.map(f32::to_bits),
-                                "min {min:#x} mag {mag:#x} wrap {ws:#x}/{wt:#x} λ {l} at ({s}, {t})"
+                for quality in [Quality::Balanced, Quality::Fast] {
+                    let smp = sampler(&o).with_quality(quality);
+                    for &l in &lambdas {
+                        let pick = smp.fast_pick(l).expect("fast path");
+                        assert_eq!(pick.repeat, [ws == GL_REPEAT, wt == GL_REPEAT]);
+                        picked += 1;
+                        // Every (s, t) pair, one at a time and as spans.
+                        let st: Vec<(f32, f32)> = coords
+                            .iter()
+                            .flat_map(|&s| coords.iter().map(move |&t| (s, t)))
+                            .collect();
+                        let (ss, ts): (Vec<f32>, Vec<f32>) = st.iter().copied().unzip();
+                        let mut span = vec![[0.0f32; 4]; st.len()];
+                        macro_rules! run {
+                            ($l:literal, $rs:literal, $rt:literal) => {{
+                                pick.sample_span::<$l, $rs, $rt>(&ss, &ts, &mut span);
+                                st.iter()
+                                    .map(|&(s, t)| pick.sample::<$l, $rs, $rt>(s, t))
+                                    .collect::<Vec<_>>()
+                            }};
+                        }
+                        let got = match (pick.linear, pick.repeat) {
+                            (false, [true, true]) => run!(false, true, true),
+                            (false, [true, false]) => run!(false, true, false),
+                            (false, [false, true]) => run!(false, false, true),
+                            (false, [false, false]) => run!(false, false, false),
+                            (true, [true, true]) => run!(true, true, true),
+                            (true, [true, false]) => run!(true, true, false),
+                            (true, [false, true]) => run!(true, false, true),
+                            (true, [false, false]) => run!(true, false, false),
+                        };
+                        for (k, &(s, t)) in st.iter().enumerate() {
+                            let want = smp.sample(s, t, 0.0, l).map(f32::to_bits);
+                            let what = format!(
+                                "{quality:?} min {min:#x} mag {mag:#x} wrap {ws:#x}/{wt:#x} λ {l} at ({s}, {t})"
                             );
+                            assert_eq!(got[k].map(f32::to_bits), want, "{what}");
+                            assert_eq!(span[k].map(f32::to_bits), want, "span {what}");
                         }
                     }
                 }
             }
         }
     }
-    assert_eq!(picked, 6 * 2 * 4 * lambdas.len());
+    assert_eq!(picked, 2 * 6 * 2 * 4 * lambdas.len());
     // Not on the fast path: CLAMP, or a 3D texture.
     set(&mut o, GL_TEXTURE_WRAP_S, GL_CLAMP);
     assert!(sampler(&o).fast_pick(0.0).is_none());
