@@ -89,13 +89,24 @@ pub fn depth_value(z: f32, max: u32) -> u32 {
 }
 
 /// [`depth_value`] for a buffer of at most 31 bits (`max` ≤ i32::MAX, the 16- and
-/// 24-bit buffers): the same value through a 32-bit conversion, which vectorizes.
+/// 24-bit buffers): the same value without a float→int conversion (whose saturation
+/// costs more than the rest), so the span loop vectorizes. v + ½ is exact (v < 2^31),
+/// and its floor is ⌊v⌋ + (v − ⌊v⌋ ≥ ½); adding 2^52 rounds it to an integer left in
+/// the low mantissa bits, one less when that rounded up.
 #[inline(always)]
+#[allow(clippy::manual_clamp)] // clamp keeps NaN, max() does not
 pub fn depth_value_31(z: f32, max: u32) -> u32 {
     debug_assert!(max <= i32::MAX as u32);
-    let v = z.clamp(0.0, 1.0) as f64 * max as f64;
-    let t = v as i32;
-    (if v - t as f64 >= 0.5 { t + 1 } else { t }) as u32
+    const ROUND: f64 = 4_503_599_627_370_496.0; // 2^52
+    // max() takes NaN to 0, the value depth_value gives it.
+    let x = z.max(0.0).min(1.0) as f64 * max as f64 + 0.5;
+    let big = x + ROUND;
+    let k = big.to_bits() as u32;
+    if big - ROUND > x {
+        k.wrapping_sub(1)
+    } else {
+        k
+    }
 }
 
 #[inline(always)]
@@ -319,6 +330,33 @@ impl FragmentOps {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// depth_value_31 is depth_value for the 16- and 24-bit buffers (and 31 bits).
+    #[test]
+    fn depth_value_31_is_depth_value() {
+        let mut zs = vec![
+            0.0f32,
+            -0.0,
+            1.0,
+            -1.0,
+            2.0,
+            0.5,
+            f32::NAN,
+            f32::INFINITY,
+            1e-30,
+        ];
+        zs.extend((0..20_000).map(|k| k as f32 / 20_000.0));
+        zs.extend((0..20_000).map(|k| (k as f32 / 20_000.0).next_up()));
+        for max in [0xffff, 0xff_ffff, i32::MAX as u32] {
+            // Every half-way point of a 16-bit buffer, and its neighbours.
+            let halves = (0..=0xffff).map(|k| (k as f32 + 0.5) / max as f32);
+            for z in zs.iter().copied().chain(halves) {
+                for z in [z, z.next_up(), z.next_down()] {
+                    assert_eq!(depth_value_31(z, max), depth_value(z, max), "{z} {max:#x}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn unorm8_rounds_to_nearest_and_clamps() {

@@ -156,7 +156,16 @@ impl Triangle {
             z: [0; TILE],
             color: [[0.0; 4]; TILE],
         };
-        // Barycentrics λ1, λ2 from the float vertex positions (the row's y term once).
+        // A flat colour straight to a plain colour write: converted once for the span.
+        let color2 = !tile.color2.is_empty();
+        let stencil = state.ops.stencil.is_some() && !tile.stencil.is_empty();
+        let plain = p.plain_ops && !color2 && !stencil && state.multisample.is_none();
+        let flat8 = match self.flat {
+            Some(c) if plain && p.attrs.0 >= p.attrs.1 => Some(c.map(to_unorm8)),
+            _ => None,
+        };
+        // Barycentrics λ1, λ2 from the float vertex positions (the row's y term once),
+        // unless nothing reads them (a flat colour, no depth test, no 1/w, no slot).
         let dl = &self.dl;
         let g = state.pixel_grid;
         // The sample's centre; with whole pixels (MULTISAMPLE off on a multisample
@@ -164,7 +173,9 @@ impl Triangle {
         let centre = |v: i32| (v.div_euclid(g) * g) as f64 + 0.5 * g as f64;
         let dy = if g == 1 { y as f64 + 0.5 } else { centre(y) } - self.origin[1];
         let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
-        if g == 1 {
+        let bary = p.depth || self.w.is_some() || self.flat.is_none() || p.attrs.0 < p.attrs.1;
+        if !bary {
+        } else if g == 1 {
             for i in 0..n {
                 let dx = (xa + i as i32) as f64 + 0.5 - self.origin[0];
                 f.l1[i] = (dl[0][0] * dx + r1) as f32;
@@ -212,6 +223,7 @@ impl Triangle {
             }
         }
         match self.flat {
+            Some(_) if flat8.is_some() => {}
             Some(c) => f.color[..n].fill(c),
             None => {
                 let c = ATTR_COLOR..ATTR_COLOR + 4;
@@ -247,20 +259,19 @@ impl Triangle {
             }
             return;
         }
-        let color2 = !tile.color2.is_empty();
-        let stencil = state.ops.stencil.is_some() && !tile.stencil.is_empty();
         let ops = &state.ops;
-        if p.plain_ops && !color2 && !stencil {
+        if plain {
             match ops.depth_func {
                 Some(func) => with_depth_test!(func, |t| plain_ops::<true>(
                     tile,
                     o,
                     &f,
                     n,
+                    flat8,
                     t,
                     ops.depth_write
                 )),
-                None => plain_ops::<false>(tile, o, &f, n, |_, _| true, false),
+                None => plain_ops::<false>(tile, o, &f, n, flat8, |_, _| true, false),
             }
         } else if !color2 && !stencil && is_over_only(ops) && tile.color.len() >= o + n {
             match ops.depth_func {
@@ -556,14 +567,16 @@ fn is_over_only(ops: &crate::fragment::FragmentOps) -> bool {
 }
 
 /// The per-fragment operations when only the depth test may run: test, write depth,
-/// write the colour (FragmentOps::process gives the same for this state). The loop
-/// selects rather than branches, so it vectorizes.
+/// write the colour (FragmentOps::process gives the same for this state), `flat` that
+/// of every fragment when given. The loop selects rather than branches, so it
+/// vectorizes.
 #[inline(always)]
 fn plain_ops<const DEPTH: bool>(
     tile: &mut TileMut<'_>,
     o: usize,
     f: &Frags,
     n: usize,
+    flat: Option<[u8; 4]>,
     test: impl Fn(u32, u32) -> bool,
     write: bool,
 ) {
@@ -579,20 +592,41 @@ fn plain_ops<const DEPTH: bool>(
         return;
     }
     let color = &mut tile.color[o..o + n];
-    if DEPTH {
-        let depth = &mut tile.depth[o..o + n];
-        let frags = f.z[..n].iter().zip(&f.color[..n]);
-        for ((c, d), (&z, src)) in color.iter_mut().zip(depth).zip(frags) {
-            let pass = test(z, *d);
-            *d = if pass && write { z } else { *d };
-            let new = src.map(to_unorm8);
-            *c = if pass { new } else { *c };
+    match (DEPTH, flat) {
+        (true, Some(new)) => {
+            let depth = &mut tile.depth[o..o + n];
+            for ((c, d), &z) in color.iter_mut().zip(depth).zip(&f.z[..n]) {
+                let pass = test(z, *d);
+                *d = if pass && write { z } else { *d };
+                *c = if pass { new } else { *c };
+            }
         }
-    } else {
-        for (c, src) in color.iter_mut().zip(&f.color[..n]) {
-            *c = src.map(to_unorm8);
+        (true, None) => {
+            let new = unorm8_span(&f.color[..n]);
+            let depth = &mut tile.depth[o..o + n];
+            let frags = f.z[..n].iter().zip(&new[..n]);
+            for ((c, d), (&z, &new)) in color.iter_mut().zip(depth).zip(frags) {
+                let pass = test(z, *d);
+                *d = if pass && write { z } else { *d };
+                *c = if pass { new } else { *c };
+            }
         }
+        (false, Some(new)) => color.fill(new),
+        (false, None) => color.copy_from_slice(&unorm8_span(&f.color[..n])[..n]),
     }
+}
+
+/// `to_unorm8` of every channel of a span, as one run of channels: LLVM then packs
+/// 16 channels at a time into bytes, where a pixel at a time it assembles each pixel's
+/// word by shifts.
+#[inline(always)]
+fn unorm8_span(color: &[[f32; 4]]) -> [[u8; 4]; TILE] {
+    let mut out = [[0u8; 4]; TILE];
+    let bytes = out.as_flattened_mut().iter_mut();
+    for (o, &c) in bytes.zip(color.as_flattened()) {
+        *o = to_unorm8(c);
+    }
+    out
 }
 
 /// The per-fragment operations for [`is_over_only`] state (the colour buffer present):
@@ -701,17 +735,56 @@ mod tests {
                 assert_eq!(b, is_over_only(&ops));
                 match (func, b) {
                     (Some(func), false) => {
-                        with_depth_test!(func, |t| plain_ops::<true>(&mut t2, 0, &f, n, t, true))
+                        with_depth_test!(func, |t| plain_ops::<true>(
+                            &mut t2, 0, &f, n, None, t, true
+                        ))
                     }
                     (Some(func), true) => {
                         with_depth_test!(func, |t| over_ops::<true>(&mut t2, 0, &f, n, t, true))
                     }
-                    (None, false) => plain_ops::<false>(&mut t2, 0, &f, n, |_, _| true, false),
+                    (None, false) => {
+                        plain_ops::<false>(&mut t2, 0, &f, n, None, |_, _| true, false)
+                    }
                     (None, true) => over_ops::<false>(&mut t2, 0, &f, n, |_, _| true, false),
                 }
                 assert_eq!(c1, c2, "{func:?} blend {b}");
                 assert_eq!(z1, z2, "{func:?} blend {b}");
             }
+        }
+    }
+
+    /// A flat colour given converted gives the bytes of that colour in every fragment.
+    #[test]
+    fn flat_plain_ops_match_per_fragment_colour() {
+        let c = [0.3f32, 0.7, 1.2, -0.1];
+        for func in [None, Some(GL_LEQUAL), Some(GL_GREATER)] {
+            let (mut f, c0, z0) = span();
+            f.color = [c; TILE];
+            let (mut c1, mut z1, mut c2, mut z2) = (c0.clone(), z0.clone(), c0, z0);
+            let mut tiles =
+                [(&mut c1, &mut z1), (&mut c2, &mut z2)].map(|(color, depth)| TileMut {
+                    x0: 0,
+                    y0: 0,
+                    color,
+                    color2: &mut [],
+                    depth,
+                    stencil: &mut [],
+                });
+            let [t1, t2] = &mut tiles;
+            let flat = Some(c.map(to_unorm8));
+            match func {
+                Some(func) => with_depth_test!(func, |t| {
+                    plain_ops::<true>(t1, 0, &f, TILE, None, t, true);
+                    plain_ops::<true>(t2, 0, &f, TILE, flat, t, true)
+                }),
+                None => {
+                    plain_ops::<false>(t1, 0, &f, TILE, None, |_, _| true, false);
+                    plain_ops::<false>(t2, 0, &f, TILE, flat, |_, _| true, false)
+                }
+            }
+            drop(tiles);
+            assert_eq!(c1, c2, "{func:?}");
+            assert_eq!(z1, z2, "{func:?}");
         }
     }
 
