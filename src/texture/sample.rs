@@ -734,9 +734,9 @@ impl FastPick<'_> {
 
     /// [`FastPick::sample`] at every (s[i], t[i]) of a span, into `out[i]`: the same
     /// values, a stage at a time (coordinates and texel addresses of the whole span,
-    /// then the fetches and filters, then the blend of two levels) so that the
-    /// coordinate arithmetic runs 4 fragments at once. `out.len()` fragments (at most
-    /// those of `s` and `t`).
+    /// then the fetches and filters, the second level's blended in as it is fetched)
+    /// so that the coordinate arithmetic runs 4 fragments at once. `out.len()`
+    /// fragments (at most those of `s` and `t`).
     #[inline(always)]
     pub fn sample_span<const LINEAR: bool, const RS: bool, const RT: bool>(
         &self,
@@ -749,15 +749,15 @@ impl FastPick<'_> {
         for (out, (s, t)) in chunks {
             let n = out.len().min(s.len()).min(t.len());
             let (out, s, t) = (&mut out[..n], &s[..n], &t[..n]);
-            level_span::<LINEAR, RS, RT>(&self.first, self.fixed, s, t, out);
+            let set = |o: &mut [f32; 4], c: [f32; 4]| *o = c;
+            level_span::<LINEAR, RS, RT>(&self.first, self.fixed, s, t, out, set);
             if let Some((l2, fr)) = &self.second {
-                let mut t2 = [[0.0f32; 4]; SPAN];
-                let t2 = &mut t2[..n];
-                level_span::<LINEAR, RS, RT>(l2, self.fixed, s, t, t2);
+                // The first level's texel in `o`, blended with the second's.
                 let fr = *fr;
-                for (o, t2) in out.iter_mut().zip(t2.iter()) {
-                    *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c]);
-                }
+                let blend = |o: &mut [f32; 4], t2: [f32; 4]| {
+                    *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c])
+                };
+                level_span::<LINEAR, RS, RT>(l2, self.fixed, s, t, out, blend);
             }
         }
     }
@@ -766,8 +766,9 @@ impl FastPick<'_> {
 /// The most fragments [`FastPick::sample_span`] takes at once (a tile's row).
 const SPAN: usize = crate::framebuffer::TILE;
 
-/// One level of [`FastPick::sample_span`]: `fast_filter` (or `fixed_filter`) at each
-/// (s[i], t[i]), its address arithmetic in a loop of its own.
+/// One level of [`FastPick::sample_span`]: `then(&mut out[i], texel)` with
+/// `fast_filter`'s (or `fixed_filter`'s) texel at each (s[i], t[i]) (at most
+/// [`SPAN`]), the address arithmetic in a loop of its own.
 #[inline(always)]
 fn level_span<const LINEAR: bool, const RS: bool, const RT: bool>(
     l: &FastLevel<'_>,
@@ -775,6 +776,7 @@ fn level_span<const LINEAR: bool, const RS: bool, const RT: bool>(
     s: &[f32],
     t: &[f32],
     out: &mut [[f32; 4]],
+    then: impl Fn(&mut [f32; 4], [f32; 4]),
 ) {
     let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
     let wrap = |repeat: bool| if repeat { GL_REPEAT } else { GL_CLAMP_TO_EDGE };
@@ -792,7 +794,7 @@ fn level_span<const LINEAR: bool, const RS: bool, const RT: bool>(
             *k = addr(fast_nearest(ws, fin(s), w), fast_nearest(wt, fin(t), h));
         }
         for (o, &k) in out.iter_mut().zip(&k[..n]) {
-            *o = texel(k).map(|c| c as f32 * INV);
+            then(o, texel(k).map(|c| c as f32 * INV));
         }
         return;
     }
@@ -817,7 +819,7 @@ fn level_span<const LINEAR: bool, const RS: bool, const RT: bool>(
         addresses!(fast_linear);
     }
     for (o, (k, &[a, b])) in out.iter_mut().zip(k[..n].iter().zip(&ab[..n])) {
-        *o = bilerp(k.map(texel), a, b);
+        then(o, bilerp(k.map(texel), a, b));
     }
 }
 
