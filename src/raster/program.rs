@@ -164,6 +164,9 @@ impl Triangle {
             Some(c) if plain && p.attrs.0 >= p.attrs.1 => Some(c.map(to_unorm8)),
             _ => None,
         };
+        // A smooth colour (every w equal) straight to a plain write: bytes channel by
+        // channel (`smooth_bytes`).
+        let smooth8 = plain && self.flat.is_none() && self.w.is_none() && p.attrs.0 >= p.attrs.1;
         // Barycentrics λ1, λ2 from the float vertex positions (the row's y term once),
         // unless nothing reads them (a flat colour, no depth test, no 1/w, no slot).
         let dl = &self.dl;
@@ -223,17 +226,12 @@ impl Triangle {
             }
         }
         match self.flat {
+            _ if smooth8 => {}
             Some(_) if flat8.is_some() => {}
             Some(c) => f.color[..n].fill(c),
             None => {
-                let c = ATTR_COLOR..ATTR_COLOR + 4;
-                let a0: [f32; 4] = self.a0[c.clone()].try_into().unwrap_or_default();
-                let d1: [f32; 4] = self.d1[c.clone()].try_into().unwrap_or_default();
-                let d2: [f32; 4] = self.d2[c].try_into().unwrap_or_default();
-                let at = |i: usize| -> [f32; 4] {
-                    let (l1, l2) = (f.l1[i], f.l2[i]);
-                    std::array::from_fn(|k| a0[k] + l1 * d1[k] + l2 * d2[k])
-                };
+                let (a0, d1, d2) = self.color_planes();
+                let at = |i: usize| color_at(a0, d1, d2, f.l1[i], f.l2[i]);
                 if self.w.is_some() {
                     for i in 0..n {
                         let inv = f.inv[i];
@@ -261,17 +259,30 @@ impl Triangle {
         }
         let ops = &state.ops;
         if plain {
+            let bytes;
+            let src = match flat8 {
+                Some(c) => Bytes::Flat(c),
+                None => {
+                    bytes = if smooth8 {
+                        let (a0, d1, d2) = self.color_planes();
+                        smooth_bytes(a0, d1, d2, &f.l1[..n], &f.l2[..n])
+                    } else {
+                        unorm8_span(&f.color[..n])
+                    };
+                    Bytes::Span(&bytes[..n])
+                }
+            };
             match ops.depth_func {
                 Some(func) => with_depth_test!(func, |t| plain_ops::<true>(
                     tile,
                     o,
                     &f,
                     n,
-                    flat8,
+                    src,
                     t,
                     ops.depth_write
                 )),
-                None => plain_ops::<false>(tile, o, &f, n, flat8, |_, _| true, false),
+                None => plain_ops::<false>(tile, o, &f, n, src, |_, _| true, false),
             }
         } else if !color2 && !stencil && is_over_only(ops) && tile.color.len() >= o + n {
             match ops.depth_func {
@@ -290,6 +301,15 @@ impl Triangle {
                 state.ops.process(tile, o + i, f.z[i], f.color[i]);
             }
         }
+    }
+
+    /// The colour's a0, d1, d2.
+    fn color_planes(&self) -> ([f32; 4], [f32; 4], [f32; 4]) {
+        let c = ATTR_COLOR..ATTR_COLOR + 4;
+        let a0: [f32; 4] = self.a0[c.clone()].try_into().unwrap_or_default();
+        let d1: [f32; 4] = self.d1[c.clone()].try_into().unwrap_or_default();
+        let d2: [f32; 4] = self.d2[c].try_into().unwrap_or_default();
+        (a0, d1, d2)
     }
 
     /// Interpolate the slots texturing, colour sum and fog read, and run those stages.
@@ -395,6 +415,33 @@ impl Triangle {
             self.fog_span(fog, f, n);
         }
     }
+}
+
+/// The colour at barycentrics (l1, l2) of the plane through a0, a0 + d1, a0 + d2.
+#[inline(always)]
+fn color_at(a0: [f32; 4], d1: [f32; 4], d2: [f32; 4], l1: f32, l2: f32) -> [f32; 4] {
+    std::array::from_fn(|k| a0[k] + l1 * d1[k] + l2 * d2[k])
+}
+
+/// [`color_at`] and `to_unorm8` of a span with no 1/w, a channel at a time over the
+/// span (4 fragments an operation), the bytes assembled into words by shifts of whole
+/// vectors.
+#[inline(always)]
+fn smooth_bytes(
+    a0: [f32; 4],
+    d1: [f32; 4],
+    d2: [f32; 4],
+    l1: &[f32],
+    l2: &[f32],
+) -> [[u8; 4]; TILE] {
+    let mut word = [0u32; TILE];
+    for k in 0..4 {
+        let (a0, d1, d2) = (a0[k], d1[k], d2[k]);
+        for (w, (&l1, &l2)) in word.iter_mut().zip(l1.iter().zip(l2)) {
+            *w |= (to_unorm8(a0 + l1 * d1 + l2 * d2) as u32) << (8 * k);
+        }
+    }
+    word.map(u32::to_le_bytes)
 }
 
 impl Triangle {
@@ -566,17 +613,24 @@ fn is_over_only(ops: &crate::fragment::FragmentOps) -> bool {
         && ops.samples_passed.is_none()
 }
 
+/// A span's colours as bytes, for [`plain_ops`].
+#[derive(Clone, Copy)]
+enum Bytes<'a> {
+    /// Every fragment's.
+    Flat([u8; 4]),
+    Span(&'a [[u8; 4]]),
+}
+
 /// The per-fragment operations when only the depth test may run: test, write depth,
-/// write the colour (FragmentOps::process gives the same for this state), `flat` that
-/// of every fragment when given. The loop selects rather than branches, so it
-/// vectorizes.
+/// write the colour `src` (FragmentOps::process gives the same for this state). The
+/// loop selects rather than branches, so it vectorizes.
 #[inline(always)]
 fn plain_ops<const DEPTH: bool>(
     tile: &mut TileMut<'_>,
     o: usize,
     f: &Frags,
     n: usize,
-    flat: Option<[u8; 4]>,
+    src: Bytes<'_>,
     test: impl Fn(u32, u32) -> bool,
     write: bool,
 ) {
@@ -592,8 +646,8 @@ fn plain_ops<const DEPTH: bool>(
         return;
     }
     let color = &mut tile.color[o..o + n];
-    match (DEPTH, flat) {
-        (true, Some(new)) => {
+    match (DEPTH, src) {
+        (true, Bytes::Flat(new)) => {
             let depth = &mut tile.depth[o..o + n];
             for ((c, d), &z) in color.iter_mut().zip(depth).zip(&f.z[..n]) {
                 let pass = test(z, *d);
@@ -601,8 +655,7 @@ fn plain_ops<const DEPTH: bool>(
                 *c = if pass { new } else { *c };
             }
         }
-        (true, None) => {
-            let new = unorm8_span(&f.color[..n]);
+        (true, Bytes::Span(new)) => {
             let depth = &mut tile.depth[o..o + n];
             let frags = f.z[..n].iter().zip(&new[..n]);
             for ((c, d), (&z, &new)) in color.iter_mut().zip(depth).zip(frags) {
@@ -611,8 +664,8 @@ fn plain_ops<const DEPTH: bool>(
                 *c = if pass { new } else { *c };
             }
         }
-        (false, Some(new)) => color.fill(new),
-        (false, None) => color.copy_from_slice(&unorm8_span(&f.color[..n])[..n]),
+        (false, Bytes::Flat(new)) => color.fill(new),
+        (false, Bytes::Span(new)) => color.copy_from_slice(&new[..n]),
     }
 }
 
@@ -732,18 +785,20 @@ mod tests {
                     stencil: &mut [],
                 };
                 let (b, n) = (blend.is_some(), TILE);
+                let bytes = unorm8_span(&f.color);
+                let bytes = Bytes::Span(&bytes);
                 assert_eq!(b, is_over_only(&ops));
                 match (func, b) {
                     (Some(func), false) => {
                         with_depth_test!(func, |t| plain_ops::<true>(
-                            &mut t2, 0, &f, n, None, t, true
+                            &mut t2, 0, &f, n, bytes, t, true
                         ))
                     }
                     (Some(func), true) => {
                         with_depth_test!(func, |t| over_ops::<true>(&mut t2, 0, &f, n, t, true))
                     }
                     (None, false) => {
-                        plain_ops::<false>(&mut t2, 0, &f, n, None, |_, _| true, false)
+                        plain_ops::<false>(&mut t2, 0, &f, n, bytes, |_, _| true, false)
                     }
                     (None, true) => over_ops::<false>(&mut t2, 0, &f, n, |_, _| true, false),
                 }
@@ -771,20 +826,38 @@ mod tests {
                     stencil: &mut [],
                 });
             let [t1, t2] = &mut tiles;
-            let flat = Some(c.map(to_unorm8));
+            let flat = Bytes::Flat(c.map(to_unorm8));
+            let bytes = unorm8_span(&f.color);
             match func {
                 Some(func) => with_depth_test!(func, |t| {
-                    plain_ops::<true>(t1, 0, &f, TILE, None, t, true);
+                    plain_ops::<true>(t1, 0, &f, TILE, Bytes::Span(&bytes), t, true);
                     plain_ops::<true>(t2, 0, &f, TILE, flat, t, true)
                 }),
                 None => {
-                    plain_ops::<false>(t1, 0, &f, TILE, None, |_, _| true, false);
+                    plain_ops::<false>(t1, 0, &f, TILE, Bytes::Span(&bytes), |_, _| true, false);
                     plain_ops::<false>(t2, 0, &f, TILE, flat, |_, _| true, false)
                 }
             }
             drop(tiles);
             assert_eq!(c1, c2, "{func:?}");
             assert_eq!(z1, z2, "{func:?}");
+        }
+    }
+
+    /// The channel-at-a-time bytes are those of the colour stage and `to_unorm8`.
+    #[test]
+    fn smooth_bytes_are_the_colour_stage_s() {
+        let (a0, d1, d2) = (
+            [0.3f32, 0.9, -0.2, 0.5],
+            [0.7f32, -0.9, 1.5, 0.25],
+            [0.1f32, 0.2, 0.3, -0.6],
+        );
+        let l1: Vec<f32> = (0..TILE).map(|i| i as f32 / 63.0).collect();
+        let l2: Vec<f32> = (0..TILE).map(|i| ((i * 37) % 64) as f32 / 71.0).collect();
+        let got = smooth_bytes(a0, d1, d2, &l1, &l2);
+        for i in 0..TILE {
+            let want = color_at(a0, d1, d2, l1[i], l2[i]).map(to_unorm8);
+            assert_eq!(got[i], want, "{i}");
         }
     }
 
