@@ -838,7 +838,6 @@ mod tests {
                     plain_ops::<false>(t2, 0, &f, TILE, flat, |_, _| true, false)
                 }
             }
-            drop(tiles);
             assert_eq!(c1, c2, "{func:?}");
             assert_eq!(z1, z2, "{func:?}");
         }
