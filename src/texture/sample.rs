@@ -819,7 +819,10 @@ fn level_span<const LINEAR: bool, const RS: bool, const RT: bool>(
         addresses!(fast_linear);
     }
     for (o, (k, &[a, b])) in out.iter_mut().zip(k[..n].iter().zip(&ab[..n])) {
-        then(o, bilerp(k.map(texel), a, b));
+        then(
+            o,
+            bilerp([texel(k[0]), texel(k[1]), texel(k[2]), texel(k[3])], a, b),
+        );
     }
 }
 
@@ -1056,7 +1059,14 @@ fn fast_filter(
 #[allow(clippy::needless_range_loop)]
 fn bilerp(t: [[u8; 4]; 4], a: f32, b: f32) -> [f32; 4] {
     const INV: f32 = 1.0 / 255.0;
-    let [t00, t10, t01, t11] = t.map(|p| p.map(|c| c as f32));
+    // Plain loops, not map(): those LLVM may leave as calls.
+    let mut tf = [[0.0f32; 4]; 4];
+    for (o, p) in tf.iter_mut().zip(&t) {
+        for (o, &c) in o.iter_mut().zip(p) {
+            *o = c as f32;
+        }
+    }
+    let [t00, t10, t01, t11] = tf;
     let mut out = [0.0f32; 4];
     for c in 0..4 {
         let r0 = t00[c] + a * (t10[c] - t00[c]);
