@@ -2,11 +2,13 @@
 //! (the [`Program`] key), each run over a span of up to a tile's width of pixels in
 //! structure-of-arrays form, with no per-pixel branch on state.
 //!
-//! Stages, in order: barycentrics → depth (only with the depth test: writes happen only
-//! then) → 1/w (only when the w differ) → colour (flat: a constant) → the attributes later
-//! stages read → texturing (one unit with a λ fixed for the whole triangle, or the general
-//! per-fragment path) → colour sum and fog → the per-fragment operations (a plain
-//! depth-test-and-write loop, monomorphised on the depth test, when nothing else runs).
+//! Stages, in order: barycentrics (only when a later stage reads them) → depth (only with
+//! the depth test: writes happen only then) → 1/w (only when the w differ) → colour (flat:
+//! a constant) → the attributes later stages read → texturing (one unit with a λ fixed
+//! for the whole triangle, or the general per-fragment path) → colour sum and fog → the
+//! per-fragment operations (a plain depth-test-and-write loop, monomorphised on the depth
+//! test, when nothing else runs; it takes a flat colour, or a smooth one with equal w,
+//! straight as bytes).
 //!
 //! Every stage computes what the per-pixel formulas of `setup.rs` compute, in the same
 //! order, so the image does not depend on which path drew it; `SOFTGL_QUALITY=fast`
