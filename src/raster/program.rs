@@ -2,11 +2,13 @@
 //! (the [`Program`] key), each run over a span of up to a tile's width of pixels in
 //! structure-of-arrays form, with no per-pixel branch on state.
 //!
-//! Stages, in order: barycentrics → depth (only with the depth test: writes happen only
-//! then) → 1/w (only when the w differ) → colour (flat: a constant) → the attributes later
-//! stages read → texturing (one unit with a λ fixed for the whole triangle, or the general
-//! per-fragment path) → colour sum and fog → the per-fragment operations (a plain
-//! depth-test-and-write loop, monomorphised on the depth test, when nothing else runs).
+//! Stages, in order: barycentrics (only when a later stage reads them) → depth (only with
+//! the depth test: writes happen only then) → 1/w (only when the w differ) → colour (flat:
+//! a constant) → the attributes later stages read → texturing (one unit with a λ fixed
+//! for the whole triangle, or the general per-fragment path) → colour sum and fog → the
+//! per-fragment operations (a plain depth-test-and-write loop, monomorphised on the depth
+//! test, when nothing else runs; it takes a flat colour, or a smooth one with equal w,
+//! straight as bytes).
 //!
 //! Every stage computes what the per-pixel formulas of `setup.rs` compute, in the same
 //! order, so the image does not depend on which path drew it; `SOFTGL_QUALITY=fast`
@@ -156,7 +158,19 @@ impl Triangle {
             z: [0; TILE],
             color: [[0.0; 4]; TILE],
         };
-        // Barycentrics λ1, λ2 from the float vertex positions (the row's y term once).
+        // A flat colour straight to a plain colour write: converted once for the span.
+        let color2 = !tile.color2.is_empty();
+        let stencil = state.ops.stencil.is_some() && !tile.stencil.is_empty();
+        let plain = p.plain_ops && !color2 && !stencil && state.multisample.is_none();
+        let flat8 = match self.flat {
+            Some(c) if plain && p.attrs.0 >= p.attrs.1 => Some(c.map(to_unorm8)),
+            _ => None,
+        };
+        // A smooth colour (every w equal) straight to a plain write: bytes channel by
+        // channel (`smooth_bytes`).
+        let smooth8 = plain && self.flat.is_none() && self.w.is_none() && p.attrs.0 >= p.attrs.1;
+        // Barycentrics λ1, λ2 from the float vertex positions (the row's y term once),
+        // unless nothing reads them (a flat colour, no depth test, no 1/w, no slot).
         let dl = &self.dl;
         let g = state.pixel_grid;
         // The sample's centre; with whole pixels (MULTISAMPLE off on a multisample
@@ -164,7 +178,9 @@ impl Triangle {
         let centre = |v: i32| (v.div_euclid(g) * g) as f64 + 0.5 * g as f64;
         let dy = if g == 1 { y as f64 + 0.5 } else { centre(y) } - self.origin[1];
         let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
-        if g == 1 {
+        let bary = p.depth || self.w.is_some() || self.flat.is_none() || p.attrs.0 < p.attrs.1;
+        if !bary {
+        } else if g == 1 {
             for i in 0..n {
                 let dx = (xa + i as i32) as f64 + 0.5 - self.origin[0];
                 f.l1[i] = (dl[0][0] * dx + r1) as f32;
@@ -212,16 +228,12 @@ impl Triangle {
             }
         }
         match self.flat {
+            _ if smooth8 => {}
+            Some(_) if flat8.is_some() => {}
             Some(c) => f.color[..n].fill(c),
             None => {
-                let c = ATTR_COLOR..ATTR_COLOR + 4;
-                let a0: [f32; 4] = self.a0[c.clone()].try_into().unwrap_or_default();
-                let d1: [f32; 4] = self.d1[c.clone()].try_into().unwrap_or_default();
-                let d2: [f32; 4] = self.d2[c].try_into().unwrap_or_default();
-                let at = |i: usize| -> [f32; 4] {
-                    let (l1, l2) = (f.l1[i], f.l2[i]);
-                    std::array::from_fn(|k| a0[k] + l1 * d1[k] + l2 * d2[k])
-                };
+                let (a0, d1, d2) = self.color_planes();
+                let at = |i: usize| color_at(a0, d1, d2, f.l1[i], f.l2[i]);
                 if self.w.is_some() {
                     for i in 0..n {
                         let inv = f.inv[i];
@@ -247,20 +259,32 @@ impl Triangle {
             }
             return;
         }
-        let color2 = !tile.color2.is_empty();
-        let stencil = state.ops.stencil.is_some() && !tile.stencil.is_empty();
         let ops = &state.ops;
-        if p.plain_ops && !color2 && !stencil {
+        if plain {
+            let bytes;
+            let src = match flat8 {
+                Some(c) => Bytes::Flat(c),
+                None => {
+                    bytes = if smooth8 {
+                        let (a0, d1, d2) = self.color_planes();
+                        smooth_bytes(a0, d1, d2, &f.l1[..n], &f.l2[..n])
+                    } else {
+                        unorm8_span(&f.color[..n])
+                    };
+                    Bytes::Span(&bytes[..n])
+                }
+            };
             match ops.depth_func {
                 Some(func) => with_depth_test!(func, |t| plain_ops::<true>(
                     tile,
                     o,
                     &f,
                     n,
+                    src,
                     t,
                     ops.depth_write
                 )),
-                None => plain_ops::<false>(tile, o, &f, n, |_, _| true, false),
+                None => plain_ops::<false>(tile, o, &f, n, src, |_, _| true, false),
             }
         } else if !color2 && !stencil && is_over_only(ops) && tile.color.len() >= o + n {
             match ops.depth_func {
@@ -279,6 +303,15 @@ impl Triangle {
                 state.ops.process(tile, o + i, f.z[i], f.color[i]);
             }
         }
+    }
+
+    /// The colour's a0, d1, d2.
+    fn color_planes(&self) -> ([f32; 4], [f32; 4], [f32; 4]) {
+        let c = ATTR_COLOR..ATTR_COLOR + 4;
+        let a0: [f32; 4] = self.a0[c.clone()].try_into().unwrap_or_default();
+        let d1: [f32; 4] = self.d1[c.clone()].try_into().unwrap_or_default();
+        let d2: [f32; 4] = self.d2[c].try_into().unwrap_or_default();
+        (a0, d1, d2)
     }
 
     /// Interpolate the slots texturing, colour sum and fog read, and run those stages.
@@ -384,6 +417,33 @@ impl Triangle {
             self.fog_span(fog, f, n);
         }
     }
+}
+
+/// The colour at barycentrics (l1, l2) of the plane through a0, a0 + d1, a0 + d2.
+#[inline(always)]
+fn color_at(a0: [f32; 4], d1: [f32; 4], d2: [f32; 4], l1: f32, l2: f32) -> [f32; 4] {
+    std::array::from_fn(|k| a0[k] + l1 * d1[k] + l2 * d2[k])
+}
+
+/// [`color_at`] and `to_unorm8` of a span with no 1/w, a channel at a time over the
+/// span (4 fragments an operation), the bytes assembled into words by shifts of whole
+/// vectors.
+#[inline(always)]
+fn smooth_bytes(
+    a0: [f32; 4],
+    d1: [f32; 4],
+    d2: [f32; 4],
+    l1: &[f32],
+    l2: &[f32],
+) -> [[u8; 4]; TILE] {
+    let mut word = [0u32; TILE];
+    for k in 0..4 {
+        let (a0, d1, d2) = (a0[k], d1[k], d2[k]);
+        for (w, (&l1, &l2)) in word.iter_mut().zip(l1.iter().zip(l2)) {
+            *w |= (to_unorm8(a0 + l1 * d1 + l2 * d2) as u32) << (8 * k);
+        }
+    }
+    word.map(u32::to_le_bytes)
 }
 
 impl Triangle {
@@ -524,15 +584,27 @@ fn fused<const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: boo
     // +0 gives 1/q = 0 either way, a non-finite l makes s non-finite either way): one
     // divide for the span.
     let const_q = (tri.d1[b + 3] == 0.0 && tri.d2[b + 3] == 0.0).then(|| recip(tri.a0[b + 3]));
-    for i in 0..n {
-        let (l1, l2) = (f.l1[i], f.l2[i]);
-        let inv_q = match const_q {
-            Some(inv_q) => inv_q,
-            None => recip(at(b + 3, l1, l2)),
-        };
-        let (s, t) = (at(b, l1, l2) * inv_q, at(b + 1, l1, l2) * inv_q);
-        let texel = pick.sample::<LINEAR, RS, RT>(s, t);
-        f.color[i] = env_rgb(MODULATE, alpha, f.color[i], texel);
+    // A stage at a time over the span: s and t, the samples, the texture function.
+    let (mut s, mut t) = ([0.0f32; TILE], [0.0f32; TILE]);
+    let bary = f.l1[..n].iter().zip(&f.l2[..n]);
+    let st = s[..n].iter_mut().zip(&mut t[..n]);
+    match const_q {
+        Some(inv_q) => {
+            for ((s, t), (&l1, &l2)) in st.zip(bary) {
+                (*s, *t) = (at(b, l1, l2) * inv_q, at(b + 1, l1, l2) * inv_q);
+            }
+        }
+        None => {
+            for ((s, t), (&l1, &l2)) in st.zip(bary) {
+                let inv_q = recip(at(b + 3, l1, l2));
+                (*s, *t) = (at(b, l1, l2) * inv_q, at(b + 1, l1, l2) * inv_q);
+            }
+        }
+    }
+    let mut texel = [[0.0f32; 4]; TILE];
+    pick.sample_span::<LINEAR, RS, RT>(&s[..n], &t[..n], &mut texel[..n]);
+    for (c, &tx) in f.color[..n].iter_mut().zip(&texel[..n]) {
+        *c = env_rgb(MODULATE, alpha, *c, tx);
     }
 }
 
@@ -594,15 +666,24 @@ fn is_over_only(ops: &crate::fragment::FragmentOps) -> bool {
         && ops.samples_passed.is_none()
 }
 
+/// A span's colours as bytes, for [`plain_ops`].
+#[derive(Clone, Copy)]
+enum Bytes<'a> {
+    /// Every fragment's.
+    Flat([u8; 4]),
+    Span(&'a [[u8; 4]]),
+}
+
 /// The per-fragment operations when only the depth test may run: test, write depth,
-/// write the colour (FragmentOps::process gives the same for this state). The loop
-/// selects rather than branches, so it vectorizes.
+/// write the colour `src` (FragmentOps::process gives the same for this state). The
+/// loop selects rather than branches, so it vectorizes.
 #[inline(always)]
 fn plain_ops<const DEPTH: bool>(
     tile: &mut TileMut<'_>,
     o: usize,
     f: &Frags,
     n: usize,
+    src: Bytes<'_>,
     test: impl Fn(u32, u32) -> bool,
     write: bool,
 ) {
@@ -618,20 +699,40 @@ fn plain_ops<const DEPTH: bool>(
         return;
     }
     let color = &mut tile.color[o..o + n];
-    if DEPTH {
-        let depth = &mut tile.depth[o..o + n];
-        let frags = f.z[..n].iter().zip(&f.color[..n]);
-        for ((c, d), (&z, src)) in color.iter_mut().zip(depth).zip(frags) {
-            let pass = test(z, *d);
-            *d = if pass && write { z } else { *d };
-            let new = src.map(to_unorm8);
-            *c = if pass { new } else { *c };
+    match (DEPTH, src) {
+        (true, Bytes::Flat(new)) => {
+            let depth = &mut tile.depth[o..o + n];
+            for ((c, d), &z) in color.iter_mut().zip(depth).zip(&f.z[..n]) {
+                let pass = test(z, *d);
+                *d = if pass && write { z } else { *d };
+                *c = if pass { new } else { *c };
+            }
         }
-    } else {
-        for (c, src) in color.iter_mut().zip(&f.color[..n]) {
-            *c = src.map(to_unorm8);
+        (true, Bytes::Span(new)) => {
+            let depth = &mut tile.depth[o..o + n];
+            let frags = f.z[..n].iter().zip(&new[..n]);
+            for ((c, d), (&z, &new)) in color.iter_mut().zip(depth).zip(frags) {
+                let pass = test(z, *d);
+                *d = if pass && write { z } else { *d };
+                *c = if pass { new } else { *c };
+            }
         }
+        (false, Bytes::Flat(new)) => color.fill(new),
+        (false, Bytes::Span(new)) => color.copy_from_slice(&new[..n]),
     }
+}
+
+/// `to_unorm8` of every channel of a span, as one run of channels: LLVM then packs
+/// 16 channels at a time into bytes, where a pixel at a time it assembles each pixel's
+/// word by shifts.
+#[inline(always)]
+fn unorm8_span(color: &[[f32; 4]]) -> [[u8; 4]; TILE] {
+    let mut out = [[0u8; 4]; TILE];
+    let bytes = out.as_flattened_mut().iter_mut();
+    for (o, &c) in bytes.zip(color.as_flattened()) {
+        *o = to_unorm8(c);
+    }
+    out
 }
 
 /// The per-fragment operations for [`is_over_only`] state (the colour buffer present):
@@ -737,20 +838,78 @@ mod tests {
                     stencil: &mut [],
                 };
                 let (b, n) = (blend.is_some(), TILE);
+                let bytes = unorm8_span(&f.color);
+                let bytes = Bytes::Span(&bytes);
                 assert_eq!(b, is_over_only(&ops));
                 match (func, b) {
                     (Some(func), false) => {
-                        with_depth_test!(func, |t| plain_ops::<true>(&mut t2, 0, &f, n, t, true))
+                        with_depth_test!(func, |t| plain_ops::<true>(
+                            &mut t2, 0, &f, n, bytes, t, true
+                        ))
                     }
                     (Some(func), true) => {
                         with_depth_test!(func, |t| over_ops::<true>(&mut t2, 0, &f, n, t, true))
                     }
-                    (None, false) => plain_ops::<false>(&mut t2, 0, &f, n, |_, _| true, false),
+                    (None, false) => {
+                        plain_ops::<false>(&mut t2, 0, &f, n, bytes, |_, _| true, false)
+                    }
                     (None, true) => over_ops::<false>(&mut t2, 0, &f, n, |_, _| true, false),
                 }
                 assert_eq!(c1, c2, "{func:?} blend {b}");
                 assert_eq!(z1, z2, "{func:?} blend {b}");
             }
+        }
+    }
+
+    /// A flat colour given converted gives the bytes of that colour in every fragment.
+    #[test]
+    fn flat_plain_ops_match_per_fragment_colour() {
+        let c = [0.3f32, 0.7, 1.2, -0.1];
+        for func in [None, Some(GL_LEQUAL), Some(GL_GREATER)] {
+            let (mut f, c0, z0) = span();
+            f.color = [c; TILE];
+            let (mut c1, mut z1, mut c2, mut z2) = (c0.clone(), z0.clone(), c0, z0);
+            let mut tiles =
+                [(&mut c1, &mut z1), (&mut c2, &mut z2)].map(|(color, depth)| TileMut {
+                    x0: 0,
+                    y0: 0,
+                    color,
+                    color2: &mut [],
+                    depth,
+                    stencil: &mut [],
+                });
+            let [t1, t2] = &mut tiles;
+            let flat = Bytes::Flat(c.map(to_unorm8));
+            let bytes = unorm8_span(&f.color);
+            match func {
+                Some(func) => with_depth_test!(func, |t| {
+                    plain_ops::<true>(t1, 0, &f, TILE, Bytes::Span(&bytes), t, true);
+                    plain_ops::<true>(t2, 0, &f, TILE, flat, t, true)
+                }),
+                None => {
+                    plain_ops::<false>(t1, 0, &f, TILE, Bytes::Span(&bytes), |_, _| true, false);
+                    plain_ops::<false>(t2, 0, &f, TILE, flat, |_, _| true, false)
+                }
+            }
+            assert_eq!(c1, c2, "{func:?}");
+            assert_eq!(z1, z2, "{func:?}");
+        }
+    }
+
+    /// The channel-at-a-time bytes are those of the colour stage and `to_unorm8`.
+    #[test]
+    fn smooth_bytes_are_the_colour_stage_s() {
+        let (a0, d1, d2) = (
+            [0.3f32, 0.9, -0.2, 0.5],
+            [0.7f32, -0.9, 1.5, 0.25],
+            [0.1f32, 0.2, 0.3, -0.6],
+        );
+        let l1: Vec<f32> = (0..TILE).map(|i| i as f32 / 63.0).collect();
+        let l2: Vec<f32> = (0..TILE).map(|i| ((i * 37) % 64) as f32 / 71.0).collect();
+        let got = smooth_bytes(a0, d1, d2, &l1, &l2);
+        for i in 0..TILE {
+            let want = color_at(a0, d1, d2, l1[i], l2[i]).map(to_unorm8);
+            assert_eq!(got[i], want, "{i}");
         }
     }
 
