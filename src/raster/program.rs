@@ -21,7 +21,7 @@ use crate::fragment::{compare, depth_value, depth_value_31, from_unorm8, to_unor
 use crate::framebuffer::{TILE, TileMut};
 use crate::gl::*;
 use crate::state::MAX_TEXTURE_UNITS;
-use crate::texture::{BaseFormat, FastPick, tex_env};
+use crate::texture::{BaseFormat, FastLevels, FastPick, tex_env};
 
 /// How a triangle's fragments get their texture colour.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -33,6 +33,11 @@ pub enum TexStage {
     Single {
         lambda: f32,
     },
+    /// One unit as for `Single` whose texture has fast-path levels (2D colour, REPEAT
+    /// or CLAMP_TO_EDGE), with a λ at each fragment and no r coordinate: s/q, t/q, their
+    /// derivatives and λ a stage at a time over the span, then the level pick and the
+    /// sample (`Triangle::lod_texture`).
+    PerFragment,
     /// Every unit through [`crate::fragment::texturing::Texturing`]; `lambdas` when
     /// they are constant over the triangle.
     General {
@@ -57,11 +62,14 @@ pub struct Program {
 impl Program {
     /// The program for a set-up triangle under `state`. `constant_lod` says whether the
     /// screen-space derivatives of every coordinate are constant over the triangle;
-    /// `tc` holds them (at any fragment) when they are.
+    /// `tc` holds them (at any fragment) when they are. `no_r` says whether the first
+    /// unit's r is 0 at every fragment with its derivatives, and q's derivatives are
+    /// finite (then r adds nothing to ρ where the coordinates are finite).
     pub fn new(
         state: &DrawState,
         constant_lod: bool,
         tc: &[TexCoord; MAX_TEXTURE_UNITS],
+        no_r: bool,
     ) -> Program {
         let units = &state.texturing.units;
         let lambdas = constant_lod.then(|| state.texturing.lambdas(tc));
@@ -74,6 +82,16 @@ impl Program {
                 TexStage::Single {
                     lambda: lambdas.map_or(0.0, |l| l[u.unit]),
                 }
+            }
+            [u] if u.env_mode != GL_COMBINE
+                && u.swizzle.is_none()
+                && lambdas.is_none()
+                && no_r
+                && u.sampler.has_fast_levels()
+                && simple_env(u.env_mode, u.sampler.env_base()).is_some()
+                && state.sum_fog.as_ref().is_none_or(|sf| !sf.color_sum) =>
+            {
+                TexStage::PerFragment
             }
             _ => TexStage::General { lambdas },
         };
@@ -297,6 +315,13 @@ impl Triangle {
             self.fog_span(fog, f, n);
             return;
         }
+        if p.tex == TexStage::PerFragment {
+            self.lod_texture(state, f, n);
+            if let Some(fog) = fog_only {
+                self.fog_span(fog, f, n);
+            }
+            return;
+        }
         if let TexStage::Single { lambda } = p.tex
             && self.fused_texture(state, f, n, lambda)
         {
@@ -337,7 +362,7 @@ impl Triangle {
             }
             let mut color = f.color[i];
             match p.tex {
-                TexStage::None => {}
+                TexStage::None | TexStage::PerFragment => {}
                 TexStage::Single { lambda } => {
                     let u = &state.texturing.units[0];
                     let b = ATTR_TEX0 + 4 * u.unit;
@@ -436,6 +461,117 @@ impl Triangle {
         };
         run(self, &pick, f, n, b, alpha);
         true
+    }
+}
+
+impl Triangle {
+    /// [`TexStage::PerFragment`]: what `tex_coords`, `Texturing::lambdas` and the fast
+    /// pick's sample compute, a stage at a time. First s/q, t/q and ρ² of every
+    /// fragment, ds/dx = (S_x − s·Q_x)/Q and so on by the quotient rule from the
+    /// numerators' constant derivatives (`tex_coords`' operations in its order, so the
+    /// same bits; the loop vectorizes); then λ for the span (`lambdas_from_rho2`: no
+    /// square root, log2 without libm); then per fragment the level pick, the sample and
+    /// the texture function.
+    fn lod_texture(&self, state: &DrawState, f: &mut Frags, n: usize) {
+        let u = &state.texturing.units[0];
+        let (Some(levels), Some((modulate, alpha))) = (
+            u.sampler.fast_levels(),
+            simple_env(u.env_mode, u.sampler.env_base()),
+        ) else {
+            unreachable!("Program::new checked the fast levels and the environment");
+        };
+        let b = ATTR_TEX0 + 4 * u.unit;
+        let [w, h, _] = u.sampler.base_size();
+        let mut st = [[0.0f32; 2]; TILE];
+        let mut rho2 = [0.0f32; TILE];
+        {
+            let plane = |k: usize| (self.a0[k], self.d1[k], self.d2[k]);
+            let (s0, s1, s2) = plane(b);
+            let (t0, t1, t2) = plane(b + 1);
+            let (q0, q1, q2) = plane(b + 3);
+            let (sx, sy, tx, ty) = (self.ddx[b], self.ddy[b], self.ddx[b + 1], self.ddy[b + 1]);
+            let (qx, qy) = (self.ddx[b + 3], self.ddy[b + 3]);
+            let frags = f.l1[..n].iter().zip(&f.l2[..n]);
+            for ((o, r), (&l1, &l2)) in st[..n].iter_mut().zip(&mut rho2[..n]).zip(frags) {
+                let q = q0 + l1 * q1 + l2 * q2;
+                let inv_q = if q != 0.0 { 1.0 / q } else { 0.0 };
+                let (s, t) = (
+                    (s0 + l1 * s1 + l2 * s2) * inv_q,
+                    (t0 + l1 * t1 + l2 * t2) * inv_q,
+                );
+                let (dsdx, dsdy) = ((sx - s * qx) * inv_q, (sy - s * qy) * inv_q);
+                let (dtdx, dtdy) = ((tx - t * qx) * inv_q, (ty - t * qy) * inv_q);
+                let (ux, vx, uy, vy) = (dsdx * w, dtdx * h, dsdy * w, dtdy * h);
+                // r's term of ρ, (∂r/∂x·0)² in `Sampler::lambda`: 0, or NaN where r
+                // (0 + λ1·0 + λ2·0, times 1/q) is NaN.
+                let r_term = (l1 * 0.0 + l2 * 0.0) * inv_q;
+                let rx = ux * ux + vx * vx + r_term;
+                let ry = uy * uy + vy * vy + r_term;
+                // max(√a, √b) = √max(a, b), NaN ignored either way.
+                *r = rx.max(ry);
+                *o = [s, t];
+            }
+        }
+        let mut lambda = [0.0f32; TILE];
+        u.sampler.lambdas_from_rho2(&rho2[..n], &mut lambda[..n]);
+        if self.program.quality == Quality::Fast {
+            // λ of the first fragment of each FAST_SPAN, as the general path.
+            for i in 0..n {
+                lambda[i] = lambda[i - i % FAST_SPAN];
+            }
+        }
+        let run = match (modulate, levels.repeat()) {
+            (false, [false, false]) => lod_samples::<false, false, false>,
+            (false, [false, true]) => lod_samples::<false, false, true>,
+            (false, [true, false]) => lod_samples::<false, true, false>,
+            (false, [true, true]) => lod_samples::<false, true, true>,
+            (true, [false, false]) => lod_samples::<true, false, false>,
+            (true, [false, true]) => lod_samples::<true, false, true>,
+            (true, [true, false]) => lod_samples::<true, true, false>,
+            (true, [true, true]) => lod_samples::<true, true, true>,
+        };
+        run(self, state, &levels, f, n, (&st, &lambda), alpha);
+    }
+}
+
+/// [`Triangle::lod_texture`]'s last stage with the texture function and wrap modes as
+/// constants: each fragment's pick at its λ, its sample, the texture function. A pick
+/// the fast path declines (bilinear weights in fixed point at `SOFTGL_QUALITY=fast`)
+/// goes through `Texturing::apply_lod` with that fragment's coordinates.
+#[allow(clippy::type_complexity)]
+fn lod_samples<const MODULATE: bool, const RS: bool, const RT: bool>(
+    tri: &Triangle,
+    state: &DrawState,
+    levels: &FastLevels<'_>,
+    f: &mut Frags,
+    n: usize,
+    (st, lambda): (&[[f32; 2]; TILE], &[f32; TILE]),
+    alpha: bool,
+) {
+    for i in 0..n {
+        let [s, t] = st[i];
+        f.color[i] = match levels.pick(lambda[i]) {
+            Some(pick) => {
+                let texel = if pick.linear {
+                    pick.sample::<true, RS, RT>(s, t)
+                } else {
+                    pick.sample::<false, RS, RT>(s, t)
+                };
+                env_rgb(MODULATE, alpha, f.color[i], texel)
+            }
+            None => {
+                let mut a = [0.0f32; NATTR];
+                let (l1, l2) = (f.l1[i], f.l2[i]);
+                for (k, ak) in a.iter_mut().enumerate().take(ATTR_TEX0 + 4 * tri.units) {
+                    *ak = tri.a0[k] + l1 * tri.d1[k] + l2 * tri.d2[k];
+                }
+                let mut tc = [TexCoord::default(); MAX_TEXTURE_UNITS];
+                tex_coords(tri.units, &a, &tri.ddx, &tri.ddy, &mut tc);
+                let mut l = [0.0f32; MAX_TEXTURE_UNITS];
+                l[state.texturing.units[0].unit] = lambda[i];
+                state.texturing.apply_lod(f.color[i], &tc, &l)
+            }
+        };
     }
 }
 

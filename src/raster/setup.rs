@@ -330,7 +330,15 @@ impl Triangle {
         if constant_lod {
             tex_coords(units, &a0, &ddx, &ddy, &mut tc);
         }
-        let program = Program::new(state, constant_lod, &tc);
+        // The first unit's r is 0 everywhere (glTexCoord2's 0 with no texture matrix
+        // or texgen moving it), and q's derivatives are finite.
+        let no_r = state.texturing.units.first().is_some_and(|u| {
+            let b = ATTR_TEX0 + 4 * u.unit;
+            [a0[b + 2], d1[b + 2], d2[b + 2], ddx[b + 2], ddy[b + 2]] == [0.0; 5]
+                && ddx[b + 3].is_finite()
+                && ddy[b + 3].is_finite()
+        });
+        let program = Program::new(state, constant_lod, &tc, no_r);
         Some(Triangle {
             program,
             bbox,

@@ -318,6 +318,35 @@ impl Sampler {
         }
     }
 
+    /// [`Sampler::lambda_from_rho`] of ρ = √`rho2`, for a run of fragments: log2 ρ as
+    /// ½·[`log2_lod`] of ρ² (no square root, no libm call; LLVM vectorizes the loop).
+    /// Within a few 1e-8 of the f32 λ of `lambda_from_rho` (the same outside
+    /// magnification and the last level; see `log2_lod`), and ρ = 0 or NaN give
+    /// MIN_LOD, ρ = ∞ MAX_LOD, as there.
+    pub fn lambdas_from_rho2(&self, rho2: &[f32], out: &mut [f32]) {
+        let (bias, lo, hi) = (self.bias, self.lod_min, self.lod_max);
+        for (o, &r2) in out.iter_mut().zip(rho2) {
+            let l = log2_lod(r2) * 0.5 + bias;
+            // lambda_from_rho's clamp; NaN only from a NaN ρ² (log2_lod gives −∞).
+            *o = if l > hi {
+                hi
+            } else if l < lo {
+                lo
+            } else {
+                l
+            };
+        }
+    }
+
+    /// Whether [`Sampler::fast_levels`] gives levels (without gathering them).
+    pub fn has_fast_levels(&self) -> bool {
+        self.fast
+            && self
+                .faces
+                .first()
+                .is_some_and(|l| (1..=FAST_LEVELS).contains(&l.len()))
+    }
+
     /// The filtered texture value at (s, t, r) (already divided by q) for level of
     /// detail `lambda` (from [`Sampler::lambda`]): the texture source colour (Cs, As) of
     /// table 3.21, ready for [`super::tex_env`] with [`Sampler::env_base`]. Non-finite
@@ -641,6 +670,11 @@ pub struct FastLevels<'a> {
 }
 
 impl<'a> FastLevels<'a> {
+    /// REPEAT (else CLAMP_TO_EDGE) for s and t, as every pick's `repeat`.
+    pub fn repeat(&self) -> [bool; 2] {
+        [self.smp.wrap[0] == GL_REPEAT, self.smp.wrap[1] == GL_REPEAT]
+    }
+
     /// [`Sampler::fast_pick`]: the choices [`Sampler::sample`] makes at `lambda`, once.
     #[inline]
     pub fn pick(&self, lambda: f32) -> Option<FastPick<'a>> {
@@ -772,6 +806,33 @@ fn cube_face(rx: f32, ry: f32, rz: f32) -> (usize, f32, f32, f32) {
         0.5 * (ts * r[ti] / ma + 1.0),
         0.0,
     )
+}
+
+/// log2 x for the level of detail, in safe code LLVM vectorizes: x = 2^e·m with m in
+/// [√½, √2), log2 m = (2/ln 2)·atanh z with z = (m − 1)/(m + 1), |z| ≤ 0.172, by its
+/// series to z⁷ (the rest is below 5e-8). Within 1e-7 of log2 plus an ulp of the
+/// result for positive finite x (subnormals give about −127, which only ever means
+/// magnification); +∞ for +∞, −∞ for 0, negative values and NaN (λ's MIN_LOD).
+#[inline(always)]
+pub(crate) fn log2_lod(x: f32) -> f32 {
+    const SQRT_HALF: u32 = 0x3f35_04f3;
+    const C1: f32 = 2.885_39; // 2/ln 2
+    const C3: f32 = 0.961_796_7; // (2/ln 2)/3
+    const C5: f32 = 0.577_078; // (2/ln 2)/5
+    const C7: f32 = 0.412_198_6; // (2/ln 2)/7
+    let adj = x.to_bits().wrapping_sub(SQRT_HALF);
+    let e = (adj as i32 >> 23) as f32;
+    let m = f32::from_bits((adj & 0x007f_ffff) + SQRT_HALF);
+    let z = (m - 1.0) / (m + 1.0);
+    let z2 = z * z;
+    let l = e + z * (C1 + z2 * (C3 + z2 * (C5 + z2 * C7)));
+    if x == f32::INFINITY {
+        f32::INFINITY
+    } else if x > 0.0 {
+        l
+    } else {
+        f32::NEG_INFINITY
+    }
 }
 
 /// f64::floor without its libm call: the same value for every input (values of 2^52
@@ -1139,5 +1200,39 @@ mod floor_tests {
                 assert_eq!(i, floor_by_cast(v) as i32, "{v}");
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod log2_tests {
+    use super::log2_lod;
+
+    #[test]
+    fn log2_lod_is_within_1e7_of_log2() {
+        let mut worst = 0.0f64;
+        // Every 61st f32 bit pattern from 2^-126 to 2^127: all mantissas, all exponents.
+        let (lo, hi) = (f32::MIN_POSITIVE.to_bits(), f32::MAX.to_bits());
+        for bits in (lo..=hi).step_by(61).chain([lo, hi, 1.0f32.to_bits()]) {
+            let x = f32::from_bits(bits);
+            let want = (x as f64).log2();
+            let got = log2_lod(x) as f64;
+            // An ulp of the f32 result on top of the series' and the steps' rounding.
+            let tol = 1e-7 + want.abs() * f32::EPSILON as f64;
+            let err = (got - want).abs();
+            assert!(err <= tol, "log2 {x:e}: {got} want {want}");
+            worst = worst.max(err - want.abs() * f32::EPSILON as f64);
+        }
+        assert!(worst < 1e-7, "{worst}");
+        // Powers of two are exact (m = 1 makes z = 0).
+        for e in -126..=127 {
+            assert_eq!(log2_lod(2.0f32.powi(e)), e as f32);
+        }
+        assert_eq!(log2_lod(f32::INFINITY), f32::INFINITY);
+        for x in [0.0, -0.0, -1.0, f32::NEG_INFINITY, f32::NAN] {
+            assert_eq!(log2_lod(x), f32::NEG_INFINITY, "{x}");
+        }
+        // Subnormals: far below any λ that is not magnification.
+        assert!(log2_lod(f32::from_bits(1)) < -100.0);
+        assert!(log2_lod(f32::MIN_POSITIVE.next_down()) < -100.0);
     }
 }
