@@ -1569,3 +1569,125 @@ fn get_tex_image_luminance_is_red_and_scalar_border_is_refused() {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, 1);
     assert_eq!(glGetError(), GL_INVALID_ENUM);
 }
+
+/// Draws a tilted plane in perspective (magnified at the bottom, minified by about 16
+/// at the top, q varying over it) into `c` and returns the image.
+fn perspective_plane(c: &mut Ctx, q: [f32; 4]) -> Vec<u8> {
+    glClearColor(0.0, 0.0, 0.0, 0.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-0.5, 0.5, -0.5, 0.5, 0.5, 100.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glBegin(GL_QUADS);
+    let corners = [
+        (-20.0f32, -0.8f32),
+        (20.0, -0.8),
+        (20.0, -16.0),
+        (-20.0, -16.0),
+    ];
+    for (k, (x, z)) in corners.into_iter().enumerate() {
+        let (s, t) = ((x + 20.0) / 40.0 * 6.0, (-z - 0.8) / 15.2 * 9.0);
+        glColor4f(0.9, 0.3 + 0.2 * k as f32, 0.6, 0.4 + 0.15 * k as f32);
+        glTexCoord4f(s * q[k], t * q[k], 0.0, q[k]);
+        glVertex3f(x, -1.0 + 1.15 * (-z - 1.0), z);
+    }
+    glEnd();
+    glFinish();
+    c.buf.clone()
+}
+
+#[test]
+fn per_fragment_lod_gives_the_general_paths_image() {
+    // One unit with REPLACE or MODULATE takes the rasterizer's fused per-fragment λ
+    // path; the same function as GL_COMBINE takes the general one (tex_coords,
+    // Texturing::lambdas, Sampler::sample). The images must agree but for the rare
+    // channel where the two log2s of ρ round apart.
+    let mut c = Ctx::new(96, 96);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    let (mut compared, mut total_off) = (0, 0);
+    for format in [GL_RGB, GL_RGBA] {
+        let ch = if format == GL_RGB { 3 } else { 4 };
+        // Levels 64² down to 1², each its own noise, so every level choice shows.
+        let mut size = 64usize;
+        let mut level = 0;
+        while size >= 1 {
+            let img: Vec<u8> = (0..size * size * ch)
+                .map(|i| ((i * 97 + level * 61) as u32 * 2_654_435_761 >> 24) as u8)
+                .collect();
+            unsafe {
+                glTexImage2D(
+                    GL_TEXTURE_2D,
+                    level as i32,
+                    format as i32,
+                    size as i32,
+                    size as i32,
+                    0,
+                    format,
+                    GL_UNSIGNED_BYTE,
+                    img.as_ptr().cast(),
+                )
+            };
+            size /= 2;
+            level += 1;
+        }
+        glEnable(GL_TEXTURE_2D);
+        let filters = [
+            (GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR),
+            (GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR),
+            (GL_LINEAR_MIPMAP_NEAREST, GL_NEAREST),
+            (GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR),
+            (GL_LINEAR, GL_NEAREST),
+        ];
+        for (min, mag) in filters {
+            for wrap in [GL_REPEAT, GL_CLAMP_TO_EDGE] {
+                for (bias, max_lod) in [(0.0f32, 1000.0f32), (0.7, 2.5)] {
+                    for mode in [GL_REPLACE, GL_MODULATE] {
+                        for q in [[1.0; 4], [1.0, 2.0, 0.5, 1.5]] {
+                            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min as i32);
+                            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mag as i32);
+                            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap as i32);
+                            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT as i32);
+                            glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, bias);
+                            glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, max_lod);
+                            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, mode as i32);
+                            let fused = perspective_plane(&mut c, q);
+                            // The same function as GL_COMBINE (table 3.22 as table 3.24).
+                            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE as i32);
+                            glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, mode as i32);
+                            glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE as i32);
+                            glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PRIMARY_COLOR as i32);
+                            let (alpha_fn, alpha0) = match (format, mode) {
+                                (GL_RGB, _) => (GL_REPLACE, GL_PRIMARY_COLOR),
+                                (_, GL_REPLACE) => (GL_REPLACE, GL_TEXTURE),
+                                _ => (GL_MODULATE, GL_TEXTURE),
+                            };
+                            glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, alpha_fn as i32);
+                            glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, alpha0 as i32);
+                            glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_ALPHA, GL_PRIMARY_COLOR as i32);
+                            let general = perspective_plane(&mut c, q);
+                            let what = format!(
+                                "format {format:#x} min {min:#x} mag {mag:#x} wrap {wrap:#x} \
+                                 bias {bias} max {max_lod} mode {mode:#x} q {q:?}"
+                            );
+                            assert!(general.iter().any(|&v| v != 0), "{what}: drawn");
+                            // λ differs by about an ulp where the fused path's log2 and
+                            // libm's round apart: now and then a channel.
+                            let off = fused.iter().zip(&general).filter(|(a, b)| a != b).count();
+                            assert!(off <= fused.len() / 2000, "{what}: {off} channels differ");
+                            total_off += off;
+                            compared += 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert_eq!(compared, 2 * 5 * 2 * 2 * 2 * 2);
+    assert!(total_off <= 8, "{total_off} channels differ in all");
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
