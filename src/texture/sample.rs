@@ -676,7 +676,7 @@ impl<'a> FastLevels<'a> {
     }
 
     /// [`Sampler::fast_pick`]: the choices [`Sampler::sample`] makes at `lambda`, once.
-    #[inline]
+    #[inline(always)]
     pub fn pick(&self, lambda: f32) -> Option<FastPick<'a>> {
         let smp = self.smp;
         let lambda = if lambda.is_nan() { smp.lod_min } else { lambda };
