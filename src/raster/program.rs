@@ -21,7 +21,7 @@ use crate::fragment::{compare, depth_value, depth_value_31, from_unorm8, to_unor
 use crate::framebuffer::{TILE, TileMut};
 use crate::gl::*;
 use crate::state::MAX_TEXTURE_UNITS;
-use crate::texture::{BaseFormat, FastLevels, FastPick, Sampler, tex_env};
+use crate::texture::{BaseFormat, FastLevels, FastPick, tex_env};
 
 /// How a triangle's fragments get their texture colour.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -530,16 +530,31 @@ impl Triangle {
             (true, [true, false]) => lod_samples::<true, true, false>,
             (true, [true, true]) => lod_samples::<true, true, true>,
         };
-        run(&u.sampler, &levels, f, n, (&st, &lambda), alpha);
+        if u.sampler.fixed_weights() {
+            // SOFTGL_QUALITY=fast: bilinear weights in fixed point, off the fast pick.
+            // Sampler::sample, as apply_lod calls it for this one unit (r is not read on
+            // the fast path).
+            for i in 0..n {
+                let [s, t] = st[i];
+                let texel = u.sampler.sample(s, t, 0.0, lambda[i]);
+                f.color[i] = env_rgb(modulate, alpha, f.color[i], texel);
+            }
+            return;
+        }
+        run(self, state, &levels, f, n, (&st, &lambda), alpha);
     }
 }
 
 /// [`Triangle::lod_texture`]'s last stage with the texture function and wrap modes as
 /// constants: each fragment's pick at its λ, its sample, the texture function. A pick
-/// the fast path declines (bilinear weights in fixed point at `SOFTGL_QUALITY=fast`)
-/// goes through `Sampler::sample` as `Texturing::apply_lod` would.
+/// the fast path declines goes through `Texturing::apply_lod` with that fragment's
+/// coordinates (only fixed-point weights decline, and `lod_texture` samples those
+/// itself; this fallback keeps the loop correct whatever the pick says, and measured
+/// no slower than the alternatives, which changed what LLVM inlined elsewhere).
+#[allow(clippy::type_complexity)]
 fn lod_samples<const MODULATE: bool, const RS: bool, const RT: bool>(
-    smp: &Sampler,
+    tri: &Triangle,
+    state: &DrawState,
     levels: &FastLevels<'_>,
     f: &mut Frags,
     n: usize,
@@ -557,14 +572,18 @@ fn lod_samples<const MODULATE: bool, const RS: bool, const RT: bool>(
                 };
                 env_rgb(MODULATE, alpha, f.color[i], texel)
             }
-            // apply_lod's steps for this one unit: the sample (r is not read on the fast
-            // path) and the texture function.
-            None => env_rgb(
-                MODULATE,
-                alpha,
-                f.color[i],
-                smp.sample(s, t, 0.0, lambda[i]),
-            ),
+            None => {
+                let mut a = [0.0f32; NATTR];
+                let (l1, l2) = (f.l1[i], f.l2[i]);
+                for (k, ak) in a.iter_mut().enumerate().take(ATTR_TEX0 + 4 * tri.units) {
+                    *ak = tri.a0[k] + l1 * tri.d1[k] + l2 * tri.d2[k];
+                }
+                let mut tc = [TexCoord::default(); MAX_TEXTURE_UNITS];
+                tex_coords(tri.units, &a, &tri.ddx, &tri.ddy, &mut tc);
+                let mut l = [0.0f32; MAX_TEXTURE_UNITS];
+                l[state.texturing.units[0].unit] = lambda[i];
+                state.texturing.apply_lod(f.color[i], &tc, &l)
+            }
         };
     }
 }

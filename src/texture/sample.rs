@@ -338,6 +338,12 @@ impl Sampler {
         }
     }
 
+    /// Bilinear weights in 8-bit fixed point (`SOFTGL_QUALITY=fast`): then the fast
+    /// pick declines LINEAR filters.
+    pub fn fixed_weights(&self) -> bool {
+        self.fixed_weights
+    }
+
     /// Whether [`Sampler::fast_levels`] gives levels (without gathering them).
     pub fn has_fast_levels(&self) -> bool {
         self.fast
