@@ -1617,7 +1617,7 @@ fn per_fragment_lod_gives_the_general_paths_image() {
         let mut level = 0;
         while size >= 1 {
             let img: Vec<u8> = (0..size * size * ch)
-                .map(|i| ((i * 97 + level * 61) as u32 * 2_654_435_761 >> 24) as u8)
+                .map(|i| (((i * 97 + level * 61) as u32).wrapping_mul(2_654_435_761) >> 24) as u8)
                 .collect();
             unsafe {
                 glTexImage2D(
