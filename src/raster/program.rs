@@ -4,8 +4,9 @@
 //!
 //! Stages, in order: barycentrics → depth (only with the depth test: writes happen only
 //! then) → 1/w (only when the w differ) → colour (flat: a constant) → the attributes later
-//! stages read → texturing (one unit with a λ fixed for the whole triangle, or the general
-//! per-fragment path) → colour sum and fog → the per-fragment operations (a plain
+//! stages read → texturing (one unit with a λ fixed for the whole triangle; one 2D unit
+//! with a λ per fragment, its coordinates, derivatives and λ a stage at a time over the
+//! span; or the general per-fragment path) → colour sum and fog → the per-fragment operations (a plain
 //! depth-test-and-write loop, monomorphised on the depth test, when nothing else runs).
 //!
 //! Every stage computes what the per-pixel formulas of `setup.rs` compute, in the same
