@@ -49,6 +49,9 @@ pub struct Primitive {
 /// Vertices one glBegin/glEnd may hold before the strip-like modes are drawn in pieces.
 const MAX_BATCH_VERTICES: usize = 1 << 16;
 
+/// The most vertices a glBegin's spare storage keeps between primitives.
+const MAX_SPARE_VERTICES: usize = 1 << 13;
+
 pub struct Context {
     pub state: State,
     pub error: GLenum,
@@ -56,6 +59,9 @@ pub struct Context {
     pub fb: Framebuffer,
     pub raster: Rasterizer,
     pub begin: Option<Primitive>,
+    /// The last glBegin/glEnd's vertex storage, emptied: the next glBegin reuses it
+    /// instead of growing a new one from nothing.
+    spare_vertices: Vec<ClipVertex>,
     pub shared: Arc<Mutex<Shared>>,
     /// The display list being defined, and how deep lists are executing.
     pub lists: crate::commands::lists::ListState,
@@ -102,6 +108,7 @@ impl Context {
                 .with_scale(visual.scale),
             raster: Rasterizer::default(),
             begin: None,
+            spare_vertices: Vec::new(),
             shared: share.unwrap_or_default(),
             lists: Default::default(),
             attrib_stack: Vec::new(),
@@ -342,10 +349,12 @@ impl Context {
             GL_RENDER => VertexProgram::new(&self.render_state(), ds.texturing.coord_units()),
             _ => self.select_feedback_program(ds.texturing.coord_units()),
         };
+        let mut vertices = std::mem::take(&mut self.spare_vertices);
+        vertices.clear();
         self.begin = Some(Primitive {
             mode,
             program,
-            vertices: Vec::new(),
+            vertices,
         });
     }
 
@@ -355,6 +364,10 @@ impl Context {
             return;
         };
         self.draw(prim.mode, &prim.program, &prim.vertices);
+        // A huge line loop's storage is let go rather than kept for the context's life.
+        if prim.vertices.capacity() <= MAX_SPARE_VERTICES {
+            self.spare_vertices = prim.vertices;
+        }
     }
 
     fn draw(&mut self, mode: GLenum, program: &VertexProgram, vertices: &[ClipVertex]) {
