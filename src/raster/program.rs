@@ -167,16 +167,43 @@ impl Triangle {
         xa: i32,
         xb: i32,
     ) {
+        // One span buffer per thread: small triangles have spans of a few pixels, and
+        // zeroing a fresh 2 KiB `Frags` for each cost more than shading them.
+        thread_local! {
+            static FRAGS: std::cell::RefCell<Frags> = const {
+                std::cell::RefCell::new(Frags {
+                    l1: [0.0; TILE],
+                    l2: [0.0; TILE],
+                    inv: [1.0; TILE],
+                    z: [0; TILE],
+                    color: [[0.0; 4]; TILE],
+                })
+            };
+        }
+        FRAGS.with_borrow_mut(|f| self.shade_span_in(f, tile, state, y, xa, xb));
+    }
+
+    /// [`Triangle::shade_span`] in the buffer `f`, whose first `xb − xa` entries hold
+    /// an earlier span's values: every stage writes what it reads, and the stages that
+    /// do not run leave 1/w at 1 and z at 0 as their defaults.
+    fn shade_span_in(
+        &self,
+        f: &mut Frags,
+        tile: &mut TileMut<'_>,
+        state: &DrawState,
+        y: i32,
+        xa: i32,
+        xb: i32,
+    ) {
         let n = (xb - xa) as usize;
         debug_assert!(n <= TILE);
         let p = &self.program;
-        let mut f = Frags {
-            l1: [0.0; TILE],
-            l2: [0.0; TILE],
-            inv: [1.0; TILE],
-            z: [0; TILE],
-            color: [[0.0; 4]; TILE],
-        };
+        if self.w.is_none() {
+            f.inv[..n].fill(1.0);
+        }
+        if !p.depth {
+            f.z[..n].fill(0);
+        }
         // A flat colour straight to a plain colour write: converted once for the span.
         let color2 = !tile.color2.is_empty();
         let stencil = state.ops.stencil.is_some() && !tile.stencil.is_empty();
@@ -267,7 +294,7 @@ impl Triangle {
             }
         }
         if p.attrs.0 < p.attrs.1 {
-            self.texture_and_fog(state, &mut f, n);
+            self.texture_and_fog(state, f, n);
         }
         let o = tile.offset(xa, y);
         if let Some(ms) = &state.multisample {
@@ -297,25 +324,25 @@ impl Triangle {
                 Some(func) => with_depth_test!(func, |t| plain_ops::<true>(
                     tile,
                     o,
-                    &f,
+                    f,
                     n,
                     src,
                     t,
                     ops.depth_write
                 )),
-                None => plain_ops::<false>(tile, o, &f, n, src, |_, _| true, false),
+                None => plain_ops::<false>(tile, o, f, n, src, |_, _| true, false),
             }
         } else if !color2 && !stencil && is_over_only(ops) && tile.color.len() >= o + n {
             match ops.depth_func {
                 Some(func) => with_depth_test!(func, |t| over_ops::<true>(
                     tile,
                     o,
-                    &f,
+                    f,
                     n,
                     t,
                     ops.depth_write
                 )),
-                None => over_ops::<false>(tile, o, &f, n, |_, _| true, false),
+                None => over_ops::<false>(tile, o, f, n, |_, _| true, false),
             }
         } else {
             for i in 0..n {
