@@ -422,7 +422,24 @@ impl Sampler {
     /// the f32 fast path (2D colour texture, REPEAT or CLAMP_TO_EDGE, float weights):
     /// those levels, their filter and the weight between them, for [`FastPick::sample`].
     pub fn fast_pick(&self, lambda: f32) -> Option<FastPick<'_>> {
-        self.fast_levels()?.pick(lambda)
+        // Only the one or two levels the pick reads are gathered (a span's pick at the
+        // triangle's λ; `fast_levels` would gather them all).
+        if !self.has_fast_levels() {
+            return None;
+        }
+        let list = self.faces.first()?;
+        let (f, d1, second) = choose_levels(self, list.len() - 1, lambda);
+        let second = match second {
+            Some((d2, fr)) => Some((fast_level(list.get(d2)?)?, fr)),
+            None => None,
+        };
+        Some(FastPick {
+            linear: f == Filter::Linear,
+            repeat: [self.wrap[0] == GL_REPEAT, self.wrap[1] == GL_REPEAT],
+            fixed: self.fixed_weights,
+            first: fast_level(list.get(d1)?)?,
+            second,
+        })
     }
 
     /// The fast path's levels gathered once, for a [`FastLevels::pick`] at each
@@ -441,14 +458,7 @@ impl Sampler {
             tx: &[],
         }; FAST_LEVELS];
         for (o, lv) in levels.iter_mut().zip(list) {
-            let Texels::Color(tx) = &lv.img.texels else {
-                return None;
-            };
-            *o = FastLevel {
-                w: lv.w.max(1),
-                h: lv.h.max(1),
-                tx,
-            };
+            *o = fast_level(lv)?;
         }
         Some(FastLevels {
             smp: self,
@@ -685,35 +695,7 @@ impl<'a> FastLevels<'a> {
     #[inline(always)]
     pub fn pick(&self, lambda: f32) -> Option<FastPick<'a>> {
         let smp = self.smp;
-        let lambda = if lambda.is_nan() { smp.lod_min } else { lambda };
-        let (f, d1, second) = if lambda <= smp.c {
-            (filter_of(smp.mag_filter), 0, None)
-        } else {
-            match smp.min_filter {
-                GL_NEAREST | GL_LINEAR => (filter_of(smp.min_filter), 0, None),
-                GL_NEAREST_MIPMAP_NEAREST => (Filter::Nearest, smp.nearest_level(lambda), None),
-                GL_LINEAR_MIPMAP_NEAREST => (Filter::Linear, smp.nearest_level(lambda), None),
-                _ => {
-                    let f = if smp.min_filter == GL_NEAREST_MIPMAP_LINEAR {
-                        Filter::Nearest
-                    } else {
-                        Filter::Linear
-                    };
-                    // Equations 3.24 and 3.25 as `linear_levels` in f64, in f32: here
-                    // λ > c ≥ 0 (or NaN), so ⌊base + λ⌋ − base is λ truncated, and
-                    // base + λ ≥ q is λ ≥ q − base.
-                    let last = self.last;
-                    let d1 = if lambda >= last as f32 {
-                        last
-                    } else {
-                        (lambda as usize).min(last)
-                    };
-                    let d2 = (d1 + 1).min(last);
-                    let second = (d1 != d2).then(|| (d2, lambda - floor_f32(lambda)));
-                    (f, d1, second)
-                }
-            }
-        };
+        let (f, d1, second) = choose_levels(smp, self.last, lambda);
         let second = match second {
             Some((d2, fr)) => Some((*self.levels.get(d2)?, fr)),
             None => None,
@@ -725,6 +707,53 @@ impl<'a> FastLevels<'a> {
             first: *self.levels.get(d1)?,
             second,
         })
+    }
+}
+
+/// A level of the fast path: colour texels only.
+#[inline(always)]
+fn fast_level(lv: &Level) -> Option<FastLevel<'_>> {
+    let Texels::Color(tx) = &lv.img.texels else {
+        return None;
+    };
+    Some(FastLevel {
+        w: lv.w.max(1),
+        h: lv.h.max(1),
+        tx,
+    })
+}
+
+/// The level choice [`Sampler::sample`] makes at `lambda` on the fast path, with
+/// `last` the index of the last level (q − level base): the filter within a level,
+/// the first level's index and the second's with its weight (LINEAR mipmap filters).
+#[inline(always)]
+fn choose_levels(smp: &Sampler, last: usize, lambda: f32) -> (Filter, usize, Option<(usize, f32)>) {
+    let lambda = if lambda.is_nan() { smp.lod_min } else { lambda };
+    if lambda <= smp.c {
+        return (filter_of(smp.mag_filter), 0, None);
+    }
+    match smp.min_filter {
+        GL_NEAREST | GL_LINEAR => (filter_of(smp.min_filter), 0, None),
+        GL_NEAREST_MIPMAP_NEAREST => (Filter::Nearest, smp.nearest_level(lambda), None),
+        GL_LINEAR_MIPMAP_NEAREST => (Filter::Linear, smp.nearest_level(lambda), None),
+        _ => {
+            let f = if smp.min_filter == GL_NEAREST_MIPMAP_LINEAR {
+                Filter::Nearest
+            } else {
+                Filter::Linear
+            };
+            // Equations 3.24 and 3.25 as `linear_levels` in f64, in f32: here
+            // λ > c ≥ 0 (or NaN), so ⌊base + λ⌋ − base is λ truncated, and
+            // base + λ ≥ q is λ ≥ q − base.
+            let d1 = if lambda >= last as f32 {
+                last
+            } else {
+                (lambda as usize).min(last)
+            };
+            let d2 = (d1 + 1).min(last);
+            let second = (d1 != d2).then(|| (d2, lambda - floor_f32(lambda)));
+            (f, d1, second)
+        }
     }
 }
 
@@ -1198,9 +1227,10 @@ fn floor_small(x: f32) -> (f32, i32) {
 #[inline(always)]
 fn fast_nearest(mode: GLenum, s: f32, n: i32) -> i32 {
     if mode == GL_REPEAT {
-        // (s − ⌊s⌋)·n is in [0, n]: truncation is ⌊⌋.
+        // (s − ⌊s⌋)·n is in [0, n] (s is finite here), so ⌊⌋ is never negative: only
+        // the upper clamp (s just below an integer rounds s − ⌊s⌋ up to 1).
         let i = floor_small((s - floor_f32(s)) * n as f32).1;
-        i.clamp(0, n - 1)
+        i.min(n - 1)
     } else {
         (floor_f32(s * n as f32) as i32).clamp(0, n - 1)
     }
