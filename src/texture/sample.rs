@@ -856,8 +856,18 @@ fn level_span<const LINEAR: bool, const RS: bool, const RT: bool>(
     let n = out.len();
     if !LINEAR {
         let mut k = [0u32; SPAN];
-        for ((k, &s), &t) in k[..n].iter_mut().zip(s).zip(t) {
-            *k = addr(fast_nearest(ws, fin(s), w), fast_nearest(wt, fin(t), h));
+        let frags = k[..n].iter_mut().zip(s).zip(t);
+        if (w as u32).is_power_of_two() {
+            // j·w as a shift: SSE2 has no 4-wide 32-bit multiply.
+            let sh = w.trailing_zeros();
+            for ((k, &s), &t) in frags {
+                let (i, j) = (fast_nearest(ws, fin(s), w), fast_nearest(wt, fin(t), h));
+                *k = ((j as u32) << sh).wrapping_add(i as u32);
+            }
+        } else {
+            for ((k, &s), &t) in frags {
+                *k = addr(fast_nearest(ws, fin(s), w), fast_nearest(wt, fin(t), h));
+            }
         }
         for (o, &k) in out.iter_mut().zip(&k[..n]) {
             then(o, texel(k).map(|c| c as f32 * INV));
