@@ -9,7 +9,7 @@
 //! through one such texture, where the general path's per-axis `match` on the wrap mode,
 //! Option-returning fetches and per-texel border checks cost most of the frame.
 
-use super::{Filter, Sampler, filter_of, floor_f32, floor_small, frac64, mirror, wrap_nearest};
+use super::{Filter, Sampler, choose_levels, floor_small, frac64, mirror, wrap_nearest};
 use crate::gl::*;
 use crate::texture::image::Texels;
 
@@ -456,30 +456,9 @@ impl Sampler {
         if !self.fast3d || self.dims != 3 {
             return None;
         }
-        let lambda = if lambda.is_nan() {
-            self.lod_min
-        } else {
-            lambda
-        };
-        let (f, d1, second) = if lambda <= self.c {
-            (filter_of(self.mag_filter), 0, None)
-        } else {
-            match self.min_filter {
-                GL_NEAREST | GL_LINEAR => (filter_of(self.min_filter), 0, None),
-                GL_NEAREST_MIPMAP_NEAREST => (Filter::Nearest, self.nearest_level(lambda), None),
-                GL_LINEAR_MIPMAP_NEAREST => (Filter::Linear, self.nearest_level(lambda), None),
-                _ => {
-                    let f = if self.min_filter == GL_NEAREST_MIPMAP_LINEAR {
-                        Filter::Nearest
-                    } else {
-                        Filter::Linear
-                    };
-                    let (d1, d2) = self.linear_levels(lambda);
-                    let second = (d1 != d2).then(|| (d2, lambda - floor_f32(lambda)));
-                    (f, d1, second)
-                }
-            }
-        };
+        // The levels Sampler::sample's choice reads (equations 3.23–3.25, as the 2D pick).
+        let last = self.faces.first()?.len().checked_sub(1)?;
+        let (f, d1, second) = choose_levels(self, last, lambda);
         let level = |li: usize| -> Option<Level3d<'_>> {
             let lv = self.faces.first()?.get(li)?;
             let Texels::Color(tx) = &lv.img.texels else {
