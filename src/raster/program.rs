@@ -376,8 +376,7 @@ impl Triangle {
             self.fog_span(fog, f, n);
             return;
         }
-        if p.tex == TexStage::PerFragment {
-            self.lod_texture(state, f, n);
+        if p.tex == TexStage::PerFragment && self.lod_texture(state, f, n) {
             if let Some(fog) = fog_only {
                 self.fog_span(fog, f, n);
             }
@@ -402,13 +401,18 @@ impl Triangle {
             }
             return;
         }
+        // A per-fragment λ the fused path declined is the general path's case.
+        let tex = match p.tex {
+            TexStage::PerFragment => TexStage::General { lambdas: None },
+            tex => tex,
+        };
         let mut a = [0.0f32; NATTR];
         let mut tc = [TexCoord::default(); MAX_TEXTURE_UNITS];
         let mut span_lambdas = [0.0f32; MAX_TEXTURE_UNITS];
         // One unit with REPLACE or MODULATE of an RGB(A) texture: apply_lod is then
         // sample + tex_env, which the fast pick at each fragment's λ does in fewer steps.
         let single_env = match state.texturing.units.as_slice() {
-            [u] if matches!(p.tex, TexStage::General { .. }) && u.swizzle.is_none() => {
+            [u] if matches!(tex, TexStage::General { .. }) && u.swizzle.is_none() => {
                 simple_env(u.env_mode, u.sampler.env_base()).map(|(m, a)| (u.unit, m, a))
             }
             _ => None,
@@ -422,7 +426,7 @@ impl Triangle {
                 *ak = self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k];
             }
             let mut color = f.color[i];
-            match p.tex {
+            match tex {
                 TexStage::None | TexStage::PerFragment => {}
                 TexStage::Single { lambda } => {
                     let u = &state.texturing.units[0];
@@ -563,14 +567,14 @@ impl Triangle {
     /// numerators' constant derivatives (`tex_coords`' operations in its order, so the
     /// same bits; the loop vectorizes); then λ for the span (`lambdas_from_rho2`: no
     /// square root, log2 without libm); then per fragment the level pick, the sample and
-    /// the texture function.
-    fn lod_texture(&self, state: &DrawState, f: &mut Frags, n: usize) {
+    /// the texture function. False (nothing done) when a level is off the fast path.
+    fn lod_texture(&self, state: &DrawState, f: &mut Frags, n: usize) -> bool {
         let u = &state.texturing.units[0];
         let (Some(levels), Some((modulate, alpha))) = (
             u.sampler.fast_levels(),
             simple_env(u.env_mode, u.sampler.env_base()),
         ) else {
-            unreachable!("Program::new checked the fast levels and the environment");
+            return false;
         };
         let b = ATTR_TEX0 + 4 * u.unit;
         let [w, h, _] = u.sampler.base_size();
@@ -623,6 +627,7 @@ impl Triangle {
             (true, [true, true]) => lod_samples::<true, true, true>,
         };
         run(self, state, &levels, f, n, (&st, &lambda), alpha);
+        true
     }
 }
 
