@@ -715,6 +715,31 @@ fn bad_input_reaches_the_error_handler_and_never_crashes() {
     }
 }
 
+/// c_tests/glx_reopen.c: a Display closed and another opened (at the same address, with
+/// the same window XIDs, as on Xvfb) finds none of the first connection's buffers: the
+/// second window has its own config's depth and stencil. piglit's -fbo runs depend on it.
+#[test]
+fn a_reopened_display_gets_fresh_drawables() {
+    if !have("cc") || !Path::new("/usr/include/X11/Xlib.h").exists() {
+        return skip("no C compiler or X headers");
+    }
+    let mut flags = softgl_flags();
+    flags.extend(["-lGL", "-lX11"].map(String::from));
+    let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
+    let bin = cc("c_tests/glx_reopen.c", "glx_reopen", &flags).expect("compile glx_reopen.c");
+    let Some(x) = Xvfb::start(&["-noreset"]) else {
+        return;
+    };
+    let (o, killed) = x.run(x.command(&bin), Duration::from_secs(60));
+    let t = text(&o);
+    println!("{t}");
+    assert!(!killed, "glx_reopen hung");
+    assert!(
+        o.status.success() && t.contains("\nOK"),
+        "glx_reopen failed:\n{t}"
+    );
+}
+
 /// softgl has no retrace to pace swaps to, so it claims none of the swap-control
 /// extensions, and glXGetProcAddress agrees with the extension string.
 #[test]

@@ -182,6 +182,13 @@ static SCREENS: Mutex<Option<HashMap<(usize, c_int), Screen>>> = Mutex::new(None
 /// Every config handed out, to check handles from C.
 static LIVE: Mutex<Vec<usize>> = Mutex::new(Vec::new());
 
+/// Forget the screens of a Display that closed.
+pub(crate) fn forget_display(dpy: usize) {
+    if let Some(m) = SCREENS.lock().unwrap_or_else(|e| e.into_inner()).as_mut() {
+        m.retain(|k, _| k.0 != dpy);
+    }
+}
+
 /// The configs of a screen, in the order glXGetFBConfigs returns them. The list is
 /// rebuilt when the server's visuals differ from last time (a Display closed and
 /// another opened at the same address); old handles stay valid memory.
@@ -190,6 +197,7 @@ pub(crate) fn configs(x: &Xlib, dpy: *mut Display, screen: c_int) -> Vec<&'stati
     if dpy.is_null() || screen < 0 || screen >= unsafe { (x.XScreenCount)(dpy) } {
         return Vec::new();
     }
+    super::watch_display(x, dpy);
     // SAFETY: zeroed XVisualInfo is a valid template (only the screen is read).
     let mut tmpl: XVisualInfo = unsafe { std::mem::zeroed() };
     tmpl.screen = screen;

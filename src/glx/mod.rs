@@ -335,10 +335,63 @@ fn guard<R>(default: R, f: impl FnOnce() -> R) -> R {
     std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_or(default)
 }
 
+/// Displays whose closing softgl hears of (XESetCloseDisplay on an extension number of
+/// its own, the hook Xlib gives GLX implementations).
+static WATCHED: Mutex<Vec<usize>> = Mutex::new(Vec::new());
+
+/// Ask Xlib to tell softgl when `dpy` closes. Everything softgl keeps by Display address
+/// (drawables and their buffers, configs, chosen visuals, GLX's codes) belongs to that
+/// connection: a program that closes its Display and opens another often gets the same
+/// address back, and the same XIDs for its new windows (piglit does, when its -fbo
+/// framework falls back to a window), which must not find the old buffers.
+pub(crate) fn watch_display(x: &Xlib, dpy: *mut Display) {
+    if dpy.is_null() {
+        return;
+    }
+    let mut w = lock(&WATCHED);
+    if w.contains(&(dpy as usize)) {
+        return;
+    }
+    // SAFETY: live Display (checked not NULL; every caller has the program's Display).
+    let codes = unsafe { (x.XAddExtension)(dpy) };
+    if codes.is_null() {
+        return;
+    }
+    // SAFETY: XAddExtension returned this display's new extension record.
+    let ext = unsafe { (*codes).extension };
+    // SAFETY: live Display, the extension number Xlib just gave; the hook has the
+    // signature Xlibint.h declares.
+    unsafe { (x.XESetCloseDisplay)(dpy, ext, Some(display_closed)) };
+    w.push(dpy as usize);
+}
+
+/// XCloseDisplay's hook: forget what belonged to the connection. A context still bound
+/// to one of its drawables keeps the buffers (they are shared), but no new binding finds
+/// them.
+unsafe extern "C" fn display_closed(dpy: *mut Display, _codes: *mut XExtCodes) -> c_int {
+    guard((), || {
+        let key = dpy as usize;
+        lock(&WATCHED).retain(|&d| d != key);
+        if let Some(m) = drawables().as_mut() {
+            m.retain(|k, _| k.0 != key);
+        }
+        if let Some(m) = lock(&CHOSEN).as_mut() {
+            m.retain(|k, _| k.0 != key);
+        }
+        if let Some(m) = lock(&CODES).as_mut() {
+            m.remove(&key);
+        }
+        config::forget_display(key);
+    });
+    0
+}
+
+/// GLX's (major opcode, error base, event base) on each display.
+type Codes = (u8, c_int, c_int);
+static CODES: Mutex<Option<HashMap<usize, Codes>>> = Mutex::new(None);
+
 /// (major opcode, error base, event base) of GLX on this display.
 fn codes(x: &Xlib, dpy: *mut Display) -> (u8, c_int, c_int) {
-    type Codes = (u8, c_int, c_int);
-    static CODES: Mutex<Option<HashMap<usize, Codes>>> = Mutex::new(None);
     if let Some(c) = lock(&CODES).as_ref().and_then(|m| m.get(&(dpy as usize))) {
         return *c;
     }
@@ -602,6 +655,7 @@ fn make_current(
         // The thread is exiting: nothing can be bound any more.
         return 0;
     }
+    watch_display(x, dpy);
     if h.is_null() {
         if draw != 0 || read != 0 {
             x_error(dpy, BadMatch, minor, draw);

@@ -159,6 +159,19 @@ pub const XYPixmap: c_int = 1;
 
 pub type XErrorHandler = Option<unsafe extern "C" fn(*mut Display, *mut XErrorEvent) -> c_int>;
 
+/// Xlib.h `XExtCodes`: what XAddExtension hands out for a display.
+#[repr(C)]
+pub struct XExtCodes {
+    pub extension: c_int,
+    pub major_opcode: c_int,
+    pub first_event: c_int,
+    pub first_error: c_int,
+}
+
+/// Xlibint.h's close-display hook: called inside XCloseDisplay, before the connection
+/// is gone.
+pub type CloseDisplayProc = Option<unsafe extern "C" fn(*mut Display, *mut XExtCodes) -> c_int>;
+
 /// The libX11 functions, resolved once.
 pub struct Xlib {
     pub XGetVisualInfo: unsafe extern "C" fn(
@@ -211,6 +224,9 @@ pub struct Xlib {
     pub XSync: unsafe extern "C" fn(*mut Display, Bool) -> c_int,
     pub XFlush: unsafe extern "C" fn(*mut Display) -> c_int,
     pub XSetErrorHandler: unsafe extern "C" fn(XErrorHandler) -> XErrorHandler,
+    pub XAddExtension: unsafe extern "C" fn(*mut Display) -> *mut XExtCodes,
+    pub XESetCloseDisplay:
+        unsafe extern "C" fn(*mut Display, c_int, CloseDisplayProc) -> CloseDisplayProc,
     pub XQueryExtension: unsafe extern "C" fn(
         *mut Display,
         *const c_char,
@@ -343,6 +359,8 @@ pub fn xlib() -> Option<&'static Xlib> {
                 XSync,
                 XFlush,
                 XSetErrorHandler,
+                XAddExtension,
+                XESetCloseDisplay,
                 XQueryExtension,
                 XCreatePixmap,
                 XFreePixmap,
