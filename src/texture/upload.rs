@@ -149,7 +149,11 @@ fn check_image(
     if is_cube_face(target) && width != h {
         return Err(GL_INVALID_VALUE);
     }
-    if base == BaseFormat::DepthComponent && (dims == 3 || is_cube_face(target)) {
+    // GL 1.5 (3.8.1) takes depth images for 1D and 2D targets only; GL 3.0 added cube
+    // maps, and softgl takes them too, as Mesa does at every version: programs render
+    // point-light shadows into depth cube faces, and piglit's copyteximage expects them.
+    // 3D depth images stay INVALID_OPERATION (they never became legal).
+    if base == BaseFormat::DepthComponent && dims == 3 {
         return Err(GL_INVALID_OPERATION);
     }
     // Maximum sizes at this level: 2^(k − level) + 2·border.
