@@ -137,8 +137,9 @@ fn bad_lights_parameters_and_values_are_errors() {
         glLightfv(GL_LIGHT0, GL_SHININESS, one.as_ptr());
         assert_eq!(error(), GL_INVALID_ENUM);
     }
-    // The scalar forms take only the single-valued parameters.
-    glLightf(GL_LIGHT0, GL_DIFFUSE, 0.5);
+    // The scalar forms of several-valued parameters are taken as Mesa takes them
+    // (tests/piglit.rs); an unknown parameter is still INVALID_ENUM.
+    glLightf(GL_LIGHT0, GL_SHININESS, 0.5);
     assert_eq!(error(), GL_INVALID_ENUM);
     for bad in [-1.0, 90.5, 179.0, 181.0, f32::NAN] {
         glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, bad);
@@ -177,8 +178,6 @@ fn bad_lights_parameters_and_values_are_errors() {
     // Light model.
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_LINEAR as i32);
     assert_eq!(error(), GL_INVALID_ENUM);
-    glLightModelf(GL_LIGHT_MODEL_AMBIENT, 0.5);
-    assert_eq!(error(), GL_INVALID_ENUM);
     glLightModeli(GL_FOG_MODE, 0);
     assert_eq!(error(), GL_INVALID_ENUM);
 }
@@ -193,7 +192,7 @@ fn bad_materials_and_color_material_are_errors() {
         glMaterialfv(GL_FRONT, GL_POSITION, v.as_ptr());
         assert_eq!(error(), GL_INVALID_ENUM);
     }
-    glMaterialf(GL_FRONT, GL_DIFFUSE, 0.5);
+    glMaterialf(GL_FRONT, GL_POSITION, 0.5);
     assert_eq!(error(), GL_INVALID_ENUM);
     glMaterialf(GL_FRONT, GL_SHININESS, 128.5);
     assert_eq!(error(), GL_INVALID_VALUE);
@@ -225,8 +224,6 @@ fn bad_fog_and_clip_planes_are_errors() {
     glFogf(GL_FOG_DENSITY, -0.1);
     assert_eq!(error(), GL_INVALID_VALUE);
     glFogi(GL_FOG_COORDINATE_SOURCE, GL_FOG as i32);
-    assert_eq!(error(), GL_INVALID_ENUM);
-    glFogf(GL_FOG_COLOR, 0.5);
     assert_eq!(error(), GL_INVALID_ENUM);
     glFogf(GL_LIGHTING, 0.5);
     assert_eq!(error(), GL_INVALID_ENUM);

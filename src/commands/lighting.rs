@@ -91,16 +91,16 @@ fn color4(p: &[f32]) -> [f32; 4] {
 }
 
 impl Context {
-    /// glLight (spec 2.13.2). `vector` is false for the scalar forms, which take only
-    /// the single-valued parameters.
-    pub fn light(&mut self, light: GLenum, pname: GLenum, p: &[f32], vector: bool) {
+    /// glLight (spec 2.13.2), given the parameter's values (a scalar form's value comes
+    /// padded with zeros: see `ffi::lighting::scalar`).
+    pub fn light(&mut self, light: GLenum, pname: GLenum, p: &[f32]) {
         let Some(i) = light_index(light) else {
             return self.error(GL_INVALID_ENUM);
         };
         let Some(sh) = light_param(pname) else {
             return self.error(GL_INVALID_ENUM);
         };
-        if (!vector && sh.count != 1) || p.len() < sh.count {
+        if p.len() < sh.count {
             return self.error(GL_INVALID_ENUM);
         }
         let v = p[0];
@@ -164,14 +164,14 @@ impl Context {
 
     /// glMaterial (spec 2.13.2). Legal between glBegin and glEnd: vertices that follow
     /// are lit with the new material.
-    pub fn material(&mut self, face: GLenum, pname: GLenum, p: &[f32], vector: bool) {
+    pub fn material(&mut self, face: GLenum, pname: GLenum, p: &[f32]) {
         if !matches!(face, GL_FRONT | GL_BACK | GL_FRONT_AND_BACK) {
             return self.error(GL_INVALID_ENUM);
         }
         let Some(sh) = material_param(pname) else {
             return self.error(GL_INVALID_ENUM);
         };
-        if (!vector && sh.count != 1) || p.len() < sh.count {
+        if p.len() < sh.count {
             return self.error(GL_INVALID_ENUM);
         }
         if pname == GL_SHININESS && !(0.0..=128.0).contains(&p[0]) {
@@ -237,7 +237,7 @@ impl Context {
     }
 
     /// glLightModel (spec 2.13.2).
-    pub fn light_model(&mut self, pname: GLenum, p: &[f32], vector: bool) {
+    pub fn light_model(&mut self, pname: GLenum, p: &[f32]) {
         // Inside Begin/End INVALID_OPERATION wins over a bad pname, as in Mesa.
         if !self.outside_begin() {
             return;
@@ -245,7 +245,7 @@ impl Context {
         let Some(sh) = light_model_param(pname) else {
             return self.error(GL_INVALID_ENUM);
         };
-        if (!vector && sh.count != 1) || p.len() < sh.count {
+        if p.len() < sh.count {
             return self.error(GL_INVALID_ENUM);
         }
         if pname == GL_LIGHT_MODEL_COLOR_CONTROL {
@@ -311,11 +311,11 @@ impl Context {
     }
 
     /// glFog (spec 3.10).
-    pub fn fog(&mut self, pname: GLenum, p: &[f32], vector: bool) {
+    pub fn fog(&mut self, pname: GLenum, p: &[f32]) {
         let Some(sh) = fog_param(pname) else {
             return self.error(GL_INVALID_ENUM);
         };
-        if (!vector && sh.count != 1) || p.len() < sh.count {
+        if p.len() < sh.count {
             return self.error(GL_INVALID_ENUM);
         }
         let v = p[0];

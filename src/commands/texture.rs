@@ -603,9 +603,9 @@ impl Context {
         self.check(r);
     }
 
-    /// glTexGen{ifd}[v] (spec 2.11.4) for the active unit. `vector` is false for the
-    /// scalar forms, which may only set TEXTURE_GEN_MODE.
-    pub fn tex_gen(&mut self, coord: GLenum, pname: GLenum, values: &[f32], vector: bool) {
+    /// glTexGen{ifd}[v] (spec 2.11.4) for the active unit, given the parameter's values
+    /// (a scalar form's value comes padded with zeros, as Mesa takes it).
+    pub fn tex_gen(&mut self, coord: GLenum, pname: GLenum, values: &[f32]) {
         // Inside Begin/End INVALID_OPERATION wins over a bad enum, as in Mesa.
         if !self.outside_begin() {
             return;
@@ -634,7 +634,7 @@ impl Context {
                 let u = self.state.texture.active_unit;
                 self.state.texture.units[u].tex_gen[i].mode = mode;
             }
-            GL_OBJECT_PLANE | GL_EYE_PLANE if vector && values.len() >= 4 => {
+            GL_OBJECT_PLANE | GL_EYE_PLANE if values.len() >= 4 => {
                 let p = glam::Vec4::new(values[0], values[1], values[2], values[3]);
                 let u = self.state.texture.active_unit;
                 if pname == GL_OBJECT_PLANE {

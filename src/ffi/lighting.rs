@@ -33,6 +33,16 @@ unsafe fn params<T: Copy>(
     )
 }
 
+/// A scalar form's value as the vector form would be given it: (param, 0, 0, 0). The spec
+/// makes a scalar form of a parameter with several values INVALID_ENUM; Mesa takes the
+/// value this way (its glLightf, glLightModeli, glMaterialf, glFogf, glTexGenf and
+/// glTexParameterf(GL_TEXTURE_BORDER_COLOR) all call the vector form so), programs rely
+/// on it (`glMaterialf(GL_FRONT, GL_AMBIENT, 0.2)` is common), and piglit's
+/// gl-1.0-beginend-coverage expects it.
+pub(crate) fn scalar<T: Copy + Default>(param: T) -> [T; 4] {
+    [param, T::default(), T::default(), T::default()]
+}
+
 fn from_f32(v: f32, _color: bool) -> f32 {
     v
 }
@@ -64,11 +74,17 @@ unsafe fn put<T>(out: *mut T, vals: Option<Vec<Val>>, conv: impl Fn(Val) -> T) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glLightf(light: GLenum, pname: GLenum, param: GLfloat) {
-    listed(move |c| c.light(light, pname, &[param], false))
+    let v = scalar(param);
+    // SAFETY: four values, the most a parameter has.
+    let v = unsafe { params(v.as_ptr(), light_param(pname), from_f32) }.unwrap_or_default();
+    listed(move |c| c.light(light, pname, &v))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glLighti(light: GLenum, pname: GLenum, param: GLint) {
-    listed(move |c| c.light(light, pname, &[param as f32], false))
+    let v = scalar(param);
+    // SAFETY: four values, the most a parameter has.
+    let v = unsafe { params(v.as_ptr(), light_param(pname), from_i32) }.unwrap_or_default();
+    listed(move |c| c.light(light, pname, &v))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, p: *const GLfloat) {
@@ -76,7 +92,7 @@ pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, p: *const GLflo
     let Some(v) = (unsafe { params(p, light_param(pname), from_f32) }) else {
         return;
     };
-    listed(move |c| c.light(light, pname, &v, true))
+    listed(move |c| c.light(light, pname, &v))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLightiv(light: GLenum, pname: GLenum, p: *const GLint) {
@@ -84,7 +100,7 @@ pub unsafe extern "C" fn glLightiv(light: GLenum, pname: GLenum, p: *const GLint
     let Some(v) = (unsafe { params(p, light_param(pname), from_i32) }) else {
         return;
     };
-    listed(move |c| c.light(light, pname, &v, true))
+    listed(move |c| c.light(light, pname, &v))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetLightfv(light: GLenum, pname: GLenum, out: *mut GLfloat) {
@@ -103,11 +119,17 @@ pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, out: *mut GL
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
-    listed(move |c| c.light_model(pname, &[param], false))
+    let v = scalar(param);
+    // SAFETY: four values, the most a parameter has.
+    let v = unsafe { params(v.as_ptr(), light_model_param(pname), from_f32) }.unwrap_or_default();
+    listed(move |c| c.light_model(pname, &v))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
-    listed(move |c| c.light_model(pname, &[param as f32], false))
+    let v = scalar(param);
+    // SAFETY: four values, the most a parameter has.
+    let v = unsafe { params(v.as_ptr(), light_model_param(pname), from_i32) }.unwrap_or_default();
+    listed(move |c| c.light_model(pname, &v))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLightModelfv(pname: GLenum, p: *const GLfloat) {
@@ -115,7 +137,7 @@ pub unsafe extern "C" fn glLightModelfv(pname: GLenum, p: *const GLfloat) {
     let Some(v) = (unsafe { params(p, light_model_param(pname), from_f32) }) else {
         return;
     };
-    listed(move |c| c.light_model(pname, &v, true))
+    listed(move |c| c.light_model(pname, &v))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLightModeliv(pname: GLenum, p: *const GLint) {
@@ -123,18 +145,24 @@ pub unsafe extern "C" fn glLightModeliv(pname: GLenum, p: *const GLint) {
     let Some(v) = (unsafe { params(p, light_model_param(pname), from_i32) }) else {
         return;
     };
-    listed(move |c| c.light_model(pname, &v, true))
+    listed(move |c| c.light_model(pname, &v))
 }
 
 // ---- glMaterial, glColorMaterial ----
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
-    listed(move |c| c.material(face, pname, &[param], false))
+    let v = scalar(param);
+    // SAFETY: four values, the most a parameter has.
+    let v = unsafe { params(v.as_ptr(), material_param(pname), from_f32) }.unwrap_or_default();
+    listed(move |c| c.material(face, pname, &v))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
-    listed(move |c| c.material(face, pname, &[param as f32], false))
+    let v = scalar(param);
+    // SAFETY: four values, the most a parameter has.
+    let v = unsafe { params(v.as_ptr(), material_param(pname), from_i32) }.unwrap_or_default();
+    listed(move |c| c.material(face, pname, &v))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, p: *const GLfloat) {
@@ -142,7 +170,7 @@ pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, p: *const GLf
     let Some(v) = (unsafe { params(p, material_param(pname), from_f32) }) else {
         return;
     };
-    listed(move |c| c.material(face, pname, &v, true))
+    listed(move |c| c.material(face, pname, &v))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, p: *const GLint) {
@@ -150,7 +178,7 @@ pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, p: *const GLi
     let Some(v) = (unsafe { params(p, material_param(pname), from_i32) }) else {
         return;
     };
-    listed(move |c| c.material(face, pname, &v, true))
+    listed(move |c| c.material(face, pname, &v))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetMaterialfv(face: GLenum, pname: GLenum, out: *mut GLfloat) {
@@ -173,11 +201,17 @@ pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
-    listed(move |c| c.fog(pname, &[param], false))
+    let v = scalar(param);
+    // SAFETY: four values, the most a parameter has.
+    let v = unsafe { params(v.as_ptr(), fog_param(pname), from_f32) }.unwrap_or_default();
+    listed(move |c| c.fog(pname, &v))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
-    listed(move |c| c.fog(pname, &[param as f32], false))
+    let v = scalar(param);
+    // SAFETY: four values, the most a parameter has.
+    let v = unsafe { params(v.as_ptr(), fog_param(pname), from_i32) }.unwrap_or_default();
+    listed(move |c| c.fog(pname, &v))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glFogfv(pname: GLenum, p: *const GLfloat) {
@@ -185,7 +219,7 @@ pub unsafe extern "C" fn glFogfv(pname: GLenum, p: *const GLfloat) {
     let Some(v) = (unsafe { params(p, fog_param(pname), from_f32) }) else {
         return;
     };
-    listed(move |c| c.fog(pname, &v, true))
+    listed(move |c| c.fog(pname, &v))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glFogiv(pname: GLenum, p: *const GLint) {
@@ -193,7 +227,7 @@ pub unsafe extern "C" fn glFogiv(pname: GLenum, p: *const GLint) {
     let Some(v) = (unsafe { params(p, fog_param(pname), from_i32) }) else {
         return;
     };
-    listed(move |c| c.fog(pname, &v, true))
+    listed(move |c| c.fog(pname, &v))
 }
 
 // ---- user clip planes ----

@@ -186,8 +186,11 @@ pub unsafe extern "C" fn glTexSubImage2D(
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
     listed(move |c| {
-        // The border colour and TEXTURE_SWIZZLE_RGBA have four values: the scalar
-        // forms cannot set them (3.8.4).
+        // The border colour takes the value as Mesa does, (param, 0, 0, 0); the scalar
+        // forms cannot set TEXTURE_SWIZZLE_RGBA (3.8.4).
+        if pname == GL_TEXTURE_BORDER_COLOR {
+            return c.tex_parameter(target, pname, &super::lighting::scalar(param), None);
+        }
         if param_count(pname) != 1 {
             return c.error(GL_INVALID_ENUM);
         }
@@ -197,6 +200,10 @@ pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat)
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
     listed(move |c| {
+        if pname == GL_TEXTURE_BORDER_COLOR {
+            let i = super::lighting::scalar(param);
+            return c.tex_parameter(target, pname, &i.map(|v| v as f32), Some(&i));
+        }
         if param_count(pname) != 1 {
             return c.error(GL_INVALID_ENUM);
         }
@@ -795,15 +802,18 @@ pub extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, _img: *m
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexGeni(coord: GLenum, pname: GLenum, param: GLint) {
-    listed(move |c| c.tex_gen(coord, pname, &[param as f32], false))
+    let v = super::lighting::scalar(param as f32);
+    listed(move |c| c.tex_gen(coord, pname, &v))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexGenf(coord: GLenum, pname: GLenum, param: GLfloat) {
-    listed(move |c| c.tex_gen(coord, pname, &[param], false))
+    let v = super::lighting::scalar(param);
+    listed(move |c| c.tex_gen(coord, pname, &v))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) {
-    listed(move |c| c.tex_gen(coord, pname, &[param as f32], false))
+    let v = super::lighting::scalar(param as f32);
+    listed(move |c| c.tex_gen(coord, pname, &v))
 }
 /// Values a glTexGen*v parameter takes: four for a plane, one for the mode.
 fn gen_count(pname: GLenum) -> GLsizei {
@@ -821,7 +831,7 @@ pub unsafe extern "C" fn glTexGeniv(coord: GLenum, pname: GLenum, params: *const
         .map(|&i| i as f32)
         .collect();
     if !v.is_empty() {
-        listed(move |c| c.tex_gen(coord, pname, &v, true))
+        listed(move |c| c.tex_gen(coord, pname, &v))
     }
 }
 #[unsafe(no_mangle)]
@@ -829,7 +839,7 @@ pub unsafe extern "C" fn glTexGenfv(coord: GLenum, pname: GLenum, params: *const
     // SAFETY: GL promises the parameter's values behind params.
     let v = unsafe { array(params, gen_count(pname)) }.to_vec();
     if !v.is_empty() {
-        listed(move |c| c.tex_gen(coord, pname, &v, true))
+        listed(move |c| c.tex_gen(coord, pname, &v))
     }
 }
 #[unsafe(no_mangle)]
@@ -840,7 +850,7 @@ pub unsafe extern "C" fn glTexGendv(coord: GLenum, pname: GLenum, params: *const
         .map(|&d| d as f32)
         .collect();
     if !v.is_empty() {
-        listed(move |c| c.tex_gen(coord, pname, &v, true))
+        listed(move |c| c.tex_gen(coord, pname, &v))
     }
 }
 #[unsafe(no_mangle)]
