@@ -1,26 +1,33 @@
 #!/usr/bin/env python3
-"""Runs piglit's OpenGL 1.x tests on softgl and on Mesa's llvmpipe under one Xvfb (which
-this script starts) and writes a Markdown table: test, softgl result, llvmpipe result.
+"""Runs piglit the way piglit runs — `piglit run`, which adds -fbo to every concurrent test —
+on softgl and on Mesa's llvmpipe in one session under one Xvfb (started with -noreset), and
+writes a Markdown table of both results with the reason for every test llvmpipe passes and
+softgl does not.
 
-Usage: scripts/piglit_table.py [--lib FILE] [--out FILE] [--jobs N] [--timeout S] [--only RE]
-       scripts/piglit_table.py --write-list
+Usage:
+  scripts/piglit_table.py [--lib FILE] [--lists gl1x,ext] [--out FILE] [--jobs N]
+                          [--timeout S] [--results DIR] [--only RE]
+  scripts/piglit_table.py --write-lists [--lib FILE]
 
-The tests are those of issue 5's list, committed as c_tests/piglit_list.txt (one name a
-line; --write-list regenerates it from Debian's piglit package, apt-get install piglit
-xvfb: every test under spec@!opengl 1.0 ... 1.5 and the groups in GROUPS), their commands
-read from the package's opengl.xml. Each test
-binary runs with -auto, PIGLIT_PLATFORM=glx, and for softgl LD_LIBRARY_PATH pointing at a
-folder where libGL.so.1 is softgl (FILE, default target/release/libsoftgl.so, else
-target/debug/libsoftgl.so). A test still running after the timeout counts as "timeout"; one
-killed by a signal as "crash". c_tests/piglit_pass.txt is the subset tests/piglit.rs runs.
-After the table comes each test llvmpipe passes and softgl does not, with the reason given
-for it in c_tests/piglit_reasons.txt (lines `test -- reason`).
+The lists (one test name a line, what `piglit run --test-list` reads):
+- c_tests/piglit_list.txt, "gl1x": every test of spec@!opengl 1.0 ... 1.5 and the GL 1.x
+  extension groups in GROUPS;
+- c_tests/piglit_ext_list.txt, "ext": every test named spec@<extension>@... for each name in
+  softgl's GL_EXTENSIONS (read from the library through `softgl info`, or from
+  src/commands/get.rs), less those already in the first list. --write-lists regenerates both
+  from Debian's piglit package (apt-get install piglit xvfb) and `piglit print-cmd`.
+
+softgl is reached as a user reaches it: a folder where libGL.so.1 is softgl (FILE, default
+target/release/libsoftgl.so, else target/debug/libsoftgl.so) first on LD_LIBRARY_PATH and
+libGL.so.1 preloaded; llvmpipe is Mesa's libGL with GALLIUM_DRIVER=llvmpipe. Both runs write
+piglit's own results (DIR/softgl-LIST and DIR/llvmpipe-LIST, results.json uncompressed), and
+the table is read from those files. Reasons come from c_tests/piglit_reasons.txt (lines
+`test -- reason`).
 """
 
 import argparse
-import ast
 import collections
-import gzip
+import json
 import os
 import re
 import shutil
@@ -28,8 +35,6 @@ import subprocess
 import sys
 import tempfile
 import time
-import xml.etree.ElementTree as ET
-from concurrent.futures import ThreadPoolExecutor
 
 PIGLIT = os.environ.get("PIGLIT_DIR", "/usr/lib/x86_64-linux-gnu/piglit")
 GROUPS = [
@@ -45,45 +50,64 @@ GROUPS = [
     "arb_texture_env_crossbar",
     "arb_point_parameters",
     "arb_occlusion_query",
-    "arb_framebuffer_object",
-    "ext_framebuffer_object",
-    "ext_framebuffer_blit",
-    "ext_packed_depth_stencil",
 ]
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-LIST = os.path.join(ROOT, "c_tests", "piglit_list.txt")
+LISTS = {
+    "gl1x": os.path.join(ROOT, "c_tests", "piglit_list.txt"),
+    "ext": os.path.join(ROOT, "c_tests", "piglit_ext_list.txt"),
+}
 REASONS = os.path.join(ROOT, "c_tests", "piglit_reasons.txt")
+RESULTS = ("pass", "fail", "skip", "crash", "timeout", "warn", "notrun")
 
 
-def all_tests():
-    """(name, argv) of every test in piglit's opengl.xml, in its order."""
-    tree = ET.parse(gzip.open(os.path.join(PIGLIT, "tests", "opengl.xml.gz")))
-    for t in tree.getroot():
-        opts = {o.get("name"): o.get("value") for o in t.findall("option")}
-        yield t.get("name"), ast.literal_eval(opts["command"])
+def piglit_names():
+    """Every test name of piglit's opengl profile, in its order (`piglit print-cmd`)."""
+    out = subprocess.run(
+        ["piglit", "print-cmd", "--format", "{name}", "opengl"],
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout
+    return [l.strip() for l in out.splitlines() if l.strip()]
 
 
-def write_list():
-    want = re.compile(r"^spec@(%s)@" % "|".join(GROUPS))
-    names = [n for n, _ in all_tests() if want.match(n)]
-    with open(LIST, "w") as f:
-        f.write("# issue 5's piglit tests (scripts/piglit_table.py --write-list), one a line\n")
-        f.write("".join(n + "\n" for n in names))
-    print("piglit_table.py: wrote %s (%d tests)" % (LIST, len(names)))
+def claimed_extensions(lib):
+    """softgl's GL_EXTENSIONS: what `softgl info` prints, else the constant in get.rs."""
+    exe = os.path.join(os.path.dirname(lib), "softgl")
+    if os.path.exists(exe):
+        p = subprocess.run([exe, "info"], capture_output=True, text=True)
+        found = re.findall(r"\bGL_[A-Z0-9]+_\w+", p.stdout)
+        if found:
+            return sorted(set(found))
+    with open(os.path.join(ROOT, "src", "commands", "get.rs")) as f:
+        m = re.search(r'pub const EXTENSIONS: &str = "([^"]*)"', f.read())
+    return sorted(set(m.group(1).replace("\\0", "").split()))
 
 
-def tests(only):
-    """(name, argv) of the committed list's tests, in opengl.xml's order."""
-    with open(LIST) as f:
-        listed = {l.rstrip("\n") for l in f if l.strip() and not l.startswith("#")}
-    out = [(n, a) for n, a in all_tests() if n in listed and not (only and not re.search(only, n))]
-    missing = listed - {n for n, _ in all_tests()}
-    for n in sorted(missing):
-        if not only or re.search(only, n):
-            out.append((n, ["(not in this piglit)"]))
-    return out
+def write_lists(lib):
+    names = piglit_names()
+    gl1x = re.compile(r"^spec@(%s)@" % "|".join(GROUPS))
+    first = [n for n in names if gl1x.match(n)]
+    exts = [e[3:].lower() for e in claimed_extensions(lib)]
+    by_ext = re.compile(r"^spec@(%s)@" % "|".join(re.escape(e) for e in exts))
+    taken = set(first)
+    second = [n for n in names if by_ext.match(n) and n not in taken]
+    with open(LISTS["gl1x"], "w") as f:
+        f.write("# piglit's GL 1.x tests (scripts/piglit_table.py --write-lists), one a line\n")
+        f.write("".join(n + "\n" for n in first))
+    with open(LISTS["ext"], "w") as f:
+        f.write(
+            "# piglit's tests of every extension softgl claims, beyond piglit_list.txt\n"
+            "# (scripts/piglit_table.py --write-lists), one a line\n"
+        )
+        f.write("".join(n + "\n" for n in second))
+    print("piglit_table.py: %d GL 1.x tests, %d claimed-extension tests" % (len(first), len(second)))
+
+
+def listed(path, only):
+    with open(path) as f:
+        names = [l.split("#")[0].strip() for l in f]
+    return [n for n in names if n and not (only and not re.search(only, n))]
 
 
 def reasons():
@@ -99,6 +123,8 @@ def reasons():
 
 
 def start_xvfb():
+    """An Xvfb of our own, -noreset so that it outlives each test's connection; ready once
+    its socket exists and it answers."""
     for n in range(4000, 4100):
         if os.path.exists("/tmp/.X11-unix/X%d" % n) or os.path.exists("/tmp/.X%d-lock" % n):
             continue
@@ -107,135 +133,135 @@ def start_xvfb():
             stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL,
         )
-        for _ in range(200):
-            if p.poll() is not None:
-                break
-            if os.path.exists("/tmp/.X11-unix/X%d" % n):
+        deadline = time.time() + 30
+        while time.time() < deadline and p.poll() is None:
+            if os.path.exists("/tmp/.X11-unix/X%d" % n) and (
+                not shutil.which("xdpyinfo")
+                or subprocess.run(
+                    ["xdpyinfo", "-display", ":%d" % n], capture_output=True
+                ).returncode
+                == 0
+            ):
                 return p, ":%d" % n
             time.sleep(0.05)
         p.kill()
     sys.exit("piglit_table.py: could not start Xvfb")
 
 
-def run(argv, env, timeout):
-    """piglit's last result for one run, or how the process ended without one."""
-    exe = os.path.join(PIGLIT, "bin", argv[0])
-    if not os.path.exists(exe):
-        return "missing"
-    for _ in range(2):
-        try:
-            p = subprocess.run(
-                [exe] + argv[1:] + ["-auto"],
-                env=env,
-                cwd=PIGLIT,
-                stdin=subprocess.DEVNULL,
-                capture_output=True,
-                timeout=timeout,
-            )
-        except subprocess.TimeoutExpired:
-            return "timeout"
-        text = (p.stdout + p.stderr).decode("utf-8", "replace")
-        # A busy X server refusing a connection is not the GL's doing: retry once.
-        if "XOpenDisplay failed" not in text:
-            break
-    found = re.findall(r'PIGLIT: \{"result": "(\w+)"', text)
-    if p.returncode < 0:
-        return "crash"
-    return found[-1] if found else "noresult"
-
-
-def write_table(out, rows):
-    """Writes the Markdown table of `rows` (test, softgl, llvmpipe) to `out`."""
-    count = collections.Counter()
-    for _, s, m in rows:
-        count["softgl " + s] += 1
-        count["llvmpipe " + m] += 1
-    summary = [
-        "%s: %s"
-        % (
-            who,
-            ", ".join(
-                "%d %s" % (v, k.split(" ", 1)[1])
-                for k, v in sorted(count.items())
-                if k.startswith(who + " ")
-            ),
-        )
-        for who in ("softgl", "llvmpipe")
+def piglit_run(test_list, env, results, jobs, timeout):
+    """`piglit run` over `test_list`; returns test name -> (result, what it printed)."""
+    cmd = [
+        "piglit", "run", "opengl",
+        "--test-list", test_list,
+        "--ignore-missing",
+        "-p", "glx",
+        "-j", str(jobs),
+        "--timeout", str(int(timeout)),
+        "-l", "dummy",
+        "-o", results,
     ]
+    subprocess.run(cmd, env=dict(env, PIGLIT_COMPRESSION="none"), check=True,
+                   stdout=subprocess.DEVNULL)
+    return read_results(results)
+
+
+def read_results(results):
+    with open(os.path.join(results, "results.json")) as f:
+        tests = json.load(f)["tests"]
+    return {n: (t["result"], t.get("out", "") + t.get("err", "")) for n, t in tests.items()}
+
+
+def write_table(out, sections):
+    """sections: (title, [(test, softgl, llvmpipe)]). Writes both tables and the reasons."""
+    why = reasons()
     with open(out, "w") as f:
-        f.write("| test | softgl | llvmpipe |\n|---|---|---|\n")
-        for name, s, m in rows:
-            f.write("| %s | %s | %s |\n" % (name.replace("|", "\\|"), s, m))
-        f.write("\n" + "\n\n".join(summary) + "\n")
-        why = reasons()
-        behind = [(n, s) for n, s, m in rows if m == "pass" and s != "pass"]
-        f.write(
-            "\n## Tests llvmpipe passes and softgl does not (%d)\n\n"
-            "Reasons from c_tests/piglit_reasons.txt.\n\n"
-            "| test | softgl | reason |\n|---|---|---|\n" % len(behind)
-        )
-        for name, s in behind:
+        f.write("# piglit, run by `piglit run` (-fbo for concurrent tests), softgl beside llvmpipe\n\n")
+        f.write("Written by scripts/piglit_table.py.\n\n")
+        f.write("| list | driver | " + " | ".join(RESULTS) + " |\n|---|---|" + "---:|" * len(RESULTS) + "\n")
+        for title, rows in sections:
+            for who, col in (("softgl", 1), ("llvmpipe", 2)):
+                c = collections.Counter(r[col] for r in rows)
+                f.write("| %s | %s | %s |\n" % (title, who, " | ".join(str(c[k]) for k in RESULTS)))
+                print("%s %s: %s" % (title, who, ", ".join("%d %s" % (c[k], k) for k in RESULTS if c[k])))
+        for title, rows in sections:
+            behind = [(n, s) for n, s, m in rows if m == "pass" and s != "pass"]
             f.write(
-                "| %s | %s | %s |\n"
-                % (name.replace("|", "\\|"), s, why.get(name, "(no reason recorded)").replace("|", "\\|"))
+                "\n## %s: tests llvmpipe passes and softgl does not (%d)\n\n"
+                "| test | softgl | reason |\n|---|---|---|\n" % (title, len(behind))
             )
-    print("\n".join(summary))
-    print("piglit_table.py: wrote %s (%d tests)" % (out, len(rows)))
+            for name, s in behind:
+                f.write("| %s | %s | %s |\n" % (
+                    name.replace("|", "\\|"), s,
+                    why.get(name, "(no reason recorded)").replace("|", "\\|")))
+            bad = [(n, s) for n, s, m in rows if s in ("fail", "crash", "timeout") and m != "pass"]
+            f.write("\n## %s: tests softgl fails, crashes or times out on where llvmpipe does too (%d)\n\n"
+                    "| test | softgl | llvmpipe | reason |\n|---|---|---|---|\n" % (title, len(bad)))
+            for name, s in bad:
+                m = dict((n, mm) for n, _, mm in rows)[name]
+                f.write("| %s | %s | %s | %s |\n" % (
+                    name.replace("|", "\\|"), s, m,
+                    why.get(name, "(no reason recorded)").replace("|", "\\|")))
+        for title, rows in sections:
+            f.write("\n## %s: every test\n\n| test | softgl | llvmpipe |\n|---|---|---|\n" % title)
+            for name, s, m in rows:
+                f.write("| %s | %s | %s |\n" % (name.replace("|", "\\|"), s, m))
+    print("piglit_table.py: wrote %s" % out)
+
+
+def default_lib():
+    for cand in ("target/release/libsoftgl.so", "target/debug/libsoftgl.so"):
+        if os.path.exists(os.path.join(ROOT, cand)):
+            return os.path.join(ROOT, cand)
+    sys.exit("piglit_table.py: no libsoftgl.so (cargo build first, or --lib)")
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--lib", help="softgl library (default: target/release, else target/debug)")
+    ap.add_argument("--lists", default="gl1x,ext", help="which lists: gl1x, ext or both")
     ap.add_argument("--out", default="piglit_table.md")
+    ap.add_argument("--results", help="where piglit writes its results (default: a temporary folder)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--timeout", type=float, default=60)
     ap.add_argument("--only", help="regular expression the test names must match")
-    ap.add_argument("--write-list", action="store_true", help="regenerate %s" % LIST)
-    ap.add_argument(
-        "--reasons-only", action="store_true", help="rewrite --out's table with the current reasons, running nothing"
-    )
+    ap.add_argument("--write-lists", action="store_true", help="regenerate the list files")
     a = ap.parse_args()
-    if a.write_list:
-        return write_list()
-    if a.reasons_only:
-        with open(a.out) as f:
-            rows = [
-                tuple(c.strip().replace("\\|", "|") for c in re.split(r" (?<!\\)\| ", l.strip()[2:-2]))
-                for l in f.read().split("\n## ")[0].splitlines()
-                if l.startswith("| spec@") or l.startswith("| glx@")
-            ]
-        return write_table(a.out, rows)
-    lib = a.lib
-    if not lib:
-        for cand in ("target/release/libsoftgl.so", "target/debug/libsoftgl.so"):
-            if os.path.exists(os.path.join(ROOT, cand)):
-                lib = os.path.join(ROOT, cand)
-                break
-    if not lib or not os.path.exists(lib):
-        sys.exit("piglit_table.py: no libsoftgl.so (cargo build first, or --lib)")
+    lib = os.path.abspath(a.lib or default_lib())
+    if a.write_lists:
+        return write_lists(lib)
+    results = a.results or tempfile.mkdtemp(prefix="softgl-piglit-")
+    os.makedirs(results, exist_ok=True)
     names = tempfile.mkdtemp(prefix="softgl-names-")
-    subprocess.run([os.path.join(ROOT, "scripts/install.sh"), "--names-only", names, lib], check=True)
-
+    subprocess.run([os.path.join(ROOT, "scripts/install.sh"), "--names-only", names, lib],
+                   check=True, stdout=subprocess.DEVNULL)
     xvfb, display = start_xvfb()
+    sections = []
     try:
         base = dict(os.environ, DISPLAY=display, PIGLIT_PLATFORM="glx")
-        base.pop("LD_PRELOAD", None)
-        base.pop("LD_LIBRARY_PATH", None)
-        soft = dict(base, LD_LIBRARY_PATH=names)
-        mesa = dict(base, LIBGL_ALWAYS_SOFTWARE="1", GALLIUM_DRIVER="llvmpipe")
-        todo = tests(a.only)
-
-        def both(t):
-            return t[0], run(t[1], soft, a.timeout), run(t[1], mesa, a.timeout)
-
-        with ThreadPoolExecutor(a.jobs) as ex:
-            rows = list(ex.map(both, todo))
+        for k in ("LD_PRELOAD", "LD_LIBRARY_PATH", "GALLIUM_DRIVER", "LIBGL_ALWAYS_SOFTWARE"):
+            base.pop(k, None)
+        drivers = {
+            "softgl": dict(base, LD_LIBRARY_PATH=names, LD_PRELOAD=os.path.join(names, "libGL.so.1")),
+            "llvmpipe": dict(base, LIBGL_ALWAYS_SOFTWARE="1", GALLIUM_DRIVER="llvmpipe"),
+        }
+        for key in a.lists.split(","):
+            todo = listed(LISTS[key], a.only)
+            tl = os.path.join(results, key + ".txt")
+            with open(tl, "w") as f:
+                f.write("".join(n + "\n" for n in todo))
+            got = {}
+            for who, env in drivers.items():
+                t = time.time()
+                got[who] = piglit_run(tl, env, os.path.join(results, "%s-%s" % (who, key)), a.jobs, a.timeout)
+                print("piglit_table.py: %s on %s: %d tests in %.0f s" % (key, who, len(got[who]), time.time() - t))
+            rows = [(n, got["softgl"].get(n, ("notrun",))[0], got["llvmpipe"].get(n, ("notrun",))[0]) for n in todo]
+            sections.append((key, rows))
     finally:
         xvfb.terminate()
         xvfb.wait()
         shutil.rmtree(names, ignore_errors=True)
-
-    write_table(a.out, rows)
+    write_table(a.out, sections)
+    print("piglit_table.py: piglit's results are in %s" % results)
 
 
 if __name__ == "__main__":

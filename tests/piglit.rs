@@ -12,9 +12,10 @@ use xvfb::{Xvfb, have, library, profile_dir, repo};
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use softgl::ffi::arrays::*;
+use softgl::ffi::get::glGetString;
 use softgl::ffi::immediate::*;
 use softgl::ffi::lighting::*;
 use softgl::ffi::pixels::glPixelStorei;
@@ -41,17 +42,9 @@ fn error_inside_begin(f: impl FnOnce()) -> GLenum {
 fn begin_end_error_wins_over_a_bad_enum() {
     let _c = Ctx::new(4, 4);
     let junk = [0u8; 64];
-    // Scalar forms with a vector pname, and an index type IndexPointer does not take.
+    // Commands illegal inside Begin/End, with good and bad arguments.
     assert_eq!(
         error_inside_begin(|| glLightModelf(GL_LIGHT_MODEL_AMBIENT, 0.0)),
-        GL_INVALID_OPERATION
-    );
-    assert_eq!(
-        error_inside_begin(|| glLightModeli(GL_LIGHT_MODEL_AMBIENT, 0)),
-        GL_INVALID_OPERATION
-    );
-    assert_eq!(
-        error_inside_begin(|| glTexGenf(GL_S, GL_OBJECT_PLANE, 0.0)),
         GL_INVALID_OPERATION
     );
     assert_eq!(
@@ -62,12 +55,14 @@ fn begin_end_error_wins_over_a_bad_enum() {
         error_inside_begin(|| glIndexPointer(GL_BYTE, 0, junk.as_ptr().cast())),
         GL_INVALID_OPERATION
     );
-    // The same calls outside Begin/End.
-    glLightModelf(GL_LIGHT_MODEL_AMBIENT, 0.0);
-    assert_eq!(glGetError(), GL_INVALID_ENUM);
-    glTexGenf(GL_S, GL_OBJECT_PLANE, 0.0);
-    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    assert_eq!(
+        error_inside_begin(|| glLightModeli(GL_FOG_MODE, 0)),
+        GL_INVALID_OPERATION
+    );
+    // The bad ones outside Begin/End.
     glIndexPointer(GL_BYTE, 0, junk.as_ptr().cast());
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glLightModeli(GL_FOG_MODE, 0);
     assert_eq!(glGetError(), GL_INVALID_ENUM);
     // And legal ones still work inside Begin/End where allowed, outside where not.
     glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR as GLint);
@@ -81,6 +76,58 @@ fn begin_end_error_wins_over_a_bad_enum() {
         GL_INVALID_OPERATION
     );
     assert_eq!(integer(GL_LIGHT_MODEL_TWO_SIDE), vec![1], "left unchanged");
+}
+
+/// The scalar forms of parameters with several values (glMaterialf(GL_AMBIENT), …) are
+/// INVALID_ENUM by the spec; Mesa takes the value as the vector form given (v, 0, 0, 0),
+/// programs rely on it, and piglit's gl-1.0-beginend-coverage expects no error from them,
+/// glMaterialf even between glBegin and glEnd. softgl does as Mesa does.
+#[test]
+fn scalar_forms_of_vector_parameters_are_taken_as_mesa_takes_them() {
+    let _c = Ctx::new(4, 4);
+    let get4 = |f: &dyn Fn(*mut f32)| {
+        let mut v = [9.0f32; 4];
+        f(v.as_mut_ptr());
+        v
+    };
+    glMaterialf(GL_FRONT, GL_AMBIENT, 0.5);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    // SAFETY: four floats of room.
+    let m = get4(&|p| unsafe { glGetMaterialfv(GL_FRONT, GL_AMBIENT, p) });
+    assert_eq!(m, [0.5, 0.0, 0.0, 0.0]);
+    assert_eq!(
+        error_inside_begin(|| glMaterialf(GL_FRONT, GL_DIFFUSE, 0.25)),
+        GL_NO_ERROR
+    );
+    // SAFETY: four floats of room.
+    let m = get4(&|p| unsafe { glGetMaterialfv(GL_FRONT, GL_DIFFUSE, p) });
+    assert_eq!(m, [0.25, 0.0, 0.0, 0.0]);
+    glMateriali(GL_BACK, GL_SPECULAR, 0);
+    glLightModelf(GL_LIGHT_MODEL_AMBIENT, 0.75);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    assert_eq!(float(GL_LIGHT_MODEL_AMBIENT), vec![0.75, 0.0, 0.0, 0.0]);
+    glLightf(GL_LIGHT1, GL_DIFFUSE, 0.5);
+    // SAFETY: four floats of room.
+    let l = get4(&|p| unsafe { glGetLightfv(GL_LIGHT1, GL_DIFFUSE, p) });
+    assert_eq!(l, [0.5, 0.0, 0.0, 0.0]);
+    glFogf(GL_FOG_COLOR, 1.0);
+    assert_eq!(float(GL_FOG_COLOR), vec![1.0, 0.0, 0.0, 0.0]);
+    glTexGenf(GL_S, GL_OBJECT_PLANE, 2.0);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    // SAFETY: four floats of room.
+    let t = get4(&|p| unsafe { glGetTexGenfv(GL_S, GL_OBJECT_PLANE, p) });
+    assert_eq!(t, [2.0, 0.0, 0.0, 0.0]);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, 0.5);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    // SAFETY: four floats of room.
+    let b = get4(&|p| unsafe { glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, p) });
+    assert_eq!(b, [0.5, 0.0, 0.0, 0.0]);
+    // A parameter that does not exist is still INVALID_ENUM, and the swizzle's four
+    // values cannot come from a scalar.
+    glMaterialf(GL_FRONT, GL_FOG_DENSITY, 1.0);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, GL_RED as i32);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
 }
 
 // ---- what gl-1.1-color-material-array, line-flat-clip-color and others needed ----
@@ -187,7 +234,26 @@ fn npot_texture_draws_each_texel() {
     assert_eq!(c.pixel(2, 0), [0, 0, 255, 255]);
 }
 
-// ---- piglit under Xvfb ----
+/// piglit's glinfo prints GL_EXTENSIONS and then its result line; without a separator after
+/// the last name the two are glued and piglit finds no result (notrun). Mesa ends the
+/// string with a space, and so does softgl.
+#[test]
+fn extension_string_ends_with_a_separator() {
+    let _c = Ctx::new(4, 4);
+    // SAFETY: GL_EXTENSIONS is a static NUL-terminated string.
+    let ext = unsafe { std::ffi::CStr::from_ptr(glGetString(GL_EXTENSIONS).cast()) };
+    let ext = ext.to_str().expect("ASCII");
+    assert!(
+        ext.ends_with(' '),
+        "no separator after the last extension: {ext:?}"
+    );
+    assert!(
+        !ext.contains("  ") && !ext.starts_with(' '),
+        "one space between names"
+    );
+}
+
+// ---- piglit under Xvfb, run the way piglit runs ----
 
 /// Where Debian's piglit package puts its tests (PIGLIT_DIR overrides it).
 fn piglit_dir() -> PathBuf {
@@ -196,82 +262,122 @@ fn piglit_dir() -> PathBuf {
         .unwrap_or_else(|| PathBuf::from("/usr/lib/x86_64-linux-gnu/piglit"))
 }
 
-/// One line of c_tests/piglit_pass.txt.
-struct Listed {
-    timeout: Duration,
-    name: String,
-    command: Vec<String>,
-}
-
-fn listed_tests() -> Vec<Listed> {
+/// The names of c_tests/piglit_pass.txt: the tests softgl is expected to pass.
+fn listed_tests() -> Vec<String> {
     let path = repo().join("c_tests/piglit_pass.txt");
     let text = std::fs::read_to_string(&path).expect("c_tests/piglit_pass.txt");
     text.lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty() && !l.starts_with('#'))
-        .map(|l| {
-            let f: Vec<&str> = l.split(" | ").collect();
-            assert_eq!(f.len(), 3, "bad line in piglit_pass.txt: {l}");
-            Listed {
-                timeout: Duration::from_secs(f[0].parse().expect("timeout in seconds")),
-                name: f[1].to_string(),
-                command: f[2].split_whitespace().map(String::from).collect(),
-            }
+        .map(|l| l.split('#').next().unwrap_or("").trim())
+        .filter(|l| !l.is_empty())
+        .map(String::from)
+        .collect()
+}
+
+/// One test's outcome in a piglit results.json: its result and what it printed.
+struct Outcome {
+    result: String,
+    output: String,
+}
+
+/// `piglit run opengl --test-list LIST` on softgl (its names folder first on
+/// LD_LIBRARY_PATH, libGL.so.1 preloaded), with piglit's own -fbo for concurrent tests,
+/// results uncompressed in `results`; test name -> outcome.
+fn piglit_run(
+    x: &Xvfb,
+    names: &Path,
+    tests: &[String],
+    results: &Path,
+) -> std::collections::HashMap<String, Outcome> {
+    let _ = std::fs::remove_dir_all(results);
+    std::fs::create_dir_all(results).expect("results folder");
+    let list = results.with_extension("txt");
+    std::fs::write(&list, tests.join("\n") + "\n").expect("test list");
+    let status = Command::new("piglit")
+        .args(["run", "opengl", "--test-list"])
+        .arg(&list)
+        .args([
+            "--ignore-missing",
+            "-p",
+            "glx",
+            "-j",
+            "2",
+            "-l",
+            "dummy",
+            "-o",
+        ])
+        // Debug builds under a loaded machine: the slowest listed test needs about 160 s.
+        .args(["--timeout", "300"])
+        .arg(results)
+        .env("DISPLAY", &x.display)
+        .env("PIGLIT_PLATFORM", "glx")
+        .env("PIGLIT_COMPRESSION", "none")
+        .env("LD_LIBRARY_PATH", names)
+        .env("LD_PRELOAD", names.join("libGL.so.1"))
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .status()
+        .expect("run piglit");
+    assert!(status.success(), "piglit run failed: {status}");
+    read_results(&results.join("results.json"))
+}
+
+/// The tests of a piglit results.json: name -> result and what the test printed. piglit is
+/// Python, so Python reads its JSON (the project has no JSON crate); one line a test, the
+/// output with its newlines escaped.
+fn read_results(json: &Path) -> std::collections::HashMap<String, Outcome> {
+    const READ: &str = r#"
+import json, sys
+for n, t in json.load(open(sys.argv[1]))["tests"].items():
+    o = (t.get("out", "") + t.get("err", "")).replace("\\", "/").replace("\n", "\\n").replace("\t", " ")
+    print(n, t["result"], o, sep="\t")
+"#;
+    let out = Command::new("python3")
+        .args(["-c", READ])
+        .arg(json)
+        .output()
+        .expect("python3 reads results.json");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| {
+            let mut f = l.splitn(3, '\t');
+            let name = f.next()?.to_string();
+            let result = f.next()?.to_string();
+            let output = f.next().unwrap_or("").replace("\\n", "\n");
+            Some((name, Outcome { result, output }))
         })
         .collect()
 }
 
-/// What a run of a piglit binary came to: piglit's last reported result, or how the
-/// process ended without one.
-fn run_piglit(x: &Xvfb, names: &Path, command: &[String], limit: Duration) -> (String, String) {
-    let dir = piglit_dir();
-    let out_path = profile_dir().join(format!("piglit_run_{}.txt", std::process::id()));
-    let out = std::fs::File::create(&out_path).expect("output file");
-    let mut child = Command::new(dir.join("bin").join(&command[0]))
-        .args(&command[1..])
-        .arg("-auto")
-        .current_dir(&dir)
-        .env("DISPLAY", &x.display)
-        .env("PIGLIT_PLATFORM", "glx")
-        .env("LD_LIBRARY_PATH", names)
-        .env_remove("LD_PRELOAD")
-        .stdin(Stdio::null())
-        .stdout(out.try_clone().expect("dup"))
-        .stderr(out)
-        .spawn()
-        .expect("spawn piglit test");
-    let t = Instant::now();
-    let mut timed_out = false;
-    while child.try_wait().expect("wait").is_none() {
-        if t.elapsed() > limit {
-            let _ = child.kill();
-            timed_out = true;
-            break;
-        }
-        std::thread::sleep(Duration::from_millis(10));
+#[test]
+fn piglit_results_json_is_read() {
+    if !have("python3") {
+        return println!("SKIPPED: no python3");
     }
-    let status = child.wait().expect("wait");
-    let text = std::fs::read_to_string(&out_path).unwrap_or_default();
-    let result = if timed_out {
-        format!("timeout after {} s", limit.as_secs())
-    } else if let Some(r) = text
-        .rsplit("PIGLIT: {\"result\": \"")
-        .next()
-        .filter(|_| text.contains("PIGLIT: {\"result\": \""))
-        .and_then(|r| r.split('"').next())
-    {
-        r.to_string()
-    } else {
-        format!("no result ({status})")
-    };
-    (result, text)
+    let dir = profile_dir().join("piglit_json_test");
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    let path = dir.join("results.json");
+    std::fs::write(
+        &path,
+        r#"{"tests": {"spec@a@b c": {"err": "e\\q", "out": "x\ny", "result": "pass", "subtests": {"s": "fail"}}, "glx@d": {"out": "", "result": "fail"}}}"#,
+    )
+    .expect("write");
+    let r = read_results(&path);
+    assert_eq!(r.len(), 2);
+    assert_eq!(r["spec@a@b c"].result, "pass");
+    assert_eq!(r["spec@a@b c"].output, "x\nye/q");
+    assert_eq!(r["glx@d"].result, "fail");
 }
 
 #[test]
 fn listed_piglit_tests_pass_on_softgl() {
     let tests = listed_tests();
     assert!(!tests.is_empty(), "piglit_pass.txt lists no test");
-    if !piglit_dir().join("bin").is_dir() {
+    if !piglit_dir().join("bin").is_dir() || !have("piglit") {
         return println!("SKIPPED: piglit is not installed (apt-get install piglit)");
     }
     if !have("Xvfb") {
@@ -285,37 +391,49 @@ fn listed_piglit_tests_pass_on_softgl() {
         return;
     };
 
-    // First make sure the GL piglit gets is softgl, not the system's libGL.
-    let (r, text) = run_piglit(&x, &names, &["glinfo".into()], Duration::from_secs(30));
-    assert!(
-        text.contains("GL_RENDERER = softgl"),
-        "piglit's glinfo did not reach softgl ({r}):\n{text}"
-    );
-
     let started = Instant::now();
+    let results = profile_dir().join("piglit_results");
+    let mut got = piglit_run(&x, &names, &tests, &results);
+    // First make sure the GL piglit got is softgl, not the system's libGL.
+    const GLINFO: &str = "spec@!opengl 1.1@glinfo";
+    assert!(
+        tests.iter().any(|t| t == GLINFO),
+        "piglit_pass.txt lists {GLINFO}"
+    );
+    let info = got.get(GLINFO).map_or("", |o| o.output.as_str());
+    assert!(
+        info.contains("GL_RENDERER = softgl"),
+        "piglit's glinfo did not reach softgl:\n{info}"
+    );
+    // A test that timed out on a loaded machine gets one more run of its own; a fail or
+    // crash does not.
+    let late: Vec<String> = tests
+        .iter()
+        .filter(|t| got.get(*t).is_some_and(|o| o.result == "timeout"))
+        .cloned()
+        .collect();
+    if !late.is_empty() {
+        got.extend(piglit_run(
+            &x,
+            &names,
+            &late,
+            &profile_dir().join("piglit_results_late"),
+        ));
+    }
     let mut failed = Vec::new();
     for t in &tests {
-        let (mut r, mut text) = run_piglit(&x, &names, &t.command, t.timeout);
-        // A connection refused by a busy X server (or another hiccup of the shared
-        // machine) is not softgl's doing: a test fails only when it fails twice.
-        if r != "pass" {
-            (r, text) = run_piglit(&x, &names, &t.command, t.timeout);
-        }
-        if r != "pass" {
-            let tail: String = text
-                .lines()
-                .rev()
-                .take(15)
-                .collect::<Vec<_>>()
-                .into_iter()
-                .rev()
-                .collect::<Vec<_>>()
-                .join("\n");
-            failed.push(format!("{}: {r}\n{tail}", t.name));
+        match got.get(t) {
+            Some(o) if o.result == "pass" => {}
+            Some(o) => {
+                let tail: Vec<&str> = o.output.lines().rev().take(15).collect();
+                let tail: Vec<&str> = tail.into_iter().rev().collect();
+                failed.push(format!("{t}: {}\n{}", o.result, tail.join("\n")));
+            }
+            None => failed.push(format!("{t}: not in this piglit's opengl profile")),
         }
     }
     println!(
-        "piglit: {} of {} listed tests passed in {:.1} s",
+        "piglit run: {} of {} listed tests passed in {:.1} s",
         tests.len() - failed.len(),
         tests.len(),
         started.elapsed().as_secs_f64()
