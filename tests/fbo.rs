@@ -343,18 +343,36 @@ fn completeness_follows_the_attachments() {
     assert_eq!(error(), GL_INVALID_OPERATION);
     q(GL_COLOR_ATTACHMENT1, GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE);
     assert_eq!(error(), GL_INVALID_OPERATION);
-    // A draw buffer naming an empty attachment point; NONE draws and reads nothing.
+    // A draw or read buffer naming an empty attachment point leaves the object complete
+    // (GL 4.1's rule, Mesa's for every context): drawing to it draws nothing, reading
+    // colour from it is INVALID_OPERATION.
     glDrawBuffer(GL_COLOR_ATTACHMENT1);
     assert_eq!(
         glCheckFramebufferStatus(GL_FRAMEBUFFER),
-        GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER
+        GL_FRAMEBUFFER_COMPLETE
     );
     glDrawBuffer(GL_COLOR_ATTACHMENT0);
     glReadBuffer(GL_COLOR_ATTACHMENT2);
     assert_eq!(
         glCheckFramebufferStatus(GL_FRAMEBUFFER),
-        GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER
+        GL_FRAMEBUFFER_COMPLETE
     );
+    let mut px = [0u8; 4];
+    // SAFETY: room for one RGBA pixel.
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            1,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    glCopyPixels(0, 0, 1, 1, GL_COLOR);
+    assert_eq!(error(), GL_INVALID_OPERATION);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     // Different sample counts.
     let ms = gen_rb();
@@ -1765,4 +1783,84 @@ fn multisample_points_are_discs_and_lines_rectangles() {
     let row: Vec<u8> = (0..5).map(|x| img[((12 * w + x) * 4) as usize]).collect();
     assert_eq!(row, [255, 0, 255, 0, 0]);
     assert_eq!(error(), GL_NO_ERROR);
+}
+
+/// A depth-only framebuffer object — the shadow-map pattern, and piglit's
+/// fbo-pbo-readpixels-small and depth-stencil-blit — is complete although its draw and read
+/// buffers name COLOR_ATTACHMENT0, which has no image: depth is drawn and read back
+/// (here into a pixel pack buffer), colour writes go nowhere.
+#[test]
+fn depth_only_objects_are_complete() {
+    let _c = Ctx::new(8, 8);
+    let f = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    let d = gen_rb();
+    glBindRenderbuffer(GL_RENDERBUFFER, d);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, 4, 4);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, d);
+    assert_eq!(integer(GL_DRAW_BUFFER), vec![GL_COLOR_ATTACHMENT0 as i32]);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    glViewport(0, 0, 4, 4);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glColor3f(1.0, 0.0, 0.0);
+    // z = 0 in NDC: depth 0.5 over the left half.
+    rect(-1.0, -1.0, 0.0, 1.0);
+    assert_eq!(error(), GL_NO_ERROR);
+    let mut pbo = 0;
+    // SAFETY: one name.
+    unsafe { softgl::ffi::buffers::glGenBuffers(1, &mut pbo) };
+    softgl::ffi::buffers::glBindBuffer(GL_PIXEL_PACK_BUFFER_ARB, pbo);
+    softgl::ffi::buffers::glBufferData(
+        GL_PIXEL_PACK_BUFFER_ARB,
+        64,
+        std::ptr::null(),
+        GL_STREAM_READ,
+    );
+    // SAFETY: offset 0 into the bound pack buffer, 4×4 floats fit.
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            4,
+            1,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            std::ptr::null_mut(),
+        )
+    };
+    assert_eq!(error(), GL_NO_ERROR);
+    let mut z = [0f32; 4];
+    softgl::ffi::buffers::glGetBufferSubData(
+        GL_PIXEL_PACK_BUFFER_ARB,
+        0,
+        16,
+        z.as_mut_ptr().cast(),
+    );
+    softgl::ffi::buffers::glBindBuffer(GL_PIXEL_PACK_BUFFER_ARB, 0);
+    assert!(
+        (z[0] - 0.5).abs() < 1e-6 && (z[1] - 0.5).abs() < 1e-6,
+        "{z:?}"
+    );
+    assert_eq!(z[2..], [1.0, 1.0]);
+    // Colour reads have no image to read.
+    let mut px = [0u8; 4];
+    // SAFETY: room for one RGBA pixel.
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            1,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

@@ -167,6 +167,17 @@ impl Context {
         false
     }
 
+    /// The read framebuffer is an object whose read buffer is NONE or names an attachment
+    /// with no image: reading colour from it is INVALID_OPERATION (GL 4.1 4.3.1, which
+    /// replaced the incomplete-read-buffer rule softgl no longer applies).
+    pub(crate) fn read_color_missing(&self) -> bool {
+        let name = self.fbo.read;
+        name != 0
+            && self.fbo_object(name).is_some_and(|o| {
+                color_index(o.read_buffer).is_none_or(|i| o.color[i] == Attachment::None)
+            })
+    }
+
     fn status_of(&self, name: u32) -> GLenum {
         if name == 0 {
             return GL_FRAMEBUFFER_COMPLETE;

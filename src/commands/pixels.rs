@@ -406,6 +406,7 @@ impl Context {
         if (type_ == GL_DEPTH && no_depth)
             || (type_ == GL_STENCIL && no_stencil)
             || (type_ == GL_DEPTH_STENCIL && (no_depth || no_stencil))
+            || (type_ == GL_COLOR && self.read_color_missing())
         {
             return self.error(GL_INVALID_OPERATION);
         }
@@ -714,7 +715,7 @@ impl Context {
             GL_DEPTH_STENCIL => self.fb.depth_bits > 0 && self.fb.stencil_bits > 0,
             GL_DEPTH_COMPONENT => self.fb.depth_bits > 0,
             GL_STENCIL_INDEX => self.fb.stencil_bits > 0,
-            _ => true,
+            _ => !self.read_color_missing(),
         };
         if !ok {
             self.error(GL_INVALID_OPERATION);

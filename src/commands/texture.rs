@@ -371,6 +371,9 @@ impl Context {
             let e = Err(GL_INVALID_FRAMEBUFFER_OPERATION);
             return self.with_read_framebuffer(e, |c| c.read_for_copy(x, y, w, h, depth));
         }
+        if !depth && self.read_color_missing() {
+            return Err(GL_INVALID_OPERATION);
+        }
         self.flush();
         let fb = &self.fb;
         let n = w.max(0) as usize * h.max(0) as usize;

@@ -360,14 +360,12 @@ pub fn status(
     if !any {
         return (GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT, 0, 0);
     }
-    let names_none =
-        |buf: GLenum| color_index(buf).is_some_and(|i| fbo.color[i] == Attachment::None);
-    if names_none(fbo.draw_buffer) {
-        return (GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER, 0, 0);
-    }
-    if names_none(fbo.read_buffer) {
-        return (GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER, 0, 0);
-    }
+    // No draw- or read-buffer rule (ARB_framebuffer_object's INCOMPLETE_DRAW_BUFFER and
+    // INCOMPLETE_READ_BUFFER): GL 4.1 and ARB_ES2_compatibility dropped it, Mesa drops it
+    // for every context, and programs rely on that — a depth-only object (a shadow map)
+    // is complete with the default draw buffer COLOR_ATTACHMENT0. Fragments for a draw
+    // buffer with no image are discarded; reading colour from a read buffer with no image
+    // is INVALID_OPERATION (GL 4.1 4.3.1).
     (GL_FRAMEBUFFER_COMPLETE, w, h)
 }
 
