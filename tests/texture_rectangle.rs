@@ -217,13 +217,17 @@ fn each_bad_input_records_the_spec_error() {
         (GL_TEXTURE_WRAP_R, GL_REPEAT),
         (GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST),
         (GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR),
-        (GL_TEXTURE_BASE_LEVEL, 1),
     ] {
         glTexParameteri(RECT, pname, v as i32);
         assert_eq!(glGetError(), GL_INVALID_ENUM, "{pname:#x} {v:#x}");
         glTexParameterf(RECT, pname, v as f32);
         assert_eq!(glGetError(), GL_INVALID_ENUM, "{pname:#x} {v:#x} (float)");
     }
+    // A base level other than 0: INVALID_OPERATION (GL 3.1's rule, Mesa's).
+    glTexParameteri(RECT, GL_TEXTURE_BASE_LEVEL, 1);
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    glTexParameterf(RECT, GL_TEXTURE_BASE_LEVEL, 1.0);
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
     glTexParameteri(RECT, GL_TEXTURE_BASE_LEVEL, -1);
     assert_eq!(glGetError(), GL_INVALID_VALUE);
     // Nothing changed; the allowed values are taken.

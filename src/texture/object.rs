@@ -364,20 +364,23 @@ pub fn set_param(p: &mut TexParams, pname: GLenum, values: &[f32]) -> Result<(),
     Ok(())
 }
 
-/// ARB_texture_rectangle 3.8.4: the values a rectangle texture may not take, each
-/// INVALID_ENUM — wrap modes that repeat, minification filters that need a mipmap, and
-/// a base level other than 0.
+/// ARB_texture_rectangle 3.8.4: the values a rectangle texture may not take — wrap modes
+/// that repeat and minification filters that need a mipmap (INVALID_ENUM), and a base
+/// level other than 0: INVALID_OPERATION, the rule GL 3.1 wrote down for rectangle
+/// textures, which Mesa applies in every context and piglit's
+/// arb_texrect-texture-base-level-error checks.
 fn rectangle_parameter_allowed(pname: GLenum, e: Option<GLenum>, v: f32) -> Result<(), GLenum> {
-    let bad = match pname {
-        GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R => {
-            matches!(e, Some(GL_REPEAT | GL_MIRRORED_REPEAT))
+    match pname {
+        GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R
+            if matches!(e, Some(GL_REPEAT | GL_MIRRORED_REPEAT)) =>
+        {
+            Err(GL_INVALID_ENUM)
         }
-        GL_TEXTURE_MIN_FILTER => e.is_some_and(is_mipmap_filter),
+        GL_TEXTURE_MIN_FILTER if e.is_some_and(is_mipmap_filter) => Err(GL_INVALID_ENUM),
         // Negative levels stay INVALID_VALUE (checked after this).
-        GL_TEXTURE_BASE_LEVEL => v >= 0.5,
-        _ => false,
-    };
-    if bad { Err(GL_INVALID_ENUM) } else { Ok(()) }
+        GL_TEXTURE_BASE_LEVEL if v >= 0.5 => Err(GL_INVALID_OPERATION),
+        _ => Ok(()),
+    }
 }
 
 /// `glTexParameter{i,iv}`: as [`tex_parameter`], except that TEXTURE_BORDER_COLOR
