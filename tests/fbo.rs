@@ -357,19 +357,7 @@ fn completeness_follows_the_attachments() {
         glCheckFramebufferStatus(GL_FRAMEBUFFER),
         GL_FRAMEBUFFER_COMPLETE
     );
-    let mut px = [0u8; 4];
-    // SAFETY: room for one RGBA pixel.
-    unsafe {
-        glReadPixels(
-            0,
-            0,
-            1,
-            1,
-            GL_RGBA,
-            GL_UNSIGNED_BYTE,
-            px.as_mut_ptr().cast(),
-        )
-    };
+    read(0, 0);
     assert_eq!(error(), GL_INVALID_OPERATION);
     glCopyPixels(0, 0, 1, 1, GL_COLOR);
     assert_eq!(error(), GL_INVALID_OPERATION);
@@ -1848,19 +1836,7 @@ fn depth_only_objects_are_complete() {
     );
     assert_eq!(z[2..], [1.0, 1.0]);
     // Colour reads have no image to read.
-    let mut px = [0u8; 4];
-    // SAFETY: room for one RGBA pixel.
-    unsafe {
-        glReadPixels(
-            0,
-            0,
-            1,
-            1,
-            GL_RGBA,
-            GL_UNSIGNED_BYTE,
-            px.as_mut_ptr().cast(),
-        )
-    };
+    read(0, 0);
     assert_eq!(error(), GL_INVALID_OPERATION);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
