@@ -249,7 +249,9 @@ impl Context {
             stencil,
             depth_func: (st.depth.test && fb.depth_bits > 0).then_some(st.depth.func),
             depth_write: st.depth.mask,
-            blend: c.blend.then_some(BlendOps {
+            // With the logic op enabled, blending is bypassed as if disabled (spec
+            // 4.1.8, 4.1.10), whatever the op: COPY writes the source colour unblended.
+            blend: (c.blend && !c.logic_op_enabled).then_some(BlendOps {
                 src_rgb: c.blend_src_rgb,
                 dst_rgb: c.blend_dst_rgb,
                 src_alpha: c.blend_src_alpha,
@@ -258,6 +260,7 @@ impl Context {
                 eq_alpha: c.blend_equation_alpha,
                 color: c.blend_color,
             }),
+            // COPY is the plain write, so it needs no stage of its own.
             logic_op: (c.logic_op_enabled && c.logic_op != GL_COPY).then_some(c.logic_op),
             color_mask: c.color_mask,
             samples_passed: self.queries.active_counter(),

@@ -40,6 +40,8 @@ pub struct FragmentOps {
     /// Depth function when the depth test is on and a depth buffer exists.
     pub depth_func: Option<GLenum>,
     pub depth_write: bool,
+    /// Never set together with `logic_op`: an enabled logic op replaces blending
+    /// (spec 4.1.8).
     pub blend: Option<BlendOps>,
     pub logic_op: Option<GLenum>,
     pub color_mask: [bool; 4],
@@ -303,15 +305,20 @@ impl FragmentOps {
 
     #[inline(always)]
     fn color_out(&self, dst: Rgba8, color: [f32; 4]) -> Rgba8 {
-        let color = match &self.blend {
-            Some(b) => b.apply(color, dst),
-            None => color,
-        };
-        let mut src = color.map(to_unorm8);
+        // Blending and the logic op are alternatives, not a sequence (spec 4.1.8):
+        // the logic op combines the unblended source with the destination.
+        let mut src;
         if let Some(op) = self.logic_op {
+            src = color.map(to_unorm8);
             for ch in 0..4 {
                 src[ch] = logic_op(op, src[ch], dst[ch]);
             }
+        } else {
+            src = match &self.blend {
+                Some(b) => b.apply(color, dst),
+                None => color,
+            }
+            .map(to_unorm8);
         }
         if self.color_mask == [true; 4] {
             src
