@@ -98,6 +98,27 @@ def reasons():
     return out
 
 
+def answers(display):
+    """Whether the X server on `display` completes a connection (xdpyinfo)."""
+    try:
+        return subprocess.run(
+            ["xdpyinfo", "-display", display],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        ).returncode == 0
+    except FileNotFoundError:
+        import socket
+
+        s = socket.socket(socket.AF_UNIX)
+        try:
+            s.connect("/tmp/.X11-unix/X" + display[1:])
+            return True
+        except OSError:
+            return False
+        finally:
+            s.close()
+
+
 def start_xvfb():
     for n in range(4000, 4100):
         if os.path.exists("/tmp/.X11-unix/X%d" % n) or os.path.exists("/tmp/.X%d-lock" % n):
@@ -110,7 +131,8 @@ def start_xvfb():
         for _ in range(200):
             if p.poll() is not None:
                 break
-            if os.path.exists("/tmp/.X11-unix/X%d" % n):
+            # Ready when it answers a client, not when its socket appears.
+            if os.path.exists("/tmp/.X11-unix/X%d" % n) and answers(":%d" % n):
                 return p, ":%d" % n
             time.sleep(0.05)
         p.kill()

@@ -10,7 +10,7 @@ use std::ffi::{CStr, c_int};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::OnceLock;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use softgl::glx::consts::*;
 use softgl::glx::xlib::*;
@@ -497,9 +497,23 @@ fn glxgears_runs_on_softgl() {
             .stderr(Stdio::piped())
             .spawn()
             .expect("glxgears");
-        std::thread::sleep(Duration::from_secs(3));
+        // Wait for the gears to be on the screen (or the program to end), not for a
+        // fixed time: on a loaded machine the first frame may take long.
+        let started = Instant::now();
+        let mut shown = None;
+        while child.try_wait().expect("wait").is_none()
+            && started.elapsed() < Duration::from_secs(60)
+        {
+            let g = grab(&x);
+            if g.1 > 10_000 {
+                shown = Some(g);
+                break;
+            }
+            shown = Some(g);
+            std::thread::sleep(Duration::from_millis(100));
+        }
         let running = child.try_wait().expect("wait").is_none();
-        let shown = running.then(|| grab(&x));
+        let shown = if running { shown } else { None };
         let _ = child.kill();
         let o = child.wait_with_output().expect("output");
         let t = text(&o);
@@ -516,7 +530,8 @@ fn glxgears_runs_on_softgl() {
         }
         let (colours, lit) = shown.unwrap();
         println!(
-            "glxgears by {how}: ran 3 s, the screen shows {colours} colours, {lit} lit pixels"
+            "glxgears by {how}: after {:.1} s the screen shows {colours} colours, {lit} lit pixels",
+            started.elapsed().as_secs_f64()
         );
         // The gears (flat white while lighting is not implemented) cover a good part
         // of the 300×300 window.

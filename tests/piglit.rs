@@ -279,9 +279,9 @@ fn listed_piglit_tests_pass_on_softgl() {
     }
     let names = profile_dir().join("piglit_names");
     softgl::tools::lecture::make_names(&library(), &names).expect("names folder");
-    // piglit's windows reach 1024 pixels; -noreset keeps the server up between the
-    // tests' connections.
-    let Some(x) = Xvfb::start_screen("1024x768x24", &["-noreset"]) else {
+    // piglit's windows reach 1024 pixels (the helper's -noreset keeps the server up
+    // between the tests' connections).
+    let Some(x) = Xvfb::start_screen("1024x768x24", &[]) else {
         return;
     };
 

@@ -101,7 +101,10 @@ impl Xvfb {
         Xvfb::start_screen("640x480x24", extra)
     }
 
-    /// `start` with a screen of `screen` (WxHxD).
+    /// `start` with a screen of `screen` (WxHxD). The server runs with `-noreset`: without
+    /// it, it resets when its last client leaves, and a program connecting during the
+    /// reset fails with "couldn't open display". It is returned once it answers a
+    /// client (`xdpyinfo`), not merely once its socket exists.
     pub fn start_screen(screen: &str, extra: &[&str]) -> Option<Xvfb> {
         if !have("Xvfb") {
             skip("Xvfb is not installed (apt-get install xvfb)");
@@ -120,7 +123,7 @@ impl Xvfb {
             }
             let mut child = Command::new("Xvfb")
                 .arg(format!(":{n}"))
-                .args(["-screen", "0", screen, "-nolisten", "tcp"])
+                .args(["-screen", "0", screen, "-nolisten", "tcp", "-noreset"])
                 .args(extra)
                 .stdout(Stdio::null())
                 .stderr(Stdio::null())
@@ -131,7 +134,7 @@ impl Xvfb {
                 if let Ok(Some(_)) = child.try_wait() {
                     break; // lost a race for the number: try the next
                 }
-                if sock.exists() {
+                if sock.exists() && answers(&format!(":{n}")) {
                     return Some(Xvfb {
                         child,
                         display: format!(":{n}"),
@@ -143,6 +146,12 @@ impl Xvfb {
             let _ = child.wait();
         }
         panic!("could not start Xvfb on any display number");
+    }
+
+    /// Whether the server still answers a client (tests that run many programs may
+    /// check between them).
+    pub fn ready(&self) -> bool {
+        answers(&self.display)
     }
 
     pub fn command(&self, program: &Path) -> Command {
@@ -185,6 +194,20 @@ impl Xvfb {
         };
         (o, killed)
     }
+}
+
+/// Whether the X server on `display` completes a connection: `xdpyinfo` when it is
+/// installed (x11-utils), else a connect to its socket.
+fn answers(display: &str) -> bool {
+    if have("xdpyinfo") {
+        return Command::new("xdpyinfo")
+            .args(["-display", display])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .status()
+            .is_ok_and(|s| s.success());
+    }
+    std::os::unix::net::UnixStream::connect(format!("/tmp/.X11-unix/X{}", &display[1..])).is_ok()
 }
 
 impl Drop for Xvfb {
