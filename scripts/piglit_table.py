@@ -122,6 +122,27 @@ def reasons():
     return out
 
 
+def answers(display):
+    """Whether the X server on `display` completes a connection (xdpyinfo)."""
+    try:
+        return subprocess.run(
+            ["xdpyinfo", "-display", display],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        ).returncode == 0
+    except FileNotFoundError:
+        import socket
+
+        s = socket.socket(socket.AF_UNIX)
+        try:
+            s.connect("/tmp/.X11-unix/X" + display[1:])
+            return True
+        except OSError:
+            return False
+        finally:
+            s.close()
+
+
 def start_xvfb():
     """An Xvfb of our own, -noreset so that it outlives each test's connection; ready once
     its socket exists and it answers."""
@@ -135,13 +156,8 @@ def start_xvfb():
         )
         deadline = time.time() + 30
         while time.time() < deadline and p.poll() is None:
-            if os.path.exists("/tmp/.X11-unix/X%d" % n) and (
-                not shutil.which("xdpyinfo")
-                or subprocess.run(
-                    ["xdpyinfo", "-display", ":%d" % n], capture_output=True
-                ).returncode
-                == 0
-            ):
+            # Ready when it answers a client, not when its socket appears.
+            if os.path.exists("/tmp/.X11-unix/X%d" % n) and answers(":%d" % n):
                 return p, ":%d" % n
             time.sleep(0.05)
         p.kill()
