@@ -742,7 +742,7 @@ fn a_reopened_display_gets_fresh_drawables() {
     flags.extend(["-lGL", "-lX11"].map(String::from));
     let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
     let bin = cc("c_tests/glx_reopen.c", "glx_reopen", &flags).expect("compile glx_reopen.c");
-    let Some(x) = Xvfb::start(&["-noreset"]) else {
+    let Some(x) = Xvfb::start(&[]) else {
         return;
     };
     let (o, killed) = x.run(x.command(&bin), Duration::from_secs(60));
