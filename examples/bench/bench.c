@@ -8,8 +8,9 @@
  *   frame MS          one line per frame
  *   memset MS BYTES   (fill and clear scenes) memset of the bytes the frame writes
  * then writes the last frame as a binary PPM (top row first). PARAM is the triangle
- * count (tris, mesh_list), the texture size (upload) or the number of full-screen layers
- * (fill_*, tex_persp; at least 1).
+ * count (tris, mesh_list), the texture size (upload), the number of full-screen layers
+ * (fill_*, tex_persp; at least 1) or the font texture's format (text: 0 INTENSITY,
+ * 1 LUMINANCE, 2 ALPHA, 3 LUMINANCE_ALPHA, 4 RGBA; ignored by chess and chess_list).
  *
  * The same binary runs on softgl and on Mesa: the harness switches LD_LIBRARY_PATH.
  * Every input is made with integer arithmetic, and the harness recomputes some scenes
@@ -263,6 +264,212 @@ static void mesh_setup(int n)
     glEndList();
 }
 
+/* --- chess, chess_list: a board of many small lit glBegin/glEnd batches --- */
+/* The shape of xscreensaver's endgame and queens: 64 textured squares and 32 pieces, each
+ * piece PIECE_RINGS quad-strip rings of its own glBegin/glEnd, with glColor, glMaterial,
+ * glBindTexture, glPushMatrix/glTranslate/glPopMatrix and glEnable/glDisable between the
+ * batches: 64 + 32 * 17 = 608 batches a frame. chess_list draws the same from display
+ * lists (one a square, one a piece), as MuJoCo and the hacks do. */
+#define PIECE_RINGS 17
+#define PIECE_SIDES 10
+static GLuint chess_tex[2], square_list, piece_list;
+
+static double piece_radius(int r)
+{
+    /* a lathe profile: base, waist, head */
+    double t = (double)r / PIECE_RINGS;
+    return 0.34 - 0.18 * t + 0.12 * sin(t * 9.0) * (1 - t) + (t > 0.8 ? 0.1 : 0);
+}
+
+static void piece_ring(int r)
+{
+    int j, k;
+    glBegin(GL_QUAD_STRIP);
+    for (j = 0; j <= PIECE_SIDES; j++) {
+        double a = 2 * M_PI * j / PIECE_SIDES;
+        for (k = 1; k >= 0; k--) {
+            double rad = piece_radius(r + k), z = 0.06 * (r + k);
+            glNormal3d(cos(a), sin(a), 0.3);
+            glVertex3d(rad * cos(a), rad * sin(a), z);
+        }
+    }
+    glEnd();
+}
+
+static void square(void)
+{
+    glBegin(GL_QUADS);
+    glNormal3f(0, 0, 1);
+    glTexCoord2f(0, 0);
+    glVertex3f(-0.5f, -0.5f, 0);
+    glTexCoord2f(1, 0);
+    glVertex3f(0.5f, -0.5f, 0);
+    glTexCoord2f(1, 1);
+    glVertex3f(0.5f, 0.5f, 0);
+    glTexCoord2f(0, 1);
+    glVertex3f(-0.5f, 0.5f, 0);
+    glEnd();
+}
+
+static void chess_setup(int lists)
+{
+    unsigned char img[32 * 32 * 3];
+    int t, i, j;
+    light_setup();
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(45, (double)W / H, 1, 40);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    gluLookAt(0, -9, 9, 0, 0, 0, 0, 0, 1);
+    glGenTextures(2, chess_tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (t = 0; t < 2; t++) {
+        for (j = 0; j < 32; j++)
+            for (i = 0; i < 32; i++) {
+                unsigned char *p = img + 3 * (j * 32 + i);
+                int v = (t ? 200 : 70) + ((i * 7 + j * 13 + (i ^ j) * 3) & 31);
+                p[0] = (unsigned char)v, p[1] = (unsigned char)(v - 20),
+                p[2] = (unsigned char)(v - 50);
+            }
+        glBindTexture(GL_TEXTURE_2D, chess_tex[t]);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 32, 32, 0, GL_RGB, GL_UNSIGNED_BYTE, img);
+    }
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    if (lists) {
+        square_list = glGenLists(2);
+        piece_list = square_list + 1;
+        glNewList(square_list, GL_COMPILE);
+        square();
+        glEndList();
+        glNewList(piece_list, GL_COMPILE);
+        for (i = 0; i < PIECE_RINGS; i++)
+            piece_ring(i);
+        glEndList();
+    }
+}
+
+static void chess_frame(int lists)
+{
+    static const GLfloat spec_hi[] = {0.9f, 0.9f, 0.9f, 1}, spec_lo[] = {0.2f, 0.2f, 0.2f, 1};
+    int i, j, r;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_TEXTURE_2D);
+    for (j = 0; j < 8; j++)
+        for (i = 0; i < 8; i++) {
+            int dark = (i + j) & 1;
+            glBindTexture(GL_TEXTURE_2D, chess_tex[dark]);
+            glColor3f(dark ? 0.5f : 1.0f, dark ? 0.45f : 0.95f, dark ? 0.4f : 0.85f);
+            glPushMatrix();
+            glTranslatef(i - 3.5f, j - 3.5f, 0);
+            if (lists)
+                glCallList(square_list);
+            else
+                square();
+            glPopMatrix();
+        }
+    glDisable(GL_TEXTURE_2D);
+    for (j = 0; j < 4; j++)
+        for (i = 0; i < 8; i++) {
+            int white = j < 2;
+            glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white ? spec_hi : spec_lo);
+            glColor3f(white ? 0.9f : 0.25f, white ? 0.85f : 0.2f, white ? 0.75f : 0.2f);
+            glPushMatrix();
+            glTranslatef(i - 3.5f, (j < 2 ? j : j + 4) - 3.5f, 0);
+            if (lists)
+                glCallList(piece_list);
+            else
+                for (r = 0; r < PIECE_RINGS; r++)
+                    piece_ring(r);
+            glPopMatrix();
+        }
+}
+
+/* --- text_*: an fps-overlay-style text pass, as xscreensaver's texfont draws it --- */
+/* A 128x128 font texture of 16x16 glyphs (8 wide, 16 high cells) in the PARAM's format
+ * (0 INTENSITY, 1 LUMINANCE, 2 ALPHA, 3 LUMINANCE_ALPHA, 4 RGBA), LINEAR filtered; each
+ * frame a lit-looking smooth background, a blended dark box, then 40 glyph quads, each
+ * its own glBegin/glEnd, MODULATE with the text colour, blended. */
+static const GLenum text_formats[5] = {GL_INTENSITY, GL_LUMINANCE, GL_ALPHA,
+                                       GL_LUMINANCE_ALPHA, GL_RGBA};
+
+static void text_setup(int fmt)
+{
+    static unsigned char texels[128 * 128 * 4];
+    GLenum external = GL_LUMINANCE;
+    int comps = 1, i, j, c;
+    GLuint tex;
+    if (fmt < 0 || fmt > 4) {
+        fprintf(stderr, "bench: text format %d is not 0..4\n", fmt);
+        exit(2);
+    }
+    if (fmt == 2)
+        external = GL_ALPHA;
+    else if (fmt == 3)
+        external = GL_LUMINANCE_ALPHA, comps = 2;
+    else if (fmt == 4)
+        external = GL_RGBA, comps = 4;
+    for (j = 0; j < 128; j++)
+        for (i = 0; i < 128; i++) {
+            /* glyph g at cell (i / 8, j / 16): strokes from bits of a hash of g */
+            int g = (j / 16) * 16 + i / 8, x = i % 8, y = j % 16;
+            unsigned h = (unsigned)g * 2654435761u;
+            int on = x > 0 && x < 7 && y > 1 && y < 14 &&
+                     ((h >> ((x + 3 * (y / 3)) & 31)) & 1);
+            unsigned char v = (unsigned char)(on ? 255 : (x + y) % 5 == 0 ? 60 : 0);
+            for (c = 0; c < comps; c++)
+                texels[comps * (j * 128 + i) + c] = c == 3 || comps == 2 && c == 1
+                                                        ? (unsigned char)(on ? 255 : v / 2)
+                                                        : v;
+        }
+    ortho();
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexImage2D(GL_TEXTURE_2D, 0, text_formats[fmt], 128, 128, 0, external,
+                 GL_UNSIGNED_BYTE, texels);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+}
+
+static void text_frame(void)
+{
+    int k;
+    glClear(GL_COLOR_BUFFER_BIT);
+    smooth_quad(1, 1);
+    glEnable(GL_BLEND);
+    glColor4f(0, 0, 0, 0.5f);
+    glRectf(8, (GLfloat)H - 8 - 3 * 36, 8 + 40 / 3 * 24 + 16, (GLfloat)H - 8);
+    glEnable(GL_TEXTURE_2D);
+    glColor4f(1, 1, 0.3f, 1);
+    for (k = 0; k < 40; k++) {
+        /* 40 glyphs in three lines, 1.5x magnified (24x36 pixels a cell, 12x24 texels) */
+        int g = 33 + (k * 37) % 90, col = k % 14, row = k / 14;
+        double s0 = (g % 16) / 16.0, t0 = (g / 16) / 8.0, s1 = s0 + 1 / 16.0, t1 = t0 + 1 / 8.0;
+        double x0 = 16 + col * 24.0, y1 = H - 16 - row * 36.0, x1 = x0 + 24, y0 = y1 - 36;
+        glBegin(GL_QUADS);
+        glTexCoord2d(s0, t1);
+        glVertex2d(x0, y0);
+        glTexCoord2d(s1, t1);
+        glVertex2d(x1, y0);
+        glTexCoord2d(s1, t0);
+        glVertex2d(x1, y1);
+        glTexCoord2d(s0, t0);
+        glVertex2d(x0, y1);
+        glEnd();
+    }
+    glDisable(GL_TEXTURE_2D);
+    glDisable(GL_BLEND);
+}
+
 /* --- the scenes: setup once, then one frame (timed) --- */
 static unsigned char *upload_rgb, *read_buf;
 static int param;
@@ -305,6 +512,10 @@ static void setup(const char *scene)
         tris_setup(param);
     } else if (!strcmp(scene, "mesh_list")) {
         mesh_setup(param);
+    } else if (!strcmp(scene, "chess") || !strcmp(scene, "chess_list")) {
+        chess_setup(!strcmp(scene, "chess_list"));
+    } else if (!strcmp(scene, "text")) {
+        text_setup(param);
     } else if (!strcmp(scene, "upload")) {
         upload_rgb = malloc((size_t)param * param * 3);
         texture_level0(upload_rgb, param);
@@ -382,6 +593,10 @@ static void frame(const char *scene)
     } else if (!strcmp(scene, "mesh_list")) {
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glCallList(mesh_list);
+    } else if (!strcmp(scene, "chess") || !strcmp(scene, "chess_list")) {
+        chess_frame(!strcmp(scene, "chess_list"));
+    } else if (!strcmp(scene, "text")) {
+        text_frame();
     } else if (!strcmp(scene, "upload")) {
         gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB8, param, param, GL_RGB, GL_UNSIGNED_BYTE,
                           upload_rgb);

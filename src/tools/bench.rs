@@ -92,8 +92,11 @@ pub struct Scene {
     pub scene: &'static str,
     pub width: u32,
     pub height: u32,
-    /// Triangles, texture size or layers (see bench.c).
+    /// Triangles, texture size, layers or texture format (see bench.c).
     pub param: u32,
+    /// Frames a run times, when the scene wants more than the default (per-draw scenes
+    /// whose frames take a millisecond or two).
+    pub frames: Option<usize>,
 }
 
 fn scene(name: &str, scene: &'static str, width: u32, height: u32, param: u32) -> Scene {
@@ -103,7 +106,14 @@ fn scene(name: &str, scene: &'static str, width: u32, height: u32, param: u32) -
         width,
         height,
         param,
+        frames: None,
     }
+}
+
+/// A scene whose frames are short: more of them a run, so the median is steady.
+fn short(mut s: Scene) -> Scene {
+    s.frames = Some(30);
+    s
 }
 
 /// The fixed set of synthetic scenes.
@@ -121,6 +131,16 @@ pub fn scenes() -> Vec<Scene> {
         scene("tex_persp", "tex_persp", 1024, 1024, 1),
         scene("tris_250k", "tris", 1024, 1024, 250_000),
         scene("mesh_list_250k", "mesh_list", 1024, 1024, 250_000),
+        // Per-draw cost: many small lit batches with state changes between them
+        // (xscreensaver's endgame and queens), immediate and from display lists.
+        short(scene("chess_608", "chess", 640, 480, 0)),
+        short(scene("chess_list_608", "chess_list", 640, 480, 0)),
+        // The hacks' fps overlay: 40 blended glyph quads from a font texture.
+        short(scene("text_intensity", "text", 640, 480, 0)),
+        short(scene("text_luminance", "text", 640, 480, 1)),
+        short(scene("text_alpha", "text", 640, 480, 2)),
+        short(scene("text_lum_alpha", "text", 640, 480, 3)),
+        short(scene("text_rgba", "text", 640, 480, 4)),
         scene("upload_1024", "upload", 512, 512, 1024),
         scene("upload_2048", "upload", 512, 512, 2048),
         scene("readpixels_1080p", "readpixels", 1920, 1080, 0),
@@ -800,7 +820,8 @@ pub fn main(args: &[String], lib: &Path) -> Result<(), String> {
         for (sc, ex) in scenes.iter().zip(&exacts) {
             let cells = synthetic.entry(sc.name.clone()).or_default();
             for &r in renderers.iter().filter(|&&r| in_rep(r, rep)) {
-                let res = env.run_scene(&bench_bin, sc, r, frames, opt.threads);
+                let n = if opt.quick { frames } else { sc.frames.unwrap_or(frames) };
+                let res = env.run_scene(&bench_bin, sc, r, n, opt.threads);
                 if let Err(e) = &res {
                     println!("{} on {}: {e}", sc.name, r.label());
                 }
