@@ -13,6 +13,7 @@ use crate::framebuffer::{ClearOp, Framebuffer, OutOfMemory};
 use crate::gl::*;
 use crate::raster::{DrawState, Rasterizer};
 use crate::state::State;
+use crate::state::dirty::{Dirty, Rebuilds};
 use crate::texture::{Sampler, TextureObject};
 use crate::vertex::clip::ClipVertex;
 use crate::vertex::feedback::RenderModes;
@@ -42,7 +43,7 @@ pub struct Visual {
 /// Between glBegin and glEnd.
 pub struct Primitive {
     pub mode: GLenum,
-    pub program: VertexProgram,
+    pub program: Arc<VertexProgram>,
     pub vertices: Vec<ClipVertex>,
 }
 
@@ -67,8 +68,17 @@ pub struct Context {
     pub lists: crate::commands::lists::ListState,
     /// glPushAttrib's stack.
     pub attrib_stack: Vec<crate::commands::attrib::Saved>,
-    /// The fragment snapshot, rebuilt after any state change.
+    /// The fragment snapshot, rebuilt after a change of a group it reads.
     draw_state: Option<Arc<DrawState>>,
+    /// The framebuffer `draw_state` was derived for (see [`Context::fb_key`]).
+    draw_state_fb: FbKey,
+    /// The texture units' samplers, rebuilt after a change of the texture group.
+    texturing: Option<Arc<Texturing>>,
+    /// The vertex program of the last glBegin, and the groups changed since.
+    vertex_program: Option<Arc<VertexProgram>>,
+    vertex_dirty: Dirty,
+    /// How often each snapshot was derived (for tests).
+    pub rebuilds: Rebuilds,
     /// The viewport and scissor take the drawable's size on first MakeCurrent.
     pub sized: bool,
     /// The caller's buffer, for OSMesa contexts.
@@ -113,6 +123,11 @@ impl Context {
             lists: Default::default(),
             attrib_stack: Vec::new(),
             draw_state: None,
+            draw_state_fb: FbKey::default(),
+            texturing: None,
+            vertex_program: None,
+            vertex_dirty: Dirty::ALL,
+            rebuilds: Rebuilds::default(),
             sized: false,
             osmesa_target: None,
             depth_export: Vec::new(),
@@ -155,14 +170,33 @@ impl Context {
     }
 
     /// Most commands are errors between glBegin and glEnd (spec 2.6.3). Returns true
-    /// when the command may go ahead; also marks the derived snapshots stale.
+    /// when the command may go ahead; also marks every derived snapshot stale (a
+    /// command that knows which state groups it writes uses
+    /// [`Context::outside_begin_for`]).
     pub fn outside_begin(&mut self) -> bool {
+        self.outside_begin_for(Dirty::ALL)
+    }
+
+    /// [`Context::outside_begin`] for a command that writes only the state `groups`:
+    /// the snapshots that read none of them stay.
+    pub fn outside_begin_for(&mut self, groups: Dirty) -> bool {
         if self.begin.is_some() {
             self.error(GL_INVALID_OPERATION);
             return false;
         }
-        self.draw_state = None;
+        self.invalidate(groups);
         true
+    }
+
+    /// Mark the snapshots that read any of `groups` stale.
+    pub fn invalidate(&mut self, groups: Dirty) {
+        if groups.intersects(Dirty::DRAW_STATE) {
+            self.draw_state = None;
+        }
+        if groups.intersects(Dirty::SAMPLERS) {
+            self.texturing = None;
+        }
+        self.vertex_dirty |= groups & Dirty::VERTEX_PROGRAM;
     }
 
     /// Give the context a framebuffer of this size (OSMesaMakeCurrent, a resize).
@@ -182,7 +216,7 @@ impl Context {
             s.width = width;
             s.height = height;
         }
-        self.draw_state = None;
+        self.invalidate(Dirty::ALL);
         Ok(())
     }
 
@@ -194,13 +228,65 @@ impl Context {
     // ---- the snapshot the rasterizer reads ----
 
     pub fn draw_state(&mut self) -> Arc<DrawState> {
+        let fb = self.fb_key();
+        if fb != self.draw_state_fb {
+            // Another framebuffer (an object bound, a window resized or taken back):
+            // everything derived from the old one goes.
+            self.invalidate(Dirty::ALL);
+            self.draw_state_fb = fb;
+        }
         if let Some(s) = &self.draw_state {
             return s.clone();
         }
         self.sync_color_buffers();
         let s = Arc::new(self.build_draw_state());
+        self.rebuilds.draw_states += 1;
         self.draw_state = Some(s.clone());
+        // Syncing may have put another framebuffer in place.
+        self.draw_state_fb = self.fb_key();
         s
+    }
+
+    /// What the snapshots read of the draw framebuffer: its size, samples and buffers.
+    fn fb_key(&self) -> FbKey {
+        let fb = &self.fb;
+        FbKey {
+            size: [fb.width, fb.height],
+            scale: fb.scale,
+            bits: [fb.depth_bits, fb.stencil_bits],
+            depth_max: fb.depth_max(),
+        }
+    }
+
+    /// The vertex program of a glBegin in GL_RENDER mode for `units` texture units:
+    /// the last one when no state it reads changed, its matrices brought up to date
+    /// when only they changed (glTranslate, glPushMatrix … between batches), else one
+    /// built anew, in the last one's storage when nothing else holds it.
+    fn vertex_program(&mut self, units: usize) -> Arc<VertexProgram> {
+        let dirty = std::mem::take(&mut self.vertex_dirty);
+        let program = match self.vertex_program.take() {
+            Some(vp) if vp.units == units && dirty.is_empty() => vp,
+            Some(mut vp) if vp.units == units && dirty == Dirty::MATRIX => {
+                Arc::make_mut(&mut vp).set_matrices(&self.state);
+                self.rebuilds.vertex_matrices += 1;
+                vp
+            }
+            old => {
+                let program = VertexProgram::new(&self.render_state(), units);
+                self.rebuilds.vertex_programs += 1;
+                match old {
+                    // Nothing else holds the last program: its storage is reused.
+                    Some(vp) if Arc::strong_count(&vp) == 1 => {
+                        let mut vp = vp;
+                        *Arc::make_mut(&mut vp) = program;
+                        vp
+                    }
+                    _ => Arc::new(program),
+                }
+            }
+        };
+        self.vertex_program = Some(program.clone());
+        program
     }
 
     /// The framebuffer, cut by the scissor box when the scissor test is on: [x0, y0, x1, y1).
@@ -220,7 +306,16 @@ impl Context {
         ]
     }
 
-    fn build_draw_state(&self) -> DrawState {
+    fn build_draw_state(&mut self) -> DrawState {
+        let texturing = match &self.texturing {
+            Some(t) => t.clone(),
+            None => {
+                let t = Arc::new(self.build_texturing());
+                self.rebuilds.samplers += 1;
+                self.texturing = Some(t.clone());
+                t
+            }
+        };
         let rs = self.render_state();
         let st: &State = &rs;
         let fb = &self.fb;
@@ -280,7 +375,7 @@ impl Context {
         DrawState {
             clip_rect,
             ops,
-            texturing: self.texturing(),
+            texturing,
             sum_fog: self.sum_fog(),
             depth_max: fb.depth_max(),
             prims,
@@ -293,7 +388,7 @@ impl Context {
 
     /// The enabled, complete units (spec 3.8.15: the highest-dimension enabled target
     /// wins, ARB_texture_rectangle's between 3D and 2D; an incomplete texture disables its unit, 3.8.10).
-    fn texturing(&self) -> Texturing {
+    fn build_texturing(&self) -> Texturing {
         let mut units = Vec::new();
         for (i, u) in self.state.texture.units.iter().enumerate() {
             let target = if u.enabled_cube {
@@ -341,13 +436,14 @@ impl Context {
             self.error(GL_INVALID_ENUM);
             return;
         }
-        if !self.outside_begin() || !self.draw_framebuffer_ready() {
+        // glBegin changes no state: what was derived for the last batch stays.
+        if !self.outside_begin_for(Dirty::NONE) || !self.draw_framebuffer_ready() {
             return;
         }
         let ds = self.draw_state();
         let program = match self.render.mode {
-            GL_RENDER => VertexProgram::new(&self.render_state(), ds.texturing.coord_units()),
-            _ => self.select_feedback_program(ds.texturing.coord_units()),
+            GL_RENDER => self.vertex_program(ds.texturing.coord_units()),
+            _ => Arc::new(self.select_feedback_program(ds.texturing.coord_units())),
         };
         let mut vertices = std::mem::take(&mut self.spare_vertices);
         vertices.clear();
@@ -499,6 +595,15 @@ impl Context {
         };
         self.raster.clear(&mut self.fb, op);
     }
+}
+
+/// The draw framebuffer as the snapshots see it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct FbKey {
+    size: [i32; 2],
+    scale: i32,
+    bits: [u32; 2],
+    depth_max: u32,
 }
 
 // ---- the current context of each thread ----

@@ -712,3 +712,370 @@ fn texture_commands_reject_bad_input() {
     unsafe { glDeleteTextures(-1, names.as_ptr()) };
     assert_eq!(glGetError(), GL_INVALID_VALUE);
 }
+
+// ---- derived snapshots: rebuilt only for the state groups that changed ----
+
+use softgl::ffi::lighting::*;
+use softgl::ffi::lists::*;
+use softgl::ffi::primitive::*;
+use softgl::state::dirty::{Dirty, Rebuilds};
+
+fn rebuilds() -> Rebuilds {
+    softgl::context::with_current(Rebuilds::default(), |c| c.rebuilds)
+}
+
+/// A 2×2 RGBA texture, bound to TEXTURE_2D, NEAREST.
+fn snapshot_texture(texels: [[u8; 4]; 4]) -> u32 {
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST as i32);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST as i32);
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            2,
+            2,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            texels.as_flattened().as_ptr().cast(),
+        )
+    };
+    t
+}
+
+/// A lit, textured quad over the window's x range [x0, x1), z 0.
+fn snapshot_quad(x0: f32, x1: f32) {
+    // Normals that differ, so that smooth and flat shading differ when lit.
+    glBegin(GL_QUADS);
+    glNormal3f(0.0, 0.0, 1.0);
+    glTexCoord2f(0.0, 0.0);
+    glVertex3f(x0, 2.0, 0.0);
+    glNormal3f(0.6, 0.0, 0.8);
+    glTexCoord2f(1.0, 0.0);
+    glVertex3f(x1, 2.0, 0.0);
+    glNormal3f(0.0, 0.6, 0.8);
+    glTexCoord2f(1.0, 1.0);
+    glVertex3f(x1, 30.0, 0.0);
+    glNormal3f(-0.6, 0.0, 0.8);
+    glTexCoord2f(0.0, 1.0);
+    glVertex3f(x0, 30.0, 0.0);
+    glEnd();
+}
+
+#[test]
+fn a_matrix_change_rebuilds_no_sampler() {
+    let mut c = Ctx::new(32, 32);
+    ortho(&c);
+    snapshot_texture([[255, 0, 0, 255]; 4]);
+    glEnable(GL_TEXTURE_2D);
+    snapshot_quad(0.0, 4.0);
+    let r0 = rebuilds();
+    // glPushMatrix, glTranslate, glPopMatrix between batches: only the vertex
+    // program's matrices are brought up to date.
+    for k in 1..4 {
+        glPushMatrix();
+        glTranslatef(8.0 * k as f32, 0.0, 0.0);
+        snapshot_quad(0.0, 4.0);
+        glPopMatrix();
+    }
+    let r1 = rebuilds();
+    assert_eq!(r1.samplers, r0.samplers, "{r0:?} {r1:?}");
+    assert_eq!(r1.draw_states, r0.draw_states, "{r0:?} {r1:?}");
+    assert_eq!(r1.vertex_programs, r0.vertex_programs, "{r0:?} {r1:?}");
+    assert_eq!(r1.vertex_matrices, r0.vertex_matrices + 3, "{r0:?} {r1:?}");
+    // The last glPopMatrix, then a batch with no change between: nothing derived again.
+    snapshot_quad(0.0, 4.0);
+    let r1 = rebuilds();
+    assert_eq!(r1.vertex_matrices, r0.vertex_matrices + 4, "{r0:?} {r1:?}");
+    snapshot_quad(0.0, 4.0);
+    assert_eq!(rebuilds(), r1);
+    // Blending is fragment state: the snapshot again, its samplers kept.
+    glEnable(GL_BLEND);
+    snapshot_quad(0.0, 4.0);
+    let r2 = rebuilds();
+    assert_eq!(r2.draw_states, r1.draw_states + 1);
+    assert_eq!(r2.samplers, r1.samplers);
+    // A binding: the samplers again.
+    snapshot_texture([[0, 255, 0, 255]; 4]);
+    glDisable(GL_BLEND);
+    snapshot_quad(0.0, 4.0);
+    let r3 = rebuilds();
+    assert_eq!(r3.samplers, r2.samplers + 1);
+    // Every change took effect: a quad at each translation, the last one green.
+    assert_eq!(c.pixel(2, 16), [0, 255, 0, 255]);
+    for k in 1..4 {
+        assert_eq!(c.pixel(8 * k + 2, 16), [255, 0, 0, 255], "quad {k}");
+        assert_eq!(c.pixel(8 * k + 6, 16), [0, 0, 0, 0], "gap {k}");
+    }
+}
+
+#[test]
+fn display_lists_replay_without_rebuilding_unchanged_state() {
+    let mut c = Ctx::new(32, 32);
+    ortho(&c);
+    snapshot_texture([[0, 0, 255, 255]; 4]);
+    glEnable(GL_TEXTURE_2D);
+    let list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glTranslatef(8.0, 0.0, 0.0);
+    snapshot_quad(0.0, 4.0);
+    glEndList();
+    glCallList(list);
+    let r0 = rebuilds();
+    glCallList(list);
+    glCallList(list);
+    let r1 = rebuilds();
+    assert_eq!(r1.samplers, r0.samplers);
+    assert_eq!(r1.draw_states, r0.draw_states);
+    assert_eq!(r1.vertex_programs, r0.vertex_programs);
+    assert_eq!(r1.vertex_matrices, r0.vertex_matrices + 2);
+    for k in 1..4 {
+        assert_eq!(c.pixel(8 * k + 2, 16), [0, 0, 255, 255], "quad {k}");
+    }
+}
+
+/// Draws a lit, textured, depth-tested batch, makes `change`, draws three more batches
+/// (a quad, a line, a point), optionally throwing every snapshot away after the change
+/// (what every state command did before the snapshots had groups). The image.
+fn draw_around_change(change: &dyn Fn(), invalidate_all: bool) -> Vec<u8> {
+    let mut c = Ctx::new(32, 32);
+    ortho(&c);
+    let white = [1.0f32, 1.0, 1.0, 1.0];
+    let pos = [0.3f32, 0.4, 1.0, 0.0];
+    unsafe {
+        glLightfv(GL_LIGHT0, GL_POSITION, pos.as_ptr());
+        glLightfv(GL_LIGHT0, GL_DIFFUSE, white.as_ptr());
+    }
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    snapshot_texture([
+        [255, 128, 0, 255],
+        [0, 255, 128, 200],
+        [128, 0, 255, 100],
+        [255, 255, 255, 50],
+    ]);
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE as i32);
+    glClearColor(0.1, 0.2, 0.3, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    snapshot_quad(1.0, 9.0);
+    change();
+    if invalidate_all {
+        softgl::context::with_current((), |c| c.invalidate(Dirty::ALL));
+    }
+    snapshot_quad(4.0, 20.0);
+    glBegin(GL_LINES);
+    glTexCoord2f(0.3, 0.6);
+    glVertex3f(2.0, 5.5, 0.0);
+    glVertex3f(30.0, 27.5, 0.0);
+    glEnd();
+    glBegin(GL_POINTS);
+    glTexCoord2f(0.7, 0.2);
+    glVertex3f(25.5, 8.5, 0.0);
+    glEnd();
+    glFinish();
+    c.buf.clone()
+}
+
+#[test]
+fn each_state_group_change_takes_effect_between_batches() {
+    let changes: Vec<(&str, Box<dyn Fn()>)> = vec![
+        ("glTranslate", Box::new(|| glTranslatef(3.0, 1.0, 0.0))),
+        ("glRotate", Box::new(|| glRotatef(10.0, 0.0, 0.0, 1.0))),
+        (
+            "glLoadIdentity of the projection",
+            Box::new(|| {
+                glMatrixMode(GL_PROJECTION);
+                glLoadIdentity();
+                glOrtho(0.0, 64.0, 0.0, 64.0, -1.0, 1.0);
+                glMatrixMode(GL_MODELVIEW);
+            }),
+        ),
+        (
+            "the texture matrix",
+            Box::new(|| {
+                glMatrixMode(GL_TEXTURE);
+                glTranslatef(0.5, 0.0, 0.0);
+                glMatrixMode(GL_MODELVIEW);
+            }),
+        ),
+        (
+            "glPopMatrix",
+            Box::new(|| {
+                glPushMatrix();
+                glTranslatef(5.0, 0.0, 0.0);
+                glPushMatrix();
+                glPopMatrix();
+            }),
+        ),
+        ("glViewport", Box::new(|| glViewport(4, 4, 20, 20))),
+        ("glDepthRange", Box::new(|| glDepthRange(0.5, 1.0))),
+        (
+            "glScissor",
+            Box::new(|| {
+                glScissor(6, 6, 12, 12);
+                glEnable(GL_SCISSOR_TEST);
+            }),
+        ),
+        ("glShadeModel", Box::new(|| glShadeModel(GL_FLAT))),
+        (
+            "glCullFace",
+            Box::new(|| {
+                glEnable(GL_CULL_FACE);
+                glCullFace(GL_FRONT);
+            }),
+        ),
+        (
+            "glFrontFace",
+            Box::new(|| {
+                glEnable(GL_CULL_FACE);
+                glFrontFace(GL_CW);
+            }),
+        ),
+        ("glDepthFunc", Box::new(|| glDepthFunc(GL_GREATER))),
+        (
+            "glDepthMask",
+            Box::new(|| {
+                glDepthMask(0);
+                glDepthFunc(GL_LESS);
+            }),
+        ),
+        (
+            "glBlendFunc",
+            Box::new(|| {
+                glEnable(GL_BLEND);
+                glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            }),
+        ),
+        (
+            "glAlphaFunc",
+            Box::new(|| {
+                glEnable(GL_ALPHA_TEST);
+                glAlphaFunc(GL_GREATER, 0.5);
+            }),
+        ),
+        ("glColorMask", Box::new(|| glColorMask(1, 0, 1, 1))),
+        (
+            "glLogicOp",
+            Box::new(|| {
+                glEnable(GL_COLOR_LOGIC_OP);
+                glLogicOp(GL_XOR);
+            }),
+        ),
+        (
+            "glTexEnv",
+            Box::new(|| glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE as i32)),
+        ),
+        (
+            "glDisable(TEXTURE_2D)",
+            Box::new(|| glDisable(GL_TEXTURE_2D)),
+        ),
+        (
+            "glBindTexture",
+            Box::new(|| {
+                snapshot_texture([[40, 80, 120, 255]; 4]);
+            }),
+        ),
+        (
+            "glTexParameter",
+            Box::new(|| glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR as i32)),
+        ),
+        (
+            "glTexGen",
+            Box::new(|| {
+                glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR as i32);
+                glEnable(GL_TEXTURE_GEN_S);
+            }),
+        ),
+        (
+            "glLight",
+            Box::new(|| {
+                let red = [1.0f32, 0.0, 0.0, 1.0];
+                unsafe { glLightfv(GL_LIGHT0, GL_DIFFUSE, red.as_ptr()) };
+            }),
+        ),
+        (
+            "glLightModel",
+            Box::new(|| {
+                let a = [0.8f32, 0.1, 0.1, 1.0];
+                unsafe { glLightModelfv(GL_LIGHT_MODEL_AMBIENT, a.as_ptr()) };
+            }),
+        ),
+        (
+            "glMaterial",
+            Box::new(|| {
+                let m = [0.2f32, 0.9, 0.2, 1.0];
+                unsafe { glMaterialfv(GL_FRONT, GL_DIFFUSE, m.as_ptr()) };
+            }),
+        ),
+        ("glDisable(LIGHTING)", Box::new(|| glDisable(GL_LIGHTING))),
+        (
+            "glColorMaterial",
+            Box::new(|| {
+                glColor4f(0.0, 0.0, 1.0, 1.0);
+                glEnable(GL_COLOR_MATERIAL);
+            }),
+        ),
+        (
+            "glFog",
+            Box::new(|| {
+                glFogi(GL_FOG_MODE, GL_LINEAR as i32);
+                glFogf(GL_FOG_START, -1.0);
+                glFogf(GL_FOG_END, 1.0);
+                glEnable(GL_FOG);
+            }),
+        ),
+        (
+            "glClipPlane",
+            Box::new(|| {
+                let p = [1.0f64, 0.0, 0.0, -12.0];
+                unsafe { glClipPlane(GL_CLIP_PLANE0, p.as_ptr()) };
+                glEnable(GL_CLIP_PLANE0);
+            }),
+        ),
+        ("glPointSize", Box::new(|| glPointSize(5.0))),
+        ("glLineWidth", Box::new(|| glLineWidth(4.0))),
+        (
+            "glPolygonMode",
+            Box::new(|| glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)),
+        ),
+        (
+            "glPolygonOffset",
+            Box::new(|| {
+                glPolygonOffset(0.0, 1000.0);
+                glEnable(GL_POLYGON_OFFSET_FILL);
+            }),
+        ),
+        (
+            "glStencilFunc",
+            Box::new(|| {
+                glEnable(GL_STENCIL_TEST);
+                glStencilFunc(GL_EQUAL, 1, 0xff);
+            }),
+        ),
+        (
+            "glPopAttrib",
+            Box::new(|| {
+                glPushAttrib(GL_ALL_ATTRIB_BITS);
+                glDisable(GL_DEPTH_TEST);
+                glDisable(GL_LIGHTING);
+                glPushAttrib(GL_ENABLE_BIT);
+                glEnable(GL_LIGHTING);
+                glPopAttrib();
+            }),
+        ),
+    ];
+    let unchanged = draw_around_change(&|| {}, false);
+    for (name, change) in &changes {
+        let kept = draw_around_change(change.as_ref(), false);
+        let rebuilt = draw_around_change(change.as_ref(), true);
+        assert!(kept == rebuilt, "{name}: differs from a full rebuild");
+        assert!(kept != unchanged, "{name}: changed nothing drawn");
+    }
+}

@@ -7,6 +7,7 @@
 use crate::commands::texture::BIND_TARGETS;
 use crate::context::Context;
 use crate::gl::*;
+use crate::state::dirty::Dirty;
 use crate::state::{MAX_TEXTURE_UNITS, State};
 use crate::texture::TexParams;
 
@@ -130,7 +131,7 @@ fn groups() -> [(GLbitfield, Restore); 20] {
 
 impl Context {
     pub fn push_attrib(&mut self, mask: GLbitfield) {
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return;
         }
         if self.attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {

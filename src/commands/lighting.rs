@@ -10,6 +10,7 @@ use crate::fragment::ColorSumFog;
 use crate::fragment::fog::FogStage;
 use crate::gl::*;
 use crate::state::Lighting;
+use crate::state::dirty::Dirty;
 use crate::state::lighting::{Light, MAX_CLIP_PLANES, MAX_LIGHTS};
 
 /// How a parameter's values arrive: how many, and whether integers are colours
@@ -115,7 +116,7 @@ impl Context {
         if bad {
             return self.error(GL_INVALID_VALUE);
         }
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::LIGHT) {
             return;
         }
         let mv = *self.state.modelview();
@@ -178,7 +179,7 @@ impl Context {
             return self.error(GL_INVALID_VALUE);
         }
         if self.begin.is_none() {
-            self.outside_begin();
+            self.outside_begin_for(Dirty::NONE);
         }
         let l = &mut self.state.lighting;
         for &f in Lighting::faces(face) {
@@ -239,7 +240,7 @@ impl Context {
     /// glLightModel (spec 2.13.2).
     pub fn light_model(&mut self, pname: GLenum, p: &[f32], vector: bool) {
         // Inside Begin/End INVALID_OPERATION wins over a bad pname, as in Mesa.
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::LIGHT) {
             return;
         }
         let Some(sh) = light_model_param(pname) else {
@@ -274,7 +275,7 @@ impl Context {
         {
             return self.error(GL_INVALID_ENUM);
         }
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::LIGHT) {
             return;
         }
         let l = &mut self.state.lighting;
@@ -330,7 +331,7 @@ impl Context {
             GL_FOG_DENSITY if v.is_nan() || v < 0.0 => return self.error(GL_INVALID_VALUE),
             _ => {}
         }
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::FOG) {
             return;
         }
         let f = &mut self.state.fog;
@@ -351,7 +352,7 @@ impl Context {
         if i >= MAX_CLIP_PLANES {
             return self.error(GL_INVALID_ENUM);
         }
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::TRANSFORM) {
             return;
         }
         let inv = self.state.modelview().as_dmat4().inverse();

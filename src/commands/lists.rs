@@ -12,6 +12,7 @@ use std::sync::Arc;
 use super::buffers::MAX_GEN_NAMES;
 use crate::context::Context;
 use crate::gl::*;
+use crate::state::dirty::Dirty;
 
 /// One compiled command.
 pub type ListCmd = Arc<dyn Fn(&mut Context) + Send + Sync>;
@@ -84,7 +85,7 @@ impl Context {
         if mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE {
             return self.error(GL_INVALID_ENUM);
         }
-        if self.lists.compiling.is_some() || !self.outside_begin() {
+        if self.lists.compiling.is_some() || !self.outside_begin_for(Dirty::NONE) {
             return self.error(GL_INVALID_OPERATION);
         }
         self.lists.compiling = Some(Compiling {
@@ -129,7 +130,7 @@ impl Context {
     }
 
     pub fn list_base(&mut self, base: u32) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::NONE) {
             self.state.list_base = base;
         }
     }
@@ -139,7 +140,7 @@ impl Context {
             self.error(GL_INVALID_VALUE);
             return 0;
         }
-        if !self.outside_begin() || range == 0 {
+        if !self.outside_begin_for(Dirty::NONE) || range == 0 {
             return 0;
         }
         // Each name of the range is an entry in the list table: a range of billions
@@ -163,7 +164,7 @@ impl Context {
         if range < 0 {
             return self.error(GL_INVALID_VALUE);
         }
-        if !self.outside_begin() || range == 0 {
+        if !self.outside_begin_for(Dirty::NONE) || range == 0 {
             return;
         }
         let last = first.saturating_add(range as u32 - 1);

@@ -4,6 +4,7 @@ use glam::Mat4;
 
 use crate::context::Context;
 use crate::gl::*;
+use crate::state::dirty::Dirty;
 use crate::state::matrix::{frustum, ortho, rotation};
 
 impl Context {
@@ -11,34 +12,34 @@ impl Context {
         if !matches!(mode, GL_MODELVIEW | GL_PROJECTION | GL_TEXTURE) {
             return self.error(GL_INVALID_ENUM);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::NONE) {
             self.state.transform.matrix_mode = mode;
         }
     }
 
     pub fn load_matrix(&mut self, m: Mat4) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::MATRIX) {
             *self.state.current_matrix().top_mut() = m;
         }
     }
 
     /// Post-multiply the current matrix: C ← C · M.
     pub fn mult_matrix(&mut self, m: Mat4) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::MATRIX) {
             let top = self.state.current_matrix().top_mut();
             *top *= m;
         }
     }
 
     pub fn push_matrix(&mut self) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::MATRIX) {
             let r = self.state.current_matrix().push();
             self.check(r);
         }
     }
 
     pub fn pop_matrix(&mut self) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::MATRIX) {
             let r = self.state.current_matrix().pop();
             self.check(r);
         }

@@ -8,6 +8,7 @@ use crate::context::Context;
 use crate::gl::*;
 use crate::pixel::PixelStore;
 use crate::state::State;
+use crate::state::dirty::Dirty;
 use crate::state::polygon::{MAX_LINE_WIDTH, MAX_POINT_SIZE, SIZE_GRANULARITY};
 
 /// The flag behind a capability of this room, or None when `cap` is not one.
@@ -54,7 +55,7 @@ impl Context {
         if size.is_nan() || size <= 0.0 {
             return self.error(GL_INVALID_VALUE);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::POINT) {
             self.state.points.size = size;
         }
     }
@@ -73,7 +74,7 @@ impl Context {
             GL_POINT_DISTANCE_ATTENUATION if v.len() == 3 => {}
             _ => return self.error(GL_INVALID_ENUM),
         }
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::POINT) {
             return;
         }
         let p = &mut self.state.points;
@@ -89,13 +90,13 @@ impl Context {
         if width.is_nan() || width <= 0.0 {
             return self.error(GL_INVALID_VALUE);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::LINE) {
             self.state.lines.width = width;
         }
     }
 
     pub fn line_stipple(&mut self, factor: i32, pattern: u16) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::LINE) {
             let l = &mut self.state.lines;
             l.stipple_repeat = factor.clamp(1, 256) as u32;
             l.stipple_pattern = pattern;
@@ -108,7 +109,7 @@ impl Context {
         {
             return self.error(GL_INVALID_ENUM);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::POLYGON) {
             let p = &mut self.state.polygon;
             if face != GL_BACK {
                 p.mode_front = mode;
@@ -120,7 +121,7 @@ impl Context {
     }
 
     pub fn polygon_offset(&mut self, factor: f32, units: f32) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::POLYGON) {
             self.state.polygon.offset_factor = factor;
             self.state.polygon.offset_units = units;
         }
@@ -129,7 +130,7 @@ impl Context {
     /// glPolygonStipple: `data` is the client's 32×32 bitmap, read with `store` (the
     /// unpack modes when the command was issued), like glBitmap's (spec 3.5.2).
     pub fn polygon_stipple(&mut self, data: &[u8], store: &PixelStore) {
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::POLYGON) {
             return;
         }
         let bits = match crate::pixel::unpack_indices(

@@ -9,6 +9,7 @@ use std::sync::Arc;
 use crate::context::Context;
 use crate::gl::*;
 use crate::state::MAX_TEXTURE_UNITS;
+use crate::state::dirty::Dirty;
 use crate::texture::{self, SAMPLER_PNAMES, TexParams};
 
 /// One sampler object: a texture's parameters of which only the sampling state
@@ -49,7 +50,7 @@ impl Context {
             self.error(GL_INVALID_VALUE);
             return None;
         }
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return None;
         }
         let mut names = self.name_room(n)?;
@@ -71,7 +72,7 @@ impl Context {
         if n < 0 {
             return self.error(GL_INVALID_VALUE);
         }
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::TEXTURE) {
             return;
         }
         for &name in names.iter().filter(|&&n| n != 0) {
@@ -84,7 +85,7 @@ impl Context {
     }
 
     pub fn is_sampler(&mut self, name: u32) -> bool {
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return false;
         }
         name != 0 && self.shared().samplers.objects.contains_key(&name)
@@ -97,7 +98,7 @@ impl Context {
         if unit as usize >= MAX_TEXTURE_UNITS {
             return self.error(GL_INVALID_VALUE);
         }
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::TEXTURE) {
             return;
         }
         if name != 0 && !self.shared().samplers.objects.contains_key(&name) {
@@ -117,7 +118,7 @@ impl Context {
         ints: &[i32],
         kind: ParamKind,
     ) {
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::TEXTURE) {
             return;
         }
         let r = {
@@ -146,7 +147,7 @@ impl Context {
         pname: GLenum,
         pure_int: bool,
     ) -> Option<Result<Vec<f32>, Vec<i32>>> {
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return None;
         }
         let r = {

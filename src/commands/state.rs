@@ -3,6 +3,7 @@
 use crate::context::Context;
 use crate::gl::*;
 use crate::state::MAX_VIEWPORT;
+use crate::state::dirty::Dirty;
 
 fn is_compare_func(f: GLenum) -> bool {
     (GL_NEVER..=GL_ALWAYS).contains(&f)
@@ -51,7 +52,7 @@ fn is_stencil_op(op: GLenum) -> bool {
 impl Context {
     /// glEnable / glDisable (spec 2.8 and the sections of each capability).
     pub fn enable(&mut self, cap: GLenum, on: bool) {
-        if !self.outside_begin() || self.enable_lighting_cap(cap, on) {
+        if !self.outside_begin_for(cap_group(cap)) || self.enable_lighting_cap(cap, on) {
             return;
         }
         if let Some(flag) = crate::commands::primitive::cap_flag(&mut self.state, cap) {
@@ -151,7 +152,7 @@ impl Context {
         if w < 0 || h < 0 {
             return self.error(GL_INVALID_VALUE);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::VIEWPORT) {
             let v = &mut self.state.viewport;
             // Silently clamped to the implementation's maximum (spec 2.11.1).
             v.x = x;
@@ -162,7 +163,7 @@ impl Context {
     }
 
     pub fn depth_range(&mut self, near: f64, far: f64) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::VIEWPORT) {
             let v = &mut self.state.viewport;
             v.near = near.clamp(0.0, 1.0);
             v.far = far.clamp(0.0, 1.0);
@@ -173,27 +174,27 @@ impl Context {
         if w < 0 || h < 0 {
             return self.error(GL_INVALID_VALUE);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::SCISSOR) {
             let s = &mut self.state.scissor;
             (s.x, s.y, s.width, s.height) = (x, y, w, h);
         }
     }
 
     pub fn clear_color(&mut self, c: [f32; 4]) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::NONE) {
             self.state.color.clear_color = c.map(|v| v.clamp(0.0, 1.0));
         }
     }
 
     pub fn clear_depth(&mut self, d: f64) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::NONE) {
             self.state.depth.clear = d.clamp(0.0, 1.0);
         }
     }
 
     /// glSampleCoverage (spec 3.2.1): the value is clamped to [0, 1].
     pub fn sample_coverage(&mut self, value: f32, invert: bool) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::MULTISAMPLE) {
             let m = &mut self.state.multisample;
             m.coverage_value = value.clamp(0.0, 1.0);
             m.coverage_invert = invert;
@@ -202,19 +203,19 @@ impl Context {
 
     /// glClearIndex and glIndexMask: kept for queries; an RGBA context has no index buffer.
     pub fn clear_index(&mut self, c: f32) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::NONE) {
             self.state.index.clear = c;
         }
     }
 
     pub fn index_mask(&mut self, mask: u32) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::NONE) {
             self.state.index.write_mask = mask;
         }
     }
 
     pub fn clear_stencil(&mut self, s: i32) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::NONE) {
             self.state.stencil.clear = s;
         }
     }
@@ -223,7 +224,7 @@ impl Context {
         if mode != GL_FLAT && mode != GL_SMOOTH {
             return self.error(GL_INVALID_ENUM);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::LIGHT) {
             self.state.lighting.shade_model = mode;
         }
     }
@@ -232,7 +233,7 @@ impl Context {
         if !matches!(mode, GL_FRONT | GL_BACK | GL_FRONT_AND_BACK) {
             return self.error(GL_INVALID_ENUM);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::POLYGON) {
             self.state.polygon.cull_face = mode;
         }
     }
@@ -241,7 +242,7 @@ impl Context {
         if mode != GL_CW && mode != GL_CCW {
             return self.error(GL_INVALID_ENUM);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::POLYGON) {
             self.state.polygon.front_face = mode;
         }
     }
@@ -250,19 +251,19 @@ impl Context {
         if !is_compare_func(func) {
             return self.error(GL_INVALID_ENUM);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::DEPTH) {
             self.state.depth.func = func;
         }
     }
 
     pub fn depth_mask(&mut self, on: bool) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::DEPTH) {
             self.state.depth.mask = on;
         }
     }
 
     pub fn color_mask(&mut self, m: [bool; 4]) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::COLOR) {
             self.state.color.color_mask = m;
         }
     }
@@ -281,7 +282,7 @@ impl Context {
         {
             return self.error(GL_INVALID_ENUM);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::COLOR) {
             let c = &mut self.state.color;
             (
                 c.blend_src_rgb,
@@ -299,14 +300,14 @@ impl Context {
         ) {
             return self.error(GL_INVALID_ENUM);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::COLOR) {
             self.state.color.blend_equation_rgb = mode;
             self.state.color.blend_equation_alpha = mode;
         }
     }
 
     pub fn blend_color(&mut self, c: [f32; 4]) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::COLOR) {
             self.state.color.blend_color = c.map(|v| v.clamp(0.0, 1.0));
         }
     }
@@ -315,7 +316,7 @@ impl Context {
         if !is_compare_func(func) {
             return self.error(GL_INVALID_ENUM);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::COLOR) {
             self.state.color.alpha_func = func;
             self.state.color.alpha_ref = reference.clamp(0.0, 1.0);
         }
@@ -325,7 +326,7 @@ impl Context {
         if !(GL_CLEAR..=GL_SET).contains(&op) {
             return self.error(GL_INVALID_ENUM);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::COLOR) {
             self.state.color.logic_op = op;
         }
     }
@@ -334,7 +335,7 @@ impl Context {
         if !is_compare_func(func) {
             return self.error(GL_INVALID_ENUM);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::STENCIL) {
             let s = &mut self.state.stencil;
             let max = (1i32 << self.fb.stencil_bits.min(30)) - 1;
             (s.func, s.reference, s.value_mask) = (func, reference.clamp(0, max.max(0)), mask);
@@ -345,14 +346,14 @@ impl Context {
         if !(is_stencil_op(fail) && is_stencil_op(zfail) && is_stencil_op(zpass)) {
             return self.error(GL_INVALID_ENUM);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::STENCIL) {
             let s = &mut self.state.stencil;
             (s.fail, s.zfail, s.zpass) = (fail, zfail, zpass);
         }
     }
 
     pub fn stencil_mask(&mut self, mask: u32) {
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::STENCIL) {
             self.state.stencil.write_mask = mask;
         }
     }
@@ -376,5 +377,38 @@ impl Context {
             return self.error(GL_INVALID_OPERATION);
         }
         *slot = mode;
+    }
+}
+
+/// The state group a capability belongs to, for the snapshots it invalidates.
+fn cap_group(cap: GLenum) -> Dirty {
+    let lights = GL_LIGHT0..GL_LIGHT0 + crate::state::lighting::MAX_LIGHTS as u32;
+    let planes = GL_CLIP_PLANE0..GL_CLIP_PLANE0 + crate::state::lighting::MAX_CLIP_PLANES as u32;
+    match cap {
+        GL_LIGHTING | GL_COLOR_MATERIAL => Dirty::LIGHT,
+        c if lights.contains(&c) => Dirty::LIGHT,
+        c if planes.contains(&c) => Dirty::TRANSFORM,
+        GL_NORMALIZE | GL_RESCALE_NORMAL => Dirty::TRANSFORM,
+        GL_FOG | GL_COLOR_SUM => Dirty::FOG,
+        GL_ALPHA_TEST | GL_BLEND | GL_COLOR_LOGIC_OP | GL_DITHER | GL_INDEX_LOGIC_OP => {
+            Dirty::COLOR
+        }
+        GL_CULL_FACE => Dirty::POLYGON,
+        GL_DEPTH_TEST => Dirty::DEPTH,
+        GL_STENCIL_TEST => Dirty::STENCIL,
+        GL_SCISSOR_TEST => Dirty::SCISSOR,
+        GL_TEXTURE_1D
+        | GL_TEXTURE_2D
+        | GL_TEXTURE_3D
+        | GL_TEXTURE_CUBE_MAP
+        | GL_TEXTURE_RECTANGLE_ARB
+        | GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => Dirty::TEXTURE,
+        GL_MULTISAMPLE
+        | GL_SAMPLE_ALPHA_TO_COVERAGE
+        | GL_SAMPLE_ALPHA_TO_ONE
+        | GL_SAMPLE_COVERAGE => Dirty::MULTISAMPLE,
+        // Point, line and polygon rasterization capabilities, evaluators, client
+        // arrays, and bad enums (which change nothing, but are rare).
+        _ => Dirty::ALL,
     }
 }

@@ -6,6 +6,7 @@ use std::sync::Arc;
 
 use crate::context::Context;
 use crate::gl::*;
+use crate::state::dirty::Dirty;
 use crate::state::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS};
 use crate::texture::{self, TextureObject};
 
@@ -155,7 +156,7 @@ impl Context {
             self.error(GL_INVALID_VALUE);
             return None;
         }
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return None;
         }
         let mut names = self.name_room(n)?;
@@ -174,7 +175,7 @@ impl Context {
         if bind_index(target).is_none() {
             return self.error(GL_INVALID_ENUM);
         }
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::TEXTURE) {
             return;
         }
         if name != 0 {
@@ -198,7 +199,7 @@ impl Context {
     }
 
     pub fn delete_textures(&mut self, names: &[u32]) {
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::ALL) {
             return;
         }
         for &name in names.iter().filter(|&&n| n != 0) {
@@ -226,7 +227,7 @@ impl Context {
     }
 
     pub fn is_texture(&mut self, name: u32) -> bool {
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return false;
         }
         name != 0 && self.shared().textures.objects.contains_key(&name)
@@ -557,7 +558,7 @@ impl Context {
         else {
             return self.error(GL_INVALID_ENUM);
         };
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return;
         }
         // Pixels drawn into an attached texture reach it first.
@@ -607,7 +608,7 @@ impl Context {
     /// scalar forms, which may only set TEXTURE_GEN_MODE.
     pub fn tex_gen(&mut self, coord: GLenum, pname: GLenum, values: &[f32], vector: bool) {
         // Inside Begin/End INVALID_OPERATION wins over a bad enum, as in Mesa.
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::TEXTURE) {
             return;
         }
         let Some(i) = (GL_S..=GL_Q)
@@ -651,7 +652,7 @@ impl Context {
     }
 
     pub fn get_tex_gen(&mut self, coord: GLenum, pname: GLenum) -> Option<Vec<f64>> {
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return None;
         }
         let u = &self.state.texture.units[self.state.texture.active_unit];
@@ -680,7 +681,7 @@ impl Context {
         if unit >= MAX_TEXTURE_UNITS {
             return self.error(GL_INVALID_ENUM);
         }
-        if self.outside_begin() {
+        if self.outside_begin_for(Dirty::NONE) {
             self.state.texture.active_unit = unit;
         }
     }
@@ -721,7 +722,7 @@ impl Context {
             self.error(GL_INVALID_ENUM);
             return None;
         }
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return None;
         }
         let obj = self.bound_texture(self.state.texture.active_unit, target)?;
@@ -740,7 +741,7 @@ impl Context {
         level: i32,
         pname: GLenum,
     ) -> Option<Vec<f32>> {
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return None;
         }
         let obj = match target {
@@ -791,7 +792,7 @@ impl Context {
         {
             return self.error(GL_INVALID_ENUM);
         }
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::TEXTURE) {
             return;
         }
         let unit = self.state.texture.active_unit;
@@ -828,7 +829,7 @@ impl Context {
     }
 
     pub fn get_tex_env(&mut self, target: GLenum, pname: GLenum) -> Option<Vec<f32>> {
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return None;
         }
         let u = &self.state.texture.units[self.state.texture.active_unit];
@@ -869,7 +870,7 @@ impl Context {
     /// glAreTexturesResident: a software GL keeps every texture in the memory it
     /// samples from, so each existing texture is resident (spec 3.8.12).
     pub fn are_textures_resident(&mut self, names: &[u32]) -> Option<Vec<bool>> {
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return None;
         }
         let shared = self.shared();
@@ -885,7 +886,7 @@ impl Context {
     }
 
     pub fn prioritize_textures(&mut self, names: &[u32], priorities: &[f32]) {
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return;
         }
         let mut shared = self.shared();

@@ -70,7 +70,8 @@ pub struct DrawState {
     /// Scissor ∩ framebuffer: [x0, y0, x1, y1).
     pub clip_rect: [i32; 4],
     pub ops: FragmentOps,
-    pub texturing: Texturing,
+    /// Shared by the snapshots until the texture state changes.
+    pub texturing: std::sync::Arc<Texturing>,
     /// Colour sum and fog, after texturing (spec 3.9, 3.10); None when neither runs.
     pub sum_fog: Option<ColorSumFog>,
     /// Largest depth-buffer value (0 without a depth buffer).

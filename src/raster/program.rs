@@ -646,7 +646,7 @@ fn lod_samples<const MODULATE: bool, const RS: bool, const RT: bool>(
     f: &mut Frags,
     n: usize,
     (st, lambda): (&[[f32; 2]; TILE], &[f32; TILE]),
-    alpha: bool,
+    alpha: TexParts,
 ) {
     for i in 0..n {
         let [s, t] = st[i];
@@ -675,31 +675,47 @@ fn lod_samples<const MODULATE: bool, const RS: bool, const RT: bool>(
     }
 }
 
-/// (MODULATE, texture has alpha) for REPLACE or MODULATE of an RGB or RGBA texture.
-fn simple_env(mode: GLenum, base: BaseFormat) -> Option<(bool, bool)> {
-    let alpha = match base {
-        BaseFormat::Rgba => true,
-        BaseFormat::Rgb => false,
+/// Which of the texture source colour's parts a REPLACE or MODULATE takes (table 3.22):
+/// its RGB (not ALPHA textures) and its alpha (not RGB and LUMINANCE ones). Texels are
+/// stored expanded (L as L, L, L, 1; I as I, I, I, I), so these two bits are all that
+/// tells the base formats apart.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct TexParts {
+    color: bool,
+    alpha: bool,
+}
+
+/// (MODULATE, the parts the texture supplies) for REPLACE or MODULATE of a colour
+/// texture of any base format but RED and RG.
+fn simple_env(mode: GLenum, base: BaseFormat) -> Option<(bool, TexParts)> {
+    let (color, alpha) = match base {
+        BaseFormat::Rgba | BaseFormat::LuminanceAlpha | BaseFormat::Intensity => (true, true),
+        BaseFormat::Rgb | BaseFormat::Luminance => (true, false),
+        BaseFormat::Alpha => (false, true),
         _ => return None,
     };
+    let parts = TexParts { color, alpha };
     match mode {
-        GL_MODULATE => Some((true, alpha)),
-        GL_REPLACE => Some((false, alpha)),
+        GL_MODULATE => Some((true, parts)),
+        GL_REPLACE => Some((false, parts)),
         _ => None,
     }
 }
 
-/// Table 3.22: REPLACE and MODULATE for RGB and RGBA textures (as `tex_env`).
+/// Table 3.22: REPLACE and MODULATE (as `tex_env`).
 #[inline(always)]
-fn env_rgb(modulate: bool, alpha: bool, cf: [f32; 4], ct: [f32; 4]) -> [f32; 4] {
+fn env_rgb(modulate: bool, parts: TexParts, cf: [f32; 4], ct: [f32; 4]) -> [f32; 4] {
     let (a_s, af) = (ct[3], cf[3]);
-    let a = match (alpha, modulate) {
+    let a = match (parts.alpha, modulate) {
         (true, true) => af * a_s,
         (true, false) => a_s,
         (false, _) => af,
     };
     let mut out = ct;
-    if modulate {
+    if !parts.color {
+        // ALPHA textures: the fragment's colour passes.
+        out = cf;
+    } else if modulate {
         // One 4-wide product (the alpha lane is replaced below).
         for (o, c) in out.iter_mut().zip(cf) {
             *o *= c;
@@ -731,7 +747,7 @@ fn fused_wrap<const LINEAR: bool, const MODULATE: bool>(
     f: &mut Frags,
     n: usize,
     b: usize,
-    alpha: bool,
+    alpha: TexParts,
 ) {
     let run = match pick.repeat {
         [false, false] => fused::<LINEAR, MODULATE, false, false>,
@@ -748,7 +764,7 @@ fn fused<const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: boo
     f: &mut Frags,
     n: usize,
     b: usize,
-    alpha: bool,
+    alpha: TexParts,
 ) {
     let at = |k: usize, l1: f32, l2: f32| tri.a0[k] + l1 * tri.d1[k] + l2 * tri.d2[k];
     let recip = |q: f32| if q != 0.0 { 1.0 / q } else { 0.0 };
@@ -1089,12 +1105,20 @@ mod tests {
     fn env_rgb_is_tex_env() {
         let vals = [0.0f32, 0.2, 0.5, 0.77, 1.0];
         for mode in [GL_REPLACE, GL_MODULATE] {
-            for base in [BaseFormat::Rgb, BaseFormat::Rgba] {
+            for base in [
+                BaseFormat::Rgb,
+                BaseFormat::Rgba,
+                BaseFormat::Luminance,
+                BaseFormat::LuminanceAlpha,
+                BaseFormat::Intensity,
+                BaseFormat::Alpha,
+            ] {
                 let (m, a) = simple_env(mode, base).unwrap();
                 for &x in &vals {
                     for &y in &vals {
                         let cf = [x, y, 1.0 - x, y * 0.5];
-                        let ct = [y, x, x * y, 1.0 - y];
+                        // The source colour as the sampler gives it: expanded.
+                        let ct = base.expand([y, x, x * y, 1.0 - y]);
                         let want = tex_env(mode, base, cf, ct, [0.3; 4]);
                         assert_eq!(env_rgb(m, a, cf, ct), want, "{mode:#x} {base:?}");
                     }
@@ -1102,6 +1126,7 @@ mod tests {
             }
         }
         assert!(simple_env(GL_DECAL, BaseFormat::Rgba).is_none());
-        assert!(simple_env(GL_MODULATE, BaseFormat::Luminance).is_none());
+        assert!(simple_env(GL_BLEND, BaseFormat::Luminance).is_none());
+        assert!(simple_env(GL_MODULATE, BaseFormat::Red).is_none());
     }
 }

@@ -2,6 +2,7 @@
 //! plain data with the spec's defaults so that a push/pop of a group is a copy.
 
 pub mod client;
+pub mod dirty;
 pub mod lighting;
 pub mod matrix;
 pub mod pixels;

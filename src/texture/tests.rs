@@ -1746,6 +1746,58 @@ fn fast_pick_samples_as_sample_does() {
         MAX,
     )
     .unwrap();
+    fast_pick_matches_sample(&mut o);
+    // Not on the fast path: CLAMP, or a 3D texture.
+    set(&mut o, GL_TEXTURE_WRAP_S, GL_CLAMP);
+    assert!(sampler(&o).fast_pick(0.0).is_none());
+}
+
+#[test]
+fn luminance_intensity_alpha_textures_take_the_fast_pick() {
+    // The fps-overlay fonts: LUMINANCE, INTENSITY, ALPHA and LUMINANCE_ALPHA textures
+    // are on the fast path (their texels are stored expanded), with Sampler::sample's bits.
+    for (internal, comps) in [
+        (GL_LUMINANCE, 1usize),
+        (GL_INTENSITY, 1),
+        (GL_ALPHA, 1),
+        (GL_LUMINANCE_ALPHA, 2),
+    ] {
+        let format = match internal {
+            GL_ALPHA => GL_ALPHA,
+            GL_LUMINANCE_ALPHA => GL_LUMINANCE_ALPHA,
+            _ => GL_LUMINANCE,
+        };
+        let mut o = TextureObject::with_target(1, GL_TEXTURE_2D);
+        for (level, (w, h)) in [(4, 2), (2, 1), (1, 1)].into_iter().enumerate() {
+            let data: Vec<u8> = (0..w * h * comps)
+                .map(|i| (i * 67 + level * 41 + 13) as u8)
+                .collect();
+            tex_image(
+                &mut o,
+                GL_TEXTURE_2D,
+                level as i32,
+                internal as i32,
+                w as i32,
+                h as i32,
+                1,
+                0,
+                format,
+                GL_UNSIGNED_BYTE,
+                Some(&data),
+                &packed(),
+                MAX,
+            )
+            .unwrap();
+        }
+        let n = fast_pick_matches_sample(&mut o);
+        assert!(n > 0, "{internal:#x}");
+    }
+}
+
+/// Asserts that the fast pick of `o` (a complete 2D colour texture with mipmaps), one
+/// fragment at a time and as spans, gives `Sampler::sample`'s bits for every filter,
+/// wrap pair, quality and λ region; returns the picks compared.
+fn fast_pick_matches_sample(o: &mut TextureObject) -> usize {
     let coords = [
         -1.3f32,
         -0.01,
@@ -1793,12 +1845,12 @@ fn fast_pick_samples_as_sample_does() {
                 (GL_CLAMP_TO_EDGE, GL_REPEAT),
                 (GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE),
             ] {
-                set(&mut o, GL_TEXTURE_MIN_FILTER, min);
-                set(&mut o, GL_TEXTURE_MAG_FILTER, mag);
-                set(&mut o, GL_TEXTURE_WRAP_S, ws);
-                set(&mut o, GL_TEXTURE_WRAP_T, wt);
+                set(o, GL_TEXTURE_MIN_FILTER, min);
+                set(o, GL_TEXTURE_MAG_FILTER, mag);
+                set(o, GL_TEXTURE_WRAP_S, ws);
+                set(o, GL_TEXTURE_WRAP_T, wt);
                 for quality in [Quality::Balanced, Quality::Fast] {
-                    let smp = sampler(&o).with_quality(quality);
+                    let smp = sampler(o).with_quality(quality);
                     for &l in &lambdas {
                         let pick = smp.fast_pick(l).expect("fast path");
                         assert_eq!(pick.repeat, [ws == GL_REPEAT, wt == GL_REPEAT]);
@@ -1842,7 +1894,5 @@ fn fast_pick_samples_as_sample_does() {
         }
     }
     assert_eq!(picked, 2 * 6 * 2 * 4 * lambdas.len());
-    // Not on the fast path: CLAMP, or a 3D texture.
-    set(&mut o, GL_TEXTURE_WRAP_S, GL_CLAMP);
-    assert!(sampler(&o).fast_pick(0.0).is_none());
+    picked
 }

@@ -820,7 +820,11 @@ pub fn main(args: &[String], lib: &Path) -> Result<(), String> {
         for (sc, ex) in scenes.iter().zip(&exacts) {
             let cells = synthetic.entry(sc.name.clone()).or_default();
             for &r in renderers.iter().filter(|&&r| in_rep(r, rep)) {
-                let n = if opt.quick { frames } else { sc.frames.unwrap_or(frames) };
+                let n = if opt.quick {
+                    frames
+                } else {
+                    sc.frames.unwrap_or(frames)
+                };
                 let res = env.run_scene(&bench_bin, sc, r, n, opt.threads);
                 if let Err(e) = &res {
                     println!("{} on {}: {e}", sc.name, r.label());

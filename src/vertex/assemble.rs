@@ -16,7 +16,7 @@ use crate::raster::{ATTR_COLOR, ATTR_SECONDARY, DrawState, WinVertex};
 use crate::state::State;
 
 /// What assembly needs of the point, line and polygon state, snapshotted at glBegin.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct PrimSetup {
     /// The modelview matrix and a, b, c when the size attenuates with distance.
     attenuation: Option<(Mat4, [f32; 3])>,
@@ -47,6 +47,13 @@ impl PrimSetup {
             offset: (pg.offset_factor, pg.offset_units),
             offset_in: [pg.offset_point, pg.offset_line, pg.offset_fill],
             stipple: pg.stipple,
+        }
+    }
+
+    /// Follow a change of the modelview matrix: as `new` would.
+    pub fn set_matrices(&mut self, s: &State) {
+        if let Some((mv, _)) = &mut self.attenuation {
+            *mv = *s.modelview();
         }
     }
 

@@ -9,7 +9,7 @@ use crate::state::State;
 use crate::state::lighting::Material;
 
 /// One enabled light, in eye coordinates.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 struct EyeLight {
     ambient: Vec4,
     diffuse: Vec4,
@@ -24,7 +24,7 @@ struct EyeLight {
 }
 
 /// The light sources and light model of one glBegin/glEnd.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct LightProgram {
     lights: Vec<EyeLight>,
     /// The inverse transpose of the modelview's upper 3×3 (spec 2.11.3), times the
@@ -43,6 +43,23 @@ pub struct LightProgram {
 pub struct Lit {
     pub primary: [f32; 4],
     pub secondary: [f32; 3],
+}
+
+/// The inverse transpose of the modelview's upper 3×3 (spec 2.11.3), times the rescale
+/// factor when GL_RESCALE_NORMAL is on.
+fn normal_matrix(state: &State) -> Mat3 {
+    let mv = Mat3::from_mat4(*state.modelview());
+    let inv = mv.inverse();
+    let mut normal_matrix = inv.transpose();
+    if state.transform.rescale_normal {
+        // f = 1 / |third row of M⁻¹| (spec 2.11.3).
+        let row3 = inv.row(2);
+        let len = row3.length();
+        if len > 0.0 && len.is_finite() {
+            normal_matrix *= 1.0 / len;
+        }
+    }
+    normal_matrix
 }
 
 fn v4(c: [f32; 4]) -> Vec4 {
@@ -84,17 +101,7 @@ impl LightProgram {
                 }
             })
             .collect();
-        let mv = Mat3::from_mat4(*state.modelview());
-        let inv = mv.inverse();
-        let mut normal_matrix = inv.transpose();
-        if state.transform.rescale_normal {
-            // f = 1 / |third row of M⁻¹| (spec 2.11.3).
-            let row3 = inv.row(2);
-            let len = row3.length();
-            if len > 0.0 && len.is_finite() {
-                normal_matrix *= 1.0 / len;
-            }
-        }
+        let normal_matrix = normal_matrix(state);
         let needs_eye = l.local_viewer || lights.iter().any(|li| li.position.is_some());
         Some(LightProgram {
             lights,
@@ -106,6 +113,12 @@ impl LightProgram {
             separate_specular: l.color_control == GL_SEPARATE_SPECULAR_COLOR,
             needs_eye,
         })
+    }
+
+    /// Follow a change of the modelview matrix (the lights are stored in eye
+    /// coordinates already): as `new` would with the same lights.
+    pub fn set_matrices(&mut self, state: &State) {
+        self.normal_matrix = normal_matrix(state);
     }
 
     /// The normal in eye coordinates.

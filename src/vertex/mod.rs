@@ -24,7 +24,7 @@ use clip::ClipVertex;
 use lighting::LightProgram;
 
 /// What the vertex stage needs, snapshotted at glBegin (state cannot change inside).
-#[derive(Clone)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct VertexProgram {
     pub mvp: Mat4,
     /// Texture coordinate generation per unit.
@@ -58,11 +58,6 @@ pub struct VertexProgram {
 
 impl VertexProgram {
     pub fn new(state: &State, units: usize) -> VertexProgram {
-        let mvp = *state.matrices.projection.top() * *state.modelview();
-        let tex_matrix = std::array::from_fn(|u| {
-            let m = *state.matrices.texture[u].top();
-            (u < units && m != Mat4::IDENTITY).then_some(m)
-        });
         let v = &state.viewport;
         let (hw, hh) = (v.width as f32 / 2.0, v.height as f32 / 2.0);
         // Keep window coordinates within ±2^21 pixels whatever the viewport.
@@ -99,13 +94,11 @@ impl VertexProgram {
             || fog == Some(GL_FRAGMENT_DEPTH)
             || !clip_planes.is_empty()
             || texgen.iter().any(texgen::TexGen::any);
-        VertexProgram {
-            mvp,
+        let mut program = VertexProgram {
+            mvp: Mat4::IDENTITY,
             texgen,
-            normal_matrix: glam::Mat3::from_mat4(*state.modelview())
-                .inverse()
-                .transpose(),
-            tex_matrix,
+            normal_matrix: glam::Mat3::IDENTITY,
+            tex_matrix: [None; MAX_TEXTURE_UNITS],
             units,
             nattr,
             guard,
@@ -124,13 +117,34 @@ impl VertexProgram {
                 .then_some(state.polygon.cull_face),
             front_ccw: state.polygon.front_face == GL_CCW,
             prims: assemble::PrimSetup::new(state),
-            modelview: *state.modelview(),
+            modelview: Mat4::IDENTITY,
             secondary: lighting.is_none() && state.fog.color_sum,
             lighting,
             fog,
             clip_planes,
             needs_eye,
+        };
+        program.set_matrices(state);
+        program
+    }
+
+    /// Bring the program up to date after a change of the modelview, projection or
+    /// texture matrices alone: the same program `new` would build, without building
+    /// (or allocating) the rest again.
+    pub fn set_matrices(&mut self, state: &State) {
+        let modelview = *state.modelview();
+        self.mvp = *state.matrices.projection.top() * modelview;
+        self.modelview = modelview;
+        self.normal_matrix = glam::Mat3::from_mat4(modelview).inverse().transpose();
+        let units = self.units;
+        self.tex_matrix = std::array::from_fn(|u| {
+            let m = *state.matrices.texture[u].top();
+            (u < units && m != Mat4::IDENTITY).then_some(m)
+        });
+        if let Some(l) = &mut self.lighting {
+            l.set_matrices(state);
         }
+        self.prims.set_matrices(state);
     }
 
     /// Transform one vertex with the current attributes.

@@ -9,7 +9,7 @@ use crate::state::TexGenCoord;
 
 /// One unit's generation, snapshotted at glBegin: None for a coordinate that is not
 /// generated (the current texture coordinate passes through).
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct TexGen {
     pub coords: [Option<TexGenCoord>; 4],
 }
