@@ -791,8 +791,22 @@ fn fused<const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: boo
     }
     let mut texel = [[0.0f32; 4]; TILE];
     pick.sample_span::<LINEAR, RS, RT>(&s[..n], &t[..n], &mut texel[..n]);
-    for (c, &tx) in f.color[..n].iter_mut().zip(&texel[..n]) {
-        *c = env_rgb(MODULATE, alpha, *c, tx);
+    // The texture's parts as constants, so that each loop is branch-free.
+    let colors = f.color[..n].iter_mut().zip(&texel[..n]);
+    let env = |parts: TexParts| colors.for_each(|(c, &tx)| *c = env_rgb(MODULATE, parts, *c, tx));
+    match (alpha.color, alpha.alpha) {
+        (true, true) => env(TexParts {
+            color: true,
+            alpha: true,
+        }),
+        (true, false) => env(TexParts {
+            color: true,
+            alpha: false,
+        }),
+        (false, _) => env(TexParts {
+            color: false,
+            alpha: true,
+        }),
     }
 }
 
