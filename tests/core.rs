@@ -805,6 +805,8 @@ fn a_matrix_change_rebuilds_no_sampler() {
     snapshot_quad(0.0, 4.0);
     let r3 = rebuilds();
     assert_eq!(r3.samplers, r2.samplers + 1);
+    // Neither touched the vertex program.
+    assert_eq!(r3.vertex_programs, r1.vertex_programs);
     // Every change took effect: a quad at each translation, the last one green.
     assert_eq!(c.pixel(2, 16), [0, 255, 0, 255]);
     for k in 1..4 {

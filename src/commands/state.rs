@@ -401,8 +401,8 @@ fn cap_group(cap: GLenum) -> Dirty {
         | GL_TEXTURE_2D
         | GL_TEXTURE_3D
         | GL_TEXTURE_CUBE_MAP
-        | GL_TEXTURE_RECTANGLE_ARB
-        | GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => Dirty::TEXTURE,
+        | GL_TEXTURE_RECTANGLE_ARB => Dirty::TEXTURE,
+        GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => Dirty::TEXGEN,
         GL_MULTISAMPLE
         | GL_SAMPLE_ALPHA_TO_COVERAGE
         | GL_SAMPLE_ALPHA_TO_ONE

@@ -608,7 +608,7 @@ impl Context {
     /// scalar forms, which may only set TEXTURE_GEN_MODE.
     pub fn tex_gen(&mut self, coord: GLenum, pname: GLenum, values: &[f32], vector: bool) {
         // Inside Begin/End INVALID_OPERATION wins over a bad enum, as in Mesa.
-        if !self.outside_begin_for(Dirty::TEXTURE) {
+        if !self.outside_begin_for(Dirty::TEXGEN) {
             return;
         }
         let Some(i) = (GL_S..=GL_Q)

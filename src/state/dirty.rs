@@ -17,8 +17,7 @@ impl Dirty {
     pub const VIEWPORT: Dirty = Dirty(1 << 1);
     /// Lights, light model, materials, lighting and colour-material enables, shade model.
     pub const LIGHT: Dirty = Dirty(1 << 2);
-    /// Texture units (enables, environments, coordinate generation), bindings,
-    /// texture and sampler objects.
+    /// Texture units (enables, environments), bindings, texture and sampler objects.
     pub const TEXTURE: Dirty = Dirty(1 << 3);
     /// Fog and colour sum.
     pub const FOG: Dirty = Dirty(1 << 4);
@@ -40,24 +39,29 @@ impl Dirty {
     /// User clip planes, normal normalization and rescaling (the transform group but
     /// its matrices).
     pub const TRANSFORM: Dirty = Dirty(1 << 14);
-    pub const ALL: Dirty = Dirty((1 << 15) - 1);
+    /// Texture coordinate generation (its enables, modes and planes).
+    pub const TEXGEN: Dirty = Dirty(1 << 15);
+    pub const ALL: Dirty = Dirty((1 << 16) - 1);
 
-    /// What the vertex program reads (`VertexProgram::new`).
+    /// What the vertex program reads (`VertexProgram::new`); of the texture state
+    /// only coordinate generation, and how many units have coordinates, which
+    /// `Context::vertex_program` compares itself.
     pub const VERTEX_PROGRAM: Dirty = Dirty(
         Dirty::MATRIX.0
             | Dirty::TRANSFORM.0
             | Dirty::VIEWPORT.0
             | Dirty::LIGHT.0
-            | Dirty::TEXTURE.0
+            | Dirty::TEXGEN.0
             | Dirty::FOG.0
             | Dirty::POLYGON.0
             | Dirty::POINT.0
             | Dirty::LINE.0
             | Dirty::OTHER.0,
     );
-    /// What the fragment snapshot reads, its samplers aside: all but the matrices and
-    /// the rest of the transform group.
-    pub const DRAW_STATE: Dirty = Dirty(Dirty::ALL.0 & !(Dirty::MATRIX.0 | Dirty::TRANSFORM.0));
+    /// What the fragment snapshot reads, its samplers aside: all but the matrices, the
+    /// rest of the transform group and coordinate generation.
+    pub const DRAW_STATE: Dirty =
+        Dirty(Dirty::ALL.0 & !(Dirty::MATRIX.0 | Dirty::TRANSFORM.0 | Dirty::TEXGEN.0));
     /// What the samplers of the texture units read.
     pub const SAMPLERS: Dirty = Dirty(Dirty::TEXTURE.0 | Dirty::OTHER.0);
 

@@ -272,3 +272,41 @@ impl VertexProgram {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A program whose matrices were brought up to date is the program `new` builds
+    /// from the new matrices, in every part that reads them (lighting's normal matrix
+    /// with rescaling, point attenuation, texture matrices, clip planes, texgen).
+    #[test]
+    fn set_matrices_gives_what_new_builds() {
+        let mut s = State::new();
+        s.lighting.enabled = true;
+        s.lighting.lights[0].enabled = true;
+        s.lighting.lights[2].enabled = true;
+        s.lighting.lights[2].position = [1.0, 2.0, 3.0, 1.0];
+        s.transform.rescale_normal = true;
+        s.points.attenuation = [1.0, 0.1, 0.01];
+        s.transform.clip.enabled[1] = true;
+        s.transform.clip.planes[1] = [1.0, 0.5, 0.0, -2.0];
+        s.texture.units[0].gen_enabled[0] = true;
+        let units = 2;
+        let mut program = VertexProgram::new(&s, units);
+        *s.matrices.modelview.top_mut() = Mat4::from_rotation_z(0.3)
+            * Mat4::from_scale(glam::Vec3::new(2.0, 0.5, 3.0))
+            * Mat4::from_translation(glam::Vec3::new(1.0, -2.0, 4.0));
+        *s.matrices.projection.top_mut() = Mat4::perspective_rh_gl(0.9, 1.3, 0.5, 40.0);
+        *s.matrices.texture[1].top_mut() = Mat4::from_scale(glam::Vec3::splat(4.0));
+        *s.matrices.texture[3].top_mut() = Mat4::from_scale(glam::Vec3::splat(2.0));
+        assert_ne!(program, VertexProgram::new(&s, units));
+        program.set_matrices(&s);
+        assert_eq!(program, VertexProgram::new(&s, units));
+        // Back to identity texture matrices: no texture-matrix step at all.
+        *s.matrices.texture[1].top_mut() = Mat4::IDENTITY;
+        program.set_matrices(&s);
+        assert_eq!(program, VertexProgram::new(&s, units));
+        assert_eq!(program.tex_matrix, [None; MAX_TEXTURE_UNITS]);
+    }
+}
