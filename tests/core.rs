@@ -770,6 +770,7 @@ fn snapshot_quad(x0: f32, x1: f32) {
 fn a_matrix_change_rebuilds_no_sampler() {
     let mut c = Ctx::new(32, 32);
     ortho(&c);
+    let green = snapshot_texture([[0, 255, 0, 255]; 4]);
     snapshot_texture([[255, 0, 0, 255]; 4]);
     glEnable(GL_TEXTURE_2D);
     snapshot_quad(0.0, 4.0);
@@ -800,7 +801,7 @@ fn a_matrix_change_rebuilds_no_sampler() {
     assert_eq!(r2.draw_states, r1.draw_states + 1);
     assert_eq!(r2.samplers, r1.samplers);
     // A binding: the samplers again.
-    snapshot_texture([[0, 255, 0, 255]; 4]);
+    glBindTexture(GL_TEXTURE_2D, green);
     glDisable(GL_BLEND);
     snapshot_quad(0.0, 4.0);
     let r3 = rebuilds();
