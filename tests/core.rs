@@ -845,7 +845,7 @@ fn display_lists_replay_without_rebuilding_unchanged_state() {
 /// (a quad, a line, a point), optionally throwing every snapshot away after the change
 /// (what every state command did before the snapshots had groups). The image.
 fn draw_around_change(change: &dyn Fn(), invalidate_all: bool) -> Vec<u8> {
-    let mut c = Ctx::new(32, 32);
+    let c = Ctx::new(32, 32);
     ortho(&c);
     let white = [1.0f32, 1.0, 1.0, 1.0];
     let pos = [0.3f32, 0.4, 1.0, 0.0];
@@ -886,9 +886,12 @@ fn draw_around_change(change: &dyn Fn(), invalidate_all: bool) -> Vec<u8> {
     c.buf.clone()
 }
 
+/// A state command (or a few) made between two batches.
+type StateChange = Box<dyn Fn()>;
+
 #[test]
 fn each_state_group_change_takes_effect_between_batches() {
-    let changes: Vec<(&str, Box<dyn Fn()>)> = vec![
+    let changes: Vec<(&str, StateChange)> = vec![
         ("glTranslate", Box::new(|| glTranslatef(3.0, 1.0, 0.0))),
         ("glRotate", Box::new(|| glRotatef(10.0, 0.0, 0.0, 1.0))),
         (
