@@ -24,7 +24,7 @@ use clip::ClipVertex;
 use lighting::LightProgram;
 
 /// What the vertex stage needs, snapshotted at glBegin (state cannot change inside).
-#[derive(Clone)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct VertexProgram {
     pub mvp: Mat4,
     /// Texture coordinate generation per unit.
@@ -58,11 +58,6 @@ pub struct VertexProgram {
 
 impl VertexProgram {
     pub fn new(state: &State, units: usize) -> VertexProgram {
-        let mvp = *state.matrices.projection.top() * *state.modelview();
-        let tex_matrix = std::array::from_fn(|u| {
-            let m = *state.matrices.texture[u].top();
-            (u < units && m != Mat4::IDENTITY).then_some(m)
-        });
         let v = &state.viewport;
         let (hw, hh) = (v.width as f32 / 2.0, v.height as f32 / 2.0);
         // Keep window coordinates within ±2^21 pixels whatever the viewport.
@@ -99,13 +94,11 @@ impl VertexProgram {
             || fog == Some(GL_FRAGMENT_DEPTH)
             || !clip_planes.is_empty()
             || texgen.iter().any(texgen::TexGen::any);
-        VertexProgram {
-            mvp,
+        let mut program = VertexProgram {
+            mvp: Mat4::IDENTITY,
             texgen,
-            normal_matrix: glam::Mat3::from_mat4(*state.modelview())
-                .inverse()
-                .transpose(),
-            tex_matrix,
+            normal_matrix: glam::Mat3::IDENTITY,
+            tex_matrix: [None; MAX_TEXTURE_UNITS],
             units,
             nattr,
             guard,
@@ -124,13 +117,34 @@ impl VertexProgram {
                 .then_some(state.polygon.cull_face),
             front_ccw: state.polygon.front_face == GL_CCW,
             prims: assemble::PrimSetup::new(state),
-            modelview: *state.modelview(),
+            modelview: Mat4::IDENTITY,
             secondary: lighting.is_none() && state.fog.color_sum,
             lighting,
             fog,
             clip_planes,
             needs_eye,
+        };
+        program.set_matrices(state);
+        program
+    }
+
+    /// Bring the program up to date after a change of the modelview, projection or
+    /// texture matrices alone: the same program `new` would build, without building
+    /// (or allocating) the rest again.
+    pub fn set_matrices(&mut self, state: &State) {
+        let modelview = *state.modelview();
+        self.mvp = *state.matrices.projection.top() * modelview;
+        self.modelview = modelview;
+        self.normal_matrix = glam::Mat3::from_mat4(modelview).inverse().transpose();
+        let units = self.units;
+        self.tex_matrix = std::array::from_fn(|u| {
+            let m = *state.matrices.texture[u].top();
+            (u < units && m != Mat4::IDENTITY).then_some(m)
+        });
+        if let Some(l) = &mut self.lighting {
+            l.set_matrices(state);
         }
+        self.prims.set_matrices(state);
     }
 
     /// Transform one vertex with the current attributes.
@@ -256,5 +270,43 @@ impl VertexProgram {
             attr: c.attr,
             size: c.point_size,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A program whose matrices were brought up to date is the program `new` builds
+    /// from the new matrices, in every part that reads them (lighting's normal matrix
+    /// with rescaling, point attenuation, texture matrices, clip planes, texgen).
+    #[test]
+    fn set_matrices_gives_what_new_builds() {
+        let mut s = State::new();
+        s.lighting.enabled = true;
+        s.lighting.lights[0].enabled = true;
+        s.lighting.lights[2].enabled = true;
+        s.lighting.lights[2].position = [1.0, 2.0, 3.0, 1.0];
+        s.transform.rescale_normal = true;
+        s.points.attenuation = [1.0, 0.1, 0.01];
+        s.transform.clip.enabled[1] = true;
+        s.transform.clip.planes[1] = [1.0, 0.5, 0.0, -2.0];
+        s.texture.units[0].gen_enabled[0] = true;
+        let units = 2;
+        let mut program = VertexProgram::new(&s, units);
+        *s.matrices.modelview.top_mut() = Mat4::from_rotation_z(0.3)
+            * Mat4::from_scale(glam::Vec3::new(2.0, 0.5, 3.0))
+            * Mat4::from_translation(glam::Vec3::new(1.0, -2.0, 4.0));
+        *s.matrices.projection.top_mut() = Mat4::perspective_rh_gl(0.9, 1.3, 0.5, 40.0);
+        *s.matrices.texture[1].top_mut() = Mat4::from_scale(glam::Vec3::splat(4.0));
+        *s.matrices.texture[3].top_mut() = Mat4::from_scale(glam::Vec3::splat(2.0));
+        assert_ne!(program, VertexProgram::new(&s, units));
+        program.set_matrices(&s);
+        assert_eq!(program, VertexProgram::new(&s, units));
+        // Back to identity texture matrices: no texture-matrix step at all.
+        *s.matrices.texture[1].top_mut() = Mat4::IDENTITY;
+        program.set_matrices(&s);
+        assert_eq!(program, VertexProgram::new(&s, units));
+        assert_eq!(program.tex_matrix, [None; MAX_TEXTURE_UNITS]);
     }
 }
