@@ -5,7 +5,10 @@
 //! - From the Khronos registry, when it is readable at `SOFTGL_GL_XML` or else at
 //!   `../shared/khronos/gl.xml` beside the crate: `src/gl/enums.rs`, `include/GL/gl.h`,
 //!   `include/GL/glext.h` and `build_support/gl_commands.txt` (the GL 1.0–1.5 command list the
-//!   header test uses when the registry is absent). Without the registry they are left alone.
+//!   header test uses when the registry is absent), `src/ffi/aliases.rs` (extension names of
+//!   core commands), `src/ffi/stubs.rs` (a stub for every other registry command softgl does
+//!   not implement) and `build_support/registry_commands.txt` (every registry command, for
+//!   the export test). Without the registry they are left alone.
 //! - From tables in build_support/, always: `include/GL/glu.h` and `include/GL/osmesa.h`.
 //! - When `src/osmesa/mod.rs` exists, cbindgen reads that one file and any difference between
 //!   its exported functions and osmesa.h's table is reported as a warning.
@@ -26,6 +29,8 @@ mod glx;
 mod osmesa;
 #[path = "build_support/registry.rs"]
 mod registry;
+#[path = "build_support/stubs.rs"]
+mod stubs;
 
 /// The text of `pub const EXTENSIONS: &str = "…\\0";` in src/commands/get.rs.
 fn claimed_extensions(get_rs: &str) -> Option<String> {
@@ -35,7 +40,7 @@ fn claimed_extensions(get_rs: &str) -> Option<String> {
     Some(get_rs[start..end].trim_end_matches("\\0").to_string())
 }
 
-/// The sources of `src/ffi` but the generated aliases, each watched for changes.
+/// The sources of `src/ffi` but the generated aliases and stubs, each watched for changes.
 fn ffi_sources(manifest: &Path) -> Vec<String> {
     let dir = manifest.join("src/ffi");
     let mut out = Vec::new();
@@ -45,12 +50,41 @@ fn ffi_sources(manifest: &Path) -> Vec<String> {
     let mut paths: Vec<PathBuf> = entries.flatten().map(|e| e.path()).collect();
     paths.sort();
     for p in paths {
-        if p.extension().is_some_and(|e| e == "rs") && !p.ends_with("aliases.rs") {
+        let generated = p.ends_with("aliases.rs") || p.ends_with("stubs.rs");
+        if p.extension().is_some_and(|e| e == "rs") && !generated {
             println!("cargo:rerun-if-changed={}", p.display());
             if let Ok(s) = std::fs::read_to_string(&p) {
                 out.push(s);
             }
         }
+    }
+    out
+}
+
+/// The sources of the front ends beside src/ffi that may export GL names of their own
+/// (src/egl, src/glx, src/osmesa, src/glu), each folder watched for changes.
+fn front_end_sources(manifest: &Path) -> Vec<String> {
+    fn walk(dir: &Path, out: &mut Vec<String>) {
+        let Ok(entries) = std::fs::read_dir(dir) else {
+            return;
+        };
+        for p in entries.flatten().map(|e| e.path()) {
+            if p.is_dir() {
+                walk(&p, out);
+            } else if p.extension().is_some_and(|e| e == "rs") {
+                if let Ok(s) = std::fs::read_to_string(&p) {
+                    out.push(s);
+                }
+            }
+        }
+    }
+    let mut out = Vec::new();
+    for d in ["egl", "glx", "osmesa", "glu"] {
+        let dir = manifest.join("src").join(d);
+        if dir.exists() {
+            println!("cargo:rerun-if-changed={}", dir.display());
+        }
+        walk(&dir, &mut out);
     }
     out
 }
@@ -102,9 +136,21 @@ fn main() {
                     );
                 }
                 let defined = aliases::defined_commands(&ffi_sources(&manifest));
+                let aliases_rs = aliases::aliases_rs(&reg, &defined);
+                write_if_changed(&manifest.join("src/ffi/aliases.rs"), &aliases_rs);
+                // Every other registry command gets a stub, so programs that merely
+                // reference later GL names load; names the other front ends define
+                // themselves are left to them.
+                let mut exported = defined;
+                exported.extend(stubs::exported_names(&aliases_rs));
+                exported.extend(stubs::extern_gl_fns(&front_end_sources(&manifest)));
+                match stubs::stubs_rs(&reg, &exported) {
+                    Ok(s) => write_if_changed(&manifest.join("src/ffi/stubs.rs"), &s),
+                    Err(e) => println!("cargo:warning=softgl: stubs not regenerated: {e}"),
+                }
                 write_if_changed(
-                    &manifest.join("src/ffi/aliases.rs"),
-                    &aliases::aliases_rs(&reg, &defined),
+                    &manifest.join("build_support/registry_commands.txt"),
+                    &stubs::registry_command_list(&reg),
                 );
             }
             Err(e) => println!(

@@ -756,3 +756,44 @@ fn multisample_window_resolves_its_samples() {
         "glx_multisample failed:\n{t}"
     );
 }
+
+/// c_tests/gl2_names.c: a program linked with `-z now` against Mesa's libGL that
+/// references GL 2.0 names (as the xscreensaver-gl hacks do) loads and runs on softgl,
+/// by name and preloaded; the stubs it calls record GL_INVALID_OPERATION and return
+/// their null values whatever their pointers.
+#[test]
+fn program_referencing_gl_2_0_names_loads() {
+    if !have("cc") || !Path::new("/usr/include/GL/glext.h").exists() {
+        return skip("no C compiler or Mesa headers (mesa-common-dev)");
+    }
+    if !Path::new("/usr/lib/x86_64-linux-gnu/libGL.so").exists() {
+        return skip("Mesa's libGL is not installed (libgl-dev)");
+    }
+    let bin = cc(
+        "c_tests/gl2_names.c",
+        "gl2_names",
+        &["-lGL", "-lX11", "-Wl,-z,now"],
+    )
+    .expect("compile gl2_names.c against Mesa's libGL");
+    let Some(x) = Xvfb::start(&["-noreset"]) else {
+        return;
+    };
+    for how in ["LD_LIBRARY_PATH", "LD_PRELOAD"] {
+        let mut c = x.command(&bin);
+        match how {
+            "LD_PRELOAD" => c.env("LD_PRELOAD", names().join("libGL.so.1")),
+            _ => c.env("LD_LIBRARY_PATH", names()),
+        };
+        let (o, killed) = x.run(c, Duration::from_secs(60));
+        let t = text(&o);
+        println!("gl2_names by {how}:\n{t}");
+        assert!(
+            !killed
+                && o.status.success()
+                && t.contains("GL_VERSION 1.5 softgl")
+                && t.ends_with("OK\n"),
+            "gl2_names by {how} ({}):\n{t}",
+            o.status
+        );
+    }
+}

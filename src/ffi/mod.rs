@@ -20,6 +20,8 @@ pub mod pixels;
 pub mod primitive;
 pub mod select;
 pub use pixels::*;
+#[rustfmt::skip]
+pub mod stubs;
 pub mod texture;
 
 use std::ops::Deref;
@@ -30,6 +32,13 @@ use crate::commands::buffers::BufferImage;
 
 use crate::context::{Context, listed, with_current};
 use crate::gl::*;
+
+/// A registry command softgl does not implement (the generated `stubs`): the program
+/// asked for something the context does not offer, so INVALID_OPERATION, as for any
+/// command the current state does not allow; without a current context, nothing.
+pub(crate) fn unimplemented_command() {
+    with_current((), |c| c.error(GL_INVALID_OPERATION))
+}
 
 /// Read `N` values from a C array; None for NULL.
 ///
