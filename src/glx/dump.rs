@@ -1,5 +1,6 @@
 //! Frames for `softgl run --dump DIR --frames N`: the runner sets `SOFTGL_DUMP_DIR` and
-//! `SOFTGL_FRAMES`, and every frame the program presents is counted here.
+//! `SOFTGL_FRAMES`, and every frame the program presents is counted here (and reported
+//! by `SOFTGL_HUD=fps`, see `hud`).
 //!
 //! A frame is presented when a window shows a new picture: glXSwapBuffers on a
 //! double-buffered window, and the program's glFlush/glFinish that show a
@@ -27,6 +28,13 @@ use crate::tools::images::Img;
 struct Settings {
     dir: Option<PathBuf>,
     frames: Option<u64>,
+}
+
+impl Settings {
+    /// Whether frames are counted at all: dumped, limited, or shown by `SOFTGL_HUD`.
+    fn active(&self) -> bool {
+        self.dir.is_some() || self.frames.is_some() || super::hud::enabled()
+    }
 }
 
 fn settings() -> &'static Settings {
@@ -60,7 +68,7 @@ pub(crate) fn program_flush(present: impl FnOnce()) {
 /// A GLX drawable showed `fb` at a swap or a flush: a frame unless the drawable is a
 /// GLX pixmap or pbuffer, or the flush was not the program's.
 pub(crate) fn glx_presented(t: &super::present::Target, fb: &Framebuffer, swap: bool) {
-    if settings().dir.is_none() && settings().frames.is_none() || !t.on_screen {
+    if !settings().active() || !t.on_screen {
         return;
     }
     if !swap && !PROGRAM_FLUSH.get() {
@@ -77,7 +85,7 @@ pub(crate) fn glx_presented(t: &super::present::Target, fb: &Framebuffer, swap: 
 
 /// An OSMesa context brought the caller's buffer up to date.
 pub(crate) fn osmesa_presented(fb: &Framebuffer) {
-    if settings().dir.is_some() || settings().frames.is_some() {
+    if settings().active() {
         frame(fb);
     }
 }
@@ -85,6 +93,9 @@ pub(crate) fn osmesa_presented(fb: &Framebuffer) {
 fn frame(fb: &Framebuffer) {
     let s = settings();
     let n = PRESENTED.fetch_add(1, Ordering::SeqCst) + 1;
+    if super::hud::enabled() {
+        super::hud::frame();
+    }
     if let Some(dir) = &s.dir {
         let path = dir.join(format!("frame-{n:05}.png"));
         if let Err(e) = image_of(fb).save_png(&path) {
@@ -94,6 +105,8 @@ fn frame(fb: &Framebuffer) {
         }
     }
     if s.frames.is_some_and(|last| n >= last) {
+        // _exit skips atexit: the HUD's summary goes out first.
+        super::hud::finish();
         // SAFETY: fflush(NULL) flushes every C stream; _exit ends the process at once.
         unsafe {
             libc::fflush(std::ptr::null_mut());

@@ -20,6 +20,7 @@
 pub mod config;
 pub mod consts;
 pub(crate) mod dump;
+pub(crate) mod hud;
 pub mod names;
 pub mod present;
 pub mod xfont;
