@@ -13,6 +13,9 @@
 //!
 //! `softgl bench [--quick] [--scenes RE] [--reps N] [--out DIR]` runs the benchmark
 //! scenes on softgl, llvmpipe and softpipe (see `softgl::tools::bench`).
+//!
+//! `softgl bench --programs [--seconds N] [--only NAMES] [--out DIR]` runs Debian's GL
+//! games and demos on llvmpipe and on softgl (see `softgl::tools::programs`).
 
 use std::path::{Path, PathBuf};
 
@@ -140,6 +143,9 @@ fn real_main() -> Result<(), String> {
         print!("{}", softgl::tools::info::report()?);
         return Ok(());
     }
+    if args.first().is_some_and(|a| a == "bench") && args.iter().any(|a| a == "--programs") {
+        return softgl::tools::programs::main(&args[1..], &find_library()?);
+    }
     if args.first().is_some_and(|a| a == "bench") {
         return softgl::tools::bench::main(&args[1..], &find_library()?);
     }
@@ -162,6 +168,9 @@ Prints softgl's GL strings, limits and buffer bits, as glxinfo does.
 
 usage: softgl bench [--quick] [--scenes RE] [--reps N] [--threads N] [--out DIR]
 Benchmarks softgl against Mesa llvmpipe and softpipe (softgl bench --help).
+
+usage: softgl bench --programs [--seconds N] [--only NAMES] [--out DIR] [--no-install] [--profile]
+Runs Debian's GL games and demos on llvmpipe and softgl (softgl bench --programs --help).
 
 usage: softgl fuzz [--seconds N] [--seed S] [--corpus DIR] [--save] [--out DIR] [FILE...]
 Runs random GL/GLU/OSMesa call sequences through softgl for N seconds (replaying the corpus first), or replays FILEs; fails on any panic.

@@ -1368,7 +1368,7 @@ pub struct Canvas {
 }
 
 impl Canvas {
-    fn new(w: u32, h: u32) -> Canvas {
+    pub(crate) fn new(w: u32, h: u32) -> Canvas {
         Canvas {
             img: Img {
                 width: w,
@@ -1385,7 +1385,7 @@ impl Canvas {
         }
     }
 
-    fn rect(&mut self, x: i64, y: i64, w: i64, h: i64, c: [u8; 3]) {
+    pub(crate) fn rect(&mut self, x: i64, y: i64, w: i64, h: i64, c: [u8; 3]) {
         for yy in y..y + h {
             for xx in x..x + w {
                 self.put(xx, yy, c);
@@ -1393,7 +1393,7 @@ impl Canvas {
         }
     }
 
-    fn text(&mut self, x: i64, y: i64, s: &str, c: [u8; 3]) {
+    pub(crate) fn text(&mut self, x: i64, y: i64, s: &str, c: [u8; 3]) {
         for (i, ch) in s.chars().enumerate() {
             for (row, bits) in glyph(ch).iter().enumerate() {
                 for col in 0..5 {

@@ -9,4 +9,5 @@ pub mod fuzz_table;
 pub mod images;
 pub mod info;
 pub mod lecture;
+pub mod programs;
 pub mod run;
