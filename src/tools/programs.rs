@@ -38,7 +38,8 @@ pub struct Program {
     pub what: &'static str,
 }
 
-/// The programs, in the table's order.
+/// The programs, in the table's order. The xscreensaver hacks get `-delay 0`: their
+/// default pause between frames would cap both drivers at the same rate.
 pub const PROGRAMS: &[Program] = &[
     Program {
         name: "glxgears",
@@ -62,7 +63,7 @@ pub const PROGRAMS: &[Program] = &[
         argv: &["/usr/games/armagetronad"],
         counter: Counter::Swaps,
         egl: false,
-        what: "start menu over the grid (no autoplay option)",
+        what: "first-start language menu over the grid (no autoplay option)",
     },
     Program {
         name: "neverball",
@@ -70,7 +71,7 @@ pub const PROGRAMS: &[Program] = &[
         argv: &["/usr/games/neverball", "-l", "map-easy/coins.sol"],
         counter: Counter::Swaps,
         egl: false,
-        what: "a level loaded with -l (ball at rest)",
+        what: "a level loaded with -l, behind its intro panel",
     },
     Program {
         name: "chromium-bsu",
@@ -78,7 +79,7 @@ pub const PROGRAMS: &[Program] = &[
         argv: &["/usr/games/chromium-bsu", "-w", "-na", "-v", "2"],
         counter: Counter::Swaps,
         egl: false,
-        what: "animated menu, 800x600 (no demo option)",
+        what: "main menu, 800x600 window (no demo option)",
     },
     Program {
         name: "extremetuxracer",
@@ -86,12 +87,12 @@ pub const PROGRAMS: &[Program] = &[
         argv: &["/usr/games/etr"],
         counter: Counter::Swaps,
         egl: false,
-        what: "start screen and menu (no demo option)",
+        what: "player-selection screen (no demo option)",
     },
     Program {
         name: "endgame",
         package: "xscreensaver-gl",
-        argv: &["/usr/libexec/xscreensaver/endgame"],
+        argv: &["/usr/libexec/xscreensaver/endgame", "-delay", "0"],
         counter: Counter::Swaps,
         egl: true,
         what: "chess with reflections",
@@ -99,7 +100,7 @@ pub const PROGRAMS: &[Program] = &[
     Program {
         name: "glblur",
         package: "xscreensaver-gl",
-        argv: &["/usr/libexec/xscreensaver/glblur"],
+        argv: &["/usr/libexec/xscreensaver/glblur", "-delay", "0"],
         counter: Counter::Swaps,
         egl: true,
         what: "luminance texture, blended full-window quads",
@@ -107,7 +108,7 @@ pub const PROGRAMS: &[Program] = &[
     Program {
         name: "queens",
         package: "xscreensaver-gl",
-        argv: &["/usr/libexec/xscreensaver/queens"],
+        argv: &["/usr/libexec/xscreensaver/queens", "-delay", "0"],
         counter: Counter::Swaps,
         egl: true,
         what: "chess board, reflections",
@@ -115,7 +116,7 @@ pub const PROGRAMS: &[Program] = &[
     Program {
         name: "gears",
         package: "xscreensaver-gl",
-        argv: &["/usr/libexec/xscreensaver/gears"],
+        argv: &["/usr/libexec/xscreensaver/gears", "-delay", "0"],
         counter: Counter::Swaps,
         egl: true,
         what: "lit gears",
@@ -123,7 +124,7 @@ pub const PROGRAMS: &[Program] = &[
     Program {
         name: "moebiusgears",
         package: "xscreensaver-gl",
-        argv: &["/usr/libexec/xscreensaver/moebiusgears"],
+        argv: &["/usr/libexec/xscreensaver/moebiusgears", "-delay", "0"],
         counter: Counter::Swaps,
         egl: true,
         what: "lit gears on a Moebius strip",
@@ -131,7 +132,7 @@ pub const PROGRAMS: &[Program] = &[
     Program {
         name: "pipes",
         package: "xscreensaver-gl",
-        argv: &["/usr/libexec/xscreensaver/pipes"],
+        argv: &["/usr/libexec/xscreensaver/pipes", "-delay", "0"],
         counter: Counter::Swaps,
         egl: true,
         what: "lit pipes, display lists",
@@ -139,7 +140,7 @@ pub const PROGRAMS: &[Program] = &[
     Program {
         name: "superquadrics",
         package: "xscreensaver-gl",
-        argv: &["/usr/libexec/xscreensaver/superquadrics"],
+        argv: &["/usr/libexec/xscreensaver/superquadrics", "-delay", "0"],
         counter: Counter::Swaps,
         egl: true,
         what: "lit morphing solids",
@@ -506,6 +507,8 @@ fn run_one(s: &RunSetup) -> (Measured, Vec<String>) {
             let png = s.dir.join(format!("{tag}.png"));
             let ok = Command::new("import")
                 .args(["-display", &x.display, "-window", "root", "-resize", "50%"])
+                // A palette keeps the committed screenshots small.
+                .args(["-colors", "256"])
                 .arg(&png)
                 .stdout(Stdio::null())
                 .stderr(Stdio::null())
