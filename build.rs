@@ -59,6 +59,10 @@ fn main() {
     let manifest = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").unwrap());
     // One soname whatever name a program links by, so every name reaches one object.
     println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,libsoftgl.so.1");
+    // softgl's own calls and function addresses bind to its own definitions: loaded as
+    // a glvnd vendor beside libGL.so.1 / libOpenGL.so.0 (which export the same gl*
+    // names as dispatch stubs), they must not reach those stubs.
+    println!("cargo:rustc-cdylib-link-arg=-Wl,-Bsymbolic-functions");
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=build_support");
     println!("cargo:rerun-if-env-changed=SOFTGL_GL_XML");

@@ -9,8 +9,16 @@
 #         PREFIX/lib/libsoftgl.so.1          the library: FILE (--lib implies --no-build),
 #                                            by default target/release/libsoftgl.so
 #         PREFIX/lib/libsoftgl.so, libOSMesa.so.8, libOSMesa.so, libGL.so.1, libGL.so,
-#                    libGLU.so.1, libGLU.so  symlinks to libsoftgl.so.1, all in the same folder, so
+#                    libGLU.so.1, libGLU.so, libEGL.so.1, libEGL.so, libOpenGL.so.0,
+#                    libOpenGL.so            symlinks to libsoftgl.so.1, all in the same folder, so
 #                                            every name is one file and the loader maps one object
+#         PREFIX/lib/libGLX_softgl.so.0, libEGL_softgl.so.0
+#                                            the glvnd vendor names (symlinks to libsoftgl.so.1):
+#                                            __GLX_VENDOR_LIBRARY_NAME=softgl picks softgl's GLX
+#         PREFIX/share/glvnd/egl_vendor.d/50_softgl.json
+#                                            the EGL vendor file (library_path absolute), which
+#                                            libglvnd reads when PREFIX/share is one of its data
+#                                            dirs, or names by __EGL_VENDOR_LIBRARY_FILENAMES
 #         PREFIX/include/GL/{gl,glext,glu,osmesa,glx}.h
 #         PREFIX/lib/pkgconfig/{osmesa,gl,glu}.pc  (-lOSMesa, -lGL, -lGLU; glu requires gl)
 #       An existing file under one of those names that is not already softgl's is left alone
@@ -19,14 +27,16 @@
 #       When run as root without DESTDIR for PREFIX /usr or /usr/local, ldconfig is run.
 #
 #   scripts/install.sh --names-only DIR [FILE]
-#       Only makes DIR hold the names above (libsoftgl.so.1 included), each a symlink to the
+#       Only makes DIR hold the library names above (libsoftgl.so.1 and the vendor names
+#       included) and DIR/50_softgl.json naming DIR/libEGL_softgl.so.0, each name a symlink to the
 #       absolute path of FILE (default target/release/libsoftgl.so, which must exist). Put DIR
 #       first on LD_LIBRARY_PATH to run programs built against Mesa on softgl.
 #
 # Environment: CARGO (default cargo), CARGO_TARGET_DIR (where the build is), DESTDIR.
 set -eu
 
-NAMES="libsoftgl.so libOSMesa.so.8 libOSMesa.so libGL.so.1 libGL.so libGLU.so.1 libGLU.so"
+NAMES="libsoftgl.so libOSMesa.so.8 libOSMesa.so libGL.so.1 libGL.so libGLU.so.1 libGLU.so libEGL.so.1 libEGL.so libOpenGL.so.0 libOpenGL.so"
+VENDOR_NAMES="libGLX_softgl.so.0 libEGL_softgl.so.0"
 HEADERS="gl.h glext.h glu.h osmesa.h glx.h"
 PCS="osmesa gl glu"
 
@@ -47,6 +57,11 @@ abspath() {
     (cd "$(dirname "$1")" && echo "$(pwd)/$(basename "$1")")
 }
 
+# The EGL vendor file for a vendor library at $1 (an absolute path).
+vendor_json() {
+    printf '{\n    "file_format_version" : "1.0.0",\n    "ICD" : {\n        "library_path" : "%s"\n    }\n}\n' "$1"
+}
+
 if [ "${1:-}" = "--names-only" ]; then
     if [ $# -lt 2 ] || [ $# -gt 3 ]; then
         die "usage: install.sh --names-only DIR [FILE]"
@@ -56,10 +71,11 @@ if [ "${1:-}" = "--names-only" ]; then
     [ -f "$lib" ] || die "no library at $lib (run cargo build --release)"
     lib=$(abspath "$lib")
     mkdir -p "$dir"
-    for name in libsoftgl.so.1 $NAMES; do
+    for name in libsoftgl.so.1 $NAMES $VENDOR_NAMES; do
         ln -sfn "$lib" "$dir/$name"
     done
-    echo "install.sh: $dir now names $lib as libsoftgl.so.1 $NAMES"
+    vendor_json "$(cd "$dir" && pwd)/libEGL_softgl.so.0" >"$dir/50_softgl.json"
+    echo "install.sh: $dir now names $lib as libsoftgl.so.1 $NAMES $VENDOR_NAMES"
     exit 0
 fi
 
@@ -110,7 +126,7 @@ mkdir -p "$libdir" "$incdir" "$pcdir"
 
 # Refuse to replace another library (say Mesa's libGL.so.1) unless told to.
 if [ "$force" = 0 ]; then
-    for name in $NAMES; do
+    for name in $NAMES $VENDOR_NAMES; do
         path=$libdir/$name
         if [ -e "$path" ] || [ -L "$path" ]; then
             [ -L "$path" ] && [ "$(readlink "$path")" = libsoftgl.so.1 ] && continue
@@ -123,9 +139,13 @@ fi
 cp "$lib" "$libdir/.libsoftgl.so.1.new"
 chmod 755 "$libdir/.libsoftgl.so.1.new"
 mv -f "$libdir/.libsoftgl.so.1.new" "$libdir/libsoftgl.so.1"
-for name in $NAMES; do
+for name in $NAMES $VENDOR_NAMES; do
     ln -sfn libsoftgl.so.1 "$libdir/$name"
 done
+vendordir=$destdir$prefix/share/glvnd/egl_vendor.d
+mkdir -p "$vendordir"
+vendor_json "$prefix/lib/libEGL_softgl.so.0" >"$vendordir/50_softgl.json"
+chmod 644 "$vendordir/50_softgl.json"
 
 for h in $HEADERS; do
     cp "$root/include/GL/$h" "$incdir/$h"

@@ -7,6 +7,7 @@
 
 pub mod commands;
 pub mod context;
+pub mod egl;
 pub mod eval;
 pub mod ffi;
 pub mod fragment;

@@ -741,6 +741,12 @@ const LIB_NAMES: &[&str] = &[
     "libGL.so",
     "libGLU.so.1",
     "libGLU.so",
+    "libEGL.so.1",
+    "libEGL.so",
+    "libOpenGL.so.0",
+    "libOpenGL.so",
+    "libGLX_softgl.so.0",
+    "libEGL_softgl.so.0",
 ];
 
 #[test]
@@ -782,6 +788,14 @@ fn install_script_puts_every_name_on_one_file_with_headers_and_pkgconfig() {
             "installed {h}"
         );
     }
+    // The EGL vendor file names the vendor library by its absolute installed path.
+    let json =
+        std::fs::read_to_string(prefix.join("share/glvnd/egl_vendor.d/50_softgl.json")).unwrap();
+    assert_eq!(
+        json,
+        softgl::tools::lecture::egl_vendor_json(&libdir.join("libEGL_softgl.so.0")),
+        "50_softgl.json"
+    );
     for (pc, lib_flag) in [("osmesa", "-lOSMesa"), ("gl", "-lGL"), ("glu", "-lGLU")] {
         let text = std::fs::read_to_string(libdir.join(format!("pkgconfig/{pc}.pc"))).unwrap();
         assert!(

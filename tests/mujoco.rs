@@ -34,11 +34,19 @@ mod xvfb;
 use xvfb::{profile_dir, repo, skip};
 
 fn render(out: &Path, env: &[(&str, &str)]) -> Result<Img, String> {
+    render_with("osmesa", out, env)
+}
+
+/// The scene through MUJOCO_GL=`gl` (osmesa or egl), with no X server to reach.
+fn render_with(gl: &str, out: &Path, env: &[(&str, &str)]) -> Result<Img, String> {
     let script = repo().join("c_tests/mujoco_scene.py");
     let mut cmd = Command::new("python3");
     cmd.arg(&script).arg(out).args(["320", "240"]);
-    cmd.env("MUJOCO_GL", "osmesa")
-        .env_remove("PYOPENGL_PLATFORM");
+    cmd.env("MUJOCO_GL", gl)
+        .env_remove("PYOPENGL_PLATFORM")
+        .env_remove("DISPLAY")
+        .env_remove("EGL_PLATFORM")
+        .env_remove("__EGL_VENDOR_LIBRARY_FILENAMES");
     for (k, v) in env {
         cmd.env(k, v);
     }
@@ -54,24 +62,16 @@ fn render(out: &Path, env: &[(&str, &str)]) -> Result<Img, String> {
     Img::load_ppm(out)
 }
 
-#[test]
-fn mujoco_renders_like_llvmpipe() {
-    let has_mujoco = Command::new("python3")
+fn has_mujoco() -> bool {
+    Command::new("python3")
         .args(["-c", "import mujoco"])
         .output()
-        .is_ok_and(|o| o.status.success());
-    if !has_mujoco {
-        return skip("python3 with the mujoco module is needed (pip install mujoco)");
-    }
-    if !Path::new(MESA_OSMESA).exists() {
-        return skip("Mesa's libOSMesa.so.8 is needed as the reference (libosmesa6-dev)");
-    }
-    let dir = profile_dir().join("mujoco_tests");
-    std::fs::create_dir_all(&dir).expect("mkdir mujoco_tests");
-    // `cargo test` refreshes deps/libsoftgl.so, `cargo build` the copy beside it: take
-    // the newer. PyOpenGL loads "libOSMesa.so" (then .so.8) by name: both are softgl
-    // in the names folder, first on the library path.
-    let lib = [
+        .is_ok_and(|o| o.status.success())
+}
+
+/// `cargo test` refreshes deps/libsoftgl.so, `cargo build` the copy beside it: the newer.
+fn built_library() -> std::path::PathBuf {
+    [
         profile_dir().join("libsoftgl.so"),
         profile_dir().join("deps/libsoftgl.so"),
     ]
@@ -79,7 +79,22 @@ fn mujoco_renders_like_llvmpipe() {
     .filter_map(|p| Some((std::fs::metadata(&p).ok()?.modified().ok()?, p)))
     .max_by_key(|(t, _)| *t)
     .map(|(_, p)| p)
-    .expect("libsoftgl.so is built beside the tests");
+    .expect("libsoftgl.so is built beside the tests")
+}
+
+#[test]
+fn mujoco_renders_like_llvmpipe() {
+    if !has_mujoco() {
+        return skip("python3 with the mujoco module is needed (pip install mujoco)");
+    }
+    if !Path::new(MESA_OSMESA).exists() {
+        return skip("Mesa's libOSMesa.so.8 is needed as the reference (libosmesa6-dev)");
+    }
+    let dir = profile_dir().join("mujoco_tests");
+    std::fs::create_dir_all(&dir).expect("mkdir mujoco_tests");
+    // PyOpenGL loads "libOSMesa.so" (then .so.8) by name: both are softgl in the names
+    // folder, first on the library path.
+    let lib = built_library();
     let names = dir.join("names");
     softgl::tools::lecture::make_names(&lib, &names).expect("names folder");
     let names_s = names.display().to_string();
@@ -113,6 +128,89 @@ fn mujoco_renders_like_llvmpipe() {
     assert!(
         d.psnr >= MIN_PSNR && d.over2 <= MAX_OVER2,
         "softgl vs llvmpipe: {d} (need PSNR ≥ {MIN_PSNR} dB, ≤ {MAX_OVER2}% > 2); \
+         images in {}",
+        dir.display()
+    );
+}
+
+/// libglvnd's vendor file for Mesa's EGL, the reference of the EGL test.
+const MESA_EGL_VENDOR: &str = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
+
+/// MUJOCO_GL=egl with no X server (MuJoCo's device display, a context current with no
+/// surface, framebuffer objects): softgl reached by name (libEGL.so.1 and
+/// libOpenGL.so.0 first on the library path, as PyOpenGL loads them) and as the
+/// system libglvnd's only EGL vendor (__EGL_VENDOR_LIBRARY_FILENAMES) draws the very
+/// image it draws through OSMesa, and that image is as near Mesa's EGL (llvmpipe) as
+/// the OSMesa test requires of softgl beside Mesa's OSMesa.
+#[test]
+fn mujoco_through_egl_draws_what_osmesa_draws() {
+    if !has_mujoco() {
+        return skip("python3 with the mujoco module is needed (pip install mujoco)");
+    }
+    let dir = profile_dir().join("mujoco_egl_tests");
+    std::fs::create_dir_all(&dir).expect("mkdir mujoco_egl_tests");
+    let lib = built_library();
+    let names = dir.join("names");
+    softgl::tools::lecture::make_names(&lib, &names).expect("names folder");
+    let json =
+        softgl::tools::lecture::make_vendor_dir(&lib, &dir.join("vendor")).expect("vendor folder");
+    let names_s = names.display().to_string();
+    let json_s = json.display().to_string();
+
+    let osmesa = render(
+        &dir.join("softgl-osmesa.ppm"),
+        &[
+            ("LD_LIBRARY_PATH", &names_s),
+            (
+                "PYOPENGL_OSMESA_LIBRARY",
+                &format!("{names_s}/libOSMesa.so.8"),
+            ),
+        ],
+    )
+    .expect("MuJoCo on softgl's OSMesa");
+    let by_name = render_with(
+        "egl",
+        &dir.join("softgl-egl-names.ppm"),
+        &[("LD_LIBRARY_PATH", &names_s)],
+    )
+    .expect("MuJoCo on softgl's EGL by name");
+    let by_glvnd = render_with(
+        "egl",
+        &dir.join("softgl-egl-glvnd.ppm"),
+        &[("__EGL_VENDOR_LIBRARY_FILENAMES", &json_s)],
+    )
+    .expect("MuJoCo on softgl as glvnd's EGL vendor");
+    assert!(
+        by_name == osmesa,
+        "MUJOCO_GL=egl by name differs from MUJOCO_GL=osmesa on softgl; images in {}",
+        dir.display()
+    );
+    assert!(
+        by_glvnd == osmesa,
+        "MUJOCO_GL=egl through glvnd differs from MUJOCO_GL=osmesa on softgl; images in {}",
+        dir.display()
+    );
+    if !Path::new(MESA_EGL_VENDOR).exists() {
+        return skip("Mesa's EGL (libegl-mesa0) is needed for the llvmpipe comparison");
+    }
+    let mesa = render_with(
+        "egl",
+        &dir.join("llvmpipe-egl.ppm"),
+        &[
+            ("__EGL_VENDOR_LIBRARY_FILENAMES", MESA_EGL_VENDOR),
+            ("LIBGL_ALWAYS_SOFTWARE", "1"),
+        ],
+    )
+    .expect("MuJoCo on Mesa's EGL");
+    assert!(
+        by_name != mesa,
+        "softgl's EGL image is byte-identical to Mesa's: was softgl loaded?"
+    );
+    let d = Diff::between(&by_name, &mesa).expect("same size");
+    println!("MuJoCo scene through EGL, softgl vs llvmpipe (max / >2 / >8 / PSNR): {d}");
+    assert!(
+        d.psnr >= MIN_PSNR && d.over2 <= MAX_OVER2,
+        "softgl vs llvmpipe through EGL: {d} (need PSNR ≥ {MIN_PSNR} dB, ≤ {MAX_OVER2}% > 2); \
          images in {}",
         dir.display()
     );

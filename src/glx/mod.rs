@@ -22,6 +22,7 @@ pub mod consts;
 pub(crate) mod dump;
 pub mod names;
 pub mod present;
+pub mod vendor;
 pub mod xfont;
 pub mod xlib;
 
@@ -389,7 +390,7 @@ fn glx_error(dpy: *mut Display, glx_code: u8, minor: u8, resource: XID) {
 
 /// Geometry of an X drawable: (width, height, depth), or None (with the X error caught)
 /// when it is not one.
-fn geometry(x: &Xlib, dpy: *mut Display, d: Drawable) -> Option<(i32, i32, i32)> {
+pub(crate) fn geometry(x: &Xlib, dpy: *mut Display, d: Drawable) -> Option<(i32, i32, i32)> {
     if d == 0 {
         return None;
     }

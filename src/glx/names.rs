@@ -14,7 +14,7 @@ use std::sync::OnceLock;
 
 type DlOpen = unsafe extern "C" fn(*const c_char, c_int) -> *mut c_void;
 
-/// The names that mean softgl (Mesa's sonames and link names, and softgl's own).
+/// The names that mean softgl (Mesa's and libglvnd's sonames and link names).
 const NAMES: &[&[u8]] = &[
     b"libGL.so.1",
     b"libGL.so",
@@ -22,6 +22,10 @@ const NAMES: &[&[u8]] = &[
     b"libOSMesa.so",
     b"libGLU.so.1",
     b"libGLU.so",
+    b"libEGL.so.1",
+    b"libEGL.so",
+    b"libOpenGL.so.0",
+    b"libOpenGL.so",
 ];
 
 /// The C library's dlopen: the next definition after softgl's in the search order.

@@ -536,6 +536,11 @@ pub fn proc_address(name: &CStr) -> OSMESAproc {
     if !(n.starts_with(b"gl") || n.starts_with(b"OSMesa")) {
         return None;
     }
+    exported(name)
+}
+
+/// The function softgl exports under `name`, whatever its prefix.
+pub fn exported(name: &CStr) -> OSMESAproc {
     let handle = own_handle()?;
     // SAFETY: handle is a live dlopen handle of this library; name is NUL-terminated.
     let sym = unsafe { libc::dlsym(handle as *mut c_void, name.as_ptr()) };

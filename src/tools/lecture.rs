@@ -13,6 +13,10 @@ pub const LIBRARY_NAMES: &[&str] = &[
     "libGL.so",
     "libGLU.so.1",
     "libGLU.so",
+    "libEGL.so.1",
+    "libEGL.so",
+    "libOpenGL.so.0",
+    "libOpenGL.so",
     "libsoftgl.so.1",
 ];
 
@@ -28,6 +32,42 @@ pub fn make_names(lib: &Path, dir: &Path) -> Result<(), String> {
         std::os::unix::fs::symlink(&lib, &link).map_err(|e| format!("{}: {e}", link.display()))?;
     }
     Ok(())
+}
+
+/// The file names libglvnd loads a vendor by: `libGLX_<vendor>.so.0` (chosen with
+/// `__GLX_VENDOR_LIBRARY_NAME`) and `libEGL_<vendor>.so.0` (named by a JSON file).
+pub const VENDOR_NAMES: &[&str] = &["libGLX_softgl.so.0", "libEGL_softgl.so.0"];
+
+/// The EGL vendor file libglvnd reads (`egl_vendor.d/50_softgl.json`) for a vendor
+/// library at `library` (an absolute path).
+pub fn egl_vendor_json(library: &Path) -> String {
+    format!(
+        "{{\n    \"file_format_version\" : \"1.0.0\",\n    \"ICD\" : {{\n        \"library_path\" : \"{}\"\n    }}\n}}\n",
+        library.display()
+    )
+}
+
+/// Make `dir` a folder of softgl's glvnd vendor libraries (`VENDOR_NAMES`, linking to
+/// `lib`) and its EGL vendor file `50_softgl.json`: with `dir` on LD_LIBRARY_PATH and
+/// `__GLX_VENDOR_LIBRARY_NAME=softgl` (GLX) or `__EGL_VENDOR_LIBRARY_FILENAMES=` the
+/// JSON file (EGL), the system's libglvnd loads softgl. Returns the JSON file's path.
+pub fn make_vendor_dir(lib: &Path, dir: &Path) -> Result<std::path::PathBuf, String> {
+    let lib = lib
+        .canonicalize()
+        .map_err(|e| format!("{}: {e}", lib.display()))?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let dir = dir
+        .canonicalize()
+        .map_err(|e| format!("{}: {e}", dir.display()))?;
+    for n in VENDOR_NAMES {
+        let link = dir.join(n);
+        let _ = std::fs::remove_file(&link);
+        std::os::unix::fs::symlink(&lib, &link).map_err(|e| format!("{}: {e}", link.display()))?;
+    }
+    let json = dir.join("50_softgl.json");
+    std::fs::write(&json, egl_vendor_json(&dir.join("libEGL_softgl.so.0")))
+        .map_err(|e| format!("{}: {e}", json.display()))?;
+    Ok(json)
 }
 
 /// Compiler flags to build against softgl through a names folder (and softgl's headers
