@@ -6,12 +6,18 @@
  *                object (as MuJoCo's MUJOCO_GL=egl does)
  *   surfaceless  eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA), no surface, FBO
  *   pbuffer      the surfaceless platform, drawing into a 64x48 pbuffer surface
+ *   x11          eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR, XOpenDisplay(NULL)), a 64x48
+ *                X window surface (eglCreatePlatformWindowSurface), shown by
+ *                eglSwapBuffers and read back from the X server (XGetImage)
+ *   x11-default  eglGetDisplay(EGL_DEFAULT_DISPLAY) with DISPLAY set, eglCreateWindowSurface
  *
  * The scene: smooth-shaded triangles under the depth test, a lit sphere-like fan and a
  * textured quad (a checker, GL_NEAREST), GL 1.x fixed function. Built against the
- * system's EGL and GL headers, linked with -lEGL -lOpenGL: which EGL it reaches is up
- * to LD_LIBRARY_PATH (Mesa's through glvnd, or softgl by those names).
+ * system's EGL and GL headers, linked with -lEGL -lOpenGL -lX11: which EGL it reaches
+ * is up to LD_LIBRARY_PATH (Mesa's through glvnd, or softgl by those names).
  */
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/gl.h>
@@ -124,6 +130,64 @@ static void write_ppm(const char *path)
     fclose(f);
 }
 
+/* The window's pixels as the X server has them. */
+static void write_window_ppm(Display *x, Window win, const char *path)
+{
+    XImage *img = XGetImage(x, win, 0, 0, W, H, AllPlanes, ZPixmap);
+    FILE *f;
+    int px, py;
+    if (!img) {
+        fprintf(stderr, "egl_render: XGetImage failed\n");
+        exit(1);
+    }
+    f = fopen(path, "wb");
+    if (!f)
+        exit(1);
+    fprintf(f, "P6\n%d %d\n255\n", W, H);
+    for (py = 0; py < H; py++)
+        for (px = 0; px < W; px++) {
+            unsigned long p = XGetPixel(img, px, py);
+            unsigned char rgb[3] = {(unsigned char)((p & img->red_mask) >> 16),
+                                    (unsigned char)((p & img->green_mask) >> 8),
+                                    (unsigned char)(p & img->blue_mask)};
+            fwrite(rgb, 1, 3, f);
+        }
+    fclose(f);
+    XDestroyImage(img);
+}
+
+/* A mapped 64x48 window of the visual EGL's config names. */
+static Window make_window(Display *x, EGLDisplay dpy, EGLConfig config)
+{
+    XVisualInfo tmpl, *vi;
+    XSetWindowAttributes attr;
+    XEvent ev;
+    EGLint vid;
+    int n;
+    Window root = RootWindow(x, DefaultScreen(x)), win;
+    if (!eglGetConfigAttrib(dpy, config, EGL_NATIVE_VISUAL_ID, &vid))
+        die("eglGetConfigAttrib(EGL_NATIVE_VISUAL_ID)");
+    tmpl.visualid = (VisualID)vid;
+    vi = XGetVisualInfo(x, VisualIDMask, &tmpl, &n);
+    if (!vi) {
+        fprintf(stderr, "egl_render: no X visual 0x%x\n", vid);
+        exit(1);
+    }
+    attr.colormap = XCreateColormap(x, root, vi->visual, AllocNone);
+    attr.background_pixel = 0;
+    attr.border_pixel = 0;
+    attr.event_mask = StructureNotifyMask;
+    win = XCreateWindow(x, root, 0, 0, W, H, 0, vi->depth, InputOutput, vi->visual,
+                        CWColormap | CWBackPixel | CWBorderPixel | CWEventMask, &attr);
+    XFree(vi);
+    XMapWindow(x, win);
+    /* Drawing before the window is viewable would be lost. */
+    do
+        XWindowEvent(x, win, StructureNotifyMask, &ev);
+    while (ev.type != MapNotify);
+    return win;
+}
+
 int main(int argc, char **argv)
 {
     static const EGLint config_attribs[] = {
@@ -131,7 +195,15 @@ int main(int argc, char **argv)
         EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8,
         EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
         EGL_NONE};
+    static const EGLint window_config_attribs[] = {
+        EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
+        EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8,
+        EGL_SURFACE_TYPE, EGL_WINDOW_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+        EGL_NONE};
     static const EGLint pbuffer_attribs[] = {EGL_WIDTH, W, EGL_HEIGHT, H, EGL_NONE};
+    Display *x = NULL;
+    Window win = 0;
+    int x11 = strncmp(argv[argc > 1 ? 1 : 0], "x11", 3) == 0;
     const char *mode;
     EGLDisplay dpy;
     EGLConfig config;
@@ -141,7 +213,7 @@ int main(int argc, char **argv)
     int use_fbo;
 
     if (argc != 3) {
-        fprintf(stderr, "usage: egl_render device|surfaceless|pbuffer OUT.ppm\n");
+        fprintf(stderr, "usage: egl_render device|surfaceless|pbuffer|x11|x11-default OUT.ppm\n");
         return 2;
     }
     mode = argv[1];
@@ -156,6 +228,16 @@ int main(int argc, char **argv)
         if (!query_devices(4, devices, &n) || n < 1)
             die("eglQueryDevicesEXT");
         dpy = get_display(EGL_PLATFORM_DEVICE_EXT, devices[0], NULL);
+    } else if (strcmp(mode, "x11") == 0) {
+        x = XOpenDisplay(NULL);
+        if (!x)
+            die("XOpenDisplay");
+        dpy = eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR, x, NULL);
+    } else if (strcmp(mode, "x11-default") == 0) {
+        x = XOpenDisplay(NULL);
+        if (!x)
+            die("XOpenDisplay");
+        dpy = eglGetDisplay(EGL_DEFAULT_DISPLAY);
     } else {
         dpy = eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
     }
@@ -163,15 +245,24 @@ int main(int argc, char **argv)
         die("eglGetPlatformDisplay");
     if (!eglInitialize(dpy, &major, &minor))
         die("eglInitialize");
-    if (!eglChooseConfig(dpy, config_attribs, &config, 1, &n) || n < 1)
+    if (!eglChooseConfig(dpy, x11 ? window_config_attribs : config_attribs, &config, 1, &n) ||
+        n < 1)
         die("eglChooseConfig");
     if (!eglBindAPI(EGL_OPENGL_API))
         die("eglBindAPI");
     ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, NULL);
     if (ctx == EGL_NO_CONTEXT)
         die("eglCreateContext");
-    use_fbo = strcmp(mode, "pbuffer") != 0;
-    if (!use_fbo) {
+    use_fbo = strcmp(mode, "pbuffer") != 0 && !x11;
+    if (x11) {
+        win = make_window(x, dpy, config);
+        if (strcmp(mode, "x11") == 0)
+            surface = eglCreatePlatformWindowSurface(dpy, config, &win, NULL);
+        else
+            surface = eglCreateWindowSurface(dpy, config, (EGLNativeWindowType)win, NULL);
+        if (surface == EGL_NO_SURFACE)
+            die("eglCreateWindowSurface");
+    } else if (!use_fbo) {
         surface = eglCreatePbufferSurface(dpy, config, pbuffer_attribs);
         if (surface == EGL_NO_SURFACE)
             die("eglCreatePbufferSurface");
@@ -213,7 +304,14 @@ int main(int argc, char **argv)
         }
     }
     draw_scene();
-    write_ppm(argv[2]);
+    if (x11) {
+        if (!eglSwapBuffers(dpy, surface))
+            die("eglSwapBuffers");
+        XSync(x, False);
+        write_window_ppm(x, win, argv[2]);
+    } else {
+        write_ppm(argv[2]);
+    }
     printf("EGL %d.%d, %s; GL_RENDERER %s\n", major, minor, eglQueryString(dpy, EGL_VENDOR),
            (const char *)glGetString(GL_RENDERER));
 
@@ -222,5 +320,7 @@ int main(int argc, char **argv)
         eglDestroySurface(dpy, surface);
     eglDestroyContext(dpy, ctx);
     eglTerminate(dpy);
+    if (x)
+        XCloseDisplay(x);
     return 0;
 }

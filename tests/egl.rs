@@ -3,6 +3,10 @@
 //!   drawing into a framebuffer object with no surface) and a pbuffer, on softgl by
 //!   name (`libEGL.so.1`, `libOpenGL.so.0` in a names folder) and as a glvnd vendor
 //!   (`__EGL_VENDOR_LIBRARY_FILENAMES`), each compared with Mesa's EGL on llvmpipe;
+//! - the same program on X11 (an Xvfb of the test's own): a window surface from
+//!   eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR) and from the default display, shown by
+//!   eglSwapBuffers through GLX's present code and read back from the server: the same
+//!   image as without X, and as near llvmpipe's;
 //! - c_tests/egl_errors.c: the spec's error for each bad argument, on softgl both ways
 //!   and on Mesa (which checks the expectations themselves);
 //! - softgl's own references bind to its own functions (-Bsymbolic-functions), so that
@@ -55,9 +59,20 @@ enum Via {
 }
 
 fn run(bin: &Path, args: &[&str], via: Via) -> Output {
-    let mut c = Command::new(bin);
+    run_on(None, bin, args, via)
+}
+
+/// `run`, on the X server `x` (DISPLAY set) when given.
+fn run_on(x: Option<&Xvfb>, bin: &Path, args: &[&str], via: Via) -> Output {
+    let mut c = match x {
+        Some(x) => x.command(bin),
+        None => {
+            let mut c = Command::new(bin);
+            c.env_remove("DISPLAY");
+            c
+        }
+    };
     c.args(args)
-        .env_remove("DISPLAY")
         .env_remove("WAYLAND_DISPLAY")
         .env_remove("LD_PRELOAD")
         .env_remove("LD_LIBRARY_PATH")
@@ -69,7 +84,10 @@ fn run(bin: &Path, args: &[&str], via: Via) -> Output {
             .env("__EGL_VENDOR_LIBRARY_FILENAMES", MESA_VENDOR)
             .env("LIBGL_ALWAYS_SOFTWARE", "1"),
     };
-    c.output().expect("run an EGL program")
+    match x {
+        Some(x) => x.run(c, std::time::Duration::from_secs(60)).0,
+        None => c.output().expect("run an EGL program"),
+    }
 }
 
 fn ready() -> bool {
@@ -84,24 +102,54 @@ fn build(src: &str, out: &str, libs: &[&str]) -> PathBuf {
     cc(&dir(), src, out, libs).unwrap_or_else(|e| panic!("compile {src}:\n{e}"))
 }
 
+fn egl_render() -> PathBuf {
+    build(
+        "c_tests/egl_render.c",
+        "egl_render",
+        &["-lEGL", "-lOpenGL", "-lX11", "-lm"],
+    )
+}
+
 #[test]
 fn egl_without_x_renders_like_llvmpipe() {
     if !ready() {
         return;
     }
-    let bin = build(
-        "c_tests/egl_render.c",
-        "egl_render",
-        &["-lEGL", "-lOpenGL", "-lm"],
-    );
+    compare_modes(None, &["device", "surfaceless", "pbuffer"]);
+}
+
+#[test]
+fn egl_window_surfaces_on_x11_render_like_llvmpipe() {
+    if !ready() {
+        return;
+    }
+    let Some(x) = Xvfb::start(&["-noreset"]) else {
+        return;
+    };
+    let shown = compare_modes(Some(&x), &["x11", "x11-default"]);
+    // What a window shows is what softgl drew with no X at all.
+    let headless = compare_modes(None, &["device"]);
+    for img in &shown {
+        assert!(
+            *img == headless[0],
+            "a window surface shows another image than a headless context draws"
+        );
+    }
+}
+
+/// Each mode on softgl by name, as a glvnd vendor (the same image) and on Mesa (near
+/// it); softgl's images.
+fn compare_modes(x: Option<&Xvfb>, modes: &[&str]) -> Vec<Img> {
+    let bin = egl_render();
     let mesa_ok = Path::new(MESA_VENDOR).exists();
     if !mesa_ok {
         skip("Mesa's EGL (libegl-mesa0) is needed as the reference; softgl alone is run");
     }
-    for mode in ["device", "surfaceless", "pbuffer"] {
+    let mut out = Vec::new();
+    for &mode in modes {
         let image = |via: Via| -> Img {
             let out = dir().join(format!("{mode}-{via:?}.ppm"));
-            let o = run(&bin, &[mode, out.to_str().unwrap()], via);
+            let o = run_on(x, &bin, &[mode, out.to_str().unwrap()], via);
             assert!(
                 o.status.success(),
                 "egl_render {mode} by {via:?}:\n{}",
@@ -121,6 +169,7 @@ fn egl_without_x_renders_like_llvmpipe() {
             ours == image(Via::Glvnd),
             "{mode}: softgl by name and as a glvnd vendor draw different images"
         );
+        out.push(ours.clone());
         if !mesa_ok {
             continue;
         }
@@ -134,6 +183,7 @@ fn egl_without_x_renders_like_llvmpipe() {
             dir().display()
         );
     }
+    out
 }
 
 #[test]

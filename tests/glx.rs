@@ -32,6 +32,18 @@ fn names() -> &'static PathBuf {
     })
 }
 
+/// A folder holding only softgl's glvnd vendor libraries: with it on the library path
+/// and `__GLX_VENDOR_LIBRARY_NAME=softgl`, the system's libGL.so.1 (libglvnd) loads
+/// softgl as its GLX vendor.
+fn vendor_dir() -> &'static PathBuf {
+    static N: OnceLock<PathBuf> = OnceLock::new();
+    N.get_or_init(|| {
+        let dir = build_dir().join("vendor");
+        softgl::tools::lecture::make_vendor_dir(&library(), &dir).expect("vendor folder");
+        dir
+    })
+}
+
 /// `cc -O1 src -o out args…` into the glx_tests folder, once per run.
 fn cc(src: &str, out: &str, args: &[&str]) -> Result<PathBuf, String> {
     xvfb::cc(&build_dir(), src, out, args)
@@ -755,4 +767,61 @@ fn multisample_window_resolves_its_samples() {
         o.status.success() && t.contains("\nOK"),
         "glx_multisample failed:\n{t}"
     );
+}
+
+/// glxgears and a freeglut program, linked against the system's libGL.so.1 (libglvnd's
+/// dispatcher), run on softgl as glvnd's GLX vendor (`__GLX_VENDOR_LIBRARY_NAME=softgl`,
+/// libGLX_softgl.so.0 found on the library path): softgl presents their frames (it
+/// writes them, SOFTGL_DUMP_DIR) and ends each after N (SOFTGL_FRAMES), so the test
+/// waits for the program's own exit.
+#[test]
+fn glvnd_loads_softgl_as_its_glx_vendor() {
+    let glvnd = Path::new("/usr/lib/x86_64-linux-gnu/libGLX.so.0");
+    if !glvnd.exists() {
+        return skip("libglvnd's libGLX.so.0 is not installed (libglx0)");
+    }
+    let Some(x) = Xvfb::start(&[]) else { return };
+    let mut programs: Vec<(&str, PathBuf)> = Vec::new();
+    if have("glxgears") {
+        programs.push(("glxgears", PathBuf::from("glxgears")));
+    } else {
+        skip("glxgears is not installed (apt-get install mesa-utils)");
+    }
+    if have("cc") && Path::new("/usr/include/GL/freeglut.h").exists() {
+        let bin = cc("c_tests/glut_basic.c", "glut_basic", &["-lglut", "-lGL"])
+            .expect("compile glut_basic.c");
+        programs.push(("glut_basic", bin));
+    } else {
+        skip("freeglut3-dev is not installed");
+    }
+    for (name, bin) in programs {
+        let frames = build_dir().join(format!("glvnd-{name}"));
+        let _ = std::fs::remove_dir_all(&frames);
+        std::fs::create_dir_all(&frames).expect("mkdir frames");
+        let mut c = x.command(&bin);
+        c.env("LD_LIBRARY_PATH", vendor_dir())
+            .env("__GLX_VENDOR_LIBRARY_NAME", "softgl")
+            .env("SOFTGL_DUMP_DIR", &frames)
+            .env("SOFTGL_FRAMES", "4");
+        let (o, killed) = x.run(c, Duration::from_secs(60));
+        let t = text(&o);
+        assert!(!killed && o.status.success(), "{name} through glvnd:\n{t}");
+        let shown: Vec<_> = (1..=4)
+            .map(|i| frames.join(format!("frame-{i:05}.png")))
+            .filter(|p| p.exists())
+            .collect();
+        assert_eq!(
+            shown.len(),
+            4,
+            "{name} through glvnd: softgl presented {} of 4 frames:\n{t}",
+            shown.len()
+        );
+        let last = image::open(&shown[3]).expect("frame png").to_rgb8();
+        let lit = last.pixels().filter(|p| p.0.iter().any(|&c| c > 0)).count();
+        println!("{name} through glvnd on softgl: 4 frames, the last has {lit} lit pixels");
+        assert!(
+            lit > 1000,
+            "{name} through glvnd: its last frame is nearly black"
+        );
+    }
 }
