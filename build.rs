@@ -61,8 +61,13 @@ fn main() {
     println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,libsoftgl.so.1");
     // softgl's own calls and function addresses bind to its own definitions: loaded as
     // a glvnd vendor beside libGL.so.1 / libOpenGL.so.0 (which export the same gl*
-    // names as dispatch stubs), they must not reach those stubs.
-    println!("cargo:rustc-cdylib-link-arg=-Wl,-Bsymbolic-functions");
+    // names as dispatch stubs), they must not reach those stubs. Only the symbols of
+    // the dynamic list stay interposable: `dlopen`, so that softgl's own dlopen calls
+    // reach the C library's as before, not softgl's interposer (glx/names.rs).
+    println!(
+        "cargo:rustc-cdylib-link-arg=-Wl,--dynamic-list={}",
+        manifest.join("build_support/dynamic_list.txt").display()
+    );
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=build_support");
     println!("cargo:rerun-if-env-changed=SOFTGL_GL_XML");

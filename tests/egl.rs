@@ -233,7 +233,7 @@ fn own_functions_bind_to_softgl() {
         .expect("readelf");
     let relocs = String::from_utf8_lossy(&o.stdout);
     let own = |sym: &str| {
-        ["gl", "egl", "OSMesa", "dlopen", "__glx_Main", "__egl_Main"]
+        ["gl", "egl", "OSMesa", "__glx_Main", "__egl_Main"]
             .iter()
             .any(|p| sym.starts_with(p))
     };
@@ -251,5 +251,13 @@ fn own_functions_bind_to_softgl() {
     assert!(
         bad.is_empty(),
         "these references can be interposed by another library: {bad:?}"
+    );
+    // softgl's own dlopen calls still reach the C library's (its dlopen interposer
+    // forwards to the next definition, which must not be itself).
+    assert!(
+        relocs
+            .lines()
+            .any(|l| l.split_whitespace().nth(4) == Some("dlopen")),
+        "softgl's calls to dlopen are bound to its own interposer"
     );
 }

@@ -62,7 +62,7 @@ impl Config {
     pub fn surface_type(&self) -> i32 {
         EGL_PBUFFER_BIT
             | if self.visual.is_some() {
-                EGL_WINDOW_BIT
+                EGL_WINDOW_BIT | EGL_PIXMAP_BIT
             } else {
                 0
             }
@@ -245,12 +245,14 @@ impl Request {
     }
 }
 
-/// The value pairs of an EGL_NONE-terminated EGLint list, or Err(EGL_BAD_ATTRIBUTE)
-/// when it runs past a sane length (no terminator).
+/// The value pairs of an EGL_NONE-terminated EGLint list whose attributes are all
+/// `known`, or Err(EGL_BAD_ATTRIBUTE) at the first that is not, before anything after
+/// it is read (a list may end right after a bad attribute), or when it runs past a
+/// sane length.
 ///
 /// # Safety
-/// `list` is NULL or an EGL_NONE-terminated list of pairs.
-pub unsafe fn pairs(list: *const c_int) -> Result<Vec<(i32, i32)>, i32> {
+/// `list` is NULL or an EGL_NONE-terminated list of pairs (up to a bad attribute).
+pub unsafe fn pairs(list: *const c_int, known: impl Fn(i32) -> bool) -> Result<Vec<(i32, i32)>, i32> {
     let mut out = Vec::new();
     if list.is_null() {
         return Ok(out);
@@ -261,10 +263,10 @@ pub unsafe fn pairs(list: *const c_int) -> Result<Vec<(i32, i32)>, i32> {
         if key == EGL_NONE {
             return Ok(out);
         }
-        if i > 4096 {
+        if i > 4096 || !known(key) {
             return Err(EGL_BAD_ATTRIBUTE);
         }
-        // SAFETY: a key that is not EGL_NONE is followed by its value.
+        // SAFETY: a known key is followed by its value.
         let val = unsafe { list.add(2 * i + 1).read_unaligned() };
         out.push((key, val));
     }
@@ -274,8 +276,11 @@ pub unsafe fn pairs(list: *const c_int) -> Result<Vec<(i32, i32)>, i32> {
 /// As `pairs`, for EGL 1.5's EGLAttrib (pointer-sized) lists.
 ///
 /// # Safety
-/// `list` is NULL or an EGL_NONE-terminated list of pairs.
-pub unsafe fn attrib_pairs(list: *const isize) -> Result<Vec<(i32, isize)>, i32> {
+/// `list` is NULL or an EGL_NONE-terminated list of pairs (up to a bad attribute).
+pub unsafe fn attrib_pairs(
+    list: *const isize,
+    known: impl Fn(i32) -> bool,
+) -> Result<Vec<(i32, isize)>, i32> {
     let mut out = Vec::new();
     if list.is_null() {
         return Ok(out);
@@ -286,14 +291,19 @@ pub unsafe fn attrib_pairs(list: *const isize) -> Result<Vec<(i32, isize)>, i32>
         if key == EGL_NONE as isize {
             return Ok(out);
         }
-        if i > 4096 {
+        if i > 4096 || i32::try_from(key).map_or(true, |k| !known(k)) {
             return Err(EGL_BAD_ATTRIBUTE);
         }
-        // SAFETY: a key that is not EGL_NONE is followed by its value.
+        // SAFETY: a known key is followed by its value.
         let val = unsafe { list.add(2 * i + 1).read_unaligned() };
         out.push((key as i32, val));
     }
     Ok(out)
+}
+
+/// The attributes eglChooseConfig takes.
+pub fn is_config_attrib(a: i32) -> bool {
+    a == EGL_MATCH_NATIVE_PIXMAP || CRITERIA.iter().any(|c| c.0 == a)
 }
 
 #[cfg(test)]

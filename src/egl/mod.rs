@@ -295,12 +295,14 @@ pub struct EglContext {
 enum Kind {
     Pbuffer,
     Window(xlib::Window),
+    /// An X pixmap: single-buffered, shown at every flush.
+    Pixmap(xlib::Pixmap),
 }
 
 pub struct Surface {
     config: &'static Config,
     kind: Kind,
-    /// EGL_RENDER_BUFFER is EGL_SINGLE_BUFFER (windows only).
+    /// EGL_RENDER_BUFFER is EGL_SINGLE_BUFFER (pixmaps, windows that ask for it).
     single: bool,
     largest: bool,
     size: Mutex<(i32, i32)>,
@@ -333,10 +335,10 @@ fn compatible(a: &Config, b: &Config) -> bool {
     (a.depth, a.stencil, a.samples) == (b.depth, b.stencil, b.samples)
 }
 
-/// A window's size now, or None when it is no longer a window.
-fn window_size(x: usize, w: xlib::Window) -> Option<(i32, i32)> {
+/// An X drawable's size now, or None when it is no longer one.
+fn drawable_size(x: usize, d: xlib::Drawable) -> Option<(i32, i32)> {
     let xl = xlib::xlib()?;
-    crate::glx::geometry(xl, x as *mut c_void, w).map(|(w, h, _)| (w, h))
+    crate::glx::geometry(xl, x as *mut c_void, d).map(|(w, h, _)| (w, h))
 }
 
 /// Give the context the buffers of `draw` (or none, for a surfaceless binding).
@@ -424,7 +426,7 @@ fn release_current() {
 fn follow_size(cur: &Current) {
     let Some(s) = &cur.draw else { return };
     let Kind::Window(w) = s.kind else { return };
-    let Some(size) = window_size(s.x, w) else {
+    let Some(size) = drawable_size(s.x, w) else {
         return;
     };
     let changed = {
@@ -471,6 +473,26 @@ pub extern "C" fn eglGetDisplay(display_id: EGLNativeDisplayType) -> EGLDisplay 
         }
         Ok(get_display(EGL_PLATFORM_X11_KHR, display_id as usize, -1))
     })
+}
+
+/// The attributes eglGetPlatformDisplay takes (EGL_KHR_platform_x11's screen).
+fn is_display_attrib(a: i32) -> bool {
+    a == EGL_PLATFORM_X11_SCREEN_KHR
+}
+
+/// The attributes eglCreateContext takes (EGL 1.5 and EGL_KHR_create_context).
+fn is_context_attrib(a: i32) -> bool {
+    matches!(
+        a,
+        EGL_CONTEXT_MAJOR_VERSION
+            | EGL_CONTEXT_MINOR_VERSION
+            | EGL_CONTEXT_OPENGL_PROFILE_MASK
+            | EGL_CONTEXT_OPENGL_DEBUG
+            | EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE
+            | EGL_CONTEXT_OPENGL_ROBUST_ACCESS
+            | EGL_CONTEXT_FLAGS_KHR
+            | EGL_CONTEXT_OPENGL_RESET_NOTIFICATION_STRATEGY
+    )
 }
 
 /// eglGetPlatformDisplay with its attributes decoded.
@@ -523,7 +545,7 @@ pub unsafe extern "C" fn eglGetPlatformDisplay(
 ) -> EGLDisplay {
     run(std::ptr::null_mut(), || {
         // SAFETY: an EGL_NONE-terminated list (EGL contract).
-        let a = unsafe { config::attrib_pairs(attrib_list) }?;
+        let a = unsafe { config::attrib_pairs(attrib_list, is_display_attrib) }?;
         platform_display(platform, native_display, &a)
     })
 }
@@ -536,7 +558,7 @@ pub unsafe extern "C" fn eglGetPlatformDisplayEXT(
 ) -> EGLDisplay {
     run(std::ptr::null_mut(), || {
         // SAFETY: an EGL_NONE-terminated list (EGL contract).
-        let a = unsafe { config::pairs(attrib_list) }?;
+        let a = unsafe { config::pairs(attrib_list, is_display_attrib) }?;
         let a: Vec<(i32, isize)> = a.into_iter().map(|(k, v)| (k, v as isize)).collect();
         platform_display(platform, native_display, &a)
     })
@@ -768,7 +790,7 @@ pub unsafe extern "C" fn eglChooseConfig(
             return Err(EGL_BAD_PARAMETER);
         }
         // SAFETY: an EGL_NONE-terminated list (EGL contract).
-        let pairs = unsafe { config::pairs(attrib_list) }?;
+        let pairs = unsafe { config::pairs(attrib_list, config::is_config_attrib) }?;
         let chosen = Request::from_pairs(&pairs)?.choose(&s.configs);
         // SAFETY: the caller's array of config_size handles; num_config non-NULL.
         unsafe { write_configs(&chosen, configs, config_size, num_config) };
@@ -924,7 +946,7 @@ pub unsafe extern "C" fn eglCreateContext(
         }
         let cfg = s.config(config)?;
         // SAFETY: an EGL_NONE-terminated list (EGL contract).
-        let pairs = unsafe { config::pairs(attrib_list) }?;
+        let pairs = unsafe { config::pairs(attrib_list, is_context_attrib) }?;
         check_context_attribs(&pairs)?;
         let shared = if share_context.is_null() {
             None
@@ -1060,10 +1082,14 @@ pub extern "C" fn eglMakeCurrent(
             if !compatible(x.config, gc.config) {
                 return Err(EGL_BAD_MATCH);
             }
-            if let Kind::Window(w) = x.kind
-                && window_size(x.x, w).is_none()
-            {
-                return Err(EGL_BAD_NATIVE_WINDOW);
+            match x.kind {
+                Kind::Window(w) if drawable_size(x.x, w).is_none() => {
+                    return Err(EGL_BAD_NATIVE_WINDOW);
+                }
+                Kind::Pixmap(p) if drawable_size(x.x, p).is_none() => {
+                    return Err(EGL_BAD_NATIVE_PIXMAP);
+                }
+                _ => {}
             }
         }
         let same = |a: &Option<Arc<Surface>>, b: &Option<Arc<Surface>>| match (a, b) {
@@ -1145,7 +1171,7 @@ pub unsafe extern "C" fn eglCreatePbufferSurface(
         let (_, mut s) = initialized(dpy)?;
         let cfg = s.config(config)?;
         // SAFETY: an EGL_NONE-terminated list (EGL contract).
-        let pairs = unsafe { config::pairs(attrib_list) }?;
+        let pairs = unsafe { config::pairs(attrib_list, |a| matches!(a, EGL_WIDTH | EGL_HEIGHT | EGL_LARGEST_PBUFFER | EGL_GL_COLORSPACE)) }?;
         let (mut w, mut h, mut largest) = (0, 0, false);
         for (a, v) in pairs {
             match a {
@@ -1201,6 +1227,11 @@ fn window_surface(
     attribs: &[(i32, isize)],
 ) -> Result<EGLSurface, EGLint> {
     let (d, mut s) = initialized(dpy)?;
+    if d.platform != EGL_PLATFORM_X11_KHR {
+        // The device and surfaceless platforms have no native windows: any window is
+        // a bad one, whatever the config (EGL_MESA_platform_surfaceless).
+        return Err(EGL_BAD_NATIVE_WINDOW);
+    }
     let cfg = s.config(config)?;
     let mut single = false;
     for &(a, v) in attribs {
@@ -1211,10 +1242,6 @@ fn window_surface(
             (EGL_GL_COLORSPACE, EGL_GL_COLORSPACE_SRGB) => return Err(EGL_BAD_MATCH),
             _ => return Err(EGL_BAD_ATTRIBUTE),
         }
-    }
-    if d.platform != EGL_PLATFORM_X11_KHR {
-        // The device and surfaceless platforms have no native windows.
-        return Err(EGL_BAD_NATIVE_WINDOW);
     }
     let Some(visual) = cfg.visual else {
         return Err(EGL_BAD_MATCH);
@@ -1260,7 +1287,7 @@ pub unsafe extern "C" fn eglCreateWindowSurface(
 ) -> EGLSurface {
     run(std::ptr::null_mut(), || {
         // SAFETY: an EGL_NONE-terminated list (EGL contract).
-        let a = unsafe { config::pairs(attrib_list) }?;
+        let a = unsafe { config::pairs(attrib_list, |a| matches!(a, EGL_RENDER_BUFFER | EGL_GL_COLORSPACE)) }?;
         let a: Vec<(i32, isize)> = a.into_iter().map(|(k, v)| (k, v as isize)).collect();
         window_surface(dpy, config, (win != 0).then_some(win), &a)
     })
@@ -1289,7 +1316,7 @@ pub unsafe extern "C" fn eglCreatePlatformWindowSurface(
 ) -> EGLSurface {
     run(std::ptr::null_mut(), || {
         // SAFETY: an EGL_NONE-terminated list (EGL contract).
-        let a = unsafe { config::attrib_pairs(attrib_list) }?;
+        let a = unsafe { config::attrib_pairs(attrib_list, |a| matches!(a, EGL_RENDER_BUFFER | EGL_GL_COLORSPACE)) }?;
         let is_x11 = display(dpy).is_ok_and(|d| d.platform == EGL_PLATFORM_X11_KHR);
         // SAFETY: on X11 the native window is a `Window *` (EGL_KHR_platform_x11).
         let w = if is_x11 {
@@ -1310,7 +1337,7 @@ pub unsafe extern "C" fn eglCreatePlatformWindowSurfaceEXT(
 ) -> EGLSurface {
     run(std::ptr::null_mut(), || {
         // SAFETY: an EGL_NONE-terminated list (EGL contract).
-        let a = unsafe { config::pairs(attrib_list) }?;
+        let a = unsafe { config::pairs(attrib_list, |a| matches!(a, EGL_RENDER_BUFFER | EGL_GL_COLORSPACE)) }?;
         let a: Vec<(i32, isize)> = a.into_iter().map(|(k, v)| (k, v as isize)).collect();
         let is_x11 = display(dpy).is_ok_and(|d| d.platform == EGL_PLATFORM_X11_KHR);
         // SAFETY: on X11 the native window is a `Window *` (EGL_EXT_platform_x11).
@@ -1323,44 +1350,126 @@ pub unsafe extern "C" fn eglCreatePlatformWindowSurfaceEXT(
     })
 }
 
-/// Pixmap surfaces: no config has EGL_PIXMAP_BIT.
-fn pixmap_surface(dpy: EGLDisplay, config: EGLConfig) -> Result<EGLSurface, EGLint> {
-    let (d, s) = initialized(dpy)?;
-    s.config(config)?;
+/// eglCreatePixmapSurface and eglCreatePlatformPixmapSurface: an X pixmap, drawn
+/// single-buffered and shown in it at every flush (as a GLX pixmap is).
+fn pixmap_surface(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    pixmap: Option<xlib::Pixmap>,
+    attribs: &[(i32, isize)],
+) -> Result<EGLSurface, EGLint> {
+    let (d, mut s) = initialized(dpy)?;
     if d.platform != EGL_PLATFORM_X11_KHR {
         return Err(EGL_BAD_NATIVE_PIXMAP);
     }
-    Err(EGL_BAD_MATCH)
+    let cfg = s.config(config)?;
+    for &(a, v) in attribs {
+        match (a, v as EGLint) {
+            (EGL_GL_COLORSPACE, EGL_GL_COLORSPACE_LINEAR) => {}
+            (EGL_GL_COLORSPACE, EGL_GL_COLORSPACE_SRGB) => return Err(EGL_BAD_MATCH),
+            _ => return Err(EGL_BAD_ATTRIBUTE),
+        }
+    }
+    let Some(visual) = cfg.visual else {
+        return Err(EGL_BAD_MATCH);
+    };
+    let pm = pixmap.ok_or(EGL_BAD_NATIVE_PIXMAP)?;
+    let x = xlib::xlib().ok_or(EGL_BAD_NATIVE_PIXMAP)?;
+    let (w, h, depth) =
+        crate::glx::geometry(x, s.x as *mut c_void, pm).ok_or(EGL_BAD_NATIVE_PIXMAP)?;
+    if depth != visual.depth {
+        return Err(EGL_BAD_MATCH);
+    }
+    let taken = s
+        .surfaces
+        .values()
+        .any(|o| o.kind == Kind::Pixmap(pm) && o.x == s.x);
+    if taken {
+        return Err(EGL_BAD_ALLOC);
+    }
+    let target = Target::new(s.x as *mut c_void, pm, visual, true, false);
+    let xd = s.x;
+    Ok(add_surface(
+        &mut s,
+        Surface {
+            config: cfg,
+            kind: Kind::Pixmap(pm),
+            single: true,
+            largest: false,
+            size: Mutex::new((w, h)),
+            x: xd,
+            parked: Mutex::new((None, Some(target))),
+            thread: Mutex::new(None),
+        },
+    ))
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn eglCreatePixmapSurface(
+pub unsafe extern "C" fn eglCreatePixmapSurface(
     dpy: EGLDisplay,
     config: EGLConfig,
-    _pixmap: EGLNativePixmapType,
-    _attrib_list: *const EGLint,
+    pixmap: EGLNativePixmapType,
+    attrib_list: *const EGLint,
 ) -> EGLSurface {
-    run(std::ptr::null_mut(), || pixmap_surface(dpy, config))
+    run(std::ptr::null_mut(), || {
+        // SAFETY: an EGL_NONE-terminated list (EGL contract).
+        let a = unsafe { config::pairs(attrib_list, |a| a == EGL_GL_COLORSPACE) }?;
+        let a: Vec<(i32, isize)> = a.into_iter().map(|(k, v)| (k, v as isize)).collect();
+        pixmap_surface(dpy, config, (pixmap != 0).then_some(pixmap), &a)
+    })
+}
+
+/// The X pixmap a platform pixmap pointer points at (EGL_KHR_platform_x11: a
+/// `Pixmap *`).
+///
+/// # Safety
+/// `p` is NULL or points at a Pixmap.
+unsafe fn platform_pixmap(p: *mut c_void) -> Option<xlib::Pixmap> {
+    // SAFETY: a Pixmap is an XID, as a Window is.
+    unsafe { platform_window(p) }
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn eglCreatePlatformPixmapSurface(
+pub unsafe extern "C" fn eglCreatePlatformPixmapSurface(
     dpy: EGLDisplay,
     config: EGLConfig,
-    _native_pixmap: *mut c_void,
-    _attrib_list: *const EGLAttrib,
+    native_pixmap: *mut c_void,
+    attrib_list: *const EGLAttrib,
 ) -> EGLSurface {
-    run(std::ptr::null_mut(), || pixmap_surface(dpy, config))
+    run(std::ptr::null_mut(), || {
+        // SAFETY: an EGL_NONE-terminated list (EGL contract).
+        let a = unsafe { config::attrib_pairs(attrib_list, |a| a == EGL_GL_COLORSPACE) }?;
+        let is_x11 = display(dpy).is_ok_and(|d| d.platform == EGL_PLATFORM_X11_KHR);
+        // SAFETY: on X11 the native pixmap is a `Pixmap *` (EGL_KHR_platform_x11).
+        let p = if is_x11 {
+            unsafe { platform_pixmap(native_pixmap) }
+        } else {
+            None
+        };
+        pixmap_surface(dpy, config, p, &a)
+    })
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn eglCreatePlatformPixmapSurfaceEXT(
+pub unsafe extern "C" fn eglCreatePlatformPixmapSurfaceEXT(
     dpy: EGLDisplay,
     config: EGLConfig,
-    _native_pixmap: *mut c_void,
-    _attrib_list: *const EGLint,
+    native_pixmap: *mut c_void,
+    attrib_list: *const EGLint,
 ) -> EGLSurface {
-    run(std::ptr::null_mut(), || pixmap_surface(dpy, config))
+    run(std::ptr::null_mut(), || {
+        // SAFETY: an EGL_NONE-terminated list (EGL contract).
+        let a = unsafe { config::pairs(attrib_list, |a| a == EGL_GL_COLORSPACE) }?;
+        let a: Vec<(i32, isize)> = a.into_iter().map(|(k, v)| (k, v as isize)).collect();
+        let is_x11 = display(dpy).is_ok_and(|d| d.platform == EGL_PLATFORM_X11_KHR);
+        // SAFETY: on X11 the native pixmap is a `Pixmap *` (EGL_EXT_platform_x11).
+        let p = if is_x11 {
+            unsafe { platform_pixmap(native_pixmap) }
+        } else {
+            None
+        };
+        pixmap_surface(dpy, config, p, &a)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -1515,7 +1624,7 @@ pub extern "C" fn eglSwapBuffers(dpy: EGLDisplay, surface: EGLSurface) -> EGLBoo
         };
         let cur = cur.expect("a bound surface has a binding");
         if let Kind::Window(w) = sf.kind {
-            if window_size(sf.x, w).is_none() {
+            if drawable_size(sf.x, w).is_none() {
                 return Err(EGL_BAD_NATIVE_WINDOW);
             }
             {
@@ -1529,7 +1638,7 @@ pub extern "C" fn eglSwapBuffers(dpy: EGLDisplay, surface: EGLSurface) -> EGLBoo
             }
             follow_size(&cur);
         } else {
-            // A pbuffer has no front buffer to show (section 3.10.1): no effect.
+            // A pbuffer or pixmap has no back buffer to show (section 3.10.1): no effect.
             lock(&cur.gc.ctx).flush();
         }
         Ok(YES)
@@ -1540,13 +1649,55 @@ pub extern "C" fn eglSwapBuffers(dpy: EGLDisplay, surface: EGLSurface) -> EGLBoo
 pub extern "C" fn eglCopyBuffers(
     dpy: EGLDisplay,
     surface: EGLSurface,
-    _target: EGLNativePixmapType,
+    target: EGLNativePixmapType,
 ) -> EGLBoolean {
     run(NO, || {
-        let (_, s) = initialized(dpy)?;
-        s.surfaces.get(&(surface as usize)).ok_or(EGL_BAD_SURFACE)?;
-        // Native pixmaps are not supported.
-        Err(EGL_BAD_NATIVE_PIXMAP)
+        let (d, s) = initialized(dpy)?;
+        let sf = s
+            .surfaces
+            .get(&(surface as usize))
+            .cloned()
+            .ok_or(EGL_BAD_SURFACE)?;
+        drop(s);
+        if d.platform != EGL_PLATFORM_X11_KHR || target == 0 {
+            return Err(EGL_BAD_NATIVE_PIXMAP);
+        }
+        let x = xlib::xlib().ok_or(EGL_BAD_NATIVE_PIXMAP)?;
+        let xd = lock(&d.state).x;
+        let (_, _, depth) =
+            crate::glx::geometry(x, xd as *mut c_void, target).ok_or(EGL_BAD_NATIVE_PIXMAP)?;
+        let visual = sf.config.visual.ok_or(EGL_BAD_MATCH)?;
+        if depth != visual.depth {
+            return Err(EGL_BAD_MATCH);
+        }
+        let mut pixmap = Target::new(xd as *mut c_void, target, visual, true, false);
+        // The surface's colour buffer (the one drawn to: BACK of a back-buffered one),
+        // from the calling thread's context when it holds the buffers.
+        let mut show = |fb: &mut Framebuffer, back: bool| {
+            if back {
+                fb.swap();
+            }
+            let resolved = (fb.scale > 1).then(|| fb.resolved_front());
+            pixmap.show(resolved.as_ref().unwrap_or(fb));
+            if back {
+                fb.swap();
+            }
+        };
+        let cur = current().filter(|c| c.draw.as_ref().is_some_and(|s| Arc::ptr_eq(s, &sf)));
+        if let Some(cur) = cur {
+            let mut c = lock(&cur.gc.ctx);
+            c.flush();
+            let back = c.window_fb().has_back();
+            show(c.window_fb_mut(), back);
+        } else if lock(&sf.thread).is_some() {
+            // Held by a context current on another thread.
+            return Err(EGL_BAD_ACCESS);
+        } else if let Some(fb) = lock(&sf.parked).0.as_mut() {
+            let back = fb.has_back();
+            show(fb, back);
+        }
+        pixmap.release();
+        Ok(YES)
     })
 }
 
@@ -1561,7 +1712,7 @@ pub unsafe extern "C" fn eglCreateSync(
     run(std::ptr::null_mut(), || {
         let (d, mut s) = initialized(dpy)?;
         // SAFETY: an EGL_NONE-terminated list (EGL contract).
-        let a = unsafe { config::attrib_pairs(attrib_list) }?;
+        let a = unsafe { config::attrib_pairs(attrib_list, |_| false) }?;
         if type_ as EGLint != EGL_SYNC_FENCE {
             return Err(EGL_BAD_PARAMETER);
         }

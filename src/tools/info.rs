@@ -1,5 +1,7 @@
 //! `softgl info`: what glxinfo prints about a GL, for softgl through an OSMesa context of
-//! its own — the strings, the implementation limits and the buffer bits.
+//! its own — the strings, the implementation limits and the buffer bits — then what
+//! softgl's EGL answers with no window system, and which libglvnd dispatchers, vendor
+//! libraries and EGL vendor files a program started from here would find.
 
 use std::ffi::CStr;
 
@@ -162,7 +164,145 @@ pub fn report() -> Result<String, String> {
     }
     OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0);
     OSMesaDestroyContext(ctx);
+    s += &egl_report();
+    s += &glvnd_report();
     Ok(s)
+}
+
+/// A C string from EGL, or a note that there is none.
+fn c_string(p: *const std::ffi::c_char) -> String {
+    if p.is_null() {
+        return "(none)".into();
+    }
+    // SAFETY: EGL's strings are static and NUL-terminated.
+    unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+}
+
+/// softgl's EGL on its device platform (the display MUJOCO_GL=egl uses).
+fn egl_report() -> String {
+    use crate::egl::consts::*;
+    use crate::egl::*;
+    let mut s = String::from("EGL (softgl's, on EGL_PLATFORM_DEVICE_EXT):\n");
+    s += &format!(
+        "EGL client extensions: {}\n",
+        c_string(eglQueryString(std::ptr::null_mut(), EGL_EXTENSIONS))
+    );
+    let mut dev: EGLDeviceEXT = std::ptr::null_mut();
+    let mut n = 0;
+    // SAFETY: out-pointers to locals, room for one device.
+    let dpy = unsafe {
+        eglQueryDevicesEXT(1, &mut dev, &mut n);
+        eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT as u32, dev, std::ptr::null())
+    };
+    let (mut major, mut minor) = (0, 0);
+    // SAFETY: out-pointers to locals.
+    if dpy.is_null() || unsafe { eglInitialize(dpy, &mut major, &mut minor) } == 0 {
+        s += "EGL display: not initialized\n";
+        return s;
+    }
+    s += &format!(
+        "EGL version: {major}.{minor} ({})\n",
+        c_string(eglQueryString(dpy, EGL_VERSION))
+    );
+    s += &format!(
+        "EGL client APIs: {}\n",
+        c_string(eglQueryString(dpy, EGL_CLIENT_APIS))
+    );
+    s += &format!(
+        "EGL display extensions: {}\n",
+        c_string(eglQueryString(dpy, EGL_EXTENSIONS))
+    );
+    let mut configs = 0;
+    // SAFETY: a NULL array asks for the count only.
+    unsafe { eglGetConfigs(dpy, std::ptr::null_mut(), 0, &mut configs) };
+    s += &format!("EGL configs: {configs}\n");
+    eglTerminate(dpy);
+    s
+}
+
+/// The folders the dynamic loader searches for a library name: LD_LIBRARY_PATH first,
+/// then what `ldconfig -p` knows.
+fn find_library(name: &str) -> Option<std::path::PathBuf> {
+    let from_env = std::env::var("LD_LIBRARY_PATH").unwrap_or_default();
+    for dir in from_env.split(':').filter(|d| !d.is_empty()) {
+        let p = std::path::Path::new(dir).join(name);
+        if p.exists() {
+            return Some(p);
+        }
+    }
+    let out = std::process::Command::new("ldconfig")
+        .arg("-p")
+        .output()
+        .or_else(|_| std::process::Command::new("/sbin/ldconfig").arg("-p").output())
+        .ok()?;
+    String::from_utf8_lossy(&out.stdout).lines().find_map(|l| {
+        let (lib, path) = l.trim().split_once(" => ")?;
+        (lib.split_whitespace().next()? == name).then(|| std::path::PathBuf::from(path))
+    })
+}
+
+/// libglvnd as a program would find it: its dispatchers, softgl's vendor libraries and
+/// the EGL vendor files (`__EGL_VENDOR_LIBRARY_FILENAMES`, `__EGL_VENDOR_LIBRARY_DIRS`
+/// or libglvnd's own folders).
+fn glvnd_report() -> String {
+    let mut s = String::from("glvnd:\n");
+    let show = |p: Option<std::path::PathBuf>| {
+        p.map_or("not found".to_string(), |p| {
+            let real = p.canonicalize().unwrap_or(p.clone());
+            if real == p {
+                p.display().to_string()
+            } else {
+                format!("{} -> {}", p.display(), real.display())
+            }
+        })
+    };
+    for name in ["libGLdispatch.so.0", "libGLX.so.0", "libOpenGL.so.0", "libGL.so.1", "libEGL.so.1"] {
+        s += &format!("{name}: {}\n", show(find_library(name)));
+    }
+    // libGLX loads libGLX_<vendor>.so.0 by name (its own folder, then the search path).
+    for name in crate::tools::lecture::VENDOR_NAMES {
+        s += &format!("{name}: {}\n", show(find_library(name)));
+    }
+    let files: Vec<std::path::PathBuf> = match std::env::var("__EGL_VENDOR_LIBRARY_FILENAMES") {
+        Ok(f) if !f.is_empty() => f.split(':').map(std::path::PathBuf::from).collect(),
+        _ => {
+            let dirs = std::env::var("__EGL_VENDOR_LIBRARY_DIRS")
+                .ok()
+                .filter(|d| !d.is_empty())
+                .unwrap_or_else(|| "/etc/glvnd/egl_vendor.d:/usr/share/glvnd/egl_vendor.d".into());
+            let mut files = Vec::new();
+            for dir in dirs.split(':') {
+                if let Ok(rd) = std::fs::read_dir(dir) {
+                    let mut v: Vec<_> = rd
+                        .flatten()
+                        .map(|e| e.path())
+                        .filter(|p| p.extension().is_some_and(|e| e == "json"))
+                        .collect();
+                    v.sort();
+                    files.extend(v);
+                }
+            }
+            files
+        }
+    };
+    if files.is_empty() {
+        s += "EGL vendor files: none\n";
+    }
+    for f in files {
+        let text = std::fs::read_to_string(&f).unwrap_or_default();
+        let lib = text
+            .split("\"library_path\"")
+            .nth(1)
+            .and_then(|r| r.split('"').nth(1))
+            .unwrap_or("(no library_path)");
+        let mine = lib.contains("softgl");
+        s += &format!(
+            "EGL vendor file: {} ({lib}{})\n",
+            f.display(),
+            if mine { ", softgl" } else { "" }
+        );
+    }
+    s
 }
 
 #[cfg(test)]
