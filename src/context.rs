@@ -165,6 +165,12 @@ impl Context {
         true
     }
 
+    /// Drop the fragment snapshot now (it holds the textures it samples), so that a
+    /// framebuffer object's attached images are held by their textures alone.
+    pub(crate) fn forget_draw_state(&mut self) {
+        self.draw_state = None;
+    }
+
     /// Give the context a framebuffer of this size (OSMesaMakeCurrent, a resize).
     /// Err when its memory cannot be had: the framebuffer and state stay as they were.
     pub fn resize(&mut self, width: i32, height: i32) -> Result<(), OutOfMemory> {

@@ -92,11 +92,19 @@ impl Context {
             return;
         }
         self.write_back_framebuffer();
+        // Lent storage must be unique to move without a copy: no snapshot of this
+        // context may still hold an attached image.
+        self.forget_draw_state();
         let shared = self.shared.clone();
-        let s = shared.lock().unwrap_or_else(|e| e.into_inner());
-        let (mut fb, key) =
-            fbo::build_mirror(&s.textures.objects, &s.renderbuffers, name, &obj, color);
-        drop(s);
+        let mut s = shared.lock().unwrap_or_else(|e| e.into_inner());
+        let s = &mut *s;
+        let (mut fb, key) = fbo::build_mirror(
+            &mut s.textures.objects,
+            &mut s.renderbuffers,
+            name,
+            &obj,
+            color,
+        );
         fb.draw = crate::framebuffer::DrawBuffers {
             front: color.is_some(),
             back: false,
@@ -128,7 +136,9 @@ impl Context {
         std::borrow::Cow::Owned(s)
     }
 
-    /// Copy what was drawn into the mirror back into its attachments.
+    /// Give what was drawn into the mirror back to its attachments: lent storage
+    /// moves back (the context's framebuffer keeps only its shape until the next draw
+    /// lends it again), copied pixels are copied back.
     pub fn write_back_framebuffer(&mut self) {
         if self.fbo.draw == 0 || self.fbo.reading {
             return;
@@ -137,20 +147,29 @@ impl Context {
         let Some(key) = self.fbo.mirror.clone() else {
             return;
         };
-        if !self.fbo.dirty {
+        let lent = [&key.color, &key.depth, &key.stencil]
+            .iter()
+            .any(|m| m.is_some_and(|m| m.lent));
+        if !self.fbo.dirty && !lent {
             return;
         }
         let shared = self.shared.clone();
         let mut s = shared.lock().unwrap_or_else(|e| e.into_inner());
         let s = &mut *s;
         let key = fbo::write_back(
-            &self.fb,
+            &mut self.fb,
             &mut s.textures.objects,
             &mut s.renderbuffers,
             &key,
+            self.fbo.dirty,
         );
-        self.fbo.mirror = Some(key);
         self.fbo.dirty = false;
+        if lent {
+            self.fb = self.fb.shape_only();
+            self.fbo.mirror = None;
+        } else {
+            self.fbo.mirror = Some(key);
+        }
     }
 
     /// INVALID_FRAMEBUFFER_OPERATION (and false) when the draw framebuffer is an
@@ -199,6 +218,8 @@ impl Context {
     /// INVALID_FRAMEBUFFER_OPERATION and `default` when the read framebuffer is an
     /// incomplete object.
     pub fn with_read_framebuffer<R>(&mut self, default: R, f: impl FnOnce(&mut Self) -> R) -> R {
+        // The draw framebuffer's storage, given back since the last draw, is lent again.
+        self.sync_framebuffer();
         let name = self.fbo.read;
         if name != 0 && self.status_of(name) != GL_FRAMEBUFFER_COMPLETE {
             self.error(GL_INVALID_FRAMEBUFFER_OPERATION);
@@ -222,20 +243,24 @@ impl Context {
         }
         self.write_back_framebuffer();
         self.flush();
+        let mut read_key = None;
         let read_fb = if name == 0 {
             self.fbo.window.take()
         } else {
             let obj = self.fbo.objects.get(&name).cloned().unwrap_or_default();
-            let s = self.shared();
-            let (mut fb, _) = fbo::build_mirror(
-                &s.textures.objects,
-                &s.renderbuffers,
+            self.forget_draw_state();
+            let shared = self.shared.clone();
+            let mut s = shared.lock().unwrap_or_else(|e| e.into_inner());
+            let s = &mut *s;
+            let (mut fb, key) = fbo::build_mirror(
+                &mut s.textures.objects,
+                &mut s.renderbuffers,
                 name,
                 &obj,
                 color_index(obj.read_buffer),
             );
-            drop(s);
             fb.draw.front = false;
+            read_key = Some(key);
             Some(fb)
         };
         let Some(read_fb) = read_fb else {
@@ -243,16 +268,31 @@ impl Context {
         };
         // Multisample sources (a window, or an object a blit reads) are read resolved.
         let resolve = read_fb.scale > 1 && !self.fbo.raw_samples;
-        let (read_fb, window) = match (resolve, name == 0) {
-            (false, _) => (read_fb, None),
-            (true, true) => (read_fb.resolved(), Some(read_fb)),
-            (true, false) => (read_fb.resolved(), None),
+        let (read_fb, kept) = match resolve {
+            false => (read_fb, None),
+            true => (read_fb.resolved(), Some(read_fb)),
         };
         let draw_fb = std::mem::replace(&mut self.fb, read_fb);
         let (r, read_fb) = self.reading_from(draw_fb, f);
+        let mut read_fb = kept.unwrap_or(read_fb);
         if name == 0 {
-            self.fbo.window = Some(window.unwrap_or(read_fb));
+            self.fbo.window = Some(read_fb);
+        } else if let Some(key) = read_key {
+            // A read leaves the object's pixels as they were: lent storage goes back.
+            let shared = self.shared.clone();
+            let mut s = shared.lock().unwrap_or_else(|e| e.into_inner());
+            let s = &mut *s;
+            fbo::write_back(
+                &mut read_fb,
+                &mut s.textures.objects,
+                &mut s.renderbuffers,
+                &key,
+                false,
+            );
         }
+        // The draw framebuffer's storage went back for the read: lend it again for
+        // what the command draws next.
+        self.sync_framebuffer();
         r
     }
 
@@ -273,7 +313,10 @@ impl Context {
     /// Whether a read must go through `with_read_framebuffer`: it reads another
     /// framebuffer than `fb` holds, or an incomplete one (an error).
     pub(crate) fn read_needs_swap(&self) -> bool {
-        self.reads_elsewhere()
+        // The draw framebuffer object's storage was given back: it is lent again first.
+        let given_back = self.fbo.draw != 0 && !self.fbo.reading && self.fbo.mirror.is_none();
+        given_back
+            || self.reads_elsewhere()
             || (!self.fbo.reading && self.fbo.read == 0 && self.window_fb().scale > 1)
             || (self.fbo.read != 0
                 && !self.fbo.reading
@@ -1022,6 +1065,8 @@ impl Context {
         });
         self.fbo.blitting = false;
         self.fbo.raw_samples = false;
+        // The destination's storage, given back for the read, is lent again.
+        self.sync_framebuffer();
         // A samples copy works on the samples' grid, `scale` times the pixels'.
         let k = if samples_copy { self.fb.scale } else { 1 };
         let (src, dst) = (

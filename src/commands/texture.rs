@@ -139,6 +139,9 @@ impl Context {
         target: GLenum,
         f: impl FnOnce(&mut TextureObject) -> R,
     ) -> Option<R> {
+        // An image the draw framebuffer object has drawn into is lent to it: give it
+        // back before the object changes.
+        self.write_back_framebuffer();
         let unit = self.state.texture.active_unit;
         let name = self.binding(unit, target);
         if name == 0 {

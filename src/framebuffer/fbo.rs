@@ -11,12 +11,13 @@
 
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::{Framebuffer, Rgba8};
 use crate::gl::*;
 use crate::texture::TextureObject;
 use crate::texture::{BaseFormat, ComponentSizes, base_internal_format, component_sizes};
-use crate::texture::{TexImage, Texels, store_color};
+use crate::texture::{TexImage, Texels, depth_bits, store_color};
 
 /// Colour attachment points (COLOR_ATTACHMENT0 … 3); one of them is drawn at a time.
 pub const MAX_COLOR_ATTACHMENTS: usize = 4;
@@ -185,11 +186,19 @@ pub struct RenderbufferNames {
 }
 
 /// One attachment as the mirror was filled from it: the attachment and the identity of
-/// its storage then (image pointer or renderbuffer generation).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// its storage then (image pointer or renderbuffer generation), and whether its
+/// storage is lent to the mirror (moved, not copied; not part of the identity).
+#[derive(Clone, Copy, Debug, Eq)]
 pub struct Mirrored {
     pub att: Attachment,
     pub ident: u64,
+    pub lent: bool,
+}
+
+impl PartialEq for Mirrored {
+    fn eq(&self, o: &Mirrored) -> bool {
+        self.att == o.att && self.ident == o.ident
+    }
 }
 
 /// What the mirror in `Context::fb` was built from.
@@ -311,7 +320,7 @@ pub fn resolve(
                 samples: 0,
                 scale: 1,
                 color: (!depth).then_some(img.base),
-                depth_bits: if depth { img.sizes[6].min(24) } else { 0 },
+                depth_bits: if depth { depth_bits(&img.sizes) } else { 0 },
                 stencil_bits: if img.has_stencil() { 8 } else { 0 },
                 ident: Arc::as_ptr(&img) as usize as u64,
             })
@@ -387,6 +396,7 @@ pub fn mirror_key(
             .map(|r| Mirrored {
                 att: *att,
                 ident: r.ident,
+                lent: false,
             })
     };
     let color_att = color.map(|i| fbo.color[i]).unwrap_or_default();
@@ -407,18 +417,206 @@ pub fn mirror_key(
     }
 }
 
-/// Build the tiled framebuffer that stands for `fbo`, with colour from attachment
-/// `color` and the depth and stencil attachments, filled from their storage. An
+/// Bytes of attachment pixels copied between an attachment's storage and the
+/// framebuffer a context draws with, in this process: what binding costs beyond O(1).
+/// Lent storage moves without a copy, so this stays still for the formats drawn in
+/// place (`tests/fbo_bind_cost.rs` checks it).
+static COPIED: AtomicU64 = AtomicU64::new(0);
+
+pub fn bytes_copied() -> u64 {
+    COPIED.load(Ordering::Relaxed)
+}
+
+fn count_copy(bytes: usize) {
+    COPIED.fetch_add(bytes as u64, Ordering::Relaxed);
+}
+
+/// Whether a colour of this format and these sizes is stored exactly as the
+/// framebuffer holds it (RGBA of 8 bits a channel): the attachment can then be drawn
+/// where it lies. Other formats quantise or expand on every store and go through a
+/// copy.
+fn color_in_place(base: BaseFormat, sizes: [u8; 4]) -> bool {
+    base == BaseFormat::Rgba && sizes.iter().all(|&b| b == 0 || b >= 8)
+}
+
+/// The storage of a texture attachment's image, made unique (copied only when another
+/// holder still has the image) so it can be lent or given back.
+fn image_mut<'a>(
+    textures: &'a mut HashMap<u32, Arc<TextureObject>>,
+    att: &Attachment,
+) -> Option<&'a mut TexImage> {
+    let Attachment::Texture {
+        name, level, face, ..
+    } = *att
+    else {
+        return None;
+    };
+    let obj = textures.get_mut(&name)?;
+    if Arc::strong_count(obj) > 1 {
+        count_copy(0);
+    }
+    let obj = Arc::make_mut(obj);
+    let img = obj
+        .face_levels_mut(face)
+        .get_mut(usize::try_from(level).ok()?)?
+        .as_mut()?;
+    if Arc::strong_count(img) > 1 {
+        count_copy(img.texel_count() * 4);
+    }
+    Some(Arc::make_mut(img))
+}
+
+/// Which buffers of a framebuffer an attachment fills.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Slot {
+    Color,
+    Depth,
+    Stencil,
+}
+
+/// Take the storage of attachment `att` for `slot` out of it, when it is laid out as
+/// the framebuffer (`n` = its pixel count, samples included) and stored as drawn.
+/// The attachment keeps its size and format; its pixels are in the framebuffer until
+/// `give_back`.
+fn lend(
+    textures: &mut HashMap<u32, Arc<TextureObject>>,
+    rbs: &mut RenderbufferNames,
+    att: &Attachment,
+    slot: Slot,
+    size: (i32, i32),
+    fb: &mut Framebuffer,
+) -> bool {
+    let n = size.0 as usize * size.1 as usize;
+    match *att {
+        Attachment::Renderbuffer(name) => {
+            let Some(rb) = rbs.objects.get_mut(&name) else {
+                return false;
+            };
+            if rb.stored() != size {
+                return false;
+            }
+            match slot {
+                Slot::Color => {
+                    let [r, g, b, a, ..] = rb.sizes;
+                    let RenderbufferKind::Color(base) = rb.kind else {
+                        return false;
+                    };
+                    if !color_in_place(base, [r, g, b, a]) || rb.color.len() != n {
+                        return false;
+                    }
+                    fb.color = std::mem::take(&mut rb.color);
+                }
+                Slot::Depth if rb.depth.len() == n => fb.depth = std::mem::take(&mut rb.depth),
+                Slot::Stencil if rb.stencil.len() == n => {
+                    fb.stencil = std::mem::take(&mut rb.stencil)
+                }
+                _ => return false,
+            }
+            true
+        }
+        Attachment::Texture { layer, .. } => {
+            // Only a whole 2D image (no border, not a slice of a 3D one) is laid out as
+            // the framebuffer; look before making the image unique.
+            let fits = texture_image(textures, att).is_some_and(|img| {
+                img.border == 0
+                    && layer == 0
+                    && img.depth == 1
+                    && (img.width, img.height) == size
+                    && match (&img.texels, slot) {
+                        (Texels::Color(t), Slot::Color) => {
+                            let [r, g, b, a, ..] = img.sizes;
+                            t.len() == n && color_in_place(img.base, [r, g, b, a])
+                        }
+                        (Texels::Depth(t), Slot::Depth) => {
+                            t.len() == n && depth_bits(&img.sizes) as u32 == fb.depth_bits
+                        }
+                        (_, Slot::Stencil) => img.stencil.len() == n,
+                        _ => false,
+                    }
+            });
+            if !fits {
+                return false;
+            }
+            let Some(img) = image_mut(textures, att) else {
+                return false;
+            };
+            match (&mut img.texels, slot) {
+                (Texels::Color(t), Slot::Color) => fb.color = std::mem::take(t),
+                (Texels::Depth(t), Slot::Depth) => fb.depth = std::mem::take(t),
+                (_, Slot::Stencil) => fb.stencil = std::mem::take(&mut img.stencil),
+                _ => return false,
+            }
+            true
+        }
+        Attachment::None => false,
+    }
+}
+
+/// Put lent storage back into its attachment, if the attachment still has the storage
+/// it was lent from (same image or renderbuffer generation, still empty); else the
+/// attachment was respecified or deleted meanwhile and the pixels are dropped.
+fn give_back(
+    textures: &mut HashMap<u32, Arc<TextureObject>>,
+    rbs: &mut RenderbufferNames,
+    m: &Mirrored,
+    slot: Slot,
+    fb: &mut Framebuffer,
+) {
+    let current = resolve(textures, rbs, &m.att).is_some_and(|r| r.ident == m.ident);
+    if !current {
+        return;
+    }
+    match m.att {
+        Attachment::Renderbuffer(name) => {
+            let Some(rb) = rbs.objects.get_mut(&name) else {
+                return;
+            };
+            match slot {
+                Slot::Color if rb.color.is_empty() => rb.color = std::mem::take(&mut fb.color),
+                Slot::Depth if rb.depth.is_empty() => rb.depth = std::mem::take(&mut fb.depth),
+                Slot::Stencil if rb.stencil.is_empty() => {
+                    rb.stencil = std::mem::take(&mut fb.stencil)
+                }
+                _ => {}
+            }
+        }
+        Attachment::Texture { .. } => {
+            let Some(img) = image_mut(textures, &m.att) else {
+                return;
+            };
+            match (&mut img.texels, slot) {
+                (Texels::Color(t), Slot::Color) if t.is_empty() => {
+                    *t = std::mem::take(&mut fb.color)
+                }
+                (Texels::Depth(t), Slot::Depth) if t.is_empty() => {
+                    *t = std::mem::take(&mut fb.depth)
+                }
+                (_, Slot::Stencil) if img.stencil.is_empty() => {
+                    img.stencil = std::mem::take(&mut fb.stencil)
+                }
+                _ => {}
+            }
+        }
+        Attachment::None => {}
+    }
+}
+
+/// Build the framebuffer that stands for `fbo`, with colour from attachment `color`
+/// and the depth and stencil attachments. Attachments laid out and stored as the
+/// framebuffer holds pixels (RGBA8 colour, depth, stencil, of the framebuffer's size)
+/// are *lent*: their storage moves into the framebuffer, no pixel is copied, and
+/// `write_back` moves it back. Others (luminance, 16-bit or RGB colour, borders, 3D
+/// slices, attachments larger than the framebuffer) are copied in, converted. An
 /// incomplete object gives an empty framebuffer (nothing can be drawn into it).
 pub fn build_mirror(
-    textures: &HashMap<u32, Arc<TextureObject>>,
-    rbs: &RenderbufferNames,
+    textures: &mut HashMap<u32, Arc<TextureObject>>,
+    rbs: &mut RenderbufferNames,
     name: u32,
     fbo: &FramebufferObject,
     color: Option<usize>,
 ) -> (Framebuffer, MirrorKey) {
     let (status, w, h) = status(textures, rbs, fbo);
-    let key = mirror_key(textures, rbs, name, fbo, color);
+    let mut key = mirror_key(textures, rbs, name, fbo, color);
     if status != GL_FRAMEBUFFER_COMPLETE {
         return (Framebuffer::new(0, 0, 0, 0), key);
     }
@@ -426,81 +624,161 @@ pub fn build_mirror(
     let k = key.scale;
     let depth_bits = resolve(textures, rbs, &fbo.depth).map_or(0, |r| r.depth_bits as u32);
     let stencil_bits = resolve(textures, rbs, &fbo.stencil).map_or(0, |r| r.stencil_bits as u32);
-    let mut fb = Framebuffer::new(w * k, h * k, depth_bits, stencil_bits);
+    let mut fb = Framebuffer::new(0, 0, depth_bits, stencil_bits);
+    (fb.width, fb.height) = (w * k, h * k);
+    fb.tiles_x = (fb.width.max(1) as usize).div_ceil(super::TILE);
+    fb.tiles_y = (fb.height.max(1) as usize).div_ceil(super::TILE);
     fb.scale = k;
-    // Colour: texels are stored expanded, so they copy as they are.
-    match color_att {
+    let size = (fb.width, fb.height);
+    let n = size.0 as usize * size.1 as usize;
+    // Lend what can be drawn in place; the rest is copied below.
+    let slots = [
+        (color_att, Slot::Color, color.is_some()),
+        (fbo.depth, Slot::Depth, depth_bits > 0),
+        (fbo.stencil, Slot::Stencil, stencil_bits > 0),
+    ];
+    let mut lent = [false; 3];
+    for (i, &(att, slot, wanted)) in slots.iter().enumerate() {
+        lent[i] = wanted && lend(textures, rbs, &att, slot, size, &mut fb);
+    }
+    // Lending may have made an image unique (a new identity): key what it is now.
+    key = mirror_key(textures, rbs, name, fbo, color);
+    for (m, l) in [&mut key.color, &mut key.depth, &mut key.stencil]
+        .into_iter()
+        .zip(lent)
+    {
+        if let Some(m) = m {
+            m.lent = l;
+        }
+    }
+    if !lent[0] && color.is_some() {
+        fb.color = vec![[0; 4]; n];
+        copy_color_in(textures, rbs, &color_att, &mut fb, (w, h));
+    }
+    if !lent[1] && depth_bits > 0 {
+        fb.depth = vec![0; n];
+        copy_depth_in(textures, rbs, &fbo.depth, &mut fb, (w, h));
+    }
+    if !lent[2] && stencil_bits > 0 {
+        fb.stencil = vec![0; n];
+        copy_stencil_in(textures, rbs, &fbo.stencil, &mut fb, (w, h));
+    }
+    (fb, key)
+}
+
+/// Copy a colour attachment's pixels into `fb` (converted as drawn).
+fn copy_color_in(
+    textures: &HashMap<u32, Arc<TextureObject>>,
+    rbs: &RenderbufferNames,
+    att: &Attachment,
+    fb: &mut Framebuffer,
+    (w, h): (i32, i32),
+) {
+    let k = fb.scale;
+    match *att {
         Attachment::Renderbuffer(n) => {
             if let Some(rb) = rbs.objects.get(&n) {
                 let (rw, _) = rb.stored();
                 for y in 0..h * k {
                     for x in 0..w * k {
-                        let i = fb.index(x, y);
-                        fb.color[i] = as_drawn(rb.kind, rb.color[(y * rw + x) as usize]);
+                        if let Some(&p) = rb.color.get((y * rw + x) as usize) {
+                            let i = fb.index(x, y);
+                            fb.color[i] = as_drawn(rb.kind, p);
+                        }
                     }
                 }
+                count_copy((w * k * h * k) as usize * 4);
             }
         }
         Attachment::Texture { layer, .. } => {
-            if let Some(img) = texture_image(textures, &color_att)
+            if let Some(img) = texture_image(textures, att)
                 && let Texels::Color(t) = &img.texels
             {
                 for y in 0..h {
                     for x in 0..w {
-                        if let Some(n) = img.index(x, y, layer) {
+                        if let Some(&p) = img.index(x, y, layer).and_then(|n| t.get(n)) {
                             let i = fb.index(x, y);
-                            fb.color[i] = as_drawn(RenderbufferKind::Color(img.base), t[n]);
+                            fb.color[i] = as_drawn(RenderbufferKind::Color(img.base), p);
                         }
                     }
                 }
+                count_copy((w * h) as usize * 4);
             }
         }
         Attachment::None => {}
     }
-    let dmax = fb.depth_max() as f64;
-    match fbo.depth {
+}
+
+/// Copy a depth attachment's values into `fb` (the image's stored values are the
+/// framebuffer's: the same bits).
+fn copy_depth_in(
+    textures: &HashMap<u32, Arc<TextureObject>>,
+    rbs: &RenderbufferNames,
+    att: &Attachment,
+    fb: &mut Framebuffer,
+    (w, h): (i32, i32),
+) {
+    let k = fb.scale;
+    match *att {
         Attachment::Renderbuffer(n) => {
             if let Some(rb) = rbs.objects.get(&n) {
                 let (rw, _) = rb.stored();
                 for y in 0..h * k {
                     for x in 0..w * k {
-                        let i = fb.index(x, y);
-                        fb.depth[i] = rb.depth[(y * rw + x) as usize];
+                        if let Some(&d) = rb.depth.get((y * rw + x) as usize) {
+                            let i = fb.index(x, y);
+                            fb.depth[i] = d;
+                        }
                     }
                 }
+                count_copy((w * k * h * k) as usize * 4);
             }
         }
         Attachment::Texture { layer, .. } => {
-            if let Some(img) = texture_image(textures, &fbo.depth)
+            if let Some(img) = texture_image(textures, att)
                 && let Texels::Depth(t) = &img.texels
             {
                 for y in 0..h {
                     for x in 0..w {
-                        if let Some(n) = img.index(x, y, layer) {
+                        if let Some(&d) = img.index(x, y, layer).and_then(|n| t.get(n)) {
                             let i = fb.index(x, y);
-                            fb.depth[i] = (t[n] as f64 * dmax).round() as u32;
+                            fb.depth[i] = d;
                         }
                     }
                 }
+                count_copy((w * h) as usize * 4);
             }
         }
         Attachment::None => {}
     }
-    match fbo.stencil {
+}
+
+fn copy_stencil_in(
+    textures: &HashMap<u32, Arc<TextureObject>>,
+    rbs: &RenderbufferNames,
+    att: &Attachment,
+    fb: &mut Framebuffer,
+    (w, h): (i32, i32),
+) {
+    let k = fb.scale;
+    match *att {
         Attachment::Renderbuffer(n) => {
             if let Some(rb) = rbs.objects.get(&n) {
                 let (rw, _) = rb.stored();
                 for y in 0..h * k {
                     for x in 0..w * k {
-                        let i = fb.index(x, y);
-                        fb.stencil[i] = rb.stencil[(y * rw + x) as usize];
+                        if let Some(&s) = rb.stencil.get((y * rw + x) as usize) {
+                            let i = fb.index(x, y);
+                            fb.stencil[i] = s;
+                        }
                     }
                 }
+                count_copy((w * k * h * k) as usize);
             }
         }
         // A DEPTH_STENCIL texture's stencil indices.
         Attachment::Texture { layer, .. } => {
-            if let Some(img) = texture_image(textures, &fbo.stencil) {
+            if let Some(img) = texture_image(textures, att) {
                 for y in 0..h {
                     for x in 0..w {
                         if let Some(&s) = img.index(x, y, layer).and_then(|n| img.stencil.get(n)) {
@@ -509,16 +787,64 @@ pub fn build_mirror(
                         }
                     }
                 }
+                count_copy((w * h) as usize);
             }
         }
         Attachment::None => {}
     }
-    (fb, key)
 }
 
-/// Copy the mirror's pixels into the attachments it was built from, where their
-/// storage is still what it was built from; returns the key with the new identities.
+/// Put the mirror's pixels back into the attachments it was built from, where their
+/// storage is still what it was built from: lent storage moves back (leaving `fb`
+/// without it), copied pixels are copied back when `dirty`. Returns the key with the
+/// new identities.
 pub fn write_back(
+    fb: &mut Framebuffer,
+    textures: &mut HashMap<u32, Arc<TextureObject>>,
+    rbs: &mut RenderbufferNames,
+    key: &MirrorKey,
+    dirty: bool,
+) -> MirrorKey {
+    for (m, slot) in [
+        (&key.color, Slot::Color),
+        (&key.depth, Slot::Depth),
+        (&key.stencil, Slot::Stencil),
+    ] {
+        if let Some(m) = m
+            && m.lent
+        {
+            give_back(textures, rbs, m, slot, fb);
+        }
+    }
+    let mut copied = key.clone();
+    for m in [&mut copied.color, &mut copied.depth, &mut copied.stencil] {
+        if m.is_some_and(|m| m.lent) {
+            *m = None;
+        }
+    }
+    if !dirty
+        || [&copied.color, &copied.depth, &copied.stencil]
+            .iter()
+            .all(|m| m.is_none())
+    {
+        return key.clone();
+    }
+    let mut out = copy_back(fb, textures, rbs, &copied);
+    for (o, k) in [
+        (&mut out.color, &key.color),
+        (&mut out.depth, &key.depth),
+        (&mut out.stencil, &key.stencil),
+    ] {
+        if k.is_some_and(|m| m.lent) {
+            *o = *k;
+        }
+    }
+    out
+}
+
+/// Copy the mirror's pixels into the attachments it copied them from, where their
+/// storage is still what it was built from; returns the key with the new identities.
+fn copy_back(
     fb: &Framebuffer,
     textures: &mut HashMap<u32, Arc<TextureObject>>,
     rbs: &mut RenderbufferNames,
@@ -530,7 +856,6 @@ pub fn write_back(
         |textures: &HashMap<u32, Arc<TextureObject>>, rbs: &RenderbufferNames, m: &Mirrored| {
             resolve(textures, rbs, &m.att).is_some_and(|r| r.ident == m.ident)
         };
-    let dmax = fb.depth_max().max(1) as f64;
     // One DEPTH_STENCIL texture in both slots is written once, depth and stencil
     // together, since each write gives the texture a new image.
     let shared_texture = matches!(
@@ -562,12 +887,26 @@ pub fn write_back(
                         let i = fb.index(x, y);
                         let o = (y * rw + x) as usize;
                         match what {
-                            0 => rb.color[o] = restore(rb.kind, &rb.sizes, fb.color[i]),
-                            1 => rb.depth[o] = fb.depth[i],
-                            _ => rb.stencil[o] = fb.stencil[i],
+                            0 => {
+                                let p = restore(rb.kind, &rb.sizes, fb.color[i]);
+                                if let Some(d) = rb.color.get_mut(o) {
+                                    *d = p;
+                                }
+                            }
+                            1 => {
+                                if let Some(d) = rb.depth.get_mut(o) {
+                                    *d = fb.depth[i];
+                                }
+                            }
+                            _ => {
+                                if let Some(d) = rb.stencil.get_mut(o) {
+                                    *d = fb.stencil[i];
+                                }
+                            }
                         }
                     }
                 }
+                count_copy((w.min(rw) * h.min(rh)) as usize * if what == 2 { 1 } else { 4 });
                 // Depth and stencil of a packed renderbuffer are one storage: bump once
                 // per write-back pass is enough for either slot to stay current.
                 if what != 1 || rb.kind != RenderbufferKind::DepthStencil {
@@ -602,10 +941,14 @@ pub fn write_back(
                         match &mut img.texels {
                             Texels::Color(t) if what == 0 => {
                                 let p = fb.color[i].map(|c| c as f32 / 255.0);
-                                t[n] = store_color(base, &sizes, p);
+                                if let Some(d) = t.get_mut(n) {
+                                    *d = store_color(base, &sizes, p);
+                                }
                             }
                             Texels::Depth(t) if what == 1 => {
-                                t[n] = (fb.depth[i] as f64 / dmax) as f32;
+                                if let Some(d) = t.get_mut(n) {
+                                    *d = fb.depth[i];
+                                }
                             }
                             _ => {}
                         }
@@ -615,6 +958,7 @@ pub fn write_back(
                         }
                     }
                 }
+                count_copy(img.texel_count() * 4);
                 let img = Arc::new(img);
                 m.ident = Arc::as_ptr(&img) as usize as u64;
                 Arc::make_mut(obj).set_image(face, level as usize, Some(img));

@@ -1,6 +1,15 @@
-//! The framebuffer: colour, depth and stencil stored in 64×64 tiles, so that tiles are
-//! disjoint slices the rasterizer can hand to threads with no locking and no `unsafe`.
+//! The framebuffer: colour, depth and stencil as linear images, rows bottom to top and
+//! `width` pixels a row — the layout of texture images and renderbuffers, so that a
+//! framebuffer object draws into its attachments' own storage, lent to it while it is
+//! bound (`fbo`), and binding, unbinding or sampling what was drawn copies no pixel.
 //! Coordinates are GL window coordinates: (0, 0) is the lower-left pixel.
+//!
+//! The rasterizer bins primitives into 64×64 tiles. A thread takes a *band*: 64 whole
+//! rows of every buffer, disjoint slices of them cut by `chunks_mut` (no locking, no
+//! `unsafe`), and draws the band's tiles left to right, each a 64-wide rectangle of the
+//! band addressed with the buffer's row stride. (Tiled storage for every renderable
+//! image was the other choice: it would have needed a tiled fetch in every sampler path
+//! and a conversion wherever pixels leave softgl; rows of a band are plain slices.)
 //!
 //! Colour comes in a front buffer and, for a double-buffered visual, a back buffer;
 //! `draw` says which of them fragments are written to, `read_back` which one reads
@@ -12,7 +21,6 @@ pub mod fbo;
 use rayon::prelude::*;
 
 pub const TILE: usize = 64;
-pub const TILE_PIXELS: usize = TILE * TILE;
 
 /// RGBA, 8 bits a channel.
 pub type Rgba8 = [u8; 4];
@@ -50,12 +58,18 @@ pub struct DrawBuffers {
     pub back: bool,
 }
 
-/// One tile's share of every buffer.
+/// One tile: a rectangle of its band's rows in every buffer.
 pub struct TileMut<'a> {
     /// Window coordinates of the tile's lower-left pixel.
     pub x0: i32,
     pub y0: i32,
-    /// The first colour buffer drawn to; empty when the draw buffer is NONE.
+    /// One past the tile's last column and row that lie inside the framebuffer.
+    pub x1: i32,
+    pub y1: i32,
+    /// Pixels from one row of the buffers to the next.
+    pub stride: usize,
+    /// The first colour buffer drawn to, from row `y0`, column 0; empty when the draw
+    /// buffer is NONE.
     pub color: &'a mut [Rgba8],
     /// The back buffer when both front and back are drawn to, else empty.
     pub color2: &'a mut [Rgba8],
@@ -66,16 +80,16 @@ pub struct TileMut<'a> {
 impl TileMut<'_> {
     #[inline(always)]
     pub fn offset(&self, x: i32, y: i32) -> usize {
-        (y - self.y0) as usize * TILE + (x - self.x0) as usize
+        (y - self.y0) as usize * self.stride + x as usize
     }
 
     /// glClear's work inside this tile.
     pub fn clear(&mut self, op: &ClearOp) {
         let [rx0, ry0, rx1, ry1] = op.rect;
         let x0 = rx0.max(self.x0);
-        let x1 = rx1.min(self.x0 + TILE as i32);
+        let x1 = rx1.min(self.x1);
         let y0 = ry0.max(self.y0);
-        let y1 = ry1.min(self.y0 + TILE as i32);
+        let y1 = ry1.min(self.y1);
         if x0 >= x1 || y0 >= y1 {
             return;
         }
@@ -108,6 +122,36 @@ impl TileMut<'_> {
                     *p = (*p & !mask) | (s & mask);
                 }
             }
+        }
+    }
+}
+
+/// 64 whole rows of every buffer (fewer in the last band), for one thread.
+pub struct Band<'a> {
+    pub y0: i32,
+    pub y1: i32,
+    pub width: i32,
+    color: &'a mut [Rgba8],
+    color2: &'a mut [Rgba8],
+    depth: &'a mut [u32],
+    stencil: &'a mut [u8],
+}
+
+impl Band<'_> {
+    /// Tile column `tx` of the band.
+    #[inline]
+    pub fn tile(&mut self, tx: usize) -> TileMut<'_> {
+        let x0 = (tx * TILE) as i32;
+        TileMut {
+            x0,
+            y0: self.y0,
+            x1: (x0 + TILE as i32).min(self.width),
+            y1: self.y1,
+            stride: self.width.max(0) as usize,
+            color: &mut *self.color,
+            color2: &mut *self.color2,
+            depth: &mut *self.depth,
+            stencil: &mut *self.stencil,
         }
     }
 }
@@ -151,9 +195,10 @@ impl Framebuffer {
     ) -> Result<Framebuffer, OutOfMemory> {
         let tiles_x = (width.max(1) as usize).div_ceil(TILE);
         let tiles_y = (height.max(1) as usize).div_ceil(TILE);
-        let n = tiles_x
-            .checked_mul(tiles_y)
-            .and_then(|t| t.checked_mul(TILE_PIXELS))
+        // At least one pixel, so that an empty framebuffer still has (and reports) the
+        // buffers it was made with.
+        let n = (width.max(1) as usize)
+            .checked_mul(height.max(1) as usize)
             .ok_or(OutOfMemory)?;
         Ok(Framebuffer {
             width,
@@ -174,6 +219,17 @@ impl Framebuffer {
             read_back: false,
             scale: 1,
         })
+    }
+
+    /// This framebuffer's buffers, bits, samples and selections with no pixels (size
+    /// 0 × 0): what a context keeps while its framebuffer object's storage is back in
+    /// the attachments.
+    pub fn shape_only(&self) -> Framebuffer {
+        let mut fb = Framebuffer::new(0, 0, self.depth_bits, self.stencil_bits);
+        fb.scale = self.scale;
+        fb.draw = self.draw;
+        fb.read_back = self.read_back;
+        fb
     }
 
     /// The same framebuffer (of the same size in pixels, buffers and selections;
@@ -345,38 +401,31 @@ impl Framebuffer {
 
     #[inline(always)]
     pub fn index(&self, x: i32, y: i32) -> usize {
-        let (x, y) = (x as usize, y as usize);
-        ((y / TILE) * self.tiles_x + x / TILE) * TILE_PIXELS + (y % TILE) * TILE + x % TILE
+        y as usize * self.width as usize + x as usize
     }
 
-    /// Every tile with its buffers, in an order rayon can split; tile `i` covers
-    /// window pixels from ((i % tiles_x)·64, (i / tiles_x)·64).
-    pub fn tiles_mut(&mut self) -> Vec<TileMut<'_>> {
-        let tiles_x = self.tiles_x;
-        let n = self.tiles_x * self.tiles_y;
-        let mut depth = self.depth.chunks_mut(TILE_PIXELS);
-        let mut stencil = self.stencil.chunks_mut(TILE_PIXELS);
+    /// Every band of 64 rows with its buffers, bottom first, in an order rayon can
+    /// split; band `i` covers window rows from i·64, tile column `tx` of it columns
+    /// from tx·64.
+    pub fn bands_mut(&mut self) -> Vec<Band<'_>> {
+        let (width, height) = (self.width.max(0), self.height.max(0));
+        let rows = TILE * width as usize;
+        let chunk = rows.max(1);
+        let mut depth = self.depth.chunks_mut(chunk);
+        let mut stencil = self.stencil.chunks_mut(chunk);
         // The draw buffers: the first in `color`, the back one in `color2` when both.
         let back = self.draw.back && !self.back.is_empty();
         let (mut first, mut second) = match (self.draw.front, back) {
-            (true, true) => (
-                self.color.chunks_mut(TILE_PIXELS),
-                self.back.chunks_mut(TILE_PIXELS),
-            ),
-            (true, false) => (
-                self.color.chunks_mut(TILE_PIXELS),
-                [].chunks_mut(TILE_PIXELS),
-            ),
-            (false, true) => (
-                self.back.chunks_mut(TILE_PIXELS),
-                [].chunks_mut(TILE_PIXELS),
-            ),
-            (false, false) => ([].chunks_mut(TILE_PIXELS), [].chunks_mut(TILE_PIXELS)),
+            (true, true) => (self.color.chunks_mut(chunk), self.back.chunks_mut(chunk)),
+            (true, false) => (self.color.chunks_mut(chunk), [].chunks_mut(chunk)),
+            (false, true) => (self.back.chunks_mut(chunk), [].chunks_mut(chunk)),
+            (false, false) => ([].chunks_mut(chunk), [].chunks_mut(chunk)),
         };
-        (0..n)
-            .map(|i| TileMut {
-                x0: ((i % tiles_x) * TILE) as i32,
-                y0: ((i / tiles_x) * TILE) as i32,
+        (0..self.tiles_y)
+            .map(|i| Band {
+                y0: (i * TILE) as i32,
+                y1: (((i + 1) * TILE) as i32).min(height),
+                width,
                 color: first.next().unwrap_or(&mut []),
                 color2: second.next().unwrap_or(&mut []),
                 depth: depth.next().unwrap_or(&mut []),
@@ -387,9 +436,12 @@ impl Framebuffer {
 
     /// glClear on the rectangle `op.rect` = [x0, y0, x1, y1) (already clipped).
     pub fn clear(&mut self, op: &ClearOp) {
-        self.tiles_mut()
-            .into_par_iter()
-            .for_each(|mut t| t.clear(op));
+        let tiles_x = self.tiles_x;
+        self.bands_mut().into_par_iter().for_each(|mut b| {
+            for tx in 0..tiles_x {
+                b.tile(tx).clear(op);
+            }
+        });
     }
 
     /// Colour of the rectangle [x, x+w) × [y, y+h) of the read buffer (clipped to the
@@ -397,68 +449,36 @@ impl Framebuffer {
     pub fn read_color(&self, x: i32, y: i32, w: i32, h: i32) -> Vec<Rgba8> {
         let mut out = Vec::with_capacity((w.max(0) * h.max(0)) as usize);
         let buf = self.read_buffer();
-        // A row is a run of contiguous pixels in each tile it crosses: copy runs, not
-        // pixels (glReadPixels of a whole frame spent most of its time indexing here).
-        let end = (x + w).max(x) as usize;
         for yy in y..y + h {
-            let row = self.index(0, yy);
-            let mut xx = x as usize;
-            while xx < end {
-                let run = (TILE - xx % TILE).min(end - xx);
-                let start = row + (xx / TILE) * TILE_PIXELS + xx % TILE;
-                out.extend_from_slice(&buf[start..start + run]);
-                xx += run;
-            }
+            let start = self.index(x, yy);
+            out.extend_from_slice(&buf[start..start + w.max(0) as usize]);
         }
         out
     }
 
-    /// `out.len()` pixels of read-buffer row `y` from column `x` (inside the buffer), as
-    /// runs copied from each tile crossed.
+    /// `out.len()` pixels of read-buffer row `y` from column `x` (inside the buffer).
     pub fn read_color_row(&self, x: i32, y: i32, out: &mut [Rgba8]) {
-        let buf = self.read_buffer();
-        let row = self.index(0, y);
-        let mut xx = x as usize;
-        let mut done = 0;
-        while done < out.len() {
-            let run = (TILE - xx % TILE).min(out.len() - done);
-            let start = row + (xx / TILE) * TILE_PIXELS + xx % TILE;
-            out[done..done + run].copy_from_slice(&buf[start..start + run]);
-            xx += run;
-            done += run;
-        }
+        let start = self.index(x, y);
+        out.copy_from_slice(&self.read_buffer()[start..start + out.len()]);
     }
 
     /// One row of colour, left to right, into `row` (length `width`).
     pub fn color_row(&self, y: i32, row: &mut [Rgba8]) {
-        let ty = y as usize / TILE;
-        let base_row = (y as usize % TILE) * TILE;
-        for (tx, chunk) in row.chunks_mut(TILE).enumerate() {
-            let start = (ty * self.tiles_x + tx) * TILE_PIXELS + base_row;
-            chunk.copy_from_slice(&self.color[start..start + chunk.len()]);
-        }
+        let start = self.index(0, y);
+        row.copy_from_slice(&self.color[start..start + row.len()]);
     }
 
-    /// The first `w` pixels of front-buffer row `y` as runs of contiguous pixels, one
-    /// per tile crossed: (x of the run's first pixel, its pixels).
+    /// The first `w` pixels of front-buffer row `y` as runs of contiguous pixels:
+    /// (x of the run's first pixel, its pixels). A row is one run.
     pub fn color_runs(&self, y: i32, w: usize) -> impl Iterator<Item = (usize, &[Rgba8])> {
-        let ty = y as usize / TILE;
-        let base_row = (y as usize % TILE) * TILE;
-        (0..w.div_ceil(TILE)).map(move |tx| {
-            let start = (ty * self.tiles_x + tx) * TILE_PIXELS + base_row;
-            let n = TILE.min(w - tx * TILE);
-            (tx * TILE, &self.color[start..start + n])
-        })
+        let start = self.index(0, y);
+        std::iter::once((0, &self.color[start..start + w]))
     }
 
     /// Overwrite one row of colour from `row` (length `width`).
     pub fn set_color_row(&mut self, y: i32, row: &[Rgba8]) {
-        let ty = y as usize / TILE;
-        let base_row = (y as usize % TILE) * TILE;
-        for (tx, chunk) in row.chunks(TILE).enumerate() {
-            let start = (ty * self.tiles_x + tx) * TILE_PIXELS + base_row;
-            self.color[start..start + chunk.len()].copy_from_slice(chunk);
-        }
+        let start = self.index(0, y);
+        self.color[start..start + row.len()].copy_from_slice(row);
     }
 
     pub fn read_depth(&self, x: i32, y: i32, w: i32, h: i32) -> Vec<u32> {

@@ -358,30 +358,37 @@ impl Rasterizer {
         }
         let prims = &self.prims;
         let states = &self.states;
-        let tiles = fb.tiles_mut();
+        let mut bands = fb.bands_mut();
         pool(self.threads).install(|| {
-            tiles
-                .into_par_iter()
-                .zip(bins.par_iter())
-                // One tile a job: a small scene's work sits in a few tiles, and halves
-                // of the tile list would leave a thread idle.
+            bands
+                .par_iter_mut()
+                .zip(bins.par_chunks(tiles_x))
+                // One band a job: a small scene's work sits in a few bands, and halves
+                // of the band list would leave a thread idle.
                 .with_max_len(1)
-                .for_each(|(mut tile, bin)| {
-                    for &i in bin {
-                        let (s, p) = &prims[i as usize];
-                        match p {
-                            Prim::Tri(t) => t.rasterize(&mut tile, &states[*s as usize]),
-                            Prim::Unset(..) | Prim::Culled => {}
-                            Prim::Line(l) => l.rasterize(&mut tile, &states[*s as usize]),
-                            Prim::Point(pt) => pt.rasterize(&mut tile, &states[*s as usize]),
-                            Prim::Sprite(sp) => sp.rasterize(&mut tile, &states[*s as usize]),
-                            Prim::Smooth(sm) => sm.rasterize(&mut tile, &states[*s as usize]),
-                            Prim::Clear(c) => tile.clear(c),
-                            Prim::Pixels(r) => r.rasterize(&mut tile, &states[*s as usize]),
+                .for_each(|(band, bins)| {
+                    for (tx, bin) in bins.iter().enumerate() {
+                        if bin.is_empty() {
+                            continue;
+                        }
+                        let mut tile = band.tile(tx);
+                        for &i in bin {
+                            let (s, p) = &prims[i as usize];
+                            match p {
+                                Prim::Tri(t) => t.rasterize(&mut tile, &states[*s as usize]),
+                                Prim::Unset(..) | Prim::Culled => {}
+                                Prim::Line(l) => l.rasterize(&mut tile, &states[*s as usize]),
+                                Prim::Point(pt) => pt.rasterize(&mut tile, &states[*s as usize]),
+                                Prim::Sprite(sp) => sp.rasterize(&mut tile, &states[*s as usize]),
+                                Prim::Smooth(sm) => sm.rasterize(&mut tile, &states[*s as usize]),
+                                Prim::Clear(c) => tile.clear(c),
+                                Prim::Pixels(r) => r.rasterize(&mut tile, &states[*s as usize]),
+                            }
                         }
                     }
                 });
         });
+        drop(bands);
         self.prims.clear();
         self.states.clear();
         self.bins = bins;

@@ -5,7 +5,7 @@
 //! per-fragment operations like any other, in submission order with the rest.
 
 use crate::fragment::texturing::TexCoord;
-use crate::framebuffer::{TILE, TileMut};
+use crate::framebuffer::TileMut;
 use crate::state::MAX_TEXTURE_UNITS;
 
 use super::DrawState;
@@ -93,8 +93,8 @@ impl PixelRect {
         let [rx0, ry0, rx1, ry1] = self.rect;
         let x0 = rx0.max(tile.x0);
         let y0 = ry0.max(tile.y0);
-        let x1 = rx1.min(tile.x0 + TILE as i32);
-        let y1 = ry1.min(tile.y0 + TILE as i32);
+        let x1 = rx1.min(tile.x1);
+        let y1 = ry1.min(tile.y1);
         let units = state.texturing.coord_units();
         // Texturing, then fog with the raster distance (Mesa's gallium drivers take a
         // fog coordinate of 0 here instead; measured with linear fog ending below 0).

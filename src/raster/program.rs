@@ -59,6 +59,11 @@ pub struct Program {
     pub attrs: (usize, usize),
     /// Only the depth test before a plain colour write.
     pub plain_ops: bool,
+    /// No fragment operation but the depth test reads the fragment's colour (no alpha
+    /// test, stencil, occlusion query or multisample operation): where no colour is
+    /// written (no colour buffer drawn, or every channel masked) the fragment is its
+    /// depth alone.
+    pub depth_only_ops: bool,
     pub quality: Quality,
 }
 
@@ -121,6 +126,10 @@ impl Program {
             sum_fog: sum_fog.is_some(),
             attrs: (lo, hi),
             plain_ops: state.ops.is_plain(),
+            depth_only_ops: state.ops.alpha_test.is_none()
+                && state.ops.stencil.is_none()
+                && state.ops.samples_passed.is_none()
+                && state.multisample.is_none(),
             quality: state.quality,
         }
     }
@@ -146,6 +155,47 @@ macro_rules! with_depth_test {
             }
         }
     };
+}
+
+impl Triangle {
+    /// A depth-only span (the shadow-map pattern: no colour written): no colour,
+    /// texture or fog work, only the depth test and write, with the depth of the same
+    /// plane (polygon offset included) as the full program's.
+    fn depth_span(&self, tile: &mut TileMut<'_>, state: &DrawState, y: i32, xa: i32, n: usize) {
+        let Some(func) = state.ops.depth_func else {
+            // No depth test: the depth buffer is not written (spec 4.1.6).
+            return;
+        };
+        let o = tile.offset(xa, y);
+        let Some(depth) = tile.depth.get_mut(o..o + n) else {
+            return;
+        };
+        let dl = &self.dl;
+        let g = state.pixel_grid;
+        let centre = |v: i32| (v.div_euclid(g) * g) as f64 + 0.5 * g as f64;
+        let dy = if g == 1 { y as f64 + 0.5 } else { centre(y) } - self.origin[1];
+        let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
+        let (z, max) = (&self.z, state.depth_max);
+        let mut zs = [0u32; TILE];
+        for (i, out) in zs[..n].iter_mut().enumerate() {
+            let x = xa + i as i32;
+            let dx = if g == 1 { x as f64 + 0.5 } else { centre(x) } - self.origin[0];
+            let (l1, l2) = ((dl[0][0] * dx + r1) as f32, (dl[1][0] * dx + r2) as f32);
+            let zf = z[0] + l1 * z[1] + l2 * z[2];
+            *out = if max <= i32::MAX as u32 {
+                depth_value_31(zf, max)
+            } else {
+                depth_value(zf, max)
+            };
+        }
+        let write = state.ops.depth_write;
+        with_depth_test!(func, |t| {
+            for (d, &z) in depth.iter_mut().zip(&zs[..n]) {
+                let pass = t(z, *d);
+                *d = if pass && write { z } else { *d };
+            }
+        })
+    }
 }
 
 /// One span's fragments, structure of arrays.
@@ -198,6 +248,9 @@ impl Triangle {
         let n = (xb - xa) as usize;
         debug_assert!(n <= TILE);
         let p = &self.program;
+        if p.depth_only_ops && (tile.color.is_empty() || state.ops.color_mask == [false; 4]) {
+            return self.depth_span(tile, state, y, xa, n);
+        }
         if self.w.is_none() {
             f.inv[..n].fill(1.0);
         }
@@ -993,6 +1046,9 @@ mod tests {
                 let mut t1 = TileMut {
                     x0: 0,
                     y0: 0,
+                    x1: TILE as i32,
+                    y1: 1,
+                    stride: TILE,
                     color: &mut c1,
                     color2: &mut [],
                     depth: &mut z1,
@@ -1004,6 +1060,9 @@ mod tests {
                 let mut t2 = TileMut {
                     x0: 0,
                     y0: 0,
+                    x1: TILE as i32,
+                    y1: 1,
+                    stride: TILE,
                     color: &mut c2,
                     color2: &mut [],
                     depth: &mut z2,
@@ -1045,6 +1104,9 @@ mod tests {
                 [(&mut c1, &mut z1), (&mut c2, &mut z2)].map(|(color, depth)| TileMut {
                     x0: 0,
                     y0: 0,
+                    x1: TILE as i32,
+                    y1: 1,
+                    stride: TILE,
                     color,
                     color2: &mut [],
                     depth,

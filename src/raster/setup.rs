@@ -11,7 +11,7 @@ use super::program::Program;
 use super::stipple::{LineStipple, PrimRaster};
 use super::{ATTR_TEX0, DrawState, NATTR, RASTER_ATTRS, WinVertex};
 use crate::fragment::texturing::{TexCoord, Texturing};
-use crate::framebuffer::{TILE, TileMut};
+use crate::framebuffer::TileMut;
 use crate::state::MAX_TEXTURE_UNITS;
 
 const SUBPIXEL_BITS: u32 = 8;
@@ -105,8 +105,7 @@ fn covered_run(row: &[i64; 3], step: &[i64; 3], width: i64) -> (i64, i64) {
 
 /// The part of `bbox` inside `tile`, or None when they do not meet.
 pub(super) fn in_tile(bbox: [i32; 4], tile: &TileMut<'_>) -> Option<[i32; 4]> {
-    let t = tile.x0 + TILE as i32;
-    let r = intersect(bbox, [tile.x0, tile.y0, t, tile.y0 + TILE as i32]);
+    let r = intersect(bbox, [tile.x0, tile.y0, tile.x1, tile.y1]);
     (r[0] < r[2] && r[1] < r[3]).then_some(r)
 }
 

@@ -184,14 +184,3 @@ pub fn quantize_to_u8(v: f32, bits: u8) -> u8 {
     let q = (v * max).round();
     (q * 255.0 / max).round() as u8
 }
-
-/// Stores a depth value with `bits` bits of precision (32 keeps the float).
-#[inline]
-pub fn quantize_depth(v: f32, bits: u8) -> f32 {
-    let v = if v > 0.0 { v.min(1.0) } else { 0.0 };
-    match bits {
-        16 => (v * 65535.0).round() / 65535.0,
-        24 => ((v as f64 * 16777215.0).round() / 16777215.0) as f32,
-        _ => v,
-    }
-}

@@ -1,17 +1,20 @@
 //! One image array of a texture (one level of one face): its size state (table 6.17)
 //! and its texels.
 
-use super::format::{BaseFormat, ComponentSizes, quantize_depth, quantize_to_u8};
+use super::format::{BaseFormat, ComponentSizes, quantize_to_u8};
 use crate::gl::*;
 
 /// Texel storage. Colour texels are kept already expanded to the texture source colour
 /// of table 3.21 (LUMINANCE L as (L, L, L, 1), ALPHA as (0, 0, 0, A), INTENSITY as
 /// (I, I, I, I), RGB with A = 1), so filtering works on four channels with no per-format
-/// branch and the result is directly Cs/As. Depth texels are floats in [0, 1].
+/// branch and the result is directly Cs/As. Depth texels are unsigned integers of the
+/// image's `depth_bits` (16 or 24), the representation the depth test uses, so a depth
+/// texture a framebuffer object draws into is tested and written where it lies; the
+/// sampler converts the texels it reads.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Texels {
     Color(Vec<[u8; 4]>),
-    Depth(Vec<f32>),
+    Depth(Vec<u32>),
     /// A proxy image: size state only.
     None,
 }
@@ -93,6 +96,18 @@ impl TexImage {
         Some(((z as usize * self.height as usize) + y as usize) * self.width as usize + x as usize)
     }
 
+    /// The image's texels are lent to a framebuffer object being drawn into (its
+    /// storage is empty until they come back): sampling it would be a feedback loop,
+    /// whose results GL leaves undefined; the texture then counts as incomplete.
+    pub fn is_lent(&self) -> bool {
+        let n = self.texel_count();
+        match &self.texels {
+            Texels::Color(v) => v.len() != n,
+            Texels::Depth(v) => v.len() != n,
+            Texels::None => false,
+        }
+    }
+
     /// The texel count of the whole array (border included).
     pub fn texel_count(&self) -> usize {
         self.width.max(0) as usize * self.height.max(0) as usize * self.depth.max(0) as usize
@@ -105,7 +120,10 @@ impl TexImage {
         let n = self.index(i, j, k)?;
         match &self.texels {
             Texels::Color(v) => v.get(n).map(|p| p.map(|c| c as f32 * (1.0 / 255.0))),
-            Texels::Depth(v) => v.get(n).map(|&d| [d, d, d, 1.0]),
+            Texels::Depth(v) => v.get(n).map(|&d| {
+                let d = depth_from_stored(&self.sizes, d);
+                [d, d, d, 1.0]
+            }),
             Texels::None => None,
         }
     }
@@ -131,7 +149,7 @@ impl TexImage {
                 }
             }
             Texels::Depth(v) => {
-                let d = v.get(n).copied().unwrap_or(0.0);
+                let d = depth_from_stored(&self.sizes, v.get(n).copied().unwrap_or(0));
                 [d, 0.0, 0.0, 1.0]
             }
             Texels::None => [0.0, 0.0, 0.0, 1.0],
@@ -143,7 +161,7 @@ impl TexImage {
     pub fn depth_texel(&self, i: i32, j: i32, k: i32) -> Option<f32> {
         let n = self.index(i, j, k)?;
         match &self.texels {
-            Texels::Depth(v) => v.get(n).copied(),
+            Texels::Depth(v) => v.get(n).map(|&d| depth_from_stored(&self.sizes, d)),
             _ => None,
         }
     }
@@ -189,10 +207,32 @@ pub fn store_color(base: BaseFormat, sizes: &ComponentSizes, p: [f32; 4]) -> [u8
     }
 }
 
-/// Stores a depth value (clamped, at the image's depth precision).
+/// Bits of a depth image's stored values: 16 for DEPTH_COMPONENT16, else 24 (the
+/// depth buffer's precision; DEPTH_COMPONENT32 is kept at 24 bits too).
 #[inline]
-pub fn store_depth(sizes: &ComponentSizes, d: f32) -> f32 {
-    quantize_depth(d, sizes[6])
+pub fn depth_bits(sizes: &ComponentSizes) -> u8 {
+    if sizes[6] == 16 { 16 } else { 24 }
+}
+
+/// Stores a depth value (clamped, at the image's depth precision) as the depth buffer
+/// holds it: round(d · (2^bits − 1)).
+#[inline]
+pub fn store_depth(sizes: &ComponentSizes, d: f32) -> u32 {
+    let v = if d > 0.0 { d.min(1.0) } else { 0.0 };
+    match depth_bits(sizes) {
+        16 => (v * 65535.0).round() as u32,
+        _ => (v as f64 * 16777215.0).round() as u32,
+    }
+}
+
+/// A stored depth value as the float in [0, 1] it stands for (the same float
+/// the image held as a float before depth texels were stored as integers).
+#[inline]
+pub fn depth_from_stored(sizes: &ComponentSizes, n: u32) -> f32 {
+    match depth_bits(sizes) {
+        16 => n as f32 / 65535.0,
+        _ => (n as f64 / 16777215.0) as f32,
+    }
 }
 
 /// Re-stores an already expanded, already quantised 8-bit value after filtering (used by

@@ -19,7 +19,7 @@ pub use format::{
     BaseFormat, ComponentSizes, GL_COMPRESSED_RED, GL_COMPRESSED_RG, base_internal_format,
     base_internal_format_for_copy, component_sizes, recorded_internal_format,
 };
-pub use image::{TexImage, Texels, is_depth_stencil_format, store_color};
+pub use image::{TexImage, Texels, depth_bits, is_depth_stencil_format, store_color};
 pub use object::{
     IDENTITY_SWIZZLE, SAMPLER_PNAMES, TexParams, TextureObject, face_index, faces_for_target,
     get_param, get_tex_level_parameter, get_tex_parameter, get_tex_parameter_i, is_complete,

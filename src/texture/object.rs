@@ -590,7 +590,7 @@ fn face_complete(levels: &[Option<Arc<TexImage>>], params: &TexParams, mipmapped
     let Some(Some(base)) = levels.get(b as usize) else {
         return false;
     };
-    if matches!(base.texels, Texels::None) {
+    if matches!(base.texels, Texels::None) || base.is_lent() {
         return false;
     }
     let (mut w, mut h, mut d) = (base.inner_width(), base.inner_height(), base.inner_depth());
@@ -609,6 +609,7 @@ fn face_complete(levels: &[Option<Arc<TexImage>>], params: &TexParams, mipmapped
             return false;
         };
         if !same_format(img, base)
+            || img.is_lent()
             || img.border != base.border
             || img.inner_width() != w
             || img.inner_height() != h

@@ -424,7 +424,7 @@ fn packed_stencil(
 
 fn empty_texels(base: BaseFormat, sizes: &[u8; 7], count: usize) -> Texels {
     if base == BaseFormat::DepthComponent {
-        Texels::Depth(vec![0.0; count])
+        Texels::Depth(vec![0; count])
     } else {
         Texels::Color(vec![store_color(base, sizes, [0.0; 4]); count])
     }
@@ -922,7 +922,7 @@ fn halve(src: &TexImage) -> TexImage {
             out.texels = Texels::Color(v);
         }
         Texels::Depth(_) => {
-            let mut v = vec![0.0f32; count];
+            let mut v = vec![0u32; count];
             for k in -bz..nd + bz {
                 for j in -by..nh + by {
                     for i in -b..nw + b {
