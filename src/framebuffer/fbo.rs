@@ -1,13 +1,33 @@
 //! Framebuffer objects and renderbuffers (GL_ARB_framebuffer_object,
 //! GL_EXT_framebuffer_object, GL_EXT_packed_depth_stencil).
 //!
-//! The images a framebuffer object draws into live in their attachments (texture
-//! levels, renderbuffers). While an object is the draw framebuffer, the context draws
-//! into a *mirror*: an ordinary tiled [`Framebuffer`] filled from the attachments, so
-//! the rasterizer needs nothing new. The mirror is written back into the attachments
-//! whenever their contents may be looked at (a binding or attachment change, glFlush,
-//! glGenerateMipmap, a read of another framebuffer), so sampling a texture after
-//! rendering into it sees the rendered pixels.
+//! **One storage for what is drawn and what is sampled.** A texture image, a
+//! renderbuffer and a window buffer hold pixels the same way: a linear image, rows
+//! bottom to top (`Vec<[u8; 4]>` colour, `Vec<u32>` depth at the buffer's bits,
+//! `Vec<u8>` stencil). While an object is the draw framebuffer, the context draws with
+//! a [`Framebuffer`] whose buffers *are* the attachments' storage: `build_mirror`
+//! moves each attachment's `Vec` into it (lends it), `write_back` moves it back, so
+//! binding, unbinding, switching objects, attaching, glGenerateMipmap and sampling what
+//! was just drawn copy no pixel, whatever the size (`tests/fbo_bind_cost.rs` counts
+//! the bytes copied, [`bytes_copied`]). Storage goes back whenever the attachment may be
+//! looked at through it (a binding or attachment change, a texture command, glFlush,
+//! a read of another framebuffer); the next draw lends it again, O(1). While lent an
+//! image is empty and counts as incomplete to the sampler (a feedback loop, whose
+//! results GL leaves undefined).
+//!
+//! Attachments whose stored form differs from the drawn one — luminance, intensity,
+//! alpha, RGB and fewer-than-8-bit colour formats (stored expanded or quantised),
+//! images with a border or 3D slices, attachments larger than the framebuffer — are
+//! still copied in and out, converted as before.
+//!
+//! Why linear storage rather than tiled: the sampler has a dozen fetch paths (fast
+//! 2D, per-fragment λ, 3D, cube maps, the general path), glTexSubImage, glGetTexImage,
+//! mipmap generation and every pixel read assume rows; a tiled layout for renderable
+//! images would have needed a tiled address in each of them. The rasterizer needed one
+//! change instead: a thread takes a band of 64 whole rows (disjoint `chunks_mut`
+//! slices, no `unsafe`) and draws its 64×64 tiles as rectangles of the band with the
+//! buffer's row stride. Multisample storage keeps its samples as a `scale`× larger
+//! image, so the same type will hold N samples a pixel.
 
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;

@@ -283,9 +283,17 @@ impl Rasterizer {
     }
 
     pub fn clear(&mut self, fb: &mut Framebuffer, op: ClearOp) {
-        if op.rect[0] < op.rect[2] && op.rect[1] < op.rect[3] {
-            self.push(fb, u32::MAX, Prim::Clear(op));
+        if op.rect[0] >= op.rect[2] || op.rect[1] >= op.rect[3] {
+            return;
         }
+        // A whole depth and stencil clear with nothing pending before it (a shadow
+        // map's): each buffer filled at once, as memset fills, rather than row by row
+        // of each tile. Colour clears stay queued: a present may take their colour.
+        if op.color.is_none() && op.rect == [0, 0, fb.width, fb.height] && self.prims.is_empty() {
+            pool(self.threads).install(|| fb.clear_whole(&op));
+            return;
+        }
+        self.push(fb, u32::MAX, Prim::Clear(op));
     }
 
     /// A pixel rectangle or bitmap (glDrawPixels, glCopyPixels, glBitmap).

@@ -170,23 +170,37 @@ impl Triangle {
         let Some(depth) = tile.depth.get_mut(o..o + n) else {
             return;
         };
+        // The barycentrics, z and the test a stage at a time (each loop vectorizes),
+        // with the arithmetic of `shade_span_in`, so the depths are the same bits.
         let dl = &self.dl;
         let g = state.pixel_grid;
         let centre = |v: i32| (v.div_euclid(g) * g) as f64 + 0.5 * g as f64;
         let dy = if g == 1 { y as f64 + 0.5 } else { centre(y) } - self.origin[1];
         let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
+        let (mut l1, mut l2) = ([0.0f32; TILE], [0.0f32; TILE]);
+        if g == 1 {
+            for i in 0..n {
+                let dx = (xa + i as i32) as f64 + 0.5 - self.origin[0];
+                l1[i] = (dl[0][0] * dx + r1) as f32;
+                l2[i] = (dl[1][0] * dx + r2) as f32;
+            }
+        } else {
+            for i in 0..n {
+                let dx = centre(xa + i as i32) - self.origin[0];
+                l1[i] = (dl[0][0] * dx + r1) as f32;
+                l2[i] = (dl[1][0] * dx + r2) as f32;
+            }
+        }
         let (z, max) = (&self.z, state.depth_max);
         let mut zs = [0u32; TILE];
-        for (i, out) in zs[..n].iter_mut().enumerate() {
-            let x = xa + i as i32;
-            let dx = if g == 1 { x as f64 + 0.5 } else { centre(x) } - self.origin[0];
-            let (l1, l2) = ((dl[0][0] * dx + r1) as f32, (dl[1][0] * dx + r2) as f32);
-            let zf = z[0] + l1 * z[1] + l2 * z[2];
-            *out = if max <= i32::MAX as u32 {
-                depth_value_31(zf, max)
-            } else {
-                depth_value(zf, max)
-            };
+        if max <= i32::MAX as u32 {
+            for i in 0..n {
+                zs[i] = depth_value_31(z[0] + l1[i] * z[1] + l2[i] * z[2], max);
+            }
+        } else {
+            for i in 0..n {
+                zs[i] = depth_value(z[0] + l1[i] * z[1] + l2[i] * z[2], max);
+            }
         }
         let write = state.ops.depth_write;
         with_depth_test!(func, |t| {
