@@ -4,7 +4,9 @@ environment names (PYOPENGL_OSMESA_LIBRARY): c_tests/mujoco_scene.py's scene, th
 camera of tests/mujoco.rs, steady frames after warm-up.
 
 Usage: mujoco_frames.py WIDTH HEIGHT SHADOWSIZE OFFSAMPLES SHADOWS(0/1) [FRAMES]
-Prints one line: the median, min and max ms a frame (render() with update_scene).
+Prints one line: the median, min and max wall-clock ms a frame (render() with
+update_scene), then the median CPU ms a frame of the whole process (every thread: the
+figure to compare on a machine others load).
 """
 
 import os
@@ -35,15 +37,20 @@ def main():
     opt = mujoco.MjvOption()
     with mujoco.Renderer(model, h, w) as r:
         r.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = bool(shadows)
-        times = []
+        times, cpu = [], []
         for i in range(frames + 5):
             t = time.perf_counter()
+            c = time.process_time()
             r.update_scene(data, camera, opt)
             r.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = bool(shadows)
             r.render()
             if i >= 5:
                 times.append((time.perf_counter() - t) * 1000)
-    print("%.2f %.2f %.2f" % (statistics.median(times), min(times), max(times)))
+                cpu.append((time.process_time() - c) * 1000)
+    print(
+        "%.2f %.2f %.2f %.2f"
+        % (statistics.median(times), min(times), max(times), statistics.median(cpu))
+    )
 
 
 if __name__ == "__main__":

@@ -1061,7 +1061,7 @@ impl Context {
         let surface = self.with_read_framebuffer(None, |c| {
             c.sync_color_buffers();
             c.flush();
-            Some(fbo::Surface::of(&c.fb))
+            Some(fbo::Surface::of(&c.fb, mask))
         });
         self.fbo.blitting = false;
         self.fbo.raw_samples = false;

@@ -1039,22 +1039,29 @@ pub struct Surface {
 }
 
 impl Surface {
-    pub fn of(fb: &Framebuffer) -> Surface {
+    /// The buffers of `fb` a blit of `mask` reads (the others stay empty).
+    pub fn of(fb: &Framebuffer, mask: GLbitfield) -> Surface {
         let (w, h) = (fb.width.max(0), fb.height.max(0));
+        let n = w as usize * h as usize;
+        let whole = |on: bool, len: usize| on && len >= n;
         Surface {
             width: w,
             height: h,
-            color: fb.read_color(0, 0, w, h),
-            depth: if fb.depth.is_empty() {
-                Vec::new()
+            color: if mask & GL_COLOR_BUFFER_BIT != 0 {
+                fb.read_color(0, 0, w, h)
             } else {
-                fb.read_depth(0, 0, w, h)
+                Vec::new()
+            },
+            depth: if whole(mask & GL_DEPTH_BUFFER_BIT != 0, fb.depth.len()) {
+                fb.depth[..n].to_vec()
+            } else {
+                Vec::new()
             },
             depth_max: fb.depth_max(),
-            stencil: if fb.stencil.is_empty() {
-                Vec::new()
+            stencil: if whole(mask & GL_STENCIL_BUFFER_BIT != 0, fb.stencil.len()) {
+                fb.stencil[..n].to_vec()
             } else {
-                fb.read_stencil(0, 0, w, h)
+                Vec::new()
             },
         }
     }
@@ -1101,6 +1108,52 @@ pub fn blit(src: &Surface, dst: &mut Framebuffer, b: &Blit) {
     let at = |x: i32, y: i32| -> Option<usize> {
         (x >= 0 && y >= 0 && x < src.width && y < src.height).then(|| (y * src.width + x) as usize)
     };
+    // One source pixel a destination pixel, neither flipped (a resolve, a copy):
+    // NEAREST and LINEAR both take the pixel the centre lands on, a row at a time.
+    if sx_scale == 1.0 && sy_scale == 1.0 {
+        let (ox, oy) = (b.src[0] - dx0, b.src[1] - dy0);
+        let same_depth = sdmax == ddmax;
+        for y in y_lo..y_hi {
+            let sy = y + oy;
+            if sy < 0 || sy >= src.height {
+                continue;
+            }
+            // The destination columns whose source lies inside the read framebuffer.
+            let xa = x_lo.max(-ox);
+            let xb = x_hi.min(src.width - ox);
+            if xa >= xb {
+                continue;
+            }
+            let (s0, d0, n) = (
+                (sy * src.width + xa + ox) as usize,
+                dst.index(xa, y),
+                (xb - xa) as usize,
+            );
+            if b.color && !src.color.is_empty() {
+                let row = &src.color[s0..s0 + n];
+                if draw_front && !dst.color.is_empty() {
+                    dst.color[d0..d0 + n].copy_from_slice(row);
+                }
+                if draw_back {
+                    dst.back[d0..d0 + n].copy_from_slice(row);
+                }
+            }
+            if b.depth && !dst.depth.is_empty() && !src.depth.is_empty() {
+                let (from, to) = (&src.depth[s0..s0 + n], &mut dst.depth[d0..d0 + n]);
+                if same_depth {
+                    to.copy_from_slice(from);
+                } else {
+                    for (t, &f) in to.iter_mut().zip(from) {
+                        *t = ((f as f64 / sdmax) * ddmax).round() as u32;
+                    }
+                }
+            }
+            if b.stencil && !dst.stencil.is_empty() && !src.stencil.is_empty() {
+                dst.stencil[d0..d0 + n].copy_from_slice(&src.stencil[s0..s0 + n]);
+            }
+        }
+        return;
+    }
     for y in y_lo..y_hi {
         let sy = sy0 + (y as f64 + 0.5 - dy0 as f64) * sy_scale;
         for x in x_lo..x_hi {
