@@ -199,6 +199,13 @@ impl Context {
         self.vertex_dirty |= groups & Dirty::VERTEX_PROGRAM;
     }
 
+    /// Drop the fragment snapshot and the samplers now (both hold the textures they
+    /// sample), so that a framebuffer object's attached images are held by their
+    /// textures alone and can be lent without a copy.
+    pub(crate) fn forget_draw_state(&mut self) {
+        self.invalidate(Dirty::DRAW_STATE | Dirty::SAMPLERS);
+    }
+
     /// Give the context a framebuffer of this size (OSMesaMakeCurrent, a resize).
     /// Err when its memory cannot be had: the framebuffer and state stay as they were.
     pub fn resize(&mut self, width: i32, height: i32) -> Result<(), OutOfMemory> {

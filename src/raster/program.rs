@@ -59,6 +59,11 @@ pub struct Program {
     pub attrs: (usize, usize),
     /// Only the depth test before a plain colour write.
     pub plain_ops: bool,
+    /// No fragment operation but the depth test reads the fragment's colour (no alpha
+    /// test, stencil, occlusion query or multisample operation): where no colour is
+    /// written (no colour buffer drawn, or every channel masked) the fragment is its
+    /// depth alone.
+    pub depth_only_ops: bool,
     pub quality: Quality,
 }
 
@@ -121,6 +126,10 @@ impl Program {
             sum_fog: sum_fog.is_some(),
             attrs: (lo, hi),
             plain_ops: state.ops.is_plain(),
+            depth_only_ops: state.ops.alpha_test.is_none()
+                && state.ops.stencil.is_none()
+                && state.ops.samples_passed.is_none()
+                && state.multisample.is_none(),
             quality: state.quality,
         }
     }
@@ -146,6 +155,61 @@ macro_rules! with_depth_test {
             }
         }
     };
+}
+
+impl Triangle {
+    /// A depth-only span (the shadow-map pattern: no colour written): no colour,
+    /// texture or fog work, only the depth test and write, with the depth of the same
+    /// plane (polygon offset included) as the full program's.
+    fn depth_span(&self, tile: &mut TileMut<'_>, state: &DrawState, y: i32, xa: i32, n: usize) {
+        let Some(func) = state.ops.depth_func else {
+            // No depth test: the depth buffer is not written (spec 4.1.6).
+            return;
+        };
+        let o = tile.offset(xa, y);
+        let Some(depth) = tile.depth.get_mut(o..o + n) else {
+            return;
+        };
+        // The barycentrics, z and the test a stage at a time (each loop vectorizes),
+        // with the arithmetic of `shade_span_in`, so the depths are the same bits.
+        let dl = &self.dl;
+        let g = state.pixel_grid;
+        let centre = |v: i32| (v.div_euclid(g) * g) as f64 + 0.5 * g as f64;
+        let dy = if g == 1 { y as f64 + 0.5 } else { centre(y) } - self.origin[1];
+        let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
+        let (mut l1, mut l2) = ([0.0f32; TILE], [0.0f32; TILE]);
+        if g == 1 {
+            for i in 0..n {
+                let dx = (xa + i as i32) as f64 + 0.5 - self.origin[0];
+                l1[i] = (dl[0][0] * dx + r1) as f32;
+                l2[i] = (dl[1][0] * dx + r2) as f32;
+            }
+        } else {
+            for i in 0..n {
+                let dx = centre(xa + i as i32) - self.origin[0];
+                l1[i] = (dl[0][0] * dx + r1) as f32;
+                l2[i] = (dl[1][0] * dx + r2) as f32;
+            }
+        }
+        let (z, max) = (&self.z, state.depth_max);
+        let mut zs = [0u32; TILE];
+        if max <= i32::MAX as u32 {
+            for i in 0..n {
+                zs[i] = depth_value_31(z[0] + l1[i] * z[1] + l2[i] * z[2], max);
+            }
+        } else {
+            for i in 0..n {
+                zs[i] = depth_value(z[0] + l1[i] * z[1] + l2[i] * z[2], max);
+            }
+        }
+        let write = state.ops.depth_write;
+        with_depth_test!(func, |t| {
+            for (d, &z) in depth.iter_mut().zip(&zs[..n]) {
+                let pass = t(z, *d);
+                *d = if pass && write { z } else { *d };
+            }
+        })
+    }
 }
 
 /// One span's fragments, structure of arrays.
@@ -198,6 +262,9 @@ impl Triangle {
         let n = (xb - xa) as usize;
         debug_assert!(n <= TILE);
         let p = &self.program;
+        if p.depth_only_ops && (tile.color.is_empty() || state.ops.color_mask == [false; 4]) {
+            return self.depth_span(tile, state, y, xa, n);
+        }
         if self.w.is_none() {
             f.inv[..n].fill(1.0);
         }
@@ -1023,6 +1090,9 @@ mod tests {
                 let mut t1 = TileMut {
                     x0: 0,
                     y0: 0,
+                    x1: TILE as i32,
+                    y1: 1,
+                    stride: TILE,
                     color: &mut c1,
                     color2: &mut [],
                     depth: &mut z1,
@@ -1034,6 +1104,9 @@ mod tests {
                 let mut t2 = TileMut {
                     x0: 0,
                     y0: 0,
+                    x1: TILE as i32,
+                    y1: 1,
+                    stride: TILE,
                     color: &mut c2,
                     color2: &mut [],
                     depth: &mut z2,
@@ -1075,6 +1148,9 @@ mod tests {
                 [(&mut c1, &mut z1), (&mut c2, &mut z2)].map(|(color, depth)| TileMut {
                     x0: 0,
                     y0: 0,
+                    x1: TILE as i32,
+                    y1: 1,
+                    stride: TILE,
                     color,
                     color2: &mut [],
                     depth,
