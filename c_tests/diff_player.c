@@ -1,171 +1,688 @@
-/* diff_player: plays an op script (one GL op a line) into a 64x64 OSMesa RGBA
- * buffer, prints glGetError after every op outside Begin/End, and writes the
- * image as PPM. tests/differential.rs runs it on softgl and on Mesa.
- * DIFF_STRIP_BORDER=1 uploads bordered textures without their border, as Mesa's
- * gallium drivers store them.
- * usage: diff_player SCRIPT OUT.ppm */
+/* diff_player: replays a trace (one GL or GLU call a line) into a 64x64 OSMesa RGBA
+ * context with depth, stencil and accumulation buffers, and prints, a line per call,
+ * what the call returned or wrote and glGetError after it; at the end it writes the
+ * colour buffer as PPM. Compiled against Mesa's OSMesa and GLU; the same binary runs on
+ * softgl through a folder of its names on LD_LIBRARY_PATH (src/tools/diff).
+ *
+ * A line is `glName ARG...` or `gluName ARG...` (see scripts/gen_diff_calls.py for the
+ * argument forms); `#` starts a comment. GLU calls take the player's one quadric and
+ * tessellator: gluQuadricDrawStyle/Normals/Orientation/Texture, gluSphere, gluCylinder,
+ * gluDisk, gluPartialDisk; gluTessPolygon WINDING BOUNDARY_ONLY NX NY NZ [x,y,z,...]
+ * [...] (a contour an array) draws through glBegin/glVertex/glEnd with a combine
+ * callback; gluBuild1DMipmaps/gluBuild2DMipmaps, gluPerspective, gluLookAt,
+ * gluOrtho2D.
+ *
+ * DIFF_NEUTRAL=ID,ID... turns on workarounds for known Mesa deviations
+ * (c_tests/mesa_deviations.txt): each replays the trace in a way the spec says draws
+ * the same, or that leaves out the one stage Mesa gets wrong, so that a difference
+ * that goes away with it is that deviation.
+ *
+ * usage: diff_player TRACE OUT.ppm */
+#define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/glu.h>
+#include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define W 64
 #define H 64
+#define MAXTOK 4096
 
-static GLubyte texels[64 * 64 * 4];
+struct enum_name { const char *name; unsigned value; };
+struct call { const char *name; void (*fn)(void); };
+
+enum kind { K_F, K_D, K_I, K_UI, K_S, K_US, K_B, K_UB, K_RAW };
+
+static char *tok[MAXTOK];
+static int ntok, lineno;
+static const char *cmd;
+
+static void fail(const char *what) {
+    fprintf(stderr, "line %d: %s: %s\n", lineno, cmd ? cmd : "", what);
+    exit(2);
+}
+
+static void need(int n) {
+    if (ntok - 1 < n) fail("too few arguments");
+}
+
+static const struct enum_name GLU_ENUMS[] = {
+    {"GLU_FILL", GLU_FILL}, {"GLU_LINE", GLU_LINE}, {"GLU_POINT", GLU_POINT},
+    {"GLU_SILHOUETTE", GLU_SILHOUETTE}, {"GLU_SMOOTH", GLU_SMOOTH}, {"GLU_FLAT", GLU_FLAT},
+    {"GLU_NONE", GLU_NONE}, {"GLU_OUTSIDE", GLU_OUTSIDE}, {"GLU_INSIDE", GLU_INSIDE},
+    {"GLU_TESS_WINDING_ODD", GLU_TESS_WINDING_ODD},
+    {"GLU_TESS_WINDING_NONZERO", GLU_TESS_WINDING_NONZERO},
+    {"GLU_TESS_WINDING_POSITIVE", GLU_TESS_WINDING_POSITIVE},
+    {"GLU_TESS_WINDING_NEGATIVE", GLU_TESS_WINDING_NEGATIVE},
+    {"GLU_TESS_WINDING_ABS_GEQ_TWO", GLU_TESS_WINDING_ABS_GEQ_TWO},
+};
+
+static const struct enum_name *ENUM_TABLE;
+static size_t ENUM_COUNT;
+
+static int by_name(const void *k, const void *e) {
+    return strcmp((const char *)k, ((const struct enum_name *)e)->name);
+}
+
+/* An enum name, or names joined by |, as a number; 0 when it is not one. */
+static int enum_value(const char *t, long long *v) {
+    if (strncmp(t, "GL", 2) != 0) return 0;
+    *v = 0;
+    char name[128];
+    while (*t) {
+        size_t n = strcspn(t, "|");
+        if (n >= sizeof name) fail("enum name too long");
+        memcpy(name, t, n);
+        name[n] = 0;
+        const struct enum_name *e = bsearch(name, ENUM_TABLE, ENUM_COUNT, sizeof *e, by_name);
+        if (!e) {
+            e = NULL;
+            for (size_t i = 0; i < sizeof GLU_ENUMS / sizeof *GLU_ENUMS; i++)
+                if (!strcmp(GLU_ENUMS[i].name, name)) e = &GLU_ENUMS[i];
+        }
+        if (!e) fail("unknown enum name");
+        *v |= e->value;
+        t += n + (t[n] == '|');
+    }
+    return 1;
+}
+
+static long long to_int(const char *t) {
+    long long v;
+    if (enum_value(t, &v)) return v;
+    if (!strcmp(t, "true")) return 1;
+    if (!strcmp(t, "false")) return 0;
+    char *end;
+    long long i = strtoll(t, &end, 0);
+    if (*end == 0 && end != t) return i;
+    double d = strtod(t, &end);
+    if (end == t) fail("not a number");
+    if (d != d) return 0;
+    if (d >= 9.2e18) return INT64_MAX;
+    if (d <= -9.2e18) return INT64_MIN;
+    return (long long)d;
+}
+
+static double to_float(const char *t) {
+    long long v;
+    if (enum_value(t, &v)) return (double)v;
+    char *end;
+    double d = strtod(t, &end);
+    if (end == t) fail("not a number");
+    return d;
+}
+
+static long long I(int i) { return to_int(tok[i + 1]); }
+static double F(int i) { return to_float(tok[i + 1]); }
+
+static size_t kind_size(enum kind k) {
+    switch (k) {
+    case K_F: return 4;
+    case K_D: return 8;
+    case K_I: case K_UI: return 4;
+    case K_S: case K_US: return 2;
+    default: return 1;
+    }
+}
+
+static uint64_t rng_state;
+static unsigned rnd(void) {
+    rng_state ^= rng_state >> 12;
+    rng_state ^= rng_state << 25;
+    rng_state ^= rng_state >> 27;
+    return (unsigned)((rng_state * 0x2545F4914F6CDD1Dull) >> 32);
+}
+
+/* Data for a `const T *` argument. Never freed: vertex arrays keep pointers. */
+static void *P(int i, enum kind k) {
+    const char *t = tok[i + 1];
+    if (!strcmp(t, "NULL")) return NULL;
+    if (!strncmp(t, "off:", 4)) return (void *)(uintptr_t)strtoull(t + 4, NULL, 0);
+    if (!strncmp(t, "@img:", 5)) {
+        /* W x H x D texels of C bytes, rows packed to 4 bytes (padded to 8 in the
+         * allocation, so any unpack alignment stays inside): 2x2 checks of two
+         * colours of the seed's, the alpha a gradient. */
+        int w, h, d, c;
+        unsigned seed;
+        if (sscanf(t + 5, "%d:%d:%d:%d:%u", &w, &h, &d, &c, &seed) != 5 || w < 0 || h < 0 ||
+            d < 0 || c < 1 || c > 8 || w > 4096 || h > 4096 || d > 256)
+            fail("bad @img");
+        size_t row4 = ((size_t)w * c + 3) / 4 * 4, row8 = ((size_t)w * c + 7) / 8 * 8;
+        size_t n = row8 * h * (d ? d : 1) + 64;
+        unsigned char *b = malloc(n);
+        if (!b) fail("out of memory");
+        rng_state = seed * 2654435761u + 1;
+        unsigned char ca[8], cb[8];
+        for (int j = 0; j < 8; j++) ca[j] = rnd(), cb[j] = rnd();
+        for (size_t o = 0; o < n; o++) {
+            size_t r = o / row4, x = (o % row4) / c, j = (o % row4) % c;
+            int odd = ((x >> 1) ^ (r >> 1)) & 1;
+            unsigned char v = odd ? ca[j] : cb[j];
+            if (c == 4 && j == 3) v = (unsigned char)(255 - (x * 255 / (w ? w : 1)) / 2);
+            b[o] = v;
+        }
+        return b;
+    }
+    if (!strncmp(t, "@bytes:", 7)) {
+        size_t n;
+        unsigned seed;
+        if (sscanf(t + 7, "%zu:%u", &n, &seed) != 2 || n > (1u << 24)) fail("bad @bytes");
+        unsigned char *b = malloc(n + 64);
+        if (!b) fail("out of memory");
+        rng_state = seed * 2654435761u + 7;
+        for (size_t o = 0; o < n + 64; o++) b[o] = rnd();
+        return b;
+    }
+    /* An inline array, its element type named for void pointers. */
+    static const struct { const char *p; enum kind k; } pre[] = {
+        {"f[", K_F}, {"d[", K_D}, {"i[", K_I}, {"ui[", K_UI}, {"s[", K_S},
+        {"us[", K_US}, {"b[", K_B}, {"ub[", K_UB}};
+    for (size_t j = 0; j < sizeof pre / sizeof *pre; j++)
+        if (!strncmp(t, pre[j].p, strlen(pre[j].p))) {
+            k = pre[j].k;
+            t += strlen(pre[j].p) - 1;
+        }
+    if (t[0] != '[') fail("expected an array");
+    if (k == K_RAW) k = K_UB;
+    size_t cap = 16, n = 0, es = kind_size(k);
+    unsigned char *b = calloc(cap + 16, es);
+    const char *p = t + 1;
+    char item[128];
+    while (*p && *p != ']') {
+        size_t m = strcspn(p, ",]");
+        if (m >= sizeof item) fail("array item too long");
+        memcpy(item, p, m);
+        item[m] = 0;
+        p += m + (p[m] == ',');
+        if (n == cap) {
+            cap *= 2;
+            b = realloc(b, (cap + 16) * es);
+            memset(b + n * es, 0, (cap + 16 - n) * es);
+        }
+        void *e = b + n * es;
+        switch (k) {
+        case K_F: *(GLfloat *)e = (GLfloat)to_float(item); break;
+        case K_D: *(GLdouble *)e = to_float(item); break;
+        case K_I: *(GLint *)e = (GLint)to_int(item); break;
+        case K_UI: *(GLuint *)e = (GLuint)to_int(item); break;
+        case K_S: *(GLshort *)e = (GLshort)to_int(item); break;
+        case K_US: *(GLushort *)e = (GLushort)to_int(item); break;
+        case K_B: *(GLbyte *)e = (GLbyte)to_int(item); break;
+        default: *(GLubyte *)e = (GLubyte)to_int(item); break;
+        }
+        n++;
+    }
+    return b;
+}
+
+/* The buffer a command writes, and what is printed of it. */
+static union { unsigned char b[1 << 16]; double align; } outbuf;
+static char line_out[1 << 16];
+static size_t out_len;
+
+static void say(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+#include <stdarg.h>
+static void say(const char *fmt, ...) {
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(line_out + out_len, sizeof line_out - out_len, fmt, ap);
+    va_end(ap);
+    if (n > 0) out_len += (size_t)n < sizeof line_out - out_len ? (size_t)n : 0;
+}
+
+static void sayf(double v) {
+    if (v != v) say(" nan");
+    else if (isinf(v)) say(v > 0 ? " inf" : " -inf");
+    else say(" %.6g", v == 0 ? 0.0 : v);
+}
+
+static void *OUT(enum kind k) {
+    (void)k;
+    memset(outbuf.b, 0xAB, sizeof outbuf.b);
+    return outbuf.b;
+}
+
+/* Typed values up to the first one left as the fill (at most 32); bytes and raw data
+ * as a hash of the whole buffer. */
+static void print_out(enum kind k) {
+    say(" out");
+    if (k == K_UB || k == K_RAW || k == K_B) {
+        uint64_t h = 1469598103934665603ull;
+        for (size_t i = 0; i < sizeof outbuf.b; i++) h = (h ^ outbuf.b[i]) * 1099511628211ull;
+        say(" #%016llx", (unsigned long long)h);
+        return;
+    }
+    size_t es = kind_size(k);
+    static const unsigned char fill[8] = {0xAB, 0xAB, 0xAB, 0xAB, 0xAB, 0xAB, 0xAB, 0xAB};
+    for (int i = 0; i < 32; i++) {
+        const unsigned char *e = outbuf.b + i * es;
+        if (!memcmp(e, fill, es)) break;
+        switch (k) {
+        case K_F: sayf(*(const GLfloat *)e); break;
+        case K_D: sayf(*(const GLdouble *)e); break;
+        case K_I: say(" %d", *(const GLint *)e); break;
+        case K_UI: say(" %u", *(const GLuint *)e); break;
+        case K_S: say(" %d", *(const GLshort *)e); break;
+        case K_US: say(" %u", *(const GLushort *)e); break;
+        default: break;
+        }
+    }
+}
+
+static void print_ret_i(long long v) { say(" ret %lld", v); }
+static void print_ret_f(double v) __attribute__((unused));
+static void print_ret_f(double v) { say(" ret"); sayf(v); }
+
+#include "diff_calls.h"
+
+/* ---- by hand: buffers GL keeps ---- */
+
+static GLfloat *feedback;
+static GLuint *selection;
+static GLint buffer_size;
+
+static void w_glFeedbackBuffer(void) {
+    need(3);
+    GLint n = (GLint)I(0);
+    buffer_size = n > 0 && n < (1 << 20) ? n : 0;
+    feedback = calloc((size_t)buffer_size + 1, sizeof *feedback);
+    glFeedbackBuffer((GLsizei)n, (GLenum)I(1), n > 0 && n < (1 << 20) ? feedback : NULL);
+}
+
+static void w_glSelectBuffer(void) {
+    need(2);
+    GLint n = (GLint)I(0);
+    buffer_size = n > 0 && n < (1 << 20) ? n : 0;
+    selection = calloc((size_t)buffer_size + 1, sizeof *selection);
+    glSelectBuffer((GLsizei)n, n > 0 && n < (1 << 20) ? selection : NULL);
+}
+
+/* The mode left decides what the returned count counts: print those values. */
+static void w_glRenderMode(void) {
+    need(1);
+    GLint mode;
+    glGetIntegerv(GL_RENDER_MODE, &mode);
+    GLint n = glRenderMode((GLenum)I(0));
+    say(" ret %d", n);
+    if (n > 0 && n <= buffer_size) {
+        say(" out");
+        for (GLint i = 0; i < n; i++) {
+            if (mode == GL_FEEDBACK && feedback) sayf(feedback[i]);
+            else if (mode == GL_SELECT && selection) say(" %u", selection[i]);
+        }
+    }
+}
+
+/* ---- GLU ---- */
+
+static GLUquadric *quadric;
+static GLUtesselator *tess;
+
+static void w_gluQuadricDrawStyle(void) { need(1); gluQuadricDrawStyle(quadric, (GLenum)I(0)); }
+static void w_gluQuadricNormals(void) { need(1); gluQuadricNormals(quadric, (GLenum)I(0)); }
+static void w_gluQuadricOrientation(void) { need(1); gluQuadricOrientation(quadric, (GLenum)I(0)); }
+static void w_gluQuadricTexture(void) { need(1); gluQuadricTexture(quadric, (GLboolean)I(0)); }
+static void w_gluSphere(void) { need(3); gluSphere(quadric, F(0), (GLint)I(1), (GLint)I(2)); }
+static void w_gluCylinder(void) {
+    need(5);
+    gluCylinder(quadric, F(0), F(1), F(2), (GLint)I(3), (GLint)I(4));
+}
+static void w_gluDisk(void) { need(4); gluDisk(quadric, F(0), F(1), (GLint)I(2), (GLint)I(3)); }
+static void w_gluPartialDisk(void) {
+    need(6);
+    gluPartialDisk(quadric, F(0), F(1), (GLint)I(2), (GLint)I(3), F(4), F(5));
+}
+static void w_gluPerspective(void) { need(4); gluPerspective(F(0), F(1), F(2), F(3)); }
+static void w_gluOrtho2D(void) { need(4); gluOrtho2D(F(0), F(1), F(2), F(3)); }
+static void w_gluLookAt(void) {
+    need(9);
+    gluLookAt(F(0), F(1), F(2), F(3), F(4), F(5), F(6), F(7), F(8));
+}
+static void w_gluBuild1DMipmaps(void) {
+    need(6);
+    say(" ret %d", gluBuild1DMipmaps((GLenum)I(0), (GLint)I(1), (GLint)I(2), (GLenum)I(3),
+                                     (GLenum)I(4), P(5, K_RAW)));
+}
+static void w_gluBuild2DMipmaps(void) {
+    need(7);
+    say(" ret %d", gluBuild2DMipmaps((GLenum)I(0), (GLint)I(1), (GLint)I(2), (GLint)I(3),
+                                     (GLenum)I(4), (GLenum)I(5), P(6, K_RAW)));
+}
+
+static void GLAPIENTRY tess_begin(GLenum m) { glBegin(m); }
+static void GLAPIENTRY tess_vertex(void *v) { glVertex3dv(v); }
+static void GLAPIENTRY tess_end(void) { glEnd(); }
+static void GLAPIENTRY tess_combine(GLdouble c[3], void *d[4], GLfloat w[4], void **out) {
+    (void)d, (void)w;
+    GLdouble *v = malloc(3 * sizeof *v);
+    memcpy(v, c, 3 * sizeof *v);
+    *out = v;
+}
+static int tess_errors;
+static void GLAPIENTRY tess_error(GLenum e) { tess_errors++, say(" tess_error %u", e); }
+
+static void w_gluTessPolygon(void) {
+    need(5);
+    gluTessProperty(tess, GLU_TESS_WINDING_RULE, (GLdouble)I(0));
+    gluTessProperty(tess, GLU_TESS_BOUNDARY_ONLY, (GLdouble)I(1));
+    gluTessNormal(tess, F(2), F(3), F(4));
+    gluTessBeginPolygon(tess, NULL);
+    for (int c = 5; c < ntok - 1; c++) {
+        GLdouble *v = P(c, K_D);
+        size_t n = 0;
+        for (const char *p = tok[c + 1]; *p; p++) n += *p == ',';
+        n = (n + 1) / 3;
+        gluTessBeginContour(tess);
+        for (size_t i = 0; i < n; i++) gluTessVertex(tess, v + 3 * i, v + 3 * i);
+        gluTessEndContour(tess);
+    }
+    gluTessEndPolygon(tess);
+}
+
+static const struct call GLU_CALLS[] = {
+    {"gluBuild1DMipmaps", w_gluBuild1DMipmaps}, {"gluBuild2DMipmaps", w_gluBuild2DMipmaps},
+    {"gluCylinder", w_gluCylinder}, {"gluDisk", w_gluDisk}, {"gluLookAt", w_gluLookAt},
+    {"gluOrtho2D", w_gluOrtho2D}, {"gluPartialDisk", w_gluPartialDisk},
+    {"gluPerspective", w_gluPerspective}, {"gluQuadricDrawStyle", w_gluQuadricDrawStyle},
+    {"gluQuadricNormals", w_gluQuadricNormals},
+    {"gluQuadricOrientation", w_gluQuadricOrientation},
+    {"gluQuadricTexture", w_gluQuadricTexture}, {"gluSphere", w_gluSphere},
+    {"gluTessPolygon", w_gluTessPolygon}, {"glFeedbackBuffer", w_glFeedbackBuffer},
+    {"glRenderMode", w_glRenderMode}, {"glSelectBuffer", w_glSelectBuffer},
+};
+
+static int by_call(const void *k, const void *e) {
+    return strcmp((const char *)k, ((const struct call *)e)->name);
+}
+
+/* ---- workarounds for known Mesa deviations (DIFF_NEUTRAL) ---- */
+
+static char neutral[1024];
+static int neutral_on(const char *id) {
+    size_t n = strlen(id);
+    for (const char *p = neutral; (p = strstr(p, id)); p += n)
+        if ((p == neutral || p[-1] == ',') && (p[n] == 0 || p[n] == ','))
+            return 1;
+    return 0;
+}
+
+static int list_depth;                   /* compiling a display list */
+static int list_begin;                   /* between glBegin and glEnd, compiling */
+
+/* Calls that set a current vertex attribute. */
+static int attribute(const char *name) {
+    static const char *const a[] = {"glColor", "glSecondaryColor", "glNormal", "glTexCoord",
+                                    "glMultiTexCoord", "glFogCoord", "glEdgeFlag", "glMaterial",
+                                    "glIndex"};
+    for (size_t i = 0; i < sizeof a / sizeof *a; i++)
+        if (!strncmp(name, a[i], strlen(a[i]))) return 1;
+    return 0;
+}
+
+static void dispatch(void);
+static char **held[256];
+static int held_n[256], nheld;
+
+static void hold(void) {
+    if (nheld == 256) fail("too many held calls");
+    held[nheld] = malloc(ntok * sizeof *held[nheld]);
+    for (int i = 0; i < ntok; i++) held[nheld][i] = strdup(tok[i]);
+    held_n[nheld++] = ntok;
+}
+
+static void replay_held(void) {
+    char *saved_tok[64];
+    int saved_n = ntok < 64 ? ntok : 64;
+    const char *saved_cmd = cmd;
+    memcpy(saved_tok, tok, saved_n * sizeof *tok);
+    for (int h = 0; h < nheld; h++) {
+        ntok = held_n[h];
+        for (int i = 0; i < ntok && i < MAXTOK; i++) tok[i] = held[h][i];
+        cmd = tok[0];
+        dispatch();
+    }
+    nheld = 0;
+    ntok = saved_n;
+    memcpy(tok, saved_tok, saved_n * sizeof *tok);
+    cmd = saved_cmd;
+}
+static GLboolean pushed_lights[16][8];   /* GL_LIGHTn at each glPushAttrib(ENABLE_BIT) */
+static GLbitfield pushed_bits[16];
+static int attrib_depth;
+static GLboolean saved[16];
+
+/* Set the current colour again, by way of another so that it is a change. */
+static void recolor(void) {
+    GLfloat c[4];
+    glGetFloatv(GL_CURRENT_COLOR, c);
+    glColor4f(1 - c[0], 1 - c[1], 1 - c[2], 1 - c[3]);
+    GLfloat flushed[4]; /* a query makes the other colour current before the next */
+    glGetFloatv(GL_CURRENT_COLOR, flushed);
+    glColor4fv(c);
+}
+
+static GLuint executed_list; /* a GL_COMPILE_AND_EXECUTE list compiled as GL_COMPILE */
+
+/* Calls that make fragments (or a list that may). */
+static int draws(const char *name) {
+    static const char *const d[] = {"glBegin", "glRect", "glDraw", "glMultiDraw", "glCallList",
+                                    "glBitmap", "glCopyPixels", "glEvalMesh", "gluSphere",
+                                    "gluCylinder", "gluDisk", "gluPartialDisk", "gluTessPolygon"};
+    for (size_t i = 0; i < sizeof d / sizeof *d; i++)
+        if (!strncmp(name, d[i], strlen(d[i]))) return 1;
+    return 0;
+}
+
+/* Per unit, the texture targets below the highest enabled one, disabled for a draw. */
+static const GLenum TARGETS[4] = {GL_TEXTURE_CUBE_MAP, GL_TEXTURE_3D, GL_TEXTURE_2D, GL_TEXTURE_1D};
+static int lowered[4]; /* bit k: TARGETS[k] was disabled */
+static int lowered_any;
+
+static void lower_targets(void) {
+    GLint active;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    for (int u = 0; u < 4; u++) {
+        glActiveTexture(GL_TEXTURE0 + u);
+        int seen = 0;
+        lowered[u] = 0;
+        for (int k = 0; k < 4; k++)
+            if (glIsEnabled(TARGETS[k])) {
+                if (seen) {
+                    glDisable(TARGETS[k]);
+                    lowered[u] |= 1 << k;
+                    lowered_any = 1;
+                }
+                seen = 1;
+            }
+    }
+    glActiveTexture(active);
+}
+
+static void raise_targets(void) {
+    GLint active;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    for (int u = 0; u < 4; u++) {
+        glActiveTexture(GL_TEXTURE0 + u);
+        for (int k = 0; k < 4; k++)
+            if (lowered[u] >> k & 1) glEnable(TARGETS[k]);
+        lowered[u] = 0;
+    }
+    glActiveTexture(active);
+    lowered_any = 0;
+}
+
+/* Before a call; returns 0 to leave the call out. */
+static int before(const char *name) {
+    if (!strcmp(name, "glNewList")) list_depth++;
+    if (neutral_on("compile_and_execute") && !strcmp(name, "glNewList") && ntok > 2 &&
+        I(1) == GL_COMPILE_AND_EXECUTE) {
+        /* Compile, then call it at glEndList: what COMPILE_AND_EXECUTE means (5.4). */
+        executed_list = (GLuint)I(0);
+        glNewList(executed_list, GL_COMPILE);
+        return 0;
+    }
+    if (!strcmp(name, "glEndList") && list_depth > 0) list_depth--;
+    if (neutral_on("list_trailing_attributes") && list_depth > 0) {
+        /* Compiling a list, attribute calls between glBegin and glEnd wait for the next
+         * vertex, and those after the last one run after glEnd: the spec gives both the
+         * same effect (2.7), and Mesa drops the trailing ones. */
+        if (!strcmp(name, "glBegin")) list_begin = 1;
+        else if (list_begin && attribute(name)) {
+            hold();
+            return 0;
+        } else if (list_begin && strcmp(name, "glEnd") != 0)
+            replay_held();
+    }
+    if (neutral_on("incomplete_target_fallback") && list_depth == 0 && draws(name) &&
+        !lowered_any)
+        /* Only the highest enabled target counts (3.8.15): the others off. */
+        lower_targets();
+    if (neutral_on("empty_texture_internal_format") && !strncmp(name, "glGetTexLevelParameter", 22) &&
+        ntok > 3 && I(2) == GL_TEXTURE_INTERNAL_FORMAT) {
+        /* Leave out the question for an image that does not exist. */
+        GLint w = 0;
+        glGetTexLevelParameteriv((GLenum)I(0), (GLint)I(1), GL_TEXTURE_WIDTH, &w);
+        glGetError();
+        if (w == 0) return 0;
+    }
+    if (neutral_on("pop_attrib_lights") && !strcmp(name, "glPushAttrib") && attrib_depth < 16) {
+        pushed_bits[attrib_depth] = (GLbitfield)I(0);
+        for (int i = 0; i < 8; i++) pushed_lights[attrib_depth][i] = glIsEnabled(GL_LIGHT0 + i);
+        glGetError();
+    }
+    if (neutral_on("sphere_map_raster_pos") && !strncmp(name, "glRasterPos", 11)) {
+        saved[0] = glIsEnabled(GL_NORMALIZE);
+        glDisable(GL_NORMALIZE);
+    }
+    if (neutral_on("draw_pixels_fog") && !strcmp(name, "glDrawPixels")) {
+        saved[1] = glIsEnabled(GL_FOG);
+        glDisable(GL_FOG);
+    }
+    if (neutral_on("copy_pixels_texture") && !strcmp(name, "glCopyPixels")) {
+        GLint active;
+        glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+        for (int u = 0; u < 4; u++) {
+            glActiveTexture(GL_TEXTURE0 + u);
+            saved[2 + u] = glIsEnabled(GL_TEXTURE_2D) | glIsEnabled(GL_TEXTURE_1D) << 1 |
+                           glIsEnabled(GL_TEXTURE_3D) << 2 | glIsEnabled(GL_TEXTURE_CUBE_MAP) << 3;
+            glDisable(GL_TEXTURE_1D), glDisable(GL_TEXTURE_2D), glDisable(GL_TEXTURE_3D);
+            glDisable(GL_TEXTURE_CUBE_MAP);
+        }
+        glActiveTexture(active);
+    }
+    if (neutral_on("bitmap_depth_test") && !strcmp(name, "glBitmap")) {
+        saved[6] = glIsEnabled(GL_DEPTH_TEST);
+        glDisable(GL_DEPTH_TEST);
+    }
+    return 1;
+}
+
+static void restore(GLenum cap, GLboolean on) { if (on) glEnable(cap); else glDisable(cap); }
+
+static void after(const char *name) {
+    if (list_begin && !strcmp(name, "glEnd")) {
+        list_begin = 0;
+        replay_held();
+    }
+    if (lowered_any && strcmp(name, "glBegin") != 0) raise_targets();
+    if (!strcmp(name, "glEndList") && executed_list) {
+        glCallList(executed_list);
+        executed_list = 0;
+    }
+    if (neutral_on("color_material") &&
+        (!strcmp(name, "glEnable") || !strcmp(name, "glColorMaterial")) &&
+        glIsEnabled(GL_COLOR_MATERIAL) && list_depth == 0)
+        recolor();
+    if (neutral_on("pop_attrib_lights") && !strcmp(name, "glPushAttrib") && attrib_depth < 16)
+        attrib_depth++;
+    if (neutral_on("pop_attrib_lights") && !strcmp(name, "glPopAttrib") && attrib_depth > 0) {
+        attrib_depth--;
+        if (pushed_bits[attrib_depth] & GL_ENABLE_BIT)
+            for (int i = 0; i < 8; i++) restore(GL_LIGHT0 + i, pushed_lights[attrib_depth][i]);
+    }
+    if (neutral_on("sphere_map_raster_pos") && !strncmp(name, "glRasterPos", 11))
+        restore(GL_NORMALIZE, saved[0]);
+    if (neutral_on("draw_pixels_fog") && !strcmp(name, "glDrawPixels")) restore(GL_FOG, saved[1]);
+    if (neutral_on("copy_pixels_texture") && !strcmp(name, "glCopyPixels")) {
+        GLint active;
+        glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+        for (int u = 0; u < 4; u++) {
+            glActiveTexture(GL_TEXTURE0 + u);
+            restore(GL_TEXTURE_2D, saved[2 + u] & 1), restore(GL_TEXTURE_1D, saved[2 + u] >> 1 & 1);
+            restore(GL_TEXTURE_3D, saved[2 + u] >> 2 & 1);
+            restore(GL_TEXTURE_CUBE_MAP, saved[2 + u] >> 3 & 1);
+        }
+        glActiveTexture(active);
+    }
+    if (neutral_on("bitmap_depth_test") && !strcmp(name, "glBitmap"))
+        restore(GL_DEPTH_TEST, saved[6]);
+}
+
+/* Run the call in tok[] (no neutral hooks). */
+static void dispatch(void) {
+    const struct call *c = bsearch(cmd, CALLS, sizeof CALLS / sizeof *CALLS, sizeof *c, by_call);
+    if (!c) {
+        /* GLU and the by-hand calls, a short unsorted table. */
+        for (size_t i = 0; i < sizeof GLU_CALLS / sizeof *GLU_CALLS; i++)
+            if (!strcmp(GLU_CALLS[i].name, cmd)) c = &GLU_CALLS[i];
+    }
+    if (!c) fail("unknown command");
+    c->fn();
+}
 
 int main(int argc, char **argv) {
     if (argc != 3) {
-        fprintf(stderr, "usage: %s SCRIPT OUT.ppm\n", argv[0]);
+        fprintf(stderr, "usage: %s TRACE OUT.ppm\n", argv[0]);
         return 2;
     }
+    ENUM_TABLE = ENUMS;
+    ENUM_COUNT = sizeof ENUMS / sizeof *ENUMS;
     FILE *in = fopen(argv[1], "r");
     if (!in) { perror(argv[1]); return 2; }
+    const char *nv = getenv("DIFF_NEUTRAL");
+    snprintf(neutral, sizeof neutral, "%s", nv ? nv : "");
     static GLubyte buf[W * H * 4];
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, NULL);
     if (!ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) {
         fprintf(stderr, "no OSMesa context\n");
         return 2;
     }
-    int strip = getenv("DIFF_STRIP_BORDER") != NULL;
-    char line[512], op[32];
-    int inside = 0, lineno = 0;
+    quadric = gluNewQuadric();
+    tess = gluNewTess();
+    gluTessCallback(tess, GLU_TESS_BEGIN, (void (GLAPIENTRY *)(void))tess_begin);
+    gluTessCallback(tess, GLU_TESS_VERTEX, (void (GLAPIENTRY *)(void))tess_vertex);
+    gluTessCallback(tess, GLU_TESS_END, (void (GLAPIENTRY *)(void))tess_end);
+    gluTessCallback(tess, GLU_TESS_COMBINE, (void (GLAPIENTRY *)(void))tess_combine);
+    gluTessCallback(tess, GLU_TESS_ERROR, (void (GLAPIENTRY *)(void))tess_error);
+    static char line[1 << 20];
+    int inside = 0;
+    setvbuf(stdout, NULL, _IOFBF, 1 << 16);
     while (fgets(line, sizeof line, in)) {
-        double a[16] = {0};
         lineno++;
-        if (sscanf(line, "%31s", op) != 1) continue;
-        const char *rest = line + strlen(op) + (line[0] == ' ');
-        {
-            /* Numbers after the op: hex enums (0x...) or decimals. */
-            const char *p = strstr(line, op) + strlen(op);
-            for (int i = 0; i < 16; i++) {
-                char *end;
-                while (*p == ' ') p++;
-                if (p[0] == '0' && p[1] == 'x') a[i] = (double)strtol(p, &end, 16);
-                else a[i] = strtod(p, &end);
-                if (end == p) break;
-                p = end;
-            }
+        char *hash = strchr(line, '#');
+        if (hash) *hash = 0;
+        ntok = 0;
+        for (char *t = strtok(line, " \t\r\n"); t && ntok < MAXTOK; t = strtok(NULL, " \t\r\n"))
+            tok[ntok++] = t;
+        if (!ntok) continue;
+        cmd = tok[0];
+        out_len = 0;
+        say("%d %s", lineno, cmd);
+        if (neutral[0] == 0 || before(cmd)) {
+            dispatch();
+            if (neutral[0]) after(cmd);
         }
-        (void)rest;
-        GLenum e0 = (GLenum)a[0], e1 = (GLenum)a[1];
-        if (!strcmp(op, "clear")) {
-            glClearColor(a[0], a[1], a[2], a[3]);
-            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        } else if (!strcmp(op, "enable")) glEnable(e0);
-        else if (!strcmp(op, "disable")) glDisable(e0);
-        else if (!strcmp(op, "blend")) glBlendFunc(e0, e1);
-        else if (!strcmp(op, "depthfunc")) glDepthFunc(e0);
-        else if (!strcmp(op, "depthmask")) glDepthMask((GLboolean)a[0]);
-        else if (!strcmp(op, "alphafunc")) glAlphaFunc(e0, a[1]);
-        else if (!strcmp(op, "shade")) glShadeModel(e0);
-        else if (!strcmp(op, "cullface")) glCullFace(e0);
-        else if (!strcmp(op, "frontface")) glFrontFace(e0);
-        else if (!strcmp(op, "polygonmode")) glPolygonMode(e0, e1);
-        else if (!strcmp(op, "pointsize")) glPointSize(a[0]);
-        else if (!strcmp(op, "linewidth")) glLineWidth(a[0]);
-        else if (!strcmp(op, "color")) glColor4d(a[0], a[1], a[2], a[3]);
-        else if (!strcmp(op, "texcoord")) glTexCoord2d(a[0], a[1]);
-        else if (!strcmp(op, "vertex")) glVertex3d(a[0], a[1], a[2]);
-        else if (!strcmp(op, "begin")) { glBegin(e0); inside = 1; }
-        else if (!strcmp(op, "end")) { glEnd(); inside = 0; }
-        else if (!strcmp(op, "matrixmode")) glMatrixMode(e0);
-        else if (!strcmp(op, "identity")) glLoadIdentity();
-        else if (!strcmp(op, "ortho")) glOrtho(a[0], a[1], a[2], a[3], a[4], a[5]);
-        else if (!strcmp(op, "frustum")) glFrustum(a[0], a[1], a[2], a[3], a[4], a[5]);
-        else if (!strcmp(op, "rotate")) glRotated(a[0], a[1], a[2], a[3]);
-        else if (!strcmp(op, "translate")) glTranslated(a[0], a[1], a[2]);
-        else if (!strcmp(op, "scale")) glScaled(a[0], a[1], a[2]);
-        else if (!strcmp(op, "push")) glPushMatrix();
-        else if (!strcmp(op, "pop")) glPopMatrix();
-        else if (!strcmp(op, "texture")) {
-            /* texture W H MIN MAG WRAP ENV SEED: a two-colour checker of 4x4 cells
-             * from SEED, with mipmaps when MIN asks for them. */
-            int w = (int)a[0], h = (int)a[1], seed = (int)a[6];
-            if (w < 1 || w > 64 || h < 1 || h > 64) w = h = 8;
-            int level = 0;
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, (GLint)a[2]);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, (GLint)a[3]);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, (GLint)a[4]);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, (GLint)a[4]);
-            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, (GLint)a[5]);
-            for (;;) {
-                for (int y = 0; y < h; y++)
-                    for (int x = 0; x < w; x++) {
-                        GLubyte *t = texels + 4 * (y * w + x);
-                        int odd = ((x >> 2) ^ (y >> 2) ^ level) & 1;
-                        t[0] = odd ? (seed * 37) & 255 : 255 - ((seed * 11) & 255);
-                        t[1] = odd ? (seed * 91) & 255 : (level * 60) & 255;
-                        t[2] = odd ? 40 : (seed * 53) & 255;
-                        t[3] = odd ? 255 : 128;
-                    }
-                glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, w, h, 0, GL_RGBA,
-                             GL_UNSIGNED_BYTE, texels);
-                if (w == 1 && h == 1) break;
-                w = w > 1 ? w / 2 : 1;
-                h = h > 1 ? h / 2 : 1;
-                level++;
-            }
-        } else if (!strcmp(op, "texborder")) {
-            /* texborder W H MIN MAG WRAP ENV SEED R G B A: like texture, but every
-             * level has a one-texel border (images of W+2 x H+2) of its own colour,
-             * and the texture a border colour R G B A. With DIFF_STRIP_BORDER set
-             * in the environment the border texels are left out. */
-            int w = (int)a[0], h = (int)a[1], seed = (int)a[6];
-            if (w < 1 || w > 32 || h < 1 || h > 32) w = h = 8;
-            int level = 0;
-            GLfloat bc[4] = {a[7], a[8], a[9], a[10]};
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, (GLint)a[2]);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, (GLint)a[3]);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, (GLint)a[4]);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, (GLint)a[4]);
-            glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, bc);
-            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, (GLint)a[5]);
-            for (;;) {
-                int bw = w + 2, bh = h + 2;
-                for (int y = 0; y < bh; y++)
-                    for (int x = 0; x < bw; x++) {
-                        GLubyte *t = texels + 4 * (y * bw + x);
-                        int edge = x == 0 || y == 0 || x == bw - 1 || y == bh - 1;
-                        int odd = (((x - 1) >> 1) ^ ((y - 1) >> 1) ^ level) & 1;
-                        t[0] = edge ? (seed * 29 + 100) & 255 : odd ? (seed * 37) & 255 : 230;
-                        t[1] = edge ? 255 - ((seed * 13) & 255) : odd ? 60 : (level * 60) & 255;
-                        t[2] = edge ? 0 : odd ? 200 : (seed * 53) & 255;
-                        t[3] = edge ? 200 : 255;
-                    }
-                if (strip) {
-                    /* What Mesa's gallium drivers do (StripTextureBorder): the
-                     * inner image, no border. */
-                    glPixelStorei(GL_UNPACK_ROW_LENGTH, bw);
-                    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 1);
-                    glPixelStorei(GL_UNPACK_SKIP_ROWS, 1);
-                    glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, w, h, 0, GL_RGBA,
-                                 GL_UNSIGNED_BYTE, texels);
-                    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-                    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
-                    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
-                } else {
-                    glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, bw, bh, 1, GL_RGBA,
-                                 GL_UNSIGNED_BYTE, texels);
-                }
-                if (w == 1 && h == 1) break;
-                w = w > 1 ? w / 2 : 1;
-                h = h > 1 ? h / 2 : 1;
-                level++;
-            }
-        } else if (!strcmp(op, "fog")) {
-            GLfloat c[4] = {a[4], a[5], a[6], a[7]};
-            glFogi(GL_FOG_MODE, (GLint)a[0]);
-            glFogf(GL_FOG_DENSITY, a[1]);
-            glFogf(GL_FOG_START, a[2]);
-            glFogf(GL_FOG_END, a[3]);
-            glFogfv(GL_FOG_COLOR, c);
-        } else {
-            fprintf(stderr, "line %d: unknown op %s\n", lineno, op);
-            return 2;
-        }
-        if (!inside) printf("%d %s 0x%04x\n", lineno, op, glGetError());
+        if (!strcmp(cmd, "glBegin")) inside = 1;
+        if (!strcmp(cmd, "glEnd")) inside = 0;
+        /* glGetError between glBegin and glEnd is itself an error: the one after glEnd
+         * reports what happened inside. */
+        if (!inside) say(" err 0x%04x", glGetError());
+        puts(line_out);
     }
     glFinish();
     FILE *out = fopen(argv[2], "wb");
@@ -174,6 +691,9 @@ int main(int argc, char **argv) {
     for (int y = H - 1; y >= 0; y--)
         for (int x = 0; x < W; x++) fwrite(buf + 4 * (y * W + x), 1, 3, out);
     fclose(out);
+    fflush(stdout);
+    gluDeleteQuadric(quadric);
+    gluDeleteTess(tess);
     OSMesaDestroyContext(ctx);
     return 0;
 }

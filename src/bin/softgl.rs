@@ -42,10 +42,14 @@ fn find_library() -> Result<PathBuf, String> {
 
 /// `softgl fuzz [--seconds N] [--seed S] [--corpus DIR] [--save] [--out DIR] [FILE…]`:
 /// replays the corpus (c_tests/fuzz_corpus) and mutates it for N seconds (default 60);
-/// with FILEs, replays just them. Exits 1 when softgl panicked.
+/// with FILEs, replays just them. Exits 1 when softgl panicked. With `--diff`, the
+/// differential fuzzer against Mesa instead (`softgl::tools::diff`).
 fn fuzz(args: &[String]) -> Result<(), String> {
     use softgl::tools::fuzz;
     let repo = Path::new(env!("CARGO_MANIFEST_DIR"));
+    if args.iter().any(|a| a == "--diff") {
+        return softgl::tools::diff::cli(args, &find_library()?, repo);
+    }
     let mut opt = fuzz::Options {
         seconds: 60.0,
         seed: std::time::SystemTime::now()
@@ -166,7 +170,10 @@ Benchmarks softgl against Mesa llvmpipe and softpipe (softgl bench --help).
 usage: softgl fuzz [--seconds N] [--seed S] [--corpus DIR] [--save] [--out DIR] [FILE...]
 Runs random GL/GLU/OSMesa call sequences through softgl for N seconds (replaying the corpus first), or replays FILEs; fails on any panic.
 
+{}
+
 {}",
+                    softgl::tools::diff::USAGE,
                     softgl::tools::run::USAGE
                 );
                 return Ok(());

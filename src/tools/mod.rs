@@ -3,6 +3,7 @@
 //! `softgl info` prints; `softgl run`. Not part of the GL ABI.
 
 pub mod bench;
+pub mod diff;
 pub mod fuzz;
 #[rustfmt::skip]
 pub mod fuzz_table;

@@ -1,0 +1,873 @@
+//! Differential fuzzing against Mesa: random traces (one GL or GLU call a line,
+//! [`generate`]) are replayed by `c_tests/diff_player.c`, a program compiled against
+//! Mesa's OSMesa and GLU, once plainly (llvmpipe) and once with softgl's names first on
+//! `LD_LIBRARY_PATH`. Each call's glGetError, return value and written data (the state
+//! queries) must match, and the images must be within [`MIN_PSNR`] / [`MAX_OVER2`].
+//!
+//! A difference is then classified ([`classify`]):
+//! - a **known Mesa deviation** when the trace has one of the triggers of
+//!   `c_tests/mesa_deviations.txt` and replaying it with that deviation's workaround
+//!   (`DIFF_NEUTRAL`, in the player) makes the two agree;
+//! - **latitude** when it is an image difference and Mesa's softpipe is at least as far
+//!   from llvmpipe as softgl is, beyond the same thresholds (the spec's room: edges,
+//!   LOD selection, line ends);
+//! - **Mesa's drivers disagree** when softpipe answers a query or error as softgl does;
+//! - **Mesa failed** when llvmpipe crashed or hung and softgl did not;
+//! - else **unexplained**: a softgl suspect, which [`reduce`] shrinks while keeping the
+//!   same difference.
+
+pub mod generate;
+
+use crate::tools::images::{Diff, Img};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+pub use generate::{Mode, trace};
+
+/// Images disagree when PSNR drops below this...
+pub const MIN_PSNR: f64 = 30.0;
+/// ...or more than this share (percent) of pixels differ by more than 2.
+pub const MAX_OVER2: f64 = 5.0;
+/// A player run that takes longer is a hang.
+const TIMEOUT: Duration = Duration::from_secs(20);
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Driver {
+    Llvmpipe,
+    Softpipe,
+    Softgl,
+}
+
+/// A known Mesa deviation (a line of c_tests/mesa_deviations.txt).
+#[derive(Clone, Debug)]
+pub struct Deviation {
+    pub id: String,
+    /// Triggers, any of which in a trace may set it off: each a set of line
+    /// prefixes joined by `&` that must all begin lines of the trace.
+    pub triggers: Vec<String>,
+    pub spec: String,
+    pub what: String,
+}
+
+impl Deviation {
+    /// Whether some trigger's every `&`-joined prefix begins a line of `trace`.
+    pub fn triggered_by(&self, trace: &str) -> bool {
+        self.triggers.iter().any(|t| {
+            t.split('&')
+                .map(str::trim)
+                .all(|p| trace.lines().any(|l| l.starts_with(p)))
+        })
+    }
+}
+
+/// Reads c_tests/mesa_deviations.txt: `id | trigger; trigger | spec section | what`.
+pub fn read_deviations(path: &Path) -> Result<Vec<Deviation>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut out = Vec::new();
+    for (i, l) in text.lines().enumerate() {
+        let l = l.trim();
+        if l.is_empty() || l.starts_with('#') {
+            continue;
+        }
+        let f: Vec<&str> = l.split('|').map(str::trim).collect();
+        if f.len() != 4 {
+            return Err(format!("{}:{}: expected 4 fields", path.display(), i + 1));
+        }
+        out.push(Deviation {
+            id: f[0].into(),
+            triggers: f[1].split(';').map(|t| t.trim().to_string()).collect(),
+            spec: f[2].into(),
+            what: f[3].into(),
+        });
+    }
+    Ok(out)
+}
+
+/// What one replay printed and drew.
+#[derive(Clone)]
+pub struct Played {
+    /// A line per call: `LINE NAME [ret V] [out V...] err 0xE`.
+    pub lines: Vec<String>,
+    pub img: Img,
+}
+
+/// The player, its names folder and where traces go.
+pub struct Harness {
+    pub player: PathBuf,
+    pub names: PathBuf,
+    pub dir: PathBuf,
+    pub deviations: Vec<Deviation>,
+}
+
+impl Harness {
+    /// Build the player against Mesa (`cc`, libOSMesa, libGLU) into `dir` and make a
+    /// folder of softgl's names there. Err when Mesa or a compiler is missing.
+    pub fn new(repo: &Path, lib: &Path, dir: &Path) -> Result<Harness, String> {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let player = dir.join("diff_player");
+        let o = Command::new("cc")
+            .args(["-O1", "-o"])
+            .arg(&player)
+            .arg(repo.join("c_tests/diff_player.c"))
+            .args(["-lOSMesa", "-lGLU", "-lm"])
+            .output()
+            .map_err(|e| format!("cc: {e}"))?;
+        if !o.status.success() {
+            return Err(format!(
+                "cannot build diff_player against Mesa's OSMesa and GLU (libosmesa6-dev, libglu1-mesa-dev?): {}",
+                String::from_utf8_lossy(&o.stderr).trim()
+            ));
+        }
+        let names = dir.join("names");
+        crate::tools::lecture::make_names(lib, &names)?;
+        let deviations = read_deviations(&repo.join("c_tests/mesa_deviations.txt"))?;
+        Ok(Harness {
+            player,
+            names,
+            dir: dir.to_path_buf(),
+            deviations,
+        })
+    }
+
+    /// Replay `trace` (a file) on `driver` with the workarounds `neutral`.
+    pub fn play(&self, trace: &Path, driver: Driver, neutral: &[&str]) -> Result<Played, String> {
+        let ppm = trace.with_extension(format!("{driver:?}.ppm"));
+        let _ = std::fs::remove_file(&ppm);
+        let log = trace.with_extension(format!("{driver:?}.out"));
+        let mut cmd = Command::new(&self.player);
+        cmd.arg(trace)
+            .arg(&ppm)
+            .stdin(Stdio::null())
+            .stdout(std::fs::File::create(&log).map_err(|e| e.to_string())?)
+            .stderr(Stdio::piped());
+        for v in [
+            "LD_PRELOAD",
+            "LD_LIBRARY_PATH",
+            "GALLIUM_DRIVER",
+            "DIFF_NEUTRAL",
+        ] {
+            cmd.env_remove(v);
+        }
+        match driver {
+            Driver::Softgl => {
+                cmd.env("LD_LIBRARY_PATH", &self.names);
+            }
+            Driver::Softpipe => {
+                cmd.env("GALLIUM_DRIVER", "softpipe");
+            }
+            Driver::Llvmpipe => {
+                cmd.env("GALLIUM_DRIVER", "llvmpipe");
+            }
+        }
+        if !neutral.is_empty() {
+            cmd.env("DIFF_NEUTRAL", neutral.join(","));
+        }
+        let mut child = cmd.spawn().map_err(|e| format!("spawn: {e}"))?;
+        let start = Instant::now();
+        let status = loop {
+            if let Some(s) = child.try_wait().map_err(|e| e.to_string())? {
+                break s;
+            }
+            if start.elapsed() > TIMEOUT {
+                let _ = child.kill();
+                let _ = child.wait();
+                return Err(format!("hung (killed after {} s)", TIMEOUT.as_secs()));
+            }
+            std::thread::sleep(Duration::from_millis(2));
+        };
+        let lines: Vec<String> = std::fs::read_to_string(&log)
+            .unwrap_or_default()
+            .lines()
+            .map(String::from)
+            .collect();
+        if !status.success() {
+            let mut err = String::new();
+            if let Some(mut e) = child.stderr.take() {
+                use std::io::Read;
+                let _ = e.read_to_string(&mut err);
+            }
+            return Err(format!(
+                "{status} after {} lines: {}",
+                lines.len(),
+                err.trim()
+            ));
+        }
+        let img = Img::load_ppm(&ppm)?;
+        Ok(Played { lines, img })
+    }
+}
+
+/// How softgl's replay differs from llvmpipe's.
+#[derive(Clone, Debug)]
+pub enum Difference {
+    /// The replay on softgl (`softgl: true`) or on llvmpipe failed.
+    Failed { softgl: bool, msg: String },
+    /// glGetError after trace line `line` (the call `call`).
+    Error {
+        line: usize,
+        call: String,
+        softgl: String,
+        mesa: String,
+    },
+    /// What a call returned or wrote.
+    State {
+        line: usize,
+        call: String,
+        softgl: String,
+        mesa: String,
+    },
+    /// The final images, beyond the thresholds.
+    Image { diff: Diff, mask: Vec<bool> },
+}
+
+impl Difference {
+    /// What stays the same while the reducer shrinks a trace: the kind, and the call
+    /// for errors and queries (line numbers change as lines go).
+    pub fn kind(&self) -> String {
+        match self {
+            Difference::Failed { softgl, .. } => {
+                format!("failed:{}", if *softgl { "softgl" } else { "mesa" })
+            }
+            Difference::Error {
+                call, softgl, mesa, ..
+            } => format!("error:{call}:{softgl}/{mesa}"),
+            Difference::State { call, .. } => format!("state:{call}"),
+            Difference::Image { .. } => "image".into(),
+        }
+    }
+}
+
+impl std::fmt::Display for Difference {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Difference::Failed { softgl, msg } => write!(
+                f,
+                "{} failed: {msg}",
+                if *softgl { "softgl" } else { "llvmpipe" }
+            ),
+            Difference::Error {
+                line,
+                call,
+                softgl,
+                mesa,
+            } => write!(
+                f,
+                "line {line} {call}: glGetError softgl {softgl}, llvmpipe {mesa}"
+            ),
+            Difference::State {
+                line,
+                call,
+                softgl,
+                mesa,
+            } => write!(
+                f,
+                "line {line} {call}: softgl `{softgl}`, llvmpipe `{mesa}`"
+            ),
+            Difference::Image { diff, .. } => write!(f, "image: {diff}"),
+        }
+    }
+}
+
+/// (values, error) of a player line: `N NAME [ret V] [out V...] [err 0xE]`.
+fn split_line(l: &str) -> (String, String, String) {
+    let mut t = l.split_whitespace();
+    let _n = t.next();
+    let name = t.next().unwrap_or("").to_string();
+    let rest: Vec<&str> = t.collect();
+    let (vals, err) = match rest.iter().position(|&w| w == "err") {
+        Some(i) => (
+            rest[..i].join(" "),
+            rest.get(i + 1).unwrap_or(&"").to_string(),
+        ),
+        None => (rest.join(" "), String::new()),
+    };
+    (name, vals, err)
+}
+
+/// Values equal, numbers within a relative 1e-4 (float state is computed in different
+/// precisions).
+fn values_match(a: &str, b: &str) -> bool {
+    let (ta, tb): (Vec<&str>, Vec<&str>) = (a.split(' ').collect(), b.split(' ').collect());
+    ta.len() == tb.len()
+        && ta.iter().zip(&tb).all(|(x, y)| {
+            x == y
+                || match (x.parse::<f64>(), y.parse::<f64>()) {
+                    (Ok(p), Ok(q)) => (p - q).abs() <= 1e-4 * p.abs().max(q.abs()).max(1.0),
+                    _ => false,
+                }
+        })
+}
+
+/// Pixels where some channel differs by more than 2.
+fn mask(a: &Img, b: &Img) -> Vec<bool> {
+    a.rgb
+        .chunks_exact(3)
+        .zip(b.rgb.chunks_exact(3))
+        .map(|(p, q)| (0..3).any(|c| p[c].abs_diff(q[c]) > 2))
+        .collect()
+}
+
+pub fn disagrees(d: &Diff) -> bool {
+    d.psnr < MIN_PSNR || d.over2 > MAX_OVER2
+}
+
+/// The first difference between two replays (`a` softgl's), or None.
+pub fn compare(a: &Played, b: &Played) -> Option<Difference> {
+    for (la, lb) in a.lines.iter().zip(&b.lines) {
+        let (name, va, ea) = split_line(la);
+        let (_, vb, eb) = split_line(lb);
+        let line = la
+            .split_whitespace()
+            .next()
+            .and_then(|n| n.parse().ok())
+            .unwrap_or(0);
+        if ea != eb {
+            return Some(Difference::Error {
+                line,
+                call: name,
+                softgl: ea,
+                mesa: eb,
+            });
+        }
+        if !values_match(&va, &vb) {
+            return Some(Difference::State {
+                line,
+                call: name,
+                softgl: va,
+                mesa: vb,
+            });
+        }
+    }
+    if a.lines.len() != b.lines.len() {
+        return Some(Difference::Failed {
+            softgl: a.lines.len() < b.lines.len(),
+            msg: format!("{} lines vs {}", a.lines.len(), b.lines.len()),
+        });
+    }
+    let diff = Diff::between(&a.img, &b.img).ok()?;
+    disagrees(&diff).then(|| Difference::Image {
+        diff,
+        mask: mask(&a.img, &b.img),
+    })
+}
+
+/// What a trace's difference is, after calibration.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Class {
+    Agree,
+    /// A known Mesa deviation, by id (several joined by +).
+    Known(String),
+    /// An image difference within Mesa's own llvmpipe-vs-softpipe spread.
+    Latitude,
+    /// softpipe answers as softgl does, llvmpipe otherwise.
+    MesaDrivers,
+    /// llvmpipe crashed or hung, softgl did not.
+    MesaFailed,
+    Unexplained,
+}
+
+impl Class {
+    pub fn name(&self) -> String {
+        match self {
+            Class::Agree => "agree".into(),
+            Class::Known(id) => format!("known Mesa deviation {id}"),
+            Class::Latitude => "latitude".into(),
+            Class::MesaDrivers => "Mesa's drivers disagree".into(),
+            Class::MesaFailed => "Mesa failed".into(),
+            Class::Unexplained => "UNEXPLAINED".into(),
+        }
+    }
+}
+
+/// A classified trace.
+#[derive(Clone, Debug)]
+pub struct Verdict {
+    pub class: Class,
+    pub difference: Option<Difference>,
+    /// softpipe vs llvmpipe, when it was asked.
+    pub spread: Option<Diff>,
+}
+
+impl Verdict {
+    /// The difference's signature for the reducer: class, kind, and the call.
+    pub fn signature(&self) -> String {
+        let kind = self.difference.as_ref().map_or("".into(), Difference::kind);
+        format!("{} {kind}", self.class.name())
+    }
+}
+
+fn query_of(trace: &str, line: usize) -> String {
+    trace
+        .lines()
+        .nth(line.wrapping_sub(1))
+        .map(|l| l.split_whitespace().skip(1).collect::<Vec<_>>().join(" "))
+        .unwrap_or_default()
+}
+
+impl Harness {
+    fn write(&self, name: &str, trace: &str) -> Result<PathBuf, String> {
+        let p = self.dir.join(format!("{name}.trace"));
+        std::fs::write(&p, trace).map_err(|e| format!("{}: {e}", p.display()))?;
+        Ok(p)
+    }
+
+    /// Softgl's replay against llvmpipe's, with the workarounds `neutral`.
+    fn difference(&self, path: &Path, trace: &str, neutral: &[&str]) -> Option<Difference> {
+        let m = self.play(path, Driver::Llvmpipe, neutral);
+        let s = self.play(path, Driver::Softgl, neutral);
+        let d = match (&s, &m) {
+            (Err(e), _) => Some(Difference::Failed {
+                softgl: true,
+                msg: e.clone(),
+            }),
+            (Ok(_), Err(e)) => Some(Difference::Failed {
+                softgl: false,
+                msg: e.clone(),
+            }),
+            (Ok(s), Ok(m)) => compare(s, m),
+        };
+        // The query's arguments, from the trace.
+        match d {
+            Some(Difference::State {
+                line,
+                call: _,
+                softgl,
+                mesa,
+            }) => Some(Difference::State {
+                line,
+                call: query_of(trace, line),
+                softgl,
+                mesa,
+            }),
+            d => d,
+        }
+    }
+
+    /// Replay `trace` (saved as `DIR/name.trace`) and classify its difference.
+    pub fn classify(&self, name: &str, trace: &str) -> Result<Verdict, String> {
+        let path = self.write(name, trace)?;
+        let Some(d) = self.difference(&path, trace, &[]) else {
+            return Ok(Verdict {
+                class: Class::Agree,
+                difference: None,
+                spread: None,
+            });
+        };
+        if let Difference::Failed { softgl: false, .. } = d {
+            return Ok(Verdict {
+                class: Class::MesaFailed,
+                difference: Some(d),
+                spread: None,
+            });
+        }
+        // Known deviations whose trigger is in the trace: one alone first, then all.
+        let triggered: Vec<&str> = self
+            .deviations
+            .iter()
+            .filter(|dev| dev.triggered_by(trace))
+            .map(|dev| dev.id.as_str())
+            .collect();
+        if !matches!(d, Difference::Failed { .. }) {
+            for id in &triggered {
+                if self.difference(&path, trace, &[id]).is_none() {
+                    return Ok(Verdict {
+                        class: Class::Known(id.to_string()),
+                        difference: Some(d),
+                        spread: None,
+                    });
+                }
+            }
+            if triggered.len() > 1 && self.difference(&path, trace, &triggered).is_none() {
+                return Ok(Verdict {
+                    class: Class::Known(triggered.join("+")),
+                    difference: Some(d),
+                    spread: None,
+                });
+            }
+        }
+        let p = self.play(&path, Driver::Softpipe, &[]);
+        let m = self.play(&path, Driver::Llvmpipe, &[]);
+        let (class, spread) = match (&d, &p, &m) {
+            (Difference::Image { diff, .. }, Ok(p), Ok(m)) => {
+                let spread = Diff::between(&p.img, &m.img)?;
+                let latitude = disagrees(&spread) && spread.psnr <= diff.psnr;
+                (
+                    if latitude {
+                        Class::Latitude
+                    } else {
+                        Class::Unexplained
+                    },
+                    Some(spread),
+                )
+            }
+            (Difference::Error { .. } | Difference::State { .. }, Ok(p), Ok(_)) => {
+                let s = self.play(&path, Driver::Softgl, &[])?;
+                let same = s.lines.len() == p.lines.len()
+                    && s.lines.iter().zip(&p.lines).all(|(a, b)| {
+                        let (_, va, ea) = split_line(a);
+                        let (_, vb, eb) = split_line(b);
+                        ea == eb && values_match(&va, &vb)
+                    });
+                (
+                    if same {
+                        Class::MesaDrivers
+                    } else {
+                        Class::Unexplained
+                    },
+                    None,
+                )
+            }
+            _ => (Class::Unexplained, None),
+        };
+        Ok(Verdict {
+            class,
+            difference: Some(d),
+            spread,
+        })
+    }
+
+    /// Shrink `trace` line by line (delta debugging) while it keeps the same
+    /// difference: the same class and kind (the same call and errors for error and
+    /// query differences), and for images differing pixels only where the original's
+    /// differ (or next to them), so that it cannot drift onto another bug. Stops after
+    /// `budget` replays of candidates.
+    pub fn reduce(&self, name: &str, trace: &str, budget: usize) -> Result<String, String> {
+        let first = self.classify(name, trace)?;
+        let want = first.signature();
+        let region = match &first.difference {
+            Some(Difference::Image { mask, .. }) => Some(dilate(mask, 64, 64)),
+            _ => None,
+        };
+        let keeps = |t: &str| -> bool {
+            let Ok(v) = self.classify(&format!("{name}.try"), t) else {
+                return false;
+            };
+            if v.signature() != want {
+                return false;
+            }
+            match (&region, &v.difference) {
+                (Some(r), Some(Difference::Image { mask, .. })) => {
+                    mask.iter().zip(r).all(|(&m, &r)| !m || r)
+                }
+                _ => true,
+            }
+        };
+        let mut lines: Vec<String> = trace.lines().map(String::from).collect();
+        let mut tries = 0;
+        let mut chunk = lines.len().div_ceil(2).max(1);
+        while chunk >= 1 && tries < budget {
+            let mut i = 0;
+            let mut removed = false;
+            while i < lines.len() && tries < budget {
+                let end = (i + chunk).min(lines.len());
+                let candidate: Vec<String> =
+                    lines[..i].iter().chain(&lines[end..]).cloned().collect();
+                tries += 1;
+                if !candidate.is_empty() && keeps(&(candidate.join("\n") + "\n")) {
+                    lines = candidate;
+                    removed = true;
+                } else {
+                    i = end;
+                }
+            }
+            if !removed {
+                if chunk == 1 {
+                    break;
+                }
+                chunk = chunk.div_ceil(2);
+            }
+        }
+        Ok(lines.join("\n") + "\n")
+    }
+}
+
+/// A mask grown by one pixel each way.
+fn dilate(mask: &[bool], w: usize, h: usize) -> Vec<bool> {
+    let mut out = mask.to_vec();
+    if mask.len() != w * h {
+        return vec![true; mask.len()];
+    }
+    for y in 0..h {
+        for x in 0..w {
+            if mask[y * w + x] {
+                for (dx, dy) in [
+                    (-1i32, 0i32),
+                    (1, 0),
+                    (0, -1),
+                    (0, 1),
+                    (-1, -1),
+                    (1, 1),
+                    (-1, 1),
+                    (1, -1),
+                ] {
+                    let (nx, ny) = (x as i32 + dx, y as i32 + dy);
+                    if (0..w as i32).contains(&nx) && (0..h as i32).contains(&ny) {
+                        out[ny as usize * w + nx as usize] = true;
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+/// One fuzzing run's tally.
+#[derive(Default, Debug)]
+pub struct Tally {
+    pub traces: usize,
+    pub calls: usize,
+    pub agree: usize,
+    pub latitude: usize,
+    pub mesa_drivers: usize,
+    pub mesa_failed: usize,
+    /// Per known deviation id, how many traces it explained.
+    pub known: std::collections::BTreeMap<String, usize>,
+    /// (trace name, verdict) of every unexplained one.
+    pub unexplained: Vec<(String, Verdict)>,
+    /// Lines of the report: every trace that did not agree.
+    pub report: Vec<String>,
+}
+
+impl Tally {
+    pub fn add(&mut self, name: &str, trace: &str, v: &Verdict) {
+        self.traces += 1;
+        self.calls += trace.lines().count();
+        match &v.class {
+            Class::Agree => self.agree += 1,
+            Class::Latitude => self.latitude += 1,
+            Class::MesaDrivers => self.mesa_drivers += 1,
+            Class::MesaFailed => self.mesa_failed += 1,
+            Class::Known(id) => *self.known.entry(id.clone()).or_default() += 1,
+            Class::Unexplained => self.unexplained.push((name.into(), v.clone())),
+        }
+        if v.class != Class::Agree {
+            let d = v
+                .difference
+                .as_ref()
+                .map_or(String::new(), |d| d.to_string());
+            let spread = v
+                .spread
+                .map_or(String::new(), |s| format!(" (softpipe vs llvmpipe {s})"));
+            self.report
+                .push(format!("{name}: {}: {d}{spread}", v.class.name()));
+        }
+    }
+
+    pub fn summary(&self) -> String {
+        let known: Vec<String> = self.known.iter().map(|(k, n)| format!("{k} {n}")).collect();
+        format!(
+            "{} traces, {} calls: agree {}, latitude {}, known Mesa deviations {} ({}), Mesa's drivers disagree {}, Mesa failed {}, unexplained {}",
+            self.traces,
+            self.calls,
+            self.agree,
+            self.latitude,
+            self.known.values().sum::<usize>(),
+            if known.is_empty() {
+                "none".into()
+            } else {
+                known.join(", ")
+            },
+            self.mesa_drivers,
+            self.mesa_failed,
+            self.unexplained.len()
+        )
+    }
+}
+
+/// The `i`th job of a run: `valid` valid traces then `edge` edge ones; with no counts
+/// (both zero), an endless mix of four valid to one edge trace.
+pub fn job(seed: u64, valid: usize, edge: usize, i: usize) -> Option<(String, String)> {
+    let (mode, k) = if valid == 0 && edge == 0 {
+        (if i % 5 == 4 { Mode::Edge } else { Mode::Valid }, i)
+    } else if i < valid {
+        (Mode::Valid, i)
+    } else if i < valid + edge {
+        (Mode::Edge, i - valid)
+    } else {
+        return None;
+    };
+    let name = match mode {
+        Mode::Valid => format!("valid-s{seed}-{k}"),
+        Mode::Edge => format!("edge-s{seed}-{k}"),
+    };
+    Some((
+        name,
+        trace(seed.wrapping_mul(1_000_003).wrapping_add(k as u64), mode),
+    ))
+}
+
+/// Classify the jobs of [`job`] on `workers` threads until they or the time run out;
+/// the tally is in job order.
+pub fn run(
+    h: &Harness,
+    seed: u64,
+    valid: usize,
+    edge: usize,
+    workers: usize,
+    deadline: Option<Instant>,
+) -> Tally {
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let mut results: Vec<(usize, String, String, Verdict)> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..workers.max(1))
+            .map(|_| {
+                s.spawn(|| {
+                    let mut mine = Vec::new();
+                    loop {
+                        if deadline.is_some_and(|d| Instant::now() > d) {
+                            break;
+                        }
+                        let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                        let Some((name, t)) = job(seed, valid, edge, i) else {
+                            break;
+                        };
+                        let v = h.classify(&name, &t).unwrap_or_else(|e| Verdict {
+                            class: Class::Unexplained,
+                            difference: Some(Difference::Failed {
+                                softgl: true,
+                                msg: e,
+                            }),
+                            spread: None,
+                        });
+                        if v.class == Class::Agree {
+                            // Only the traces worth a look stay on disk.
+                            for ext in [
+                                "trace",
+                                "Llvmpipe.ppm",
+                                "Softgl.ppm",
+                                "Softpipe.ppm",
+                                "Llvmpipe.out",
+                                "Softgl.out",
+                                "Softpipe.out",
+                            ] {
+                                let _ = std::fs::remove_file(h.dir.join(format!("{name}.{ext}")));
+                            }
+                        }
+                        mine.push((i, name, t, v));
+                    }
+                    mine
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap_or_default())
+            .collect()
+    });
+    results.sort_by_key(|r| r.0);
+    let mut tally = Tally::default();
+    for (_, name, t, v) in &results {
+        tally.add(name, t, v);
+    }
+    tally
+}
+
+pub const USAGE: &str = "usage: softgl fuzz --diff [--seconds N | --valid N --edge N] [--seed S] [--workers N] [--reduce] [--out DIR]
+       softgl fuzz --diff --trace FILE [--reduce]
+Differential fuzzing against Mesa 22.3's OSMesa: random traces replayed on softgl and on
+llvmpipe (softpipe to calibrate), every difference classified (c_tests/mesa_deviations.txt
+lists the known Mesa deviations). Default: 60 seconds of four valid to one edge trace.
+--reduce shrinks each unexplained trace, keeping its difference. Exits 1 on any
+unexplained difference.";
+
+/// `softgl fuzz --diff ...`.
+pub fn cli(args: &[String], lib: &Path, repo: &Path) -> Result<(), String> {
+    let (mut seconds, mut valid, mut edge, mut seed, mut workers) = (None, 0, 0, 1u64, 2);
+    let mut out = PathBuf::from("fuzz_out/diff");
+    let (mut trace_file, mut reduce) = (None, false);
+    let mut it = args.iter();
+    let num = |v: Option<&String>, what: &str| -> Result<f64, String> {
+        v.and_then(|s| s.parse().ok())
+            .ok_or(format!("{what} needs a number"))
+    };
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--diff" => {}
+            "--seconds" => seconds = Some(num(it.next(), "--seconds")?),
+            "--valid" => valid = num(it.next(), "--valid")? as usize,
+            "--edge" => edge = num(it.next(), "--edge")? as usize,
+            "--seed" => seed = num(it.next(), "--seed")? as u64,
+            "--workers" => workers = num(it.next(), "--workers")? as usize,
+            "--out" => out = PathBuf::from(it.next().ok_or("--out needs a folder")?),
+            "--trace" => trace_file = Some(PathBuf::from(it.next().ok_or("--trace needs a file")?)),
+            "--reduce" => reduce = true,
+            "-h" | "--help" => {
+                println!("{USAGE}");
+                return Ok(());
+            }
+            other => return Err(format!("unknown argument {other:?}\n{USAGE}")),
+        }
+    }
+    let h = Harness::new(repo, lib, &out)?;
+    if let Some(f) = trace_file {
+        let t = std::fs::read_to_string(&f).map_err(|e| format!("{}: {e}", f.display()))?;
+        let v = h.classify("one", &t)?;
+        println!(
+            "{}: {}{}",
+            f.display(),
+            v.class.name(),
+            v.difference
+                .as_ref()
+                .map_or(String::new(), |d| format!(": {d}"))
+        );
+        if reduce && v.class != Class::Agree {
+            let r = h.reduce("one", &t, 400)?;
+            let to = f.with_extension("reduced.trace");
+            std::fs::write(&to, &r).map_err(|e| e.to_string())?;
+            println!(
+                "reduced {} -> {} lines: {}",
+                t.lines().count(),
+                r.lines().count(),
+                to.display()
+            );
+        }
+        return if v.class == Class::Unexplained {
+            Err("unexplained difference".into())
+        } else {
+            Ok(())
+        };
+    }
+    if seconds.is_none() && valid == 0 && edge == 0 {
+        seconds = Some(60.0);
+    }
+    let start = Instant::now();
+    let deadline = seconds.map(|s| start + Duration::from_secs_f64(s));
+    let tally = run(&h, seed, valid, edge, workers, deadline);
+    let mut report = tally.report.join("\n");
+    report.push('\n');
+    report += &tally.summary();
+    std::fs::write(out.join("report.txt"), &report).map_err(|e| e.to_string())?;
+    for l in &tally.report {
+        println!("{l}");
+    }
+    println!(
+        "seed {seed}, {:.1} s, {} workers: {}",
+        start.elapsed().as_secs_f64(),
+        workers,
+        tally.summary()
+    );
+    if reduce {
+        for (name, _) in &tally.unexplained {
+            let t = std::fs::read_to_string(out.join(format!("{name}.trace")))
+                .map_err(|e| e.to_string())?;
+            let r = h.reduce(name, &t, 400)?;
+            let to = out.join(format!("{name}.reduced.trace"));
+            std::fs::write(&to, &r).map_err(|e| e.to_string())?;
+            println!(
+                "{name}: reduced {} -> {} lines: {}",
+                t.lines().count(),
+                r.lines().count(),
+                to.display()
+            );
+        }
+    }
+    println!("traces and report in {}", out.display());
+    if tally.unexplained.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "{} unexplained difference(s)",
+            tally.unexplained.len()
+        ))
+    }
+}
