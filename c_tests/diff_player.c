@@ -516,6 +516,26 @@ static void raise_targets(void) {
     lowered_any = 0;
 }
 
+/* A number token (or array of them) with every finite value beyond ±1e6 made ±1e6. */
+static char *tame(const char *t) {
+    char *out = malloc(strlen(t) * 2 + 64), *o = out;
+    const char *p = t;
+    while (*p) {
+        char *end;
+        double d = strtod(p, &end);
+        if (end != p && (*p == '-' || *p == '.' || (*p >= '0' && *p <= '9'))) {
+            if (isfinite(d) && fabs(d) > 1e6) o += sprintf(o, "%s", d > 0 ? "1e6" : "-1e6");
+            else o += sprintf(o, "%.*s", (int)(end - p), p);
+            p = end;
+        } else
+            *o++ = *p++;
+    }
+    *o = 0;
+    return out;
+}
+
+static double raster_shift[2]; /* the raster position moved off a pixel-centre tie */
+
 /* Before a call; returns 0 to leave the call out. */
 static int before(const char *name) {
     if (!strcmp(name, "glNewList")) list_depth++;
@@ -549,6 +569,40 @@ static int before(const char *name) {
         glGetTexLevelParameteriv((GLenum)I(0), (GLint)I(1), GL_TEXTURE_WIDTH, &w);
         glGetError();
         if (w == 0) return 0;
+    }
+    if (neutral_on("list_vertex_size") && list_depth > 0 && !strncmp(name, "glVertex", 8) &&
+        (name[8] == '2' || name[8] == '3')) {
+        /* Every vertex of a list as glVertex4 (glVertex3(x, y, z) is glVertex4(x, y, z,
+         * 1), 2.7), so the list's vertices never change size. */
+        int n = name[8] - '0';
+        double v[4] = {0, 0, 0, 1};
+        if (strchr(name + 9, 'v')) {
+            GLdouble *a = P(0, K_D);
+            for (int i = 0; i < n; i++) v[i] = a[i];
+        } else
+            for (int i = 0; i < n && i < ntok - 1; i++) v[i] = F(i);
+        glVertex4d(v[0], v[1], v[2], v[3]);
+        return 0;
+    }
+    if (neutral_on("huge_coordinates") && (!strncmp(name, "glVertex", 8) || !strncmp(name, "glRect", 6)))
+        for (int i = 1; i < ntok; i++) tok[i] = tame(tok[i]);
+    if (neutral_on("pixel_rect_ties") && list_depth == 0 &&
+        (!strcmp(name, "glDrawPixels") || !strcmp(name, "glCopyPixels") || !strcmp(name, "glBitmap"))) {
+        /* A rectangle edge exactly on pixel centres: the raster position a quarter pixel
+         * down, where the spec's rule and Mesa's rounding pick the same pixels. A
+         * 0x0 bitmap moves it without changing the raster colour or coordinates. */
+        GLfloat rp[4];
+        GLint valid;
+        glGetFloatv(GL_CURRENT_RASTER_POSITION, rp);
+        glGetIntegerv(GL_CURRENT_RASTER_POSITION_VALID, &valid);
+        double o[2] = {0, 0};
+        if (!strcmp(name, "glBitmap") && ntok > 4) o[0] = F(2), o[1] = F(3);
+        for (int k = 0; k < 2; k++) {
+            double c = rp[k] - o[k];
+            raster_shift[k] = valid && isfinite(c) && c - floor(c) == 0.5 ? -0.25 : 0;
+        }
+        if (raster_shift[0] != 0 || raster_shift[1] != 0)
+            glBitmap(0, 0, 0, 0, (GLfloat)raster_shift[0], (GLfloat)raster_shift[1], NULL);
     }
     if (neutral_on("pop_attrib_lights") && !strcmp(name, "glPushAttrib") && attrib_depth < 16) {
         pushed_bits[attrib_depth] = (GLbitfield)I(0);
@@ -585,6 +639,10 @@ static int before(const char *name) {
 static void restore(GLenum cap, GLboolean on) { if (on) glEnable(cap); else glDisable(cap); }
 
 static void after(const char *name) {
+    if (raster_shift[0] != 0 || raster_shift[1] != 0) {
+        glBitmap(0, 0, 0, 0, (GLfloat)-raster_shift[0], (GLfloat)-raster_shift[1], NULL);
+        raster_shift[0] = raster_shift[1] = 0;
+    }
     if (list_begin && !strcmp(name, "glEnd")) {
         list_begin = 0;
         replay_held();

@@ -67,7 +67,10 @@ fn each_known_deviation_is_shown_by_its_trace() {
         );
         let file = h.dir.join(format!("{}.trace", dev.id));
         std::fs::write(&file, &trace).unwrap();
-        let play = |d, n: &[&str]| h.play(&file, d, n).unwrap_or_else(|e| panic!("{}: {e}", dev.id));
+        let play = |d, n: &[&str]| {
+            h.play(&file, d, n)
+                .unwrap_or_else(|e| panic!("{}: {e}", dev.id))
+        };
         let soft = play(Driver::Softgl, &[]);
         for mesa in [Driver::Llvmpipe, Driver::Softpipe] {
             let m = play(mesa, &[]);
@@ -83,7 +86,11 @@ fn each_known_deviation_is_shown_by_its_trace() {
         }
         let v = h.classify(&dev.id, &trace).unwrap();
         assert_eq!(v.class, Class::Known(dev.id.clone()), "{}", dev.id);
-        println!("{}: shown ({})", dev.id, compare(&soft, &play(Driver::Llvmpipe, &[])).unwrap());
+        println!(
+            "{}: shown ({})",
+            dev.id,
+            compare(&soft, &play(Driver::Llvmpipe, &[])).unwrap()
+        );
     }
 }
 
@@ -151,7 +158,9 @@ fn softgl_agrees_with_mesa_on_random_traces() {
         std::fs::write(&to, &small).unwrap();
         failures.push(format!(
             "{name}: {}\n  reduced to {}:\n{small}",
-            v.difference.as_ref().map_or(String::new(), |d| d.to_string()),
+            v.difference
+                .as_ref()
+                .map_or(String::new(), |d| d.to_string()),
             to.display()
         ));
     }

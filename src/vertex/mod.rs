@@ -143,11 +143,19 @@ impl VertexProgram {
             Vec4::W
         };
         match &self.lighting {
+            // Lighting or not, the colours are clamped to [0, 1] before they are
+            // interpolated (spec 2.14.6): an infinite component is 1 at every
+            // fragment, not the NaN of inf − inf. max() takes NaN to 0, as Mesa does.
             None => {
-                attr[ATTR_COLOR..ATTR_COLOR + 4].copy_from_slice(&cur.color);
+                let unit = |c: f32| c.max(0.0).min(1.0);
+                for (a, &c) in attr[ATTR_COLOR..ATTR_COLOR + 4].iter_mut().zip(&cur.color) {
+                    *a = unit(c);
+                }
                 if self.secondary {
-                    attr[ATTR_SECONDARY..ATTR_SECONDARY + 3]
-                        .copy_from_slice(&cur.secondary_color[..3]);
+                    let s = &mut attr[ATTR_SECONDARY..ATTR_SECONDARY + 3];
+                    for (a, &c) in s.iter_mut().zip(&cur.secondary_color) {
+                        *a = unit(c);
+                    }
                 }
             }
             Some(l) => {

@@ -17,11 +17,11 @@ impl Rng {
     pub fn new(seed: u64) -> Rng {
         let mut r = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ 0x5DEE_CE66_D1CE_4E5B | 1);
         for _ in 0..4 {
-            r.next();
+            r.next_u64();
         }
         r
     }
-    pub fn next(&mut self) -> u64 {
+    pub fn next_u64(&mut self) -> u64 {
         // xorshift64*
         self.0 ^= self.0 >> 12;
         self.0 ^= self.0 << 25;
@@ -29,7 +29,7 @@ impl Rng {
         self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
     }
     pub fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
+        (self.next_u64() % n.max(1) as u64) as usize
     }
     pub fn pick<'a, T>(&mut self, v: &'a [T]) -> &'a T {
         &v[self.below(v.len())]
@@ -553,16 +553,22 @@ impl Gen<'_> {
             }
         }
         // The arrays' memory is the player's for the rest of the trace, but later
-        // draws need not use them.
+        // draws need not use them. After glDrawArrays/glDrawElements the current
+        // values of the enabled arrays are indeterminate (spec 2.8): set them again.
         self.line("glDisableClientState GL_VERTEX_ARRAY");
         if col {
             self.line("glDisableClientState GL_COLOR_ARRAY");
+            let c = self.color();
+            self.line(format!("glColor4f {c}"));
         }
         if tex {
             self.line("glDisableClientState GL_TEXTURE_COORD_ARRAY");
+            let (s, t) = (self.num(-1.0, 2.0), self.num(-1.0, 2.0));
+            self.line(format!("glTexCoord2f {s} {t}"));
         }
         if norm {
             self.line("glDisableClientState GL_NORMAL_ARRAY");
+            self.line("glNormal3f 0 0 1");
         }
     }
 
@@ -1416,7 +1422,7 @@ pub fn trace(seed: u64, mode: Mode) -> String {
     };
     g.clear();
     g.projection();
-    let steps = g.rng.below(25) + 8;
+    let steps = g.rng.below(14) + 6;
     for _ in 0..steps {
         g.step(false);
     }

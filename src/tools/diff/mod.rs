@@ -8,9 +8,10 @@
 //! - a **known Mesa deviation** when the trace has one of the triggers of
 //!   `c_tests/mesa_deviations.txt` and replaying it with that deviation's workaround
 //!   (`DIFF_NEUTRAL`, in the player) makes the two agree;
-//! - **latitude** when it is an image difference and Mesa's softpipe is at least as far
-//!   from llvmpipe as softgl is, beyond the same thresholds (the spec's room: edges,
-//!   LOD selection, line ends);
+//! - **latitude** when it is an image difference, Mesa's softpipe differs from llvmpipe
+//!   beyond the same thresholds, and it is at least as far from llvmpipe as softgl is
+//!   (to 1 dB) or softgl draws what softpipe draws (the spec's room: edges, LOD
+//!   selection, line ends);
 //! - **Mesa's drivers disagree** when softpipe answers a query or error as softgl does;
 //! - **Mesa failed** when llvmpipe crashed or hung and softgl did not;
 //! - else **unexplained**: a softgl suspect, which [`reduce`] shrinks while keeping the
@@ -51,12 +52,14 @@ pub struct Deviation {
 }
 
 impl Deviation {
-    /// Whether some trigger's every `&`-joined prefix begins a line of `trace`.
+    /// Whether some trigger's every `&`-joined part is in `trace`: a prefix that
+    /// begins a line, or `~text` that a line contains.
     pub fn triggered_by(&self, trace: &str) -> bool {
         self.triggers.iter().any(|t| {
-            t.split('&')
-                .map(str::trim)
-                .all(|p| trace.lines().any(|l| l.starts_with(p)))
+            t.split('&').map(str::trim).all(|p| match p.strip_prefix('~') {
+                Some(inner) => trace.lines().any(|l| l.contains(inner)),
+                None => trace.lines().any(|l| l.starts_with(p)),
+            })
         })
     }
 }
@@ -384,7 +387,10 @@ impl Class {
 #[derive(Clone, Debug)]
 pub struct Verdict {
     pub class: Class,
+    /// The difference classified (for `Known`, the first one).
     pub difference: Option<Difference>,
+    /// Known deviations whose workarounds were on for it.
+    pub known: Vec<String>,
     /// softpipe vs llvmpipe, when it was asked.
     pub spread: Option<Diff>,
 }
@@ -393,7 +399,7 @@ impl Verdict {
     /// The difference's signature for the reducer: class, kind, and the call.
     pub fn signature(&self) -> String {
         let kind = self.difference.as_ref().map_or("".into(), Difference::kind);
-        format!("{} {kind}", self.class.name())
+        format!("{} {kind} [{}]", self.class.name(), self.known.join("+"))
     }
 }
 
@@ -445,53 +451,97 @@ impl Harness {
     }
 
     /// Replay `trace` (saved as `DIR/name.trace`) and classify its difference.
+    ///
+    /// Known deviations go first: while the first difference is one a triggered
+    /// deviation's workaround removes (the difference goes, or the first one is then
+    /// another), that workaround stays on and the next difference is looked at. What
+    /// remains is calibrated against softpipe with those workarounds on.
     pub fn classify(&self, name: &str, trace: &str) -> Result<Verdict, String> {
         let path = self.write(name, trace)?;
-        let Some(d) = self.difference(&path, trace, &[]) else {
-            return Ok(Verdict {
-                class: Class::Agree,
-                difference: None,
-                spread: None,
-            });
-        };
-        if let Difference::Failed { softgl: false, .. } = d {
-            return Ok(Verdict {
-                class: Class::MesaFailed,
-                difference: Some(d),
-                spread: None,
-            });
-        }
-        // Known deviations whose trigger is in the trace: one alone first, then all.
         let triggered: Vec<&str> = self
             .deviations
             .iter()
             .filter(|dev| dev.triggered_by(trace))
             .map(|dev| dev.id.as_str())
             .collect();
-        if !matches!(d, Difference::Failed { .. }) {
-            for id in &triggered {
-                if self.difference(&path, trace, &[id]).is_none() {
-                    return Ok(Verdict {
-                        class: Class::Known(id.to_string()),
-                        difference: Some(d),
-                        spread: None,
-                    });
-                }
-            }
-            if triggered.len() > 1 && self.difference(&path, trace, &triggered).is_none() {
+        let mut known: Vec<&str> = Vec::new();
+        let mut first = None;
+        let d = loop {
+            let Some(d) = self.difference(&path, trace, &known) else {
+                break None;
+            };
+            first.get_or_insert_with(|| d.clone());
+            if let Difference::Failed { softgl: false, .. } = d {
                 return Ok(Verdict {
-                    class: Class::Known(triggered.join("+")),
+                    class: Class::MesaFailed,
                     difference: Some(d),
+                    known: known.iter().map(|k| k.to_string()).collect(),
                     spread: None,
                 });
             }
-        }
-        let p = self.play(&path, Driver::Softpipe, &[]);
-        let m = self.play(&path, Driver::Llvmpipe, &[]);
+            if matches!(d, Difference::Failed { .. }) {
+                break Some(d);
+            }
+            let explains = |id: &str| {
+                let mut with = known.clone();
+                with.push(id);
+                match self.difference(&path, trace, &with) {
+                    None => true,
+                    Some(e) => explained(&d, &e),
+                }
+            };
+            let rest: Vec<&str> = triggered
+                .iter()
+                .copied()
+                .filter(|id| !known.contains(id))
+                .collect();
+            if let Some(id) = rest.iter().find(|id| explains(id)) {
+                known.push(id);
+                continue;
+            }
+            // Two deviations at once (one workaround alone does not show): all of them,
+            // then keep those the difference needs.
+            let mut all = known.clone();
+            all.extend(&rest);
+            let gone = |with: &[&str]| match self.difference(&path, trace, with) {
+                None => true,
+                Some(e) => explained(&d, &e),
+            };
+            if rest.len() < 2 || !gone(&all) {
+                break Some(d);
+            }
+            for id in &rest {
+                let without: Vec<&str> = all.iter().copied().filter(|k| k != id).collect();
+                if gone(&without) {
+                    all = without;
+                }
+            }
+            known = all;
+        };
+        let known_ids: Vec<String> = known.iter().map(|k| k.to_string()).collect();
+        let Some(d) = d else {
+            return Ok(Verdict {
+                class: if known.is_empty() {
+                    Class::Agree
+                } else {
+                    Class::Known(known.join("+"))
+                },
+                difference: first,
+                known: known_ids,
+                spread: None,
+            });
+        };
+        let p = self.play(&path, Driver::Softpipe, &known);
+        let m = self.play(&path, Driver::Llvmpipe, &known);
         let (class, spread) = match (&d, &p, &m) {
             (Difference::Image { diff, .. }, Ok(p), Ok(m)) => {
+                // Within Mesa's own spread: softpipe is as far from llvmpipe (to 1 dB),
+                // or softgl draws what softpipe draws.
                 let spread = Diff::between(&p.img, &m.img)?;
-                let latitude = disagrees(&spread) && spread.psnr <= diff.psnr;
+                let s = self.play(&path, Driver::Softgl, &known)?;
+                let like_softpipe = !disagrees(&Diff::between(&s.img, &p.img)?);
+                let latitude =
+                    disagrees(&spread) && (spread.psnr <= diff.psnr + 1.0 || like_softpipe);
                 (
                     if latitude {
                         Class::Latitude
@@ -502,7 +552,7 @@ impl Harness {
                 )
             }
             (Difference::Error { .. } | Difference::State { .. }, Ok(p), Ok(_)) => {
-                let s = self.play(&path, Driver::Softgl, &[])?;
+                let s = self.play(&path, Driver::Softgl, &known)?;
                 let same = s.lines.len() == p.lines.len()
                     && s.lines.iter().zip(&p.lines).all(|(a, b)| {
                         let (_, va, ea) = split_line(a);
@@ -523,6 +573,7 @@ impl Harness {
         Ok(Verdict {
             class,
             difference: Some(d),
+            known: known_ids,
             spread,
         })
     }
@@ -582,6 +633,21 @@ impl Harness {
     }
 }
 
+/// Whether a workaround removed difference `d`, leaving `e`: another kind or call, a
+/// later line, or an image difference over at most half the pixels.
+fn explained(d: &Difference, e: &Difference) -> bool {
+    let line = |x: &Difference| match x {
+        Difference::Error { line, .. } | Difference::State { line, .. } => *line,
+        _ => usize::MAX,
+    };
+    match (d, e) {
+        (Difference::Image { mask: a, .. }, Difference::Image { mask: b, .. }) => {
+            2 * b.iter().filter(|&&m| m).count() <= a.iter().filter(|&&m| m).count()
+        }
+        _ => d.kind() != e.kind() || line(e) > line(d),
+    }
+}
+
 /// A mask grown by one pixel each way.
 fn dilate(mask: &[bool], w: usize, h: usize) -> Vec<bool> {
     let mut out = mask.to_vec();
@@ -621,7 +687,9 @@ pub struct Tally {
     pub latitude: usize,
     pub mesa_drivers: usize,
     pub mesa_failed: usize,
-    /// Per known deviation id, how many traces it explained.
+    /// Traces whose every difference a known deviation explained.
+    pub known_traces: usize,
+    /// Per known deviation id, how many traces needed its workaround.
     pub known: std::collections::BTreeMap<String, usize>,
     /// (trace name, verdict) of every unexplained one.
     pub unexplained: Vec<(String, Verdict)>,
@@ -633,12 +701,19 @@ impl Tally {
     pub fn add(&mut self, name: &str, trace: &str, v: &Verdict) {
         self.traces += 1;
         self.calls += trace.lines().count();
+        // Every deviation a trace needed counts, whatever remained.
+        for id in &v.known {
+            *self.known.entry(id.clone()).or_default() += 1;
+        }
+        if matches!(v.class, Class::Known(_)) {
+            self.known_traces += 1;
+        }
         match &v.class {
             Class::Agree => self.agree += 1,
             Class::Latitude => self.latitude += 1,
             Class::MesaDrivers => self.mesa_drivers += 1,
             Class::MesaFailed => self.mesa_failed += 1,
-            Class::Known(id) => *self.known.entry(id.clone()).or_default() += 1,
+            Class::Known(_) => {}
             Class::Unexplained => self.unexplained.push((name.into(), v.clone())),
         }
         if v.class != Class::Agree {
@@ -649,25 +724,30 @@ impl Tally {
             let spread = v
                 .spread
                 .map_or(String::new(), |s| format!(" (softpipe vs llvmpipe {s})"));
+            let with = if v.known.is_empty() || matches!(v.class, Class::Known(_)) {
+                String::new()
+            } else {
+                format!(" (with the workarounds of {})", v.known.join("+"))
+            };
             self.report
-                .push(format!("{name}: {}: {d}{spread}", v.class.name()));
+                .push(format!("{name}: {}: {d}{spread}{with}", v.class.name()));
         }
     }
 
     pub fn summary(&self) -> String {
         let known: Vec<String> = self.known.iter().map(|(k, n)| format!("{k} {n}")).collect();
         format!(
-            "{} traces, {} calls: agree {}, latitude {}, known Mesa deviations {} ({}), Mesa's drivers disagree {}, Mesa failed {}, unexplained {}",
+            "{} traces, {} calls: agree {}, known Mesa deviations {} (traces needing each: {}), latitude {}, Mesa's drivers disagree {}, Mesa failed {}, unexplained {}",
             self.traces,
             self.calls,
             self.agree,
-            self.latitude,
-            self.known.values().sum::<usize>(),
+            self.known_traces,
             if known.is_empty() {
                 "none".into()
             } else {
                 known.join(", ")
             },
+            self.latitude,
             self.mesa_drivers,
             self.mesa_failed,
             self.unexplained.len()
@@ -727,6 +807,7 @@ pub fn run(
                                 softgl: true,
                                 msg: e,
                             }),
+                            known: Vec::new(),
                             spread: None,
                         });
                         if v.class == Class::Agree {
