@@ -584,6 +584,11 @@ static int before(const char *name) {
         glVertex4d(v[0], v[1], v[2], v[3]);
         return 0;
     }
+    if (neutral_on("dst_alpha_saturate") && !strncmp(name, "glBlendFunc", 11)) {
+        /* Leave out a destination factor of SRC_ALPHA_SATURATE. */
+        for (int i = 2; i < ntok; i += 2)
+            if (!strcmp(tok[i], "GL_SRC_ALPHA_SATURATE")) return 0;
+    }
     if (neutral_on("huge_coordinates") && (!strncmp(name, "glVertex", 8) || !strncmp(name, "glRect", 6)))
         for (int i = 1; i < ntok; i++) tok[i] = tame(tok[i]);
     if (neutral_on("pixel_rect_ties") && list_depth == 0 &&

@@ -363,7 +363,7 @@ pub enum Class {
     Known(String),
     /// An image difference within Mesa's own llvmpipe-vs-softpipe spread.
     Latitude,
-    /// softpipe answers as softgl does, llvmpipe otherwise.
+    /// softpipe answers the differing call as softgl does, llvmpipe otherwise.
     MesaDrivers,
     /// llvmpipe crashed or hung, softgl did not.
     MesaFailed,
@@ -551,14 +551,23 @@ impl Harness {
                     Some(spread),
                 )
             }
-            (Difference::Error { .. } | Difference::State { .. }, Ok(p), Ok(_)) => {
+            (
+                Difference::Error { line, .. } | Difference::State { line, .. },
+                Ok(p),
+                Ok(_),
+            ) => {
+                // softpipe answers that call as softgl does.
                 let s = self.play(&path, Driver::Softgl, &known)?;
-                let same = s.lines.len() == p.lines.len()
-                    && s.lines.iter().zip(&p.lines).all(|(a, b)| {
-                        let (_, va, ea) = split_line(a);
-                        let (_, vb, eb) = split_line(b);
-                        ea == eb && values_match(&va, &vb)
-                    });
+                let at = |r: &Played| {
+                    r.lines
+                        .iter()
+                        .find(|l| l.split_whitespace().next() == Some(&line.to_string()))
+                        .map(|l| split_line(l))
+                };
+                let same = match (at(&s), at(p)) {
+                    (Some((_, va, ea)), Some((_, vb, eb))) => ea == eb && values_match(&va, &vb),
+                    _ => false,
+                };
                 (
                     if same {
                         Class::MesaDrivers
