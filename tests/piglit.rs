@@ -2,6 +2,9 @@
 //! GLX under an Xvfb this test starts, each with its own timeout; any result other than
 //! pass (fail, skip, crash, timeout) fails the run, so a regression is caught. Without
 //! piglit (apt-get install piglit) or Xvfb the test says so and passes; CI installs both.
+//! Beside it, GL 1.x tests of that list on piglit's EGL platform with no X server
+//! (PIGLIT_PLATFORM=surfaceless_egl): softgl by name, softgl as libglvnd's EGL vendor,
+//! and Mesa's EGL (llvmpipe).
 //! Also the fixes piglit's runs led to, checked through the C entry points.
 
 mod common;
@@ -279,26 +282,41 @@ struct Outcome {
     output: String,
 }
 
-/// `piglit run opengl --test-list LIST` on softgl (its names folder first on
-/// LD_LIBRARY_PATH, libGL.so.1 preloaded), with piglit's own -fbo for concurrent tests,
-/// results uncompressed in `results`; test name -> outcome.
+/// `piglit run opengl --test-list LIST` on softgl through GLX (its names folder first on
+/// LD_LIBRARY_PATH, libGL.so.1 preloaded, DISPLAY the Xvfb `x`), with piglit's own -fbo
+/// for concurrent tests, results uncompressed in `results`; test name -> outcome.
 fn piglit_run(
     x: &Xvfb,
     names: &Path,
     tests: &[String],
     results: &Path,
 ) -> std::collections::HashMap<String, Outcome> {
+    piglit_run_on("glx", tests, results, |c| {
+        c.env("DISPLAY", &x.display)
+            .env("LD_LIBRARY_PATH", names)
+            .env("LD_PRELOAD", names.join("libGL.so.1"));
+    })
+}
+
+/// `piglit run opengl --test-list LIST -p platform`, the environment set by `env`, results
+/// uncompressed in `results`; test name -> outcome.
+fn piglit_run_on(
+    platform: &str,
+    tests: &[String],
+    results: &Path,
+    env: impl FnOnce(&mut Command),
+) -> std::collections::HashMap<String, Outcome> {
     let _ = std::fs::remove_dir_all(results);
     std::fs::create_dir_all(results).expect("results folder");
     let list = results.with_extension("txt");
     std::fs::write(&list, tests.join("\n") + "\n").expect("test list");
-    let status = Command::new("piglit")
-        .args(["run", "opengl", "--test-list"])
+    let mut c = Command::new("piglit");
+    c.args(["run", "opengl", "--test-list"])
         .arg(&list)
         .args([
             "--ignore-missing",
             "-p",
-            "glx",
+            platform,
             "-j",
             "2",
             "-l",
@@ -308,16 +326,18 @@ fn piglit_run(
         // Debug builds under a loaded machine: the slowest listed test needs about 160 s.
         .args(["--timeout", "300"])
         .arg(results)
-        .env("DISPLAY", &x.display)
-        .env("PIGLIT_PLATFORM", "glx")
+        .env("PIGLIT_PLATFORM", platform)
         .env("PIGLIT_COMPRESSION", "none")
-        .env("LD_LIBRARY_PATH", names)
-        .env("LD_PRELOAD", names.join("libGL.so.1"))
+        .env_remove("LD_LIBRARY_PATH")
+        .env_remove("LD_PRELOAD")
         .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .status()
-        .expect("run piglit");
-    assert!(status.success(), "piglit run failed: {status}");
+        .stdout(Stdio::null());
+    env(&mut c);
+    let status = c.status().expect("run piglit");
+    assert!(
+        status.success(),
+        "piglit run -p {platform} failed: {status}"
+    );
     read_results(&results.join("results.json"))
 }
 
@@ -442,6 +462,138 @@ fn listed_piglit_tests_pass_on_softgl() {
         failed.is_empty(),
         "{} piglit test(s) no longer pass:\n\n{}",
         failed.len(),
+        failed.join("\n\n")
+    );
+}
+
+// ---- piglit on EGL with no window system (PIGLIT_PLATFORM=surfaceless_egl) ----
+
+/// GL 1.x tests of c_tests/piglit_pass.txt (clears, textures, blending, fog, lighting,
+/// pixel reads) run again on piglit's surfaceless EGL platform: waffle loads libEGL.so.1,
+/// opens an EGL_PLATFORM_SURFACELESS_MESA display, chooses a pbuffer config, creates a GL
+/// context (EGL_KHR_create_context) and draws into a pbuffer, with no X server. glinfo
+/// comes first so the run shows which GL it reached.
+///
+/// Left out: tests piglit runs without -fbo (masked-clear and the other front-buffer
+/// tests), which abort on every driver under surfaceless_egl, Mesa's too: the platform
+/// has no event loop.
+const SURFACELESS_TESTS: &[&str] = &[
+    "spec@!opengl 1.1@glinfo",
+    "spec@!opengl 1.0@gl-1.0-scissor-clear",
+    "spec@!opengl 1.0@gl-1.0-scissor-stencil-clear",
+    "spec@!opengl 1.1@depthrange-clear",
+    "spec@!opengl 1.0@gl-1.0-textured-triangle",
+    "spec@!opengl 1.1@draw-pixel-with-texture",
+    "spec@!opengl 1.1@texredefine",
+    "spec@!opengl 1.4@blendminmax",
+    "spec@!opengl 1.4@blendsquare",
+    "spec@!opengl 1.1@fog-modes",
+    "spec@!opengl 1.1@two-sided-lighting",
+    "spec@!opengl 1.0@gl-1.0-readpixels-oob",
+    "spec@!opengl 1.1@readpix-z",
+    "spec@!opengl 1.1@gl-1.1-read-pixels-after-display-list",
+];
+
+/// libglvnd's vendor file for Mesa's EGL (llvmpipe), the comparison.
+const MESA_EGL_VENDOR: &str = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
+
+/// `SURFACELESS_TESTS` through `piglit run -p surfaceless_egl` with DISPLAY unset: on
+/// softgl by name (its names folder first on LD_LIBRARY_PATH, so waffle's libEGL.so.1
+/// and libGL.so.1 are softgl), on softgl as the system libglvnd's only EGL vendor
+/// (`__EGL_VENDOR_LIBRARY_FILENAMES`), and on Mesa's EGL (llvmpipe), which must pass
+/// the same tests. Every run has PIGLIT_NO_WINDOW=1: piglit's -fbo mode needs GL 2.0
+/// and ARB_framebuffer_object, so on a GL 1.5 context it falls back to the surfaceless
+/// "window" (a pbuffer), whose framework has no event loop and aborts after it unless
+/// PIGLIT_NO_WINDOW=1 has the test draw and report at once. Mesa (GL 4.5) takes the
+/// -fbo path either way.
+#[test]
+fn piglit_gl1_tests_pass_on_surfaceless_egl() {
+    let listed = listed_tests();
+    for t in SURFACELESS_TESTS {
+        assert!(
+            listed.iter().any(|l| l == t),
+            "{t} is not in c_tests/piglit_pass.txt"
+        );
+    }
+    if !piglit_dir().join("bin").is_dir() || !have("piglit") {
+        return println!("SKIPPED: piglit is not installed (apt-get install piglit)");
+    }
+    let dir = profile_dir().join("piglit_egl");
+    let names = dir.join("names");
+    softgl::tools::lecture::make_names(&library(), &names).expect("names folder");
+    let json = softgl::tools::lecture::make_vendor_dir(&library(), &dir.join("vendor"))
+        .expect("vendor folder");
+    let tests: Vec<String> = SURFACELESS_TESTS.iter().map(|t| t.to_string()).collect();
+    let headless = |c: &mut Command| {
+        c.env_remove("DISPLAY")
+            .env_remove("WAYLAND_DISPLAY")
+            .env_remove("EGL_PLATFORM")
+            .env_remove("__EGL_VENDOR_LIBRARY_FILENAMES")
+            .env("PIGLIT_NO_WINDOW", "1");
+    };
+    type SetEnv<'a> = Box<dyn Fn(&mut Command) + 'a>;
+    let mut runs: Vec<(&str, &str, SetEnv)> = vec![
+        (
+            "softgl by name",
+            "GL_RENDERER = softgl",
+            Box::new(|c: &mut Command| {
+                headless(c);
+                c.env("LD_LIBRARY_PATH", &names);
+            }),
+        ),
+        (
+            "softgl as glvnd's EGL vendor",
+            "GL_RENDERER = softgl",
+            Box::new(|c: &mut Command| {
+                headless(c);
+                c.env("__EGL_VENDOR_LIBRARY_FILENAMES", &json);
+            }),
+        ),
+    ];
+    if Path::new(MESA_EGL_VENDOR).exists() {
+        runs.push((
+            "Mesa's EGL",
+            "GL_RENDERER = llvmpipe",
+            Box::new(|c: &mut Command| {
+                headless(c);
+                c.env("__EGL_VENDOR_LIBRARY_FILENAMES", MESA_EGL_VENDOR)
+                    .env("LIBGL_ALWAYS_SOFTWARE", "1");
+            }),
+        ));
+    } else {
+        println!("SKIPPED in part: Mesa's EGL (libegl-mesa0) is not there to compare with");
+    }
+    let mut failed = Vec::new();
+    for (i, (what, renderer, env)) in runs.iter().enumerate() {
+        let started = Instant::now();
+        let got = piglit_run_on(
+            "surfaceless_egl",
+            &tests,
+            &dir.join(format!("results{i}")),
+            |c| env(c),
+        );
+        let info = got.get(tests[0].as_str()).map_or("", |o| o.output.as_str());
+        assert!(
+            info.contains(renderer),
+            "piglit's glinfo on {what} did not reach {renderer}:\n{info}"
+        );
+        let mut passed = 0;
+        for t in &tests {
+            match got.get(t) {
+                Some(o) if o.result == "pass" => passed += 1,
+                Some(o) => failed.push(format!("{what}: {t}: {}\n{}", o.result, o.output)),
+                None => failed.push(format!("{what}: {t}: not run")),
+            }
+        }
+        println!(
+            "piglit -p surfaceless_egl on {what}: {passed} of {} passed in {:.1} s",
+            tests.len(),
+            started.elapsed().as_secs_f64()
+        );
+    }
+    assert!(
+        failed.is_empty(),
+        "piglit on surfaceless EGL:\n\n{}",
         failed.join("\n\n")
     );
 }
