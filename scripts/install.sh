@@ -32,6 +32,13 @@
 #       absolute path of FILE (default target/release/libsoftgl.so, which must exist). Put DIR
 #       first on LD_LIBRARY_PATH to run programs built against Mesa on softgl.
 #
+#   scripts/install.sh --vendor-only DIR [FILE]
+#       Only makes DIR hold softgl's glvnd vendor libraries (libGLX_softgl.so.0,
+#       libEGL_softgl.so.0, symlinks to FILE as above) and DIR/50_softgl.json, and no other
+#       name: with DIR on LD_LIBRARY_PATH the system's libglvnd still provides libGL.so.1,
+#       libEGL.so.1 and libOpenGL.so.0, and loads softgl only as the vendor a process picks
+#       (__GLX_VENDOR_LIBRARY_NAME=softgl; __EGL_VENDOR_LIBRARY_FILENAMES=DIR/50_softgl.json).
+#
 # Environment: CARGO (default cargo), CARGO_TARGET_DIR (where the build is), DESTDIR.
 set -eu
 
@@ -62,20 +69,25 @@ vendor_json() {
     printf '{\n    "file_format_version" : "1.0.0",\n    "ICD" : {\n        "library_path" : "%s"\n    }\n}\n' "$1"
 }
 
-if [ "${1:-}" = "--names-only" ]; then
+if [ "${1:-}" = "--names-only" ] || [ "${1:-}" = "--vendor-only" ]; then
     if [ $# -lt 2 ] || [ $# -gt 3 ]; then
-        die "usage: install.sh --names-only DIR [FILE]"
+        die "usage: install.sh $1 DIR [FILE]"
+    fi
+    if [ "$1" = "--names-only" ]; then
+        names="libsoftgl.so.1 $NAMES $VENDOR_NAMES"
+    else
+        names=$VENDOR_NAMES
     fi
     dir=$2
     lib=${3:-$target/release/libsoftgl.so}
     [ -f "$lib" ] || die "no library at $lib (run cargo build --release)"
     lib=$(abspath "$lib")
     mkdir -p "$dir"
-    for name in libsoftgl.so.1 $NAMES $VENDOR_NAMES; do
+    for name in $names; do
         ln -sfn "$lib" "$dir/$name"
     done
     vendor_json "$(cd "$dir" && pwd)/libEGL_softgl.so.0" >"$dir/50_softgl.json"
-    echo "install.sh: $dir now names $lib as libsoftgl.so.1 $NAMES $VENDOR_NAMES"
+    echo "install.sh: $dir now names $lib as $names"
     exit 0
 fi
 

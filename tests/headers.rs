@@ -913,6 +913,43 @@ fn names_only_makes_every_mesa_name_reach_the_library() {
     );
 }
 
+/// `--vendor-only DIR` makes a folder of softgl's glvnd vendor names and its EGL vendor
+/// file (naming DIR's libEGL_softgl.so.0 by its absolute path), and none of the names
+/// that would shadow the system's libglvnd dispatchers.
+#[test]
+fn vendor_only_makes_a_glvnd_vendor_folder() {
+    let lib = built_library();
+    let dir = scratch("vendor").join("lib");
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = run_install(&[
+        "--vendor-only",
+        dir.to_str().unwrap(),
+        lib.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "install.sh --vendor-only failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut held: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    held.sort();
+    assert_eq!(
+        held,
+        ["50_softgl.json", "libEGL_softgl.so.0", "libGLX_softgl.so.0"]
+    );
+    for name in softgl::tools::lecture::VENDOR_NAMES {
+        assert_eq!(file_id(&dir.join(name)), file_id(&lib), "{name}");
+    }
+    let abs = dir.canonicalize().unwrap().join("libEGL_softgl.so.0");
+    assert_eq!(
+        std::fs::read_to_string(dir.join("50_softgl.json")).unwrap(),
+        softgl::tools::lecture::egl_vendor_json(&abs)
+    );
+}
+
 #[test]
 fn the_library_carries_the_one_soname() {
     if !have("readelf") {

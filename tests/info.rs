@@ -3,6 +3,8 @@
 
 mod common;
 use common::ctx::*;
+#[path = "common/xvfb.rs"]
+mod xvfb;
 
 use std::collections::HashMap;
 use std::ffi::CStr;
@@ -111,4 +113,89 @@ fn info_rejects_extra_arguments() {
         .expect("run softgl info");
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("info takes no arguments"));
+}
+
+/// `softgl info` with softgl's glvnd vendor folder on the library path and its EGL vendor
+/// file named by `__EGL_VENDOR_LIBRARY_FILENAMES` (as the README's glvnd lines set up):
+/// it reports softgl's EGL (initialized on the device platform), the vendor libraries
+/// where libglvnd will find them, the vendor file as softgl's, and the system's glvnd
+/// dispatchers where they are installed; with an empty vendor folder, no vendor file.
+#[test]
+fn info_reports_egl_and_the_glvnd_paths_found() {
+    let lib = xvfb::library();
+    let dir = xvfb::build_dir("info_vendor");
+    let json = softgl::tools::lecture::make_vendor_dir(&lib, &dir).expect("vendor folder");
+    let dir = dir.canonicalize().expect("vendor folder");
+    let real = lib.canonicalize().expect("library");
+    let info = |env: &[(&str, &std::path::Path)]| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_softgl"));
+        c.arg("info")
+            .env_remove("DISPLAY")
+            .env_remove("__EGL_VENDOR_LIBRARY_FILENAMES")
+            .env_remove("__EGL_VENDOR_LIBRARY_DIRS");
+        for (k, v) in env {
+            c.env(k, v);
+        }
+        let out = c.output().expect("run softgl info");
+        assert!(out.status.success(), "softgl info failed");
+        String::from_utf8(out.stdout).expect("UTF-8 output")
+    };
+    let report = info(&[
+        ("LD_LIBRARY_PATH", &dir),
+        ("__EGL_VENDOR_LIBRARY_FILENAMES", &json),
+    ]);
+    let has = |want: &str| {
+        assert!(
+            report.lines().any(|l| l == want),
+            "no line {want:?} in\n{report}"
+        )
+    };
+    has(&format!(
+        "EGL client extensions: {}",
+        softgl::egl::CLIENT_EXTENSIONS.to_str().unwrap()
+    ));
+    has("EGL version: 1.5 (1.5 softgl)");
+    has("EGL client APIs: OpenGL");
+    has(&format!(
+        "EGL display extensions: {}",
+        softgl::egl::DISPLAY_EXTENSIONS.to_str().unwrap()
+    ));
+    for name in softgl::tools::lecture::VENDOR_NAMES {
+        has(&format!(
+            "{name}: {}/{name} -> {}",
+            dir.display(),
+            real.display()
+        ));
+    }
+    has(&format!(
+        "EGL vendor file: {} ({}/libEGL_softgl.so.0, softgl)",
+        json.display(),
+        dir.display()
+    ));
+    for name in [
+        "libGLdispatch.so.0",
+        "libGLX.so.0",
+        "libOpenGL.so.0",
+        "libEGL.so.1",
+    ] {
+        let line = report
+            .lines()
+            .find(|l| l.starts_with(&format!("{name}: ")))
+            .unwrap_or_else(|| panic!("no {name} line in\n{report}"));
+        let installed = std::path::Path::new("/usr/lib/x86_64-linux-gnu").join(name);
+        assert_eq!(
+            line.ends_with("not found"),
+            !installed.exists(),
+            "{line} (the system has {}: {})",
+            installed.display(),
+            installed.exists()
+        );
+    }
+
+    let none = xvfb::build_dir("info_no_vendors");
+    let report = info(&[("__EGL_VENDOR_LIBRARY_DIRS", &none)]);
+    assert!(
+        report.lines().any(|l| l == "EGL vendor files: none"),
+        "an empty vendor folder still lists files:\n{report}"
+    );
 }
