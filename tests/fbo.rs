@@ -343,24 +343,24 @@ fn completeness_follows_the_attachments() {
     assert_eq!(error(), GL_INVALID_OPERATION);
     q(GL_COLOR_ATTACHMENT1, GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE);
     assert_eq!(error(), GL_INVALID_OPERATION);
-    // A draw or read buffer naming an empty attachment point leaves the object complete
-    // (GL 4.1's rule, Mesa's for every context): drawing to it draws nothing, reading
-    // colour from it is INVALID_OPERATION.
+    // A draw or read buffer naming an empty attachment point makes the object incomplete
+    // (ARB_framebuffer_object's rule; softgl does not claim ARB_ES2_compatibility, which
+    // drops it); reading or copying colour from it is INVALID_FRAMEBUFFER_OPERATION.
     glDrawBuffer(GL_COLOR_ATTACHMENT1);
     assert_eq!(
         glCheckFramebufferStatus(GL_FRAMEBUFFER),
-        GL_FRAMEBUFFER_COMPLETE
+        GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER
     );
     glDrawBuffer(GL_COLOR_ATTACHMENT0);
     glReadBuffer(GL_COLOR_ATTACHMENT2);
     assert_eq!(
         glCheckFramebufferStatus(GL_FRAMEBUFFER),
-        GL_FRAMEBUFFER_COMPLETE
+        GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER
     );
     read(0, 0);
-    assert_eq!(error(), GL_INVALID_OPERATION);
+    assert_eq!(error(), GL_INVALID_FRAMEBUFFER_OPERATION);
     glCopyPixels(0, 0, 1, 1, GL_COLOR);
-    assert_eq!(error(), GL_INVALID_OPERATION);
+    assert_eq!(error(), GL_INVALID_FRAMEBUFFER_OPERATION);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     // Different sample counts.
     let ms = gen_rb();
@@ -1773,10 +1773,9 @@ fn multisample_points_are_discs_and_lines_rectangles() {
     assert_eq!(error(), GL_NO_ERROR);
 }
 
-/// A depth-only framebuffer object — the shadow-map pattern, and piglit's
-/// fbo-pbo-readpixels-small and depth-stencil-blit — is complete although its draw and read
-/// buffers name COLOR_ATTACHMENT0, which has no image: depth is drawn and read back
-/// (here into a pixel pack buffer), colour writes go nowhere.
+/// A depth-only framebuffer object — the shadow-map pattern — is complete once its draw
+/// and read buffers are NONE: depth is drawn and read back (here into a pixel pack
+/// buffer), colour writes go nowhere, and colour reads are INVALID_OPERATION.
 #[test]
 fn depth_only_objects_are_complete() {
     let _c = Ctx::new(8, 8);
@@ -1787,6 +1786,17 @@ fn depth_only_objects_are_complete() {
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, 4, 4);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, d);
     assert_eq!(integer(GL_DRAW_BUFFER), vec![GL_COLOR_ATTACHMENT0 as i32]);
+    // With the default draw and read buffers, COLOR_ATTACHMENT0, it is not.
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER
+    );
+    glDrawBuffer(GL_NONE);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER
+    );
+    glReadBuffer(GL_NONE);
     assert_eq!(
         glCheckFramebufferStatus(GL_FRAMEBUFFER),
         GL_FRAMEBUFFER_COMPLETE

@@ -850,7 +850,6 @@ fn program_referencing_gl_2_0_names_loads() {
     }
 }
 
-
 /// glxgears and a freeglut program, linked against the system's libGL.so.1 (libglvnd's
 /// dispatcher), run on softgl as glvnd's GLX vendor (`__GLX_VENDOR_LIBRARY_NAME=softgl`,
 /// libGLX_softgl.so.0 found on the library path): softgl presents their frames (it

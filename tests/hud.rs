@@ -4,25 +4,34 @@
 
 use std::path::PathBuf;
 use std::process::Command;
+use std::sync::OnceLock;
 
 #[path = "common/xvfb.rs"]
 mod xvfb;
 use xvfb::{build_dir, have, library, skip, text};
 
+/// hud_frames.c built against a names folder, once for all the tests of this binary
+/// (they run in parallel and would race to make the same folder).
 fn program() -> Option<PathBuf> {
-    if !have("cc") {
-        skip("no C compiler");
-        return None;
-    }
-    let dir = build_dir("hud_tests");
-    let names = dir.join("names");
-    softgl::tools::lecture::make_names(&library(), &names).expect("names folder");
-    let repo = xvfb::repo();
-    let flags = softgl::tools::lecture::softgl_flags(&repo, &names);
-    let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
-    Some(
-        xvfb::cc(&dir, "c_tests/hud_frames.c", "hud_frames", &flags).expect("compile hud_frames.c"),
-    )
+    static BUILT: OnceLock<Option<PathBuf>> = OnceLock::new();
+    BUILT
+        .get_or_init(|| {
+            if !have("cc") {
+                skip("no C compiler");
+                return None;
+            }
+            let dir = build_dir("hud_tests");
+            let names = dir.join("names");
+            softgl::tools::lecture::make_names(&library(), &names).expect("names folder");
+            let repo = xvfb::repo();
+            let flags = softgl::tools::lecture::softgl_flags(&repo, &names);
+            let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
+            Some(
+                xvfb::cc(&dir, "c_tests/hud_frames.c", "hud_frames", &flags)
+                    .expect("compile hud_frames.c"),
+            )
+        })
+        .clone()
 }
 
 #[test]

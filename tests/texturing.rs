@@ -405,12 +405,15 @@ fn texgen_state_planes_and_errors() {
     glEnable(GL_TEXTURE_GEN_R);
     assert_eq!(glIsEnabled(GL_TEXTURE_GEN_R), 1);
     assert_eq!(glGetError(), GL_NO_ERROR);
-    // Bad input: the sphere map for r, the reflection map for q, planes by scalar.
+    // A plane by scalar is (v, 0, 0, 0), as Mesa takes it (README: Mesa behaviours).
+    glTexGenf(GL_S, GL_OBJECT_PLANE, 3.0);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    unsafe { glGetTexGenfv(GL_S, GL_OBJECT_PLANE, v.as_mut_ptr()) };
+    assert_eq!(v, [3.0, 0.0, 0.0, 0.0]);
+    // Bad input: the sphere map for r, the reflection map for q.
     glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP as i32);
     assert_eq!(glGetError(), GL_INVALID_ENUM);
     glTexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP as i32);
-    assert_eq!(glGetError(), GL_INVALID_ENUM);
-    glTexGenf(GL_S, GL_OBJECT_PLANE, 1.0);
     assert_eq!(glGetError(), GL_INVALID_ENUM);
     glTexGeni(0x1234, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR as i32);
     assert_eq!(glGetError(), GL_INVALID_ENUM);

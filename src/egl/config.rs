@@ -252,7 +252,10 @@ impl Request {
 ///
 /// # Safety
 /// `list` is NULL or an EGL_NONE-terminated list of pairs (up to a bad attribute).
-pub unsafe fn pairs(list: *const c_int, known: impl Fn(i32) -> bool) -> Result<Vec<(i32, i32)>, i32> {
+pub unsafe fn pairs(
+    list: *const c_int,
+    known: impl Fn(i32) -> bool,
+) -> Result<Vec<(i32, i32)>, i32> {
     let mut out = Vec::new();
     if list.is_null() {
         return Ok(out);

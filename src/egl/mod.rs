@@ -1171,7 +1171,14 @@ pub unsafe extern "C" fn eglCreatePbufferSurface(
         let (_, mut s) = initialized(dpy)?;
         let cfg = s.config(config)?;
         // SAFETY: an EGL_NONE-terminated list (EGL contract).
-        let pairs = unsafe { config::pairs(attrib_list, |a| matches!(a, EGL_WIDTH | EGL_HEIGHT | EGL_LARGEST_PBUFFER | EGL_GL_COLORSPACE)) }?;
+        let pairs = unsafe {
+            config::pairs(attrib_list, |a| {
+                matches!(
+                    a,
+                    EGL_WIDTH | EGL_HEIGHT | EGL_LARGEST_PBUFFER | EGL_GL_COLORSPACE
+                )
+            })
+        }?;
         let (mut w, mut h, mut largest) = (0, 0, false);
         for (a, v) in pairs {
             match a {
@@ -1287,7 +1294,11 @@ pub unsafe extern "C" fn eglCreateWindowSurface(
 ) -> EGLSurface {
     run(std::ptr::null_mut(), || {
         // SAFETY: an EGL_NONE-terminated list (EGL contract).
-        let a = unsafe { config::pairs(attrib_list, |a| matches!(a, EGL_RENDER_BUFFER | EGL_GL_COLORSPACE)) }?;
+        let a = unsafe {
+            config::pairs(attrib_list, |a| {
+                matches!(a, EGL_RENDER_BUFFER | EGL_GL_COLORSPACE)
+            })
+        }?;
         let a: Vec<(i32, isize)> = a.into_iter().map(|(k, v)| (k, v as isize)).collect();
         window_surface(dpy, config, (win != 0).then_some(win), &a)
     })
@@ -1316,7 +1327,11 @@ pub unsafe extern "C" fn eglCreatePlatformWindowSurface(
 ) -> EGLSurface {
     run(std::ptr::null_mut(), || {
         // SAFETY: an EGL_NONE-terminated list (EGL contract).
-        let a = unsafe { config::attrib_pairs(attrib_list, |a| matches!(a, EGL_RENDER_BUFFER | EGL_GL_COLORSPACE)) }?;
+        let a = unsafe {
+            config::attrib_pairs(attrib_list, |a| {
+                matches!(a, EGL_RENDER_BUFFER | EGL_GL_COLORSPACE)
+            })
+        }?;
         let is_x11 = display(dpy).is_ok_and(|d| d.platform == EGL_PLATFORM_X11_KHR);
         // SAFETY: on X11 the native window is a `Window *` (EGL_KHR_platform_x11).
         let w = if is_x11 {
@@ -1337,7 +1352,11 @@ pub unsafe extern "C" fn eglCreatePlatformWindowSurfaceEXT(
 ) -> EGLSurface {
     run(std::ptr::null_mut(), || {
         // SAFETY: an EGL_NONE-terminated list (EGL contract).
-        let a = unsafe { config::pairs(attrib_list, |a| matches!(a, EGL_RENDER_BUFFER | EGL_GL_COLORSPACE)) }?;
+        let a = unsafe {
+            config::pairs(attrib_list, |a| {
+                matches!(a, EGL_RENDER_BUFFER | EGL_GL_COLORSPACE)
+            })
+        }?;
         let a: Vec<(i32, isize)> = a.into_iter().map(|(k, v)| (k, v as isize)).collect();
         let is_x11 = display(dpy).is_ok_and(|d| d.platform == EGL_PLATFORM_X11_KHR);
         // SAFETY: on X11 the native window is a `Window *` (EGL_EXT_platform_x11).

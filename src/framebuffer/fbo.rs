@@ -389,12 +389,20 @@ pub fn status(
     if !any {
         return (GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT, 0, 0);
     }
-    // No draw- or read-buffer rule (ARB_framebuffer_object's INCOMPLETE_DRAW_BUFFER and
-    // INCOMPLETE_READ_BUFFER): GL 4.1 and ARB_ES2_compatibility dropped it, Mesa drops it
-    // for every context, and programs rely on that — a depth-only object (a shadow map)
-    // is complete with the default draw buffer COLOR_ATTACHMENT0. Fragments for a draw
-    // buffer with no image are discarded; reading colour from a read buffer with no image
-    // is INVALID_OPERATION (GL 4.1 4.3.1).
+    // ARB_framebuffer_object's draw- and read-buffer rule. GL 4.1 and
+    // ARB_ES2_compatibility drop it, and Mesa drops it only where that extension is
+    // claimed (every Gallium driver claims it; softgl, at GL 1.5, does not, and piglit's
+    // ext_framebuffer_object-error-handling checks the rule for such a context). A
+    // depth-only object (a shadow map) is complete once glDrawBuffer(GL_NONE) and
+    // glReadBuffer(GL_NONE) are set, as the extension requires.
+    let names_none =
+        |buf: GLenum| color_index(buf).is_some_and(|i| fbo.color[i] == Attachment::None);
+    if names_none(fbo.draw_buffer) {
+        return (GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER, 0, 0);
+    }
+    if names_none(fbo.read_buffer) {
+        return (GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER, 0, 0);
+    }
     (GL_FRAMEBUFFER_COMPLETE, w, h)
 }
 
@@ -1045,7 +1053,9 @@ impl Surface {
         Surface {
             width: w,
             height: h,
-            color: if mask & GL_COLOR_BUFFER_BIT != 0 {
+            // A read buffer with no image (a missing attachment) is a placeholder of one
+            // pixel: a blit from it writes no colour (spec 4.3.2).
+            color: if whole(mask & GL_COLOR_BUFFER_BIT != 0, fb.read_buffer().len()) {
                 fb.read_color(0, 0, w, h)
             } else {
                 Vec::new()

@@ -207,11 +207,21 @@ pub fn store_color(base: BaseFormat, sizes: &ComponentSizes, p: [f32; 4]) -> [u8
     }
 }
 
-/// Bits of a depth image's stored values: 16 for DEPTH_COMPONENT16, else 24 (the
-/// depth buffer's precision; DEPTH_COMPONENT32 is kept at 24 bits too).
+/// Bits of a depth image's stored values: its DEPTH_COMPONENT16/24/32 size (24 for
+/// DEPTH_COMPONENT), so an attached depth texture is a depth buffer of that precision.
 #[inline]
 pub fn depth_bits(sizes: &ComponentSizes) -> u8 {
-    if sizes[6] == 16 { 16 } else { 24 }
+    match sizes[6] {
+        16 => 16,
+        32 => 32,
+        _ => 24,
+    }
+}
+
+/// The largest stored value of a depth image of `bits` bits: 2^bits − 1.
+#[inline]
+fn depth_scale(bits: u8) -> f64 {
+    ((1u64 << bits) - 1) as f64
 }
 
 /// Stores a depth value (clamped, at the image's depth precision) as the depth buffer
@@ -221,17 +231,16 @@ pub fn store_depth(sizes: &ComponentSizes, d: f32) -> u32 {
     let v = if d > 0.0 { d.min(1.0) } else { 0.0 };
     match depth_bits(sizes) {
         16 => (v * 65535.0).round() as u32,
-        _ => (v as f64 * 16777215.0).round() as u32,
+        b => (v as f64 * depth_scale(b)).round() as u32,
     }
 }
 
-/// A stored depth value as the float in [0, 1] it stands for (the same float
-/// the image held as a float before depth texels were stored as integers).
+/// A stored depth value as the float in [0, 1] it stands for.
 #[inline]
 pub fn depth_from_stored(sizes: &ComponentSizes, n: u32) -> f32 {
     match depth_bits(sizes) {
         16 => n as f32 / 65535.0,
-        _ => (n as f64 / 16777215.0) as f32,
+        b => (n as f64 / depth_scale(b)) as f32,
     }
 }
 

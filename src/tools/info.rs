@@ -233,7 +233,11 @@ fn find_library(name: &str) -> Option<std::path::PathBuf> {
     let out = std::process::Command::new("ldconfig")
         .arg("-p")
         .output()
-        .or_else(|_| std::process::Command::new("/sbin/ldconfig").arg("-p").output())
+        .or_else(|_| {
+            std::process::Command::new("/sbin/ldconfig")
+                .arg("-p")
+                .output()
+        })
         .ok()?;
     String::from_utf8_lossy(&out.stdout).lines().find_map(|l| {
         let (lib, path) = l.trim().split_once(" => ")?;
@@ -256,7 +260,13 @@ fn glvnd_report() -> String {
             }
         })
     };
-    for name in ["libGLdispatch.so.0", "libGLX.so.0", "libOpenGL.so.0", "libGL.so.1", "libEGL.so.1"] {
+    for name in [
+        "libGLdispatch.so.0",
+        "libGLX.so.0",
+        "libOpenGL.so.0",
+        "libGL.so.1",
+        "libEGL.so.1",
+    ] {
         s += &format!("{name}: {}\n", show(find_library(name)));
     }
     // libGLX loads libGLX_<vendor>.so.0 by name (its own folder, then the search path).

@@ -56,10 +56,12 @@ impl Deviation {
     /// begins a line, or `~text` that a line contains.
     pub fn triggered_by(&self, trace: &str) -> bool {
         self.triggers.iter().any(|t| {
-            t.split('&').map(str::trim).all(|p| match p.strip_prefix('~') {
-                Some(inner) => trace.lines().any(|l| l.contains(inner)),
-                None => trace.lines().any(|l| l.starts_with(p)),
-            })
+            t.split('&')
+                .map(str::trim)
+                .all(|p| match p.strip_prefix('~') {
+                    Some(inner) => trace.lines().any(|l| l.contains(inner)),
+                    None => trace.lines().any(|l| l.starts_with(p)),
+                })
         })
     }
 }
@@ -551,11 +553,7 @@ impl Harness {
                     Some(spread),
                 )
             }
-            (
-                Difference::Error { line, .. } | Difference::State { line, .. },
-                Ok(p),
-                Ok(_),
-            ) => {
+            (Difference::Error { line, .. } | Difference::State { line, .. }, Ok(p), Ok(_)) => {
                 // softpipe answers that call as softgl does.
                 let s = self.play(&path, Driver::Softgl, &known)?;
                 let at = |r: &Played| {
