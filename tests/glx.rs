@@ -827,7 +827,7 @@ fn program_referencing_gl_2_0_names_loads() {
         &["-lGL", "-lX11", "-Wl,-z,now"],
     )
     .expect("compile gl2_names.c against Mesa's libGL");
-    let Some(x) = Xvfb::start(&["-noreset"]) else {
+    let Some(x) = Xvfb::start(&[]) else {
         return;
     };
     for how in ["LD_LIBRARY_PATH", "LD_PRELOAD"] {
