@@ -123,7 +123,7 @@ fn egl_window_surfaces_on_x11_render_like_llvmpipe() {
     if !ready() {
         return;
     }
-    let Some(x) = Xvfb::start(&["-noreset"]) else {
+    let Some(x) = Xvfb::start(&[]) else {
         return;
     };
     let shown = compare_modes(Some(&x), &["x11", "x11-default"]);
