@@ -240,6 +240,9 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--timeout", type=float, default=60)
     ap.add_argument("--only", help="regular expression the test names must match")
+    ap.add_argument("--llvmpipe-from", metavar="DIR",
+                    help="take llvmpipe's results from an earlier run's --results DIR instead of "
+                    "running it again (same Mesa, same lists)")
     ap.add_argument("--write-lists", action="store_true", help="regenerate the list files")
     a = ap.parse_args()
     lib = os.path.abspath(a.lib or default_lib())
@@ -267,6 +270,9 @@ def main():
                 f.write("".join(n + "\n" for n in todo))
             got = {}
             for who, env in drivers.items():
+                if who == "llvmpipe" and a.llvmpipe_from:
+                    got[who] = read_results(os.path.join(a.llvmpipe_from, "llvmpipe-" + key))
+                    continue
                 t = time.time()
                 got[who] = piglit_run(tl, env, os.path.join(results, "%s-%s" % (who, key)), a.jobs, a.timeout)
                 print("piglit_table.py: %s on %s: %d tests in %.0f s" % (key, who, len(got[who]), time.time() - t))

@@ -364,7 +364,7 @@ impl Context {
             }),
             // COPY is the plain write, so it needs no stage of its own.
             logic_op: (c.logic_op_enabled && c.logic_op != GL_COPY).then_some(c.logic_op),
-            color_mask: c.color_mask,
+            color_mask: std::array::from_fn(|i| c.color_mask[i] && fb.channels[i]),
             samples_passed: self.queries.active_counter(),
         };
         // MULTISAMPLE disabled on a multisample framebuffer: primitives rasterize as on
@@ -582,13 +582,15 @@ impl Context {
         }
         let rect = self.scissor_rect();
         let st = &self.state;
-        let color = (mask & GL_COLOR_BUFFER_BIT != 0 && st.color.color_mask.iter().any(|&m| m))
-            .then(|| {
-                (
-                    st.color.clear_color.map(crate::fragment::to_unorm8),
-                    st.color.color_mask,
-                )
-            });
+        // Only the channels the colour buffer's format stores (Framebuffer::channels).
+        let color_mask: [bool; 4] =
+            std::array::from_fn(|i| st.color.color_mask[i] && self.fb.channels[i]);
+        let color = (mask & GL_COLOR_BUFFER_BIT != 0 && color_mask.iter().any(|&m| m)).then(|| {
+            (
+                st.color.clear_color.map(crate::fragment::to_unorm8),
+                color_mask,
+            )
+        });
         let dmax = self.fb.depth_max();
         let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && st.depth.mask && self.fb.depth_bits > 0)
             .then(|| (st.depth.clear.clamp(0.0, 1.0) * dmax as f64).round() as u32);

@@ -343,24 +343,24 @@ fn completeness_follows_the_attachments() {
     assert_eq!(error(), GL_INVALID_OPERATION);
     q(GL_COLOR_ATTACHMENT1, GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE);
     assert_eq!(error(), GL_INVALID_OPERATION);
-    // A draw or read buffer naming an empty attachment point makes the object incomplete
-    // (ARB_framebuffer_object's rule; softgl does not claim ARB_ES2_compatibility, which
-    // drops it); reading or copying colour from it is INVALID_FRAMEBUFFER_OPERATION.
+    // A draw or read buffer naming an empty attachment point leaves the object complete
+    // (GL 4.1's rule, Mesa's for every context): drawing to it draws nothing, reading
+    // colour from it is INVALID_OPERATION.
     glDrawBuffer(GL_COLOR_ATTACHMENT1);
     assert_eq!(
         glCheckFramebufferStatus(GL_FRAMEBUFFER),
-        GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER
+        GL_FRAMEBUFFER_COMPLETE
     );
     glDrawBuffer(GL_COLOR_ATTACHMENT0);
     glReadBuffer(GL_COLOR_ATTACHMENT2);
     assert_eq!(
         glCheckFramebufferStatus(GL_FRAMEBUFFER),
-        GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER
+        GL_FRAMEBUFFER_COMPLETE
     );
     read(0, 0);
-    assert_eq!(error(), GL_INVALID_FRAMEBUFFER_OPERATION);
+    assert_eq!(error(), GL_INVALID_OPERATION);
     glCopyPixels(0, 0, 1, 1, GL_COLOR);
-    assert_eq!(error(), GL_INVALID_FRAMEBUFFER_OPERATION);
+    assert_eq!(error(), GL_INVALID_OPERATION);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     // Different sample counts.
     let ms = gen_rb();
@@ -1773,9 +1773,10 @@ fn multisample_points_are_discs_and_lines_rectangles() {
     assert_eq!(error(), GL_NO_ERROR);
 }
 
-/// A depth-only framebuffer object — the shadow-map pattern — is complete once its draw
-/// and read buffers are NONE: depth is drawn and read back (here into a pixel pack
-/// buffer), colour writes go nowhere, and colour reads are INVALID_OPERATION.
+/// A depth-only framebuffer object — the shadow-map pattern, and piglit's
+/// fbo-pbo-readpixels-small and depth-stencil-blit — is complete although its draw and read
+/// buffers name COLOR_ATTACHMENT0, which has no image: depth is drawn and read back
+/// (here into a pixel pack buffer), colour writes go nowhere.
 #[test]
 fn depth_only_objects_are_complete() {
     let _c = Ctx::new(8, 8);
@@ -1786,17 +1787,6 @@ fn depth_only_objects_are_complete() {
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, 4, 4);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, d);
     assert_eq!(integer(GL_DRAW_BUFFER), vec![GL_COLOR_ATTACHMENT0 as i32]);
-    // With the default draw and read buffers, COLOR_ATTACHMENT0, it is not.
-    assert_eq!(
-        glCheckFramebufferStatus(GL_FRAMEBUFFER),
-        GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER
-    );
-    glDrawBuffer(GL_NONE);
-    assert_eq!(
-        glCheckFramebufferStatus(GL_FRAMEBUFFER),
-        GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER
-    );
-    glReadBuffer(GL_NONE);
     assert_eq!(
         glCheckFramebufferStatus(GL_FRAMEBUFFER),
         GL_FRAMEBUFFER_COMPLETE
@@ -1849,4 +1839,68 @@ fn depth_only_objects_are_complete() {
     read(0, 0);
     assert_eq!(error(), GL_INVALID_OPERATION);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+/// A colour attachment of a format without some channels keeps them as reading the image
+/// gives them, however fragments are written (as on Mesa's drivers; piglit's
+/// fbo-blending/alphatest/colormask-formats): RGB's alpha stays 1 (so DST_ALPHA blends
+/// with 1), RG's blue 0, an intensity image is drawn as red alone.
+#[test]
+fn attachments_keep_only_their_formats_channels() {
+    let _c = Ctx::new(8, 8);
+    for (internal, cleared, drawn) in [
+        (GL_RGB8, [51, 102, 153, 255], [255, 128, 0, 255]),
+        (GL_RG8, [51, 102, 0, 255], [255, 128, 0, 255]),
+        (GL_INTENSITY8, [51, 0, 0, 255], [255, 0, 0, 255]),
+        (GL_ALPHA8, [0, 0, 0, 204], [0, 0, 0, 128]),
+    ] {
+        let mut t = 0;
+        // SAFETY: one name; a 4×4 image of no data.
+        unsafe {
+            glGenTextures(1, &mut t);
+            glBindTexture(GL_TEXTURE_2D, t);
+            glTexImage2D(
+                GL_TEXTURE_2D,
+                0,
+                internal as i32,
+                4,
+                4,
+                0,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                std::ptr::null(),
+            );
+        }
+        let f = gen_fbo();
+        glBindFramebuffer(GL_FRAMEBUFFER, f);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
+        assert_eq!(
+            glCheckFramebufferStatus(GL_FRAMEBUFFER),
+            GL_FRAMEBUFFER_COMPLETE
+        );
+        glViewport(0, 0, 4, 4);
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glOrtho(0.0, 4.0, 0.0, 4.0, -1.0, 1.0);
+        clear(0.2, 0.4, 0.6, 0.8);
+        assert_eq!(read(1, 1), cleared, "cleared {internal:#x}");
+        // DST_ALPHA: the source weighted by the stored alpha (1 where there is none).
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_DST_ALPHA, GL_ZERO);
+        glColor4f(1.0, 0.5, 0.0, 0.5);
+        rect(0.0, 0.0, 4.0, 4.0);
+        glDisable(GL_BLEND);
+        let want = if internal == GL_ALPHA8 {
+            // 0.5 × 0.8 of alpha.
+            [0, 0, 0, 102]
+        } else {
+            drawn
+        };
+        assert_eq!(read(1, 1), want, "blended {internal:#x}");
+        glColor4f(1.0, 0.5, 0.0, 0.5);
+        rect(0.0, 0.0, 4.0, 4.0);
+        assert_eq!(read(1, 1), drawn, "drawn {internal:#x}");
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
+    assert_eq!(error(), GL_NO_ERROR);
 }

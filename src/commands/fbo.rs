@@ -186,9 +186,9 @@ impl Context {
         false
     }
 
-    /// The read framebuffer is an object whose read buffer is NONE (or names an attachment
-    /// with no image, which completeness already refuses): reading colour from it is
-    /// INVALID_OPERATION (spec 4.3.2, ARB_framebuffer_object).
+    /// The read framebuffer is an object whose read buffer is NONE or names an attachment
+    /// with no image: reading colour from it is INVALID_OPERATION (GL 4.1 4.3.1, which
+    /// replaced the incomplete-read-buffer rule softgl no longer applies).
     pub(crate) fn read_color_missing(&self) -> bool {
         let name = self.fbo.read;
         name != 0

@@ -389,20 +389,12 @@ pub fn status(
     if !any {
         return (GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT, 0, 0);
     }
-    // ARB_framebuffer_object's draw- and read-buffer rule. GL 4.1 and
-    // ARB_ES2_compatibility drop it, and Mesa drops it only where that extension is
-    // claimed (every Gallium driver claims it; softgl, at GL 1.5, does not, and piglit's
-    // ext_framebuffer_object-error-handling checks the rule for such a context). A
-    // depth-only object (a shadow map) is complete once glDrawBuffer(GL_NONE) and
-    // glReadBuffer(GL_NONE) are set, as the extension requires.
-    let names_none =
-        |buf: GLenum| color_index(buf).is_some_and(|i| fbo.color[i] == Attachment::None);
-    if names_none(fbo.draw_buffer) {
-        return (GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER, 0, 0);
-    }
-    if names_none(fbo.read_buffer) {
-        return (GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER, 0, 0);
-    }
+    // No draw- or read-buffer rule (ARB_framebuffer_object's INCOMPLETE_DRAW_BUFFER and
+    // INCOMPLETE_READ_BUFFER): GL 4.1 dropped it, every Mesa driver drops it (they claim
+    // ARB_ES2_compatibility), and programs and piglit rely on that — a depth-only object
+    // (a shadow map) is complete with the default draw buffer COLOR_ATTACHMENT0. Fragments
+    // for a draw buffer with no image are discarded; reading colour from a read buffer
+    // with no image is INVALID_OPERATION (GL 4.1 4.3.1).
     (GL_FRAMEBUFFER_COMPLETE, w, h)
 }
 
@@ -680,6 +672,9 @@ pub fn build_mirror(
     if !lent[0] && color.is_some() {
         fb.color = vec![[0; 4]; n];
         copy_color_in(textures, rbs, &color_att, &mut fb, (w, h));
+        if let Some(base) = color_base(textures, rbs, &color_att) {
+            fb.channels = stored_channels(base);
+        }
     }
     if !lent[1] && depth_bits > 0 {
         fb.depth = vec![0; n];
@@ -690,6 +685,38 @@ pub fn build_mirror(
         copy_stencil_in(textures, rbs, &fbo.stencil, &mut fb, (w, h));
     }
     (fb, key)
+}
+
+/// The base format of a colour attachment's image.
+fn color_base(
+    textures: &HashMap<u32, Arc<TextureObject>>,
+    rbs: &RenderbufferNames,
+    att: &Attachment,
+) -> Option<BaseFormat> {
+    match *att {
+        Attachment::Renderbuffer(n) => match rbs.objects.get(&n)?.kind {
+            RenderbufferKind::Color(base) => Some(base),
+            _ => None,
+        },
+        Attachment::Texture { .. } => texture_image(textures, att).map(|img| img.base),
+        Attachment::None => None,
+    }
+}
+
+/// The channels of the framebuffer, as drawn (`as_drawn`), that an image of `base`
+/// stores: the others keep what reading the image gives (0, or 1 for alpha) however
+/// fragments are written, as they do on Mesa's drivers.
+fn stored_channels(base: BaseFormat) -> [bool; 4] {
+    match base {
+        BaseFormat::Alpha => [false, false, false, true],
+        BaseFormat::Luminance | BaseFormat::Intensity | BaseFormat::Red => {
+            [true, false, false, false]
+        }
+        BaseFormat::LuminanceAlpha => [true, false, false, true],
+        BaseFormat::Rg => [true, true, false, false],
+        BaseFormat::Rgb => [true, true, true, false],
+        BaseFormat::Rgba | BaseFormat::DepthComponent => [true; 4],
+    }
 }
 
 /// Copy a colour attachment's pixels into `fb` (converted as drawn).
@@ -1016,6 +1043,9 @@ fn as_drawn(kind: RenderbufferKind, p: Rgba8) -> Rgba8 {
         RenderbufferKind::Color(BaseFormat::Luminance | BaseFormat::LuminanceAlpha) => {
             [p[0], 0, 0, p[3]]
         }
+        // Drawn as red alone, as Mesa's drivers draw an intensity image (its one value
+        // stored from red, read back as (I, 0, 0, 1)).
+        RenderbufferKind::Color(BaseFormat::Intensity) => [p[0], 0, 0, 255],
         _ => p,
     }
 }

@@ -49,6 +49,11 @@ pub struct Framebuffer {
     /// samples a pixel on a regular grid, so `width` and `height` count samples and
     /// the rasterizer draws it as an image `scale` times the size. 1 otherwise.
     pub scale: i32,
+    /// The colour channels the colour buffer's format stores (R, G, B, A): draws and
+    /// clears write only these. All four but for a framebuffer object whose colour
+    /// attachment lacks some — RGB keeps alpha at 1, RED and RG blue (and green) at 0,
+    /// as a read of such an image gives them.
+    pub channels: [bool; 4],
 }
 
 /// Which colour buffers a draw writes (both for FRONT_AND_BACK, neither for NONE).
@@ -218,6 +223,7 @@ impl Framebuffer {
             },
             read_back: false,
             scale: 1,
+            channels: [true; 4],
         })
     }
 
@@ -229,6 +235,7 @@ impl Framebuffer {
         fb.scale = self.scale;
         fb.draw = self.draw;
         fb.read_back = self.read_back;
+        fb.channels = self.channels;
         fb
     }
 
@@ -312,6 +319,7 @@ impl Framebuffer {
         }
         fb.draw = self.draw;
         fb.read_back = self.read_back;
+        fb.channels = self.channels;
         Ok(fb)
     }
 
