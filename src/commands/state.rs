@@ -294,15 +294,24 @@ impl Context {
     }
 
     pub fn blend_equation(&mut self, mode: GLenum) {
-        if !matches!(
-            mode,
-            GL_FUNC_ADD | GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT | GL_MIN | GL_MAX
-        ) {
+        self.blend_equation_separate(mode, mode)
+    }
+
+    /// glBlendEquationSeparateEXT: the RGB and alpha equations apart (EXT_blend_equation_
+    /// separate; an unknown mode of either is INVALID_ENUM and sets neither).
+    pub fn blend_equation_separate(&mut self, rgb: GLenum, alpha: GLenum) {
+        let known = |m| {
+            matches!(
+                m,
+                GL_FUNC_ADD | GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT | GL_MIN | GL_MAX
+            )
+        };
+        if !known(rgb) || !known(alpha) {
             return self.error(GL_INVALID_ENUM);
         }
         if self.outside_begin_for(Dirty::COLOR) {
-            self.state.color.blend_equation_rgb = mode;
-            self.state.color.blend_equation_alpha = mode;
+            self.state.color.blend_equation_rgb = rgb;
+            self.state.color.blend_equation_alpha = alpha;
         }
     }
 

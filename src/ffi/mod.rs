@@ -300,6 +300,15 @@ pub extern "C" fn glBlendFuncSeparate(sr: GLenum, dr: GLenum, sa: GLenum, da: GL
 pub extern "C" fn glBlendEquation(mode: GLenum) {
     listed(move |c| c.blend_equation(mode))
 }
+/// EXT_blend_equation_separate (GL 2.0's glBlendEquationSeparate).
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquationSeparate(mode_rgb: GLenum, mode_alpha: GLenum) {
+    listed(move |c| c.blend_equation_separate(mode_rgb, mode_alpha))
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquationSeparateEXT(mode_rgb: GLenum, mode_alpha: GLenum) {
+    glBlendEquationSeparate(mode_rgb, mode_alpha)
+}
 #[unsafe(no_mangle)]
 pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
     listed(move |c| c.blend_color([r, g, b, a]))
