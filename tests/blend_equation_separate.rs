@@ -8,7 +8,6 @@ use common::ctx::*;
 
 use softgl::ffi::immediate::*;
 use softgl::ffi::lists::*;
-use softgl::ffi::primitive::*;
 use softgl::ffi::*;
 use softgl::gl::*;
 
@@ -69,6 +68,7 @@ fn rgb_and_alpha_blend_by_their_own_equations() {
     glCallList(l);
     assert_eq!(equations(), (GL_FUNC_SUBTRACT as i32, GL_MAX as i32));
     assert_eq!(glGetError(), GL_NO_ERROR);
+    // SAFETY: glGetString gives a NUL-terminated static string.
     let ext =
         unsafe { std::ffi::CStr::from_ptr(softgl::ffi::get::glGetString(GL_EXTENSIONS).cast()) };
     assert!(
