@@ -1630,6 +1630,155 @@ fn multisample_coverage_operations_keep_a_share_of_the_samples() {
     assert_eq!(read(1, 1), [255, 255, 255, 128]);
 }
 
+/// Triangles on a multisample object: coverage at the 4× rotated grid's sample
+/// positions (x offsets 0.375, 0.875, 0.125, 0.625 of a pixel; y 0.125, 0.375, 0.625,
+/// 0.875), not a regular 2 × 2 grid's (0.25, 0.75 on each axis).
+#[test]
+fn multisample_triangles_cover_the_rotated_grid() {
+    let _c = Ctx::new(8, 8);
+    let fb = multisample_fbo(8, 8);
+    glColor3f(1.0, 1.0, 1.0);
+    let red_at = |img: &[u8], x: i32, y: i32| img[((y * 8 + x) * 4) as usize];
+    // Right edge at x = 4.3: column 4 keeps only the sample at 0.125 (a regular grid
+    // would keep two, at 0.25).
+    clear(0.0, 0.0, 0.0, 1.0);
+    rect(0.0, 0.0, 4.3, 8.0);
+    let img = resolve(fb, 8, 8);
+    assert_eq!(
+        (0..6).map(|x| red_at(&img, x, 3)).collect::<Vec<_>>(),
+        [255, 255, 255, 255, 64, 0]
+    );
+    // Top edge at y = 2.7: row 2 keeps the samples at 0.125, 0.375 and 0.625.
+    clear(0.0, 0.0, 0.0, 1.0);
+    rect(0.0, 0.0, 8.0, 2.7);
+    let img = resolve(fb, 8, 8);
+    assert_eq!(
+        (0..4).map(|y| red_at(&img, 5, y)).collect::<Vec<_>>(),
+        [255, 255, 191, 0]
+    );
+    // Left edge at x = 5.8: column 5 keeps the sample at 0.875 alone.
+    clear(0.0, 0.0, 0.0, 1.0);
+    rect(5.8, 0.0, 8.0, 8.0);
+    let img = resolve(fb, 8, 8);
+    assert_eq!(
+        (4..8).map(|x| red_at(&img, x, 6)).collect::<Vec<_>>(),
+        [0, 64, 255, 255]
+    );
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+/// A triangle's colour, texturing included, is computed once a pixel at its centre and
+/// written to the samples it covers: a texture of 2 × 2 texels a pixel, NEAREST,
+/// resolves in the covered pixels to the single-sample image (the texel at the centre),
+/// where shading every sample would average four texels.
+#[test]
+fn multisample_triangles_shade_once_a_pixel() {
+    let (w, h) = (8, 8);
+    let _c = Ctx::new(w, h);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST as i32);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST as i32);
+    let texels: Vec<[u8; 4]> = (0..256)
+        .map(|i| {
+            [
+                (i % 16 * 16) as u8,
+                (i / 16 * 16) as u8,
+                ((i * 37) % 256) as u8,
+                255,
+            ]
+        })
+        .collect();
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA8 as i32,
+            16,
+            16,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            texels.as_ptr().cast(),
+        )
+    };
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE as i32);
+    let scene = || {
+        clear(0.0, 0.0, 0.0, 1.0);
+        glBegin(GL_QUADS);
+        glTexCoord2f(0.0, 0.0);
+        glVertex2f(0.0, 0.0);
+        glTexCoord2f(1.0, 0.0);
+        glVertex2f(8.0, 0.0);
+        glTexCoord2f(1.0, 1.0);
+        glVertex2f(8.0, 8.0);
+        glTexCoord2f(0.0, 1.0);
+        glVertex2f(0.0, 8.0);
+        glEnd();
+    };
+    let fb = multisample_fbo(w, h);
+    scene();
+    let multi = resolve(fb, w, h);
+    let single = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, single);
+    let rb = color_rb(w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    scene();
+    let want = read_all(w, h);
+    assert_eq!(
+        &want[..4],
+        &texels[16 + 1][..],
+        "pixel (0, 0): texel (1, 1)"
+    );
+    assert_eq!(multi, want);
+    glDisable(GL_TEXTURE_2D);
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+/// Depth is interpolated and tested at each sample: where a red quad sloping in depth
+/// passes through a white one at x = 4.5, pixel 4 keeps white in its two samples left
+/// of the crossing and red in the two right of it.
+#[test]
+fn multisample_depth_is_tested_per_sample() {
+    let (w, h) = (8, 8);
+    let _c = Ctx::new(w, h);
+    let fb = multisample_fbo(w, h);
+    let depth = gen_rb();
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    glClearColor(0.0, 0.0, 0.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glColor3f(1.0, 1.0, 1.0);
+    rect(0.0, 0.0, 8.0, 8.0);
+    // z from −0.9 at x = 0 to 0.9 at x = 9: in front of z = 0 right of x = 4.5.
+    glColor3f(1.0, 0.0, 0.0);
+    glBegin(GL_QUADS);
+    glVertex3f(0.0, 0.0, -0.9);
+    glVertex3f(9.0, 0.0, 0.9);
+    glVertex3f(9.0, 8.0, 0.9);
+    glVertex3f(0.0, 8.0, -0.9);
+    glEnd();
+    glDisable(GL_DEPTH_TEST);
+    let img = resolve(fb, w, h);
+    let px = |x: i32| {
+        let i = ((3 * w + x) * 4) as usize;
+        [img[i], img[i + 1], img[i + 2]]
+    };
+    assert_eq!(
+        (px(3), px(4), px(5)),
+        ([255, 255, 255], [255, 128, 128], [255, 0, 0])
+    );
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
 /// Slanted edges, an interpolated colour, a point, a thin and a wide line and a
 /// bitmap: what MULTISAMPLE off must draw as a single-sample framebuffer does.
 fn slanted_scene() {

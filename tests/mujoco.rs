@@ -18,15 +18,16 @@ const MESA_OSMESA: &str = "/usr/lib/x86_64-linux-gnu/libOSMesa.so.8";
 
 // Measured (320×240): llvmpipe vs softpipe differ by PSNR 38.97 dB, max 98, 4.37% of
 // pixels > 2: the 4-sample resolve at every silhouette and the floor's texture
-// filtering. softgl vs llvmpipe: 33.96 dB, max 149, 8.05% > 2. Split up: without
+// filtering. softgl vs llvmpipe: 35.62 dB, max 149, 0.29% > 2, since softgl
+// multisamples as llvmpipe does (the rotated 4× grid, shaded once a pixel; with a
+// regular 2×2 grid of shaded samples it was 33.96 dB, 8.05% > 2). Without
 // multisampling 35.36 dB (0.59% > 2), without multisampling and shadows 57.11 dB —
-// the rest is softgl's 2×2 ordered sample grid against llvmpipe's rotated one at the
-// edges, and shadow tests near contact lines and on the spheres: the shadow map softgl
+// the rest is shadow tests near contact lines and on the spheres: the shadow map softgl
 // renders is ~2034 depth units (1.2e-4) nearer the light's far plane than llvmpipe's,
 // though a lone polygon with MuJoCo's offset (-16, -512) matches llvmpipe to one unit
 // (cause not found yet). The bounds leave a little room below the measured figures.
-const MIN_PSNR: f64 = 32.5;
-const MAX_OVER2: f64 = 10.0;
+const MIN_PSNR: f64 = 34.5;
+const MAX_OVER2: f64 = 1.0;
 
 // The repository, the build folder and the skip message of the other process tests.
 #[path = "common/xvfb.rs"]

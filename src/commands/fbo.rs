@@ -970,7 +970,7 @@ impl Context {
             internal_format: ifmt,
             width,
             height,
-            // Any request of 1 to MAX_SAMPLES samples gets the 2×2 grid's 4, as a
+            // Any request of 1 to MAX_SAMPLES samples gets the 4 of the rotated grid, as a
             // driver reports the count it chose.
             samples: if samples > 0 { MAX_SAMPLES } else { 0 },
             kind,

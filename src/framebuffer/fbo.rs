@@ -44,8 +44,9 @@ pub const MAX_COLOR_ATTACHMENTS: usize = 4;
 pub const MAX_RENDERBUFFER_SIZE: i32 = 4096;
 /// Samples a multisample renderbuffer may ask for.
 pub const MAX_SAMPLES: i32 = 4;
-/// A multisample renderbuffer stores MSAA_SCALE × MSAA_SCALE samples a pixel, on a
-/// regular grid: it is rendered at that many times its size and resolved by a box
+/// A multisample renderbuffer stores MSAA_SCALE × MSAA_SCALE samples a pixel (a 2 × 2
+/// block each; triangles cover them at the rotated-grid positions of
+/// `raster::setup::SAMPLE_POS_16`): its buffers are that many times its size, resolved by a box
 /// filter (glBlitFramebuffer; `Framebuffer::resolved`). A multisample window is the same.
 pub const MSAA_SCALE: i32 = 2;
 

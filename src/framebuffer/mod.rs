@@ -45,9 +45,11 @@ pub struct Framebuffer {
     /// glReadBuffer names the back buffer.
     pub read_back: bool,
     /// Samples along each axis of a pixel: a multisample framebuffer (a window of a
-    /// multisample visual, a multisample framebuffer object) holds scale × scale
-    /// samples a pixel on a regular grid, so `width` and `height` count samples and
-    /// the rasterizer draws it as an image `scale` times the size. 1 otherwise.
+    /// multisample visual, a multisample framebuffer object) stores scale × scale
+    /// samples a pixel as a 2 × 2 block, so `width` and `height` count samples and the
+    /// buffers are images `scale` times the size. Triangles decide coverage at the
+    /// rotated-grid positions `raster::setup::SAMPLE_POS_16` and shade once a pixel;
+    /// points, lines and pixel rectangles draw on the block's grid. 1 otherwise.
     pub scale: i32,
 }
 

@@ -12,7 +12,7 @@ use super::xlib::*;
 
 /// Bits per channel of the accumulation buffer a config has (as OSMesa's, 16 signed).
 pub const ACCUM_BITS: i32 = 16;
-/// Samples a pixel of a multisample config: the 2×2 grid of softgl's multisample
+/// Samples a pixel of a multisample config: the 4 (a 2×2 block in storage) of softgl's multisample
 /// framebuffers (as its multisample renderbuffers; Mesa's GLX on Xvfb offers 4 too).
 pub const SAMPLES: i32 = 4;
 const MSAA_SCALE: i32 = crate::framebuffer::fbo::MSAA_SCALE;

@@ -1,9 +1,11 @@
 //! The multisample fragment operations (spec 4.1.3) on softgl's sample grid.
 //!
-//! A multisample framebuffer holds k × k samples a pixel on a regular grid and draws
-//! every sample as its own fragment, so a fragment at sample-grid position (x, y) is
-//! sample s = (x mod k) + k·(y mod k) of its pixel: the pixel's coverage mask is
-//! decided one sample at a time. SAMPLE_ALPHA_TO_COVERAGE keeps the samples s with
+//! A multisample framebuffer stores k × k samples a pixel (k = 2: 4 samples), sample
+//! s = (x mod k) + k·(y mod k) at sample-grid position (x, y). Triangles are shaded
+//! once a pixel and the operations narrow that pixel's coverage mask
+//! ([`Coverage::pixel_mask`], `Triangle::shade_pixels`); points, lines and pixel
+//! rectangles still draw each sample of the grid as its own fragment
+//! ([`Coverage::apply`]). SAMPLE_ALPHA_TO_COVERAGE keeps the samples s with
 //! alpha > s / n (n = k² samples), as llvmpipe's `lp_build_sample_alpha_to_coverage`
 //! does: ⌈alpha·n⌉ samples, the first ones, not dithered across pixels.
 //! SAMPLE_COVERAGE keeps the first ⌊value·n⌋ samples (all but them when inverted), as
@@ -54,6 +56,15 @@ impl Coverage {
     /// its alpha to 1.
     #[inline]
     pub fn apply(&self, x: i32, y: i32, color: &mut [f32; 4]) -> bool {
+        let s = x.rem_euclid(self.k) + self.k * y.rem_euclid(self.k);
+        (self.pixel_mask(color) >> s) & 1 != 0
+    }
+
+    /// The samples of its pixel a fragment of this colour keeps (bit s: sample s), for
+    /// a pixel shaded once and written to its covered samples; ALPHA_TO_ONE sets its
+    /// alpha to 1.
+    #[inline]
+    pub fn pixel_mask(&self, color: &mut [f32; 4]) -> u32 {
         let n = (self.k * self.k) as u32;
         let mut mask = self.mask;
         if self.alpha_to_coverage {
@@ -69,8 +80,7 @@ impl Coverage {
         if self.alpha_to_one {
             color[3] = 1.0;
         }
-        let s = x.rem_euclid(self.k) + self.k * y.rem_euclid(self.k);
-        (mask >> s) & 1 != 0
+        mask
     }
 
     /// [`Coverage::apply`] over the fragments xa, xa + 1, … of row y: bit i of the

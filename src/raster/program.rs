@@ -16,11 +16,12 @@
 //! alone changes values (1/w and λ per 8 pixels).
 
 use super::quality::{FAST_SPAN, Quality};
-use super::setup::{Triangle, tex_coords};
+use super::setup::{SAMPLE_POS_16, Triangle, tex_coords};
 use super::{ATTR_COLOR, ATTR_FOG, ATTR_SECONDARY, ATTR_TEX0, DrawState, NATTR};
 use crate::fragment::fog::FogStage;
 use crate::fragment::texturing::TexCoord;
 use crate::fragment::{compare, depth_value, depth_value_31, from_unorm8, to_unorm8};
+use crate::framebuffer::fbo::MSAA_SCALE as MSAA_K;
 use crate::framebuffer::{TILE, TileMut};
 use crate::gl::*;
 use crate::state::MAX_TEXTURE_UNITS;
@@ -319,50 +320,7 @@ impl Triangle {
                 }
             }
         }
-        if let Some(w) = self.w {
-            let exact = |i: usize| 1.0 / (w[0] + f.l1[i] * w[1] + f.l2[i] * w[2]);
-            if p.quality == Quality::Fast && n > 2 {
-                // 1/w exact every FAST_SPAN pixels and at the end, linear between.
-                let mut j0 = 0;
-                while j0 < n - 1 {
-                    let j1 = (j0 + FAST_SPAN).min(n - 1);
-                    let (a, b) = (exact(j0), exact(j1));
-                    let step = (b - a) / (j1 - j0) as f32;
-                    for i in j0..j1 {
-                        f.inv[i] = a + step * (i - j0) as f32;
-                    }
-                    j0 = j1;
-                }
-                f.inv[n - 1] = exact(n - 1);
-            } else {
-                for i in 0..n {
-                    f.inv[i] = exact(i);
-                }
-            }
-        }
-        match self.flat {
-            _ if smooth8 => {}
-            Some(_) if flat8.is_some() => {}
-            Some(c) => f.color[..n].fill(c),
-            None => {
-                let (a0, d1, d2) = self.color_planes();
-                let at = |i: usize| color_at(a0, d1, d2, f.l1[i], f.l2[i]);
-                if self.w.is_some() {
-                    for i in 0..n {
-                        let inv = f.inv[i];
-                        f.color[i] = at(i).map(|v| v * inv);
-                    }
-                } else {
-                    // 1/w is 1: the product would be the value itself.
-                    for i in 0..n {
-                        f.color[i] = at(i);
-                    }
-                }
-            }
-        }
-        if p.attrs.0 < p.attrs.1 {
-            self.texture_and_fog(state, f, n);
-        }
+        self.interpolate(state, f, n, smooth8 || flat8.is_some());
         let o = tile.offset(xa, y);
         if let Some(ms) = &state.multisample {
             // The multisample fragment operations (spec 4.1.3), a stage of their own.
@@ -391,30 +349,321 @@ impl Triangle {
                 Some(func) => with_depth_test!(func, |t| plain_ops::<true>(
                     tile,
                     o,
-                    f,
+                    &f.z,
                     n,
                     src,
                     t,
                     ops.depth_write
                 )),
-                None => plain_ops::<false>(tile, o, f, n, src, |_, _| true, false),
+                None => plain_ops::<false>(tile, o, &f.z, n, src, |_, _| true, false),
             }
         } else if !color2 && !stencil && is_over_only(ops) && tile.color.len() >= o + n {
             match ops.depth_func {
                 Some(func) => with_depth_test!(func, |t| over_ops::<true>(
                     tile,
                     o,
-                    f,
+                    &f.z,
+                    &f.color,
                     n,
                     t,
                     ops.depth_write
                 )),
-                None => over_ops::<false>(tile, o, f, n, |_, _| true, false),
+                None => over_ops::<false>(tile, o, &f.z, &f.color, n, |_, _| true, false),
             }
         } else {
             for i in 0..n {
                 state.ops.process(tile, o + i, f.z[i], f.color[i]);
             }
+        }
+    }
+
+    /// Multisampling: pixels `xa..xa + masks.len()` of pixel row `py` (of a 4-sample
+    /// framebuffer, 2 × 2 samples a pixel in storage), bit s of `masks[i]` set where
+    /// the primitive covers sample s (`SAMPLE_POS_16`) of pixel xa + i. Colour,
+    /// texturing and fog are computed once a pixel, at its centre (as llvmpipe shades
+    /// without per-sample shading); the multisample fragment operations narrow each
+    /// pixel's mask; then each row of samples goes through the per-fragment
+    /// operations, a run of covered samples at a time, with the depth interpolated at
+    /// each sample's position and the stencil of each sample.
+    pub(super) fn shade_pixels(
+        &self,
+        tile: &mut TileMut<'_>,
+        state: &DrawState,
+        py: i32,
+        xa: i32,
+        masks: &[u8],
+    ) {
+        thread_local! {
+            static MS_FRAGS: std::cell::RefCell<(Frags, Frags)> = const {
+                std::cell::RefCell::new((
+                    Frags {
+                        l1: [0.0; TILE],
+                        l2: [0.0; TILE],
+                        inv: [1.0; TILE],
+                        z: [0; TILE],
+                        color: [[0.0; 4]; TILE],
+                    },
+                    Frags {
+                        l1: [0.0; TILE],
+                        l2: [0.0; TILE],
+                        inv: [1.0; TILE],
+                        z: [0; TILE],
+                        color: [[0.0; 4]; TILE],
+                    },
+                ))
+            };
+        }
+        MS_FRAGS.with_borrow_mut(|(f, g)| self.shade_pixels_in(f, g, tile, state, py, xa, masks));
+    }
+
+    /// The depth of each sample of storage row `sy` (0 or 1) of the pixels
+    /// xa..xa + n/2 into `g.z[..n]`, n samples, two a pixel; with the arithmetic of
+    /// `shade_span_in` at the sample's position.
+    fn sample_depths(
+        &self,
+        state: &DrawState,
+        g: &mut Frags,
+        py: i32,
+        sy: usize,
+        xa: i32,
+        n: usize,
+    ) {
+        let dl = &self.dl;
+        let k = MSAA_K as f64;
+        let dy =
+            |s: usize| (py as f64 * k + SAMPLE_POS_16[s][1] as f64 * k / 16.0) - self.origin[1];
+        let (s0, s1) = (2 * sy, 2 * sy + 1);
+        let (dy0, dy1) = (dy(s0), dy(s1));
+        let r = [
+            (dl[0][1] * dy0, dl[1][1] * dy0),
+            (dl[0][1] * dy1, dl[1][1] * dy1),
+        ];
+        let ox = [
+            SAMPLE_POS_16[s0][0] as f64 * k / 16.0 - self.origin[0],
+            SAMPLE_POS_16[s1][0] as f64 * k / 16.0 - self.origin[0],
+        ];
+        for j in 0..n {
+            let sx = j & 1;
+            let dx = (xa + (j / 2) as i32) as f64 * k + ox[sx];
+            g.l1[j] = (dl[0][0] * dx + r[sx].0) as f32;
+            g.l2[j] = (dl[1][0] * dx + r[sx].1) as f32;
+        }
+        let (z, max) = (&self.z, state.depth_max);
+        let zf = |j: usize| z[0] + g.l1[j] * z[1] + g.l2[j] * z[2];
+        if max <= i32::MAX as u32 {
+            for j in 0..n {
+                g.z[j] = depth_value_31(zf(j), max);
+            }
+        } else {
+            for j in 0..n {
+                g.z[j] = depth_value(zf(j), max);
+            }
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn shade_pixels_in(
+        &self,
+        f: &mut Frags,
+        g: &mut Frags,
+        tile: &mut TileMut<'_>,
+        state: &DrawState,
+        py: i32,
+        xa: i32,
+        masks: &[u8],
+    ) {
+        let n = masks.len();
+        debug_assert!(2 * n <= TILE);
+        let ns = 2 * n;
+        let p = &self.program;
+        let ops = &state.ops;
+        // Bit j of a row's mask: sample j mod 2 of that row of pixel xa + j / 2.
+        let row_mask = |m: &[u8], sy: usize| -> u64 {
+            let mut keep = 0u64;
+            for (i, &b) in m.iter().enumerate() {
+                keep |= (((b >> (2 * sy)) & 3) as u64) << (2 * i);
+            }
+            keep
+        };
+        if p.depth_only_ops && (tile.color.is_empty() || ops.color_mask == [false; 4]) {
+            // Depth alone (spec 4.1.6: no depth test, no depth write).
+            let Some(func) = ops.depth_func else {
+                return;
+            };
+            for sy in 0..2 {
+                let keep = row_mask(masks, sy);
+                if keep == 0 {
+                    continue;
+                }
+                self.sample_depths(state, g, py, sy, xa, ns);
+                let o = tile.offset(xa * MSAA_K, py * MSAA_K + sy as i32);
+                let Some(depth) = tile.depth.get_mut(o..o + ns) else {
+                    return;
+                };
+                let write = ops.depth_write;
+                with_depth_test!(func, |t| {
+                    for (j, (d, &z)) in depth.iter_mut().zip(&g.z[..ns]).enumerate() {
+                        let pass = t(z, *d) && (keep >> j) & 1 != 0;
+                        *d = if pass && write { z } else { *d };
+                    }
+                })
+            }
+            return;
+        }
+        // Once a pixel, at its centre: barycentrics, 1/w, colour, texturing, fog.
+        if self.w.is_none() {
+            f.inv[..n].fill(1.0);
+        }
+        let bary = self.w.is_some() || self.flat.is_none() || p.attrs.0 < p.attrs.1;
+        if bary {
+            let dl = &self.dl;
+            let k = MSAA_K as f64;
+            let dy = (py as f64 + 0.5) * k - self.origin[1];
+            let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
+            for i in 0..n {
+                let dx = (xa + i as i32) as f64 * k + 0.5 * k - self.origin[0];
+                f.l1[i] = (dl[0][0] * dx + r1) as f32;
+                f.l2[i] = (dl[1][0] * dx + r2) as f32;
+            }
+        }
+        self.interpolate(state, f, n, false);
+        let mut kept = [0u8; TILE / 2];
+        kept[..n].copy_from_slice(masks);
+        if let Some(ms) = &state.multisample {
+            for (m, c) in kept[..n].iter_mut().zip(&mut f.color[..n]) {
+                *m &= ms.pixel_mask(c) as u8;
+            }
+        }
+        let color2 = !tile.color2.is_empty();
+        let stencil = ops.stencil.is_some() && !tile.stencil.is_empty();
+        let plain = p.plain_ops && !color2 && !stencil;
+        let over = !plain && !color2 && !stencil && is_over_only(ops) && !tile.color.is_empty();
+        // The samples' colours: each pixel's, twice (both samples of a storage row).
+        let mut bytes = [[0u8; 4]; TILE];
+        let flat8 = match self.flat {
+            Some(c) if plain && p.attrs.0 >= p.attrs.1 => Some(c.map(to_unorm8)),
+            _ => None,
+        };
+        if plain && flat8.is_none() {
+            let px = unorm8_span(&f.color[..n]);
+            for j in 0..ns {
+                bytes[j] = px[j / 2];
+            }
+        } else if !plain {
+            for j in 0..ns {
+                g.color[j] = f.color[j / 2];
+            }
+        }
+        if !p.depth {
+            g.z[..ns].fill(0);
+        }
+        for sy in 0..2 {
+            let mut keep = row_mask(&kept[..n], sy);
+            if keep == 0 {
+                continue;
+            }
+            if p.depth {
+                self.sample_depths(state, g, py, sy, xa, ns);
+            }
+            let o = tile.offset(xa * MSAA_K, py * MSAA_K + sy as i32);
+            // Runs of covered samples.
+            while keep != 0 {
+                let a = keep.trailing_zeros() as usize;
+                let len = (!(keep >> a)).trailing_zeros() as usize;
+                let ones = if len >= 64 {
+                    u64::MAX
+                } else {
+                    (1u64 << len) - 1
+                };
+                keep &= !(ones << a);
+                let (z, o) = (&g.z[a..a + len], o + a);
+                if plain {
+                    let src = match flat8 {
+                        Some(c) => Bytes::Flat(c),
+                        None => Bytes::Span(&bytes[a..a + len]),
+                    };
+                    match ops.depth_func {
+                        Some(func) => with_depth_test!(func, |t| plain_ops::<true>(
+                            tile,
+                            o,
+                            z,
+                            len,
+                            src,
+                            t,
+                            ops.depth_write
+                        )),
+                        None => plain_ops::<false>(tile, o, z, len, src, |_, _| true, false),
+                    }
+                } else if over && tile.color.len() >= o + len {
+                    let c = &g.color[a..a + len];
+                    match ops.depth_func {
+                        Some(func) => with_depth_test!(func, |t| over_ops::<true>(
+                            tile,
+                            o,
+                            z,
+                            c,
+                            len,
+                            t,
+                            ops.depth_write
+                        )),
+                        None => over_ops::<false>(tile, o, z, c, len, |_, _| true, false),
+                    }
+                } else {
+                    for (j, (&z, &c)) in z.iter().zip(&g.color[a..a + len]).enumerate() {
+                        ops.process(tile, o + j, z, c);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The stages between the barycentrics and the fragment operations, over the first
+    /// `n` fragments of `f` (whose l1, l2 are set): 1/w, the colour (unless
+    /// `skip_color`: the plain write converts it itself), texturing, colour sum and fog.
+    fn interpolate(&self, state: &DrawState, f: &mut Frags, n: usize, skip_color: bool) {
+        let p = &self.program;
+        if let Some(w) = self.w {
+            let exact = |i: usize| 1.0 / (w[0] + f.l1[i] * w[1] + f.l2[i] * w[2]);
+            if p.quality == Quality::Fast && n > 2 {
+                // 1/w exact every FAST_SPAN pixels and at the end, linear between.
+                let mut j0 = 0;
+                while j0 < n - 1 {
+                    let j1 = (j0 + FAST_SPAN).min(n - 1);
+                    let (a, b) = (exact(j0), exact(j1));
+                    let step = (b - a) / (j1 - j0) as f32;
+                    for i in j0..j1 {
+                        f.inv[i] = a + step * (i - j0) as f32;
+                    }
+                    j0 = j1;
+                }
+                f.inv[n - 1] = exact(n - 1);
+            } else {
+                for i in 0..n {
+                    f.inv[i] = exact(i);
+                }
+            }
+        }
+        match self.flat {
+            _ if skip_color => {}
+            Some(c) => f.color[..n].fill(c),
+            None => {
+                let (a0, d1, d2) = self.color_planes();
+                let at = |i: usize| color_at(a0, d1, d2, f.l1[i], f.l2[i]);
+                if self.w.is_some() {
+                    for i in 0..n {
+                        let inv = f.inv[i];
+                        f.color[i] = at(i).map(|v| v * inv);
+                    }
+                } else {
+                    // 1/w is 1: the product would be the value itself.
+                    for i in 0..n {
+                        f.color[i] = at(i);
+                    }
+                }
+            }
+        }
+        if p.attrs.0 < p.attrs.1 {
+            self.texture_and_fog(state, f, n);
         }
     }
 
@@ -950,7 +1199,7 @@ enum Bytes<'a> {
 fn plain_ops<const DEPTH: bool>(
     tile: &mut TileMut<'_>,
     o: usize,
-    f: &Frags,
+    z: &[u32],
     n: usize,
     src: Bytes<'_>,
     test: impl Fn(u32, u32) -> bool,
@@ -959,7 +1208,7 @@ fn plain_ops<const DEPTH: bool>(
     if tile.color.len() < o + n {
         // GL_NONE: only depth.
         if DEPTH && write {
-            for (d, &z) in tile.depth[o..o + n].iter_mut().zip(&f.z[..n]) {
+            for (d, &z) in tile.depth[o..o + n].iter_mut().zip(&z[..n]) {
                 if test(z, *d) {
                     *d = z;
                 }
@@ -971,7 +1220,7 @@ fn plain_ops<const DEPTH: bool>(
     match (DEPTH, src) {
         (true, Bytes::Flat(new)) => {
             let depth = &mut tile.depth[o..o + n];
-            for ((c, d), &z) in color.iter_mut().zip(depth).zip(&f.z[..n]) {
+            for ((c, d), &z) in color.iter_mut().zip(depth).zip(&z[..n]) {
                 let pass = test(z, *d);
                 *d = if pass && write { z } else { *d };
                 *c = if pass { new } else { *c };
@@ -979,7 +1228,7 @@ fn plain_ops<const DEPTH: bool>(
         }
         (true, Bytes::Span(new)) => {
             let depth = &mut tile.depth[o..o + n];
-            let frags = f.z[..n].iter().zip(&new[..n]);
+            let frags = z[..n].iter().zip(&new[..n]);
             for ((c, d), (&z, &new)) in color.iter_mut().zip(depth).zip(frags) {
                 let pass = test(z, *d);
                 *d = if pass && write { z } else { *d };
@@ -1011,7 +1260,8 @@ fn unorm8_span(color: &[[f32; 4]]) -> [[u8; 4]; TILE] {
 fn over_ops<const DEPTH: bool>(
     tile: &mut TileMut<'_>,
     o: usize,
-    f: &Frags,
+    z: &[u32],
+    src_color: &[[f32; 4]],
     n: usize,
     test: impl Fn(u32, u32) -> bool,
     write: bool,
@@ -1020,12 +1270,12 @@ fn over_ops<const DEPTH: bool>(
     let mut pass = [true; TILE];
     if DEPTH {
         let depth = &mut tile.depth[o..o + n];
-        for ((p, d), &z) in pass.iter_mut().zip(depth).zip(&f.z[..n]) {
+        for ((p, d), &z) in pass.iter_mut().zip(depth).zip(&z[..n]) {
             *p = test(z, *d);
             *d = if *p && write { z } else { *d };
         }
     }
-    for ((c, src), &p) in color.iter_mut().zip(&f.color[..n]).zip(&pass[..n]) {
+    for ((c, src), &p) in color.iter_mut().zip(&src_color[..n]).zip(&pass[..n]) {
         let src = src.map(|v| v.clamp(0.0, 1.0));
         let dst = c.map(from_unorm8);
         let (sf, df) = (src[3], 1.0 - src[3]);
@@ -1119,16 +1369,20 @@ mod tests {
                 match (func, b) {
                     (Some(func), false) => {
                         with_depth_test!(func, |t| plain_ops::<true>(
-                            &mut t2, 0, &f, n, bytes, t, true
+                            &mut t2, 0, &f.z, n, bytes, t, true
                         ))
                     }
                     (Some(func), true) => {
-                        with_depth_test!(func, |t| over_ops::<true>(&mut t2, 0, &f, n, t, true))
+                        with_depth_test!(func, |t| over_ops::<true>(
+                            &mut t2, 0, &f.z, &f.color, n, t, true
+                        ))
                     }
                     (None, false) => {
-                        plain_ops::<false>(&mut t2, 0, &f, n, bytes, |_, _| true, false)
+                        plain_ops::<false>(&mut t2, 0, &f.z, n, bytes, |_, _| true, false)
                     }
-                    (None, true) => over_ops::<false>(&mut t2, 0, &f, n, |_, _| true, false),
+                    (None, true) => {
+                        over_ops::<false>(&mut t2, 0, &f.z, &f.color, n, |_, _| true, false)
+                    }
                 }
                 assert_eq!(c1, c2, "{func:?} blend {b}");
                 assert_eq!(z1, z2, "{func:?} blend {b}");
@@ -1161,12 +1415,12 @@ mod tests {
             let bytes = unorm8_span(&f.color);
             match func {
                 Some(func) => with_depth_test!(func, |t| {
-                    plain_ops::<true>(t1, 0, &f, TILE, Bytes::Span(&bytes), t, true);
-                    plain_ops::<true>(t2, 0, &f, TILE, flat, t, true)
+                    plain_ops::<true>(t1, 0, &f.z, TILE, Bytes::Span(&bytes), t, true);
+                    plain_ops::<true>(t2, 0, &f.z, TILE, flat, t, true)
                 }),
                 None => {
-                    plain_ops::<false>(t1, 0, &f, TILE, Bytes::Span(&bytes), |_, _| true, false);
-                    plain_ops::<false>(t2, 0, &f, TILE, flat, |_, _| true, false)
+                    plain_ops::<false>(t1, 0, &f.z, TILE, Bytes::Span(&bytes), |_, _| true, false);
+                    plain_ops::<false>(t2, 0, &f.z, TILE, flat, |_, _| true, false)
                 }
             }
             assert_eq!(c1, c2, "{func:?}");

@@ -11,7 +11,8 @@ use super::program::Program;
 use super::stipple::{LineStipple, PrimRaster};
 use super::{ATTR_TEX0, DrawState, NATTR, RASTER_ATTRS, WinVertex};
 use crate::fragment::texturing::{TexCoord, Texturing};
-use crate::framebuffer::TileMut;
+use crate::framebuffer::fbo::MSAA_SCALE as MSAA_K;
+use crate::framebuffer::{TILE, TileMut};
 use crate::state::MAX_TEXTURE_UNITS;
 
 const SUBPIXEL_BITS: u32 = 8;
@@ -83,6 +84,25 @@ fn whole_pixel_span(lo: i64, hi: i64, k: i32) -> (i32, i32) {
     let last = (hi - khalf).div_euclid(kone);
     (first as i32 * k, (last as i32 + 1) * k)
 }
+
+/// The samples of the pixels of `k` × `k` samples that [lo, hi] (fixed point of the
+/// sample grid) touches at all, as a half-open range: a conservative box for coverage
+/// decided at sample positions anywhere inside the pixel.
+fn touched_pixel_span(lo: i64, hi: i64, k: i32) -> (i32, i32) {
+    let kone = k as i64 * ONE;
+    (
+        lo.div_euclid(kone) as i32 * k,
+        (hi.div_euclid(kone) as i32 + 1) * k,
+    )
+}
+
+/// The positions of the 4 samples of a pixel of a multisample framebuffer, in 1/16 of
+/// a pixel from its lower-left corner (GL window coordinates): the rotated grid of
+/// D3D's standard 4× pattern, which most GL drivers and llvmpipe (`lp_sample_pos_4x`)
+/// use — (0.375, 0.125), (0.875, 0.375), (0.125, 0.625), (0.625, 0.875). Sample s is
+/// stored in column s mod 2 and row s div 2 of its pixel's 2 × 2 block (each sample
+/// stays in its quadrant), so the storage and the resolve are those of the block.
+pub const SAMPLE_POS_16: [[i32; 2]; 4] = [[6, 2], [14, 6], [2, 10], [10, 14]];
 
 /// The run [lo, hi) of steps i in [0, width) where every edge function e + s·i is
 /// non-negative (one run, the triangle being convex).
@@ -222,9 +242,13 @@ impl Triangle {
         let mut xs = [0i64; 3];
         let mut ys = [0i64; 3];
         let g = state.pixel_grid;
+        // Multisampling (coverage at each sample position, `rasterize_samples`): the
+        // vertices snap to 1/256 of a pixel, as llvmpipe's do.
+        let msaa = state.scale == MSAA_K && g == 1;
+        let snap_k = if msaa { MSAA_K } else { g };
         for i in 0..3 {
-            xs[i] = snap_grid(v[i].x, g)?;
-            ys[i] = snap_grid(v[i].y, g)?;
+            xs[i] = snap_grid(v[i].x, snap_k)?;
+            ys[i] = snap_grid(v[i].y, snap_k)?;
         }
         let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
         if area == 0 {
@@ -239,7 +263,9 @@ impl Triangle {
 
         let span = |c: &[i64; 3]| {
             let (lo, hi) = (*c.iter().min().unwrap(), *c.iter().max().unwrap());
-            if g == 1 {
+            if msaa {
+                touched_pixel_span(lo, hi, MSAA_K)
+            } else if g == 1 {
                 pixel_span(lo, hi)
             } else {
                 whole_pixel_span(lo, hi, g)
@@ -371,6 +397,10 @@ impl Triangle {
             self.rasterize_whole_pixels(tile, state, r, state.pixel_grid);
             return;
         }
+        if state.scale == MSAA_K {
+            self.rasterize_samples(tile, state, r);
+            return;
+        }
         let px0 = r[0] as i64 * ONE + HALF;
         let mut row = [0i64; 3];
         let mut step_x = [0i64; 3];
@@ -391,6 +421,74 @@ impl Triangle {
                 row[k] += step_y[k];
             }
             self.emit_run(tile, state, y, xa, xb);
+        }
+    }
+
+    /// Multisampling (MULTISAMPLE enabled on a framebuffer of 4 samples a pixel):
+    /// coverage from the edge functions at each of a pixel's `SAMPLE_POS_16`, a row of
+    /// pixels at a time (each sample's covered pixels are one run, the triangle being
+    /// convex); the covered pixels are shaded once, at their centres, and written to
+    /// their covered samples with depth and stencil per sample (`shade_pixels`).
+    fn rasterize_samples(&self, tile: &mut TileMut<'_>, state: &DrawState, r: [i32; 4]) {
+        const K: i32 = MSAA_K;
+        let kone = K as i64 * ONE;
+        let (p0, p1) = (r[0].div_euclid(K), (r[2] - 1).div_euclid(K) + 1);
+        let (q0, q1) = (r[1].div_euclid(K), (r[3] - 1).div_euclid(K) + 1);
+        let n = (p1 - p0) as i64;
+        debug_assert!(n as usize <= TILE / K as usize);
+        let step_x = self.edge.map(|[a, _, _]| a * kone);
+        let stipple = state
+            .prims
+            .polygon_stipple
+            .as_ref()
+            .filter(|_| self.stippled);
+        // Each sample's pixel columns inside r (r is whole pixels but for a clip
+        // rectangle that is not, which nothing makes; kept exact all the same).
+        let cols: [(i64, i64); 2] = std::array::from_fn(|sx| {
+            let sx = sx as i32;
+            let first = ceil_div((r[0] - sx) as i64, K as i64) - p0 as i64;
+            let last = (r[2] - 1 - sx).div_euclid(K) as i64 - p0 as i64;
+            (first.max(0), (last + 1).min(n))
+        });
+        let mut masks = [0u8; TILE];
+        for py in q0..q1 {
+            let masks = &mut masks[..n as usize];
+            masks.fill(0);
+            let (mut lo, mut hi) = (n, 0);
+            for (s, pos) in SAMPLE_POS_16.iter().enumerate() {
+                let (sx, sy) = (s & 1, s >> 1);
+                let row_y = py * K + sy as i32;
+                if row_y < r[1] || row_y >= r[3] {
+                    continue;
+                }
+                let x = p0 as i64 * kone + pos[0] as i64 * kone / 16;
+                let y = py as i64 * kone + pos[1] as i64 * kone / 16;
+                let row: [i64; 3] = std::array::from_fn(|e| {
+                    let [a, b, c] = self.edge[e];
+                    a * x + b * y + c + self.bias[e]
+                });
+                let (a, b) = covered_run(&row, &step_x, n);
+                let (a, b) = (a.max(cols[sx].0), b.min(cols[sx].1));
+                if a >= b {
+                    continue;
+                }
+                for m in &mut masks[a as usize..b as usize] {
+                    *m |= 1 << s;
+                }
+                (lo, hi) = (lo.min(a), hi.max(b));
+            }
+            if lo >= hi {
+                continue;
+            }
+            let (lo, hi) = (lo as usize, hi as usize);
+            if let Some(rows) = stipple {
+                for (i, m) in masks.iter_mut().enumerate().take(hi).skip(lo) {
+                    if !PrimRaster::polygon_stipple_bit(rows, p0 + i as i32, py) {
+                        *m = 0;
+                    }
+                }
+            }
+            self.shade_pixels(tile, state, py, p0 + lo as i32, &masks[lo..hi]);
         }
     }
 
