@@ -12,12 +12,19 @@
  * (fill_*, tex_persp; at least 1) or the font texture's format (text: 0 INTENSITY,
  * 1 LUMINANCE, 2 ALPHA, 3 LUMINANCE_ALPHA, 4 RGBA; ignored by chess and chess_list).
  *
+ * With BENCH_SAMPLES=N in the environment (N > 0) every scene draws into a framebuffer
+ * object of N-sample colour and depth-stencil renderbuffers instead, and each timed
+ * frame ends with the glBlitFramebuffer that resolves it into the OSMesa buffer (as
+ * MuJoCo's offscreen renderer does): the cost of multisampling, scene by scene.
+ *
  * The same binary runs on softgl and on Mesa: the harness switches LD_LIBRARY_PATH.
  * Every input is made with integer arithmetic, and the harness recomputes some scenes
  * in f64 from the spec's formulas (see src/tools/bench.rs), so keep the two in step.
  */
+#define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/glext.h>
 #include <GL/glu.h>
 #include <math.h>
 #include <stdio.h>
@@ -653,7 +660,8 @@ int main(int argc, char **argv)
 {
     OSMesaContext ctx;
     const char *scene;
-    int frames, i, status = 0;
+    int frames, i, status = 0, samples;
+    GLuint ms_fbo = 0;
     GLenum err;
     size_t bytes;
 
@@ -677,10 +685,34 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench: no OSMesa context\n");
         return 1;
     }
+    samples = getenv("BENCH_SAMPLES") ? atoi(getenv("BENCH_SAMPLES")) : 0;
+    if (samples > 0) {
+        GLuint rb[2];
+        glGenFramebuffers(1, &ms_fbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo);
+        glGenRenderbuffers(2, rb);
+        glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, W, H);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+        glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, W, H);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                  rb[1]);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+            fprintf(stderr, "bench: the %d-sample framebuffer is incomplete\n", samples);
+            return 1;
+        }
+    }
     setup(scene);
     for (i = 0; i < frames; i++) {
         double t0 = now_ms();
         frame(scene);
+        if (samples > 0) {
+            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+            glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ms_fbo);
+            glFinish();
+        }
         printf("frame %.4f\n", now_ms() - t0);
     }
     bytes = frame_bytes(scene);

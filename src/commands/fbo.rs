@@ -281,6 +281,17 @@ impl Context {
         let resolve = read_fb.scale > 1 && !self.fbo.raw_samples;
         let (read_fb, kept) = match resolve {
             false => (read_fb, None),
+            // A blit resolves the buffers it copies; other reads, every buffer.
+            true if self.fbo.blitting => {
+                let m = self.fbo.blit_mask;
+                let part = |bit: GLbitfield| m & bit != 0;
+                let parts = [
+                    GL_COLOR_BUFFER_BIT,
+                    GL_DEPTH_BUFFER_BIT,
+                    GL_STENCIL_BUFFER_BIT,
+                ];
+                (read_fb.resolved_parts(parts.map(part)), Some(read_fb))
+            }
             true => (read_fb.resolved(), Some(read_fb)),
         };
         let draw_fb = std::mem::replace(&mut self.fb, read_fb);
@@ -1068,6 +1079,7 @@ impl Context {
         // A multisample read framebuffer (object or window) reaches `f` resolved,
         // unless its samples are copied.
         self.fbo.blitting = true;
+        self.fbo.blit_mask = mask;
         self.fbo.raw_samples = samples_copy;
         let surface = self.with_read_framebuffer(None, |c| {
             c.sync_color_buffers();
@@ -1075,6 +1087,7 @@ impl Context {
             Some(fbo::Surface::of(&c.fb, mask))
         });
         self.fbo.blitting = false;
+        self.fbo.blit_mask = 0;
         self.fbo.raw_samples = false;
         // The destination's storage, given back for the read, is lent again.
         self.sync_framebuffer();

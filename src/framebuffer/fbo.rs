@@ -254,6 +254,8 @@ pub struct FboState {
     pub reading: bool,
     /// glBlitFramebuffer is reading: multisample sources are allowed.
     pub blitting: bool,
+    /// The buffers that blit reads (its mask): a multisample source resolves only them.
+    pub blit_mask: GLbitfield,
     /// A blit between multisample framebuffers: reads take the samples unresolved.
     pub raw_samples: bool,
 }
@@ -274,6 +276,7 @@ impl Default for FboState {
             dirty: false,
             reading: false,
             blitting: false,
+            blit_mask: 0,
             raw_samples: false,
         }
     }

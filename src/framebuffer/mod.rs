@@ -323,15 +323,22 @@ impl Framebuffer {
     /// pixel's first sample (as Mesa resolves them). Selections are kept; no
     /// accumulation buffer. Reads, blits and presentation go through this.
     pub fn resolved(&self) -> Framebuffer {
-        self.resolve(true)
+        self.resolve(true, [true; 3])
     }
 
     /// `resolved`, with the front colour buffer alone (what a window shows).
     pub fn resolved_front(&self) -> Framebuffer {
-        self.resolve(false)
+        self.resolve(false, [true; 3])
     }
 
-    fn resolve(&self, all: bool) -> Framebuffer {
+    /// `resolved` where only the buffers `[colour, depth, stencil]` marked need their
+    /// values (a blit's): of 2 × 2 samples a pixel, the others are left zero (and
+    /// their memory untouched); of another grid every buffer is resolved.
+    pub fn resolved_parts(&self, parts: [bool; 3]) -> Framebuffer {
+        self.resolve(true, parts)
+    }
+
+    fn resolve(&self, all: bool, parts: [bool; 3]) -> Framebuffer {
         let k = self.scale.max(1);
         let (w, h) = self.pixel_size();
         let (depth_bits, stencil_bits) = if all {
@@ -345,6 +352,10 @@ impl Framebuffer {
         }
         out.draw = self.draw;
         out.read_back = self.read_back;
+        if k == 2 && w > 0 && h > 0 {
+            self.resolve_2x2(&mut out, parts);
+            return out;
+        }
         let m = (k * k) as u32;
         let mean = |buf: &[Rgba8], x: i32, y: i32| -> Rgba8 {
             let mut sum = [0u32; 4];
@@ -374,6 +385,57 @@ impl Framebuffer {
             }
         }
         out
+    }
+
+    /// `resolve` of 2 × 2 samples a pixel into `out` (of the pixel size, with the
+    /// buffers to fill), a row of pixels from two rows of samples, rows in parallel:
+    /// the same values as the general loop.
+    fn resolve_2x2(&self, out: &mut Framebuffer, [color, depth, stencil]: [bool; 3]) {
+        let (w, sw) = (out.width as usize, self.width as usize);
+        fn mean_rows(src: &[Rgba8], dst: &mut [Rgba8], w: usize, sw: usize) {
+            dst.par_chunks_mut(w).enumerate().for_each(|(y, row)| {
+                let (r0, r1) = src[2 * y * sw..(2 * y + 2) * sw].split_at(sw);
+                // Channels 0, 2 and 1, 3 summed in the 16-bit halves of a word (4
+                // samples of 8 bits and the rounding fit in 10 bits).
+                const EVEN: u32 = 0x00ff_00ff;
+                let word = |p: Rgba8| u32::from_le_bytes(p);
+                for (x, p) in row.iter_mut().enumerate() {
+                    let [a, b] = [r0[2 * x], r0[2 * x + 1]].map(word);
+                    let [c, d] = [r1[2 * x], r1[2 * x + 1]].map(word);
+                    let even = (a & EVEN) + (b & EVEN) + (c & EVEN) + (d & EVEN) + 0x0002_0002;
+                    let odd = ((a >> 8) & EVEN)
+                        + ((b >> 8) & EVEN)
+                        + ((c >> 8) & EVEN)
+                        + ((d >> 8) & EVEN)
+                        + 0x0002_0002;
+                    *p = (((even >> 2) & EVEN) | (((odd >> 2) & EVEN) << 8)).to_le_bytes();
+                }
+            });
+        }
+        fn first_samples<T: Copy + Send + Sync>(src: &[T], dst: &mut [T], w: usize, sw: usize) {
+            dst.par_chunks_mut(w).enumerate().for_each(|(y, row)| {
+                let r0 = &src[2 * y * sw..2 * y * sw + sw];
+                for (x, p) in row.iter_mut().enumerate() {
+                    *p = r0[2 * x];
+                }
+            });
+        }
+        // The samples of every row a buffer must hold to be read (else it is left).
+        let n = 2 * out.height as usize * sw;
+        crate::raster::in_pool(|| {
+            if color && self.color.len() >= n {
+                mean_rows(&self.color, &mut out.color, w, sw);
+            }
+            if color && !out.back.is_empty() && self.back.len() >= n {
+                mean_rows(&self.back, &mut out.back, w, sw);
+            }
+            if depth && !out.depth.is_empty() && self.depth.len() >= n {
+                first_samples(&self.depth, &mut out.depth, w, sw);
+            }
+            if stencil && !out.stencil.is_empty() && self.stencil.len() >= n {
+                first_samples(&self.stencil, &mut out.stencil, w, sw);
+            }
+        });
     }
 
     /// Exchange the front and back buffers (a swap of a double-buffered drawable).
@@ -630,5 +692,39 @@ mod tests {
         assert!(!f.has_back() && f.depth.is_empty() && f.width == 3);
         // A resize keeps the samples.
         assert_eq!(fb.resized(5, 5).unwrap().width, 10);
+    }
+
+    #[test]
+    fn the_2x2_resolve_rounds_each_channels_mean() {
+        let mut fb = Framebuffer::new(5, 3, 24, 8).with_scale(2);
+        let mut seed = 12345u32;
+        for p in fb.color.iter_mut() {
+            for c in p.iter_mut() {
+                seed = seed.wrapping_mul(1_103_515_245).wrapping_add(12_345);
+                *c = (seed >> 16) as u8;
+            }
+        }
+        fb.color[0] = [255; 4];
+        fb.color[1] = [255; 4];
+        fb.color[10] = [255; 4];
+        fb.color[11] = [255; 4];
+        let r = fb.resolved();
+        for y in 0..3 {
+            for x in 0..5 {
+                let want: Rgba8 = std::array::from_fn(|c| {
+                    let s: u32 = [(0, 0), (1, 0), (0, 1), (1, 1)]
+                        .iter()
+                        .map(|&(sx, sy)| fb.color[fb.index(2 * x + sx, 2 * y + sy)][c] as u32)
+                        .sum();
+                    ((s + 2) / 4) as u8
+                });
+                assert_eq!(r.read_color(x, y, 1, 1)[0], want, "pixel ({x}, {y})");
+            }
+        }
+        assert_eq!(r.read_color(0, 0, 1, 1)[0], [255; 4]);
+        // A blit of colour alone leaves depth unresolved.
+        fb.depth[0] = 9;
+        assert_eq!(fb.resolved_parts([true, false, false]).depth[0], 0);
+        assert_eq!(fb.resolved_parts([false, true, false]).depth[0], 9);
     }
 }
