@@ -418,7 +418,8 @@ impl Triangle {
 
     /// The depth of each sample of storage row `sy` (0 or 1) of the pixels
     /// xa..xa + n/2 into `g.z[..n]`, n samples, two a pixel; with the arithmetic of
-    /// `shade_span_in` at the sample's position.
+    /// `shade_span_in` at the sample's position. A sample column at a time (the loops
+    /// vectorize), then interleaved.
     fn sample_depths(
         &self,
         state: &DrawState,
@@ -430,34 +431,34 @@ impl Triangle {
     ) {
         let dl = &self.dl;
         let k = MSAA_K as f64;
-        let dy =
-            |s: usize| (py as f64 * k + SAMPLE_POS_16[s][1] as f64 * k / 16.0) - self.origin[1];
-        let (s0, s1) = (2 * sy, 2 * sy + 1);
-        let (dy0, dy1) = (dy(s0), dy(s1));
-        let r = [
-            (dl[0][1] * dy0, dl[1][1] * dy0),
-            (dl[0][1] * dy1, dl[1][1] * dy1),
-        ];
-        let ox = [
-            SAMPLE_POS_16[s0][0] as f64 * k / 16.0 - self.origin[0],
-            SAMPLE_POS_16[s1][0] as f64 * k / 16.0 - self.origin[0],
-        ];
-        for j in 0..n {
-            let sx = j & 1;
-            let dx = (xa + (j / 2) as i32) as f64 * k + ox[sx];
-            g.l1[j] = (dl[0][0] * dx + r[sx].0) as f32;
-            g.l2[j] = (dl[1][0] * dx + r[sx].1) as f32;
-        }
         let (z, max) = (&self.z, state.depth_max);
-        let zf = |j: usize| z[0] + g.l1[j] * z[1] + g.l2[j] * z[2];
-        if max <= i32::MAX as u32 {
-            for j in 0..n {
-                g.z[j] = depth_value_31(zf(j), max);
+        let np = n / 2;
+        let mut zs = [[0u32; TILE / 2]; 2];
+        for (sx, zs) in zs.iter_mut().enumerate() {
+            let pos = SAMPLE_POS_16[sx + 2 * sy];
+            let dy = (py as f64 * k + pos[1] as f64 * k / 16.0) - self.origin[1];
+            let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
+            let ox = pos[0] as f64 * k / 16.0 - self.origin[0];
+            let (l1, l2) = (&mut g.l1[..np], &mut g.l2[..np]);
+            for (i, (l1, l2)) in l1.iter_mut().zip(l2.iter_mut()).enumerate() {
+                let dx = (xa + i as i32) as f64 * k + ox;
+                *l1 = (dl[0][0] * dx + r1) as f32;
+                *l2 = (dl[1][0] * dx + r2) as f32;
             }
-        } else {
-            for j in 0..n {
-                g.z[j] = depth_value(zf(j), max);
+            let zf = |i: usize| z[0] + g.l1[i] * z[1] + g.l2[i] * z[2];
+            if max <= i32::MAX as u32 {
+                for (i, d) in zs[..np].iter_mut().enumerate() {
+                    *d = depth_value_31(zf(i), max);
+                }
+            } else {
+                for (i, d) in zs[..np].iter_mut().enumerate() {
+                    *d = depth_value(zf(i), max);
+                }
             }
+        }
+        for (i, pair) in g.z[..2 * np].chunks_exact_mut(2).enumerate() {
+            pair[0] = zs[0][i];
+            pair[1] = zs[1][i];
         }
     }
 
