@@ -1779,6 +1779,62 @@ fn multisample_depth_is_tested_per_sample() {
     assert_eq!(error(), GL_NO_ERROR);
 }
 
+/// A multisampled fan of overlapping, depth-tested, smooth triangles resolves to the
+/// same bytes with 1, 2 or 5 rasterizer threads.
+#[test]
+fn multisample_images_are_identical_for_any_thread_count() {
+    let (w, h) = (150, 140);
+    let render = |threads: usize| {
+        let _c = Ctx::new(w, h);
+        softgl::context::with_current((), |ctx| ctx.raster.threads = threads);
+        let fb = multisample_fbo(w, h);
+        let depth = gen_rb();
+        glBindRenderbuffer(GL_RENDERBUFFER, depth);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH24_STENCIL8, w, h);
+        glFramebufferRenderbuffer(
+            GL_FRAMEBUFFER,
+            GL_DEPTH_STENCIL_ATTACHMENT,
+            GL_RENDERBUFFER,
+            depth,
+        );
+        glClearColor(0.1, 0.2, 0.3, 1.0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glBegin(GL_TRIANGLES);
+        for i in 0..300 {
+            let f = i as f32;
+            glColor3f((f * 0.37).fract(), (f * 0.11).fract(), (f * 0.73).fract());
+            glVertex3f(
+                (f * 7.3) % 150.0,
+                (f * 3.1) % 140.0,
+                (f * 0.13).fract() - 0.5,
+            );
+            glVertex3f(
+                (f * 13.7) % 150.0,
+                (f * 5.9) % 140.0,
+                (f * 0.29).fract() - 0.5,
+            );
+            glVertex3f(
+                (f * 2.9) % 150.0,
+                (f * 11.3) % 140.0,
+                (f * 0.41).fract() - 0.5,
+            );
+        }
+        glEnd();
+        glDisable(GL_DEPTH_TEST);
+        let img = resolve(fb, w, h);
+        assert_eq!(error(), GL_NO_ERROR);
+        img
+    };
+    let one = render(1);
+    assert!(
+        one.chunks(4).any(|p| p[..3] != [26, 51, 77]),
+        "drew something"
+    );
+    assert_eq!(one, render(2));
+    assert_eq!(one, render(5));
+}
+
 /// Slanted edges, an interpolated colour, a point, a thin and a wide line and a
 /// bitmap: what MULTISAMPLE off must draw as a single-sample framebuffer does.
 fn slanted_scene() {
