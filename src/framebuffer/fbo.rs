@@ -26,8 +26,14 @@
 //! images would have needed a tiled address in each of them. The rasterizer needed one
 //! change instead: a thread takes a band of 64 whole rows (disjoint `chunks_mut`
 //! slices, no `unsafe`) and draws its 64×64 tiles as rectangles of the band with the
-//! buffer's row stride. Multisample storage keeps its samples as a `scale`× larger
-//! image, so the same type will hold N samples a pixel.
+//! buffer's row stride. Multisample storage keeps its 4 samples a pixel as a 2 × 2
+//! block of a `scale`× larger image (sample s in column s mod 2, row s div 2), so a
+//! pixel row's samples are two contiguous rows of the band: the per-sample operations
+//! run over them as spans, the tile and band cuts stay whole pixels, and the resolve
+//! reads two rows for one. (Interleaving the samples of a pixel, or a plane a sample,
+//! would have needed another address in every reader of the buffers.) Where the
+//! samples lie inside the pixel is the rasterizer's business: the rotated grid of
+//! `raster::setup::SAMPLE_POS_16`.
 
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
