@@ -2045,3 +2045,67 @@ fn depth_only_objects_are_complete() {
     assert_eq!(error(), GL_INVALID_OPERATION);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
+
+/// A colour attachment of a format without some channels keeps them as reading the image
+/// gives them, however fragments are written (as on Mesa's drivers; piglit's
+/// fbo-blending/alphatest/colormask-formats): RGB's alpha stays 1 (so DST_ALPHA blends
+/// with 1), RG's blue 0, an intensity image is drawn as red alone.
+#[test]
+fn attachments_keep_only_their_formats_channels() {
+    let _c = Ctx::new(8, 8);
+    for (internal, cleared, drawn) in [
+        (GL_RGB8, [51, 102, 153, 255], [255, 128, 0, 255]),
+        (GL_RG8, [51, 102, 0, 255], [255, 128, 0, 255]),
+        (GL_INTENSITY8, [51, 0, 0, 255], [255, 0, 0, 255]),
+        (GL_ALPHA8, [0, 0, 0, 204], [0, 0, 0, 128]),
+    ] {
+        let mut t = 0;
+        // SAFETY: one name; a 4×4 image of no data.
+        unsafe {
+            glGenTextures(1, &mut t);
+            glBindTexture(GL_TEXTURE_2D, t);
+            glTexImage2D(
+                GL_TEXTURE_2D,
+                0,
+                internal as i32,
+                4,
+                4,
+                0,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                std::ptr::null(),
+            );
+        }
+        let f = gen_fbo();
+        glBindFramebuffer(GL_FRAMEBUFFER, f);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
+        assert_eq!(
+            glCheckFramebufferStatus(GL_FRAMEBUFFER),
+            GL_FRAMEBUFFER_COMPLETE
+        );
+        glViewport(0, 0, 4, 4);
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glOrtho(0.0, 4.0, 0.0, 4.0, -1.0, 1.0);
+        clear(0.2, 0.4, 0.6, 0.8);
+        assert_eq!(read(1, 1), cleared, "cleared {internal:#x}");
+        // DST_ALPHA: the source weighted by the stored alpha (1 where there is none).
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_DST_ALPHA, GL_ZERO);
+        glColor4f(1.0, 0.5, 0.0, 0.5);
+        rect(0.0, 0.0, 4.0, 4.0);
+        glDisable(GL_BLEND);
+        let want = if internal == GL_ALPHA8 {
+            // 0.5 × 0.8 of alpha.
+            [0, 0, 0, 102]
+        } else {
+            drawn
+        };
+        assert_eq!(read(1, 1), want, "blended {internal:#x}");
+        glColor4f(1.0, 0.5, 0.0, 0.5);
+        rect(0.0, 0.0, 4.0, 4.0);
+        assert_eq!(read(1, 1), drawn, "drawn {internal:#x}");
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
+    assert_eq!(error(), GL_NO_ERROR);
+}

@@ -827,7 +827,7 @@ fn program_referencing_gl_2_0_names_loads() {
         &["-lGL", "-lX11", "-Wl,-z,now"],
     )
     .expect("compile gl2_names.c against Mesa's libGL");
-    let Some(x) = Xvfb::start(&["-noreset"]) else {
+    let Some(x) = Xvfb::start(&[]) else {
         return;
     };
     for how in ["LD_LIBRARY_PATH", "LD_PRELOAD"] {
@@ -849,7 +849,6 @@ fn program_referencing_gl_2_0_names_loads() {
         );
     }
 }
-
 
 /// glxgears and a freeglut program, linked against the system's libGL.so.1 (libglvnd's
 /// dispatcher), run on softgl as glvnd's GLX vendor (`__GLX_VENDOR_LIBRARY_NAME=softgl`,

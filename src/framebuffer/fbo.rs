@@ -400,11 +400,11 @@ pub fn status(
         return (GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT, 0, 0);
     }
     // No draw- or read-buffer rule (ARB_framebuffer_object's INCOMPLETE_DRAW_BUFFER and
-    // INCOMPLETE_READ_BUFFER): GL 4.1 and ARB_ES2_compatibility dropped it, Mesa drops it
-    // for every context, and programs rely on that — a depth-only object (a shadow map)
-    // is complete with the default draw buffer COLOR_ATTACHMENT0. Fragments for a draw
-    // buffer with no image are discarded; reading colour from a read buffer with no image
-    // is INVALID_OPERATION (GL 4.1 4.3.1).
+    // INCOMPLETE_READ_BUFFER): GL 4.1 dropped it, every Mesa driver drops it (they claim
+    // ARB_ES2_compatibility), and programs and piglit rely on that — a depth-only object
+    // (a shadow map) is complete with the default draw buffer COLOR_ATTACHMENT0. Fragments
+    // for a draw buffer with no image are discarded; reading colour from a read buffer
+    // with no image is INVALID_OPERATION (GL 4.1 4.3.1).
     (GL_FRAMEBUFFER_COMPLETE, w, h)
 }
 
@@ -682,6 +682,9 @@ pub fn build_mirror(
     if !lent[0] && color.is_some() {
         fb.color = vec![[0; 4]; n];
         copy_color_in(textures, rbs, &color_att, &mut fb, (w, h));
+        if let Some(base) = color_base(textures, rbs, &color_att) {
+            fb.channels = stored_channels(base);
+        }
     }
     if !lent[1] && depth_bits > 0 {
         fb.depth = vec![0; n];
@@ -692,6 +695,38 @@ pub fn build_mirror(
         copy_stencil_in(textures, rbs, &fbo.stencil, &mut fb, (w, h));
     }
     (fb, key)
+}
+
+/// The base format of a colour attachment's image.
+fn color_base(
+    textures: &HashMap<u32, Arc<TextureObject>>,
+    rbs: &RenderbufferNames,
+    att: &Attachment,
+) -> Option<BaseFormat> {
+    match *att {
+        Attachment::Renderbuffer(n) => match rbs.objects.get(&n)?.kind {
+            RenderbufferKind::Color(base) => Some(base),
+            _ => None,
+        },
+        Attachment::Texture { .. } => texture_image(textures, att).map(|img| img.base),
+        Attachment::None => None,
+    }
+}
+
+/// The channels of the framebuffer, as drawn (`as_drawn`), that an image of `base`
+/// stores: the others keep what reading the image gives (0, or 1 for alpha) however
+/// fragments are written, as they do on Mesa's drivers.
+fn stored_channels(base: BaseFormat) -> [bool; 4] {
+    match base {
+        BaseFormat::Alpha => [false, false, false, true],
+        BaseFormat::Luminance | BaseFormat::Intensity | BaseFormat::Red => {
+            [true, false, false, false]
+        }
+        BaseFormat::LuminanceAlpha => [true, false, false, true],
+        BaseFormat::Rg => [true, true, false, false],
+        BaseFormat::Rgb => [true, true, true, false],
+        BaseFormat::Rgba | BaseFormat::DepthComponent => [true; 4],
+    }
 }
 
 /// Copy a colour attachment's pixels into `fb` (converted as drawn).
@@ -1018,6 +1053,9 @@ fn as_drawn(kind: RenderbufferKind, p: Rgba8) -> Rgba8 {
         RenderbufferKind::Color(BaseFormat::Luminance | BaseFormat::LuminanceAlpha) => {
             [p[0], 0, 0, p[3]]
         }
+        // Drawn as red alone, as Mesa's drivers draw an intensity image (its one value
+        // stored from red, read back as (I, 0, 0, 1)).
+        RenderbufferKind::Color(BaseFormat::Intensity) => [p[0], 0, 0, 255],
         _ => p,
     }
 }
@@ -1055,7 +1093,9 @@ impl Surface {
         Surface {
             width: w,
             height: h,
-            color: if mask & GL_COLOR_BUFFER_BIT != 0 {
+            // A read buffer with no image (a missing attachment) is a placeholder of one
+            // pixel: a blit from it writes no colour (spec 4.3.2).
+            color: if whole(mask & GL_COLOR_BUFFER_BIT != 0, fb.read_buffer().len()) {
                 fb.read_color(0, 0, w, h)
             } else {
                 Vec::new()
