@@ -26,8 +26,14 @@
 //! images would have needed a tiled address in each of them. The rasterizer needed one
 //! change instead: a thread takes a band of 64 whole rows (disjoint `chunks_mut`
 //! slices, no `unsafe`) and draws its 64×64 tiles as rectangles of the band with the
-//! buffer's row stride. Multisample storage keeps its samples as a `scale`× larger
-//! image, so the same type will hold N samples a pixel.
+//! buffer's row stride. Multisample storage keeps its 4 samples a pixel as a 2 × 2
+//! block of a `scale`× larger image (sample s in column s mod 2, row s div 2), so a
+//! pixel row's samples are two contiguous rows of the band: the per-sample operations
+//! run over them as spans, the tile and band cuts stay whole pixels, and the resolve
+//! reads two rows for one. (Interleaving the samples of a pixel, or a plane a sample,
+//! would have needed another address in every reader of the buffers.) Where the
+//! samples lie inside the pixel is the rasterizer's business: the rotated grid of
+//! `raster::setup::SAMPLE_POS_16`.
 
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
@@ -44,8 +50,9 @@ pub const MAX_COLOR_ATTACHMENTS: usize = 4;
 pub const MAX_RENDERBUFFER_SIZE: i32 = 4096;
 /// Samples a multisample renderbuffer may ask for.
 pub const MAX_SAMPLES: i32 = 4;
-/// A multisample renderbuffer stores MSAA_SCALE × MSAA_SCALE samples a pixel, on a
-/// regular grid: it is rendered at that many times its size and resolved by a box
+/// A multisample renderbuffer stores MSAA_SCALE × MSAA_SCALE samples a pixel (a 2 × 2
+/// block each; triangles cover them at the rotated-grid positions of
+/// `raster::setup::SAMPLE_POS_16`): its buffers are that many times its size, resolved by a box
 /// filter (glBlitFramebuffer; `Framebuffer::resolved`). A multisample window is the same.
 pub const MSAA_SCALE: i32 = 2;
 
@@ -253,6 +260,8 @@ pub struct FboState {
     pub reading: bool,
     /// glBlitFramebuffer is reading: multisample sources are allowed.
     pub blitting: bool,
+    /// The buffers that blit reads (its mask): a multisample source resolves only them.
+    pub blit_mask: GLbitfield,
     /// A blit between multisample framebuffers: reads take the samples unresolved.
     pub raw_samples: bool,
 }
@@ -273,6 +282,7 @@ impl Default for FboState {
             dirty: false,
             reading: false,
             blitting: false,
+            blit_mask: 0,
             raw_samples: false,
         }
     }
