@@ -63,6 +63,10 @@ pub struct Context {
     /// The last glBegin/glEnd's vertex storage, emptied: the next glBegin reuses it
     /// instead of growing a new one from nothing.
     spare_vertices: Vec<ClipVertex>,
+    /// Inside glDrawElements / glDrawRangeElements (see `Sink::indexed`).
+    pub(crate) indexed_draw: bool,
+    /// Inside glRect (see `Sink::rect`).
+    pub(crate) rect_draw: bool,
     pub shared: Arc<Mutex<Shared>>,
     /// The display list being defined, and how deep lists are executing.
     pub lists: crate::commands::lists::ListState,
@@ -119,6 +123,8 @@ impl Context {
             raster: Rasterizer::default(),
             begin: None,
             spare_vertices: Vec::new(),
+            indexed_draw: false,
+            rect_draw: false,
             shared: share.unwrap_or_default(),
             lists: Default::default(),
             attrib_stack: Vec::new(),
@@ -484,6 +490,8 @@ impl Context {
             fb: &mut self.fb,
             state: &ds,
             in_list: self.lists.depth > 0,
+            indexed: self.indexed_draw,
+            rect: self.rect_draw,
         };
         sink.assemble(mode, vertices);
     }

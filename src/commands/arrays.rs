@@ -653,6 +653,12 @@ impl Context {
     /// ArrayElement per element, End (spec 2.8). The current values of the enabled
     /// arrays are indeterminate afterwards; softgl keeps them as before, as Mesa does.
     fn draw_range(&mut self, mode: GLenum, range: Range<'_>, mem: &impl ClientMemory) {
+        self.indexed_draw = matches!(range, Range::Indexed(_));
+        self.draw_range_in(mode, range, mem);
+        self.indexed_draw = false;
+    }
+
+    fn draw_range_in(&mut self, mode: GLenum, range: Range<'_>, mem: &impl ClientMemory) {
         let src = match self.sources() {
             Ok(s) => s,
             Err(e) => return self.record(move |c| c.error(e)),
@@ -754,6 +760,8 @@ impl Context {
             fb: &mut self.fb,
             state: ds,
             in_list: self.lists.depth > 0,
+            indexed: true,
+            rect: false,
         };
         // A Begin starts the line stipple again (spec 3.4.2), as `assemble` does.
         sink.raster.reset_line_stipple();

@@ -801,7 +801,9 @@ fn rect(x1: f32, y1: f32, x2: f32, y2: f32) {
         c.vertex(x2, y1, 0.0, 1.0);
         c.vertex(x2, y2, 0.0, 1.0);
         c.vertex(x1, y2, 0.0, 1.0);
+        c.rect_draw = true;
         c.end();
+        c.rect_draw = false;
     })
 }
 

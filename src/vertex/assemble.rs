@@ -126,6 +126,13 @@ pub struct Sink<'a> {
     /// Drawn by glCallList: Mesa compiles a list's quads into triangles cut along
     /// v1–v3 (llvmpipe and softpipe alike), where its immediate quads may take v0–v2.
     pub in_list: bool,
+    /// Drawn by glDrawElements or glDrawRangeElements: Mesa hands llvmpipe an indexed
+    /// draw's quads as triangles cut along v1–v3 too (measured: a quad a-b-c-b of
+    /// elements draws nothing there, and a bow-tie's halves are those of flat shading).
+    pub indexed: bool,
+    /// Drawn by glRect: a polygon (spec 2.10), which Mesa draws as a quad, so that
+    /// feedback and selection show it cut along v1–v3.
+    pub rect: bool,
 }
 
 /// How a filled polygon is cut into triangles, in Mesa's order (which feedback shows).
@@ -462,7 +469,10 @@ impl Sink<'_> {
                 // takes v1–v3 too (measured on a bow-tie quad, tests/differential.rs).
                 // A display list's quads were made triangles when Mesa compiled it, cut
                 // along v1–v3 on both drivers (measured, tests/lists.rs).
-                let bd = self.in_list || self.vp.flat || self.takes_pipeline(&v[..n / 4 * 4]);
+                let bd = self.in_list
+                    || self.indexed
+                    || self.vp.flat
+                    || self.takes_pipeline(&v[..n / 4 * 4]);
                 for i in (0..n / 4 * 4).step_by(4) {
                     self.polygon(
                         &v[i..i + 4],
@@ -505,7 +515,12 @@ impl Sink<'_> {
             GL_POLYGON if n >= 3 => {
                 // The same triangles either way; feedback shows Mesa's vertex order.
                 let render = matches!(self.raster, Output::Render(_));
-                self.polygon(v, &v[0], if render { Cut::Fan } else { Cut::FanLast })
+                let cut = match (render, self.rect) {
+                    (true, _) => Cut::Fan,
+                    (false, true) => Cut::QuadBD,
+                    (false, false) => Cut::FanLast,
+                };
+                self.polygon(v, &v[0], cut)
             }
             _ => {}
         }
