@@ -233,9 +233,11 @@ impl Quadric {
         if slices < 2 || loops < 1 || outer <= 0.0 || inner < 0.0 || inner > outer {
             return Err(GLU_INVALID_VALUE);
         }
-        // libGLU draws the full disk for sweeps beyond ±360 (below −360 included).
+        // libGLU draws the full disk for sweeps beyond ±360 (below −360 included); a NaN
+        // sweep it keeps, so every vertex is NaN and nothing is drawn (the differential
+        // fuzzer's edge traces).
         let (mut start, mut sweep) = (start, sweep);
-        if !(-360.0..=360.0).contains(&sweep) {
+        if sweep.abs() > 360.0 {
             sweep = 360.0;
         }
         if sweep < 0.0 {
@@ -721,6 +723,34 @@ mod tests {
     static LAST_ERROR: AtomicU32 = AtomicU32::new(0);
     unsafe extern "C" fn record(code: GLenum) {
         LAST_ERROR.store(code, Ordering::SeqCst);
+    }
+
+    /// libGLU keeps a NaN sweep (its range checks are comparisons that NaN fails), so
+    /// every vertex is NaN and nothing is drawn; only sweeps beyond ±360 become 360.
+    #[test]
+    fn a_nan_sweep_makes_nan_vertices_as_libglu() {
+        let q = Quadric {
+            normals: GLU_SMOOTH,
+            texture: false,
+            orientation: GLU_OUTSIDE,
+            draw_style: GLU_FILL,
+            error_callback: None,
+        };
+        let mut nan = Log::default();
+        q.partial_disk(&mut nan, 0.2, 0.5, 7, 2, 83.0, f64::NAN)
+            .unwrap();
+        let vertices: Vec<&String> = nan.0.iter().filter(|l| l.starts_with("V ")).collect();
+        assert!(!vertices.is_empty());
+        for v in vertices {
+            let x = u32::from_str_radix(&v[2..10], 16).unwrap();
+            assert!(f32::from_bits(x).is_nan(), "{v}");
+        }
+        let (mut over, mut full) = (Log::default(), Log::default());
+        q.partial_disk(&mut over, 0.2, 0.5, 7, 2, 83.0, 400.0)
+            .unwrap();
+        q.partial_disk(&mut full, 0.2, 0.5, 7, 2, 83.0, 360.0)
+            .unwrap();
+        assert_eq!(over.0, full.0);
     }
 
     #[test]
