@@ -30,7 +30,8 @@ fn defaults_follow_the_state_tables() {
     assert_eq!(integer(GL_BLEND_DST), vec![GL_ZERO as i32]);
     assert_eq!(integer(GL_ALPHA_TEST_FUNC), vec![GL_ALWAYS as i32]);
     assert_eq!(integer(GL_STENCIL_FUNC), vec![GL_ALWAYS as i32]);
-    assert_eq!(integer(GL_STENCIL_VALUE_MASK), vec![-1]);
+    // "1's" of the 8 stencil bits, as Mesa 22.3 answers (the differential fuzzer).
+    assert_eq!(integer(GL_STENCIL_VALUE_MASK), vec![255]);
     assert_eq!(integer(GL_UNPACK_ALIGNMENT), vec![4]);
     assert_eq!(integer(GL_PACK_ALIGNMENT), vec![4]);
     assert_eq!(integer(GL_DEPTH_BITS), vec![24]);

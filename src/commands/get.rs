@@ -166,12 +166,12 @@ impl Context {
             GL_DEPTH_CLEAR_VALUE => one(C(s.depth.clear)),
             GL_STENCIL_TEST => one(B(s.stencil.test)),
             GL_STENCIL_FUNC => one(E(s.stencil.func)),
-            GL_STENCIL_VALUE_MASK => one(I(s.stencil.value_mask as i32 as i64)),
+            GL_STENCIL_VALUE_MASK => one(I(mask_int(s.stencil.value_mask))),
             GL_STENCIL_REF => one(I(s.stencil.reference as i64)),
             GL_STENCIL_FAIL => one(E(s.stencil.fail)),
             GL_STENCIL_PASS_DEPTH_FAIL => one(E(s.stencil.zfail)),
             GL_STENCIL_PASS_DEPTH_PASS => one(E(s.stencil.zpass)),
-            GL_STENCIL_WRITEMASK => one(I(s.stencil.write_mask as i32 as i64)),
+            GL_STENCIL_WRITEMASK => one(I(mask_int(s.stencil.write_mask))),
             GL_STENCIL_CLEAR_VALUE => one(I(s.stencil.clear as i64)),
             GL_PERSPECTIVE_CORRECTION_HINT => one(E(s.hints.perspective_correction)),
             GL_POINT_SMOOTH_HINT => one(E(s.hints.point_smooth)),
@@ -256,6 +256,12 @@ impl Context {
                 .or_else(|| self.enabled(pname).map(|b| vec![B(b)])),
         }
     }
+}
+
+/// An unsigned mask as glGetIntegerv gives it: beyond INT_MAX it is clamped, as Mesa
+/// does (the conversions of spec 6.1.2 keep values, they never wrap them negative).
+fn mask_int(m: u32) -> i64 {
+    (m as i64).min(i32::MAX as i64)
 }
 
 #[cfg(test)]

@@ -241,12 +241,13 @@ impl Default for Stencil {
         Stencil {
             test: false,
             func: GL_ALWAYS,
-            value_mask: !0,
+            // "1's" (table 6.18): the stencil buffer's 8 bits, as Mesa answers.
+            value_mask: 0xFF,
             reference: 0,
             fail: GL_KEEP,
             zfail: GL_KEEP,
             zpass: GL_KEEP,
-            write_mask: !0,
+            write_mask: 0xFF,
             clear: 0,
         }
     }
