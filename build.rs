@@ -71,10 +71,10 @@ fn front_end_sources(manifest: &Path) -> Vec<String> {
         for p in entries.flatten().map(|e| e.path()) {
             if p.is_dir() {
                 walk(&p, out);
-            } else if p.extension().is_some_and(|e| e == "rs") {
-                if let Ok(s) = std::fs::read_to_string(&p) {
-                    out.push(s);
-                }
+            } else if p.extension().is_some_and(|e| e == "rs")
+                && let Ok(s) = std::fs::read_to_string(&p)
+            {
+                out.push(s);
             }
         }
     }

@@ -200,15 +200,7 @@ pub fn parse(args: &[String]) -> Result<Options, String> {
 pub fn parse_glxgears(text: &str) -> Vec<f64> {
     text.lines()
         .filter(|l| l.contains(" frames in ") && l.trim_end().ends_with("FPS"))
-        .filter_map(|l| {
-            l.split('=')
-                .nth(1)?
-                .trim()
-                .split_whitespace()
-                .next()?
-                .parse()
-                .ok()
-        })
+        .filter_map(|l| l.split('=').nth(1)?.split_whitespace().next()?.parse().ok())
         .collect()
 }
 

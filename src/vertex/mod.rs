@@ -161,6 +161,8 @@ impl VertexProgram {
             // interpolated (spec 2.14.6): an infinite component is 1 at every
             // fragment, not the NaN of inf − inf. max() takes NaN to 0, as Mesa does.
             None => {
+                // Not clamp(): that keeps NaN.
+                #[allow(clippy::manual_clamp)]
                 let unit = |c: f32| c.max(0.0).min(1.0);
                 for (a, &c) in attr[ATTR_COLOR..ATTR_COLOR + 4].iter_mut().zip(&cur.color) {
                     *a = unit(c);
