@@ -285,24 +285,39 @@ static void print_ret_f(double v) { say(" ret"); sayf(v); }
 static GLfloat *feedback;
 static GLuint *selection;
 static GLint buffer_size;
+static int feedback_values;         /* per vertex, of the feedback buffer's type */
+static int feedback_given, select_given; /* a valid glFeedbackBuffer / glSelectBuffer */
+static int neutral_on(const char *id);
 
 static void w_glFeedbackBuffer(void) {
     need(3);
-    GLint n = (GLint)I(0);
+    GLint n = (GLint)I(0), mode;
+    GLenum type = (GLenum)I(1);
+    glGetIntegerv(GL_RENDER_MODE, &mode);
     buffer_size = n > 0 && n < (1 << 20) ? n : 0;
     feedback = calloc((size_t)buffer_size + 1, sizeof *feedback);
-    glFeedbackBuffer((GLsizei)n, (GLenum)I(1), n > 0 && n < (1 << 20) ? feedback : NULL);
+    glFeedbackBuffer((GLsizei)n, type, n > 0 && n < (1 << 20) ? feedback : NULL);
+    static const GLenum types[5] = {GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE,
+                                    GL_4D_COLOR_TEXTURE};
+    static const int values[5] = {2, 3, 7, 11, 12};
+    for (int i = 0; i < 5; i++)
+        if (type == types[i] && n > 0 && mode != GL_FEEDBACK)
+            feedback_values = values[i], feedback_given = 1;
 }
 
 static void w_glSelectBuffer(void) {
     need(2);
-    GLint n = (GLint)I(0);
+    GLint n = (GLint)I(0), mode;
+    glGetIntegerv(GL_RENDER_MODE, &mode);
     buffer_size = n > 0 && n < (1 << 20) ? n : 0;
     selection = calloc((size_t)buffer_size + 1, sizeof *selection);
     glSelectBuffer((GLsizei)n, n > 0 && n < (1 << 20) ? selection : NULL);
+    if (n > 0 && mode != GL_SELECT) select_given = 1;
 }
 
-/* The mode left decides what the returned count counts: print those values. */
+/* The mode left decides what the returned count counts: print those values. With the
+ * feedback_line_reset workaround a LINE_RESET_TOKEN prints as a LINE_TOKEN (the
+ * buffer walked token by token, so that no vertex value is taken for one). */
 static void w_glRenderMode(void) {
     need(1);
     GLint mode;
@@ -311,9 +326,23 @@ static void w_glRenderMode(void) {
     say(" ret %d", n);
     if (n > 0 && n <= buffer_size) {
         say(" out");
+        int reset = neutral_on("feedback_line_reset") && mode == GL_FEEDBACK;
+        GLint next_token = 0;
         for (GLint i = 0; i < n; i++) {
-            if (mode == GL_FEEDBACK && feedback) sayf(feedback[i]);
-            else if (mode == GL_SELECT && selection) say(" %u", selection[i]);
+            if (mode == GL_FEEDBACK && feedback) {
+                GLfloat v = feedback[i];
+                if (reset && i == next_token) {
+                    int t = (int)v, vertices = 1, extra = 0;
+                    if (t == GL_LINE_RESET_TOKEN) v = GL_LINE_TOKEN;
+                    if (t == GL_LINE_TOKEN || t == GL_LINE_RESET_TOKEN) vertices = 2;
+                    else if (t == GL_POLYGON_TOKEN && i + 1 < n)
+                        vertices = (int)feedback[i + 1], extra = 1;
+                    else if (t == GL_PASS_THROUGH_TOKEN) vertices = 0, extra = 1;
+                    next_token = i + 1 + extra + vertices * feedback_values;
+                }
+                sayf(v);
+            } else if (mode == GL_SELECT && selection)
+                say(" %u", selection[i]);
         }
     }
 }
@@ -366,9 +395,16 @@ static void GLAPIENTRY tess_combine(GLdouble c[3], void *d[4], GLfloat w[4], voi
 static int tess_errors;
 static void GLAPIENTRY tess_error(GLenum e) { tess_errors++, say(" tess_error %u", e); }
 
+static int neutral_on(const char *id);
+
 static void w_gluTessPolygon(void) {
     need(5);
-    gluTessProperty(tess, GLU_TESS_WINDING_RULE, (GLdouble)I(0));
+    long long rule = I(0);
+    /* tess_winding_value: leave out a winding rule that is none (Mesa's GLU falls
+     * through to GLU_TESS_BOUNDARY_ONLY, which the next call sets anyway). */
+    if (!neutral_on("tess_winding_value") ||
+        (rule >= GLU_TESS_WINDING_ODD && rule <= GLU_TESS_WINDING_ABS_GEQ_TWO))
+        gluTessProperty(tess, GLU_TESS_WINDING_RULE, (GLdouble)rule);
     gluTessProperty(tess, GLU_TESS_BOUNDARY_ONLY, (GLdouble)I(1));
     gluTessNormal(tess, F(2), F(3), F(4));
     gluTessBeginPolygon(tess, NULL);
@@ -536,6 +572,50 @@ static char *tame(const char *t) {
 
 static double raster_shift[2]; /* the raster position moved off a pixel-centre tie */
 
+static GLfloat saved_texmat[16];
+static GLboolean saved_gen[4];
+static int texture_stage_is_off;
+static void texture_stage_off(int off) {
+    static const GLenum gen[4] = {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R,
+                                  GL_TEXTURE_GEN_Q};
+    if (off == texture_stage_is_off) return;
+    GLint active, mode;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    glGetIntegerv(GL_MATRIX_MODE, &mode);
+    glActiveTexture(GL_TEXTURE0);
+    glMatrixMode(GL_TEXTURE);
+    if (off) {
+        glGetFloatv(GL_TEXTURE_MATRIX, saved_texmat);
+        glLoadIdentity();
+        for (int i = 0; i < 4; i++) saved_gen[i] = glIsEnabled(gen[i]), glDisable(gen[i]);
+    } else {
+        glLoadMatrixf(saved_texmat);
+        for (int i = 0; i < 4; i++)
+            if (saved_gen[i]) glEnable(gen[i]);
+    }
+    glMatrixMode(mode);
+    glActiveTexture(active);
+    texture_stage_is_off = off;
+}
+
+static GLfloat cur_color[4], cur_normal[3], cur_tex[4];
+static int eval_block, attr_in_block, eval_seen;
+static void save_current(void) {
+    GLint active;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    glActiveTexture(GL_TEXTURE0);
+    glGetFloatv(GL_CURRENT_COLOR, cur_color);
+    glGetFloatv(GL_CURRENT_NORMAL, cur_normal);
+    glGetFloatv(GL_CURRENT_TEXTURE_COORDS, cur_tex);
+    glActiveTexture(active);
+    eval_seen = 0;
+}
+static void restore_current(void) {
+    glColor4fv(cur_color);
+    glNormal3fv(cur_normal);
+    glMultiTexCoord4fv(GL_TEXTURE0, cur_tex);
+}
+
 /* Before a call; returns 0 to leave the call out. */
 static int before(const char *name) {
     if (!strcmp(name, "glNewList")) list_depth++;
@@ -547,7 +627,9 @@ static int before(const char *name) {
         return 0;
     }
     if (!strcmp(name, "glEndList") && list_depth > 0) list_depth--;
-    if (neutral_on("list_trailing_attributes") && list_depth > 0) {
+    if ((neutral_on("list_trailing_attributes") && list_depth > 0) ||
+        (neutral_on("loop_trailing_attributes") && list_depth == 0)) {
+        /* (loop_trailing_attributes: the same outside lists.) */
         /* Compiling a list, attribute calls between glBegin and glEnd wait for the next
          * vertex, and those after the last one run after glEnd: the spec gives both the
          * same effect (2.7), and Mesa drops the trailing ones. */
@@ -583,6 +665,33 @@ static int before(const char *name) {
             for (int i = 0; i < n && i < ntok - 1; i++) v[i] = F(i);
         glVertex4d(v[0], v[1], v[2], v[3]);
         return 0;
+    }
+    if (neutral_on("render_mode_without_buffer") && !strcmp(name, "glRenderMode") && ntok > 1 &&
+        ((I(0) == GL_FEEDBACK && !feedback_given) || (I(0) == GL_SELECT && !select_given)))
+        /* Leave out the call that must fail: Mesa changes the mode all the same. */
+        return 0;
+    if (neutral_on("eval_current_values")) {
+        /* Evaluated values do not update the current ones (5.1): put back the values
+         * from before an evaluator call (a Begin/End of evaluations only, which cannot
+         * be queried inside). */
+        if (!strcmp(name, "glBegin")) save_current(), eval_block = 1, attr_in_block = 0;
+        else if (!strncmp(name, "glEvalMesh", 10)) save_current();
+        else if (attribute(name)) attr_in_block = 1;
+    }
+    if (neutral_on("feedback_texture_matrix") && !strcmp(name, "glRenderMode") && ntok > 1) {
+        /* Feedback with unit 0's texture matrix the identity and its texgen off, as
+         * Mesa (wrongly) feeds back when that unit does not texture. */
+        GLint mode;
+        glGetIntegerv(GL_RENDER_MODE, &mode);
+        if (I(0) == GL_FEEDBACK && mode != GL_FEEDBACK && feedback_given) texture_stage_off(1);
+        else if (I(0) != GL_FEEDBACK && mode == GL_FEEDBACK) texture_stage_off(0);
+    }
+    if (neutral_on("combine_source_zero_one") && !strncmp(name, "glTexEnv", 8) && ntok > 3) {
+        /* GL_ZERO and GL_ONE as combiner sources (ATI_texture_env_combine3): left out. */
+        long long p = I(1), v = I(2);
+        if (((p >= GL_SOURCE0_RGB && p <= GL_SOURCE2_RGB) ||
+             (p >= GL_SOURCE0_ALPHA && p <= GL_SOURCE2_ALPHA)) && (v == GL_ZERO || v == GL_ONE))
+            return 0;
     }
     if (neutral_on("dst_alpha_saturate") && !strncmp(name, "glBlendFunc", 11)) {
         /* Leave out a destination factor of SRC_ALPHA_SATURATE. */
@@ -644,6 +753,12 @@ static int before(const char *name) {
 static void restore(GLenum cap, GLboolean on) { if (on) glEnable(cap); else glDisable(cap); }
 
 static void after(const char *name) {
+    if (neutral_on("eval_current_values")) {
+        if (!strncmp(name, "glEvalCoord", 11) || !strncmp(name, "glEvalPoint", 11)) eval_seen = 1;
+        if (!strncmp(name, "glEvalMesh", 10)) restore_current();
+        if (!strcmp(name, "glEnd") && eval_block && eval_seen && !attr_in_block) restore_current();
+        if (!strcmp(name, "glEnd")) eval_block = 0;
+    }
     if (raster_shift[0] != 0 || raster_shift[1] != 0) {
         glBitmap(0, 0, 0, 0, (GLfloat)-raster_shift[0], (GLfloat)-raster_shift[1], NULL);
         raster_shift[0] = raster_shift[1] = 0;
@@ -698,6 +813,17 @@ static void dispatch(void) {
     c->fn();
 }
 
+/* The raster position's associated data (not its valid bit). */
+static int raster_data(const char *t) {
+    static const char *const r[] = {"GL_CURRENT_RASTER_POSITION", "GL_CURRENT_RASTER_COLOR",
+                                    "GL_CURRENT_RASTER_TEXTURE_COORDS",
+                                    "GL_CURRENT_RASTER_DISTANCE", "GL_CURRENT_RASTER_INDEX",
+                                    "GL_CURRENT_RASTER_SECONDARY_COLOR"};
+    for (size_t i = 0; i < sizeof r / sizeof *r; i++)
+        if (!strcmp(t, r[i])) return 1;
+    return 0;
+}
+
 int main(int argc, char **argv) {
     if (argc != 3) {
         fprintf(stderr, "usage: %s TRACE OUT.ppm\n", argv[0]);
@@ -739,6 +865,24 @@ int main(int argc, char **argv) {
         if (neutral[0] == 0 || before(cmd)) {
             dispatch();
             if (neutral[0]) after(cmd);
+        }
+        if (!inside && !strncmp(cmd, "glGet", 5) && ntok > 1 && raster_data(tok[1])) {
+            /* With the raster position invalid its data are indeterminate (2.13). */
+            GLint valid = 1;
+            GLenum e = glGetError();
+            glGetIntegerv(GL_CURRENT_RASTER_POSITION_VALID, &valid);
+            char *o = strstr(line_out, " out");
+            if (!valid && o) {
+                out_len = (size_t)(o - line_out);
+                line_out[out_len] = 0;
+                say(" out indeterminate");
+            }
+            if (e != GL_NO_ERROR) {
+                /* Put the call's error back for the report below. */
+                say(" err 0x%04x", e);
+                puts(line_out);
+                continue;
+            }
         }
         if (!strcmp(cmd, "glBegin")) inside = 1;
         if (!strcmp(cmd, "glEnd")) inside = 0;

@@ -99,20 +99,20 @@ fn each_known_deviation_is_shown_by_its_trace() {
 #[test]
 fn the_reducer_keeps_the_same_difference() {
     let Some(h) = harness("reduce") else { return };
-    // A known deviation buried in a random valid trace.
-    let noise = trace(7, Mode::Valid);
-    let mut lines: Vec<&str> = noise.lines().collect();
+    // A known deviation after a random valid trace, each of its lines followed by
+    // calls it does not need.
+    let mut big = trace(7, Mode::Valid);
     let core = [
         "glPushAttrib GL_ENABLE_BIT",
         "glEnable GL_LIGHT1",
         "glPopAttrib",
         "glIsEnabled GL_LIGHT1",
     ];
-    let at = lines.len() / 2;
-    for (k, l) in core.iter().enumerate() {
-        lines.insert(at + k * 3, l);
+    for l in core {
+        big += &format!(
+            "{l}\nglColor4f 0.5 0.25 1 1\nglRectf -0.5 -0.5 0.5 0.5\nglShadeModel GL_FLAT\n"
+        );
     }
-    let big = lines.join("\n") + "\n";
     let before = h.classify("big", &big).unwrap();
     assert_ne!(before.class, Class::Agree);
     let small = h.reduce("big", &big, 300).unwrap();

@@ -82,6 +82,8 @@ const CAPS: &[&str] = &[
     "GL_CLIP_PLANE1",
     "GL_TEXTURE_GEN_S",
     "GL_TEXTURE_GEN_T",
+    "GL_TEXTURE_GEN_R",
+    "GL_TEXTURE_GEN_Q",
     "GL_COLOR_SUM",
     "GL_DITHER",
 ];
@@ -656,6 +658,12 @@ impl Gen<'_> {
             _ => {
                 let (w, h) = (sz(self.rng), sz(self.rng));
                 if mipmap && self.rng.chance(40) {
+                    // GLU scales a size that is not a power of two first.
+                    let (w, h) = if self.rng.chance(35) {
+                        (self.rng.below(20) + 1, self.rng.below(20) + 1)
+                    } else {
+                        (w, h)
+                    };
                     self.line(format!(
                         "gluBuild2DMipmaps GL_TEXTURE_2D {internal} {w} {h} {fmt} GL_UNSIGNED_BYTE @img:{w}:{h}:1:{comps}:{seed}"
                     ));
@@ -1346,10 +1354,611 @@ impl Gen<'_> {
         self.line(l);
     }
 
+    /// Evaluators: a 1D curve or a 2D patch, by glEvalCoord, glEvalPoint or a mesh.
+    fn evaluators(&mut self) {
+        if self.rng.chance(45) {
+            let order = self.rng.below(4) + 2;
+            let pts = self.array(3 * order, -0.9, 0.9);
+            self.line(format!("glMap1f GL_MAP1_VERTEX_3 0 1 3 {order} {pts}"));
+            self.line("glEnable GL_MAP1_VERTEX_3");
+            let color = self.rng.chance(40);
+            if color {
+                let c = self.array(4 * order, 0.0, 1.0);
+                self.line(format!("glMap1f GL_MAP1_COLOR_4 0 1 4 {order} {c}"));
+                self.line("glEnable GL_MAP1_COLOR_4");
+            }
+            let n = self.rng.below(12) + 1;
+            if self.rng.chance(50) {
+                self.line(format!("glMapGrid1f {n} 0 1"));
+                let m = self.en(&["GL_LINE", "GL_POINT"]);
+                let (i1, i2) = (self.rng.below(2), n - self.rng.below(2));
+                self.line(format!("glEvalMesh1 {m} {i1} {i2}"));
+            } else {
+                let mode = self.en(&["GL_LINE_STRIP", "GL_POINTS", "GL_LINE_LOOP"]);
+                self.line(format!("glBegin {mode}"));
+                for k in 0..=n {
+                    if self.rng.chance(20) {
+                        self.line(format!("glEvalPoint1 {k}"));
+                    } else {
+                        let u = fmt(k as f64 / n as f64);
+                        self.line(format!("glEvalCoord1f {u}"));
+                    }
+                }
+                self.line("glEnd");
+            }
+            if self.rng.chance(60) {
+                self.line("glDisable GL_MAP1_VERTEX_3");
+                if color {
+                    self.line("glDisable GL_MAP1_COLOR_4");
+                }
+            }
+        } else {
+            let (uo, vo) = (self.rng.below(3) + 2, self.rng.below(3) + 2);
+            let mut pts = Vec::new();
+            for j in 0..vo {
+                for i in 0..uo {
+                    let x = -0.8 + 1.6 * i as f64 / (uo - 1) as f64;
+                    let y = -0.8 + 1.6 * j as f64 / (vo - 1) as f64;
+                    pts.push(fmt(x + self.rng.f(-0.125, 0.125)));
+                    pts.push(fmt(y + self.rng.f(-0.125, 0.125)));
+                    pts.push(self.num(-0.5, 0.5));
+                }
+            }
+            self.line(format!(
+                "glMap2f GL_MAP2_VERTEX_3 0 1 3 {uo} 0 1 {} {vo} [{}]",
+                3 * uo,
+                pts.join(",")
+            ));
+            self.line("glEnable GL_MAP2_VERTEX_3");
+            let extra = *self.rng.pick(&[
+                ("", 0),
+                ("GL_MAP2_TEXTURE_COORD_2", 2),
+                ("GL_MAP2_COLOR_4", 4),
+                ("GL_MAP2_NORMAL", 3),
+            ]);
+            if extra.1 > 0 {
+                let (lo, hi) = if extra.1 == 3 {
+                    (-1.0, 1.0)
+                } else {
+                    (0.0, 1.0)
+                };
+                let c = self.array(extra.1 * uo * vo, lo, hi);
+                self.line(format!(
+                    "glMap2f {} 0 1 {} {uo} 0 1 {} {vo} {c}",
+                    extra.0,
+                    extra.1,
+                    extra.1 * uo
+                ));
+                self.line(format!("glEnable {}", extra.0));
+            }
+            let auto = self.rng.chance(30);
+            if auto {
+                self.line("glEnable GL_AUTO_NORMAL");
+            }
+            let (nu, nv) = (self.rng.below(8) + 1, self.rng.below(8) + 1);
+            if self.rng.chance(70) {
+                self.line(format!("glMapGrid2f {nu} 0 1 {nv} 0 1"));
+                let m = self.en(&["GL_FILL", "GL_LINE", "GL_POINT"]);
+                self.line(format!("glEvalMesh2 {m} 0 {nu} 0 {nv}"));
+            } else {
+                self.line("glBegin GL_POINTS");
+                for _ in 0..self.rng.below(6) + 1 {
+                    let (u, v) = (self.num(0.0, 1.0), self.num(0.0, 1.0));
+                    self.line(format!("glEvalCoord2f {u} {v}"));
+                }
+                self.line("glEnd");
+            }
+            if self.rng.chance(60) {
+                self.line("glDisable GL_MAP2_VERTEX_3");
+                if extra.1 > 0 {
+                    self.line(format!("glDisable {}", extra.0));
+                }
+                if auto {
+                    self.line("glDisable GL_AUTO_NORMAL");
+                }
+            }
+        }
+        if !self.in_list && self.rng.chance(25) {
+            let (t, q) = (
+                self.rng
+                    .pick(&["GL_MAP1_VERTEX_3", "GL_MAP2_VERTEX_3"])
+                    .to_string(),
+                self.rng
+                    .pick(&["GL_ORDER", "GL_DOMAIN", "GL_COEFF"])
+                    .to_string(),
+            );
+            self.line(format!("glGetMapfv {t} {q}"));
+        }
+    }
+
+    /// A few draws in feedback or selection mode (not compiled: glRenderMode runs at
+    /// once), the buffer printed when glRenderMode returns.
+    fn feedback(&mut self) {
+        let select = self.rng.chance(40);
+        if select {
+            self.line("glSelectBuffer 512 0");
+            self.line("glRenderMode GL_SELECT");
+            self.line("glInitNames");
+            self.line("glPushName 1");
+        } else {
+            let ty = self.en(&[
+                "GL_2D",
+                "GL_3D",
+                "GL_3D_COLOR",
+                "GL_3D_COLOR_TEXTURE",
+                "GL_4D_COLOR_TEXTURE",
+            ]);
+            self.line(format!("glFeedbackBuffer 4096 {ty} 0"));
+            self.line("glRenderMode GL_FEEDBACK");
+        }
+        for k in 0..self.rng.below(3) + 1 {
+            if select {
+                self.line(format!("glLoadName {}", k + 2));
+            } else if self.rng.chance(30) {
+                self.line(format!("glPassThrough {k}"));
+            }
+            match self.rng.below(4) {
+                0 => {
+                    let (a, b) = (self.num(-1.0, 0.0), self.num(0.0, 1.0));
+                    self.line(format!("glRectf {a} {a} {b} {b}"));
+                }
+                1 => {
+                    let (x, y) = (self.num(-1.0, 0.9), self.num(-1.0, 0.9));
+                    self.line(format!("glRasterPos2f {x} {y}"));
+                    self.line("glBitmap 1 1 0 0 1 0 ub[255,0,0,0]");
+                }
+                _ => self.begin_end(),
+            }
+        }
+        self.line("glRenderMode GL_RENDER");
+    }
+
+    /// Vertex and element arrays in buffer objects (GL 1.5).
+    fn buffers(&mut self) {
+        let n = self.rng.below(7) + 3;
+        let pos = self.array(3 * n, -1.0, 1.0);
+        let col = self.array(4 * n, 0.0, 1.0);
+        let data = format!("f[{},{}]", &pos[1..pos.len() - 1], &col[1..col.len() - 1]);
+        let usage = self.en(&["GL_STATIC_DRAW", "GL_DYNAMIC_DRAW", "GL_STREAM_DRAW"]);
+        self.line("glBindBuffer GL_ARRAY_BUFFER 7");
+        self.line(format!(
+            "glBufferData GL_ARRAY_BUFFER {} {data} {usage}",
+            4 * 7 * n
+        ));
+        if self.rng.chance(30) {
+            let v = self.array(3, -1.0, 1.0);
+            let at = 12 * self.rng.below(n);
+            self.line(format!("glBufferSubData GL_ARRAY_BUFFER {at} 12 f{v}"));
+        }
+        self.line("glVertexPointer 3 GL_FLOAT 0 off:0");
+        self.line("glEnableClientState GL_VERTEX_ARRAY");
+        let color = self.rng.chance(60);
+        if color {
+            self.line(format!("glColorPointer 4 GL_FLOAT 0 off:{}", 12 * n));
+            self.line("glEnableClientState GL_COLOR_ARRAY");
+        }
+        self.line("glBindBuffer GL_ARRAY_BUFFER 0");
+        let mode = self.en(MODES);
+        if self.rng.chance(50) {
+            let k = self.rng.below(2 * n) + 1;
+            let idx: Vec<String> = (0..k).map(|_| self.rng.below(n).to_string()).collect();
+            self.line("glBindBuffer GL_ELEMENT_ARRAY_BUFFER 8");
+            self.line(format!(
+                "glBufferData GL_ELEMENT_ARRAY_BUFFER {} us[{}] GL_STATIC_DRAW",
+                2 * k,
+                idx.join(",")
+            ));
+            self.line(format!("glDrawElements {mode} {k} GL_UNSIGNED_SHORT off:0"));
+            self.line("glBindBuffer GL_ELEMENT_ARRAY_BUFFER 0");
+        } else if self.rng.chance(30) {
+            let (f1, c1, c0) = (
+                self.rng.below(2),
+                self.rng.below(n - 1) + 1,
+                self.rng.below(n + 1),
+            );
+            self.line(format!("glMultiDrawArrays {mode} i[0,{f1}] i[{c0},{c1}] 2"));
+        } else {
+            let count = self.rng.below(n + 1);
+            self.line(format!("glDrawArrays {mode} 0 {count}"));
+        }
+        self.line("glDisableClientState GL_VERTEX_ARRAY");
+        if color {
+            self.line("glDisableClientState GL_COLOR_ARRAY");
+            let c = self.color();
+            self.line(format!("glColor4f {c}"));
+        }
+        if !self.in_list && self.rng.chance(40) {
+            self.line("glBindBuffer GL_ARRAY_BUFFER 7");
+            if self.rng.chance(50) {
+                self.line(format!("glGetBufferSubData GL_ARRAY_BUFFER 0 {}", 12 * n));
+            } else {
+                let p = self.en(&["GL_BUFFER_SIZE", "GL_BUFFER_USAGE", "GL_BUFFER_MAPPED"]);
+                self.line(format!("glGetBufferParameteriv GL_ARRAY_BUFFER {p}"));
+            }
+            self.line("glBindBuffer GL_ARRAY_BUFFER 0");
+        }
+    }
+
+    /// An occlusion query around a draw or two (GL 1.5).
+    fn occlusion(&mut self) {
+        self.line("glBeginQuery GL_SAMPLES_PASSED 3");
+        for _ in 0..self.rng.below(2) + 1 {
+            if self.rng.chance(50) {
+                let (a, b, c, d) = (
+                    self.num(-1.0, 1.0),
+                    self.num(-1.0, 1.0),
+                    self.num(-1.0, 1.0),
+                    self.num(-1.0, 1.0),
+                );
+                self.line(format!("glRectf {a} {b} {c} {d}"));
+            } else {
+                self.begin_end();
+            }
+        }
+        self.line("glEndQuery GL_SAMPLES_PASSED");
+        self.line("glGetQueryObjectuiv 3 GL_QUERY_RESULT");
+        if self.rng.chance(30) {
+            self.line("glIsQuery 3");
+        }
+    }
+
+    /// Interleaved arrays (glInterleavedArrays sets and enables the arrays).
+    fn interleaved(&mut self) {
+        let (fmt, per) = *self.rng.pick(&[
+            ("GL_V2F", [0, 0, 2]),
+            ("GL_V3F", [0, 0, 3]),
+            ("GL_C3F_V3F", [3, 0, 3]),
+            ("GL_N3F_V3F", [0, 3, 3]),
+            ("GL_C4F_N3F_V3F", [4, 3, 3]),
+            ("GL_T2F_V3F", [2, 0, 3]),
+            ("GL_T2F_C3F_V3F", [5, 0, 3]),
+        ]);
+        let n = self.rng.below(6) + 3;
+        let mut v = Vec::new();
+        for _ in 0..n {
+            for _ in 0..per[0] {
+                v.push(self.num(0.0, 1.0));
+            }
+            for _ in 0..per[1] {
+                v.push(self.num(-1.0, 1.0));
+            }
+            for _ in 0..per[2] {
+                v.push(self.num(-0.9, 0.9));
+            }
+        }
+        self.line(format!("glInterleavedArrays {fmt} 0 f[{}]", v.join(",")));
+        let mode = self.en(MODES);
+        let count = self.rng.below(n + 1);
+        self.line(format!("glDrawArrays {mode} 0 {count}"));
+        for a in [
+            "GL_VERTEX_ARRAY",
+            "GL_COLOR_ARRAY",
+            "GL_NORMAL_ARRAY",
+            "GL_TEXTURE_COORD_ARRAY",
+        ] {
+            self.line(format!("glDisableClientState {a}"));
+        }
+        let c = self.color();
+        self.line(format!("glColor4f {c}"));
+        self.line("glNormal3f 0 0 1");
+        self.line("glTexCoord2f 0 0");
+    }
+
+    /// Point parameters (GL 1.4), pixel maps and stores, clear values, texgen R/Q,
+    /// more texture uploads.
+    fn misc_state(&mut self) {
+        match self.rng.below(9) {
+            0 => {
+                let p = self.en(&[
+                    "GL_POINT_SIZE_MIN",
+                    "GL_POINT_SIZE_MAX",
+                    "GL_POINT_FADE_THRESHOLD_SIZE",
+                ]);
+                let v = self.num(0.0, 6.0);
+                self.line(format!("glPointParameterf {p} {v}"));
+            }
+            1 => {
+                let (a, b, c) = (self.num(0.0, 2.0), self.num(0.0, 1.0), self.num(0.0, 1.0));
+                self.line(format!(
+                    "glPointParameterfv GL_POINT_DISTANCE_ATTENUATION [{a},{b},{c}]"
+                ));
+            }
+            2 => {
+                let map = self.en(&[
+                    "GL_PIXEL_MAP_R_TO_R",
+                    "GL_PIXEL_MAP_G_TO_G",
+                    "GL_PIXEL_MAP_B_TO_B",
+                    "GL_PIXEL_MAP_A_TO_A",
+                ]);
+                let size = 1usize << self.rng.below(4);
+                let v = self.array(size, 0.0, 1.0);
+                self.line(format!("glPixelMapfv {map} {size} {v}"));
+                let on = self.rng.below(2);
+                self.line(format!("glPixelTransferi GL_MAP_COLOR {on}"));
+            }
+            3 => {
+                // Unpacking by 8 would read past the generated data's rows.
+                let (p, a) = if self.rng.chance(50) {
+                    (
+                        "GL_UNPACK_ALIGNMENT",
+                        self.rng.pick(&["1", "2", "4"]).to_string(),
+                    )
+                } else {
+                    (
+                        "GL_PACK_ALIGNMENT",
+                        self.rng.pick(&["1", "2", "4", "8"]).to_string(),
+                    )
+                };
+                self.line(format!("glPixelStorei {p} {a}"));
+                if self.rng.chance(30) {
+                    let l = self.rng.below(2);
+                    self.line(format!("glPixelStorei GL_UNPACK_LSB_FIRST {l}"));
+                }
+            }
+            4 => {
+                let (d, s) = (self.num(0.0, 1.0), self.int(0, 255));
+                self.line(format!("glClearDepth {d}"));
+                self.line(format!("glClearStencil {s}"));
+                let c = self.color();
+                self.line(format!("glClearAccum {c}"));
+                self.line("glClear GL_DEPTH_BUFFER_BIT|GL_STENCIL_BUFFER_BIT");
+            }
+            5 => {
+                let coord = self.rng.pick(&["GL_R", "GL_Q"]).to_string();
+                let m = if coord == "GL_R" {
+                    self.en(&[
+                        "GL_OBJECT_LINEAR",
+                        "GL_EYE_LINEAR",
+                        "GL_REFLECTION_MAP",
+                        "GL_NORMAL_MAP",
+                    ])
+                } else {
+                    self.en(&["GL_OBJECT_LINEAR", "GL_EYE_LINEAR"])
+                };
+                self.line(format!("glTexGeni {coord} GL_TEXTURE_GEN_MODE {m}"));
+                let p = self.array(4, -1.0, 1.0);
+                let which = if m == "GL_EYE_LINEAR" {
+                    "GL_EYE_PLANE"
+                } else {
+                    "GL_OBJECT_PLANE"
+                };
+                self.line(format!("glTexGenfv {coord} {which} {p}"));
+                let cap = if coord == "GL_R" {
+                    "GL_TEXTURE_GEN_R"
+                } else {
+                    "GL_TEXTURE_GEN_Q"
+                };
+                self.line(format!("glEnable {cap}"));
+            }
+            6 => {
+                // A depth texture compared (GL 1.4 shadows).
+                self.textures += 1;
+                let (name, s) = (self.textures, 1usize << (self.rng.below(4) + 1));
+                let seed = self.rng.below(1000);
+                self.line(format!("glBindTexture GL_TEXTURE_2D {name}"));
+                let internal = self.en(&[
+                    "GL_DEPTH_COMPONENT",
+                    "GL_DEPTH_COMPONENT16",
+                    "GL_DEPTH_COMPONENT24",
+                ]);
+                self.line(format!(
+                    "glTexImage2D GL_TEXTURE_2D 0 {internal} {s} {s} 0 GL_DEPTH_COMPONENT GL_UNSIGNED_BYTE @img:{s}:{s}:1:1:{seed}"
+                ));
+                let f = self.en(&["GL_NEAREST", "GL_LINEAR"]);
+                self.line(format!(
+                    "glTexParameteri GL_TEXTURE_2D GL_TEXTURE_MIN_FILTER {f}"
+                ));
+                self.line(format!(
+                    "glTexParameteri GL_TEXTURE_2D GL_TEXTURE_MAG_FILTER {f}"
+                ));
+                self.line(
+                    "glTexParameteri GL_TEXTURE_2D GL_TEXTURE_COMPARE_MODE GL_COMPARE_R_TO_TEXTURE",
+                );
+                let func = self.en(FUNCS);
+                self.line(format!(
+                    "glTexParameteri GL_TEXTURE_2D GL_TEXTURE_COMPARE_FUNC {func}"
+                ));
+                let m = self.en(&["GL_LUMINANCE", "GL_INTENSITY", "GL_ALPHA"]);
+                self.line(format!(
+                    "glTexParameteri GL_TEXTURE_2D GL_DEPTH_TEXTURE_MODE {m}"
+                ));
+                self.line("glEnable GL_TEXTURE_2D");
+            }
+            7 => {
+                // Sub-images and copies into a new 2D texture, maybe mipmapped by
+                // GENERATE_MIPMAP.
+                self.textures += 1;
+                let name = self.textures;
+                let (w, h) = (
+                    1usize << (self.rng.below(4) + 2),
+                    1usize << (self.rng.below(4) + 2),
+                );
+                let seed = self.rng.below(1000);
+                let internal = self.en(&["GL_RGBA", "GL_RGB", "GL_RGBA8", "GL_LUMINANCE"]);
+                self.line(format!("glBindTexture GL_TEXTURE_2D {name}"));
+                let generate = self.rng.chance(50);
+                if generate {
+                    self.line("glTexParameteri GL_TEXTURE_2D GL_GENERATE_MIPMAP 1");
+                }
+                self.line(format!(
+                    "glTexImage2D GL_TEXTURE_2D 0 {internal} {w} {h} 0 GL_RGBA GL_UNSIGNED_BYTE @img:{w}:{h}:1:4:{seed}"
+                ));
+                let (x, y) = (self.rng.below(w / 2), self.rng.below(h / 2));
+                let (sw, sh) = (self.rng.below(w - x) + 1, self.rng.below(h - y) + 1);
+                if self.rng.chance(50) {
+                    self.line(format!(
+                        "glTexSubImage2D GL_TEXTURE_2D 0 {x} {y} {sw} {sh} GL_RGB GL_UNSIGNED_BYTE @img:{sw}:{sh}:1:3:{}",
+                        seed + 1
+                    ));
+                } else {
+                    // Inside the window: pixels outside it are undefined.
+                    let (sx, sy) = (self.rng.below(65 - sw), self.rng.below(65 - sh));
+                    self.line(format!(
+                        "glCopyTexSubImage2D GL_TEXTURE_2D 0 {x} {y} {sx} {sy} {sw} {sh}"
+                    ));
+                }
+                let min = if generate {
+                    self.en(MIN_FILTERS)
+                } else {
+                    self.en(&["GL_NEAREST", "GL_LINEAR"])
+                };
+                self.line(format!(
+                    "glTexParameteri GL_TEXTURE_2D GL_TEXTURE_MIN_FILTER {min}"
+                ));
+                self.line("glEnable GL_TEXTURE_2D");
+                if !self.in_list && self.rng.chance(40) && internal != "GL_LUMINANCE" {
+                    // Level 0: how GENERATE_MIPMAP filters is the implementation's.
+                    self.line("glGetTexImage GL_TEXTURE_2D 0 GL_RGBA GL_UNSIGNED_BYTE");
+                }
+            }
+            _ => {
+                // 1D and 3D sub-images.
+                self.textures += 1;
+                let name = self.textures;
+                let seed = self.rng.below(1000);
+                if self.rng.chance(50) {
+                    let w = 1usize << (self.rng.below(4) + 2);
+                    self.line(format!("glBindTexture GL_TEXTURE_1D {name}"));
+                    self.line(format!(
+                        "glTexImage1D GL_TEXTURE_1D 0 GL_RGBA {w} 0 GL_RGBA GL_UNSIGNED_BYTE @img:{w}:1:1:4:{seed}"
+                    ));
+                    let x = self.rng.below(w / 2);
+                    if self.rng.chance(50) {
+                        self.line(format!(
+                            "glTexSubImage1D GL_TEXTURE_1D 0 {x} 2 GL_RGBA GL_UNSIGNED_BYTE @img:2:1:1:4:{}",
+                            seed + 1
+                        ));
+                    } else {
+                        let (sx, sy) = (self.rng.below(48), self.rng.below(48));
+                        self.line(format!(
+                            "glCopyTexSubImage1D GL_TEXTURE_1D 0 {x} {sx} {sy} 2"
+                        ));
+                    }
+                    self.line("glTexParameteri GL_TEXTURE_1D GL_TEXTURE_MIN_FILTER GL_NEAREST");
+                    self.line("glEnable GL_TEXTURE_1D");
+                } else {
+                    let s = 1usize << (self.rng.below(3) + 1);
+                    self.line(format!("glBindTexture GL_TEXTURE_3D {name}"));
+                    self.line(format!(
+                        "glTexImage3D GL_TEXTURE_3D 0 GL_RGBA {s} {s} {s} 0 GL_RGBA GL_UNSIGNED_BYTE @img:{s}:{s}:{s}:4:{seed}"
+                    ));
+                    self.line(format!(
+                        "glTexSubImage3D GL_TEXTURE_3D 0 0 0 {} 1 1 1 GL_RGBA GL_UNSIGNED_BYTE @img:1:1:1:4:{}",
+                        s / 2,
+                        seed + 1
+                    ));
+                    let f = self.en(&["GL_NEAREST", "GL_LINEAR"]);
+                    self.line(format!(
+                        "glTexParameteri GL_TEXTURE_3D GL_TEXTURE_MIN_FILTER {f}"
+                    ));
+                    self.line("glEnable GL_TEXTURE_3D");
+                }
+            }
+        }
+    }
+
+    /// State queries beyond glGet: texture, environment, texgen, clip planes, names.
+    fn query_more(&mut self) {
+        match self.rng.below(8) {
+            0 => {
+                let p = self.rng.pick(&[
+                    "GL_TEXTURE_MIN_FILTER",
+                    "GL_TEXTURE_MAG_FILTER",
+                    "GL_TEXTURE_WRAP_S",
+                    "GL_TEXTURE_WRAP_T",
+                    "GL_TEXTURE_BORDER_COLOR",
+                    "GL_GENERATE_MIPMAP",
+                    "GL_TEXTURE_MIN_LOD",
+                    "GL_TEXTURE_COMPARE_MODE",
+                ]);
+                let t = self.rng.pick(&["GL_TEXTURE_2D", "GL_TEXTURE_1D"]);
+                self.line(format!("glGetTexParameterfv {t} {p}"));
+            }
+            1 => {
+                let p = self.rng.pick(&[
+                    "GL_TEXTURE_ENV_MODE",
+                    "GL_TEXTURE_ENV_COLOR",
+                    "GL_COMBINE_RGB",
+                    "GL_SOURCE0_RGB",
+                    "GL_OPERAND1_RGB",
+                    "GL_RGB_SCALE",
+                ]);
+                self.line(format!("glGetTexEnvfv GL_TEXTURE_ENV {p}"));
+            }
+            2 => {
+                let c = self.rng.pick(&["GL_S", "GL_T", "GL_R", "GL_Q"]);
+                let p = self
+                    .rng
+                    .pick(&["GL_TEXTURE_GEN_MODE", "GL_OBJECT_PLANE", "GL_EYE_PLANE"]);
+                self.line(format!("glGetTexGenfv {c} {p}"));
+            }
+            3 => {
+                let p = self.rng.below(2);
+                self.line(format!("glGetClipPlane GL_CLIP_PLANE{p}"));
+            }
+            4 => {
+                let p = self.rng.pick(&[
+                    "GL_CURRENT_RASTER_POSITION_VALID",
+                    "GL_DEPTH_WRITEMASK",
+                    "GL_COLOR_WRITEMASK",
+                    "GL_EDGE_FLAG",
+                    "GL_LIGHT_MODEL_TWO_SIDE",
+                    "GL_MAP_COLOR",
+                    "GL_AUTO_NORMAL",
+                ]);
+                self.line(format!("glGetBooleanv {p}"));
+            }
+            5 => {
+                let n = self.rng.below(4) + 1;
+                if self.rng.chance(50) {
+                    self.line(format!("glIsList {n}"));
+                } else {
+                    self.line(format!("glIsTexture {n}"));
+                }
+            }
+            6 => {
+                let p = self.rng.pick(&[
+                    "GL_POINT_SIZE_MIN",
+                    "GL_POINT_SIZE_MAX",
+                    "GL_POINT_FADE_THRESHOLD_SIZE",
+                    "GL_POINT_DISTANCE_ATTENUATION",
+                    "GL_DEPTH_CLEAR_VALUE",
+                    "GL_CURRENT_FOG_COORDINATE",
+                    "GL_FOG_START",
+                    "GL_FOG_END",
+                    "GL_TEXTURE_MATRIX",
+                    "GL_TRANSPOSE_MODELVIEW_MATRIX",
+                ]);
+                self.line(format!("glGetDoublev {p}"));
+            }
+            _ => {
+                let p = self.rng.pick(&[
+                    "GL_STENCIL_CLEAR_VALUE",
+                    "GL_STENCIL_WRITEMASK",
+                    "GL_STENCIL_VALUE_MASK",
+                    "GL_STENCIL_PASS_DEPTH_FAIL",
+                    "GL_BLEND_SRC_RGB",
+                    "GL_BLEND_DST_ALPHA",
+                    "GL_TEXTURE_BINDING_1D",
+                    "GL_TEXTURE_BINDING_3D",
+                    "GL_TEXTURE_BINDING_CUBE_MAP",
+                    "GL_CLIENT_ACTIVE_TEXTURE",
+                    "GL_ARRAY_BUFFER_BINDING",
+                    "GL_PACK_ALIGNMENT",
+                    "GL_NAME_STACK_DEPTH",
+                    "GL_POLYGON_MODE",
+                    "GL_FOG_COORDINATE_SOURCE",
+                    "GL_LIGHT_MODEL_COLOR_CONTROL",
+                ]);
+                self.line(format!("glGetIntegerv {p}"));
+            }
+        }
+    }
+
     /// One random step. `listed`: inside glNewList, so no list nesting and no stack
     /// pushes left open.
     fn step(&mut self, listed: bool) {
-        let r = self.rng.below(100);
+        let r = self.rng.below(116);
         match r {
             0..=9 => {
                 let c = self.rng.pick(CAPS).to_string();
@@ -1392,6 +2001,13 @@ impl Gen<'_> {
                 self.line(format!("glCallList {l}"));
             }
             93..=95 if self.mode == Mode::Edge => self.invalid(),
+            100..=102 => self.evaluators(),
+            103..=104 if !listed && !self.in_list => self.feedback(),
+            105..=106 if !listed && !self.in_list => self.buffers(),
+            107 if !listed && !self.in_list => self.occlusion(),
+            108 => self.interleaved(),
+            109..=111 => self.misc_state(),
+            112..=114 if !listed => self.query_more(),
             _ => {
                 let c = self.color();
                 self.line(format!("glColor4f {c}"));

@@ -56,10 +56,12 @@ impl Deviation {
     /// begins a line, or `~text` that a line contains.
     pub fn triggered_by(&self, trace: &str) -> bool {
         self.triggers.iter().any(|t| {
-            t.split('&').map(str::trim).all(|p| match p.strip_prefix('~') {
-                Some(inner) => trace.lines().any(|l| l.contains(inner)),
-                None => trace.lines().any(|l| l.starts_with(p)),
-            })
+            t.split('&')
+                .map(str::trim)
+                .all(|p| match p.strip_prefix('~') {
+                    Some(inner) => trace.lines().any(|l| l.contains(inner)),
+                    None => trace.lines().any(|l| l.starts_with(p)),
+                })
         })
     }
 }
@@ -235,7 +237,9 @@ impl Difference {
             Difference::Error {
                 call, softgl, mesa, ..
             } => format!("error:{call}:{softgl}/{mesa}"),
-            Difference::State { call, .. } => format!("state:{call}"),
+            Difference::State {
+                call, softgl, mesa, ..
+            } => format!("state:{call}:{}", differing_field(softgl, mesa)),
             Difference::Image { .. } => "image".into(),
         }
     }
@@ -272,6 +276,26 @@ impl std::fmt::Display for Difference {
     }
 }
 
+/// Which field of a call's printed values (`ret`, `out`, `tess_error`...) differs
+/// first, so that a query answering wrongly in another way is another difference.
+fn differing_field(a: &str, b: &str) -> String {
+    let (ta, tb): (Vec<&str>, Vec<&str>) = (a.split(' ').collect(), b.split(' ').collect());
+    let mut label = "";
+    for i in 0..ta.len().max(tb.len()) {
+        let (x, y) = (ta.get(i).copied(), tb.get(i).copied());
+        if let Some(l) = x.filter(|w| w.parse::<f64>().is_err() && !w.starts_with('#')) {
+            label = l;
+        }
+        if x != y {
+            return match (x, y) {
+                (Some(_), Some(_)) => label.to_string(),
+                _ => format!("{label}:length"),
+            };
+        }
+    }
+    label.to_string()
+}
+
 /// (values, error) of a player line: `N NAME [ret V] [out V...] [err 0xE]`.
 fn split_line(l: &str) -> (String, String, String) {
     let mut t = l.split_whitespace();
@@ -300,6 +324,20 @@ fn values_match(a: &str, b: &str) -> bool {
                     _ => false,
                 }
         })
+}
+
+/// Occlusion query results (samples passed) differ no more than this: how many
+/// fragments a primitive makes is rasterization, where the spec leaves room (3.4.1 line
+/// ends, 3.5.1 polygon edges); 20 is 0.5% of the window's pixels, a tenth of what the
+/// image comparison allows ([`MAX_OVER2`]).
+pub const MAX_SAMPLES_OFF: f64 = 20.0;
+
+fn counts_near(a: &str, b: &str) -> bool {
+    let num = |s: &str| {
+        s.strip_prefix("out ")
+            .and_then(|v| v.trim().parse::<f64>().ok())
+    };
+    matches!((num(a), num(b)), (Some(x), Some(y)) if (x - y).abs() <= MAX_SAMPLES_OFF)
 }
 
 /// Pixels where some channel differs by more than 2.
@@ -333,7 +371,8 @@ pub fn compare(a: &Played, b: &Played) -> Option<Difference> {
                 mesa: eb,
             });
         }
-        if !values_match(&va, &vb) {
+        let near_count = name.starts_with("glGetQueryObject") && counts_near(&va, &vb);
+        if !near_count && !values_match(&va, &vb) {
             return Some(Difference::State {
                 line,
                 call: name,
@@ -551,11 +590,7 @@ impl Harness {
                     Some(spread),
                 )
             }
-            (
-                Difference::Error { line, .. } | Difference::State { line, .. },
-                Ok(p),
-                Ok(_),
-            ) => {
+            (Difference::Error { line, .. } | Difference::State { line, .. }, Ok(p), Ok(_)) => {
                 // softpipe answers that call as softgl does.
                 let s = self.play(&path, Driver::Softgl, &known)?;
                 let at = |r: &Played| {
@@ -588,58 +623,69 @@ impl Harness {
     }
 
     /// Shrink `trace` line by line (delta debugging) while it keeps the same
-    /// difference: the same class and kind (the same call and errors for error and
-    /// query differences), and for images differing pixels only where the original's
-    /// differ (or next to them), so that it cannot drift onto another bug. Stops after
-    /// `budget` replays of candidates.
+    /// difference ([`reduce_with`] and [`same_difference`]). Stops after `budget`
+    /// replays of candidates.
     pub fn reduce(&self, name: &str, trace: &str, budget: usize) -> Result<String, String> {
         let first = self.classify(name, trace)?;
-        let want = first.signature();
-        let region = match &first.difference {
-            Some(Difference::Image { mask, .. }) => Some(dilate(mask, 64, 64)),
-            _ => None,
-        };
-        let keeps = |t: &str| -> bool {
-            let Ok(v) = self.classify(&format!("{name}.try"), t) else {
-                return false;
-            };
-            if v.signature() != want {
-                return false;
-            }
-            match (&region, &v.difference) {
-                (Some(r), Some(Difference::Image { mask, .. })) => {
-                    mask.iter().zip(r).all(|(&m, &r)| !m || r)
-                }
-                _ => true,
-            }
-        };
-        let mut lines: Vec<String> = trace.lines().map(String::from).collect();
-        let mut tries = 0;
-        let mut chunk = lines.len().div_ceil(2).max(1);
-        while chunk >= 1 && tries < budget {
-            let mut i = 0;
-            let mut removed = false;
-            while i < lines.len() && tries < budget {
-                let end = (i + chunk).min(lines.len());
-                let candidate: Vec<String> =
-                    lines[..i].iter().chain(&lines[end..]).cloned().collect();
-                tries += 1;
-                if !candidate.is_empty() && keeps(&(candidate.join("\n") + "\n")) {
-                    lines = candidate;
-                    removed = true;
-                } else {
-                    i = end;
-                }
-            }
-            if !removed {
-                if chunk == 1 {
-                    break;
-                }
-                chunk = chunk.div_ceil(2);
+        Ok(reduce_with(trace, &first, budget, |t| {
+            self.classify(&format!("{name}.try"), t).ok()
+        }))
+    }
+}
+
+/// The reducer's guard: whether `v`, a candidate's verdict, has the same difference as
+/// `first`, the original's: the same class and kind (the same call and errors for error
+/// and query differences, the same known deviations), and for images differing pixels
+/// only where the original's differ (or next to them). A candidate that differs in
+/// another way has drifted onto another bug and is not kept.
+pub fn same_difference(first: &Verdict, v: &Verdict) -> bool {
+    if first.class == Class::Agree || v.signature() != first.signature() {
+        return false;
+    }
+    match (&first.difference, &v.difference) {
+        (Some(Difference::Image { mask: a, .. }), Some(Difference::Image { mask: b, .. })) => {
+            let region = dilate(a, 64, 64);
+            b.len() == region.len() && b.iter().zip(&region).all(|(&m, &r)| !m || r)
+        }
+        _ => true,
+    }
+}
+
+/// Delta debugging over the lines of `trace`: drops chunks of lines, halving the chunk
+/// when none can go, keeping a candidate only when `classify` finds the same difference
+/// as `first` ([`same_difference`]). At most `budget` candidates are classified.
+pub fn reduce_with(
+    trace: &str,
+    first: &Verdict,
+    budget: usize,
+    mut classify: impl FnMut(&str) -> Option<Verdict>,
+) -> String {
+    let mut keeps = |t: &str| classify(t).is_some_and(|v| same_difference(first, &v));
+    let mut lines: Vec<String> = trace.lines().map(String::from).collect();
+    let mut tries = 0;
+    let mut chunk = lines.len().div_ceil(2).max(1);
+    while tries < budget {
+        let mut i = 0;
+        let mut removed = false;
+        while i < lines.len() && tries < budget {
+            let end = (i + chunk).min(lines.len());
+            let candidate: Vec<String> = lines[..i].iter().chain(&lines[end..]).cloned().collect();
+            tries += 1;
+            if !candidate.is_empty() && keeps(&(candidate.join("\n") + "\n")) {
+                lines = candidate;
+                removed = true;
+            } else {
+                i = end;
             }
         }
-        Ok(lines.join("\n") + "\n")
+        if !removed {
+            if chunk == 1 {
+                break;
+            }
+            chunk = chunk.div_ceil(2);
+        }
     }
+    lines.join("\n") + "\n"
 }
 
 /// Whether a workaround removed difference `d`, leaving `e`: another kind or call, a
@@ -959,5 +1005,141 @@ pub fn cli(args: &[String], lib: &Path, repo: &Path) -> Result<(), String> {
             "{} unexplained difference(s)",
             tally.unexplained.len()
         ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn error_at(call: &str) -> Verdict {
+        Verdict {
+            class: Class::Unexplained,
+            difference: Some(Difference::Error {
+                line: 1,
+                call: call.into(),
+                softgl: "0x0500".into(),
+                mesa: "0x0000".into(),
+            }),
+            known: Vec::new(),
+            spread: None,
+        }
+    }
+
+    fn image(pixels: &[usize]) -> Verdict {
+        let mut mask = vec![false; 64 * 64];
+        for &p in pixels {
+            mask[p] = true;
+        }
+        Verdict {
+            class: Class::Unexplained,
+            difference: Some(Difference::Image {
+                diff: Diff {
+                    max: 255,
+                    over2: 1.0,
+                    over8: 1.0,
+                    psnr: 10.0,
+                },
+                mask,
+            }),
+            known: Vec::new(),
+            spread: None,
+        }
+    }
+
+    /// A stand-in for the harness: `glB` after `glA` gives an error at glB; `glC` alone
+    /// another at glC (a second bug the first one's removal uncovers).
+    fn fake(t: &str) -> Option<Verdict> {
+        let has = |p: &str| t.lines().any(|l| l.starts_with(p));
+        Some(if has("glA") && has("glB") {
+            error_at("glB")
+        } else if has("glC") {
+            error_at("glC")
+        } else {
+            Verdict {
+                class: Class::Agree,
+                difference: None,
+                known: Vec::new(),
+                spread: None,
+            }
+        })
+    }
+
+    #[test]
+    fn the_guard_rejects_another_difference() {
+        let first = error_at("glB");
+        assert!(same_difference(&first, &error_at("glB")));
+        assert!(!same_difference(&first, &error_at("glC")));
+        let mut known = error_at("glB");
+        known.known = vec!["color_material".into()];
+        assert!(!same_difference(&first, &known), "other workarounds");
+        let mut latitude = error_at("glB");
+        latitude.class = Class::Latitude;
+        assert!(!same_difference(&first, &latitude));
+        assert!(
+            !same_difference(&first, &image(&[5])),
+            "an image difference"
+        );
+        // A query: the same field must differ.
+        let state = |s: &str, m: &str| Verdict {
+            difference: Some(Difference::State {
+                line: 3,
+                call: "GL_RENDER".into(),
+                softgl: s.into(),
+                mesa: m.into(),
+            }),
+            ..error_at("x")
+        };
+        let out = state("ret 4 out 1 2", "ret 4 out 2 1");
+        assert!(same_difference(
+            &out,
+            &state("ret 4 out 1 3", "ret 4 out 3 1")
+        ));
+        assert!(!same_difference(&out, &state("ret 0", "ret -1")));
+        // Images: only pixels at or next to the original's.
+        let img = image(&[64 * 10 + 10]);
+        assert!(same_difference(&img, &image(&[64 * 10 + 10])));
+        assert!(same_difference(&img, &image(&[64 * 11 + 11])));
+        assert!(!same_difference(
+            &img,
+            &image(&[64 * 10 + 10, 64 * 40 + 40])
+        ));
+    }
+
+    #[test]
+    fn the_reducer_does_not_drift_onto_another_difference() {
+        let trace = "glC\nglX 1\nglA\nglX 2\nglX 3\nglB\nglX 4\n";
+        let first = fake(trace).unwrap();
+        let small = reduce_with(trace, &first, 100, fake);
+        assert_eq!(small, "glA\nglB\n");
+        // A guard that asks only for some difference (every one made to look like the
+        // first) lets the same reduction drift onto glC's.
+        let loose = reduce_with(trace, &first, 100, |t| {
+            fake(t).map(|mut v| {
+                if v.class != Class::Agree {
+                    v.difference = first.difference.clone();
+                }
+                v
+            })
+        });
+        assert_eq!(loose, "glC\n", "the unguarded reduction drifts");
+    }
+
+    #[test]
+    fn the_reducer_stops_at_its_budget() {
+        let trace: String =
+            (0..50).map(|i| format!("glX {i}\n")).collect::<String>() + "glA\nglB\n";
+        let first = fake(&trace).unwrap();
+        let mut calls = 0;
+        let small = reduce_with(&trace, &first, 7, |t| {
+            calls += 1;
+            fake(t)
+        });
+        assert!(calls <= 7, "{calls} candidates classified");
+        assert!(
+            small.lines().count() > 2,
+            "stopped before the end:\n{small}"
+        );
+        assert_eq!(reduce_with(&trace, &first, 10_000, fake), "glA\nglB\n");
     }
 }
