@@ -686,7 +686,8 @@ static int before(const char *name) {
         if (I(0) == GL_FEEDBACK && mode != GL_FEEDBACK && feedback_given) texture_stage_off(1);
         else if (I(0) != GL_FEEDBACK && mode == GL_FEEDBACK) texture_stage_off(0);
     }
-    if (neutral_on("combine_source_zero_one") && !strncmp(name, "glTexEnv", 8) && ntok > 3) {
+    if (neutral_on("combine_source_zero_one") && (!strcmp(name, "glTexEnvi") || !strcmp(name, "glTexEnvf")) &&
+        ntok > 3) {
         /* GL_ZERO and GL_ONE as combiner sources (ATI_texture_env_combine3): left out. */
         long long p = I(1), v = I(2);
         if (((p >= GL_SOURCE0_RGB && p <= GL_SOURCE2_RGB) ||
