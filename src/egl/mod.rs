@@ -1233,18 +1233,44 @@ fn window_surface(
     window: Option<xlib::Window>,
     attribs: &[(i32, isize)],
 ) -> Result<EGLSurface, EGLint> {
+    native_surface(dpy, config, window, attribs, Native::Window)
+}
+
+/// What an X drawable given to EGL is: the one difference between window and pixmap
+/// surfaces is the error a bad one gives, EGL_RENDER_BUFFER (windows only) and the
+/// buffering.
+#[derive(Clone, Copy, PartialEq)]
+enum Native {
+    Window,
+    Pixmap,
+}
+
+/// A window or pixmap surface of `drawable` (section 3.5.1, 3.5.4): on the X11 platform
+/// only, of a config with a visual of the drawable's depth, one surface a drawable.
+fn native_surface(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    drawable: Option<xlib::XID>,
+    attribs: &[(i32, isize)],
+    native: Native,
+) -> Result<EGLSurface, EGLint> {
+    let bad = match native {
+        Native::Window => EGL_BAD_NATIVE_WINDOW,
+        Native::Pixmap => EGL_BAD_NATIVE_PIXMAP,
+    };
     let (d, mut s) = initialized(dpy)?;
     if d.platform != EGL_PLATFORM_X11_KHR {
-        // The device and surfaceless platforms have no native windows: any window is
-        // a bad one, whatever the config (EGL_MESA_platform_surfaceless).
-        return Err(EGL_BAD_NATIVE_WINDOW);
+        // The device and surfaceless platforms have no native drawables: any is a bad
+        // one, whatever the config (EGL_MESA_platform_surfaceless).
+        return Err(bad);
     }
     let cfg = s.config(config)?;
-    let mut single = false;
+    // A pixmap is single-buffered and shown in it at every flush (as a GLX pixmap is).
+    let mut single = native == Native::Pixmap;
     for &(a, v) in attribs {
         match (a, v as EGLint) {
-            (EGL_RENDER_BUFFER, EGL_BACK_BUFFER) => single = false,
-            (EGL_RENDER_BUFFER, EGL_SINGLE_BUFFER) => single = true,
+            (EGL_RENDER_BUFFER, EGL_BACK_BUFFER) if native == Native::Window => single = false,
+            (EGL_RENDER_BUFFER, EGL_SINGLE_BUFFER) if native == Native::Window => single = true,
             (EGL_GL_COLORSPACE, EGL_GL_COLORSPACE_LINEAR) => {}
             (EGL_GL_COLORSPACE, EGL_GL_COLORSPACE_SRGB) => return Err(EGL_BAD_MATCH),
             _ => return Err(EGL_BAD_ATTRIBUTE),
@@ -1253,28 +1279,27 @@ fn window_surface(
     let Some(visual) = cfg.visual else {
         return Err(EGL_BAD_MATCH);
     };
-    let win = window.ok_or(EGL_BAD_NATIVE_WINDOW)?;
-    let x = xlib::xlib().ok_or(EGL_BAD_NATIVE_WINDOW)?;
-    let (w, h, depth) =
-        crate::glx::geometry(x, s.x as *mut c_void, win).ok_or(EGL_BAD_NATIVE_WINDOW)?;
+    let id = drawable.ok_or(bad)?;
+    let x = xlib::xlib().ok_or(bad)?;
+    let (w, h, depth) = crate::glx::geometry(x, s.x as *mut c_void, id).ok_or(bad)?;
     if depth != visual.depth {
         return Err(EGL_BAD_MATCH);
     }
-    // One EGL window surface per window (section 3.5.1).
-    let taken = s
-        .surfaces
-        .values()
-        .any(|o| o.kind == Kind::Window(win) && o.x == s.x);
-    if taken {
+    let kind = match native {
+        Native::Window => Kind::Window(id),
+        Native::Pixmap => Kind::Pixmap(id),
+    };
+    // One EGL surface a drawable.
+    if s.surfaces.values().any(|o| o.kind == kind && o.x == s.x) {
         return Err(EGL_BAD_ALLOC);
     }
-    let target = Target::new(s.x as *mut c_void, win, visual, true, !single);
+    let target = Target::new(s.x as *mut c_void, id, visual, true, !single);
     let xd = s.x;
     Ok(add_surface(
         &mut s,
         Surface {
             config: cfg,
-            kind: Kind::Window(win),
+            kind,
             single,
             largest: false,
             size: Mutex::new((w, h)),
@@ -1369,58 +1394,14 @@ pub unsafe extern "C" fn eglCreatePlatformWindowSurfaceEXT(
     })
 }
 
-/// eglCreatePixmapSurface and eglCreatePlatformPixmapSurface: an X pixmap, drawn
-/// single-buffered and shown in it at every flush (as a GLX pixmap is).
+/// eglCreatePixmapSurface and eglCreatePlatformPixmapSurface: an X pixmap.
 fn pixmap_surface(
     dpy: EGLDisplay,
     config: EGLConfig,
     pixmap: Option<xlib::Pixmap>,
     attribs: &[(i32, isize)],
 ) -> Result<EGLSurface, EGLint> {
-    let (d, mut s) = initialized(dpy)?;
-    if d.platform != EGL_PLATFORM_X11_KHR {
-        return Err(EGL_BAD_NATIVE_PIXMAP);
-    }
-    let cfg = s.config(config)?;
-    for &(a, v) in attribs {
-        match (a, v as EGLint) {
-            (EGL_GL_COLORSPACE, EGL_GL_COLORSPACE_LINEAR) => {}
-            (EGL_GL_COLORSPACE, EGL_GL_COLORSPACE_SRGB) => return Err(EGL_BAD_MATCH),
-            _ => return Err(EGL_BAD_ATTRIBUTE),
-        }
-    }
-    let Some(visual) = cfg.visual else {
-        return Err(EGL_BAD_MATCH);
-    };
-    let pm = pixmap.ok_or(EGL_BAD_NATIVE_PIXMAP)?;
-    let x = xlib::xlib().ok_or(EGL_BAD_NATIVE_PIXMAP)?;
-    let (w, h, depth) =
-        crate::glx::geometry(x, s.x as *mut c_void, pm).ok_or(EGL_BAD_NATIVE_PIXMAP)?;
-    if depth != visual.depth {
-        return Err(EGL_BAD_MATCH);
-    }
-    let taken = s
-        .surfaces
-        .values()
-        .any(|o| o.kind == Kind::Pixmap(pm) && o.x == s.x);
-    if taken {
-        return Err(EGL_BAD_ALLOC);
-    }
-    let target = Target::new(s.x as *mut c_void, pm, visual, true, false);
-    let xd = s.x;
-    Ok(add_surface(
-        &mut s,
-        Surface {
-            config: cfg,
-            kind: Kind::Pixmap(pm),
-            single: true,
-            largest: false,
-            size: Mutex::new((w, h)),
-            x: xd,
-            parked: Mutex::new((None, Some(target))),
-            thread: Mutex::new(None),
-        },
-    ))
+    native_surface(dpy, config, pixmap, attribs, Native::Pixmap)
 }
 
 #[unsafe(no_mangle)]
