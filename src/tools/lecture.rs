@@ -27,11 +27,36 @@ pub fn make_names(lib: &Path, dir: &Path) -> Result<(), String> {
         .map_err(|e| format!("{}: {e}", lib.display()))?;
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     for n in LIBRARY_NAMES {
-        let link = dir.join(n);
-        let _ = std::fs::remove_file(&link);
-        std::os::unix::fs::symlink(&lib, &link).map_err(|e| format!("{}: {e}", link.display()))?;
+        link_atomically(&lib, &dir.join(n))?;
     }
     Ok(())
+}
+
+/// A name for a file beside `path` that no other caller (thread or process) uses.
+fn temporary_beside(path: &Path) -> std::path::PathBuf {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let k = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy())
+        .unwrap_or_default();
+    path.with_file_name(format!(".{name}.{}.{k}", std::process::id()))
+}
+
+/// `link` becomes a symlink to `target`, replacing what was there in one rename, so
+/// that callers making the same folder at once (parallel tests) neither fail nor see
+/// the name missing.
+fn link_atomically(target: &Path, link: &Path) -> Result<(), String> {
+    let tmp = temporary_beside(link);
+    std::os::unix::fs::symlink(target, &tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, link).map_err(|e| format!("{}: {e}", link.display()))
+}
+
+/// `path` gets `contents` in one rename (readers see the old file or the whole new one).
+fn write_atomically(path: &Path, contents: &str) -> Result<(), String> {
+    let tmp = temporary_beside(path);
+    std::fs::write(&tmp, contents).map_err(|e| format!("{}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// The file names libglvnd loads a vendor by: `libGLX_<vendor>.so.0` (chosen with
@@ -60,13 +85,10 @@ pub fn make_vendor_dir(lib: &Path, dir: &Path) -> Result<std::path::PathBuf, Str
         .canonicalize()
         .map_err(|e| format!("{}: {e}", dir.display()))?;
     for n in VENDOR_NAMES {
-        let link = dir.join(n);
-        let _ = std::fs::remove_file(&link);
-        std::os::unix::fs::symlink(&lib, &link).map_err(|e| format!("{}: {e}", link.display()))?;
+        link_atomically(&lib, &dir.join(n))?;
     }
     let json = dir.join("50_softgl.json");
-    std::fs::write(&json, egl_vendor_json(&dir.join("libEGL_softgl.so.0")))
-        .map_err(|e| format!("{}: {e}", json.display()))?;
+    write_atomically(&json, &egl_vendor_json(&dir.join("libEGL_softgl.so.0")))?;
     Ok(json)
 }
 
