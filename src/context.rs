@@ -370,7 +370,7 @@ impl Context {
             }),
             // COPY is the plain write, so it needs no stage of its own.
             logic_op: (c.logic_op_enabled && c.logic_op != GL_COPY).then_some(c.logic_op),
-            color_mask: std::array::from_fn(|i| c.color_mask[i] && fb.channels[i]),
+            color_mask: fb.writable(c.color_mask),
             samples_passed: self.queries.active_counter(),
         };
         // MULTISAMPLE disabled on a multisample framebuffer: primitives rasterize as on
@@ -590,9 +590,8 @@ impl Context {
         }
         let rect = self.scissor_rect();
         let st = &self.state;
-        // Only the channels the colour buffer's format stores (Framebuffer::channels).
-        let color_mask: [bool; 4] =
-            std::array::from_fn(|i| st.color.color_mask[i] && self.fb.channels[i]);
+        // Only the channels the colour buffer's format stores.
+        let color_mask = self.fb.writable(st.color.color_mask);
         let color = (mask & GL_COLOR_BUFFER_BIT != 0 && color_mask.iter().any(|&m| m)).then(|| {
             (
                 st.color.clear_color.map(crate::fragment::to_unorm8),

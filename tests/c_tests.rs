@@ -292,11 +292,7 @@ fn replace_symlink(target: &Path, link: &Path) -> Result<(), String> {
     if fs::read_link(link).ok().as_deref() == Some(target) {
         return Ok(());
     }
-    let tmp = link.with_extension(format!("tmp{}", std::process::id()));
-    let _ = fs::remove_file(&tmp);
-    std::os::unix::fs::symlink(target, &tmp)
-        .and_then(|_| fs::rename(&tmp, link))
-        .map_err(|e| format!("symlink {} -> {}: {e}", link.display(), target.display()))
+    softgl::tools::lecture::link_atomically(target, link)
 }
 
 // ---------------------------------------------------------------------------------

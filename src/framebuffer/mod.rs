@@ -293,6 +293,11 @@ impl Framebuffer {
         self
     }
 
+    /// The channels of a colour write mask this colour buffer stores (`channels`).
+    pub fn writable(&self, mask: [bool; 4]) -> [bool; 4] {
+        std::array::from_fn(|i| mask[i] && self.channels[i])
+    }
+
     pub fn has_back(&self) -> bool {
         !self.back.is_empty()
     }

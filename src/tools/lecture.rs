@@ -46,7 +46,7 @@ fn temporary_beside(path: &Path) -> std::path::PathBuf {
 /// `link` becomes a symlink to `target`, replacing what was there in one rename, so
 /// that callers making the same folder at once (parallel tests) neither fail nor see
 /// the name missing.
-fn link_atomically(target: &Path, link: &Path) -> Result<(), String> {
+pub fn link_atomically(target: &Path, link: &Path) -> Result<(), String> {
     let tmp = temporary_beside(link);
     std::os::unix::fs::symlink(target, &tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
     std::fs::rename(&tmp, link).map_err(|e| format!("{}: {e}", link.display()))

@@ -159,7 +159,7 @@ pub struct Options {
 
 pub const USAGE: &str = "usage: softgl bench --programs [--seconds N] [--only NAMES] [--out DIR] [--no-install] [--profile]
 Runs Debian GL programs (apt-get installs their packages unless --no-install) under an
-Xvfb of their own, each for N seconds (default 20) on Mesa llvmpipe and on softgl, and
+Xvfb -noreset of their own, each for N seconds (default 20) on Mesa llvmpipe and on softgl, and
 writes DIR/programs.md, DIR/programs.png and a screenshot of each run (default DIR:
 target/programs). --only takes comma-separated program names; --profile records perf
 on each program slower on softgl and adds its top symbols to the table.";
