@@ -18,6 +18,7 @@ pub mod glx;
 pub mod osmesa;
 pub mod pixel;
 pub mod raster;
+pub mod simd;
 pub mod state;
 pub mod texture;
 pub mod tools;

@@ -1025,6 +1025,68 @@ fn lecture_programs_match_goldens() {
     );
 }
 
+/// Every lecture program draws the same bytes at every SIMD level (`SOFTGL_SIMD`: the
+/// SSE2 baseline, and the AVX2 twins of the span stages where the CPU has them) and
+/// thread count (`SOFTGL_THREADS` 1 and 3) as the linked run (the default level, every
+/// core).
+#[test]
+fn lecture_programs_identical_at_every_simd_level_and_thread_count() {
+    let r = results();
+    let mut levels = vec!["sse2"];
+    if std::is_x86_feature_detected!("avx2") {
+        levels.push("avx2");
+    } else {
+        println!("no AVX2 on this CPU: the SSE2 level only");
+    }
+    let mut runs = Vec::new();
+    for level in &levels {
+        for threads in ["1", "3"] {
+            runs.push((*level, threads));
+        }
+    }
+    let p = paths();
+    let rows: Vec<&Row> = r.rows.iter().filter(|row| row.linked.is_ok()).collect();
+    assert!(!rows.is_empty(), "no lecture program rendered");
+    let fails: Vec<String> = par_map(&rows, |row| {
+        let bin = p.build.join(format!("{}.softgl", row.name));
+        let mut out = Vec::new();
+        for (level, threads) in &runs {
+            let tag = format!("{}.simd-{level}-t{threads}", row.name);
+            let env = [
+                ("SOFTGL_SIMD", OsString::from(level)),
+                ("SOFTGL_THREADS", OsString::from(threads)),
+            ];
+            match (render(&bin, &tag, &env), &row.linked) {
+                (Ok(img), Ok(linked)) if &img == linked => {}
+                (Ok(img), Ok(linked)) => {
+                    let d = Diff::between(&img, linked).map_or_else(|e| e, |d| d.to_string());
+                    out.push(format!(
+                        "{}: SOFTGL_SIMD={level} SOFTGL_THREADS={threads}: {d}",
+                        row.name
+                    ));
+                }
+                (Err(e), _) => out.push(format!("{}: {level} t{threads}: {e}", row.name)),
+                _ => {}
+            }
+        }
+        out
+    })
+    .into_iter()
+    .flatten()
+    .collect();
+    assert!(
+        fails.is_empty(),
+        "{} runs differ from the linked run:\n  {}",
+        fails.len(),
+        fails.join("\n  ")
+    );
+    println!(
+        "{} programs identical at {} level/thread settings",
+        rows.len(),
+        runs.len()
+    );
+}
+
 /// Route (b): the programs built against Mesa, with softgl LD_PRELOADed: each must
 /// render exactly what the linked build renders.
 #[test]

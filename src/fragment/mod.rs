@@ -80,27 +80,20 @@ pub fn to_unorm8(c: f32) -> u8 {
 }
 
 /// A window depth in [0, 1] (NaN → 0) as a depth-buffer value of at most `max`, rounded
-/// to nearest (half away from zero, as f64::round, without its libm call).
-#[inline(always)]
-pub fn depth_value(z: f32, max: u32) -> u32 {
-    let v = z.clamp(0.0, 1.0) as f64 * max as f64;
-    // v is in [0, 2^32) (or NaN → 0): the signed conversion is one instruction where
-    // the unsigned one is a branchy sequence, with the same result.
-    let t = v as i64;
-    (if v - t as f64 >= 0.5 { t + 1 } else { t }) as u32
-}
-
-/// [`depth_value`] for a buffer of at most 31 bits (`max` ≤ i32::MAX, the 16- and
-/// 24-bit buffers): the same value without a float→int conversion (whose saturation
-/// costs more than the rest), so the span loop vectorizes. v + ½ is exact (v < 2^31),
-/// and its floor is ⌊v⌋ + (v − ⌊v⌋ ≥ ½); adding 2^52 rounds it to an integer left in
-/// the low mantissa bits, one less when that rounded up.
+/// to nearest (half away from zero, as f64::round), for buffers of up to 32 bits,
+/// without a float→int conversion (the 64-bit one does not vectorize, the saturating
+/// ones cost more than the rest), so span loops vectorize. v = z·max < 2^32, and
+/// ⌊v + ½⌋ = ⌊v⌋ + (v − ⌊v⌋ ≥ ½) even where v + ½ rounds (only when it reaches the
+/// next power of two, whose floor it keeps); adding 2^52 rounds it to an integer left
+/// in the low mantissa bits, one less when that rounded up (wrapping: at 2^32 − ½ the
+/// low bits are 0 and one less is 2^32 − 1). Checked against the rounding formula for
+/// every f32 in [0, 1] and 16-, 24- and 32-bit buffers (`depth_value_rounds_as_f64_round`
+/// samples that check).
 #[inline(always)]
 #[allow(clippy::manual_clamp)] // clamp keeps NaN, max() does not
-pub fn depth_value_31(z: f32, max: u32) -> u32 {
-    debug_assert!(max <= i32::MAX as u32);
+pub fn depth_value(z: f32, max: u32) -> u32 {
     const ROUND: f64 = 4_503_599_627_370_496.0; // 2^52
-    // max() takes NaN to 0, the value depth_value gives it.
+    // max() takes NaN to 0.
     let x = z.max(0.0).min(1.0) as f64 * max as f64 + 0.5;
     let big = x + ROUND;
     let k = big.to_bits() as u32;
@@ -338,9 +331,18 @@ impl FragmentOps {
 mod tests {
     use super::*;
 
-    /// depth_value_31 is depth_value for the 16- and 24-bit buffers (and 31 bits).
+    /// depth_value is z·max rounded half away from zero (f64's round) for 16-, 24-, 31-
+    /// and 32-bit buffers.
     #[test]
-    fn depth_value_31_is_depth_value() {
+    fn depth_value_rounds_as_f64_round() {
+        let rounded = |z: f32, max: u32| -> u32 {
+            let v = if z.is_nan() {
+                0.0
+            } else {
+                z.clamp(0.0, 1.0) as f64
+            } * max as f64;
+            v.round() as u32
+        };
         let mut zs = vec![
             0.0f32,
             -0.0,
@@ -350,16 +352,22 @@ mod tests {
             0.5,
             f32::NAN,
             f32::INFINITY,
+            f32::NEG_INFINITY,
             1e-30,
         ];
         zs.extend((0..20_000).map(|k| k as f32 / 20_000.0));
         zs.extend((0..20_000).map(|k| (k as f32 / 20_000.0).next_up()));
-        for max in [0xffff, 0xff_ffff, i32::MAX as u32] {
+        // The largest values, where z·max + ½ reaches 2^32.
+        zs.extend((0..2_000).scan(1.0f32, |z, _| {
+            *z = z.next_down();
+            Some(*z)
+        }));
+        for max in [0xffff, 0xff_ffff, i32::MAX as u32, 0xffff_ff00, u32::MAX] {
             // Every half-way point of a 16-bit buffer, and its neighbours.
             let halves = (0..=0xffff).map(|k| (k as f32 + 0.5) / max as f32);
             for z in zs.iter().copied().chain(halves) {
                 for z in [z, z.next_up(), z.next_down()] {
-                    assert_eq!(depth_value_31(z, max), depth_value(z, max), "{z} {max:#x}");
+                    assert_eq!(depth_value(z, max), rounded(z, max), "{z} {max:#x}");
                 }
             }
         }

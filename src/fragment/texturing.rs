@@ -110,6 +110,27 @@ impl Texturing {
     }
 }
 
+/// GL_COMBINE of one unit at one fragment ([`Texturing::apply_lod`]'s step, for the
+/// rasterizer's span stages): `texel` this unit's texel, `texels` every unit's
+/// (the crossbar's TEXTUREn), `previous` the colour so far.
+#[inline]
+pub fn combine_at(
+    u: &UnitStage,
+    texel: [f32; 4],
+    texels: &[[f32; 4]; MAX_TEXTURE_UNITS],
+    primary: [f32; 4],
+    previous: [f32; 4],
+) -> [f32; 4] {
+    let src = Sources {
+        texel,
+        texels,
+        constant: u.env_color,
+        primary,
+        previous,
+    };
+    combine(&u.combine, &src)
+}
+
 /// The colours GL_COMBINE's arguments may name (spec 3.8.13, table 3.26).
 struct Sources<'a> {
     texel: [f32; 4],

@@ -3,6 +3,7 @@
 //! rule), binned into 64×64 tiles, and drawn tile by tile in parallel. Inside a tile the
 //! primitives keep submission order, so the image is the same for any thread count.
 
+mod debug;
 pub mod line;
 pub mod multisample;
 pub mod pixels;
@@ -12,6 +13,7 @@ pub mod setup;
 pub mod smooth;
 pub mod sprite;
 pub mod stipple;
+mod units;
 
 use std::sync::{Arc, Mutex};
 

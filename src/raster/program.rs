@@ -20,7 +20,7 @@ use super::setup::{SAMPLE_POS_16, Triangle, tex_coords};
 use super::{ATTR_COLOR, ATTR_FOG, ATTR_SECONDARY, ATTR_TEX0, DrawState, NATTR};
 use crate::fragment::fog::FogStage;
 use crate::fragment::texturing::TexCoord;
-use crate::fragment::{compare, depth_value, depth_value_31, from_unorm8, to_unorm8};
+use crate::fragment::{compare, depth_value, from_unorm8, to_unorm8};
 use crate::framebuffer::fbo::MSAA_SCALE as MSAA_K;
 use crate::framebuffer::{TILE, TileMut};
 use crate::gl::*;
@@ -137,7 +137,7 @@ impl Program {
 }
 
 /// Runs `$run(test)` with the depth test `$func` as a closure `(z, stored) -> pass`:
-/// the common LESS and LEQUAL as plain comparisons the span loops inline, the others
+/// the common LESS, LEQUAL, GEQUAL and GREATER as plain comparisons the span loops inline, the others
 /// through [`compare`].
 macro_rules! with_depth_test {
     ($func:expr, |$t:ident| $run:expr) => {
@@ -148,6 +148,15 @@ macro_rules! with_depth_test {
             }
             GL_LEQUAL => {
                 let $t = |z: u32, d: u32| z <= d;
+                $run
+            }
+            // Reversed depth (MuJoCo, and programs clearing depth to 0).
+            GL_GEQUAL => {
+                let $t = |z: u32, d: u32| z >= d;
+                $run
+            }
+            GL_GREATER => {
+                let $t = |z: u32, d: u32| z > d;
                 $run
             }
             func => {
@@ -162,6 +171,7 @@ impl Triangle {
     /// A depth-only span (the shadow-map pattern: no colour written): no colour,
     /// texture or fog work, only the depth test and write, with the depth of the same
     /// plane (polygon offset included) as the full program's.
+    #[inline(always)]
     fn depth_span(&self, tile: &mut TileMut<'_>, state: &DrawState, y: i32, xa: i32, n: usize) {
         let Some(func) = state.ops.depth_func else {
             // No depth test: the depth buffer is not written (spec 4.1.6).
@@ -194,14 +204,8 @@ impl Triangle {
         }
         let (z, max) = (&self.z, state.depth_max);
         let mut zs = [0u32; TILE];
-        if max <= i32::MAX as u32 {
-            for i in 0..n {
-                zs[i] = depth_value_31(z[0] + l1[i] * z[1] + l2[i] * z[2], max);
-            }
-        } else {
-            for i in 0..n {
-                zs[i] = depth_value(z[0] + l1[i] * z[1] + l2[i] * z[2], max);
-            }
+        for i in 0..n {
+            zs[i] = depth_value(z[0] + l1[i] * z[1] + l2[i] * z[2], max);
         }
         let write = state.ops.depth_write;
         with_depth_test!(func, |t| {
@@ -245,12 +249,16 @@ impl Triangle {
                 })
             };
         }
-        FRAGS.with_borrow_mut(|f| self.shade_span_in(f, tile, state, y, xa, xb));
+        FRAGS.with_borrow_mut(|f| {
+            let args = (self, f, tile, state, [y, xa, xb]);
+            crate::simd::dispatch(args, shade_span_body, shade_span_avx2)
+        });
     }
 
     /// [`Triangle::shade_span`] in the buffer `f`, whose first `xb − xa` entries hold
     /// an earlier span's values: every stage writes what it reads, and the stages that
     /// do not run leave 1/w at 1 and z at 0 as their defaults.
+    #[inline(always)]
     fn shade_span_in(
         &self,
         f: &mut Frags,
@@ -310,14 +318,8 @@ impl Triangle {
         if p.depth {
             let (z, max) = (&self.z, state.depth_max);
             let zf = |i: usize| z[0] + f.l1[i] * z[1] + f.l2[i] * z[2];
-            if max <= i32::MAX as u32 {
-                for i in 0..n {
-                    f.z[i] = depth_value_31(zf(i), max);
-                }
-            } else {
-                for i in 0..n {
-                    f.z[i] = depth_value(zf(i), max);
-                }
+            for i in 0..n {
+                f.z[i] = depth_value(zf(i), max);
             }
         }
         self.interpolate(state, f, n, smooth8 || flat8.is_some());
@@ -413,13 +415,17 @@ impl Triangle {
                 ))
             };
         }
-        MS_FRAGS.with_borrow_mut(|(f, g)| self.shade_pixels_in(f, g, tile, state, py, xa, masks));
+        MS_FRAGS.with_borrow_mut(|(f, g)| {
+            let args = (self, f, g, tile, state, (py, xa, masks));
+            crate::simd::dispatch(args, shade_pixels_body, shade_pixels_avx2)
+        });
     }
 
     /// The depth of each sample of storage row `sy` (0 or 1) of the pixels
     /// xa..xa + n/2 into `g.z[..n]`, n samples, two a pixel; with the arithmetic of
     /// `shade_span_in` at the sample's position. A sample column at a time (the loops
     /// vectorize), then interleaved.
+    #[inline(always)]
     fn sample_depths(
         &self,
         state: &DrawState,
@@ -446,14 +452,8 @@ impl Triangle {
                 *l2 = (dl[1][0] * dx + r2) as f32;
             }
             let zf = |i: usize| z[0] + g.l1[i] * z[1] + g.l2[i] * z[2];
-            if max <= i32::MAX as u32 {
-                for (i, d) in zs[..np].iter_mut().enumerate() {
-                    *d = depth_value_31(zf(i), max);
-                }
-            } else {
-                for (i, d) in zs[..np].iter_mut().enumerate() {
-                    *d = depth_value(zf(i), max);
-                }
+            for (i, d) in zs[..np].iter_mut().enumerate() {
+                *d = depth_value(zf(i), max);
             }
         }
         for (i, pair) in g.z[..2 * np].chunks_exact_mut(2).enumerate() {
@@ -463,6 +463,7 @@ impl Triangle {
     }
 
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn shade_pixels_in(
         &self,
         f: &mut Frags,
@@ -621,6 +622,7 @@ impl Triangle {
     /// The stages between the barycentrics and the fragment operations, over the first
     /// `n` fragments of `f` (whose l1, l2 are set): 1/w, the colour (unless
     /// `skip_color`: the plain write converts it itself), texturing, colour sum and fog.
+    #[inline(always)]
     fn interpolate(&self, state: &DrawState, f: &mut Frags, n: usize, skip_color: bool) {
         let p = &self.program;
         if let Some(w) = self.w {
@@ -677,36 +679,38 @@ impl Triangle {
         (a0, d1, d2)
     }
 
-    /// Interpolate the slots texturing, colour sum and fog read, and run those stages.
+    /// Interpolate the slots texturing, colour sum and fog read, and run those stages:
+    /// texturing by the fused single-texture paths where the program chose one, else
+    /// as the span stages of `units.rs`; then colour sum and fog.
     fn texture_and_fog(&self, state: &DrawState, f: &mut Frags, n: usize) {
         let p = &self.program;
-        let (lo, hi) = p.attrs;
-        // Fog without colour sum runs after texturing as a pass of its own.
-        let fog_only = state
-            .sum_fog
-            .as_ref()
-            .filter(|sf| !sf.color_sum)
-            .and_then(|sf| sf.fog.as_ref());
-        if p.tex == TexStage::None
-            && let Some(fog) = fog_only
-        {
-            self.fog_span(fog, f, n);
-            return;
-        }
-        if p.tex == TexStage::PerFragment && self.lod_texture(state, f, n) {
-            if let Some(fog) = fog_only {
-                self.fog_span(fog, f, n);
+        let lo = p.attrs.0;
+        let general = |f: &mut Frags, lambdas| {
+            let (l1, l2) = (&f.l1[..n], &f.l2[..n]);
+            super::units::texture_span(self, state, l1, l2, &mut f.color[..n], lambdas)
+        };
+        match p.tex {
+            TexStage::None => {}
+            TexStage::PerFragment if self.lod_texture(state, f, n) => {}
+            TexStage::PerFragment => general(f, None),
+            TexStage::Single { lambda } if self.fused_texture(state, f, n, lambda) => {}
+            TexStage::Single { lambda } => {
+                let mut l = [0.0; MAX_TEXTURE_UNITS];
+                if let Some(u) = state.texturing.units.first() {
+                    l[u.unit] = lambda;
+                }
+                general(f, Some(l))
             }
-            return;
+            TexStage::General { lambdas } => general(f, lambdas),
         }
-        if let TexStage::Single { lambda } = p.tex
-            && self.fused_texture(state, f, n, lambda)
-        {
-            // Texturing done; colour sum and fog as below, from the slots before the
-            // texture coordinates (fog alone a stage at a time).
-            if let Some(fog) = fog_only {
-                self.fog_span(fog, f, n);
-            } else if let Some(sf) = &state.sum_fog {
+        let Some(sf) = &state.sum_fog else {
+            return;
+        };
+        match &sf.fog {
+            // Fog alone, a stage at a time.
+            Some(fog) if !sf.color_sum => self.fog_span(fog, f, n),
+            _ => {
+                // Colour sum (and fog) from the slots before the texture coordinates.
                 let mut a = [0.0f32; NATTR];
                 for i in 0..n {
                     let (l1, l2) = (f.l1[i], f.l2[i]);
@@ -716,79 +720,6 @@ impl Triangle {
                     f.color[i] = sf.apply(f.color[i], &a, f.inv[i]);
                 }
             }
-            return;
-        }
-        // A per-fragment λ the fused path declined is the general path's case.
-        let tex = match p.tex {
-            TexStage::PerFragment => TexStage::General { lambdas: None },
-            tex => tex,
-        };
-        let mut a = [0.0f32; NATTR];
-        let mut tc = [TexCoord::default(); MAX_TEXTURE_UNITS];
-        let mut span_lambdas = [0.0f32; MAX_TEXTURE_UNITS];
-        // One unit with REPLACE or MODULATE of an RGB(A) texture: apply_lod is then
-        // sample + tex_env, which the fast pick at each fragment's λ does in fewer steps.
-        let single_env = match state.texturing.units.as_slice() {
-            [u] if matches!(tex, TexStage::General { .. }) && u.swizzle.is_none() => {
-                simple_env(u.env_mode, u.sampler.env_base()).map(|(m, a)| (u.unit, m, a))
-            }
-            _ => None,
-        };
-        // Its levels gathered once for the span: each fragment's pick is then only the
-        // level choice at its λ.
-        let levels = single_env.and_then(|_| state.texturing.units[0].sampler.fast_levels());
-        for i in 0..n {
-            let (l1, l2) = (f.l1[i], f.l2[i]);
-            for (k, ak) in a.iter_mut().enumerate().take(hi).skip(lo) {
-                *ak = self.a0[k] + l1 * self.d1[k] + l2 * self.d2[k];
-            }
-            let mut color = f.color[i];
-            match tex {
-                TexStage::None | TexStage::PerFragment => {}
-                TexStage::Single { lambda } => {
-                    let u = &state.texturing.units[0];
-                    let b = ATTR_TEX0 + 4 * u.unit;
-                    let q = a[b + 3];
-                    let inv_q = if q != 0.0 { 1.0 / q } else { 0.0 };
-                    let (s, t, r) = (a[b] * inv_q, a[b + 1] * inv_q, a[b + 2] * inv_q);
-                    let texel = u.sampler.sample(s, t, r, lambda);
-                    color = tex_env(u.env_mode, u.sampler.env_base(), color, texel, u.env_color);
-                }
-                TexStage::General { lambdas } => {
-                    tex_coords(self.units, &a, &self.ddx, &self.ddy, &mut tc);
-                    let l = match lambdas {
-                        Some(l) => l,
-                        None if p.quality == Quality::Fast => {
-                            if i % FAST_SPAN == 0 {
-                                span_lambdas = state.texturing.lambdas(&tc);
-                            }
-                            span_lambdas
-                        }
-                        None => state.texturing.lambdas(&tc),
-                    };
-                    color = match (single_env, &levels) {
-                        (Some((unit, modulate, alpha)), Some(levels)) => {
-                            match levels.pick(l[unit]) {
-                                Some(pick) => {
-                                    let c = &tc[unit];
-                                    env_rgb(modulate, alpha, color, sample_pick(&pick, c.s, c.t))
-                                }
-                                None => state.texturing.apply_lod(color, &tc, &l),
-                            }
-                        }
-                        _ => state.texturing.apply_lod(color, &tc, &l),
-                    };
-                }
-            }
-            if fog_only.is_none()
-                && let Some(sf) = &state.sum_fog
-            {
-                color = sf.apply(color, &a, f.inv[i]);
-            }
-            f.color[i] = color;
-        }
-        if let Some(fog) = fog_only {
-            self.fog_span(fog, f, n);
         }
     }
 }
@@ -886,6 +817,11 @@ impl Triangle {
     /// square root, log2 without libm); then per fragment the level pick, the sample and
     /// the texture function. False (nothing done) when a level is off the fast path.
     fn lod_texture(&self, state: &DrawState, f: &mut Frags, n: usize) -> bool {
+        crate::simd::dispatch((self, state, f, n), lod_texture_body, lod_texture_avx2)
+    }
+
+    #[inline(always)]
+    fn lod_texture_in(&self, state: &DrawState, f: &mut Frags, n: usize) -> bool {
         let u = &state.texturing.units[0];
         let (Some(levels), Some((modulate, alpha))) = (
             u.sampler.fast_levels(),
@@ -933,17 +869,18 @@ impl Triangle {
                 lambda[i] = lambda[i - i % FAST_SPAN];
             }
         }
-        let run = match (modulate, levels.repeat()) {
-            (false, [false, false]) => lod_samples::<false, false, false>,
-            (false, [false, true]) => lod_samples::<false, false, true>,
-            (false, [true, false]) => lod_samples::<false, true, false>,
-            (false, [true, true]) => lod_samples::<false, true, true>,
-            (true, [false, false]) => lod_samples::<true, false, false>,
-            (true, [false, true]) => lod_samples::<true, false, true>,
-            (true, [true, false]) => lod_samples::<true, true, false>,
-            (true, [true, true]) => lod_samples::<true, true, true>,
-        };
-        run(self, state, &levels, f, n, (&st, &lambda), alpha);
+        let args = (self, state, &levels, f, n, (&st, &lambda), alpha);
+        // Direct calls, so each variant inlines into this function's twin.
+        match (modulate, levels.repeat()) {
+            (false, [false, false]) => lod_samples::<false, false, false>(args),
+            (false, [false, true]) => lod_samples::<false, false, true>(args),
+            (false, [true, false]) => lod_samples::<false, true, false>(args),
+            (false, [true, true]) => lod_samples::<false, true, true>(args),
+            (true, [false, false]) => lod_samples::<true, false, false>(args),
+            (true, [false, true]) => lod_samples::<true, false, true>(args),
+            (true, [true, false]) => lod_samples::<true, true, false>(args),
+            (true, [true, true]) => lod_samples::<true, true, true>(args),
+        }
         true
     }
 }
@@ -956,14 +893,17 @@ impl Triangle {
 /// which changed what LLVM inlined elsewhere. Fixed-point weights (`SOFTGL_QUALITY=fast`)
 /// stay on the pick, which filters with them as `Sampler::sample` does.
 #[allow(clippy::type_complexity)]
+#[inline(always)]
 fn lod_samples<const MODULATE: bool, const RS: bool, const RT: bool>(
-    tri: &Triangle,
-    state: &DrawState,
-    levels: &FastLevels<'_>,
-    f: &mut Frags,
-    n: usize,
-    (st, lambda): (&[[f32; 2]; TILE], &[f32; TILE]),
-    alpha: TexParts,
+    (tri, state, levels, f, n, (st, lambda), alpha): (
+        &Triangle,
+        &DrawState,
+        &FastLevels<'_>,
+        &mut Frags,
+        usize,
+        (&[[f32; 2]; TILE], &[f32; TILE]),
+        TexParts,
+    ),
 ) {
     for i in 0..n {
         let [s, t] = st[i];
@@ -1042,21 +982,6 @@ fn env_rgb(modulate: bool, parts: TexParts, cf: [f32; 4], ct: [f32; 4]) -> [f32;
     out
 }
 
-/// A pick's sample with its filter and wraps as constants.
-#[inline(always)]
-fn sample_pick(pick: &FastPick<'_>, s: f32, t: f32) -> [f32; 4] {
-    match (pick.linear, pick.repeat) {
-        (false, [false, false]) => pick.sample::<false, false, false>(s, t),
-        (false, [false, true]) => pick.sample::<false, false, true>(s, t),
-        (false, [true, false]) => pick.sample::<false, true, false>(s, t),
-        (false, [true, true]) => pick.sample::<false, true, true>(s, t),
-        (true, [false, false]) => pick.sample::<true, false, false>(s, t),
-        (true, [false, true]) => pick.sample::<true, false, true>(s, t),
-        (true, [true, false]) => pick.sample::<true, true, false>(s, t),
-        (true, [true, true]) => pick.sample::<true, true, true>(s, t),
-    }
-}
-
 /// [`Triangle::fused_texture`]'s loop for each pair of wrap modes.
 fn fused_wrap<const LINEAR: bool, const MODULATE: bool>(
     tri: &Triangle,
@@ -1066,22 +991,44 @@ fn fused_wrap<const LINEAR: bool, const MODULATE: bool>(
     b: usize,
     alpha: TexParts,
 ) {
-    let run = match pick.repeat {
-        [false, false] => fused::<LINEAR, MODULATE, false, false>,
-        [false, true] => fused::<LINEAR, MODULATE, false, true>,
-        [true, false] => fused::<LINEAR, MODULATE, true, false>,
-        [true, true] => fused::<LINEAR, MODULATE, true, true>,
-    };
-    run(tri, pick, f, n, b, alpha);
+    let args = (tri, pick, f, n, b, alpha);
+    use crate::simd::dispatch;
+    match pick.repeat {
+        [false, false] => dispatch(
+            args,
+            fused::<LINEAR, MODULATE, false, false>,
+            fused_avx2::<LINEAR, MODULATE, false, false>,
+        ),
+        [false, true] => dispatch(
+            args,
+            fused::<LINEAR, MODULATE, false, true>,
+            fused_avx2::<LINEAR, MODULATE, false, true>,
+        ),
+        [true, false] => dispatch(
+            args,
+            fused::<LINEAR, MODULATE, true, false>,
+            fused_avx2::<LINEAR, MODULATE, true, false>,
+        ),
+        [true, true] => dispatch(
+            args,
+            fused::<LINEAR, MODULATE, true, true>,
+            fused_avx2::<LINEAR, MODULATE, true, true>,
+        ),
+    }
 }
 
+type FusedArgs<'a, 'b> = (
+    &'a Triangle,
+    &'a FastPick<'b>,
+    &'a mut Frags,
+    usize,
+    usize,
+    TexParts,
+);
+
+#[inline(always)]
 fn fused<const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: bool>(
-    tri: &Triangle,
-    pick: &FastPick<'_>,
-    f: &mut Frags,
-    n: usize,
-    b: usize,
-    alpha: TexParts,
+    (tri, pick, f, n, b, alpha): FusedArgs<'_, '_>,
 ) {
     let at = |k: usize, l1: f32, l2: f32| tri.a0[k] + l1 * tri.d1[k] + l2 * tri.d2[k];
     let recip = |q: f32| if q != 0.0 { 1.0 / q } else { 0.0 };
@@ -1284,6 +1231,51 @@ fn over_ops<const DEPTH: bool>(
         *c = if p { out } else { *c };
     }
 }
+
+// The span stages' entry points, each with its AVX2 twin (`crate::simd`).
+
+type SpanArgs<'a, 'b> = (
+    &'a Triangle,
+    &'a mut Frags,
+    &'a mut TileMut<'b>,
+    &'a DrawState,
+    [i32; 3],
+);
+
+#[inline(always)]
+fn shade_span_body((tri, f, tile, state, [y, xa, xb]): SpanArgs<'_, '_>) {
+    tri.shade_span_in(f, tile, state, y, xa, xb)
+}
+crate::avx2_twin!(fn shade_span_avx2(a: SpanArgs<'_, '_>) -> () = shade_span_body;);
+
+type PixelsArgs<'a, 'b> = (
+    &'a Triangle,
+    &'a mut Frags,
+    &'a mut Frags,
+    &'a mut TileMut<'b>,
+    &'a DrawState,
+    (i32, i32, &'a [u8]),
+);
+
+#[inline(always)]
+fn shade_pixels_body((tri, f, g, tile, state, (py, xa, masks)): PixelsArgs<'_, '_>) {
+    tri.shade_pixels_in(f, g, tile, state, py, xa, masks)
+}
+crate::avx2_twin!(fn shade_pixels_avx2(a: PixelsArgs<'_, '_>) -> () = shade_pixels_body;);
+
+type LodArgs<'a> = (&'a Triangle, &'a DrawState, &'a mut Frags, usize);
+
+#[inline(always)]
+fn lod_texture_body((tri, state, f, n): LodArgs<'_>) -> bool {
+    tri.lod_texture_in(state, f, n)
+}
+crate::avx2_twin!(fn lod_texture_avx2(a: LodArgs<'_>) -> bool = lod_texture_body;);
+
+crate::avx2_twin!(
+    fn fused_avx2[const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: bool](
+        a: FusedArgs<'_, '_>
+    ) -> () = fused::<LINEAR, MODULATE, RS, RT>;
+);
 
 #[cfg(test)]
 mod tests {

@@ -369,6 +369,9 @@ impl Triangle {
                 && ddy[b + 3].is_finite()
         });
         let program = Program::new(state, constant_lod, &tc, no_r);
+        if super::debug::programs_on() {
+            super::debug::note(&program, state, flat.is_some(), w.is_some());
+        }
         Some(Triangle {
             program,
             bbox,

@@ -67,6 +67,10 @@ pub struct Sampler {
     depth: Option<DepthMode>,
     env_base: BaseFormat,
     fast: bool,
+    /// Both wraps REPEAT or CLAMP_TO_EDGE: the general path's `filter` may then take the
+    /// f32 filters directly (the other wraps reach the fast levels through `FastPick`'s
+    /// coordinate steps only).
+    simple_wraps: bool,
     /// A 3D colour texture without border: texels read straight from the level.
     fast3d: bool,
     /// Bilinear weights in 8-bit fixed point (`SOFTGL_QUALITY=fast`).
@@ -144,13 +148,19 @@ impl Sampler {
         let bias = (p.lod_bias + unit_lod_bias).clamp(-MAX_TEXTURE_LOD_BIAS, MAX_TEXTURE_LOD_BIAS);
         let wrap = [p.wrap_s, p.wrap_t, p.wrap_r];
         let simple_wrap = |m: GLenum| m == GL_REPEAT || m == GL_CLAMP_TO_EDGE;
+        // CLAMP, CLAMP_TO_BORDER and MIRRORED_REPEAT reach the fast levels as
+        // `FastPick` maps them: mirrored coordinates folded, fragments near the edge
+        // (where the border colour weighs in) through the general path.
+        let fast_wrap = |m: GLenum| {
+            simple_wrap(m) || matches!(m, GL_CLAMP | GL_CLAMP_TO_BORDER | GL_MIRRORED_REPEAT)
+        };
         let rect = obj.target == GL_TEXTURE_RECTANGLE_ARB;
         let fast = dims == 2
             && !cube
             && !rect
             && !depth_tex
-            && simple_wrap(wrap[0])
-            && simple_wrap(wrap[1])
+            && fast_wrap(wrap[0])
+            && fast_wrap(wrap[1])
             && faces[0]
                 .iter()
                 .all(|l| l.img.border == 0 && matches!(l.img.texels, Texels::Color(_)));
@@ -198,6 +208,7 @@ impl Sampler {
             depth,
             env_base,
             fast,
+            simple_wraps: simple_wrap(wrap[0]) && simple_wrap(wrap[1]),
             fast3d,
             fixed_weights: false,
         })
@@ -216,6 +227,42 @@ impl Sampler {
             Quality::Fast => self.fixed_weights = true,
         }
         self
+    }
+
+    /// What the sampler does, for `SOFTGL_DEBUG=program`: target, filters, wraps,
+    /// depth comparison, and which sampling path it takes.
+    pub fn describe(&self, name: impl Fn(GLenum) -> String) -> String {
+        let target = match (self.dims, self.cube, self.rect) {
+            (_, true, _) => "cube",
+            (_, _, true) => "rect",
+            (1, ..) => "1D",
+            (3, ..) => "3D",
+            _ => "2D",
+        };
+        let wraps: Vec<String> = self.wrap[..self.dims.clamp(1, 3) as usize]
+            .iter()
+            .map(|&w| name(w))
+            .collect();
+        let mut d = format!(
+            "{target} {} levels min {} mag {} wrap {}",
+            self.faces.first().map_or(0, Vec::len),
+            name(self.min_filter),
+            name(self.mag_filter),
+            wraps.join("/")
+        );
+        if let Some(dm) = self.depth {
+            if dm.compare {
+                d += &format!(" compare {}", name(dm.func));
+            }
+            d += &format!(" depth as {:?}", dm.mode);
+        }
+        d += match (self.fast, self.fast3d, self.fixed_weights) {
+            (true, _, true) => " [fast levels, 8-bit weights]",
+            (true, ..) => " [fast levels]",
+            (_, true, _) => " [3D fast]",
+            _ => " [general sampler]",
+        };
+        d
     }
 
     /// The texture object this sampler reads (kept alive by it).
@@ -399,8 +446,9 @@ impl Sampler {
         }
     }
 
-    /// Samples a run of fragments (structure of arrays); `out.len()` fragments.
-    pub fn sample_many(
+    /// [`Sampler::sample`] at every fragment of a span (structure of arrays):
+    /// `out.len()` fragments (missing coordinates read as 0).
+    pub fn sample_span(
         &self,
         s: &[f32],
         t: &[f32],
@@ -433,13 +481,13 @@ impl Sampler {
             Some((d2, fr)) => Some((fast_level(list.get(d2)?)?, fr)),
             None => None,
         };
-        Some(FastPick {
-            linear: f == Filter::Linear,
-            repeat: [self.wrap[0] == GL_REPEAT, self.wrap[1] == GL_REPEAT],
-            fixed: self.fixed_weights,
-            first: fast_level(list.get(d1)?)?,
+        Some(FastPick::new(
+            self,
+            lambda,
+            f,
+            fast_level(list.get(d1)?)?,
             second,
-        })
+        ))
     }
 
     /// The fast path's levels gathered once, for a [`FastLevels::pick`] at each
@@ -500,6 +548,7 @@ impl Sampler {
             return self.border;
         };
         if self.fast
+            && self.simple_wraps
             && let Texels::Color(tx) = &lv.img.texels
         {
             return if self.fixed_weights && f == Filter::Linear {
@@ -663,7 +712,7 @@ pub struct FastLevel<'a> {
 pub struct FastPick<'a> {
     /// LINEAR (else NEAREST) within each level.
     pub linear: bool,
-    /// REPEAT (else CLAMP_TO_EDGE) for s and t.
+    /// REPEAT (else CLAMP_TO_EDGE's filters) for s and t.
     pub repeat: [bool; 2],
     /// Bilinear weights in 8-bit fixed point (`SOFTGL_QUALITY=fast`), as
     /// [`Sampler::sample`] then filters.
@@ -671,6 +720,18 @@ pub struct FastPick<'a> {
     first: FastLevel<'a>,
     /// The second level of a LINEAR mipmap filter and its weight.
     second: Option<(FastLevel<'a>, f32)>,
+    /// A wrap other than REPEAT and CLAMP_TO_EDGE on an axis (`edge` and `mirror`
+    /// then say what it takes).
+    special: bool,
+    /// MIRRORED_REPEAT: the coordinate folded into [0, 1] (as `mirror`), then
+    /// CLAMP_TO_EDGE's filters, which is what `wrap_nearest` and `wrap_linear` do.
+    mirror: [bool; 2],
+    /// CLAMP (LINEAR) and CLAMP_TO_BORDER: the range [lo, hi] of coordinates where the
+    /// result is CLAMP_TO_EDGE's (no border texel in the filter); outside it the
+    /// fragment goes through the general path. None where the axis needs no test.
+    edge: [Option<(f32, f32)>; 2],
+    smp: &'a Sampler,
+    lambda: f32,
 }
 
 /// Levels of a fast-path texture (4096² has 13).
@@ -700,13 +761,7 @@ impl<'a> FastLevels<'a> {
             Some((d2, fr)) => Some((*self.levels.get(d2)?, fr)),
             None => None,
         };
-        Some(FastPick {
-            linear: f == Filter::Linear,
-            repeat: [smp.wrap[0] == GL_REPEAT, smp.wrap[1] == GL_REPEAT],
-            fixed: smp.fixed_weights,
-            first: *self.levels.get(d1)?,
-            second,
-        })
+        Some(FastPick::new(smp, lambda, f, *self.levels.get(d1)?, second))
     }
 }
 
@@ -757,7 +812,56 @@ fn choose_levels(smp: &Sampler, last: usize, lambda: f32) -> (Filter, usize, Opt
     }
 }
 
-impl FastPick<'_> {
+impl<'a> FastPick<'a> {
+    /// The pick of `smp` at `lambda`: filter `f` within the levels `first` and
+    /// `second` (with its weight), and what the wrap modes need.
+    fn new(
+        smp: &'a Sampler,
+        lambda: f32,
+        f: Filter,
+        first: FastLevel<'a>,
+        second: Option<(FastLevel<'a>, f32)>,
+    ) -> FastPick<'a> {
+        let linear = f == Filter::Linear;
+        // The smallest level read sets the edge band (half its texel).
+        let n = |axis: usize| {
+            let size = |l: &FastLevel<'_>| if axis == 0 { l.w } else { l.h };
+            second.map_or(size(&first), |(l2, _)| size(&first).min(size(&l2)))
+        };
+        let edge = std::array::from_fn(|axis| {
+            let half = 0.5 / n(axis) as f32;
+            match (smp.wrap[axis], linear) {
+                (GL_CLAMP | GL_CLAMP_TO_BORDER, true) => Some((half, 1.0 - half)),
+                // NEAREST with CLAMP_TO_BORDER reads the border outside [0, 1).
+                (GL_CLAMP_TO_BORDER, false) => Some((0.0, 1.0f32.next_down())),
+                _ => None,
+            }
+        });
+        let mirror = [0, 1].map(|a| smp.wrap[a] == GL_MIRRORED_REPEAT);
+        FastPick {
+            linear,
+            repeat: [smp.wrap[0] == GL_REPEAT, smp.wrap[1] == GL_REPEAT],
+            fixed: smp.fixed_weights,
+            first,
+            second,
+            special: mirror != [false; 2] || edge != [None; 2],
+            mirror,
+            edge,
+            smp,
+            lambda,
+        }
+    }
+
+    /// The special wraps' step before the filters: (s, t) folded where MIRRORED_REPEAT,
+    /// or None where the border may weigh in (the general path's fragment).
+    #[inline(always)]
+    fn special_coords(&self, s: f32, t: f32) -> Option<(f32, f32)> {
+        let fold = |v: f32, m: bool| if m { mirror_f32(v) } else { v };
+        let (s, t) = (fold(s, self.mirror[0]), fold(t, self.mirror[1]));
+        let inside = |v: f32, e: Option<(f32, f32)>| e.is_none_or(|(lo, hi)| v >= lo && v <= hi);
+        (inside(s, self.edge[0]) && inside(t, self.edge[1])).then_some((s, t))
+    }
+
     /// [`Sampler::sample`] at (s, t) for the λ of the pick: the same value, with the
     /// filter and wrap modes as constants (`LINEAR` = `self.linear`, `RS`, `RT` =
     /// `self.repeat`).
@@ -770,6 +874,14 @@ impl FastPick<'_> {
     ) -> [f32; 4] {
         let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
         let (s, t) = (fin(s), fin(t));
+        let (s, t) = if self.special {
+            match self.special_coords(s, t) {
+                Some(st) => st,
+                None => return self.smp.sample(s, t, 0.0, self.lambda),
+            }
+        } else {
+            (s, t)
+        };
         let f = if LINEAR {
             Filter::Linear
         } else {
@@ -810,6 +922,13 @@ impl FastPick<'_> {
         t: &[f32],
         out: &mut [[f32; 4]],
     ) {
+        if self.special {
+            // Each fragment's own step (fold, or the general path near the border).
+            for (o, (&s, &t)) in out.iter_mut().zip(s.iter().zip(t)) {
+                *o = self.sample::<LINEAR, RS, RT>(s, t);
+            }
+            return;
+        }
         // The scratch arrays hold a tile's row; a longer span goes by rows.
         let chunks = out.chunks_mut(SPAN).zip(s.chunks(SPAN).zip(t.chunks(SPAN)));
         for (out, (s, t)) in chunks {
@@ -992,6 +1111,20 @@ fn floor_f64(x: f64) -> f64 {
 #[inline]
 fn frac64(x: f64) -> f64 {
     x - floor_f64(x)
+}
+
+/// [`mirror`] in f32 (the fast path's coordinates; REPEAT-style rebasing keeps them
+/// small).
+#[inline(always)]
+fn mirror_f32(x: f32) -> f32 {
+    let fl = floor_f32(x);
+    let f = x - fl;
+    // ⌊x⌋ is odd: f32 integers up to 2^24 are exact, and larger x has no fraction.
+    if fl.abs() < 16_777_216.0 && (fl as i32) & 1 != 0 {
+        1.0 - f
+    } else {
+        f
+    }
 }
 
 #[inline]

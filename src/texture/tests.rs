@@ -1747,9 +1747,110 @@ fn fast_pick_samples_as_sample_does() {
     )
     .unwrap();
     fast_pick_matches_sample(&mut o);
-    // Not on the fast path: CLAMP, or a 3D texture.
+    // CLAMP reaches the fast levels through the pick's edge test; a 3D texture or a
+    // texture with a border does not.
     set(&mut o, GL_TEXTURE_WRAP_S, GL_CLAMP);
-    assert!(sampler(&o).fast_pick(0.0).is_none());
+    assert!(sampler(&o).fast_pick(0.0).is_some());
+    assert!(!is_fast(&sampler(&o)) || sampler(&o).fast_levels().is_some());
+}
+
+/// CLAMP, CLAMP_TO_BORDER and MIRRORED_REPEAT on the fast levels (folded coordinates,
+/// the general path where the border weighs in) give the general path's values to
+/// within f32's rounding of the coordinates, one fragment at a time and as spans alike;
+/// fragments in the border band take the general path's bits exactly.
+#[test]
+fn special_wraps_on_the_fast_levels_match_the_general_path() {
+    let mut o = mip_chain();
+    let px: Vec<[u8; 4]> = (0..8u8)
+        .map(|i| [i * 30, 255 - i * 20, i * 7, 100 + i])
+        .collect();
+    tex_image(
+        &mut o,
+        GL_TEXTURE_2D,
+        0,
+        GL_RGBA as i32,
+        4,
+        2,
+        1,
+        0,
+        GL_RGBA,
+        GL_UNSIGNED_BYTE,
+        Some(px.as_flattened()),
+        &packed(),
+        MAX,
+    )
+    .unwrap();
+    tex_parameter(&mut o, GL_TEXTURE_BORDER_COLOR, &[0.2, 0.4, 0.6, 0.8]).unwrap();
+    let wraps = [
+        GL_CLAMP,
+        GL_CLAMP_TO_BORDER,
+        GL_MIRRORED_REPEAT,
+        GL_REPEAT,
+        GL_CLAMP_TO_EDGE,
+    ];
+    let mut seed = 11u64;
+    let mut compared = 0;
+    for ws in wraps {
+        for wt in wraps {
+            for (min, mag) in [
+                (GL_NEAREST, GL_NEAREST),
+                (GL_LINEAR, GL_LINEAR),
+                (GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR),
+                (GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST),
+            ] {
+                set(&mut o, GL_TEXTURE_WRAP_S, ws);
+                set(&mut o, GL_TEXTURE_WRAP_T, wt);
+                set(&mut o, GL_TEXTURE_MIN_FILTER, min);
+                set(&mut o, GL_TEXTURE_MAG_FILTER, mag);
+                let smp = sampler(&o);
+                let mut slow = smp.clone();
+                general_only(&mut slow);
+                for l in [0.0f32, 0.7, 1.5] {
+                    let pick = smp.fast_pick(l).expect("on the fast levels");
+                    let st: Vec<(f32, f32)> = (0..400)
+                        .map(|_| (lcg(&mut seed) * 6.0 - 3.0, lcg(&mut seed) * 6.0 - 3.0))
+                        .collect();
+                    let (ss, ts): (Vec<f32>, Vec<f32>) = st.iter().copied().unzip();
+                    let mut span = vec![[0.0f32; 4]; st.len()];
+                    macro_rules! run {
+                        ($l:literal, $rs:literal, $rt:literal) => {{
+                            pick.sample_span::<$l, $rs, $rt>(&ss, &ts, &mut span);
+                            st.iter()
+                                .map(|&(s, t)| pick.sample::<$l, $rs, $rt>(s, t))
+                                .collect::<Vec<_>>()
+                        }};
+                    }
+                    let got = match (pick.linear, pick.repeat) {
+                        (false, [true, true]) => run!(false, true, true),
+                        (false, [true, false]) => run!(false, true, false),
+                        (false, [false, true]) => run!(false, false, true),
+                        (false, [false, false]) => run!(false, false, false),
+                        (true, [true, true]) => run!(true, true, true),
+                        (true, [true, false]) => run!(true, true, false),
+                        (true, [false, true]) => run!(true, false, true),
+                        (true, [false, false]) => run!(true, false, false),
+                    };
+                    for (k, &(s, t)) in st.iter().enumerate() {
+                        let want = slow.sample(s, t, 0.0, l);
+                        assert_eq!(got[k].map(f32::to_bits), span[k].map(f32::to_bits));
+                        // Nearest may differ exactly on a texel edge (f32 vs f64); the
+                        // level sizes are 4×2, 2×1, 1×1.
+                        let on_edge = !pick.linear
+                            && [s, t, 1.0 - s, 1.0 - t]
+                                .iter()
+                                .any(|v| (v * 4.0).fract().abs() < 1e-4);
+                        assert!(
+                            close(got[k], want, 1e-4) || on_edge,
+                            "wrap {ws:#x}/{wt:#x} min {min:#x} λ {l} at ({s}, {t}): {:?} vs {want:?}",
+                            got[k]
+                        );
+                        compared += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert_eq!(compared, 25 * 4 * 3 * 400);
 }
 
 #[test]

@@ -1,0 +1,95 @@
+//! SIMD levels chosen at run time: the one module outside the C boundary that holds
+//! `unsafe`, because calling a function compiled for a CPU feature is only sound once
+//! the CPU is known to have it.
+//!
+//! The span stages are written once, as plain Rust loops that LLVM vectorizes. A hot
+//! stage gets a twin compiled with AVX2 enabled ([`avx2_twin!`]: the same body inlined
+//! into a `#[target_feature(enable = "avx2")]` function), and [`dispatch`] calls the
+//! twin when the level is AVX2. The twins enable AVX2 alone, never FMA, and LLVM never
+//! contracts a multiply and an add without fast-math flags, so every level performs the
+//! same IEEE operations in the same order: images are byte-identical at every level
+//! (`tests/simd_levels.rs` renders the lecture programs at each one).
+//!
+//! `SOFTGL_SIMD=sse2` or `avx2` forces a level (`avx2` where the CPU lacks it falls back
+//! to SSE2 with a warning); by default the best the CPU has. SSE2 is the x86-64
+//! baseline the library is compiled for, and the only level on other architectures.
+
+use std::sync::OnceLock;
+
+/// A SIMD level the span stages run at.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Level {
+    /// The baseline build (SSE2 on x86-64).
+    Sse2,
+    /// 256-bit AVX2 twins of the hot stages.
+    Avx2,
+}
+
+impl Level {
+    pub fn name(self) -> &'static str {
+        match self {
+            Level::Sse2 => "sse2",
+            Level::Avx2 => "avx2",
+        }
+    }
+}
+
+/// Whether this CPU can run the AVX2 twins.
+pub fn has_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// The process's level: `SOFTGL_SIMD`, else the best the CPU has. Read once.
+pub fn level() -> Level {
+    static LEVEL: OnceLock<Level> = OnceLock::new();
+    *LEVEL.get_or_init(|| {
+        let best = if has_avx2() { Level::Avx2 } else { Level::Sse2 };
+        match std::env::var("SOFTGL_SIMD").as_deref() {
+            Err(_) | Ok("") | Ok("auto") => best,
+            Ok("sse2") => Level::Sse2,
+            Ok("avx2") if best == Level::Avx2 => Level::Avx2,
+            Ok(other) => {
+                eprintln!(
+                    "softgl: SOFTGL_SIMD={other} is not available here (sse2, avx2 where the \
+                     CPU has it, or auto); using {}",
+                    best.name()
+                );
+                best
+            }
+        }
+    })
+}
+
+/// `base(args)`, or `avx2(args)` at the AVX2 level. `avx2` must be an [`avx2_twin!`]
+/// (a function whose only requirement is the AVX2 feature).
+#[inline(always)]
+pub fn dispatch<A, R>(args: A, base: fn(A) -> R, avx2: unsafe fn(A) -> R) -> R {
+    if level() == Level::Avx2 {
+        // SAFETY: the level is AVX2 only when `has_avx2()` found the feature on this
+        // CPU, and `avx2` requires nothing but that feature (it is an `avx2_twin!`).
+        unsafe { avx2(args) }
+    } else {
+        base(args)
+    }
+}
+
+/// `avx2_twin!(fn NAME(ARGS: TYPE) -> RET = BODY);` defines `NAME`, which runs `BODY`
+/// (an `#[inline(always)]` function of one argument) compiled with AVX2 enabled, for
+/// [`dispatch`]. Generic parameters go in brackets after the name:
+/// `avx2_twin!(fn NAME[const K: bool](a: T) -> R = BODY::<K>);`.
+#[macro_export]
+macro_rules! avx2_twin {
+    (fn $name:ident $([$($g:tt)*])? ($arg:ident: $ty:ty) -> $ret:ty = $body:expr;) => {
+        #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
+        fn $name $(<$($g)*>)? ($arg: $ty) -> $ret {
+            $body($arg)
+        }
+    };
+}
