@@ -8,7 +8,7 @@ pub mod texturing;
 
 pub use fog::ColorSumFog;
 
-use crate::framebuffer::{Rgba8, TileMut};
+use crate::framebuffer::{Rgba8, TILE, TileMut};
 use crate::gl::*;
 
 #[derive(Clone, Debug)]
@@ -267,6 +267,88 @@ impl FragmentOps {
             }
         }
         self.write_color(tile, o, color);
+    }
+
+    /// [`FragmentOps::process`] for a span of fragments at buffer offsets `o..o + n`
+    /// (`n = z.len()`, at most a tile's row), a stage at a time: the alpha test, then
+    /// the stencil and depth tests of the fragments still alive, the occlusion count,
+    /// then blending or the logic op and the masks. Each fragment meets the operations
+    /// `process` applies, in its order, so the buffers end the same.
+    #[inline(always)]
+    pub fn process_span(&self, tile: &mut TileMut<'_>, o: usize, z: &[u32], color: &[[f32; 4]]) {
+        let n = z.len().min(color.len()).min(TILE);
+        let mut src = [[0.0f32; 4]; TILE];
+        for (s, c) in src[..n].iter_mut().zip(color) {
+            *s = c.map(|v| v.clamp(0.0, 1.0));
+        }
+        let mut alive = [true; TILE];
+        if let Some((func, reference)) = self.alpha_test {
+            let r = to_unorm8(reference);
+            for (a, s) in alive[..n].iter_mut().zip(&src[..n]) {
+                *a = compare(func, to_unorm8(s[3]), r);
+            }
+        }
+        let stencil = self.stencil.as_ref().filter(|_| !tile.stencil.is_empty());
+        match (stencil, self.depth_func) {
+            (Some(st), depth_func) => {
+                for i in 0..n {
+                    if !alive[i] {
+                        continue;
+                    }
+                    let s = tile.stencil[o + i];
+                    let pass = compare(st.func, st.reference & st.value_mask, s & st.value_mask);
+                    let depth_pass = pass
+                        && match depth_func {
+                            Some(f) => compare(f, z[i], tile.depth[o + i]),
+                            None => true,
+                        };
+                    let op = match (pass, depth_pass) {
+                        (false, _) => st.fail,
+                        (true, true) => st.zpass,
+                        (true, false) => st.zfail,
+                    };
+                    let ns = stencil_op(op, s, st.reference);
+                    tile.stencil[o + i] = (s & !st.write_mask) | (ns & st.write_mask);
+                    alive[i] = depth_pass;
+                    if depth_pass && depth_func.is_some() && self.depth_write {
+                        tile.depth[o + i] = z[i];
+                    }
+                }
+            }
+            (None, Some(f)) => {
+                let depth = &mut tile.depth[o..o + n];
+                for ((a, d), &z) in alive[..n].iter_mut().zip(depth).zip(z) {
+                    let pass = *a && compare(f, z, *d);
+                    *a = pass;
+                    if pass && self.depth_write {
+                        *d = z;
+                    }
+                }
+            }
+            (None, None) => {}
+        }
+        if let Some(q) = &self.samples_passed {
+            let passed = alive[..n].iter().filter(|&&a| a).count() as u64;
+            q.fetch_add(passed, std::sync::atomic::Ordering::Relaxed);
+        }
+        for (buf, empty) in [(0, tile.color.is_empty()), (1, tile.color2.is_empty())] {
+            if empty {
+                continue;
+            }
+            let dst = if buf == 0 {
+                &mut *tile.color
+            } else {
+                &mut *tile.color2
+            };
+            let Some(dst) = dst.get_mut(o..o + n) else {
+                continue;
+            };
+            for ((d, s), &a) in dst.iter_mut().zip(&src[..n]).zip(&alive[..n]) {
+                if a {
+                    *d = self.color_out(*d, *s);
+                }
+            }
+        }
     }
 
     /// Whether only the depth test (if any) stands between a fragment and a plain

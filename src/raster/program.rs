@@ -373,9 +373,7 @@ impl Triangle {
                 None => over_ops::<false>(tile, o, &f.z, &f.color, n, |_, _| true, false),
             }
         } else {
-            for i in 0..n {
-                state.ops.process(tile, o + i, f.z[i], f.color[i]);
-            }
+            ops.process_span(tile, o, &f.z[..n], &f.color[..n]);
         }
     }
 
@@ -611,9 +609,7 @@ impl Triangle {
                         None => over_ops::<false>(tile, o, z, c, len, |_, _| true, false),
                     }
                 } else {
-                    for (j, (&z, &c)) in z.iter().zip(&g.color[a..a + len]).enumerate() {
-                        ops.process(tile, o + j, z, c);
-                    }
+                    ops.process_span(tile, o, z, &g.color[a..a + len]);
                 }
             }
         }

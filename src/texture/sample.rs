@@ -71,6 +71,9 @@ pub struct Sampler {
     /// f32 filters directly (the other wraps reach the fast levels through `FastPick`'s
     /// coordinate steps only).
     simple_wraps: bool,
+    /// A cube map whose faces are colour levels without border, with REPEAT or
+    /// CLAMP_TO_EDGE: each face's filter is the f32 one of the 2D fast path.
+    cube_fast: bool,
     /// A 3D colour texture without border: texels read straight from the level.
     fast3d: bool,
     /// Bilinear weights in 8-bit fixed point (`SOFTGL_QUALITY=fast`).
@@ -164,6 +167,13 @@ impl Sampler {
             && faces[0]
                 .iter()
                 .all(|l| l.img.border == 0 && matches!(l.img.texels, Texels::Color(_)));
+        let cube_fast = cube
+            && simple_wrap(wrap[0])
+            && simple_wrap(wrap[1])
+            && faces
+                .iter()
+                .flatten()
+                .all(|l| l.img.border == 0 && matches!(l.img.texels, Texels::Color(_)));
         let fast3d = dims == 3
             && !depth_tex
             && faces[0]
@@ -209,6 +219,7 @@ impl Sampler {
             env_base,
             fast,
             simple_wraps: simple_wrap(wrap[0]) && simple_wrap(wrap[1]),
+            cube_fast,
             fast3d,
             fixed_weights: false,
         })
@@ -221,6 +232,7 @@ impl Sampler {
         match q {
             Quality::Exact => {
                 self.fast = false;
+                self.cube_fast = false;
                 self.fast3d = false;
             }
             Quality::Balanced => {}
@@ -260,6 +272,7 @@ impl Sampler {
             (true, _, true) => " [fast levels, 8-bit weights]",
             (true, ..) => " [fast levels]",
             (_, true, _) => " [3D fast]",
+            _ if self.cube_fast => " [f32 cube faces]",
             _ => " [general sampler]",
         };
         d
@@ -547,8 +560,7 @@ impl Sampler {
         let Some(lv) = self.faces.get(face).and_then(|v| v.get(li)) else {
             return self.border;
         };
-        if self.fast
-            && self.simple_wraps
+        if ((self.fast && self.simple_wraps) || self.cube_fast)
             && let Texels::Color(tx) = &lv.img.texels
         {
             return if self.fixed_weights && f == Filter::Linear {
@@ -1433,6 +1445,7 @@ fn fast_linear_8bit(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
 #[cfg(test)]
 pub(crate) fn general_only(s: &mut Sampler) {
     s.fast = false;
+    s.cube_fast = false;
 }
 
 #[cfg(test)]
