@@ -494,13 +494,7 @@ impl Sampler {
             Some((d2, fr)) => Some((fast_level(list.get(d2)?)?, fr)),
             None => None,
         };
-        Some(FastPick::new(
-            self,
-            lambda,
-            f,
-            fast_level(list.get(d1)?)?,
-            second,
-        ))
+        Some(FastPick::new(self, f, fast_level(list.get(d1)?)?, second))
     }
 
     /// The fast path's levels gathered once, for a [`FastLevels::pick`] at each
@@ -743,7 +737,6 @@ pub struct FastPick<'a> {
     /// fragment goes through the general path. None where the axis needs no test.
     edge: [Option<(f32, f32)>; 2],
     smp: &'a Sampler,
-    lambda: f32,
 }
 
 /// Levels of a fast-path texture (4096² has 13).
@@ -773,7 +766,7 @@ impl<'a> FastLevels<'a> {
             Some((d2, fr)) => Some((*self.levels.get(d2)?, fr)),
             None => None,
         };
-        Some(FastPick::new(smp, lambda, f, *self.levels.get(d1)?, second))
+        Some(FastPick::new(smp, f, *self.levels.get(d1)?, second))
     }
 }
 
@@ -825,11 +818,10 @@ fn choose_levels(smp: &Sampler, last: usize, lambda: f32) -> (Filter, usize, Opt
 }
 
 impl<'a> FastPick<'a> {
-    /// The pick of `smp` at `lambda`: filter `f` within the levels `first` and
-    /// `second` (with its weight), and what the wrap modes need.
+    /// The pick of `smp`: filter `f` within the levels `first` and `second` (with its
+    /// weight), and what the wrap modes need.
     fn new(
         smp: &'a Sampler,
-        lambda: f32,
         f: Filter,
         first: FastLevel<'a>,
         second: Option<(FastLevel<'a>, f32)>,
@@ -860,12 +852,55 @@ impl<'a> FastPick<'a> {
             mirror,
             edge,
             smp,
-            lambda,
+        }
+    }
+
+    /// A fragment in the border band of CLAMP or CLAMP_TO_BORDER (coordinates finite):
+    /// the wrap rules of `wrap_nearest` and `wrap_linear` in f32, texels outside the
+    /// level read as the border colour, filtered as [`bilerp`] filters.
+    #[inline(never)]
+    fn border_sample(&self, s: f32, t: f32) -> [f32; 4] {
+        let fold = |v: f32, m: bool| if m { mirror_f32(v) } else { v };
+        let (s, t) = (fold(s, self.mirror[0]), fold(t, self.mirror[1]));
+        let t1 = self.border_level(&self.first, s, t);
+        match &self.second {
+            None => t1,
+            Some((l2, fr)) => {
+                let t2 = self.border_level(l2, s, t);
+                std::array::from_fn(|c| (1.0 - fr) * t1[c] + fr * t2[c])
+            }
+        }
+    }
+
+    fn border_level(&self, l: &FastLevel<'_>, s: f32, t: f32) -> [f32; 4] {
+        const INV: f32 = 1.0 / 255.0;
+        let (w, h) = (l.w.max(1), l.h.max(1));
+        let border = self.smp.border.map(|c| c * 255.0);
+        let fetch = |i: i32, j: i32| -> [f32; 4] {
+            if (0..w).contains(&i) && (0..h).contains(&j) {
+                let k = j as usize * w as usize + i as usize;
+                l.tx.get(k).map_or(border, |p| p.map(|c| c as f32))
+            } else {
+                border
+            }
+        };
+        let [ws, wt] = [self.smp.wrap[0], self.smp.wrap[1]];
+        if self.linear {
+            let (i0, i1, a) = border_linear(ws, s, w);
+            let (j0, j1, b) = border_linear(wt, t, h);
+            let [t00, t10, t01, t11] = [fetch(i0, j0), fetch(i1, j0), fetch(i0, j1), fetch(i1, j1)];
+            std::array::from_fn(|c| {
+                let r0 = t00[c] + a * (t10[c] - t00[c]);
+                let r1 = t01[c] + a * (t11[c] - t01[c]);
+                (r0 + b * (r1 - r0)) * INV
+            })
+        } else {
+            fetch(border_nearest(ws, s, w), border_nearest(wt, t, h)).map(|c| c * INV)
         }
     }
 
     /// The special wraps' step before the filters: (s, t) folded where MIRRORED_REPEAT,
-    /// or None where the border may weigh in (the general path's fragment).
+    /// or None where the border may weigh in ([`FastPick::border_sample`]).
     #[inline(always)]
     fn special_coords(&self, s: f32, t: f32) -> Option<(f32, f32)> {
         let fold = |v: f32, m: bool| if m { mirror_f32(v) } else { v };
@@ -889,7 +924,7 @@ impl<'a> FastPick<'a> {
         let (s, t) = if self.special {
             match self.special_coords(s, t) {
                 Some(st) => st,
-                None => return self.smp.sample(s, t, 0.0, self.lambda),
+                None => return self.border_sample(s, t),
             }
         } else {
             (s, t)
@@ -934,18 +969,27 @@ impl<'a> FastPick<'a> {
         t: &[f32],
         out: &mut [[f32; 4]],
     ) {
-        if self.special {
-            // Each fragment's own step (fold, or the general path near the border).
-            for (o, (&s, &t)) in out.iter_mut().zip(s.iter().zip(t)) {
-                *o = self.sample::<LINEAR, RS, RT>(s, t);
-            }
-            return;
-        }
         // The scratch arrays hold a tile's row; a longer span goes by rows.
         let chunks = out.chunks_mut(SPAN).zip(s.chunks(SPAN).zip(t.chunks(SPAN)));
-        for (out, (s, t)) in chunks {
-            let n = out.len().min(s.len()).min(t.len());
-            let (out, s, t) = (&mut out[..n], &s[..n], &t[..n]);
+        for (out, (s0, t0)) in chunks {
+            let n = out.len().min(s0.len()).min(t0.len());
+            let (out, s, t) = (&mut out[..n], &s0[..n], &t0[..n]);
+            // The special wraps: coordinates folded for the whole span, the span's
+            // filters on them, then the fragments in a border band redone.
+            let (mut fs, mut ft) = ([0.0f32; SPAN], [0.0f32; SPAN]);
+            let mut band = [false; SPAN];
+            let (s, t) = if self.special {
+                let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
+                for i in 0..n {
+                    match self.special_coords(fin(s[i]), fin(t[i])) {
+                        Some((a, b)) => (fs[i], ft[i]) = (a, b),
+                        None => band[i] = true,
+                    }
+                }
+                (&fs[..n], &ft[..n])
+            } else {
+                (s, t)
+            };
             let set = |o: &mut [f32; 4], c: [f32; 4]| *o = c;
             level_span::<LINEAR, RS, RT>(&self.first, self.fixed, s, t, out, set);
             if let Some((l2, fr)) = &self.second {
@@ -955,6 +999,13 @@ impl<'a> FastPick<'a> {
                     *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c])
                 };
                 level_span::<LINEAR, RS, RT>(l2, self.fixed, s, t, out, blend);
+            }
+            if self.special && band[..n].contains(&true) {
+                let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
+                let (s0, t0) = (&s0[..n], &t0[..n]);
+                for i in (0..n).filter(|&i| band[i]) {
+                    out[i] = self.border_sample(fin(s0[i]), fin(t0[i]));
+                }
             }
         }
     }
@@ -1123,6 +1174,45 @@ fn floor_f64(x: f64) -> f64 {
 #[inline]
 fn frac64(x: f64) -> f64 {
     x - floor_f64(x)
+}
+
+/// `wrap_linear` in f32 for [`FastPick::border_sample`]: texel indices (those outside
+/// the level read the border) and the weight. MIRRORED_REPEAT coordinates come folded.
+#[inline(always)]
+fn border_linear(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
+    let nf = n as f32;
+    let half = 0.5 / nf;
+    let u = match mode {
+        GL_REPEAT => (s - floor_f32(s)) * nf,
+        GL_CLAMP => s.clamp(0.0, 1.0) * nf,
+        GL_CLAMP_TO_BORDER => s.clamp(-half, 1.0 + half) * nf,
+        _ => s.clamp(half, 1.0 - half) * nf,
+    } - 0.5;
+    let (fl, i0) = floor_small(u);
+    let a = u - fl;
+    match mode {
+        GL_REPEAT => (i0.rem_euclid(n), (i0 + 1).rem_euclid(n), a),
+        GL_CLAMP | GL_CLAMP_TO_BORDER => (i0, i0 + 1, a),
+        _ => (i0.clamp(0, n - 1), (i0 + 1).clamp(0, n - 1), a),
+    }
+}
+
+/// `wrap_nearest` in f32 for [`FastPick::border_sample`].
+#[inline(always)]
+fn border_nearest(mode: GLenum, s: f32, n: i32) -> i32 {
+    match mode {
+        GL_CLAMP_TO_BORDER => {
+            let h = 0.5 / n as f32;
+            let s = s.clamp(-h, 1.0 + h);
+            if s == 1.0 {
+                n - 1
+            } else {
+                floor_small(s * n as f32).1.clamp(-1, n)
+            }
+        }
+        GL_REPEAT => fast_nearest(GL_REPEAT, s, n),
+        _ => fast_nearest(GL_CLAMP_TO_EDGE, s, n),
+    }
 }
 
 /// [`mirror`] in f32 (the fast path's coordinates; REPEAT-style rebasing keeps them
