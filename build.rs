@@ -6,7 +6,8 @@
 //!   `../shared/khronos/gl.xml` beside the crate: `src/gl/enums.rs`, `include/GL/gl.h`,
 //!   `include/GL/glext.h` and `build_support/gl_commands.txt` (the GL 1.0–1.5 command list the
 //!   header test uses when the registry is absent), `src/ffi/aliases.rs` (extension names of
-//!   core commands), `src/ffi/stubs.rs` (a stub for every other registry command softgl does
+//!   core commands), `src/ffi/es1.rs` (the OpenGL ES 1.1 entry points that convert
+//!   scalar arguments for a GL 1.5 command, and their OES names), `src/ffi/stubs.rs` (a stub for every other registry command softgl does
 //!   not implement) and `build_support/registry_commands.txt` (every registry command, for
 //!   the export test). Without the registry they are left alone.
 //! - From tables in build_support/, always: `include/GL/glu.h` and `include/GL/osmesa.h`.
@@ -19,6 +20,8 @@ use std::path::{Path, PathBuf};
 
 #[path = "build_support/aliases.rs"]
 mod aliases;
+#[path = "build_support/es1.rs"]
+mod es1;
 #[path = "build_support/glheaders.rs"]
 mod glheaders;
 #[path = "build_support/glu.rs"]
@@ -40,7 +43,8 @@ fn claimed_extensions(get_rs: &str) -> Option<String> {
     Some(get_rs[start..end].trim_end_matches("\\0").to_string())
 }
 
-/// The sources of `src/ffi` but the generated aliases and stubs, each watched for changes.
+/// The sources of `src/ffi` but the generated aliases, ES entry points and stubs, each
+/// watched for changes.
 fn ffi_sources(manifest: &Path) -> Vec<String> {
     let dir = manifest.join("src/ffi");
     let mut out = Vec::new();
@@ -50,7 +54,8 @@ fn ffi_sources(manifest: &Path) -> Vec<String> {
     let mut paths: Vec<PathBuf> = entries.flatten().map(|e| e.path()).collect();
     paths.sort();
     for p in paths {
-        let generated = p.ends_with("aliases.rs") || p.ends_with("stubs.rs");
+        let generated =
+            p.ends_with("aliases.rs") || p.ends_with("stubs.rs") || p.ends_with("es1.rs");
         if p.extension().is_some_and(|e| e == "rs") && !generated {
             println!("cargo:rerun-if-changed={}", p.display());
             if let Ok(s) = std::fs::read_to_string(&p) {
@@ -150,8 +155,12 @@ fn main() {
                 // Every other registry command gets a stub, so programs that merely
                 // reference later GL names load; names the other front ends define
                 // themselves are left to them.
+                // The OpenGL ES 1.1 conversions and OES names of what src/ffi defines.
+                let es1_rs = es1::es1_rs(&reg, &defined);
+                write_if_changed(&manifest.join("src/ffi/es1.rs"), &es1_rs);
                 let mut exported = defined;
                 exported.extend(stubs::exported_names(&aliases_rs));
+                exported.extend(stubs::exported_names(&es1_rs));
                 exported.extend(stubs::extern_gl_fns(&front_end_sources(&manifest)));
                 match stubs::stubs_rs(&reg, &exported) {
                     Ok(s) => write_if_changed(&manifest.join("src/ffi/stubs.rs"), &s),

@@ -78,6 +78,9 @@ pub struct Registry {
     pub types: Vec<TypeDef>,
     /// Features then extensions, in file order.
     pub blocks: Vec<Block>,
+    /// The same for OpenGL ES 1.x: `<feature api="gles1">` and the extensions whose
+    /// `supported` list names `gles1`, with the `<require>` blocks that apply to it.
+    pub es1_blocks: Vec<Block>,
 }
 
 fn attr<'a>(line: &'a str, key: &str) -> Option<&'a str> {
@@ -157,6 +160,10 @@ fn block_applies(api: Option<&str>, profile: Option<&str>) -> bool {
     api.is_none_or(|a| a == "gl") && profile.is_none_or(|p| p == "compatibility")
 }
 
+fn es1_block_applies(api: Option<&str>) -> bool {
+    api.is_none_or(|a| a == "gles1")
+}
+
 impl Registry {
     pub fn parse(text: &str) -> Result<Registry, String> {
         let mut enums = BTreeMap::new();
@@ -172,6 +179,9 @@ impl Registry {
         let mut cur_block: Option<Block> = None;
         // Inside a <require>/<remove> of the current block: does it apply to us?
         let mut req_applies = false;
+        let mut es1_blocks: Vec<Block> = Vec::new();
+        let mut cur_es1: Option<Block> = None;
+        let mut es1_req_applies = false;
 
         for line in text.lines() {
             let t = line.trim();
@@ -287,12 +297,25 @@ impl Registry {
                                 .is_some_and(|s| s.split('|').any(|x| x == "gl" || x == "glx"))
                         };
                         let name = attr(t, "name").ok_or("unnamed feature")?.to_string();
+                        let es1 = if t.starts_with("<feature ") {
+                            attr(t, "api") == Some("gles1")
+                        } else {
+                            attr(t, "supported").is_some_and(|s| s.split('|').any(|x| x == "gles1"))
+                        };
                         let block = Block {
                             name,
                             enums: Vec::new(),
                             commands: Vec::new(),
                             types: Vec::new(),
                         };
+                        if es1 && !t.ends_with("/>") {
+                            cur_es1 = Some(Block {
+                                name: block.name.clone(),
+                                enums: Vec::new(),
+                                commands: Vec::new(),
+                                types: Vec::new(),
+                            });
+                        }
                         if t.ends_with("/>") {
                             if ok {
                                 blocks.push(block);
@@ -304,23 +327,36 @@ impl Registry {
                         if let Some(b) = cur_block.take() {
                             blocks.push(b);
                         }
+                        if let Some(b) = cur_es1.take() {
+                            es1_blocks.push(b);
+                        }
                     } else if t.starts_with("<require") {
                         req_applies = block_applies(attr(t, "api"), attr(t, "profile"));
+                        es1_req_applies = es1_block_applies(attr(t, "api"));
                     } else if t.starts_with("<remove")
                         || t.starts_with("</require")
                         || t.starts_with("</remove")
                     {
                         // Removals only ever name the core profile.
                         req_applies = false;
-                    } else if let Some(b) = cur_block.as_mut().filter(|_| req_applies) {
-                        let name = attr(t, "name").map(str::to_string);
-                        if let Some(name) = name {
-                            if t.starts_with("<enum ") {
-                                b.enums.push(name);
-                            } else if t.starts_with("<command ") {
-                                b.commands.push(name);
-                            } else if t.starts_with("<type ") {
-                                b.types.push(name);
+                        es1_req_applies = false;
+                    } else {
+                        if let Some(b) = cur_es1.as_mut().filter(|_| es1_req_applies)
+                            && let Some(name) = attr(t, "name")
+                            && t.starts_with("<command ")
+                        {
+                            b.commands.push(name.to_string());
+                        }
+                        if let Some(b) = cur_block.as_mut().filter(|_| req_applies) {
+                            let name = attr(t, "name").map(str::to_string);
+                            if let Some(name) = name {
+                                if t.starts_with("<enum ") {
+                                    b.enums.push(name);
+                                } else if t.starts_with("<command ") {
+                                    b.commands.push(name);
+                                } else if t.starts_with("<type ") {
+                                    b.types.push(name);
+                                }
                             }
                         }
                     }
@@ -338,6 +374,7 @@ impl Registry {
             commands,
             types,
             blocks,
+            es1_blocks,
         })
     }
 

@@ -58,7 +58,7 @@ fn base_type(c: &str) -> Option<&'static str> {
 }
 
 /// `const GLfloat *` → `*const GLfloat`, `GLsync` → `*mut GLvoid`.
-fn rust_type(c: &str) -> Option<String> {
+pub fn rust_type(c: &str) -> Option<String> {
     let mut ptrs = Vec::new();
     let mut rest = c.trim().to_string();
     while let Some(i) = rest.rfind('*') {

@@ -10,7 +10,8 @@
 #                                            by default target/release/libsoftgl.so
 #         PREFIX/lib/libsoftgl.so, libOSMesa.so.8, libOSMesa.so, libGL.so.1, libGL.so,
 #                    libGLU.so.1, libGLU.so, libEGL.so.1, libEGL.so, libOpenGL.so.0,
-#                    libOpenGL.so            symlinks to libsoftgl.so.1, all in the same folder, so
+#                    libOpenGL.so, libGLESv1_CM.so.1,
+#                    libGLESv1_CM.so         symlinks to libsoftgl.so.1, all in the same folder, so
 #                                            every name is one file and the loader maps one object
 #         PREFIX/lib/libGLX_softgl.so.0, libEGL_softgl.so.0
 #                                            the glvnd vendor names (symlinks to libsoftgl.so.1):
@@ -42,7 +43,7 @@
 # Environment: CARGO (default cargo), CARGO_TARGET_DIR (where the build is), DESTDIR.
 set -eu
 
-NAMES="libsoftgl.so libOSMesa.so.8 libOSMesa.so libGL.so.1 libGL.so libGLU.so.1 libGLU.so libEGL.so.1 libEGL.so libOpenGL.so.0 libOpenGL.so"
+NAMES="libsoftgl.so libOSMesa.so.8 libOSMesa.so libGL.so.1 libGL.so libGLU.so.1 libGLU.so libEGL.so.1 libEGL.so libOpenGL.so.0 libOpenGL.so libGLESv1_CM.so.1 libGLESv1_CM.so"
 VENDOR_NAMES="libGLX_softgl.so.0 libEGL_softgl.so.0"
 HEADERS="gl.h glext.h glu.h osmesa.h glx.h"
 PCS="osmesa gl glu"

@@ -57,6 +57,10 @@ pub struct Context {
     pub state: State,
     pub error: GLenum,
     pub visual: Visual,
+    /// An OpenGL ES 1.1 (common profile) context, made through EGL's
+    /// EGL_OPENGL_ES_API: the same pipeline, ES's version and extension strings, and
+    /// the ES-only forms (GL_FIXED arrays, the point size array, paletted textures).
+    pub es1: bool,
     pub fb: Framebuffer,
     pub raster: Rasterizer,
     pub begin: Option<Primitive>,
@@ -117,6 +121,7 @@ impl Context {
             state: State::new(),
             error: GL_NO_ERROR,
             visual,
+            es1: false,
             fb: Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits)
                 .with_accum(visual.accum_bits)
                 .with_scale(visual.scale),

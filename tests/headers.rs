@@ -745,6 +745,8 @@ const LIB_NAMES: &[&str] = &[
     "libEGL.so",
     "libOpenGL.so.0",
     "libOpenGL.so",
+    "libGLESv1_CM.so.1",
+    "libGLESv1_CM.so",
     "libGLX_softgl.so.0",
     "libEGL_softgl.so.0",
 ];

@@ -245,16 +245,19 @@ fn each_bad_input_records_the_spec_error() {
     }
     // Compressed images never take a rectangle target.
     for target in [RECT, GL_PROXY_TEXTURE_RECTANGLE_ARB] {
-        glCompressedTexImage2D(
-            target,
-            0,
-            GL_COMPRESSED_RGBA,
-            4,
-            4,
-            0,
-            16,
-            px.as_ptr().cast(),
-        );
+        // SAFETY: px holds at least imageSize bytes.
+        unsafe {
+            glCompressedTexImage2D(
+                target,
+                0,
+                GL_COMPRESSED_RGBA,
+                4,
+                4,
+                0,
+                16,
+                px.as_ptr().cast(),
+            )
+        };
         assert_eq!(glGetError(), GL_INVALID_ENUM);
         glCompressedTexSubImage2D(target, 0, 0, 0, 4, 4, GL_RGBA, 16, px.as_ptr().cast());
         assert_eq!(glGetError(), GL_INVALID_ENUM);

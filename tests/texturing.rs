@@ -332,27 +332,49 @@ fn no_compressed_format_is_supported() {
     let _c = Ctx::new(4, 4);
     assert_eq!(integer(GL_NUM_COMPRESSED_TEXTURE_FORMATS), vec![0]);
     let data = [0u8; 16];
-    glCompressedTexImage2D(
-        GL_TEXTURE_2D,
-        0,
-        GL_COMPRESSED_RGB,
-        4,
-        4,
-        0,
-        16,
-        data.as_ptr().cast(),
-    );
+    // SAFETY: 16 bytes, as imageSize says.
+    unsafe {
+        glCompressedTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_COMPRESSED_RGB,
+            4,
+            4,
+            0,
+            16,
+            data.as_ptr().cast(),
+        )
+    };
     assert_eq!(glGetError(), GL_INVALID_ENUM);
-    glCompressedTexImage2D(
-        GL_TEXTURE_2D,
-        0,
-        GL_COMPRESSED_RGB,
-        4,
-        4,
-        0,
-        -1,
-        data.as_ptr().cast(),
-    );
+    // An OpenGL context takes no paletted format (OpenGL ES contexts do).
+    let pal = [0u8; 16 * 3 + 8];
+    // SAFETY: as many bytes as imageSize says.
+    unsafe {
+        glCompressedTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_PALETTE4_RGB8_OES,
+            4,
+            4,
+            0,
+            pal.len() as i32,
+            pal.as_ptr().cast(),
+        )
+    };
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    // SAFETY: a negative imageSize reads nothing.
+    unsafe {
+        glCompressedTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_COMPRESSED_RGB,
+            4,
+            4,
+            0,
+            -1,
+            data.as_ptr().cast(),
+        )
+    };
     assert_eq!(glGetError(), GL_INVALID_VALUE);
     glCompressedTexImage1D(
         GL_TEXTURE_2D,

@@ -49,6 +49,8 @@ pub struct Element {
     pub fog_coord: Option<f32>,
     pub index: Option<f32>,
     pub edge_flag: Option<bool>,
+    /// GL_POINT_SIZE_ARRAY_OES's size for this point.
+    pub point_size: Option<f32>,
     pub vertex: Option<[f32; 4]>,
 }
 
@@ -71,6 +73,7 @@ enum Slot {
     FogCoord,
     Index,
     EdgeFlag,
+    PointSize,
     Vertex,
 }
 
@@ -158,6 +161,7 @@ impl Sources {
                 Slot::FogCoord => e.fog_coord = Some(v[0]),
                 Slot::Index => e.index = Some(v[0]),
                 Slot::EdgeFlag => e.edge_flag = Some(v[0] != 0.0),
+                Slot::PointSize => e.point_size = Some(v[0]),
                 Slot::Vertex => e.vertex = Some(v),
             }
         }
@@ -183,7 +187,8 @@ impl Sources {
                 Slot::FogCoord => cur.fog_coord = v[0],
                 Slot::Index => cur.index = v[0],
                 Slot::EdgeFlag => cur.edge_flag = v[0] != 0.0,
-                Slot::Vertex => {}
+                // Read per point by `draw_sized_points`; no current value.
+                Slot::PointSize | Slot::Vertex => {}
             }
         }
         self.vertex.as_ref().and_then(|s| s.fetch(i, mem))
@@ -237,6 +242,8 @@ pub enum Array {
     /// Of the client active texture unit.
     TexCoord,
     EdgeFlag,
+    /// GL_POINT_SIZE_ARRAY_OES (glPointSizePointerOES, OpenGL ES contexts).
+    PointSize,
 }
 
 /// Index types of DrawElements, with their sizes.
@@ -387,7 +394,23 @@ impl Context {
         if !self.client_outside_begin() {
             return;
         }
+        // OpenGL ES takes 16.16 fixed point for positions, normals, colours, texture
+        // coordinates and point sizes (ES 1.1 table 2.4); GL 1.5 has no such type.
+        let fixed = self.es1 && type_ == GL_FIXED;
         let r = match which {
+            _ if fixed && which == Array::Vertex => {
+                check_format(&[2, 3, 4], &[GL_FIXED], size, type_, stride)
+            }
+            _ if fixed && which == Array::Normal => {
+                check_format(&[3], &[GL_FIXED], size, type_, stride)
+            }
+            _ if fixed && which == Array::Color => {
+                check_format(&[4], &[GL_FIXED], size, type_, stride)
+            }
+            _ if fixed && which == Array::TexCoord => {
+                check_format(&[2, 3, 4], &[GL_FIXED], size, type_, stride)
+            }
+            Array::PointSize => check_format(&[1], &[GL_FIXED, GL_FLOAT], size, type_, stride),
             Array::Vertex => check_format(&[2, 3, 4], POS_TYPES, size, type_, stride),
             Array::Normal => check_format(&[3], NORMAL_TYPES, size, type_, stride),
             Array::Color => check_format(&[3, 4], COLOR_TYPES, size, type_, stride),
@@ -411,6 +434,7 @@ impl Context {
             Array::FogCoord => &mut a.fog_coord,
             Array::TexCoord => &mut a.tex_coord[a.client_active_texture],
             Array::EdgeFlag => &mut a.edge_flag,
+            Array::PointSize => &mut a.point_size,
         };
         *p = ArrayPointer {
             enabled: p.enabled,
@@ -424,7 +448,8 @@ impl Context {
 
     /// glEnableClientState / glDisableClientState.
     pub fn client_state(&mut self, cap: GLenum, on: bool) {
-        if self.client.arrays.by_cap(cap).is_none() {
+        if self.client.arrays.by_cap(cap).is_none() || (cap == GL_POINT_SIZE_ARRAY_OES && !self.es1)
+        {
             return self.error(GL_INVALID_ENUM);
         }
         if !self.client_outside_begin() {
@@ -437,6 +462,9 @@ impl Context {
 
     /// The enable of a client array for glIsEnabled; None for another capability.
     pub fn client_array_enabled(&self, cap: GLenum) -> Option<bool> {
+        if cap == GL_POINT_SIZE_ARRAY_OES && !self.es1 {
+            return None;
+        }
         self.client.arrays.get(cap).map(|p| p.enabled)
     }
 
@@ -518,6 +546,7 @@ impl Context {
             GL_FOG_COORD_ARRAY_POINTER => &a.fog_coord,
             GL_TEXTURE_COORD_ARRAY_POINTER => &a.tex_coord[a.client_active_texture],
             GL_EDGE_FLAG_ARRAY_POINTER => &a.edge_flag,
+            GL_POINT_SIZE_ARRAY_POINTER_OES if self.es1 => &a.point_size,
             _ => {
                 // The selection and feedback buffers are pointers of glGetPointerv too.
                 if let Some(p) = self.select_feedback_pointer(pname) {
@@ -585,6 +614,7 @@ impl Context {
             (Slot::Index, &a.index),
             (Slot::Normal, &a.normal),
             (Slot::FogCoord, &a.fog_coord),
+            (Slot::PointSize, &a.point_size),
         ];
         for (slot, p) in arrays.into_iter().chain(
             a.tex_coord
@@ -671,12 +701,16 @@ impl Context {
             // draws too), and nothing outside the store is read.
             return;
         }
-        if self.compiling() {
+        let sized = mode == GL_POINTS && src.attribs.iter().any(|s| s.slot == Slot::PointSize);
+        if self.compiling() || sized {
             let mut elems: Vec<Element> = Vec::new();
             if elems.try_reserve_exact(range.len()).is_err() {
                 return self.error(GL_OUT_OF_MEMORY);
             }
             elems.extend((0..range.len()).filter_map(|k| src.fetch(range.get(k), mem)));
+            if !self.compiling() {
+                return self.draw_elements_fetched(mode, &elems);
+            }
             let elems: Arc<[Element]> = elems.into();
             return self.record(move |c| c.draw_elements_fetched(mode, &elems));
         }
@@ -800,6 +834,9 @@ impl Context {
         if self.begin.is_some() {
             return self.error(GL_INVALID_OPERATION);
         }
+        if mode == GL_POINTS && elems.iter().any(|e| e.point_size.is_some()) {
+            return self.draw_sized_points(elems);
+        }
         let saved = self.state.current.clone();
         self.begin(mode);
         if self.begin.is_none() {
@@ -810,6 +847,28 @@ impl Context {
         }
         self.end();
         self.state.current = saved;
+    }
+
+    /// Points with GL_POINT_SIZE_ARRAY_OES: each is drawn alone at its own size, which
+    /// stands for GL_POINT_SIZE (ES 1.1 section 3.3: the array's size is then
+    /// attenuated and clamped as the point size is). A size that is not positive
+    /// draws the smallest point.
+    fn draw_sized_points(&mut self, elems: &[Element]) {
+        let saved = (self.state.current.clone(), self.state.points.size);
+        for e in elems {
+            if let Some(s) = e.point_size {
+                let s = if s > 0.0 { s } else { f32::MIN_POSITIVE };
+                self.point_size(s);
+            }
+            self.begin(GL_POINTS);
+            if self.begin.is_none() {
+                break;
+            }
+            self.apply_element(e);
+            self.end();
+        }
+        self.state.current = saved.0;
+        self.point_size(saved.1);
     }
 
     /// The checks every Draw* command makes first: count, mode (in Mesa's order when
@@ -1052,6 +1111,11 @@ impl Context {
             GL_CLIENT_ATTRIB_STACK_DEPTH => one(I(self.client.stack.len() as i64)),
             GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => one(I(MAX_CLIENT_ATTRIB_STACK_DEPTH as i64)),
             GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => one(I(MAX_ELEMENTS)),
+            GL_POINT_SIZE_ARRAY_TYPE_OES if self.es1 => one(E(a.point_size.type_)),
+            GL_POINT_SIZE_ARRAY_STRIDE_OES if self.es1 => one(I(a.point_size.stride as i64)),
+            GL_POINT_SIZE_ARRAY_BUFFER_BINDING_OES if self.es1 => {
+                one(I(a.point_size.buffer as i64))
+            }
             _ => None,
         }
     }

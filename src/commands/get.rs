@@ -63,6 +63,12 @@ pub const RENDERER: &str = "softgl software rasterizer\0";
 /// The version softgl claims: every command and feature of OpenGL 1.0–1.5 (the README
 /// lists where softgl follows the spec rather than Mesa).
 pub const VERSION: &str = "1.5 softgl 0.1.0\0";
+/// The version of an OpenGL ES 1.1 context (EGL_OPENGL_ES_API): the common profile
+/// ("CM"), as the ES 1.1 spec (section 6.1.5) spells it.
+pub const ES1_VERSION: &str = "OpenGL ES-CM 1.1 softgl 0.1.0\0";
+/// The extensions of an OpenGL ES 1.1 context: the four ES 1.1 requires, and the
+/// fixed-point, single-precision and matrix-get commands, each implemented.
+pub const ES1_EXTENSIONS: &str = "GL_OES_compressed_paletted_texture GL_OES_fixed_point GL_OES_matrix_get GL_OES_point_size_array GL_OES_point_sprite GL_OES_read_format GL_OES_single_precision \0";
 /// Only extensions whose every part works. Each name is followed by a space, the last one
 /// too, as in Mesa's string: programs that print it and then a line of their own (piglit's
 /// glinfo, whose result line is read by piglit) rely on the separator.
@@ -96,6 +102,35 @@ impl Context {
             .or_else(|| self.get_arrays(pname))
             .or_else(|| self.get_pixels(pname))
             .or_else(|| self.get_fbo(pname))
+            .or_else(|| self.get_es1(pname))
+    }
+
+    /// The queries only OpenGL ES 1.1 contexts have: OES_read_format's preferred
+    /// glReadPixels format and type (those of the RGBA8 colour buffer), and
+    /// OES_matrix_get's matrices as the bits of their floats.
+    fn get_es1(&self, pname: GLenum) -> Option<Vec<Val>> {
+        if !self.es1 {
+            return None;
+        }
+        let s = &self.state;
+        let bits = |m: &Mat4| -> Option<Vec<Val>> {
+            Some(
+                m.to_cols_array()
+                    .iter()
+                    .map(|v| Val::I(v.to_bits() as i32 as i64))
+                    .collect(),
+            )
+        };
+        match pname {
+            GL_IMPLEMENTATION_COLOR_READ_TYPE_OES => Some(vec![Val::E(GL_UNSIGNED_BYTE)]),
+            GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES => Some(vec![Val::E(GL_RGBA)]),
+            GL_MODELVIEW_MATRIX_FLOAT_AS_INT_BITS_OES => bits(s.matrices.modelview.top()),
+            GL_PROJECTION_MATRIX_FLOAT_AS_INT_BITS_OES => bits(s.matrices.projection.top()),
+            GL_TEXTURE_MATRIX_FLOAT_AS_INT_BITS_OES => {
+                bits(s.matrices.texture[s.texture.active_unit].top())
+            }
+            _ => None,
+        }
     }
 
     fn get_values(&self, pname: GLenum) -> Option<Vec<Val>> {
@@ -197,6 +232,13 @@ impl Context {
             GL_MAX_CUBE_MAP_TEXTURE_SIZE => {
                 one(I(crate::commands::texture::MAX_CUBE_MAP_TEXTURE_SIZE as i64))
             }
+            // OpenGL ES contexts: the ten paletted formats (decoded at upload).
+            GL_NUM_COMPRESSED_TEXTURE_FORMATS if self.es1 => one(I(10)),
+            GL_COMPRESSED_TEXTURE_FORMATS if self.es1 => Some(
+                (GL_PALETTE4_RGB8_OES..=GL_PALETTE8_RGB5_A1_OES)
+                    .map(E)
+                    .collect(),
+            ),
             GL_NUM_COMPRESSED_TEXTURE_FORMATS => one(I(0)),
             GL_COMPRESSED_TEXTURE_FORMATS => Some(Vec::new()),
             GL_TEXTURE_BINDING_1D => one(I(tu.binding_1d as i64)),

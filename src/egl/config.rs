@@ -78,7 +78,10 @@ impl Config {
             EGL_BIND_TO_TEXTURE_RGB | EGL_BIND_TO_TEXTURE_RGBA => EGL_FALSE as i32,
             EGL_CONFIG_CAVEAT => EGL_NONE,
             EGL_CONFIG_ID => self.id,
-            EGL_CONFORMANT | EGL_RENDERABLE_TYPE => EGL_OPENGL_BIT,
+            // OpenGL 1.5 and OpenGL ES 1.1 contexts render to every config. Only OpenGL
+            // is claimed conformant, as before: no ES conformance suite has been run.
+            EGL_RENDERABLE_TYPE => EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT,
+            EGL_CONFORMANT => EGL_OPENGL_BIT,
             EGL_DEPTH_SIZE => self.depth,
             EGL_STENCIL_SIZE => self.stencil,
             EGL_LEVEL => 0,
@@ -319,8 +322,8 @@ mod tests {
 
     #[test]
     fn default_request_wants_es_and_windows() {
-        // Table 3.4's defaults ask for OpenGL ES and windows: softgl's configs are
-        // OpenGL pbuffer configs on a display without X, so none matches.
+        // Table 3.4's defaults ask for OpenGL ES and windows: on a display without X
+        // softgl's configs are pbuffer configs, so none matches.
         let r = Request::from_pairs(&[]).unwrap();
         assert!(r.choose(&list()).is_empty());
     }
@@ -352,6 +355,19 @@ mod tests {
         assert_eq!(got.len(), 8);
         assert_eq!((got[0].depth, got[0].samples), (0, 0));
         assert!(got.windows(2).all(|w| w[0].samples <= w[1].samples));
+    }
+
+    #[test]
+    fn es_pbuffer_request_matches_every_config() {
+        let r = Request::from_pairs(&[(EGL_SURFACE_TYPE, EGL_PBUFFER_BIT)]).unwrap();
+        assert_eq!(r.choose(&list()).len(), 8);
+        // Conformance is claimed for OpenGL only.
+        let r = Request::from_pairs(&[
+            (EGL_SURFACE_TYPE, EGL_PBUFFER_BIT),
+            (EGL_CONFORMANT, EGL_OPENGL_ES_BIT),
+        ])
+        .unwrap();
+        assert!(r.choose(&list()).is_empty());
     }
 
     #[test]

@@ -81,6 +81,7 @@ pub const EGL_NO_RESET_NOTIFICATION: i32 = 0x31be;
 pub const EGL_NO_TEXTURE: i32 = 0x305c;
 pub const EGL_OPENGL_API: i32 = 0x30a2;
 pub const EGL_OPENGL_BIT: i32 = 0x0008;
+pub const EGL_OPENGL_ES_API: i32 = 0x30a0;
 pub const EGL_OPENGL_ES_BIT: i32 = 0x0001;
 pub const EGL_PBUFFER_BIT: i32 = 0x0001;
 pub const EGL_PIXEL_ASPECT_RATIO: i32 = 0x3092;

@@ -1,4 +1,5 @@
-//! The EGL 1.5 front end, for OpenGL (1.5, compatibility) only: displays on the device
+//! The EGL 1.5 front end, for OpenGL (1.5, compatibility) and OpenGL ES 1.1 (common
+//! profile, on the same pipeline; no ES 2 or later): displays on the device
 //! platform (EGL_EXT_platform_device, one software device), the surfaceless platform
 //! (EGL_MESA_platform_surfaceless) and X11 (EGL_KHR_platform_x11); pbuffer surfaces
 //! everywhere, window surfaces on X11 shown through GLX's present code; contexts made
@@ -54,7 +55,7 @@ const YES: EGLBoolean = EGL_TRUE;
 
 pub const VENDOR: &CStr = c"softgl";
 pub const VERSION: &CStr = c"1.5 softgl";
-pub const CLIENT_APIS: &CStr = c"OpenGL";
+pub const CLIENT_APIS: &CStr = c"OpenGL OpenGL_ES";
 /// Extensions of EGL_NO_DISPLAY (EGL_EXT_client_extensions): each one's entry points
 /// and tokens work.
 pub const CLIENT_EXTENSIONS: &CStr = c"EGL_EXT_client_extensions EGL_EXT_device_base EGL_EXT_device_enumeration EGL_EXT_device_query EGL_EXT_platform_base EGL_EXT_platform_device EGL_EXT_platform_x11 EGL_KHR_client_get_all_proc_addresses EGL_KHR_platform_x11 EGL_MESA_platform_surfaceless";
@@ -90,9 +91,12 @@ impl Drop for ThreadState {
 
 thread_local! {
     static THREAD: RefCell<ThreadState> = const {
-        RefCell::new(ThreadState { error: EGL_SUCCESS, api: EGL_NONE as EGLenum, current: None })
+        RefCell::new(ThreadState { error: EGL_SUCCESS, api: DEFAULT_API, current: None })
     };
 }
+
+/// A thread's API until it binds one (section 3.7): OpenGL ES, which softgl supports.
+const DEFAULT_API: EGLenum = EGL_OPENGL_ES_API as EGLenum;
 
 fn set_error(e: EGLint) {
     let _ = THREAD.try_with(|t| t.borrow_mut().error = e);
@@ -823,8 +827,8 @@ pub unsafe extern "C" fn eglGetConfigAttrib(
 #[unsafe(no_mangle)]
 pub extern "C" fn eglBindAPI(api: EGLenum) -> EGLBoolean {
     run(NO, || {
-        // OpenGL is the one client API softgl implements (no OpenGL ES, no OpenVG).
-        if api as EGLint != EGL_OPENGL_API {
+        // OpenGL and OpenGL ES are the client APIs softgl implements (no OpenVG).
+        if !matches!(api as EGLint, EGL_OPENGL_API | EGL_OPENGL_ES_API) {
             return Err(EGL_BAD_PARAMETER);
         }
         THREAD
@@ -873,7 +877,7 @@ pub extern "C" fn eglWaitNative(engine: EGLint) -> EGLBoolean {
 pub extern "C" fn eglReleaseThread() -> EGLBoolean {
     run(NO, || {
         release_current();
-        let _ = THREAD.try_with(|t| t.borrow_mut().api = EGL_NONE as EGLenum);
+        let _ = THREAD.try_with(|t| t.borrow_mut().api = DEFAULT_API);
         Ok(YES)
     })
 }
@@ -881,15 +885,19 @@ pub extern "C" fn eglReleaseThread() -> EGLBoolean {
 // ---- contexts ----
 
 /// The GL version and flags EGL_KHR_create_context / EGL 1.5 section 3.7.1 ask for:
-/// softgl makes OpenGL 1.5 compatibility contexts, so a request it cannot meet is
-/// EGL_BAD_MATCH and an attribute it does not know EGL_BAD_ATTRIBUTE.
-fn check_context_attribs(pairs: &[(i32, i32)]) -> Result<(), EGLint> {
+/// softgl makes OpenGL 1.5 compatibility contexts and (`es`) OpenGL ES 1.1 ones, so a
+/// request it cannot meet is EGL_BAD_MATCH and an attribute it does not know, or one
+/// of OpenGL alone given for OpenGL ES, EGL_BAD_ATTRIBUTE (as Mesa reads the list).
+fn check_context_attribs(pairs: &[(i32, i32)], es: bool) -> Result<(), EGLint> {
     let (mut major, mut minor) = (1, 0);
     let (mut forward, mut robust) = (false, false);
     for &(a, v) in pairs {
         match a {
             EGL_CONTEXT_MAJOR_VERSION => major = v,
             EGL_CONTEXT_MINOR_VERSION => minor = v,
+            EGL_CONTEXT_OPENGL_PROFILE_MASK | EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE if es => {
+                return Err(EGL_BAD_ATTRIBUTE);
+            }
             // Profiles exist from OpenGL 3.2 on; the mask is ignored below that.
             EGL_CONTEXT_OPENGL_PROFILE_MASK => {}
             EGL_CONTEXT_OPENGL_DEBUG
@@ -908,7 +916,8 @@ fn check_context_attribs(pairs: &[(i32, i32)]) -> Result<(), EGLint> {
                 let known = EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR
                     | EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE_BIT_KHR
                     | EGL_CONTEXT_OPENGL_ROBUST_ACCESS_BIT_KHR;
-                if v & !known != 0 {
+                if v & !known != 0 || (es && v & EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE_BIT_KHR != 0)
+                {
                     return Err(EGL_BAD_ATTRIBUTE);
                 }
                 forward |= v & EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE_BIT_KHR != 0;
@@ -923,9 +932,11 @@ fn check_context_attribs(pairs: &[(i32, i32)]) -> Result<(), EGLint> {
             _ => return Err(EGL_BAD_ATTRIBUTE),
         }
     }
-    // OpenGL 1.0 to 1.5 only; forward-compatible contexts exist from 3.0 on; robust
-    // buffer access is not offered.
-    let defined = major == 1 && (0..=5).contains(&minor);
+    // OpenGL 1.0 to 1.5 only, OpenGL ES 1.0 and 1.1 (an ES 1.1 context serves both)
+    // only; forward-compatible contexts exist from 3.0 on; robust buffer access is not
+    // offered.
+    let last_minor = if es { 1 } else { 5 };
+    let defined = major == 1 && (0..=last_minor).contains(&minor);
     if !defined || forward || robust {
         return Err(EGL_BAD_MATCH);
     }
@@ -941,13 +952,15 @@ pub unsafe extern "C" fn eglCreateContext(
 ) -> EGLContext {
     run(std::ptr::null_mut(), || {
         let (_, mut s) = initialized(dpy)?;
-        if eglQueryAPI() as EGLint != EGL_OPENGL_API {
-            return Err(EGL_BAD_MATCH);
-        }
+        let es = match eglQueryAPI() as EGLint {
+            EGL_OPENGL_API => false,
+            EGL_OPENGL_ES_API => true,
+            _ => return Err(EGL_BAD_MATCH),
+        };
         let cfg = s.config(config)?;
         // SAFETY: an EGL_NONE-terminated list (EGL contract).
         let pairs = unsafe { config::pairs(attrib_list, is_context_attrib) }?;
-        check_context_attribs(&pairs)?;
+        check_context_attribs(&pairs, es)?;
         let shared = if share_context.is_null() {
             None
         } else {
@@ -955,13 +968,17 @@ pub unsafe extern "C" fn eglCreateContext(
                 .contexts
                 .get(&(share_context as usize))
                 .ok_or(EGL_BAD_CONTEXT)?;
-            Some(lock(&sc.ctx).shared.clone())
+            let sc = lock(&sc.ctx);
+            // Objects are shared within one client API (Mesa: EGL_BAD_CONTEXT).
+            if sc.es1 != es {
+                return Err(EGL_BAD_CONTEXT);
+            }
+            Some(sc.shared.clone())
         };
+        let mut ctx = crate::context::Context::new(cfg.visual(), shared);
+        ctx.es1 = es;
         let gc = Arc::new(EglContext {
-            ctx: Arc::new(Mutex::new(crate::context::Context::new(
-                cfg.visual(),
-                shared,
-            ))),
+            ctx: Arc::new(Mutex::new(ctx)),
             config: cfg,
             thread: Mutex::new(None),
             bound_once: AtomicBool::new(false),
@@ -994,6 +1011,7 @@ pub unsafe extern "C" fn eglQueryContext(
         let gc = s.contexts.get(&(ctx as usize)).ok_or(EGL_BAD_CONTEXT)?;
         let v = match attribute {
             EGL_CONFIG_ID => gc.config.id,
+            EGL_CONTEXT_CLIENT_TYPE if lock(&gc.ctx).es1 => EGL_OPENGL_ES_API,
             EGL_CONTEXT_CLIENT_TYPE => EGL_OPENGL_API,
             EGL_CONTEXT_CLIENT_VERSION => 1,
             EGL_RENDER_BUFFER => {

@@ -97,7 +97,7 @@ unsafe extern "C" fn get_platform_display(
 }
 
 extern "C" fn supports_api(api: EGLenum) -> EGLBoolean {
-    (api as EGLint == EGL_OPENGL_API) as EGLBoolean
+    matches!(api as EGLint, EGL_OPENGL_API | EGL_OPENGL_ES_API) as EGLBoolean
 }
 
 extern "C" fn vendor_string(name: c_int) -> *const c_char {

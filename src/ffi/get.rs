@@ -1,6 +1,8 @@
 //! glGet* and glGetString.
 
-use crate::commands::get::{EXTENSIONS, RENDERER, VENDOR, VERSION, Val};
+use crate::commands::get::{
+    ES1_EXTENSIONS, ES1_VERSION, EXTENSIONS, RENDERER, VENDOR, VERSION, Val,
+};
 use crate::context::with_current;
 use crate::gl::*;
 
@@ -8,7 +10,7 @@ use crate::gl::*;
 ///
 /// # Safety
 /// `out` is NULL or has room for as many values as `pname` has (the GL contract).
-unsafe fn get<T>(pname: GLenum, out: *mut T, conv: impl Fn(Val) -> T) {
+pub(crate) unsafe fn get<T>(pname: GLenum, out: *mut T, conv: impl Fn(Val) -> T) {
     if out.is_null() {
         return;
     }
@@ -52,7 +54,9 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
         let s = match name {
             GL_VENDOR => VENDOR,
             GL_RENDERER => RENDERER,
+            GL_VERSION if c.es1 => ES1_VERSION,
             GL_VERSION => VERSION,
+            GL_EXTENSIONS if c.es1 => ES1_EXTENSIONS,
             GL_EXTENSIONS => EXTENSIONS,
             _ => {
                 c.error(GL_INVALID_ENUM);

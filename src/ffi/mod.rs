@@ -10,8 +10,11 @@
 pub mod aliases;
 pub mod arrays;
 pub mod buffers;
+#[rustfmt::skip]
+pub mod es1;
 pub mod eval;
 pub mod fbo;
+pub mod fixed;
 pub mod get;
 pub mod immediate;
 pub mod lighting;

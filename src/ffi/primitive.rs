@@ -14,7 +14,7 @@ fn point_parameter(pname: GLenum, v: Vec<f32>) {
 
 /// How many values glPointParameter*v reads for `pname` (0 for an unknown one, which
 /// the command then rejects).
-fn point_parameter_count(pname: GLenum) -> usize {
+pub(crate) fn point_parameter_count(pname: GLenum) -> usize {
     match pname {
         GL_POINT_DISTANCE_ATTENUATION => 3,
         GL_POINT_SIZE_MIN | GL_POINT_SIZE_MAX | GL_POINT_FADE_THRESHOLD_SIZE => 1,

@@ -212,7 +212,7 @@ pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
 }
 /// Values a texture parameter takes: four for the border colour and
 /// TEXTURE_SWIZZLE_RGBA, one otherwise.
-fn param_count(pname: GLenum) -> usize {
+pub(crate) fn param_count(pname: GLenum) -> usize {
     if matches!(pname, GL_TEXTURE_BORDER_COLOR | GL_TEXTURE_SWIZZLE_RGBA) {
         4
     } else {
@@ -325,7 +325,7 @@ pub extern "C" fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) {
 pub extern "C" fn glTexEnvi(target: GLenum, pname: GLenum, param: GLint) {
     listed(move |c| c.tex_env(target, pname, &[param as f32]))
 }
-fn env_count(pname: GLenum) -> usize {
+pub(crate) fn env_count(pname: GLenum) -> usize {
     if pname == GL_TEXTURE_ENV_COLOR { 4 } else { 1 }
 }
 #[unsafe(no_mangle)]
@@ -659,9 +659,67 @@ multi_tex_coord!(
     (s, t, r, q)
 );
 
-// ---- compressed textures (1.3): softgl supports no compressed internal format, so
-// GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0 and each command answers as the spec says for
-// a format it does not support (section 3.8.3).
+// ---- compressed textures (1.3): OpenGL contexts support no compressed internal
+// format, so GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0 and each command answers as the
+// spec says for a format it does not support (section 3.8.3). OpenGL ES contexts take
+// the ten paletted formats of OES_compressed_paletted_texture in glCompressedTexImage2D,
+// decoded at upload into uncompressed RGB or RGBA levels.
+
+/// glCompressedTexImage2D of a paletted format in an OpenGL ES context: each level the
+/// data holds through glTexImage2D's path, with the decoded texels read under the
+/// default unpack modes (alignment 1).
+#[allow(clippy::too_many_arguments)]
+fn paletted_image(
+    c: &mut Context,
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    size: [GLsizei; 2],
+    border: GLint,
+    image_size: GLsizei,
+    data: Option<&[u8]>,
+) {
+    if !c.outside_begin() {
+        return;
+    }
+    // ES 1.1 has 2D textures only.
+    if target != GL_TEXTURE_2D {
+        return c.error(GL_INVALID_ENUM);
+    }
+    let p = match crate::texture::decode_paletted(
+        internalformat,
+        level,
+        size[0],
+        size[1],
+        border,
+        image_size,
+        data,
+    ) {
+        Ok(p) => p,
+        Err(e) => return c.error(e),
+    };
+    let saved = c.state.unpack;
+    c.state.unpack = crate::pixel::PixelStore {
+        alignment: 1,
+        ..Default::default()
+    };
+    for (i, l) in p.levels.iter().enumerate() {
+        c.tex_image(
+            2,
+            target,
+            i as i32,
+            p.internal_format as i32,
+            l.width,
+            l.height,
+            1,
+            0,
+            p.format,
+            p.type_,
+            Some(&l.texels),
+        );
+    }
+    c.state.unpack = saved;
+}
 
 fn compressed_image(
     c: &mut Context,
@@ -701,17 +759,38 @@ pub extern "C" fn glCompressedTexImage1D(
     listed(move |c| compressed_image(c, 1, target, level, [width, 1, 1], border, image_size))
 }
 #[unsafe(no_mangle)]
-pub extern "C" fn glCompressedTexImage2D(
+pub unsafe extern "C" fn glCompressedTexImage2D(
     target: GLenum,
     level: GLint,
-    _internalformat: GLenum,
+    internalformat: GLenum,
     width: GLsizei,
     height: GLsizei,
     border: GLint,
     image_size: GLsizei,
-    _data: *const GLvoid,
+    data: *const GLvoid,
 ) {
-    listed(move |c| compressed_image(c, 2, target, level, [width, height, 1], border, image_size))
+    with_current((), |c| {
+        if !(c.es1 && crate::texture::is_paletted_format(internalformat)) {
+            return c.record(move |c| {
+                compressed_image(c, 2, target, level, [width, height, 1], border, image_size)
+            });
+        }
+        let n = image_size.max(0) as usize;
+        // SAFETY: GL contract: data spans image_size bytes (or is an unpack buffer offset).
+        let bytes = unsafe { super::unpack_source(c, data, n, 1) };
+        image_command(c, false, bytes, move |c, data| {
+            paletted_image(
+                c,
+                target,
+                level,
+                internalformat,
+                [width, height],
+                border,
+                image_size,
+                data,
+            )
+        })
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glCompressedTexImage3D(
@@ -757,11 +836,20 @@ pub extern "C" fn glCompressedTexSubImage2D(
     _yoffset: GLint,
     width: GLsizei,
     height: GLsizei,
-    _format: GLenum,
+    format: GLenum,
     image_size: GLsizei,
     _data: *const GLvoid,
 ) {
-    listed(move |c| compressed_image(c, 2, target, level, [width, height, 1], 0, image_size))
+    listed(move |c| {
+        // OES_compressed_paletted_texture: paletted images cannot be modified.
+        if c.es1 && crate::texture::is_paletted_format(format) {
+            if c.outside_begin() {
+                c.error(GL_INVALID_OPERATION);
+            }
+            return;
+        }
+        compressed_image(c, 2, target, level, [width, height, 1], 0, image_size)
+    })
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glCompressedTexSubImage3D(

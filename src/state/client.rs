@@ -55,6 +55,8 @@ pub struct VertexArrays {
     pub fog_coord: ArrayPointer,
     pub edge_flag: ArrayPointer,
     pub tex_coord: [ArrayPointer; MAX_TEXTURE_UNITS],
+    /// GL_POINT_SIZE_ARRAY_OES (OpenGL ES contexts only): one size per point.
+    pub point_size: ArrayPointer,
     /// GL_CLIENT_ACTIVE_TEXTURE, as a unit number.
     pub client_active_texture: usize,
     /// GL_ARRAY_BUFFER_BINDING and GL_ELEMENT_ARRAY_BUFFER_BINDING.
@@ -76,6 +78,7 @@ impl Default for VertexArrays {
             // Edge flags are GLbooleans: one unsigned byte each.
             edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
             tex_coord: [ArrayPointer::default(); MAX_TEXTURE_UNITS],
+            point_size: ArrayPointer::new(1, GL_FLOAT),
             client_active_texture: 0,
             array_buffer: 0,
             element_array_buffer: 0,
@@ -96,6 +99,7 @@ impl VertexArrays {
             GL_FOG_COORD_ARRAY => &mut self.fog_coord,
             GL_EDGE_FLAG_ARRAY => &mut self.edge_flag,
             GL_TEXTURE_COORD_ARRAY => &mut self.tex_coord[self.client_active_texture],
+            GL_POINT_SIZE_ARRAY_OES => &mut self.point_size,
             _ => return None,
         })
     }
@@ -111,6 +115,7 @@ impl VertexArrays {
             GL_FOG_COORD_ARRAY => &self.fog_coord,
             GL_EDGE_FLAG_ARRAY => &self.edge_flag,
             GL_TEXTURE_COORD_ARRAY => &self.tex_coord[self.client_active_texture],
+            GL_POINT_SIZE_ARRAY_OES => &self.point_size,
             _ => return None,
         })
     }
@@ -125,6 +130,7 @@ impl VertexArrays {
             &self.index,
             &self.fog_coord,
             &self.edge_flag,
+            &self.point_size,
         ]
         .into_iter()
         .chain(self.tex_coord.iter())
@@ -139,6 +145,7 @@ impl VertexArrays {
             &mut self.index,
             &mut self.fog_coord,
             &mut self.edge_flag,
+            &mut self.point_size,
         ]
         .into_iter()
         .chain(self.tex_coord.iter_mut())

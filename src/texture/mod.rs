@@ -29,8 +29,9 @@ pub use object::{
 pub use sample::{Fast3dPick, FastLevels, FastPick, MAX_TEXTURE_LOD_BIAS, Sampler};
 pub use swizzle::Swizzle;
 pub use upload::{
-    CopyData, copy_tex_image, copy_tex_sub_image, generate_mipmaps, get_tex_image, is_proxy_target,
-    target_dims, tex_image, tex_image_transfer, tex_sub_image, tex_sub_image_transfer,
+    CopyData, Paletted, copy_tex_image, copy_tex_sub_image, decode_paletted, generate_mipmaps,
+    get_tex_image, is_paletted_format, is_proxy_target, target_dims, tex_image, tex_image_transfer,
+    tex_sub_image, tex_sub_image_transfer,
 };
 
 #[cfg(test)]

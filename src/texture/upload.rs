@@ -1043,3 +1043,171 @@ pub fn get_tex_image(
         img.width, img.height, img.depth, format, type_, &px, dst, &store,
     )
 }
+
+/// One mipmap level decoded from an OES_compressed_paletted_texture image: its size
+/// and texels, each the palette entry its index names, in the palette's own layout.
+pub struct PalettedLevel {
+    pub width: i32,
+    pub height: i32,
+    pub texels: Vec<u8>,
+}
+
+/// A decoded paletted image: the uncompressed (base internal format, format, type)
+/// its texels are in, and its levels 0 ..= -level.
+pub struct Paletted {
+    pub internal_format: GLenum,
+    pub format: GLenum,
+    pub type_: GLenum,
+    pub levels: Vec<PalettedLevel>,
+}
+
+/// (index bits, palette entry bytes, base format, format, type) of a paletted format.
+fn palette_layout(internalformat: GLenum) -> Option<(usize, usize, GLenum, GLenum, GLenum)> {
+    let (bits, f) = match internalformat {
+        GL_PALETTE4_RGB8_OES..=GL_PALETTE4_RGB5_A1_OES => {
+            (4, internalformat - GL_PALETTE4_RGB8_OES)
+        }
+        GL_PALETTE8_RGB8_OES..=GL_PALETTE8_RGB5_A1_OES => {
+            (8, internalformat - GL_PALETTE8_RGB8_OES)
+        }
+        _ => return None,
+    };
+    Some(match f {
+        0 => (bits, 3, GL_RGB, GL_RGB, GL_UNSIGNED_BYTE),
+        1 => (bits, 4, GL_RGBA, GL_RGBA, GL_UNSIGNED_BYTE),
+        2 => (bits, 2, GL_RGB, GL_RGB, GL_UNSIGNED_SHORT_5_6_5),
+        3 => (bits, 2, GL_RGBA, GL_RGBA, GL_UNSIGNED_SHORT_4_4_4_4),
+        _ => (bits, 2, GL_RGBA, GL_RGBA, GL_UNSIGNED_SHORT_5_5_5_1),
+    })
+}
+
+/// Whether `internalformat` is one of OES_compressed_paletted_texture's ten formats.
+pub fn is_paletted_format(internalformat: GLenum) -> bool {
+    palette_layout(internalformat).is_some()
+}
+
+/// Decode a glCompressedTexImage2D image of a paletted format (OES_compressed_paletted
+/// _texture): the palette (16 or 256 entries), then each level's indices packed with
+/// no row padding, four-bit indices high nibble first. `level` is 0 or minus the last
+/// level the data holds. Err(GL_INVALID_VALUE) for a positive level, more levels than
+/// the size has, a size or border out of range, or an image size other than the
+/// data's; Err(GL_INVALID_ENUM) for another format.
+pub fn decode_paletted(
+    internalformat: GLenum,
+    level: i32,
+    width: i32,
+    height: i32,
+    border: i32,
+    image_size: i32,
+    data: Option<&[u8]>,
+) -> Result<Paletted, GLenum> {
+    let (bits, entry, internal_format, format, type_) =
+        palette_layout(internalformat).ok_or(GL_INVALID_ENUM)?;
+    if level > 0 || width < 0 || height < 0 || border != 0 || image_size < 0 {
+        return Err(GL_INVALID_VALUE);
+    }
+    let max_side = crate::state::MAX_TEXTURE_SIZE;
+    if width > max_side || height > max_side {
+        return Err(GL_INVALID_VALUE);
+    }
+    let last = level.unsigned_abs() as usize;
+    let most_levels = 32 - (width.max(height).max(1) as u32).leading_zeros() as usize;
+    if last >= most_levels {
+        return Err(GL_INVALID_VALUE);
+    }
+    let palette = entry << bits;
+    let sizes: Vec<(i32, i32)> = (0..=last)
+        .map(|i| ((width >> i).max(1), (height >> i).max(1)))
+        .collect();
+    let index_bytes = |w: i32, h: i32| (w as usize * h as usize * bits).div_ceil(8);
+    let total = palette + sizes.iter().map(|&(w, h)| index_bytes(w, h)).sum::<usize>();
+    if image_size as usize != total {
+        return Err(GL_INVALID_VALUE);
+    }
+    let Some(data) = data.filter(|d| d.len() >= total) else {
+        // No data (NULL): the levels are defined with undefined texels.
+        return Ok(Paletted {
+            internal_format,
+            format,
+            type_,
+            levels: sizes
+                .iter()
+                .map(|&(w, h)| PalettedLevel {
+                    width: w,
+                    height: h,
+                    texels: vec![0; w as usize * h as usize * entry],
+                })
+                .collect(),
+        });
+    };
+    let (pal, mut rest) = data.split_at(palette);
+    let mut levels = Vec::with_capacity(sizes.len());
+    for &(w, h) in &sizes {
+        let n = w as usize * h as usize;
+        let (ix, next) = rest.split_at(index_bytes(w, h));
+        rest = next;
+        let mut texels = Vec::with_capacity(n * entry);
+        for k in 0..n {
+            let i = if bits == 8 {
+                ix[k] as usize
+            } else if k % 2 == 0 {
+                (ix[k / 2] >> 4) as usize
+            } else {
+                (ix[k / 2] & 0xf) as usize
+            };
+            texels.extend_from_slice(&pal[i * entry..(i + 1) * entry]);
+        }
+        levels.push(PalettedLevel {
+            width: w,
+            height: h,
+            texels,
+        });
+    }
+    Ok(Paletted {
+        internal_format,
+        format,
+        type_,
+        levels,
+    })
+}
+
+#[cfg(test)]
+mod paletted_tests {
+    use super::*;
+
+    #[test]
+    fn four_bit_indices_high_nibble_first() {
+        // A 16-entry RGB8 palette (entry i = (i, 2i, 3i)), then a 3x1 image: 1, 2, 15.
+        let mut data: Vec<u8> = (0..16u8).flat_map(|i| [i, 2 * i, 3 * i]).collect();
+        data.extend([0x12, 0xf0]);
+        let p = decode_paletted(
+            GL_PALETTE4_RGB8_OES,
+            0,
+            3,
+            1,
+            0,
+            data.len() as i32,
+            Some(&data),
+        )
+        .unwrap();
+        assert_eq!((p.format, p.type_), (GL_RGB, GL_UNSIGNED_BYTE));
+        assert_eq!(p.levels[0].texels, [1, 2, 3, 2, 4, 6, 15, 30, 45]);
+    }
+
+    #[test]
+    fn levels_and_sizes_are_checked() {
+        // PALETTE8_RGBA8: 1024 bytes of palette, a 2x2 level 0 and a 1x1 level 1.
+        let data = vec![0u8; 1024 + 4 + 1];
+        let p = decode_paletted(GL_PALETTE8_RGBA8_OES, -1, 2, 2, 0, 1029, Some(&data)).unwrap();
+        assert_eq!(p.levels.len(), 2);
+        assert_eq!((p.levels[1].width, p.levels[1].height), (1, 1));
+        let e = |lvl, size| decode_paletted(GL_PALETTE8_RGBA8_OES, lvl, 2, 2, 0, size, Some(&data));
+        assert_eq!(e(0, 1029).err(), Some(GL_INVALID_VALUE));
+        assert_eq!(e(1, 1029).err(), Some(GL_INVALID_VALUE));
+        assert_eq!(e(-2, 1029).err(), Some(GL_INVALID_VALUE));
+        assert_eq!(
+            decode_paletted(GL_RGBA, 0, 2, 2, 0, 1029, Some(&data)).err(),
+            Some(GL_INVALID_ENUM)
+        );
+    }
+}

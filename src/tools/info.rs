@@ -266,6 +266,7 @@ fn glvnd_report() -> String {
         "libOpenGL.so.0",
         "libGL.so.1",
         "libEGL.so.1",
+        "libGLESv1_CM.so.1",
     ] {
         s += &format!("{name}: {}\n", show(find_library(name)));
     }

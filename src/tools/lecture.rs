@@ -17,6 +17,9 @@ pub const LIBRARY_NAMES: &[&str] = &[
     "libEGL.so",
     "libOpenGL.so.0",
     "libOpenGL.so",
+    // OpenGL ES 1.1 programs link libGLESv1_CM; its names are softgl's own.
+    "libGLESv1_CM.so.1",
+    "libGLESv1_CM.so",
     "libsoftgl.so.1",
 ];
 

@@ -63,7 +63,7 @@ pub fn type_size(type_: GLenum) -> Option<usize> {
     Some(match type_ {
         GL_BYTE | GL_UNSIGNED_BYTE => 1,
         GL_SHORT | GL_UNSIGNED_SHORT => 2,
-        GL_INT | GL_UNSIGNED_INT | GL_FLOAT => 4,
+        GL_INT | GL_UNSIGNED_INT | GL_FLOAT | GL_FIXED => 4,
         GL_DOUBLE => 8,
         _ => return None,
     })
@@ -85,6 +85,8 @@ pub fn decode(type_: GLenum, b: &[u8], norm: bool) -> f32 {
         GL_INT => conv(i32::from_ne_bytes([b[0], b[1], b[2], b[3]]), norm),
         GL_UNSIGNED_INT => conv(u32::from_ne_bytes([b[0], b[1], b[2], b[3]]), norm),
         GL_DOUBLE => f64::from_ne_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]) as f32,
+        // OpenGL ES 16.16 fixed point: never normalised (ES 1.1 section 2.8).
+        GL_FIXED => (i32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as f64 / 65536.0) as f32,
         _ => f32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
     }
 }
@@ -100,6 +102,7 @@ mod tests {
         assert_eq!(decode(GL_BYTE, &[0x7f], true), 1.0);
         assert_eq!(decode(GL_BYTE, &[0x80], true), -1.0);
         assert_eq!(decode(GL_SHORT, &(-3i16).to_ne_bytes(), false), -3.0);
+        assert_eq!(decode(GL_FIXED, &(-0x18000i32).to_ne_bytes(), true), -1.5);
         assert_eq!(
             decode(GL_UNSIGNED_SHORT, &u16::MAX.to_ne_bytes(), true),
             1.0

@@ -1,0 +1,173 @@
+//! OpenGL ES 1.1 through softgl's EGL:
+//! - c_tests/gles1_render.c (an ES 1.1 context on the surfaceless platform, DISPLAY
+//!   unset: fixed-point arrays, x-suffixed matrix, light and material calls, a paletted
+//!   texture, a point size array; then the ES entry points' errors) on softgl by name
+//!   (`libEGL.so.1`, `libGLESv1_CM.so.1` in a names folder), as a glvnd vendor through
+//!   the system's libGLESv1_CM, and on Mesa's ES 1.1 (llvmpipe) as the reference;
+//! - one of Debian's xscreensaver-gl hacks (`gears`), which picks an
+//!   `EGL_OPENGL_ES_BIT` config and then binds OpenGL, run for a bounded number of
+//!   frames under an Xvfb of its own: it must draw lit gears.
+//!
+//! Without cc, the EGL/GLES headers, Mesa's EGL or xscreensaver-gl the tests say so
+//! and pass.
+
+#[path = "common/xvfb.rs"]
+mod xvfb;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::time::Duration;
+
+use softgl::tools::images::{Diff, Img};
+use xvfb::*;
+
+const MESA_VENDOR: &str = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
+
+// Measured (64×48): max 8, PSNR 50.0 dB against llvmpipe (lighting rounds differently
+// by a few steps over the lit quad). The bounds leave room.
+const MIN_PSNR: f64 = 44.0;
+
+fn dir() -> PathBuf {
+    build_dir("gles_tests")
+}
+
+fn names() -> PathBuf {
+    let d = dir().join("names");
+    softgl::tools::lecture::make_names(&library(), &d).expect("names folder");
+    d
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Via {
+    Names,
+    Glvnd,
+    Mesa,
+}
+
+fn run(bin: &Path, args: &[&str], via: Via) -> Output {
+    let mut c = Command::new(bin);
+    c.args(args)
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("LD_PRELOAD")
+        .env_remove("LD_LIBRARY_PATH")
+        .env_remove("EGL_PLATFORM");
+    match via {
+        Via::Names => c.env("LD_LIBRARY_PATH", names()),
+        Via::Glvnd => {
+            let json = softgl::tools::lecture::make_vendor_dir(&library(), &dir().join("vendor"))
+                .expect("vendor folder");
+            c.env("__EGL_VENDOR_LIBRARY_FILENAMES", json)
+        }
+        Via::Mesa => c
+            .env("__EGL_VENDOR_LIBRARY_FILENAMES", MESA_VENDOR)
+            .env("LIBGL_ALWAYS_SOFTWARE", "1"),
+    };
+    c.output().expect("run an OpenGL ES program")
+}
+
+#[test]
+fn gles1_context_draws_like_mesa_and_reports_the_specs_errors() {
+    let headers = ["/usr/include/EGL/egl.h", "/usr/include/GLES/gl.h"];
+    if !have("cc") || headers.iter().any(|h| !Path::new(h).exists()) {
+        return skip("cc and the EGL and GLES headers are needed (libegl-dev, libgles-dev)");
+    }
+    let bin = cc(
+        &dir(),
+        "c_tests/gles1_render.c",
+        "gles1_render",
+        &["-lEGL", "-lGLESv1_CM"],
+    )
+    .unwrap_or_else(|e| panic!("compile gles1_render.c:\n{e}"));
+    let mut vias = vec![Via::Names, Via::Glvnd];
+    let mesa = Path::new(MESA_VENDOR).exists();
+    if mesa {
+        vias.push(Via::Mesa);
+    } else {
+        skip("Mesa's EGL (libegl-mesa0) is needed as the reference; softgl alone is run");
+    }
+    let mut images = Vec::new();
+    for via in vias {
+        let out = dir().join(format!("gles1-{via:?}.ppm"));
+        let o = run(&bin, &[out.to_str().unwrap()], via);
+        let t = text(&o);
+        assert!(o.status.success(), "gles1_render by {via:?}:\n{t}");
+        let want = if matches!(via, Via::Mesa) {
+            "llvmpipe"
+        } else {
+            "softgl"
+        };
+        assert!(t.contains(want), "gles1_render by {via:?} ran on: {t}");
+        assert!(
+            t.contains("version: OpenGL ES-CM 1.1"),
+            "gles1_render by {via:?}: {t}"
+        );
+        let last = t.lines().find(|l| l.contains("checks")).unwrap_or("");
+        assert!(last.contains(", 0 failed"), "gles1_render by {via:?}:\n{t}");
+        println!("gles1_render by {via:?}: {last}");
+        images.push(Img::load_ppm(&out).expect("gles1_render's image"));
+    }
+    assert!(
+        images[0] == images[1],
+        "softgl by name and as a glvnd vendor draw different images"
+    );
+    if mesa {
+        let d = Diff::between(&images[0], &images[2]).expect("same size");
+        println!("OpenGL ES 1.1, softgl vs llvmpipe (max / >2 / >8 / PSNR): {d}");
+        assert!(
+            d.psnr >= MIN_PSNR,
+            "softgl vs llvmpipe {d} (need PSNR ≥ {MIN_PSNR}); images in {}",
+            dir().display()
+        );
+    }
+}
+
+#[test]
+fn xscreensaver_gears_runs_on_softgls_egl() {
+    let gears = Path::new("/usr/libexec/xscreensaver/gears");
+    if !gears.exists() {
+        return skip("xscreensaver-gl is not installed (its gears hack is run)");
+    }
+    let Some(x) = Xvfb::start(&[]) else {
+        return;
+    };
+    let dump = dir().join("gears-frames");
+    let _ = std::fs::remove_dir_all(&dump);
+    std::fs::create_dir_all(&dump).expect("frame folder");
+    let mut c = x.command(gears);
+    c.args(["-delay", "0"])
+        .env_remove("LD_PRELOAD")
+        .env("LD_LIBRARY_PATH", names())
+        .env("HOME", dir())
+        .env("SOFTGL_FRAMES", "20")
+        .env("SOFTGL_DUMP_DIR", &dump);
+    let (o, _) = x.run(c, Duration::from_secs(120));
+    let t = text(&o);
+    assert!(o.status.success(), "gears on softgl ({:?}):\n{t}", o.status);
+    assert!(
+        !t.contains("no matching EGL config"),
+        "gears found no config:\n{t}"
+    );
+    let last = dump.join("frame-00020.png");
+    let img = Img::load_png(&last).unwrap_or_else(|e| panic!("{}: {e}\n{t}", last.display()));
+    // Lit gears over black: a good share of the window is bright, shaded pixels.
+    let lit = img
+        .rgb
+        .chunks_exact(3)
+        .filter(|p| p.iter().map(|&v| v as u32).sum::<u32>() > 120)
+        .count();
+    let shades: std::collections::BTreeSet<&[u8]> = img.rgb.chunks_exact(3).collect();
+    let share = lit as f64 / (img.width * img.height) as f64;
+    println!(
+        "gears frame 20: {:.1}% lit pixels, {} colours",
+        100.0 * share,
+        shades.len()
+    );
+    assert!(
+        share > 0.02 && shades.len() > 50,
+        "gears drew {:.2}% lit pixels in {} colours ({})",
+        100.0 * share,
+        shades.len(),
+        last.display()
+    );
+}
