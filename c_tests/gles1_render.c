@@ -166,6 +166,16 @@ static void errors(EGLDisplay dpy, EGLConfig cfg, EGLContext ctx, int softgl) {
     TRUE_(ext && strstr(ext, "GL_OES_point_size_array"));
     TRUE_(ext && strstr(ext, "GL_OES_point_sprite"));
     TRUE_(eglQueryContext(dpy, ctx, EGL_CONTEXT_CLIENT_TYPE, &ev) && ev == EGL_OPENGL_ES_API);
+    {
+        /* eglGetProcAddress serves the ES names, the OES ones too. */
+        PFNGLORTHOFOESPROC orthof = (PFNGLORTHOFOESPROC)eglGetProcAddress("glOrthofOES");
+        TRUE_(orthof != NULL);
+        TRUE_(eglGetProcAddress("glPointSizePointerOES") != NULL);
+        TRUE_(eglGetProcAddress("glGetFixedv") != NULL || eglGetProcAddress("glGetFixedvOES"));
+        if (orthof) {
+            GLERR(orthof(-1, 1, -1, 1, 1, 1), GL_INVALID_VALUE);
+        }
+    }
     TRUE_(eglQueryContext(dpy, ctx, EGL_CONTEXT_CLIENT_VERSION, &ev) && ev == 1);
     {
         const EGLint v4[] = {EGL_CONTEXT_CLIENT_VERSION, 4, EGL_NONE};

@@ -155,7 +155,7 @@ fn info_reports_egl_and_the_glvnd_paths_found() {
         softgl::egl::CLIENT_EXTENSIONS.to_str().unwrap()
     ));
     has("EGL version: 1.5 (1.5 softgl)");
-    has("EGL client APIs: OpenGL");
+    has("EGL client APIs: OpenGL OpenGL_ES");
     has(&format!(
         "EGL display extensions: {}",
         softgl::egl::DISPLAY_EXTENSIONS.to_str().unwrap()
