@@ -138,6 +138,9 @@ int main(int argc, char **argv)
     EXPECT(v >= 24, 1, EGL_SUCCESS);
 
     /* ---- client APIs and contexts ---- */
+    /* A thread starts with OpenGL ES bound where it is supported (EGL 1.5 3.7). */
+    if (has_es)
+        EXPECT(eglQueryAPI(), EGL_OPENGL_ES_API, EGL_SUCCESS);
     EXPECT(eglBindAPI(0x7777), EGL_FALSE, EGL_BAD_PARAMETER);
     if (!has_es && !glvnd)
         EXPECT(eglBindAPI(EGL_OPENGL_ES_API), EGL_FALSE, EGL_BAD_PARAMETER);

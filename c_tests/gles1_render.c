@@ -149,6 +149,17 @@ static void draw(void) {
     glPointSizePointerOES(GL_FIXED, 0, sizes);
     glDrawArrays(GL_POINTS, 0, 4);
     glDisableClientState(GL_POINT_SIZE_ARRAY_OES);
+
+    /* A triangle of byte positions (OES_byte_coordinates), scaled into a corner. */
+    {
+        static const GLbyte tri[] = {30, -90, 90, -90, 60, -30};
+        glPushMatrix();
+        glScalex(X(0.01), X(0.01), X(1));
+        glColor4x(X(0.2), X(0.9), X(0.9), X(1));
+        glVertexPointer(2, GL_BYTE, 0, tri);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glPopMatrix();
+    }
     glDisableClientState(GL_VERTEX_ARRAY);
     glFinish();
 }
@@ -165,6 +176,7 @@ static void errors(EGLDisplay dpy, EGLConfig cfg, EGLContext ctx, int softgl) {
     TRUE_(ext && strstr(ext, "GL_OES_compressed_paletted_texture"));
     TRUE_(ext && strstr(ext, "GL_OES_point_size_array"));
     TRUE_(ext && strstr(ext, "GL_OES_point_sprite"));
+    TRUE_(ext && strstr(ext, "GL_OES_byte_coordinates"));
     TRUE_(eglQueryContext(dpy, ctx, EGL_CONTEXT_CLIENT_TYPE, &ev) && ev == EGL_OPENGL_ES_API);
     {
         /* eglGetProcAddress serves the ES names, the OES ones too. */
@@ -200,6 +212,9 @@ static void errors(EGLDisplay dpy, EGLConfig cfg, EGLContext ctx, int softgl) {
     GLERR(glVertexPointer(5, GL_FIXED, 0, v), GL_INVALID_VALUE);
     GLERR(glVertexPointer(2, 0x1234, 0, v), GL_INVALID_ENUM);
     GLERR(glNormalPointer(GL_FIXED, 0, v), GL_NO_ERROR);
+    GLERR(glVertexPointer(1, GL_BYTE, 0, v), GL_INVALID_VALUE);
+    GLERR(glTexCoordPointer(2, GL_BYTE, 0, v), GL_NO_ERROR);
+    GLERR(glColorPointer(3, GL_FIXED, 0, v), GL_INVALID_VALUE);
     GLERR(glPointSizePointerOES(GL_SHORT, 0, v), GL_INVALID_ENUM);
     GLERR(glPointSizePointerOES(GL_FIXED, -1, v), GL_INVALID_VALUE);
     GLERR(glPointSizePointerOES(GL_FLOAT, 0, v), GL_NO_ERROR);

@@ -23,9 +23,12 @@ use xvfb::*;
 
 const MESA_VENDOR: &str = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
 
-// Measured (64×48): max 8, PSNR 50.0 dB against llvmpipe (lighting rounds differently
-// by a few steps over the lit quad). The bounds leave room.
-const MIN_PSNR: f64 = 44.0;
+// Measured (64×64) against llvmpipe: max 8, 7.2% of the pixels off by more than 2 and
+// none by more than 8, PSNR 49.8 dB (the lit quad's shading rounds differently by a few
+// steps). A point size array or paletted texture read wrongly changes whole blocks of
+// pixels by far more than 8. The bounds leave a little room.
+const MIN_PSNR: f64 = 45.0;
+const MAX_OVER8: f64 = 0.5;
 
 fn dir() -> PathBuf {
     build_dir("gles_tests")
@@ -115,8 +118,8 @@ fn gles1_context_draws_like_mesa_and_reports_the_specs_errors() {
         let d = Diff::between(&images[0], &images[2]).expect("same size");
         println!("OpenGL ES 1.1, softgl vs llvmpipe (max / >2 / >8 / PSNR): {d}");
         assert!(
-            d.psnr >= MIN_PSNR,
-            "softgl vs llvmpipe {d} (need PSNR ≥ {MIN_PSNR}); images in {}",
+            d.psnr >= MIN_PSNR && d.over8 <= MAX_OVER8,
+            "softgl vs llvmpipe {d} (need PSNR ≥ {MIN_PSNR}, ≤ {MAX_OVER8}% > 8); images in {}",
             dir().display()
         );
     }
@@ -150,11 +153,11 @@ fn xscreensaver_gears_runs_on_softgls_egl() {
     );
     let last = dump.join("frame-00020.png");
     let img = Img::load_png(&last).unwrap_or_else(|e| panic!("{}: {e}\n{t}", last.display()));
-    // Lit gears over black: a good share of the window is bright, shaded pixels.
+    // Lit gears over black: part of the window is gear, in many shades.
     let lit = img
         .rgb
         .chunks_exact(3)
-        .filter(|p| p.iter().map(|&v| v as u32).sum::<u32>() > 120)
+        .filter(|p| p.iter().any(|&v| v > 40))
         .count();
     let shades: std::collections::BTreeSet<&[u8]> = img.rgb.chunks_exact(3).collect();
     let share = lit as f64 / (img.width * img.height) as f64;
@@ -164,7 +167,9 @@ fn xscreensaver_gears_runs_on_softgls_egl() {
         shades.len()
     );
     assert!(
-        share > 0.02 && shades.len() > 50,
+        // gears' view is random (seen edge on, about 2% of the window is gear): a blank or
+        // flat-cleared frame has no lit pixel and a handful of colours.
+        share > 0.005 && shades.len() > 50,
         "gears drew {:.2}% lit pixels in {} colours ({})",
         100.0 * share,
         shades.len(),

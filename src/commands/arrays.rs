@@ -397,7 +397,12 @@ impl Context {
         // OpenGL ES takes 16.16 fixed point for positions, normals, colours, texture
         // coordinates and point sizes (ES 1.1 table 2.4); GL 1.5 has no such type.
         let fixed = self.es1 && type_ == GL_FIXED;
+        // OES_byte_coordinates: GL_BYTE positions and texture coordinates in ES.
+        let byte = self.es1 && type_ == GL_BYTE;
         let r = match which {
+            _ if byte && matches!(which, Array::Vertex | Array::TexCoord) => {
+                check_format(&[2, 3, 4], &[GL_BYTE], size, type_, stride)
+            }
             _ if fixed && which == Array::Vertex => {
                 check_format(&[2, 3, 4], &[GL_FIXED], size, type_, stride)
             }

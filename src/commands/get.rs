@@ -68,7 +68,7 @@ pub const VERSION: &str = "1.5 softgl 0.1.0\0";
 pub const ES1_VERSION: &str = "OpenGL ES-CM 1.1 softgl 0.1.0\0";
 /// The extensions of an OpenGL ES 1.1 context: the four ES 1.1 requires, and the
 /// fixed-point, single-precision and matrix-get commands, each implemented.
-pub const ES1_EXTENSIONS: &str = "GL_OES_compressed_paletted_texture GL_OES_fixed_point GL_OES_matrix_get GL_OES_point_size_array GL_OES_point_sprite GL_OES_read_format GL_OES_single_precision \0";
+pub const ES1_EXTENSIONS: &str = "GL_OES_byte_coordinates GL_OES_compressed_paletted_texture GL_OES_fixed_point GL_OES_matrix_get GL_OES_point_size_array GL_OES_point_sprite GL_OES_read_format GL_OES_single_precision \0";
 /// Only extensions whose every part works. Each name is followed by a space, the last one
 /// too, as in Mesa's string: programs that print it and then a line of their own (piglit's
 /// glinfo, whose result line is read by piglit) rely on the separator.
