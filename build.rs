@@ -37,8 +37,12 @@ mod stubs;
 
 /// The text of `pub const EXTENSIONS: &str = "…\\0";` in src/commands/get.rs.
 fn claimed_extensions(get_rs: &str) -> Option<String> {
-    let start =
-        get_rs.find("pub const EXTENSIONS: &str = \"")? + "pub const EXTENSIONS: &str = \"".len();
+    claimed_list(get_rs, "pub const EXTENSIONS: &str = \"")
+}
+
+/// The text of the constant `decl` opens (`pub const NAME: &str = "`), without its NUL.
+fn claimed_list(get_rs: &str, decl: &str) -> Option<String> {
+    let start = get_rs.find(decl)? + decl.len();
     let end = get_rs[start..].find('"')? + start;
     Some(get_rs[start..end].trim_end_matches("\\0").to_string())
 }
@@ -147,6 +151,17 @@ fn main() {
                     write_if_changed(
                         &manifest.join("build_support/extension_commands.txt"),
                         &reg.extension_command_list(&names),
+                    );
+                }
+                // The same for an OpenGL ES 1.1 context's version and extensions.
+                if let Some(list) = std::fs::read_to_string(&get_rs)
+                    .ok()
+                    .and_then(|t| claimed_list(&t, "pub const ES1_EXTENSIONS: &str = \""))
+                {
+                    let names: Vec<&str> = list.split_whitespace().collect();
+                    write_if_changed(
+                        &manifest.join("build_support/es1_commands.txt"),
+                        &reg.es1_command_list(&names),
                     );
                 }
                 let defined = aliases::defined_commands(&ffi_sources(&manifest));

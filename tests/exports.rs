@@ -215,6 +215,30 @@ fn no_stub_stands_for_a_1_x_command_or_a_claimed_extension() {
     assert!(stubs.contains("glCreateShader") && stubs.contains("glUniform4fv"));
 }
 
+/// OpenGL ES 1.1 (GL_VERSION_ES_CM_1_0) and every extension an ES context claims: each
+/// command is implemented, none a stub (build_support/es1_commands.txt, from gl.xml).
+#[test]
+fn no_stub_stands_for_an_es_1_1_command_or_a_claimed_es_extension() {
+    let stubs = stubs();
+    let lib = Lib::open();
+    let table = repo_file("build_support/es1_commands.txt");
+    let claimed = softgl::commands::get::ES1_EXTENSIONS.trim_end_matches('\0');
+    let mut n = 0;
+    for block in std::iter::once("GL_VERSION_ES_CM_1_0").chain(claimed.split_whitespace()) {
+        let line = table
+            .lines()
+            .find(|l| l.split(':').next() == Some(block))
+            .unwrap_or_else(|| panic!("{block} has no line in es1_commands.txt"));
+        for cmd in line.split(':').nth(1).unwrap().split_whitespace() {
+            assert!(!stubs.contains(cmd), "{block}: {cmd} is a stub");
+            assert!(lib.sym(cmd) != 0, "{block}: {cmd} is not exported");
+            n += 1;
+        }
+    }
+    // ES 1.1 has 144 commands; the OES extensions add their suffixed names.
+    assert!(n >= 190, "{n} ES commands");
+}
+
 #[test]
 fn a_stub_records_invalid_operation_and_returns_null_values() {
     use softgl::ffi::glGetError;
