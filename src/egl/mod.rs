@@ -1866,3 +1866,43 @@ pub fn proc_address(name: &CStr) -> EGLproc {
     }
     crate::osmesa::exported(name)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn context_versions_per_api() {
+        let v = |major, minor| {
+            [
+                (EGL_CONTEXT_MAJOR_VERSION, major),
+                (EGL_CONTEXT_MINOR_VERSION, minor),
+            ]
+        };
+        // OpenGL 1.0-1.5; OpenGL ES 1.0 and 1.1 only (no ES 2 or later).
+        assert_eq!(check_context_attribs(&v(1, 5), false), Ok(()));
+        assert_eq!(check_context_attribs(&v(1, 5), true), Err(EGL_BAD_MATCH));
+        assert_eq!(check_context_attribs(&v(1, 1), true), Ok(()));
+        assert_eq!(check_context_attribs(&[], true), Ok(()));
+        assert_eq!(
+            check_context_attribs(&[(EGL_CONTEXT_CLIENT_VERSION, 2)], true),
+            Err(EGL_BAD_MATCH)
+        );
+        // OpenGL's own attributes are not ES ones.
+        let profile = [(EGL_CONTEXT_OPENGL_PROFILE_MASK, 2)];
+        assert_eq!(check_context_attribs(&profile, false), Ok(()));
+        assert_eq!(
+            check_context_attribs(&profile, true),
+            Err(EGL_BAD_ATTRIBUTE)
+        );
+        let forward = [(
+            EGL_CONTEXT_FLAGS_KHR,
+            EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE_BIT_KHR,
+        )];
+        assert_eq!(
+            check_context_attribs(&forward, true),
+            Err(EGL_BAD_ATTRIBUTE)
+        );
+        assert_eq!(check_context_attribs(&forward, false), Err(EGL_BAD_MATCH));
+    }
+}
