@@ -1,8 +1,8 @@
 /* An OpenGL ES 1.1 context through EGL with no window system (EGL_MESA_platform_surfaceless
  * and a 64x64 pbuffer): a lit quad from fixed-point arrays with x-suffixed matrix, light and
- * material calls, a paletted texture, points from a point size array; the image is written
- * to argv[1] (PPM). Then the spec's errors for the ES entry points, counted as
- * "N checks, M failed". Built with -lEGL -lGLESv1_CM: run on softgl by name, or on Mesa.
+ * material calls, a paletted texture, a point sprite of it, points from a point size array,
+ * a triangle of byte positions; the image is written to argv[1] (PPM). Then the spec's
+ * errors for the ES entry points, counted as "N checks, M failed". Built with -lEGL -lGLESv1_CM: run on softgl by name, or on Mesa.
  * Prints the GL_RENDERER and GL_VERSION it ran on.
  */
 #include <EGL/egl.h>
@@ -140,6 +140,19 @@ static void draw(void) {
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
+
+    /* A point sprite (OES_point_sprite) of the same texture, 8 pixels wide. */
+    {
+        static const GLfixed sprite[] = {X(0.5), X(-0.15)};
+        glColor4x(X(1), X(1), X(1), X(1));
+        glEnable(GL_POINT_SPRITE_OES);
+        glTexEnvx(GL_POINT_SPRITE_OES, GL_COORD_REPLACE_OES, GL_TRUE);
+        glPointSizex(X(8));
+        glVertexPointer(2, GL_FIXED, 0, sprite);
+        glDrawArrays(GL_POINTS, 0, 1);
+        glPointSizex(X(1));
+        glDisable(GL_POINT_SPRITE_OES);
+    }
     glDisable(GL_TEXTURE_2D);
 
     /* Points sized by the point size array. */
