@@ -1716,3 +1716,73 @@ fn per_fragment_lod_gives_the_general_paths_image() {
     assert!(total_off <= 8, "{total_off} channels differ in all");
     assert_eq!(glGetError(), GL_NO_ERROR);
 }
+
+/// OES_compressed_paletted_texture in an OpenGL ES context (the flag EGL sets): the
+/// 16-bit palette formats decode through their packed types, the 8-bit indices pick
+/// entries, and a negative level defines the mipmap levels the data holds.
+#[test]
+fn paletted_formats_decode_in_an_es_context() {
+    let _c = Ctx::new(4, 4);
+    softgl::context::with_current((), |c| c.es1 = true);
+    assert_eq!(integer(GL_NUM_COMPRESSED_TEXTURE_FORMATS), vec![10]);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    let read = |level: i32, n: usize| {
+        let mut img = vec![0u8; n * 4];
+        // SAFETY: room for n RGBA texels.
+        unsafe {
+            glGetTexImage(
+                GL_TEXTURE_2D,
+                level,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                img.as_mut_ptr().cast(),
+            )
+        };
+        img
+    };
+    // 256 R5G6B5 entries: 0 black, 1 pure red, 2 pure green, 3 pure blue; a 2x2 level 0
+    // (indices 1 2 3 0) and a 1x1 level 1 (index 2).
+    let mut data = vec![0u8; 512];
+    for (i, v) in [(1, 0xf800u16), (2, 0x07e0), (3, 0x001f)] {
+        data[2 * i..2 * i + 2].copy_from_slice(&v.to_ne_bytes());
+    }
+    data.extend([1, 2, 3, 0, 2]);
+    let upload = |format: GLenum, level: i32, data: &[u8]| {
+        // SAFETY: data holds imageSize bytes.
+        unsafe {
+            glCompressedTexImage2D(
+                GL_TEXTURE_2D,
+                level,
+                format,
+                2,
+                2,
+                0,
+                data.len() as i32,
+                data.as_ptr().cast(),
+            )
+        }
+    };
+    upload(GL_PALETTE8_R5_G6_B5_OES, -1, &data);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    assert_eq!(
+        read(0, 4),
+        [255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 0, 0, 0, 255]
+    );
+    assert_eq!(read(1, 1), [0, 255, 0, 255]);
+    // RGBA4 and RGB5_A1 keep their alpha.
+    let mut data = vec![0u8; 512];
+    data[2..4].copy_from_slice(&0xf00fu16.to_ne_bytes());
+    data.extend([1, 1, 1, 1]);
+    upload(GL_PALETTE8_RGBA4_OES, 0, &data);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    assert_eq!(&read(0, 4)[..4], &[255, 0, 0, 255]);
+    data[2..4].copy_from_slice(&0x07c0u16.to_ne_bytes());
+    upload(GL_PALETTE8_RGB5_A1_OES, 0, &data);
+    assert_eq!(&read(0, 4)[..4], &[0, 255, 0, 0]);
+    // The level-0 image with a level -1 size is refused.
+    upload(GL_PALETTE8_RGB5_A1_OES, -1, &data);
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    softgl::context::with_current((), |c| c.es1 = false);
+}
