@@ -1319,3 +1319,43 @@ fn draw_elements_draws_what_immediate_mode_draws() {
         );
     }
 }
+
+/// OpenGL ES's array forms: refused in an OpenGL context; in an ES context (the flag
+/// EGL sets) GL_FIXED positions and a point size array draw, the same compiled into a
+/// display list as drawn at once.
+#[test]
+fn es_array_forms_only_in_es_contexts() {
+    use softgl::ffi::fixed::glPointSizePointerOES;
+    let mut c = Ctx::new(16, 16);
+    ortho(&c);
+    let pos: [i32; 4] = [4 << 16, 4 << 16, 11 << 16, 11 << 16];
+    let sizes: [f32; 2] = [1.0, 5.0];
+    glVertexPointer(2, GL_FIXED, 0, pos.as_ptr().cast());
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glEnableClientState(GL_POINT_SIZE_ARRAY_OES);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glPointSizePointerOES(GL_FLOAT, 0, sizes.as_ptr().cast());
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+
+    softgl::context::with_current((), |c| c.es1 = true);
+    glVertexPointer(2, GL_FIXED, 0, pos.as_ptr().cast());
+    glPointSizePointerOES(GL_FLOAT, 0, sizes.as_ptr().cast());
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_POINT_SIZE_ARRAY_OES);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    glColor3f(1.0, 1.0, 1.0);
+    glDrawArrays(GL_POINTS, 0, 2);
+    // One pixel at (4, 4), a 5x5 block around (11, 11); the point size is kept.
+    assert_eq!(c.covered(), 1 + 25);
+    assert_eq!(c.pixel(11, 13)[0], 255);
+    assert_eq!(float(GL_POINT_SIZE), vec![1.0]);
+    let drawn = c.buf.clone();
+    glClear(GL_COLOR_BUFFER_BIT);
+    glNewList(1, GL_COMPILE);
+    glDrawArrays(GL_POINTS, 0, 2);
+    glEndList();
+    glCallList(1);
+    glFinish();
+    assert!(c.buf == drawn, "a compiled sized-point draw differs");
+    softgl::context::with_current((), |c| c.es1 = false);
+}
