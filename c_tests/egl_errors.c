@@ -61,6 +61,8 @@ int main(int argc, char **argv)
     static const EGLint pb[] = {EGL_WIDTH, 16, EGL_HEIGHT, 8, EGL_NONE};
     static const EGLint neg[] = {EGL_WIDTH, -1, EGL_HEIGHT, 8, EGL_NONE};
     static const EGLint pb_tex[] = {EGL_TEXTURE_FORMAT, EGL_TEXTURE_RGBA, EGL_NONE};
+    static const EGLint pb_target[] = {EGL_WIDTH, 4, EGL_HEIGHT, 4, EGL_TEXTURE_TARGET,
+                                       EGL_TEXTURE_2D, EGL_NONE};
     PFNEGLQUERYDEVICESEXTPROC query_devices =
         (PFNEGLQUERYDEVICESEXTPROC)eglGetProcAddress("eglQueryDevicesEXT");
     PFNEGLQUERYDEVICESTRINGEXTPROC device_string =
@@ -174,9 +176,14 @@ int main(int argc, char **argv)
     EXPECT(eglCreatePbufferSurface(dpy, config, bad_attrib), 0, EGL_BAD_ATTRIBUTE);
     EXPECT(eglCreatePbufferSurface(dpy, config, neg), 0, EGL_BAD_PARAMETER);
     EXPECT(eglCreatePbufferSurface(dpy, (EGLConfig)&dead, pb), 0, EGL_BAD_CONFIG);
-    if (!has_es) {
-        /* Texture binding is for OpenGL ES configs. */
+    if (!has_es || strcmp(eglQueryString(dpy, EGL_VENDOR), "softgl") == 0) {
+        /* Texture binding is for OpenGL ES configs; softgl's configs (ES ones too) bind
+         * to no texture (EGL_BIND_TO_TEXTURE_RGBA false). */
         EXPECT(eglCreatePbufferSurface(dpy, config, pb_tex), 0, EGL_BAD_ATTRIBUTE);
+    }
+    if (has_es) {
+        /* A texture target without a texture format (section 3.5.2). */
+        EXPECT(eglCreatePbufferSurface(dpy, config, pb_target), 0, EGL_BAD_MATCH);
     }
     EXPECT(eglCreatePlatformWindowSurface(dpy, config, &dead, NULL), 0, EGL_BAD_NATIVE_WINDOW);
     EXPECT(eglCreatePlatformPixmapSurface(dpy, config, &dead, NULL), 0, EGL_BAD_NATIVE_PIXMAP);

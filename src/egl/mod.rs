@@ -1193,11 +1193,18 @@ pub unsafe extern "C" fn eglCreatePbufferSurface(
             config::pairs(attrib_list, |a| {
                 matches!(
                     a,
-                    EGL_WIDTH | EGL_HEIGHT | EGL_LARGEST_PBUFFER | EGL_GL_COLORSPACE
+                    EGL_WIDTH
+                        | EGL_HEIGHT
+                        | EGL_LARGEST_PBUFFER
+                        | EGL_GL_COLORSPACE
+                        | EGL_TEXTURE_FORMAT
+                        | EGL_TEXTURE_TARGET
+                        | EGL_MIPMAP_TEXTURE
                 )
             })
         }?;
         let (mut w, mut h, mut largest) = (0, 0, false);
+        let (mut tex_format, mut tex_target) = (EGL_NO_TEXTURE, EGL_NO_TEXTURE);
         for (a, v) in pairs {
             match a {
                 EGL_WIDTH => w = v,
@@ -1205,9 +1212,18 @@ pub unsafe extern "C" fn eglCreatePbufferSurface(
                 EGL_LARGEST_PBUFFER => largest = v != 0,
                 EGL_GL_COLORSPACE if v == EGL_GL_COLORSPACE_LINEAR => {}
                 EGL_GL_COLORSPACE if v == EGL_GL_COLORSPACE_SRGB => return Err(EGL_BAD_MATCH),
-                // Binding pbuffers to textures is for OpenGL ES configs (section 3.5.2).
+                // Binding pbuffers to textures (section 3.5.2, for OpenGL ES configs, which
+                // every config is): the attributes are known, but no config binds
+                // (EGL_BIND_TO_TEXTURE_RGB/RGBA are false), so only "no texture" is taken.
+                EGL_TEXTURE_FORMAT if v == EGL_NO_TEXTURE => tex_format = v,
+                EGL_TEXTURE_TARGET if v == EGL_NO_TEXTURE || v == EGL_TEXTURE_2D => tex_target = v,
+                EGL_MIPMAP_TEXTURE => {}
                 _ => return Err(EGL_BAD_ATTRIBUTE),
             }
+        }
+        // A target without a format (or a format without a target) is EGL_BAD_MATCH.
+        if (tex_format == EGL_NO_TEXTURE) != (tex_target == EGL_NO_TEXTURE) {
+            return Err(EGL_BAD_MATCH);
         }
         if cfg.surface_type() & EGL_PBUFFER_BIT == 0 {
             return Err(EGL_BAD_MATCH);
