@@ -1334,6 +1334,11 @@ fn es_array_forms_only_in_es_contexts() {
     assert_eq!(glGetError(), GL_INVALID_ENUM);
     glEnableClientState(GL_POINT_SIZE_ARRAY_OES);
     assert_eq!(glGetError(), GL_INVALID_ENUM);
+    // Nor as Mesa's glEnable of a client array.
+    glEnable(GL_POINT_SIZE_ARRAY_OES);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    assert_eq!(glIsEnabled(GL_POINT_SIZE_ARRAY_OES), 0);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
     glPointSizePointerOES(GL_FLOAT, 0, sizes.as_ptr().cast());
     assert_eq!(glGetError(), GL_INVALID_OPERATION);
 
@@ -1343,6 +1348,8 @@ fn es_array_forms_only_in_es_contexts() {
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_POINT_SIZE_ARRAY_OES);
     assert_eq!(glGetError(), GL_NO_ERROR);
+    assert_eq!(glIsEnabled(GL_POINT_SIZE_ARRAY_OES), 1);
+    assert_eq!(integer(GL_POINT_SIZE_ARRAY_TYPE_OES), vec![GL_FLOAT as i32]);
     glColor3f(1.0, 1.0, 1.0);
     glDrawArrays(GL_POINTS, 0, 2);
     // One pixel at (4, 4), a 5x5 block around (11, 11); the point size is kept.

@@ -89,7 +89,7 @@ impl Context {
             // The client arrays are not server capabilities in the spec (INVALID_ENUM),
             // but Mesa's compatibility contexts take glEnable(GL_VERTEX_ARRAY) as
             // glEnableClientState, and programs (piglit's among them) rely on it.
-            c if self.client.arrays.get(c).is_some() => {
+            c if self.client_array_enabled(c).is_some() => {
                 if let Some(p) = self.client.arrays.by_cap(c) {
                     p.enabled = on;
                 }
