@@ -16,7 +16,7 @@
 //! alone changes values (1/w and λ per 8 pixels).
 
 use super::quality::{FAST_SPAN, Quality};
-use super::setup::{SAMPLE_POS_16, Triangle, tex_coords};
+use super::setup::{SAMPLE_POS_16, Triangle};
 use super::{ATTR_COLOR, ATTR_FOG, ATTR_SECONDARY, ATTR_TEX0, DrawState, NATTR};
 use crate::fragment::fog::FogStage;
 use crate::fragment::texturing::TexCoord;
@@ -25,7 +25,7 @@ use crate::framebuffer::fbo::MSAA_SCALE as MSAA_K;
 use crate::framebuffer::{TILE, TileMut};
 use crate::gl::*;
 use crate::state::MAX_TEXTURE_UNITS;
-use crate::texture::{BaseFormat, Fast3dPick, FastLevels, FastPick, tex_env};
+use crate::texture::{BaseFormat, Fast3dPick, FastPick, tex_env};
 
 /// How a triangle's fragments get their texture colour.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -827,7 +827,7 @@ impl Triangle {
         };
         let b = ATTR_TEX0 + 4 * u.unit;
         let [w, h, _] = u.sampler.base_size();
-        let mut st = [[0.0f32; 2]; TILE];
+        let (mut ss, mut ts) = ([0.0f32; TILE], [0.0f32; TILE]);
         let mut rho2 = [0.0f32; TILE];
         {
             let plane = |k: usize| (self.a0[k], self.d1[k], self.d2[k]);
@@ -837,7 +837,8 @@ impl Triangle {
             let (sx, sy, tx, ty) = (self.ddx[b], self.ddy[b], self.ddx[b + 1], self.ddy[b + 1]);
             let (qx, qy) = (self.ddx[b + 3], self.ddy[b + 3]);
             let frags = f.l1[..n].iter().zip(&f.l2[..n]);
-            for ((o, r), (&l1, &l2)) in st[..n].iter_mut().zip(&mut rho2[..n]).zip(frags) {
+            let st = ss[..n].iter_mut().zip(&mut ts[..n]);
+            for (((os, ot), r), (&l1, &l2)) in st.zip(&mut rho2[..n]).zip(frags) {
                 let q = q0 + l1 * q1 + l2 * q2;
                 let inv_q = if q != 0.0 { 1.0 / q } else { 0.0 };
                 let (s, t) = (
@@ -854,7 +855,7 @@ impl Triangle {
                 let ry = uy * uy + vy * vy + r_term;
                 // max(√a, √b) = √max(a, b), NaN ignored either way.
                 *r = rx.max(ry);
-                *o = [s, t];
+                (*os, *ot) = (s, t);
             }
         }
         let mut lambda = [0.0f32; TILE];
@@ -865,66 +866,17 @@ impl Triangle {
                 lambda[i] = lambda[i - i % FAST_SPAN];
             }
         }
-        let args = (self, state, &levels, f, n, (&st, &lambda), alpha);
-        // Direct calls, so each variant inlines into this function's twin.
-        match (modulate, levels.repeat()) {
-            (false, [false, false]) => lod_samples::<false, false, false>(args),
-            (false, [false, true]) => lod_samples::<false, false, true>(args),
-            (false, [true, false]) => lod_samples::<false, true, false>(args),
-            (false, [true, true]) => lod_samples::<false, true, true>(args),
-            (true, [false, false]) => lod_samples::<true, false, false>(args),
-            (true, [false, true]) => lod_samples::<true, false, true>(args),
-            (true, [true, false]) => lod_samples::<true, true, false>(args),
-            (true, [true, true]) => lod_samples::<true, true, true>(args),
+        // Each fragment's pick and sample, a run of fragments on the same levels at a
+        // time (`FastLevels::sample_span`), then the texture function.
+        let mut texel = [[0.0f32; 4]; TILE];
+        levels.sample_span(&ss[..n], &ts[..n], &lambda[..n], &mut texel[..n]);
+        let colors = f.color[..n].iter_mut().zip(&texel[..n]);
+        if modulate {
+            colors.for_each(|(c, &tx)| *c = env_rgb(true, alpha, *c, tx));
+        } else {
+            colors.for_each(|(c, &tx)| *c = env_rgb(false, alpha, *c, tx));
         }
         true
-    }
-}
-
-/// [`Triangle::lod_texture`]'s last stage with the texture function and wrap modes as
-/// constants: each fragment's pick at its λ, its sample, the texture function. A pick
-/// the fast path declines (a level missing from the fast levels) goes through
-/// `Texturing::apply_lod` with that fragment's coordinates; this fallback keeps the
-/// loop correct whatever the pick says, and measured no slower than the alternatives,
-/// which changed what LLVM inlined elsewhere. Fixed-point weights (`SOFTGL_QUALITY=fast`)
-/// stay on the pick, which filters with them as `Sampler::sample` does.
-#[allow(clippy::type_complexity)]
-#[inline(always)]
-fn lod_samples<const MODULATE: bool, const RS: bool, const RT: bool>(
-    (tri, state, levels, f, n, (st, lambda), alpha): (
-        &Triangle,
-        &DrawState,
-        &FastLevels<'_>,
-        &mut Frags,
-        usize,
-        (&[[f32; 2]; TILE], &[f32; TILE]),
-        TexParts,
-    ),
-) {
-    for i in 0..n {
-        let [s, t] = st[i];
-        f.color[i] = match levels.pick(lambda[i]) {
-            Some(pick) => {
-                let texel = if pick.linear {
-                    pick.sample::<true, RS, RT>(s, t)
-                } else {
-                    pick.sample::<false, RS, RT>(s, t)
-                };
-                env_rgb(MODULATE, alpha, f.color[i], texel)
-            }
-            None => {
-                let mut a = [0.0f32; NATTR];
-                let (l1, l2) = (f.l1[i], f.l2[i]);
-                for (k, ak) in a.iter_mut().enumerate().take(ATTR_TEX0 + 4 * tri.units) {
-                    *ak = tri.a0[k] + l1 * tri.d1[k] + l2 * tri.d2[k];
-                }
-                let mut tc = [TexCoord::default(); MAX_TEXTURE_UNITS];
-                tex_coords(tri.units, &a, &tri.ddx, &tri.ddy, &mut tc);
-                let mut l = [0.0f32; MAX_TEXTURE_UNITS];
-                l[state.texturing.units[0].unit] = lambda[i];
-                state.texturing.apply_lod(f.color[i], &tc, &l)
-            }
-        };
     }
 }
 

@@ -226,7 +226,6 @@ pub struct Triangle {
     pub(super) ddx: [f32; RASTER_ATTRS],
     pub(super) ddy: [f32; RASTER_ATTRS],
     pub(super) flat: Option<[f32; 4]>,
-    pub(super) units: usize,
     /// Whether the polygon stipple masks it (not for the triangles of wide lines).
     pub stippled: bool,
     /// The fragment stages this triangle runs.
@@ -387,7 +386,6 @@ impl Triangle {
             ddx,
             ddy,
             flat,
-            units,
             stippled: state.prims.polygon_stipple.is_some(),
         })
     }

@@ -21,7 +21,7 @@ use crate::fragment::texturing::{TexCoord, UnitStage, combine_at};
 use crate::framebuffer::TILE;
 use crate::gl::*;
 use crate::state::MAX_TEXTURE_UNITS;
-use crate::texture::{FastPick, tex_env};
+use crate::texture::tex_env;
 
 /// A span's per-unit values, structure of arrays.
 struct UnitSpan {
@@ -128,10 +128,30 @@ fn coords(sp: &mut UnitSpan, tri: &Triangle, unit: usize, l1: &[f32], l2: &[f32]
 }
 
 /// Stage 2: each fragment's λ (`UnitStage::lambda`); at `SOFTGL_QUALITY=fast`, the
-/// first fragment's of every FAST_SPAN, as the per-fragment path.
+/// first fragment's of every FAST_SPAN, as the per-fragment path. Textures other than
+/// cube maps take ρ² a stage at a time and λ from it as `lod_texture` does
+/// (`Sampler::lambdas_from_rho2`: no square root, no libm log2).
 #[inline(always)]
 fn lambdas_of(sp: &mut UnitSpan, u: &UnitStage, n: usize, fast: bool) {
     let step = if fast { FAST_SPAN } else { 1 };
+    if !u.sampler.is_cube() {
+        let [w, h, d] = u.sampler.base_size();
+        let mut rho2 = [0.0f32; TILE];
+        let [ds, dt, dr] = &sp.d;
+        for (i, r) in rho2[..n].iter_mut().enumerate() {
+            let (ux, vx, wx) = (ds[i][0] * w, dt[i][0] * h, dr[i][0] * d);
+            let (uy, vy, wy) = (ds[i][1] * w, dt[i][1] * h, dr[i][1] * d);
+            // max(√a, √b) = √max(a, b), NaN ignored either way.
+            *r = (ux * ux + vx * vx + wx * wx).max(uy * uy + vy * vy + wy * wy);
+        }
+        u.sampler.lambdas_from_rho2(&rho2[..n], &mut sp.lambda[..n]);
+        if fast {
+            for i in 0..n {
+                sp.lambda[i] = sp.lambda[i - i % step];
+            }
+        }
+        return;
+    }
     let mut i = 0;
     while i < n {
         let tc = TexCoord {
@@ -159,18 +179,13 @@ fn texels(sp: &mut UnitSpan, u: &UnitStage, n: usize, constant: bool) {
         // One λ: one pick for the span.
         match u.sampler.fast_pick(lambda.first().copied().unwrap_or(0.0)) {
             Some(pick) => {
-                pick_span(&pick, s, t, out);
+                pick.sample_span_dyn(s, t, out);
                 true
             }
             None => false,
         }
     } else if let Some(levels) = u.sampler.fast_levels() {
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = match levels.pick(lambda[i]) {
-                Some(pick) => sample_pick(&pick, s[i], t[i]),
-                None => u.sampler.sample(s[i], t[i], r[i], lambda[i]),
-            };
-        }
+        levels.sample_span(s, t, lambda, out);
         true
     } else {
         false
@@ -201,34 +216,5 @@ fn apply(sp: &UnitSpan, u: &UnitStage, color: &mut [[f32; 4]]) {
     let (mode, base, cc) = (u.env_mode, u.sampler.env_base(), u.env_color);
     for (c, &t) in color.iter_mut().zip(texel) {
         *c = tex_env(mode, base, *c, t, cc);
-    }
-}
-
-/// A pick's sample with its filter and wraps as constants.
-#[inline(always)]
-pub(super) fn sample_pick(pick: &FastPick<'_>, s: f32, t: f32) -> [f32; 4] {
-    match (pick.linear, pick.repeat) {
-        (false, [false, false]) => pick.sample::<false, false, false>(s, t),
-        (false, [false, true]) => pick.sample::<false, false, true>(s, t),
-        (false, [true, false]) => pick.sample::<false, true, false>(s, t),
-        (false, [true, true]) => pick.sample::<false, true, true>(s, t),
-        (true, [false, false]) => pick.sample::<true, false, false>(s, t),
-        (true, [false, true]) => pick.sample::<true, false, true>(s, t),
-        (true, [true, false]) => pick.sample::<true, true, false>(s, t),
-        (true, [true, true]) => pick.sample::<true, true, true>(s, t),
-    }
-}
-
-/// A pick's span sample with its filter and wraps as constants.
-fn pick_span(pick: &FastPick<'_>, s: &[f32], t: &[f32], out: &mut [[f32; 4]]) {
-    match (pick.linear, pick.repeat) {
-        (false, [false, false]) => pick.sample_span::<false, false, false>(s, t, out),
-        (false, [false, true]) => pick.sample_span::<false, false, true>(s, t, out),
-        (false, [true, false]) => pick.sample_span::<false, true, false>(s, t, out),
-        (false, [true, true]) => pick.sample_span::<false, true, true>(s, t, out),
-        (true, [false, false]) => pick.sample_span::<true, false, false>(s, t, out),
-        (true, [false, true]) => pick.sample_span::<true, false, true>(s, t, out),
-        (true, [true, false]) => pick.sample_span::<true, true, false>(s, t, out),
-        (true, [true, true]) => pick.sample_span::<true, true, true>(s, t, out),
     }
 }

@@ -768,6 +768,54 @@ impl<'a> FastLevels<'a> {
         };
         Some(FastPick::new(smp, f, *self.levels.get(d1)?, second))
     }
+
+    /// [`FastLevels::pick`] and its sample at each fragment's own λ, for a span: the
+    /// fragments split into runs that read the same levels with the same filter, each
+    /// run sampled a level at a time by [`FastPick::sample_span`] and the second level
+    /// blended in with each fragment's weight — the values of the per-fragment pick.
+    pub fn sample_span(&self, s: &[f32], t: &[f32], lambda: &[f32], out: &mut [[f32; 4]]) {
+        let n = out.len().min(s.len()).min(t.len()).min(lambda.len());
+        let smp = self.smp;
+        let mut second = [[0.0f32; 4]; SPAN];
+        let mut frs = [0.0f32; SPAN];
+        let mut i = 0;
+        while i < n {
+            let (f, d1, sec) = choose_levels(smp, self.last, lambda[i]);
+            let d2 = sec.map(|(d, _)| d);
+            frs[0] = sec.map_or(0.0, |(_, fr)| fr);
+            let mut j = i + 1;
+            while j < n && j - i < SPAN {
+                let (g, e1, sec_j) = choose_levels(smp, self.last, lambda[j]);
+                if g != f || e1 != d1 || sec_j.map(|(d, _)| d) != d2 {
+                    break;
+                }
+                frs[j - i] = sec_j.map_or(0.0, |(_, fr)| fr);
+                j += 1;
+            }
+            let (run_s, run_t, run) = (&s[i..j], &t[i..j], &mut out[i..j]);
+            let levels = (self.levels.get(d1), d2.map(|d| self.levels.get(d)));
+            match levels {
+                (Some(l1), None) => {
+                    FastPick::new(smp, f, *l1, None).sample_span_dyn(run_s, run_t, run)
+                }
+                (Some(l1), Some(Some(l2))) => {
+                    FastPick::new(smp, f, *l1, None).sample_span_dyn(run_s, run_t, run);
+                    let tmp = &mut second[..j - i];
+                    FastPick::new(smp, f, *l2, None).sample_span_dyn(run_s, run_t, tmp);
+                    for ((o, t2), &fr) in run.iter_mut().zip(tmp.iter()).zip(&frs) {
+                        *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c]);
+                    }
+                }
+                // A level beyond the gathered ones (never: d ≤ last): the sampler.
+                _ => {
+                    for k in i..j {
+                        out[k] = smp.sample(s[k], t[k], 0.0, lambda[k]);
+                    }
+                }
+            }
+            i = j;
+        }
+    }
 }
 
 /// A level of the fast path: colour texels only.
@@ -827,6 +875,21 @@ impl<'a> FastPick<'a> {
         second: Option<(FastLevel<'a>, f32)>,
     ) -> FastPick<'a> {
         let linear = f == Filter::Linear;
+        if smp.simple_wraps {
+            // REPEAT and CLAMP_TO_EDGE: nothing before the filters (the common case,
+            // a pick per span).
+            return FastPick {
+                linear,
+                repeat: [smp.wrap[0] == GL_REPEAT, smp.wrap[1] == GL_REPEAT],
+                fixed: smp.fixed_weights,
+                first,
+                second,
+                special: false,
+                mirror: [false; 2],
+                edge: [None; 2],
+                smp,
+            };
+        }
         // The smallest level read sets the edge band (half its texel).
         let n = |axis: usize| {
             let size = |l: &FastLevel<'_>| if axis == 0 { l.w } else { l.h };
@@ -954,6 +1017,20 @@ impl<'a> FastPick<'a> {
                 }
                 out
             }
+        }
+    }
+
+    /// [`FastPick::sample_span`] with the filter and wraps of the pick.
+    pub fn sample_span_dyn(&self, s: &[f32], t: &[f32], out: &mut [[f32; 4]]) {
+        match (self.linear, self.repeat) {
+            (false, [false, false]) => self.sample_span::<false, false, false>(s, t, out),
+            (false, [false, true]) => self.sample_span::<false, false, true>(s, t, out),
+            (false, [true, false]) => self.sample_span::<false, true, false>(s, t, out),
+            (false, [true, true]) => self.sample_span::<false, true, true>(s, t, out),
+            (true, [false, false]) => self.sample_span::<true, false, false>(s, t, out),
+            (true, [false, true]) => self.sample_span::<true, false, true>(s, t, out),
+            (true, [true, false]) => self.sample_span::<true, true, false>(s, t, out),
+            (true, [true, true]) => self.sample_span::<true, true, true>(s, t, out),
         }
     }
 
