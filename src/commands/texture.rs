@@ -383,52 +383,60 @@ impl Context {
         let n = w.max(0) as usize * h.max(0) as usize;
         // In i64: x + w may pass i32::MAX (a source rectangle off the framebuffer).
         let (x, y, w, h) = (x as i64, y as i64, w as i64, h as i64);
-        let inside =
-            |xx: i64, yy: i64| xx >= 0 && yy >= 0 && xx < fb.width as i64 && yy < fb.height as i64;
+        // Each source row: the columns inside the framebuffer, read at once, and the
+        // value `outside` elsewhere (one read a row, not one allocation a pixel).
+        let (fw, fh) = (fb.width as i64, fb.height as i64);
+        let (x0, x1) = (x.clamp(0, fw), (x + w).clamp(0, fw));
+        fn rows<T: Copy>(
+            y: i64,
+            h: i64,
+            fh: i64,
+            (x, w, x0, x1): (i64, i64, i64, i64),
+            n: usize,
+            outside: T,
+            read: impl Fn(i32, i32, i32) -> Vec<T>,
+        ) -> Vec<T> {
+            let mut out = Vec::with_capacity(n);
+            for yy in y..y + h {
+                if yy < 0 || yy >= fh || x0 >= x1 {
+                    out.extend(std::iter::repeat_n(outside, w.max(0) as usize));
+                    continue;
+                }
+                out.extend(std::iter::repeat_n(outside, (x0 - x) as usize));
+                out.extend(read(x0 as i32, yy as i32, (x1 - x0) as i32));
+                out.extend(std::iter::repeat_n(outside, (x + w - x1) as usize));
+            }
+            out
+        }
+        let cols = (x, w, x0, x1);
         if depth {
             if fb.depth_bits == 0 {
                 return Err(GL_INVALID_OPERATION);
             }
             let max = fb.depth_max() as f64;
-            let mut z = Vec::with_capacity(n);
-            for yy in y..y + h {
-                for xx in x..x + w {
-                    z.push(if inside(xx, yy) {
-                        (fb.read_depth(xx as i32, yy as i32, 1, 1)[0] as f64 / max) as f32
-                    } else {
-                        0.0
-                    });
-                }
-            }
+            let mut z = rows(y, h, fh, cols, n, 0.0f32, |xx, yy, len| {
+                let d = fb.read_depth(xx, yy, len, 1);
+                d.iter().map(|&v| (v as f64 / max) as f32).collect()
+            });
             self.state.transfer.apply_depth(&mut z);
             if fb.stencil_bits == 0 {
                 return Ok(texture::CopyData::Depth(z));
             }
             // With a stencil buffer, its indices come too (for DEPTH_STENCIL textures).
             let tr = &self.state.transfer;
-            let mut st = Vec::with_capacity(n);
-            for yy in y..y + h {
-                for xx in x..x + w {
-                    let v = if inside(xx, yy) {
-                        fb.read_stencil(xx as i32, yy as i32, 1, 1)[0] as i64
-                    } else {
-                        0
-                    };
-                    st.push(tr.stencil(v) as u8);
-                }
-            }
+            let st = rows(y, h, fh, cols, n, 0i64, |xx, yy, len| {
+                fb.read_stencil(xx, yy, len, 1)
+                    .iter()
+                    .map(|&v| v as i64)
+                    .collect()
+            });
+            let st = st.into_iter().map(|v| tr.stencil(v) as u8).collect();
             return Ok(texture::CopyData::DepthStencil(z, st));
         }
-        let mut px = Vec::with_capacity(n);
-        for yy in y..y + h {
-            for xx in x..x + w {
-                px.push(if inside(xx, yy) {
-                    fb.read_color(xx as i32, yy as i32, 1, 1)[0].map(|c| c as f32 / 255.0)
-                } else {
-                    [0.0; 4]
-                });
-            }
-        }
+        let mut px = rows(y, h, fh, cols, n, [0.0f32; 4], |xx, yy, len| {
+            let c = fb.read_color(xx, yy, len, 1);
+            c.iter().map(|p| p.map(|c| c as f32 / 255.0)).collect()
+        });
         self.state.transfer.apply_rgba(&mut px);
         Ok(texture::CopyData::Rgba(px))
     }

@@ -74,6 +74,9 @@ pub struct Sampler {
     /// A cube map whose faces are colour levels without border, with REPEAT or
     /// CLAMP_TO_EDGE: each face's filter is the f32 one of the 2D fast path.
     cube_fast: bool,
+    /// A 2D depth texture without border, REPEAT or CLAMP_TO_EDGE (shadow maps): the
+    /// texel addresses and weights of the f32 fast path, the comparison as `fetch`.
+    depth_fast: bool,
     /// A 3D colour texture without border: texels read straight from the level.
     fast3d: bool,
     /// Bilinear weights in 8-bit fixed point (`SOFTGL_QUALITY=fast`).
@@ -174,6 +177,15 @@ impl Sampler {
                 .iter()
                 .flatten()
                 .all(|l| l.img.border == 0 && matches!(l.img.texels, Texels::Color(_)));
+        let depth_fast = dims == 2
+            && !cube
+            && !rect
+            && depth_tex
+            && simple_wrap(wrap[0])
+            && simple_wrap(wrap[1])
+            && faces[0]
+                .iter()
+                .all(|l| l.img.border == 0 && matches!(l.img.texels, Texels::Depth(_)));
         let fast3d = dims == 3
             && !depth_tex
             && faces[0]
@@ -220,6 +232,7 @@ impl Sampler {
             fast,
             simple_wraps: simple_wrap(wrap[0]) && simple_wrap(wrap[1]),
             cube_fast,
+            depth_fast,
             fast3d,
             fixed_weights: false,
         })
@@ -233,6 +246,7 @@ impl Sampler {
             Quality::Exact => {
                 self.fast = false;
                 self.cube_fast = false;
+                self.depth_fast = false;
                 self.fast3d = false;
             }
             Quality::Balanced => {}
@@ -273,6 +287,7 @@ impl Sampler {
             (true, ..) => " [fast levels]",
             (_, true, _) => " [3D fast]",
             _ if self.cube_fast => " [f32 cube faces]",
+            _ if self.depth_fast => " [f32 depth addresses]",
             _ => " [general sampler]",
         };
         d
@@ -569,6 +584,23 @@ impl Sampler {
             return self.filter_3d(f, lv, tx, s, t, r);
         }
         let rref = r.clamp(0.0, 1.0);
+        if self.depth_fast {
+            let fe = |i, j| self.fetch(&lv.img, i, j, 0, rref);
+            let (w, h) = (lv.w.max(1), lv.h.max(1));
+            let (ws, wt) = (self.wrap[0], self.wrap[1]);
+            return match f {
+                Filter::Nearest => fe(fast_nearest(ws, s, w), fast_nearest(wt, t, h)),
+                Filter::Linear => {
+                    let (i0, i1, a) = fast_linear(ws, s, w);
+                    let (j0, j1, b) = fast_linear(wt, t, h);
+                    let lerp = |x: [f32; 4], y: [f32; 4], w: f32| -> [f32; 4] {
+                        std::array::from_fn(|c| (1.0 - w) * x[c] + w * y[c])
+                    };
+                    let row0 = lerp(fe(i0, j0), fe(i1, j0), a);
+                    lerp(row0, lerp(fe(i0, j1), fe(i1, j1), a), b)
+                }
+            };
+        }
         if self.rect {
             return self.filter_rect(f, lv, s, t, rref);
         }
@@ -1613,6 +1645,7 @@ fn fast_linear_8bit(mode: GLenum, s: f32, n: i32) -> (i32, i32, f32) {
 pub(crate) fn general_only(s: &mut Sampler) {
     s.fast = false;
     s.cube_fast = false;
+    s.depth_fast = false;
 }
 
 #[cfg(test)]
