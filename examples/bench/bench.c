@@ -11,6 +11,10 @@
  * count (tris, mesh_list), the texture size (upload), the number of full-screen layers
  * (fill_*, tex_persp; at least 1) or the font texture's format (text: 0 INTENSITY,
  * 1 LUMINANCE, 2 ALPHA, 3 LUMINANCE_ALPHA, 4 RGBA; ignored by chess and chess_list).
+ * The tx_* scenes (issue 15's texturing states, below) take PARAM as: layers (tx_dot3),
+ * slices (tx_volume), the wrap mode (tx_wrap: 0 CLAMP, 1 CLAMP_TO_BORDER,
+ * 2 MIRRORED_REPEAT), triangles (tx_tris), the format (tx_fill: 0 LUMINANCE,
+ * 1 INTENSITY); the rest ignore it.
  *
  * With BENCH_SAMPLES=N in the environment (N > 0) every scene draws into a framebuffer
  * object of N-sample colour and depth-stencil renderbuffers instead, and each timed
@@ -477,6 +481,843 @@ static void text_frame(void)
     glDisable(GL_BLEND);
 }
 
+/* ===================================================================================
+ * The texturing scenes (issue 15): one a texturing state, written as the texture-mapping
+ * lecture's applications use them (bump, environment and shadow mapping, displacement,
+ * volumes, multitexture, wrap modes, mipmapped floors, text). Steady frames: every frame
+ * draws the same picture. Scene names start with tx_ in src/tools/bench.rs.
+ * =================================================================================== */
+
+/* Upload an s x s image of `comps` bytes a texel with every mipmap level when mip (each
+ * level the rounded 2x2 box of the one before, as texture_halve), else level 0 only. */
+static void upload_levels(GLenum target, GLenum internal, GLenum format, int comps, int sw,
+                          int sh, const unsigned char *texels, int mip)
+{
+    unsigned char *a = malloc((size_t)sw * sh * comps), *b = malloc((size_t)sw * sh * comps);
+    int level = 0, i, j, c;
+    memcpy(a, texels, (size_t)sw * sh * comps);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (;;) {
+        unsigned char *t;
+        int hw = sw > 1 ? sw / 2 : 1, hh = sh > 1 ? sh / 2 : 1;
+        glTexImage2D(target, level, internal, sw, sh, 0, format, GL_UNSIGNED_BYTE, a);
+        if (!mip || (sw == 1 && sh == 1))
+            break;
+        for (j = 0; j < hh; j++)
+            for (i = 0; i < hw; i++)
+                for (c = 0; c < comps; c++) {
+                    int x0 = 2 * i % sw, x1 = (2 * i + 1) % sw, y0 = 2 * j % sh,
+                        y1 = (2 * j + 1) % sh;
+                    int sum = a[comps * ((size_t)y0 * sw + x0) + c] +
+                              a[comps * ((size_t)y0 * sw + x1) + c] +
+                              a[comps * ((size_t)y1 * sw + x0) + c] +
+                              a[comps * ((size_t)y1 * sw + x1) + c];
+                    b[comps * ((size_t)j * hw + i) + c] = (unsigned char)((sum + 2) >> 2);
+                }
+        t = a, a = b, b = t;
+        sw = hw, sh = hh;
+        level++;
+    }
+    free(a);
+    free(b);
+}
+
+static GLuint new_texture(GLenum target, GLenum wrap, GLenum mag, GLenum min)
+{
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(target, tex);
+    glTexParameteri(target, GL_TEXTURE_WRAP_S, wrap);
+    glTexParameteri(target, GL_TEXTURE_WRAP_T, wrap);
+    glTexParameteri(target, GL_TEXTURE_WRAP_R, wrap);
+    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, mag);
+    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, min);
+    return tex;
+}
+
+/* Bricks, s x s RGB: 4 courses of 2 bricks, mortar lines, a speckle. */
+static void bricks(unsigned char *rgb, int s)
+{
+    int i, j, bh = s / 4, bw = s / 2;
+    for (j = 0; j < s; j++)
+        for (i = 0; i < s; i++) {
+            unsigned char *p = rgb + 3 * ((size_t)j * s + i);
+            int row = j / bh, x = (i + (row & 1) * bw / 2) % bw, y = j % bh;
+            int mortar = x < s / 64 + 1 || y < s / 64 + 1;
+            int n = (i * 37 + j * 91 + (i * j) % 17) % 23;
+            if (mortar)
+                p[0] = (unsigned char)(170 + n), p[1] = (unsigned char)(165 + n),
+                p[2] = (unsigned char)(150 + n);
+            else
+                p[0] = (unsigned char)(150 + 2 * n + 8 * (row % 3)),
+                p[1] = (unsigned char)(60 + n), p[2] = (unsigned char)(40 + n);
+        }
+}
+
+static void perspective_view(double fovy, double zn, double zf)
+{
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(fovy, (double)W / H, zn, zf);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
+static void one_light(const GLfloat *pos, GLfloat amb)
+{
+    const GLfloat white[] = {1, 1, 1, 1}, spec[] = {0.5f, 0.5f, 0.5f, 1};
+    const GLfloat ambient[] = {amb, amb, amb, 1};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, white);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 32);
+    glEnable(GL_NORMALIZE);
+    glEnable(GL_DEPTH_TEST);
+}
+
+/* A torus about the z axis (ring radius R, tube r) with normals, as quad strips. */
+static void torus(double R, double r, int rings, int sides)
+{
+    int i, j, k;
+    for (i = 0; i < rings; i++) {
+        glBegin(GL_QUAD_STRIP);
+        for (j = 0; j <= sides; j++)
+            for (k = 1; k >= 0; k--) {
+                double u = 2 * M_PI * (i + k) / rings, v = 2 * M_PI * j / sides;
+                glNormal3d(cos(v) * cos(u), cos(v) * sin(u), sin(v));
+                glVertex3d((R + r * cos(v)) * cos(u), (R + r * cos(v)) * sin(u), r * sin(v));
+            }
+        glEnd();
+    }
+}
+
+/* --- tx_dot3: DOT3 bump mapping with GL_COMBINE ------------------------------------
+ * A brick wall facing the viewer (orthographic), a 16 x 12 grid of quads. Unit 0: a
+ * 256^2 normal map (tangent-space normals, n/2 + 1/2 in RGB), COMBINE_RGB DOT3_RGB of the
+ * texture and the primary colour, which carries the per-vertex light vector towards a
+ * point light in front of the wall (the classic DOT3 setup). Unit 1: the bricks,
+ * MODULATE. PARAM layers a frame. */
+static void dot3_setup(void)
+{
+    int s = 256, i, j;
+    unsigned char *nm = malloc((size_t)s * s * 3), *rgb = malloc((size_t)s * s * 3);
+    for (j = 0; j < s; j++)
+        for (i = 0; i < s; i++) {
+            /* height: rounded bricks (as the base texture's courses) and a ripple */
+            int bh = s / 4, bw = s / 2, row = j / bh, x = (i + (row & 1) * bw / 2) % bw;
+            double dx = sin(M_PI * x / bw) , dy = sin(M_PI * (j % bh) / bh);
+            double gx = M_PI / bw * cos(M_PI * x / bw) * dy * 6 + 0.3 * cos(i * 0.4);
+            double gy = M_PI / bh * cos(M_PI * (j % bh) / bh) * dx * 6 + 0.3 * sin(j * 0.3);
+            double l = sqrt(gx * gx + gy * gy + 1);
+            unsigned char *p = nm + 3 * ((size_t)j * s + i);
+            p[0] = (unsigned char)(127.5 + 127 * (-gx / l));
+            p[1] = (unsigned char)(127.5 + 127 * (-gy / l));
+            p[2] = (unsigned char)(127.5 + 127 * (1 / l));
+        }
+    bricks(rgb, s);
+    ortho();
+    glActiveTexture(GL_TEXTURE0);
+    new_texture(GL_TEXTURE_2D, GL_REPEAT, GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR);
+    upload_levels(GL_TEXTURE_2D, GL_RGB8, GL_RGB, 3, s, s, nm, 1);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGB);
+    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
+    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PRIMARY_COLOR);
+    glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_REPLACE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR);
+    glEnable(GL_TEXTURE_2D);
+    glActiveTexture(GL_TEXTURE1);
+    new_texture(GL_TEXTURE_2D, GL_REPEAT, GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR);
+    upload_levels(GL_TEXTURE_2D, GL_RGB8, GL_RGB, 3, s, s, rgb, 1);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glActiveTexture(GL_TEXTURE0);
+    free(nm);
+    free(rgb);
+}
+
+static void dot3_vertex(double x, double y)
+{
+    /* the light at (0.3 W, 0.65 H, 0.4 W) above the wall, in window units */
+    double lx = 0.3 * W - x, ly = 0.65 * H - y, lz = 0.4 * W;
+    double l = sqrt(lx * lx + ly * ly + lz * lz);
+    double s = x / W * 4, t = y / W * 4; /* 4 texture repeats across the width */
+    glColor3d(0.5 + 0.5 * lx / l, 0.5 + 0.5 * ly / l, 0.5 + 0.5 * lz / l);
+    glMultiTexCoord2d(GL_TEXTURE0, s, t);
+    glMultiTexCoord2d(GL_TEXTURE1, s, t);
+    glVertex2d(x, y);
+}
+
+static void dot3_frame(void)
+{
+    int i, j, k, gx = 16, gy = 12;
+    for (k = 0; k < layers; k++) {
+        glBegin(GL_QUADS);
+        for (j = 0; j < gy; j++)
+            for (i = 0; i < gx; i++) {
+                double x0 = (double)W * i / gx, x1 = (double)W * (i + 1) / gx;
+                double y0 = (double)H * j / gy, y1 = (double)H * (j + 1) / gy;
+                dot3_vertex(x0, y0);
+                dot3_vertex(x1, y0);
+                dot3_vertex(x1, y1);
+                dot3_vertex(x0, y1);
+            }
+        glEnd();
+    }
+}
+
+/* --- tx_cubemap: cube-map environment mapping --------------------------------------
+ * A lit sphere (gluSphere, 96 x 64) inside a lit torus, both GL_REFLECTION_MAP on S, T, R
+ * into a 6 x 256^2 cube map of a sky over a checkered ground, LINEAR, MODULATE with the
+ * lighting. */
+static GLuint cube_list;
+
+static void cube_face_dir(int f, double u, double v, double d[3])
+{
+    switch (f) {
+    case 0: d[0] = 1, d[1] = -v, d[2] = -u; break;
+    case 1: d[0] = -1, d[1] = -v, d[2] = u; break;
+    case 2: d[0] = u, d[1] = 1, d[2] = v; break;
+    case 3: d[0] = u, d[1] = -1, d[2] = -v; break;
+    case 4: d[0] = u, d[1] = -v, d[2] = 1; break;
+    default: d[0] = -u, d[1] = -v, d[2] = -1; break;
+    }
+}
+
+static void cubemap_setup(void)
+{
+    int s = 256, f, i, j;
+    unsigned char *img = malloc((size_t)s * s * 3);
+    GLUquadric *q = gluNewQuadric();
+    const GLfloat light[] = {0.4f, -0.6f, 1.0f, 0.0f};
+    new_texture(GL_TEXTURE_CUBE_MAP, GL_CLAMP_TO_EDGE, GL_LINEAR, GL_LINEAR);
+    for (f = 0; f < 6; f++) {
+        for (j = 0; j < s; j++)
+            for (i = 0; i < s; i++) {
+                double d[3], l, c[3];
+                unsigned char *p = img + 3 * ((size_t)j * s + i);
+                cube_face_dir(f, 2 * (i + 0.5) / s - 1, 2 * (j + 0.5) / s - 1, d);
+                l = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                d[0] /= l, d[1] /= l, d[2] /= l;
+                if (d[2] > 0) {
+                    double sun = pow(fmax(0, d[0] * 0.5 + d[1] * 0.3 + d[2] * 0.81), 40);
+                    c[0] = 0.75 - 0.6 * d[2] + sun, c[1] = 0.8 - 0.45 * d[2] + sun;
+                    c[2] = 0.95 - 0.1 * d[2] + sun;
+                } else {
+                    int cx = (int)floor(d[0] / -d[2] * 2 + 100), cy = (int)floor(d[1] / -d[2] * 2 + 100);
+                    double k = ((cx ^ cy) & 1) ? 0.55 : 0.25, fade = fmin(1, -d[2] * 4);
+                    c[0] = (0.7 * k + 0.1) * fade + 0.6 * (1 - fade);
+                    c[1] = (0.6 * k + 0.1) * fade + 0.6 * (1 - fade);
+                    c[2] = (0.4 * k + 0.1) * fade + 0.65 * (1 - fade);
+                }
+                p[0] = (unsigned char)(255 * fmin(1, c[0]));
+                p[1] = (unsigned char)(255 * fmin(1, c[1]));
+                p[2] = (unsigned char)(255 * fmin(1, c[2]));
+            }
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGB8, s, s, 0, GL_RGB,
+                     GL_UNSIGNED_BYTE, img);
+    }
+    free(img);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+    glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    glEnable(GL_TEXTURE_GEN_R);
+    glEnable(GL_TEXTURE_CUBE_MAP);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    perspective_view(40, 1, 20);
+    gluLookAt(0, -4.6, 2.2, 0, 0, 0, 0, 0, 1);
+    one_light(light, 0.35f);
+    gluQuadricNormals(q, GLU_SMOOTH);
+    cube_list = glGenLists(1);
+    glNewList(cube_list, GL_COMPILE);
+    gluSphere(q, 1.1, 96, 64);
+    torus(1.75, 0.32, 64, 24);
+    glEndList();
+    gluDeleteQuadric(q);
+}
+
+/* --- tx_shadow: shadow mapping with a depth texture and R-to-texture compare ---------
+ * A ground plane, a torus and three spheres under a point light. Each frame: the depth
+ * pass from the light into a 512^2 corner of the depth buffer (colour writes off,
+ * polygon offset), glCopyTexSubImage2D into a DEPTH_COMPONENT24 texture, then the eye
+ * pass: lit, eye-linear texgen on S, T, R, Q (planes set under the camera's view, so the
+ * coordinates are world positions), the light's bias x projection x view on the texture
+ * matrix, COMPARE_R_TO_TEXTURE with LEQUAL, LINEAR, DEPTH_TEXTURE_MODE LUMINANCE,
+ * MODULATE. */
+#define SHADOW_SIZE 512
+static GLuint shadow_tex, shadow_list;
+static const GLfloat shadow_light[4] = {3.0f, -2.0f, 6.0f, 1.0f};
+
+static void shadow_setup(void)
+{
+    GLUquadric *q = gluNewQuadric();
+    int k;
+    shadow_tex = new_texture(GL_TEXTURE_2D, GL_CLAMP_TO_EDGE, GL_LINEAR, GL_LINEAR);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, SHADOW_SIZE, SHADOW_SIZE, 0,
+                 GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, NULL);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_LUMINANCE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    gluQuadricNormals(q, GLU_SMOOTH);
+    shadow_list = glGenLists(1);
+    glNewList(shadow_list, GL_COMPILE);
+    glNormal3f(0, 0, 1);
+    glBegin(GL_QUADS);
+    glVertex3f(-5, -5, 0);
+    glVertex3f(5, -5, 0);
+    glVertex3f(5, 5, 0);
+    glVertex3f(-5, 5, 0);
+    glEnd();
+    glPushMatrix();
+    glTranslatef(0, 0, 0.9f);
+    glRotatef(30, 1, 0, 0);
+    torus(1.0, 0.3, 48, 20);
+    glPopMatrix();
+    for (k = 0; k < 3; k++) {
+        glPushMatrix();
+        glTranslated(2.2 * cos(2 * M_PI * k / 3 + 0.4), 2.2 * sin(2 * M_PI * k / 3 + 0.4),
+                     0.5);
+        gluSphere(q, 0.5, 32, 24);
+        glPopMatrix();
+    }
+    glEndList();
+    gluDeleteQuadric(q);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_NORMALIZE);
+}
+
+static void shadow_light_view(void)
+{
+    gluPerspective(60, 1, 3, 14);
+    gluLookAt(shadow_light[0], shadow_light[1], shadow_light[2], 0, 0, 0.5, 0, 0, 1);
+}
+
+static void shadow_frame(void)
+{
+    static const GLfloat sx[] = {1, 0, 0, 0}, sy[] = {0, 1, 0, 0}, sz[] = {0, 0, 1, 0},
+                         sw[] = {0, 0, 0, 1};
+    /* the light's pass */
+    glViewport(0, 0, SHADOW_SIZE, SHADOW_SIZE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_TEXTURE_2D);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2, 4);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    shadow_light_view();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glCallList(shadow_list);
+    glBindTexture(GL_TEXTURE_2D, shadow_tex);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, SHADOW_SIZE, SHADOW_SIZE);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    /* the eye's pass */
+    glViewport(0, 0, W, H);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(45, (double)W / H, 1, 30);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    gluLookAt(-1.5, -7.5, 5.0, 0, 0, 0.5, 0, 0, 1);
+    one_light(shadow_light, 0.2f);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    glTexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    glTexGenfv(GL_S, GL_EYE_PLANE, sx);
+    glTexGenfv(GL_T, GL_EYE_PLANE, sy);
+    glTexGenfv(GL_R, GL_EYE_PLANE, sz);
+    glTexGenfv(GL_Q, GL_EYE_PLANE, sw);
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    glEnable(GL_TEXTURE_GEN_R);
+    glEnable(GL_TEXTURE_GEN_Q);
+    glMatrixMode(GL_TEXTURE);
+    glLoadIdentity();
+    glTranslatef(0.5f, 0.5f, 0.5f);
+    glScalef(0.5f, 0.5f, 0.5f);
+    shadow_light_view();
+    glMatrixMode(GL_MODELVIEW);
+    glEnable(GL_TEXTURE_2D);
+    glCallList(shadow_list);
+    glDisable(GL_TEXTURE_GEN_S);
+    glDisable(GL_TEXTURE_GEN_T);
+    glDisable(GL_TEXTURE_GEN_R);
+    glDisable(GL_TEXTURE_GEN_Q);
+    glMatrixMode(GL_TEXTURE);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+}
+
+/* --- tx_volume: direct volume rendering with 3D-texture slices ----------------------
+ * A 128^3 RGBA volume (three soft blobs in a faint shell, classified into colour and
+ * opacity), LINEAR, CLAMP_TO_EDGE; PARAM view-aligned slices back to front, blended
+ * SRC_ALPHA / ONE_MINUS_SRC_ALPHA, the texture matrix scaling the volume to the view and
+ * turning it. */
+#define VOL 128
+
+static void volume_setup(void)
+{
+    unsigned char *v = malloc((size_t)VOL * VOL * VOL * 4);
+    static const double blob[3][4] = {
+        {0.35, 0.4, 0.45, 0.14}, {0.65, 0.55, 0.4, 0.18}, {0.5, 0.6, 0.68, 0.11}};
+    int i, j, k, b;
+    for (k = 0; k < VOL; k++)
+        for (j = 0; j < VOL; j++)
+            for (i = 0; i < VOL; i++) {
+                double x = (i + 0.5) / VOL, y = (j + 0.5) / VOL, z = (k + 0.5) / VOL, d = 0;
+                double r = sqrt((x - 0.5) * (x - 0.5) + (y - 0.5) * (y - 0.5) +
+                                (z - 0.5) * (z - 0.5));
+                unsigned char *p = v + 4 * (((size_t)k * VOL + j) * VOL + i);
+                for (b = 0; b < 3; b++) {
+                    double dx = x - blob[b][0], dy = y - blob[b][1], dz = z - blob[b][2];
+                    d += exp(-(dx * dx + dy * dy + dz * dz) / (blob[b][3] * blob[b][3]));
+                }
+                d += 0.35 * exp(-(r - 0.42) * (r - 0.42) / 0.0008);
+                if (r > 0.48)
+                    d = 0;
+                d = fmin(1, d);
+                p[0] = (unsigned char)(255 * fmin(1, 0.3 + 0.9 * d));
+                p[1] = (unsigned char)(255 * fmin(1, 1.2 * d * d));
+                p[2] = (unsigned char)(255 * (0.8 - 0.6 * d));
+                p[3] = (unsigned char)(255 * 0.09 * d);
+            }
+    new_texture(GL_TEXTURE_3D, GL_CLAMP_TO_EDGE, GL_LINEAR, GL_LINEAR);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA8, VOL, VOL, VOL, 0, GL_RGBA, GL_UNSIGNED_BYTE, v);
+    free(v);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_3D);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-0.9, 0.9, -0.9, 0.9, -2, 2);
+    glMatrixMode(GL_TEXTURE);
+    glLoadIdentity();
+    glTranslatef(0.5f, 0.5f, 0.5f);
+    glScalef(0.6f, 0.6f, 0.6f); /* the data (a ball of radius 0.48) fills the view */
+    glRotatef(35, 0.4f, 1, 0.2f);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
+static void volume_frame(void)
+{
+    int k;
+    const double e = 0.87; /* the slices: the view, and the ball of data in depth */
+    glClearColor(0.05f, 0.05f, 0.1f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    for (k = 0; k < layers; k++) {
+        double z = -e + 2 * e * (k + 0.5) / layers; /* far to near */
+        glTexCoord3d(-e, -e, z);
+        glVertex3d(-e, -e, z);
+        glTexCoord3d(e, -e, z);
+        glVertex3d(e, -e, z);
+        glTexCoord3d(e, e, z);
+        glVertex3d(e, e, z);
+        glTexCoord3d(-e, e, z);
+        glVertex3d(-e, e, z);
+    }
+    glEnd();
+}
+
+/* --- tx_wrap_*: CLAMP, CLAMP_TO_BORDER, MIRRORED_REPEAT (PARAM 0, 1, 2) ------------
+ * The test texture at 64^2 (texture_level0), LINEAR, a border colour, on a screen-filling
+ * quad with s from -1.487 to 2.513 and t from -1.243 to 1.757 (4x magnified; the offsets
+ * keep samples off texel centres and off rounding ties), REPLACE. */
+static const GLenum wrap_modes[3] = {GL_CLAMP, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT};
+
+static void wrap_setup(int m)
+{
+    /* off the 8-bit grid, so that half border, half texel never ties */
+    static const GLfloat border[] = {0.81f, 0.21f, 0.61f, 1};
+    unsigned char *rgb = malloc(64 * 64 * 3);
+    if (m < 0 || m > 2) {
+        fprintf(stderr, "bench: wrap mode %d is not 0..2\n", m);
+        exit(2);
+    }
+    texture_level0(rgb, 64);
+    ortho();
+    new_texture(GL_TEXTURE_2D, wrap_modes[m], GL_LINEAR, GL_LINEAR);
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    upload_levels(GL_TEXTURE_2D, GL_RGB8, GL_RGB, 3, 64, 64, rgb, 0);
+    free(rgb);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+}
+
+/* --- tx_multitex: a room, base texture x lightmap ----------------------------------
+ * Inside an 8 x 8 x 3 room: floor, ceiling and four walls, unit 0 the bricks (256^2,
+ * LINEAR_MIPMAP_LINEAR, REPEAT, one repeat a metre), unit 1 a 64^2 RGB lightmap (two
+ * warm pools of light, LINEAR, CLAMP_TO_EDGE) over each surface, both MODULATE. */
+static GLuint room_list;
+
+static void room_quad(const double o[3], const double u[3], const double v[3], double su,
+                      double sv)
+{
+    int i, j, n = 4;
+    glBegin(GL_QUADS);
+    for (j = 0; j < n; j++)
+        for (i = 0; i < n; i++) {
+            int c;
+            for (c = 0; c < 4; c++) {
+                double a = (double)(i + (c == 1 || c == 2)) / n,
+                       b = (double)(j + (c >= 2)) / n;
+                glMultiTexCoord2d(GL_TEXTURE0, a * su, b * sv);
+                glMultiTexCoord2d(GL_TEXTURE1, a, b);
+                glVertex3d(o[0] + a * u[0] + b * v[0], o[1] + a * u[1] + b * v[1],
+                           o[2] + a * u[2] + b * v[2]);
+            }
+        }
+    glEnd();
+}
+
+static void multitex_setup(void)
+{
+    int s = 256, i, j;
+    unsigned char *rgb = malloc((size_t)s * s * 3), lm[64 * 64 * 3];
+    static const double surf[6][3][3] = {
+        {{-4, -4, -1.5}, {8, 0, 0}, {0, 8, 0}}, /* floor */
+        {{-4, 4, 1.5}, {8, 0, 0}, {0, -8, 0}},  /* ceiling */
+        {{-4, 4, -1.5}, {8, 0, 0}, {0, 0, 3}},  /* far wall */
+        {{-4, -4, -1.5}, {0, 8, 0}, {0, 0, 3}}, /* left */
+        {{4, 4, -1.5}, {0, -8, 0}, {0, 0, 3}},  /* right */
+        {{4, -4, -1.5}, {-8, 0, 0}, {0, 0, 3}}, /* behind */
+    };
+    for (j = 0; j < 64; j++)
+        for (i = 0; i < 64; i++) {
+            double x = (i + 0.5) / 64, y = (j + 0.5) / 64;
+            double a = exp(-((x - 0.3) * (x - 0.3) + (y - 0.6) * (y - 0.6)) / 0.03);
+            double b = exp(-((x - 0.75) * (x - 0.75) + (y - 0.35) * (y - 0.35)) / 0.05);
+            double l = 0.18 + 0.9 * a + 0.7 * b;
+            lm[3 * (j * 64 + i)] = (unsigned char)(255 * fmin(1, l));
+            lm[3 * (j * 64 + i) + 1] = (unsigned char)(255 * fmin(1, 0.9 * l));
+            lm[3 * (j * 64 + i) + 2] = (unsigned char)(255 * fmin(1, 0.7 * l + 0.05));
+        }
+    bricks(rgb, s);
+    glActiveTexture(GL_TEXTURE0);
+    new_texture(GL_TEXTURE_2D, GL_REPEAT, GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR);
+    upload_levels(GL_TEXTURE_2D, GL_RGB8, GL_RGB, 3, s, s, rgb, 1);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glActiveTexture(GL_TEXTURE1);
+    new_texture(GL_TEXTURE_2D, GL_CLAMP_TO_EDGE, GL_LINEAR, GL_LINEAR);
+    upload_levels(GL_TEXTURE_2D, GL_RGB8, GL_RGB, 3, 64, 64, lm, 0);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glActiveTexture(GL_TEXTURE0);
+    free(rgb);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    perspective_view(75, 0.1, 20);
+    gluLookAt(-0.6, -3.2, 0.1, 0.5, 4, -0.3, 0, 0, 1);
+    room_list = glGenLists(1);
+    glNewList(room_list, GL_COMPILE);
+    glColor3f(1, 1, 1);
+    for (i = 0; i < 6; i++) {
+        double len_u = sqrt(surf[i][1][0] * surf[i][1][0] + surf[i][1][1] * surf[i][1][1] +
+                            surf[i][1][2] * surf[i][1][2]);
+        double len_v = sqrt(surf[i][2][0] * surf[i][2][0] + surf[i][2][1] * surf[i][2][1] +
+                            surf[i][2][2] * surf[i][2][2]);
+        room_quad(surf[i][0], surf[i][1], surf[i][2], len_u, len_v);
+    }
+    glEndList();
+}
+
+/* --- tx_tris_200k: about 200k small lit, textured triangles ------------------------
+ * tris' height field with texture coordinates, the test texture (256^2,
+ * LINEAR_MIPMAP_LINEAR) MODULATE with the lighting, from vertex arrays. */
+static GLfloat *tri_tc;
+
+static void tris_tex_setup(int n)
+{
+    int g = (int)sqrt(n / 2.0), i, j;
+    tris_setup(n);
+    if (g < 2)
+        g = 2;
+    tri_tc = malloc(sizeof(GLfloat) * 2 * (g + 1) * (g + 1));
+    for (j = 0; j <= g; j++)
+        for (i = 0; i <= g; i++) {
+            tri_tc[2 * (j * (g + 1) + i)] = (GLfloat)(3.0 * i / g);
+            tri_tc[2 * (j * (g + 1) + i) + 1] = (GLfloat)(3.0 * j / g);
+        }
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, tri_tc);
+    make_texture(256, 1);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+}
+
+/* --- tx_floor: a game floor, trilinear mipmaps in perspective ----------------------
+ * A 32 x 32 grid of quads, 100 m on a side, seen from eye height 1.7 m looking slightly
+ * down (60 degrees): floor tiles (512^2, two repeats a... one repeat 2 m,
+ * LINEAR_MIPMAP_LINEAR, REPEAT), MODULATE with vertex colours darkening into the
+ * distance, depth tested; the sky is the clear colour. */
+static GLuint floor_list;
+
+static void floor_setup(void)
+{
+    int s = 512, i, j, n = 32;
+    unsigned char *rgb = malloc((size_t)s * s * 3);
+    for (j = 0; j < s; j++)
+        for (i = 0; i < s; i++) {
+            unsigned char *p = rgb + 3 * ((size_t)j * s + i);
+            int tile = ((i / 128) + (j / 128)) & 1, grout = i % 128 < 4 || j % 128 < 4;
+            int n2 = (i * 131 + j * 71 + ((i >> 2) * (j >> 2)) % 29) % 41;
+            int v = grout ? 60 + n2 / 2 : (tile ? 180 : 120) + n2;
+            p[0] = (unsigned char)v, p[1] = (unsigned char)(v * 9 / 10),
+            p[2] = (unsigned char)(v * 7 / 10 + (tile ? 0 : 30));
+        }
+    new_texture(GL_TEXTURE_2D, GL_REPEAT, GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR);
+    upload_levels(GL_TEXTURE_2D, GL_RGB8, GL_RGB, 3, s, s, rgb, 1);
+    free(rgb);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glEnable(GL_DEPTH_TEST);
+    glClearColor(0.45f, 0.6f, 0.85f, 1);
+    perspective_view(60, 0.1, 200);
+    gluLookAt(0, -48, 1.7, 0, 0, -2, 0, 0, 1);
+    floor_list = glGenLists(1);
+    glNewList(floor_list, GL_COMPILE);
+    glBegin(GL_QUADS);
+    for (j = 0; j < n; j++)
+        for (i = 0; i < n; i++) {
+            int c;
+            for (c = 0; c < 4; c++) {
+                int a = i + (c == 1 || c == 2), b = j + (c >= 2);
+                double x = -50 + 100.0 * a / n, y = -50 + 100.0 * b / n;
+                double d = 1 - 0.6 * (y + 50) / 100;
+                glColor3d(d, d, d * 0.95 + 0.05);
+                glTexCoord2d(x / 2, y / 2);
+                glVertex3d(x, y, 0);
+            }
+        }
+    glEnd();
+    glEndList();
+}
+
+/* --- tx_displace: a displacement-mapped mesh ---------------------------------------
+ * A 256^2 LUMINANCE height map is made a texture, read back on the CPU with
+ * glGetTexImage and turned into a 255^2-quad mesh (130k triangles: vertex heights from
+ * the texels, normals from their differences), drawn lit from vertex arrays with a
+ * 256^2 colour texture by height (LINEAR_MIPMAP_LINEAR) MODULATE. */
+#define DISP 256
+static GLfloat *disp_pos, *disp_nrm, *disp_tc;
+static GLuint *disp_idx;
+static int disp_count;
+
+static void displace_setup(void)
+{
+    unsigned char *hm = malloc(DISP * DISP), *back = malloc(DISP * DISP),
+                  *col = malloc(DISP * DISP * 3);
+    const GLfloat light[] = {-0.5f, -0.3f, 0.8f, 0.0f};
+    int i, j, k = 0;
+    GLuint tex;
+    for (j = 0; j < DISP; j++)
+        for (i = 0; i < DISP; i++) {
+            double x = (double)i / DISP, y = (double)j / DISP;
+            double h = 0.5 + 0.22 * sin(6.3 * x + 1) * cos(5.1 * y) +
+                       0.12 * sin(17 * x + 9 * y) + 0.05 * cos(41 * x - 29 * y);
+            hm[j * DISP + i] = (unsigned char)(255 * fmin(1, fmax(0, h)));
+        }
+    tex = new_texture(GL_TEXTURE_2D, GL_REPEAT, GL_NEAREST, GL_NEAREST);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE8, DISP, DISP, 0, GL_LUMINANCE,
+                 GL_UNSIGNED_BYTE, hm);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, back);
+    glDeleteTextures(1, &tex);
+    disp_pos = malloc(sizeof(GLfloat) * 3 * DISP * DISP);
+    disp_nrm = malloc(sizeof(GLfloat) * 3 * DISP * DISP);
+    disp_tc = malloc(sizeof(GLfloat) * 2 * DISP * DISP);
+    disp_idx = malloc(sizeof(GLuint) * 6 * (DISP - 1) * (DISP - 1));
+    for (j = 0; j < DISP; j++)
+        for (i = 0; i < DISP; i++) {
+            int n = j * DISP + i, il = i ? i - 1 : i, ir = i < DISP - 1 ? i + 1 : i,
+                jd = j ? j - 1 : j, ju = j < DISP - 1 ? j + 1 : j;
+            double hz = 0.6 / 255, step = 4.0 / (DISP - 1);
+            double dx = (back[j * DISP + ir] - back[j * DISP + il]) * hz / ((ir - il) * step);
+            double dy = (back[ju * DISP + i] - back[jd * DISP + i]) * hz / ((ju - jd) * step);
+            int v = back[n];
+            disp_pos[3 * n] = (GLfloat)(-2 + i * step);
+            disp_pos[3 * n + 1] = (GLfloat)(-2 + j * step);
+            disp_pos[3 * n + 2] = (GLfloat)(back[n] * hz);
+            disp_nrm[3 * n] = (GLfloat)-dx, disp_nrm[3 * n + 1] = (GLfloat)-dy;
+            disp_nrm[3 * n + 2] = 1;
+            disp_tc[2 * n] = (GLfloat)i / (DISP - 1), disp_tc[2 * n + 1] = (GLfloat)j / (DISP - 1);
+            /* colour by height: water, grass, rock, snow */
+            col[3 * n] = (unsigned char)(v < 90 ? 40 : v < 150 ? 70 + v / 4 : v < 200 ? 130 : 240);
+            col[3 * n + 1] = (unsigned char)(v < 90 ? 80 : v < 150 ? 110 + v / 3 : v < 200 ? 115 : 240);
+            col[3 * n + 2] = (unsigned char)(v < 90 ? 160 : v < 150 ? 40 : v < 200 ? 100 : 250);
+        }
+    for (j = 0; j < DISP - 1; j++)
+        for (i = 0; i < DISP - 1; i++) {
+            GLuint a = j * DISP + i, b = a + 1, c = a + DISP, d = c + 1;
+            disp_idx[k++] = a, disp_idx[k++] = b, disp_idx[k++] = d;
+            disp_idx[k++] = a, disp_idx[k++] = d, disp_idx[k++] = c;
+        }
+    disp_count = k;
+    new_texture(GL_TEXTURE_2D, GL_CLAMP_TO_EDGE, GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR);
+    upload_levels(GL_TEXTURE_2D, GL_RGB8, GL_RGB, 3, DISP, DISP, col, 1);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    free(hm);
+    free(back);
+    free(col);
+    perspective_view(45, 0.5, 20);
+    gluLookAt(0, -4.4, 3.4, 0, 0, 0.1, 0, 0, 1);
+    one_light(light, 0.25f);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, disp_pos);
+    glNormalPointer(GL_FLOAT, 0, disp_nrm);
+    glTexCoordPointer(2, GL_FLOAT, 0, disp_tc);
+}
+
+/* --- tx_sphere: a lit, textured gluSphere --------------------------------------------
+ * gluSphere (64 x 48, gluQuadricTexture) with a 512 x 256 planet texture (latitude bands
+ * and continents, LINEAR_MIPMAP_LINEAR), MODULATE with the lighting. */
+static GLuint sphere_list;
+
+static void sphere_setup(void)
+{
+    int sw = 512, sh = 256, i, j;
+    unsigned char *rgb = malloc((size_t)sw * sh * 3);
+    const GLfloat light[] = {0.6f, -0.7f, 0.5f, 0.0f};
+    GLUquadric *q = gluNewQuadric();
+    for (j = 0; j < sh; j++)
+        for (i = 0; i < sw; i++) {
+            double lon = 2 * M_PI * i / sw, lat = M_PI * j / sh - M_PI / 2;
+            double land = sin(3 * lon) * cos(2 * lat) + 0.6 * sin(7 * lon + 2 * lat) +
+                          0.3 * cos(13 * lon - 5 * lat);
+            unsigned char *p = rgb + 3 * ((size_t)j * sw + i);
+            int ice = fabs(lat) > 1.25;
+            if (ice)
+                p[0] = 235, p[1] = 240, p[2] = 250;
+            else if (land > 0.35)
+                p[0] = (unsigned char)(90 + 60 * land), p[1] = (unsigned char)(120 + 30 * land),
+                p[2] = 50;
+            else
+                p[0] = 20, p[1] = (unsigned char)(60 + 40 * (land + 1)), p[2] = 150;
+        }
+    new_texture(GL_TEXTURE_2D, GL_REPEAT, GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR);
+    upload_levels(GL_TEXTURE_2D, GL_RGB8, GL_RGB, 3, sw, sh, rgb, 1);
+    free(rgb);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    perspective_view(40, 1, 20);
+    gluLookAt(0, -3.6, 0.8, 0, 0, 0, 0, 0, 1);
+    one_light(light, 0.2f);
+    gluQuadricNormals(q, GLU_SMOOTH);
+    gluQuadricTexture(q, GL_TRUE);
+    sphere_list = glGenLists(1);
+    glNewList(sphere_list, GL_COMPILE);
+    glPushMatrix();
+    glRotatef(23, 0, 1, 0);
+    gluSphere(q, 1.15, 64, 48);
+    glPopMatrix();
+    glEndList();
+    gluDeleteQuadric(q);
+}
+
+/* --- tx_fill_luminance, tx_fill_intensity: 1024 x 768 bilinear fill ------------------
+ * A screen-filling quad of a 256^2 one-channel texture (PARAM 0 LUMINANCE, 1 INTENSITY:
+ * the red ramp of texture_level0 times its checker, in integers), 4x magnified, LINEAR,
+ * REPEAT, MODULATE with a constant colour: the fps overlay's background, whole screen. */
+static const GLfloat lum_colour[4] = {0.9f, 0.75f, 0.55f, 1};
+
+static void lum_setup(int fmt)
+{
+    int s = 256, i, j;
+    unsigned char *l = malloc((size_t)s * s);
+    if (fmt < 0 || fmt > 1) {
+        fprintf(stderr, "bench: fill format %d is not 0..1\n", fmt);
+        exit(2);
+    }
+    for (j = 0; j < s; j++)
+        for (i = 0; i < s; i++)
+            l[j * s + i] = (unsigned char)((i * 255 / (s - 1)) *
+                                               ((((i >> 3) ^ (j >> 3)) & 1) ? 220 : 90) / 255 +
+                                           j % 7);
+    ortho();
+    new_texture(GL_TEXTURE_2D, GL_REPEAT, GL_LINEAR, GL_LINEAR);
+    upload_levels(GL_TEXTURE_2D, fmt ? GL_INTENSITY8 : GL_LUMINANCE8,
+                  GL_LUMINANCE, 1, s, s, l, 0);
+    free(l);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+}
+
+/* --- tx_text_alpha: a screen of GL_ALPHA text ----------------------------------------
+ * A 256^2 ALPHA font (16 x 16 glyphs of 16 x 16 texels), 64 x 32 glyph quads of 16 x 24
+ * pixels over a smooth background, one glBegin/glEnd a line, each line its own colour,
+ * LINEAR, MODULATE, blended SRC_ALPHA / ONE_MINUS_SRC_ALPHA. */
+static void text_alpha_setup(void)
+{
+    static unsigned char a[256 * 256];
+    int i, j;
+    for (j = 0; j < 256; j++)
+        for (i = 0; i < 256; i++) {
+            int g = (j / 16) * 16 + i / 16, x = i % 16, y = j % 16;
+            unsigned h = (unsigned)g * 2654435761u;
+            int on = x > 1 && x < 14 && y > 1 && y < 14 &&
+                     ((h >> (((x / 2) + 3 * (y / 3)) & 31)) & 1);
+            a[j * 256 + i] = (unsigned char)(on ? 255 : 0);
+        }
+    ortho();
+    new_texture(GL_TEXTURE_2D, GL_CLAMP_TO_EDGE, GL_LINEAR, GL_LINEAR);
+    upload_levels(GL_TEXTURE_2D, GL_ALPHA8, GL_ALPHA, 1, 256, 256, a, 0);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+}
+
+static void text_alpha_frame(void)
+{
+    int row, col, rows = H / 24, cols = W / 16;
+    glDisable(GL_TEXTURE_2D);
+    glDisable(GL_BLEND);
+    smooth_quad(2, 1);
+    glEnable(GL_TEXTURE_2D);
+    glEnable(GL_BLEND);
+    for (row = 0; row < rows; row++) {
+        glColor4f(0.6f + 0.4f * (row % 3 == 0), 0.6f + 0.4f * (row % 3 == 1),
+                  0.6f + 0.4f * (row % 3 == 2), 1);
+        glBegin(GL_QUADS);
+        for (col = 0; col < cols; col++) {
+            int g = (row * 31 + col * 7) % 256;
+            double s0 = (g % 16) / 16.0, t0 = (g / 16) / 16.0, s1 = s0 + 1 / 16.0,
+                   t1 = t0 + 1 / 16.0;
+            double x0 = col * 16.0, y1 = H - row * 24.0, x1 = x0 + 16, y0 = y1 - 24;
+            glTexCoord2d(s0, t1);
+            glVertex2d(x0, y0);
+            glTexCoord2d(s1, t1);
+            glVertex2d(x1, y0);
+            glTexCoord2d(s1, t0);
+            glVertex2d(x1, y1);
+            glTexCoord2d(s0, t0);
+            glVertex2d(x0, y1);
+        }
+        glEnd();
+    }
+}
+
 /* --- the scenes: setup once, then one frame (timed) --- */
 static unsigned char *upload_rgb, *read_buf;
 static int param;
@@ -523,6 +1364,30 @@ static void setup(const char *scene)
         chess_setup(!strcmp(scene, "chess_list"));
     } else if (!strcmp(scene, "text")) {
         text_setup(param);
+    } else if (!strcmp(scene, "tx_dot3")) {
+        dot3_setup();
+    } else if (!strcmp(scene, "tx_cubemap")) {
+        cubemap_setup();
+    } else if (!strcmp(scene, "tx_shadow")) {
+        shadow_setup();
+    } else if (!strcmp(scene, "tx_volume")) {
+        volume_setup();
+    } else if (!strcmp(scene, "tx_wrap")) {
+        wrap_setup(param);
+    } else if (!strcmp(scene, "tx_multitex")) {
+        multitex_setup();
+    } else if (!strcmp(scene, "tx_tris")) {
+        tris_tex_setup(param);
+    } else if (!strcmp(scene, "tx_floor")) {
+        floor_setup();
+    } else if (!strcmp(scene, "tx_displace")) {
+        displace_setup();
+    } else if (!strcmp(scene, "tx_sphere")) {
+        sphere_setup();
+    } else if (!strcmp(scene, "tx_fill")) {
+        lum_setup(param);
+    } else if (!strcmp(scene, "tx_text_alpha")) {
+        text_alpha_setup();
     } else if (!strcmp(scene, "upload")) {
         upload_rgb = malloc((size_t)param * param * 3);
         texture_level0(upload_rgb, param);
@@ -604,6 +1469,37 @@ static void frame(const char *scene)
         chess_frame(!strcmp(scene, "chess_list"));
     } else if (!strcmp(scene, "text")) {
         text_frame();
+    } else if (!strcmp(scene, "tx_dot3")) {
+        dot3_frame();
+    } else if (!strcmp(scene, "tx_cubemap")) {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glCallList(cube_list);
+    } else if (!strcmp(scene, "tx_shadow")) {
+        shadow_frame();
+    } else if (!strcmp(scene, "tx_volume")) {
+        volume_frame();
+    } else if (!strcmp(scene, "tx_wrap")) {
+        textured_quad(-1.487, 2.513, -1.243, 1.757);
+    } else if (!strcmp(scene, "tx_multitex")) {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glCallList(room_list);
+    } else if (!strcmp(scene, "tx_tris")) {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glDrawElements(GL_TRIANGLES, tri_count, GL_UNSIGNED_INT, tri_idx);
+    } else if (!strcmp(scene, "tx_floor")) {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glCallList(floor_list);
+    } else if (!strcmp(scene, "tx_displace")) {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glDrawElements(GL_TRIANGLES, disp_count, GL_UNSIGNED_INT, disp_idx);
+    } else if (!strcmp(scene, "tx_sphere")) {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glCallList(sphere_list);
+    } else if (!strcmp(scene, "tx_fill")) {
+        glColor4fv(lum_colour);
+        textured_quad(0.1, 0.1 + W / 1024.0, 0.2, 0.2 + H / 1024.0);
+    } else if (!strcmp(scene, "tx_text_alpha")) {
+        text_alpha_frame();
     } else if (!strcmp(scene, "upload")) {
         gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB8, param, param, GL_RGB, GL_UNSIGNED_BYTE,
                           upload_rgb);

@@ -144,6 +144,23 @@ pub fn scenes() -> Vec<Scene> {
         scene("upload_1024", "upload", 512, 512, 1024),
         scene("upload_2048", "upload", 512, 512, 2048),
         scene("readpixels_1080p", "readpixels", 1920, 1080, 0),
+        // Issue 15's texturing states, written as the texture-mapping lecture's
+        // applications use them (bench.c's tx_* scenes).
+        scene("tx_dot3", "tx_dot3", 1024, 768, 1),
+        scene("tx_cubemap", "tx_cubemap", 1024, 768, 0),
+        scene("tx_shadow", "tx_shadow", 1024, 768, 0),
+        scene("tx_volume", "tx_volume", 256, 256, 128),
+        scene("tx_wrap_clamp", "tx_wrap", 1024, 768, 0),
+        scene("tx_wrap_border", "tx_wrap", 1024, 768, 1),
+        scene("tx_wrap_mirror", "tx_wrap", 1024, 768, 2),
+        scene("tx_multitex", "tx_multitex", 1024, 768, 0),
+        scene("tx_tris_200k", "tx_tris", 1024, 1024, 200_000),
+        scene("tx_floor", "tx_floor", 1024, 768, 0),
+        scene("tx_displace", "tx_displace", 1024, 768, 0),
+        scene("tx_sphere", "tx_sphere", 1024, 768, 0),
+        scene("tx_fill_luminance", "tx_fill", 1024, 768, 0),
+        scene("tx_fill_intensity", "tx_fill", 1024, 768, 1),
+        scene("tx_text_alpha", "tx_text_alpha", 1024, 768, 0),
     ]
 }
 
@@ -533,6 +550,79 @@ fn with_rho(st: impl Fn(f64, f64) -> (f64, f64), x: f64, y: f64, size: f64) -> (
     (s, t, rho)
 }
 
+/// A wrap mode of the tx_* scenes' exact references.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Wrap {
+    Repeat,
+    Clamp,
+    ClampToBorder,
+    MirroredRepeat,
+}
+
+/// GL_LINEAR along one axis of `n` texels (spec 3.8.7 and 3.8.8; for the edges as Mesa
+/// reads them): the two texel indices (`None`: the border colour) and the weight of the
+/// second.
+fn linear_axis(s: f64, n: usize, wrap: Wrap) -> (Option<usize>, Option<usize>, f64) {
+    let nf = n as f64;
+    let u = match wrap {
+        Wrap::Repeat => s,
+        Wrap::Clamp => s.clamp(0.0, 1.0),
+        Wrap::ClampToBorder => s.clamp(-0.5 / nf, 1.0 + 0.5 / nf),
+        // The mirrored coordinate, then the indices clamped to the edge.
+        Wrap::MirroredRepeat => {
+            let f = s.floor();
+            if (f as i64) & 1 == 1 {
+                1.0 - (s - f)
+            } else {
+                s - f
+            }
+        }
+    } * nf
+        - 0.5;
+    let i0 = u.floor();
+    let (a, i0, n) = (u - i0, i0 as i64, n as i64);
+    let index = |i: i64| match wrap {
+        Wrap::Repeat => Some(i.rem_euclid(n) as usize),
+        Wrap::MirroredRepeat => Some(i.clamp(0, n - 1) as usize),
+        Wrap::Clamp | Wrap::ClampToBorder => (0..n).contains(&i).then_some(i as usize),
+    };
+    (index(i0), index(i0 + 1), a)
+}
+
+/// GL_LINEAR of an `n`² texture given texel by texel (column, row from the bottom).
+fn bilinear(
+    texel: impl Fn(usize, usize) -> [f64; 3],
+    n: usize,
+    wrap: Wrap,
+    border: [f64; 3],
+    s: f64,
+    t: f64,
+) -> [f64; 3] {
+    let (i0, i1, a) = linear_axis(s, n, wrap);
+    let (j0, j1, b) = linear_axis(t, n, wrap);
+    let at = |i: Option<usize>, j: Option<usize>| match (i, j) {
+        (Some(i), Some(j)) => texel(i, j),
+        _ => border,
+    };
+    let (t00, t10, t01, t11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
+    std::array::from_fn(|c| {
+        (1.0 - a) * (1.0 - b) * t00[c]
+            + a * (1.0 - b) * t10[c]
+            + (1.0 - a) * b * t01[c]
+            + a * b * t11[c]
+    })
+}
+
+/// bench.c's lum_setup texel (the tx_fill scenes' one channel), 0..=255.
+fn lum_texel(i: usize, j: usize) -> u8 {
+    let k = if ((i >> 3) ^ (j >> 3)) & 1 == 1 {
+        220
+    } else {
+        90
+    };
+    ((i * 255 / 255) * k / 255 + j % 7) as u8
+}
+
 /// bench.c's smooth_vertex colour of layer k at a window position.
 fn smooth(k: u32, x: f64, y: f64, w: f64, h: f64) -> [f64; 3] {
     let c = [x / w, y / h, 1.0 - 0.5 * (x / w + y / h)];
@@ -621,6 +711,43 @@ pub fn exact(sc: &Scene) -> Option<Img> {
                     });
                 }
                 dst
+            })
+        }
+        // A quad with s from -1.487 to 2.513 and t from -1.243 to 1.757, REPLACE.
+        "tx_wrap" => {
+            let wrap = match sc.param {
+                0 => Wrap::Clamp,
+                1 => Wrap::ClampToBorder,
+                2 => Wrap::MirroredRepeat,
+                _ => return None,
+            };
+            let tex = Texture::new(64, false);
+            let border = f32s([0.81, 0.21, 0.61]);
+            Box::new(move |x, y| {
+                let texels = &tex.levels[0].1;
+                let texel = |i: usize, j: usize| {
+                    let p = &texels[3 * (j * 64 + i)..][..3];
+                    [p[0], p[1], p[2]].map(|c| f64::from(c) / 255.0)
+                };
+                let (s, t) = (-1.487 + 4.0 * x / w, -1.243 + 3.0 * y / h);
+                bilinear(texel, 64, wrap, border, s, t)
+            })
+        }
+        // s = 0.1 + x / 1024, t = 0.2 + y / 1024 over a 256² one-channel texture,
+        // MODULATE with lum_colour (LUMINANCE and INTENSITY give one RGB).
+        "tx_fill" if sc.param <= 1 => {
+            let colour = f32s([0.9, 0.75, 0.55]);
+            Box::new(move |x, y| {
+                let texel = |i, j| [f64::from(lum_texel(i, j)) / 255.0; 3];
+                let l = bilinear(
+                    texel,
+                    256,
+                    Wrap::Repeat,
+                    [0.0; 3],
+                    0.1 + x / 1024.0,
+                    0.2 + y / 1024.0,
+                );
+                std::array::from_fn(|c| colour[c] * l[c])
             })
         }
         _ => return None,
@@ -1024,7 +1151,11 @@ pub fn report(res: &Results) -> String {
             note,
             sc.width,
             sc.height,
-            if matches!(sc.scene, "tris" | "mesh_list" | "upload") || sc.param > 1 {
+            if matches!(
+                sc.scene,
+                "tris" | "mesh_list" | "upload" | "tx_tris" | "tx_volume"
+            ) || (sc.param > 1 && !matches!(sc.scene, "tx_wrap" | "tx_fill"))
+            {
                 format!(" ({})", sc.param)
             } else {
                 String::new()
@@ -1595,6 +1726,38 @@ mod tests {
         assert!((p[2] + 1.0).abs() < 1e-12);
         let (p, _, t1) = plane_at(512.0, 1024.0, 1024.0, 1024.0);
         assert!((p[2] + 2.15 / 0.15).abs() < 1e-9 && t1 > t0);
+    }
+
+    #[test]
+    fn wrap_modes_follow_the_spec() {
+        // Inside [0, 1] every mode reads the same two texels.
+        for w in [
+            Wrap::Repeat,
+            Wrap::Clamp,
+            Wrap::ClampToBorder,
+            Wrap::MirroredRepeat,
+        ] {
+            assert_eq!(linear_axis(10.75 / 64.0, 64, w), (Some(10), Some(11), 0.25));
+        }
+        // Far outside: GL_CLAMP sits on the edge texel's centre plus half the border,
+        // CLAMP_TO_BORDER on the border alone.
+        assert_eq!(linear_axis(-3.0, 64, Wrap::Clamp), (None, Some(0), 0.5));
+        assert_eq!(
+            linear_axis(-3.0, 64, Wrap::ClampToBorder),
+            (None, Some(0), 0.0)
+        );
+        assert_eq!(linear_axis(4.0, 64, Wrap::Clamp), (Some(63), None, 0.5));
+        // Mirrored: s = 1.25 reads as 0.75, s = -0.25 as 0.25.
+        let m = |s| linear_axis(s, 64, Wrap::MirroredRepeat);
+        assert_eq!(m(1.25), m(0.75));
+        assert_eq!(m(-0.25), m(0.25));
+        // The border colour enters in proportion to its weight.
+        let c = bilinear(|_, _| [1.0; 3], 64, Wrap::Clamp, [0.0; 3], -1.0, 0.5);
+        assert!((c[0] - 0.5).abs() < 1e-12);
+        // The wrap and fill scenes have exact references; their samples miss ties.
+        assert!(exact(&scene("w", "tx_wrap", 8, 6, 2)).is_some());
+        assert!(exact(&scene("l", "tx_fill", 8, 6, 1)).is_some());
+        assert!(exact(&scene("s", "tx_shadow", 8, 6, 0)).is_none());
     }
 
     #[test]
