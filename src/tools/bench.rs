@@ -164,6 +164,22 @@ pub fn scenes() -> Vec<Scene> {
     ]
 }
 
+/// A scene as `--quick` runs it: the texturing scenes (tx_*, whose frames take tens of
+/// milliseconds and hundreds on softpipe) at half the width and height, with a quarter of
+/// the triangles and half the volume slices; the others unchanged.
+pub fn quick(mut s: Scene) -> Scene {
+    if s.scene.starts_with("tx_") {
+        s.width = (s.width / 2).max(1);
+        s.height = (s.height / 2).max(1);
+        match s.scene {
+            "tx_tris" => s.param /= 4,
+            "tx_volume" => s.param /= 2,
+            _ => {}
+        }
+    }
+    s
+}
+
 /// The scaling series: the frame size (tex_persp) and the triangle count (tris) growing
 /// by 4x a step.
 pub fn scaling(quick: bool) -> Vec<(&'static str, Vec<Scene>)> {
@@ -228,7 +244,7 @@ const USAGE: &str =
     "usage: softgl bench [--quick] [--scenes RE] [--reps N] [--threads N] [--out DIR]
 Runs the benchmark scenes on softgl (every SOFTGL_QUALITY), Mesa llvmpipe and softpipe,
 alternating, and writes DIR/bench.md and DIR/bench.png (default DIR: bench-out).
-  --quick      one rep, two frames, two scaling steps (a smoke test)
+  --quick      one rep, two frames, two scaling steps, tx_* scenes at half size (a smoke test)
   --scenes RE  only scenes whose name matches RE (alternatives with |, ^ and $ anchors)
   --reps N     runs of each scene on each renderer (default 3)
   --threads N  SOFTGL_THREADS and LP_NUM_THREADS (default 2)";
@@ -923,7 +939,11 @@ pub fn main(args: &[String], lib: &Path) -> Result<(), String> {
     // The quality sweep runs once a scene (rep 0); the default and Mesa every rep.
     let in_rep = |r: Renderer, rep: usize| rep == 0 || !matches!(r, Renderer::Softgl(Some(_)));
 
-    let scenes: Vec<Scene> = scenes().into_iter().filter(|s| wanted(&s.name)).collect();
+    let scenes: Vec<Scene> = scenes()
+        .into_iter()
+        .filter(|s| wanted(&s.name))
+        .map(|s| if opt.quick { quick(s) } else { s })
+        .collect();
     let mut synthetic: Table = BTreeMap::new();
     let mut lecture_tab: Table = BTreeMap::new();
     let programs: Vec<(String, PathBuf)> = lecture::programs(repo)
@@ -1758,6 +1778,30 @@ mod tests {
         assert!(exact(&scene("w", "tx_wrap", 8, 6, 2)).is_some());
         assert!(exact(&scene("l", "tx_fill", 8, 6, 1)).is_some());
         assert!(exact(&scene("s", "tx_shadow", 8, 6, 0)).is_none());
+    }
+
+    #[test]
+    fn quick_mode_shrinks_only_the_texturing_scenes() {
+        let all = scenes();
+        let q: Vec<Scene> = all.iter().cloned().map(quick).collect();
+        for (a, b) in all.iter().zip(&q) {
+            if a.scene.starts_with("tx_") {
+                assert_eq!(
+                    (b.width * 2, b.height * 2),
+                    (a.width, a.height),
+                    "{}",
+                    a.name
+                );
+                assert!(b.param <= a.param, "{}", a.name);
+            } else {
+                assert_eq!((b.width, b.height, b.param), (a.width, a.height, a.param));
+            }
+        }
+        // The names stay unique: the filter and the report key on them.
+        let mut names: Vec<&str> = all.iter().map(|s| s.name.as_str()).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), all.len());
     }
 
     #[test]
