@@ -639,6 +639,43 @@ fn lum_texel(i: usize, j: usize) -> u8 {
     ((i * 255 / 255) * k / 255 + j % 7) as u8
 }
 
+/// bench.c's bricks texel (RGB, 0..=255) of an s² texture.
+fn brick_texel(i: usize, j: usize, s: usize) -> [u8; 3] {
+    let (bh, bw) = (s / 4, s / 2);
+    let row = j / bh;
+    let (x, y) = ((i + (row & 1) * bw / 2) % bw, j % bh);
+    let n = (i * 37 + j * 91 + (i * j) % 17) % 23;
+    let c = if x < s / 64 + 1 || y < s / 64 + 1 {
+        [170 + n, 165 + n, 150 + n]
+    } else {
+        [150 + 2 * n + 8 * (row % 3), 60 + n, 40 + n]
+    };
+    c.map(|v| v as u8)
+}
+
+/// bench.c's dot3_setup normal-map texel (n/2 + 1/2 in RGB, 0..=255) of an s² texture,
+/// in the C program's order of f64 operations.
+fn normal_texel(i: usize, j: usize, s: usize) -> [u8; 3] {
+    use std::f64::consts::PI;
+    let (bh, bw) = (s / 4, s / 2);
+    let row = j / bh;
+    let x = (i + (row & 1) * bw / 2) % bw;
+    let (xf, yf, bwf, bhf) = (x as f64, (j % bh) as f64, bw as f64, bh as f64);
+    let dx = (PI * xf / bwf).sin();
+    let dy = (PI * yf / bhf).sin();
+    let gx = PI / bwf * (PI * xf / bwf).cos() * dy * 6.0 + 0.3 * (i as f64 * 0.4).cos();
+    let gy = PI / bhf * (PI * yf / bhf).cos() * dx * 6.0 + 0.3 * (j as f64 * 0.3).sin();
+    let l = (gx * gx + gy * gy + 1.0).sqrt();
+    [-gx / l, -gy / l, 1.0 / l].map(|v| (127.5 + 127.0 * v) as u8)
+}
+
+/// bench.c's dot3_vertex colour: the light vector at window (x, y), n/2 + 1/2.
+fn dot3_light(x: f64, y: f64, w: f64, h: f64) -> [f64; 3] {
+    let (lx, ly, lz) = (0.3 * w - x, 0.65 * h - y, 0.4 * w);
+    let l = (lx * lx + ly * ly + lz * lz).sqrt();
+    [0.5 + 0.5 * lx / l, 0.5 + 0.5 * ly / l, 0.5 + 0.5 * lz / l]
+}
+
 /// bench.c's smooth_vertex colour of layer k at a window position.
 fn smooth(k: u32, x: f64, y: f64, w: f64, h: f64) -> [f64; 3] {
     let c = [x / w, y / h, 1.0 - 0.5 * (x / w + y / h)];
@@ -727,6 +764,33 @@ pub fn exact(sc: &Scene) -> Option<Img> {
                     });
                 }
                 dst
+            })
+        }
+        // The DOT3 wall: each grid quad's colour interpolated over its two triangles, cut
+        // along v0–v2 as llvmpipe (and softgl after it) cut quads that need no clipping
+        // (softpipe cuts along v1–v3: the spec leaves the cut to the implementation).
+        // Both textures are sampled at texel centres (one texel a pixel, λ = 0:
+        // magnification), so LINEAR returns texel (x mod 256, y mod 256) of level 0.
+        "tx_dot3" if sc.width == 1024 && sc.height.is_multiple_of(12) => {
+            let (qw, qh) = (w / 16.0, h / 12.0);
+            Box::new(move |x, y| {
+                let (x0, y0) = ((x / qw).floor() * qw, (y / qh).floor() * qh);
+                let (px, py) = ((x - x0) / qw, (y - y0) / qh);
+                let c0 = dot3_light(x0, y0, w, h);
+                let c2 = dot3_light(x0 + qw, y0 + qh, w, h);
+                let prim: [f64; 3] = if py <= px {
+                    let c1 = dot3_light(x0 + qw, y0, w, h);
+                    std::array::from_fn(|k| c0[k] * (1.0 - px) + c1[k] * (px - py) + c2[k] * py)
+                } else {
+                    let c3 = dot3_light(x0, y0 + qh, w, h);
+                    std::array::from_fn(|k| c0[k] * (1.0 - py) + c2[k] * px + c3[k] * (py - px))
+                };
+                let (i, j) = (x as usize % 256, y as usize % 256);
+                let n = normal_texel(i, j, 256).map(|v| f64::from(v) / 255.0);
+                let base = brick_texel(i, j, 256).map(|v| f64::from(v) / 255.0);
+                let dot = (0..3).map(|k| (n[k] - 0.5) * (prim[k] - 0.5)).sum::<f64>();
+                let d = (4.0 * dot).clamp(0.0, 1.0);
+                base.map(|b| d * b)
             })
         }
         // A quad with s from -1.487 to 2.513 and t from -1.243 to 1.757, REPLACE.
@@ -1778,6 +1842,20 @@ mod tests {
         assert!(exact(&scene("w", "tx_wrap", 8, 6, 2)).is_some());
         assert!(exact(&scene("l", "tx_fill", 8, 6, 1)).is_some());
         assert!(exact(&scene("s", "tx_shadow", 8, 6, 0)).is_none());
+        // The DOT3 wall's reference holds at the bench's size only (one texel a pixel).
+        assert!(exact(&scene("d", "tx_dot3", 512, 384, 1)).is_none());
+        // The normal map holds unit vectors facing the viewer, to 8-bit precision.
+        for (i, j) in [(0, 0), (17, 200), (100, 63), (255, 255)] {
+            let n = normal_texel(i, j, 256).map(|v| (f64::from(v) - 127.5) / 127.0);
+            let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+            assert!((len - 1.0).abs() < 0.02 && n[2] > 0.5, "{i} {j}: {n:?}");
+        }
+        // Mortar at the texture's corner; the light straight above its own spot.
+        assert_eq!(brick_texel(0, 0, 256), [170, 165, 150]);
+        assert_eq!(
+            dot3_light(0.3 * 1024.0, 0.65 * 768.0, 1024.0, 768.0),
+            [0.5, 0.5, 1.0]
+        );
     }
 
     #[test]
