@@ -571,6 +571,7 @@ fn with_rho(st: impl Fn(f64, f64) -> (f64, f64), x: f64, y: f64, size: f64) -> (
 pub enum Wrap {
     Repeat,
     Clamp,
+    ClampToEdge,
     ClampToBorder,
     MirroredRepeat,
 }
@@ -583,6 +584,7 @@ fn linear_axis(s: f64, n: usize, wrap: Wrap) -> (Option<usize>, Option<usize>, f
     let u = match wrap {
         Wrap::Repeat => s,
         Wrap::Clamp => s.clamp(0.0, 1.0),
+        Wrap::ClampToEdge => s.clamp(0.5 / nf, 1.0 - 0.5 / nf),
         Wrap::ClampToBorder => s.clamp(-0.5 / nf, 1.0 + 0.5 / nf),
         // The mirrored coordinate, then the indices clamped to the edge.
         Wrap::MirroredRepeat => {
@@ -599,7 +601,7 @@ fn linear_axis(s: f64, n: usize, wrap: Wrap) -> (Option<usize>, Option<usize>, f
     let (a, i0, n) = (u - i0, i0 as i64, n as i64);
     let index = |i: i64| match wrap {
         Wrap::Repeat => Some(i.rem_euclid(n) as usize),
-        Wrap::MirroredRepeat => Some(i.clamp(0, n - 1) as usize),
+        Wrap::MirroredRepeat | Wrap::ClampToEdge => Some(i.clamp(0, n - 1) as usize),
         Wrap::Clamp | Wrap::ClampToBorder => (0..n).contains(&i).then_some(i as usize),
     };
     (index(i0), index(i0 + 1), a)
@@ -674,6 +676,14 @@ fn dot3_light(x: f64, y: f64, w: f64, h: f64) -> [f64; 3] {
     let (lx, ly, lz) = (0.3 * w - x, 0.65 * h - y, 0.4 * w);
     let l = (lx * lx + ly * ly + lz * lz).sqrt();
     [0.5 + 0.5 * lx / l, 0.5 + 0.5 * ly / l, 0.5 + 0.5 * lz / l]
+}
+
+/// bench.c's text_alpha_setup font texel (GL_ALPHA, 0 or 255) of its 256² texture.
+fn font_alpha(i: usize, j: usize) -> u8 {
+    let (g, x, y) = ((j / 16) * 16 + i / 16, i % 16, j % 16);
+    let h = (g as u32).wrapping_mul(2_654_435_761);
+    let on = x > 1 && x < 14 && y > 1 && y < 14 && (h >> ((x / 2 + 3 * (y / 3)) & 31)) & 1 == 1;
+    if on { 255 } else { 0 }
 }
 
 /// bench.c's smooth_vertex colour of layer k at a window position.
@@ -791,6 +801,27 @@ pub fn exact(sc: &Scene) -> Option<Img> {
                 let dot = (0..3).map(|k| (n[k] - 0.5) * (prim[k] - 0.5)).sum::<f64>();
                 let d = (4.0 * dot).clamp(0.0, 1.0);
                 base.map(|b| d * b)
+            })
+        }
+        // A screen of glyphs over the smooth background (stored in 8 bits), 16×24-pixel
+        // cells of 16² texels: one texel a pixel across (at texel centres), 2/3 of one
+        // down. MODULATE gives the line's colour with the texel's alpha, blended
+        // SRC_ALPHA, ONE_MINUS_SRC_ALPHA.
+        "tx_text_alpha" if sc.width.is_multiple_of(16) && sc.height.is_multiple_of(24) => {
+            Box::new(move |x, y| {
+                let (col, row) = ((x / 16.0).floor(), ((h - y) / 24.0).floor());
+                let g = ((row as usize) * 31 + (col as usize) * 7) % 256;
+                let (s0, t0) = ((g % 16) as f64 / 16.0, (g / 16) as f64 / 16.0);
+                let (x0, y0) = (col * 16.0, h - row * 24.0 - 24.0);
+                let s = s0 + (x - x0) / 16.0 / 16.0;
+                let t = t0 + 1.0 / 16.0 - (y - y0) / 24.0 / 16.0;
+                let texel = |i, j| [f64::from(font_alpha(i, j)) / 255.0; 3];
+                let a = bilinear(texel, 256, Wrap::ClampToEdge, [0.0; 3], s, t)[0];
+                let k = row as usize % 3;
+                let line =
+                    [0, 1, 2].map(|c| f64::from(0.6f32 + 0.4f32 * f32::from(u8::from(k == c))));
+                let bg = smooth(2, x, y, w, h).map(|c| f64::from(unorm8(c)) / 255.0);
+                std::array::from_fn(|c| line[c] * a + bg[c] * (1.0 - a))
             })
         }
         // A quad with s from -1.487 to 2.513 and t from -1.243 to 1.757, REPLACE.
@@ -1842,6 +1873,16 @@ mod tests {
         assert!(exact(&scene("w", "tx_wrap", 8, 6, 2)).is_some());
         assert!(exact(&scene("l", "tx_fill", 8, 6, 1)).is_some());
         assert!(exact(&scene("s", "tx_shadow", 8, 6, 0)).is_none());
+        assert!(exact(&scene("a", "tx_text_alpha", 32, 48, 0)).is_some());
+        // CLAMP_TO_EDGE never reads the border.
+        assert_eq!(
+            linear_axis(-3.0, 64, Wrap::ClampToEdge),
+            (Some(0), Some(1), 0.0)
+        );
+        assert_eq!(
+            linear_axis(4.0, 64, Wrap::ClampToEdge),
+            (Some(63), Some(63), 0.0)
+        );
         // The DOT3 wall's reference holds at the bench's size only (one texel a pixel).
         assert!(exact(&scene("d", "tx_dot3", 512, 384, 1)).is_none());
         // The normal map holds unit vectors facing the viewer, to 8-bit precision.
