@@ -464,6 +464,13 @@ impl Texture {
                 };
             }
         }
+        Texture::from_level0(size, l0, mip)
+    }
+
+    /// A square RGB level 0 (bottom row first) and, when `mip`, the levels below it,
+    /// each the rounded 2×2 box of the one before (bench.c's texture_halve and
+    /// upload_levels).
+    fn from_level0(size: usize, l0: Vec<u8>, mip: bool) -> Texture {
         let mut levels = vec![(size, l0)];
         while mip && levels.last().unwrap().0 > 1 {
             let (s, src) = levels.last().unwrap();
@@ -686,6 +693,50 @@ fn font_alpha(i: usize, j: usize) -> u8 {
     if on { 255 } else { 0 }
 }
 
+/// bench.c's floor_setup texel (RGB) of its 512² floor-tile texture.
+fn floor_texel(i: usize, j: usize) -> [u8; 3] {
+    let tile = ((i / 128) + (j / 128)) & 1 == 1;
+    let grout = i % 128 < 4 || j % 128 < 4;
+    let n2 = (i * 131 + j * 71 + ((i >> 2) * (j >> 2)) % 29) % 41;
+    let v = if grout {
+        60 + n2 / 2
+    } else {
+        (if tile { 180 } else { 120 }) + n2
+    };
+    [v, v * 9 / 10, v * 7 / 10 + if tile { 0 } else { 30 }].map(|c| c as u8)
+}
+
+/// Where the pixel-centre ray of bench.c's tx_floor camera (gluPerspective(60, w/h, 0.1,
+/// 200), gluLookAt from (0, −48, 1.7) to (0, 0, −2), z up) meets the ground z = 0, if in
+/// front of the camera: the point's x, y and its eye-space depth.
+fn floor_hit(x: f64, y: f64, w: f64, h: f64) -> Option<(f64, f64, f64)> {
+    let eye = [0.0, -48.0, 1.7];
+    let sub = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let norm = |a: [f64; 3]| {
+        let l = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+        a.map(|c| c / l)
+    };
+    let f = norm(sub([0.0, 0.0, -2.0], eye));
+    let s = norm(cross(f, [0.0, 0.0, 1.0]));
+    let u = cross(s, f);
+    let ty = (30f64).to_radians().tan();
+    let (dx, dy) = ((2.0 * x / w - 1.0) * ty * w / h, (2.0 * y / h - 1.0) * ty);
+    // The ray's direction with eye-space z = −1.
+    let d: [f64; 3] = std::array::from_fn(|c| dx * s[c] + dy * u[c] + f[c]);
+    if d[2] >= 0.0 {
+        return None;
+    }
+    let k = -eye[2] / d[2];
+    Some((eye[0] + k * d[0], eye[1] + k * d[1], k))
+}
+
 /// bench.c's smooth_vertex colour of layer k at a window position.
 fn smooth(k: u32, x: f64, y: f64, w: f64, h: f64) -> [f64; 3] {
     let c = [x / w, y / h, 1.0 - 0.5 * (x / w + y / h)];
@@ -822,6 +873,34 @@ pub fn exact(sc: &Scene) -> Option<Img> {
                     [0, 1, 2].map(|c| f64::from(0.6f32 + 0.4f32 * f32::from(u8::from(k == c))));
                 let bg = smooth(2, x, y, w, h).map(|c| f64::from(unorm8(c)) / 255.0);
                 std::array::from_fn(|c| line[c] * a + bg[c] * (1.0 - a))
+            })
+        }
+        // The game floor: the ground where the ray meets it inside the 100 m square and
+        // the view volume, else the clear colour; the vertex colours and the texture
+        // coordinates are affine on the ground, so perspective-correct interpolation
+        // gives them exactly, ρ from their exact derivatives.
+        "tx_floor" => {
+            let mut l0 = vec![0u8; 512 * 512 * 3];
+            for (n, p) in l0.chunks_exact_mut(3).enumerate() {
+                p.copy_from_slice(&floor_texel(n % 512, n / 512));
+            }
+            let tex = Texture::from_level0(512, l0, true);
+            let sky = f32s([0.45, 0.6, 0.85]);
+            Box::new(move |x, y| {
+                let Some((_, py, _)) = floor_hit(x, y, w, h)
+                    .filter(|&(px, py, k)| px.abs() <= 50.0 && py.abs() <= 50.0 && k <= 200.0)
+                else {
+                    return sky;
+                };
+                let st = |x, y| {
+                    floor_hit(x, y, w, h)
+                        .map_or((f64::NAN, f64::NAN), |(a, b, _)| (a / 2.0, b / 2.0))
+                };
+                let (s, t, rho) = with_rho(st, x, y, 512.0);
+                let c = tex.sample(s, t, rho);
+                let d = 1.0 - 0.6 * (py + 50.0) / 100.0;
+                let v = [d, d, d * 0.95 + 0.05];
+                std::array::from_fn(|k| v[k] * c[k])
             })
         }
         // A quad with s from -1.487 to 2.513 and t from -1.243 to 1.757, REPLACE.
@@ -1874,6 +1953,13 @@ mod tests {
         assert!(exact(&scene("l", "tx_fill", 8, 6, 1)).is_some());
         assert!(exact(&scene("s", "tx_shadow", 8, 6, 0)).is_none());
         assert!(exact(&scene("a", "tx_text_alpha", 32, 48, 0)).is_some());
+        // The floor camera looks 4.4° down: the bottom of the view meets the ground about
+        // 2.5 m ahead, the centre 23 m ahead, the top row sees sky.
+        let (_, y, _) = floor_hit(512.0, 0.0, 1024.0, 768.0).unwrap();
+        assert!((y + 45.5).abs() < 0.2, "{y}");
+        let (_, y, _) = floor_hit(512.0, 384.0, 1024.0, 768.0).unwrap();
+        assert!((y + 48.0 - 1.7 * 48.0 / 3.7).abs() < 1e-9, "{y}");
+        assert!(floor_hit(512.0, 767.5, 1024.0, 768.0).is_none());
         // CLAMP_TO_EDGE never reads the border.
         assert_eq!(
             linear_axis(-3.0, 64, Wrap::ClampToEdge),
