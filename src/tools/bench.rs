@@ -706,35 +706,92 @@ fn floor_texel(i: usize, j: usize) -> [u8; 3] {
     [v, v * 9 / 10, v * 7 / 10 + if tile { 0 } else { 30 }].map(|c| c as u8)
 }
 
+type V3 = [f64; 3];
+
+fn sub3(a: V3, b: V3) -> V3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn dot3(a: V3, b: V3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn cross3(a: V3, b: V3) -> V3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// The world direction of the ray through window (x, y) of a camera set by
+/// gluPerspective(fovy, w/h, …) and gluLookAt(eye, centre, z up), scaled to eye-space
+/// z = −1 (so a point eye + k·d is at eye depth k).
+fn camera_ray(eye: V3, centre: V3, fovy: f64, x: f64, y: f64, w: f64, h: f64) -> V3 {
+    let norm = |a: V3| a.map(|c| c / dot3(a, a).sqrt());
+    let f = norm(sub3(centre, eye));
+    let s = norm(cross3(f, [0.0, 0.0, 1.0]));
+    let u = cross3(s, f);
+    let ty = (fovy / 2.0).to_radians().tan();
+    let (dx, dy) = ((2.0 * x / w - 1.0) * ty * w / h, (2.0 * y / h - 1.0) * ty);
+    std::array::from_fn(|c| dx * s[c] + dy * u[c] + f[c])
+}
+
 /// Where the pixel-centre ray of bench.c's tx_floor camera (gluPerspective(60, w/h, 0.1,
 /// 200), gluLookAt from (0, −48, 1.7) to (0, 0, −2), z up) meets the ground z = 0, if in
 /// front of the camera: the point's x, y and its eye-space depth.
 fn floor_hit(x: f64, y: f64, w: f64, h: f64) -> Option<(f64, f64, f64)> {
     let eye = [0.0, -48.0, 1.7];
-    let sub = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-    let cross = |a: [f64; 3], b: [f64; 3]| {
-        [
-            a[1] * b[2] - a[2] * b[1],
-            a[2] * b[0] - a[0] * b[2],
-            a[0] * b[1] - a[1] * b[0],
-        ]
-    };
-    let norm = |a: [f64; 3]| {
-        let l = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-        a.map(|c| c / l)
-    };
-    let f = norm(sub([0.0, 0.0, -2.0], eye));
-    let s = norm(cross(f, [0.0, 0.0, 1.0]));
-    let u = cross(s, f);
-    let ty = (30f64).to_radians().tan();
-    let (dx, dy) = ((2.0 * x / w - 1.0) * ty * w / h, (2.0 * y / h - 1.0) * ty);
-    // The ray's direction with eye-space z = −1.
-    let d: [f64; 3] = std::array::from_fn(|c| dx * s[c] + dy * u[c] + f[c]);
+    let d = camera_ray(eye, [0.0, 0.0, -2.0], 60.0, x, y, w, h);
     if d[2] >= 0.0 {
         return None;
     }
     let k = -eye[2] / d[2];
     Some((eye[0] + k * d[0], eye[1] + k * d[1], k))
+}
+
+/// bench.c's multitex_setup surfaces (origin, u, v): floor, ceiling, far, left, right
+/// and near walls, each facing into the room.
+const ROOM: [[V3; 3]; 6] = [
+    [[-4.0, -4.0, -1.5], [8.0, 0.0, 0.0], [0.0, 8.0, 0.0]],
+    [[-4.0, 4.0, 1.5], [8.0, 0.0, 0.0], [0.0, -8.0, 0.0]],
+    [[-4.0, 4.0, -1.5], [8.0, 0.0, 0.0], [0.0, 0.0, 3.0]],
+    [[-4.0, -4.0, -1.5], [0.0, 8.0, 0.0], [0.0, 0.0, 3.0]],
+    [[4.0, 4.0, -1.5], [0.0, -8.0, 0.0], [0.0, 0.0, 3.0]],
+    [[4.0, -4.0, -1.5], [-8.0, 0.0, 0.0], [0.0, 0.0, 3.0]],
+];
+
+/// Where the pixel-centre ray of bench.c's tx_multitex camera (gluPerspective(75, w/h,
+/// 0.1, 20), gluLookAt from (−0.6, −3.2, 0.1) to (0.5, 4, −0.3)) meets the room: the
+/// surface and the position (a, b) ∈ [0, 1]² along its u and v.
+fn room_hit(x: f64, y: f64, w: f64, h: f64) -> Option<(usize, f64, f64)> {
+    let eye = [-0.6, -3.2, 0.1];
+    let d = camera_ray(eye, [0.5, 4.0, -0.3], 75.0, x, y, w, h);
+    let mut best: Option<(f64, usize, f64, f64)> = None;
+    for (i, [o, u, v]) in ROOM.iter().enumerate() {
+        let n = cross3(*u, *v);
+        let facing = dot3(n, d);
+        if facing >= 0.0 {
+            continue; // culled (or edge-on)
+        }
+        let k = dot3(n, sub3(*o, eye)) / facing;
+        let r = sub3(std::array::from_fn(|c| eye[c] + k * d[c]), *o);
+        let (a, b) = (dot3(r, *u) / dot3(*u, *u), dot3(r, *v) / dot3(*v, *v));
+        let inside = (0.0..=1.0).contains(&a) && (0.0..=1.0).contains(&b);
+        if inside && (0.1..=20.0).contains(&k) && best.is_none_or(|bk| k < bk.0) {
+            best = Some((k, i, a, b));
+        }
+    }
+    best.map(|(_, i, a, b)| (i, a, b))
+}
+
+/// bench.c's multitex_setup lightmap texel (RGB) of its 64² lightmap.
+fn lightmap_texel(i: usize, j: usize) -> [u8; 3] {
+    let (x, y) = ((i as f64 + 0.5) / 64.0, (j as f64 + 0.5) / 64.0);
+    let a = (-((x - 0.3) * (x - 0.3) + (y - 0.6) * (y - 0.6)) / 0.03).exp();
+    let b = (-((x - 0.75) * (x - 0.75) + (y - 0.35) * (y - 0.35)) / 0.05).exp();
+    let l = 0.18 + 0.9 * a + 0.7 * b;
+    [l, 0.9 * l, 0.7 * l + 0.05].map(|c| (255.0 * c.min(1.0)) as u8)
 }
 
 /// bench.c's smooth_vertex colour of layer k at a window position.
@@ -901,6 +958,37 @@ pub fn exact(sc: &Scene) -> Option<Img> {
                 let d = 1.0 - 0.6 * (py + 50.0) / 100.0;
                 let v = [d, d, d * 0.95 + 0.05];
                 std::array::from_fn(|k| v[k] * c[k])
+            })
+        }
+        // The room: the surface the ray meets, the bricks (unit 0, a repeat a metre,
+        // trilinear, ρ from the exact derivatives) times the lightmap (unit 1, once over
+        // the surface, LINEAR, CLAMP_TO_EDGE), both MODULATE over white.
+        "tx_multitex" => {
+            let mut l0 = vec![0u8; 256 * 256 * 3];
+            for (n, p) in l0.chunks_exact_mut(3).enumerate() {
+                p.copy_from_slice(&brick_texel(n % 256, n / 256, 256));
+            }
+            let bricks = Texture::from_level0(256, l0, true);
+            let lm: Vec<[f64; 3]> = (0..64 * 64)
+                .map(|n| lightmap_texel(n % 64, n / 64).map(|c| f64::from(c) / 255.0))
+                .collect();
+            Box::new(move |x, y| {
+                let Some((i, a, b)) = room_hit(x, y, w, h) else {
+                    return [0.0; 3];
+                };
+                let [_, u, v] = ROOM[i];
+                let (su, sv) = (dot3(u, u).sqrt(), dot3(v, v).sqrt());
+                // Unit 0's coordinates on the surface the pixel centre is on.
+                let st = |x, y| {
+                    let (a, b) = room_hit(x, y, w, h)
+                        .filter(|r| r.0 == i)
+                        .map_or((a, b), |r| (r.1, r.2));
+                    (a * su, b * sv)
+                };
+                let (s, t, rho) = with_rho(st, x, y, 256.0);
+                let base = bricks.sample(s, t, rho);
+                let light = bilinear(|i, j| lm[j * 64 + i], 64, Wrap::ClampToEdge, [0.0; 3], a, b);
+                std::array::from_fn(|c| base[c] * light[c])
             })
         }
         // A quad with s from -1.487 to 2.513 and t from -1.243 to 1.757, REPLACE.
@@ -1960,6 +2048,11 @@ mod tests {
         let (_, y, _) = floor_hit(512.0, 384.0, 1024.0, 768.0).unwrap();
         assert!((y + 48.0 - 1.7 * 48.0 / 3.7).abs() < 1e-9, "{y}");
         assert!(floor_hit(512.0, 767.5, 1024.0, 768.0).is_none());
+        // The room camera sees the far wall at the centre of the view, the floor at the
+        // bottom and the ceiling at the top.
+        assert_eq!(room_hit(512.0, 384.0, 1024.0, 768.0).map(|r| r.0), Some(2));
+        assert_eq!(room_hit(512.0, 0.5, 1024.0, 768.0).map(|r| r.0), Some(0));
+        assert_eq!(room_hit(512.0, 767.5, 1024.0, 768.0).map(|r| r.0), Some(1));
         // CLAMP_TO_EDGE never reads the border.
         assert_eq!(
             linear_axis(-3.0, 64, Wrap::ClampToEdge),
