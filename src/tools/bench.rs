@@ -794,6 +794,41 @@ fn lightmap_texel(i: usize, j: usize) -> [u8; 3] {
     [l, 0.9 * l, 0.7 * l + 0.05].map(|c| (255.0 * c.min(1.0)) as u8)
 }
 
+/// bench.c's volume_setup voxels: 128³ RGBA, x fastest, classified as the C program
+/// classifies them (in its order of f64 operations).
+fn volume_voxels() -> Vec<[u8; 4]> {
+    const BLOB: [[f64; 4]; 3] = [
+        [0.35, 0.4, 0.45, 0.14],
+        [0.65, 0.55, 0.4, 0.18],
+        [0.5, 0.6, 0.68, 0.11],
+    ];
+    let n = 128usize;
+    (0..n * n * n)
+        .map(|idx| {
+            let (i, j, k) = (idx % n, idx / n % n, idx / (n * n));
+            let c = |v: usize| (v as f64 + 0.5) / n as f64;
+            let (x, y, z) = (c(i), c(j), c(k));
+            let r = ((x - 0.5) * (x - 0.5) + (y - 0.5) * (y - 0.5) + (z - 0.5) * (z - 0.5)).sqrt();
+            let mut d = 0.0;
+            for b in BLOB {
+                let (dx, dy, dz) = (x - b[0], y - b[1], z - b[2]);
+                d += (-(dx * dx + dy * dy + dz * dz) / (b[3] * b[3])).exp();
+            }
+            d += 0.35 * (-(r - 0.42) * (r - 0.42) / 0.0008).exp();
+            if r > 0.48 {
+                d = 0.0;
+            }
+            let d = f64::min(1.0, d);
+            [
+                (255.0 * f64::min(1.0, 0.3 + 0.9 * d)) as u8,
+                (255.0 * f64::min(1.0, 1.2 * d * d)) as u8,
+                (255.0 * (0.8 - 0.6 * d)) as u8,
+                (255.0 * 0.09 * d) as u8,
+            ]
+        })
+        .collect()
+}
+
 /// bench.c's smooth_vertex colour of layer k at a window position.
 fn smooth(k: u32, x: f64, y: f64, w: f64, h: f64) -> [f64; 3] {
     let c = [x / w, y / h, 1.0 - 0.5 * (x / w + y / h)];
@@ -989,6 +1024,76 @@ pub fn exact(sc: &Scene) -> Option<Img> {
                 let base = bricks.sample(s, t, rho);
                 let light = bilinear(|i, j| lm[j * 64 + i], 64, Wrap::ClampToEdge, [0.0; 3], a, b);
                 std::array::from_fn(|c| base[c] * light[c])
+            })
+        }
+        // The volume: glOrtho(±0.9) over the window, PARAM slice quads of ±0.87 from far
+        // to near, texture coordinates the eye position under the texture matrix
+        // T(1/2) S(0.6) R(35°, (0.4, 1, 0.2)); LINEAR in 3D, CLAMP_TO_EDGE, REPLACE, each
+        // slice blended SRC_ALPHA, ONE_MINUS_SRC_ALPHA into the 8-bit colour buffer.
+        "tx_volume" => {
+            let vox = volume_voxels();
+            let slices = sc.param.max(1);
+            let (ax, ay, az) = {
+                let l = (0.4f64 * 0.4 + 1.0 + 0.2 * 0.2).sqrt();
+                (0.4 / l, 1.0 / l, 0.2 / l)
+            };
+            let (sn, cs) = 35f64.to_radians().sin_cos();
+            let ic = 1.0 - cs;
+            let rot = [
+                [
+                    ax * ax * ic + cs,
+                    ax * ay * ic - az * sn,
+                    ax * az * ic + ay * sn,
+                ],
+                [
+                    ay * ax * ic + az * sn,
+                    ay * ay * ic + cs,
+                    ay * az * ic - ax * sn,
+                ],
+                [
+                    ax * az * ic - ay * sn,
+                    ay * az * ic + ax * sn,
+                    az * az * ic + cs,
+                ],
+            ];
+            let clear = f32s([0.05, 0.05, 0.1]).map(|c| f64::from(unorm8(c)) / 255.0);
+            Box::new(move |x, y| {
+                let e = 0.87;
+                let (xe, ye) = (-0.9 + 1.8 * x / w, -0.9 + 1.8 * y / h);
+                let mut dst = clear;
+                if xe.abs() > e || ye.abs() > e {
+                    return dst;
+                }
+                for k in 0..slices {
+                    let ze = -e + 2.0 * e * (f64::from(k) + 0.5) / f64::from(slices);
+                    let p = [xe, ye, ze];
+                    let tc: [f64; 3] = std::array::from_fn(|r| 0.5 + 0.6 * dot3(rot[r], p));
+                    let ax: [(usize, usize, f64); 3] = std::array::from_fn(|a| {
+                        let (i0, i1, f) = linear_axis(tc[a], 128, Wrap::ClampToEdge);
+                        (i0.unwrap_or(0), i1.unwrap_or(0), f)
+                    });
+                    let mut texel = [0.0f64; 4];
+                    for corner in 0..8 {
+                        let pick = |a: usize| {
+                            let (i0, i1, f) = ax[a];
+                            if corner >> a & 1 == 1 {
+                                (i1, f)
+                            } else {
+                                (i0, 1.0 - f)
+                            }
+                        };
+                        let ((i, wi), (j, wj), (kk, wk)) = (pick(0), pick(1), pick(2));
+                        let v = vox[(kk * 128 + j) * 128 + i];
+                        for c in 0..4 {
+                            texel[c] += wi * wj * wk * f64::from(v[c]) / 255.0;
+                        }
+                    }
+                    let a = texel[3];
+                    dst = std::array::from_fn(|c| {
+                        f64::from(unorm8(texel[c] * a + dst[c] * (1.0 - a))) / 255.0
+                    });
+                }
+                dst
             })
         }
         // A quad with s from -1.487 to 2.513 and t from -1.243 to 1.757, REPLACE.
@@ -2040,6 +2145,11 @@ mod tests {
         assert!(exact(&scene("w", "tx_wrap", 8, 6, 2)).is_some());
         assert!(exact(&scene("l", "tx_fill", 8, 6, 1)).is_some());
         assert!(exact(&scene("s", "tx_shadow", 8, 6, 0)).is_none());
+        // The volume's ball of data: empty at the corners, opaque-ish at the blobs.
+        let vox = volume_voxels();
+        assert_eq!(vox[0], [76, 0, 204, 0]);
+        let centre = vox[(58 * 128 + 51) * 128 + 45]; // the first blob, (0.35, 0.4, 0.45)
+        assert!(centre[3] >= 20, "{centre:?}");
         assert!(exact(&scene("a", "tx_text_alpha", 32, 48, 0)).is_some());
         // The floor camera looks 4.4° down: the bottom of the view meets the ground about
         // 2.5 m ahead, the centre 23 m ahead, the top row sees sky.
