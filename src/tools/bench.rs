@@ -144,7 +144,40 @@ pub fn scenes() -> Vec<Scene> {
         scene("upload_1024", "upload", 512, 512, 1024),
         scene("upload_2048", "upload", 512, 512, 2048),
         scene("readpixels_1080p", "readpixels", 1920, 1080, 0),
+        // Issue 15's texturing states, written as the texture-mapping lecture's
+        // applications use them (bench.c's tx_* scenes).
+        scene("tx_dot3", "tx_dot3", 1024, 768, 1),
+        scene("tx_cubemap", "tx_cubemap", 1024, 768, 0),
+        scene("tx_shadow", "tx_shadow", 1024, 768, 0),
+        scene("tx_volume", "tx_volume", 256, 256, 128),
+        scene("tx_wrap_clamp", "tx_wrap", 1024, 768, 0),
+        scene("tx_wrap_border", "tx_wrap", 1024, 768, 1),
+        scene("tx_wrap_mirror", "tx_wrap", 1024, 768, 2),
+        scene("tx_multitex", "tx_multitex", 1024, 768, 0),
+        scene("tx_tris_200k", "tx_tris", 1024, 1024, 200_000),
+        scene("tx_floor", "tx_floor", 1024, 768, 0),
+        scene("tx_displace", "tx_displace", 1024, 768, 0),
+        scene("tx_sphere", "tx_sphere", 1024, 768, 0),
+        scene("tx_fill_luminance", "tx_fill", 1024, 768, 0),
+        scene("tx_fill_intensity", "tx_fill", 1024, 768, 1),
+        scene("tx_text_alpha", "tx_text_alpha", 1024, 768, 0),
     ]
+}
+
+/// A scene as `--quick` runs it: the texturing scenes (tx_*, whose frames take tens of
+/// milliseconds and hundreds on softpipe) at half the width and height, with a quarter of
+/// the triangles and half the volume slices; the others unchanged.
+pub fn quick(mut s: Scene) -> Scene {
+    if s.scene.starts_with("tx_") {
+        s.width = (s.width / 2).max(1);
+        s.height = (s.height / 2).max(1);
+        match s.scene {
+            "tx_tris" => s.param /= 4,
+            "tx_volume" => s.param /= 2,
+            _ => {}
+        }
+    }
+    s
 }
 
 /// The scaling series: the frame size (tex_persp) and the triangle count (tris) growing
@@ -211,7 +244,7 @@ const USAGE: &str =
     "usage: softgl bench [--quick] [--scenes RE] [--reps N] [--threads N] [--out DIR]
 Runs the benchmark scenes on softgl (every SOFTGL_QUALITY), Mesa llvmpipe and softpipe,
 alternating, and writes DIR/bench.md and DIR/bench.png (default DIR: bench-out).
-  --quick      one rep, two frames, two scaling steps (a smoke test)
+  --quick      one rep, two frames, two scaling steps, tx_* scenes at half size (a smoke test)
   --scenes RE  only scenes whose name matches RE (alternatives with |, ^ and $ anchors)
   --reps N     runs of each scene on each renderer (default 3)
   --threads N  SOFTGL_THREADS and LP_NUM_THREADS (default 2)";
@@ -431,6 +464,13 @@ impl Texture {
                 };
             }
         }
+        Texture::from_level0(size, l0, mip)
+    }
+
+    /// A square RGB level 0 (bottom row first) and, when `mip`, the levels below it,
+    /// each the rounded 2×2 box of the one before (bench.c's texture_halve and
+    /// upload_levels).
+    fn from_level0(size: usize, l0: Vec<u8>, mip: bool) -> Texture {
         let mut levels = vec![(size, l0)];
         while mip && levels.last().unwrap().0 > 1 {
             let (s, src) = levels.last().unwrap();
@@ -533,6 +573,262 @@ fn with_rho(st: impl Fn(f64, f64) -> (f64, f64), x: f64, y: f64, size: f64) -> (
     (s, t, rho)
 }
 
+/// A wrap mode of the tx_* scenes' exact references.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Wrap {
+    Repeat,
+    Clamp,
+    ClampToEdge,
+    ClampToBorder,
+    MirroredRepeat,
+}
+
+/// GL_LINEAR along one axis of `n` texels (spec 3.8.7 and 3.8.8; for the edges as Mesa
+/// reads them): the two texel indices (`None`: the border colour) and the weight of the
+/// second.
+fn linear_axis(s: f64, n: usize, wrap: Wrap) -> (Option<usize>, Option<usize>, f64) {
+    let nf = n as f64;
+    let u = match wrap {
+        Wrap::Repeat => s,
+        Wrap::Clamp => s.clamp(0.0, 1.0),
+        Wrap::ClampToEdge => s.clamp(0.5 / nf, 1.0 - 0.5 / nf),
+        Wrap::ClampToBorder => s.clamp(-0.5 / nf, 1.0 + 0.5 / nf),
+        // The mirrored coordinate, then the indices clamped to the edge.
+        Wrap::MirroredRepeat => {
+            let f = s.floor();
+            if (f as i64) & 1 == 1 {
+                1.0 - (s - f)
+            } else {
+                s - f
+            }
+        }
+    } * nf
+        - 0.5;
+    let i0 = u.floor();
+    let (a, i0, n) = (u - i0, i0 as i64, n as i64);
+    let index = |i: i64| match wrap {
+        Wrap::Repeat => Some(i.rem_euclid(n) as usize),
+        Wrap::MirroredRepeat | Wrap::ClampToEdge => Some(i.clamp(0, n - 1) as usize),
+        Wrap::Clamp | Wrap::ClampToBorder => (0..n).contains(&i).then_some(i as usize),
+    };
+    (index(i0), index(i0 + 1), a)
+}
+
+/// GL_LINEAR of an `n`² texture given texel by texel (column, row from the bottom).
+fn bilinear(
+    texel: impl Fn(usize, usize) -> [f64; 3],
+    n: usize,
+    wrap: Wrap,
+    border: [f64; 3],
+    s: f64,
+    t: f64,
+) -> [f64; 3] {
+    let (i0, i1, a) = linear_axis(s, n, wrap);
+    let (j0, j1, b) = linear_axis(t, n, wrap);
+    let at = |i: Option<usize>, j: Option<usize>| match (i, j) {
+        (Some(i), Some(j)) => texel(i, j),
+        _ => border,
+    };
+    let (t00, t10, t01, t11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
+    std::array::from_fn(|c| {
+        (1.0 - a) * (1.0 - b) * t00[c]
+            + a * (1.0 - b) * t10[c]
+            + (1.0 - a) * b * t01[c]
+            + a * b * t11[c]
+    })
+}
+
+/// bench.c's lum_setup texel (the tx_fill scenes' one channel), 0..=255.
+fn lum_texel(i: usize, j: usize) -> u8 {
+    let k = if ((i >> 3) ^ (j >> 3)) & 1 == 1 {
+        220
+    } else {
+        90
+    };
+    ((i * 255 / 255) * k / 255 + j % 7) as u8
+}
+
+/// bench.c's bricks texel (RGB, 0..=255) of an s² texture.
+fn brick_texel(i: usize, j: usize, s: usize) -> [u8; 3] {
+    let (bh, bw) = (s / 4, s / 2);
+    let row = j / bh;
+    let (x, y) = ((i + (row & 1) * bw / 2) % bw, j % bh);
+    let n = (i * 37 + j * 91 + (i * j) % 17) % 23;
+    let c = if x < s / 64 + 1 || y < s / 64 + 1 {
+        [170 + n, 165 + n, 150 + n]
+    } else {
+        [150 + 2 * n + 8 * (row % 3), 60 + n, 40 + n]
+    };
+    c.map(|v| v as u8)
+}
+
+/// bench.c's dot3_setup normal-map texel (n/2 + 1/2 in RGB, 0..=255) of an s² texture,
+/// in the C program's order of f64 operations.
+fn normal_texel(i: usize, j: usize, s: usize) -> [u8; 3] {
+    use std::f64::consts::PI;
+    let (bh, bw) = (s / 4, s / 2);
+    let row = j / bh;
+    let x = (i + (row & 1) * bw / 2) % bw;
+    let (xf, yf, bwf, bhf) = (x as f64, (j % bh) as f64, bw as f64, bh as f64);
+    let dx = (PI * xf / bwf).sin();
+    let dy = (PI * yf / bhf).sin();
+    let gx = PI / bwf * (PI * xf / bwf).cos() * dy * 6.0 + 0.3 * (i as f64 * 0.4).cos();
+    let gy = PI / bhf * (PI * yf / bhf).cos() * dx * 6.0 + 0.3 * (j as f64 * 0.3).sin();
+    let l = (gx * gx + gy * gy + 1.0).sqrt();
+    [-gx / l, -gy / l, 1.0 / l].map(|v| (127.5 + 127.0 * v) as u8)
+}
+
+/// bench.c's dot3_vertex colour: the light vector at window (x, y), n/2 + 1/2.
+fn dot3_light(x: f64, y: f64, w: f64, h: f64) -> [f64; 3] {
+    let (lx, ly, lz) = (0.3 * w - x, 0.65 * h - y, 0.4 * w);
+    let l = (lx * lx + ly * ly + lz * lz).sqrt();
+    [0.5 + 0.5 * lx / l, 0.5 + 0.5 * ly / l, 0.5 + 0.5 * lz / l]
+}
+
+/// bench.c's text_alpha_setup font texel (GL_ALPHA, 0 or 255) of its 256² texture.
+fn font_alpha(i: usize, j: usize) -> u8 {
+    let (g, x, y) = ((j / 16) * 16 + i / 16, i % 16, j % 16);
+    let h = (g as u32).wrapping_mul(2_654_435_761);
+    let on = x > 1 && x < 14 && y > 1 && y < 14 && (h >> ((x / 2 + 3 * (y / 3)) & 31)) & 1 == 1;
+    if on { 255 } else { 0 }
+}
+
+/// bench.c's floor_setup texel (RGB) of its 512² floor-tile texture.
+fn floor_texel(i: usize, j: usize) -> [u8; 3] {
+    let tile = ((i / 128) + (j / 128)) & 1 == 1;
+    let grout = i % 128 < 4 || j % 128 < 4;
+    let n2 = (i * 131 + j * 71 + ((i >> 2) * (j >> 2)) % 29) % 41;
+    let v = if grout {
+        60 + n2 / 2
+    } else {
+        (if tile { 180 } else { 120 }) + n2
+    };
+    [v, v * 9 / 10, v * 7 / 10 + if tile { 0 } else { 30 }].map(|c| c as u8)
+}
+
+type V3 = [f64; 3];
+
+fn sub3(a: V3, b: V3) -> V3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn dot3(a: V3, b: V3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn cross3(a: V3, b: V3) -> V3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// The world direction of the ray through window (x, y) of a camera set by
+/// gluPerspective(fovy, w/h, …) and gluLookAt(eye, centre, z up), scaled to eye-space
+/// z = −1 (so a point eye + k·d is at eye depth k).
+fn camera_ray(eye: V3, centre: V3, fovy: f64, x: f64, y: f64, w: f64, h: f64) -> V3 {
+    let norm = |a: V3| a.map(|c| c / dot3(a, a).sqrt());
+    let f = norm(sub3(centre, eye));
+    let s = norm(cross3(f, [0.0, 0.0, 1.0]));
+    let u = cross3(s, f);
+    let ty = (fovy / 2.0).to_radians().tan();
+    let (dx, dy) = ((2.0 * x / w - 1.0) * ty * w / h, (2.0 * y / h - 1.0) * ty);
+    std::array::from_fn(|c| dx * s[c] + dy * u[c] + f[c])
+}
+
+/// Where the pixel-centre ray of bench.c's tx_floor camera (gluPerspective(60, w/h, 0.1,
+/// 200), gluLookAt from (0, −48, 1.7) to (0, 0, −2), z up) meets the ground z = 0, if in
+/// front of the camera: the point's x, y and its eye-space depth.
+fn floor_hit(x: f64, y: f64, w: f64, h: f64) -> Option<(f64, f64, f64)> {
+    let eye = [0.0, -48.0, 1.7];
+    let d = camera_ray(eye, [0.0, 0.0, -2.0], 60.0, x, y, w, h);
+    if d[2] >= 0.0 {
+        return None;
+    }
+    let k = -eye[2] / d[2];
+    Some((eye[0] + k * d[0], eye[1] + k * d[1], k))
+}
+
+/// bench.c's multitex_setup surfaces (origin, u, v): floor, ceiling, far, left, right
+/// and near walls, each facing into the room.
+const ROOM: [[V3; 3]; 6] = [
+    [[-4.0, -4.0, -1.5], [8.0, 0.0, 0.0], [0.0, 8.0, 0.0]],
+    [[-4.0, 4.0, 1.5], [8.0, 0.0, 0.0], [0.0, -8.0, 0.0]],
+    [[-4.0, 4.0, -1.5], [8.0, 0.0, 0.0], [0.0, 0.0, 3.0]],
+    [[-4.0, -4.0, -1.5], [0.0, 8.0, 0.0], [0.0, 0.0, 3.0]],
+    [[4.0, 4.0, -1.5], [0.0, -8.0, 0.0], [0.0, 0.0, 3.0]],
+    [[4.0, -4.0, -1.5], [-8.0, 0.0, 0.0], [0.0, 0.0, 3.0]],
+];
+
+/// Where the pixel-centre ray of bench.c's tx_multitex camera (gluPerspective(75, w/h,
+/// 0.1, 20), gluLookAt from (−0.6, −3.2, 0.1) to (0.5, 4, −0.3)) meets the room: the
+/// surface and the position (a, b) ∈ [0, 1]² along its u and v.
+fn room_hit(x: f64, y: f64, w: f64, h: f64) -> Option<(usize, f64, f64)> {
+    let eye = [-0.6, -3.2, 0.1];
+    let d = camera_ray(eye, [0.5, 4.0, -0.3], 75.0, x, y, w, h);
+    let mut best: Option<(f64, usize, f64, f64)> = None;
+    for (i, [o, u, v]) in ROOM.iter().enumerate() {
+        let n = cross3(*u, *v);
+        let facing = dot3(n, d);
+        if facing >= 0.0 {
+            continue; // culled (or edge-on)
+        }
+        let k = dot3(n, sub3(*o, eye)) / facing;
+        let r = sub3(std::array::from_fn(|c| eye[c] + k * d[c]), *o);
+        let (a, b) = (dot3(r, *u) / dot3(*u, *u), dot3(r, *v) / dot3(*v, *v));
+        let inside = (0.0..=1.0).contains(&a) && (0.0..=1.0).contains(&b);
+        if inside && (0.1..=20.0).contains(&k) && best.is_none_or(|bk| k < bk.0) {
+            best = Some((k, i, a, b));
+        }
+    }
+    best.map(|(_, i, a, b)| (i, a, b))
+}
+
+/// bench.c's multitex_setup lightmap texel (RGB) of its 64² lightmap.
+fn lightmap_texel(i: usize, j: usize) -> [u8; 3] {
+    let (x, y) = ((i as f64 + 0.5) / 64.0, (j as f64 + 0.5) / 64.0);
+    let a = (-((x - 0.3) * (x - 0.3) + (y - 0.6) * (y - 0.6)) / 0.03).exp();
+    let b = (-((x - 0.75) * (x - 0.75) + (y - 0.35) * (y - 0.35)) / 0.05).exp();
+    let l = 0.18 + 0.9 * a + 0.7 * b;
+    [l, 0.9 * l, 0.7 * l + 0.05].map(|c| (255.0 * c.min(1.0)) as u8)
+}
+
+/// bench.c's volume_setup voxels: 128³ RGBA, x fastest, classified as the C program
+/// classifies them (in its order of f64 operations).
+fn volume_voxels() -> Vec<[u8; 4]> {
+    const BLOB: [[f64; 4]; 3] = [
+        [0.35, 0.4, 0.45, 0.14],
+        [0.65, 0.55, 0.4, 0.18],
+        [0.5, 0.6, 0.68, 0.11],
+    ];
+    let n = 128usize;
+    (0..n * n * n)
+        .map(|idx| {
+            let (i, j, k) = (idx % n, idx / n % n, idx / (n * n));
+            let c = |v: usize| (v as f64 + 0.5) / n as f64;
+            let (x, y, z) = (c(i), c(j), c(k));
+            let r = ((x - 0.5) * (x - 0.5) + (y - 0.5) * (y - 0.5) + (z - 0.5) * (z - 0.5)).sqrt();
+            let mut d = 0.0;
+            for b in BLOB {
+                let (dx, dy, dz) = (x - b[0], y - b[1], z - b[2]);
+                d += (-(dx * dx + dy * dy + dz * dz) / (b[3] * b[3])).exp();
+            }
+            d += 0.35 * (-(r - 0.42) * (r - 0.42) / 0.0008).exp();
+            if r > 0.48 {
+                d = 0.0;
+            }
+            let d = f64::min(1.0, d);
+            [
+                (255.0 * f64::min(1.0, 0.3 + 0.9 * d)) as u8,
+                (255.0 * f64::min(1.0, 1.2 * d * d)) as u8,
+                (255.0 * (0.8 - 0.6 * d)) as u8,
+                (255.0 * 0.09 * d) as u8,
+            ]
+        })
+        .collect()
+}
+
 /// bench.c's smooth_vertex colour of layer k at a window position.
 fn smooth(k: u32, x: f64, y: f64, w: f64, h: f64) -> [f64; 3] {
     let c = [x / w, y / h, 1.0 - 0.5 * (x / w + y / h)];
@@ -621,6 +917,220 @@ pub fn exact(sc: &Scene) -> Option<Img> {
                     });
                 }
                 dst
+            })
+        }
+        // The DOT3 wall: each grid quad's colour interpolated over its two triangles, cut
+        // along v0–v2 as llvmpipe (and softgl after it) cut quads that need no clipping
+        // (softpipe cuts along v1–v3: the spec leaves the cut to the implementation).
+        // Both textures are sampled at texel centres (one texel a pixel, λ = 0:
+        // magnification), so LINEAR returns texel (x mod 256, y mod 256) of level 0.
+        "tx_dot3" if sc.width == 1024 && sc.height.is_multiple_of(12) => {
+            let (qw, qh) = (w / 16.0, h / 12.0);
+            Box::new(move |x, y| {
+                let (x0, y0) = ((x / qw).floor() * qw, (y / qh).floor() * qh);
+                let (px, py) = ((x - x0) / qw, (y - y0) / qh);
+                let c0 = dot3_light(x0, y0, w, h);
+                let c2 = dot3_light(x0 + qw, y0 + qh, w, h);
+                let prim: [f64; 3] = if py <= px {
+                    let c1 = dot3_light(x0 + qw, y0, w, h);
+                    std::array::from_fn(|k| c0[k] * (1.0 - px) + c1[k] * (px - py) + c2[k] * py)
+                } else {
+                    let c3 = dot3_light(x0, y0 + qh, w, h);
+                    std::array::from_fn(|k| c0[k] * (1.0 - py) + c2[k] * px + c3[k] * (py - px))
+                };
+                let (i, j) = (x as usize % 256, y as usize % 256);
+                let n = normal_texel(i, j, 256).map(|v| f64::from(v) / 255.0);
+                let base = brick_texel(i, j, 256).map(|v| f64::from(v) / 255.0);
+                let dot = (0..3).map(|k| (n[k] - 0.5) * (prim[k] - 0.5)).sum::<f64>();
+                let d = (4.0 * dot).clamp(0.0, 1.0);
+                base.map(|b| d * b)
+            })
+        }
+        // A screen of glyphs over the smooth background (stored in 8 bits), 16×24-pixel
+        // cells of 16² texels: one texel a pixel across (at texel centres), 2/3 of one
+        // down. MODULATE gives the line's colour with the texel's alpha, blended
+        // SRC_ALPHA, ONE_MINUS_SRC_ALPHA.
+        "tx_text_alpha" if sc.width.is_multiple_of(16) && sc.height.is_multiple_of(24) => {
+            Box::new(move |x, y| {
+                let (col, row) = ((x / 16.0).floor(), ((h - y) / 24.0).floor());
+                let g = ((row as usize) * 31 + (col as usize) * 7) % 256;
+                let (s0, t0) = ((g % 16) as f64 / 16.0, (g / 16) as f64 / 16.0);
+                let (x0, y0) = (col * 16.0, h - row * 24.0 - 24.0);
+                let s = s0 + (x - x0) / 16.0 / 16.0;
+                let t = t0 + 1.0 / 16.0 - (y - y0) / 24.0 / 16.0;
+                let texel = |i, j| [f64::from(font_alpha(i, j)) / 255.0; 3];
+                let a = bilinear(texel, 256, Wrap::ClampToEdge, [0.0; 3], s, t)[0];
+                let k = row as usize % 3;
+                let line =
+                    [0, 1, 2].map(|c| f64::from(0.6f32 + 0.4f32 * f32::from(u8::from(k == c))));
+                let bg = smooth(2, x, y, w, h).map(|c| f64::from(unorm8(c)) / 255.0);
+                std::array::from_fn(|c| line[c] * a + bg[c] * (1.0 - a))
+            })
+        }
+        // The game floor: the ground where the ray meets it inside the 100 m square and
+        // the view volume, else the clear colour; the vertex colours and the texture
+        // coordinates are affine on the ground, so perspective-correct interpolation
+        // gives them exactly, ρ from their exact derivatives.
+        "tx_floor" => {
+            let mut l0 = vec![0u8; 512 * 512 * 3];
+            for (n, p) in l0.chunks_exact_mut(3).enumerate() {
+                p.copy_from_slice(&floor_texel(n % 512, n / 512));
+            }
+            let tex = Texture::from_level0(512, l0, true);
+            let sky = f32s([0.45, 0.6, 0.85]);
+            Box::new(move |x, y| {
+                let Some((_, py, _)) = floor_hit(x, y, w, h)
+                    .filter(|&(px, py, k)| px.abs() <= 50.0 && py.abs() <= 50.0 && k <= 200.0)
+                else {
+                    return sky;
+                };
+                let st = |x, y| {
+                    floor_hit(x, y, w, h)
+                        .map_or((f64::NAN, f64::NAN), |(a, b, _)| (a / 2.0, b / 2.0))
+                };
+                let (s, t, rho) = with_rho(st, x, y, 512.0);
+                let c = tex.sample(s, t, rho);
+                let d = 1.0 - 0.6 * (py + 50.0) / 100.0;
+                let v = [d, d, d * 0.95 + 0.05];
+                std::array::from_fn(|k| v[k] * c[k])
+            })
+        }
+        // The room: the surface the ray meets, the bricks (unit 0, a repeat a metre,
+        // trilinear, ρ from the exact derivatives) times the lightmap (unit 1, once over
+        // the surface, LINEAR, CLAMP_TO_EDGE), both MODULATE over white.
+        "tx_multitex" => {
+            let mut l0 = vec![0u8; 256 * 256 * 3];
+            for (n, p) in l0.chunks_exact_mut(3).enumerate() {
+                p.copy_from_slice(&brick_texel(n % 256, n / 256, 256));
+            }
+            let bricks = Texture::from_level0(256, l0, true);
+            let lm: Vec<[f64; 3]> = (0..64 * 64)
+                .map(|n| lightmap_texel(n % 64, n / 64).map(|c| f64::from(c) / 255.0))
+                .collect();
+            Box::new(move |x, y| {
+                let Some((i, a, b)) = room_hit(x, y, w, h) else {
+                    return [0.0; 3];
+                };
+                let [_, u, v] = ROOM[i];
+                let (su, sv) = (dot3(u, u).sqrt(), dot3(v, v).sqrt());
+                // Unit 0's coordinates on the surface the pixel centre is on.
+                let st = |x, y| {
+                    let (a, b) = room_hit(x, y, w, h)
+                        .filter(|r| r.0 == i)
+                        .map_or((a, b), |r| (r.1, r.2));
+                    (a * su, b * sv)
+                };
+                let (s, t, rho) = with_rho(st, x, y, 256.0);
+                let base = bricks.sample(s, t, rho);
+                let light = bilinear(|i, j| lm[j * 64 + i], 64, Wrap::ClampToEdge, [0.0; 3], a, b);
+                std::array::from_fn(|c| base[c] * light[c])
+            })
+        }
+        // The volume: glOrtho(±0.9) over the window, PARAM slice quads of ±0.87 from far
+        // to near, texture coordinates the eye position under the texture matrix
+        // T(1/2) S(0.6) R(35°, (0.4, 1, 0.2)); LINEAR in 3D, CLAMP_TO_EDGE, REPLACE, each
+        // slice blended SRC_ALPHA, ONE_MINUS_SRC_ALPHA into the 8-bit colour buffer.
+        "tx_volume" => {
+            let vox = volume_voxels();
+            let slices = sc.param.max(1);
+            let (ax, ay, az) = {
+                let l = (0.4f64 * 0.4 + 1.0 + 0.2 * 0.2).sqrt();
+                (0.4 / l, 1.0 / l, 0.2 / l)
+            };
+            let (sn, cs) = 35f64.to_radians().sin_cos();
+            let ic = 1.0 - cs;
+            let rot = [
+                [
+                    ax * ax * ic + cs,
+                    ax * ay * ic - az * sn,
+                    ax * az * ic + ay * sn,
+                ],
+                [
+                    ay * ax * ic + az * sn,
+                    ay * ay * ic + cs,
+                    ay * az * ic - ax * sn,
+                ],
+                [
+                    ax * az * ic - ay * sn,
+                    ay * az * ic + ax * sn,
+                    az * az * ic + cs,
+                ],
+            ];
+            let clear = f32s([0.05, 0.05, 0.1]).map(|c| f64::from(unorm8(c)) / 255.0);
+            Box::new(move |x, y| {
+                let e = 0.87;
+                let (xe, ye) = (-0.9 + 1.8 * x / w, -0.9 + 1.8 * y / h);
+                let mut dst = clear;
+                if xe.abs() > e || ye.abs() > e {
+                    return dst;
+                }
+                for k in 0..slices {
+                    let ze = -e + 2.0 * e * (f64::from(k) + 0.5) / f64::from(slices);
+                    let p = [xe, ye, ze];
+                    let tc: [f64; 3] = std::array::from_fn(|r| 0.5 + 0.6 * dot3(rot[r], p));
+                    let ax: [(usize, usize, f64); 3] = std::array::from_fn(|a| {
+                        let (i0, i1, f) = linear_axis(tc[a], 128, Wrap::ClampToEdge);
+                        (i0.unwrap_or(0), i1.unwrap_or(0), f)
+                    });
+                    let mut texel = [0.0f64; 4];
+                    for corner in 0..8 {
+                        let pick = |a: usize| {
+                            let (i0, i1, f) = ax[a];
+                            if corner >> a & 1 == 1 {
+                                (i1, f)
+                            } else {
+                                (i0, 1.0 - f)
+                            }
+                        };
+                        let ((i, wi), (j, wj), (kk, wk)) = (pick(0), pick(1), pick(2));
+                        let v = vox[(kk * 128 + j) * 128 + i];
+                        for c in 0..4 {
+                            texel[c] += wi * wj * wk * f64::from(v[c]) / 255.0;
+                        }
+                    }
+                    let a = texel[3];
+                    dst = std::array::from_fn(|c| {
+                        f64::from(unorm8(texel[c] * a + dst[c] * (1.0 - a))) / 255.0
+                    });
+                }
+                dst
+            })
+        }
+        // A quad with s from -1.487 to 2.513 and t from -1.243 to 1.757, REPLACE.
+        "tx_wrap" => {
+            let wrap = match sc.param {
+                0 => Wrap::Clamp,
+                1 => Wrap::ClampToBorder,
+                2 => Wrap::MirroredRepeat,
+                _ => return None,
+            };
+            let tex = Texture::new(64, false);
+            let border = f32s([0.81, 0.21, 0.61]);
+            Box::new(move |x, y| {
+                let texels = &tex.levels[0].1;
+                let texel = |i: usize, j: usize| {
+                    let p = &texels[3 * (j * 64 + i)..][..3];
+                    [p[0], p[1], p[2]].map(|c| f64::from(c) / 255.0)
+                };
+                let (s, t) = (-1.487 + 4.0 * x / w, -1.243 + 3.0 * y / h);
+                bilinear(texel, 64, wrap, border, s, t)
+            })
+        }
+        // s = 0.1 + x / 1024, t = 0.2 + y / 1024 over a 256² one-channel texture,
+        // MODULATE with lum_colour (LUMINANCE and INTENSITY give one RGB).
+        "tx_fill" if sc.param <= 1 => {
+            let colour = f32s([0.9, 0.75, 0.55]);
+            Box::new(move |x, y| {
+                let texel = |i, j| [f64::from(lum_texel(i, j)) / 255.0; 3];
+                let l = bilinear(
+                    texel,
+                    256,
+                    Wrap::Repeat,
+                    [0.0; 3],
+                    0.1 + x / 1024.0,
+                    0.2 + y / 1024.0,
+                );
+                std::array::from_fn(|c| colour[c] * l[c])
             })
         }
         _ => return None,
@@ -796,7 +1306,11 @@ pub fn main(args: &[String], lib: &Path) -> Result<(), String> {
     // The quality sweep runs once a scene (rep 0); the default and Mesa every rep.
     let in_rep = |r: Renderer, rep: usize| rep == 0 || !matches!(r, Renderer::Softgl(Some(_)));
 
-    let scenes: Vec<Scene> = scenes().into_iter().filter(|s| wanted(&s.name)).collect();
+    let scenes: Vec<Scene> = scenes()
+        .into_iter()
+        .filter(|s| wanted(&s.name))
+        .map(|s| if opt.quick { quick(s) } else { s })
+        .collect();
     let mut synthetic: Table = BTreeMap::new();
     let mut lecture_tab: Table = BTreeMap::new();
     let programs: Vec<(String, PathBuf)> = lecture::programs(repo)
@@ -1024,7 +1538,11 @@ pub fn report(res: &Results) -> String {
             note,
             sc.width,
             sc.height,
-            if matches!(sc.scene, "tris" | "mesh_list" | "upload") || sc.param > 1 {
+            if matches!(
+                sc.scene,
+                "tris" | "mesh_list" | "upload" | "tx_tris" | "tx_volume"
+            ) || (sc.param > 1 && !matches!(sc.scene, "tx_wrap" | "tx_fill"))
+            {
                 format!(" ({})", sc.param)
             } else {
                 String::new()
@@ -1595,6 +2113,103 @@ mod tests {
         assert!((p[2] + 1.0).abs() < 1e-12);
         let (p, _, t1) = plane_at(512.0, 1024.0, 1024.0, 1024.0);
         assert!((p[2] + 2.15 / 0.15).abs() < 1e-9 && t1 > t0);
+    }
+
+    #[test]
+    fn wrap_modes_follow_the_spec() {
+        // Inside [0, 1] every mode reads the same two texels.
+        for w in [
+            Wrap::Repeat,
+            Wrap::Clamp,
+            Wrap::ClampToBorder,
+            Wrap::MirroredRepeat,
+        ] {
+            assert_eq!(linear_axis(10.75 / 64.0, 64, w), (Some(10), Some(11), 0.25));
+        }
+        // Far outside: GL_CLAMP sits on the edge texel's centre plus half the border,
+        // CLAMP_TO_BORDER on the border alone.
+        assert_eq!(linear_axis(-3.0, 64, Wrap::Clamp), (None, Some(0), 0.5));
+        assert_eq!(
+            linear_axis(-3.0, 64, Wrap::ClampToBorder),
+            (None, Some(0), 0.0)
+        );
+        assert_eq!(linear_axis(4.0, 64, Wrap::Clamp), (Some(63), None, 0.5));
+        // Mirrored: s = 1.25 reads as 0.75, s = -0.25 as 0.25.
+        let m = |s| linear_axis(s, 64, Wrap::MirroredRepeat);
+        assert_eq!(m(1.25), m(0.75));
+        assert_eq!(m(-0.25), m(0.25));
+        // The border colour enters in proportion to its weight.
+        let c = bilinear(|_, _| [1.0; 3], 64, Wrap::Clamp, [0.0; 3], -1.0, 0.5);
+        assert!((c[0] - 0.5).abs() < 1e-12);
+        // The wrap and fill scenes have exact references; their samples miss ties.
+        assert!(exact(&scene("w", "tx_wrap", 8, 6, 2)).is_some());
+        assert!(exact(&scene("l", "tx_fill", 8, 6, 1)).is_some());
+        assert!(exact(&scene("s", "tx_shadow", 8, 6, 0)).is_none());
+        // The volume's ball of data: empty at the corners, opaque-ish at the blobs.
+        let vox = volume_voxels();
+        assert_eq!(vox[0], [76, 0, 204, 0]);
+        let centre = vox[(58 * 128 + 51) * 128 + 45]; // the first blob, (0.35, 0.4, 0.45)
+        assert!(centre[3] >= 20, "{centre:?}");
+        assert!(exact(&scene("a", "tx_text_alpha", 32, 48, 0)).is_some());
+        // The floor camera looks 4.4° down: the bottom of the view meets the ground about
+        // 2.5 m ahead, the centre 23 m ahead, the top row sees sky.
+        let (_, y, _) = floor_hit(512.0, 0.0, 1024.0, 768.0).unwrap();
+        assert!((y + 45.5).abs() < 0.2, "{y}");
+        let (_, y, _) = floor_hit(512.0, 384.0, 1024.0, 768.0).unwrap();
+        assert!((y + 48.0 - 1.7 * 48.0 / 3.7).abs() < 1e-9, "{y}");
+        assert!(floor_hit(512.0, 767.5, 1024.0, 768.0).is_none());
+        // The room camera sees the far wall at the centre of the view, the floor at the
+        // bottom and the ceiling at the top.
+        assert_eq!(room_hit(512.0, 384.0, 1024.0, 768.0).map(|r| r.0), Some(2));
+        assert_eq!(room_hit(512.0, 0.5, 1024.0, 768.0).map(|r| r.0), Some(0));
+        assert_eq!(room_hit(512.0, 767.5, 1024.0, 768.0).map(|r| r.0), Some(1));
+        // CLAMP_TO_EDGE never reads the border.
+        assert_eq!(
+            linear_axis(-3.0, 64, Wrap::ClampToEdge),
+            (Some(0), Some(1), 0.0)
+        );
+        assert_eq!(
+            linear_axis(4.0, 64, Wrap::ClampToEdge),
+            (Some(63), Some(63), 0.0)
+        );
+        // The DOT3 wall's reference holds at the bench's size only (one texel a pixel).
+        assert!(exact(&scene("d", "tx_dot3", 512, 384, 1)).is_none());
+        // The normal map holds unit vectors facing the viewer, to 8-bit precision.
+        for (i, j) in [(0, 0), (17, 200), (100, 63), (255, 255)] {
+            let n = normal_texel(i, j, 256).map(|v| (f64::from(v) - 127.5) / 127.0);
+            let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+            assert!((len - 1.0).abs() < 0.02 && n[2] > 0.5, "{i} {j}: {n:?}");
+        }
+        // Mortar at the texture's corner; the light straight above its own spot.
+        assert_eq!(brick_texel(0, 0, 256), [170, 165, 150]);
+        assert_eq!(
+            dot3_light(0.3 * 1024.0, 0.65 * 768.0, 1024.0, 768.0),
+            [0.5, 0.5, 1.0]
+        );
+    }
+
+    #[test]
+    fn quick_mode_shrinks_only_the_texturing_scenes() {
+        let all = scenes();
+        let q: Vec<Scene> = all.iter().cloned().map(quick).collect();
+        for (a, b) in all.iter().zip(&q) {
+            if a.scene.starts_with("tx_") {
+                assert_eq!(
+                    (b.width * 2, b.height * 2),
+                    (a.width, a.height),
+                    "{}",
+                    a.name
+                );
+                assert!(b.param <= a.param, "{}", a.name);
+            } else {
+                assert_eq!((b.width, b.height, b.param), (a.width, a.height, a.param));
+            }
+        }
+        // The names stay unique: the filter and the report key on them.
+        let mut names: Vec<&str> = all.iter().map(|s| s.name.as_str()).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), all.len());
     }
 
     #[test]
