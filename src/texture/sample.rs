@@ -522,17 +522,11 @@ impl Sampler {
         if list.is_empty() || list.len() > FAST_LEVELS {
             return None;
         }
-        let mut levels = [FastLevel {
-            w: 1,
-            h: 1,
-            tx: &[],
-        }; FAST_LEVELS];
-        for (o, lv) in levels.iter_mut().zip(list) {
-            *o = fast_level(lv)?;
-        }
+        // `fast` means every level is a colour level without border: each is taken
+        // when a pick reads it (gathering all 16 for each span cost more than its use).
         Some(FastLevels {
             smp: self,
-            levels,
+            list,
             last: list.len() - 1,
         })
     }
@@ -778,7 +772,7 @@ const FAST_LEVELS: usize = 16;
 #[derive(Clone, Copy, Debug)]
 pub struct FastLevels<'a> {
     smp: &'a Sampler,
-    levels: [FastLevel<'a>; FAST_LEVELS],
+    list: &'a [Level],
     /// q − level base: the index of the last level.
     last: usize,
 }
@@ -795,10 +789,15 @@ impl<'a> FastLevels<'a> {
         let smp = self.smp;
         let (f, d1, second) = choose_levels(smp, self.last, lambda);
         let second = match second {
-            Some((d2, fr)) => Some((*self.levels.get(d2)?, fr)),
+            Some((d2, fr)) => Some((self.level(d2)?, fr)),
             None => None,
         };
-        Some(FastPick::new(smp, f, *self.levels.get(d1)?, second))
+        Some(FastPick::new(smp, f, self.level(d1)?, second))
+    }
+
+    #[inline(always)]
+    fn level(&self, d: usize) -> Option<FastLevel<'a>> {
+        self.list.get(d).and_then(fast_level)
     }
 
     /// [`FastLevels::pick`] and its sample at each fragment's own λ, for a span: the
@@ -808,7 +807,6 @@ impl<'a> FastLevels<'a> {
     pub fn sample_span(&self, s: &[f32], t: &[f32], lambda: &[f32], out: &mut [[f32; 4]]) {
         let n = out.len().min(s.len()).min(t.len()).min(lambda.len());
         let smp = self.smp;
-        let mut second = [[0.0f32; 4]; SPAN];
         let mut frs = [0.0f32; SPAN];
         let mut i = 0;
         while i < n {
@@ -825,17 +823,26 @@ impl<'a> FastLevels<'a> {
                 j += 1;
             }
             let (run_s, run_t, run) = (&s[i..j], &t[i..j], &mut out[i..j]);
-            let levels = (self.levels.get(d1), d2.map(|d| self.levels.get(d)));
+            let levels = (self.level(d1), d2.map(|d| self.level(d)));
             match levels {
                 (Some(l1), None) => {
-                    FastPick::new(smp, f, *l1, None).sample_span_dyn(run_s, run_t, run)
+                    FastPick::new(smp, f, l1, None).sample_span_dyn(run_s, run_t, run)
                 }
                 (Some(l1), Some(Some(l2))) => {
-                    FastPick::new(smp, f, *l1, None).sample_span_dyn(run_s, run_t, run);
-                    let tmp = &mut second[..j - i];
-                    FastPick::new(smp, f, *l2, None).sample_span_dyn(run_s, run_t, tmp);
-                    for ((o, t2), &fr) in run.iter_mut().zip(tmp.iter()).zip(&frs) {
-                        *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c]);
+                    FastPick::new(smp, f, l1, None).sample_span_dyn(run_s, run_t, run);
+                    // The second level a few fragments at a time (a small scratch).
+                    let p2 = FastPick::new(smp, f, l2, None);
+                    let mut tmp = [[0.0f32; 4]; 16];
+                    let chunks = run
+                        .chunks_mut(16)
+                        .zip(run_s.chunks(16).zip(run_t.chunks(16)));
+                    for (k, (run, (cs, ct))) in chunks.enumerate() {
+                        let tmp = &mut tmp[..run.len()];
+                        p2.sample_span_dyn(cs, ct, tmp);
+                        let frs = &frs[16 * k..];
+                        for ((o, t2), &fr) in run.iter_mut().zip(tmp.iter()).zip(frs) {
+                            *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c]);
+                        }
                     }
                 }
                 // A level beyond the gathered ones (never: d ≤ last): the sampler.
@@ -1083,22 +1090,10 @@ impl<'a> FastPick<'a> {
         for (out, (s0, t0)) in chunks {
             let n = out.len().min(s0.len()).min(t0.len());
             let (out, s, t) = (&mut out[..n], &s0[..n], &t0[..n]);
-            // The special wraps: coordinates folded for the whole span, the span's
-            // filters on them, then the fragments in a border band redone.
-            let (mut fs, mut ft) = ([0.0f32; SPAN], [0.0f32; SPAN]);
-            let mut band = [false; SPAN];
-            let (s, t) = if self.special {
-                let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
-                for i in 0..n {
-                    match self.special_coords(fin(s[i]), fin(t[i])) {
-                        Some((a, b)) => (fs[i], ft[i]) = (a, b),
-                        None => band[i] = true,
-                    }
-                }
-                (&fs[..n], &ft[..n])
-            } else {
-                (s, t)
-            };
+            if self.special {
+                self.special_span::<LINEAR, RS, RT>(s, t, out);
+                continue;
+            }
             let set = |o: &mut [f32; 4], c: [f32; 4]| *o = c;
             level_span::<LINEAR, RS, RT>(&self.first, self.fixed, s, t, out, set);
             if let Some((l2, fr)) = &self.second {
@@ -1109,13 +1104,42 @@ impl<'a> FastPick<'a> {
                 };
                 level_span::<LINEAR, RS, RT>(l2, self.fixed, s, t, out, blend);
             }
-            if self.special && band[..n].contains(&true) {
-                let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
-                let (s0, t0) = (&s0[..n], &t0[..n]);
-                for i in (0..n).filter(|&i| band[i]) {
-                    out[i] = self.border_sample(fin(s0[i]), fin(t0[i]));
-                }
+        }
+    }
+
+    /// [`FastPick::sample_span`] for the special wraps (at most [`SPAN`] fragments):
+    /// coordinates folded for the whole span, the span's filters on them, then the
+    /// fragments in a border band redone.
+    #[inline(never)]
+    fn special_span<const LINEAR: bool, const RS: bool, const RT: bool>(
+        &self,
+        s0: &[f32],
+        t0: &[f32],
+        out: &mut [[f32; 4]],
+    ) {
+        let n = out.len().min(s0.len()).min(t0.len()).min(SPAN);
+        let out = &mut out[..n];
+        let (mut fs, mut ft) = ([0.0f32; SPAN], [0.0f32; SPAN]);
+        let mut band = [false; SPAN];
+        let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
+        for i in 0..n {
+            match self.special_coords(fin(s0[i]), fin(t0[i])) {
+                Some((a, b)) => (fs[i], ft[i]) = (a, b),
+                None => band[i] = true,
             }
+        }
+        let (s, t) = (&fs[..n], &ft[..n]);
+        let set = |o: &mut [f32; 4], c: [f32; 4]| *o = c;
+        level_span::<LINEAR, RS, RT>(&self.first, self.fixed, s, t, out, set);
+        if let Some((l2, fr)) = &self.second {
+            let fr = *fr;
+            let blend = |o: &mut [f32; 4], t2: [f32; 4]| {
+                *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c])
+            };
+            level_span::<LINEAR, RS, RT>(l2, self.fixed, s, t, out, blend);
+        }
+        for i in (0..n).filter(|&i| band[i]) {
+            out[i] = self.border_sample(fin(s0[i]), fin(t0[i]));
         }
     }
 }
