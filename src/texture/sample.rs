@@ -805,6 +805,12 @@ impl<'a> FastLevels<'a> {
     /// run sampled a level at a time by [`FastPick::sample_span`] and the second level
     /// blended in with each fragment's weight — the values of the per-fragment pick.
     pub fn sample_span(&self, s: &[f32], t: &[f32], lambda: &[f32], out: &mut [[f32; 4]]) {
+        let args = (self, (s, t, lambda), out);
+        crate::simd::dispatch(args, levels_span_body, levels_span_avx2)
+    }
+
+    #[inline(always)]
+    fn sample_span_in(&self, s: &[f32], t: &[f32], lambda: &[f32], out: &mut [[f32; 4]]) {
         let n = out.len().min(s.len()).min(t.len()).min(lambda.len());
         let smp = self.smp;
         let mut frs = [0.0f32; SPAN];
@@ -826,10 +832,10 @@ impl<'a> FastLevels<'a> {
             let levels = (self.level(d1), d2.map(|d| self.level(d)));
             match levels {
                 (Some(l1), None) => {
-                    FastPick::new(smp, f, l1, None).sample_span_dyn(run_s, run_t, run)
+                    FastPick::new(smp, f, l1, None).sample_span_dyn_in(run_s, run_t, run)
                 }
                 (Some(l1), Some(Some(l2))) => {
-                    FastPick::new(smp, f, l1, None).sample_span_dyn(run_s, run_t, run);
+                    FastPick::new(smp, f, l1, None).sample_span_dyn_in(run_s, run_t, run);
                     // The second level a few fragments at a time (a small scratch).
                     let p2 = FastPick::new(smp, f, l2, None);
                     let mut tmp = [[0.0f32; 4]; 16];
@@ -838,7 +844,7 @@ impl<'a> FastLevels<'a> {
                         .zip(run_s.chunks(16).zip(run_t.chunks(16)));
                     for (k, (run, (cs, ct))) in chunks.enumerate() {
                         let tmp = &mut tmp[..run.len()];
-                        p2.sample_span_dyn(cs, ct, tmp);
+                        p2.sample_span_dyn_in(cs, ct, tmp);
                         let frs = &frs[16 * k..];
                         for ((o, t2), &fr) in run.iter_mut().zip(tmp.iter()).zip(frs) {
                             *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c]);
@@ -1061,6 +1067,11 @@ impl<'a> FastPick<'a> {
 
     /// [`FastPick::sample_span`] with the filter and wraps of the pick.
     pub fn sample_span_dyn(&self, s: &[f32], t: &[f32], out: &mut [[f32; 4]]) {
+        crate::simd::dispatch((self, (s, t), out), pick_span_body, pick_span_avx2)
+    }
+
+    #[inline(always)]
+    fn sample_span_dyn_in(&self, s: &[f32], t: &[f32], out: &mut [[f32; 4]]) {
         match (self.linear, self.repeat) {
             (false, [false, false]) => self.sample_span::<false, false, false>(s, t, out),
             (false, [false, true]) => self.sample_span::<false, false, true>(s, t, out),
@@ -1209,13 +1220,94 @@ fn level_span<const LINEAR: bool, const RS: bool, const RT: bool>(
     } else {
         addresses!(fast_linear);
     }
-    for (o, (k, &[a, b])) in out.iter_mut().zip(k[..n].iter().zip(&ab[..n])) {
+    // Two fragments at a time (`bilerp2`: one 8-lane operation a step with AVX2), the
+    // odd one alone.
+    let pairs = n / 2;
+    for p in 0..pairs {
+        let (i, j) = (2 * p, 2 * p + 1);
+        let (ki, kj) = (k[i], k[j]);
+        let t = [
+            texel(ki[0]),
+            texel(ki[1]),
+            texel(ki[2]),
+            texel(ki[3]),
+            texel(kj[0]),
+            texel(kj[1]),
+            texel(kj[2]),
+            texel(kj[3]),
+        ];
+        let [oi, oj] = bilerp2(t, [ab[i][0], ab[j][0]], [ab[i][1], ab[j][1]]);
+        then(&mut out[i], oi);
+        then(&mut out[j], oj);
+    }
+    if n % 2 == 1 {
+        let (i, [a, b]) = (n - 1, ab[n - 1]);
+        let ki = k[i];
         then(
-            o,
-            bilerp([texel(k[0]), texel(k[1]), texel(k[2]), texel(k[3])], a, b),
+            &mut out[i],
+            bilerp(
+                [texel(ki[0]), texel(ki[1]), texel(ki[2]), texel(ki[3])],
+                a,
+                b,
+            ),
         );
     }
 }
+
+/// [`bilerp`] of two fragments (texels `t[0..4]` and `t[4..8]`, weights `a[k]`, `b[k]`)
+/// with the channels of both in one 8-lane array: the same IEEE operations per channel
+/// in the same order as `bilerp`, so the same bits, at half the operations where the
+/// lanes are 8 wide.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)]
+fn bilerp2(t: [[u8; 4]; 8], a: [f32; 2], b: [f32; 2]) -> [[f32; 4]; 2] {
+    const INV: f32 = 1.0 / 255.0;
+    // Corner c of fragment f in lanes 4f..4f + 4 of row c.
+    let mut tf = [[0.0f32; 8]; 4];
+    for c in 0..4 {
+        for f in 0..2 {
+            for ch in 0..4 {
+                tf[c][4 * f + ch] = t[4 * f + c][ch] as f32;
+            }
+        }
+    }
+    let (mut wa, mut wb) = ([0.0f32; 8], [0.0f32; 8]);
+    for l in 0..8 {
+        wa[l] = a[l / 4];
+        wb[l] = b[l / 4];
+    }
+    let [t00, t10, t01, t11] = tf;
+    let mut out = [0.0f32; 8];
+    for l in 0..8 {
+        let r0 = t00[l] + wa[l] * (t10[l] - t00[l]);
+        let r1 = t01[l] + wa[l] * (t11[l] - t01[l]);
+        out[l] = (r0 + wb[l] * (r1 - r0)) * INV;
+    }
+    [
+        [out[0], out[1], out[2], out[3]],
+        [out[4], out[5], out[6], out[7]],
+    ]
+}
+
+type LevelsSpanArgs<'a, 'b> = (
+    &'a FastLevels<'b>,
+    (&'a [f32], &'a [f32], &'a [f32]),
+    &'a mut [[f32; 4]],
+);
+
+#[inline(always)]
+fn levels_span_body((levels, (s, t, lambda), out): LevelsSpanArgs<'_, '_>) {
+    levels.sample_span_in(s, t, lambda, out)
+}
+crate::avx2_twin!(fn levels_span_avx2(a: LevelsSpanArgs<'_, '_>) -> () = levels_span_body;);
+
+type PickSpanArgs<'a, 'b> = (&'a FastPick<'b>, (&'a [f32], &'a [f32]), &'a mut [[f32; 4]]);
+
+#[inline(always)]
+fn pick_span_body((pick, (s, t), out): PickSpanArgs<'_, '_>) {
+    pick.sample_span_dyn_in(s, t, out)
+}
+crate::avx2_twin!(fn pick_span_avx2(a: PickSpanArgs<'_, '_>) -> () = pick_span_body;);
 
 fn filter_of(f: GLenum) -> Filter {
     if f == GL_NEAREST {
