@@ -12,7 +12,7 @@
 use super::setup::{in_tile, intersect, pixels_from, snap, tex_coords};
 use super::{DrawState, NATTR, WinVertex};
 use crate::fragment::texturing::TexCoord;
-use crate::framebuffer::TileMut;
+use crate::framebuffer::{TILE, TileMut};
 use crate::state::MAX_TEXTURE_UNITS;
 
 pub struct Sprite {
@@ -72,27 +72,35 @@ impl Sprite {
         let lambdas = state.texturing.lambdas(&tc);
         let zi = crate::fragment::depth_value(self.v.z, state.depth_max);
         let (xw, yw) = (self.v.x, self.v.y);
+        // A row at a time (a row of the tile, at most TILE fragments): the texturing
+        // span stages with the sprite's coordinates, colour sum and fog, then the
+        // fragment operations over the row.
+        let n = (r[2] - r[0]).clamp(0, TILE as i32) as usize;
+        let zs = [zi; TILE];
+        let mut colors = [[0.0f32; 4]; TILE];
+        let mut ss = [0.0f32; TILE];
+        for (i, s) in ss[..n].iter_mut().enumerate() {
+            *s = 0.5 + ((r[0] + i as i32) as f32 + 0.5 - xw) * inv;
+        }
         for y in r[1]..r[3] {
             let t = 0.5 - (y as f32 + 0.5 - yw) * inv;
-            for x in r[0]..r[2] {
-                let s = 0.5 + (x as f32 + 0.5 - xw) * inv;
-                let color = if self.units > 0 {
-                    for (u, c) in tc.iter_mut().enumerate().take(self.units) {
-                        if self.replace[u] {
-                            (c.s, c.t) = (s, t);
-                        }
+            let row = &mut colors[..n];
+            row.fill(primary);
+            if self.units > 0 {
+                let coords = |u: usize, i: usize| {
+                    if self.replace[u] {
+                        [ss[i], t, 0.0]
+                    } else {
+                        [tc[u].s, tc[u].t, tc[u].r]
                     }
-                    state.texturing.apply_lod(primary, &tc, &lambdas)
-                } else {
-                    primary
                 };
-                let color = match &state.sum_fog {
-                    Some(sf) => sf.apply(color, a, 1.0),
-                    None => color,
-                };
-                let o = tile.offset(x, y);
-                state.ops.process(tile, o, zi, color);
+                super::units::texture_given(state, coords, &lambdas, row);
             }
+            if let Some(sf) = &state.sum_fog {
+                row.iter_mut().for_each(|c| *c = sf.apply(*c, a, 1.0));
+            }
+            let o = tile.offset(r[0], y);
+            state.ops.process_span(tile, o, &zs[..n], row);
         }
     }
 }

@@ -97,6 +97,36 @@ fn texture_span_in((sp, tri, state, (l1, l2), color, lambdas): Args<'_>) {
     }
 }
 
+/// Texturing of a span of fragments whose coordinates are given rather than
+/// interpolated (point sprites): `coords(unit, i)` is unit `unit`'s (s, t, r) at fragment
+/// i, already divided by q, and `lambdas` each unit's λ (constant over the primitive).
+/// Stages 3 and 4 as for triangles.
+pub(super) fn texture_given(
+    state: &DrawState,
+    coords: impl Fn(usize, usize) -> [f32; 3],
+    lambdas: &[f32; MAX_TEXTURE_UNITS],
+    color: &mut [[f32; 4]],
+) {
+    SPAN.with_borrow_mut(|sp| {
+        let n = color.len().min(TILE);
+        let units = &state.texturing.units;
+        for u in units {
+            for i in 0..n {
+                let [s, t, r] = coords(u.unit, i);
+                (sp.str[0][i], sp.str[1][i], sp.str[2][i]) = (s, t, r);
+            }
+            sp.lambda[..n].fill(lambdas[u.unit]);
+            texels(sp, u, n, true);
+        }
+        if units.iter().any(|u| u.env_mode == GL_COMBINE) {
+            sp.primary[..n].copy_from_slice(&color[..n]);
+        }
+        for u in units {
+            apply(sp, u, &mut color[..n]);
+        }
+    });
+}
+
 /// Stage 1: `tex_coords` for one unit over the span.
 #[inline(always)]
 fn coords(sp: &mut UnitSpan, tri: &Triangle, unit: usize, l1: &[f32], l2: &[f32], deriv: bool) {
