@@ -1,6 +1,8 @@
 //! The context: GL state, the error flag, the objects, the framebuffer it draws into
 //! and the work waiting in the rasterizer. Each thread has at most one current context.
 
+#![forbid(unsafe_code)]
+
 use std::cell::RefCell;
 use std::sync::{Arc, Mutex, MutexGuard};
 

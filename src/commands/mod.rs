@@ -1,6 +1,8 @@
 //! GL commands as methods of the context: argument validation with the spec's errors,
 //! then the state change. The C entry points in `ffi` only decode arguments and call these.
 
+#![forbid(unsafe_code)]
+
 pub mod arrays;
 pub mod attrib;
 pub mod buffers;

@@ -3,6 +3,8 @@
 //! form of equation 5.1, evaluated with de Casteljau's algorithm in f64 (stable: every
 //! step is a convex combination of the control points).
 
+#![forbid(unsafe_code)]
+
 use crate::gl::*;
 
 /// GL_MAX_EVAL_ORDER (Mesa's value; the spec asks for at least 8).

@@ -3,6 +3,8 @@
 //! write masks. `FragmentOps` is a snapshot derived from the GL state once per state
 //! change; its `Option`s say which stages run, so disabled stages cost one branch.
 
+#![forbid(unsafe_code)]
+
 pub mod fog;
 pub mod texturing;
 

@@ -15,6 +15,8 @@
 //! `draw` says which of them fragments are written to, `read_back` which one reads
 //! (ReadPixels, CopyPixels, Accum) take. The accumulation buffer lives in `accum`.
 
+#![forbid(unsafe_code)]
+
 pub mod accum;
 pub mod fbo;
 

@@ -11,6 +11,8 @@
 //! order in one flat `Vec`. Two-dimensional commands (DrawPixels, ReadPixels,
 //! TexImage1D/2D) ignore `SKIP_IMAGES` and `IMAGE_HEIGHT`: pass `store.for_2d()`.
 
+#![forbid(unsafe_code)]
+
 pub(crate) mod format;
 mod pack;
 mod store;

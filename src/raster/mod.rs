@@ -3,6 +3,8 @@
 //! rule), binned into 64×64 tiles, and drawn tile by tile in parallel. Inside a tile the
 //! primitives keep submission order, so the image is the same for any thread count.
 
+#![forbid(unsafe_code)]
+
 mod debug;
 pub mod line;
 pub mod multisample;

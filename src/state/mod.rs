@@ -1,6 +1,8 @@
 //! GL state, grouped as the spec's glPushAttrib groups (table 6.x of the 1.5 spec), as
 //! plain data with the spec's defaults so that a push/pop of a group is a copy.
 
+#![forbid(unsafe_code)]
+
 pub mod client;
 pub mod dirty;
 pub mod lighting;

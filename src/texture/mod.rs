@@ -6,6 +6,8 @@
 //! already expanded by base format, so [`tex_env`] only needs the base format (from
 //! [`Sampler::env_base`]) to pick the row of tables 3.22/3.23.
 
+#![forbid(unsafe_code)]
+
 mod env;
 mod format;
 mod image;

@@ -3,6 +3,8 @@
 //! and user clip distances, assembled into the primitive that glBegin named, clipped,
 //! mapped to window coordinates and handed to the rasterizer.
 
+#![forbid(unsafe_code)]
+
 pub mod assemble;
 pub mod clip;
 pub mod component;
