@@ -1103,18 +1103,29 @@ impl<'a> FastPick<'a> {
             let (out, s, t) = (&mut out[..n], &s0[..n], &t0[..n]);
             if self.special {
                 self.special_span::<LINEAR, RS, RT>(s, t, out);
-                continue;
+            } else {
+                self.levels_span::<LINEAR, RS, RT>(s, t, out);
             }
-            let set = |o: &mut [f32; 4], c: [f32; 4]| *o = c;
-            level_span::<LINEAR, RS, RT>(&self.first, self.fixed, s, t, out, set);
-            if let Some((l2, fr)) = &self.second {
-                // The first level's texel in `o`, blended with the second's.
-                let fr = *fr;
-                let blend = |o: &mut [f32; 4], t2: [f32; 4]| {
-                    *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c])
-                };
-                level_span::<LINEAR, RS, RT>(l2, self.fixed, s, t, out, blend);
-            }
+        }
+    }
+
+    /// The pick's one or two levels over at most [`SPAN`] fragments: the first level's
+    /// texel, blended with the second's as it is fetched.
+    #[inline(always)]
+    fn levels_span<const LINEAR: bool, const RS: bool, const RT: bool>(
+        &self,
+        s: &[f32],
+        t: &[f32],
+        out: &mut [[f32; 4]],
+    ) {
+        let set = |o: &mut [f32; 4], c: [f32; 4]| *o = c;
+        level_span::<LINEAR, RS, RT>(&self.first, self.fixed, s, t, out, set);
+        if let Some((l2, fr)) = &self.second {
+            let fr = *fr;
+            let blend = |o: &mut [f32; 4], t2: [f32; 4]| {
+                *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c])
+            };
+            level_span::<LINEAR, RS, RT>(l2, self.fixed, s, t, out, blend);
         }
     }
 
@@ -1139,16 +1150,7 @@ impl<'a> FastPick<'a> {
                 None => band[i] = true,
             }
         }
-        let (s, t) = (&fs[..n], &ft[..n]);
-        let set = |o: &mut [f32; 4], c: [f32; 4]| *o = c;
-        level_span::<LINEAR, RS, RT>(&self.first, self.fixed, s, t, out, set);
-        if let Some((l2, fr)) = &self.second {
-            let fr = *fr;
-            let blend = |o: &mut [f32; 4], t2: [f32; 4]| {
-                *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c])
-            };
-            level_span::<LINEAR, RS, RT>(l2, self.fixed, s, t, out, blend);
-        }
+        self.levels_span::<LINEAR, RS, RT>(&fs[..n], &ft[..n], out);
         for i in (0..n).filter(|&i| band[i]) {
             out[i] = self.border_sample(fin(s0[i]), fin(t0[i]));
         }

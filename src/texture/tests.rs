@@ -1722,10 +1722,8 @@ fn get_tex_image_round_trip() {
     );
 }
 
-#[test]
-fn fast_pick_samples_as_sample_does() {
-    // Every filter, wrap pair and λ region the fused single-texture loop takes must give
-    // the bits Sampler::sample gives (the images must not depend on the path).
+/// `mip_chain()` with an RGBA 4×2 base level of distinct texels.
+fn rgba_mip_chain() -> TextureObject {
     let mut o = mip_chain();
     let px: Vec<[u8; 4]> = (0..8u8)
         .map(|i| [i * 30, 255 - i * 20, i * 7, 100 + i])
@@ -1746,6 +1744,40 @@ fn fast_pick_samples_as_sample_does() {
         MAX,
     )
     .unwrap();
+    o
+}
+
+/// A pick's samples at every (s, t), one fragment at a time and as one span, with its
+/// filter and wraps as the constants the rasterizer gives them.
+fn pick_samples(pick: &FastPick<'_>, st: &[(f32, f32)]) -> (Vec<[f32; 4]>, Vec<[f32; 4]>) {
+    let (ss, ts): (Vec<f32>, Vec<f32>) = st.iter().copied().unzip();
+    let mut span = vec![[0.0f32; 4]; st.len()];
+    macro_rules! run {
+        ($l:literal, $rs:literal, $rt:literal) => {{
+            pick.sample_span::<$l, $rs, $rt>(&ss, &ts, &mut span);
+            st.iter()
+                .map(|&(s, t)| pick.sample::<$l, $rs, $rt>(s, t))
+                .collect::<Vec<_>>()
+        }};
+    }
+    let got = match (pick.linear, pick.repeat) {
+        (false, [true, true]) => run!(false, true, true),
+        (false, [true, false]) => run!(false, true, false),
+        (false, [false, true]) => run!(false, false, true),
+        (false, [false, false]) => run!(false, false, false),
+        (true, [true, true]) => run!(true, true, true),
+        (true, [true, false]) => run!(true, true, false),
+        (true, [false, true]) => run!(true, false, true),
+        (true, [false, false]) => run!(true, false, false),
+    };
+    (got, span)
+}
+
+#[test]
+fn fast_pick_samples_as_sample_does() {
+    // Every filter, wrap pair and λ region the fused single-texture loop takes must give
+    // the bits Sampler::sample gives (the images must not depend on the path).
+    let mut o = rgba_mip_chain();
     fast_pick_matches_sample(&mut o);
     // CLAMP reaches the fast levels through the pick's edge test; a 3D texture or a
     // texture with a border does not.
@@ -1756,30 +1788,12 @@ fn fast_pick_samples_as_sample_does() {
 
 /// CLAMP, CLAMP_TO_BORDER and MIRRORED_REPEAT on the fast levels (folded coordinates,
 /// the general path where the border weighs in) give the general path's values to
-/// within f32's rounding of the coordinates, one fragment at a time and as spans alike;
-/// fragments in the border band take the general path's bits exactly.
+/// within f32's rounding of the coordinates (the border band too, whose wrap rules run in
+/// f32 with the border colour for texels outside the level), one fragment at a time and
+/// as spans alike.
 #[test]
 fn special_wraps_on_the_fast_levels_match_the_general_path() {
-    let mut o = mip_chain();
-    let px: Vec<[u8; 4]> = (0..8u8)
-        .map(|i| [i * 30, 255 - i * 20, i * 7, 100 + i])
-        .collect();
-    tex_image(
-        &mut o,
-        GL_TEXTURE_2D,
-        0,
-        GL_RGBA as i32,
-        4,
-        2,
-        1,
-        0,
-        GL_RGBA,
-        GL_UNSIGNED_BYTE,
-        Some(px.as_flattened()),
-        &packed(),
-        MAX,
-    )
-    .unwrap();
+    let mut o = rgba_mip_chain();
     tex_parameter(&mut o, GL_TEXTURE_BORDER_COLOR, &[0.2, 0.4, 0.6, 0.8]).unwrap();
     let wraps = [
         GL_CLAMP,
@@ -1810,26 +1824,7 @@ fn special_wraps_on_the_fast_levels_match_the_general_path() {
                     let st: Vec<(f32, f32)> = (0..400)
                         .map(|_| (lcg(&mut seed) * 6.0 - 3.0, lcg(&mut seed) * 6.0 - 3.0))
                         .collect();
-                    let (ss, ts): (Vec<f32>, Vec<f32>) = st.iter().copied().unzip();
-                    let mut span = vec![[0.0f32; 4]; st.len()];
-                    macro_rules! run {
-                        ($l:literal, $rs:literal, $rt:literal) => {{
-                            pick.sample_span::<$l, $rs, $rt>(&ss, &ts, &mut span);
-                            st.iter()
-                                .map(|&(s, t)| pick.sample::<$l, $rs, $rt>(s, t))
-                                .collect::<Vec<_>>()
-                        }};
-                    }
-                    let got = match (pick.linear, pick.repeat) {
-                        (false, [true, true]) => run!(false, true, true),
-                        (false, [true, false]) => run!(false, true, false),
-                        (false, [false, true]) => run!(false, false, true),
-                        (false, [false, false]) => run!(false, false, false),
-                        (true, [true, true]) => run!(true, true, true),
-                        (true, [true, false]) => run!(true, true, false),
-                        (true, [false, true]) => run!(true, false, true),
-                        (true, [false, false]) => run!(true, false, false),
-                    };
+                    let (got, span) = pick_samples(&pick, &st);
                     for (k, &(s, t)) in st.iter().enumerate() {
                         let want = slow.sample(s, t, 0.0, l);
                         assert_eq!(got[k].map(f32::to_bits), span[k].map(f32::to_bits));
@@ -1961,26 +1956,7 @@ fn fast_pick_matches_sample(o: &mut TextureObject) -> usize {
                             .iter()
                             .flat_map(|&s| coords.iter().map(move |&t| (s, t)))
                             .collect();
-                        let (ss, ts): (Vec<f32>, Vec<f32>) = st.iter().copied().unzip();
-                        let mut span = vec![[0.0f32; 4]; st.len()];
-                        macro_rules! run {
-                            ($l:literal, $rs:literal, $rt:literal) => {{
-                                pick.sample_span::<$l, $rs, $rt>(&ss, &ts, &mut span);
-                                st.iter()
-                                    .map(|&(s, t)| pick.sample::<$l, $rs, $rt>(s, t))
-                                    .collect::<Vec<_>>()
-                            }};
-                        }
-                        let got = match (pick.linear, pick.repeat) {
-                            (false, [true, true]) => run!(false, true, true),
-                            (false, [true, false]) => run!(false, true, false),
-                            (false, [false, true]) => run!(false, false, true),
-                            (false, [false, false]) => run!(false, false, false),
-                            (true, [true, true]) => run!(true, true, true),
-                            (true, [true, false]) => run!(true, true, false),
-                            (true, [false, true]) => run!(true, false, true),
-                            (true, [false, false]) => run!(true, false, false),
-                        };
+                        let (got, span) = pick_samples(&pick, &st);
                         for (k, &(s, t)) in st.iter().enumerate() {
                             let want = smp.sample(s, t, 0.0, l).map(f32::to_bits);
                             let what = format!(
