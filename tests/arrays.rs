@@ -1339,12 +1339,14 @@ fn es_array_forms_only_in_es_contexts() {
     assert_eq!(glGetError(), GL_INVALID_ENUM);
     assert_eq!(glIsEnabled(GL_POINT_SIZE_ARRAY_OES), 0);
     assert_eq!(glGetError(), GL_INVALID_ENUM);
-    glPointSizePointerOES(GL_FLOAT, 0, sizes.as_ptr().cast());
+    // SAFETY: `sizes` outlives every draw that reads the array.
+    unsafe { glPointSizePointerOES(GL_FLOAT, 0, sizes.as_ptr().cast()) };
     assert_eq!(glGetError(), GL_INVALID_OPERATION);
 
     softgl::context::with_current((), |c| c.es1 = true);
     glVertexPointer(2, GL_FIXED, 0, pos.as_ptr().cast());
-    glPointSizePointerOES(GL_FLOAT, 0, sizes.as_ptr().cast());
+    // SAFETY: as above.
+    unsafe { glPointSizePointerOES(GL_FLOAT, 0, sizes.as_ptr().cast()) };
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_POINT_SIZE_ARRAY_OES);
     assert_eq!(glGetError(), GL_NO_ERROR);

@@ -79,6 +79,15 @@ fn query_value(pname: GLenum, v: f64) -> GLfixed {
     }
 }
 
+/// A query's values as [`query_value`] returns them.
+fn query_values<T: Into<f64>>(pname: GLenum, v: Option<Vec<T>>) -> Option<Vec<GLfixed>> {
+    v.map(|v| {
+        v.into_iter()
+            .map(|x| query_value(pname, x.into()))
+            .collect()
+    })
+}
+
 /// glGetFixedv's form of a state value: numbers as 16.16, booleans 0 or 1.0, enums
 /// as the integers they are (as Mesa converts them: GL_FOG_MODE GL_EXP2 is 0x801 <<
 /// 16; glGetTexEnvxv and glGetTexParameterxv return enums as themselves).
@@ -291,23 +300,16 @@ pub unsafe extern "C" fn glGetMaterialxv(face: GLenum, pname: GLenum, params: *m
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetTexEnvxv(target: GLenum, pname: GLenum, params: *mut GLfixed) {
-    let v = with_current(None, |c| c.get_tex_env(target, pname));
-    let v = v.map(|v| {
-        v.into_iter()
-            .map(|x| query_value(pname, x as f64))
-            .collect()
-    });
+    let v = query_values(pname, with_current(None, |c| c.get_tex_env(target, pname)));
     // SAFETY: forwarded GL contract.
     unsafe { put(params, v) }
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetTexParameterxv(target: GLenum, pname: GLenum, params: *mut GLfixed) {
-    let v = with_current(None, |c| c.get_tex_parameter(target, pname));
-    let v = v.map(|v| {
-        v.into_iter()
-            .map(|x| query_value(pname, x as f64))
-            .collect()
-    });
+    let v = query_values(
+        pname,
+        with_current(None, |c| c.get_tex_parameter(target, pname)),
+    );
     // SAFETY: forwarded GL contract.
     unsafe { put(params, v) }
 }
@@ -316,7 +318,11 @@ pub unsafe extern "C" fn glGetTexParameterxv(target: GLenum, pname: GLenum, para
 /// of OpenGL ES: in an OpenGL context it records GL_INVALID_OPERATION, as any
 /// command the context does not offer.
 #[unsafe(no_mangle)]
-pub extern "C" fn glPointSizePointerOES(type_: GLenum, stride: GLsizei, pointer: *const GLvoid) {
+pub unsafe extern "C" fn glPointSizePointerOES(
+    type_: GLenum,
+    stride: GLsizei,
+    pointer: *const GLvoid,
+) {
     crate::context::with_current((), |c| {
         if !c.es1 {
             return c.error(GL_INVALID_OPERATION);
