@@ -158,6 +158,7 @@ const FOOTPRINT: [[u32; 2]; 3] = [[0x55, 0xaa], [0x33, 0xcc], [0x0f, 0xf0]];
 impl Axis {
     /// [`Axis::linear`] over a span of coordinates (non-finite ones as 0, as
     /// `Sampler::sample`), with the mode a constant so the loop has no branch on it.
+    #[inline(always)]
     fn span<const MODE: GLenum>(&self, s: &[f32], stride: u32, bits: [u32; 2], out: &mut AxisSpan) {
         let ax = Axis {
             pre: match MODE {
@@ -182,6 +183,7 @@ impl Axis {
     /// [−½, n − ½] (CLAMP) or [0, n − 1] (CLAMP_TO_EDGE), so of the index clamps only
     /// CLAMP_TO_EDGE's i1 ≤ n − 1 can change a value.
     #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
     fn span_clamp_pot<const EDGE: bool>(
         &self,
         s: &[f32],
@@ -229,6 +231,7 @@ impl Axis {
     }
 
     /// [`Axis::span`] with this axis's mode.
+    #[inline(always)]
     fn span_of(&self, s: &[f32], stride: u32, bits: [u32; 2], out: &mut AxisSpan) {
         if self.clamp_pot() {
             return if self.mode == GL_CLAMP_TO_EDGE {
@@ -269,6 +272,7 @@ impl Level3d<'_> {
     }
 
     /// [`Sampler::filter`] on this level for each fragment of a span (at most SPAN).
+    #[inline(always)]
     fn filter_span(
         &self,
         linear: bool,
@@ -362,6 +366,7 @@ impl Level3d<'_> {
     }
 
     /// LINEAR filtering of the level for each fragment of a span (at most SPAN).
+    #[inline(always)]
     fn blend_span(&self, border: u32, [s, t, r]: [&[f32]; 3], out: &mut [[f32; 4]]) {
         let [ax, ay, az] = &self.axes;
         let (mut x, mut y, mut z) = (AxisSpan::new(), AxisSpan::new(), AxisSpan::new());
@@ -518,8 +523,13 @@ impl Fast3dPick<'_> {
 
     /// [`Fast3dPick::sample`] for each fragment of a span (structure of arrays): the
     /// wrap of each axis a loop of its own, then the fetches and blends.
-    #[allow(clippy::needless_range_loop)]
     pub fn sample_span(&self, s: &[f32], t: &[f32], r: &[f32], out: &mut [[f32; 4]]) {
+        crate::simd::dispatch((self, [s, t, r], out), span_body, span_avx2)
+    }
+
+    #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
+    fn sample_span_in(&self, s: &[f32], t: &[f32], r: &[f32], out: &mut [[f32; 4]]) {
         let n = out.len().min(s.len()).min(t.len()).min(r.len());
         let mut at = 0;
         while at < n {
@@ -542,6 +552,14 @@ impl Fast3dPick<'_> {
         }
     }
 }
+
+type SpanArgs<'a, 'b> = (&'a Fast3dPick<'b>, [&'a [f32]; 3], &'a mut [[f32; 4]]);
+
+#[inline(always)]
+fn span_body((pick, [s, t, r], out): SpanArgs<'_, '_>) {
+    pick.sample_span_in(s, t, r, out)
+}
+crate::avx2_twin!(fn span_avx2(a: SpanArgs<'_, '_>) -> () = span_body;);
 
 #[cfg(test)]
 mod tests {
