@@ -5,7 +5,7 @@
 //! per-fragment operations like any other, in submission order with the rest.
 
 use crate::fragment::texturing::TexCoord;
-use crate::framebuffer::TileMut;
+use crate::framebuffer::{TILE, TileMut};
 use crate::state::MAX_TEXTURE_UNITS;
 
 use super::DrawState;
@@ -123,6 +123,50 @@ impl PixelRect {
             PixelData::Bitmap(_) | PixelData::Depth(_) => shade(self.color),
             _ => self.color,
         };
+        // Colour images and bitmaps without the multisample operations: a row of the
+        // tile at a time through the fragment operations' span stages.
+        let spans = state.multisample.is_none() && x1 > x0 && (x1 - x0) as usize <= TILE;
+        match &self.data {
+            PixelData::Color(c) if spans => {
+                let n = (x1 - x0) as usize;
+                let zs = [self.depth; TILE];
+                let mut colors = [[0.0f32; 4]; TILE];
+                for y in y0..y1 {
+                    let row = self.rows[(y - ry0) as usize] as usize * self.width;
+                    for (i, o) in colors[..n].iter_mut().enumerate() {
+                        *o = shade(c[row + self.cols[(x0 - rx0) as usize + i] as usize]);
+                    }
+                    let o = tile.offset(x0, y);
+                    state.ops.process_span(tile, o, &zs[..n], &colors[..n]);
+                }
+                return;
+            }
+            PixelData::Bitmap(bits) if spans => {
+                let zs = [self.depth; TILE];
+                let colors = [fixed; TILE];
+                for y in y0..y1 {
+                    let row = self.rows[(y - ry0) as usize] as usize * self.width;
+                    let set = |x: i32| bits[row + self.cols[(x - rx0) as usize] as usize];
+                    // Each run of set bits, one span.
+                    let mut x = x0;
+                    while x < x1 {
+                        if !set(x) {
+                            x += 1;
+                            continue;
+                        }
+                        let start = x;
+                        while x < x1 && set(x) {
+                            x += 1;
+                        }
+                        let n = (x - start) as usize;
+                        let o = tile.offset(start, y);
+                        state.ops.process_span(tile, o, &zs[..n], &colors[..n]);
+                    }
+                }
+                return;
+            }
+            _ => {}
+        }
         for y in y0..y1 {
             let row = self.rows[(y - ry0) as usize] as usize * self.width;
             for x in x0..x1 {
