@@ -23,9 +23,6 @@ use std::process::{Command, Output};
 use softgl::tools::images::{Diff, Img};
 use xvfb::*;
 
-/// libglvnd's vendor file for Mesa: its EGL is the reference.
-const MESA_VENDOR: &str = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
-
 // Measured (64×48), the same for the three ways: max 210, 0.163% of the pixels > 2
 // (5 of 3072), PSNR 31.28 dB — pixels on the triangles' edges that one rasterizer
 // covers and the other does not. The bounds leave a little room.
@@ -37,9 +34,7 @@ fn dir() -> PathBuf {
 }
 
 fn names() -> PathBuf {
-    let d = dir().join("names");
-    softgl::tools::lecture::make_names(&library(), &d).expect("names folder");
-    d
+    names_in(&dir())
 }
 
 fn vendor_json() -> PathBuf {
@@ -81,7 +76,7 @@ fn run_on(x: Option<&Xvfb>, bin: &Path, args: &[&str], via: Via) -> Output {
         Via::Names => c.env("LD_LIBRARY_PATH", names()),
         Via::Glvnd => c.env("__EGL_VENDOR_LIBRARY_FILENAMES", vendor_json()),
         Via::Mesa => c
-            .env("__EGL_VENDOR_LIBRARY_FILENAMES", MESA_VENDOR)
+            .env("__EGL_VENDOR_LIBRARY_FILENAMES", MESA_EGL_VENDOR)
             .env("LIBGL_ALWAYS_SOFTWARE", "1"),
     };
     match x {
@@ -141,7 +136,7 @@ fn egl_window_surfaces_on_x11_render_like_llvmpipe() {
 /// it); softgl's images.
 fn compare_modes(x: Option<&Xvfb>, modes: &[&str]) -> Vec<Img> {
     let bin = egl_render();
-    let mesa_ok = Path::new(MESA_VENDOR).exists();
+    let mesa_ok = Path::new(MESA_EGL_VENDOR).exists();
     if !mesa_ok {
         skip("Mesa's EGL (libegl-mesa0) is needed as the reference; softgl alone is run");
     }
@@ -197,7 +192,7 @@ fn egl_reports_the_specs_errors() {
         &["-lEGL", "-lOpenGL", "-lpthread"],
     );
     let mut vias = vec![Via::Names, Via::Glvnd];
-    if Path::new(MESA_VENDOR).exists() {
+    if Path::new(MESA_EGL_VENDOR).exists() {
         vias.push(Via::Mesa);
     }
     for via in vias {

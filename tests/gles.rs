@@ -21,8 +21,6 @@ use std::time::Duration;
 use softgl::tools::images::{Diff, Img};
 use xvfb::*;
 
-const MESA_VENDOR: &str = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
-
 // Measured (64×64) against llvmpipe: max 8, 7.2% of the pixels off by more than 2 and
 // none by more than 8, PSNR 49.8 dB (the lit quad's shading rounds differently by a few
 // steps). A point size array or paletted texture read wrongly changes whole blocks of
@@ -35,9 +33,7 @@ fn dir() -> PathBuf {
 }
 
 fn names() -> PathBuf {
-    let d = dir().join("names");
-    softgl::tools::lecture::make_names(&library(), &d).expect("names folder");
-    d
+    names_in(&dir())
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -63,7 +59,7 @@ fn run(bin: &Path, args: &[&str], via: Via) -> Output {
             c.env("__EGL_VENDOR_LIBRARY_FILENAMES", json)
         }
         Via::Mesa => c
-            .env("__EGL_VENDOR_LIBRARY_FILENAMES", MESA_VENDOR)
+            .env("__EGL_VENDOR_LIBRARY_FILENAMES", MESA_EGL_VENDOR)
             .env("LIBGL_ALWAYS_SOFTWARE", "1"),
     };
     c.output().expect("run an OpenGL ES program")
@@ -83,7 +79,7 @@ fn gles1_context_draws_like_mesa_and_reports_the_specs_errors() {
     )
     .unwrap_or_else(|e| panic!("compile gles1_render.c:\n{e}"));
     let mut vias = vec![Via::Names, Via::Glvnd];
-    let mesa = Path::new(MESA_VENDOR).exists();
+    let mesa = Path::new(MESA_EGL_VENDOR).exists();
     if mesa {
         vias.push(Via::Mesa);
     } else {

@@ -134,9 +134,6 @@ fn mujoco_renders_like_llvmpipe() {
     );
 }
 
-/// libglvnd's vendor file for Mesa's EGL, the reference of the EGL test.
-const MESA_EGL_VENDOR: &str = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
-
 /// MUJOCO_GL=egl with no X server (MuJoCo's device display, a context current with no
 /// surface, framebuffer objects): softgl reached by name (libEGL.so.1 and
 /// libOpenGL.so.0 first on the library path, as PyOpenGL loads them) and as the
@@ -191,14 +188,14 @@ fn mujoco_through_egl_draws_what_osmesa_draws() {
         "MUJOCO_GL=egl through glvnd differs from MUJOCO_GL=osmesa on softgl; images in {}",
         dir.display()
     );
-    if !Path::new(MESA_EGL_VENDOR).exists() {
+    if !Path::new(xvfb::MESA_EGL_VENDOR).exists() {
         return skip("Mesa's EGL (libegl-mesa0) is needed for the llvmpipe comparison");
     }
     let mesa = render_with(
         "egl",
         &dir.join("llvmpipe-egl.ppm"),
         &[
-            ("__EGL_VENDOR_LIBRARY_FILENAMES", MESA_EGL_VENDOR),
+            ("__EGL_VENDOR_LIBRARY_FILENAMES", xvfb::MESA_EGL_VENDOR),
             ("LIBGL_ALWAYS_SOFTWARE", "1"),
         ],
     )

@@ -494,9 +494,6 @@ const SURFACELESS_TESTS: &[&str] = &[
     "spec@!opengl 1.1@gl-1.1-read-pixels-after-display-list",
 ];
 
-/// libglvnd's vendor file for Mesa's EGL (llvmpipe), the comparison.
-const MESA_EGL_VENDOR: &str = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
-
 /// `SURFACELESS_TESTS` through `piglit run -p surfaceless_egl` with DISPLAY unset: on
 /// softgl by name (its names folder first on LD_LIBRARY_PATH, so waffle's libEGL.so.1
 /// and libGL.so.1 are softgl), on softgl as the system libglvnd's only EGL vendor
@@ -550,13 +547,13 @@ fn piglit_gl1_tests_pass_on_surfaceless_egl() {
             }),
         ),
     ];
-    if Path::new(MESA_EGL_VENDOR).exists() {
+    if Path::new(xvfb::MESA_EGL_VENDOR).exists() {
         runs.push((
             "Mesa's EGL",
             "GL_RENDERER = llvmpipe",
             Box::new(|c: &mut Command| {
                 headless(c);
-                c.env("__EGL_VENDOR_LIBRARY_FILENAMES", MESA_EGL_VENDOR)
+                c.env("__EGL_VENDOR_LIBRARY_FILENAMES", xvfb::MESA_EGL_VENDOR)
                     .env("LIBGL_ALWAYS_SOFTWARE", "1");
             }),
         ));

@@ -333,16 +333,9 @@ impl FragmentOps {
             let passed = alive[..n].iter().filter(|&&a| a).count() as u64;
             q.fetch_add(passed, std::sync::atomic::Ordering::Relaxed);
         }
-        for (buf, empty) in [(0, tile.color.is_empty()), (1, tile.color2.is_empty())] {
-            if empty {
-                continue;
-            }
-            let dst = if buf == 0 {
-                &mut *tile.color
-            } else {
-                &mut *tile.color2
-            };
-            let Some(dst) = dst.get_mut(o..o + n) else {
+        // Each draw buffer (none for GL_NONE, two for FRONT_AND_BACK).
+        for buffer in [&mut *tile.color, &mut *tile.color2] {
+            let Some(dst) = buffer.get_mut(o..o + n) else {
                 continue;
             };
             for ((d, s), &a) in dst.iter_mut().zip(&src[..n]).zip(&alive[..n]) {

@@ -940,29 +940,23 @@ fn fused_wrap<const LINEAR: bool, const MODULATE: bool>(
     alpha: TexParts,
 ) {
     let args = (tri, pick, f, n, b, alpha);
-    use crate::simd::dispatch;
     match pick.repeat {
-        [false, false] => dispatch(
-            args,
-            fused::<LINEAR, MODULATE, false, false>,
-            fused_avx2::<LINEAR, MODULATE, false, false>,
-        ),
-        [false, true] => dispatch(
-            args,
-            fused::<LINEAR, MODULATE, false, true>,
-            fused_avx2::<LINEAR, MODULATE, false, true>,
-        ),
-        [true, false] => dispatch(
-            args,
-            fused::<LINEAR, MODULATE, true, false>,
-            fused_avx2::<LINEAR, MODULATE, true, false>,
-        ),
-        [true, true] => dispatch(
-            args,
-            fused::<LINEAR, MODULATE, true, true>,
-            fused_avx2::<LINEAR, MODULATE, true, true>,
-        ),
+        [false, false] => fused_at::<LINEAR, MODULATE, false, false>(args),
+        [false, true] => fused_at::<LINEAR, MODULATE, false, true>(args),
+        [true, false] => fused_at::<LINEAR, MODULATE, true, false>(args),
+        [true, true] => fused_at::<LINEAR, MODULATE, true, true>(args),
     }
+}
+
+/// [`fused`] at the process's SIMD level.
+fn fused_at<const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: bool>(
+    args: FusedArgs<'_, '_>,
+) {
+    crate::simd::dispatch(
+        args,
+        fused::<LINEAR, MODULATE, RS, RT>,
+        fused_avx2::<LINEAR, MODULATE, RS, RT>,
+    )
 }
 
 type FusedArgs<'a, 'b> = (

@@ -87,7 +87,8 @@ fn texture_span_in((sp, tri, state, (l1, l2), color, lambdas): Args<'_>) {
             None if !varying => sp.lambda[..n].fill(0.0),
             None => lambdas_of(sp, u, n, fast),
         }
-        texels(sp, u, n, lambdas.is_some());
+        // One λ for the span: given, or 0 where it changes nothing.
+        texels(sp, u, n, !varying);
     }
     if units.iter().any(|u| u.env_mode == GL_COMBINE) {
         sp.primary[..n].copy_from_slice(&color[..n]);

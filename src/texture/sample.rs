@@ -578,31 +578,29 @@ impl Sampler {
             return self.filter_3d(f, lv, tx, s, t, r);
         }
         let rref = r.clamp(0.0, 1.0);
-        if self.depth_fast {
-            let fe = |i, j| self.fetch(&lv.img, i, j, 0, rref);
-            let (w, h) = (lv.w.max(1), lv.h.max(1));
-            let (ws, wt) = (self.wrap[0], self.wrap[1]);
-            return match f {
-                Filter::Nearest => fe(fast_nearest(ws, s, w), fast_nearest(wt, t, h)),
-                Filter::Linear => {
-                    let (i0, i1, a) = fast_linear(ws, s, w);
-                    let (j0, j1, b) = fast_linear(wt, t, h);
-                    let lerp = |x: [f32; 4], y: [f32; 4], w: f32| -> [f32; 4] {
-                        std::array::from_fn(|c| (1.0 - w) * x[c] + w * y[c])
-                    };
-                    let row0 = lerp(fe(i0, j0), fe(i1, j0), a);
-                    lerp(row0, lerp(fe(i0, j1), fe(i1, j1), a), b)
-                }
-            };
-        }
         if self.rect {
             return self.filter_rect(f, lv, s, t, rref);
         }
+        // A 2D depth texture without border takes the fast path's f32 addresses.
+        let nearest = |mode, v, n: i32| {
+            if self.depth_fast {
+                fast_nearest(mode, v, n.max(1))
+            } else {
+                wrap_nearest(mode, v, n)
+            }
+        };
+        let linear = |mode, v, n: i32| {
+            if self.depth_fast {
+                fast_linear(mode, v, n.max(1))
+            } else {
+                wrap_linear(mode, v, n)
+            }
+        };
         match f {
             Filter::Nearest => {
-                let i = wrap_nearest(self.wrap[0], s, lv.w);
+                let i = nearest(self.wrap[0], s, lv.w);
                 let j = if self.dims >= 2 {
-                    wrap_nearest(self.wrap[1], t, lv.h)
+                    nearest(self.wrap[1], t, lv.h)
                 } else {
                     0
                 };
@@ -614,9 +612,9 @@ impl Sampler {
                 self.fetch(&lv.img, i, j, k, rref)
             }
             Filter::Linear => {
-                let (i0, i1, a) = wrap_linear(self.wrap[0], s, lv.w);
+                let (i0, i1, a) = linear(self.wrap[0], s, lv.w);
                 let (j0, j1, b) = if self.dims >= 2 {
-                    wrap_linear(self.wrap[1], t, lv.h)
+                    linear(self.wrap[1], t, lv.h)
                 } else {
                     (0, 0, 0.0)
                 };
@@ -920,36 +918,13 @@ impl<'a> FastPick<'a> {
         second: Option<(FastLevel<'a>, f32)>,
     ) -> FastPick<'a> {
         let linear = f == Filter::Linear;
-        if smp.simple_wraps {
-            // REPEAT and CLAMP_TO_EDGE: nothing before the filters (the common case,
-            // a pick per span).
-            return FastPick {
-                linear,
-                repeat: [smp.wrap[0] == GL_REPEAT, smp.wrap[1] == GL_REPEAT],
-                fixed: smp.fixed_weights,
-                first,
-                second,
-                special: false,
-                mirror: [false; 2],
-                edge: [None; 2],
-                smp,
-            };
-        }
-        // The smallest level read sets the edge band (half its texel).
-        let n = |axis: usize| {
-            let size = |l: &FastLevel<'_>| if axis == 0 { l.w } else { l.h };
-            second.map_or(size(&first), |(l2, _)| size(&first).min(size(&l2)))
+        // REPEAT and CLAMP_TO_EDGE (the common case, a pick per span): nothing to work
+        // out before the filters.
+        let (mirror, edge) = if smp.simple_wraps {
+            ([false; 2], [None; 2])
+        } else {
+            Self::special_wraps(smp, linear, &first, &second)
         };
-        let edge = std::array::from_fn(|axis| {
-            let half = 0.5 / n(axis) as f32;
-            match (smp.wrap[axis], linear) {
-                (GL_CLAMP | GL_CLAMP_TO_BORDER, true) => Some((half, 1.0 - half)),
-                // NEAREST with CLAMP_TO_BORDER reads the border outside [0, 1).
-                (GL_CLAMP_TO_BORDER, false) => Some((0.0, 1.0f32.next_down())),
-                _ => None,
-            }
-        });
-        let mirror = [0, 1].map(|a| smp.wrap[a] == GL_MIRRORED_REPEAT);
         FastPick {
             linear,
             repeat: [smp.wrap[0] == GL_REPEAT, smp.wrap[1] == GL_REPEAT],
@@ -961,6 +936,33 @@ impl<'a> FastPick<'a> {
             edge,
             smp,
         }
+    }
+
+    /// What CLAMP, CLAMP_TO_BORDER and MIRRORED_REPEAT need of a pick: which axes fold,
+    /// and each axis's edge band.
+    #[allow(clippy::type_complexity)]
+    fn special_wraps(
+        smp: &Sampler,
+        linear: bool,
+        first: &FastLevel<'_>,
+        second: &Option<(FastLevel<'_>, f32)>,
+    ) -> ([bool; 2], [Option<(f32, f32)>; 2]) {
+        // The smallest level read sets the edge band (half its texel).
+        let n = |axis: usize| {
+            let size = |l: &FastLevel<'_>| if axis == 0 { l.w } else { l.h };
+            second.map_or(size(first), |(l2, _)| size(first).min(size(&l2)))
+        };
+        let edge = std::array::from_fn(|axis| {
+            let half = 0.5 / n(axis) as f32;
+            match (smp.wrap[axis], linear) {
+                (GL_CLAMP | GL_CLAMP_TO_BORDER, true) => Some((half, 1.0 - half)),
+                // NEAREST with CLAMP_TO_BORDER reads the border outside [0, 1).
+                (GL_CLAMP_TO_BORDER, false) => Some((0.0, 1.0f32.next_down())),
+                _ => None,
+            }
+        });
+        let mirror = [0, 1].map(|a| smp.wrap[a] == GL_MIRRORED_REPEAT);
+        (mirror, edge)
     }
 
     /// A fragment in the border band of CLAMP or CLAMP_TO_BORDER (coordinates finite):

@@ -39,6 +39,16 @@ pub fn build_dir(name: &str) -> PathBuf {
     d
 }
 
+/// libglvnd's vendor file for Mesa's EGL: the reference of the EGL and ES tests.
+pub const MESA_EGL_VENDOR: &str = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
+
+/// A names folder for softgl (`lecture::make_names`) at `dir`/names.
+pub fn names_in(dir: &Path) -> PathBuf {
+    let d = dir.join("names");
+    softgl::tools::lecture::make_names(&library(), &d).expect("names folder");
+    d
+}
+
 pub fn have(tool: &str) -> bool {
     Command::new("sh")
         .args(["-c", &format!("command -v {tool}")])
