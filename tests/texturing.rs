@@ -1786,3 +1786,108 @@ fn paletted_formats_decode_in_an_es_context() {
     assert_eq!(glGetError(), GL_INVALID_VALUE);
     softgl::context::with_current((), |c| c.es1 = false);
 }
+
+/// With every colour channel masked a textured pass writes only the stencil (the
+/// reflection-mask pattern; softgl then skips colour and texturing), but the alpha test
+/// still reads the texture's alpha, so texels of alpha 0 keep their fragments out of
+/// the stencil; with the colour unmasked the stencil then selects where colour lands.
+#[test]
+fn masked_colour_skips_texturing_but_the_alpha_test_still_reads_it() {
+    use softgl::ffi::pixels::*;
+    let mut c = Ctx::new(16, 16);
+    ortho(&c);
+    // Two texels: the left opaque red, the right transparent green.
+    let texels: [u8; 8] = [255, 0, 0, 255, 0, 255, 0, 0];
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            2,
+            1,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            texels.as_ptr().cast(),
+        )
+    };
+    nearest(GL_TEXTURE_2D);
+    glEnable(GL_TEXTURE_2D);
+    glEnable(GL_STENCIL_TEST);
+    let quad = || {
+        glBegin(GL_QUADS);
+        for (s, x, y) in [
+            (0.0, 0.0, 0.0),
+            (1.0, 16.0, 0.0),
+            (1.0, 16.0, 16.0),
+            (0.0, 0.0, 16.0),
+        ] {
+            glTexCoord2f(s, 0.5);
+            glVertex2f(x, y);
+        }
+        glEnd();
+    };
+    let stencil_at = |x: i32| {
+        let mut v = [0u8; 1];
+        unsafe {
+            glReadPixels(
+                x,
+                8,
+                1,
+                1,
+                GL_STENCIL_INDEX,
+                GL_UNSIGNED_BYTE,
+                v.as_mut_ptr().cast(),
+            )
+        };
+        v[0]
+    };
+    for alpha_test in [false, true] {
+        glClearColor(0.2, 0.4, 0.6, 1.0);
+        glClearStencil(0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        if alpha_test {
+            glEnable(GL_ALPHA_TEST);
+            glAlphaFunc(GL_GREATER, 0.5);
+        }
+        glColorMask(0, 0, 0, 0);
+        glStencilFunc(GL_ALWAYS, 1, 0xff);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+        quad();
+        glDisable(GL_ALPHA_TEST);
+        assert_eq!(
+            c.pixel(3, 8),
+            [51, 102, 153, 255],
+            "masked colour was written"
+        );
+        assert_eq!(
+            c.pixel(12, 8),
+            [51, 102, 153, 255],
+            "masked colour was written"
+        );
+        assert_eq!(stencil_at(3), 1, "alpha test {alpha_test}: opaque texel");
+        let right = if alpha_test { 0 } else { 1 };
+        assert_eq!(
+            stencil_at(12),
+            right,
+            "alpha test {alpha_test}: transparent texel"
+        );
+        // The stencil as a mask for a colour pass.
+        glColorMask(1, 1, 1, 1);
+        glDisable(GL_TEXTURE_2D);
+        glStencilFunc(GL_EQUAL, 1, 0xff);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        glColor3f(1.0, 1.0, 0.0);
+        quad();
+        glEnable(GL_TEXTURE_2D);
+        glColor3f(1.0, 1.0, 1.0);
+        assert_eq!(c.pixel(3, 8), [255, 255, 0, 255]);
+        let want = if alpha_test {
+            [51, 102, 153, 255]
+        } else {
+            [255, 255, 0, 255]
+        };
+        assert_eq!(c.pixel(12, 8), want);
+    }
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}

@@ -38,10 +38,19 @@ pub fn stages(p: &Program, state: &DrawState, flat: bool, perspective: bool) -> 
     if p.depth {
         v.push("depth z".into());
     }
-    if perspective {
+    if perspective && !p.color_unused {
         v.push("1/w".into());
     }
-    v.push(if flat { "flat colour" } else { "smooth colour" }.into());
+    v.push(
+        if p.color_unused {
+            "no colour (every channel masked)"
+        } else if flat {
+            "flat colour"
+        } else {
+            "smooth colour"
+        }
+        .into(),
+    );
     let units = &state.texturing.units;
     let unit_list = || {
         units
@@ -73,7 +82,7 @@ pub fn stages(p: &Program, state: &DrawState, flat: bool, perspective: bool) -> 
             unit_list()
         )),
     }
-    if let Some(sf) = &state.sum_fog {
+    if let Some(sf) = state.sum_fog.as_ref().filter(|_| !p.color_unused) {
         if sf.color_sum {
             v.push("colour sum".into());
         }

@@ -64,6 +64,11 @@ impl Coverage {
     /// a pixel shaded once and written to its covered samples; ALPHA_TO_ONE sets its
     /// alpha to 1.
     #[inline]
+    /// Whether the coverage depends on the fragment's colour (SAMPLE_ALPHA_TO_COVERAGE).
+    pub fn reads_color(&self) -> bool {
+        self.alpha_to_coverage
+    }
+
     pub fn pixel_mask(&self, color: &mut [f32; 4]) -> u32 {
         let n = (self.k * self.k) as u32;
         let mut mask = self.mask;

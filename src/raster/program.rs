@@ -65,6 +65,10 @@ pub struct Program {
     /// written (no colour buffer drawn, or every channel masked) the fragment is its
     /// depth alone.
     pub depth_only_ops: bool,
+    /// Every colour channel masked and no operation before the write reads the colour
+    /// (no alpha test, no alpha-to-coverage): the colour, texture, colour sum and fog
+    /// stages are skipped (a stencil-only pass such as a reflection mask).
+    pub color_unused: bool,
     pub quality: Quality,
 }
 
@@ -80,9 +84,13 @@ impl Program {
         tc: &[TexCoord; MAX_TEXTURE_UNITS],
         no_r: bool,
     ) -> Program {
+        let color_unused = state.ops.color_mask == [false; 4]
+            && state.ops.alpha_test.is_none()
+            && state.multisample.as_ref().is_none_or(|m| !m.reads_color());
         let units = &state.texturing.units;
         let lambdas = constant_lod.then(|| state.texturing.lambdas(tc));
         let tex = match units.as_slice() {
+            _ if color_unused => TexStage::None,
             [] => TexStage::None,
             [u] if u.env_mode != GL_COMBINE
                 && u.swizzle.is_none()
@@ -106,8 +114,12 @@ impl Program {
         };
         // The slots after the colour that later stages read: the secondary colour
         // and fog coordinate for colour sum and fog, s, t, r, q of the units in use.
-        let coord_units = state.texturing.coord_units();
-        let sum_fog = state.sum_fog.as_ref();
+        let coord_units = if color_unused {
+            0
+        } else {
+            state.texturing.coord_units()
+        };
+        let sum_fog = state.sum_fog.as_ref().filter(|_| !color_unused);
         let lo = match (sum_fog, units.first()) {
             (Some(sf), _) if sf.color_sum => ATTR_SECONDARY,
             (Some(_), _) => ATTR_FOG,
@@ -131,6 +143,7 @@ impl Program {
                 && state.ops.stencil.is_none()
                 && state.ops.samples_passed.is_none()
                 && state.multisample.is_none(),
+            color_unused,
             quality: state.quality,
         }
     }
@@ -300,7 +313,8 @@ impl Triangle {
         let centre = |v: i32| (v.div_euclid(g) * g) as f64 + 0.5 * g as f64;
         let dy = if g == 1 { y as f64 + 0.5 } else { centre(y) } - self.origin[1];
         let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
-        let bary = p.depth || self.w.is_some() || self.flat.is_none() || p.attrs.0 < p.attrs.1;
+        let shaded = !p.color_unused && (self.w.is_some() || self.flat.is_none());
+        let bary = p.depth || shaded || p.attrs.0 < p.attrs.1;
         if !bary {
         } else if g == 1 {
             for i in 0..n {
@@ -514,7 +528,8 @@ impl Triangle {
         if self.w.is_none() {
             f.inv[..n].fill(1.0);
         }
-        let bary = self.w.is_some() || self.flat.is_none() || p.attrs.0 < p.attrs.1;
+        let shaded = !p.color_unused && (self.w.is_some() || self.flat.is_none());
+        let bary = shaded || p.attrs.0 < p.attrs.1;
         if bary {
             let dl = &self.dl;
             let k = MSAA_K as f64;
@@ -621,7 +636,7 @@ impl Triangle {
     #[inline(always)]
     fn interpolate(&self, state: &DrawState, f: &mut Frags, n: usize, skip_color: bool) {
         let p = &self.program;
-        if let Some(w) = self.w {
+        if let (Some(w), false) = (self.w, p.color_unused) {
             let exact = |i: usize| 1.0 / (w[0] + f.l1[i] * w[1] + f.l2[i] * w[2]);
             if p.quality == Quality::Fast && n > 2 {
                 // 1/w exact every FAST_SPAN pixels and at the end, linear between.
@@ -643,7 +658,7 @@ impl Triangle {
             }
         }
         match self.flat {
-            _ if skip_color => {}
+            _ if skip_color || p.color_unused => {}
             Some(c) => f.color[..n].fill(c),
             None => {
                 let (a0, d1, d2) = self.color_planes();
