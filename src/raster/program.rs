@@ -186,6 +186,7 @@ impl Triangle {
     /// plane (polygon offset included) as the full program's.
     #[inline(always)]
     fn depth_span(&self, tile: &mut TileMut<'_>, state: &DrawState, y: i32, xa: i32, n: usize) {
+        let n = n.min(TILE);
         let Some(func) = state.ops.depth_func else {
             // No depth test: the depth buffer is not written (spec 4.1.6).
             return;
@@ -194,22 +195,24 @@ impl Triangle {
         let Some(depth) = tile.depth.get_mut(o..o + n) else {
             return;
         };
-        // The barycentrics, z and the test a stage at a time (each loop vectorizes),
-        // with the arithmetic of `shade_span_in`, so the depths are the same bits.
+        // The barycentrics and z (with the arithmetic of `shade_span_in`, so the depths
+        // are the same bits) over whole vectors, the last padded past n (no scalar
+        // tail); then the test.
         let dl = &self.dl;
         let g = state.pixel_grid;
         let centre = |v: i32| (v.div_euclid(g) * g) as f64 + 0.5 * g as f64;
         let dy = if g == 1 { y as f64 + 0.5 } else { centre(y) } - self.origin[1];
         let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
+        let m = n.next_multiple_of(8).min(TILE);
         let (mut l1, mut l2) = ([0.0f32; TILE], [0.0f32; TILE]);
         if g == 1 {
-            for i in 0..n {
+            for i in 0..m {
                 let dx = (xa + i as i32) as f64 + 0.5 - self.origin[0];
                 l1[i] = (dl[0][0] * dx + r1) as f32;
                 l2[i] = (dl[1][0] * dx + r2) as f32;
             }
         } else {
-            for i in 0..n {
+            for i in 0..m {
                 let dx = centre(xa + i as i32) - self.origin[0];
                 l1[i] = (dl[0][0] * dx + r1) as f32;
                 l2[i] = (dl[1][0] * dx + r2) as f32;
@@ -217,7 +220,7 @@ impl Triangle {
         }
         let (z, max) = (&self.z, state.depth_max);
         let mut zs = [0u32; TILE];
-        for i in 0..n {
+        for i in 0..m {
             zs[i] = depth_value(z[0] + l1[i] * z[1] + l2[i] * z[2], max);
         }
         let write = state.ops.depth_write;
@@ -283,6 +286,9 @@ impl Triangle {
     ) {
         let n = (xb - xa) as usize;
         debug_assert!(n <= TILE);
+        // Known to the compiler too: the stage loops over 0..n index TILE-sized arrays,
+        // and a bound it cannot prove keeps a check in each iteration (no vectors).
+        let n = n.min(TILE);
         let p = &self.program;
         if p.depth_only_ops && (tile.color.is_empty() || state.ops.color_mask == [false; 4]) {
             return self.depth_span(tile, state, y, xa, n);
@@ -315,15 +321,18 @@ impl Triangle {
         let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
         let shaded = !p.color_unused && (self.w.is_some() || self.flat.is_none());
         let bary = p.depth || shaded || p.attrs.0 < p.attrs.1;
+        // These two stages run over whole vectors, the last padded past n (the arrays
+        // hold a tile's row; nothing reads past n): no scalar tail.
+        let m = n.next_multiple_of(8).min(TILE);
         if !bary {
         } else if g == 1 {
-            for i in 0..n {
+            for i in 0..m {
                 let dx = (xa + i as i32) as f64 + 0.5 - self.origin[0];
                 f.l1[i] = (dl[0][0] * dx + r1) as f32;
                 f.l2[i] = (dl[1][0] * dx + r2) as f32;
             }
         } else {
-            for i in 0..n {
+            for i in 0..m {
                 let dx = centre(xa + i as i32) - self.origin[0];
                 f.l1[i] = (dl[0][0] * dx + r1) as f32;
                 f.l2[i] = (dl[1][0] * dx + r2) as f32;
@@ -332,7 +341,7 @@ impl Triangle {
         if p.depth {
             let (z, max) = (&self.z, state.depth_max);
             let zf = |i: usize| z[0] + f.l1[i] * z[1] + f.l2[i] * z[2];
-            for i in 0..n {
+            for i in 0..m {
                 f.z[i] = depth_value(zf(i), max);
             }
         }
