@@ -11,7 +11,7 @@
 use std::sync::Arc;
 
 use super::format::BaseFormat;
-use super::image::{TexImage, Texels};
+use super::image::{TexImage, Texels, depth_from_stored};
 use super::object::{TextureObject, is_complete, last_level};
 use crate::gl::*;
 
@@ -484,6 +484,9 @@ impl Sampler {
         lambda: &[f32],
         out: &mut [[f32; 4]],
     ) {
+        if self.depth_nearest_span(s, t, r, out) {
+            return;
+        }
         for (i, o) in out.iter_mut().enumerate() {
             *o = self.sample(
                 s.get(i).copied().unwrap_or(0.0),
@@ -492,6 +495,51 @@ impl Sampler {
                 lambda.get(i).copied().unwrap_or(0.0),
             );
         }
+    }
+
+    /// [`Sampler::sample_span`] of a 2D depth texture whose filters are both NEAREST
+    /// (a shadow map as most programs sample it): every fragment reads level base at
+    /// the texel `filter` picks with the f32 addresses, compared as `fetch` compares —
+    /// the same values, without the per-fragment level choice and calls. False (and
+    /// nothing written) for any other sampler.
+    fn depth_nearest_span(&self, s: &[f32], t: &[f32], r: &[f32], out: &mut [[f32; 4]]) -> bool {
+        let Some(dm) = self.depth else {
+            return false;
+        };
+        if !(self.depth_fast && self.min_filter == GL_NEAREST && self.mag_filter == GL_NEAREST) {
+            return false;
+        }
+        let Some(lv) = self.faces.first().and_then(|f| f.first()) else {
+            return false;
+        };
+        let Texels::Depth(texels) = &lv.img.texels else {
+            return false;
+        };
+        let img = &lv.img;
+        let (w, h) = (lv.w.max(1), lv.h.max(1));
+        let [ws, wt] = [self.wrap[0], self.wrap[1]];
+        let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
+        let at = |v: &[f32], k: usize| fin(v.get(k).copied().unwrap_or(0.0));
+        for (k, o) in out.iter_mut().enumerate() {
+            let i = fast_nearest(ws, at(s, k), w);
+            let j = fast_nearest(wt, at(t, k), h);
+            let dt = img
+                .index(i, j, 0)
+                .and_then(|n| texels.get(n))
+                .map_or(self.border[0], |&d| depth_from_stored(&img.sizes, d));
+            let v = if dm.compare {
+                let rref = at(r, k).clamp(0.0, 1.0);
+                if depth_compare(dm.func, rref, dt) {
+                    1.0
+                } else {
+                    0.0
+                }
+            } else {
+                dt
+            };
+            *o = dm.mode.expand([v, v, v, v]);
+        }
+        true
     }
 
     /// When every [`Sampler::sample`] at this `lambda` reads at most two levels through
@@ -709,23 +757,32 @@ impl Sampler {
             Some(dm) => {
                 let dt = img.depth_texel(i, j, k).unwrap_or(self.border[0]);
                 let v = if dm.compare {
-                    let pass = match dm.func {
-                        GL_LEQUAL => rref <= dt,
-                        GL_GEQUAL => rref >= dt,
-                        GL_LESS => rref < dt,
-                        GL_GREATER => rref > dt,
-                        GL_EQUAL => rref == dt,
-                        GL_NOTEQUAL => rref != dt,
-                        GL_ALWAYS => true,
-                        _ => false,
-                    };
-                    if pass { 1.0 } else { 0.0 }
+                    if depth_compare(dm.func, rref, dt) {
+                        1.0
+                    } else {
+                        0.0
+                    }
                 } else {
                     dt
                 };
                 dm.mode.expand([v, v, v, v])
             }
         }
+    }
+}
+
+/// ARB_shadow's comparison of the reference r with the texel's depth (TEXTURE_COMPARE_FUNC).
+#[inline(always)]
+fn depth_compare(func: GLenum, rref: f32, dt: f32) -> bool {
+    match func {
+        GL_LEQUAL => rref <= dt,
+        GL_GEQUAL => rref >= dt,
+        GL_LESS => rref < dt,
+        GL_GREATER => rref > dt,
+        GL_EQUAL => rref == dt,
+        GL_NOTEQUAL => rref != dt,
+        GL_ALWAYS => true,
+        _ => false,
     }
 }
 

@@ -1973,3 +1973,89 @@ fn fast_pick_matches_sample(o: &mut TextureObject) -> usize {
     assert_eq!(picked, 2 * 6 * 2 * 4 * lambdas.len());
     picked
 }
+
+/// The NEAREST depth-texture span (`Sampler::depth_nearest_span`) gives what
+/// `Sampler::sample` gives at each fragment: every compare function and mode, both
+/// wraps, coordinates outside [0, 1], NaN and infinities, references outside [0, 1].
+#[test]
+fn nearest_depth_span_matches_the_per_fragment_sample() {
+    let (w, h) = (5, 3);
+    let z: Vec<u8> = (0..w * h)
+        .map(|k| k as f32 / (w * h) as f32)
+        .flat_map(|v| v.to_ne_bytes())
+        .collect();
+    let mut seed = 7u64;
+    let mut coords: Vec<(f32, f32, f32)> = (0..400)
+        .map(|_| {
+            let mut v = || lcg(&mut seed) * 3.0 - 1.0;
+            (v(), v(), v())
+        })
+        .collect();
+    coords.extend([
+        (f32::NAN, 0.5, 0.5),
+        (0.5, f32::INFINITY, 0.5),
+        (1.0, 1.0, f32::NEG_INFINITY),
+        (0.0, 0.0, f32::NAN),
+    ]);
+    let (s, t, r): (Vec<f32>, Vec<f32>, Vec<f32>) = (
+        coords.iter().map(|c| c.0).collect(),
+        coords.iter().map(|c| c.1).collect(),
+        coords.iter().map(|c| c.2).collect(),
+    );
+    let lambda = vec![0.0f32; coords.len()];
+    for internal in [GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24] {
+        let mut o = TextureObject::with_target(1, GL_TEXTURE_2D);
+        tex_image(
+            &mut o,
+            GL_TEXTURE_2D,
+            0,
+            internal as i32,
+            w,
+            h,
+            1,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            Some(&z),
+            &packed(),
+            MAX,
+        )
+        .unwrap();
+        set(&mut o, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        set(&mut o, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        for wrap in [GL_REPEAT, GL_CLAMP_TO_EDGE] {
+            set(&mut o, GL_TEXTURE_WRAP_S, wrap);
+            set(&mut o, GL_TEXTURE_WRAP_T, wrap);
+            for compare in [GL_NONE, GL_COMPARE_R_TO_TEXTURE] {
+                set(&mut o, GL_TEXTURE_COMPARE_MODE, compare);
+                for func in [
+                    GL_LEQUAL,
+                    GL_GEQUAL,
+                    GL_LESS,
+                    GL_GREATER,
+                    GL_EQUAL,
+                    GL_NOTEQUAL,
+                    GL_ALWAYS,
+                    GL_NEVER,
+                ] {
+                    set(&mut o, GL_TEXTURE_COMPARE_FUNC, func);
+                    for mode in [GL_LUMINANCE, GL_INTENSITY, GL_ALPHA] {
+                        set(&mut o, GL_DEPTH_TEXTURE_MODE, mode);
+                        let smp = sampler(&o);
+                        let mut out = vec![[9.0f32; 4]; coords.len()];
+                        smp.sample_span(&s, &t, &r, &lambda, &mut out);
+                        for (k, &(a, b, c)) in coords.iter().enumerate() {
+                            let want = smp.sample(a, b, c, 0.0);
+                            assert_eq!(
+                                out[k].map(f32::to_bits),
+                                want.map(f32::to_bits),
+                                "{internal:#x} wrap {wrap:#x} compare {compare:#x} func {func:#x} mode {mode:#x} at {:?}",
+                                (a, b, c)
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
