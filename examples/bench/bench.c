@@ -14,11 +14,12 @@
  * The tx_* scenes (issue 15's texturing states, below) take PARAM as: layers (tx_dot3),
  * slices (tx_volume), the wrap mode (tx_wrap: 0 CLAMP, 1 CLAMP_TO_BORDER,
  * 2 MIRRORED_REPEAT), triangles (tx_tris), the format (tx_fill: 0 LUMINANCE,
- * 1 INTENSITY); the rest ignore it.
+ * 1 INTENSITY); the rest ignore it. mj and mj_noshadow (MuJoCo's offscreen frame, below)
+ * take PARAM = shadow map size * 10 + multisamples, and write the RGB bytes they read back.
  *
- * With BENCH_SAMPLES=N in the environment (N > 0) every scene draws into a framebuffer
- * object of N-sample colour and depth-stencil renderbuffers instead, and each timed
- * frame ends with the glBlitFramebuffer that resolves it into the OSMesa buffer (as
+ * With BENCH_SAMPLES=N in the environment (N > 0) every scene but mj draws into a
+ * framebuffer object of N-sample colour and depth-stencil renderbuffers instead, and each
+ * timed frame ends with the glBlitFramebuffer that resolves it into the OSMesa buffer (as
  * MuJoCo's offscreen renderer does): the cost of multisampling, scene by scene.
  *
  * The same binary runs on softgl and on Mesa: the harness switches LD_LIBRARY_PATH.
@@ -1318,6 +1319,736 @@ static void text_alpha_frame(void)
     }
 }
 
+/* --- mj, mj_noshadow: MuJoCo's offscreen frame, call for call -----------------------
+ * MuJoCo's classic renderer (mjr_render, then mjr_readPixels, as mujoco.Renderer.render
+ * runs them with MUJOCO_GL=osmesa) drawing c_tests/mujoco_scene.py's scene from the
+ * camera of scripts/mujoco_frames.py. The call stream was taken from apitrace dumps of
+ * MuJoCo 4.2 on softgl (through its EGL; the OSMesa frame is the same) and on Mesa: the
+ * path of a GL without ARB_clip_control (reverse depth by a z-flip in the projection,
+ * GEQUAL, depth cleared to 0; polygon offset -16, -512), which is the one MuJoCo takes
+ * on softgl. PARAM = shadow size * 10 + samples (offsamples, 0 to 9).
+ *
+ * Setup: the OSMesa buffer is GL_FLOAT RGBA (as mujoco.osmesa makes it); the offscreen
+ * framebuffer object of RGBA8 + DEPTH24_STENCIL8 renderbuffers, multisampled when
+ * samples > 0, then a single-sampled one to resolve into; the shadow framebuffer object
+ * (a shadowsize^2 DEPTH24_STENCIL8 texture on unit 1 as its depth attachment, NEAREST,
+ * COMPARE_REF_TO_TEXTURE with GEQUAL, INTENSITY, eye-linear texgen, draw and read
+ * buffers NONE); the 256^2 RGB checker of the floor, LINEAR_MIPMAP_LINEAR, REPEAT,
+ * glGenerateMipmap; display lists compiled from glBegin/glEnd the way MuJoCo builds its
+ * built-in shapes at its default quality (28 slices, 16 stacks, 4 quads a box side):
+ * the floor (a 3 x 3 plane: 30 x 30 quads of 0.2 and a ring of zero-width padding
+ * quads, 1024 quads), the sphere (56 pole triangles and 392 quads), the capsule's open
+ * cylinder (448 quads) and two half spheres (28 triangles + 196 quads each), the box
+ * (96 quads).
+ *
+ * A frame (about 520 GL calls): OSMesaMakeCurrent; the lights and the fixed state
+ * MuJoCo sets each frame; a scissored clear; the reflection (the floor marked in the
+ * stencil with colour writes off, then the five bodies mirrored through z = 0 with a
+ * clip plane, CW front faces, where the stencil is 1, coloured reflectance x rgba); the
+ * regular pass (the floor blended ONE, ONE over the reflection, textured, the headlight
+ * on; then the bodies); with shadows, the depth pass of all six geoms from the spot
+ * light into the shadow framebuffer object (glDrawBuffer(GL_NONE), colour writes off,
+ * culling off, flat, polygon offset, viewport inset by one texel) and the shadowed pass:
+ * every geom again, lit by the spot light alone, blended ONE, ONE, alpha test GEQUAL
+ * 0.99 on the shadow compare (unit 1, eye planes bias x light projection x light view);
+ * without shadows the spot light lights the regular pass. Then the (empty) transparent
+ * and label passes, the resolve glBlitFramebuffer when multisampled, and glReadPixels
+ * of RGB bytes into the client's buffer. Each geom's draw is MuJoCo's: emission,
+ * glColor4fv (colour material), shininess, specular, push, translate, rotate by
+ * glMultMatrixf, scale, glCallList, pop; the floor binds its texture around it. */
+enum { MJ_PLANE, MJ_BOX, MJ_SPHERE, MJ_CAPSULE };
+enum { MJ_NORMAL, MJ_REFLECT, MJ_SHADOWCAST, MJ_SHADOWMAP };
+
+struct mj_geom {
+    int type;
+    GLfloat pos[3], size[3], rgba[4], shininess, specular;
+    GLfloat mat[16]; /* the geom's frame, column-major, no translation */
+};
+
+#define MJ_ID {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}
+static const struct mj_geom mj_geoms[6] = {
+    {MJ_PLANE, {0, 0, 0}, {3, 3, 0.1f}, {1, 1, 1, 1}, 0.5f, 0.5f, MJ_ID},
+    {MJ_BOX, {0, 0, 0.3f}, {0.3f, 0.3f, 0.3f}, {0.2f, 0.6f, 0.9f, 1}, 0.5f, 0.5f,
+     {0.8660254f, 0.5f, 0, 0, -0.5f, 0.8660254f, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}},
+    {MJ_BOX, {0.9f, 0.5f, 0.15f}, {0.15f, 0.25f, 0.15f}, {0.9f, 0.8f, 0.2f, 1}, 0.5f, 0.5f,
+     MJ_ID},
+    {MJ_SPHERE, {-0.8f, 0.3f, 0.35f}, {0.35f, 0.35f, 0.35f}, {0.8f, 0.3f, 0.2f, 1}, 0.6f,
+     0.8f, MJ_ID},
+    {MJ_SPHERE, {0.5f, -0.7f, 0.2f}, {0.2f, 0.2f, 0.2f}, {0.3f, 0.9f, 0.4f, 1}, 0.5f, 0.5f,
+     MJ_ID},
+    /* fromto (-0.6, -0.9, 0.12) (0, -1.2, 0.12), radius 0.12: half length 0.3354 */
+    {MJ_CAPSULE, {-0.3f, -1.05f, 0.12f}, {0.12f, 0.12f, 0.3354102f}, {0.7f, 0.4f, 0.9f, 1},
+     0.5f, 0.5f,
+     {0.2f, 0.4f, 0.8944272f, 0, 0.4f, 0.8f, -0.4472136f, 0, -0.8944272f, 0.4472136f, 0, 0,
+      0, 0, 0, 1}},
+};
+#define MJ_REFLECTANCE 0.2f /* the floor's */
+#define MJ_EXTENT 2.3778719262151 /* the model's extent: near 0.01, far 50 of it */
+
+static OSMesaContext osmesa_ctx;
+static GLfloat *mj_buffer;     /* the OSMesa buffer, float RGBA */
+static unsigned char *mj_rgb;  /* glReadPixels' destination, RGB bytes */
+static int mj_shadows, mj_shadow_size, mj_samples;
+static GLuint mj_off_fbo, mj_resolve_fbo, mj_shadow_fbo, mj_shadow_tex, mj_floor_tex;
+static GLuint mj_plane_list, mj_sphere_list, mj_top_list, mj_bottom_list, mj_cyl_list,
+    mj_box_list;
+static GLfloat mj_cam_view[16], mj_cam_proj[16], mj_light_view[16];
+static double mj_head[3]; /* the headlight's direction: towards the camera */
+static const GLfloat mj_light_pos[4] = {1.5f, -1.5f, 3, 1};
+static GLfloat mj_light_dir[3];
+
+/* A look-at modelview (column-major) from eye along fwd (unit) with up. */
+static void mj_look(const double eye[3], const double f[3], const double up[3], GLfloat *m)
+{
+    double r[3] = {f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2],
+                   f[0] * up[1] - f[1] * up[0]};
+    double l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]), u[3];
+    int i;
+    for (i = 0; i < 3; i++)
+        r[i] /= l;
+    u[0] = r[1] * f[2] - r[2] * f[1];
+    u[1] = r[2] * f[0] - r[0] * f[2];
+    u[2] = r[0] * f[1] - r[1] * f[0];
+    for (i = 0; i < 3; i++) {
+        m[4 * i] = (GLfloat)r[i];
+        m[4 * i + 1] = (GLfloat)u[i];
+        m[4 * i + 2] = (GLfloat)-f[i];
+        m[4 * i + 3] = 0;
+    }
+    m[12] = (GLfloat) - (r[0] * eye[0] + r[1] * eye[1] + r[2] * eye[2]);
+    m[13] = (GLfloat) - (u[0] * eye[0] + u[1] * eye[1] + u[2] * eye[2]);
+    m[14] = (GLfloat)(f[0] * eye[0] + f[1] * eye[1] + f[2] * eye[2]);
+    m[15] = 1;
+}
+
+/* c = a b, column-major 4 x 4. */
+static void mj_mul(const GLfloat *a, const GLfloat *b, GLfloat *c)
+{
+    int i, j, k;
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++) {
+            GLfloat s = 0;
+            for (k = 0; k < 4; k++)
+                s += a[4 * k + i] * b[4 * j + k];
+            c[4 * j + i] = s;
+        }
+}
+
+/* A vertex of the unit sphere centred at (0, 0, zc), at azimuth az and elevation el. */
+static void mj_sphere_vertex(double az, double el, double zc)
+{
+    GLfloat n[3], p[3];
+    n[0] = (GLfloat)(cos(az) * cos(el));
+    n[1] = (GLfloat)(sin(az) * cos(el));
+    n[2] = (GLfloat)sin(el);
+    p[0] = n[0];
+    p[1] = n[1];
+    p[2] = n[2] + (GLfloat)zc;
+    glTexCoord2f((GLfloat)(az / (2 * M_PI)), (GLfloat)(0.5 - el / M_PI));
+    glNormal3fv(n);
+    glVertex3fv(p);
+}
+
+#define MJ_SLICES 28
+#define MJ_STACKS 16
+
+/* The hemisphere towards pole sign (+1 up, -1 down) of the sphere centred at zc, rows
+ * rows of elevation from the equator: the row at the pole as triangles (caps), the
+ * others as quads; counter-clockwise seen from outside. */
+static void mj_dome(int sign, int rows, double zc, int caps)
+{
+    int i, j, k;
+    for (i = caps ? rows - 1 : 0; i < (caps ? rows : rows - 1); i++) {
+        double e0 = sign * M_PI / 2 * i / rows, e1 = sign * M_PI / 2 * (i + 1) / rows;
+        for (j = 0; j < MJ_SLICES; j++) {
+            double a0 = 2 * M_PI * j / MJ_SLICES, a1 = 2 * M_PI * (j + 1) / MJ_SLICES;
+            double az[4] = {a0, a1, a1, a0}, el[4] = {e0, e0, e1, e1};
+            int n = caps ? 3 : 4;
+            if (caps)
+                az[2] = (a0 + a1) / 2;
+            for (k = 0; k < n; k++) {
+                int v = sign > 0 ? k : n - 1 - k;
+                mj_sphere_vertex(az[v], el[v], zc);
+            }
+        }
+    }
+}
+
+static void mj_shapes(void)
+{
+    int i, j, x, y;
+    double g[33], half = 0.1, pad;
+    int cells = (int)floor(3 / half);
+    cells -= cells % 2;
+    pad = 3 - cells * half;
+    if (pad < 0)
+        pad = 0;
+    /* the floor: grid lines 0.2 apart, padded to the edges; u, v over [0, 1] */
+    g[0] = -3;
+    for (i = 1; i <= cells + 1; i++)
+        g[i] = -3 + pad + (i - 1) * 2 * half;
+    g[cells + 2] = 3;
+    mj_plane_list = glGenLists(6);
+    glNewList(mj_plane_list, GL_COMPILE);
+    glBegin(GL_QUADS);
+    glNormal3d(0, 0, 1);
+    for (x = 0; x < cells + 2; x++)
+        for (y = 0; y < cells + 2; y++) {
+            static const int cx[4] = {0, 1, 1, 0}, cy[4] = {0, 0, 1, 1};
+            for (i = 0; i < 4; i++) {
+                double px = g[x + cx[i]], py = g[y + cy[i]];
+                glTexCoord2d((px + 3) / 6, 1 - (py + 3) / 6);
+                glVertex3d(px, py, 0);
+            }
+        }
+    glEnd();
+    glEndList();
+    /* the sphere: both poles' triangles, then the quads */
+    mj_sphere_list = mj_plane_list + 1;
+    glNewList(mj_sphere_list, GL_COMPILE);
+    glBegin(GL_TRIANGLES);
+    mj_dome(-1, MJ_STACKS / 2, 0, 1);
+    mj_dome(1, MJ_STACKS / 2, 0, 1);
+    glEnd();
+    glBegin(GL_QUADS);
+    mj_dome(-1, MJ_STACKS / 2, 0, 0);
+    mj_dome(1, MJ_STACKS / 2, 0, 0);
+    glEnd();
+    glEndList();
+    /* the capsule's ends: half spheres centred at z = +1 and z = -1 */
+    mj_top_list = mj_plane_list + 2;
+    mj_bottom_list = mj_plane_list + 3;
+    for (i = 0; i < 2; i++) {
+        int s = i ? -1 : 1;
+        glNewList(i ? mj_bottom_list : mj_top_list, GL_COMPILE);
+        glBegin(GL_TRIANGLES);
+        mj_dome(s, MJ_STACKS / 2, s, 1);
+        glEnd();
+        glBegin(GL_QUADS);
+        mj_dome(s, MJ_STACKS / 2, s, 0);
+        glEnd();
+        glEndList();
+    }
+    /* the open cylinder, radius 1, z from -1 to 1 */
+    mj_cyl_list = mj_plane_list + 4;
+    glNewList(mj_cyl_list, GL_COMPILE);
+    glBegin(GL_QUADS);
+    for (i = 0; i < MJ_STACKS; i++)
+        for (j = 0; j < MJ_SLICES; j++) {
+            static const int da[4] = {0, 1, 1, 0}, dh[4] = {0, 0, 1, 1};
+            int k;
+            for (k = 0; k < 4; k++) {
+                double az = 2 * M_PI * (j + da[k]) / MJ_SLICES;
+                double h = 2.0 * (i + dh[k]) / MJ_STACKS - 1;
+                GLfloat n[3] = {(GLfloat)cos(az), (GLfloat)sin(az), 0};
+                GLfloat p[3] = {n[0], n[1], (GLfloat)h};
+                glTexCoord2f((GLfloat)(j + da[k]) / MJ_SLICES, (GLfloat)((1 - h) / 2));
+                glNormal3fv(n);
+                glVertex3fv(p);
+            }
+        }
+    glEnd();
+    glEndList();
+    /* the box: each of the six sides 4 x 4 quads, a glNormal3f before each */
+    mj_box_list = mj_plane_list + 5;
+    glNewList(mj_box_list, GL_COMPILE);
+    glBegin(GL_QUADS);
+    for (x = 0; x < 4; x++)
+        for (y = 0; y < 4; y++) {
+            int axis, s, k;
+            for (axis = 2; axis >= 0; axis--)
+                for (s = 1; s >= -1; s -= 2) {
+                    /* (a, b) run over the side's other two axes in cyclic order, so
+                     * that a x b is the outward normal on the + side */
+                    int ia = (axis + 1) % 3, ib = (axis + 2) % 3;
+                    GLfloat n[3] = {0, 0, 0};
+                    n[axis] = (GLfloat)s;
+                    glNormal3f(n[0], n[1], n[2]);
+                    for (k = 0; k < 4; k++) {
+                        static const int ca[4] = {0, 1, 1, 0}, cb[4] = {0, 0, 1, 1};
+                        int v = s > 0 ? k : 3 - k;
+                        GLfloat p[3];
+                        p[axis] = (GLfloat)s;
+                        p[ia] = 0.5f * (x + ca[v]) - 1;
+                        p[ib] = 0.5f * (y + cb[v]) - 1;
+                        glTexCoord2d((x + ca[v]) / 4.0, 1 - (y + cb[v]) / 4.0);
+                        glVertex3f(p[0], p[1], p[2]);
+                    }
+                }
+        }
+    glEnd();
+    glEndList();
+}
+
+/* The floor's texture: MuJoCo's builtin checker, 2 x 2 squares of rgb1 / rgb2 with a
+ * one-texel edge mark, 256^2 RGB. */
+static void mj_checker(unsigned char *rgb)
+{
+    int i, j;
+    for (j = 0; j < 256; j++)
+        for (i = 0; i < 256; i++) {
+            unsigned char *p = rgb + 3 * (j * 256 + i);
+            int edge = i == 0 || j == 0 || i == 255 || j == 255;
+            int first = (i < 128) == (j < 128);
+            p[0] = edge ? 25 : first ? 51 : 204;
+            p[1] = edge ? 25 : first ? 76 : 204;
+            p[2] = edge ? 25 : first ? 102 : 178;
+        }
+}
+
+static GLuint mj_renderbuffer(int samples, GLenum format)
+{
+    GLuint rb;
+    glGenRenderbuffers(1, &rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    if (samples)
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, W, H);
+    else
+        glRenderbufferStorage(GL_RENDERBUFFER, format, W, H);
+    return rb;
+}
+
+static void mj_framebuffer(GLuint *fbo, int samples)
+{
+    glGenFramebuffers(1, fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, *fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              mj_renderbuffer(samples, GL_RGBA8));
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              mj_renderbuffer(samples, GL_DEPTH24_STENCIL8));
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        fprintf(stderr, "bench: mj framebuffer incomplete\n");
+        exit(1);
+    }
+}
+
+static void mj_setup(int with_shadows, int param)
+{
+    static const GLfloat fog[4] = {0, 0, 0, 1}, sx[4] = {1, 0, 0, 0}, sy[4] = {0, 1, 0, 0};
+    static const double lookat[3] = {0.0, -0.1, 0.3}, zaxis[3] = {0, 0, 1};
+    double az = 120 * M_PI / 180, el = -28 * M_PI / 180;
+    double f[3], eye[3], d[3], pos[3], up[3], l;
+    GLint max_samples;
+    unsigned char *rgb = malloc(256 * 256 * 3);
+    int i;
+
+    mj_shadows = with_shadows;
+    mj_shadow_size = param / 10;
+    mj_samples = param % 10;
+    if (mj_shadow_size < 4) {
+        fprintf(stderr, "bench: mj needs PARAM = shadow size * 10 + samples\n");
+        exit(2);
+    }
+    /* the camera: lookat, distance 3.6, azimuth 120, elevation -28 */
+    f[0] = cos(el) * cos(az);
+    f[1] = cos(el) * sin(az);
+    f[2] = sin(el);
+    for (i = 0; i < 3; i++) {
+        eye[i] = lookat[i] - 3.6 * f[i];
+        mj_head[i] = -f[i];
+    }
+    mj_look(eye, f, zaxis, mj_cam_view);
+    /* the spot light: from (1.5, -1.5, 3) along (-0.4, 0.4, -1), its up x cross d */
+    l = sqrt(0.16 + 0.16 + 1);
+    d[0] = -0.4 / l, d[1] = 0.4 / l, d[2] = -1 / l;
+    for (i = 0; i < 3; i++) {
+        mj_light_dir[i] = (GLfloat)d[i];
+        pos[i] = mj_light_pos[i];
+    }
+    l = sqrt(d[1] * d[1] + d[2] * d[2]);
+    up[0] = 0, up[1] = -d[2] / l, up[2] = d[1] / l;
+    mj_look(pos, d, up, mj_light_view);
+
+    /* mujoco.osmesa's context: a float RGBA buffer */
+    mj_buffer = calloc((size_t)W * H * 4, sizeof(GLfloat));
+    mj_rgb = malloc((size_t)W * H * 3);
+    OSMesaMakeCurrent(osmesa_ctx, mj_buffer, GL_FLOAT, W, H);
+    /* mjr_makeContext */
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, (GLfloat)(3 * MJ_EXTENT));
+    glFogf(GL_FOG_END, (GLfloat)(10 * MJ_EXTENT));
+    glFogfv(GL_FOG_COLOR, fog);
+    glFogi(GL_FOG_COORD_SRC, GL_FRAGMENT_DEPTH);
+    glHint(GL_FOG_HINT, GL_NICEST);
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    if (mj_samples > max_samples)
+        mj_samples = max_samples;
+    mj_framebuffer(&mj_off_fbo, mj_samples);
+    if (mj_samples)
+        mj_framebuffer(&mj_resolve_fbo, 0);
+    /* the shadow map */
+    glGenFramebuffers(1, &mj_shadow_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, mj_shadow_fbo);
+    glGenTextures(1, &mj_shadow_tex);
+    glActiveTexture(GL_TEXTURE1);
+    glEnable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, mj_shadow_tex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, mj_shadow_size, mj_shadow_size, 0,
+                 GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, NULL);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_GEQUAL);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_INTENSITY);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    glTexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, mj_shadow_tex,
+                           0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        fprintf(stderr, "bench: mj shadow framebuffer incomplete\n");
+        exit(1);
+    }
+    glDisable(GL_TEXTURE_2D);
+    /* the floor's texture */
+    glGenTextures(1, &mj_floor_tex);
+    glActiveTexture(GL_TEXTURE0);
+    glEnable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, mj_floor_tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+    glTexGenfv(GL_S, GL_OBJECT_PLANE, sx);
+    glTexGenfv(GL_T, GL_OBJECT_PLANE, sy);
+    mj_checker(rgb);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 256, 256, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glDisable(GL_TEXTURE_2D);
+    free(rgb);
+    mj_shapes();
+    /* mjr_setBuffer(mjFB_OFFSCREEN) */
+    glBindFramebuffer(GL_FRAMEBUFFER, mj_off_fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+}
+
+/* The floor's texture on unit 0 (texrepeat 4 on the texture matrix), on and off. */
+static void mj_floor_texture(int on)
+{
+    glActiveTexture(GL_TEXTURE0);
+    if (on) {
+        glEnable(GL_TEXTURE_2D);
+        glBindTexture(GL_TEXTURE_2D, mj_floor_tex);
+    } else {
+        glDisable(GL_TEXTURE_2D);
+    }
+    glMatrixMode(GL_TEXTURE);
+    glLoadIdentity();
+    if (on)
+        glScalef(4, 4, 1);
+    glMatrixMode(GL_MODELVIEW);
+}
+
+/* One geom as MuJoCo's renderGeom draws it in a pass. */
+static void mj_draw(const struct mj_geom *g, int mode)
+{
+    static const GLfloat emission[4] = {0, 0, 0, 1};
+    GLfloat rgba[4], spec[4];
+    int textured = g->type == MJ_PLANE && mode != MJ_SHADOWCAST, i;
+    if (textured)
+        mj_floor_texture(1);
+    if (g->type == MJ_SPHERE && mode != MJ_SHADOWCAST) {
+        /* the sphere's texture state switched off (it has none) */
+        glActiveTexture(GL_TEXTURE0);
+        glDisable(GL_TEXTURE_CUBE_MAP);
+        glDisable(GL_TEXTURE_GEN_S);
+        glDisable(GL_TEXTURE_GEN_T);
+        glDisable(GL_TEXTURE_GEN_R);
+    }
+    for (i = 0; i < 4; i++)
+        rgba[i] = mode == MJ_REFLECT && i < 3 ? g->rgba[i] * MJ_REFLECTANCE : g->rgba[i];
+    spec[0] = spec[1] = spec[2] = g->specular;
+    spec[3] = 1;
+    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, emission);
+    glColor4fv(rgba);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, g->shininess * 128);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+    glPushMatrix();
+    glTranslatef(g->pos[0], g->pos[1], g->pos[2]);
+    glMultMatrixf(g->mat);
+    switch (g->type) {
+    case MJ_PLANE:
+        glCallList(mj_plane_list);
+        break;
+    case MJ_BOX:
+        glScalef(g->size[0], g->size[1], g->size[2]);
+        glCallList(mj_box_list);
+        break;
+    case MJ_SPHERE:
+        glScalef(g->size[0], g->size[1], g->size[2]);
+        glCallList(mj_sphere_list);
+        break;
+    case MJ_CAPSULE: {
+        /* the cylinder scaled to the half length, the ends to the radius */
+        GLfloat r = g->size[0], h = g->size[2];
+        glScalef(r, r, h);
+        glCallList(mj_cyl_list);
+        glScalef(1, 1, r / h);
+        glTranslatef(0, 0, (h - r) / r);
+        glCallList(mj_top_list);
+        glTranslatef(0, 0, 2 * (r - h) / r);
+        glCallList(mj_bottom_list);
+        break;
+    }
+    }
+    glPopMatrix();
+    if (textured)
+        mj_floor_texture(0);
+}
+
+/* glLightfv(POSITION) (and the spot's direction) under the current modelview. */
+static void mj_place_lights(int enable_spot)
+{
+    GLfloat head[4] = {(GLfloat)mj_head[0], (GLfloat)mj_head[1], (GLfloat)mj_head[2], 0};
+    glLightfv(GL_LIGHT0, GL_POSITION, head);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, mj_light_dir);
+    glLightfv(GL_LIGHT1, GL_POSITION, mj_light_pos);
+    if (enable_spot)
+        glEnable(GL_LIGHT1);
+}
+
+/* The transparent pass with no transparent geoms: its state changes only. */
+static void mj_transparent_pass(void)
+{
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glDisable(GL_LIGHT0);
+    glDisable(GL_LIGHT1);
+}
+
+static void mj_frame(void)
+{
+    static const GLfloat model_ambient[4] = {0, 0, 0, 1}, white[4] = {1, 1, 1, 1},
+                         black[4] = {0, 0, 0, 0}, fog[4] = {0, 0, 0, 1};
+    /* the lights' colours as MuJoCo passes them (three floats, and what follows) */
+    static const GLfloat amb0[4] = {0.15f, 0.15f, 0.15f, 0.3f}, dif0[4] = {0.3f, 0.3f, 0.3f, 0},
+                         spe0[4] = {0, 0, 0, 0}, amb1[4] = {0, 0, 0, 0.8f},
+                         dif1[4] = {0.8f, 0.8f, 0.8f, 0.3f}, spe1[4] = {0.3f, 0.3f, 0.3f, 0};
+    static const GLdouble clip[4] = {-0.0, -0.0, -1, 0};
+    static const GLfloat mirror[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1};
+    static const GLfloat bias[16] = {0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0,
+                                     0.5f, 0.5f, 0.5f, 1};
+    double znear = 0.01 * MJ_EXTENT, zfar = 50 * MJ_EXTENT;
+    double hh = znear * tan(22.5 * M_PI / 180), hw = hh * W / H;
+    GLfloat proj[16], view[16], lview[16], lpv[16], tex[16];
+    GLint max_lights;
+    int i, k;
+
+    /* mujoco.Renderer.render: the context made current */
+    OSMesaMakeCurrent(osmesa_ctx, mj_buffer, GL_FLOAT, W, H);
+    /* mjr_render: initLights */
+    glGetIntegerv(GL_MAX_LIGHTS, &max_lights);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, model_ambient);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 0);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);
+    for (i = 0; i < 2; i++) {
+        GLenum l = GL_LIGHT0 + i;
+        glLightfv(l, GL_AMBIENT, i ? amb1 : amb0);
+        glLightfv(l, GL_DIFFUSE, i ? dif1 : dif0);
+        glLightfv(l, GL_SPECULAR, i ? spe1 : spe0);
+        glLightf(l, GL_SPOT_EXPONENT, i ? 2 : 0);
+        glLightf(l, GL_SPOT_CUTOFF, i ? 60 : 180);
+        glLightf(l, GL_CONSTANT_ATTENUATION, 1);
+        glLightf(l, GL_LINEAR_ATTENUATION, 0);
+        glLightf(l, GL_QUADRATIC_ATTENUATION, 0);
+    }
+    for (i = 0; i < max_lights && i < 8; i++)
+        glDisable(GL_LIGHT0 + i);
+    /* initGL3 */
+    glEnable(GL_MULTISAMPLE);
+    glEnable(GL_LIGHTING);
+    glDisable(GL_FOG);
+    glDisable(GL_BLEND);
+    glEnable(GL_NORMALIZE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_CULL_FACE);
+    glShadeModel(GL_SMOOTH);
+    glDepthFunc(GL_GEQUAL);
+    glDepthRange(0, 1);
+    glAlphaFunc(GL_GEQUAL, 0.99f);
+    glClearColor(0, 0, 0, 0);
+    glClearDepth(0);
+    glClearStencil(0);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glLineWidth(1);
+    glFrontFace(GL_CCW);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glViewport(0, 0, W, H);
+    glScissor(0, 0, W, H);
+    glEnable(GL_SCISSOR_TEST);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    /* setView: reverse depth by a z flip */
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glScalef(1, 1, -1);
+    glFrustum(-hw, hw, -hh, hh, znear, zfar);
+    glGetFloatv(GL_PROJECTION_MATRIX, mj_cam_proj);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glMultMatrixf(mj_cam_view);
+    glGetFloatv(GL_MODELVIEW_MATRIX, view);
+
+    /* reflection: the floor into the stencil */
+    glDisable(GL_DEPTH_TEST);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glEnable(GL_STENCIL_TEST);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glStencilFunc(GL_ALWAYS, 1, 0xFF);
+    glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    mj_draw(&mj_geoms[0], MJ_NORMAL);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    /* the mirrored scene where the stencil is 1 */
+    glEnable(GL_DEPTH_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glStencilFunc(GL_EQUAL, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glEnable(GL_CLIP_PLANE0);
+    glClipPlane(GL_CLIP_PLANE0, clip);
+    glFrontFace(GL_CW);
+    glPushMatrix();
+    glMultMatrixf(mirror);
+    mj_place_lights(1);
+    for (k = 1; k < 6; k++)
+        mj_draw(&mj_geoms[k], MJ_REFLECT);
+    mj_transparent_pass();
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_CLIP_PLANE0);
+    glPopMatrix();
+    glFrontFace(GL_CCW);
+
+    /* the regular pass: the floor blended over its reflection, then the bodies */
+    mj_place_lights(!mj_shadows);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    mj_draw(&mj_geoms[0], MJ_NORMAL);
+    glDisable(GL_BLEND);
+    for (k = 1; k < 6; k++)
+        mj_draw(&mj_geoms[k], MJ_NORMAL);
+    glDisable(GL_LIGHT0);
+    glDisable(GL_LIGHT1);
+
+    glFogfv(GL_FOG_COLOR, black);
+    if (mj_shadows) {
+        GLboolean cull;
+        double t = znear * tan(36 * M_PI / 180); /* 2 x cutoff x shadowscale = 72 deg */
+        /* the depth pass from the light */
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glScalef(1, 1, -1);
+        glFrustum(-t, t, -t, t, znear, zfar);
+        glGetFloatv(GL_PROJECTION_MATRIX, proj);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        glMultMatrixf(mj_light_view);
+        glGetFloatv(GL_MODELVIEW_MATRIX, lview);
+        glBindFramebuffer(GL_FRAMEBUFFER, mj_shadow_fbo);
+        glDrawBuffer(GL_NONE);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glViewport(1, 1, mj_shadow_size - 2, mj_shadow_size - 2);
+        glShadeModel(GL_FLAT);
+        glDisable(GL_LIGHTING);
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        cull = glIsEnabled(GL_CULL_FACE);
+        glDisable(GL_CULL_FACE);
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(-16, -512);
+        for (k = 0; k < 6; k++)
+            mj_draw(&mj_geoms[k], MJ_SHADOWCAST);
+        glBindFramebuffer(GL_FRAMEBUFFER, mj_off_fbo);
+        glDrawBuffer(GL_COLOR_ATTACHMENT0);
+        glViewport(0, 0, W, H);
+        if (cull)
+            glEnable(GL_CULL_FACE);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        glShadeModel(GL_SMOOTH);
+        glEnable(GL_LIGHTING);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glMatrixMode(GL_PROJECTION);
+        glLoadMatrixf(mj_cam_proj);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadMatrixf(view);
+        /* the shadowed pass: eye planes bias x light projection x light view */
+        mj_mul(proj, lview, lpv);
+        mj_mul(bias, lpv, tex);
+        glActiveTexture(GL_TEXTURE1);
+        glEnable(GL_TEXTURE_2D);
+        glEnable(GL_TEXTURE_GEN_S);
+        glEnable(GL_TEXTURE_GEN_T);
+        glEnable(GL_TEXTURE_GEN_R);
+        glEnable(GL_TEXTURE_GEN_Q);
+        glBindTexture(GL_TEXTURE_2D, mj_shadow_tex);
+        for (i = 0; i < 4; i++) {
+            GLfloat row[4] = {tex[i], tex[4 + i], tex[8 + i], tex[12 + i]};
+            glTexGenfv(GL_S + i, GL_EYE_PLANE, row);
+        }
+        glEnable(GL_ALPHA_TEST);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE);
+        glEnable(GL_LIGHT1);
+        for (k = 0; k < 6; k++)
+            mj_draw(&mj_geoms[k], MJ_SHADOWMAP);
+        glDisable(GL_LIGHT1);
+        glDisable(GL_BLEND);
+        glDisable(GL_ALPHA_TEST);
+        glActiveTexture(GL_TEXTURE1);
+        glDisable(GL_TEXTURE_2D);
+        glDisable(GL_TEXTURE_GEN_S);
+        glDisable(GL_TEXTURE_GEN_T);
+        glDisable(GL_TEXTURE_GEN_R);
+        glDisable(GL_TEXTURE_GEN_Q);
+        glActiveTexture(GL_TEXTURE0);
+    }
+    glFogfv(GL_FOG_COLOR, fog);
+    /* the skybox pass (no skybox texture), the transparent and the label passes */
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHT1);
+    mj_transparent_pass();
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_LIGHTING);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+    /* mjr_restoreBuffer */
+    glBindFramebuffer(GL_FRAMEBUFFER, mj_off_fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    /* mjr_readPixels: resolve, read RGB, restore */
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, mj_off_fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    if (mj_samples) {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, mj_resolve_fbo);
+        glDrawBuffer(GL_COLOR_ATTACHMENT0);
+        glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, mj_resolve_fbo);
+        glReadBuffer(GL_COLOR_ATTACHMENT0);
+    }
+    glReadPixels(0, 0, W, H, GL_RGB, GL_UNSIGNED_BYTE, mj_rgb);
+    glBindFramebuffer(GL_FRAMEBUFFER, mj_off_fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+}
+
 /* --- the scenes: setup once, then one frame (timed) --- */
 static unsigned char *upload_rgb, *read_buf;
 static int param;
@@ -1388,6 +2119,8 @@ static void setup(const char *scene)
         lum_setup(param);
     } else if (!strcmp(scene, "tx_text_alpha")) {
         text_alpha_setup();
+    } else if (!strcmp(scene, "mj") || !strcmp(scene, "mj_noshadow")) {
+        mj_setup(!strcmp(scene, "mj"), param);
     } else if (!strcmp(scene, "upload")) {
         upload_rgb = malloc((size_t)param * param * 3);
         texture_level0(upload_rgb, param);
@@ -1500,6 +2233,8 @@ static void frame(const char *scene)
         textured_quad(0.1, 0.1 + W / 1024.0, 0.2, 0.2 + H / 1024.0);
     } else if (!strcmp(scene, "tx_text_alpha")) {
         text_alpha_frame();
+    } else if (!strcmp(scene, "mj") || !strcmp(scene, "mj_noshadow")) {
+        mj_frame();
     } else if (!strcmp(scene, "upload")) {
         gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB8, param, param, GL_RGB, GL_UNSIGNED_BYTE,
                           upload_rgb);
@@ -1533,7 +2268,8 @@ static void upload_picture(void)
     glFinish();
 }
 
-static int write_ppm(const char *path, const unsigned char *rgba)
+/* A binary PPM of W x H pixels of comps bytes (RGB first), bottom row first. */
+static int write_ppm(const char *path, const unsigned char *px, int comps)
 {
     FILE *f = fopen(path, "wb");
     unsigned char *row = malloc((size_t)W * 3);
@@ -1545,7 +2281,7 @@ static int write_ppm(const char *path, const unsigned char *rgba)
     fprintf(f, "P6\n%d %d\n255\n", W, H);
     for (y = H - 1; y >= 0; y--) {
         for (x = 0; x < W; x++)
-            memcpy(row + 3 * x, rgba + 4 * ((size_t)y * W + x), 3);
+            memcpy(row + 3 * x, px + comps * ((size_t)y * W + x), 3);
         bad |= fwrite(row, 3, (size_t)W, f) != (size_t)W;
     }
     free(row);
@@ -1554,7 +2290,6 @@ static int write_ppm(const char *path, const unsigned char *rgba)
 
 int main(int argc, char **argv)
 {
-    OSMesaContext ctx;
     const char *scene;
     int frames, i, status = 0, samples;
     GLuint ms_fbo = 0;
@@ -1575,13 +2310,16 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench: bad frame count or size\n");
         return 2;
     }
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    osmesa_ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
     pixels = calloc((size_t)W * H, 4);
-    if (!ctx || !pixels || !OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, W, H)) {
+    if (!osmesa_ctx || !pixels ||
+        !OSMesaMakeCurrent(osmesa_ctx, pixels, GL_UNSIGNED_BYTE, W, H)) {
         fprintf(stderr, "bench: no OSMesa context\n");
         return 1;
     }
     samples = getenv("BENCH_SAMPLES") ? atoi(getenv("BENCH_SAMPLES")) : 0;
+    if (!strncmp(scene, "mj", 2))
+        samples = 0; /* MuJoCo's frame has its own framebuffer objects */
     if (samples > 0) {
         GLuint rb[2];
         glGenFramebuffers(1, &ms_fbo);
@@ -1629,7 +2367,10 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench %s: glGetError() = 0x%04x\n", scene, (unsigned)err);
         status = 1;
     }
-    status |= write_ppm(argv[6], read_buf ? read_buf : pixels);
-    OSMesaDestroyContext(ctx);
+    if (mj_rgb)
+        status |= write_ppm(argv[6], mj_rgb, 3);
+    else
+        status |= write_ppm(argv[6], read_buf ? read_buf : pixels, 4);
+    OSMesaDestroyContext(osmesa_ctx);
     return status;
 }

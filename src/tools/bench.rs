@@ -161,6 +161,13 @@ pub fn scenes() -> Vec<Scene> {
         scene("tx_fill_luminance", "tx_fill", 1024, 768, 0),
         scene("tx_fill_intensity", "tx_fill", 1024, 768, 1),
         scene("tx_text_alpha", "tx_text_alpha", 1024, 768, 0),
+        // MuJoCo's offscreen frame call for call (bench.c's mj scenes), at issue 14's five
+        // configurations; PARAM is the shadow map's size * 10 + the samples.
+        short(scene("mj_default", "mj", 320, 240, 4096 * 10 + 4)),
+        short(scene("mj_s1024_ms4", "mj", 320, 240, 1024 * 10 + 4)),
+        short(scene("mj_s1024", "mj", 320, 240, 1024 * 10)),
+        short(scene("mj_noshadow", "mj_noshadow", 320, 240, 1024 * 10)),
+        scene("mj_720p", "mj", 1280, 720, 4096 * 10 + 4),
     ]
 }
 
