@@ -1353,9 +1353,10 @@ static void text_alpha_frame(void)
  * 0.99 on the shadow compare (unit 1, eye planes bias x light projection x light view);
  * without shadows the spot light lights the regular pass. Then the (empty) transparent
  * and label passes, the resolve glBlitFramebuffer when multisampled, and glReadPixels
- * of RGB bytes into the client's buffer. Each geom's draw is MuJoCo's: emission,
- * glColor4fv (colour material), shininess, specular, push, translate, rotate by
- * glMultMatrixf, scale, glCallList, pop; the floor binds its texture around it. */
+ * of RGB bytes into the client's buffer, which ends the timed frame (no glFinish, as in
+ * MuJoCo). Each geom's draw is MuJoCo's: emission, glColor4fv (colour material),
+ * shininess, specular, push, translate, rotate by glMultMatrixf, scale, glCallList, pop;
+ * the floor binds its texture around it. */
 enum { MJ_PLANE, MJ_BOX, MJ_SPHERE, MJ_CAPSULE };
 enum { MJ_NORMAL, MJ_REFLECT, MJ_SHADOWCAST, MJ_SHADOWMAP };
 
@@ -2235,6 +2236,7 @@ static void frame(const char *scene)
         text_alpha_frame();
     } else if (!strcmp(scene, "mj") || !strcmp(scene, "mj_noshadow")) {
         mj_frame();
+        return; /* no glFinish: MuJoCo's frame ends with its glReadPixels */
     } else if (!strcmp(scene, "upload")) {
         gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB8, param, param, GL_RGB, GL_UNSIGNED_BYTE,
                           upload_rgb);
