@@ -17,6 +17,9 @@
  * 1 INTENSITY); the rest ignore it. mj and mj_noshadow (MuJoCo's offscreen frame, below)
  * take PARAM = shadow map size * 10 + multisamples, and write the RGB bytes they read back.
  *
+ * With BENCH_PASSES=1 the mj scenes also print "pass NAME MS" lines: each of MuJoCo's
+ * passes waited for with glFinish (a frame changed by the waits: for attribution only).
+ *
  * With BENCH_SAMPLES=N in the environment (N > 0) every scene but mj draws into a
  * framebuffer object of N-sample colour and depth-stencil renderbuffers instead, and each
  * timed frame ends with the glBlitFramebuffer that resolves it into the OSMesa buffer (as
@@ -1831,6 +1834,27 @@ static void mj_transparent_pass(void)
     glDisable(GL_LIGHT1);
 }
 
+/* BENCH_PASSES=1 in the environment: wait for each pass of the frame with glFinish and
+ * print "pass NAME MS" for it ("sync" is a glFinish right after one: on softgl glFinish
+ * also writes the window buffer into the OSMesa buffer, which MuJoCo's frame does not
+ * pay). The syncs change the frame, so the harness never sets it; it attributes a
+ * frame's time to MuJoCo's passes. */
+static int mj_passes = -1;
+static double mj_pass_t;
+
+static void mj_pass(const char *name)
+{
+    if (mj_passes < 0)
+        mj_passes = getenv("BENCH_PASSES") && atoi(getenv("BENCH_PASSES")) > 0;
+    if (!mj_passes)
+        return;
+    if (name) {
+        glFinish();
+        printf("pass %s %.4f\n", name, now_ms() - mj_pass_t);
+    }
+    mj_pass_t = now_ms();
+}
+
 static void mj_frame(void)
 {
     static const GLfloat model_ambient[4] = {0, 0, 0, 1}, white[4] = {1, 1, 1, 1},
@@ -1850,7 +1874,9 @@ static void mj_frame(void)
     int i, k;
 
     /* mujoco.Renderer.render: the context made current */
+    mj_pass(NULL);
     OSMesaMakeCurrent(osmesa_ctx, mj_buffer, GL_FLOAT, W, H);
+    mj_pass("makecurrent");
     /* mjr_render: initLights */
     glGetIntegerv(GL_MAX_LIGHTS, &max_lights);
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, model_ambient);
@@ -1907,6 +1933,7 @@ static void mj_frame(void)
     glLoadIdentity();
     glMultMatrixf(mj_cam_view);
     glGetFloatv(GL_MODELVIEW_MATRIX, view);
+    mj_pass("init_clear");
 
     /* reflection: the floor into the stencil */
     glDisable(GL_DEPTH_TEST);
@@ -1936,6 +1963,7 @@ static void mj_frame(void)
     glDisable(GL_CLIP_PLANE0);
     glPopMatrix();
     glFrontFace(GL_CCW);
+    mj_pass("reflection");
 
     /* the regular pass: the floor blended over its reflection, then the bodies */
     mj_place_lights(!mj_shadows);
@@ -1947,6 +1975,7 @@ static void mj_frame(void)
         mj_draw(&mj_geoms[k], MJ_NORMAL);
     glDisable(GL_LIGHT0);
     glDisable(GL_LIGHT1);
+    mj_pass("regular");
 
     glFogfv(GL_FOG_COLOR, black);
     if (mj_shadows) {
@@ -1975,6 +2004,7 @@ static void mj_frame(void)
         glPolygonOffset(-16, -512);
         for (k = 0; k < 6; k++)
             mj_draw(&mj_geoms[k], MJ_SHADOWCAST);
+        mj_pass("shadow_depth");
         glBindFramebuffer(GL_FRAMEBUFFER, mj_off_fbo);
         glDrawBuffer(GL_COLOR_ATTACHMENT0);
         glViewport(0, 0, W, H);
@@ -2018,6 +2048,7 @@ static void mj_frame(void)
         glDisable(GL_TEXTURE_GEN_R);
         glDisable(GL_TEXTURE_GEN_Q);
         glActiveTexture(GL_TEXTURE0);
+        mj_pass("shadowed");
     }
     glFogfv(GL_FOG_COLOR, fog);
     /* the skybox pass (no skybox texture), the transparent and the label passes */
@@ -2037,17 +2068,21 @@ static void mj_frame(void)
     /* mjr_readPixels: resolve, read RGB, restore */
     glBindFramebuffer(GL_READ_FRAMEBUFFER, mj_off_fbo);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
+    mj_pass("rest");
     if (mj_samples) {
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, mj_resolve_fbo);
         glDrawBuffer(GL_COLOR_ATTACHMENT0);
         glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, mj_resolve_fbo);
         glReadBuffer(GL_COLOR_ATTACHMENT0);
+        mj_pass("resolve");
     }
     glReadPixels(0, 0, W, H, GL_RGB, GL_UNSIGNED_BYTE, mj_rgb);
     glBindFramebuffer(GL_FRAMEBUFFER, mj_off_fbo);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    mj_pass("readpixels");
+    mj_pass("sync");
 }
 
 /* --- the scenes: setup once, then one frame (timed) --- */
