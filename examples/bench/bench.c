@@ -1666,7 +1666,10 @@ static void mj_setup(int with_shadows, int param)
     /* mujoco.osmesa's context: a float RGBA buffer */
     mj_buffer = calloc((size_t)W * H * 4, sizeof(GLfloat));
     mj_rgb = malloc((size_t)W * H * 3);
-    OSMesaMakeCurrent(osmesa_ctx, mj_buffer, GL_FLOAT, W, H);
+    if (!mj_buffer || !mj_rgb || !OSMesaMakeCurrent(osmesa_ctx, mj_buffer, GL_FLOAT, W, H)) {
+        fprintf(stderr, "bench: no float OSMesa buffer\n");
+        exit(1);
+    }
     /* mjr_makeContext */
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
