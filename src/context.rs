@@ -93,6 +93,11 @@ pub struct Context {
     pub sized: bool,
     /// The caller's buffer, for OSMesa contexts.
     pub osmesa_target: Option<crate::osmesa::Target>,
+    /// The OSMesa buffer the window was last written to, and whether the window may
+    /// have changed since (set whenever it is drawn to, resized or replaced):
+    /// `present` skips a write that would change nothing.
+    pub osmesa_presented: Option<crate::osmesa::Target>,
+    pub window_changed: bool,
     /// A linear copy of the depth buffer for OSMesaGetDepthBuffer.
     pub depth_export: Vec<u32>,
     pub osmesa_clamp: bool,
@@ -143,6 +148,8 @@ impl Context {
             rebuilds: Rebuilds::default(),
             sized: false,
             osmesa_target: None,
+            osmesa_presented: None,
+            window_changed: true,
             depth_export: Vec::new(),
             osmesa_clamp: true,
             glx_target: None,
@@ -223,8 +230,8 @@ impl Context {
     /// Err when its memory cannot be had: the framebuffer and state stay as they were.
     pub fn resize(&mut self, width: i32, height: i32) -> Result<(), OutOfMemory> {
         self.flush();
-        let fb = self.window_fb_mut();
-        if fb.pixel_size() != (width, height) {
+        if self.window_fb().pixel_size() != (width, height) {
+            let fb = self.window_fb_mut();
             *fb = fb.resized(width, height)?;
         }
         if !self.sized {

@@ -2109,3 +2109,70 @@ fn attachments_keep_only_their_formats_channels() {
     }
     assert_eq!(error(), GL_NO_ERROR);
 }
+
+/// OSMesaMakeCurrent writes the window to the caller's buffer (the buffer is the
+/// window's colour buffer), but not again while framebuffer objects have been drawn to
+/// and the window has not: MuJoCo makes its context current every frame and draws only
+/// into objects, and a rewrite of an unchanged window cost it a whole-buffer conversion
+/// a frame. What the caller wrote into its buffer meanwhile stays, as with Mesa, until
+/// the window is drawn again.
+#[test]
+fn make_current_writes_the_window_only_when_it_changed() {
+    use softgl::osmesa::*;
+    let mut c = Ctx::new(8, 8);
+    let remake = |c: &mut Ctx| {
+        assert_eq!(
+            OSMesaMakeCurrent(c.ctx, c.buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 8, 8),
+            1
+        );
+    };
+    clear(1.0, 0.0, 0.0, 1.0);
+    remake(&mut c);
+    assert_eq!(
+        &c.buf[..4],
+        &[255, 0, 0, 255],
+        "the window's clear reaches the buffer"
+    );
+    // Drawn to the window, then an object bound: the window is written once more.
+    clear(1.0, 0.0, 1.0, 1.0);
+    let fb = gen_fbo();
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    let rb = color_rb(8, 8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    remake(&mut c);
+    assert_eq!(&c.buf[..4], &[255, 0, 255, 255]);
+    // Then only the object is drawn to; mark the caller's buffer.
+    clear(0.0, 1.0, 0.0, 1.0);
+    c.buf[..4].copy_from_slice(&[1, 2, 3, 4]);
+    remake(&mut c);
+    assert_eq!(
+        &c.buf[..4],
+        &[1, 2, 3, 4],
+        "an unchanged window is not written again"
+    );
+    assert_eq!(
+        read(0, 0),
+        [0, 255, 0, 255],
+        "the object holds its own drawing"
+    );
+    // Back on the window: drawing there reaches the buffer at the next present.
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    clear(0.0, 0.0, 1.0, 1.0);
+    remake(&mut c);
+    assert_eq!(&c.buf[..4], &[0, 0, 255, 255]);
+    // Binding an object after drawing to the window still presents that drawing.
+    clear(1.0, 1.0, 0.0, 1.0);
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    remake(&mut c);
+    assert_eq!(&c.buf[..4], &[255, 255, 0, 255]);
+    // A different buffer is written at its first present (glFinish here).
+    let mut other = vec![0u8; 8 * 8 * 4];
+    assert_eq!(
+        OSMesaMakeCurrent(c.ctx, other.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 8, 8),
+        1
+    );
+    glFinish();
+    assert_eq!(&other[..4], &[255, 255, 0, 255]);
+    remake(&mut c);
+    assert_eq!(error(), GL_NO_ERROR);
+}

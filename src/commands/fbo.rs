@@ -59,6 +59,7 @@ impl Context {
     }
 
     pub fn window_fb_mut(&mut self) -> &mut Framebuffer {
+        self.window_changed = true;
         match self.fbo.window.as_mut() {
             Some(w) => w,
             None => &mut self.fb,
@@ -394,6 +395,8 @@ impl Context {
             self.flush();
             self.store_draw_buffer();
             if self.fbo.draw == 0 {
+                // Drawn to until now: the next present writes it.
+                self.window_changed = true;
                 let v = self.visual;
                 let window = std::mem::replace(
                     &mut self.fb,

@@ -49,6 +49,7 @@ pub type OSMesaContext = *mut osmesa_context;
 pub type OSMESAproc = Option<unsafe extern "C" fn()>;
 
 /// The caller's buffer a context draws into.
+#[derive(Clone, Copy, PartialEq)]
 pub struct Target {
     buffer: *mut c_void,
     format: GLenum,
@@ -193,8 +194,19 @@ impl Context {
             None
         };
         self.flush();
-        if let Some(t) = &self.osmesa_target {
-            t.write(self.window_fb(), solid);
+        if let Some(t) = self.osmesa_target {
+            // With a framebuffer object bound since the window was last written to this
+            // same buffer, the window holds what the buffer holds: nothing to write
+            // (MuJoCo makes its context current every frame and draws only into
+            // objects; the buffer is the window's colour buffer, as in Mesa).
+            let unchanged = self.fbo.window.is_some()
+                && !self.window_changed
+                && self.osmesa_presented == Some(t);
+            if !unchanged {
+                t.write(self.window_fb(), solid);
+            }
+            self.osmesa_presented = Some(t);
+            self.window_changed = false;
             crate::glx::dump::osmesa_presented(self.window_fb());
         }
         crate::glx::dump::program_flush(|| crate::glx::at_flush(self));
