@@ -801,7 +801,7 @@ impl Context {
                     .collect();
                 pixel::pack_stencil(cw, ch, GL_UNSIGNED_INT, &packed, dst, &store)
             }
-            GL_RGBA | GL_BGRA
+            GL_RGBA | GL_BGRA | GL_RGB | GL_BGR
                 if type_ == GL_UNSIGNED_BYTE && self.state.transfer.is_rgba_identity() =>
             {
                 // The colour buffer's bytes, row by row into the caller's memory.

@@ -250,10 +250,10 @@ pub fn pack_rgba8(
     pack_rgba_3d(width, height, 1, format, type_, &f, dst, &store)
 }
 
-/// [`pack_rgba8`] of RGBA or BGRA / UNSIGNED_BYTE with the source rows supplied by
-/// `row(y, out)` (`out` has `width` pixels) straight into `dst`: no intermediate image,
-/// rows in parallel. For glReadPixels of the colour buffer when pixel transfer is
-/// identity.
+/// [`pack_rgba8`] of RGBA, BGRA, RGB or BGR / UNSIGNED_BYTE with the source rows
+/// supplied by `row(y, out)` (`out` has `width` pixels) straight into `dst`: no
+/// intermediate image, rows in parallel. For glReadPixels of the colour buffer when
+/// pixel transfer is identity.
 pub fn pack_rgba8_rows(
     width: i32,
     height: i32,
@@ -279,31 +279,49 @@ pub fn pack_rgba8_rows(
         return Ok(());
     }
     let w = l.width;
-    let bgra = format == GL_BGRA;
-    let put = |y: usize, out: &mut [[u8; 4]]| {
-        row(y, out);
-        if bgra {
-            for p in out {
-                p.swap(0, 2);
+    let swap = matches!(format, GL_BGRA | GL_BGR);
+    let bpp = if matches!(format, GL_RGB | GL_BGR) {
+        3
+    } else {
+        4
+    };
+    // Row y into `line` (its first bpp·w bytes), through `scratch` (w pixels) where
+    // the group has three bytes.
+    let put = |y: usize, line: &mut [u8], scratch: &mut [[u8; 4]]| {
+        let line = &mut line[..bpp * w];
+        if bpp == 4 {
+            let out = line.as_chunks_mut::<4>().0;
+            row(y, out);
+            if swap {
+                out.iter_mut().for_each(|p| p.swap(0, 2));
+            }
+        } else {
+            row(y, scratch);
+            let groups = line.as_chunks_mut::<3>().0.iter_mut().zip(&*scratch);
+            if swap {
+                groups.for_each(|(o, p)| *o = [p[2], p[1], p[0]]);
+            } else {
+                groups.for_each(|(o, p)| *o = [p[0], p[1], p[2]]);
             }
         }
     };
-    if l.row_stride < 4 * w {
+    if l.row_stride < bpp * w {
         // PACK_ROW_LENGTH below the width: rows overlap, later ones win, in order.
-        let mut line = vec![[0u8; 4]; w];
+        let (mut line, mut scratch) = (vec![0u8; bpp * w], vec![[0u8; 4]; w]);
         for y in 0..l.height {
-            put(y, &mut line);
+            put(y, &mut line, &mut scratch);
             let o = l.offset(0, y, 0);
-            dst[o..o + 4 * w].copy_from_slice(line.as_flattened());
+            dst[o..o + bpp * w].copy_from_slice(&line);
         }
         return Ok(());
     }
-    // Rows at `row_stride` from `start`; each writes only its own 4·w bytes.
+    // Rows at `row_stride` from `start`; each writes only its own bpp·w bytes.
     let rows = dst[l.start..l.span].par_chunks_mut(l.row_stride);
     crate::raster::in_pool(|| {
-        rows.take(l.height)
-            .enumerate()
-            .for_each(|(y, line)| put(y, line[..4 * w].as_chunks_mut::<4>().0))
+        rows.take(l.height).enumerate().for_each_init(
+            || vec![[0u8; 4]; if bpp == 3 { w } else { 0 }],
+            |scratch, (y, line)| put(y, line, scratch),
+        )
     });
     Ok(())
 }

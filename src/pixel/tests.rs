@@ -496,3 +496,46 @@ fn zero_sized_images_never_index() {
         assert_eq!(unpack_depth(w, h, 1, GL_FLOAT, &[], &s), Ok(vec![]));
     }
 }
+
+/// `pack_rgba8_rows` (glReadPixels' row-by-row path) packs what `pack_rgba8` packs for
+/// every format it takes, under every alignment, row length (overlapping rows
+/// included), skip and swap setting, and leaves the bytes between rows alone.
+#[test]
+fn pack_rows_match_the_image_pack() {
+    let (w, h) = (7, 5);
+    let src: Vec<[u8; 4]> = (0..w * h)
+        .map(|k| {
+            let k = k as u8;
+            [k, k.wrapping_mul(3), k.wrapping_mul(7) ^ 0x55, 255 - k]
+        })
+        .collect();
+    for format in [GL_RGBA, GL_BGRA, GL_RGB, GL_BGR] {
+        for alignment in [1, 2, 4, 8] {
+            for row_length in [0, 3, 9] {
+                for (skip_rows, skip_pixels) in [(0, 0), (1, 2)] {
+                    for swap_bytes in [false, true] {
+                        let store = PixelStore {
+                            alignment,
+                            row_length,
+                            skip_rows,
+                            skip_pixels,
+                            swap_bytes,
+                            ..PixelStore::default()
+                        };
+                        let mut a = vec![0xa5u8; 1024];
+                        let mut b = a.clone();
+                        let ra = pack_rgba8(w, h, format, GL_UNSIGNED_BYTE, &src, &mut a, &store);
+                        let rb = pack_rgba8_rows(w, h, format, &mut b, &store, |y, out| {
+                            out.copy_from_slice(&src[y * w as usize..(y + 1) * w as usize])
+                        });
+                        let what = format!(
+                            "{format:#x} align {alignment} row length {row_length} skips {skip_rows},{skip_pixels} swap {swap_bytes}"
+                        );
+                        assert_eq!(ra, rb, "{what}");
+                        assert_eq!(a, b, "{what}");
+                    }
+                }
+            }
+        }
+    }
+}
