@@ -219,16 +219,27 @@ fn logic_op(op: GLenum, s: u8, d: u8) -> u8 {
 }
 
 impl FragmentOps {
+    /// The alpha test (spec 4.1.4) of a fragment of colour `color` (unclamped): true
+    /// where it passes or is disabled. The comparison happens at the colour buffer's
+    /// precision, as Mesa does.
+    #[inline(always)]
+    pub fn alpha_passes(&self, color: &[f32; 4]) -> bool {
+        self.alpha_test.is_none_or(|(func, reference)| {
+            compare(
+                func,
+                to_unorm8(color[3].clamp(0.0, 1.0)),
+                to_unorm8(reference),
+            )
+        })
+    }
+
     /// Run the fragment at tile offset `o` with window depth `z` (a depth-buffer value)
     /// and colour `color` through the per-fragment operations and write what survives.
     #[inline(always)]
     pub fn process(&self, tile: &mut TileMut<'_>, o: usize, z: u32, color: [f32; 4]) {
         let color = color.map(|c| c.clamp(0.0, 1.0));
-        if let Some((func, reference)) = self.alpha_test {
-            // The comparison happens at the colour buffer's precision, as Mesa does.
-            if !compare(func, to_unorm8(color[3]), to_unorm8(reference)) {
-                return;
-            }
+        if !self.alpha_passes(&color) {
+            return;
         }
         if let Some(st) = &self.stencil
             && !tile.stencil.is_empty()
@@ -284,10 +295,9 @@ impl FragmentOps {
             *s = c.map(|v| v.clamp(0.0, 1.0));
         }
         let mut alive = [true; TILE];
-        if let Some((func, reference)) = self.alpha_test {
-            let r = to_unorm8(reference);
+        if self.alpha_test.is_some() {
             for (a, s) in alive[..n].iter_mut().zip(&src[..n]) {
-                *a = compare(func, to_unorm8(s[3]), r);
+                *a = self.alpha_passes(s);
             }
         }
         let stencil = self.stencil.as_ref().filter(|_| !tile.stencil.is_empty());

@@ -558,6 +558,15 @@ impl Triangle {
                 *m &= ms.pixel_mask(c) as u8;
             }
         }
+        // The alpha test (after the multisample operations, spec 4.1.3–4.1.4) has one
+        // colour a pixel: a pixel it rejects has no sample left to process.
+        if ops.alpha_test.is_some() {
+            for (m, c) in kept[..n].iter_mut().zip(&f.color[..n]) {
+                if !ops.alpha_passes(c) {
+                    *m = 0;
+                }
+            }
+        }
         let color2 = !tile.color2.is_empty();
         let stencil = ops.stencil.is_some() && !tile.stencil.is_empty();
         let plain = p.plain_ops && !color2 && !stencil;

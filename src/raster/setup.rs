@@ -123,6 +123,77 @@ fn covered_run(row: &[i64; 3], step: &[i64; 3], width: i64) -> (i64, i64) {
     (lo.min(width), hi.max(0))
 }
 
+/// [`covered_run`] of successive rows, each edge function stepping by `step_y` a
+/// row: each edge's ⌊e / |s|⌋ kept as a quotient and a remainder that a row advances
+/// by additions, so that a row costs no division (three i64 divisions a row were a
+/// tenth of a shadow-map pass). The same runs as `covered_run`.
+struct RowRuns {
+    /// Per edge: ⌊e / d⌋ and e mod d for d = |step_x| (d = 0: e itself in `q`).
+    q: [i64; 3],
+    r: [i64; 3],
+    d: [i64; 3],
+    /// step_y as d·dq + dr (d = 0: step_y in `dq`).
+    dq: [i64; 3],
+    dr: [i64; 3],
+    sign: [i64; 3],
+    width: i64,
+}
+
+impl RowRuns {
+    fn new(row: &[i64; 3], step_x: &[i64; 3], step_y: &[i64; 3], width: i64) -> RowRuns {
+        let mut rr = RowRuns {
+            q: [0; 3],
+            r: [0; 3],
+            d: [0; 3],
+            dq: [0; 3],
+            dr: [0; 3],
+            sign: [0; 3],
+            width,
+        };
+        for k in 0..3 {
+            let (e, s, t) = (row[k], step_x[k], step_y[k]);
+            rr.sign[k] = s.signum();
+            if s == 0 {
+                (rr.q[k], rr.dq[k]) = (e, t);
+            } else {
+                let d = s.unsigned_abs() as i64;
+                rr.d[k] = d;
+                (rr.q[k], rr.r[k]) = (e.div_euclid(d), e.rem_euclid(d));
+                (rr.dq[k], rr.dr[k]) = (t.div_euclid(d), t.rem_euclid(d));
+            }
+        }
+        rr
+    }
+
+    /// This row's run, then step to the next row.
+    #[inline(always)]
+    fn next(&mut self) -> (i64, i64) {
+        let (mut lo, mut hi) = (0i64, self.width);
+        for k in 0..3 {
+            match self.sign[k] {
+                // e + s·i ≥ 0 ⇔ i ≥ ⌈−e / s⌉ = −⌊e / s⌋
+                1 => lo = lo.max(-self.q[k]),
+                // e + s·i ≥ 0 ⇔ i ≤ ⌊e / −s⌋
+                -1 => hi = hi.min(self.q[k] + 1),
+                _ => {
+                    if self.q[k] < 0 {
+                        hi = 0;
+                    }
+                }
+            }
+            if self.sign[k] == 0 {
+                self.q[k] += self.dq[k];
+            } else {
+                let r = self.r[k] + self.dr[k];
+                let carry = (r >= self.d[k]) as i64;
+                self.r[k] = r - carry * self.d[k];
+                self.q[k] += self.dq[k] + carry;
+            }
+        }
+        (lo.min(self.width), hi.max(0))
+    }
+}
+
 /// The part of `bbox` inside `tile`, or None when they do not meet.
 pub(super) fn in_tile(bbox: [i32; 4], tile: &TileMut<'_>) -> Option<[i32; 4]> {
     let r = intersect(bbox, [tile.x0, tile.y0, tile.x1, tile.y1]);
@@ -412,15 +483,12 @@ impl Triangle {
             step_x[k] = a * ONE;
             step_y[k] = b * ONE;
         }
+        // Covered pixels of a row of a convex triangle are one run: where each edge
+        // function, linear in x, is non-negative.
+        let mut runs = RowRuns::new(&row, &step_x, &step_y, (r[2] - r[0]) as i64);
         for y in r[1]..r[3] {
-            // Covered pixels of a row of a convex triangle are one run: where each
-            // edge function, linear in x, is non-negative.
-            let width = (r[2] - r[0]) as i64;
-            let (lo, hi) = covered_run(&row, &step_x, width);
+            let (lo, hi) = runs.next();
             let (xa, xb) = (r[0] + lo as i32, r[0] + hi as i32);
-            for k in 0..3 {
-                row[k] += step_y[k];
-            }
             self.emit_run(tile, state, y, xa, xb);
         }
     }
@@ -451,24 +519,30 @@ impl Triangle {
             let last = (r[2] - 1 - sx).div_euclid(K) as i64 - p0 as i64;
             (first.max(0), (last + 1).min(n))
         });
+        // Each sample's runs, row after row of pixels (its edge values step by b·kone).
+        let step_y = self.edge.map(|[_, b, _]| b * kone);
+        let mut runs: [RowRuns; 4] = std::array::from_fn(|s| {
+            let pos = SAMPLE_POS_16[s];
+            let x = p0 as i64 * kone + pos[0] as i64 * kone / 16;
+            let y = q0 as i64 * kone + pos[1] as i64 * kone / 16;
+            let row: [i64; 3] = std::array::from_fn(|e| {
+                let [a, b, c] = self.edge[e];
+                a * x + b * y + c + self.bias[e]
+            });
+            RowRuns::new(&row, &step_x, &step_y, n)
+        });
         let mut masks = [0u8; TILE];
         for py in q0..q1 {
             let masks = &mut masks[..n as usize];
             masks.fill(0);
             let (mut lo, mut hi) = (n, 0);
-            for (s, pos) in SAMPLE_POS_16.iter().enumerate() {
+            for (s, run) in runs.iter_mut().enumerate() {
                 let (sx, sy) = (s & 1, s >> 1);
+                let (a, b) = run.next();
                 let row_y = py * K + sy as i32;
                 if row_y < r[1] || row_y >= r[3] {
                     continue;
                 }
-                let x = p0 as i64 * kone + pos[0] as i64 * kone / 16;
-                let y = py as i64 * kone + pos[1] as i64 * kone / 16;
-                let row: [i64; 3] = std::array::from_fn(|e| {
-                    let [a, b, c] = self.edge[e];
-                    a * x + b * y + c + self.bias[e]
-                });
-                let (a, b) = covered_run(&row, &step_x, n);
                 let (a, b) = (a.max(cols[sx].0), b.min(cols[sx].1));
                 if a >= b {
                     continue;
@@ -845,6 +919,52 @@ impl Point {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn row_runs_step_to_the_runs_covered_run_finds() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let signed = |r: u64, bits: u32| -> i64 {
+            let v = (r >> 4) as i64 >> (60 - bits);
+            if r & 1 == 0 { v } else { -v }
+        };
+        for case in 0..200_000 {
+            let width = [1i64, 5, 64, 300][case % 4];
+            let mut row = [0i64; 3];
+            let (mut sx, mut sy) = ([0i64; 3], [0i64; 3]);
+            for k in 0..3 {
+                let b = (next() % 36) as u32 + 1;
+                sx[k] = if next() % 7 == 0 {
+                    0
+                } else {
+                    signed(next(), b)
+                };
+                sy[k] = if next() % 7 == 0 {
+                    0
+                } else {
+                    signed(next(), b)
+                };
+                row[k] = signed(next(), b + 8);
+            }
+            let mut runs = RowRuns::new(&row, &sx, &sy, width);
+            for _ in 0..40 {
+                assert_eq!(
+                    runs.next(),
+                    covered_run(&row, &sx, width),
+                    "{row:?} {sx:?} {sy:?}"
+                );
+                for k in 0..3 {
+                    row[k] += sy[k];
+                }
+            }
+        }
+    }
+
     use super::*;
 
     #[test]
