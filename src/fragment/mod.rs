@@ -173,6 +173,15 @@ impl BlendOps {
             && self.eq_alpha == GL_FUNC_ADD
     }
 
+    /// ONE, ONE, ADD for colour and alpha: additive blending (light accumulation
+    /// passes, MuJoCo's shadowed lights).
+    #[inline(always)]
+    fn is_additive(&self) -> bool {
+        [self.src_rgb, self.dst_rgb, self.src_alpha, self.dst_alpha] == [GL_ONE; 4]
+            && self.eq_rgb == GL_FUNC_ADD
+            && self.eq_alpha == GL_FUNC_ADD
+    }
+
     /// Blend (spec 4.1.8) in floating point; colours are already clamped to [0, 1].
     pub fn apply(&self, src: [f32; 4], dst: Rgba8) -> [f32; 4] {
         let dst = dst.map(from_unorm8);
@@ -180,6 +189,10 @@ impl BlendOps {
             // SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ADD: the same products as below.
             let (sf, df) = (src[3], 1.0 - src[3]);
             return std::array::from_fn(|ch| src[ch] * sf + dst[ch] * df);
+        }
+        if self.is_additive() {
+            // s·1 + d·1 below is s + d: the products by one are exact.
+            return std::array::from_fn(|ch| src[ch] + dst[ch]);
         }
         let mut out = [0.0; 4];
         for (ch, o) in out.iter_mut().enumerate() {
@@ -497,6 +510,38 @@ mod tests {
         };
         let out = b.apply([1.0, 0.0, 0.0, 0.25], [0, 0, 255, 255]);
         assert!((out[0] - 0.25).abs() < 1e-6 && (out[2] - 0.75).abs() < 1e-6);
+    }
+
+    /// The over and additive shortcuts of `apply` give the general formula's bits
+    /// (factors from `blend_factor`, `blend_equation`) for every destination byte and
+    /// a sweep of source values.
+    #[test]
+    fn blend_shortcuts_are_the_general_formula() {
+        for (sf, df) in [(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), (GL_ONE, GL_ONE)] {
+            let b = BlendOps {
+                src_rgb: sf,
+                dst_rgb: df,
+                src_alpha: sf,
+                dst_alpha: df,
+                eq_rgb: GL_FUNC_ADD,
+                eq_alpha: GL_FUNC_ADD,
+                color: [0.0; 4],
+            };
+            for d in 0..=255u8 {
+                for k in 0..=64 {
+                    let v = k as f32 / 64.0;
+                    let src = [v, 1.0 - v, v * v, (v * 0.7 + 0.1).min(1.0)];
+                    let dst = [d, 255 - d, d / 3, d.wrapping_mul(7)];
+                    let df_ = dst.map(from_unorm8);
+                    let want: [f32; 4] = std::array::from_fn(|ch| {
+                        let s_f = blend_factor(sf, src, df_, b.color, ch);
+                        let d_f = blend_factor(df, src, df_, b.color, ch);
+                        blend_equation(GL_FUNC_ADD, src[ch], s_f, df_[ch], d_f)
+                    });
+                    assert_eq!(b.apply(src, dst).map(f32::to_bits), want.map(f32::to_bits));
+                }
+            }
+        }
     }
 
     #[test]
