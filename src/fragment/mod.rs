@@ -176,7 +176,7 @@ impl BlendOps {
     /// ONE, ONE, ADD for colour and alpha: additive blending (light accumulation
     /// passes, MuJoCo's shadowed lights).
     #[inline(always)]
-    fn is_additive(&self) -> bool {
+    pub(crate) fn is_additive(&self) -> bool {
         [self.src_rgb, self.dst_rgb, self.src_alpha, self.dst_alpha] == [GL_ONE; 4]
             && self.eq_rgb == GL_FUNC_ADD
             && self.eq_alpha == GL_FUNC_ADD
@@ -361,9 +361,44 @@ impl FragmentOps {
             let Some(dst) = buffer.get_mut(o..o + n) else {
                 continue;
             };
-            for ((d, s), &a) in dst.iter_mut().zip(&src[..n]).zip(&alive[..n]) {
-                if a {
-                    *d = self.color_out(*d, *s);
+            self.color_span(dst, &src[..n], &alive[..n]);
+        }
+    }
+
+    /// [`FragmentOps::color_out`] of each live fragment of a span: the over and additive
+    /// blends and the plain write with every channel written as loops of their own
+    /// (each fragment computed, the dead ones keeping their pixel: no branch a
+    /// fragment), anything else fragment by fragment.
+    #[inline(always)]
+    fn color_span(&self, dst: &mut [Rgba8], src: &[[f32; 4]], alive: &[bool]) {
+        #[inline(always)]
+        fn each(
+            dst: &mut [Rgba8],
+            src: &[[f32; 4]],
+            alive: &[bool],
+            f: impl Fn([f32; 4], [f32; 4]) -> [f32; 4],
+        ) {
+            for ((d, s), &a) in dst.iter_mut().zip(src).zip(alive) {
+                let out = f(*s, d.map(from_unorm8)).map(to_unorm8);
+                *d = if a { out } else { *d };
+            }
+        }
+        let all = self.color_mask == [true; 4] && self.logic_op.is_none();
+        match &self.blend {
+            // The same operations as `BlendOps::apply`'s shortcuts.
+            Some(b) if all && b.is_over() => each(dst, src, alive, |s, d| {
+                let (sf, df) = (s[3], 1.0 - s[3]);
+                std::array::from_fn(|ch| s[ch] * sf + d[ch] * df)
+            }),
+            Some(b) if all && b.is_additive() => each(dst, src, alive, |s, d| {
+                std::array::from_fn(|ch| s[ch] + d[ch])
+            }),
+            None if all => each(dst, src, alive, |s, _| s),
+            _ => {
+                for ((d, s), &a) in dst.iter_mut().zip(src).zip(alive) {
+                    if a {
+                        *d = self.color_out(*d, *s);
+                    }
                 }
             }
         }
@@ -540,6 +575,62 @@ mod tests {
                     });
                     assert_eq!(b.apply(src, dst).map(f32::to_bits), want.map(f32::to_bits));
                 }
+            }
+        }
+    }
+
+    /// `color_span`'s loops write what `color_out` writes to live fragments and leave
+    /// the dead ones, for the shortcut blends, the plain write, and a masked general
+    /// blend.
+    #[test]
+    fn color_span_is_color_out_per_fragment() {
+        let blend = |sf, df| BlendOps {
+            src_rgb: sf,
+            dst_rgb: df,
+            src_alpha: sf,
+            dst_alpha: df,
+            eq_rgb: GL_FUNC_ADD,
+            eq_alpha: GL_FUNC_ADD,
+            color: [0.0; 4],
+        };
+        let cases = [
+            (Some(blend(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)), [true; 4]),
+            (Some(blend(GL_ONE, GL_ONE)), [true; 4]),
+            (None, [true; 4]),
+            (
+                Some(blend(GL_DST_COLOR, GL_ZERO)),
+                [true, false, true, true],
+            ),
+        ];
+        let n = 64;
+        let src: Vec<[f32; 4]> = (0..n)
+            .map(|k| {
+                let v = k as f32 / n as f32;
+                [v, 1.0 - v, (v * 3.0).fract(), 0.2 + 0.8 * v]
+            })
+            .collect();
+        let alive: Vec<bool> = (0..n).map(|k| k % 3 != 1).collect();
+        let dst0: Vec<Rgba8> = (0..n as u8).map(|k| [k * 4, 255 - k, k, 128]).collect();
+        for (blend, color_mask) in cases {
+            let ops = FragmentOps {
+                alpha_test: None,
+                stencil: None,
+                depth_func: None,
+                depth_write: false,
+                blend,
+                logic_op: None,
+                color_mask,
+                samples_passed: None,
+            };
+            let mut dst = dst0.clone();
+            ops.color_span(&mut dst, &src, &alive);
+            for k in 0..n {
+                let want = if alive[k] {
+                    ops.color_out(dst0[k], src[k])
+                } else {
+                    dst0[k]
+                };
+                assert_eq!(dst[k], want, "{:?} fragment {k}", ops.blend);
             }
         }
     }
