@@ -547,21 +547,26 @@ mod tests {
         assert!((out[0] - 0.25).abs() < 1e-6 && (out[2] - 0.75).abs() < 1e-6);
     }
 
+    /// FUNC_ADD blending of `sf`, `df` for colour and alpha alike.
+    fn add_blend(sf: GLenum, df: GLenum) -> BlendOps {
+        BlendOps {
+            src_rgb: sf,
+            dst_rgb: df,
+            src_alpha: sf,
+            dst_alpha: df,
+            eq_rgb: GL_FUNC_ADD,
+            eq_alpha: GL_FUNC_ADD,
+            color: [0.0; 4],
+        }
+    }
+
     /// The over and additive shortcuts of `apply` give the general formula's bits
     /// (factors from `blend_factor`, `blend_equation`) for every destination byte and
     /// a sweep of source values.
     #[test]
     fn blend_shortcuts_are_the_general_formula() {
         for (sf, df) in [(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), (GL_ONE, GL_ONE)] {
-            let b = BlendOps {
-                src_rgb: sf,
-                dst_rgb: df,
-                src_alpha: sf,
-                dst_alpha: df,
-                eq_rgb: GL_FUNC_ADD,
-                eq_alpha: GL_FUNC_ADD,
-                color: [0.0; 4],
-            };
+            let b = add_blend(sf, df);
             for d in 0..=255u8 {
                 for k in 0..=64 {
                     let v = k as f32 / 64.0;
@@ -584,15 +589,7 @@ mod tests {
     /// blend.
     #[test]
     fn color_span_is_color_out_per_fragment() {
-        let blend = |sf, df| BlendOps {
-            src_rgb: sf,
-            dst_rgb: df,
-            src_alpha: sf,
-            dst_alpha: df,
-            eq_rgb: GL_FUNC_ADD,
-            eq_alpha: GL_FUNC_ADD,
-            color: [0.0; 4],
-        };
+        let blend = add_blend;
         let cases = [
             (Some(blend(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)), [true; 4]),
             (Some(blend(GL_ONE, GL_ONE)), [true; 4]),

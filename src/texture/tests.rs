@@ -1277,20 +1277,17 @@ fn fast_path_matches_general_path() {
     }
 }
 
-#[test]
-fn depth_textures() {
+/// A w×h 2D depth texture of `internal` format from float depths.
+fn depth_texture(w: i32, h: i32, internal: GLenum, depths: &[f32]) -> TextureObject {
     let mut o = TextureObject::with_target(1, GL_TEXTURE_2D);
-    let z: Vec<u8> = [0.2f32, 0.4, 0.6, 0.8]
-        .iter()
-        .flat_map(|v| v.to_ne_bytes())
-        .collect();
+    let z: Vec<u8> = depths.iter().flat_map(|v| v.to_ne_bytes()).collect();
     tex_image(
         &mut o,
         GL_TEXTURE_2D,
         0,
-        GL_DEPTH_COMPONENT as i32,
-        2,
-        2,
+        internal as i32,
+        w,
+        h,
         1,
         0,
         GL_DEPTH_COMPONENT,
@@ -1300,6 +1297,12 @@ fn depth_textures() {
         MAX,
     )
     .unwrap();
+    o
+}
+
+#[test]
+fn depth_textures() {
+    let mut o = depth_texture(2, 2, GL_DEPTH_COMPONENT, &[0.2, 0.4, 0.6, 0.8]);
     set(&mut o, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     set(&mut o, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     let s = sampler(&o);
@@ -1980,10 +1983,7 @@ fn fast_pick_matches_sample(o: &mut TextureObject) -> usize {
 #[test]
 fn nearest_depth_span_matches_the_per_fragment_sample() {
     let (w, h) = (5, 3);
-    let z: Vec<u8> = (0..w * h)
-        .map(|k| k as f32 / (w * h) as f32)
-        .flat_map(|v| v.to_ne_bytes())
-        .collect();
+    let z: Vec<f32> = (0..w * h).map(|k| k as f32 / (w * h) as f32).collect();
     let mut seed = 7u64;
     let mut coords: Vec<(f32, f32, f32)> = (0..400)
         .map(|_| {
@@ -2004,23 +2004,7 @@ fn nearest_depth_span_matches_the_per_fragment_sample() {
     );
     let lambda = vec![0.0f32; coords.len()];
     for internal in [GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24] {
-        let mut o = TextureObject::with_target(1, GL_TEXTURE_2D);
-        tex_image(
-            &mut o,
-            GL_TEXTURE_2D,
-            0,
-            internal as i32,
-            w,
-            h,
-            1,
-            0,
-            GL_DEPTH_COMPONENT,
-            GL_FLOAT,
-            Some(&z),
-            &packed(),
-            MAX,
-        )
-        .unwrap();
+        let mut o = depth_texture(w, h, internal, &z);
         set(&mut o, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         set(&mut o, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
         for wrap in [GL_REPEAT, GL_CLAMP_TO_EDGE] {
