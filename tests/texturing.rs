@@ -1565,19 +1565,7 @@ fn get_tex_image_luminance_is_red_and_scalar_border_is_refused() {
     unsafe { glGenTextures(1, &mut t) };
     glBindTexture(GL_TEXTURE_2D, t);
     let rgba = [128u8, 64, 32, 255];
-    unsafe {
-        glTexImage2D(
-            GL_TEXTURE_2D,
-            0,
-            GL_RGBA as i32,
-            1,
-            1,
-            0,
-            GL_RGBA,
-            GL_UNSIGNED_BYTE,
-            rgba.as_ptr().cast(),
-        )
-    };
+    rgba_image_2d(1, 1, &rgba);
     let mut l = [0u8; 4];
     unsafe {
         glGetTexImage(
@@ -1798,19 +1786,7 @@ fn masked_colour_skips_texturing_but_the_alpha_test_still_reads_it() {
     ortho(&c);
     // Two texels: the left opaque red, the right transparent green.
     let texels: [u8; 8] = [255, 0, 0, 255, 0, 255, 0, 0];
-    unsafe {
-        glTexImage2D(
-            GL_TEXTURE_2D,
-            0,
-            GL_RGBA as i32,
-            2,
-            1,
-            0,
-            GL_RGBA,
-            GL_UNSIGNED_BYTE,
-            texels.as_ptr().cast(),
-        )
-    };
+    rgba_image_2d(2, 1, &texels);
     nearest(GL_TEXTURE_2D);
     glEnable(GL_TEXTURE_2D);
     glEnable(GL_STENCIL_TEST);

@@ -63,3 +63,21 @@ pub fn ortho(c: &Ctx) {
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
 }
+
+/// glTexImage2D of a w×h RGBA/UNSIGNED_BYTE image into level 0 of the bound 2D texture.
+pub fn rgba_image_2d(w: i32, h: i32, texels: &[u8]) {
+    assert_eq!(texels.len(), (w * h * 4) as usize);
+    unsafe {
+        softgl::ffi::texture::glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            w,
+            h,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            texels.as_ptr().cast(),
+        )
+    };
+}
