@@ -185,7 +185,15 @@ impl Triangle {
     /// texture or fog work, only the depth test and write, with the depth of the same
     /// plane (polygon offset included) as the full program's.
     #[inline(always)]
-    fn depth_span(&self, tile: &mut TileMut<'_>, state: &DrawState, y: i32, xa: i32, n: usize) {
+    fn depth_span(
+        &self,
+        f: &mut Frags,
+        tile: &mut TileMut<'_>,
+        state: &DrawState,
+        y: i32,
+        xa: i32,
+        n: usize,
+    ) {
         let n = n.min(TILE);
         let Some(func) = state.ops.depth_func else {
             // No depth test: the depth buffer is not written (spec 4.1.6).
@@ -204,7 +212,9 @@ impl Triangle {
         let dy = if g == 1 { y as f64 + 0.5 } else { centre(y) } - self.origin[1];
         let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
         let m = n.next_multiple_of(8).min(TILE);
-        let (mut l1, mut l2) = ([0.0f32; TILE], [0.0f32; TILE]);
+        // The thread's span buffer (zeroing arrays of a tile's row a span cost a
+        // memset of 768 bytes per row of a shadow map).
+        let (l1, l2, zs) = (&mut f.l1, &mut f.l2, &mut f.z);
         if g == 1 {
             for i in 0..m {
                 let dx = (xa + i as i32) as f64 + 0.5 - self.origin[0];
@@ -219,7 +229,6 @@ impl Triangle {
             }
         }
         let (z, max) = (&self.z, state.depth_max);
-        let mut zs = [0u32; TILE];
         for i in 0..m {
             zs[i] = depth_value(z[0] + l1[i] * z[1] + l2[i] * z[2], max);
         }
@@ -291,7 +300,7 @@ impl Triangle {
         let n = n.min(TILE);
         let p = &self.program;
         if p.depth_only_ops && (tile.color.is_empty() || state.ops.color_mask == [false; 4]) {
-            return self.depth_span(tile, state, y, xa, n);
+            return self.depth_span(f, tile, state, y, xa, n);
         }
         if self.w.is_none() {
             f.inv[..n].fill(1.0);

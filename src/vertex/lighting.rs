@@ -158,7 +158,7 @@ impl LightProgram {
                 Some((dir, cos_cutoff, exponent)) => {
                     let c = (-vp).dot(dir);
                     if c >= cos_cutoff {
-                        c.max(0.0).powf(exponent)
+                        pow0(c.max(0.0), exponent)
                     } else {
                         0.0
                     }
@@ -177,7 +177,7 @@ impl LightProgram {
                 let h = (vp + to_eye).normalize_or_zero();
                 let n_dot_h = n.dot(h);
                 if n_dot_h > 0.0 {
-                    let s = scm * li.specular * n_dot_h.powf(m.shininess);
+                    let s = scm * li.specular * pow0(n_dot_h, m.shininess);
                     spec += s * k;
                 }
             }
@@ -195,6 +195,42 @@ impl LightProgram {
             } else {
                 [0.0; 3]
             },
+        }
+    }
+}
+
+/// x^e, with the exponent 0 (GL's default shininess and spot exponent) as 1 without a
+/// call: powf(x, 0) is 1 for every x.
+#[inline(always)]
+fn pow0(x: f32, e: f32) -> f32 {
+    if e == 0.0 { 1.0 } else { x.powf(e) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pow0;
+
+    #[test]
+    fn pow0_is_powf() {
+        let xs = [
+            0.0f32,
+            -0.0,
+            0.5,
+            1.0,
+            2.0,
+            -3.0,
+            f32::INFINITY,
+            f32::NAN,
+            1e-30,
+        ];
+        for x in xs {
+            for e in [0.0f32, -0.0, 1.0, 2.0, 76.8, 128.0] {
+                let (a, b) = (pow0(x, e), x.powf(e));
+                assert!(
+                    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()),
+                    "{x}^{e}"
+                );
+            }
         }
     }
 }
