@@ -242,13 +242,36 @@ impl Triangle {
     }
 }
 
-/// One span's fragments, structure of arrays.
+/// One span's fragments, structure of arrays, and the texturing stages' scratch (one
+/// per rasterizer thread: zeroing fresh arrays for each span cost as much as a stage).
 struct Frags {
     l1: [f32; TILE],
     l2: [f32; TILE],
     inv: [f32; TILE],
     z: [u32; TILE],
     color: [[f32; 4]; TILE],
+    /// Texture coordinates s/q, t/q of the fused and per-fragment-λ paths.
+    s: [f32; TILE],
+    t: [f32; TILE],
+    /// ρ² then λ of the per-fragment-λ path.
+    rho2: [f32; TILE],
+    lambda: [f32; TILE],
+    texel: [[f32; 4]; TILE],
+}
+
+impl Frags {
+    const NEW: Frags = Frags {
+        l1: [0.0; TILE],
+        l2: [0.0; TILE],
+        inv: [1.0; TILE],
+        z: [0; TILE],
+        color: [[0.0; 4]; TILE],
+        s: [0.0; TILE],
+        t: [0.0; TILE],
+        rho2: [0.0; TILE],
+        lambda: [0.0; TILE],
+        texel: [[0.0; 4]; TILE],
+    };
 }
 
 impl Triangle {
@@ -265,13 +288,7 @@ impl Triangle {
         // zeroing a fresh 2 KiB `Frags` for each cost more than shading them.
         thread_local! {
             static FRAGS: std::cell::RefCell<Frags> = const {
-                std::cell::RefCell::new(Frags {
-                    l1: [0.0; TILE],
-                    l2: [0.0; TILE],
-                    inv: [1.0; TILE],
-                    z: [0; TILE],
-                    color: [[0.0; 4]; TILE],
-                })
+                std::cell::RefCell::new(Frags::NEW)
             };
         }
         FRAGS.with_borrow_mut(|f| {
@@ -427,22 +444,7 @@ impl Triangle {
     ) {
         thread_local! {
             static MS_FRAGS: std::cell::RefCell<(Frags, Frags)> = const {
-                std::cell::RefCell::new((
-                    Frags {
-                        l1: [0.0; TILE],
-                        l2: [0.0; TILE],
-                        inv: [1.0; TILE],
-                        z: [0; TILE],
-                        color: [[0.0; 4]; TILE],
-                    },
-                    Frags {
-                        l1: [0.0; TILE],
-                        l2: [0.0; TILE],
-                        inv: [1.0; TILE],
-                        z: [0; TILE],
-                        color: [[0.0; 4]; TILE],
-                    },
-                ))
+                std::cell::RefCell::new((Frags::NEW, Frags::NEW))
             };
         }
         MS_FRAGS.with_borrow_mut(|(f, g)| {
@@ -869,8 +871,7 @@ impl Triangle {
         };
         let b = ATTR_TEX0 + 4 * u.unit;
         let [w, h, _] = u.sampler.base_size();
-        let (mut ss, mut ts) = ([0.0f32; TILE], [0.0f32; TILE]);
-        let mut rho2 = [0.0f32; TILE];
+        let (ss, ts, rho2) = (&mut f.s, &mut f.t, &mut f.rho2);
         {
             let plane = |k: usize| (self.a0[k], self.d1[k], self.d2[k]);
             let (s0, s1, s2) = plane(b);
@@ -900,7 +901,7 @@ impl Triangle {
                 (*os, *ot) = (s, t);
             }
         }
-        let mut lambda = [0.0f32; TILE];
+        let lambda = &mut f.lambda;
         u.sampler.lambdas_from_rho2(&rho2[..n], &mut lambda[..n]);
         if self.program.quality == Quality::Fast {
             // λ of the first fragment of each FAST_SPAN, as the general path.
@@ -910,7 +911,7 @@ impl Triangle {
         }
         // Each fragment's pick and sample, a run of fragments on the same levels at a
         // time (`FastLevels::sample_span`), then the texture function.
-        let mut texel = [[0.0f32; 4]; TILE];
+        let texel = &mut f.texel;
         levels.sample_span(&ss[..n], &ts[..n], &lambda[..n], &mut texel[..n]);
         let colors = f.color[..n].iter_mut().zip(&texel[..n]);
         if modulate {
@@ -1021,7 +1022,7 @@ fn fused<const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: boo
     // divide for the span.
     let const_q = (tri.d1[b + 3] == 0.0 && tri.d2[b + 3] == 0.0).then(|| recip(tri.a0[b + 3]));
     // A stage at a time over the span: s and t, the samples, the texture function.
-    let (mut s, mut t) = ([0.0f32; TILE], [0.0f32; TILE]);
+    let (s, t) = (&mut f.s, &mut f.t);
     let bary = f.l1[..n].iter().zip(&f.l2[..n]);
     let st = s[..n].iter_mut().zip(&mut t[..n]);
     match const_q {
@@ -1037,7 +1038,7 @@ fn fused<const LINEAR: bool, const MODULATE: bool, const RS: bool, const RT: boo
             }
         }
     }
-    let mut texel = [[0.0f32; 4]; TILE];
+    let texel = &mut f.texel;
     pick.sample_span::<LINEAR, RS, RT>(&s[..n], &t[..n], &mut texel[..n]);
     // The texture's parts as constants, so that each loop is branch-free.
     let colors = f.color[..n].iter_mut().zip(&texel[..n]);

@@ -1261,57 +1261,64 @@ fn level_span<const LINEAR: bool, const RS: bool, const RT: bool>(
         }
         return;
     }
-    // The four texels' addresses and the two weights of each fragment.
-    let mut k = [[0u32; 4]; SPAN];
-    let mut ab = [[0.0f32; 2]; SPAN];
-    let (ka, aba) = (&mut k[..n], &mut ab[..n]);
-    let frags = ka.iter_mut().zip(aba.iter_mut()).zip(s.iter().zip(t));
-    macro_rules! addresses {
-        ($linear:ident) => {
-            for ((k, ab), (&s, &t)) in frags {
-                let (i0, i1, a) = $linear(ws, fin(s), w);
-                let (j0, j1, b) = $linear(wt, fin(t), h);
-                *k = [addr(i0, j0), addr(i1, j0), addr(i0, j1), addr(i1, j1)];
-                *ab = [a, b];
-            }
-        };
-    }
-    if fixed {
-        addresses!(fast_linear_8bit);
-    } else {
-        addresses!(fast_linear);
-    }
-    // Two fragments at a time (`bilerp2`: one 8-lane operation a step with AVX2), the
-    // odd one alone.
-    let pairs = n / 2;
-    for p in 0..pairs {
-        let (i, j) = (2 * p, 2 * p + 1);
-        let (ki, kj) = (k[i], k[j]);
-        let t = [
-            texel(ki[0]),
-            texel(ki[1]),
-            texel(ki[2]),
-            texel(ki[3]),
-            texel(kj[0]),
-            texel(kj[1]),
-            texel(kj[2]),
-            texel(kj[3]),
-        ];
-        let [oi, oj] = bilerp2(t, [ab[i][0], ab[j][0]], [ab[i][1], ab[j][1]]);
-        then(&mut out[i], oi);
-        then(&mut out[j], oj);
-    }
-    if n % 2 == 1 {
-        let (i, [a, b]) = (n - 1, ab[n - 1]);
-        let ki = k[i];
-        then(
-            &mut out[i],
-            bilerp(
-                [texel(ki[0]), texel(ki[1]), texel(ki[2]), texel(ki[3])],
-                a,
-                b,
-            ),
-        );
+    // Eight fragments a step (small arrays the compiler keeps in registers, where a
+    // whole span's were zeroed in memory each call): the four texels' addresses and
+    // the two weights of each, then two fragments at a time (`bilerp2`: one 8-lane
+    // operation a step with AVX2), the odd last one alone.
+    const STEP: usize = 8;
+    for c0 in (0..n).step_by(STEP) {
+        let m = (n - c0).min(STEP);
+        let mut k = [[0u32; 4]; STEP];
+        let mut ab = [[0.0f32; 2]; STEP];
+        let frags = k[..m]
+            .iter_mut()
+            .zip(ab[..m].iter_mut())
+            .zip(s[c0..c0 + m].iter().zip(&t[c0..c0 + m]));
+        macro_rules! addresses {
+            ($linear:ident) => {
+                for ((k, ab), (&s, &t)) in frags {
+                    let (i0, i1, a) = $linear(ws, fin(s), w);
+                    let (j0, j1, b) = $linear(wt, fin(t), h);
+                    *k = [addr(i0, j0), addr(i1, j0), addr(i0, j1), addr(i1, j1)];
+                    *ab = [a, b];
+                }
+            };
+        }
+        if fixed {
+            addresses!(fast_linear_8bit);
+        } else {
+            addresses!(fast_linear);
+        }
+        let out = &mut out[c0..c0 + m];
+        for p in 0..m / 2 {
+            let (i, j) = (2 * p, 2 * p + 1);
+            let (ki, kj) = (k[i], k[j]);
+            let t = [
+                texel(ki[0]),
+                texel(ki[1]),
+                texel(ki[2]),
+                texel(ki[3]),
+                texel(kj[0]),
+                texel(kj[1]),
+                texel(kj[2]),
+                texel(kj[3]),
+            ];
+            let [oi, oj] = bilerp2(t, [ab[i][0], ab[j][0]], [ab[i][1], ab[j][1]]);
+            then(&mut out[i], oi);
+            then(&mut out[j], oj);
+        }
+        if m % 2 == 1 {
+            let (i, [a, b]) = (m - 1, ab[m - 1]);
+            let ki = k[i];
+            then(
+                &mut out[i],
+                bilerp(
+                    [texel(ki[0]), texel(ki[1]), texel(ki[2]), texel(ki[3])],
+                    a,
+                    b,
+                ),
+            );
+        }
     }
 }
 
