@@ -1270,13 +1270,7 @@ mod tests {
     /// A span of fragments with colours in and out of [0, 1] and depths about the
     /// stored ones, over a tile of varied colour and depth.
     fn span() -> (Frags, Vec<[u8; 4]>, Vec<u32>) {
-        let mut f = Frags {
-            l1: [0.0; TILE],
-            l2: [0.0; TILE],
-            inv: [1.0; TILE],
-            z: [0; TILE],
-            color: [[0.0; 4]; TILE],
-        };
+        let mut f = Frags::NEW;
         for i in 0..TILE {
             let x = i as f32 / TILE as f32;
             f.color[i] = [x, 1.0 - x, x * 1.3 - 0.1, (i % 7) as f32 / 6.0];
