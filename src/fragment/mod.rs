@@ -173,26 +173,31 @@ impl BlendOps {
             && self.eq_alpha == GL_FUNC_ADD
     }
 
-    /// ONE, ONE, ADD for colour and alpha: additive blending (light accumulation
-    /// passes, MuJoCo's shadowed lights).
+    /// The common blends worth a loop of their own: FUNC_ADD for colour and alpha with
+    /// the same factors for both.
     #[inline(always)]
-    pub(crate) fn is_additive(&self) -> bool {
-        [self.src_rgb, self.dst_rgb, self.src_alpha, self.dst_alpha] == [GL_ONE; 4]
-            && self.eq_rgb == GL_FUNC_ADD
-            && self.eq_alpha == GL_FUNC_ADD
+    pub(crate) fn shortcut(&self) -> Option<BlendShortcut> {
+        if self.eq_rgb != GL_FUNC_ADD
+            || self.eq_alpha != GL_FUNC_ADD
+            || self.src_rgb != self.src_alpha
+            || self.dst_rgb != self.dst_alpha
+        {
+            return None;
+        }
+        Some(match (self.src_rgb, self.dst_rgb) {
+            (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) => BlendShortcut::Over,
+            (GL_ONE, GL_ONE) => BlendShortcut::Add,
+            (GL_SRC_ALPHA, GL_ONE) => BlendShortcut::AlphaAdd,
+            (GL_ONE, GL_ONE_MINUS_SRC_ALPHA) => BlendShortcut::PremultipliedOver,
+            _ => return None,
+        })
     }
 
     /// Blend (spec 4.1.8) in floating point; colours are already clamped to [0, 1].
     pub fn apply(&self, src: [f32; 4], dst: Rgba8) -> [f32; 4] {
         let dst = dst.map(from_unorm8);
-        if self.is_over() {
-            // SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ADD: the same products as below.
-            let (sf, df) = (src[3], 1.0 - src[3]);
-            return std::array::from_fn(|ch| src[ch] * sf + dst[ch] * df);
-        }
-        if self.is_additive() {
-            // s·1 + d·1 below is s + d: the products by one are exact.
-            return std::array::from_fn(|ch| src[ch] + dst[ch]);
+        if let Some(k) = self.shortcut() {
+            return k.apply(src, dst);
         }
         let mut out = [0.0; 4];
         for (ch, o) in out.iter_mut().enumerate() {
@@ -206,6 +211,36 @@ impl BlendOps {
             *o = blend_equation(eq, src[ch], s_f, dst[ch], d_f);
         }
         out
+    }
+}
+
+/// [`BlendOps::shortcut`]'s blends, s·sf + d·df with the factors written out: where a
+/// factor is one its product is exact, so leaving it out gives the same bits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum BlendShortcut {
+    /// SRC_ALPHA, ONE_MINUS_SRC_ALPHA: transparency.
+    Over,
+    /// ONE, ONE: light accumulation (MuJoCo's shadowed lights).
+    Add,
+    /// SRC_ALPHA, ONE: glows and particles (xscreensaver's glblur).
+    AlphaAdd,
+    /// ONE, ONE_MINUS_SRC_ALPHA: premultiplied transparency.
+    PremultipliedOver,
+}
+
+impl BlendShortcut {
+    /// The blend of `src` over the destination `dst` (both in [0, 1]).
+    #[inline(always)]
+    pub(crate) fn apply(self, src: [f32; 4], dst: [f32; 4]) -> [f32; 4] {
+        let a = src[3];
+        match self {
+            BlendShortcut::Over => std::array::from_fn(|ch| src[ch] * a + dst[ch] * (1.0 - a)),
+            BlendShortcut::Add => std::array::from_fn(|ch| src[ch] + dst[ch]),
+            BlendShortcut::AlphaAdd => std::array::from_fn(|ch| src[ch] * a + dst[ch]),
+            BlendShortcut::PremultipliedOver => {
+                std::array::from_fn(|ch| src[ch] + dst[ch] * (1.0 - a))
+            }
+        }
     }
 }
 
@@ -384,15 +419,20 @@ impl FragmentOps {
             }
         }
         let all = self.color_mask == [true; 4] && self.logic_op.is_none();
-        match &self.blend {
-            // The same operations as `BlendOps::apply`'s shortcuts.
-            Some(b) if all && b.is_over() => each(dst, src, alive, |s, d| {
-                let (sf, df) = (s[3], 1.0 - s[3]);
-                std::array::from_fn(|ch| s[ch] * sf + d[ch] * df)
-            }),
-            Some(b) if all && b.is_additive() => each(dst, src, alive, |s, d| {
-                std::array::from_fn(|ch| s[ch] + d[ch])
-            }),
+        match self.blend.as_ref().map(|b| b.shortcut()) {
+            // A loop for each shortcut, so that the blend is not chosen a fragment.
+            Some(Some(k)) if all => match k {
+                BlendShortcut::Over => {
+                    each(dst, src, alive, |s, d| BlendShortcut::Over.apply(s, d))
+                }
+                BlendShortcut::Add => each(dst, src, alive, |s, d| BlendShortcut::Add.apply(s, d)),
+                BlendShortcut::AlphaAdd => {
+                    each(dst, src, alive, |s, d| BlendShortcut::AlphaAdd.apply(s, d))
+                }
+                BlendShortcut::PremultipliedOver => each(dst, src, alive, |s, d| {
+                    BlendShortcut::PremultipliedOver.apply(s, d)
+                }),
+            },
             None if all => each(dst, src, alive, |s, _| s),
             _ => {
                 for ((d, s), &a) in dst.iter_mut().zip(src).zip(alive) {
@@ -560,13 +600,20 @@ mod tests {
         }
     }
 
-    /// The over and additive shortcuts of `apply` give the general formula's bits
+    /// Every shortcut of `apply` gives the general formula's bits
     /// (factors from `blend_factor`, `blend_equation`) for every destination byte and
     /// a sweep of source values.
     #[test]
     fn blend_shortcuts_are_the_general_formula() {
-        for (sf, df) in [(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), (GL_ONE, GL_ONE)] {
+        let pairs = [
+            (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA),
+            (GL_ONE, GL_ONE),
+            (GL_SRC_ALPHA, GL_ONE),
+            (GL_ONE, GL_ONE_MINUS_SRC_ALPHA),
+        ];
+        for (sf, df) in pairs {
             let b = add_blend(sf, df);
+            assert!(b.shortcut().is_some());
             for d in 0..=255u8 {
                 for k in 0..=64 {
                     let v = k as f32 / 64.0;
@@ -593,6 +640,8 @@ mod tests {
         let cases = [
             (Some(blend(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)), [true; 4]),
             (Some(blend(GL_ONE, GL_ONE)), [true; 4]),
+            (Some(blend(GL_SRC_ALPHA, GL_ONE)), [true; 4]),
+            (Some(blend(GL_ONE, GL_ONE_MINUS_SRC_ALPHA)), [true; 4]),
             (None, [true; 4]),
             (
                 Some(blend(GL_DST_COLOR, GL_ZERO)),
