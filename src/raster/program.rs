@@ -203,35 +203,10 @@ impl Triangle {
         let Some(depth) = tile.depth.get_mut(o..o + n) else {
             return;
         };
-        // The barycentrics and z (with the arithmetic of `shade_span_in`, so the depths
-        // are the same bits) over whole vectors, the last padded past n (no scalar
-        // tail); then the test.
-        let dl = &self.dl;
-        let g = state.pixel_grid;
-        let centre = |v: i32| (v.div_euclid(g) * g) as f64 + 0.5 * g as f64;
-        let dy = if g == 1 { y as f64 + 0.5 } else { centre(y) } - self.origin[1];
-        let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
-        let m = n.next_multiple_of(8).min(TILE);
-        // The thread's span buffer (zeroing arrays of a tile's row a span cost a
-        // memset of 768 bytes per row of a shadow map).
-        let (l1, l2, zs) = (&mut f.l1, &mut f.l2, &mut f.z);
-        if g == 1 {
-            for i in 0..m {
-                let dx = (xa + i as i32) as f64 + 0.5 - self.origin[0];
-                l1[i] = (dl[0][0] * dx + r1) as f32;
-                l2[i] = (dl[1][0] * dx + r2) as f32;
-            }
-        } else {
-            for i in 0..m {
-                let dx = centre(xa + i as i32) - self.origin[0];
-                l1[i] = (dl[0][0] * dx + r1) as f32;
-                l2[i] = (dl[1][0] * dx + r2) as f32;
-            }
-        }
-        let (z, max) = (&self.z, state.depth_max);
-        for i in 0..m {
-            zs[i] = depth_value(z[0] + l1[i] * z[1] + l2[i] * z[2], max);
-        }
+        // The span front of `shade_span_in` (so the depths are the same bits), then
+        // the test.
+        self.front(f, state, y, xa, n, true, true);
+        let zs = &f.z;
         let write = state.ops.depth_write;
         with_depth_test!(func, |t| {
             for (d, &z) in depth.iter_mut().zip(&zs[..n]) {
@@ -239,6 +214,57 @@ impl Triangle {
                 *d = if pass && write { z } else { *d };
             }
         })
+    }
+}
+
+impl Triangle {
+    /// The span front: the barycentrics λ1, λ2 of pixels `xa..xa + n` of row `y` from
+    /// the float vertex positions (the row's y term once) into `f.l1`, `f.l2` when
+    /// `bary`, and their window z into `f.z` when `depth` (which needs `bary`). Both
+    /// stages run over whole vectors, the last padded past n (the arrays hold a tile's
+    /// row; nothing reads past n): no scalar tail.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn front(
+        &self,
+        f: &mut Frags,
+        state: &DrawState,
+        y: i32,
+        xa: i32,
+        n: usize,
+        bary: bool,
+        depth: bool,
+    ) {
+        let dl = &self.dl;
+        let g = state.pixel_grid;
+        // The sample's centre; with whole pixels (MULTISAMPLE off on a multisample
+        // framebuffer) its pixel's, so every sample of a pixel shades alike.
+        let centre = |v: i32| (v.div_euclid(g) * g) as f64 + 0.5 * g as f64;
+        let dy = if g == 1 { y as f64 + 0.5 } else { centre(y) } - self.origin[1];
+        let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
+        let m = n.next_multiple_of(8).min(TILE);
+        if !bary {
+            return;
+        }
+        if g == 1 {
+            for i in 0..m {
+                let dx = (xa + i as i32) as f64 + 0.5 - self.origin[0];
+                f.l1[i] = (dl[0][0] * dx + r1) as f32;
+                f.l2[i] = (dl[1][0] * dx + r2) as f32;
+            }
+        } else {
+            for i in 0..m {
+                let dx = centre(xa + i as i32) - self.origin[0];
+                f.l1[i] = (dl[0][0] * dx + r1) as f32;
+                f.l2[i] = (dl[1][0] * dx + r2) as f32;
+            }
+        }
+        if depth {
+            let (z, max) = (&self.z, state.depth_max);
+            for i in 0..m {
+                f.z[i] = depth_value(z[0] + f.l1[i] * z[1] + f.l2[i] * z[2], max);
+            }
+        }
     }
 }
 
@@ -336,41 +362,11 @@ impl Triangle {
         // A smooth colour (every w equal) straight to a plain write: bytes channel by
         // channel (`smooth_bytes`).
         let smooth8 = plain && self.flat.is_none() && self.w.is_none() && p.attrs.0 >= p.attrs.1;
-        // Barycentrics λ1, λ2 from the float vertex positions (the row's y term once),
-        // unless nothing reads them (a flat colour, no depth test, no 1/w, no slot).
-        let dl = &self.dl;
-        let g = state.pixel_grid;
-        // The sample's centre; with whole pixels (MULTISAMPLE off on a multisample
-        // framebuffer) its pixel's, so every sample of a pixel shades alike.
-        let centre = |v: i32| (v.div_euclid(g) * g) as f64 + 0.5 * g as f64;
-        let dy = if g == 1 { y as f64 + 0.5 } else { centre(y) } - self.origin[1];
-        let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
+        // Barycentrics λ1, λ2 unless nothing reads them (a flat colour, no depth test,
+        // no 1/w, no slot), and z where the depth test runs.
         let shaded = !p.color_unused && (self.w.is_some() || self.flat.is_none());
         let bary = p.depth || shaded || p.attrs.0 < p.attrs.1;
-        // These two stages run over whole vectors, the last padded past n (the arrays
-        // hold a tile's row; nothing reads past n): no scalar tail.
-        let m = n.next_multiple_of(8).min(TILE);
-        if !bary {
-        } else if g == 1 {
-            for i in 0..m {
-                let dx = (xa + i as i32) as f64 + 0.5 - self.origin[0];
-                f.l1[i] = (dl[0][0] * dx + r1) as f32;
-                f.l2[i] = (dl[1][0] * dx + r2) as f32;
-            }
-        } else {
-            for i in 0..m {
-                let dx = centre(xa + i as i32) - self.origin[0];
-                f.l1[i] = (dl[0][0] * dx + r1) as f32;
-                f.l2[i] = (dl[1][0] * dx + r2) as f32;
-            }
-        }
-        if p.depth {
-            let (z, max) = (&self.z, state.depth_max);
-            let zf = |i: usize| z[0] + f.l1[i] * z[1] + f.l2[i] * z[2];
-            for i in 0..m {
-                f.z[i] = depth_value(zf(i), max);
-            }
-        }
+        self.front(f, state, y, xa, n, bary, p.depth);
         self.interpolate(state, f, n, smooth8 || flat8.is_some());
         let o = tile.offset(xa, y);
         if let Some(ms) = &state.multisample {
