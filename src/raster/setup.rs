@@ -484,12 +484,23 @@ impl Triangle {
             step_y[k] = b * ONE;
         }
         // Covered pixels of a row of a convex triangle are one run: where each edge
-        // function, linear in x, is non-negative.
-        let mut runs = RowRuns::new(&row, &step_x, &step_y, (r[2] - r[0]) as i64);
+        // function, linear in x, is non-negative. Stepped by `RowRuns` (its set-up
+        // divides twice an edge) where that pays: from three rows on.
+        let width = (r[2] - r[0]) as i64;
+        if r[3] - r[1] < 3 {
+            for y in r[1]..r[3] {
+                let (lo, hi) = covered_run(&row, &step_x, width);
+                self.emit_run(tile, state, y, r[0] + lo as i32, r[0] + hi as i32);
+                for k in 0..3 {
+                    row[k] += step_y[k];
+                }
+            }
+            return;
+        }
+        let mut runs = RowRuns::new(&row, &step_x, &step_y, width);
         for y in r[1]..r[3] {
             let (lo, hi) = runs.next();
-            let (xa, xb) = (r[0] + lo as i32, r[0] + hi as i32);
-            self.emit_run(tile, state, y, xa, xb);
+            self.emit_run(tile, state, y, r[0] + lo as i32, r[0] + hi as i32);
         }
     }
 
