@@ -162,15 +162,10 @@ fn blend_equation(eq: GLenum, s: f32, sf: f32, d: f32, df: f32) -> f32 {
 }
 
 impl BlendOps {
-    /// The usual transparency blend, worth a path of its own.
+    /// The usual transparency blend, worth a path of its own (the span loops' `over_ops`).
     #[inline(always)]
     pub(crate) fn is_over(&self) -> bool {
-        self.src_rgb == GL_SRC_ALPHA
-            && self.src_alpha == GL_SRC_ALPHA
-            && self.dst_rgb == GL_ONE_MINUS_SRC_ALPHA
-            && self.dst_alpha == GL_ONE_MINUS_SRC_ALPHA
-            && self.eq_rgb == GL_FUNC_ADD
-            && self.eq_alpha == GL_FUNC_ADD
+        self.shortcut() == Some(BlendShortcut::Over)
     }
 
     /// The common blends worth a loop of their own: FUNC_ADD for colour and alpha with
