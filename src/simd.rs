@@ -93,3 +93,56 @@ macro_rules! avx2_twin {
         }
     };
 }
+
+/// Loads and stores between arrays and AVX registers, for kernels written with explicit
+/// intrinsics (value intrinsics are safe inside `#[target_feature]` functions; moving
+/// memory in and out is not). Each helper requires AVX2 like its callers, so it is only
+/// ever called where the level is AVX2.
+#[cfg(target_arch = "x86_64")]
+pub mod x86 {
+    use std::arch::x86_64::*;
+
+    /// Eight f32s from `a`.
+    ///
+    /// # Safety
+    /// Callable where AVX2 is enabled (an AVX2 kernel); nothing else is required.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn load_ps(a: &[f32; 8]) -> __m256 {
+        // SAFETY: `a` is eight readable f32s; loadu has no alignment requirement.
+        unsafe { _mm256_loadu_ps(a.as_ptr()) }
+    }
+
+    /// `v`'s eight f32s into `a`.
+    ///
+    /// # Safety
+    /// Callable where AVX2 is enabled (an AVX2 kernel); nothing else is required.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn store_ps(a: &mut [f32; 8], v: __m256) {
+        // SAFETY: `a` is eight writable f32s; storeu has no alignment requirement.
+        unsafe { _mm256_storeu_ps(a.as_mut_ptr(), v) }
+    }
+
+    /// Eight u32s from `a`.
+    ///
+    /// # Safety
+    /// Callable where AVX2 is enabled (an AVX2 kernel); nothing else is required.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn load_epi32(a: &[u32; 8]) -> __m256i {
+        // SAFETY: `a` is 32 readable bytes; loadu has no alignment requirement.
+        unsafe { _mm256_loadu_si256(a.as_ptr().cast()) }
+    }
+
+    /// `v`'s eight u32s into `a`.
+    ///
+    /// # Safety
+    /// Callable where AVX2 is enabled (an AVX2 kernel); nothing else is required.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn store_epi32(a: &mut [u32; 8], v: __m256i) {
+        // SAFETY: `a` is 32 writable bytes; storeu has no alignment requirement.
+        unsafe { _mm256_storeu_si256(a.as_mut_ptr().cast(), v) }
+    }
+}

@@ -16,6 +16,8 @@ use super::object::{TextureObject, is_complete, last_level};
 use crate::gl::*;
 
 mod fast3d;
+#[cfg(target_arch = "x86_64")]
+mod linear8;
 pub use fast3d::Fast3dPick;
 
 /// MAX_TEXTURE_LOD_BIAS (llvmpipe reports 16 as well).
@@ -1177,6 +1179,18 @@ impl<'a> FastPick<'a> {
         t: &[f32],
         out: &mut [[f32; 4]],
     ) {
+        if LINEAR && !self.fixed {
+            linear_span::<RS, RT>(&self.first, s, t, out);
+            if let Some((l2, fr)) = &self.second {
+                let mut tmp = [[0.0f32; 4]; SPAN];
+                let tmp = &mut tmp[..out.len().min(SPAN)];
+                linear_span::<RS, RT>(l2, s, t, tmp);
+                for (o, t2) in out.iter_mut().zip(tmp.iter()) {
+                    *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c]);
+                }
+            }
+            return;
+        }
         let set = |o: &mut [f32; 4], c: [f32; 4]| *o = c;
         level_span::<LINEAR, RS, RT>(&self.first, self.fixed, s, t, out, set);
         if let Some((l2, fr)) = &self.second {
@@ -1218,6 +1232,34 @@ impl<'a> FastPick<'a> {
 
 /// The most fragments [`FastPick::sample_span`] takes at once (a tile's row).
 const SPAN: usize = crate::framebuffer::TILE;
+
+/// LINEAR filtering of level `l` at (s[i], t[i]) into `out[i]` (REPEAT or CLAMP_TO_EDGE
+/// by `RS`, `RT`; full-precision weights): [`linear8::linear_level`] at the AVX2 level,
+/// else [`level_span`]. The two give the same bits.
+#[inline(always)]
+fn linear_span<const RS: bool, const RT: bool>(
+    l: &FastLevel<'_>,
+    s: &[f32],
+    t: &[f32],
+    out: &mut [[f32; 4]],
+) {
+    #[cfg(target_arch = "x86_64")]
+    crate::simd::dispatch(
+        (l, s, t, out),
+        linear_level_scalar::<RS, RT>,
+        linear8::linear_level::<RS, RT>,
+    );
+    #[cfg(not(target_arch = "x86_64"))]
+    linear_level_scalar::<RS, RT>((l, s, t, out));
+}
+
+/// [`linear_span`] without explicit SIMD: [`level_span`]'s LINEAR filter.
+fn linear_level_scalar<const RS: bool, const RT: bool>(
+    (l, s, t, out): (&FastLevel<'_>, &[f32], &[f32], &mut [[f32; 4]]),
+) {
+    let set = |o: &mut [f32; 4], c: [f32; 4]| *o = c;
+    level_span::<true, RS, RT>(l, false, s, t, out, set);
+}
 
 /// One level of [`FastPick::sample_span`]: `then(&mut out[i], texel)` with
 /// `fast_filter`'s (or `fixed_filter`'s) texel at each (s[i], t[i]) (at most
