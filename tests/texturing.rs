@@ -1867,3 +1867,148 @@ fn masked_colour_skips_texturing_but_the_alpha_test_still_reads_it() {
     }
     assert_eq!(glGetError(), GL_NO_ERROR);
 }
+
+/// A small triangle's rows are shaded together, as one span of fragments; a polygon
+/// stipple of ones lets every fragment through but keeps the rows one at a time. Both
+/// must draw the same bytes — colour, depth and stencil — for a mesh of small
+/// perspective triangles under each kind of span: trilinear texturing with smooth
+/// colour, two units, the over blend, stencil, flat shading to a plain write, the
+/// alpha test, and a depth-only pass.
+#[test]
+fn rows_shaded_together_draw_what_rows_shaded_one_by_one_draw() {
+    use softgl::ffi::pixels::*;
+    let (w, h) = (96, 80);
+    let c = Ctx::new(w, h);
+    // A mipmapped 16×16 texture of varied texels on both units.
+    let texels: Vec<u8> = (0..16 * 16 * 4).map(|i| ((i * 37) % 251) as u8).collect();
+    let mut tex = [0u32; 2];
+    unsafe { glGenTextures(2, tex.as_mut_ptr()) };
+    for (u, &t) in tex.iter().enumerate() {
+        glActiveTexture(GL_TEXTURE0 + u as u32);
+        glBindTexture(GL_TEXTURE_2D, t);
+        glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE as i32);
+        rgba_image_2d(16, 16, &texels);
+        let min = [GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST_MIPMAP_NEAREST][u];
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min as i32);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR as i32);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1.0, 1.0, -0.8, 0.8, 1.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslatef(0.0, -0.3, -2.5);
+    glRotatef(-60.0, 1.0, 0.0, 0.0);
+    // 24 × 24 quads over [-2, 2]², colours and coordinates varying per vertex.
+    let mesh = || {
+        let n = 24;
+        glBegin(GL_QUADS);
+        for i in 0..n {
+            for j in 0..n {
+                for (di, dj) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
+                    let (a, b) = ((i + di) as f32 / n as f32, (j + dj) as f32 / n as f32);
+                    glColor4f(a, b, 1.0 - a * b, 0.3 + 0.7 * a);
+                    glMultiTexCoord2f(GL_TEXTURE0, 3.0 * a, 2.0 * b);
+                    glMultiTexCoord2f(GL_TEXTURE1, b, a);
+                    glVertex3f(4.0 * a - 2.0, 4.0 * b - 2.0, 0.2 * (a * 7.0).sin());
+                }
+            }
+        }
+        glEnd();
+    };
+    let ones = [0xffu8; 128];
+    unsafe { softgl::ffi::primitive::glPolygonStipple(ones.as_ptr()) };
+    let states: [(&str, fn()); 7] = [
+        ("trilinear", || {
+            glEnable(GL_TEXTURE_2D);
+            glEnable(GL_DEPTH_TEST);
+        }),
+        ("two units", || {
+            glEnable(GL_TEXTURE_2D);
+            glActiveTexture(GL_TEXTURE1);
+            glEnable(GL_TEXTURE_2D);
+            glActiveTexture(GL_TEXTURE0);
+            glEnable(GL_DEPTH_TEST);
+        }),
+        ("over blend", || {
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            glEnable(GL_DEPTH_TEST);
+        }),
+        ("stencil", || {
+            glEnable(GL_STENCIL_TEST);
+            glStencilFunc(GL_ALWAYS, 1, 0xff);
+            glStencilOp(GL_KEEP, GL_INCR, GL_INCR);
+            glEnable(GL_TEXTURE_2D);
+        }),
+        ("flat", || {
+            glShadeModel(GL_FLAT);
+            glEnable(GL_DEPTH_TEST);
+        }),
+        ("alpha test", || {
+            glEnable(GL_ALPHA_TEST);
+            glAlphaFunc(GL_GREATER, 0.15);
+            glEnable(GL_TEXTURE_2D);
+            glEnable(GL_DEPTH_TEST);
+        }),
+        ("depth only", || {
+            glColorMask(0, 0, 0, 0);
+            glEnable(GL_DEPTH_TEST);
+        }),
+    ];
+    for (name, set) in states {
+        let draw = |stipple: bool| {
+            glClearColor(0.1, 0.2, 0.3, 0.4);
+            glClearStencil(0);
+            glClearDepth(1.0);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+            glPushAttrib(GL_ALL_ATTRIB_BITS);
+            set();
+            if stipple {
+                glEnable(GL_POLYGON_STIPPLE);
+            }
+            mesh();
+            glPopAttrib();
+            glFinish();
+            let mut depth = vec![0u32; (w * h) as usize];
+            let mut stencil = vec![0u8; (w * h) as usize];
+            unsafe {
+                glReadPixels(
+                    0,
+                    0,
+                    w,
+                    h,
+                    GL_DEPTH_COMPONENT,
+                    GL_UNSIGNED_INT,
+                    depth.as_mut_ptr().cast(),
+                );
+                glReadPixels(
+                    0,
+                    0,
+                    w,
+                    h,
+                    GL_STENCIL_INDEX,
+                    GL_UNSIGNED_BYTE,
+                    stencil.as_mut_ptr().cast(),
+                );
+            }
+            (c.buf.clone(), depth, stencil)
+        };
+        let rows = draw(false);
+        let one_by_one = draw(true);
+        // Drawn: a colour other than the clear colour's, or a depth written.
+        let clear = [26u8, 51, 76, 102];
+        let drawn = (0..(w * h) as usize)
+            .filter(|&i| rows.0[4 * i..4 * i + 4] != clear[..] || rows.1[i] != u32::MAX)
+            .count();
+        assert!(
+            drawn > (w * h) as usize / 3,
+            "{name}: the mesh covers only {drawn} pixels"
+        );
+        assert!(drawn < (w * h) as usize, "{name}: no background is left");
+        assert!(rows.0 == one_by_one.0, "{name}: colours differ");
+        assert!(rows.1 == one_by_one.1, "{name}: depths differ");
+        assert!(rows.2 == one_by_one.2, "{name}: stencil differs");
+    }
+}

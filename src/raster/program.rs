@@ -203,9 +203,9 @@ impl Triangle {
         let Some(depth) = tile.depth.get_mut(o..o + n) else {
             return;
         };
-        // The span front of `shade_span_in` (so the depths are the same bits), then
+        // The span front of `shade_rows_in` (so the depths are the same bits), then
         // the test.
-        self.front(f, state, y, xa, n, true, true);
+        self.front(f, state, y, xa, 0, n, true, true);
         let zs = &f.z;
         let write = state.ops.depth_write;
         with_depth_test!(func, |t| {
@@ -219,10 +219,11 @@ impl Triangle {
 
 impl Triangle {
     /// The span front: the barycentrics λ1, λ2 of pixels `xa..xa + n` of row `y` from
-    /// the float vertex positions (the row's y term once) into `f.l1`, `f.l2` when
-    /// `bary`, and their window z into `f.z` when `depth` (which needs `bary`). Both
-    /// stages run over whole vectors, the last padded past n (the arrays hold a tile's
-    /// row; nothing reads past n): no scalar tail.
+    /// the float vertex positions (the row's y term once) into `f.l1`, `f.l2` from
+    /// index `at` on when `bary`, and their window z into `f.z` when `depth` (which
+    /// needs `bary`). Both stages run over whole vectors, the last padded past n (the
+    /// arrays hold a tile's row; nothing reads past n, and a following row of a batch
+    /// overwrites the padding): no scalar tail.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn front(
@@ -231,6 +232,7 @@ impl Triangle {
         state: &DrawState,
         y: i32,
         xa: i32,
+        at: usize,
         n: usize,
         bary: bool,
         depth: bool,
@@ -242,27 +244,29 @@ impl Triangle {
         let centre = |v: i32| (v.div_euclid(g) * g) as f64 + 0.5 * g as f64;
         let dy = if g == 1 { y as f64 + 0.5 } else { centre(y) } - self.origin[1];
         let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
-        let m = n.next_multiple_of(8).min(TILE);
+        let at = at.min(TILE);
+        let m = n.next_multiple_of(8).min(TILE - at);
         if !bary {
             return;
         }
+        let (l1, l2) = (&mut f.l1[at..at + m], &mut f.l2[at..at + m]);
+        let bary_at = |dx: f64| ((dl[0][0] * dx + r1) as f32, (dl[1][0] * dx + r2) as f32);
         if g == 1 {
-            for i in 0..m {
+            for (i, (l1, l2)) in l1.iter_mut().zip(l2.iter_mut()).enumerate() {
                 let dx = (xa + i as i32) as f64 + 0.5 - self.origin[0];
-                f.l1[i] = (dl[0][0] * dx + r1) as f32;
-                f.l2[i] = (dl[1][0] * dx + r2) as f32;
+                (*l1, *l2) = bary_at(dx);
             }
         } else {
-            for i in 0..m {
+            for (i, (l1, l2)) in l1.iter_mut().zip(l2.iter_mut()).enumerate() {
                 let dx = centre(xa + i as i32) - self.origin[0];
-                f.l1[i] = (dl[0][0] * dx + r1) as f32;
-                f.l2[i] = (dl[1][0] * dx + r2) as f32;
+                (*l1, *l2) = bary_at(dx);
             }
         }
         if depth {
             let (z, max) = (&self.z, state.depth_max);
-            for i in 0..m {
-                f.z[i] = depth_value(z[0] + f.l1[i] * z[1] + f.l2[i] * z[2], max);
+            let zs = f.z[at..at + m].iter_mut();
+            for ((d, &l1), &l2) in zs.zip(&f.l1[at..at + m]).zip(&f.l2[at..at + m]) {
+                *d = depth_value(z[0] + l1 * z[1] + l2 * z[2], max);
             }
         }
     }
@@ -300,7 +304,60 @@ impl Frags {
     };
 }
 
+/// A covered run of a row: pixels `xa..xb` of row `y`.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct Row {
+    pub y: i32,
+    pub xa: i32,
+    pub xb: i32,
+}
+
+/// Bit j of the mask of storage row `sy` (0 or 1) of pixels with sample masks `m`:
+/// sample j mod 2 of that row of pixel j / 2.
+#[inline(always)]
+fn row_mask(m: &[u8], sy: usize) -> u64 {
+    let mut keep = 0u64;
+    for (i, &b) in m.iter().enumerate() {
+        keep |= (((b >> (2 * sy)) & 3) as u64) << (2 * i);
+    }
+    keep
+}
+
+/// A row of pixels of a multisample framebuffer for `shade_pixels`: pixels
+/// `xa..xa + n` of pixel row `py`, their sample masks at `at..at + n` of the batch's.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct PixelRow {
+    pub py: i32,
+    pub xa: i32,
+    pub at: usize,
+    pub n: usize,
+}
+
+impl Row {
+    fn len(&self) -> usize {
+        (self.xb - self.xa).max(0) as usize
+    }
+}
+
 impl Triangle {
+    /// Shade the runs `rows` (all covered, inside `tile`, at most TILE pixels in all):
+    /// a small triangle's rows go through the stages together, as one span of
+    /// fragments, since only the span front (positions) and the fragment operations
+    /// (the buffer's rows) know where a fragment is.
+    pub(super) fn shade_rows(&self, tile: &mut TileMut<'_>, state: &DrawState, rows: &[Row]) {
+        // One span buffer per thread: small triangles have spans of a few pixels, and
+        // zeroing a fresh 2 KiB `Frags` for each cost more than shading them.
+        thread_local! {
+            static FRAGS: std::cell::RefCell<Frags> = const {
+                std::cell::RefCell::new(Frags::NEW)
+            };
+        }
+        FRAGS.with_borrow_mut(|f| {
+            let args = (self, f, tile, state, rows);
+            crate::simd::dispatch(args, shade_span_body, shade_span_avx2)
+        });
+    }
+
     /// Shade pixels `xa..xb` of row `y` (all covered, inside `tile`, at most TILE).
     pub(super) fn shade_span(
         &self,
@@ -310,41 +367,41 @@ impl Triangle {
         xa: i32,
         xb: i32,
     ) {
-        // One span buffer per thread: small triangles have spans of a few pixels, and
-        // zeroing a fresh 2 KiB `Frags` for each cost more than shading them.
-        thread_local! {
-            static FRAGS: std::cell::RefCell<Frags> = const {
-                std::cell::RefCell::new(Frags::NEW)
-            };
-        }
-        FRAGS.with_borrow_mut(|f| {
-            let args = (self, f, tile, state, [y, xa, xb]);
-            crate::simd::dispatch(args, shade_span_body, shade_span_avx2)
-        });
+        self.shade_rows(tile, state, &[Row { y, xa, xb }]);
     }
 
-    /// [`Triangle::shade_span`] in the buffer `f`, whose first `xb − xa` entries hold
-    /// an earlier span's values: every stage writes what it reads, and the stages that
-    /// do not run leave 1/w at 1 and z at 0 as their defaults.
+    /// Whether the rows of this triangle may be shaded several at a time
+    /// ([`Triangle::shade_rows`]): not with `SOFTGL_QUALITY=fast`, whose 1/w is
+    /// interpolated along a row.
+    pub(super) fn rows_batch(&self) -> bool {
+        self.program.quality != Quality::Fast
+    }
+
+    /// [`Triangle::shade_rows`] in the buffer `f`, whose first entries hold an earlier
+    /// span's values: every stage writes what it reads, and the stages that do not run
+    /// leave 1/w at 1 and z at 0 as their defaults. The rows' fragments lie one after
+    /// another in `f`.
     #[inline(always)]
-    fn shade_span_in(
+    fn shade_rows_in(
         &self,
         f: &mut Frags,
         tile: &mut TileMut<'_>,
         state: &DrawState,
-        y: i32,
-        xa: i32,
-        xb: i32,
+        rows: &[Row],
     ) {
-        let n = (xb - xa) as usize;
-        debug_assert!(n <= TILE);
-        // Known to the compiler too: the stage loops over 0..n index TILE-sized arrays,
-        // and a bound it cannot prove keeps a check in each iteration (no vectors).
-        let n = n.min(TILE);
         let p = &self.program;
         if p.depth_only_ops && (tile.color.is_empty() || state.ops.color_mask == [false; 4]) {
-            return self.depth_span(f, tile, state, y, xa, n);
+            for r in rows {
+                self.depth_span(f, tile, state, r.y, r.xa, r.len());
+            }
+            return;
         }
+        debug_assert!(rows.len() == 1 || p.quality != Quality::Fast);
+        let total: usize = rows.iter().map(Row::len).sum();
+        debug_assert!(total <= TILE);
+        // Known to the compiler too: the stage loops over 0..n index TILE-sized arrays,
+        // and a bound it cannot prove keeps a check in each iteration (no vectors).
+        let n = total.min(TILE);
         if self.w.is_none() {
             f.inv[..n].fill(1.0);
         }
@@ -366,76 +423,93 @@ impl Triangle {
         // no 1/w, no slot), and z where the depth test runs.
         let shaded = !p.color_unused && (self.w.is_some() || self.flat.is_none());
         let bary = p.depth || shaded || p.attrs.0 < p.attrs.1;
-        self.front(f, state, y, xa, n, bary, p.depth);
-        self.interpolate(state, f, n, smooth8 || flat8.is_some());
-        let o = tile.offset(xa, y);
-        if let Some(ms) = &state.multisample {
-            // The multisample fragment operations (spec 4.1.3), a stage of their own.
-            let keep = ms.span(xa, y, &mut f.color[..n]);
-            for i in (0..n).filter(|i| (keep >> i) & 1 != 0) {
-                state.ops.process(tile, o + i, f.z[i], f.color[i]);
-            }
-            return;
+        let mut at = 0;
+        for r in rows {
+            let len = r.len().min(TILE - at);
+            self.front(f, state, r.y, r.xa, at, len, bary, p.depth);
+            at += len;
         }
+        self.interpolate(state, f, n, smooth8 || flat8.is_some());
         let ops = &state.ops;
-        if plain {
-            let bytes;
-            let src = match flat8 {
-                Some(c) => Bytes::Flat(c),
-                None => {
-                    bytes = if smooth8 {
-                        let (a0, d1, d2) = self.color_planes();
-                        smooth_bytes(a0, d1, d2, &f.l1[..n], &f.l2[..n])
-                    } else {
-                        unorm8_span(&f.color[..n])
-                    };
-                    Bytes::Span(&bytes[..n])
-                }
-            };
-            match ops.depth_func {
-                Some(func) => with_depth_test!(func, |t| plain_ops::<true>(
-                    tile,
-                    o,
-                    &f.z,
-                    n,
-                    src,
-                    t,
-                    ops.depth_write
-                )),
-                None => plain_ops::<false>(tile, o, &f.z, n, src, |_, _| true, false),
-            }
-        } else if !color2 && !stencil && is_over_only(ops) && tile.color.len() >= o + n {
-            match ops.depth_func {
-                Some(func) => with_depth_test!(func, |t| over_ops::<true>(
-                    tile,
-                    o,
-                    &f.z,
-                    &f.color,
-                    n,
-                    t,
-                    ops.depth_write
-                )),
-                None => over_ops::<false>(tile, o, &f.z, &f.color, n, |_, _| true, false),
+        // The plain write's bytes, converted for all the rows at once.
+        let bytes = if plain && flat8.is_none() {
+            if smooth8 {
+                let (a0, d1, d2) = self.color_planes();
+                smooth_bytes(a0, d1, d2, &f.l1[..n], &f.l2[..n])
+            } else {
+                unorm8_span(&f.color[..n])
             }
         } else {
-            ops.process_span(tile, o, &f.z[..n], &f.color[..n]);
+            [[0; 4]; TILE]
+        };
+        // The fragment operations, row by row.
+        let mut at = 0;
+        for r in rows {
+            let len = r.len().min(TILE - at);
+            let (s, e) = (at, at + len);
+            at = e;
+            let o = tile.offset(r.xa, r.y);
+            if let Some(ms) = &state.multisample {
+                // The multisample fragment operations (spec 4.1.3), a stage of their own.
+                let keep = ms.span(r.xa, r.y, &mut f.color[s..e]);
+                for i in (0..len).filter(|i| (keep >> i) & 1 != 0) {
+                    ops.process(tile, o + i, f.z[s + i], f.color[s + i]);
+                }
+                continue;
+            }
+            if plain {
+                let src = match flat8 {
+                    Some(c) => Bytes::Flat(c),
+                    None => Bytes::Span(&bytes[s..e]),
+                };
+                let z = &f.z[s..e];
+                match ops.depth_func {
+                    Some(func) => with_depth_test!(func, |t| plain_ops::<true>(
+                        tile,
+                        o,
+                        z,
+                        len,
+                        src,
+                        t,
+                        ops.depth_write
+                    )),
+                    None => plain_ops::<false>(tile, o, z, len, src, |_, _| true, false),
+                }
+            } else if !color2 && !stencil && is_over_only(ops) && tile.color.len() >= o + len {
+                let (z, c) = (&f.z[s..e], &f.color[s..e]);
+                match ops.depth_func {
+                    Some(func) => with_depth_test!(func, |t| over_ops::<true>(
+                        tile,
+                        o,
+                        z,
+                        c,
+                        len,
+                        t,
+                        ops.depth_write
+                    )),
+                    None => over_ops::<false>(tile, o, z, c, len, |_, _| true, false),
+                }
+            } else {
+                ops.process_span(tile, o, &f.z[s..e], &f.color[s..e]);
+            }
         }
     }
 
-    /// Multisampling: pixels `xa..xa + masks.len()` of pixel row `py` (of a 4-sample
-    /// framebuffer, 2 × 2 samples a pixel in storage), bit s of `masks[i]` set where
-    /// the primitive covers sample s (`SAMPLE_POS_16`) of pixel xa + i. Colour,
+    /// Multisampling: for each of `rows`, pixels `xa..xa + n` of pixel row `py` (of a 4-sample
+    /// framebuffer, 2 × 2 samples a pixel in storage), bit s of `masks[at + i]`
+    /// set where the primitive covers sample s (`SAMPLE_POS_16`) of pixel xa + i. Colour,
     /// texturing and fog are computed once a pixel, at its centre (as llvmpipe shades
     /// without per-sample shading); the multisample fragment operations narrow each
     /// pixel's mask; then each row of samples goes through the per-fragment
     /// operations, a run of covered samples at a time, with the depth interpolated at
     /// each sample's position and the stencil of each sample.
+    /// The rows of a small triangle are shaded together (as `shade_rows` does), their
+    /// operations row by row.
     pub(super) fn shade_pixels(
         &self,
         tile: &mut TileMut<'_>,
         state: &DrawState,
-        py: i32,
-        xa: i32,
+        rows: &[PixelRow],
         masks: &[u8],
     ) {
         thread_local! {
@@ -444,7 +518,7 @@ impl Triangle {
             };
         }
         MS_FRAGS.with_borrow_mut(|(f, g)| {
-            let args = (self, f, g, tile, state, (py, xa, masks));
+            let args = (self, f, g, tile, state, (rows, masks));
             crate::simd::dispatch(args, shade_pixels_body, shade_pixels_avx2)
         });
     }
@@ -490,7 +564,6 @@ impl Triangle {
         }
     }
 
-    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn shade_pixels_in(
         &self,
@@ -498,77 +571,117 @@ impl Triangle {
         g: &mut Frags,
         tile: &mut TileMut<'_>,
         state: &DrawState,
-        py: i32,
-        xa: i32,
+        rows: &[PixelRow],
         masks: &[u8],
     ) {
-        let n = masks.len();
-        debug_assert!(2 * n <= TILE);
-        let ns = 2 * n;
         let p = &self.program;
         let ops = &state.ops;
-        // Bit j of a row's mask: sample j mod 2 of that row of pixel xa + j / 2.
-        let row_mask = |m: &[u8], sy: usize| -> u64 {
-            let mut keep = 0u64;
-            for (i, &b) in m.iter().enumerate() {
-                keep |= (((b >> (2 * sy)) & 3) as u64) << (2 * i);
-            }
-            keep
-        };
         if p.depth_only_ops && (tile.color.is_empty() || ops.color_mask == [false; 4]) {
-            // Depth alone (spec 4.1.6: no depth test, no depth write).
-            let Some(func) = ops.depth_func else {
-                return;
-            };
-            for sy in 0..2 {
-                let keep = row_mask(masks, sy);
-                if keep == 0 {
-                    continue;
-                }
-                self.sample_depths(state, g, py, sy, xa, ns);
-                let o = tile.offset(xa * MSAA_K, py * MSAA_K + sy as i32);
-                let Some(depth) = tile.depth.get_mut(o..o + ns) else {
-                    return;
-                };
-                let write = ops.depth_write;
-                with_depth_test!(func, |t| {
-                    for (j, (d, &z)) in depth.iter_mut().zip(&g.z[..ns]).enumerate() {
-                        let pass = t(z, *d) && (keep >> j) & 1 != 0;
-                        *d = if pass && write { z } else { *d };
-                    }
-                })
+            for r in rows {
+                self.pixel_row_depth(g, tile, state, r, &masks[r.at..r.at + r.n]);
             }
             return;
         }
-        // Once a pixel, at its centre: barycentrics, 1/w, colour, texturing, fog.
+        let total = rows.iter().map(|r| r.n).sum::<usize>();
+        debug_assert!(total <= TILE);
+        let total = total.min(TILE);
+        // Once a pixel, at its centre: barycentrics, 1/w, colour, texturing, fog, for
+        // all the rows at once.
         if self.w.is_none() {
-            f.inv[..n].fill(1.0);
+            f.inv[..total].fill(1.0);
         }
         let shaded = !p.color_unused && (self.w.is_some() || self.flat.is_none());
         let bary = shaded || p.attrs.0 < p.attrs.1;
         if bary {
             let dl = &self.dl;
             let k = MSAA_K as f64;
-            let dy = (py as f64 + 0.5) * k - self.origin[1];
-            let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
-            for i in 0..n {
-                let dx = (xa + i as i32) as f64 * k + 0.5 * k - self.origin[0];
-                f.l1[i] = (dl[0][0] * dx + r1) as f32;
-                f.l2[i] = (dl[1][0] * dx + r2) as f32;
+            for r in rows {
+                let dy = (r.py as f64 + 0.5) * k - self.origin[1];
+                let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
+                let end = (r.at + r.n).min(TILE);
+                let (l1, l2) = (&mut f.l1[r.at..end], &mut f.l2[r.at..end]);
+                for (i, (l1, l2)) in l1.iter_mut().zip(l2.iter_mut()).enumerate() {
+                    let dx = (r.xa + i as i32) as f64 * k + 0.5 * k - self.origin[0];
+                    *l1 = (dl[0][0] * dx + r1) as f32;
+                    *l2 = (dl[1][0] * dx + r2) as f32;
+                }
             }
         }
-        self.interpolate(state, f, n, false);
+        self.interpolate(state, f, total, false);
+        for r in rows {
+            let end = (r.at + r.n).min(TILE);
+            let colors = &mut f.color[r.at..end];
+            self.pixel_row_ops(g, tile, state, r, &masks[r.at..r.at + r.n], colors);
+        }
+    }
+
+    /// A depth-only row of `shade_pixels` (spec 4.1.6: no depth test, no depth write).
+    #[inline(always)]
+    fn pixel_row_depth(
+        &self,
+        g: &mut Frags,
+        tile: &mut TileMut<'_>,
+        state: &DrawState,
+        r: &PixelRow,
+        masks: &[u8],
+    ) {
+        let ops = &state.ops;
+        let (py, xa, n) = (r.py, r.xa, masks.len());
+        debug_assert!(2 * n <= TILE);
+        let ns = 2 * n;
+        // Depth alone (spec 4.1.6: no depth test, no depth write).
+        let Some(func) = ops.depth_func else {
+            return;
+        };
+        for sy in 0..2 {
+            let keep = row_mask(masks, sy);
+            if keep == 0 {
+                continue;
+            }
+            self.sample_depths(state, g, py, sy, xa, ns);
+            let o = tile.offset(xa * MSAA_K, py * MSAA_K + sy as i32);
+            let Some(depth) = tile.depth.get_mut(o..o + ns) else {
+                return;
+            };
+            let write = ops.depth_write;
+            with_depth_test!(func, |t| {
+                for (j, (d, &z)) in depth.iter_mut().zip(&g.z[..ns]).enumerate() {
+                    let pass = t(z, *d) && (keep >> j) & 1 != 0;
+                    *d = if pass && write { z } else { *d };
+                }
+            })
+        }
+    }
+
+    /// The rest of a row of `shade_pixels` once its pixels' colours are in `colors`:
+    /// the multisample and alpha tests per pixel, then each row of samples through the
+    /// per-fragment operations.
+    #[inline(always)]
+    fn pixel_row_ops(
+        &self,
+        g: &mut Frags,
+        tile: &mut TileMut<'_>,
+        state: &DrawState,
+        r: &PixelRow,
+        masks: &[u8],
+        colors: &mut [[f32; 4]],
+    ) {
+        let p = &self.program;
+        let ops = &state.ops;
+        let (py, xa, n) = (r.py, r.xa, masks.len().min(colors.len()));
+        debug_assert!(2 * n <= TILE);
+        let ns = 2 * n;
         let mut kept = [0u8; TILE / 2];
-        kept[..n].copy_from_slice(masks);
+        kept[..n].copy_from_slice(&masks[..n]);
         if let Some(ms) = &state.multisample {
-            for (m, c) in kept[..n].iter_mut().zip(&mut f.color[..n]) {
+            for (m, c) in kept[..n].iter_mut().zip(&mut colors[..n]) {
                 *m &= ms.pixel_mask(c) as u8;
             }
         }
         // The alpha test (after the multisample operations, spec 4.1.3–4.1.4) has one
         // colour a pixel: a pixel it rejects has no sample left to process.
         if ops.alpha_test.is_some() {
-            for (m, c) in kept[..n].iter_mut().zip(&f.color[..n]) {
+            for (m, c) in kept[..n].iter_mut().zip(&colors[..n]) {
                 if !ops.alpha_passes(c) {
                     *m = 0;
                 }
@@ -585,13 +698,13 @@ impl Triangle {
             _ => None,
         };
         if plain && flat8.is_none() {
-            let px = unorm8_span(&f.color[..n]);
+            let px = unorm8_span(&colors[..n]);
             for j in 0..ns {
                 bytes[j] = px[j / 2];
             }
         } else if !plain {
             for j in 0..ns {
-                g.color[j] = f.color[j / 2];
+                g.color[j] = colors[j / 2];
             }
         }
         if !p.depth {
@@ -1220,12 +1333,12 @@ type SpanArgs<'a, 'b> = (
     &'a mut Frags,
     &'a mut TileMut<'b>,
     &'a DrawState,
-    [i32; 3],
+    &'a [Row],
 );
 
 #[inline(always)]
-fn shade_span_body((tri, f, tile, state, [y, xa, xb]): SpanArgs<'_, '_>) {
-    tri.shade_span_in(f, tile, state, y, xa, xb)
+fn shade_span_body((tri, f, tile, state, rows): SpanArgs<'_, '_>) {
+    tri.shade_rows_in(f, tile, state, rows)
 }
 crate::avx2_twin!(fn shade_span_avx2(a: SpanArgs<'_, '_>) -> () = shade_span_body;);
 
@@ -1235,12 +1348,12 @@ type PixelsArgs<'a, 'b> = (
     &'a mut Frags,
     &'a mut TileMut<'b>,
     &'a DrawState,
-    (i32, i32, &'a [u8]),
+    (&'a [PixelRow], &'a [u8]),
 );
 
 #[inline(always)]
-fn shade_pixels_body((tri, f, g, tile, state, (py, xa, masks)): PixelsArgs<'_, '_>) {
-    tri.shade_pixels_in(f, g, tile, state, py, xa, masks)
+fn shade_pixels_body((tri, f, g, tile, state, (rows, masks)): PixelsArgs<'_, '_>) {
+    tri.shade_pixels_in(f, g, tile, state, rows, masks)
 }
 crate::avx2_twin!(fn shade_pixels_avx2(a: PixelsArgs<'_, '_>) -> () = shade_pixels_body;);
 

@@ -7,7 +7,7 @@
 //! same integer edge values, so attributes are interpolated exactly as the lecture's
 //! perspective-division formula says: a = Σ λᵢ aᵢ/wᵢ ÷ Σ λᵢ/wᵢ.
 
-use super::program::Program;
+use super::program::{PixelRow, Program, Row};
 use super::stipple::{LineStipple, PrimRaster};
 use super::{ATTR_TEX0, DrawState, NATTR, RASTER_ATTRS, WinVertex};
 use crate::fragment::texturing::{TexCoord, Texturing};
@@ -487,21 +487,28 @@ impl Triangle {
         // function, linear in x, is non-negative. Stepped by `RowRuns` (its set-up
         // divides twice an edge) where that pays: from three rows on.
         let width = (r[2] - r[0]) as i64;
+        let mut rows = RowBatch::new(self.rows_batch() && !self.stipple_on(state));
         if r[3] - r[1] < 3 {
             for y in r[1]..r[3] {
                 let (lo, hi) = covered_run(&row, &step_x, width);
-                self.emit_run(tile, state, y, r[0] + lo as i32, r[0] + hi as i32);
+                rows.emit(self, tile, state, y, r[0] + lo as i32, r[0] + hi as i32);
                 for k in 0..3 {
                     row[k] += step_y[k];
                 }
             }
-            return;
+        } else {
+            let mut runs = RowRuns::new(&row, &step_x, &step_y, width);
+            for y in r[1]..r[3] {
+                let (lo, hi) = runs.next();
+                rows.emit(self, tile, state, y, r[0] + lo as i32, r[0] + hi as i32);
+            }
         }
-        let mut runs = RowRuns::new(&row, &step_x, &step_y, width);
-        for y in r[1]..r[3] {
-            let (lo, hi) = runs.next();
-            self.emit_run(tile, state, y, r[0] + lo as i32, r[0] + hi as i32);
-        }
+        rows.flush(self, tile, state);
+    }
+
+    /// Whether the polygon stipple masks this triangle's fragments.
+    fn stipple_on(&self, state: &DrawState) -> bool {
+        self.stippled && state.prims.polygon_stipple.is_some()
     }
 
     /// Multisampling (MULTISAMPLE enabled on a framebuffer of 4 samples a pixel):
@@ -543,6 +550,7 @@ impl Triangle {
             RowRuns::new(&row, &step_x, &step_y, n)
         });
         let mut masks = [0u8; TILE];
+        let mut batch = PixelBatch::new(self.rows_batch());
         for py in q0..q1 {
             let masks = &mut masks[..n as usize];
             masks.fill(0);
@@ -574,8 +582,9 @@ impl Triangle {
                     }
                 }
             }
-            self.shade_pixels(tile, state, py, p0 + lo as i32, &masks[lo..hi]);
+            batch.emit(self, tile, state, py, p0 + lo as i32, &masks[lo..hi]);
         }
+        batch.flush(self, tile, state);
     }
 
     /// MULTISAMPLE disabled on a framebuffer of `k` × `k` samples a pixel: each
@@ -637,6 +646,127 @@ impl Triangle {
                 }
             }
         }
+    }
+}
+
+/// The covered rows of a triangle in a tile, gathered until they fill a span
+/// ([`TILE`] fragments) and shaded together ([`Triangle::shade_rows`]): a small
+/// triangle's rows are a few pixels each, and the stages cost as much per span as per
+/// fragment there. Without batching (`on` false) each row is shaded as it comes.
+struct RowBatch {
+    on: bool,
+    rows: [Row; MAX_ROWS],
+    len: usize,
+    frags: usize,
+}
+
+/// Rows a batch holds at most.
+const MAX_ROWS: usize = 16;
+
+impl RowBatch {
+    fn new(on: bool) -> RowBatch {
+        RowBatch {
+            on,
+            rows: [Row::default(); MAX_ROWS],
+            len: 0,
+            frags: 0,
+        }
+    }
+
+    /// The covered run xa..xb of row y: into the batch, or shaded now.
+    #[inline]
+    fn emit(
+        &mut self,
+        tri: &Triangle,
+        tile: &mut TileMut<'_>,
+        state: &DrawState,
+        y: i32,
+        xa: i32,
+        xb: i32,
+    ) {
+        if !self.on {
+            tri.emit_run(tile, state, y, xa, xb);
+            return;
+        }
+        if xa >= xb {
+            return;
+        }
+        let n = (xb - xa) as usize;
+        if self.len == MAX_ROWS || self.frags + n > TILE {
+            self.flush(tri, tile, state);
+        }
+        self.rows[self.len] = Row { y, xa, xb };
+        self.len += 1;
+        self.frags += n;
+    }
+
+    fn flush(&mut self, tri: &Triangle, tile: &mut TileMut<'_>, state: &DrawState) {
+        if self.len > 0 {
+            tri.shade_rows(tile, state, &self.rows[..self.len]);
+        }
+        (self.len, self.frags) = (0, 0);
+    }
+}
+
+/// [`RowBatch`] for the pixel rows of a multisampled triangle ([`Triangle::shade_pixels`]):
+/// rows and their sample masks gathered until they fill a span of pixels.
+struct PixelBatch {
+    on: bool,
+    rows: [PixelRow; MAX_ROWS],
+    masks: [u8; TILE],
+    len: usize,
+    pixels: usize,
+}
+
+impl PixelBatch {
+    fn new(on: bool) -> PixelBatch {
+        PixelBatch {
+            on,
+            rows: [PixelRow::default(); MAX_ROWS],
+            masks: [0; TILE],
+            len: 0,
+            pixels: 0,
+        }
+    }
+
+    /// Pixels xa.. of pixel row py with sample masks `masks`: into the batch, or
+    /// shaded now.
+    #[inline]
+    fn emit(
+        &mut self,
+        tri: &Triangle,
+        tile: &mut TileMut<'_>,
+        state: &DrawState,
+        py: i32,
+        xa: i32,
+        masks: &[u8],
+    ) {
+        let n = masks.len().min(TILE);
+        if !self.on {
+            let row = PixelRow { py, xa, at: 0, n };
+            tri.shade_pixels(tile, state, &[row], masks);
+            return;
+        }
+        if self.len == MAX_ROWS || self.pixels + n > TILE {
+            self.flush(tri, tile, state);
+        }
+        let at = self.pixels;
+        self.masks[at..at + n].copy_from_slice(&masks[..n]);
+        self.rows[self.len] = PixelRow { py, xa, at, n };
+        self.len += 1;
+        self.pixels += n;
+    }
+
+    fn flush(&mut self, tri: &Triangle, tile: &mut TileMut<'_>, state: &DrawState) {
+        if self.len > 0 {
+            tri.shade_pixels(
+                tile,
+                state,
+                &self.rows[..self.len],
+                &self.masks[..self.pixels],
+            );
+        }
+        (self.len, self.pixels) = (0, 0);
     }
 }
 
