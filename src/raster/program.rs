@@ -432,16 +432,14 @@ impl Triangle {
         self.interpolate(state, f, n, smooth8 || flat8.is_some());
         let ops = &state.ops;
         // The plain write's bytes, converted for all the rows at once.
-        let bytes = if plain && flat8.is_none() {
+        let bytes = (plain && flat8.is_none()).then(|| {
             if smooth8 {
                 let (a0, d1, d2) = self.color_planes();
                 smooth_bytes(a0, d1, d2, &f.l1[..n], &f.l2[..n])
             } else {
                 unorm8_span(&f.color[..n])
             }
-        } else {
-            [[0; 4]; TILE]
-        };
+        });
         // The fragment operations, row by row.
         let mut at = 0;
         for r in rows {
@@ -458,9 +456,11 @@ impl Triangle {
                 continue;
             }
             if plain {
-                let src = match flat8 {
-                    Some(c) => Bytes::Flat(c),
-                    None => Bytes::Span(&bytes[s..e]),
+                let src = match (flat8, &bytes) {
+                    (Some(c), _) => Bytes::Flat(c),
+                    (None, Some(b)) => Bytes::Span(&b[s..e]),
+                    // Never: a plain write without a flat colour has its bytes.
+                    (None, None) => continue,
                 };
                 let z = &f.z[s..e];
                 match ops.depth_func {
