@@ -455,43 +455,15 @@ impl Triangle {
                 }
                 continue;
             }
-            if plain {
-                let src = match (flat8, &bytes) {
-                    (Some(c), _) => Bytes::Flat(c),
-                    (None, Some(b)) => Bytes::Span(&b[s..e]),
-                    // Never: a plain write without a flat colour has its bytes.
-                    (None, None) => continue,
-                };
-                let z = &f.z[s..e];
-                match ops.depth_func {
-                    Some(func) => with_depth_test!(func, |t| plain_ops::<true>(
-                        tile,
-                        o,
-                        z,
-                        len,
-                        src,
-                        t,
-                        ops.depth_write
-                    )),
-                    None => plain_ops::<false>(tile, o, z, len, src, |_, _| true, false),
-                }
-            } else if !color2 && !stencil && is_over_only(ops) && tile.color.len() >= o + len {
-                let (z, c) = (&f.z[s..e], &f.color[s..e]);
-                match ops.depth_func {
-                    Some(func) => with_depth_test!(func, |t| over_ops::<true>(
-                        tile,
-                        o,
-                        z,
-                        c,
-                        len,
-                        t,
-                        ops.depth_write
-                    )),
-                    None => over_ops::<false>(tile, o, z, c, len, |_, _| true, false),
-                }
-            } else {
-                ops.process_span(tile, o, &f.z[s..e], &f.color[s..e]);
-            }
+            let src = match (plain, flat8, &bytes) {
+                (false, ..) => None,
+                (true, Some(c), _) => Some(Bytes::Flat(c)),
+                (true, None, Some(b)) => Some(Bytes::Span(&b[s..e])),
+                // Never: a plain write without a flat colour has its bytes.
+                (true, None, None) => continue,
+            };
+            let over = !color2 && !stencil && is_over_only(ops);
+            run_ops(tile, ops, o, &f.z[s..e], &f.color[s..e], src, over);
         }
     }
 
@@ -729,41 +701,13 @@ impl Triangle {
                     (1u64 << len) - 1
                 };
                 keep &= !(ones << a);
-                let (z, o) = (&g.z[a..a + len], o + a);
-                if plain {
-                    let src = match flat8 {
-                        Some(c) => Bytes::Flat(c),
-                        None => Bytes::Span(&bytes[a..a + len]),
-                    };
-                    match ops.depth_func {
-                        Some(func) => with_depth_test!(func, |t| plain_ops::<true>(
-                            tile,
-                            o,
-                            z,
-                            len,
-                            src,
-                            t,
-                            ops.depth_write
-                        )),
-                        None => plain_ops::<false>(tile, o, z, len, src, |_, _| true, false),
-                    }
-                } else if over && tile.color.len() >= o + len {
-                    let c = &g.color[a..a + len];
-                    match ops.depth_func {
-                        Some(func) => with_depth_test!(func, |t| over_ops::<true>(
-                            tile,
-                            o,
-                            z,
-                            c,
-                            len,
-                            t,
-                            ops.depth_write
-                        )),
-                        None => over_ops::<false>(tile, o, z, c, len, |_, _| true, false),
-                    }
-                } else {
-                    ops.process_span(tile, o, z, &g.color[a..a + len]);
-                }
+                let src = match flat8 {
+                    _ if !plain => None,
+                    Some(c) => Some(Bytes::Flat(c)),
+                    None => Some(Bytes::Span(&bytes[a..a + len])),
+                };
+                let (z, c) = (&g.z[a..a + len], &g.color[a..a + len]);
+                run_ops(tile, ops, o + a, z, c, src, over);
             }
         }
     }
@@ -1224,6 +1168,51 @@ fn is_over_only(ops: &crate::fragment::FragmentOps) -> bool {
         && ops.logic_op.is_none()
         && ops.color_mask == [true; 4]
         && ops.samples_passed.is_none()
+}
+
+/// The per-fragment operations of the run of fragments at `o` whose depths are `z`:
+/// the plain write of `plain`'s bytes when given, the over blend's loop when `over`
+/// holds, else the general stages on `color`.
+#[inline(always)]
+fn run_ops(
+    tile: &mut TileMut<'_>,
+    ops: &crate::fragment::FragmentOps,
+    o: usize,
+    z: &[u32],
+    color: &[[f32; 4]],
+    plain: Option<Bytes<'_>>,
+    over: bool,
+) {
+    let len = z.len();
+    if let Some(src) = plain {
+        match ops.depth_func {
+            Some(func) => with_depth_test!(func, |t| plain_ops::<true>(
+                tile,
+                o,
+                z,
+                len,
+                src,
+                t,
+                ops.depth_write
+            )),
+            None => plain_ops::<false>(tile, o, z, len, src, |_, _| true, false),
+        }
+    } else if over && tile.color.len() >= o + len {
+        match ops.depth_func {
+            Some(func) => with_depth_test!(func, |t| over_ops::<true>(
+                tile,
+                o,
+                z,
+                color,
+                len,
+                t,
+                ops.depth_write
+            )),
+            None => over_ops::<false>(tile, o, z, color, len, |_, _| true, false),
+        }
+    } else {
+        ops.process_span(tile, o, z, color);
+    }
 }
 
 /// A span's colours as bytes, for [`plain_ops`].
