@@ -89,6 +89,8 @@ pub struct Context {
     vertex_dirty: Dirty,
     /// How often each snapshot was derived (for tests).
     pub rebuilds: Rebuilds,
+    /// glBegin/glEnd batches drawn (for tests: display lists join blocks).
+    pub batches: u64,
     /// The viewport and scissor take the drawable's size on first MakeCurrent.
     pub sized: bool,
     /// The caller's buffer, for OSMesa contexts.
@@ -146,6 +148,7 @@ impl Context {
             vertex_program: None,
             vertex_dirty: Dirty::ALL,
             rebuilds: Rebuilds::default(),
+            batches: 0,
             sized: false,
             osmesa_target: None,
             osmesa_presented: None,
@@ -489,6 +492,7 @@ impl Context {
             self.error(GL_INVALID_OPERATION);
             return;
         };
+        self.batches += 1;
         self.draw(prim.mode, &prim.program, &prim.vertices);
         // A huge line loop's storage is let go rather than kept for the context's life.
         if prim.vertices.capacity() <= MAX_SPARE_VERTICES {

@@ -6,7 +6,11 @@ use common::ctx::*;
 
 use softgl::ffi::get::*;
 use softgl::ffi::immediate::*;
+use softgl::ffi::lighting::*;
 use softgl::ffi::lists::*;
+use softgl::ffi::primitive::*;
+use softgl::ffi::select::*;
+use softgl::ffi::texture::*;
 use softgl::ffi::*;
 use softgl::gl::*;
 use softgl::osmesa::*;
@@ -260,4 +264,232 @@ fn quads_from_a_list_are_cut_as_mesa_compiles_them() {
     assert_eq!(&immediate[..3], &[78, 112, 66]);
     assert_eq!(&listed[..3], &[78, 243, 66]);
     assert_eq!(error(), GL_NO_ERROR);
+}
+
+fn batches() -> u64 {
+    softgl::context::with_current(0, |c| c.batches)
+}
+
+/// Block `k` of `n` of `mode`: `per` vertices on a ring, each with its own colour,
+/// normal, texture coordinate and edge flag, some set before the glBegin.
+fn ring_block(mode: GLenum, k: usize, n: usize, per: usize) {
+    let angle = |i: usize| (k * per + i) as f32 / (n * per) as f32 * std::f32::consts::TAU;
+    glColor4f(0.2, 0.9, 0.3 + 0.1 * k as f32, 0.8);
+    glBegin(mode);
+    for i in 0..per {
+        let a = angle(i);
+        let r = if i % 2 == 0 { 28.0 } else { 9.0 + k as f32 };
+        glNormal3f(a.cos(), a.sin(), 0.5);
+        glTexCoord2f(a, r / 28.0);
+        glEdgeFlag((i % 3 != 1) as GLboolean);
+        if i % 2 == 1 {
+            glColor4f(0.9, 0.1 * i as f32, 0.4, 1.0);
+        }
+        glVertex3f(
+            32.0 + r * a.cos(),
+            32.0 + r * a.sin(),
+            0.25 * i as f32 - 0.5,
+        );
+    }
+    glEnd();
+}
+
+/// Draws `n` blocks of `mode` from one list, the blocks apart (a glPassThrough, which
+/// draws nothing in GL_RENDER mode, between each two) or side by side; the image, the
+/// batches drawn, the current colour and normal after, and the error.
+fn draw_blocks(mode: GLenum, n: usize, per: usize, apart: bool, setup: &dyn Fn()) -> Drawn {
+    let c = Ctx::new(64, 64);
+    ortho(&c);
+    setup();
+    let l = glGenLists(1);
+    glNewList(l, GL_COMPILE);
+    for k in 0..n {
+        if apart && k > 0 {
+            glPassThrough(0.0);
+        }
+        ring_block(mode, k, n, per);
+    }
+    glEndList();
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    let b0 = batches();
+    glCallList(l);
+    glFinish();
+    Drawn {
+        image: c.buf.clone(),
+        batches: batches() - b0,
+        color: float(GL_CURRENT_COLOR),
+        normal: float(GL_CURRENT_NORMAL),
+        error: error(),
+    }
+}
+
+#[derive(Debug, PartialEq)]
+struct Drawn {
+    image: Vec<u8>,
+    batches: u64,
+    color: Vec<f32>,
+    normal: Vec<f32>,
+    error: GLenum,
+}
+
+fn lit_textured() {
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    let pos = [10.0f32, 50.0, 40.0, 1.0];
+    unsafe { glLightfv(GL_LIGHT0, GL_POSITION, pos.as_ptr()) };
+    unsafe { glMaterialfv(GL_FRONT_AND_BACK, GL_SHININESS, [30.0f32].as_ptr()) };
+    unsafe {
+        glMaterialfv(
+            GL_FRONT_AND_BACK,
+            GL_SPECULAR,
+            [0.7f32, 0.7, 0.7, 1.0].as_ptr(),
+        )
+    };
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glEnable(GL_DEPTH_TEST);
+    let texels: Vec<u8> = (0..8 * 8 * 4).map(|i| (i * 37 % 256) as u8).collect();
+    rgba_image_2d(8, 8, &texels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR as i32);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR as i32);
+    glEnable(GL_TEXTURE_2D);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+}
+
+/// EndList joins consecutive glBegin/glEnd blocks of points, lines, triangles and
+/// quads into one draw, which draws exactly what the blocks one by one draw: lit,
+/// textured, blended, with colours under GL_COLOR_MATERIAL and edge flags changing
+/// between the blocks, in every polygon mode and with the line stipple.
+#[test]
+fn joined_blocks_draw_what_the_blocks_draw() {
+    let cases: [(GLenum, usize, &dyn Fn()); 7] = [
+        (GL_TRIANGLES, 3, &lit_textured),
+        (GL_QUADS, 4, &lit_textured),
+        (GL_POINTS, 1, &|| glPointSize(3.0)),
+        (GL_LINES, 2, &|| {
+            glEnable(GL_LINE_STIPPLE);
+            glLineStipple(2, 0x3a5c);
+        }),
+        (GL_QUADS, 4, &|| {
+            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+            glEnable(GL_LINE_STIPPLE);
+            glLineStipple(1, 0x0f0f);
+        }),
+        (GL_TRIANGLES, 3, &|| {
+            glPolygonMode(GL_FRONT, GL_POINT);
+            glPolygonMode(GL_BACK, GL_LINE);
+            glShadeModel(GL_FLAT);
+        }),
+        (GL_QUADS, 4, &|| {
+            glEnable(GL_CULL_FACE);
+            glShadeModel(GL_FLAT);
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(1.0, 2.0);
+        }),
+    ];
+    for (mode, size, setup) in cases {
+        for per in [size, 3 * size] {
+            let n = 5;
+            let apart = draw_blocks(mode, n, per, true, setup);
+            let joined = draw_blocks(mode, n, per, false, setup);
+            assert_eq!(apart.batches, n as u64);
+            assert_eq!(joined.batches, 1, "mode {mode:#x}");
+            assert!(
+                apart.image.iter().any(|&b| b != 0),
+                "mode {mode:#x} drew nothing"
+            );
+            assert_eq!(
+                Drawn {
+                    batches: 1,
+                    ..apart
+                },
+                joined,
+                "mode {mode:#x}, {per} vertices a block"
+            );
+        }
+    }
+}
+
+/// Blocks that leave vertices over (a triangle's worth short), and blocks of strips,
+/// fans, loops and polygons, stay apart: joined, their vertices would draw others.
+#[test]
+fn blocks_with_shared_or_left_over_vertices_stay_apart() {
+    for (mode, per) in [
+        (GL_TRIANGLES, 4),
+        (GL_QUADS, 6),
+        (GL_LINES, 3),
+        (GL_TRIANGLE_STRIP, 5),
+        (GL_TRIANGLE_FAN, 5),
+        (GL_QUAD_STRIP, 6),
+        (GL_LINE_STRIP, 4),
+        (GL_LINE_LOOP, 4),
+        (GL_POLYGON, 5),
+    ] {
+        let apart = draw_blocks(mode, 4, per, true, &lit_textured);
+        let together = draw_blocks(mode, 4, per, false, &lit_textured);
+        assert_eq!(together.batches, 4, "mode {mode:#x}");
+        assert_eq!(apart, together, "mode {mode:#x}");
+    }
+}
+
+/// A list of joined blocks called between glBegin and glEnd, or in feedback mode,
+/// does what its commands one by one do: the same errors, vertices and tokens.
+#[test]
+fn joined_blocks_inside_begin_end_and_in_feedback_run_one_by_one() {
+    let run = |apart: bool| {
+        let c = Ctx::new(64, 64);
+        ortho(&c);
+        let l = glGenLists(1);
+        glNewList(l, GL_COMPILE);
+        for k in 0..3 {
+            if apart && k > 0 {
+                glPassThrough(0.0);
+            }
+            ring_block(GL_TRIANGLES, k, 3, 3);
+        }
+        glEndList();
+        glClear(GL_COLOR_BUFFER_BIT);
+        // Inside a glBegin: the list's first glBegin is an error, its vertices join
+        // the open triangles and its first glEnd ends them.
+        glBegin(GL_TRIANGLES);
+        glVertex2f(1.0, 1.0);
+        glVertex2f(60.0, 2.0);
+        glVertex2f(30.0, 60.0);
+        glCallList(l);
+        let inside_error = error();
+        glEnd();
+        let after_error = error();
+        glFinish();
+        let image = c.buf.clone();
+        // Feedback: the tokens of each triangle.
+        let mut fb = vec![0.0f32; 512];
+        glFeedbackBuffer(512, GL_3D_COLOR, fb.as_mut_ptr());
+        glRenderMode(GL_FEEDBACK);
+        glCallList(l);
+        let n = glRenderMode(GL_RENDER);
+        (image, inside_error, after_error, n, fb)
+    };
+    let (apart, joined) = (run(true), run(false));
+    assert_eq!(apart.1, GL_INVALID_OPERATION);
+    assert!(apart.3 > 0);
+    // The glPassThrough tokens are the only difference in feedback.
+    let strip = |fb: &[f32], n: i32| -> Vec<f32> {
+        let mut out = Vec::new();
+        let mut i = 0;
+        while i < n as usize {
+            if fb[i] == GL_PASS_THROUGH_TOKEN as f32 {
+                i += 2;
+            } else {
+                out.push(fb[i]);
+                i += 1;
+            }
+        }
+        out
+    };
+    assert_eq!(
+        (&apart.0, apart.1, apart.2),
+        (&joined.0, joined.1, joined.2)
+    );
+    assert_eq!(strip(&apart.4, apart.3), strip(&joined.4, joined.3));
 }

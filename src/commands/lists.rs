@@ -14,8 +14,36 @@ use crate::context::Context;
 use crate::gl::*;
 use crate::state::dirty::Dirty;
 
-/// One compiled command.
-pub type ListCmd = Arc<dyn Fn(&mut Context) + Send + Sync>;
+/// One compiled command: a closure, a vertex command held as data, or glBegin/glEnd
+/// blocks that EndList joined into one draw (see [`join_blocks`]).
+#[derive(Clone)]
+pub enum ListCmd {
+    Call(Arc<dyn Fn(&mut Context) + Send + Sync>),
+    Op(VertexOp),
+    /// Consecutive blocks `Begin(mode) … End Begin(mode) … End` of one mode of separate
+    /// primitives, with nothing but vertex commands in and between them.
+    Joined(Arc<[VertexOp]>),
+}
+
+/// A command legal between glBegin and glEnd that only sets a current value or sends a
+/// vertex, or glBegin/glEnd itself (spec 2.6.3), as a list holds it: as data, so that
+/// EndList can see where a list's glBegin/glEnd blocks start and end.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum VertexOp {
+    Begin(GLenum),
+    End,
+    Vertex([f32; 4]),
+    Color([f32; 4]),
+    /// glTexCoord: unit 0.
+    TexCoord([f32; 4]),
+    /// glMultiTexCoord with its target as given (checked when it executes).
+    MultiTexCoord(GLenum, [f32; 4]),
+    Normal([f32; 3]),
+    SecondaryColor([f32; 3]),
+    FogCoord(f32),
+    Index(f32),
+    EdgeFlag(bool),
+}
 
 /// The lists of a share group: name → commands. An empty list is still a list (GenLists
 /// creates them).
@@ -65,11 +93,59 @@ impl Context {
             return f(self);
         };
         let execute = list.mode == GL_COMPILE_AND_EXECUTE;
-        let cmd: ListCmd = Arc::new(f);
-        list.cmds.push(cmd.clone());
+        let cmd: Arc<dyn Fn(&mut Context) + Send + Sync> = Arc::new(f);
+        list.cmds.push(ListCmd::Call(cmd.clone()));
         if execute {
             cmd(self);
         }
+    }
+
+    /// [`Context::record`] for a vertex command.
+    pub fn record_op(&mut self, op: VertexOp) {
+        let Some(list) = self.lists.compiling.as_mut() else {
+            return self.vertex_op(op);
+        };
+        list.cmds.push(ListCmd::Op(op));
+        if list.mode == GL_COMPILE_AND_EXECUTE {
+            self.vertex_op(op);
+        }
+    }
+
+    /// Perform a vertex command.
+    pub fn vertex_op(&mut self, op: VertexOp) {
+        match op {
+            VertexOp::Begin(mode) => self.begin(mode),
+            VertexOp::End => self.end(),
+            VertexOp::Vertex(v) => self.vertex(v[0], v[1], v[2], v[3]),
+            VertexOp::Color(c) => self.set_color(c),
+            VertexOp::TexCoord(t) => self.state.current.tex_coord[0] = t,
+            VertexOp::MultiTexCoord(target, t) => self.multi_tex_coord(target, t),
+            VertexOp::Normal(n) => self.state.current.normal = n,
+            VertexOp::SecondaryColor(c) => self.set_secondary_color(c),
+            VertexOp::FogCoord(f) => self.set_fog_coord(f),
+            VertexOp::Index(i) => self.set_index(i),
+            VertexOp::EdgeFlag(e) => self.edge_flag(e),
+        }
+    }
+
+    /// Blocks EndList joined: drawn as one glBegin/glEnd, which draws what the blocks
+    /// one by one would (see [`join_blocks`]). Inside another glBegin/glEnd, outside
+    /// GL_RENDER, or when the first glBegin fails, the commands run one by one as given.
+    fn run_joined(&mut self, ops: &[VertexOp]) {
+        let one_by_one = self.begin.is_some() || self.render.mode != GL_RENDER;
+        if one_by_one {
+            return ops.iter().for_each(|&op| self.vertex_op(op));
+        }
+        self.vertex_op(ops[0]);
+        if self.begin.is_none() {
+            return ops[1..].iter().for_each(|&op| self.vertex_op(op));
+        }
+        for &op in &ops[1..ops.len() - 1] {
+            if !matches!(op, VertexOp::Begin(_) | VertexOp::End) {
+                self.vertex_op(op);
+            }
+        }
+        self.end();
     }
 
     /// True while a list is being defined in GL_COMPILE mode: a command that must copy
@@ -102,7 +178,7 @@ impl Context {
         let Some(list) = self.lists.compiling.take() else {
             return self.error(GL_INVALID_OPERATION);
         };
-        let cmds: Arc<[ListCmd]> = list.cmds.into();
+        let cmds: Arc<[ListCmd]> = join_blocks(list.cmds).into();
         self.shared().lists.lists.insert(list.name, cmds);
     }
 
@@ -116,7 +192,11 @@ impl Context {
         };
         self.lists.depth += 1;
         for cmd in cmds.iter() {
-            cmd(self);
+            match cmd {
+                ListCmd::Call(f) => f(self),
+                ListCmd::Op(op) => self.vertex_op(*op),
+                ListCmd::Joined(ops) => self.run_joined(ops),
+            }
         }
         self.lists.depth -= 1;
     }
@@ -195,6 +275,85 @@ impl Context {
             .as_ref()
             .map_or((0, 0), |l| (l.name, l.mode))
     }
+}
+
+/// Vertices a primitive of `mode` takes when its primitives share none (table 2.12), for
+/// the modes whose consecutive glBegin/glEnd blocks draw what one block of all their
+/// vertices draws.
+fn separate_size(mode: GLenum) -> Option<usize> {
+    match mode {
+        GL_POINTS => Some(1),
+        GL_LINES => Some(2),
+        GL_TRIANGLES => Some(3),
+        GL_QUADS => Some(4),
+        _ => None,
+    }
+}
+
+/// EndList's pass over a list: each run of two or more glBegin/glEnd blocks of one mode
+/// of separate primitives (points, lines, triangles, quads), whose vertex counts are
+/// whole primitives and with only vertex commands in and between the blocks, becomes
+/// one [`ListCmd::Joined`]. One glBegin/glEnd of all the vertices draws the same
+/// primitives in the same order: no state changes between the blocks (current values
+/// go with each vertex as before); every line of GL_LINES restarts the stipple and
+/// every outlined polygon too; a list's quads are cut along v1–v3 whatever their block;
+/// no block leaves vertices over to join the next one's.
+pub(crate) fn join_blocks(cmds: Vec<ListCmd>) -> Vec<ListCmd> {
+    let op = |c: &ListCmd| match c {
+        ListCmd::Op(op) => Some(*op),
+        _ => None,
+    };
+    // A whole block starting at cmds[i]: its mode and the index after its End.
+    let block = |i: usize| -> Option<(GLenum, usize)> {
+        let VertexOp::Begin(mode) = op(cmds.get(i)?)? else {
+            return None;
+        };
+        let size = separate_size(mode)?;
+        let mut n = 0;
+        for (j, c) in cmds.iter().enumerate().skip(i + 1) {
+            match op(c)? {
+                VertexOp::Begin(_) => return None,
+                VertexOp::End => return (n % size == 0).then_some((mode, j + 1)),
+                VertexOp::Vertex(_) => n += 1,
+                _ => {}
+            }
+        }
+        None
+    };
+    let mut out = Vec::with_capacity(cmds.len());
+    let mut i = 0;
+    while i < cmds.len() {
+        let Some((mode, mut end)) = block(i) else {
+            out.push(cmds[i].clone());
+            i += 1;
+            continue;
+        };
+        let mut blocks = 1;
+        loop {
+            // Vertex commands outside a block, then the next block of the same mode.
+            let mut j = end;
+            while let Some(o) = cmds.get(j).and_then(op)
+                && !matches!(o, VertexOp::Begin(_) | VertexOp::End)
+            {
+                j += 1;
+            }
+            match block(j) {
+                Some((m, e)) if m == mode => {
+                    end = e;
+                    blocks += 1;
+                }
+                _ => break,
+            }
+        }
+        if blocks == 1 {
+            out.extend(cmds[i..end].iter().cloned());
+        } else {
+            let ops: Vec<VertexOp> = cmds[i..end].iter().filter_map(op).collect();
+            out.push(ListCmd::Joined(ops.into()));
+        }
+        i = end;
+    }
+    out
 }
 
 /// The list offsets glCallLists reads from `bytes` (the caller's array, `n` elements of

@@ -2,41 +2,45 @@
 //! every component count and type, and glRect.
 
 use super::read;
-use crate::context::listed;
+use crate::commands::lists::VertexOp;
+use crate::context::{listed, with_current};
 use crate::gl::*;
 use crate::vertex::component::Component;
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glBegin(mode: GLenum) {
-    listed(move |c| c.begin(mode))
+    op(VertexOp::Begin(mode))
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glEnd() {
-    listed(move |c| c.end())
+    op(VertexOp::End)
+}
+
+/// Run or compile a vertex command (display lists hold these as data).
+fn op(op: VertexOp) {
+    with_current((), |c| c.record_op(op))
 }
 
 fn vertex(v: [f32; 4]) {
-    listed(move |c| c.vertex(v[0], v[1], v[2], v[3]))
+    op(VertexOp::Vertex(v))
 }
 fn color(v: [f32; 4]) {
-    listed(move |c| c.set_color(v))
+    op(VertexOp::Color(v))
 }
 fn tex_coord(v: [f32; 4]) {
-    listed(move |c| {
-        c.state.current.tex_coord[0] = v;
-    })
+    op(VertexOp::TexCoord(v))
 }
 fn normal(v: [f32; 3]) {
-    listed(move |c| c.state.current.normal = v)
+    op(VertexOp::Normal(v))
 }
 fn secondary_color(v: [f32; 3]) {
-    listed(move |c| c.set_secondary_color(v))
+    op(VertexOp::SecondaryColor(v))
 }
 fn fog_coord(v: [f32; 1]) {
-    listed(move |c| c.set_fog_coord(v[0]))
+    op(VertexOp::FogCoord(v[0]))
 }
 fn index(v: [f32; 1]) {
-    listed(move |c| c.set_index(v[0]))
+    op(VertexOp::Index(v[0]))
 }
 
 /// Scalar and vector forms of one attribute command. `$n` components of type `$t` are
@@ -827,7 +831,7 @@ rects!(glRectd, glRectdv, GLdouble; glRectf, glRectfv, GLfloat; glRecti, glRecti
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
-    listed(move |c| c.edge_flag(flag != 0))
+    op(VertexOp::EdgeFlag(flag != 0))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {

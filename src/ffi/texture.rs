@@ -598,7 +598,7 @@ macro_rules! multi_tex_coord {
             for (o, s) in v.iter_mut().zip(src) {
                 *o = s as f32;
             }
-            listed(move |c| c.multi_tex_coord(target, v))
+            with_current((), |c| c.record_op(crate::commands::lists::VertexOp::MultiTexCoord(target, v)))
         }
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $namev(target: GLenum, p: *const $t) {
@@ -608,7 +608,7 @@ macro_rules! multi_tex_coord {
             for (o, s) in v.iter_mut().zip(src) {
                 *o = s as f32;
             }
-            listed(move |c| c.multi_tex_coord(target, v))
+            with_current((), |c| c.record_op(crate::commands::lists::VertexOp::MultiTexCoord(target, v)))
         }
     };
 }
