@@ -69,6 +69,8 @@ pub struct Context {
     /// The last glBegin/glEnd's vertex storage, emptied: the next glBegin reuses it
     /// instead of growing a new one from nothing.
     spare_vertices: Vec<ClipVertex>,
+    /// Assembly's per-vertex storage (`Sink::pre`), lent to each batch.
+    assembly: Vec<(u16, crate::raster::WinVertex)>,
     /// Inside glDrawElements / glDrawRangeElements (see `Sink::indexed`).
     pub(crate) indexed_draw: bool,
     /// Inside glRect (see `Sink::rect`).
@@ -137,6 +139,7 @@ impl Context {
             raster: Rasterizer::default(),
             begin: None,
             spare_vertices: Vec::new(),
+            assembly: Vec::new(),
             indexed_draw: false,
             rect_draw: false,
             shared: share.unwrap_or_default(),
@@ -510,8 +513,13 @@ impl Context {
             in_list: self.lists.depth > 0,
             indexed: self.indexed_draw,
             rect: self.rect_draw,
+            pre: std::mem::take(&mut self.assembly),
         };
         sink.assemble(mode, vertices);
+        // Kept for the next batch, unless a huge one grew it.
+        if sink.pre.capacity() <= MAX_SPARE_VERTICES {
+            self.assembly = std::mem::take(&mut sink.pre);
+        }
     }
 
     /// glVertex: the current attributes go with the position.
@@ -520,8 +528,15 @@ impl Context {
             // Outside glBegin/glEnd a vertex is undefined behaviour; ignore it (as Mesa).
             return;
         };
-        let v = prim.program.vertex(&self.state, Vec4::new(x, y, z, w));
-        self.push_vertex(v);
+        // Processed where it is stored.
+        prim.vertices.push(ClipVertex::ZERO);
+        if let Some(v) = prim.vertices.last_mut() {
+            prim.program
+                .vertex_into(&self.state, Vec4::new(x, y, z, w), v);
+        }
+        if prim.vertices.len() >= MAX_BATCH_VERTICES {
+            self.split_batch();
+        }
     }
 
     /// A vertex the vertex stage has already processed (the same element of a

@@ -801,6 +801,7 @@ impl Context {
             in_list: self.lists.depth > 0,
             indexed: true,
             rect: false,
+            pre: Vec::new(),
         };
         // A Begin starts the line stipple again (spec 3.4.2), as `assemble` does.
         sink.raster.reset_line_stipple();

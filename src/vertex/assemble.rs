@@ -133,6 +133,10 @@ pub struct Sink<'a> {
     /// Drawn by glRect: a polygon (spec 2.10), which Mesa draws as a quad, so that
     /// feedback and selection show it cut along v1–v3.
     pub rect: bool,
+    /// Each vertex of the batch being assembled filled: its guard-band outcode and
+    /// window coordinates, found once for all the triangles that share it (storage
+    /// the context lends from batch to batch).
+    pub pre: Vec<(u16, WinVertex)>,
 }
 
 /// How a filled polygon is cut into triangles, in Mesa's order (which feedback shows).
@@ -344,6 +348,70 @@ impl Sink<'_> {
         }
     }
 
+    /// Find each vertex's outcode and window coordinates once (`pre`), for
+    /// [`Sink::fill_pre`].
+    fn prepare(&mut self, v: &[ClipVertex]) {
+        let g = self.vp.guard;
+        let vp = self.vp;
+        self.pre.clear();
+        self.pre
+            .extend(v.iter().map(|v| (outcode(v, g), vp.window(v))));
+    }
+
+    /// [`Sink::fill_triangle`] of the vertices `v[i]`, `v[j]`, `v[k]` with what
+    /// [`Sink::prepare`] found of them: the same triangle, its window vertices not found
+    /// again for each triangle that shares them.
+    fn fill_pre(&mut self, v: &[ClipVertex], t: [usize; 3], provoking: &ClipVertex) {
+        if t.iter().all(|&i| self.pre[i].0 == 0) {
+            let mut win = t.map(|i| self.pre[i].1);
+            if let Some(flat) = self.face_and_offset(&mut win, provoking) {
+                self.raster.triangle_owned(self.fb, self.state, win, flat);
+            }
+            return;
+        }
+        // Clipping: as fill_triangle does it.
+        self.fill_triangle(t.map(|i| &v[i]), provoking);
+    }
+
+    /// [`Sink::fill`] of the polygon `v[base..base + n]` with what [`Sink::prepare`]
+    /// found of its vertices.
+    fn fill_indexed(
+        &mut self,
+        v: &[ClipVertex],
+        base: usize,
+        n: usize,
+        provoking: &ClipVertex,
+        cut: Cut,
+    ) {
+        let (a, b, c, d) = (base, base + 1, base + 2, base + 3);
+        if n == 4 {
+            match cut {
+                Cut::QuadBD => {
+                    self.fill_pre(v, [a, b, d], provoking);
+                    return self.fill_pre(v, [b, c, d], provoking);
+                }
+                Cut::Strip => {
+                    self.fill_pre(v, [d, a, c], provoking);
+                    return self.fill_pre(v, [a, b, c], provoking);
+                }
+                Cut::StripRender => {
+                    self.fill_pre(v, [a, b, c], provoking);
+                    return self.fill_pre(v, [d, a, c], provoking);
+                }
+                Cut::Fan | Cut::FanLast => {}
+            }
+        }
+        if cut == Cut::FanLast {
+            for i in 1..n.saturating_sub(1) {
+                self.fill_pre(v, [base + i, base + i + 1, base], provoking);
+            }
+            return;
+        }
+        for i in 1..n.saturating_sub(1) {
+            self.fill_pre(v, [base, base + i, base + i + 1], provoking);
+        }
+    }
+
     /// Culling, the colours of the side a filled polygon shows, and polygon offset:
     /// None when culled, else the flat colour (`VertexProgram::face_colors`).
     fn face_and_offset(
@@ -407,6 +475,9 @@ impl Sink<'_> {
         let fill = self.vp.prims.mode == [GL_FILL, GL_FILL];
         // A Begin starts the line stipple again (spec 3.4.2).
         self.raster.reset_line_stipple();
+        if fill && !matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP) {
+            self.prepare(v);
+        }
         match mode {
             GL_POINTS => v.iter().for_each(|p| self.point(p)),
             GL_LINES => {
@@ -423,6 +494,11 @@ impl Sink<'_> {
                     self.line(&v[n - 1], &v[0], &v[0]);
                 }
             }
+            GL_TRIANGLES if fill => {
+                for i in (0..n / 3 * 3).step_by(3) {
+                    self.fill_pre(v, [i, i + 1, i + 2], &v[i + 2]);
+                }
+            }
             GL_TRIANGLES => {
                 for i in (0..n / 3 * 3).step_by(3) {
                     self.triangle(&v[i], &v[i + 1], &v[i + 2], &v[i + 2]);
@@ -431,14 +507,17 @@ impl Sink<'_> {
             // Filled, edge flags are not read: no boundary copies.
             GL_TRIANGLE_STRIP if fill => {
                 for i in 2..n {
-                    let (a, b, c) = (&v[i - 2], &v[i - 1], &v[i]);
-                    let t = if i % 2 == 0 { [a, b, c] } else { [b, a, c] };
-                    self.fill_triangle(t, &v[i]);
+                    let t = if i % 2 == 0 {
+                        [i - 2, i - 1, i]
+                    } else {
+                        [i - 1, i - 2, i]
+                    };
+                    self.fill_pre(v, t, &v[i]);
                 }
             }
             GL_TRIANGLE_FAN if fill => {
                 for i in 2..n {
-                    self.fill_triangle([&v[0], &v[i - 1], &v[i]], &v[i]);
+                    self.fill_pre(v, [0, i - 1, i], &v[i]);
                 }
             }
             GL_TRIANGLE_STRIP => {
@@ -473,12 +552,13 @@ impl Sink<'_> {
                     || self.indexed
                     || self.vp.flat
                     || self.takes_pipeline(&v[..n / 4 * 4]);
+                let cut = if bd { Cut::QuadBD } else { Cut::Fan };
                 for i in (0..n / 4 * 4).step_by(4) {
-                    self.polygon(
-                        &v[i..i + 4],
-                        &v[i + 3],
-                        if bd { Cut::QuadBD } else { Cut::Fan },
-                    );
+                    if fill {
+                        self.fill_indexed(v, i, 4, &v[i + 3], cut);
+                    } else {
+                        self.polygon(&v[i..i + 4], &v[i + 3], cut);
+                    }
                 }
             }
             GL_QUAD_STRIP => {
@@ -497,13 +577,13 @@ impl Sink<'_> {
                     // Mesa's triangle order; i+3 is the provoking vertex (table 2.12).
                     if fill {
                         // `fill`'s two triangles of the quad a b c d, without copies.
-                        let (a, b, c, d) = (&v[i], &v[i + 1], &v[i + 3], &v[i + 2]);
+                        let (a, b, c, d) = (i, i + 1, i + 3, i + 2);
                         if cut == Cut::Strip {
-                            self.fill_triangle([d, a, c], c);
-                            self.fill_triangle([a, b, c], c);
+                            self.fill_pre(v, [d, a, c], &v[c]);
+                            self.fill_pre(v, [a, b, c], &v[c]);
                         } else {
-                            self.fill_triangle([a, b, c], c);
-                            self.fill_triangle([d, a, c], c);
+                            self.fill_pre(v, [a, b, c], &v[c]);
+                            self.fill_pre(v, [d, a, c], &v[c]);
                         }
                     } else {
                         let q = [v[i], v[i + 1], v[i + 3], v[i + 2]].map(|v| boundary(&v));
@@ -520,7 +600,11 @@ impl Sink<'_> {
                     (false, true) => Cut::QuadBD,
                     (false, false) => Cut::FanLast,
                 };
-                self.polygon(v, &v[0], cut)
+                if fill {
+                    self.fill_indexed(v, 0, n, &v[0], cut)
+                } else {
+                    self.polygon(v, &v[0], cut)
+                }
             }
             _ => {}
         }
@@ -531,6 +615,118 @@ impl Sink<'_> {
 mod tests {
     use super::*;
     use crate::raster::NATTR;
+
+    /// Assembly of filled triangles, strips, fans, quads, quad strips and polygons with
+    /// each vertex's outcode and window coordinates found once (`prepare`, `fill_pre`)
+    /// draws exactly what `fill_triangle` of each triangle in turn draws: with vertices
+    /// inside the guard band, beyond it (clipped), behind the eye, culled and not.
+    #[test]
+    fn prepared_assembly_is_fill_triangle_of_each_triangle() {
+        use crate::context::{Context, Visual};
+        let visual = Visual {
+            depth_bits: 24,
+            stencil_bits: 0,
+            accum_bits: 0,
+            scale: 1,
+        };
+        // A fan of vertices around the middle, some beyond the guard band and one
+        // behind the eye.
+        let verts: Vec<ClipVertex> = (0..14)
+            .map(|i| {
+                let a = i as f32 * 0.9;
+                let r = if i % 5 == 4 {
+                    1e5
+                } else {
+                    0.3 + 0.1 * (i % 3) as f32
+                };
+                let w = if i == 9 { -0.5 } else { 1.0 + 0.05 * i as f32 };
+                let mut attr = [0.0; NATTR];
+                attr[..4].copy_from_slice(&[0.1 * (i % 7) as f32, 0.5, 1.0 - 0.06 * i as f32, 1.0]);
+                ClipVertex {
+                    clip: Vec4::new(r * a.cos() * w, r * a.sin() * w, 0.1 * (i % 4) as f32, w),
+                    attr,
+                    edge: true,
+                    point_size: 1.0,
+                }
+            })
+            .collect();
+        type Old = fn(&mut Sink, &[ClipVertex]);
+        let cases: [(GLenum, Old); 6] = [
+            (GL_TRIANGLES, |s, v| {
+                for t in v.chunks_exact(3) {
+                    s.fill_triangle([&t[0], &t[1], &t[2]], &t[2]);
+                }
+            }),
+            (GL_TRIANGLE_STRIP, |s, v| {
+                for i in 2..v.len() {
+                    let (a, b, c) = (&v[i - 2], &v[i - 1], &v[i]);
+                    let t = if i % 2 == 0 { [a, b, c] } else { [b, a, c] };
+                    s.fill_triangle(t, &v[i]);
+                }
+            }),
+            (GL_TRIANGLE_FAN, |s, v| {
+                for i in 2..v.len() {
+                    s.fill_triangle([&v[0], &v[i - 1], &v[i]], &v[i]);
+                }
+            }),
+            (GL_QUADS, |s, v| {
+                // Drawn from a list: cut along v1–v3.
+                for q in v.chunks_exact(4) {
+                    s.fill_triangle([&q[0], &q[1], &q[3]], &q[3]);
+                    s.fill_triangle([&q[1], &q[2], &q[3]], &q[3]);
+                }
+            }),
+            (GL_QUAD_STRIP, |s, v| {
+                let mut i = 0;
+                while i + 3 < v.len() {
+                    let (a, b, c, d) = (&v[i], &v[i + 1], &v[i + 3], &v[i + 2]);
+                    // Vertices outside the view volume: the pipeline's order.
+                    s.fill_triangle([d, a, c], c);
+                    s.fill_triangle([a, b, c], c);
+                    i += 2;
+                }
+            }),
+            (GL_POLYGON, |s, v| {
+                for i in 1..v.len() - 1 {
+                    s.fill_triangle([&v[0], &v[i], &v[i + 1]], &v[0]);
+                }
+            }),
+        ];
+        for cull in [None, Some(GL_BACK)] {
+            for (mode, old) in cases {
+                let draw = |prepared: bool| {
+                    let mut c = Context::new(visual, None);
+                    c.resize(64, 48).unwrap();
+                    c.state.depth.test = true;
+                    c.state.lighting.shade_model = GL_FLAT;
+                    c.state.polygon.cull_face_enabled = cull.is_some();
+                    c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+                    let ds = c.draw_state();
+                    let vp = VertexProgram::new(&c.state, 0);
+                    let mut sink = Sink {
+                        vp: &vp,
+                        raster: Output::Render(&mut c.raster),
+                        fb: &mut c.fb,
+                        state: &ds,
+                        in_list: true,
+                        indexed: false,
+                        rect: false,
+                        pre: Vec::new(),
+                    };
+                    if prepared {
+                        sink.assemble(mode, &verts);
+                    } else {
+                        old(&mut sink, &verts);
+                    }
+                    c.flush();
+                    c.fb.read_color(0, 0, 64, 48)
+                };
+                let (new, old) = (draw(true), draw(false));
+                assert!(old.iter().any(|p| p[3] != 0), "mode {mode:#x} drew nothing");
+                assert!(new == old, "mode {mode:#x}, cull {cull:?}");
+            }
+        }
+    }
 
     fn w(x: f32, y: f32, z: f32) -> WinVertex {
         WinVertex {

@@ -24,6 +24,14 @@ pub struct ClipVertex {
 }
 
 impl ClipVertex {
+    /// Every field zero (and no edge flag).
+    pub const ZERO: ClipVertex = ClipVertex {
+        clip: Vec4::ZERO,
+        attr: [0.0; NATTR],
+        edge: false,
+        point_size: 0.0,
+    };
+
     fn lerp(&self, other: &ClipVertex, t: f32, nattr: usize) -> ClipVertex {
         let mut attr = self.attr;
         for (a, o) in attr.iter_mut().zip(&other.attr).take(nattr) {

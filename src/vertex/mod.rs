@@ -151,8 +151,17 @@ impl VertexProgram {
 
     /// Transform one vertex with the current attributes.
     pub fn vertex(&self, state: &State, obj: Vec4) -> ClipVertex {
+        let mut v = ClipVertex::ZERO;
+        self.vertex_into(state, obj, &mut v);
+        v
+    }
+
+    /// [`VertexProgram::vertex`] into `out`, which must be [`ClipVertex::ZERO`] (a
+    /// primitive's vertex storage takes it there: no copy of the vertex on its way).
+    pub fn vertex_into(&self, state: &State, obj: Vec4, out: &mut ClipVertex) {
+        debug_assert!(out.attr.iter().all(|&a| a.to_bits() == 0));
         let cur = &state.current;
-        let mut attr = [0.0; NATTR];
+        let attr = &mut out.attr;
         let eye = if self.needs_eye {
             self.modelview * obj
         } else {
@@ -237,12 +246,9 @@ impl VertexProgram {
             };
             attr[ATTR_TEX0 + 4 * u..ATTR_TEX0 + 4 * u + 4].copy_from_slice(&tc.to_array());
         }
-        ClipVertex {
-            clip: self.mvp * obj,
-            attr,
-            edge: state.current.edge_flag,
-            point_size: self.prims.point_size(obj),
-        }
+        out.clip = self.mvp * obj;
+        out.edge = state.current.edge_flag;
+        out.point_size = self.prims.point_size(obj);
     }
 
     /// After clipping, pick the colours of the side a polygon shows (spec 2.13.1: the
