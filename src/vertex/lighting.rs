@@ -21,6 +21,13 @@ struct EyeLight {
     /// Unit spot direction and cos(cutoff); None for a cutoff of 180°.
     spot: Option<(Vec3, f32, f32)>,
     attenuation: [f32; 3],
+    /// The attenuation factor of a positional light at any finite distance, when the
+    /// linear and quadratic attenuations are +0: 1 / (k0 + 0 + 0), as the lighting
+    /// equation gives it then (`shade` computes it per vertex otherwise).
+    constant_attenuation: Option<f32>,
+    /// The half vector of a directional light seen by a viewer at infinity, the same
+    /// at every vertex: (direction + (0, 0, 1)) normalized.
+    half: Option<Vec3>,
 }
 
 /// The light sources and light model of one glBegin/glEnd.
@@ -86,18 +93,25 @@ impl LightProgram {
                         li.spot_exponent,
                     )
                 });
+                let direction = p.truncate().normalize_or_zero();
+                let (k0, k1, k2) = (
+                    li.constant_attenuation,
+                    li.linear_attenuation,
+                    li.quadratic_attenuation,
+                );
                 EyeLight {
                     ambient: v4(li.ambient),
                     diffuse: v4(li.diffuse),
                     specular: v4(li.specular),
                     position: positional.then(|| p.truncate() / p.w),
-                    direction: p.truncate().normalize_or_zero(),
+                    direction,
                     spot,
-                    attenuation: [
-                        li.constant_attenuation,
-                        li.linear_attenuation,
-                        li.quadratic_attenuation,
-                    ],
+                    attenuation: [k0, k1, k2],
+                    // k1·d and k2·d·d are +0 for every finite d ≥ 0 when k1 and k2 are +0.
+                    constant_attenuation: (k1.to_bits() == 0 && k2.to_bits() == 0)
+                        .then(|| 1.0 / (k0 + 0.0 + 0.0)),
+                    half: (!positional && !l.local_viewer)
+                        .then(|| (direction + Vec3::Z).normalize_or_zero()),
                 }
             })
             .collect();
@@ -150,7 +164,11 @@ impl LightProgram {
                     let dist = d.length();
                     let [k0, k1, k2] = li.attenuation;
                     let vp = if dist > 0.0 { d / dist } else { Vec3::ZERO };
-                    (vp, 1.0 / (k0 + k1 * dist + k2 * dist * dist))
+                    let att = match li.constant_attenuation {
+                        Some(a) if dist.is_finite() => a,
+                        _ => 1.0 / (k0 + k1 * dist + k2 * dist * dist),
+                    };
+                    (vp, att)
                 }
                 None => (li.direction, 1.0),
             };
@@ -174,7 +192,10 @@ impl LightProgram {
             if n_dot_vp > 0.0 {
                 term += dcm * li.diffuse * n_dot_vp;
                 // Specular only where the surface faces the light (as Mesa; f_i of 2.13.1).
-                let h = (vp + to_eye).normalize_or_zero();
+                let h = match li.half {
+                    Some(h) => h,
+                    None => (vp + to_eye).normalize_or_zero(),
+                };
                 let n_dot_h = n.dot(h);
                 if n_dot_h > 0.0 {
                     let s = scm * li.specular * pow0(n_dot_h, m.shininess);
@@ -208,7 +229,80 @@ fn pow0(x: f32, e: f32) -> f32 {
 
 #[cfg(test)]
 mod tests {
-    use super::pow0;
+    use super::*;
+
+    /// The half vectors and attenuations found once per light give exactly what
+    /// `shade` computes per vertex without them: positional and directional lights,
+    /// spots, default and other attenuations, both viewers, vertices at every distance
+    /// (zero, huge, infinite, NaN) and normals of every length.
+    #[test]
+    fn per_light_constants_shade_as_per_vertex_work() {
+        let mut s = State::new();
+        s.lighting.enabled = true;
+        s.lighting.two_side = true;
+        let lights = &mut s.lighting.lights;
+        lights[0].enabled = true;
+        lights[0].position = [0.3, 0.5, 1.0, 0.0];
+        lights[0].specular = [0.8, 0.7, 0.6, 1.0];
+        lights[1].enabled = true;
+        lights[1].position = [1.0, 2.0, 3.0, 1.0];
+        lights[1].specular = [0.5, 0.5, 0.9, 1.0];
+        lights[2].enabled = true;
+        lights[2].position = [-2.0, 1.0, 0.5, 0.5];
+        lights[2].constant_attenuation = 0.5;
+        lights[3].enabled = true;
+        lights[3].position = [0.0, 0.0, 4.0, 1.0];
+        lights[3].linear_attenuation = 0.25;
+        lights[3].quadratic_attenuation = 0.125;
+        lights[3].spot_cutoff = 40.0;
+        lights[3].spot_exponent = 3.0;
+        lights[3].spot_direction = [0.0, 0.0, -1.0];
+        lights[4].enabled = true;
+        lights[4].position = [0.0, -1.0, 0.0, 0.0];
+        lights[4].constant_attenuation = -0.0;
+        let m = Material {
+            shininess: 40.0,
+            specular: [0.9, 0.8, 0.7, 1.0],
+            emission: [0.05, 0.0, 0.1, 1.0],
+            ..Default::default()
+        };
+        let normals = [
+            Vec3::new(0.0, 0.0, 1.0),
+            Vec3::new(0.3, -0.5, 0.8),
+            Vec3::new(2.0, 1.0, -3.0),
+            Vec3::ZERO,
+        ];
+        let eyes = [
+            Vec3::new(0.5, 0.25, -2.0),
+            Vec3::new(1.0, 2.0, 3.0),
+            Vec3::ZERO,
+            Vec3::new(1e30, -1e30, 1e30),
+            Vec3::new(f32::INFINITY, 0.0, -1.0),
+            Vec3::new(f32::NAN, 0.0, 0.0),
+        ];
+        for local_viewer in [false, true] {
+            s.lighting.local_viewer = local_viewer;
+            let fast = LightProgram::new(&s).unwrap();
+            let mut general = fast.clone();
+            for li in &mut general.lights {
+                li.constant_attenuation = None;
+                li.half = None;
+            }
+            assert!(fast.lights.iter().any(|l| l.constant_attenuation.is_some()));
+            assert_eq!(fast.lights.iter().any(|l| l.half.is_some()), !local_viewer);
+            for n in normals {
+                for eye in eyes {
+                    let (a, b) = (fast.shade(&m, n, eye), general.shade(&m, n, eye));
+                    let bits = |l: &Lit| {
+                        let p: Vec<u32> = l.primary.iter().map(|c| c.to_bits()).collect();
+                        let q: Vec<u32> = l.secondary.iter().map(|c| c.to_bits()).collect();
+                        (p, q)
+                    };
+                    assert_eq!(bits(&a), bits(&b), "n {n} eye {eye} local {local_viewer}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn pow0_is_powf() {
