@@ -491,7 +491,7 @@ impl Gen<'_> {
     fn arrays(&mut self) {
         let n = self.rng.below(7) + 3;
         let pos = self.array(3 * n, -1.0, 1.0);
-        self.line(format!("glVertexPointer 3 GL_FLOAT 0 {pos}"));
+        self.line(format!("glVertexPointer 3 GL_FLOAT 0 f{pos}"));
         self.line("glEnableClientState GL_VERTEX_ARRAY");
         let col = self.rng.chance(60);
         if col {
@@ -507,13 +507,13 @@ impl Gen<'_> {
         let tex = self.rng.chance(40);
         if tex {
             let t = self.array(2 * n, -1.0, 2.0);
-            self.line(format!("glTexCoordPointer 2 GL_FLOAT 0 {t}"));
+            self.line(format!("glTexCoordPointer 2 GL_FLOAT 0 f{t}"));
             self.line("glEnableClientState GL_TEXTURE_COORD_ARRAY");
         }
         let norm = self.rng.chance(30);
         if norm {
             let v = self.array(3 * n, -1.0, 1.0);
-            self.line(format!("glNormalPointer GL_FLOAT 0 {v}"));
+            self.line(format!("glNormalPointer GL_FLOAT 0 f{v}"));
             self.line("glEnableClientState GL_NORMAL_ARRAY");
         }
         let mode = self.en(MODES);
