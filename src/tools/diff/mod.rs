@@ -340,6 +340,152 @@ fn counts_near(a: &str, b: &str) -> bool {
     matches!((num(a), num(b)), (Some(x), Some(y)) if (x - y).abs() <= MAX_SAMPLES_OFF)
 }
 
+/// Feedback under a polygon mode of LINE or POINT: what the spec leaves open. Feedback
+/// "may also occur after polygons with more than three edges are broken up into
+/// triangles (if the GL implementation renders polygons by performing this
+/// decomposition)" (5.3), and the order in which a polygon's edges or vertices are
+/// rasterized in those modes is not given (3.5.4); so the points (or line segments, as
+/// unordered pairs, LINE and LINE_RESET tokens alike) of each run of consecutive point
+/// (line) items may come in another order, and the edges or vertices a decomposition
+/// shares more than once. Everything else — every vertex's values, every other item and
+/// where it is — must be the same, and neither array may have overflowed.
+fn feedback_room(trace: &str, line: usize, a: &str, b: &str) -> bool {
+    let before: Vec<&str> = trace.lines().take(line.saturating_sub(1)).collect();
+    let unfilled = before.iter().any(|l| {
+        l.starts_with("glPolygonMode") && (l.ends_with(" GL_LINE") || l.ends_with(" GL_POINT"))
+    });
+    let left_feedback = before
+        .iter()
+        .rev()
+        .find(|l| l.starts_with("glRenderMode"))
+        .is_some_and(|l| l.trim_end().ends_with(" GL_FEEDBACK"));
+    let size = before
+        .iter()
+        .rev()
+        .find(|l| l.starts_with("glFeedbackBuffer"))
+        .and_then(|l| l.split_whitespace().nth(2))
+        .and_then(|t| match t {
+            "GL_2D" => Some(2),
+            "GL_3D" => Some(3),
+            "GL_3D_COLOR" => Some(7),
+            "GL_3D_COLOR_TEXTURE" => Some(11),
+            "GL_4D_COLOR_TEXTURE" => Some(12),
+            _ => None,
+        });
+    let (Some(size), true, true) = (size, unfilled, left_feedback) else {
+        return false;
+    };
+    match (feedback_runs(a, size), feedback_runs(b, size)) {
+        (Some(x), Some(y)) => x == y,
+        _ => false,
+    }
+}
+
+/// A feedback array (`ret N out V...`) as items, each run of consecutive point items
+/// and each run of line items as the sorted set of its points (lines: their unordered
+/// vertex pairs). Values are rounded to 1/1000 (window coordinates and colours the two
+/// compute in different precisions). None when it does not parse or overflowed.
+fn feedback_runs(answer: &str, size: usize) -> Option<Vec<String>> {
+    let t: Vec<&str> = answer.split(' ').collect();
+    if t.first() != Some(&"ret") || t.get(1)?.starts_with('-') {
+        return None;
+    }
+    if t.len() == 2 {
+        return Some(Vec::new());
+    }
+    if t.get(2) != Some(&"out") {
+        return None;
+    }
+    let v: Vec<f64> = t[3..]
+        .iter()
+        .map(|x| x.parse().ok())
+        .collect::<Option<_>>()?;
+    let vertex = |i: usize| -> Option<String> {
+        let vals = v.get(i..i + size)?;
+        Some(
+            vals.iter()
+                .map(|x| format!("{:.3}", x + 0.0))
+                .collect::<Vec<_>>()
+                .join(","),
+        )
+    };
+    let mut out = Vec::new();
+    let (mut points, mut lines) = (
+        std::collections::BTreeSet::new(),
+        std::collections::BTreeSet::new(),
+    );
+    let flush = |points: &mut std::collections::BTreeSet<String>,
+                 lines: &mut std::collections::BTreeSet<String>,
+                 out: &mut Vec<String>| {
+        if !points.is_empty() {
+            out.push(format!("points {:?}", std::mem::take(points)));
+        }
+        if !lines.is_empty() {
+            out.push(format!("lines {:?}", std::mem::take(lines)));
+        }
+    };
+    let mut i = 0;
+    while i < v.len() {
+        let token = v[i] as u32;
+        match token {
+            GL_POINT_TOKEN => {
+                if !lines.is_empty() {
+                    flush(&mut points, &mut lines, &mut out);
+                }
+                points.insert(vertex(i + 1)?);
+                i += 1 + size;
+            }
+            GL_LINE_TOKEN | GL_LINE_RESET_TOKEN => {
+                if !points.is_empty() {
+                    flush(&mut points, &mut lines, &mut out);
+                }
+                let mut pair = [vertex(i + 1)?, vertex(i + 1 + size)?];
+                pair.sort();
+                lines.insert(pair.join(" "));
+                i += 1 + 2 * size;
+            }
+            _ => {
+                flush(&mut points, &mut lines, &mut out);
+                let n = match token {
+                    GL_POLYGON_TOKEN => {
+                        let n = *v.get(i + 1)? as usize;
+                        out.push(format!("polygon {n}"));
+                        i += 2;
+                        n
+                    }
+                    GL_BITMAP_TOKEN | GL_DRAW_PIXEL_TOKEN | GL_COPY_PIXEL_TOKEN => {
+                        out.push(format!("pixels {token}"));
+                        i += 1;
+                        1
+                    }
+                    GL_PASS_THROUGH_TOKEN => {
+                        out.push(format!("pass {}", v.get(i + 1)?));
+                        i += 2;
+                        0
+                    }
+                    _ => return None,
+                };
+                for _ in 0..n {
+                    out.push(vertex(i)?);
+                    i += size;
+                }
+            }
+        }
+    }
+    flush(&mut points, &mut lines, &mut out);
+    Some(out)
+}
+
+// The feedback tokens (table 5.3's values, as GL's enums).
+const GL_PASS_THROUGH_TOKEN: u32 = 0x0700;
+const GL_POINT_TOKEN: u32 = 0x0701;
+const GL_LINE_TOKEN: u32 = 0x0702;
+const GL_POLYGON_TOKEN: u32 = 0x0703;
+const GL_BITMAP_TOKEN: u32 = 0x0704;
+const GL_DRAW_PIXEL_TOKEN: u32 = 0x0705;
+const GL_COPY_PIXEL_TOKEN: u32 = 0x0706;
+const GL_LINE_RESET_TOKEN: u32 = 0x0707;
+
 /// Pixels where some channel differs by more than 2.
 fn mask(a: &Img, b: &Img) -> Vec<bool> {
     a.rgb
@@ -355,6 +501,27 @@ pub fn disagrees(d: &Diff) -> bool {
 
 /// The first difference between two replays (`a` softgl's), or None.
 pub fn compare(a: &Played, b: &Played) -> Option<Difference> {
+    compare_in(a, b, None).0
+}
+
+/// [`compare`] for replays of `trace` (when given), where a call's answers that differ
+/// only in what the spec leaves to the implementation ([`feedback_room`]) are taken as
+/// the same; the flag says whether that happened.
+fn compare_in(a: &Played, b: &Played, trace: Option<&str>) -> (Option<Difference>, bool) {
+    let mut room = false;
+    let d = first_difference(a, b, |line, name, va, vb| {
+        let same = trace.is_some_and(|t| name == "glRenderMode" && feedback_room(t, line, va, vb));
+        room |= same;
+        same
+    });
+    (d, room)
+}
+
+fn first_difference(
+    a: &Played,
+    b: &Played,
+    mut room: impl FnMut(usize, &str, &str, &str) -> bool,
+) -> Option<Difference> {
     for (la, lb) in a.lines.iter().zip(&b.lines) {
         let (name, va, ea) = split_line(la);
         let (_, vb, eb) = split_line(lb);
@@ -372,7 +539,7 @@ pub fn compare(a: &Played, b: &Played) -> Option<Difference> {
             });
         }
         let near_count = name.starts_with("glGetQueryObject") && counts_near(&va, &vb);
-        if !near_count && !values_match(&va, &vb) {
+        if !near_count && !values_match(&va, &vb) && !room(line, &name, &va, &vb) {
             return Some(Difference::State {
                 line,
                 call: name,
@@ -459,6 +626,17 @@ impl Harness {
 
     /// Softgl's replay against llvmpipe's, with the workarounds `neutral`.
     fn difference(&self, path: &Path, trace: &str, neutral: &[&str]) -> Option<Difference> {
+        self.difference_in(path, trace, neutral).0
+    }
+
+    /// [`Harness::difference`], and whether the spec's room in feedback was taken.
+    fn difference_in(
+        &self,
+        path: &Path,
+        trace: &str,
+        neutral: &[&str],
+    ) -> (Option<Difference>, bool) {
+        let mut room = false;
         let m = self.play(path, Driver::Llvmpipe, neutral);
         let s = self.play(path, Driver::Softgl, neutral);
         let d = match (&s, &m) {
@@ -470,10 +648,14 @@ impl Harness {
                 softgl: false,
                 msg: e.clone(),
             }),
-            (Ok(s), Ok(m)) => compare(s, m),
+            (Ok(s), Ok(m)) => {
+                let (d, r) = compare_in(s, m, Some(trace));
+                room = r;
+                d
+            }
         };
         // The query's arguments, from the trace.
-        match d {
+        let d = match d {
             Some(Difference::State {
                 line,
                 call: _,
@@ -486,7 +668,8 @@ impl Harness {
                 mesa,
             }),
             d => d,
-        }
+        };
+        (d, room)
     }
 
     /// Replay `trace` (saved as `DIR/name.trace`) and classify its difference.
@@ -505,8 +688,11 @@ impl Harness {
             .collect();
         let mut known: Vec<&str> = Vec::new();
         let mut first = None;
+        let mut room;
         let d = loop {
-            let Some(d) = self.difference(&path, trace, &known) else {
+            let (d, r) = self.difference_in(&path, trace, &known);
+            room = r;
+            let Some(d) = d else {
                 break None;
             };
             first.get_or_insert_with(|| d.clone());
@@ -560,7 +746,9 @@ impl Harness {
         let known_ids: Vec<String> = known.iter().map(|k| k.to_string()).collect();
         let Some(d) = d else {
             return Ok(Verdict {
-                class: if known.is_empty() {
+                class: if room {
+                    Class::Latitude
+                } else if known.is_empty() {
                     Class::Agree
                 } else {
                     Class::Known(known.join("+"))
@@ -689,7 +877,9 @@ pub fn reduce_with(
 }
 
 /// Whether a workaround removed difference `d`, leaving `e`: another kind or call, a
-/// later line, or an image difference over at most half the pixels.
+/// later line, the same call's values now agreeing further on (a feedback or
+/// selection array that differed in one primitive and now differs in a later one), or
+/// an image difference over at most half the pixels.
 fn explained(d: &Difference, e: &Difference) -> bool {
     let line = |x: &Difference| match x {
         Difference::Error { line, .. } | Difference::State { line, .. } => *line,
@@ -699,8 +889,34 @@ fn explained(d: &Difference, e: &Difference) -> bool {
         (Difference::Image { mask: a, .. }, Difference::Image { mask: b, .. }) => {
             2 * b.iter().filter(|&&m| m).count() <= a.iter().filter(|&&m| m).count()
         }
+        (
+            Difference::State {
+                line: l,
+                softgl: s,
+                mesa: m,
+                ..
+            },
+            Difference::State {
+                line: k,
+                softgl: t,
+                mesa: n,
+                ..
+            },
+        ) if l == k && d.kind() == e.kind() => first_mismatch(t, n) > first_mismatch(s, m),
         _ => d.kind() != e.kind() || line(e) > line(d),
     }
+}
+
+/// The index of the first value (space-separated) on which two printed answers differ
+/// beyond [`values_match`]'s precision.
+fn first_mismatch(a: &str, b: &str) -> usize {
+    let (ta, tb): (Vec<&str>, Vec<&str>) = (a.split(' ').collect(), b.split(' ').collect());
+    (0..ta.len().max(tb.len()))
+        .find(|&i| match (ta.get(i), tb.get(i)) {
+            (Some(x), Some(y)) => !values_match(x, y),
+            _ => true,
+        })
+        .unwrap_or(usize::MAX)
 }
 
 /// A mask grown by one pixel each way.
@@ -1123,6 +1339,73 @@ mod tests {
             })
         });
         assert_eq!(loose, "glC\n", "the unguarded reduction drifts");
+    }
+
+    /// The player reads an inline array for a `void *` argument by its prefix (`f[`,
+    /// `ub[`...) and takes one without for bytes: a float client array written without
+    /// `f` was 1/4 of the memory GL reads from it, the rest whatever lay after it.
+    #[test]
+    fn client_arrays_name_their_element_type() {
+        let mut pointers = 0;
+        for seed in 0..300 {
+            for l in trace(seed, Mode::Valid).lines() {
+                let mut w = l.split_whitespace();
+                let name = w.next().unwrap_or("");
+                if name.ends_with("Pointer") || name == "glInterleavedArrays" {
+                    let data = w.last().unwrap_or("");
+                    if data.contains('[') {
+                        pointers += 1;
+                        assert!(!data.starts_with('['), "an untyped client array: {l}");
+                    }
+                }
+            }
+        }
+        assert!(pointers > 100, "{pointers} client arrays");
+    }
+
+    #[test]
+    fn feedback_of_unfilled_polygons_may_come_in_another_order() {
+        let trace = "glPolygonMode GL_FRONT_AND_BACK GL_LINE\nglFeedbackBuffer 100 GL_2D 0\nglRenderMode GL_FEEDBACK\nglRectf 0 0 1 1\nglRenderMode GL_RENDER\n";
+        // softgl: the rectangle's edges from its first vertex; Mesa: as two triangles'
+        // boundary edges, from the last.
+        let ours = "ret 22 out 1799 1 1 9 1 1794 9 1 9 9 1794 9 9 1 9 1794 1 9 1 1 1792 7";
+        let theirs = "ret 22 out 1799 1 9 1 1 1794 1 1 9 1 1794 9 1 9 9 1794 9 9 1 9 1792 7";
+        assert!(feedback_room(trace, 5, ours, theirs));
+        // A vertex elsewhere, an item moved past the pass-through, another mode: no.
+        let moved = "ret 22 out 1799 1 9 1 1 1794 1 1 9 1 1794 9 1 9 8 1794 9 8 1 9 1792 7";
+        assert!(!feedback_room(trace, 5, ours, moved));
+        let past = "ret 22 out 1799 1 9 1 1 1794 1 1 9 1 1794 9 1 9 9 1792 7 1794 9 9 1 9";
+        assert!(!feedback_room(trace, 5, ours, past));
+        let filled = trace.replace(" GL_LINE\n", " GL_FILL\n");
+        assert!(!feedback_room(&filled, 5, ours, theirs));
+        // Points of a decomposition may repeat; an overflow is never room.
+        let points = trace.replace(" GL_LINE\n", " GL_POINT\n");
+        let p1 = "ret 12 out 1793 1 1 1793 9 1 1793 9 9 1793 1 9";
+        let p2 = "ret 18 out 1793 1 9 1793 1 1 1793 9 1 1793 9 1 1793 9 9 1793 1 9";
+        assert!(feedback_room(&points, 5, p1, p2));
+        assert!(!feedback_room(&points, 5, p1, "ret -1 out 1793 1 9"));
+    }
+
+    #[test]
+    fn a_workaround_explains_the_part_of_an_answer_it_makes_agree() {
+        let state = |s: &str, m: &str| Difference::State {
+            line: 9,
+            call: "GL_RENDER".into(),
+            softgl: s.into(),
+            mesa: m.into(),
+        };
+        let d = state("ret 4 out 1799 1 2 3", "ret 4 out 1794 1 2 3");
+        assert!(explained(
+            &d,
+            &state("ret 4 out 1794 1 2 3", "ret 4 out 1794 1 2 4")
+        ));
+        assert!(!explained(
+            &d,
+            &state("ret 4 out 1799 1 2 3", "ret 4 out 1794 1 2 3")
+        ));
+        // The same values differing sooner: not explained.
+        let late = state("ret 4 out 1794 1 2 3", "ret 4 out 1794 1 2 4");
+        assert!(!explained(&late, &d));
     }
 
     #[test]
