@@ -487,6 +487,79 @@ static void replay_held(void) {
     memcpy(tok, saved_tok, saved_n * sizeof *tok);
     cmd = saved_cmd;
 }
+/* list_current_attributes: the attribute calls of a glBegin/glEnd compiled into a
+ * list, given again (compiled too) after its glEnd: after the glEnd the current values
+ * are those the last of them set anyway (2.7, 5.4). */
+static char **copied[256];
+static int copied_n[256], ncopied, copying;
+static void copy_call(void) {
+    if (ncopied == 256) return;
+    copied[ncopied] = malloc(ntok * sizeof *copied[ncopied]);
+    for (int i = 0; i < ntok; i++) copied[ncopied][i] = strdup(tok[i]);
+    copied_n[ncopied++] = ntok;
+}
+static void replay_copied(void) {
+    char *saved_tok[64];
+    int saved_n = ntok < 64 ? ntok : 64;
+    const char *saved_cmd = cmd;
+    memcpy(saved_tok, tok, saved_n * sizeof *tok);
+    for (int h = 0; h < ncopied; h++) {
+        ntok = copied_n[h];
+        for (int i = 0; i < ntok && i < MAXTOK; i++) tok[i] = copied[h][i];
+        cmd = tok[0];
+        dispatch();
+    }
+    ncopied = 0;
+    ntok = saved_n;
+    memcpy(tok, saved_tok, saved_n * sizeof *tok);
+    cmd = saved_cmd;
+}
+/* list_attribute_growth: the kinds of attribute a list being compiled has set so far
+ * (glColor, glNormal, glMultiTexCoord GL_TEXTURE1...), and whether its glBegin/glEnd
+ * has had a vertex. */
+static char grown_kinds[32][40];
+static int ngrown, list_vertices;
+static void attribute_kind(const char *name, char *kind, size_t n) {
+    size_t k = strcspn(name, "0123456789");
+    if (!strncmp(name, "glTexCoord", 10)) snprintf(kind, n, "glMultiTexCoord GL_TEXTURE0");
+    else if (!strncmp(name, "glMultiTexCoord", 15) && ntok > 1)
+        snprintf(kind, n, "glMultiTexCoord %s", tok[1]);
+    else snprintf(kind, n, "%.*s", (int)k, name);
+}
+static int kind_seen(const char *name, int add) {
+    char kind[40];
+    attribute_kind(name, kind, sizeof kind);
+    for (int i = 0; i < ngrown; i++)
+        if (!strcmp(grown_kinds[i], kind)) return 1;
+    if (add && ngrown < 32) snprintf(grown_kinds[ngrown++], sizeof kind, "%s", kind);
+    return 0;
+}
+/* select_polygon_mode: in selection mode the polygon mode FILL, the application's
+ * modes put back around every call that may set, save, restore or read them (selection
+ * is "based on the polygon itself, regardless of the setting of PolygonMode", 5.2). */
+static GLint app_polygon_mode[2];
+static int select_filled, select_restored;
+static int touches_polygon_mode(const char *name) {
+    return !strcmp(name, "glPolygonMode") || !strcmp(name, "glPushAttrib") ||
+           !strcmp(name, "glPopAttrib") || !strncmp(name, "glCallList", 10) ||
+           !strcmp(name, "glRenderMode") || !strncmp(name, "glGet", 5) ||
+           !strcmp(name, "glNewList") || !strcmp(name, "glEndList");
+}
+static void select_fill(void) {
+    GLint mode;
+    glGetIntegerv(GL_RENDER_MODE, &mode);
+    if (mode != GL_SELECT) return;
+    glGetIntegerv(GL_POLYGON_MODE, app_polygon_mode);
+    glPolygonMode(GL_FRONT, GL_FILL);
+    glPolygonMode(GL_BACK, GL_FILL);
+    glGetError();
+    select_filled = 1;
+}
+static void select_unfill(void) {
+    glPolygonMode(GL_FRONT, (GLenum)app_polygon_mode[0]);
+    glPolygonMode(GL_BACK, (GLenum)app_polygon_mode[1]);
+    select_filled = 0;
+}
 static GLboolean pushed_lights[16][8];   /* GL_LIGHTn at each glPushAttrib(ENABLE_BIT) */
 static GLbitfield pushed_bits[16];
 static int attrib_depth;
@@ -616,6 +689,41 @@ static void restore_current(void) {
     glMultiTexCoord4fv(GL_TEXTURE0, cur_tex);
 }
 
+/* loop_attribute_growth: the current values of every vertex attribute, taken before a
+ * glBegin(GL_LINE_LOOP) and given again right after it, so that every attribute a vertex
+ * of the loop may set is in Mesa's vertex from the first vertex on (setting a current
+ * value to what it is changes nothing, 2.7). */
+static GLfloat up_color[4], up_secondary[4], up_normal[3], up_tex[8][4], up_fog;
+static GLint up_units, up_color_material;
+static int up_pending;
+static void upfront_save(void) {
+    GLint active;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    glGetIntegerv(GL_MAX_TEXTURE_UNITS, &up_units);
+    if (up_units > 8) up_units = 8;
+    for (int u = 0; u < up_units; u++) {
+        glActiveTexture(GL_TEXTURE0 + u);
+        glGetFloatv(GL_CURRENT_TEXTURE_COORDS, up_tex[u]);
+    }
+    glActiveTexture(active);
+    glGetFloatv(GL_CURRENT_COLOR, up_color);
+    glGetFloatv(GL_CURRENT_SECONDARY_COLOR, up_secondary);
+    glGetFloatv(GL_CURRENT_NORMAL, up_normal);
+    glGetFloatv(GL_CURRENT_FOG_COORD, &up_fog);
+    /* With COLOR_MATERIAL a glColor would also set Mesa's material (color_material). */
+    up_color_material = glIsEnabled(GL_COLOR_MATERIAL);
+    glGetError();
+    up_pending = 1;
+}
+static void upfront_give(void) {
+    up_pending = 0;
+    if (!up_color_material) glColor4fv(up_color);
+    glSecondaryColor3fv(up_secondary);
+    glNormal3fv(up_normal);
+    for (int u = 0; u < up_units; u++) glMultiTexCoord4fv(GL_TEXTURE0 + u, up_tex[u]);
+    glFogCoordf(up_fog);
+}
+
 /* Before a call; returns 0 to leave the call out. */
 static int before(const char *name) {
     if (!strcmp(name, "glNewList")) list_depth++;
@@ -640,6 +748,27 @@ static int before(const char *name) {
         } else if (list_begin && strcmp(name, "glEnd") != 0)
             replay_held();
     }
+    if (neutral_on("loop_attribute_growth") && list_depth == 0 && !strcmp(name, "glBegin") &&
+        ntok > 1 && I(0) == GL_LINE_LOOP)
+        upfront_save();
+    if (neutral_on("list_current_attributes") && list_depth > 0) {
+        if (!strcmp(name, "glBegin")) copying = 1, ncopied = 0;
+        else if (copying && attribute(name)) copy_call();
+    }
+    if (neutral_on("list_attribute_growth")) {
+        /* Leave out an attribute call that a list's glBegin/glEnd makes after a vertex
+         * when the list has not set that attribute before: Mesa then drops the
+         * primitive. */
+        if (!strcmp(name, "glNewList")) ngrown = 0;
+        if (!strcmp(name, "glBegin")) list_vertices = 0;
+        if (list_depth > 0 && (!strncmp(name, "glVertex", 8) || !strcmp(name, "glArrayElement")))
+            list_vertices++;
+        if (list_depth > 0 && attribute(name) && !strstr(name, "Pointer") &&
+            !kind_seen(name, list_vertices == 0))
+            if (list_vertices > 0) return 0;
+    }
+    if (neutral_on("select_polygon_mode") && select_filled && touches_polygon_mode(name))
+        select_unfill(), select_restored = 1;
     if (neutral_on("incomplete_target_fallback") && list_depth == 0 && draws(name) &&
         !lowered_any)
         /* Only the highest enabled target counts (3.8.15): the others off. */
@@ -748,12 +877,25 @@ static int before(const char *name) {
         saved[6] = glIsEnabled(GL_DEPTH_TEST);
         glDisable(GL_DEPTH_TEST);
     }
+    if (neutral_on("bitmap_fog") && !strcmp(name, "glBitmap")) {
+        saved[7] = glIsEnabled(GL_FOG);
+        glDisable(GL_FOG);
+    }
     return 1;
 }
 
 static void restore(GLenum cap, GLboolean on) { if (on) glEnable(cap); else glDisable(cap); }
 
 static void after(const char *name) {
+    if (neutral_on("select_polygon_mode") && (select_restored || !strcmp(name, "glRenderMode"))) {
+        select_restored = 0;
+        select_fill();
+    }
+    if (copying && !strcmp(name, "glEnd")) {
+        copying = 0;
+        replay_copied();
+    }
+    if (up_pending && !strcmp(name, "glBegin")) upfront_give();
     if (neutral_on("eval_current_values")) {
         if (!strncmp(name, "glEvalCoord", 11) || !strncmp(name, "glEvalPoint", 11)) eval_seen = 1;
         if (!strncmp(name, "glEvalMesh", 10)) restore_current();
@@ -800,6 +942,7 @@ static void after(const char *name) {
     }
     if (neutral_on("bitmap_depth_test") && !strcmp(name, "glBitmap"))
         restore(GL_DEPTH_TEST, saved[6]);
+    if (neutral_on("bitmap_fog") && !strcmp(name, "glBitmap")) restore(GL_FOG, saved[7]);
 }
 
 /* Run the call in tok[] (no neutral hooks). */
