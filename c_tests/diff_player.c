@@ -560,6 +560,34 @@ static void select_unfill(void) {
     glPolygonMode(GL_BACK, (GLenum)app_polygon_mode[1]);
     select_filled = 0;
 }
+/* list_short_quad_strip: a glBegin(GL_QUAD_STRIP)/glEnd compiled into a list is held
+ * until its glEnd and, with fewer than four vertices (no quad, 2.6.1), compiled
+ * without its glBegin, vertices and glEnd (its attribute calls kept: they still set the
+ * current values, 2.7). */
+static char **strip[512];
+static int strip_n[512], nstrip, stripping, strip_vertices;
+static void strip_hold(void) {
+    if (nstrip == 512) fail("too long a quad strip");
+    strip[nstrip] = malloc(ntok * sizeof *strip[nstrip]);
+    for (int i = 0; i < ntok; i++) strip[nstrip][i] = strdup(tok[i]);
+    strip_n[nstrip++] = ntok;
+}
+static void strip_replay(int whole) {
+    char *saved_tok[64];
+    int saved_n = ntok < 64 ? ntok : 64;
+    const char *saved_cmd = cmd;
+    memcpy(saved_tok, tok, saved_n * sizeof *tok);
+    for (int h = 0; h < nstrip; h++) {
+        ntok = strip_n[h];
+        for (int i = 0; i < ntok && i < MAXTOK; i++) tok[i] = strip[h][i];
+        cmd = tok[0];
+        if (whole || attribute(cmd)) dispatch();
+    }
+    nstrip = 0;
+    ntok = saved_n;
+    memcpy(tok, saved_tok, saved_n * sizeof *tok);
+    cmd = saved_cmd;
+}
 static GLboolean pushed_lights[16][8];   /* GL_LIGHTn at each glPushAttrib(ENABLE_BIT) */
 static GLbitfield pushed_bits[16];
 static int attrib_depth;
@@ -727,6 +755,20 @@ static void upfront_give(void) {
 /* Before a call; returns 0 to leave the call out. */
 static int before(const char *name) {
     if (!strcmp(name, "glNewList")) list_depth++;
+    if (neutral_on("list_short_quad_strip") && list_depth > 0) {
+        if (!strcmp(name, "glBegin") && ntok > 1 && I(0) == GL_QUAD_STRIP)
+            stripping = 1, nstrip = 0, strip_vertices = 0;
+        if (stripping) {
+            if (!strncmp(name, "glVertex", 8) || !strcmp(name, "glArrayElement"))
+                strip_vertices++;
+            strip_hold();
+            if (!strcmp(name, "glEnd")) {
+                stripping = 0;
+                strip_replay(strip_vertices >= 4);
+            }
+            return 0;
+        }
+    }
     if (neutral_on("compile_and_execute") && !strcmp(name, "glNewList") && ntok > 2 &&
         I(1) == GL_COMPILE_AND_EXECUTE) {
         /* Compile, then call it at glEndList: what COMPILE_AND_EXECUTE means (5.4). */
