@@ -471,7 +471,7 @@ impl Sampler {
                 }
                 let t2 = self.filter(f, face, d2, s, t, r);
                 let fr = lambda - floor_f32(lambda);
-                std::array::from_fn(|c| (1.0 - fr) * t1[c] + fr * t2[c])
+                mix_levels(t1, t2, fr)
             }
         }
     }
@@ -904,7 +904,7 @@ impl<'a> FastLevels<'a> {
                         p2.sample_span_dyn_in(cs, ct, tmp);
                         let frs = &frs[16 * k..];
                         for ((o, t2), &fr) in run.iter_mut().zip(tmp.iter()).zip(frs) {
-                            *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c]);
+                            *o = mix_levels(*o, *t2, fr);
                         }
                     }
                 }
@@ -1036,7 +1036,7 @@ impl<'a> FastPick<'a> {
             None => t1,
             Some((l2, fr)) => {
                 let t2 = self.border_level(l2, s, t);
-                std::array::from_fn(|c| (1.0 - fr) * t1[c] + fr * t2[c])
+                mix_levels(t1, t2, *fr)
             }
         }
     }
@@ -1114,15 +1114,7 @@ impl<'a> FastPick<'a> {
         let t1 = at(&self.first);
         match &self.second {
             None => t1,
-            Some((l2, fr)) => {
-                let (t2, fr) = (at(l2), *fr);
-                // A plain loop over the channels: LLVM makes it one 4-wide operation.
-                let mut out = [0.0f32; 4];
-                for c in 0..4 {
-                    out[c] = (1.0 - fr) * t1[c] + fr * t2[c];
-                }
-                out
-            }
+            Some((l2, fr)) => mix_levels(t1, at(l2), *fr),
         }
     }
 
@@ -1186,7 +1178,7 @@ impl<'a> FastPick<'a> {
                 let tmp = &mut tmp[..out.len().min(SPAN)];
                 linear_span::<RS, RT>(l2, s, t, tmp);
                 for (o, t2) in out.iter_mut().zip(tmp.iter()) {
-                    *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c]);
+                    *o = mix_levels(*o, *t2, *fr);
                 }
             }
             return;
@@ -1195,9 +1187,7 @@ impl<'a> FastPick<'a> {
         level_span::<LINEAR, RS, RT>(&self.first, self.fixed, s, t, out, set);
         if let Some((l2, fr)) = &self.second {
             let fr = *fr;
-            let blend = |o: &mut [f32; 4], t2: [f32; 4]| {
-                *o = std::array::from_fn(|c| (1.0 - fr) * o[c] + fr * t2[c])
-            };
+            let blend = |o: &mut [f32; 4], t2: [f32; 4]| *o = mix_levels(*o, t2, fr);
             level_span::<LINEAR, RS, RT>(l2, self.fixed, s, t, out, blend);
         }
     }
@@ -1228,6 +1218,19 @@ impl<'a> FastPick<'a> {
             out[i] = self.border_sample(fin(s0[i]), fin(t0[i]));
         }
     }
+}
+
+/// The blend of a LINEAR mipmap filter's two levels (section 3.8.9):
+/// (1 − frac λ)·τ1 + frac λ·τ2 channel by channel, in a plain loop (LLVM makes it one
+/// 4-wide operation).
+#[inline(always)]
+#[allow(clippy::needless_range_loop)]
+fn mix_levels(t1: [f32; 4], t2: [f32; 4], fr: f32) -> [f32; 4] {
+    let mut out = [0.0f32; 4];
+    for c in 0..4 {
+        out[c] = (1.0 - fr) * t1[c] + fr * t2[c];
+    }
+    out
 }
 
 /// The most fragments [`FastPick::sample_span`] takes at once (a tile's row).

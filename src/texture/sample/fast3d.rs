@@ -9,7 +9,9 @@
 //! through one such texture, where the general path's per-axis `match` on the wrap mode,
 //! Option-returning fetches and per-texel border checks cost most of the frame.
 
-use super::{Filter, Sampler, choose_levels, floor_small, frac64, mirror, wrap_nearest};
+use super::{
+    Filter, Sampler, choose_levels, floor_small, frac64, mirror, mix_levels, wrap_nearest,
+};
 use crate::gl::*;
 use crate::texture::image::Texels;
 
@@ -543,9 +545,7 @@ impl Fast3dPick<'_> {
                 let t2 = &mut t2[..end - at];
                 l2.filter_span(self.linear, self.border, coords, t2);
                 for (o, t2) in out.iter_mut().zip(t2.iter()) {
-                    for c in 0..4 {
-                        o[c] = (1.0 - fr) * o[c] + fr * t2[c];
-                    }
+                    *o = mix_levels(*o, *t2, *fr);
                 }
             }
             at = end;
