@@ -19,7 +19,7 @@ use crate::state::dirty::{Dirty, Rebuilds};
 use crate::texture::{Sampler, TextureObject};
 use crate::vertex::clip::ClipVertex;
 use crate::vertex::feedback::RenderModes;
-use crate::vertex::{Sink, VertexProgram};
+use crate::vertex::{Deferred, Sink, VertexProgram};
 
 /// Objects shared by the contexts of one share group (spec appendix D).
 #[derive(Default)]
@@ -46,7 +46,22 @@ pub struct Visual {
 pub struct Primitive {
     pub mode: GLenum,
     pub program: Arc<VertexProgram>,
+    /// The processed vertices, in order; the vertices given after them wait in
+    /// `deferred` until the primitive needs them (`settle`).
     pub vertices: Vec<ClipVertex>,
+    deferred: Deferred,
+}
+
+impl Primitive {
+    /// Process the deferred vertices onto `vertices`.
+    pub fn settle(&mut self) {
+        self.deferred.settle(&self.program, &mut self.vertices);
+    }
+
+    /// Vertices given so far, processed or not.
+    fn len(&self) -> usize {
+        self.vertices.len() + self.deferred.len()
+    }
 }
 
 /// Vertices one glBegin/glEnd may hold before the strip-like modes are drawn in pieces.
@@ -69,6 +84,7 @@ pub struct Context {
     /// The last glBegin/glEnd's vertex storage, emptied: the next glBegin reuses it
     /// instead of growing a new one from nothing.
     spare_vertices: Vec<ClipVertex>,
+    spare_deferred: Deferred,
     /// Assembly's per-vertex storage (`Sink::pre`), lent to each batch.
     assembly: Vec<(u16, crate::raster::WinVertex)>,
     /// Inside glDrawElements / glDrawRangeElements (see `Sink::indexed`).
@@ -139,6 +155,7 @@ impl Context {
             raster: Rasterizer::default(),
             begin: None,
             spare_vertices: Vec::new(),
+            spare_deferred: Deferred::default(),
             assembly: Vec::new(),
             indexed_draw: false,
             rect_draw: false,
@@ -487,19 +504,22 @@ impl Context {
             mode,
             program,
             vertices,
+            deferred: std::mem::take(&mut self.spare_deferred),
         });
     }
 
     pub fn end(&mut self) {
-        let Some(prim) = self.begin.take() else {
+        let Some(mut prim) = self.begin.take() else {
             self.error(GL_INVALID_OPERATION);
             return;
         };
         self.batches += 1;
+        prim.settle();
         self.draw(prim.mode, &prim.program, &prim.vertices);
         // A huge line loop's storage is let go rather than kept for the context's life.
         if prim.vertices.capacity() <= MAX_SPARE_VERTICES {
             self.spare_vertices = prim.vertices;
+            self.spare_deferred = prim.deferred;
         }
     }
 
@@ -528,13 +548,10 @@ impl Context {
             // Outside glBegin/glEnd a vertex is undefined behaviour; ignore it (as Mesa).
             return;
         };
-        // Processed where it is stored.
-        prim.vertices.push(ClipVertex::ZERO);
-        if let Some(v) = prim.vertices.last_mut() {
-            prim.program
-                .vertex_into(&self.state, Vec4::new(x, y, z, w), v);
-        }
-        if prim.vertices.len() >= MAX_BATCH_VERTICES {
+        let obj = Vec4::new(x, y, z, w);
+        prim.deferred
+            .push(&prim.program, &self.state, obj, &mut prim.vertices);
+        if prim.len() >= MAX_BATCH_VERTICES {
             self.split_batch();
         }
     }
@@ -545,6 +562,7 @@ impl Context {
         let Some(prim) = self.begin.as_mut() else {
             return;
         };
+        prim.settle();
         prim.vertices.push(v);
         if prim.vertices.len() >= MAX_BATCH_VERTICES {
             self.split_batch();
@@ -566,6 +584,7 @@ impl Context {
         let Some(mut prim) = self.begin.take() else {
             return;
         };
+        prim.settle();
         let n = prim.vertices.len();
         let keep: Vec<ClipVertex> = match prim.mode {
             GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS => Vec::new(),

@@ -815,3 +815,68 @@ fn clip_planes_cut_points_lines_and_polygons() {
     assert_eq!(c.pixel(3, 13)[0], 255);
     assert_eq!(error(), GL_NO_ERROR);
 }
+
+/// Vertices are processed when their primitive needs them, a long glBegin/glEnd on
+/// the rasterizer's threads: each is still lit with the inputs of its own glVertex.
+/// A long GL_POINTS batch, glColor tracked by GL_COLOR_MATERIAL and glMaterial
+/// changing between its vertices, draws what the same points draw one glBegin/glEnd
+/// each (processed at once, one at a time).
+#[test]
+fn a_long_batch_lights_each_vertex_with_its_own_inputs() {
+    let (w, h) = (64, 40);
+    let draw = |one_by_one: bool| -> Vec<u8> {
+        let c = Ctx::new(w, h);
+        ortho(&c);
+        glClearColor(0.0, 0.0, 0.0, 1.0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        glEnable(GL_LIGHT1);
+        unsafe {
+            glLightfv(GL_LIGHT1, GL_POSITION, [20.0f32, 30.0, 40.0, 1.0].as_ptr());
+            glLightfv(GL_LIGHT1, GL_SPECULAR, [0.9f32, 0.8, 0.3, 1.0].as_ptr());
+            glLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, [0.1f32, -0.2, -1.0].as_ptr());
+        }
+        glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 60.0);
+        glLightf(GL_LIGHT1, GL_SPOT_EXPONENT, 3.0);
+        glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20.0);
+        glColorMaterial(GL_FRONT, GL_DIFFUSE);
+        glEnable(GL_COLOR_MATERIAL);
+        if !one_by_one {
+            glBegin(GL_POINTS);
+        }
+        for i in 0..w * h {
+            let (x, y) = ((i % w) as f32, (i / w) as f32);
+            if one_by_one {
+                glBegin(GL_POINTS);
+            }
+            if i % 97 == 0 {
+                let s = (i % 7) as f32 / 6.0;
+                unsafe {
+                    glMaterialfv(GL_FRONT, GL_SPECULAR, [s, 1.0 - s, 0.5, 1.0].as_ptr());
+                    glMaterialfv(GL_FRONT, GL_EMISSION, [0.0, 0.1 * s, 0.0, 1.0].as_ptr());
+                }
+            }
+            if i % 3 == 0 {
+                glColor3f(x / w as f32, y / h as f32, ((i % 11) as f32) / 10.0);
+            }
+            glNormal3f((x - 32.0) / 32.0, (y - 20.0) / 20.0, 1.0);
+            glVertex2f(x + 0.5, y + 0.5);
+            if one_by_one {
+                glEnd();
+            }
+        }
+        if !one_by_one {
+            glEnd();
+        }
+        glFinish();
+        assert_eq!(error(), GL_NO_ERROR);
+        c.buf.clone()
+    };
+    let batch = draw(false);
+    assert_eq!(batch, draw(true), "one batch against one point a batch");
+    let mut colours: Vec<&[u8]> = batch.chunks(4).collect();
+    colours.sort();
+    colours.dedup();
+    assert!(colours.len() > 500, "{} colours", colours.len());
+}

@@ -187,7 +187,7 @@ impl Context {
             let set = |param| !l.tracked(f, param);
             let (ambient, diffuse) = (set(GL_AMBIENT), set(GL_DIFFUSE));
             let (specular, emission) = (set(GL_SPECULAR), set(GL_EMISSION));
-            let m = &mut l.material[f];
+            let m = l.material_mut(f);
             match pname {
                 GL_AMBIENT if ambient => m.ambient = color4(p),
                 GL_DIFFUSE if diffuse => m.diffuse = color4(p),
@@ -226,7 +226,7 @@ impl Context {
             self.error(GL_INVALID_ENUM);
             return None;
         }
-        let m = &self.state.lighting.material[f];
+        let m = &self.state.lighting.material()[f];
         Some(match pname {
             GL_AMBIENT => colors(&m.ambient),
             GL_DIFFUSE => colors(&m.diffuse),

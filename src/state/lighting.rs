@@ -80,8 +80,11 @@ pub struct Lighting {
     pub shade_model: GLenum,
     pub enabled: bool,
     pub lights: [Light; MAX_LIGHTS],
-    /// Front and back materials.
-    pub material: [Material; 2],
+    /// Front and back materials; written through `material_mut` only.
+    material: [Material; 2],
+    /// A number no other material state of the process has had: a deferred vertex
+    /// knows by it that the materials it will be lit with are still these.
+    material_serial: u64,
     pub model_ambient: [f32; 4],
     pub local_viewer: bool,
     pub two_side: bool,
@@ -98,6 +101,7 @@ impl Default for Lighting {
             enabled: false,
             lights: std::array::from_fn(Light::new),
             material: [Material::default(), Material::default()],
+            material_serial: 0,
             model_ambient: [0.2, 0.2, 0.2, 1.0],
             local_viewer: false,
             two_side: false,
@@ -109,7 +113,27 @@ impl Default for Lighting {
     }
 }
 
+/// The last serial number given to a material state (0: the defaults').
+static MATERIAL_SERIAL: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
 impl Lighting {
+    /// Front (0) and back (1) materials.
+    pub fn material(&self) -> &[Material; 2] {
+        &self.material
+    }
+
+    /// Face `f`'s material, to be changed: the materials get a new serial number.
+    pub fn material_mut(&mut self, f: usize) -> &mut Material {
+        use std::sync::atomic::Ordering;
+        self.material_serial = MATERIAL_SERIAL.fetch_add(1, Ordering::Relaxed) + 1;
+        &mut self.material[f]
+    }
+
+    /// Equal serials mean equal materials: every change takes a fresh number.
+    pub fn material_serial(&self) -> u64 {
+        self.material_serial
+    }
+
     /// The material indices (0 front, 1 back) a face enum names.
     pub fn faces(face: GLenum) -> &'static [usize] {
         match face {
@@ -137,8 +161,9 @@ impl Lighting {
             return;
         }
         for &f in Self::faces(self.color_material_face) {
-            let m = &mut self.material[f];
-            match self.color_material_param {
+            let param = self.color_material_param;
+            let m = self.material_mut(f);
+            match param {
                 GL_AMBIENT => m.ambient = color,
                 GL_DIFFUSE => m.diffuse = color,
                 GL_SPECULAR => m.specular = color,

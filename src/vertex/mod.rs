@@ -19,8 +19,8 @@ use crate::raster::{
     ATTR_BACK_COLOR, ATTR_CLIP_DIST, ATTR_COLOR, ATTR_FOG, ATTR_SECONDARY, ATTR_TEX0, NATTR,
     WinVertex, raster_attrs,
 };
-use crate::state::lighting::MAX_CLIP_PLANES;
-use crate::state::{MAX_TEXTURE_UNITS, State};
+use crate::state::lighting::{MAX_CLIP_PLANES, Material};
+use crate::state::{Current, MAX_TEXTURE_UNITS, State};
 pub use assemble::Sink;
 use clip::ClipVertex;
 use lighting::LightProgram;
@@ -56,6 +56,27 @@ pub struct VertexProgram {
     pub clip_planes: Vec<(usize, Vec4)>,
     /// Eye coordinates are needed (lighting, fog depth, clip planes).
     needs_eye: bool,
+    /// GL_NORMALIZE, for texgen's normals when lighting is off.
+    normalize: bool,
+}
+
+/// What a vertex brings to the vertex stage besides its position: the current
+/// attributes at its glVertex, and the materials lighting reads (glMaterial and
+/// GL_COLOR_MATERIAL may change them between vertices).
+#[derive(Clone, Copy)]
+pub struct VertexInput<'a> {
+    pub current: &'a Current,
+    pub material: &'a [Material; 2],
+}
+
+impl<'a> VertexInput<'a> {
+    /// The vertex's inputs as the state holds them now.
+    pub fn of(state: &'a State) -> VertexInput<'a> {
+        VertexInput {
+            current: &state.current,
+            material: state.lighting.material(),
+        }
+    }
 }
 
 impl VertexProgram {
@@ -125,6 +146,7 @@ impl VertexProgram {
             fog,
             clip_planes,
             needs_eye,
+            normalize: state.transform.normalize,
         };
         program.set_matrices(state);
         program
@@ -152,15 +174,17 @@ impl VertexProgram {
     /// Transform one vertex with the current attributes.
     pub fn vertex(&self, state: &State, obj: Vec4) -> ClipVertex {
         let mut v = ClipVertex::ZERO;
-        self.vertex_into(state, obj, &mut v);
+        self.vertex_into(VertexInput::of(state), obj, &mut v);
         v
     }
 
-    /// [`VertexProgram::vertex`] into `out`, which must be [`ClipVertex::ZERO`] (a
-    /// primitive's vertex storage takes it there: no copy of the vertex on its way).
-    pub fn vertex_into(&self, state: &State, obj: Vec4, out: &mut ClipVertex) {
+    /// [`VertexProgram::vertex`] of the vertex at `obj` with inputs `input`, into
+    /// `out`, which must be [`ClipVertex::ZERO`] (a primitive's vertex storage takes
+    /// it there: no copy of the vertex on its way). A pure function of its arguments:
+    /// vertices may be processed in any order, on any thread.
+    pub fn vertex_into(&self, input: VertexInput<'_>, obj: Vec4, out: &mut ClipVertex) {
         debug_assert!(out.attr.iter().all(|&a| a.to_bits() == 0));
-        let cur = &state.current;
+        let cur = input.current;
         let attr = &mut out.attr;
         let eye = if self.needs_eye {
             self.modelview * obj
@@ -192,7 +216,7 @@ impl VertexProgram {
                 } else {
                     eye.truncate()
                 };
-                let materials = &state.lighting.material;
+                let materials = input.material;
                 let front = l.shade(&materials[0], n, v);
                 attr[ATTR_COLOR..ATTR_COLOR + 4].copy_from_slice(&front.primary);
                 attr[ATTR_SECONDARY..ATTR_SECONDARY + 3].copy_from_slice(&front.secondary);
@@ -227,7 +251,7 @@ impl VertexProgram {
                         Some(l) => l.eye_normal(cur.normal),
                         None => {
                             let n = self.normal_matrix * glam::Vec3::from_array(cur.normal);
-                            if state.transform.normalize {
+                            if self.normalize {
                                 n.normalize_or_zero()
                             } else {
                                 n
@@ -247,7 +271,7 @@ impl VertexProgram {
             attr[ATTR_TEX0 + 4 * u..ATTR_TEX0 + 4 * u + 4].copy_from_slice(&tc.to_array());
         }
         out.clip = self.mvp * obj;
-        out.edge = state.current.edge_flag;
+        out.edge = cur.edge_flag;
         out.point_size = self.prims.point_size(obj);
     }
 
@@ -288,6 +312,81 @@ impl VertexProgram {
             attr: c.attr,
             size: c.point_size,
         }
+    }
+}
+
+/// Vertices given inside glBegin/glEnd and not yet processed, each position with the
+/// current attributes it was given with. They are processed together when the
+/// primitive needs them (glEnd, a batch split, an already processed vertex joining):
+/// a long batch in parallel on the rasterizer's threads, which are idle while the
+/// calling thread issues vertices. The result is the same as processing each vertex
+/// at its glVertex, since processing is a pure function of the vertex's inputs.
+#[derive(Default)]
+pub struct Deferred {
+    vertices: Vec<(Vec4, Current)>,
+    /// The materials the deferred vertices are lit with, and their serial number.
+    material: [Material; 2],
+    material_serial: u64,
+}
+
+/// Batches shorter than this are processed on the calling thread.
+const PARALLEL_VERTICES: usize = 512;
+/// Vertices a job of a parallel batch processes.
+const VERTEX_CHUNK: usize = 256;
+
+impl Deferred {
+    pub fn len(&self) -> usize {
+        self.vertices.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.vertices.is_empty()
+    }
+
+    /// Defer the vertex at `obj` with the current attributes of `state`. When
+    /// lighting will read a material other than the deferred vertices', those are
+    /// processed into `out` first.
+    pub fn push(
+        &mut self,
+        program: &VertexProgram,
+        state: &State,
+        obj: Vec4,
+        out: &mut Vec<ClipVertex>,
+    ) {
+        let serial = state.lighting.material_serial();
+        if program.lighting.is_some() && self.material_serial != serial {
+            self.settle(program, out);
+            self.material.clone_from(state.lighting.material());
+            self.material_serial = serial;
+        }
+        self.vertices.push((obj, state.current.clone()));
+    }
+
+    /// Process the deferred vertices, in order, onto the end of `out`.
+    pub fn settle(&mut self, program: &VertexProgram, out: &mut Vec<ClipVertex>) {
+        if self.vertices.is_empty() {
+            return;
+        }
+        let start = out.len();
+        out.resize(start + self.vertices.len(), ClipVertex::ZERO);
+        let material = &self.material;
+        let run = |out: &mut [ClipVertex], given: &[(Vec4, Current)]| {
+            for (v, (obj, current)) in out.iter_mut().zip(given) {
+                program.vertex_into(VertexInput { current, material }, *obj, v);
+            }
+        };
+        let (out, given) = (&mut out[start..], &self.vertices[..]);
+        if given.len() >= PARALLEL_VERTICES {
+            use rayon::prelude::*;
+            crate::raster::in_pool(|| {
+                out.par_chunks_mut(VERTEX_CHUNK)
+                    .zip(given.par_chunks(VERTEX_CHUNK))
+                    .for_each(|(out, given)| run(out, given))
+            });
+        } else {
+            run(out, given);
+        }
+        self.vertices.clear();
     }
 }
 
