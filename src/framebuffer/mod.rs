@@ -513,24 +513,6 @@ impl Framebuffer {
             .collect()
     }
 
-    /// glClear's depth and stencil parts over the whole framebuffer (`op.rect` covers
-    /// it), a buffer at a time in parallel chunks.
-    pub fn clear_whole(&mut self, op: &ClearOp) {
-        const CHUNK: usize = 1 << 16;
-        if let Some(d) = op.depth {
-            self.depth.par_chunks_mut(CHUNK).for_each(|c| c.fill(d));
-        }
-        if let Some((s, mask)) = op.stencil {
-            self.stencil.par_chunks_mut(CHUNK).for_each(|c| {
-                if mask == u8::MAX {
-                    c.fill(s);
-                } else {
-                    c.iter_mut().for_each(|p| *p = (*p & !mask) | (s & mask));
-                }
-            });
-        }
-    }
-
     /// glClear on the rectangle `op.rect` = [x0, y0, x1, y1) (already clipped).
     pub fn clear(&mut self, op: &ClearOp) {
         let tiles_x = self.tiles_x;

@@ -291,13 +291,10 @@ impl Rasterizer {
         if op.rect[0] >= op.rect[2] || op.rect[1] >= op.rect[3] {
             return;
         }
-        // A whole depth and stencil clear with nothing pending before it (a shadow
-        // map's): each buffer filled at once, as memset fills, rather than row by row
-        // of each tile. Colour clears stay queued: a present may take their colour.
-        if op.color.is_none() && op.rect == [0, 0, fb.width, fb.height] && self.prims.is_empty() {
-            pool(self.threads).install(|| fb.clear_whole(&op));
-            return;
-        }
+        // Queued, even a whole depth clear with nothing before it (a shadow map's):
+        // each tile is cleared just before its primitives draw, in cache, where a
+        // clear of the whole buffer at once went through memory and the pass then
+        // read it back (bench.c's MuJoCo frame, 4096² shadow map: faster this way).
         self.push(fb, u32::MAX, Prim::Clear(op));
     }
 
