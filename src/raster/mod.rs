@@ -6,6 +6,8 @@
 #![forbid(unsafe_code)]
 
 mod debug;
+#[cfg(target_arch = "x86_64")]
+mod depth8;
 pub mod line;
 pub mod multisample;
 pub mod pixels;
@@ -195,13 +197,17 @@ impl Default for Rasterizer {
 /// Flush when this many primitives are waiting, to bound memory.
 const MAX_PENDING: usize = 1 << 16;
 
-/// Threads the rasterizer uses: `SOFTGL_THREADS`, or every core.
+/// Threads the rasterizer uses: `SOFTGL_THREADS`, or every core. Found once: the
+/// vertex stage asks for every long batch, and the core count is a system call.
 pub fn default_threads() -> usize {
-    std::env::var("SOFTGL_THREADS")
-        .ok()
-        .and_then(|v| v.parse::<usize>().ok())
-        .filter(|&n| n > 0)
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *THREADS.get_or_init(|| {
+        std::env::var("SOFTGL_THREADS")
+            .ok()
+            .and_then(|v| v.parse::<usize>().ok())
+            .filter(|&n| n > 0)
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+    })
 }
 
 /// Runs `f` in the rasterizer's pool (`SOFTGL_THREADS` threads), so the parallel loops

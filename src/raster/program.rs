@@ -199,19 +199,74 @@ impl Triangle {
             // No depth test: the depth buffer is not written (spec 4.1.6).
             return;
         };
+        // Without a depth write nothing changes (no stencil, no query counts here).
+        if !state.ops.depth_write {
+            return;
+        }
         let o = tile.offset(xa, y);
         let Some(depth) = tile.depth.get_mut(o..o + n) else {
             return;
         };
-        // The span front of `shade_rows_in` (so the depths are the same bits), then
-        // the test.
+        if state.pixel_grid == 1 {
+            let dl = &self.dl;
+            let dy = y as f64 + 0.5 - self.origin[1];
+            let row = DepthRow {
+                dl: [dl[0][0], dl[1][0]],
+                r: [dl[0][1] * dy, dl[1][1] * dy],
+                ox: self.origin[0],
+                z: self.z,
+                max: state.depth_max,
+                func,
+            };
+            #[cfg(target_arch = "x86_64")]
+            crate::simd::dispatch(
+                (&row, xa, depth),
+                |(row, xa, depth)| row.run_scalar(xa, depth),
+                super::depth8::depth_row,
+            );
+            #[cfg(not(target_arch = "x86_64"))]
+            row.run_scalar(xa, depth);
+            return;
+        }
+        // Whole pixels of a multisample framebuffer: the span front of
+        // `shade_rows_in` (so the depths are the same bits), then the test.
         self.front(f, state, y, xa, 0, n, true, true);
         let zs = &f.z;
-        let write = state.ops.depth_write;
         with_depth_test!(func, |t| {
             for (d, &z) in depth.iter_mut().zip(&zs[..n]) {
                 let pass = t(z, *d);
-                *d = if pass && write { z } else { *d };
+                *d = if pass { z } else { *d };
+            }
+        })
+    }
+}
+
+/// One row of a depth-only span with single-sample pixels: the barycentrics' x
+/// derivatives `dl` and row terms `r` (λ = dl·dx + r, dx from the pixel centre to the
+/// triangle's `origin` x `ox`, as `Triangle::front` computes them), the window-z plane
+/// `z` and the depth buffer's largest value, and the depth function (writes enabled).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct DepthRow {
+    pub dl: [f64; 2],
+    pub r: [f64; 2],
+    pub ox: f64,
+    pub z: [f32; 3],
+    pub max: u32,
+    pub func: GLenum,
+}
+
+impl DepthRow {
+    /// The depth test and write of pixels xa, xa + 1, … into `depth`, with the span
+    /// front's arithmetic (the bits the colour path's depth has).
+    pub(super) fn run_scalar(&self, xa: i32, depth: &mut [u32]) {
+        let (z, max) = (self.z, self.max);
+        with_depth_test!(self.func, |t| {
+            for (i, d) in depth.iter_mut().enumerate() {
+                let dx = (xa + i as i32) as f64 + 0.5 - self.ox;
+                let l1 = (self.dl[0] * dx + self.r[0]) as f32;
+                let l2 = (self.dl[1] * dx + self.r[1]) as f32;
+                let v = depth_value(z[0] + l1 * z[1] + l2 * z[2], max);
+                *d = if t(v, *d) { v } else { *d };
             }
         })
     }
