@@ -966,3 +966,62 @@ fn polygons_and_clipped_triangles_reach_feedback_in_mesas_order() {
     );
     assert_eq!(got.len(), want.len());
 }
+
+/// A depth-only pass (colour writes masked: the rasterizer's depth-only path) writes
+/// the depths the colour path computes: a second pass over the same triangles with
+/// GL_EQUAL draws every pixel the first covered, under perspective, polygon offset
+/// and a GL_GEQUAL first pass into a buffer cleared to 0 (reversed depth, as MuJoCo).
+#[test]
+fn a_depth_only_pass_writes_the_colour_paths_depths() {
+    let (w, h) = (150, 110);
+    for (clear_depth, first, offset) in [(1.0, GL_LESS, false), (0.0, GL_GEQUAL, true)] {
+        let mut c = Ctx::new(w, h);
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glFrustum(-1.0, 1.0, -0.8, 0.8, 1.0, 30.0);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        glRotatef(35.0, 1.0, 0.3, 0.0);
+        glTranslatef(0.2, -0.3, -6.0);
+        glClearColor(0.0, 0.0, 0.0, 0.0);
+        glClearDepth(clear_depth);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        if offset {
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(1.5, 4.0);
+        }
+        // Overlapping fans of thin and large triangles, steep in depth.
+        let scene = || {
+            for k in 0..5 {
+                glBegin(GL_TRIANGLE_FAN);
+                glVertex3f(0.3 * k as f32 - 0.6, 0.1 * k as f32, 0.5 * k as f32);
+                for i in 0..=24 {
+                    let a = i as f32 * 0.26 + k as f32;
+                    let r = 1.0 + 2.0 * ((i * 7 + k) % 5) as f32 / 5.0;
+                    glVertex3f(r * a.cos(), r * a.sin(), -1.5 * a.sin() + k as f32 * 0.3);
+                }
+                glEnd();
+            }
+        };
+        glDepthFunc(first);
+        glColorMask(0, 0, 0, 0);
+        scene();
+        glColorMask(1, 1, 1, 1);
+        glDepthMask(0);
+        glDepthFunc(GL_EQUAL);
+        glColor3f(1.0, 1.0, 1.0);
+        scene();
+        let drawn = lit(&mut c).len();
+        // What one pass with the first test draws: the same pixels.
+        glDepthMask(1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glDepthFunc(first);
+        scene();
+        let covered = lit(&mut c).len();
+        assert!(covered > 3000, "{covered} pixels");
+        assert_eq!(drawn, covered, "clear {clear_depth}, first {first:#x}");
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        glDisable(GL_DEPTH_TEST);
+    }
+}

@@ -181,9 +181,60 @@ macro_rules! with_depth_test {
 }
 
 impl Triangle {
-    /// A depth-only span (the shadow-map pattern: no colour written): no colour,
-    /// texture or fog work, only the depth test and write, with the depth of the same
-    /// plane (polygon offset included) as the full program's.
+    /// Whether this triangle only tests and writes depth in `tile` (the shadow-map
+    /// pattern: no colour written, no stencil, alpha test or query) with single-sample
+    /// pixels: the rasterizer then hands each covered run to [`Triangle::depth_run`]
+    /// as it finds it, without gathering rows for the span stages.
+    pub(super) fn depth_only(&self, tile: &TileMut<'_>, state: &DrawState) -> bool {
+        self.program.depth_only_ops
+            && (tile.color.is_empty() || state.ops.color_mask == [false; 4])
+            && state.pixel_grid == 1
+    }
+
+    /// The depth test and write of pixels `xa..xa + n` of row `y` (inside `tile`) of
+    /// a [`Triangle::depth_only`] triangle, with the depth of the same plane (polygon
+    /// offset included) as the full program's, the same bits.
+    pub(super) fn depth_run(
+        &self,
+        tile: &mut TileMut<'_>,
+        state: &DrawState,
+        y: i32,
+        xa: i32,
+        n: usize,
+    ) {
+        let n = n.min(TILE);
+        // No depth test: the depth buffer is not written (spec 4.1.6); without a depth
+        // write nothing changes.
+        let Some(func) = state.ops.depth_func.filter(|_| state.ops.depth_write) else {
+            return;
+        };
+        let o = tile.offset(xa, y);
+        let Some(depth) = tile.depth.get_mut(o..o + n) else {
+            return;
+        };
+        let dl = &self.dl;
+        let dy = y as f64 + 0.5 - self.origin[1];
+        let row = DepthRow {
+            dl: [dl[0][0], dl[1][0]],
+            r: [dl[0][1] * dy, dl[1][1] * dy],
+            ox: self.origin[0],
+            z: self.z,
+            max: state.depth_max,
+            func,
+        };
+        #[cfg(target_arch = "x86_64")]
+        crate::simd::dispatch(
+            (&row, xa, depth),
+            |(row, xa, depth)| row.run_scalar(xa, depth),
+            super::depth8::depth_row,
+        );
+        #[cfg(not(target_arch = "x86_64"))]
+        row.run_scalar(xa, depth);
+    }
+
+    /// A depth-only span of whole pixels of a multisample framebuffer (MULTISAMPLE
+    /// off; `depth_run` has single-sample pixels): the span front of `shade_rows_in`,
+    /// so the depths are the same bits, then the test.
     #[inline(always)]
     fn depth_span(
         &self,
@@ -194,42 +245,17 @@ impl Triangle {
         xa: i32,
         n: usize,
     ) {
+        if state.pixel_grid == 1 {
+            return self.depth_run(tile, state, y, xa, n);
+        }
         let n = n.min(TILE);
-        let Some(func) = state.ops.depth_func else {
-            // No depth test: the depth buffer is not written (spec 4.1.6).
+        let Some(func) = state.ops.depth_func.filter(|_| state.ops.depth_write) else {
             return;
         };
-        // Without a depth write nothing changes (no stencil, no query counts here).
-        if !state.ops.depth_write {
-            return;
-        }
         let o = tile.offset(xa, y);
         let Some(depth) = tile.depth.get_mut(o..o + n) else {
             return;
         };
-        if state.pixel_grid == 1 {
-            let dl = &self.dl;
-            let dy = y as f64 + 0.5 - self.origin[1];
-            let row = DepthRow {
-                dl: [dl[0][0], dl[1][0]],
-                r: [dl[0][1] * dy, dl[1][1] * dy],
-                ox: self.origin[0],
-                z: self.z,
-                max: state.depth_max,
-                func,
-            };
-            #[cfg(target_arch = "x86_64")]
-            crate::simd::dispatch(
-                (&row, xa, depth),
-                |(row, xa, depth)| row.run_scalar(xa, depth),
-                super::depth8::depth_row,
-            );
-            #[cfg(not(target_arch = "x86_64"))]
-            row.run_scalar(xa, depth);
-            return;
-        }
-        // Whole pixels of a multisample framebuffer: the span front of
-        // `shade_rows_in` (so the depths are the same bits), then the test.
         self.front(f, state, y, xa, 0, n, true, true);
         let zs = &f.z;
         with_depth_test!(func, |t| {

@@ -487,11 +487,23 @@ impl Triangle {
         // function, linear in x, is non-negative. Stepped by `RowRuns` (its set-up
         // divides twice an edge) where that pays: from three rows on.
         let width = (r[2] - r[0]) as i64;
-        let mut rows = RowBatch::new(self.rows_batch() && !self.stipple_on(state));
+        let stipple = self.stipple_on(state);
+        let depth_only = !stipple && self.depth_only(tile, state);
+        let mut rows = RowBatch::new(self.rows_batch() && !stipple);
+        // Each covered run: straight to the depth test when that is all a fragment
+        // does, else into the batch of rows.
+        let mut emit = |tile: &mut TileMut<'_>, y: i32, lo: i64, hi: i64| {
+            let (xa, xb) = (r[0] + lo as i32, r[0] + hi as i32);
+            if !depth_only {
+                rows.emit(self, tile, state, y, xa, xb);
+            } else if xa < xb {
+                self.depth_run(tile, state, y, xa, (xb - xa) as usize);
+            }
+        };
         if r[3] - r[1] < 3 {
             for y in r[1]..r[3] {
                 let (lo, hi) = covered_run(&row, &step_x, width);
-                rows.emit(self, tile, state, y, r[0] + lo as i32, r[0] + hi as i32);
+                emit(tile, y, lo, hi);
                 for k in 0..3 {
                     row[k] += step_y[k];
                 }
@@ -500,7 +512,7 @@ impl Triangle {
             let mut runs = RowRuns::new(&row, &step_x, &step_y, width);
             for y in r[1]..r[3] {
                 let (lo, hi) = runs.next();
-                rows.emit(self, tile, state, y, r[0] + lo as i32, r[0] + hi as i32);
+                emit(tile, y, lo, hi);
             }
         }
         rows.flush(self, tile, state);
