@@ -35,6 +35,34 @@ pub(super) fn depth_row((row, xa, depth): (&DepthRow, i32, &mut [u32])) {
     }
 }
 
+/// [`depth_row`] of the first `n` (< 8) of the eight depths `window`, pixels xa …
+/// xa + 7: the others are stored back as they were.
+#[target_feature(enable = "avx2")]
+pub(super) fn depth_short((row, xa, window, n): (&DepthRow, i32, &mut [u32; 8], usize)) {
+    match row.func {
+        GL_NEVER => {}
+        GL_LESS => short::<GL_LESS>(row, xa, window, n),
+        GL_EQUAL => short::<GL_EQUAL>(row, xa, window, n),
+        GL_LEQUAL => short::<GL_LEQUAL>(row, xa, window, n),
+        GL_GREATER => short::<GL_GREATER>(row, xa, window, n),
+        GL_NOTEQUAL => short::<GL_NOTEQUAL>(row, xa, window, n),
+        GL_GEQUAL => short::<GL_GEQUAL>(row, xa, window, n),
+        _ => short::<GL_ALWAYS>(row, xa, window, n),
+    }
+}
+
+#[inline]
+#[target_feature(enable = "avx2")]
+fn short<const F: GLenum>(row: &DepthRow, xa: i32, window: &mut [u32; 8], n: usize) {
+    let c = Consts::of(row);
+    let d = load_epi32(window);
+    let new = step::<F>(&c, xa, d);
+    // Lanes n.. keep their depths.
+    let lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let inside = _mm256_cmpgt_epi32(_mm256_set1_epi32(n as i32), lanes);
+    store_epi32(window, _mm256_blendv_epi8(d, new, inside));
+}
+
 /// The row's planes and constants in registers.
 struct Consts {
     dl: [__m256d; 2],
@@ -45,18 +73,26 @@ struct Consts {
     max: __m256d,
 }
 
+impl Consts {
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn of(row: &DepthRow) -> Consts {
+        Consts {
+            dl: row.dl.map(|v| _mm256_set1_pd(v)),
+            r: row.r.map(|v| _mm256_set1_pd(v)),
+            half: _mm256_set1_pd(0.5),
+            origin: _mm256_set1_pd(row.ox),
+            z: row.z.map(|v| _mm256_set1_ps(v)),
+            max: _mm256_set1_pd(row.max as f64),
+        }
+    }
+}
+
 /// [`depth_row`] with depth function `F`, eight pixels a step.
 #[inline]
 #[target_feature(enable = "avx2")]
 fn rows<const F: GLenum>(row: &DepthRow, xa: i32, depth: &mut [u32]) {
-    let c = Consts {
-        dl: row.dl.map(|v| _mm256_set1_pd(v)),
-        r: row.r.map(|v| _mm256_set1_pd(v)),
-        half: _mm256_set1_pd(0.5),
-        origin: _mm256_set1_pd(row.ox),
-        z: row.z.map(|v| _mm256_set1_ps(v)),
-        max: _mm256_set1_pd(row.max as f64),
-    };
+    let c = Consts::of(row);
     let n = depth.len();
     if n < 8 {
         return row.run_scalar(xa, depth);
@@ -195,6 +231,7 @@ mod tests {
                             .collect();
                         let mut kernel = scalar.clone();
                         let mut wanted = scalar.clone();
+                        let stored = scalar.clone();
                         row.run_scalar(xa, &mut scalar);
                         crate::simd::dispatch(
                             (&row, xa, &mut kernel[..]),

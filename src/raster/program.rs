@@ -209,9 +209,6 @@ impl Triangle {
             return;
         };
         let o = tile.offset(xa, y);
-        let Some(depth) = tile.depth.get_mut(o..o + n) else {
-            return;
-        };
         let dl = &self.dl;
         let dy = y as f64 + 0.5 - self.origin[1];
         let row = DepthRow {
@@ -221,6 +218,23 @@ impl Triangle {
             z: self.z,
             max: state.depth_max,
             func,
+        };
+        #[cfg(target_arch = "x86_64")]
+        if n < 8 {
+            // A short run (a triangle's edge) as a window of eight whose other depths
+            // are stored back unchanged: this thread's band holds them.
+            if let Some(window) = tile.depth.get_mut(o..o + 8) {
+                let window: &mut [u32; 8] = window.try_into().expect("eight");
+                crate::simd::dispatch(
+                    (&row, xa, window, n),
+                    |(row, xa, window, n)| row.run_scalar(xa, &mut window[..n]),
+                    super::depth8::depth_short,
+                );
+                return;
+            }
+        }
+        let Some(depth) = tile.depth.get_mut(o..o + n) else {
+            return;
         };
         #[cfg(target_arch = "x86_64")]
         crate::simd::dispatch(
