@@ -257,6 +257,19 @@ mod tests {
                             scalar, wanted,
                             "plane {p} max {max:#x} func {func:#x} n {n}"
                         );
+                        if n < 8 {
+                            // A short run in a window of eight: the rest untouched.
+                            let mut window = [7u32, 1, 0, max, 5, 6, 0, max / 3];
+                            window[..n].copy_from_slice(&stored);
+                            let mut expect = window;
+                            row.run_scalar(xa, &mut expect[..n]);
+                            crate::simd::dispatch(
+                                (&row, xa, &mut window, n),
+                                |_| unreachable!("the level is AVX2"),
+                                depth_short,
+                            );
+                            assert_eq!(window, expect, "short: plane {p} func {func:#x} n {n}");
+                        }
                     }
                 }
             }
