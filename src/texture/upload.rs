@@ -885,13 +885,12 @@ fn halve(src: &TexImage) -> TexImage {
         texels: Texels::None,
         ..src.clone()
     };
-    let taps = |x: i32, n: i32, size: i32| -> Vec<i32> {
+    // The source texels destination texel x averages along an axis of `size` texels
+    // (n destination texels): its two, or the one of a side already 1 wide. A range,
+    // not a list: three allocations a texel made glGenerateMipmap slow.
+    let taps = |x: i32, n: i32, size: i32| -> std::ops::Range<i32> {
         let xc = x.clamp(0, n - 1);
-        if size > 1 {
-            vec![2 * xc, 2 * xc + 1]
-        } else {
-            vec![0]
-        }
+        if size > 1 { 2 * xc..2 * xc + 2 } else { 0..1 }
     };
     match &src.texels {
         Texels::Color(_) => {
@@ -901,9 +900,9 @@ fn halve(src: &TexImage) -> TexImage {
                     for i in -b..nw + b {
                         let mut sum = [0u32; 4];
                         let mut n = 0u32;
-                        for &z in &taps(k, nd, sd) {
-                            for &y in &taps(j, nh, sh) {
-                                for &x in &taps(i, nw, sw) {
+                        for z in taps(k, nd, sd) {
+                            for y in taps(j, nh, sh) {
+                                for x in taps(i, nw, sw) {
                                     if let Some(t) = src.index(x, y, z)
                                         && let Texels::Color(s) = &src.texels
                                     {
@@ -931,9 +930,9 @@ fn halve(src: &TexImage) -> TexImage {
                 for j in -by..nh + by {
                     for i in -b..nw + b {
                         let (mut sum, mut n) = (0.0f32, 0u32);
-                        for &z in &taps(k, nd, sd) {
-                            for &y in &taps(j, nh, sh) {
-                                for &x in &taps(i, nw, sw) {
+                        for z in taps(k, nd, sd) {
+                            for y in taps(j, nh, sh) {
+                                for x in taps(i, nw, sw) {
                                     if let Some(d) = src.depth_texel(x, y, z) {
                                         sum += d;
                                         n += 1;
@@ -957,7 +956,7 @@ fn halve(src: &TexImage) -> TexImage {
         for k in -bz..nd + bz {
             for j in -by..nh + by {
                 for i in -b..nw + b {
-                    let at = |x: i32, n: i32, size: i32| taps(x, n, size)[0];
+                    let at = |x: i32, n: i32, size: i32| taps(x, n, size).start;
                     if let (Some(dst), Some(t)) = (
                         out.index(i, j, k),
                         src.index(at(i, nw, sw), at(j, nh, sh), at(k, nd, sd)),
