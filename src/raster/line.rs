@@ -4,11 +4,11 @@
 //! decided by the triangle fill rule as llvmpipe does), antialiased ones in `smooth`,
 //! and the line stipple counter that runs on through strips and loops.
 
-use super::setup::{Line, Point, Triangle};
+use super::setup::{Line, Point};
 use super::smooth::Smooth;
 use super::sprite::Sprite;
 use super::stipple::{aliased_point_width, smooth_point_diameter};
-use super::{DrawState, Prim, Rasterizer, WinVertex};
+use super::{DrawState, Rasterizer, WinVertex};
 use crate::framebuffer::Framebuffer;
 use std::sync::Arc;
 
@@ -54,10 +54,7 @@ impl Rasterizer {
             let stipple = p.line_stipple.map(|st| (st, s0));
             let (prim, pieces) = Smooth::line(v, p.smooth_line_width, flat, state, stipple);
             self.stipple_counter = s0.wrapping_add(pieces);
-            if let Some(s) = prim {
-                let si = self.state_index(state);
-                self.push(fb, si, Prim::Smooth(Box::new(s)));
-            }
+            self.queue(fb, state, prim);
             return;
         }
         // One pixel wide (of `pixel_grid` samples when MULTISAMPLE is off on a
@@ -67,7 +64,7 @@ impl Rasterizer {
             if let Some(mut l) = Line::setup(v, state, flat) {
                 l.stipple = p.line_stipple.map(|st| (st, s0));
                 let si = self.state_index(state);
-                self.push(fb, si, Prim::Line(l));
+                self.push(fb, si, l);
             }
             return;
         }
@@ -83,11 +80,7 @@ impl Rasterizer {
         flat: Option<[f32; 4]>,
     ) {
         for tri in [[0, 1, 2], [0, 2, 3]] {
-            if let Some(mut t) = Triangle::setup(tri.map(|i| &c[i]), state, flat) {
-                t.stippled = false;
-                let si = self.state_index(state);
-                self.push(fb, si, Prim::Tri(t));
-            }
+            self.queue_triangle(fb, state, tri.map(|i| &c[i]), flat, false);
         }
     }
 
@@ -251,28 +244,24 @@ impl Rasterizer {
         state: &Arc<DrawState>,
         v: &WinVertex,
     ) {
-        let prim = if let Some(replace) = state.prims.point_sprite {
+        if let Some(replace) = state.prims.point_sprite {
             // A sprite ignores POINT_SMOOTH; its sizes are those of smooth points (in
             // pixels: on a multisample framebuffer, k samples each).
             let k = state.scale as f32;
             let size = smooth_point_diameter(v.size / k) * k;
-            Sprite::setup(v, size, replace, state).map(Prim::Sprite)
+            self.queue(fb, state, Sprite::setup(v, size, replace, state));
         } else if state.multisample_rasterization() {
             // A disc of the antialiased point's diameter (spec 3.3.3), in samples.
             let k = state.scale as f32;
             let diameter = smooth_point_diameter(v.size / k) * k;
-            Point::disc(v, diameter, state).map(Prim::Point)
+            self.queue(fb, state, Point::disc(v, diameter, state));
         } else if state.prims.point_smooth {
-            Smooth::point(v, smooth_point_diameter(v.size), state)
-                .map(|s| Prim::Smooth(Box::new(s)))
+            let diameter = smooth_point_diameter(v.size);
+            self.queue(fb, state, Smooth::point(v, diameter, state));
         } else {
             // With whole pixels the width counts pixels (the size was scaled to samples).
             let width = aliased_point_width(v.size / state.pixel_grid as f32);
-            Point::setup(v, width, state).map(Prim::Point)
-        };
-        if let Some(p) = prim {
-            let si = self.state_index(state);
-            self.push(fb, si, p);
+            self.queue(fb, state, Point::setup(v, width, state));
         }
     }
 }

@@ -25,7 +25,7 @@ use crate::fragment::texturing::Texturing;
 use crate::fragment::{ColorSumFog, FragmentOps};
 use crate::framebuffer::{ClearOp, Framebuffer, TILE, TileMut};
 use crate::state::MAX_TEXTURE_UNITS;
-pub use setup::{Line, Point, Triangle};
+pub use setup::{Corner, Line, Point, Triangle};
 
 /// Attribute slots of a vertex. The rasterizer interpolates a leading run of them
 /// (`DrawState::nattr`): the primary colour; the secondary colour's RGB and the fog
@@ -133,61 +133,191 @@ impl DrawState {
     }
 }
 
-#[allow(clippy::large_enum_variant)] // most primitives are triangles: boxing them would cost an allocation each
+/// A queued primitive: its kind and its index in that kind's list of the batch. The
+/// primitives themselves are large (a set-up triangle 744 bytes, a line 408) and live
+/// in lists of their kind, so that queueing one copies it once and the queue itself
+/// stays a few bytes an entry.
+#[derive(Clone, Copy)]
 enum Prim {
-    Tri(Triangle),
-    /// A filled triangle's window vertices, set up when the batch is flushed: setup
-    /// is a pure function of the vertices and the state, so the flush runs it on every
-    /// thread (in submission order all the same) instead of the thread issuing vertices.
-    Unset([WinVertex; 3], Option<[f32; 4]>),
-    /// A triangle setup rejected (no area, outside the clip rectangle).
-    Culled,
-    Line(Line),
-    Point(Point),
-    Smooth(Box<smooth::Smooth>),
-    Sprite(sprite::Sprite),
-    Clear(ClearOp),
-    Pixels(pixels::PixelRect),
+    /// A filled triangle, set up when the batch is flushed (`Batch::tris`).
+    Tri(u32),
+    Line(u32),
+    Point(u32),
+    Smooth(u32),
+    Sprite(u32),
+    Clear(u32),
+    Pixels(u32),
 }
 
-impl Prim {
-    fn bbox(&self) -> [i32; 4] {
-        match self {
-            Prim::Tri(t) => t.bbox,
-            Prim::Unset(..) | Prim::Culled => [0; 4],
-            Prim::Line(l) => l.bbox,
-            Prim::Point(p) => p.bbox,
-            Prim::Smooth(s) => s.bbox,
-            Prim::Sprite(s) => s.bbox,
-            Prim::Clear(c) => c.rect,
-            Prim::Pixels(r) => r.rect,
+/// A filled triangle waiting for setup. Setup is a pure function of the vertices and
+/// the state, so the flush runs it on every thread (in submission order all the same)
+/// instead of on the thread issuing vertices.
+struct QueuedTri {
+    state: u32,
+    /// Its first vertex in `Batch::verts`.
+    at: u32,
+    flat: Option<[f32; 4]>,
+    /// False for the triangles of wide lines, which the polygon stipple leaves alone.
+    stippled: bool,
+}
+
+/// The values a queued vertex takes in `Batch::verts`: x, y, z, 1/w, then the
+/// attribute slots its state interpolates.
+fn packed_len(state: &DrawState) -> usize {
+    4 + state.nattr()
+}
+
+impl QueuedTri {
+    fn setup(&self, verts: &[f32], state: &DrawState) -> Option<Triangle> {
+        let n = packed_len(state);
+        let at = self.at as usize;
+        let v = std::array::from_fn(|i| Corner::packed(&verts[at + i * n..at + (i + 1) * n]));
+        Triangle::setup(v, state, self.flat, self.stippled)
+    }
+}
+
+/// The primitives waiting to be drawn: their submission order, and each kind in a
+/// list of its own (kept from batch to batch, so that the lists need not grow again).
+#[derive(Default)]
+struct Batch {
+    /// Each primitive's state snapshot (an index into `Rasterizer::states`; u32::MAX
+    /// for a clear) and where it is.
+    order: Vec<(u32, Prim)>,
+    tris: Vec<QueuedTri>,
+    /// The queued triangles' window vertices, packed (`packed_len`): a `WinVertex` is
+    /// 168 bytes, most of them slots that setup does not read.
+    verts: Vec<f32>,
+    lines: Vec<Line>,
+    points: Vec<Point>,
+    smooth: Vec<smooth::Smooth>,
+    sprites: Vec<sprite::Sprite>,
+    clears: Vec<ClearOp>,
+    pixels: Vec<pixels::PixelRect>,
+}
+
+impl Batch {
+    fn clear(&mut self) {
+        self.order.clear();
+        self.tris.clear();
+        self.verts.clear();
+        self.lines.clear();
+        self.points.clear();
+        self.smooth.clear();
+        self.sprites.clear();
+        self.clears.clear();
+        self.pixels.clear();
+    }
+
+    /// `p`'s bounding box; `tris` holds the queued triangles set up (None: culled).
+    fn bbox(&self, p: Prim, tris: &[Option<Triangle>]) -> [i32; 4] {
+        match p {
+            Prim::Tri(i) => tris[i as usize].as_ref().map_or([0; 4], |t| t.bbox),
+            Prim::Line(i) => self.lines[i as usize].bbox,
+            Prim::Point(i) => self.points[i as usize].bbox,
+            Prim::Smooth(i) => self.smooth[i as usize].bbox,
+            Prim::Sprite(i) => self.sprites[i as usize].bbox,
+            Prim::Clear(i) => self.clears[i as usize].rect,
+            Prim::Pixels(i) => self.pixels[i as usize].rect,
         }
+    }
+
+    /// Draw `p` (state `s`) into `tile`.
+    fn rasterize(
+        &self,
+        p: Prim,
+        s: u32,
+        tris: &[Option<Triangle>],
+        states: &[Arc<DrawState>],
+        tile: &mut TileMut<'_>,
+    ) {
+        let state = || &states[s as usize];
+        match p {
+            Prim::Tri(i) => {
+                if let Some(t) = &tris[i as usize] {
+                    t.rasterize(tile, state());
+                }
+            }
+            Prim::Line(i) => self.lines[i as usize].rasterize(tile, state()),
+            Prim::Point(i) => self.points[i as usize].rasterize(tile, state()),
+            Prim::Smooth(i) => self.smooth[i as usize].rasterize(tile, state()),
+            Prim::Sprite(i) => self.sprites[i as usize].rasterize(tile, state()),
+            Prim::Clear(i) => tile.clear(&self.clears[i as usize]),
+            Prim::Pixels(i) => self.pixels[i as usize].rasterize(tile, state()),
+        }
+    }
+}
+
+/// A primitive kind with a list of its own in the batch.
+trait Queued {
+    /// Move `self` into its list, saying where it went.
+    fn enqueue(self, b: &mut Batch) -> Prim;
+}
+
+/// Push `item` onto `list`, returning its index.
+fn append<T>(list: &mut Vec<T>, item: T) -> u32 {
+    list.push(item);
+    (list.len() - 1) as u32
+}
+
+impl Queued for Line {
+    fn enqueue(self, b: &mut Batch) -> Prim {
+        Prim::Line(append(&mut b.lines, self))
+    }
+}
+
+impl Queued for Point {
+    fn enqueue(self, b: &mut Batch) -> Prim {
+        Prim::Point(append(&mut b.points, self))
+    }
+}
+
+impl Queued for smooth::Smooth {
+    fn enqueue(self, b: &mut Batch) -> Prim {
+        Prim::Smooth(append(&mut b.smooth, self))
+    }
+}
+
+impl Queued for sprite::Sprite {
+    fn enqueue(self, b: &mut Batch) -> Prim {
+        Prim::Sprite(append(&mut b.sprites, self))
+    }
+}
+
+impl Queued for ClearOp {
+    fn enqueue(self, b: &mut Batch) -> Prim {
+        Prim::Clear(append(&mut b.clears, self))
+    }
+}
+
+impl Queued for pixels::PixelRect {
+    fn enqueue(self, b: &mut Batch) -> Prim {
+        Prim::Pixels(append(&mut b.pixels, self))
     }
 }
 
 /// Primitives waiting to be drawn, and the state snapshots they refer to.
 pub struct Rasterizer {
     states: Vec<Arc<DrawState>>,
-    prims: Vec<(u32, Prim)>,
+    batch: Batch,
     /// Threads to draw tiles with; the image does not depend on it.
     pub threads: usize,
     /// The line stipple counter s (spec 3.4.2).
     stipple_counter: u32,
     /// Each tile's primitives, kept between flushes so the lists need not grow again.
     bins: Vec<Vec<u32>>,
-    /// The primitives' bounding boxes, compact for binning.
-    boxes: Vec<[i32; 4]>,
+    /// The batch's queued triangles set up (None: culled), indexed as `Batch::tris`.
+    set_up: Vec<Option<Triangle>>,
 }
 
 impl Default for Rasterizer {
     fn default() -> Self {
         Rasterizer {
             states: Vec::new(),
-            prims: Vec::new(),
+            batch: Batch::default(),
             threads: default_threads(),
             stipple_counter: 0,
             bins: Vec::new(),
-            boxes: Vec::new(),
+            set_up: Vec::new(),
         }
     }
 }
@@ -230,7 +360,7 @@ fn pool(threads: usize) -> &'static rayon::ThreadPool {
 
 impl Rasterizer {
     pub fn is_empty(&self) -> bool {
-        self.prims.is_empty()
+        self.batch.order.is_empty()
     }
 
     /// Index of `state` among the snapshots of this batch, adding it when new.
@@ -244,9 +374,22 @@ impl Rasterizer {
         (self.states.len() - 1) as u32
     }
 
-    fn push(&mut self, fb: &mut Framebuffer, state: u32, prim: Prim) {
-        self.prims.push((state, prim));
-        if self.prims.len() >= MAX_PENDING {
+    fn push(&mut self, fb: &mut Framebuffer, state: u32, item: impl Queued) {
+        let p = item.enqueue(&mut self.batch);
+        self.push_prim(fb, state, p);
+    }
+
+    /// Queue `item` under `state`, when setup made one.
+    fn queue(&mut self, fb: &mut Framebuffer, state: &Arc<DrawState>, item: Option<impl Queued>) {
+        if let Some(item) = item {
+            let s = self.state_index(state);
+            self.push(fb, s, item);
+        }
+    }
+
+    fn push_prim(&mut self, fb: &mut Framebuffer, state: u32, p: Prim) {
+        self.batch.order.push((state, p));
+        if self.batch.order.len() >= MAX_PENDING {
             self.flush(fb);
         }
     }
@@ -258,19 +401,37 @@ impl Rasterizer {
         v: [&WinVertex; 3],
         flat: Option<[f32; 4]>,
     ) {
-        self.triangle_owned(fb, state, v.map(|v| *v), flat);
+        self.queue_triangle(fb, state, v, flat, true);
     }
 
-    /// `triangle` with the vertices given over.
-    pub fn triangle_owned(
+    /// Queue a filled triangle for setup at the flush, its vertices packed: only the
+    /// values setup reads are copied.
+    fn queue_triangle(
         &mut self,
         fb: &mut Framebuffer,
         state: &Arc<DrawState>,
-        v: [WinVertex; 3],
+        v: [&WinVertex; 3],
         flat: Option<[f32; 4]>,
+        stippled: bool,
     ) {
         let s = self.state_index(state);
-        self.push(fb, s, Prim::Unset(v, flat));
+        let nattr = state.nattr();
+        let b = &mut self.batch;
+        let at = b.verts.len() as u32;
+        for w in v {
+            b.verts.extend_from_slice(&[w.x, w.y, w.z, w.inv_w]);
+            b.verts.extend_from_slice(&w.attr[..nattr]);
+        }
+        let i = append(
+            &mut b.tris,
+            QueuedTri {
+                state: s,
+                at,
+                flat,
+                stippled,
+            },
+        );
+        self.push_prim(fb, s, Prim::Tri(i));
     }
 
     pub fn line(
@@ -294,18 +455,18 @@ impl Rasterizer {
         // A whole depth and stencil clear with nothing pending before it (a shadow
         // map's): each buffer filled at once, as memset fills, rather than row by row
         // of each tile. Colour clears stay queued: a present may take their colour.
-        if op.color.is_none() && op.rect == [0, 0, fb.width, fb.height] && self.prims.is_empty() {
+        if op.color.is_none() && op.rect == [0, 0, fb.width, fb.height] && self.is_empty() {
             pool(self.threads).install(|| fb.clear_whole(&op));
             return;
         }
-        self.push(fb, u32::MAX, Prim::Clear(op));
+        self.push(fb, u32::MAX, op);
     }
 
     /// A pixel rectangle or bitmap (glDrawPixels, glCopyPixels, glBitmap).
     pub fn pixels(&mut self, fb: &mut Framebuffer, state: &Arc<DrawState>, r: pixels::PixelRect) {
         if r.rect[0] < r.rect[2] && r.rect[1] < r.rect[3] {
             let s = self.state_index(state);
-            self.push(fb, s, Prim::Pixels(r));
+            self.push(fb, s, r);
         }
     }
 
@@ -314,48 +475,43 @@ impl Rasterizer {
     /// every channel): a present may then fill the caller's buffer with that colour
     /// instead of copying the tiles back.
     pub fn pending_solid_color(&self, fb: &Framebuffer) -> Option<[u8; 4]> {
-        match self.prims.last() {
-            Some((_, Prim::Clear(op)))
-                if op.rect == [0, 0, fb.width, fb.height] && fb.draw.front && fb.scale == 1 =>
-            {
-                op.color
-                    .filter(|(_, mask)| *mask == [true; 4])
-                    .map(|(c, _)| c)
-            }
-            _ => None,
+        let Some(&(_, Prim::Clear(i))) = self.batch.order.last() else {
+            return None;
+        };
+        let op = &self.batch.clears[i as usize];
+        if op.rect == [0, 0, fb.width, fb.height] && fb.draw.front && fb.scale == 1 {
+            op.color
+                .filter(|(_, mask)| *mask == [true; 4])
+                .map(|(c, _)| c)
+        } else {
+            None
         }
     }
 
     /// Draw everything pending into `fb`.
     pub fn flush(&mut self, fb: &mut Framebuffer) {
-        if self.prims.is_empty() {
+        if self.is_empty() {
             return;
         }
         let tiles_x = fb.tiles_x;
         let tiles_y = fb.tiles_y;
+        let batch = &self.batch;
         let states = &self.states;
-        let mut boxes = std::mem::take(&mut self.boxes);
+        let mut set_up = std::mem::take(&mut self.set_up);
         pool(self.threads).install(|| {
-            self.prims
-                .par_iter_mut()
+            batch
+                .tris
+                .par_iter()
                 .with_min_len(256)
-                .map(|(s, p)| {
-                    if let Prim::Unset(v, flat) = p {
-                        let state = &states[*s as usize];
-                        *p = match Triangle::setup(v.each_ref(), state, *flat) {
-                            Some(t) => Prim::Tri(t),
-                            None => Prim::Culled,
-                        };
-                    }
-                    p.bbox()
-                })
-                .collect_into_vec(&mut boxes)
+                .map(|t| t.setup(&batch.verts, &states[t.state as usize]))
+                .collect_into_vec(&mut set_up)
         });
         // Bin: each tile lists the primitives that touch it, in submission order.
         let mut bins = std::mem::take(&mut self.bins);
         bins.iter_mut().for_each(Vec::clear);
         bins.resize_with(tiles_x * tiles_y, Vec::new);
-        for (i, &[x0, y0, x1, y1]) in boxes.iter().enumerate() {
+        for (i, &(_, p)) in batch.order.iter().enumerate() {
+            let [x0, y0, x1, y1] = batch.bbox(p, &set_up);
             if x0 >= x1 || y0 >= y1 {
                 continue;
             }
@@ -369,8 +525,7 @@ impl Rasterizer {
                 }
             }
         }
-        let prims = &self.prims;
-        let states = &self.states;
+        let set_up_ref = &set_up;
         let mut bands = fb.bands_mut();
         pool(self.threads).install(|| {
             bands
@@ -386,32 +541,118 @@ impl Rasterizer {
                         }
                         let mut tile = band.tile(tx);
                         for &i in bin {
-                            let (s, p) = &prims[i as usize];
-                            match p {
-                                Prim::Tri(t) => t.rasterize(&mut tile, &states[*s as usize]),
-                                Prim::Unset(..) | Prim::Culled => {}
-                                Prim::Line(l) => l.rasterize(&mut tile, &states[*s as usize]),
-                                Prim::Point(pt) => pt.rasterize(&mut tile, &states[*s as usize]),
-                                Prim::Sprite(sp) => sp.rasterize(&mut tile, &states[*s as usize]),
-                                Prim::Smooth(sm) => sm.rasterize(&mut tile, &states[*s as usize]),
-                                Prim::Clear(c) => tile.clear(c),
-                                Prim::Pixels(r) => r.rasterize(&mut tile, &states[*s as usize]),
-                            }
+                            let (s, p) = batch.order[i as usize];
+                            batch.rasterize(p, s, set_up_ref, states, &mut tile);
                         }
                     }
                 });
         });
         drop(bands);
-        self.prims.clear();
+        set_up.clear();
+        self.set_up = set_up;
+        self.batch.clear();
         self.states.clear();
         self.bins = bins;
-        self.boxes = boxes;
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A batch that crosses MAX_PENDING (flushed in the middle) with triangles of
+    /// states whose packed vertices differ in length, culled triangles, wide lines
+    /// (queued triangles too), points and clears in between, draws what a flush after
+    /// each primitive draws: every queued primitive finds its own vertices and setup.
+    #[test]
+    fn packed_batch_across_a_flush_draws_each_primitive() {
+        use crate::context::{Context, Visual};
+        let visual = Visual {
+            depth_bits: 24,
+            stencil_bits: 0,
+            accum_bits: 0,
+            scale: 1,
+        };
+        let context = |fog: bool, line_width: f32| {
+            let mut c = Context::new(visual, None);
+            c.resize(64, 48).unwrap();
+            c.state.fog.enabled = fog;
+            c.state.fog.mode = crate::gl::GL_LINEAR;
+            c.state.lines.width = line_width;
+            c
+        };
+        let (mut plain, mut fogged, mut wide) =
+            (context(false, 1.0), context(true, 1.0), context(false, 3.0));
+        let states = [plain.draw_state(), fogged.draw_state(), wide.draw_state()];
+        assert_eq!(states[0].nattr(), ATTR_COLOR + 4);
+        assert_eq!(states[1].nattr(), ATTR_TEX0);
+        // The same pseudo-random vertices for each run.
+        let vertices = || {
+            let mut seed = 12345u32;
+            let mut next = move || {
+                seed = seed.wrapping_mul(1_103_515_245).wrapping_add(12345);
+                (seed >> 8) as f32 / (1 << 24) as f32
+            };
+            move |x: f32, y: f32| {
+                let mut v = WinVertex {
+                    x: x + 8.0 * next(),
+                    y: y + 8.0 * next(),
+                    z: next(),
+                    inv_w: 0.5 + next(),
+                    attr: [0.0; NATTR],
+                    size: 2.0,
+                };
+                for a in &mut v.attr[..ATTR_TEX0] {
+                    *a = next();
+                }
+                v
+            }
+        };
+        let n = MAX_PENDING + 3000;
+        let draw = |r: &mut Rasterizer, fb: &mut Framebuffer, each: bool| {
+            let mut vertex = vertices();
+            for i in 0..n {
+                let (x, y) = ((i * 7 % 56) as f32, (i * 5 % 40) as f32);
+                if i % 1000 == 999 {
+                    r.clear(
+                        fb,
+                        ClearOp {
+                            rect: [x as i32, y as i32, x as i32 + 9, y as i32 + 5],
+                            color: Some(([i as u8, 7, 9, 255], [true; 4])),
+                            depth: None,
+                            stencil: None,
+                        },
+                    );
+                } else if i % 11 == 5 {
+                    let (a, b) = (vertex(x, y), vertex(x, y));
+                    r.line(fb, &states[2], [&a, &b], None);
+                } else if i % 7 == 3 {
+                    r.point(fb, &states[i % 2], &vertex(x, y));
+                } else {
+                    let (a, b) = (vertex(x, y), vertex(x, y));
+                    // Every 13th has no area: culled by setup.
+                    let c = if i % 13 == 0 { a } else { vertex(x, y) };
+                    r.triangle(fb, &states[i / 3 % 2], [&a, &b, &c], None);
+                }
+                if each {
+                    r.flush(fb);
+                }
+            }
+            r.flush(fb);
+        };
+        let mut images = Vec::new();
+        for each in [false, true] {
+            let mut fb = Framebuffer::new(64, 48, 24, 0);
+            let mut r = Rasterizer {
+                threads: 2,
+                ..Rasterizer::default()
+            };
+            draw(&mut r, &mut fb, each);
+            images.push(fb.read_color(0, 0, 64, 48));
+        }
+        assert!(images[0].iter().any(|p| p[3] != 0), "drew nothing");
+        assert!(images[0] == images[1]);
+    }
 
     /// A present fills the caller's buffer with the clear colour only when the last
     /// pending primitive clears every pixel and channel of the front buffer, and what

@@ -246,33 +246,106 @@ pub(crate) fn tex_coords(
 /// s − N (N a multiple of the period) sample alike, and interpolating 0.3 instead of
 /// 1e6 + 0.3 keeps f32's sub-texel precision. Coordinates are homogeneous, so each
 /// vertex's s becomes s − N·q, making s/q exactly N less everywhere on the primitive
-/// (derivatives, and so λ, are unchanged). N is taken from vertex 0. None when no
-/// coordinate needs moving (the common case: no copy).
-fn rebase_repeating_coords<const N: usize>(
-    v: [&WinVertex; N],
+/// (derivatives, and so λ, are unchanged). N is taken from vertex 0, whose attribute
+/// slots are `attr0`: `shift(b, axis, N)` is called for each coordinate (slot b + axis,
+/// its q in slot b + 3) that needs moving, none in the common case.
+fn repeating_shifts(
+    attr0: &[f32],
     texturing: &Texturing,
-) -> Option<[WinVertex; N]> {
-    let mut out: Option<[WinVertex; N]> = None;
+    mut shift: impl FnMut(usize, usize, f32),
+) {
     for u in &texturing.units {
         let b = ATTR_TEX0 + 4 * u.unit;
-        let q0 = v[0].attr[b + 3];
+        let q0 = attr0[b + 3];
         for axis in 0..3 {
             let Some(period) = u.sampler.wrap_period(axis) else {
                 continue;
             };
-            let c0 = v[0].attr[b + axis] / q0;
+            let c0 = attr0[b + axis] / q0;
             let n = (c0 / period).floor() * period;
             // Within the first period nothing is gained.
             if !n.is_finite() || n == 0.0 {
                 continue;
             }
-            let o = out.get_or_insert_with(|| v.map(|v| *v));
-            for w in o.iter_mut() {
-                w.attr[b + axis] -= n * w.attr[b + 3];
-            }
+            shift(b, axis, n);
         }
     }
+}
+
+/// A line's vertices with [`repeating_shifts`] applied; None when no coordinate needs
+/// moving (no copy).
+fn rebase_repeating_coords<const N: usize>(
+    v: [&WinVertex; N],
+    texturing: &Texturing,
+) -> Option<[WinVertex; N]> {
+    let mut out: Option<[WinVertex; N]> = None;
+    repeating_shifts(&v[0].attr, texturing, |b, axis, n| {
+        let o = out.get_or_insert_with(|| v.map(|v| *v));
+        for w in o.iter_mut() {
+            w.attr[b + axis] -= n * w.attr[b + 3];
+        }
+    });
     out
+}
+
+/// A triangle's first `nattr` attribute slots with [`repeating_shifts`] applied; None
+/// when no coordinate needs moving (no copy).
+fn rebase_corners(
+    v: &[Corner<'_>; 3],
+    nattr: usize,
+    texturing: &Texturing,
+) -> Option<[[f32; RASTER_ATTRS]; 3]> {
+    let mut out: Option<[[f32; RASTER_ATTRS]; 3]> = None;
+    repeating_shifts(v[0].attr, texturing, |b, axis, n| {
+        let o = out.get_or_insert_with(|| {
+            v.map(|c| {
+                let mut a = [0.0; RASTER_ATTRS];
+                a[..nattr].copy_from_slice(&c.attr[..nattr]);
+                a
+            })
+        });
+        for a in o.iter_mut() {
+            a[b + axis] -= n * a[b + 3];
+        }
+    });
+    out
+}
+
+/// A vertex as triangle setup reads it: the window position, 1/w, and the attribute
+/// slots the draw state interpolates (`DrawState::nattr`; more are ignored).
+#[derive(Clone, Copy)]
+pub struct Corner<'a> {
+    pub x: f32,
+    pub y: f32,
+    pub z: f32,
+    pub inv_w: f32,
+    pub attr: &'a [f32],
+}
+
+impl<'a> Corner<'a> {
+    /// A vertex packed as x, y, z, 1/w, then the attribute slots (the rasterizer's
+    /// queue of triangles).
+    pub fn packed(p: &'a [f32]) -> Corner<'a> {
+        Corner {
+            x: p[0],
+            y: p[1],
+            z: p[2],
+            inv_w: p[3],
+            attr: &p[4..],
+        }
+    }
+}
+
+impl<'a> From<&'a WinVertex> for Corner<'a> {
+    fn from(v: &'a WinVertex) -> Corner<'a> {
+        Corner {
+            x: v.x,
+            y: v.y,
+            z: v.z,
+            inv_w: v.inv_w,
+            attr: &v.attr,
+        }
+    }
 }
 
 pub struct Triangle {
@@ -304,10 +377,13 @@ pub struct Triangle {
 }
 
 impl Triangle {
+    /// A filled triangle's setup; `stippled` says whether the polygon stipple (when
+    /// enabled) masks it: not the triangles of wide lines.
     pub fn setup(
-        v: [&WinVertex; 3],
+        v: [Corner<'_>; 3],
         state: &DrawState,
         flat: Option<[f32; 4]>,
+        stippled: bool,
     ) -> Option<Triangle> {
         let mut xs = [0i64; 3];
         let mut ys = [0i64; 3];
@@ -387,10 +463,16 @@ impl Triangle {
             [dl[0][1] * ls, dl[1][1] * ls],
         );
 
-        let rebased = rebase_repeating_coords(v, &state.texturing);
-        let v = rebased.as_ref().map_or(v, |r| r.each_ref());
         let units = state.texturing.coord_units();
         let nattr = state.nattr();
+        let rebased = rebase_corners(&v, nattr, &state.texturing);
+        let v = match &rebased {
+            Some(a) => std::array::from_fn(|i| Corner {
+                attr: &a[i],
+                ..v[i]
+            }),
+            None => v,
+        };
         let perspective = !(v[0].inv_w == v[1].inv_w && v[0].inv_w == v[2].inv_w);
         let w = if perspective && v[0].inv_w != 0.0 && v.iter().all(|v| v.inv_w.is_finite()) {
             let w0 = v[0].inv_w;
@@ -457,7 +539,7 @@ impl Triangle {
             ddx,
             ddy,
             flat,
-            stippled: state.prims.polygon_stipple.is_some(),
+            stippled: stippled && state.prims.polygon_stipple.is_some(),
         })
     }
 

@@ -267,9 +267,14 @@ impl Sink<'_> {
 
     /// Whether a window-space polygon faces front (spec 2.14.1); None when culled.
     fn facing(&self, win: &[WinVertex]) -> Option<bool> {
+        self.facing_of(win.len(), |i| &win[i])
+    }
+
+    /// [`Sink::facing`] of the polygon of `n` vertices whose i-th is `at(i)`.
+    fn facing_of<'w>(&self, n: usize, at: impl Fn(usize) -> &'w WinVertex) -> Option<bool> {
         let mut area2 = 0.0f64;
-        for i in 0..win.len() {
-            let (p, q) = (&win[i], &win[(i + 1) % win.len()]);
+        for i in 0..n {
+            let (p, q) = (at(i), at((i + 1) % n));
             area2 += p.x as f64 * q.y as f64 - q.x as f64 * p.y as f64;
         }
         let front = (area2 > 0.0) == self.vp.front_ccw;
@@ -327,11 +332,11 @@ impl Sink<'_> {
         let g = self.vp.guard;
         let codes = t.map(|v| outcode(v, g));
         if codes.iter().all(|&c| c == 0) {
-            // The common case, inside the guard band: no clipping, no allocation, and
-            // the window vertices handed on, not copied.
+            // The common case, inside the guard band: no clipping, no allocation.
             let mut win = t.map(|v| self.vp.window(v));
             if let Some(flat) = self.face_and_offset(&mut win, provoking) {
-                self.raster.triangle_owned(self.fb, self.state, win, flat);
+                self.raster
+                    .triangle(self.fb, self.state, win.each_ref(), flat);
             }
             return;
         }
@@ -363,10 +368,16 @@ impl Sink<'_> {
     /// again for each triangle that shares them.
     fn fill_pre(&mut self, v: &[ClipVertex], t: [usize; 3], provoking: &ClipVertex) {
         if t.iter().all(|&i| self.pre[i].0 == 0) {
-            let mut win = t.map(|i| self.pre[i].1);
-            if let Some(flat) = self.face_and_offset(&mut win, provoking) {
-                self.raster.triangle_owned(self.fb, self.state, win, flat);
-            }
+            // Culled before the vertices are copied; the copy is one that the side's
+            // colours and offset may change (the rasterizer packs what it reads of it).
+            let Some(front) = self.facing_of(3, |i| &self.pre[t[i]].1) else {
+                return;
+            };
+            let [a, b, c] = t;
+            let mut win = [self.pre[a].1, self.pre[b].1, self.pre[c].1];
+            let flat = self.face_colors_and_offset(&mut win, provoking, front);
+            self.raster
+                .triangle(self.fb, self.state, win.each_ref(), flat);
             return;
         }
         // Clipping: as fill_triangle does it.
@@ -420,9 +431,19 @@ impl Sink<'_> {
         provoking: &ClipVertex,
     ) -> Option<Option<[f32; 4]>> {
         let front = self.facing(win)?;
+        Some(self.face_colors_and_offset(win, provoking, front))
+    }
+
+    /// [`Sink::face_and_offset`] of a filled polygon that faces `front`.
+    fn face_colors_and_offset(
+        &self,
+        win: &mut [WinVertex],
+        provoking: &ClipVertex,
+        front: bool,
+    ) -> Option<[f32; 4]> {
         let flat = self.vp.face_colors(win, provoking, front);
         self.offset(win, GL_FILL);
-        Some(flat)
+        flat
     }
 
     /// A filled triangle after clipping (`clipped`: cut into the convex polygon

@@ -252,21 +252,6 @@ impl Output<'_> {
         }
     }
 
-    /// `triangle` with the vertices given over, so the rasterizer queues them without
-    /// another copy.
-    pub fn triangle_owned(
-        &mut self,
-        fb: &mut Framebuffer,
-        state: &Arc<DrawState>,
-        v: [WinVertex; 3],
-        flat: Option<[f32; 4]>,
-    ) {
-        match self {
-            Output::Render(r) => r.triangle_owned(fb, state, v, flat),
-            _ => self.triangle(fb, state, v.each_ref(), flat),
-        }
-    }
-
     pub fn line(
         &mut self,
         fb: &mut Framebuffer,
