@@ -336,18 +336,6 @@ impl<'a> Corner<'a> {
     }
 }
 
-impl<'a> From<&'a WinVertex> for Corner<'a> {
-    fn from(v: &'a WinVertex) -> Corner<'a> {
-        Corner {
-            x: v.x,
-            y: v.y,
-            z: v.z,
-            inv_w: v.inv_w,
-            attr: &v.attr,
-        }
-    }
-}
-
 pub struct Triangle {
     pub bbox: [i32; 4],
     /// Edge k is opposite vertex k: E_k(P) = a·Px + b·Py + c, P in fixed point.
