@@ -145,4 +145,22 @@ pub mod x86 {
         // SAFETY: `a` is 32 writable bytes; storeu has no alignment requirement.
         unsafe { _mm256_storeu_si256(a.as_mut_ptr().cast(), v) }
     }
+
+    /// The texels `table[k]` of the eight indices `idx` as little-endian u32s, each
+    /// index clamped to the last texel (an empty table gives zeros): one gather.
+    ///
+    /// # Safety
+    /// Callable where AVX2 is enabled (an AVX2 kernel); nothing else is required.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn gather_texels(table: &[[u8; 4]], idx: __m256i) -> __m256i {
+        let Some(last) = table.len().checked_sub(1) else {
+            return _mm256_setzero_si256();
+        };
+        let last = _mm256_set1_epi32(last.min(i32::MAX as usize) as i32);
+        let k = _mm256_min_epu32(idx, last);
+        // SAFETY: every index of `k` is at most `last` < table.len() (and below 2^31,
+        // so positive as the gather's signed indices), each texel 4 readable bytes.
+        unsafe { _mm256_i32gather_epi32::<4>(table.as_ptr().cast(), k) }
+    }
 }

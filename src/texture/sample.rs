@@ -794,6 +794,9 @@ pub struct FastLevel<'a> {
     w: i32,
     h: i32,
     tx: &'a [[u8; 4]],
+    /// The image's base format: which of the stored channels (expanded as table 3.21,
+    /// `store_color`) are copies or constants, which the AVX2 kernel then filters once.
+    base: BaseFormat,
 }
 
 /// What [`Sampler::sample`] does at one λ on the fast path, decided once per triangle.
@@ -930,6 +933,7 @@ fn fast_level(lv: &Level) -> Option<FastLevel<'_>> {
         w: lv.w.max(1),
         h: lv.h.max(1),
         tx,
+        base: lv.img.base,
     })
 }
 

@@ -9,13 +9,15 @@
 //!   both are exact, and they differ only in the sign of a zero, which the following
 //!   subtraction of ½ removes;
 //! - the clamps and the REPEAT wrap as integer min/max and masks;
-//! - the four texels of each fragment loaded one by one (the gather instruction is
-//!   no faster on the machines measured), their channels blended in f32 lanes.
+//! - the four texels of each fragment gathered (indices clamped into the level, where
+//!   the wraps already keep them), their channels blended in f32 lanes, only those
+//!   the base format does not make copies or constants (`Channels`);
+//! - the channels transposed into the fragments' RGBA by shuffles, not lane by lane.
 
 use std::arch::x86_64::*;
 
 use super::FastLevel;
-use crate::simd::x86::{load_epi32, load_ps, store_epi32, store_ps};
+use crate::simd::x86::{gather_texels, load_ps, store_ps};
 
 /// One axis of the bilinear footprint for 8 coordinates (finite): the texel indices
 /// i0, i1 and the weight α of `fast_linear` with REPEAT (`repeat`) or CLAMP_TO_EDGE.
@@ -59,67 +61,171 @@ fn axis<const REPEAT: bool>(s: __m256, n: i32) -> (__m256i, __m256i, __m256) {
     }
 }
 
+/// Which channels of a level's texels [`linear_level`] filters, by the base format's
+/// expansion (table 3.21, `store_color`): a channel stored as a copy of another filters
+/// to the same bits, and one stored as a constant c (255 alpha, 0 colour) filters to
+/// c·(1/255) whatever the weights (c + α·(c − c) = c, the weights being finite), so
+/// each is computed once.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Channels {
+    /// RGBA: all four.
+    Rgba,
+    /// RGB, RED, RG: alpha 1.
+    Opaque,
+    /// LUMINANCE (L, L, L, 1).
+    Luminance,
+    /// LUMINANCE_ALPHA (L, L, L, A).
+    LuminanceAlpha,
+    /// INTENSITY (I, I, I, I).
+    Intensity,
+    /// ALPHA (0, 0, 0, A).
+    Alpha,
+}
+
 /// `out[i]` = the LINEAR texel of level `l` at (s[i], t[i]) with REPEAT (`RS`, `RT`)
 /// or CLAMP_TO_EDGE along each axis: what `level_span::<true, RS, RT>` sets, without
 /// 8-bit weights. Non-finite coordinates count as 0, as there.
 #[target_feature(enable = "avx2")]
 pub(super) fn linear_level<const RS: bool, const RT: bool>(
+    args: (&FastLevel<'_>, &[f32], &[f32], &mut [[f32; 4]]),
+) {
+    use super::BaseFormat as B;
+    let c = match args.0.base {
+        B::Luminance => Channels::Luminance,
+        B::LuminanceAlpha => Channels::LuminanceAlpha,
+        B::Intensity => Channels::Intensity,
+        B::Alpha => Channels::Alpha,
+        B::Rgb | B::Red | B::Rg => Channels::Opaque,
+        B::Rgba | B::DepthComponent => Channels::Rgba,
+    };
+    // The channel set as a constant of each loop, so none branches on it.
+    match c {
+        Channels::Rgba => level::<RS, RT, 0>(args),
+        Channels::Opaque => level::<RS, RT, 1>(args),
+        Channels::Luminance => level::<RS, RT, 2>(args),
+        Channels::LuminanceAlpha => level::<RS, RT, 3>(args),
+        Channels::Intensity => level::<RS, RT, 4>(args),
+        Channels::Alpha => level::<RS, RT, 5>(args),
+    }
+}
+
+/// [`linear_level`] for the channel set `C` (a [`Channels`] as its index): eight
+/// fragments a step, the coordinates loaded as vectors (a tail padded with zeros,
+/// whose lanes are not stored), the texels gathered, the channels filtered as f32
+/// lanes and transposed into the fragments' RGBA by shuffles.
+#[inline]
+#[target_feature(enable = "avx2")]
+fn level<const RS: bool, const RT: bool, const C: u8>(
     (l, s, t, out): (&FastLevel<'_>, &[f32], &[f32], &mut [[f32; 4]]),
 ) {
     const INV: f32 = 1.0 / 255.0;
     let n = out.len().min(s.len()).min(t.len());
     let (w, h, tx) = (l.w.max(1), l.h.max(1), l.tx);
-    let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
-    let texel = |k: u32| tx.get(k as usize).map_or(0, |p| u32::from_le_bytes(*p));
     let wv = _mm256_set1_epi32(w);
     let byte = _mm256_set1_epi32(0xff);
+    // fin(): the finite lanes kept, the others +0 (|v| < ∞ is false for NaN and ±∞).
+    let abs = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fff_ffff));
+    let inf = _mm256_set1_ps(f32::INFINITY);
+    let fin = |v: __m256| _mm256_and_ps(v, _mm256_cmp_ps::<_CMP_LT_OQ>(_mm256_and_ps(v, abs), inf));
+    // The filter of one channel (the texels' byte at `shift`), as `bilerp`.
+    let filter = |texels: &[__m256i; 4], shift: i32, a: __m256, b: __m256| {
+        let sh = _mm_cvtsi32_si128(shift);
+        let channel =
+            |v: __m256i| _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(v, sh), byte));
+        let [t00, t10, t01, t11] = texels.map(channel);
+        let r0 = _mm256_add_ps(t00, _mm256_mul_ps(a, _mm256_sub_ps(t10, t00)));
+        let r1 = _mm256_add_ps(t01, _mm256_mul_ps(a, _mm256_sub_ps(t11, t01)));
+        let v = _mm256_add_ps(r0, _mm256_mul_ps(b, _mm256_sub_ps(r1, r0)));
+        _mm256_mul_ps(v, _mm256_set1_ps(INV))
+    };
+    // A constant channel c filtered: c·(1/255).
+    let one = _mm256_mul_ps(_mm256_set1_ps(255.0), _mm256_set1_ps(INV));
+    let zero = _mm256_setzero_ps();
     for c0 in (0..n).step_by(8) {
         let m = (n - c0).min(8);
-        let (mut sv, mut tv) = ([0.0f32; 8], [0.0f32; 8]);
-        for i in 0..m {
-            sv[i] = fin(s[c0 + i]);
-            tv[i] = fin(t[c0 + i]);
-        }
-        let (i0, i1, a) = axis::<RS>(load_ps(&sv), w);
-        let (j0, j1, b) = axis::<RT>(load_ps(&tv), h);
+        let (sv, tv) = match (s[c0..].first_chunk::<8>(), t[c0..].first_chunk::<8>()) {
+            (Some(s8), Some(t8)) if m == 8 => (load_ps(s8), load_ps(t8)),
+            _ => {
+                let (mut sv, mut tv) = ([0.0f32; 8], [0.0f32; 8]);
+                sv[..m].copy_from_slice(&s[c0..c0 + m]);
+                tv[..m].copy_from_slice(&t[c0..c0 + m]);
+                (load_ps(&sv), load_ps(&tv))
+            }
+        };
+        let (i0, i1, a) = axis::<RS>(fin(sv), w);
+        let (j0, j1, b) = axis::<RT>(fin(tv), h);
         let (row0, row1) = (_mm256_mullo_epi32(j0, wv), _mm256_mullo_epi32(j1, wv));
-        // The four corners' addresses, then their texels, lane by lane.
-        let corners = [
+        // The four corners' addresses (inside the level: the wraps clamp), their texels.
+        let texels = [
             _mm256_add_epi32(row0, i0),
             _mm256_add_epi32(row0, i1),
             _mm256_add_epi32(row1, i0),
             _mm256_add_epi32(row1, i1),
-        ];
-        let mut texels = [_mm256_setzero_si256(); 4];
-        for (v, k) in texels.iter_mut().zip(corners) {
-            let mut addr = [0u32; 8];
-            store_epi32(&mut addr, k);
-            let mut px = [0u32; 8];
-            for i in 0..m {
-                px[i] = texel(addr[i]);
+        ]
+        .map(|k| gather_texels(tx, k));
+        let ch = |shift: i32| filter(&texels, shift, a, b);
+        let [r, g, bl, al] = match C {
+            0 => [ch(0), ch(8), ch(16), ch(24)],
+            1 => [ch(0), ch(8), ch(16), one],
+            2 => {
+                let l = ch(0);
+                [l, l, l, one]
             }
-            *v = load_epi32(&px);
-        }
-        let mut rgba = [[0.0f32; 8]; 4];
-        for (ch, o) in rgba.iter_mut().enumerate() {
-            let shift = _mm_cvtsi32_si128(8 * ch as i32);
-            let channel =
-                |v: __m256i| _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(v, shift), byte));
-            let [t00, t10, t01, t11] = texels.map(channel);
-            let r0 = _mm256_add_ps(t00, _mm256_mul_ps(a, _mm256_sub_ps(t10, t00)));
-            let r1 = _mm256_add_ps(t01, _mm256_mul_ps(a, _mm256_sub_ps(t11, t01)));
-            let v = _mm256_add_ps(r0, _mm256_mul_ps(b, _mm256_sub_ps(r1, r0)));
-            store_ps(o, _mm256_mul_ps(v, _mm256_set1_ps(INV)));
-        }
-        for (i, o) in out[c0..c0 + m].iter_mut().enumerate() {
-            *o = [rgba[0][i], rgba[1][i], rgba[2][i], rgba[3][i]];
+            3 => {
+                let l = ch(0);
+                [l, l, l, ch(24)]
+            }
+            4 => {
+                let i = ch(0);
+                [i, i, i, i]
+            }
+            _ => [zero, zero, zero, ch(24)],
+        };
+        // 4 × 8 channels to 8 × RGBA.
+        let (rg_lo, rg_hi) = (_mm256_unpacklo_ps(r, g), _mm256_unpackhi_ps(r, g));
+        let (ba_lo, ba_hi) = (_mm256_unpacklo_ps(bl, al), _mm256_unpackhi_ps(bl, al));
+        let p0 = _mm256_shuffle_ps::<0x44>(rg_lo, ba_lo);
+        let p1 = _mm256_shuffle_ps::<0xee>(rg_lo, ba_lo);
+        let p2 = _mm256_shuffle_ps::<0x44>(rg_hi, ba_hi);
+        let p3 = _mm256_shuffle_ps::<0xee>(rg_hi, ba_hi);
+        let px = [
+            _mm256_permute2f128_ps::<0x20>(p0, p1),
+            _mm256_permute2f128_ps::<0x20>(p2, p3),
+            _mm256_permute2f128_ps::<0x31>(p0, p1),
+            _mm256_permute2f128_ps::<0x31>(p2, p3),
+        ];
+        let dst = out[c0..c0 + m].as_flattened_mut();
+        if let Some(dst) = dst.first_chunk_mut::<32>() {
+            for (d, v) in dst.chunks_exact_mut(8).zip(px) {
+                if let Ok(d) = <&mut [f32; 8]>::try_from(d) {
+                    store_ps(d, v);
+                }
+            }
+        } else {
+            let mut tmp = [[0.0f32; 8]; 4];
+            for (d, v) in tmp.iter_mut().zip(px) {
+                store_ps(d, v);
+            }
+            dst.copy_from_slice(&tmp.as_flattened()[..4 * m]);
         }
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::super::{FastLevel, linear_level_scalar};
+    use super::super::{BaseFormat as B, FastLevel, linear_level_scalar};
+
+    /// Every colour base format, each a channel set of the kernel.
+    const BASES: [B; 8] = [
+        B::Alpha,
+        B::Luminance,
+        B::LuminanceAlpha,
+        B::Intensity,
+        B::Rgb,
+        B::Red,
+        B::Rg,
+        B::Rgba,
+    ];
 
     /// Coordinates where the scalar path's roundings differ from plain formulas: texel
     /// centres and edges, ±0, just below integers, large and non-finite values.
@@ -156,8 +262,9 @@ mod tests {
             .collect()
     }
 
-    /// The AVX2 kernel sets the bits `level_span` sets, for every wrap pair, level
-    /// sizes from 1 texel on (powers of two and not), and span lengths 1..=64.
+    /// The AVX2 kernel sets the bits `level_span` sets, for every base format's texels,
+    /// every wrap pair, level sizes from 1 texel on (powers of two and not), and span
+    /// lengths 1..=64.
     #[test]
     fn kernel_matches_the_scalar_level() {
         if crate::simd::level() != crate::simd::Level::Avx2 {
@@ -175,18 +282,35 @@ mod tests {
             (64, 32),
             (7, 64),
         ] {
-            let tx: Vec<[u8; 4]> = (0..w * h)
-                .map(|i| {
-                    let v = (i as u32).wrapping_mul(2654435761);
-                    v.to_le_bytes()
-                })
-                .collect();
-            let l = FastLevel { w, h, tx: &tx };
-            for n in [1usize, 5, 8, 13, 64] {
-                for round in 0..20 {
-                    let s = coords(&mut seed, n, w);
-                    let t = coords(&mut seed, n, h);
-                    macro_rules! check {
+            for base in BASES {
+                // Texels as `store_color` expands each base format (the kernel's copies
+                // and constants rely on it).
+                let tx: Vec<[u8; 4]> = (0..w * h)
+                    .map(|i| {
+                        let [r, g, b, a] = (i as u32).wrapping_mul(2654435761).to_le_bytes();
+                        match base {
+                            B::Alpha => [0, 0, 0, a],
+                            B::Luminance => [r, r, r, 255],
+                            B::LuminanceAlpha => [r, r, r, a],
+                            B::Intensity => [r, r, r, r],
+                            B::Rgb => [r, g, b, 255],
+                            B::Red => [r, 0, 0, 255],
+                            B::Rg => [r, g, 0, 255],
+                            B::Rgba | B::DepthComponent => [r, g, b, a],
+                        }
+                    })
+                    .collect();
+                let l = FastLevel {
+                    w,
+                    h,
+                    tx: &tx,
+                    base,
+                };
+                for n in [1usize, 5, 8, 13, 64] {
+                    for round in 0..20 {
+                        let s = coords(&mut seed, n, w);
+                        let t = coords(&mut seed, n, h);
+                        macro_rules! check {
                         ($rs:literal, $rt:literal) => {{
                             let mut want = vec![[0.0f32; 4]; n];
                             let mut got = vec![[0.0f32; 4]; n];
@@ -200,7 +324,7 @@ mod tests {
                                 assert_eq!(
                                     want[i].map(f32::to_bits),
                                     got[i].map(f32::to_bits),
-                                    "{w}x{h} n {n} round {round} wraps {} {} at ({}, {})",
+                                    "{base:?} {w}x{h} n {n} round {round} wraps {} {} at ({}, {})",
                                     $rs,
                                     $rt,
                                     s[i],
@@ -209,10 +333,11 @@ mod tests {
                             }
                         }};
                     }
-                    check!(false, false);
-                    check!(false, true);
-                    check!(true, false);
-                    check!(true, true);
+                        check!(false, false);
+                        check!(false, true);
+                        check!(true, false);
+                        check!(true, true);
+                    }
                 }
             }
         }
