@@ -334,8 +334,11 @@ impl FragmentOps {
     pub fn process_span(&self, tile: &mut TileMut<'_>, o: usize, z: &[u32], color: &[[f32; 4]]) {
         let n = z.len().min(color.len()).min(TILE);
         let mut src = [[0.0f32; 4]; TILE];
-        for (s, c) in src[..n].iter_mut().zip(color) {
-            *s = c.map(|v| v.clamp(0.0, 1.0));
+        // The clamp as one run of channels: fragment by fragment LLVM clamped a
+        // 4-lane vector at a time with a load and store around each.
+        let channels = src[..n].as_flattened_mut().iter_mut();
+        for (s, c) in channels.zip(color[..n].as_flattened()) {
+            *s = c.clamp(0.0, 1.0);
         }
         let mut alive = [true; TILE];
         if self.alpha_test.is_some() {
