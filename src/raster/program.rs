@@ -750,6 +750,9 @@ impl Triangle {
                         let inv = f.inv[i];
                         f.color[i] = at(i).map(|v| v * inv);
                     }
+                } else if is_constant_plane(a0, d1, d2, &f.l1[..n], &f.l2[..n]) {
+                    // One colour at every vertex under SMOOTH (glColor once a quad).
+                    f.color[..n].fill(a0);
                 } else {
                     // 1/w is 1: the product would be the value itself.
                     for i in 0..n {
@@ -821,6 +824,19 @@ impl Triangle {
 #[inline(always)]
 fn color_at(a0: [f32; 4], d1: [f32; 4], d2: [f32; 4], l1: f32, l2: f32) -> [f32; 4] {
     std::array::from_fn(|k| a0[k] + l1 * d1[k] + l2 * d2[k])
+}
+
+/// Whether [`color_at`] is `a0` at every (l1[i], l2[i]): the plane has no slope, a0 is
+/// finite and not −0, and every barycentric finite. Then λ1·d1 and λ2·d2 are zeros,
+/// and adding a zero to a non-zero value, or to +0, leaves it (only −0 + +0 is +0).
+#[inline(always)]
+fn is_constant_plane(a0: [f32; 4], d1: [f32; 4], d2: [f32; 4], l1: &[f32], l2: &[f32]) -> bool {
+    d1 == [0.0; 4]
+        && d2 == [0.0; 4]
+        && a0
+            .iter()
+            .all(|v| v.is_finite() && v.to_bits() != (-0.0f32).to_bits())
+        && l1.iter().chain(l2).fold(true, |ok, v| ok & v.is_finite())
 }
 
 /// [`color_at`] and `to_unorm8` of a span with no 1/w, a channel at a time over the
@@ -1513,6 +1529,41 @@ mod tests {
             let want = color_at(a0, d1, d2, l1[i], l2[i]).map(to_unorm8);
             assert_eq!(got[i], want, "{i}");
         }
+    }
+
+    /// Where `is_constant_plane` holds, `color_at` gives a0's bits at every fragment
+    /// (barycentrics of either sign, zero slopes of either sign); it refuses −0, NaN
+    /// and non-finite barycentrics, where the sum could differ.
+    #[test]
+    fn constant_plane_is_color_at() {
+        let l: Vec<f32> = (0..TILE).map(|i| (i as f32 - 20.0) / 7.0).collect();
+        let l2: Vec<f32> = l.iter().map(|v| -v * 3.0).collect();
+        for a0 in [[1.0f32, 0.0, 0.25, 1e-40], [0.5, 0.5, 0.5, 0.2]] {
+            for (d1, d2) in [([0.0; 4], [-0.0; 4]), ([-0.0; 4], [0.0; 4])] {
+                assert!(is_constant_plane(a0, d1, d2, &l, &l2));
+                for i in 0..TILE {
+                    let c = color_at(a0, d1, d2, l[i], l2[i]);
+                    assert_eq!(c.map(f32::to_bits), a0.map(f32::to_bits), "{i}");
+                }
+            }
+        }
+        let z = [0.0; 4];
+        assert!(!is_constant_plane([-0.0, 0.0, 0.0, 1.0], z, z, &l, &l2));
+        assert!(!is_constant_plane([f32::NAN, 0.0, 0.0, 1.0], z, z, &l, &l2));
+        assert!(!is_constant_plane(
+            [0.5; 4],
+            [0.0, 0.1, 0.0, 0.0],
+            z,
+            &l,
+            &l2
+        ));
+        assert!(!is_constant_plane(
+            [0.5; 4],
+            z,
+            z,
+            &[1.0, f32::INFINITY],
+            &[0.0, 0.0]
+        ));
     }
 
     #[test]
