@@ -1176,15 +1176,7 @@ impl<'a> FastPick<'a> {
         out: &mut [[f32; 4]],
     ) {
         if LINEAR && !self.fixed {
-            linear_span::<RS, RT>(&self.first, s, t, out);
-            if let Some((l2, fr)) = &self.second {
-                let mut tmp = [[0.0f32; 4]; SPAN];
-                let tmp = &mut tmp[..out.len().min(SPAN)];
-                linear_span::<RS, RT>(l2, s, t, tmp);
-                for (o, t2) in out.iter_mut().zip(tmp.iter()) {
-                    *o = mix_levels(*o, *t2, *fr);
-                }
-            }
+            linear_span::<RS, RT>((&self.first, self.second.as_ref(), s, t, out));
             return;
         }
         let set = |o: &mut [f32; 4], c: [f32; 4]| *o = c;
@@ -1240,32 +1232,42 @@ fn mix_levels(t1: [f32; 4], t2: [f32; 4], fr: f32) -> [f32; 4] {
 /// The most fragments [`FastPick::sample_span`] takes at once (a tile's row).
 const SPAN: usize = crate::framebuffer::TILE;
 
+/// [`linear_span`]'s arguments: the first level, the second with its weight (LINEAR
+/// mipmap filters), s, t and the texels out.
+type LinearArgs<'a, 'b> = (
+    &'a FastLevel<'b>,
+    Option<&'a (FastLevel<'b>, f32)>,
+    &'a [f32],
+    &'a [f32],
+    &'a mut [[f32; 4]],
+);
+
 /// LINEAR filtering of level `l` at (s[i], t[i]) into `out[i]` (REPEAT or CLAMP_TO_EDGE
-/// by `RS`, `RT`; full-precision weights): [`linear8::linear_level`] at the AVX2 level,
-/// else [`level_span`]. The two give the same bits.
+/// by `RS`, `RT`; full-precision weights), mixed with the second level's by its weight
+/// where there is one: [`linear8::linear_level`] at the AVX2 level, else
+/// [`linear_level_scalar`]. The two give the same bits.
 #[inline(always)]
-fn linear_span<const RS: bool, const RT: bool>(
-    l: &FastLevel<'_>,
-    s: &[f32],
-    t: &[f32],
-    out: &mut [[f32; 4]],
-) {
+fn linear_span<const RS: bool, const RT: bool>(args: LinearArgs<'_, '_>) {
     #[cfg(target_arch = "x86_64")]
     crate::simd::dispatch(
-        (l, s, t, out),
+        args,
         linear_level_scalar::<RS, RT>,
         linear8::linear_level::<RS, RT>,
     );
     #[cfg(not(target_arch = "x86_64"))]
-    linear_level_scalar::<RS, RT>((l, s, t, out));
+    linear_level_scalar::<RS, RT>(args);
 }
 
-/// [`linear_span`] without explicit SIMD: [`level_span`]'s LINEAR filter.
-fn linear_level_scalar<const RS: bool, const RT: bool>(
-    (l, s, t, out): (&FastLevel<'_>, &[f32], &[f32], &mut [[f32; 4]]),
-) {
+/// [`linear_span`] without explicit SIMD: [`level_span`]'s LINEAR filter of the first
+/// level, the second's blended in as it is fetched.
+fn linear_level_scalar<const RS: bool, const RT: bool>((l, second, s, t, out): LinearArgs<'_, '_>) {
     let set = |o: &mut [f32; 4], c: [f32; 4]| *o = c;
     level_span::<true, RS, RT>(l, false, s, t, out, set);
+    if let Some((l2, fr)) = second {
+        let fr = *fr;
+        let blend = |o: &mut [f32; 4], t2: [f32; 4]| *o = mix_levels(*o, t2, fr);
+        level_span::<true, RS, RT>(l2, false, s, t, out, blend);
+    }
 }
 
 /// One level of [`FastPick::sample_span`]: `then(&mut out[i], texel)` with

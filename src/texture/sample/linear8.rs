@@ -16,7 +16,7 @@
 
 use std::arch::x86_64::*;
 
-use super::FastLevel;
+use super::{FastLevel, LinearArgs};
 use crate::simd::x86::{gather_texels, load_ps, store_ps};
 
 /// One axis of the bilinear footprint for 8 coordinates (finite): the texel indices
@@ -83,12 +83,11 @@ enum Channels {
 }
 
 /// `out[i]` = the LINEAR texel of level `l` at (s[i], t[i]) with REPEAT (`RS`, `RT`)
-/// or CLAMP_TO_EDGE along each axis: what `level_span::<true, RS, RT>` sets, without
-/// 8-bit weights. Non-finite coordinates count as 0, as there.
+/// or CLAMP_TO_EDGE along each axis, blended with the second level's by its weight
+/// (`mix_levels`) where there is one: what `linear_level_scalar` sets, without 8-bit
+/// weights. Non-finite coordinates count as 0, as there.
 #[target_feature(enable = "avx2")]
-pub(super) fn linear_level<const RS: bool, const RT: bool>(
-    args: (&FastLevel<'_>, &[f32], &[f32], &mut [[f32; 4]]),
-) {
+pub(super) fn linear_level<const RS: bool, const RT: bool>(args: LinearArgs<'_, '_>) {
     use super::BaseFormat as B;
     let c = match args.0.base {
         B::Luminance => Channels::Luminance,
@@ -97,6 +96,12 @@ pub(super) fn linear_level<const RS: bool, const RT: bool>(
         B::Alpha => Channels::Alpha,
         B::Rgb | B::Red | B::Rg => Channels::Opaque,
         B::Rgba | B::DepthComponent => Channels::Rgba,
+    };
+    // The second level of a complete texture has the first's format; were it another,
+    // every channel is filtered.
+    let c = match args.1 {
+        Some((l2, _)) if l2.base != args.0.base => Channels::Rgba,
+        _ => c,
     };
     // The channel set as a constant of each loop, so none branches on it.
     match c {
@@ -109,26 +114,32 @@ pub(super) fn linear_level<const RS: bool, const RT: bool>(
     }
 }
 
-/// [`linear_level`] for the channel set `C` (a [`Channels`] as its index): eight
-/// fragments a step, the coordinates loaded as vectors (a tail padded with zeros,
-/// whose lanes are not stored), the texels gathered, the channels filtered as f32
-/// lanes and transposed into the fragments' RGBA by shuffles.
+/// The filtered channels R, G, B, A of level `l` at eight finite coordinates, for the
+/// channel set `C` (a [`Channels`] as its index): the four corners' texels gathered,
+/// each channel the base format does not fix blended as `bilerp` does.
 #[inline]
 #[target_feature(enable = "avx2")]
-fn level<const RS: bool, const RT: bool, const C: u8>(
-    (l, s, t, out): (&FastLevel<'_>, &[f32], &[f32], &mut [[f32; 4]]),
-) {
+fn filtered<const RS: bool, const RT: bool, const C: u8>(
+    l: &FastLevel<'_>,
+    sv: __m256,
+    tv: __m256,
+) -> [__m256; 4] {
     const INV: f32 = 1.0 / 255.0;
-    let n = out.len().min(s.len()).min(t.len());
     let (w, h, tx) = (l.w.max(1), l.h.max(1), l.tx);
-    let wv = _mm256_set1_epi32(w);
     let byte = _mm256_set1_epi32(0xff);
-    // fin(): the finite lanes kept, the others +0 (|v| < ∞ is false for NaN and ±∞).
-    let abs = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fff_ffff));
-    let inf = _mm256_set1_ps(f32::INFINITY);
-    let fin = |v: __m256| _mm256_and_ps(v, _mm256_cmp_ps::<_CMP_LT_OQ>(_mm256_and_ps(v, abs), inf));
-    // The filter of one channel (the texels' byte at `shift`), as `bilerp`.
-    let filter = |texels: &[__m256i; 4], shift: i32, a: __m256, b: __m256| {
+    let (i0, i1, a) = axis::<RS>(sv, w);
+    let (j0, j1, b) = axis::<RT>(tv, h);
+    let wv = _mm256_set1_epi32(w);
+    let (row0, row1) = (_mm256_mullo_epi32(j0, wv), _mm256_mullo_epi32(j1, wv));
+    // The four corners' addresses (inside the level: the wraps clamp), their texels.
+    let texels = [
+        _mm256_add_epi32(row0, i0),
+        _mm256_add_epi32(row0, i1),
+        _mm256_add_epi32(row1, i0),
+        _mm256_add_epi32(row1, i1),
+    ]
+    .map(|k| gather_texels(tx, k));
+    let ch = |shift: i32| {
         let sh = _mm_cvtsi32_si128(shift);
         let channel =
             |v: __m256i| _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(v, sh), byte));
@@ -141,6 +152,37 @@ fn level<const RS: bool, const RT: bool, const C: u8>(
     // A constant channel c filtered: c·(1/255).
     let one = _mm256_mul_ps(_mm256_set1_ps(255.0), _mm256_set1_ps(INV));
     let zero = _mm256_setzero_ps();
+    match C {
+        0 => [ch(0), ch(8), ch(16), ch(24)],
+        1 => [ch(0), ch(8), ch(16), one],
+        2 => {
+            let l = ch(0);
+            [l, l, l, one]
+        }
+        3 => {
+            let l = ch(0);
+            [l, l, l, ch(24)]
+        }
+        4 => {
+            let i = ch(0);
+            [i, i, i, i]
+        }
+        _ => [zero, zero, zero, ch(24)],
+    }
+}
+
+/// [`linear_level`] for the channel set `C`: eight fragments a step, the coordinates
+/// loaded as vectors (a tail padded with zeros, whose lanes are not stored), each
+/// level [`filtered`], the two levels mixed in registers, and the channels
+/// transposed into the fragments' RGBA by shuffles.
+#[inline]
+#[target_feature(enable = "avx2")]
+fn level<const RS: bool, const RT: bool, const C: u8>((l, second, s, t, out): LinearArgs<'_, '_>) {
+    let n = out.len().min(s.len()).min(t.len());
+    // fin(): the finite lanes kept, the others +0 (|v| < ∞ is false for NaN and ±∞).
+    let abs = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fff_ffff));
+    let inf = _mm256_set1_ps(f32::INFINITY);
+    let fin = |v: __m256| _mm256_and_ps(v, _mm256_cmp_ps::<_CMP_LT_OQ>(_mm256_and_ps(v, abs), inf));
     for c0 in (0..n).step_by(8) {
         let m = (n - c0).min(8);
         let (sv, tv) = match (s[c0..].first_chunk::<8>(), t[c0..].first_chunk::<8>()) {
@@ -152,35 +194,17 @@ fn level<const RS: bool, const RT: bool, const C: u8>(
                 (load_ps(&sv), load_ps(&tv))
             }
         };
-        let (i0, i1, a) = axis::<RS>(fin(sv), w);
-        let (j0, j1, b) = axis::<RT>(fin(tv), h);
-        let (row0, row1) = (_mm256_mullo_epi32(j0, wv), _mm256_mullo_epi32(j1, wv));
-        // The four corners' addresses (inside the level: the wraps clamp), their texels.
-        let texels = [
-            _mm256_add_epi32(row0, i0),
-            _mm256_add_epi32(row0, i1),
-            _mm256_add_epi32(row1, i0),
-            _mm256_add_epi32(row1, i1),
-        ]
-        .map(|k| gather_texels(tx, k));
-        let ch = |shift: i32| filter(&texels, shift, a, b);
-        let [r, g, bl, al] = match C {
-            0 => [ch(0), ch(8), ch(16), ch(24)],
-            1 => [ch(0), ch(8), ch(16), one],
-            2 => {
-                let l = ch(0);
-                [l, l, l, one]
+        let (sv, tv) = (fin(sv), fin(tv));
+        let mut rgba = filtered::<RS, RT, C>(l, sv, tv);
+        if let Some((l2, fr)) = second {
+            // mix_levels: (1 − fr)·τ1 + fr·τ2.
+            let t2 = filtered::<RS, RT, C>(l2, sv, tv);
+            let (k1, k2) = (_mm256_set1_ps(1.0 - *fr), _mm256_set1_ps(*fr));
+            for (c, t2) in rgba.iter_mut().zip(t2) {
+                *c = _mm256_add_ps(_mm256_mul_ps(k1, *c), _mm256_mul_ps(k2, t2));
             }
-            3 => {
-                let l = ch(0);
-                [l, l, l, ch(24)]
-            }
-            4 => {
-                let i = ch(0);
-                [i, i, i, i]
-            }
-            _ => [zero, zero, zero, ch(24)],
-        };
+        }
+        let [r, g, bl, al] = rgba;
         // 4 × 8 channels to 8 × RGBA.
         let (rg_lo, rg_hi) = (_mm256_unpacklo_ps(r, g), _mm256_unpackhi_ps(r, g));
         let (ba_lo, ba_hi) = (_mm256_unpacklo_ps(bl, al), _mm256_unpackhi_ps(bl, al));
@@ -285,38 +309,58 @@ mod tests {
             for base in BASES {
                 // Texels as `store_color` expands each base format (the kernel's copies
                 // and constants rely on it).
-                let tx: Vec<[u8; 4]> = (0..w * h)
-                    .map(|i| {
-                        let [r, g, b, a] = (i as u32).wrapping_mul(2654435761).to_le_bytes();
-                        match base {
-                            B::Alpha => [0, 0, 0, a],
-                            B::Luminance => [r, r, r, 255],
-                            B::LuminanceAlpha => [r, r, r, a],
-                            B::Intensity => [r, r, r, r],
-                            B::Rgb => [r, g, b, 255],
-                            B::Red => [r, 0, 0, 255],
-                            B::Rg => [r, g, 0, 255],
-                            B::Rgba | B::DepthComponent => [r, g, b, a],
-                        }
-                    })
-                    .collect();
+                let texels = |w: i32, h: i32, k: u32| -> Vec<[u8; 4]> {
+                    (0..w * h)
+                        .map(|i| {
+                            let v = (i as u32 ^ k).wrapping_mul(2654435761);
+                            let [r, g, b, a] = v.to_le_bytes();
+                            match base {
+                                B::Alpha => [0, 0, 0, a],
+                                B::Luminance => [r, r, r, 255],
+                                B::LuminanceAlpha => [r, r, r, a],
+                                B::Intensity => [r, r, r, r],
+                                B::Rgb => [r, g, b, 255],
+                                B::Red => [r, 0, 0, 255],
+                                B::Rg => [r, g, 0, 255],
+                                B::Rgba | B::DepthComponent => [r, g, b, a],
+                            }
+                        })
+                        .collect()
+                };
+                let tx = texels(w, h, 0);
+                let (w2, h2) = ((w / 2).max(1), (h / 2).max(1));
+                let tx2 = texels(w2, h2, 0x5bd1);
                 let l = FastLevel {
                     w,
                     h,
                     tx: &tx,
                     base,
                 };
-                for n in [1usize, 5, 8, 13, 64] {
-                    for round in 0..20 {
-                        let s = coords(&mut seed, n, w);
-                        let t = coords(&mut seed, n, h);
-                        macro_rules! check {
+                let l2 = FastLevel {
+                    w: w2,
+                    h: h2,
+                    tx: &tx2,
+                    base,
+                };
+                // One level, and a LINEAR mipmap filter's two at weights from 0 to nearly 1.
+                for second in [
+                    None,
+                    Some((l2, 0.0f32)),
+                    Some((l2, 0.3)),
+                    Some((l2, 0.99999994)),
+                ] {
+                    let second = second.as_ref();
+                    for n in [1usize, 5, 8, 13, 64] {
+                        for round in 0..20 {
+                            let s = coords(&mut seed, n, w);
+                            let t = coords(&mut seed, n, h);
+                            macro_rules! check {
                         ($rs:literal, $rt:literal) => {{
                             let mut want = vec![[0.0f32; 4]; n];
                             let mut got = vec![[0.0f32; 4]; n];
-                            linear_level_scalar::<$rs, $rt>((&l, &s, &t, &mut want));
+                            linear_level_scalar::<$rs, $rt>((&l, second, &s, &t, &mut want));
                             crate::simd::dispatch(
-                                (&l, &s[..], &t[..], &mut got[..]),
+                                (&l, second, &s[..], &t[..], &mut got[..]),
                                 linear_level_scalar::<$rs, $rt>,
                                 super::linear_level::<$rs, $rt>,
                             );
@@ -324,7 +368,8 @@ mod tests {
                                 assert_eq!(
                                     want[i].map(f32::to_bits),
                                     got[i].map(f32::to_bits),
-                                    "{base:?} {w}x{h} n {n} round {round} wraps {} {} at ({}, {})",
+                                    "{base:?} {w}x{h} second {:?} n {n} round {round} wraps {} {} at ({}, {})",
+                                    second.map(|s| s.1),
                                     $rs,
                                     $rt,
                                     s[i],
@@ -333,10 +378,11 @@ mod tests {
                             }
                         }};
                     }
-                        check!(false, false);
-                        check!(false, true);
-                        check!(true, false);
-                        check!(true, true);
+                            check!(false, false);
+                            check!(false, true);
+                            check!(true, false);
+                            check!(true, true);
+                        }
                     }
                 }
             }
