@@ -163,4 +163,39 @@ pub mod x86 {
         // so positive as the gather's signed indices), each texel 4 readable bytes.
         unsafe { _mm256_i32gather_epi32::<4>(table.as_ptr().cast(), k) }
     }
+
+    /// The texel pairs `table[k]`, `table[k + 1]` of the eight indices `idx`, as the
+    /// eight first texels and the eight second ones (little-endian u32s), each index
+    /// clamped to the last pair (a table of fewer than two texels gives zeros): two
+    /// gathers of four 8-byte elements, where the texels one at a time take four.
+    ///
+    /// # Safety
+    /// Callable where AVX2 is enabled (an AVX2 kernel); nothing else is required.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn gather_texel_pairs(table: &[[u8; 4]], idx: __m256i) -> (__m256i, __m256i) {
+        let Some(last) = table.len().checked_sub(2) else {
+            return (_mm256_setzero_si256(), _mm256_setzero_si256());
+        };
+        let last = _mm256_set1_epi32(last.min(i32::MAX as usize) as i32);
+        let k = _mm256_min_epu32(idx, last);
+        let (k0, k1) = (_mm256_castsi256_si128(k), _mm256_extracti128_si256::<1>(k));
+        // SAFETY: every index of `k` is at most `last`, so texels k and k + 1 (the 8
+        // bytes read at 4·k) lie in the table, and below 2^31 (positive as the
+        // gather's signed indices).
+        let (g0, g1) = unsafe {
+            (
+                _mm256_i32gather_epi64::<4>(table.as_ptr().cast(), k0),
+                _mm256_i32gather_epi64::<4>(table.as_ptr().cast(), k1),
+            )
+        };
+        // (lo0 hi0 lo1 hi1 | lo2 hi2 lo3 hi3), (lo4 … | …) → lo0..lo7 and hi0..hi7.
+        let (a, b) = (_mm256_castsi256_ps(g0), _mm256_castsi256_ps(g1));
+        let lo = _mm256_castps_si256(_mm256_shuffle_ps::<0x88>(a, b));
+        let hi = _mm256_castps_si256(_mm256_shuffle_ps::<0xdd>(a, b));
+        (
+            _mm256_permute4x64_epi64::<0xd8>(lo),
+            _mm256_permute4x64_epi64::<0xd8>(hi),
+        )
+    }
 }

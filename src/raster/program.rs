@@ -836,7 +836,10 @@ fn is_constant_plane(a0: [f32; 4], d1: [f32; 4], d2: [f32; 4], l1: &[f32], l2: &
         && a0
             .iter()
             .all(|v| v.is_finite() && v.to_bits() != (-0.0f32).to_bits())
-        && l1.iter().chain(l2).fold(true, |ok, v| ok & v.is_finite())
+        && l1
+            .iter()
+            .zip(l2)
+            .fold(true, |ok, (a, b)| ok & a.is_finite() & b.is_finite())
 }
 
 /// [`color_at`] and `to_unorm8` of a span with no 1/w, a channel at a time over the

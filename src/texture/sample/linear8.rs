@@ -9,15 +9,16 @@
 //!   both are exact, and they differ only in the sign of a zero, which the following
 //!   subtraction of ½ removes;
 //! - the clamps and the REPEAT wrap as integer min/max and masks;
-//! - the four texels of each fragment gathered (indices clamped into the level, where
-//!   the wraps already keep them), their channels blended in f32 lanes, only those
+//! - the four texels of each fragment gathered as two pairs of neighbours (indices
+//!   clamped into the level, where the wraps already keep them), their channels
+//!   blended in f32 lanes, only those
 //!   the base format does not make copies or constants (`Channels`);
 //! - the channels transposed into the fragments' RGBA by shuffles, not lane by lane.
 
 use std::arch::x86_64::*;
 
 use super::{FastLevel, LinearArgs};
-use crate::simd::x86::{gather_texels, load_ps, store_ps};
+use crate::simd::x86::{gather_texel_pairs, gather_texels, load_ps, store_ps};
 
 /// One axis of the bilinear footprint for 8 coordinates (finite): the texel indices
 /// i0, i1 and the weight α of `fast_linear` with REPEAT (`repeat`) or CLAMP_TO_EDGE.
@@ -131,14 +132,40 @@ fn filtered<const RS: bool, const RT: bool, const C: u8>(
     let (j0, j1, b) = axis::<RT>(tv, h);
     let wv = _mm256_set1_epi32(w);
     let (row0, row1) = (_mm256_mullo_epi32(j0, wv), _mm256_mullo_epi32(j1, wv));
-    // The four corners' addresses (inside the level: the wraps clamp), their texels.
-    let texels = [
-        _mm256_add_epi32(row0, i0),
-        _mm256_add_epi32(row0, i1),
-        _mm256_add_epi32(row1, i0),
-        _mm256_add_epi32(row1, i1),
-    ]
-    .map(|k| gather_texels(tx, k));
+    // The four corners' texels (their addresses inside the level: the wraps clamp).
+    let texels = if w >= 2 {
+        // Each row's two texels as one pair, from p = min(i0, w − 2): i0 is p, or p + 1
+        // at the last column; i1 is p + 1 but where REPEAT wrapped it to 0, whose
+        // lanes (a column in w) are fetched on their own.
+        let p = _mm256_min_epi32(i0, _mm256_set1_epi32(w - 2));
+        let upper = _mm256_cmpgt_epi32(i0, p);
+        let apart = _mm256_xor_si256(
+            _mm256_cmpeq_epi32(i1, _mm256_add_epi32(p, _mm256_set1_epi32(1))),
+            _mm256_set1_epi32(-1),
+        );
+        let any_apart = _mm256_movemask_epi8(apart) != 0;
+        let row = |r: __m256i| {
+            let (lo, hi) = gather_texel_pairs(tx, _mm256_add_epi32(r, p));
+            let t0 = _mm256_blendv_epi8(lo, hi, upper);
+            let t1 = if any_apart {
+                let own = gather_texels(tx, _mm256_add_epi32(r, i1));
+                _mm256_blendv_epi8(hi, own, apart)
+            } else {
+                hi
+            };
+            (t0, t1)
+        };
+        let ((t00, t10), (t01, t11)) = (row(row0), row(row1));
+        [t00, t10, t01, t11]
+    } else {
+        [
+            _mm256_add_epi32(row0, i0),
+            _mm256_add_epi32(row0, i1),
+            _mm256_add_epi32(row1, i0),
+            _mm256_add_epi32(row1, i1),
+        ]
+        .map(|k| gather_texels(tx, k))
+    };
     let ch = |shift: i32| {
         let sh = _mm_cvtsi32_si128(shift);
         let channel =
