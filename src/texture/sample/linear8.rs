@@ -115,92 +115,92 @@ pub(super) fn linear_level<const RS: bool, const RT: bool>(args: LinearArgs<'_, 
     }
 }
 
-/// The filtered channels R, G, B, A of level `l` at eight finite coordinates, for the
-/// channel set `C` (a [`Channels`] as its index): the four corners' texels gathered,
-/// each channel the base format does not fix blended as `bilerp` does.
-#[inline]
-#[target_feature(enable = "avx2")]
-fn filtered<const RS: bool, const RT: bool, const C: u8>(
-    l: &FastLevel<'_>,
-    sv: __m256,
-    tv: __m256,
-) -> [__m256; 4] {
-    const INV: f32 = 1.0 / 255.0;
-    let (w, h, tx) = (l.w.max(1), l.h.max(1), l.tx);
-    let byte = _mm256_set1_epi32(0xff);
-    let (i0, i1, a) = axis::<RS>(sv, w);
-    let (j0, j1, b) = axis::<RT>(tv, h);
-    let wv = _mm256_set1_epi32(w);
-    let (row0, row1) = (_mm256_mullo_epi32(j0, wv), _mm256_mullo_epi32(j1, wv));
-    // The four corners' texels (their addresses inside the level: the wraps clamp).
-    let texels = if w >= 2 {
-        // Each row's two texels as one pair, from p = min(i0, w − 2): i0 is p, or p + 1
-        // at the last column; i1 is p + 1 but where REPEAT wrapped it to 0, whose
-        // lanes (a column in w) are fetched on their own.
-        let p = _mm256_min_epi32(i0, _mm256_set1_epi32(w - 2));
-        let upper = _mm256_cmpgt_epi32(i0, p);
-        let apart = _mm256_xor_si256(
-            _mm256_cmpeq_epi32(i1, _mm256_add_epi32(p, _mm256_set1_epi32(1))),
-            _mm256_set1_epi32(-1),
-        );
-        let any_apart = _mm256_movemask_epi8(apart) != 0;
-        let row = |r: __m256i| {
-            let (lo, hi) = gather_texel_pairs(tx, _mm256_add_epi32(r, p));
-            let t0 = _mm256_blendv_epi8(lo, hi, upper);
-            let t1 = if any_apart {
-                let own = gather_texels(tx, _mm256_add_epi32(r, i1));
-                _mm256_blendv_epi8(hi, own, apart)
-            } else {
-                hi
+/// `filtered!(l, sv, tv, RS, RT, C)`: the filtered channels R, G, B, A of level `l` at
+/// the eight finite coordinates `sv`, `tv`, for the channel set `C` (a [`Channels`] as
+/// its index): the four corners' texels gathered, each channel the base format does
+/// not fix blended as `bilerp` does. A macro, not a function: a `#[target_feature]`
+/// function cannot be inline(always), and LLVM kept this one a call returning its
+/// four vectors through memory.
+macro_rules! filtered {
+    ($l:expr, $sv:expr, $tv:expr, $rs:ident, $rt:ident, $c:ident) => {{
+        let (l, sv, tv): (&FastLevel<'_>, __m256, __m256) = ($l, $sv, $tv);
+        const INV: f32 = 1.0 / 255.0;
+        let (w, h, tx) = (l.w.max(1), l.h.max(1), l.tx);
+        let byte = _mm256_set1_epi32(0xff);
+        let (i0, i1, a) = axis::<$rs>(sv, w);
+        let (j0, j1, b) = axis::<$rt>(tv, h);
+        let wv = _mm256_set1_epi32(w);
+        let (row0, row1) = (_mm256_mullo_epi32(j0, wv), _mm256_mullo_epi32(j1, wv));
+        // The four corners' texels (their addresses inside the level: the wraps clamp).
+        let texels = if w >= 2 {
+            // Each row's two texels as one pair, from p = min(i0, w − 2): i0 is p, or p + 1
+            // at the last column; i1 is p + 1 but where REPEAT wrapped it to 0, whose
+            // lanes (a column in w) are fetched on their own.
+            let p = _mm256_min_epi32(i0, _mm256_set1_epi32(w - 2));
+            let upper = _mm256_cmpgt_epi32(i0, p);
+            let apart = _mm256_xor_si256(
+                _mm256_cmpeq_epi32(i1, _mm256_add_epi32(p, _mm256_set1_epi32(1))),
+                _mm256_set1_epi32(-1),
+            );
+            let any_apart = _mm256_movemask_epi8(apart) != 0;
+            let row = |r: __m256i| {
+                let (lo, hi) = gather_texel_pairs(tx, _mm256_add_epi32(r, p));
+                let t0 = _mm256_blendv_epi8(lo, hi, upper);
+                let t1 = if any_apart {
+                    let own = gather_texels(tx, _mm256_add_epi32(r, i1));
+                    _mm256_blendv_epi8(hi, own, apart)
+                } else {
+                    hi
+                };
+                (t0, t1)
             };
-            (t0, t1)
+            let ((t00, t10), (t01, t11)) = (row(row0), row(row1));
+            [t00, t10, t01, t11]
+        } else {
+            [
+                _mm256_add_epi32(row0, i0),
+                _mm256_add_epi32(row0, i1),
+                _mm256_add_epi32(row1, i0),
+                _mm256_add_epi32(row1, i1),
+            ]
+            .map(|k| gather_texels(tx, k))
         };
-        let ((t00, t10), (t01, t11)) = (row(row0), row(row1));
-        [t00, t10, t01, t11]
-    } else {
-        [
-            _mm256_add_epi32(row0, i0),
-            _mm256_add_epi32(row0, i1),
-            _mm256_add_epi32(row1, i0),
-            _mm256_add_epi32(row1, i1),
-        ]
-        .map(|k| gather_texels(tx, k))
-    };
-    let ch = |shift: i32| {
-        let sh = _mm_cvtsi32_si128(shift);
-        let channel =
-            |v: __m256i| _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(v, sh), byte));
-        let [t00, t10, t01, t11] = texels.map(channel);
-        let r0 = _mm256_add_ps(t00, _mm256_mul_ps(a, _mm256_sub_ps(t10, t00)));
-        let r1 = _mm256_add_ps(t01, _mm256_mul_ps(a, _mm256_sub_ps(t11, t01)));
-        let v = _mm256_add_ps(r0, _mm256_mul_ps(b, _mm256_sub_ps(r1, r0)));
-        _mm256_mul_ps(v, _mm256_set1_ps(INV))
-    };
-    // A constant channel c filtered: c·(1/255).
-    let one = _mm256_mul_ps(_mm256_set1_ps(255.0), _mm256_set1_ps(INV));
-    let zero = _mm256_setzero_ps();
-    match C {
-        0 => [ch(0), ch(8), ch(16), ch(24)],
-        1 => [ch(0), ch(8), ch(16), one],
-        2 => {
-            let l = ch(0);
-            [l, l, l, one]
+        let ch = |shift: i32| {
+            let sh = _mm_cvtsi32_si128(shift);
+            let channel =
+                |v: __m256i| _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(v, sh), byte));
+            let [t00, t10, t01, t11] = texels.map(channel);
+            let r0 = _mm256_add_ps(t00, _mm256_mul_ps(a, _mm256_sub_ps(t10, t00)));
+            let r1 = _mm256_add_ps(t01, _mm256_mul_ps(a, _mm256_sub_ps(t11, t01)));
+            let v = _mm256_add_ps(r0, _mm256_mul_ps(b, _mm256_sub_ps(r1, r0)));
+            _mm256_mul_ps(v, _mm256_set1_ps(INV))
+        };
+        // A constant channel c filtered: c·(1/255).
+        let one = _mm256_mul_ps(_mm256_set1_ps(255.0), _mm256_set1_ps(INV));
+        let zero = _mm256_setzero_ps();
+        match $c {
+            0 => [ch(0), ch(8), ch(16), ch(24)],
+            1 => [ch(0), ch(8), ch(16), one],
+            2 => {
+                let l = ch(0);
+                [l, l, l, one]
+            }
+            3 => {
+                let l = ch(0);
+                [l, l, l, ch(24)]
+            }
+            4 => {
+                let i = ch(0);
+                [i, i, i, i]
+            }
+            _ => [zero, zero, zero, ch(24)],
         }
-        3 => {
-            let l = ch(0);
-            [l, l, l, ch(24)]
-        }
-        4 => {
-            let i = ch(0);
-            [i, i, i, i]
-        }
-        _ => [zero, zero, zero, ch(24)],
-    }
+    }};
 }
 
 /// [`linear_level`] for the channel set `C`: eight fragments a step, the coordinates
 /// loaded as vectors (a tail padded with zeros, whose lanes are not stored), each
-/// level [`filtered`], the two levels mixed in registers, and the channels
+/// level `filtered!`, the two levels mixed in registers, and the channels
 /// transposed into the fragments' RGBA by shuffles.
 #[inline]
 #[target_feature(enable = "avx2")]
@@ -222,10 +222,10 @@ fn level<const RS: bool, const RT: bool, const C: u8>((l, second, s, t, out): Li
             }
         };
         let (sv, tv) = (fin(sv), fin(tv));
-        let mut rgba = filtered::<RS, RT, C>(l, sv, tv);
+        let mut rgba = filtered!(l, sv, tv, RS, RT, C);
         if let Some((l2, fr)) = second {
             // mix_levels: (1 − fr)·τ1 + fr·τ2.
-            let t2 = filtered::<RS, RT, C>(l2, sv, tv);
+            let t2 = filtered!(l2, sv, tv, RS, RT, C);
             let (k1, k2) = (_mm256_set1_ps(1.0 - *fr), _mm256_set1_ps(*fr));
             for (c, t2) in rgba.iter_mut().zip(t2) {
                 *c = _mm256_add_ps(_mm256_mul_ps(k1, *c), _mm256_mul_ps(k2, t2));
