@@ -162,12 +162,6 @@ fn blend_equation(eq: GLenum, s: f32, sf: f32, d: f32, df: f32) -> f32 {
 }
 
 impl BlendOps {
-    /// The usual transparency blend, worth a path of its own (the span loops' `over_ops`).
-    #[inline(always)]
-    pub(crate) fn is_over(&self) -> bool {
-        self.shortcut() == Some(BlendShortcut::Over)
-    }
-
     /// The common blends worth a loop of their own: FUNC_ADD for colour and alpha with
     /// the same factors for both.
     #[inline(always)]

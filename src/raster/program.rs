@@ -20,7 +20,7 @@ use super::setup::{SAMPLE_POS_16, Triangle};
 use super::{ATTR_COLOR, ATTR_FOG, ATTR_SECONDARY, ATTR_TEX0, DrawState, NATTR};
 use crate::fragment::fog::FogStage;
 use crate::fragment::texturing::TexCoord;
-use crate::fragment::{compare, depth_value, from_unorm8, to_unorm8};
+use crate::fragment::{BlendShortcut, compare, depth_value, from_unorm8, to_unorm8};
 use crate::framebuffer::fbo::MSAA_SCALE as MSAA_K;
 use crate::framebuffer::{TILE, TileMut};
 use crate::gl::*;
@@ -462,8 +462,8 @@ impl Triangle {
                 // Never: a plain write without a flat colour has its bytes.
                 (true, None, None) => continue,
             };
-            let over = !color2 && !stencil && is_over_only(ops);
-            run_ops(tile, ops, o, &f.z[s..e], &f.color[s..e], src, over);
+            let blend = span_blend(ops).filter(|_| !color2 && !stencil);
+            run_ops(tile, ops, o, &f.z[s..e], &f.color[s..e], src, blend);
         }
     }
 
@@ -663,6 +663,7 @@ impl Triangle {
         let stencil = ops.stencil.is_some() && !tile.stencil.is_empty();
         let plain = p.plain_ops && !color2 && !stencil;
         let over = !plain && !color2 && !stencil && is_over_only(ops) && !tile.color.is_empty();
+        let over = over.then_some(BlendShortcut::Over);
         // The samples' colours: each pixel's, twice (both samples of a storage row).
         let mut bytes = [[0u8; 4]; TILE];
         let flat8 = match self.flat {
@@ -1178,20 +1179,26 @@ fn fused_3d(
     }
 }
 
-/// Blending is SRC_ALPHA, ONE_MINUS_SRC_ALPHA with FUNC_ADD and nothing else but the
-/// depth test runs: [`over_ops`] does the fragment operations.
-fn is_over_only(ops: &crate::fragment::FragmentOps) -> bool {
-    ops.blend.as_ref().is_some_and(|b| b.is_over())
-        && ops.alpha_test.is_none()
-        && ops.stencil.is_none()
+/// The blend [`blend_ops`] runs: one of `BlendShortcut`'s (FUNC_ADD, the same factors
+/// for colour and alpha) with nothing else but the alpha and depth tests.
+fn span_blend(ops: &crate::fragment::FragmentOps) -> Option<BlendShortcut> {
+    let only = ops.stencil.is_none()
         && ops.logic_op.is_none()
         && ops.color_mask == [true; 4]
-        && ops.samples_passed.is_none()
+        && ops.samples_passed.is_none();
+    ops.blend.as_ref().filter(|_| only)?.shortcut()
+}
+
+/// Blending is SRC_ALPHA, ONE_MINUS_SRC_ALPHA with FUNC_ADD and nothing else but the
+/// depth test runs (the multisample path's [`blend_ops`] state: it runs the alpha test
+/// itself).
+fn is_over_only(ops: &crate::fragment::FragmentOps) -> bool {
+    ops.alpha_test.is_none() && span_blend(ops) == Some(BlendShortcut::Over)
 }
 
 /// The per-fragment operations of the run of fragments at `o` whose depths are `z`:
-/// the plain write of `plain`'s bytes when given, the over blend's loop when `over`
-/// holds, else the general stages on `color`.
+/// the plain write of `plain`'s bytes when given, the blend loop of `blend` when
+/// given, else the general stages on `color`.
 #[inline(always)]
 fn run_ops(
     tile: &mut TileMut<'_>,
@@ -1200,7 +1207,7 @@ fn run_ops(
     z: &[u32],
     color: &[[f32; 4]],
     plain: Option<Bytes<'_>>,
-    over: bool,
+    blend: Option<BlendShortcut>,
 ) {
     let len = z.len();
     if let Some(src) = plain {
@@ -1216,18 +1223,17 @@ fn run_ops(
             )),
             None => plain_ops::<false>(tile, o, z, len, src, |_, _| true, false),
         }
-    } else if over && tile.color.len() >= o + len {
+    } else if let Some(k) = blend.filter(|_| tile.color.len() >= o + len) {
+        let a = ops.alpha_test;
         match ops.depth_func {
-            Some(func) => with_depth_test!(func, |t| over_ops::<true>(
+            Some(func) => with_depth_test!(func, |t| blend_ops::<true>(
                 tile,
-                o,
-                z,
-                color,
-                len,
+                (o, z, color, len),
+                (k, a),
                 t,
                 ops.depth_write
             )),
-            None => over_ops::<false>(tile, o, z, color, len, |_, _| true, false),
+            None => blend_ops::<false>(tile, (o, z, color, len), (k, a), |_, _| true, false),
         }
     } else {
         ops.process_span(tile, o, z, color);
@@ -1303,34 +1309,58 @@ fn unorm8_span(color: &[[f32; 4]]) -> [[u8; 4]; TILE] {
     out
 }
 
-/// The per-fragment operations for [`is_over_only`] state (the colour buffer present):
-/// the depth test when `DEPTH`, then C = Cs·As + Cd·(1 − As) in f32 as
-/// `BlendOps::apply` computes it, rounded to 8 bits: FragmentOps::process's values.
+/// The per-fragment operations for [`span_blend`] state (the colour buffer present)
+/// of the `n` fragments at `o` with depths `z` and colours `src_color`: the alpha test
+/// `alpha` (as `FragmentOps::alpha_passes`), the depth test when `DEPTH` (depth
+/// written where both pass), then the blend `k` in f32 as `BlendOps::apply` computes
+/// it, rounded to 8 bits: FragmentOps::process's values.
 #[inline(always)]
-fn over_ops<const DEPTH: bool>(
+fn blend_ops<const DEPTH: bool>(
     tile: &mut TileMut<'_>,
-    o: usize,
-    z: &[u32],
-    src_color: &[[f32; 4]],
-    n: usize,
+    (o, z, src_color, n): (usize, &[u32], &[[f32; 4]], usize),
+    (k, alpha): (BlendShortcut, Option<(GLenum, f32)>),
     test: impl Fn(u32, u32) -> bool,
     write: bool,
 ) {
     let color = &mut tile.color[o..o + n];
     let mut pass = [true; TILE];
+    if let Some((func, reference)) = alpha {
+        let r = to_unorm8(reference);
+        for (p, c) in pass.iter_mut().zip(&src_color[..n]) {
+            *p = compare(func, to_unorm8(c[3].clamp(0.0, 1.0)), r);
+        }
+    }
     if DEPTH {
         let depth = &mut tile.depth[o..o + n];
         for ((p, d), &z) in pass.iter_mut().zip(depth).zip(&z[..n]) {
-            *p = test(z, *d);
+            *p = *p && test(z, *d);
             *d = if *p && write { z } else { *d };
         }
     }
-    for ((c, src), &p) in color.iter_mut().zip(&src_color[..n]).zip(&pass[..n]) {
-        let src = src.map(|v| v.clamp(0.0, 1.0));
-        let dst = c.map(from_unorm8);
-        let (sf, df) = (src[3], 1.0 - src[3]);
-        let out: [u8; 4] = std::array::from_fn(|ch| to_unorm8(src[ch] * sf + dst[ch] * df));
-        *c = if p { out } else { *c };
+    // A loop for each blend, so that none is chosen a fragment.
+    #[inline(always)]
+    fn each(
+        color: &mut [[u8; 4]],
+        src_color: &[[f32; 4]],
+        pass: &[bool],
+        f: impl Fn([f32; 4], [f32; 4]) -> [f32; 4],
+    ) {
+        for ((c, src), &p) in color.iter_mut().zip(src_color).zip(pass) {
+            let src = src.map(|v| v.clamp(0.0, 1.0));
+            let out = f(src, c.map(from_unorm8)).map(to_unorm8);
+            *c = if p { out } else { *c };
+        }
+    }
+    let (src, pass) = (&src_color[..n], &pass[..n]);
+    match k {
+        BlendShortcut::Over => each(color, src, pass, |s, d| BlendShortcut::Over.apply(s, d)),
+        BlendShortcut::Add => each(color, src, pass, |s, d| BlendShortcut::Add.apply(s, d)),
+        BlendShortcut::AlphaAdd => {
+            each(color, src, pass, |s, d| BlendShortcut::AlphaAdd.apply(s, d))
+        }
+        BlendShortcut::PremultipliedOver => each(color, src, pass, |s, d| {
+            BlendShortcut::PremultipliedOver.apply(s, d)
+        }),
     }
 }
 
@@ -1400,81 +1430,83 @@ mod tests {
         (f, color, depth)
     }
 
-    /// The span loops give FragmentOps::process's bytes, depth test on and off.
+    /// The span loops give FragmentOps::process's bytes, depth test on and off, for the
+    /// plain write and each blend of `span_blend` with and without the alpha test.
     #[test]
     fn span_ops_match_process() {
-        let over = BlendOps {
-            src_rgb: GL_SRC_ALPHA,
-            dst_rgb: GL_ONE_MINUS_SRC_ALPHA,
-            src_alpha: GL_SRC_ALPHA,
-            dst_alpha: GL_ONE_MINUS_SRC_ALPHA,
+        let add = |sf: GLenum, df: GLenum| BlendOps {
+            src_rgb: sf,
+            dst_rgb: df,
+            src_alpha: sf,
+            dst_alpha: df,
             eq_rgb: GL_FUNC_ADD,
             eq_alpha: GL_FUNC_ADD,
             color: [0.0; 4],
         };
-        for blend in [None, Some(over)] {
-            for func in [None, Some(GL_LESS), Some(GL_LEQUAL), Some(GL_GREATER)] {
-                let ops = FragmentOps {
-                    alpha_test: None,
-                    stencil: None,
-                    depth_func: func,
-                    depth_write: true,
-                    blend: blend.clone(),
-                    logic_op: None,
-                    color_mask: [true; 4],
-                    samples_passed: None,
-                };
-                let (f, c0, z0) = span();
-                let (mut c1, mut z1, mut c2, mut z2) = (c0.clone(), z0.clone(), c0, z0);
-                let mut t1 = TileMut {
-                    x0: 0,
-                    y0: 0,
-                    x1: TILE as i32,
-                    y1: 1,
-                    stride: TILE,
-                    color: &mut c1,
-                    color2: &mut [],
-                    depth: &mut z1,
-                    stencil: &mut [],
-                };
-                for i in 0..TILE {
-                    ops.process(&mut t1, i, f.z[i], f.color[i]);
+        let blends = [
+            None,
+            Some(add(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)),
+            Some(add(GL_ONE, GL_ONE)),
+            Some(add(GL_SRC_ALPHA, GL_ONE)),
+            Some(add(GL_ONE, GL_ONE_MINUS_SRC_ALPHA)),
+        ];
+        let alphas = [None, Some((GL_GREATER, 0.0)), Some((GL_LESS, 0.5))];
+        for blend in blends {
+            for alpha_test in alphas {
+                if blend.is_none() && alpha_test.is_some() {
+                    // Not a plain write.
+                    continue;
                 }
-                let mut t2 = TileMut {
-                    x0: 0,
-                    y0: 0,
-                    x1: TILE as i32,
-                    y1: 1,
-                    stride: TILE,
-                    color: &mut c2,
-                    color2: &mut [],
-                    depth: &mut z2,
-                    stencil: &mut [],
-                };
-                let (b, n) = (blend.is_some(), TILE);
-                let bytes = unorm8_span(&f.color);
-                let bytes = Bytes::Span(&bytes);
-                assert_eq!(b, is_over_only(&ops));
-                match (func, b) {
-                    (Some(func), false) => {
-                        with_depth_test!(func, |t| plain_ops::<true>(
-                            &mut t2, 0, &f.z, n, bytes, t, true
-                        ))
+                for func in [None, Some(GL_LESS), Some(GL_LEQUAL), Some(GL_GREATER)] {
+                    let ops = FragmentOps {
+                        alpha_test,
+                        stencil: None,
+                        depth_func: func,
+                        depth_write: true,
+                        blend: blend.clone(),
+                        logic_op: None,
+                        color_mask: [true; 4],
+                        samples_passed: None,
+                    };
+                    let (mut f, c0, z0) = span();
+                    // Some alphas at and around the tests' references, some outside [0, 1].
+                    for (i, c) in f.color.iter_mut().enumerate() {
+                        c[3] = [0.0, 0.5, 0.25, -0.5, 1.5, c[3]][i % 6];
                     }
-                    (Some(func), true) => {
-                        with_depth_test!(func, |t| over_ops::<true>(
-                            &mut t2, 0, &f.z, &f.color, n, t, true
-                        ))
+                    let (mut c1, mut z1, mut c2, mut z2) = (c0.clone(), z0.clone(), c0, z0);
+                    let mut t1 = TileMut {
+                        x0: 0,
+                        y0: 0,
+                        x1: TILE as i32,
+                        y1: 1,
+                        stride: TILE,
+                        color: &mut c1,
+                        color2: &mut [],
+                        depth: &mut z1,
+                        stencil: &mut [],
+                    };
+                    for i in 0..TILE {
+                        ops.process(&mut t1, i, f.z[i], f.color[i]);
                     }
-                    (None, false) => {
-                        plain_ops::<false>(&mut t2, 0, &f.z, n, bytes, |_, _| true, false)
-                    }
-                    (None, true) => {
-                        over_ops::<false>(&mut t2, 0, &f.z, &f.color, n, |_, _| true, false)
-                    }
+                    let mut t2 = TileMut {
+                        x0: 0,
+                        y0: 0,
+                        x1: TILE as i32,
+                        y1: 1,
+                        stride: TILE,
+                        color: &mut c2,
+                        color2: &mut [],
+                        depth: &mut z2,
+                        stencil: &mut [],
+                    };
+                    let bytes = unorm8_span(&f.color);
+                    let plain = blend.is_none().then_some(Bytes::Span(&bytes));
+                    assert_eq!(blend.is_some(), span_blend(&ops).is_some());
+                    run_ops(&mut t2, &ops, 0, &f.z, &f.color, plain, span_blend(&ops));
+                    let what = format!("{func:?} blend {blend:?} alpha {alpha_test:?}");
+                    assert_eq!(c1, c2, "{what}");
+                    assert_eq!(z1, z2, "{what}");
                 }
-                assert_eq!(c1, c2, "{func:?} blend {b}");
-                assert_eq!(z1, z2, "{func:?} blend {b}");
             }
         }
     }
