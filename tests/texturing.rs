@@ -2012,3 +2012,120 @@ fn rows_shaded_together_draw_what_rows_shaded_one_by_one_draw() {
         assert!(rows.2 == one_by_one.2, "{name}: stencil differs");
     }
 }
+
+/// An axis-aligned quad at a constant λ over the whole 96² buffer, its texture
+/// coordinates scaled by `k` (texels a pixel: 64·k/96) and offset off the texel centres.
+fn constant_lod_quad(c: &mut Ctx, k: f32) -> Vec<u8> {
+    glClearColor(0.0, 0.0, 0.0, 0.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, 96.0, 0.0, 96.0, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glColor4f(0.9, 0.7, 0.45, 0.8);
+    glBegin(GL_QUADS);
+    for (x, y) in [(0.0f32, 0.0f32), (96.0, 0.0), (96.0, 96.0), (0.0, 96.0)] {
+        glTexCoord2f(-0.37 + k * x / 96.0, 0.21 + k * y / 96.0);
+        glVertex2f(x, y);
+    }
+    glEnd();
+    glFinish();
+    c.buf.clone()
+}
+
+#[test]
+fn fused_modulate_gives_the_combine_image_for_every_base_format() {
+    // MODULATE of one unit at a constant λ takes the rasterizer's fused path (the
+    // texture's parts of each base format as `TexParts`); the same function as
+    // GL_COMBINE takes the span stages of units.rs. Both sample through the fast
+    // pick (whose AVX2 bilinear kernel linear8's unit test holds to the scalar
+    // level's bits for every base format), so the images are the same bytes: bilinear
+    // and trilinear, magnified and minified, REPEAT and CLAMP_TO_EDGE.
+    let mut c = Ctx::new(96, 96);
+    let mut t = 0;
+    unsafe { glGenTextures(1, &mut t) };
+    glBindTexture(GL_TEXTURE_2D, t);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    let formats = [
+        (GL_LUMINANCE, 1),
+        (GL_LUMINANCE_ALPHA, 2),
+        (GL_INTENSITY, 1),
+        (GL_ALPHA, 1),
+        (GL_RGB, 3),
+        (GL_RGBA, 4),
+    ];
+    let mut compared = 0;
+    for (internal, ch) in formats {
+        let format = if internal == GL_INTENSITY {
+            GL_LUMINANCE
+        } else {
+            internal
+        };
+        let mut size = 64usize;
+        let mut level = 0;
+        while size >= 1 {
+            let img: Vec<u8> = (0..size * size * ch)
+                .map(|i| (((i * 89 + level * 53) as u32).wrapping_mul(2_654_435_761) >> 24) as u8)
+                .collect();
+            unsafe {
+                glTexImage2D(
+                    GL_TEXTURE_2D,
+                    level as i32,
+                    internal as i32,
+                    size as i32,
+                    size as i32,
+                    0,
+                    format,
+                    GL_UNSIGNED_BYTE,
+                    img.as_ptr().cast(),
+                )
+            };
+            size /= 2;
+            level += 1;
+        }
+        glEnable(GL_TEXTURE_2D);
+        for min in [GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR] {
+            for wrap in [GL_REPEAT, GL_CLAMP_TO_EDGE] {
+                // Magnified, then minified 2.6 and 5.3 texels a pixel (between levels).
+                for k in [0.55f32, 3.9, 8.0] {
+                    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min as i32);
+                    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR as i32);
+                    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap as i32);
+                    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap as i32);
+                    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE as i32);
+                    let fused = constant_lod_quad(&mut c, k);
+                    // MODULATE as GL_COMBINE (table 3.22 as table 3.24): the texture's
+                    // colour and alpha where the base format has them.
+                    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE as i32);
+                    let (rgb, alpha) = match internal {
+                        GL_ALPHA => (false, true),
+                        GL_LUMINANCE | GL_RGB => (true, false),
+                        _ => (true, true),
+                    };
+                    for (func, src0, src1, on) in [
+                        (GL_COMBINE_RGB, GL_SOURCE0_RGB, GL_SOURCE1_RGB, rgb),
+                        (GL_COMBINE_ALPHA, GL_SOURCE0_ALPHA, GL_SOURCE1_ALPHA, alpha),
+                    ] {
+                        let (f, s0) = if on {
+                            (GL_MODULATE, GL_TEXTURE)
+                        } else {
+                            (GL_REPLACE, GL_PRIMARY_COLOR)
+                        };
+                        glTexEnvi(GL_TEXTURE_ENV, func, f as i32);
+                        glTexEnvi(GL_TEXTURE_ENV, src0, s0 as i32);
+                        glTexEnvi(GL_TEXTURE_ENV, src1, GL_PRIMARY_COLOR as i32);
+                    }
+                    let general = constant_lod_quad(&mut c, k);
+                    let what = format!("format {internal:#x} min {min:#x} wrap {wrap:#x} k {k}");
+                    assert!(general.iter().any(|&v| v != 0), "{what}: drawn");
+                    let off = fused.iter().zip(&general).filter(|(a, b)| a != b).count();
+                    assert_eq!(off, 0, "{what}: {off} channels differ");
+                    compared += 1;
+                }
+            }
+        }
+    }
+    assert_eq!(compared, 6 * 2 * 2 * 3);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
