@@ -162,12 +162,6 @@ fn blend_equation(eq: GLenum, s: f32, sf: f32, d: f32, df: f32) -> f32 {
 }
 
 impl BlendOps {
-    /// The usual transparency blend, worth a path of its own (the span loops' `over_ops`).
-    #[inline(always)]
-    pub(crate) fn is_over(&self) -> bool {
-        self.shortcut() == Some(BlendShortcut::Over)
-    }
-
     /// The common blends worth a loop of their own: FUNC_ADD for colour and alpha with
     /// the same factors for both.
     #[inline(always)]
@@ -334,8 +328,11 @@ impl FragmentOps {
     pub fn process_span(&self, tile: &mut TileMut<'_>, o: usize, z: &[u32], color: &[[f32; 4]]) {
         let n = z.len().min(color.len()).min(TILE);
         let mut src = [[0.0f32; 4]; TILE];
-        for (s, c) in src[..n].iter_mut().zip(color) {
-            *s = c.map(|v| v.clamp(0.0, 1.0));
+        // The clamp as one run of channels: fragment by fragment LLVM clamped a
+        // 4-lane vector at a time with a load and store around each.
+        let channels = src[..n].as_flattened_mut().iter_mut();
+        for (s, c) in channels.zip(color[..n].as_flattened()) {
+            *s = c.clamp(0.0, 1.0);
         }
         let mut alive = [true; TILE];
         if self.alpha_test.is_some() {
