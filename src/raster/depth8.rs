@@ -19,36 +19,35 @@ use super::program::DepthRow;
 use crate::gl::*;
 use crate::simd::x86::{load_epi32, store_epi32};
 
+/// `$f::<F>(args)` with the depth function `$func` as the constant F (nothing for
+/// GL_NEVER, whose test passes nowhere): one loop instantiated per function.
+macro_rules! per_function {
+    ($func:expr, $f:ident($($arg:expr),*)) => {
+        match $func {
+            GL_NEVER => {}
+            GL_LESS => $f::<GL_LESS>($($arg),*),
+            GL_EQUAL => $f::<GL_EQUAL>($($arg),*),
+            GL_LEQUAL => $f::<GL_LEQUAL>($($arg),*),
+            GL_GREATER => $f::<GL_GREATER>($($arg),*),
+            GL_NOTEQUAL => $f::<GL_NOTEQUAL>($($arg),*),
+            GL_GEQUAL => $f::<GL_GEQUAL>($($arg),*),
+            _ => $f::<GL_ALWAYS>($($arg),*),
+        }
+    };
+}
+
 /// The depth test and write of `depth`, pixels xa, xa + 1, … of `row`: what
 /// [`DepthRow::run_scalar`] does.
 #[target_feature(enable = "avx2")]
 pub(super) fn depth_row((row, xa, depth): (&DepthRow, i32, &mut [u32])) {
-    match row.func {
-        GL_NEVER => {}
-        GL_LESS => rows::<GL_LESS>(row, xa, depth),
-        GL_EQUAL => rows::<GL_EQUAL>(row, xa, depth),
-        GL_LEQUAL => rows::<GL_LEQUAL>(row, xa, depth),
-        GL_GREATER => rows::<GL_GREATER>(row, xa, depth),
-        GL_NOTEQUAL => rows::<GL_NOTEQUAL>(row, xa, depth),
-        GL_GEQUAL => rows::<GL_GEQUAL>(row, xa, depth),
-        _ => rows::<GL_ALWAYS>(row, xa, depth),
-    }
+    per_function!(row.func, rows(row, xa, depth));
 }
 
 /// [`depth_row`] of the first `n` (< 8) of the eight depths `window`, pixels xa …
 /// xa + 7: the others are stored back as they were.
 #[target_feature(enable = "avx2")]
 pub(super) fn depth_short((row, xa, window, n): (&DepthRow, i32, &mut [u32; 8], usize)) {
-    match row.func {
-        GL_NEVER => {}
-        GL_LESS => short::<GL_LESS>(row, xa, window, n),
-        GL_EQUAL => short::<GL_EQUAL>(row, xa, window, n),
-        GL_LEQUAL => short::<GL_LEQUAL>(row, xa, window, n),
-        GL_GREATER => short::<GL_GREATER>(row, xa, window, n),
-        GL_NOTEQUAL => short::<GL_NOTEQUAL>(row, xa, window, n),
-        GL_GEQUAL => short::<GL_GEQUAL>(row, xa, window, n),
-        _ => short::<GL_ALWAYS>(row, xa, window, n),
-    }
+    per_function!(row.func, short(row, xa, window, n));
 }
 
 #[inline]

@@ -186,9 +186,14 @@ impl Triangle {
     /// pixels: the rasterizer then hands each covered run to [`Triangle::depth_run`]
     /// as it finds it, without gathering rows for the span stages.
     pub(super) fn depth_only(&self, tile: &TileMut<'_>, state: &DrawState) -> bool {
-        self.program.depth_only_ops
-            && (tile.color.is_empty() || state.ops.color_mask == [false; 4])
-            && state.pixel_grid == 1
+        self.writes_depth_only(tile, state) && state.pixel_grid == 1
+    }
+
+    /// Whether a fragment of this triangle does nothing but the depth test and write
+    /// in `tile`: no colour written (none there, or every channel masked), and the
+    /// program has no stencil, alpha test, multisample operation or query.
+    fn writes_depth_only(&self, tile: &TileMut<'_>, state: &DrawState) -> bool {
+        self.program.depth_only_ops && (tile.color.is_empty() || state.ops.color_mask == [false; 4])
     }
 
     /// The depth test and write of pixels `xa..xa + n` of row `y` (inside `tile`) of
@@ -485,7 +490,7 @@ impl Triangle {
         rows: &[Row],
     ) {
         let p = &self.program;
-        if p.depth_only_ops && (tile.color.is_empty() || state.ops.color_mask == [false; 4]) {
+        if self.writes_depth_only(tile, state) {
             for r in rows {
                 self.depth_span(f, tile, state, r.y, r.xa, r.len());
             }
@@ -642,8 +647,7 @@ impl Triangle {
         masks: &[u8],
     ) {
         let p = &self.program;
-        let ops = &state.ops;
-        if p.depth_only_ops && (tile.color.is_empty() || ops.color_mask == [false; 4]) {
+        if self.writes_depth_only(tile, state) {
             for r in rows {
                 self.pixel_row_depth(g, tile, state, r, &masks[r.at..r.at + r.n]);
             }
