@@ -15,7 +15,9 @@
 
 use std::arch::x86_64::*;
 
-use super::program::DepthRow;
+use super::program::{DepthRow, DepthRows};
+use super::setup::RowRuns;
+use crate::framebuffer::TileMut;
 use crate::gl::*;
 use crate::simd::x86::{load_epi32, store_epi32};
 
@@ -48,6 +50,27 @@ pub(super) fn depth_row((row, xa, depth): (&DepthRow, i32, &mut [u32])) {
 #[target_feature(enable = "avx2")]
 pub(super) fn depth_short((row, xa, window, n): (&DepthRow, i32, &mut [u32; 8], usize)) {
     per_function!(row.func, short(row, xa, window, n));
+}
+
+/// [`DepthRows::run_scalar`]: every row of a depth-only triangle in one call, short
+/// runs in windows of eight as [`depth_short`], the others as [`depth_row`].
+#[target_feature(enable = "avx2")]
+pub(super) fn depth_rows((rows, tile, runs): (&DepthRows<'_>, &mut TileMut<'_>, &mut RowRuns)) {
+    per_function!(rows.func, tri_rows(rows, tile, runs));
+}
+
+#[inline]
+#[target_feature(enable = "avx2")]
+fn tri_rows<const F: GLenum>(rows: &DepthRows<'_>, tile: &mut TileMut<'_>, runs: &mut RowRuns) {
+    rows.each(tile, runs, |row, xa, tile, o, n| {
+        if n < 8
+            && let Some(window) = tile.depth.get_mut(o..o + 8)
+        {
+            short::<F>(row, xa, window.try_into().expect("eight"), n);
+        } else if let Some(depth) = tile.depth.get_mut(o..o + n) {
+            self::rows::<F>(row, xa, depth);
+        }
+    });
 }
 
 #[inline]

@@ -16,7 +16,7 @@
 //! alone changes values (1/w and λ per 8 pixels).
 
 use super::quality::{FAST_SPAN, Quality};
-use super::setup::{SAMPLE_POS_16, Triangle};
+use super::setup::{RowRuns, SAMPLE_POS_16, Triangle};
 use super::{ATTR_COLOR, ATTR_FOG, ATTR_SECONDARY, ATTR_TEX0, DrawState, NATTR};
 use crate::fragment::fog::FogStage;
 use crate::fragment::texturing::TexCoord;
@@ -214,16 +214,7 @@ impl Triangle {
             return;
         };
         let o = tile.offset(xa, y);
-        let dl = &self.dl;
-        let dy = y as f64 + 0.5 - self.origin[1];
-        let row = DepthRow {
-            dl: [dl[0][0], dl[1][0]],
-            r: [dl[0][1] * dy, dl[1][1] * dy],
-            ox: self.origin[0],
-            z: self.z,
-            max: state.depth_max,
-            func,
-        };
+        let row = self.depth_row(y, func, state.depth_max);
         #[cfg(target_arch = "x86_64")]
         if n < 8 {
             // A short run (a triangle's edge) as a window of eight whose other depths
@@ -249,6 +240,52 @@ impl Triangle {
         );
         #[cfg(not(target_arch = "x86_64"))]
         row.run_scalar(xa, depth);
+    }
+
+    /// The plane of row `y` for [`DepthRow`]'s arithmetic: the span front's y term.
+    #[inline(always)]
+    pub(super) fn depth_row(&self, y: i32, func: GLenum, max: u32) -> DepthRow {
+        let dl = &self.dl;
+        let dy = y as f64 + 0.5 - self.origin[1];
+        DepthRow {
+            dl: [dl[0][0], dl[1][0]],
+            r: [dl[0][1] * dy, dl[1][1] * dy],
+            ox: self.origin[0],
+            z: self.z,
+            max,
+            func,
+        }
+    }
+
+    /// [`Triangle::depth_run`] of every covered row of `r` (a part of `tile`), each
+    /// row's run from `runs`: one kernel call for the whole triangle. A shadow map's
+    /// triangles cross hundreds of tile rows, a few dozen pixels each, and a call, a
+    /// dispatch and the constants in registers a row cost as much as the row's depths.
+    pub(super) fn depth_rows(
+        &self,
+        tile: &mut TileMut<'_>,
+        state: &DrawState,
+        r: [i32; 4],
+        runs: &mut RowRuns,
+    ) {
+        let Some(func) = state.ops.depth_func.filter(|_| state.ops.depth_write) else {
+            // Nothing is written (see depth_run); the runs need not be walked.
+            return;
+        };
+        let rows = DepthRows {
+            tri: self,
+            func,
+            max: state.depth_max,
+            rect: r,
+        };
+        #[cfg(target_arch = "x86_64")]
+        crate::simd::dispatch(
+            (&rows, tile, runs),
+            |(rows, tile, runs)| rows.run_scalar(tile, runs),
+            super::depth8::depth_rows,
+        );
+        #[cfg(not(target_arch = "x86_64"))]
+        rows.run_scalar(tile, runs);
     }
 
     /// A depth-only span of whole pixels of a multisample framebuffer (MULTISAMPLE
@@ -314,6 +351,48 @@ impl DepthRow {
                 *d = if t(v, *d) { v } else { *d };
             }
         })
+    }
+}
+
+/// A depth-only triangle's rows inside a tile, for [`Triangle::depth_rows`].
+pub(super) struct DepthRows<'t> {
+    pub tri: &'t Triangle,
+    pub func: GLenum,
+    pub max: u32,
+    /// The triangle's bounding box inside the tile: rows rect[1]..rect[3], each run
+    /// counted from column rect[0].
+    pub rect: [i32; 4],
+}
+
+impl DepthRows<'_> {
+    /// Each row's covered run, its row index and its place in the tile's depths:
+    /// (y, xa, o, n) with n > 0, in order, for `depth` to test.
+    #[inline(always)]
+    pub(super) fn each(
+        &self,
+        tile: &mut TileMut<'_>,
+        runs: &mut RowRuns,
+        mut depth: impl FnMut(&DepthRow, i32, &mut TileMut<'_>, usize, usize),
+    ) {
+        let [x0, y0, _, y1] = self.rect;
+        for y in y0..y1 {
+            let (lo, hi) = runs.next();
+            let (xa, xb) = (x0 + lo as i32, x0 + hi as i32);
+            if xa < xb {
+                let row = self.tri.depth_row(y, self.func, self.max);
+                let o = tile.offset(xa, y);
+                depth(&row, xa, tile, o, ((xb - xa) as usize).min(TILE));
+            }
+        }
+    }
+
+    /// Without SIMD: [`DepthRow::run_scalar`] of each run.
+    pub(super) fn run_scalar(&self, tile: &mut TileMut<'_>, runs: &mut RowRuns) {
+        self.each(tile, runs, |row, xa, tile, o, n| {
+            if let Some(depth) = tile.depth.get_mut(o..o + n) {
+                row.run_scalar(xa, depth);
+            }
+        });
     }
 }
 

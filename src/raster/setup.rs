@@ -127,7 +127,7 @@ fn covered_run(row: &[i64; 3], step: &[i64; 3], width: i64) -> (i64, i64) {
 /// row: each edge's ⌊e / |s|⌋ kept as a quotient and a remainder that a row advances
 /// by additions, so that a row costs no division (three i64 divisions a row were a
 /// tenth of a shadow-map pass). The same runs as `covered_run`.
-struct RowRuns {
+pub(super) struct RowRuns {
     /// Per edge: ⌊e / d⌋ and e mod d for d = |step_x| (d = 0: e itself in `q`).
     q: [i64; 3],
     r: [i64; 3],
@@ -167,7 +167,7 @@ impl RowRuns {
 
     /// This row's run, then step to the next row.
     #[inline(always)]
-    fn next(&mut self) -> (i64, i64) {
+    pub(super) fn next(&mut self) -> (i64, i64) {
         let (mut lo, mut hi) = (0i64, self.width);
         for k in 0..3 {
             match self.sign[k] {
@@ -580,6 +580,9 @@ impl Triangle {
             }
         } else {
             let mut runs = RowRuns::new(&row, &step_x, &step_y, width);
+            if depth_only {
+                return self.depth_rows(tile, state, r, &mut runs);
+            }
             for y in r[1]..r[3] {
                 let (lo, hi) = runs.next();
                 emit(tile, y, lo, hi);
