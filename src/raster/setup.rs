@@ -123,6 +123,66 @@ fn covered_run(row: &[i64; 3], step: &[i64; 3], width: i64) -> (i64, i64) {
     (lo.min(width), hi.max(0))
 }
 
+/// The edge functions and tie-breaking biases of the counter-clockwise triangle of
+/// snapped vertices (xs, ys): edge k is opposite vertex k.
+fn edges(xs: &[i64; 3], ys: &[i64; 3]) -> ([[i64; 3]; 3], [i64; 3]) {
+    let mut edge = [[0i64; 3]; 3];
+    let mut bias = [0i64; 3];
+    for k in 0..3 {
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let (dx, dy) = (xs[j] - xs[i], ys[j] - ys[i]);
+        let a = -dy;
+        let b = dx;
+        edge[k] = [a, b, -(a * xs[i] + b * ys[i])];
+        // Counter-clockwise with y up: a left edge runs downwards, a bottom edge rightwards.
+        let bottom_left = dy < 0 || (dy == 0 && dx > 0);
+        bias[k] = if bottom_left { 0 } else { -1 };
+    }
+    (edge, bias)
+}
+
+/// `r` (a part of the bounding box `bbox` of the triangle of snapped vertices
+/// `snapped`) less the rows that cannot hold a covered pixel centre of its columns:
+/// a triangle split over several tiles' columns fills only some of the bounding
+/// box's rows in each (about half of a shadow-map pass's rows were empty). A covered
+/// centre lies in the closed triangle and in the columns' strip, so its row lies
+/// within the y extent of their intersection, a polygon whose corners are the
+/// vertices inside the strip and the edges' crossings of its sides; a row of margin
+/// either way covers the crossings' rounding. None when no row can be covered.
+fn rows_in_strip(snapped: &[[i64; 2]; 3], bbox: [i32; 4], r: [i32; 4]) -> Option<[i32; 4]> {
+    if r[0] <= bbox[0] && r[2] >= bbox[2] {
+        return Some(r);
+    }
+    // The strip of the columns' pixel centres.
+    let (x0, x1) = (r[0] as i64 * ONE + HALF, (r[2] - 1) as i64 * ONE + HALF);
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut take = |y: f64| {
+        lo = lo.min(y);
+        hi = hi.max(y);
+    };
+    for (i, &[x, y]) in snapped.iter().enumerate() {
+        if (x0..=x1).contains(&x) {
+            take(y as f64);
+        }
+        let [xj, yj] = snapped[(i + 1) % 3];
+        for side in [x0, x1] {
+            if x != xj && (x.min(xj)..=x.max(xj)).contains(&side) {
+                let t = (side - x) as f64 / (xj - x) as f64;
+                take(y as f64 + (yj - y) as f64 * t);
+            }
+        }
+    }
+    if lo > hi {
+        return None;
+    }
+    // Rows whose centre y·ONE + HALF lies in [lo, hi], one more each way.
+    let first = ((lo - HALF as f64) / ONE as f64).ceil() - 1.0;
+    let last = ((hi - HALF as f64) / ONE as f64).floor() + 1.0;
+    let y0 = r[1].max(first.max(i32::MIN as f64) as i32);
+    let y1 = r[3].min((last + 1.0).min(i32::MAX as f64) as i32);
+    (y0 < y1).then_some([r[0], y0, r[2], y1])
+}
+
 /// [`covered_run`] of successive rows, each edge function stepping by `step_y` a
 /// row: each edge's ⌊e / |s|⌋ kept as a quotient and a remainder that a row advances
 /// by additions, so that a row costs no division (three i64 divisions a row were a
@@ -342,6 +402,8 @@ pub struct Triangle {
     edge: [[i64; 3]; 3],
     /// 0 for bottom and left edges, −1 for the others (pixels on them are outside).
     bias: [i64; 3],
+    /// The snapped vertices in fixed point, counter-clockwise.
+    snapped: [[i64; 2]; 3],
     /// Vertex 0's unsnapped position: attributes are planes through the float
     /// vertices (as llvmpipe sets them up), coverage uses the snapped ones.
     pub(super) origin: [f64; 2],
@@ -411,18 +473,7 @@ impl Triangle {
             return None;
         }
 
-        let mut edge = [[0i64; 3]; 3];
-        let mut bias = [0i64; 3];
-        for k in 0..3 {
-            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-            let (dx, dy) = (xs[j] - xs[i], ys[j] - ys[i]);
-            let a = -dy;
-            let b = dx;
-            edge[k] = [a, b, -(a * xs[i] + b * ys[i])];
-            // Counter-clockwise with y up: a left edge runs downwards, a bottom edge rightwards.
-            let bottom_left = dy < 0 || (dy == 0 && dx > 0);
-            bias[k] = if bottom_left { 0 } else { -1 };
-        }
+        let (edge, bias) = edges(&xs, &ys);
         // Barycentric planes from the float positions; a sliver whose float area
         // vanishes falls back to the snapped edges.
         let p = v.map(|v| [v.x as f64, v.y as f64]);
@@ -515,6 +566,7 @@ impl Triangle {
         Some(Triangle {
             program,
             bbox,
+            snapped: [0, 1, 2].map(|i| [xs[i], ys[i]]),
             edge,
             bias,
             origin: p[0],
@@ -543,6 +595,9 @@ impl Triangle {
             self.rasterize_samples(tile, state, r);
             return;
         }
+        let Some(r) = self.rows_in_columns(r) else {
+            return;
+        };
         let px0 = r[0] as i64 * ONE + HALF;
         let mut row = [0i64; 3];
         let mut step_x = [0i64; 3];
@@ -589,6 +644,11 @@ impl Triangle {
             }
         }
         rows.flush(self, tile, state);
+    }
+
+    /// [`rows_in_strip`] of this triangle.
+    fn rows_in_columns(&self, r: [i32; 4]) -> Option<[i32; 4]> {
+        rows_in_strip(&self.snapped, self.bbox, r)
     }
 
     /// Whether the polygon stipple masks this triangle's fragments.
@@ -1192,6 +1252,68 @@ mod tests {
     }
 
     use super::*;
+
+    /// `rows_in_strip` keeps every row in which a column of the strip has a covered
+    /// centre: slivers, steep and flat triangles, strips of one column and wide ones.
+    #[test]
+    fn rows_in_strip_keeps_every_covered_row() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move |m: u64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed % m
+        };
+        let mut trimmed = 0;
+        for case in 0..20_000 {
+            let scale = [40, 300, 3000][case % 3] * ONE as u64;
+            let mut xs: [i64; 3] = std::array::from_fn(|_| next(scale) as i64 - 200);
+            let mut ys: [i64; 3] = std::array::from_fn(|_| next(scale) as i64 - 200);
+            if case % 5 == 0 {
+                // A sliver: the third vertex near the first edge.
+                xs[2] = (xs[0] + xs[1]) / 2 + next(9) as i64 - 4;
+                ys[2] = (ys[0] + ys[1]) / 2 + next(9) as i64 - 4;
+            }
+            let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
+            if area == 0 {
+                continue;
+            }
+            if area < 0 {
+                xs.swap(1, 2);
+                ys.swap(1, 2);
+            }
+            let (edge, bias) = edges(&xs, &ys);
+            let (bx, by) = (
+                pixel_span(*xs.iter().min().unwrap(), *xs.iter().max().unwrap()),
+                pixel_span(*ys.iter().min().unwrap(), *ys.iter().max().unwrap()),
+            );
+            if bx.0 >= bx.1 || by.0 >= by.1 {
+                continue;
+            }
+            let bbox = [bx.0, by.0, bx.1, by.1];
+            let a = bx.0 + next((bx.1 - bx.0) as u64) as i32;
+            let b = a + 1 + next((bx.1 - a) as u64) as i32;
+            let r = [a, bbox[1], b, bbox[3]];
+            let snapped = [0, 1, 2].map(|i| [xs[i], ys[i]]);
+            let kept = rows_in_strip(&snapped, bbox, r);
+            for y in r[1]..r[3] {
+                let row: [i64; 3] = std::array::from_fn(|k| {
+                    let [ea, eb, ec] = edge[k];
+                    ea * (a as i64 * ONE + HALF) + eb * (y as i64 * ONE + HALF) + ec + bias[k]
+                });
+                let step = edge.map(|[ea, _, _]| ea * ONE);
+                let (lo, hi) = covered_run(&row, &step, (b - a) as i64);
+                let inside = kept.is_some_and(|k| (k[1]..k[3]).contains(&y));
+                assert!(
+                    lo >= hi || inside,
+                    "{xs:?} {ys:?} strip {a}..{b} row {y}: {kept:?}"
+                );
+                trimmed += usize::from(!inside);
+            }
+        }
+        // The trimming does trim.
+        assert!(trimmed > 10_000, "{trimmed}");
+    }
 
     #[test]
     fn pixel_span_takes_centres_inside() {
