@@ -52,6 +52,48 @@ pub struct FragmentOps {
     pub samples_passed: Option<std::sync::Arc<std::sync::atomic::AtomicU64>>,
 }
 
+/// `$f::<F>(args)` with the comparison function `$func` as the constant F: a span's
+/// loop instantiated per function, so that no fragment chooses it.
+macro_rules! per_function {
+    ($func:expr, $f:ident$([$($g:tt)*])?($($arg:expr),*)) => {
+        match $func {
+            GL_NEVER => $f::<GL_NEVER $(, $($g)*)?>($($arg),*),
+            GL_LESS => $f::<GL_LESS $(, $($g)*)?>($($arg),*),
+            GL_EQUAL => $f::<GL_EQUAL $(, $($g)*)?>($($arg),*),
+            GL_LEQUAL => $f::<GL_LEQUAL $(, $($g)*)?>($($arg),*),
+            GL_GREATER => $f::<GL_GREATER $(, $($g)*)?>($($arg),*),
+            GL_NOTEQUAL => $f::<GL_NOTEQUAL $(, $($g)*)?>($($arg),*),
+            GL_GEQUAL => $f::<GL_GEQUAL $(, $($g)*)?>($($arg),*),
+            _ => $f::<GL_ALWAYS $(, $($g)*)?>($($arg),*),
+        }
+    };
+}
+
+/// `pass[i] &= value F reference` for each stored value, (value, reference) =
+/// `operands(i, stored[i])`.
+#[inline(always)]
+fn test_span<const F: GLenum, T: Copy, U: PartialOrd>(
+    pass: &mut [bool],
+    stored: &[T],
+    operands: impl Fn(usize, T) -> (U, U),
+) {
+    for (i, (p, &s)) in pass.iter_mut().zip(stored).enumerate() {
+        let (v, r) = operands(i, s);
+        *p = *p && compare(F, v, r);
+    }
+}
+
+/// The depth test of a span without stencil: `alive[i]` becomes whether fragment i
+/// passes, and a passing one writes its depth when `write`.
+#[inline(always)]
+fn depth_span<const F: GLenum>(alive: &mut [bool], depth: &mut [u32], z: &[u32], write: bool) {
+    for ((a, d), &z) in alive.iter_mut().zip(depth).zip(z) {
+        let pass = *a && compare(F, z, *d);
+        *a = pass;
+        *d = if pass && write { z } else { *d };
+    }
+}
+
 /// Compare with a GL comparison function (glAlphaFunc, glDepthFunc, glStencilFunc).
 #[inline(always)]
 pub fn compare<T: PartialOrd>(func: GLenum, value: T, reference: T) -> bool {
@@ -343,45 +385,51 @@ impl FragmentOps {
         let stencil = self.stencil.as_ref().filter(|_| !tile.stencil.is_empty());
         match (stencil, self.depth_func) {
             (Some(st), depth_func) => {
+                // The two tests a span at a time (each function's loop chosen once),
+                // then each fragment's stencil operation and depth write.
+                let (value, reference) = (st.value_mask, st.reference & st.value_mask);
+                let mut stencil_pass = alive;
+                let stored = &tile.stencil[o..o + n];
+                per_function!(st.func, test_span[_, _](&mut stencil_pass[..n], stored, |_, s| (reference, s & value)));
+                let mut depth_pass = stencil_pass;
+                if let Some(f) = depth_func {
+                    let stored = &tile.depth[o..o + n];
+                    per_function!(f, test_span[_, _](&mut depth_pass[..n], stored, |i, d| (z[i], d)));
+                }
                 for i in 0..n {
                     if !alive[i] {
                         continue;
                     }
                     let s = tile.stencil[o + i];
-                    let pass = compare(st.func, st.reference & st.value_mask, s & st.value_mask);
-                    let depth_pass = pass
-                        && match depth_func {
-                            Some(f) => compare(f, z[i], tile.depth[o + i]),
-                            None => true,
-                        };
-                    let op = match (pass, depth_pass) {
+                    let op = match (stencil_pass[i], depth_pass[i]) {
                         (false, _) => st.fail,
                         (true, true) => st.zpass,
                         (true, false) => st.zfail,
                     };
                     let ns = stencil_op(op, s, st.reference);
                     tile.stencil[o + i] = (s & !st.write_mask) | (ns & st.write_mask);
-                    alive[i] = depth_pass;
-                    if depth_pass && depth_func.is_some() && self.depth_write {
+                    alive[i] = depth_pass[i];
+                    if depth_pass[i] && depth_func.is_some() && self.depth_write {
                         tile.depth[o + i] = z[i];
                     }
                 }
             }
             (None, Some(f)) => {
                 let depth = &mut tile.depth[o..o + n];
-                for ((a, d), &z) in alive[..n].iter_mut().zip(depth).zip(z) {
-                    let pass = *a && compare(f, z, *d);
-                    *a = pass;
-                    if pass && self.depth_write {
-                        *d = z;
-                    }
-                }
+                per_function!(
+                    f,
+                    depth_span(&mut alive[..n], depth, &z[..n], self.depth_write)
+                );
             }
             (None, None) => {}
         }
         if let Some(q) = &self.samples_passed {
             let passed = alive[..n].iter().filter(|&&a| a).count() as u64;
             q.fetch_add(passed, std::sync::atomic::Ordering::Relaxed);
+        }
+        // With every channel masked nothing reaches the colour buffers (4.2.2).
+        if self.color_mask == [false; 4] {
+            return;
         }
         // Each draw buffer (none for GL_NONE, two for FRONT_AND_BACK).
         for buffer in [&mut *tile.color, &mut *tile.color2] {
@@ -670,6 +718,93 @@ mod tests {
                 };
                 assert_eq!(dst[k], want, "{:?} fragment {k}", ops.blend);
             }
+        }
+    }
+
+    /// `process_span` (each test a span at a time) leaves the tile `process` leaves
+    /// fragment by fragment: every stencil and depth function, stencil operations and
+    /// masks, depth writes on and off, colour masks including none, the alpha test.
+    #[test]
+    fn process_span_is_process_per_fragment() {
+        let funcs = [
+            GL_NEVER,
+            GL_LESS,
+            GL_EQUAL,
+            GL_LEQUAL,
+            GL_GREATER,
+            GL_NOTEQUAL,
+            GL_GEQUAL,
+            GL_ALWAYS,
+        ];
+        let stencil_ops = [
+            GL_KEEP,
+            GL_ZERO,
+            GL_REPLACE,
+            GL_INCR,
+            GL_DECR,
+            GL_INVERT,
+            GL_INCR_WRAP,
+        ];
+        let mut seed = 0x1234_5678u32;
+        let mut next = move |m: u32| {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed % m
+        };
+        let n = 48;
+        for case in 0..4000 {
+            let stencil = (case % 4 != 0).then(|| StencilOps {
+                func: funcs[next(8) as usize],
+                reference: next(4) as u8,
+                value_mask: [0xff, 0x03, 0x01][next(3) as usize],
+                write_mask: [0xff, 0x0f, 0x00][next(3) as usize],
+                fail: stencil_ops[next(7) as usize],
+                zfail: stencil_ops[next(7) as usize],
+                zpass: stencil_ops[next(7) as usize],
+            });
+            let ops = FragmentOps {
+                alpha_test: (case % 5 == 0).then_some((GL_GREATER, 0.5)),
+                stencil,
+                depth_func: (case % 3 != 0).then(|| funcs[next(8) as usize]),
+                depth_write: next(2) == 0,
+                blend: None,
+                logic_op: None,
+                color_mask: [[true; 4], [false; 4], [true, false, true, false]][next(3) as usize],
+                samples_passed: None,
+            };
+            let z: Vec<u32> = (0..n).map(|_| next(4)).collect();
+            let color: Vec<[f32; 4]> = (0..n)
+                .map(|_| [next(256), next(256), next(256), next(256)].map(|v| v as f32 / 255.0))
+                .collect();
+            let (color0, depth0, stencil0): (Vec<Rgba8>, Vec<u32>, Vec<u8>) = (
+                (0..n).map(|_| [next(256) as u8; 4]).collect(),
+                (0..n).map(|_| next(4)).collect(),
+                (0..n).map(|_| next(4) as u8).collect(),
+            );
+            let run = |span: bool| {
+                let (mut c, mut d, mut st) = (color0.clone(), depth0.clone(), stencil0.clone());
+                let mut tile = TileMut {
+                    x0: 0,
+                    y0: 0,
+                    x1: n as i32,
+                    y1: 1,
+                    stride: n,
+                    color: &mut c,
+                    color2: &mut [],
+                    depth: &mut d,
+                    stencil: &mut st,
+                };
+                if span {
+                    ops.process_span(&mut tile, 0, &z, &color);
+                } else {
+                    for i in 0..n {
+                        ops.process(&mut tile, i, z[i], color[i]);
+                    }
+                }
+                (c, d, st)
+            };
+            assert_eq!(run(true), run(false), "case {case}: {ops:?}");
         }
     }
 
