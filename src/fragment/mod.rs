@@ -79,7 +79,8 @@ fn test_span<const F: GLenum, T: Copy, U: PartialOrd>(
 ) {
     for (i, (p, &s)) in pass.iter_mut().zip(stored).enumerate() {
         let (v, r) = operands(i, s);
-        *p = *p && compare(F, v, r);
+        // `&`, not `&&`: no branch a fragment, so the loop vectorizes.
+        *p &= compare(F, v, r);
     }
 }
 
@@ -88,7 +89,7 @@ fn test_span<const F: GLenum, T: Copy, U: PartialOrd>(
 #[inline(always)]
 fn depth_span<const F: GLenum>(alive: &mut [bool], depth: &mut [u32], z: &[u32], write: bool) {
     for ((a, d), &z) in alive.iter_mut().zip(depth).zip(z) {
-        let pass = *a && compare(F, z, *d);
+        let pass = *a & compare(F, z, *d);
         *a = pass;
         *d = if pass && write { z } else { *d };
     }
@@ -396,23 +397,41 @@ impl FragmentOps {
                     let stored = &tile.depth[o..o + n];
                     per_function!(f, test_span[_, _](&mut depth_pass[..n], stored, |i, d| (z[i], d)));
                 }
-                for i in 0..n {
-                    if !alive[i] {
-                        continue;
+                let keep = st.fail == GL_KEEP && st.zfail == GL_KEEP && st.zpass == GL_KEEP;
+                let stored = &mut tile.stencil[o..o + n];
+                if st.write_mask == 0 || keep {
+                    // The stencil buffer does not change (a reflection drawn where
+                    // the stencil is set).
+                } else if st.fail == GL_REPLACE && st.zfail == GL_REPLACE && st.zpass == GL_REPLACE
+                {
+                    // Every live fragment's stencil becomes the reference (marking).
+                    let w = st.reference & st.write_mask;
+                    for (s, &a) in stored.iter_mut().zip(&alive[..n]) {
+                        *s = if a { (*s & !st.write_mask) | w } else { *s };
                     }
-                    let s = tile.stencil[o + i];
-                    let op = match (stencil_pass[i], depth_pass[i]) {
-                        (false, _) => st.fail,
-                        (true, true) => st.zpass,
-                        (true, false) => st.zfail,
-                    };
-                    let ns = stencil_op(op, s, st.reference);
-                    tile.stencil[o + i] = (s & !st.write_mask) | (ns & st.write_mask);
-                    alive[i] = depth_pass[i];
-                    if depth_pass[i] && depth_func.is_some() && self.depth_write {
-                        tile.depth[o + i] = z[i];
+                } else {
+                    for i in 0..n {
+                        if !alive[i] {
+                            continue;
+                        }
+                        let s = stored[i];
+                        let op = match (stencil_pass[i], depth_pass[i]) {
+                            (false, _) => st.fail,
+                            (true, true) => st.zpass,
+                            (true, false) => st.zfail,
+                        };
+                        let ns = stencil_op(op, s, st.reference);
+                        stored[i] = (s & !st.write_mask) | (ns & st.write_mask);
                     }
                 }
+                if depth_func.is_some() && self.depth_write {
+                    let depth = &mut tile.depth[o..o + n];
+                    for ((d, &z), &pass) in depth.iter_mut().zip(&z[..n]).zip(&depth_pass[..n]) {
+                        *d = if pass { z } else { *d };
+                    }
+                }
+                // A fragment that failed either test is discarded (4.1.5, 4.1.6).
+                alive = depth_pass;
             }
             (None, Some(f)) => {
                 let depth = &mut tile.depth[o..o + n];
@@ -754,7 +773,7 @@ mod tests {
         };
         let n = 48;
         for case in 0..4000 {
-            let stencil = (case % 4 != 0).then(|| StencilOps {
+            let mut stencil = (case % 4 != 0).then(|| StencilOps {
                 func: funcs[next(8) as usize],
                 reference: next(4) as u8,
                 value_mask: [0xff, 0x03, 0x01][next(3) as usize],
@@ -763,6 +782,11 @@ mod tests {
                 zfail: stencil_ops[next(7) as usize],
                 zpass: stencil_ops[next(7) as usize],
             });
+            if let Some(st) = stencil.as_mut().filter(|_| case % 3 == 1) {
+                // One operation for all three cases (KEEP and REPLACE have loops of
+                // their own).
+                (st.zfail, st.zpass) = (st.fail, st.fail);
+            }
             let ops = FragmentOps {
                 alpha_test: (case % 5 == 0).then_some((GL_GREATER, 0.5)),
                 stencil,

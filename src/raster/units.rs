@@ -21,7 +21,7 @@ use crate::fragment::texturing::{TexCoord, UnitStage, combine_at};
 use crate::framebuffer::TILE;
 use crate::gl::*;
 use crate::state::MAX_TEXTURE_UNITS;
-use crate::texture::tex_env;
+use crate::texture::tex_env_span;
 
 /// A span's per-unit values, structure of arrays.
 struct UnitSpan {
@@ -245,7 +245,5 @@ fn apply(sp: &UnitSpan, u: &UnitStage, color: &mut [[f32; 4]]) {
         return;
     }
     let (mode, base, cc) = (u.env_mode, u.sampler.env_base(), u.env_color);
-    for (c, &t) in color.iter_mut().zip(texel) {
-        *c = tex_env(mode, base, *c, t, cc);
-    }
+    tex_env_span(mode, base, color, texel, cc);
 }

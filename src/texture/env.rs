@@ -14,12 +14,56 @@ fn sat(v: f32) -> f32 {
     if v > 0.0 { v.min(1.0) } else { 0.0 }
 }
 
+/// [`tex_env`] of each fragment colour `color[i]` with texel `texel[i]`: a loop for
+/// each mode and base format (the function's choice made once a span, not once a
+/// fragment), the same operations.
+pub fn tex_env_span(
+    mode: GLenum,
+    base: BaseFormat,
+    color: &mut [[f32; 4]],
+    texel: &[[f32; 4]],
+    cc: [f32; 4],
+) {
+    use BaseFormat::*;
+    macro_rules! each {
+        ($mode:expr, $base:expr) => {
+            for (c, &t) in color.iter_mut().zip(texel) {
+                *c = tex_env($mode, $base, *c, t, cc);
+            }
+        };
+    }
+    macro_rules! per_base {
+        ($mode:expr) => {
+            match base {
+                Alpha => each!($mode, Alpha),
+                Luminance => each!($mode, Luminance),
+                LuminanceAlpha => each!($mode, LuminanceAlpha),
+                Intensity => each!($mode, Intensity),
+                Rgb => each!($mode, Rgb),
+                Rgba => each!($mode, Rgba),
+                DepthComponent => each!($mode, DepthComponent),
+                Red => each!($mode, Red),
+                Rg => each!($mode, Rg),
+            }
+        };
+    }
+    match mode {
+        GL_MODULATE => per_base!(GL_MODULATE),
+        GL_REPLACE => per_base!(GL_REPLACE),
+        GL_DECAL => per_base!(GL_DECAL),
+        GL_BLEND => per_base!(GL_BLEND),
+        GL_ADD => per_base!(GL_ADD),
+        _ => each!(mode, base),
+    }
+}
+
 /// Applies texture function `mode` for a texture of base format `base` (use
 /// `Sampler::env_base`): `cf` is the incoming fragment colour (Cf, Af; Cp for later
 /// units), `ct` the texture source colour (Cs, As) as the sampler returns it, `cc` the
 /// TEXTURE_ENV_COLOR. DECAL with ALPHA, LUMINANCE, LUMINANCE_ALPHA or INTENSITY is
 /// undefined in the spec; like Mesa, the fragment passes unchanged. ADD clamps. An
 /// unknown mode (COMBINE is handled elsewhere) returns `cf`.
+#[inline(always)]
 pub fn tex_env(
     mode: GLenum,
     base: BaseFormat,

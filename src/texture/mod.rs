@@ -16,7 +16,7 @@ mod sample;
 mod swizzle;
 mod upload;
 
-pub use env::{tex_env, validate_tex_env};
+pub use env::{tex_env, tex_env_span, validate_tex_env};
 pub use format::{
     BaseFormat, ComponentSizes, GL_COMPRESSED_RED, GL_COMPRESSED_RG, base_internal_format,
     base_internal_format_for_copy, component_sizes, recorded_internal_format,
