@@ -843,16 +843,16 @@ impl Triangle {
         let over = !plain && !color2 && !stencil && is_over_only(ops) && !tile.color.is_empty();
         let over = over.then_some(BlendShortcut::Over);
         // The samples' colours: each pixel's, twice (both samples of a storage row).
-        let mut bytes = [[0u8; 4]; TILE];
         let flat8 = match self.flat {
             Some(c) if plain && p.attrs.0 >= p.attrs.1 => Some(c.map(to_unorm8)),
             _ => None,
         };
+        let bytes_of_samples;
+        let mut bytes: &[[u8; 4]] = &[];
         if plain && flat8.is_none() {
             let px = unorm8_span(&colors[..n]);
-            for j in 0..ns {
-                bytes[j] = px[j / 2];
-            }
+            bytes_of_samples = std::array::from_fn::<_, TILE, _>(|j| px[j / 2]);
+            bytes = &bytes_of_samples;
         } else if !plain {
             for j in 0..ns {
                 g.color[j] = colors[j / 2];

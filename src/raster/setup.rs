@@ -144,17 +144,27 @@ fn edges(xs: &[i64; 3], ys: &[i64; 3]) -> ([[i64; 3]; 3], [i64; 3]) {
 /// `r` (a part of the bounding box `bbox` of the triangle of snapped vertices
 /// `snapped`) less the rows that cannot hold a covered pixel centre of its columns:
 /// a triangle split over several tiles' columns fills only some of the bounding
-/// box's rows in each (about half of a shadow-map pass's rows were empty). A covered
-/// centre lies in the closed triangle and in the columns' strip, so its row lies
-/// within the y extent of their intersection, a polygon whose corners are the
-/// vertices inside the strip and the edges' crossings of its sides; a row of margin
-/// either way covers the crossings' rounding. None when no row can be covered.
+/// box's rows in each (about half of a shadow-map pass's rows were empty). None when
+/// no row can be covered.
 fn rows_in_strip(snapped: &[[i64; 2]; 3], bbox: [i32; 4], r: [i32; 4]) -> Option<[i32; 4]> {
     if r[0] <= bbox[0] && r[2] >= bbox[2] {
         return Some(r);
     }
     // The strip of the columns' pixel centres.
     let (x0, x1) = (r[0] as i64 * ONE + HALF, (r[2] - 1) as i64 * ONE + HALF);
+    let (lo, hi) = strip_extent(snapped, x0, x1)?;
+    // Rows whose centre y·ONE + HALF lies in [lo, hi], one more each way.
+    let first = ((lo - HALF as f64) / ONE as f64).ceil() - 1.0;
+    let last = ((hi - HALF as f64) / ONE as f64).floor() + 1.0;
+    clamp_rows(r, first, last + 1.0)
+}
+
+/// The y extent (fixed point) of the closed triangle of `snapped` inside the strip
+/// x0 ≤ x ≤ x1: a covered sample of the strip lies in that polygon, whose corners are
+/// the vertices inside the strip and the edges' crossings of its sides. The
+/// crossings are rounded: callers keep a row of margin either way. None when the
+/// triangle misses the strip.
+fn strip_extent(snapped: &[[i64; 2]; 3], x0: i64, x1: i64) -> Option<(f64, f64)> {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     let mut take = |y: f64| {
         lo = lo.min(y);
@@ -172,14 +182,22 @@ fn rows_in_strip(snapped: &[[i64; 2]; 3], bbox: [i32; 4], r: [i32; 4]) -> Option
             }
         }
     }
-    if lo > hi {
-        return None;
-    }
-    // Rows whose centre y·ONE + HALF lies in [lo, hi], one more each way.
-    let first = ((lo - HALF as f64) / ONE as f64).ceil() - 1.0;
-    let last = ((hi - HALF as f64) / ONE as f64).floor() + 1.0;
+    (lo <= hi).then_some((lo, hi))
+}
+
+/// [`rows_in_strip`] for multisampling: the pixel rows of `q` (pixels of `kone`
+/// fixed-point units, columns q[0]..q[2]) that can hold a covered sample of those
+/// columns, whatever the samples' positions inside a pixel; a row of margin either way.
+fn pixel_rows_in_strip(snapped: &[[i64; 2]; 3], kone: i64, q: [i32; 4]) -> Option<[i32; 4]> {
+    let (lo, hi) = strip_extent(snapped, q[0] as i64 * kone, q[2] as i64 * kone)?;
+    let first = (lo / kone as f64).floor() - 1.0;
+    clamp_rows(q, first, (hi / kone as f64).floor() + 2.0)
+}
+
+/// Rows first..end (as floats, any range) within r[1]..r[3].
+fn clamp_rows(r: [i32; 4], first: f64, end: f64) -> Option<[i32; 4]> {
     let y0 = r[1].max(first.max(i32::MIN as f64) as i32);
-    let y1 = r[3].min((last + 1.0).min(i32::MAX as f64) as i32);
+    let y1 = r[3].min(end.min(i32::MAX as f64) as i32);
     (y0 < y1).then_some([r[0], y0, r[2], y1])
 }
 
@@ -665,7 +683,14 @@ impl Triangle {
         const K: i32 = MSAA_K;
         let kone = K as i64 * ONE;
         let (p0, p1) = (r[0].div_euclid(K), (r[2] - 1).div_euclid(K) + 1);
-        let (q0, q1) = (r[1].div_euclid(K), (r[3] - 1).div_euclid(K) + 1);
+        let (mut q0, mut q1) = (r[1].div_euclid(K), (r[3] - 1).div_euclid(K) + 1);
+        if r[0] > self.bbox[0] || r[2] < self.bbox[2] {
+            let Some([_, y0, _, y1]) = pixel_rows_in_strip(&self.snapped, kone, [p0, q0, p1, q1])
+            else {
+                return;
+            };
+            (q0, q1) = (y0, y1);
+        }
         let n = (p1 - p0) as i64;
         debug_assert!(n as usize <= TILE / K as usize);
         let step_x = self.edge.map(|[a, _, _]| a * kone);
@@ -1313,6 +1338,71 @@ mod tests {
         }
         // The trimming does trim.
         assert!(trimmed > 10_000, "{trimmed}");
+    }
+
+    /// `pixel_rows_in_strip` keeps every pixel row in which a sample (at the four
+    /// positions of `SAMPLE_POS_16`) of the strip's pixels is covered.
+    #[test]
+    fn pixel_rows_in_strip_keeps_every_covered_sample_row() {
+        let kone = MSAA_K as i64 * ONE;
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move |m: u64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed % m
+        };
+        let mut trimmed = 0;
+        for case in 0..6_000 {
+            let scale = [20, 150, 1500][case % 3] * kone as u64;
+            let mut xs: [i64; 3] = std::array::from_fn(|_| next(scale) as i64 - 300);
+            let mut ys: [i64; 3] = std::array::from_fn(|_| next(scale) as i64 - 300);
+            if case % 5 == 0 {
+                xs[2] = (xs[0] + xs[1]) / 2 + next(9) as i64 - 4;
+                ys[2] = (ys[0] + ys[1]) / 2 + next(9) as i64 - 4;
+            }
+            let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
+            if area == 0 {
+                continue;
+            }
+            if area < 0 {
+                xs.swap(1, 2);
+                ys.swap(1, 2);
+            }
+            let (edge, bias) = edges(&xs, &ys);
+            let px = |v: i64| v.div_euclid(kone) as i32;
+            let (p0, p1) = (
+                px(*xs.iter().min().unwrap()),
+                px(*xs.iter().max().unwrap()) + 1,
+            );
+            let (q0, q1) = (
+                px(*ys.iter().min().unwrap()),
+                px(*ys.iter().max().unwrap()) + 1,
+            );
+            let a = p0 + next((p1 - p0) as u64) as i32;
+            let b = a + 1 + next((p1 - a) as u64) as i32;
+            let snapped = [0, 1, 2].map(|i| [xs[i], ys[i]]);
+            let kept = pixel_rows_in_strip(&snapped, kone, [a, q0, b, q1]);
+            for py in q0..q1 {
+                let covered = (a..b).any(|p| {
+                    SAMPLE_POS_16.iter().any(|pos| {
+                        let x = p as i64 * kone + pos[0] as i64 * kone / 16;
+                        let y = py as i64 * kone + pos[1] as i64 * kone / 16;
+                        (0..3).all(|k| {
+                            let [ea, eb, ec] = edge[k];
+                            ea * x + eb * y + ec + bias[k] >= 0
+                        })
+                    })
+                });
+                let inside = kept.is_some_and(|k| (k[1]..k[3]).contains(&py));
+                assert!(
+                    !covered || inside,
+                    "{xs:?} {ys:?} strip {a}..{b} row {py}: {kept:?}"
+                );
+                trimmed += usize::from(!inside);
+            }
+        }
+        assert!(trimmed > 1_000, "{trimmed}");
     }
 
     #[test]
