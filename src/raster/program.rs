@@ -676,8 +676,8 @@ impl Triangle {
 
     /// The depth of each sample of storage row `sy` (0 or 1) of the pixels
     /// xa..xa + n/2 into `g.z[..n]`, n samples, two a pixel; with the arithmetic of
-    /// `shade_span_in` at the sample's position. A sample column at a time (the loops
-    /// vectorize), then interleaved.
+    /// `shade_span_in` at the sample's position. A sample column at a time, each
+    /// depth stored in its place among the row's interleaved samples.
     #[inline(always)]
     fn sample_depths(
         &self,
@@ -691,9 +691,8 @@ impl Triangle {
         let dl = &self.dl;
         let k = MSAA_K as f64;
         let (z, max) = (&self.z, state.depth_max);
-        let np = n / 2;
-        let mut zs = [[0u32; TILE / 2]; 2];
-        for (sx, zs) in zs.iter_mut().enumerate() {
+        let np = (n / 2).min(TILE / 2);
+        for sx in 0..2 {
             let pos = SAMPLE_POS_16[sx + 2 * sy];
             let dy = (py as f64 * k + pos[1] as f64 * k / 16.0) - self.origin[1];
             let (r1, r2) = (dl[0][1] * dy, dl[1][1] * dy);
@@ -705,13 +704,10 @@ impl Triangle {
                 *l2 = (dl[1][0] * dx + r2) as f32;
             }
             let zf = |i: usize| z[0] + g.l1[i] * z[1] + g.l2[i] * z[2];
-            for (i, d) in zs[..np].iter_mut().enumerate() {
-                *d = depth_value(zf(i), max);
+            // Interleaved: sample sx of pixel i is fragment 2i + sx.
+            for (i, pair) in g.z[..2 * np].chunks_exact_mut(2).enumerate() {
+                pair[sx] = depth_value(zf(i), max);
             }
-        }
-        for (i, pair) in g.z[..2 * np].chunks_exact_mut(2).enumerate() {
-            pair[0] = zs[0][i];
-            pair[1] = zs[1][i];
         }
     }
 
