@@ -238,9 +238,21 @@ pub fn store_depth(sizes: &ComponentSizes, d: f32) -> u32 {
 /// A stored depth value as the float in [0, 1] it stands for.
 #[inline]
 pub fn depth_from_stored(sizes: &ComponentSizes, n: u32) -> f32 {
-    match depth_bits(sizes) {
-        16 => n as f32 / 65535.0,
-        b => (n as f64 / depth_scale(b)) as f32,
+    depth_reader(sizes)(n)
+}
+
+/// [`depth_from_stored`] for an image of component sizes `sizes`, its precision
+/// looked up once (a span reads many texels).
+#[inline(always)]
+pub fn depth_reader(sizes: &ComponentSizes) -> impl Fn(u32) -> f32 + use<> {
+    let bits = depth_bits(sizes);
+    let scale = depth_scale(bits);
+    move |n| {
+        if bits == 16 {
+            n as f32 / 65535.0
+        } else {
+            (n as f64 / scale) as f32
+        }
     }
 }
 

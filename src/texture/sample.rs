@@ -11,7 +11,7 @@
 use std::sync::Arc;
 
 use super::format::BaseFormat;
-use super::image::{TexImage, Texels, depth_from_stored};
+use super::image::{TexImage, Texels, depth_reader};
 use super::object::{TextureObject, is_complete, last_level};
 use crate::gl::*;
 
@@ -520,26 +520,26 @@ impl Sampler {
         let img = &lv.img;
         let (w, h) = (lv.w.max(1), lv.h.max(1));
         let [ws, wt] = [self.wrap[0], self.wrap[1]];
-        let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
-        let at = |v: &[f32], k: usize| fin(v.get(k).copied().unwrap_or(0.0));
-        for (k, o) in out.iter_mut().enumerate() {
-            let i = fast_nearest(ws, at(s, k), w);
-            let j = fast_nearest(wt, at(t, k), h);
-            let dt = img
-                .index(i, j, 0)
-                .and_then(|n| texels.get(n))
-                .map_or(self.border[0], |&d| depth_from_stored(&img.sizes, d));
-            let v = if dm.compare {
-                let rref = at(r, k).clamp(0.0, 1.0);
-                if depth_compare(dm.func, rref, dt) {
-                    1.0
-                } else {
-                    0.0
-                }
-            } else {
-                dt
-            };
-            *o = dm.mode.expand([v, v, v, v]);
+        let span = NearestDepth {
+            texels,
+            img,
+            size: (w, h),
+            wrap: (ws, wt),
+            border: self.border[0],
+            from_stored: depth_reader(&img.sizes),
+            mode: dm.mode,
+        };
+        // The comparison chosen once a span: a loop for each function.
+        match (dm.compare, dm.func) {
+            (false, _) => span.run::<0>(s, t, r, out),
+            (true, GL_LEQUAL) => span.run::<GL_LEQUAL>(s, t, r, out),
+            (true, GL_GEQUAL) => span.run::<GL_GEQUAL>(s, t, r, out),
+            (true, GL_LESS) => span.run::<GL_LESS>(s, t, r, out),
+            (true, GL_GREATER) => span.run::<GL_GREATER>(s, t, r, out),
+            (true, GL_EQUAL) => span.run::<GL_EQUAL>(s, t, r, out),
+            (true, GL_NOTEQUAL) => span.run::<GL_NOTEQUAL>(s, t, r, out),
+            (true, GL_ALWAYS) => span.run::<GL_ALWAYS>(s, t, r, out),
+            (true, _) => span.run::<GL_NEVER>(s, t, r, out),
         }
         true
     }
@@ -769,6 +769,46 @@ impl Sampler {
                 };
                 dm.mode.expand([v, v, v, v])
             }
+        }
+    }
+}
+
+/// A span of [`Sampler::depth_nearest_span`]: level base of a 2D depth texture read
+/// at the nearest texel.
+struct NearestDepth<'a, R> {
+    texels: &'a [u32],
+    img: &'a TexImage,
+    size: (i32, i32),
+    wrap: (GLenum, GLenum),
+    border: f32,
+    from_stored: R,
+    mode: BaseFormat,
+}
+
+impl<R: Fn(u32) -> f32> NearestDepth<'_, R> {
+    /// Each fragment's texel (s[k], t[k]), compared with r[k] by the function `F`
+    /// (`depth_compare`'s), or its value when F is 0.
+    #[inline(always)]
+    fn run<const F: GLenum>(&self, s: &[f32], t: &[f32], r: &[f32], out: &mut [[f32; 4]]) {
+        let fin = |v: f32| if v.is_finite() { v } else { 0.0 };
+        let at = |v: &[f32], k: usize| fin(v.get(k).copied().unwrap_or(0.0));
+        let ((w, h), (ws, wt)) = (self.size, self.wrap);
+        for (k, o) in out.iter_mut().enumerate() {
+            let i = fast_nearest(ws, at(s, k), w);
+            let j = fast_nearest(wt, at(t, k), h);
+            let dt = self
+                .img
+                .index(i, j, 0)
+                .and_then(|n| self.texels.get(n))
+                .map_or(self.border, |&d| (self.from_stored)(d));
+            let v = if F == 0 {
+                dt
+            } else if depth_compare(F, at(r, k).clamp(0.0, 1.0), dt) {
+                1.0
+            } else {
+                0.0
+            };
+            *o = self.mode.expand([v, v, v, v]);
         }
     }
 }
