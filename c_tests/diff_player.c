@@ -318,11 +318,44 @@ static void w_glSelectBuffer(void) {
 /* The mode left decides what the returned count counts: print those values. With the
  * feedback_line_reset workaround a LINE_RESET_TOKEN prints as a LINE_TOKEN (the
  * buffer walked token by token, so that no vertex value is taken for one). */
+/* clip_edges: the line items of a feedback array that run along one boundary of the
+ * clip volume (both ends on the same viewport edge or depth range end) left out: edges
+ * clipping makes (2.12), which Mesa does not return. Returns the array's new length. */
+static GLint drop_clip_edges(GLint n) {
+    GLint vp[4];
+    GLfloat dr[2];
+    glGetIntegerv(GL_VIEWPORT, vp);
+    glGetFloatv(GL_DEPTH_RANGE, dr);
+    int size = feedback_values;
+    GLint o = 0;
+    for (GLint i = 0; i < n;) {
+        int t = (int)feedback[i], len;
+        if (t == GL_LINE_TOKEN || t == GL_LINE_RESET_TOKEN) len = 1 + 2 * size;
+        else if (t == GL_POLYGON_TOKEN && i + 1 < n) len = 2 + (int)feedback[i + 1] * size;
+        else if (t == GL_PASS_THROUGH_TOKEN) len = 2;
+        else len = 1 + size;
+        if (i + len > n) len = n - i;
+        int along = 0;
+        if ((t == GL_LINE_TOKEN || t == GL_LINE_RESET_TOKEN) && len == 1 + 2 * size) {
+            const GLfloat *a = feedback + i + 1, *b = a + size;
+            double edges[3][2] = {{vp[0], vp[0] + vp[2]}, {vp[1], vp[1] + vp[3]}, {dr[0], dr[1]}};
+            for (int c = 0; c < (size >= 3 ? 3 : 2); c++)
+                for (int e = 0; e < 2; e++)
+                    if (fabs(a[c] - edges[c][e]) < 1e-3 && fabs(b[c] - edges[c][e]) < 1e-3) along = 1;
+        }
+        if (!along) memmove(feedback + o, feedback + i, (size_t)len * sizeof *feedback), o += len;
+        i += len;
+    }
+    return o;
+}
+
 static void w_glRenderMode(void) {
     need(1);
     GLint mode;
     glGetIntegerv(GL_RENDER_MODE, &mode);
     GLint n = glRenderMode((GLenum)I(0));
+    if (neutral_on("clip_edges") && mode == GL_FEEDBACK && feedback && n > 0 && n <= buffer_size)
+        n = drop_clip_edges(n);
     say(" ret %d", n);
     if (n > 0 && n <= buffer_size) {
         say(" out");
@@ -671,6 +704,27 @@ static char *tame(const char *t) {
     return out;
 }
 
+/* non_numbers (not a deviation: the classifier's check that a difference comes from
+ * NaN or infinite input alone, whose results 2.1.1 leaves unspecified): every NaN or
+ * infinity in a call's arguments, alone or in an array, as 0. */
+static char *numbers_only(const char *t) {
+    static const char *const words[] = {"-infinity", "infinity", "-nan", "+inf", "-inf", "nan", "inf"};
+    char *out = malloc(strlen(t) + 2), *o = out;
+    const char *p = t;
+    while (*p) {
+        int at_start = p == t || p[-1] == '[' || p[-1] == ',';
+        size_t n = 0;
+        for (size_t w = 0; at_start && !n && w < sizeof words / sizeof *words; w++) {
+            size_t k = strlen(words[w]);
+            if (!strncasecmp(p, words[w], k) && (p[k] == 0 || p[k] == ',' || p[k] == ']')) n = k;
+        }
+        if (n) *o++ = '0', p += n;
+        else *o++ = *p++;
+    }
+    *o = 0;
+    return out;
+}
+
 static double raster_shift[2]; /* the raster position moved off a pixel-centre tie */
 
 static GLfloat saved_texmat[16];
@@ -752,9 +806,75 @@ static void upfront_give(void) {
     glFogCoordf(up_fog);
 }
 
+/* feedback_flat_shading: in feedback mode the shade model SMOOTH, the trace's own one
+ * kept aside (its glShadeModel calls there left out, a FLAT one a list or glPopAttrib
+ * sets taken aside too) and put back when feedback ends. */
+static GLint flat_kept = GL_SMOOTH;
+static int flat_in_feedback, flat_inside; /* (no glGet between glBegin and glEnd) */
+static void flat_aside(void) {
+    GLint m;
+    glGetIntegerv(GL_SHADE_MODEL, &m);
+    if (m == GL_FLAT) flat_kept = GL_FLAT, glShadeModel(GL_SMOOTH);
+}
+
+/* copy_pixels_texture, bitmap_texture: every unit's texturing off for one call. */
+static void restore(GLenum cap, GLboolean on);
+static void textures_off(void) {
+    GLint active;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    for (int u = 0; u < 4; u++) {
+        glActiveTexture(GL_TEXTURE0 + u);
+        saved[2 + u] = glIsEnabled(GL_TEXTURE_2D) | glIsEnabled(GL_TEXTURE_1D) << 1 |
+                       glIsEnabled(GL_TEXTURE_3D) << 2 | glIsEnabled(GL_TEXTURE_CUBE_MAP) << 3;
+        glDisable(GL_TEXTURE_1D), glDisable(GL_TEXTURE_2D), glDisable(GL_TEXTURE_3D);
+        glDisable(GL_TEXTURE_CUBE_MAP);
+    }
+    glActiveTexture(active);
+}
+static void textures_back(void) {
+    GLint active;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    for (int u = 0; u < 4; u++) {
+        glActiveTexture(GL_TEXTURE0 + u);
+        restore(GL_TEXTURE_2D, saved[2 + u] & 1), restore(GL_TEXTURE_1D, saved[2 + u] >> 1 & 1);
+        restore(GL_TEXTURE_3D, saved[2 + u] >> 2 & 1);
+        restore(GL_TEXTURE_CUBE_MAP, saved[2 + u] >> 3 & 1);
+    }
+    glActiveTexture(active);
+}
+
+static GLfloat clamp_color[2][4]; /* raster_color_clamp: the colours put back after */
+static int clamped;
+
 /* Before a call; returns 0 to leave the call out. */
 static int before(const char *name) {
+    if (neutral_on("non_numbers"))
+        for (int i = 1; i < ntok; i++) tok[i] = numbers_only(tok[i]);
+    if (neutral_on("feedback_flat_shading")) {
+        if (!strcmp(name, "glBegin")) flat_inside = 1;
+        if (!strcmp(name, "glEnd")) flat_inside = 0;
+        if (flat_in_feedback && !strcmp(name, "glShadeModel") && ntok > 1 &&
+            (I(0) == GL_FLAT || I(0) == GL_SMOOTH)) {
+            flat_kept = (GLint)I(0);
+            return 0;
+        }
+        if (!flat_in_feedback && !flat_inside && !strcmp(name, "glRenderMode") && ntok > 1 &&
+            I(0) == GL_FEEDBACK && feedback_given) {
+            GLint m;
+            glGetIntegerv(GL_RENDER_MODE, &m);
+            if (m != GL_FEEDBACK) flat_in_feedback = 1, flat_kept = GL_SMOOTH, flat_aside();
+        }
+    }
     if (!strcmp(name, "glNewList")) list_depth++;
+    if (neutral_on("list_short_quad_strip") && list_depth > 0 && ntok > 3 &&
+        !strcmp(tok[1], "GL_QUAD_STRIP")) {
+        /* The same strip from arrays, compiled: left out (it draws nothing). */
+        long long count = !strcmp(name, "glDrawArrays")          ? I(2)
+                          : !strcmp(name, "glDrawElements")      ? I(1)
+                          : !strcmp(name, "glDrawRangeElements") && ntok > 4 ? I(3)
+                                                                 : 4;
+        if (count >= 0 && count < 4) return 0;
+    }
     if (neutral_on("list_short_quad_strip") && list_depth > 0) {
         if (!strcmp(name, "glBegin") && ntok > 1 && I(0) == GL_QUAD_STRIP)
             stripping = 1, nstrip = 0, strip_vertices = 0;
@@ -837,6 +957,25 @@ static int before(const char *name) {
         glVertex4d(v[0], v[1], v[2], v[3]);
         return 0;
     }
+    if (neutral_on("texcoord_size") &&
+        (!strncmp(name, "glTexCoord", 10) || !strncmp(name, "glMultiTexCoord", 15))) {
+        /* Every texture coordinate as four (glTexCoord2(s, t) is glTexCoord4(s, t, 0,
+         * 1), 2.7), so none grows in size between glBegin and glEnd. */
+        int multi = name[2] == 'M';
+        const char *d = name + (multi ? 15 : 10);
+        if (d[0] >= '1' && d[0] <= '3' && ntok > 1 + multi) {
+            int n = d[0] - '0';
+            double v[4] = {0, 0, 0, 1};
+            if (strchr(d + 1, 'v')) {
+                GLdouble *a = P(multi, K_D);
+                if (!a) return 1;
+                for (int i = 0; i < n; i++) v[i] = a[i];
+            } else
+                for (int i = 0; i < n && multi + i < ntok - 1; i++) v[i] = F(multi + i);
+            glMultiTexCoord4d(multi ? (GLenum)I(0) : GL_TEXTURE0, v[0], v[1], v[2], v[3]);
+            return 0;
+        }
+    }
     if (neutral_on("render_mode_without_buffer") && !strcmp(name, "glRenderMode") && ntok > 1 &&
         ((I(0) == GL_FEEDBACK && !feedback_given) || (I(0) == GL_SELECT && !select_given)))
         /* Leave out the call that must fail: Mesa changes the mode all the same. */
@@ -872,6 +1011,16 @@ static int before(const char *name) {
     }
     if (neutral_on("huge_coordinates") && (!strncmp(name, "glVertex", 8) || !strncmp(name, "glRect", 6)))
         for (int i = 1; i < ntok; i++) tok[i] = tame(tok[i]);
+    if (neutral_on("pixel_rect_ties") && list_depth > 0 &&
+        (!strcmp(name, "glDrawPixels") || !strcmp(name, "glCopyPixels") || !strcmp(name, "glBitmap"))) {
+        /* Compiled, the raster position is not known yet: a 1/256 pixel shift down and
+         * left, and back after, compiled around the call, so that a tie at the list's
+         * execution goes the way both rules agree on (any other position as good as
+         * never ends exactly 1/256 past a pixel centre). */
+        static const GLubyte none[4];
+        raster_shift[0] = raster_shift[1] = -1.0 / 256;
+        glBitmap(0, 0, 0, 0, (GLfloat)raster_shift[0], (GLfloat)raster_shift[1], none);
+    }
     if (neutral_on("pixel_rect_ties") && list_depth == 0 &&
         (!strcmp(name, "glDrawPixels") || !strcmp(name, "glCopyPixels") || !strcmp(name, "glBitmap"))) {
         /* A rectangle edge exactly on pixel centres: the raster position a quarter pixel
@@ -895,6 +1044,22 @@ static int before(const char *name) {
         for (int i = 0; i < 8; i++) pushed_lights[attrib_depth][i] = glIsEnabled(GL_LIGHT0 + i);
         glGetError();
     }
+    if (neutral_on("raster_color_clamp") &&
+        (!strncmp(name, "glRasterPos", 11) || !strncmp(name, "glWindowPos", 11))) {
+        /* The current colours clamped to [0, 1] as 2.14.6 clamps them for the raster
+         * position (not with COLOR_MATERIAL, where they are the material as well). */
+        glGetFloatv(GL_CURRENT_COLOR, clamp_color[0]);
+        glGetFloatv(GL_CURRENT_SECONDARY_COLOR, clamp_color[1]);
+        clamped = !glIsEnabled(GL_COLOR_MATERIAL);
+        if (clamped) {
+            GLfloat c[2][4];
+            for (int k = 0; k < 2; k++)
+                for (int i = 0; i < 4; i++)
+                    c[k][i] = clamp_color[k][i] < 0 ? 0 : clamp_color[k][i] > 1 ? 1 : clamp_color[k][i];
+            glColor4fv(c[0]);
+            glSecondaryColor3fv(c[1]);
+        }
+    }
     if (neutral_on("sphere_map_raster_pos") && !strncmp(name, "glRasterPos", 11)) {
         saved[0] = glIsEnabled(GL_NORMALIZE);
         glDisable(GL_NORMALIZE);
@@ -903,18 +1068,9 @@ static int before(const char *name) {
         saved[1] = glIsEnabled(GL_FOG);
         glDisable(GL_FOG);
     }
-    if (neutral_on("copy_pixels_texture") && !strcmp(name, "glCopyPixels")) {
-        GLint active;
-        glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
-        for (int u = 0; u < 4; u++) {
-            glActiveTexture(GL_TEXTURE0 + u);
-            saved[2 + u] = glIsEnabled(GL_TEXTURE_2D) | glIsEnabled(GL_TEXTURE_1D) << 1 |
-                           glIsEnabled(GL_TEXTURE_3D) << 2 | glIsEnabled(GL_TEXTURE_CUBE_MAP) << 3;
-            glDisable(GL_TEXTURE_1D), glDisable(GL_TEXTURE_2D), glDisable(GL_TEXTURE_3D);
-            glDisable(GL_TEXTURE_CUBE_MAP);
-        }
-        glActiveTexture(active);
-    }
+    if ((neutral_on("copy_pixels_texture") && !strcmp(name, "glCopyPixels")) ||
+        (neutral_on("bitmap_texture") && !strcmp(name, "glBitmap")))
+        textures_off();
     if (neutral_on("bitmap_depth_test") && !strcmp(name, "glBitmap")) {
         saved[6] = glIsEnabled(GL_DEPTH_TEST);
         glDisable(GL_DEPTH_TEST);
@@ -929,6 +1085,22 @@ static int before(const char *name) {
 static void restore(GLenum cap, GLboolean on) { if (on) glEnable(cap); else glDisable(cap); }
 
 static void after(const char *name) {
+    if (clamped) {
+        clamped = 0;
+        glColor4fv(clamp_color[0]);
+        glSecondaryColor3fv(clamp_color[1]);
+    }
+    if (neutral_on("feedback_flat_shading") && flat_in_feedback && !flat_inside &&
+        (!strcmp(name, "glRenderMode") || !strncmp(name, "glCallList", 10) ||
+         !strcmp(name, "glPopAttrib"))) {
+        GLint m;
+        glGetIntegerv(GL_RENDER_MODE, &m);
+        if (m != GL_FEEDBACK) {
+            flat_in_feedback = 0;
+            glShadeModel((GLenum)flat_kept);
+        } else
+            flat_aside();
+    }
     if (neutral_on("select_polygon_mode") && (select_restored || !strcmp(name, "glRenderMode"))) {
         select_restored = 0;
         select_fill();
@@ -945,7 +1117,8 @@ static void after(const char *name) {
         if (!strcmp(name, "glEnd")) eval_block = 0;
     }
     if (raster_shift[0] != 0 || raster_shift[1] != 0) {
-        glBitmap(0, 0, 0, 0, (GLfloat)-raster_shift[0], (GLfloat)-raster_shift[1], NULL);
+        static const GLubyte none[4];
+        glBitmap(0, 0, 0, 0, (GLfloat)-raster_shift[0], (GLfloat)-raster_shift[1], none);
         raster_shift[0] = raster_shift[1] = 0;
     }
     if (list_begin && !strcmp(name, "glEnd")) {
@@ -971,17 +1144,9 @@ static void after(const char *name) {
     if (neutral_on("sphere_map_raster_pos") && !strncmp(name, "glRasterPos", 11))
         restore(GL_NORMALIZE, saved[0]);
     if (neutral_on("draw_pixels_fog") && !strcmp(name, "glDrawPixels")) restore(GL_FOG, saved[1]);
-    if (neutral_on("copy_pixels_texture") && !strcmp(name, "glCopyPixels")) {
-        GLint active;
-        glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
-        for (int u = 0; u < 4; u++) {
-            glActiveTexture(GL_TEXTURE0 + u);
-            restore(GL_TEXTURE_2D, saved[2 + u] & 1), restore(GL_TEXTURE_1D, saved[2 + u] >> 1 & 1);
-            restore(GL_TEXTURE_3D, saved[2 + u] >> 2 & 1);
-            restore(GL_TEXTURE_CUBE_MAP, saved[2 + u] >> 3 & 1);
-        }
-        glActiveTexture(active);
-    }
+    if ((neutral_on("copy_pixels_texture") && !strcmp(name, "glCopyPixels")) ||
+        (neutral_on("bitmap_texture") && !strcmp(name, "glBitmap")))
+        textures_back();
     if (neutral_on("bitmap_depth_test") && !strcmp(name, "glBitmap"))
         restore(GL_DEPTH_TEST, saved[6]);
     if (neutral_on("bitmap_fog") && !strcmp(name, "glBitmap")) restore(GL_FOG, saved[7]);

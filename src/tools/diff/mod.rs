@@ -381,6 +381,121 @@ fn feedback_room(trace: &str, line: usize, a: &str, b: &str) -> bool {
     }
 }
 
+/// Whether a word of a trace line or a printed answer is NaN or an infinity.
+fn non_number(w: &str) -> bool {
+    matches!(
+        w.trim_matches(|c| c == '[' || c == ']')
+            .to_ascii_lowercase()
+            .as_str(),
+        "nan" | "-nan" | "inf" | "-inf" | "+inf" | "infinity" | "-infinity"
+    )
+}
+
+/// The player's replay with every NaN and infinite argument 0 (not a deviation).
+const NON_NUMBERS: &str = "non_numbers";
+
+/// Whether some call of `trace` has a NaN or infinite argument.
+fn has_non_numbers(trace: &str) -> bool {
+    trace.lines().any(|l| {
+        l.split(|c: char| c.is_whitespace() || c == ',')
+            .skip(1)
+            .any(non_number)
+    })
+}
+
+/// NaN and infinite input: "the result of providing a value that is not a
+/// floating-point number to such a command is unspecified" (2.1.1). When a call before
+/// `line` was given one, an answer where one side shows a non-number is room: for a
+/// feedback array, the items (tokens with their vertices) that hold one may differ,
+/// be there or not, as long as every other item is the same and in the same order;
+/// another answer may differ where either side holds one.
+fn non_number_room(trace: &str, line: usize, a: &str, b: &str) -> bool {
+    let given = trace.lines().take(line.saturating_sub(1)).any(|l| {
+        l.split(|c: char| c.is_whitespace() || c == ',')
+            .skip(1)
+            .any(non_number)
+    });
+    let shows = |x: &str| x.split(' ').any(non_number);
+    if !given || !(shows(a) || shows(b)) {
+        return false;
+    }
+    let size = trace
+        .lines()
+        .take(line.saturating_sub(1))
+        .filter(|l| l.starts_with("glFeedbackBuffer"))
+        .last()
+        .and_then(|l| l.split_whitespace().nth(2))
+        .and_then(|t| match t {
+            "GL_2D" => Some(2),
+            "GL_3D" => Some(3),
+            "GL_3D_COLOR" => Some(7),
+            "GL_3D_COLOR_TEXTURE" => Some(11),
+            "GL_4D_COLOR_TEXTURE" => Some(12),
+            _ => None,
+        });
+    let feedback = trace
+        .lines()
+        .nth(line.wrapping_sub(1))
+        .is_some_and(|l| l.starts_with("glRenderMode"))
+        && trace
+            .lines()
+            .take(line.saturating_sub(1))
+            .filter(|l| l.starts_with("glRenderMode"))
+            .last()
+            .is_some_and(|l| l.trim_end().ends_with(" GL_FEEDBACK"));
+    if !feedback {
+        return true;
+    }
+    let numbers = |x: &str| -> Option<Vec<String>> {
+        let items = feedback_items(x, size?)?;
+        Some(
+            items
+                .into_iter()
+                .filter(|i| !i.split(' ').any(non_number))
+                .collect(),
+        )
+    };
+    match (numbers(a), numbers(b)) {
+        (Some(x), Some(y)) => {
+            x.len() == y.len() && x.iter().zip(&y).all(|(p, q)| values_match(p, q))
+        }
+        _ => false,
+    }
+}
+
+/// A feedback array (`ret N out V...`) as its items, each its printed values (token,
+/// count, vertices); None when it does not parse or overflowed.
+fn feedback_items(answer: &str, size: usize) -> Option<Vec<String>> {
+    let t: Vec<&str> = answer.split(' ').collect();
+    if t.first() != Some(&"ret") || t.get(1)?.starts_with('-') {
+        return None;
+    }
+    if t.len() == 2 {
+        return Some(Vec::new());
+    }
+    if t.get(2) != Some(&"out") {
+        return None;
+    }
+    let v = &t[3..];
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < v.len() {
+        let token = v[i].parse::<f64>().ok()? as u32;
+        let n = match token {
+            GL_POINT_TOKEN | GL_BITMAP_TOKEN | GL_DRAW_PIXEL_TOKEN | GL_COPY_PIXEL_TOKEN => {
+                1 + size
+            }
+            GL_LINE_TOKEN | GL_LINE_RESET_TOKEN => 1 + 2 * size,
+            GL_POLYGON_TOKEN => 2 + v.get(i + 1)?.parse::<f64>().ok()? as usize * size,
+            GL_PASS_THROUGH_TOKEN => 2,
+            _ => return None,
+        };
+        out.push(v.get(i..i + n)?.join(" "));
+        i += n;
+    }
+    Some(out)
+}
+
 /// A feedback array (`ret N out V...`) as items, each run of consecutive point items
 /// and each run of line items as the sorted set of its points (lines: their unordered
 /// vertex pairs). Values are rounded to 1/1000 (window coordinates and colours the two
@@ -510,7 +625,10 @@ pub fn compare(a: &Played, b: &Played) -> Option<Difference> {
 fn compare_in(a: &Played, b: &Played, trace: Option<&str>) -> (Option<Difference>, bool) {
     let mut room = false;
     let d = first_difference(a, b, |line, name, va, vb| {
-        let same = trace.is_some_and(|t| name == "glRenderMode" && feedback_room(t, line, va, vb));
+        let same = trace.is_some_and(|t| {
+            (name == "glRenderMode" && feedback_room(t, line, va, vb))
+                || non_number_room(t, line, va, vb)
+        });
         room |= same;
         same
     });
@@ -707,20 +825,29 @@ impl Harness {
             if matches!(d, Difference::Failed { .. }) {
                 break Some(d);
             }
-            let explains = |id: &str| {
-                let mut with = known.clone();
-                with.push(id);
-                match self.difference(&path, trace, &with) {
-                    None => true,
-                    Some(e) => explained(&d, &e),
-                }
-            };
             let rest: Vec<&str> = triggered
                 .iter()
                 .copied()
                 .filter(|id| !known.contains(id))
                 .collect();
-            if let Some(id) = rest.iter().find(|id| explains(id)) {
+            // A workaround that removes every difference goes before one that only
+            // moves this one on (to a later value of the same answer, say): that may
+            // be a neighbouring deviation's, whose replay then hides the one there.
+            let mut moves_on = None;
+            let mut removes = None;
+            for &id in &rest {
+                let mut with = known.clone();
+                with.push(id);
+                match self.difference(&path, trace, &with) {
+                    None => {
+                        removes = Some(id);
+                        break;
+                    }
+                    Some(e) if moves_on.is_none() && explained(&d, &e) => moves_on = Some(id),
+                    Some(_) => {}
+                }
+            }
+            if let Some(id) = removes.or(moves_on) {
                 known.push(id);
                 continue;
             }
@@ -758,6 +885,20 @@ impl Harness {
                 spread: None,
             });
         };
+        // NaN and infinite input: results the spec leaves unspecified (2.1.1). A
+        // difference that goes when every such argument is 0 on both is that room.
+        if has_non_numbers(trace) && !matches!(d, Difference::Failed { .. }) {
+            let mut with = known.clone();
+            with.push(NON_NUMBERS);
+            if self.difference(&path, trace, &with).is_none() {
+                return Ok(Verdict {
+                    class: Class::Latitude,
+                    difference: Some(d),
+                    known: known_ids,
+                    spread: None,
+                });
+            }
+        }
         let p = self.play(&path, Driver::Softpipe, &known);
         let m = self.play(&path, Driver::Llvmpipe, &known);
         let (class, spread) = match (&d, &p, &m) {
@@ -1058,6 +1199,21 @@ pub fn run(
     workers: usize,
     deadline: Option<Instant>,
 ) -> Tally {
+    run_jobs(h, workers, deadline, |i| job(seed, valid, edge, i))
+}
+
+/// [`run`] over given (name, trace) pairs: `--rerun DIR` takes the unexplained traces
+/// of an earlier run this way.
+pub fn run_traces(h: &Harness, traces: &[(String, String)], workers: usize) -> Tally {
+    run_jobs(h, workers, None, |i| traces.get(i).cloned())
+}
+
+fn run_jobs(
+    h: &Harness,
+    workers: usize,
+    deadline: Option<Instant>,
+    job: impl Fn(usize) -> Option<(String, String)> + Sync,
+) -> Tally {
     let next = std::sync::atomic::AtomicUsize::new(0);
     let mut results: Vec<(usize, String, String, Verdict)> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..workers.max(1))
@@ -1069,7 +1225,7 @@ pub fn run(
                             break;
                         }
                         let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-                        let Some((name, t)) = job(seed, valid, edge, i) else {
+                        let Some((name, t)) = job(i) else {
                             break;
                         };
                         let v = h.classify(&name, &t).unwrap_or_else(|e| Verdict {
@@ -1115,18 +1271,20 @@ pub fn run(
 }
 
 pub const USAGE: &str = "usage: softgl fuzz --diff [--seconds N | --valid N --edge N] [--seed S] [--workers N] [--reduce] [--out DIR]
+       softgl fuzz --diff --rerun DIR [--workers N] [--reduce] [--out DIR2]
        softgl fuzz --diff --trace FILE [--reduce]
 Differential fuzzing against Mesa 22.3's OSMesa: random traces replayed on softgl and on
 llvmpipe (softpipe to calibrate), every difference classified (c_tests/mesa_deviations.txt
 lists the known Mesa deviations). Default: 60 seconds of four valid to one edge trace.
---reduce shrinks each unexplained trace, keeping its difference. Exits 1 on any
+--rerun DIR classifies again only the traces DIR/report.txt (an earlier run's) lists as
+unexplained, read from DIR (DIR2 must be another folder). --reduce shrinks each unexplained trace, keeping its difference. Exits 1 on any
 unexplained difference.";
 
 /// `softgl fuzz --diff ...`.
 pub fn cli(args: &[String], lib: &Path, repo: &Path) -> Result<(), String> {
     let (mut seconds, mut valid, mut edge, mut seed, mut workers) = (None, 0, 0, 1u64, 2);
     let mut out = PathBuf::from("fuzz_out/diff");
-    let (mut trace_file, mut reduce) = (None, false);
+    let (mut trace_file, mut reduce, mut rerun) = (None, false, None);
     let mut it = args.iter();
     let num = |v: Option<&String>, what: &str| -> Result<f64, String> {
         v.and_then(|s| s.parse().ok())
@@ -1143,6 +1301,7 @@ pub fn cli(args: &[String], lib: &Path, repo: &Path) -> Result<(), String> {
             "--out" => out = PathBuf::from(it.next().ok_or("--out needs a folder")?),
             "--trace" => trace_file = Some(PathBuf::from(it.next().ok_or("--trace needs a file")?)),
             "--reduce" => reduce = true,
+            "--rerun" => rerun = Some(PathBuf::from(it.next().ok_or("--rerun needs a folder")?)),
             "-h" | "--help" => {
                 println!("{USAGE}");
                 return Ok(());
@@ -1184,7 +1343,15 @@ pub fn cli(args: &[String], lib: &Path, repo: &Path) -> Result<(), String> {
     }
     let start = Instant::now();
     let deadline = seconds.map(|s| start + Duration::from_secs_f64(s));
-    let tally = run(&h, seed, valid, edge, workers, deadline);
+    let tally = match &rerun {
+        Some(dir) => {
+            if dir.canonicalize().ok() == out.canonicalize().ok() {
+                return Err("--rerun needs another --out folder than the run's".into());
+            }
+            run_traces(&h, &unexplained_of(dir)?, workers)
+        }
+        None => run(&h, seed, valid, edge, workers, deadline),
+    };
     let mut report = tally.report.join("\n");
     report.push('\n');
     report += &tally.summary();
@@ -1193,7 +1360,11 @@ pub fn cli(args: &[String], lib: &Path, repo: &Path) -> Result<(), String> {
         println!("{l}");
     }
     println!(
-        "seed {seed}, {:.1} s, {} workers: {}",
+        "{}, {:.1} s, {} workers: {}",
+        rerun.as_ref().map_or(format!("seed {seed}"), |d| format!(
+            "rerun of {}",
+            d.display()
+        )),
         start.elapsed().as_secs_f64(),
         workers,
         tally.summary()
@@ -1222,6 +1393,24 @@ pub fn cli(args: &[String], lib: &Path, repo: &Path) -> Result<(), String> {
             tally.unexplained.len()
         ))
     }
+}
+
+/// The (name, trace) of every trace an earlier run's `DIR/report.txt` lists as
+/// unexplained (`NAME: UNEXPLAINED: ...`), read from `DIR/NAME.trace`.
+pub fn unexplained_of(dir: &Path) -> Result<Vec<(String, String)>, String> {
+    let report = dir.join("report.txt");
+    let text =
+        std::fs::read_to_string(&report).map_err(|e| format!("{}: {e}", report.display()))?;
+    let unexplained = format!(": {}:", Class::Unexplained.name());
+    text.lines()
+        .filter_map(|l| l.split_once(&unexplained).map(|(name, _)| name.to_string()))
+        .map(|name| {
+            let p = dir.join(format!("{name}.trace"));
+            std::fs::read_to_string(&p)
+                .map(|t| (name, t))
+                .map_err(|e| format!("{}: {e}", p.display()))
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -1424,5 +1613,58 @@ mod tests {
             "stopped before the end:\n{small}"
         );
         assert_eq!(reduce_with(&trace, &first, 10_000, fake), "glA\nglB\n");
+    }
+
+    /// A NaN or infinity given to a call makes the answers that show one room (2.1.1):
+    /// a feedback array's items that hold one may differ or be missing, every other item
+    /// must be the same; without such input, or with other items differing, no room.
+    #[test]
+    fn non_number_room_is_scoped_to_non_number_input() {
+        let trace = "glFeedbackBuffer 100 GL_2D 0\nglRenderMode GL_FEEDBACK\nglVertex2f nan 0\nglRenderMode GL_RENDER\n";
+        let clean = "glFeedbackBuffer 100 GL_2D 0\nglRenderMode GL_FEEDBACK\nglVertex2f 1 0\nglRenderMode GL_RENDER\n";
+        let ours = "ret 6 out 1793 1 2 1793 nan 3";
+        let theirs = "ret 3 out 1793 1 2";
+        assert!(non_number_room(trace, 4, ours, theirs));
+        assert!(!non_number_room(clean, 4, ours, theirs));
+        // Another item differs as well.
+        assert!(!non_number_room(trace, 4, ours, "ret 3 out 1793 1 3"));
+        // Neither answer shows a non-number.
+        assert!(!non_number_room(
+            trace,
+            4,
+            "ret 3 out 1793 1 2",
+            "ret 3 out 1793 1 3"
+        ));
+        // The input must come before the answer.
+        let after = "glFeedbackBuffer 100 GL_2D 0\nglRenderMode GL_FEEDBACK\nglRenderMode GL_RENDER\nglVertex2f nan 0\n";
+        assert!(!non_number_room(after, 3, ours, theirs));
+        // A query that is no feedback array: room where one side shows a non-number.
+        let q = "glColor4f nan 0 0 1\nglGetFloatv GL_CURRENT_COLOR\n";
+        assert!(non_number_room(q, 2, "out nan 0 0 1", "out 0 0 0 1"));
+        assert!(has_non_numbers(q) && !has_non_numbers("glColor4f 0 0 0 1\nglLogicOp GL_NAND\n"));
+    }
+
+    #[test]
+    fn feedback_items_split_by_token() {
+        let items = feedback_items("ret 12 out 1792 7 1795 3 0 0 1 0 0 1 1794 0 0 1 1", 2).unwrap();
+        assert_eq!(items, ["1792 7", "1795 3 0 0 1 0 0 1", "1794 0 0 1 1"]);
+        assert!(feedback_items("ret -1", 2).is_none());
+        assert!(feedback_items("ret 3 out 1795 3 0", 2).is_none());
+    }
+
+    /// `--rerun`: the unexplained traces of a report, read from its folder.
+    #[test]
+    fn rerun_takes_the_unexplained_traces_of_a_report() {
+        let dir = std::env::temp_dir().join(format!("softgl-rerun-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(
+            dir.join("report.txt"),
+            "valid-s1-3: latitude: image: x\nedge-s1-4: UNEXPLAINED: line 2 glGetError\n1 traces\n",
+        )
+        .unwrap();
+        std::fs::write(dir.join("edge-s1-4.trace"), "glEnd\n").unwrap();
+        let got = unexplained_of(&dir).unwrap();
+        assert_eq!(got, [("edge-s1-4".to_string(), "glEnd\n".to_string())]);
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
