@@ -976,6 +976,14 @@ static int before(const char *name) {
             return 0;
         }
     }
+    if (neutral_on("viewport_bounds") && !strcmp(name, "glViewport") && ntok > 4) {
+        /* The origin within [-32768, 32767], where Mesa takes it. */
+        long long x = I(0), y = I(1);
+        glViewport((GLint)(x < -32768 ? -32768 : x > 32767 ? 32767 : x),
+                   (GLint)(y < -32768 ? -32768 : y > 32767 ? 32767 : y), (GLsizei)I(2),
+                   (GLsizei)I(3));
+        return 0;
+    }
     if (neutral_on("render_mode_without_buffer") && !strcmp(name, "glRenderMode") && ntok > 1 &&
         ((I(0) == GL_FEEDBACK && !feedback_given) || (I(0) == GL_SELECT && !select_given)))
         /* Leave out the call that must fail: Mesa changes the mode all the same. */
@@ -1009,7 +1017,9 @@ static int before(const char *name) {
         for (int i = 2; i < ntok; i += 2)
             if (!strcmp(tok[i], "GL_SRC_ALPHA_SATURATE")) return 0;
     }
-    if (neutral_on("huge_coordinates") && (!strncmp(name, "glVertex", 8) || !strncmp(name, "glRect", 6)))
+    if (neutral_on("huge_coordinates") &&
+        (!strncmp(name, "glVertex", 8) || !strncmp(name, "glRect", 6) ||
+         strstr(name, "Matrix") || !strncmp(name, "glScale", 7) || !strncmp(name, "glTranslate", 11)))
         for (int i = 1; i < ntok; i++) tok[i] = tame(tok[i]);
     if (neutral_on("pixel_rect_ties") && list_depth > 0 &&
         (!strcmp(name, "glDrawPixels") || !strcmp(name, "glCopyPixels") || !strcmp(name, "glBitmap"))) {
