@@ -96,6 +96,8 @@ pub struct Context {
     pub lists: crate::commands::lists::ListState,
     /// glPushAttrib's stack.
     pub attrib_stack: Vec<crate::commands::attrib::Saved>,
+    /// Entries glPopAttrib took off the stack, whose storage the next push reuses.
+    pub(crate) attrib_spare: Vec<crate::commands::attrib::Saved>,
     /// The fragment snapshot, rebuilt after a change of a group it reads.
     draw_state: Option<Arc<DrawState>>,
     /// The framebuffer `draw_state` was derived for (see [`Context::fb_key`]).
@@ -162,6 +164,7 @@ impl Context {
             shared: share.unwrap_or_default(),
             lists: Default::default(),
             attrib_stack: Vec::new(),
+            attrib_spare: Vec::new(),
             draw_state: None,
             draw_state_fb: FbKey::default(),
             texturing: None,

@@ -1086,3 +1086,197 @@ fn each_state_group_change_takes_effect_between_batches() {
         assert!(kept != unchanged, "{name}: changed nothing drawn");
     }
 }
+
+/// glPopAttrib marks stale only the snapshots that read the groups it restores: for
+/// each attribute group, a push, changes of its state, a batch drawn with them and the
+/// pop between two batches draw what a full rebuild after the pop draws.
+#[test]
+fn each_attrib_pop_takes_effect_between_batches() {
+    let within = |mask: GLbitfield, change: fn()| -> StateChange {
+        Box::new(move || {
+            glPushAttrib(mask);
+            change();
+            snapshot_quad(10.0, 26.0);
+            glPopAttrib();
+        })
+    };
+    let pops: Vec<(&str, StateChange)> = vec![
+        (
+            "DEPTH_BUFFER_BIT",
+            within(GL_DEPTH_BUFFER_BIT, || {
+                glDepthFunc(GL_ALWAYS);
+                glDepthMask(0);
+            }),
+        ),
+        (
+            "COLOR_BUFFER_BIT",
+            within(GL_COLOR_BUFFER_BIT, || {
+                glEnable(GL_BLEND);
+                glBlendFunc(GL_SRC_ALPHA, GL_ONE);
+                glColorMask(1, 0, 1, 1);
+                glEnable(GL_ALPHA_TEST);
+                glAlphaFunc(GL_GREATER, 0.5);
+            }),
+        ),
+        (
+            "ENABLE_BIT",
+            within(GL_ENABLE_BIT, || {
+                glDisable(GL_DEPTH_TEST);
+                glDisable(GL_LIGHTING);
+                glDisable(GL_TEXTURE_2D);
+                glEnable(GL_BLEND);
+                glEnable(GL_CULL_FACE);
+            }),
+        ),
+        (
+            "ENABLE_BIT with COLOR_MATERIAL on throughout",
+            within(GL_ENABLE_BIT | GL_LIGHTING_BIT, || {
+                glEnable(GL_COLOR_MATERIAL);
+                glColor4f(0.9, 0.1, 0.1, 1.0);
+            }),
+        ),
+        (
+            "LIGHTING_BIT",
+            within(GL_LIGHTING_BIT, || {
+                let red = [1.0f32, 0.0, 0.0, 1.0];
+                let m = [0.2f32, 0.9, 0.2, 1.0];
+                unsafe {
+                    glLightfv(GL_LIGHT0, GL_DIFFUSE, red.as_ptr());
+                    glMaterialfv(GL_FRONT, GL_DIFFUSE, m.as_ptr());
+                }
+                glShadeModel(GL_FLAT);
+            }),
+        ),
+        (
+            "TEXTURE_BIT",
+            within(GL_TEXTURE_BIT, || {
+                snapshot_texture([[40, 80, 120, 255]; 4]);
+                glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE as i32);
+                glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR as i32);
+                glEnable(GL_TEXTURE_GEN_S);
+            }),
+        ),
+        (
+            "TEXTURE_BIT, the bound object's parameters",
+            within(GL_TEXTURE_BIT, || {
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR as i32);
+            }),
+        ),
+        (
+            "POLYGON_BIT",
+            within(GL_POLYGON_BIT, || {
+                glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+                glPolygonOffset(0.0, 1000.0);
+                glEnable(GL_POLYGON_OFFSET_LINE);
+            }),
+        ),
+        (
+            "POINT_BIT and LINE_BIT",
+            within(GL_POINT_BIT | GL_LINE_BIT, || {
+                glPointSize(5.0);
+                glLineWidth(4.0);
+            }),
+        ),
+        (
+            "FOG_BIT",
+            within(GL_FOG_BIT, || {
+                glFogi(GL_FOG_MODE, GL_LINEAR as i32);
+                glFogf(GL_FOG_START, -1.0);
+                glFogf(GL_FOG_END, 1.0);
+                glEnable(GL_FOG);
+            }),
+        ),
+        (
+            "STENCIL_BUFFER_BIT",
+            within(GL_STENCIL_BUFFER_BIT, || {
+                glEnable(GL_STENCIL_TEST);
+                glStencilFunc(GL_NOTEQUAL, 1, 0xff);
+                glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+            }),
+        ),
+        (
+            "VIEWPORT_BIT",
+            within(GL_VIEWPORT_BIT, || {
+                glViewport(12, 4, 20, 20);
+                glDepthRange(0.5, 1.0);
+            }),
+        ),
+        (
+            "TRANSFORM_BIT",
+            within(GL_TRANSFORM_BIT, || {
+                let p = [1.0f64, 0.0, 0.0, -12.0];
+                unsafe { glClipPlane(GL_CLIP_PLANE0, p.as_ptr()) };
+                glEnable(GL_CLIP_PLANE0);
+                glDisable(GL_NORMALIZE);
+            }),
+        ),
+        (
+            "SCISSOR_BIT",
+            within(GL_SCISSOR_BIT, || {
+                glScissor(20, 6, 12, 12);
+                glEnable(GL_SCISSOR_TEST);
+            }),
+        ),
+        (
+            "CURRENT_BIT",
+            within(GL_CURRENT_BIT, || {
+                glColor4f(0.2, 0.4, 0.9, 0.5);
+                glNormal3f(0.0, 1.0, 0.0);
+            }),
+        ),
+        (
+            "ALL_ATTRIB_BITS, nested",
+            within(GL_ALL_ATTRIB_BITS, || {
+                glDisable(GL_DEPTH_TEST);
+                glDisable(GL_LIGHTING);
+                glPushAttrib(GL_ENABLE_BIT);
+                glEnable(GL_LIGHTING);
+                glPopAttrib();
+                glEnable(GL_BLEND);
+                glBlendFunc(GL_ONE, GL_ONE);
+            }),
+        ),
+    ];
+    let unchanged = draw_around_change(&|| {}, false);
+    for (name, change) in &pops {
+        let kept = draw_around_change(change.as_ref(), false);
+        let rebuilt = draw_around_change(change.as_ref(), true);
+        assert!(kept == rebuilt, "{name}: differs from a full rebuild");
+        assert!(kept != unchanged, "{name}: changed nothing drawn");
+    }
+}
+
+/// A glPushAttrib/glPopAttrib around a blend and depth-mask change between batches
+/// rebuilds the fragment snapshot alone: no sampler, no vertex program.
+#[test]
+fn an_attrib_pop_rebuilds_only_what_its_groups_feed() {
+    let mut c = Ctx::new(32, 32);
+    ortho(&c);
+    snapshot_texture([[0, 255, 0, 255]; 4]);
+    glEnable(GL_TEXTURE_2D);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_COLOR_MATERIAL);
+    snapshot_quad(0.0, 4.0);
+    let r0 = rebuilds();
+    glPushAttrib(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_BLEND);
+    glDepthMask(0);
+    snapshot_quad(8.0, 12.0);
+    glPopAttrib();
+    snapshot_quad(16.0, 20.0);
+    let r1 = rebuilds();
+    assert_eq!(r1.samplers, r0.samplers, "{r0:?} {r1:?}");
+    assert_eq!(r1.vertex_programs, r0.vertex_programs, "{r0:?} {r1:?}");
+    assert_eq!(r1.draw_states, r0.draw_states + 2, "{r0:?} {r1:?}");
+    // A pop of a group no snapshot reads rebuilds nothing.
+    glPushAttrib(GL_CURRENT_BIT | GL_LIST_BIT | GL_ACCUM_BUFFER_BIT);
+    glColor4f(1.0, 0.0, 0.0, 1.0);
+    glPopAttrib();
+    snapshot_quad(24.0, 28.0);
+    assert_eq!(rebuilds(), r1);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    for x in [2, 10, 18, 26] {
+        assert_ne!(c.pixel(x, 16), [0, 0, 0, 0], "quad at {x}");
+    }
+}

@@ -77,7 +77,8 @@ pub struct Saved {
     texture_params: Vec<(usize, GLenum, u32, TexParams)>,
 }
 
-/// How a pop restores one group: copy its part of the saved state over the live one.
+/// How a pop restores one group: copy its part of the saved state over the live one
+/// (and a push saves it: the same copy the other way).
 type Restore = fn(&mut State, &State);
 
 /// The groups a pop copies back as plain data (ENABLE_BIT and the texture objects'
@@ -129,7 +130,43 @@ fn groups() -> [(GLbitfield, Restore); 20] {
     ]
 }
 
+/// The snapshot groups a pop that restores `mask` from `saved` over `live` writes:
+/// those the restored state groups feed (the enables restore themselves through
+/// `enable`, which marks its own). Current values, the accumulation clear value and the
+/// list base are read by no snapshot (current values go with each vertex); the buffers
+/// drawn to and read from are the framebuffer's, so a change of either marks it.
+fn restored_groups(mask: GLbitfield, saved: &State, live: &State) -> Dirty {
+    let mut d = Dirty::NONE;
+    for (bits, groups) in [
+        (GL_POINT_BIT, Dirty::POINT),
+        (GL_LINE_BIT, Dirty::LINE),
+        (GL_POLYGON_BIT | GL_POLYGON_STIPPLE_BIT, Dirty::POLYGON),
+        (GL_LIGHTING_BIT, Dirty::LIGHT),
+        (GL_FOG_BIT, Dirty::FOG),
+        (GL_DEPTH_BUFFER_BIT, Dirty::DEPTH),
+        (GL_STENCIL_BUFFER_BIT, Dirty::STENCIL),
+        (GL_VIEWPORT_BIT, Dirty::VIEWPORT),
+        (GL_TRANSFORM_BIT, Dirty::TRANSFORM),
+        (GL_COLOR_BUFFER_BIT, Dirty::COLOR),
+        (GL_TEXTURE_BIT, Dirty::TEXTURE | Dirty::TEXGEN),
+        (GL_SCISSOR_BIT, Dirty::SCISSOR),
+        (GL_MULTISAMPLE_BIT, Dirty::MULTISAMPLE),
+        // Rare in a frame: everything, rather than a list of who reads them.
+        (GL_PIXEL_MODE_BIT | GL_HINT_BIT | GL_EVAL_BIT, Dirty::ALL),
+    ] {
+        if mask & bits != 0 {
+            d |= groups;
+        }
+    }
+    if mask & GL_COLOR_BUFFER_BIT != 0 && saved.color.draw_buffer != live.color.draw_buffer {
+        d |= Dirty::ALL;
+    }
+    d
+}
+
 impl Context {
+    /// glPushAttrib. The entry keeps only the groups `mask` names, in storage that an
+    /// earlier pop gave back: no allocation and no copy of the whole state a push.
     pub fn push_attrib(&mut self, mask: GLbitfield) {
         if !self.outside_begin_for(Dirty::NONE) {
             return;
@@ -137,11 +174,30 @@ impl Context {
         if self.attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
             return self.error(GL_STACK_OVERFLOW);
         }
-        let mut enables = Vec::new();
+        let mut saved = match self.attrib_spare.pop() {
+            Some(mut s) => {
+                // Only the groups of `mask` are read back: copy those.
+                for (bit, copy) in groups() {
+                    if mask & bit != 0 {
+                        copy(&mut s.state, &self.state);
+                    }
+                }
+                s.enables.clear();
+                s.texture_params.clear();
+                s
+            }
+            None => Saved {
+                mask,
+                state: Box::new(self.state.clone()),
+                enables: Vec::new(),
+                texture_params: Vec::new(),
+            },
+        };
+        saved.mask = mask;
         if mask & GL_ENABLE_BIT != 0 {
             for cap in context_caps() {
                 if let Some(on) = self.enabled(cap) {
-                    enables.push((None, cap, on));
+                    saved.enables.push((None, cap, on));
                 }
             }
             let active = self.state.texture.active_unit;
@@ -149,37 +205,37 @@ impl Context {
                 self.state.texture.active_unit = unit;
                 for cap in UNIT_CAPS {
                     if let Some(on) = self.enabled(cap) {
-                        enables.push((Some(unit), cap, on));
+                        saved.enables.push((Some(unit), cap, on));
                     }
                 }
             }
             self.state.texture.active_unit = active;
         }
-        let mut texture_params = Vec::new();
         if mask & GL_TEXTURE_BIT != 0 {
             for unit in 0..MAX_TEXTURE_UNITS {
                 for target in BIND_TARGETS {
                     if let Some(obj) = self.bound_texture(unit, target) {
-                        texture_params.push((unit, target, obj.name, obj.params));
+                        saved
+                            .texture_params
+                            .push((unit, target, obj.name, obj.params));
                     }
                 }
             }
         }
-        self.attrib_stack.push(Saved {
-            mask,
-            state: Box::new(self.state.clone()),
-            enables,
-            texture_params,
-        });
+        self.attrib_stack.push(saved);
     }
 
+    /// glPopAttrib: the groups of the entry's mask copied back, and only the snapshots
+    /// that read them marked stale (`restored_groups`; each enable that changes marks
+    /// its own group).
     pub fn pop_attrib(&mut self) {
-        if !self.outside_begin() {
-            return;
+        if self.begin.is_some() {
+            return self.error(GL_INVALID_OPERATION);
         }
         let Some(saved) = self.attrib_stack.pop() else {
             return self.error(GL_STACK_UNDERFLOW);
         };
+        self.invalidate(restored_groups(saved.mask, &saved.state, &self.state));
         for (bit, restore) in groups() {
             if saved.mask & bit != 0 {
                 restore(&mut self.state, &saved.state);
@@ -204,11 +260,21 @@ impl Context {
             let error = self.error;
             for &(unit, cap, on) in &saved.enables {
                 self.state.texture.active_unit = unit.unwrap_or(active);
-                self.enable(cap, on);
+                // An enable that stays as it is changes nothing (nor marks anything),
+                // but for COLOR_MATERIAL's copy of the current colour into the material,
+                // which no snapshot holds (materials go with each vertex).
+                if self.enabled(cap) != Some(on) {
+                    self.enable(cap, on);
+                } else if cap == GL_COLOR_MATERIAL {
+                    let color = self.state.current.color;
+                    self.state.lighting.track_color(color);
+                }
             }
             self.state.texture.active_unit = active;
             self.error = error;
         }
+        // The entry's storage serves the next push.
+        self.attrib_spare.push(saved);
     }
 
     /// GL_ATTRIB_STACK_DEPTH.

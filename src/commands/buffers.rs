@@ -12,6 +12,7 @@ use std::sync::Arc;
 use super::arrays::ClientMemory;
 use crate::context::Context;
 use crate::gl::*;
+use crate::state::dirty::Dirty;
 
 /// One buffer object (table 2.6).
 #[derive(Clone, Debug)]
@@ -179,7 +180,9 @@ impl Context {
             self.error(GL_INVALID_VALUE);
             return None;
         }
-        if !self.outside_begin() {
+        // Buffer objects and their bindings are read by no snapshot: they are read when
+        // a draw or pixel command runs.
+        if !self.outside_begin_for(Dirty::NONE) {
             return None;
         }
         let mut names = self.name_room(n)?;
@@ -202,7 +205,7 @@ impl Context {
         if n < 0 {
             return self.error(GL_INVALID_VALUE);
         }
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return;
         }
         {
@@ -240,7 +243,7 @@ impl Context {
         if let Err(e) = self.buffer_binding(target) {
             return self.error(e);
         }
-        if !self.outside_begin() {
+        if !self.outside_begin_for(Dirty::NONE) {
             return;
         }
         if name != 0 {

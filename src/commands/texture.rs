@@ -122,13 +122,19 @@ impl Context {
         if self.binding(unit, target) != name {
             return;
         }
+        // Parameters that did not change are not written: writing would copy an object
+        // that a queued draw still holds.
         if name == 0 {
-            if let Some(i) = bind_index(target) {
+            if let Some(i) = bind_index(target)
+                && self.default_textures[i].params != params
+            {
                 Arc::make_mut(&mut self.default_textures[i]).params = params;
             }
             return;
         }
-        if let Some(obj) = self.shared().textures.objects.get_mut(&name) {
+        if let Some(obj) = self.shared().textures.objects.get_mut(&name)
+            && obj.params != params
+        {
             Arc::make_mut(obj).params = params;
         }
     }

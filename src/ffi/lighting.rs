@@ -18,19 +18,38 @@ unsafe fn params<T: Copy>(
     p: *const T,
     shape: Option<ParamShape>,
     conv: impl Fn(T, bool) -> f32,
-) -> Option<Vec<f32>> {
+) -> Option<Params> {
     if p.is_null() {
         return None;
     }
+    let mut v = Params::default();
     let Some(sh) = shape else {
-        return Some(Vec::new());
+        return Some(v);
     };
-    // SAFETY: non-NULL, and the caller promises sh.count values (read unaligned).
-    Some(
-        (0..sh.count)
-            .map(|i| conv(unsafe { p.add(i).read_unaligned() }, sh.color))
-            .collect(),
-    )
+    v.len = sh.count.min(MAX_PARAMS);
+    for (i, slot) in v.values[..v.len].iter_mut().enumerate() {
+        // SAFETY: non-NULL, and the caller promises sh.count values (read unaligned).
+        *slot = conv(unsafe { p.add(i).read_unaligned() }, sh.color);
+    }
+    Some(v)
+}
+
+/// The most values one lighting or fog parameter has (a colour or a position).
+const MAX_PARAMS: usize = 4;
+
+/// A parameter's values as the command's closure holds them: on the stack, so that a
+/// glMaterialfv between batches allocates nothing.
+#[derive(Clone, Copy, Default)]
+struct Params {
+    values: [f32; MAX_PARAMS],
+    len: usize,
+}
+
+impl std::ops::Deref for Params {
+    type Target = [f32];
+    fn deref(&self) -> &[f32] {
+        &self.values[..self.len]
+    }
 }
 
 /// A scalar form's value as the vector form would be given it: (param, 0, 0, 0). The spec
