@@ -10,7 +10,8 @@
  * then writes the last frame as a binary PPM (top row first). PARAM is the triangle
  * count (tris, mesh_list), the texture size (upload), the number of full-screen layers
  * (fill_*, tex_persp; at least 1) or the font texture's format (text: 0 INTENSITY,
- * 1 LUMINANCE, 2 ALPHA, 3 LUMINANCE_ALPHA, 4 RGBA; ignored by chess and chess_list).
+ * 1 LUMINANCE, 2 ALPHA, 3 LUMINANCE_ALPHA, 4 RGBA; ignored by chess, chess_list, queens
+ * and perdraw).
  * The tx_* scenes (issue 15's texturing states, below) take PARAM as: layers (tx_dot3),
  * slices (tx_volume), the wrap mode (tx_wrap: 0 CLAMP, 1 CLAMP_TO_BORDER,
  * 2 MIRRORED_REPEAT), triangles (tx_tris), the format (tx_fill: 0 LUMINANCE,
@@ -402,6 +403,192 @@ static void chess_frame(int lists)
                     piece_ring(r);
             glPopMatrix();
         }
+}
+
+/* --- queens: xscreensaver-gl's queens, call for call in shape (its apitrace) ---
+ * A lathe piece of one-quad glBegin(GL_QUADS)/glEnd blocks, a normal a vertex, in one
+ * display list (906 blocks, 3276 vertices in the hack; QUEEN_RINGS x QUEEN_SIDES here);
+ * each frame: the board's squares into the stencil buffer, the pieces mirrored where the
+ * stencil is set, the board blended over them, then the pieces: each piece its own
+ * glTranslatef and glColor3fv around glCallList, lit by one directional light with
+ * COLOR_MATERIAL, specular and back-face culling.
+ * perdraw: the per-state-change pattern of HUDs and games: per object a glPushMatrix,
+ * glTranslatef, glPushAttrib/glPopAttrib around an enable, a blend or depth change, a
+ * glBindTexture between two textures, a glMaterialfv, and a one-quad lit batch. */
+#define QUEEN_RINGS 24
+#define QUEEN_SIDES 24
+static GLuint queen_list;
+
+static void queen_point(int r, int j, double *p, double *n)
+{
+    double t = (double)r / QUEEN_RINGS, a = 2 * M_PI * j / QUEEN_SIDES;
+    double rad = 0.42 - 0.3 * t + 0.08 * sin(t * 11.0) + (t > 0.85 ? 0.12 : 0);
+    p[0] = rad * cos(a), p[1] = 1.6 * t, p[2] = rad * sin(a);
+    n[0] = cos(a), n[1] = 0.35, n[2] = sin(a);
+}
+
+static void queens_setup(void)
+{
+    static const GLfloat amb[] = {0.3f, 0.3f, 0.3f, 1}, dif[] = {0.8f, 0.8f, 0.8f, 1};
+    static const GLfloat spec[] = {0.4f, 0.4f, 0.4f, 1};
+    int r, j, k;
+    glColorMaterial(GL_FRONT, GL_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    glLightfv(GL_LIGHT0, GL_AMBIENT, amb);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, dif);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 60);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(45, (double)W / H, 2, 30);
+    glMatrixMode(GL_MODELVIEW);
+    queen_list = glGenLists(1);
+    glNewList(queen_list, GL_COMPILE);
+    for (r = 0; r < QUEEN_RINGS; r++)
+        for (j = 0; j < QUEEN_SIDES; j++) {
+            static const int corner[4][2] = {{1, 1}, {0, 1}, {0, 0}, {1, 0}};
+            glBegin(GL_QUADS);
+            for (k = 0; k < 4; k++) {
+                double p[3], n[3];
+                queen_point(r + corner[k][0], j + corner[k][1], p, n);
+                glNormal3d(n[0], n[1], n[2]);
+                glVertex3d(p[0], p[1], p[2]);
+            }
+            glEnd();
+        }
+    glEndList();
+}
+
+static void queens_board(float alpha)
+{
+    int i, j;
+    glBegin(GL_QUADS);
+    for (i = 0; i < 8; i++)
+        for (j = 0; j < 8; j++) {
+            int dark = (i + j) & 1;
+            if (alpha < 1)
+                glColor4f(dark ? 0.43f : 0.8f, dark ? 0.54f : 0.8f, dark ? 0.76f : 0.8f, alpha);
+            glNormal3f(0, 1, 0);
+            glVertex3f(i, 0, j + 1);
+            glVertex3f(i + 1, 0, j + 1);
+            glVertex3f(i + 1, 0, j);
+            glVertex3f(i, 0, j);
+        }
+    glEnd();
+}
+
+static void queens_pieces(void)
+{
+    static const GLfloat colour[2][3] = {{0.43f, 0.54f, 0.76f}, {0.8f, 0.8f, 0.8f}};
+    int i;
+    for (i = 0; i < 8; i++) {
+        glPushMatrix();
+        glTranslatef(i + 0.5f, 0, ((i * 3) & 7) + 0.5f);
+        glColor3fv(colour[i & 1]);
+        glCallList(queen_list);
+        glPopMatrix();
+    }
+}
+
+static void queens_frame(void)
+{
+    static const GLfloat pos[] = {3.96f, 6, 9.71f, 0};
+    static int frame;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glLoadIdentity();
+    glTranslatef(0, 0, -12);
+    glRotatef(30, 1, 0, 0);
+    glRotatef(0.4f * frame++, 0, 1, 0);
+    glTranslatef(-4, 0, -4);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 1);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_DEPTH_TEST);
+    queens_board(1);
+    glEnable(GL_DEPTH_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glStencilFunc(GL_EQUAL, 1, 1);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glPushMatrix();
+    glScalef(1, -1, 1);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    queens_pieces();
+    glPopMatrix();
+    glDisable(GL_STENCIL_TEST);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glEnable(GL_BLEND);
+    queens_board(0.7f);
+    glDisable(GL_BLEND);
+    queens_pieces();
+}
+
+#define PERDRAW_OBJECTS 400
+static GLuint perdraw_tex[2];
+
+static void perdraw_setup(void)
+{
+    unsigned char img[8 * 8 * 3];
+    int t, i;
+    light_setup();
+    glEnable(GL_COLOR_MATERIAL);
+    glGenTextures(2, perdraw_tex);
+    for (t = 0; t < 2; t++) {
+        for (i = 0; i < 64; i++) {
+            img[3 * i] = (unsigned char)(t ? 200 : 40 + 3 * i);
+            img[3 * i + 1] = (unsigned char)(90 + (i & 7) * 20);
+            img[3 * i + 2] = (unsigned char)(t ? 60 + 2 * i : 220);
+        }
+        glBindTexture(GL_TEXTURE_2D, perdraw_tex[t]);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 8, 8, 0, GL_RGB, GL_UNSIGNED_BYTE, img);
+    }
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+}
+
+static void perdraw_frame(void)
+{
+    static const GLfloat spec[2][4] = {{0.9f, 0.9f, 0.9f, 1}, {0.1f, 0.1f, 0.1f, 1}};
+    int k;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (k = 0; k < PERDRAW_OBJECTS; k++) {
+        float x = (k % 20) / 10.0f - 0.95f, y = (k / 20) / 10.0f - 0.95f;
+        glPushMatrix();
+        glTranslatef(x, y, 0.05f * (k % 3));
+        glBindTexture(GL_TEXTURE_2D, perdraw_tex[k & 1]);
+        glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec[(k >> 1) & 1]);
+        glPushAttrib(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        if (k % 3 == 0) {
+            glEnable(GL_BLEND);
+            glDepthMask(GL_FALSE);
+        }
+        if (k % 5 == 0)
+            glDisable(GL_LIGHTING);
+        glColor4f(0.3f + 0.002f * k, 0.9f - 0.002f * k, 0.5f, 0.75f);
+        glBegin(GL_QUADS);
+        glNormal3f(0, 0, 1);
+        glTexCoord2f(0, 0);
+        glVertex3f(0, 0, 0);
+        glTexCoord2f(1, 0);
+        glVertex3f(0.09f, 0, 0);
+        glTexCoord2f(1, 1);
+        glVertex3f(0.09f, 0.09f, 0);
+        glTexCoord2f(0, 1);
+        glVertex3f(0, 0.09f, 0);
+        glEnd();
+        glPopAttrib();
+        glPopMatrix();
+    }
 }
 
 /* --- text_*: an fps-overlay-style text pass, as xscreensaver's texfont draws it --- */
@@ -2132,6 +2319,10 @@ static void setup(const char *scene)
         mesh_setup(param);
     } else if (!strcmp(scene, "chess") || !strcmp(scene, "chess_list")) {
         chess_setup(!strcmp(scene, "chess_list"));
+    } else if (!strcmp(scene, "queens")) {
+        queens_setup();
+    } else if (!strcmp(scene, "perdraw")) {
+        perdraw_setup();
     } else if (!strcmp(scene, "text")) {
         text_setup(param);
     } else if (!strcmp(scene, "tx_dot3")) {
@@ -2239,6 +2430,10 @@ static void frame(const char *scene)
         glCallList(mesh_list);
     } else if (!strcmp(scene, "chess") || !strcmp(scene, "chess_list")) {
         chess_frame(!strcmp(scene, "chess_list"));
+    } else if (!strcmp(scene, "queens")) {
+        queens_frame();
+    } else if (!strcmp(scene, "perdraw")) {
+        perdraw_frame();
     } else if (!strcmp(scene, "text")) {
         text_frame();
     } else if (!strcmp(scene, "tx_dot3")) {

@@ -135,6 +135,12 @@ pub fn scenes() -> Vec<Scene> {
         // (xscreensaver's endgame and queens), immediate and from display lists.
         short(scene("chess_608", "chess", 640, 480, 0)),
         short(scene("chess_list_608", "chess_list", 640, 480, 0)),
+        // xscreensaver's queens in shape: eight lit pieces of one-quad blocks from one
+        // display list, mirrored through the stencil buffer under a blended board.
+        short(scene("queens", "queens", 640, 480, 0)),
+        // Per-state-change cost: 400 objects a frame, each a glPushAttrib/glPopAttrib,
+        // a binding, a material and one lit quad.
+        short(scene("perdraw_400", "perdraw", 640, 480, 0)),
         // The hacks' fps overlay: 40 blended glyph quads from a font texture.
         short(scene("text_intensity", "text", 640, 480, 0)),
         short(scene("text_luminance", "text", 640, 480, 1)),
