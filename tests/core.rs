@@ -1047,6 +1047,51 @@ fn each_state_group_change_takes_effect_between_batches() {
             }),
         ),
         ("glPointSize", Box::new(|| glPointSize(5.0))),
+        // The enables of point, line and polygon rasterization alone: their other
+        // state set, and a batch drawn, before them.
+        (
+            "glEnable(POINT_SMOOTH)",
+            Box::new(|| {
+                glPointSize(6.0);
+                snapshot_quad(26.0, 28.0);
+                glEnable(GL_POINT_SMOOTH);
+            }),
+        ),
+        (
+            "glEnable(LINE_STIPPLE)",
+            Box::new(|| {
+                glLineStipple(1, 0x0f0f);
+                snapshot_quad(26.0, 28.0);
+                glEnable(GL_LINE_STIPPLE);
+            }),
+        ),
+        (
+            "glEnable(LINE_SMOOTH)",
+            Box::new(|| {
+                glLineWidth(3.0);
+                snapshot_quad(26.0, 28.0);
+                glEnable(GL_LINE_SMOOTH);
+            }),
+        ),
+        (
+            "glEnable(POLYGON_STIPPLE)",
+            Box::new(|| {
+                let pattern: Vec<u8> = (0..128)
+                    .map(|i| if i % 8 < 4 { 0xaa } else { 0x55 })
+                    .collect();
+                unsafe { glPolygonStipple(pattern.as_ptr()) };
+                snapshot_quad(26.0, 28.0);
+                glEnable(GL_POLYGON_STIPPLE);
+            }),
+        ),
+        (
+            "glEnable(POLYGON_OFFSET_FILL)",
+            Box::new(|| {
+                glPolygonOffset(0.0, 1000.0);
+                snapshot_quad(26.0, 28.0);
+                glEnable(GL_POLYGON_OFFSET_FILL);
+            }),
+        ),
         ("glLineWidth", Box::new(|| glLineWidth(4.0))),
         (
             "glPolygonMode",

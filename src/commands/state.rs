@@ -402,7 +402,14 @@ fn cap_group(cap: GLenum) -> Dirty {
         GL_ALPHA_TEST | GL_BLEND | GL_COLOR_LOGIC_OP | GL_DITHER | GL_INDEX_LOGIC_OP => {
             Dirty::COLOR
         }
-        GL_CULL_FACE => Dirty::POLYGON,
+        GL_CULL_FACE
+        | GL_POLYGON_SMOOTH
+        | GL_POLYGON_STIPPLE
+        | GL_POLYGON_OFFSET_POINT
+        | GL_POLYGON_OFFSET_LINE
+        | GL_POLYGON_OFFSET_FILL => Dirty::POLYGON,
+        GL_POINT_SMOOTH | GL_POINT_SPRITE_ARB => Dirty::POINT,
+        GL_LINE_SMOOTH | GL_LINE_STIPPLE => Dirty::LINE,
         GL_DEPTH_TEST => Dirty::DEPTH,
         GL_STENCIL_TEST => Dirty::STENCIL,
         GL_SCISSOR_TEST => Dirty::SCISSOR,
@@ -416,8 +423,8 @@ fn cap_group(cap: GLenum) -> Dirty {
         | GL_SAMPLE_ALPHA_TO_COVERAGE
         | GL_SAMPLE_ALPHA_TO_ONE
         | GL_SAMPLE_COVERAGE => Dirty::MULTISAMPLE,
-        // Point, line and polygon rasterization capabilities, evaluators, client
-        // arrays, and bad enums (which change nothing, but are rare).
+        // Evaluators, client arrays, and bad enums (which change nothing, but are
+        // rare).
         _ => Dirty::ALL,
     }
 }
