@@ -374,6 +374,13 @@ impl Sink<'_> {
                 return;
             };
             let [a, b, c] = t;
+            if self.keeps_window_vertices(front) {
+                // Neither side colours nor offset change them: no copy.
+                let pre = &self.pre;
+                let win = [&pre[a].1, &pre[b].1, &pre[c].1];
+                self.raster.triangle(self.fb, self.state, win, None);
+                return;
+            }
             let mut win = [self.pre[a].1, self.pre[b].1, self.pre[c].1];
             let flat = self.face_colors_and_offset(&mut win, provoking, front);
             self.raster
@@ -382,6 +389,16 @@ impl Sink<'_> {
         }
         // Clipping: as fill_triangle does it.
         self.fill_triangle(t.map(|i| &v[i]), provoking);
+    }
+
+    /// Whether [`Sink::face_colors_and_offset`] of a filled polygon facing `front`
+    /// leaves its window vertices as they are and gives no flat colour: smooth
+    /// shading, the front colours, no polygon offset.
+    fn keeps_window_vertices(&self, front: bool) -> bool {
+        let vp = self.vp;
+        !vp.flat
+            && (front || !vp.lighting.as_ref().is_some_and(|l| l.two_side))
+            && !vp.prims.offset_enabled(GL_FILL)
     }
 
     /// [`Sink::fill`] of the polygon `v[base..base + n]` with what [`Sink::prepare`]

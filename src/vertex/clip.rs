@@ -68,10 +68,10 @@ pub fn outcode(v: &ClipVertex, guard: f32) -> u16 {
     let d = distances(v, guard);
     let mut code = 0;
     for (k, v) in d.iter().enumerate() {
-        // NaN counts as outside, so it never reaches the rasterizer.
-        if v.is_nan() || *v < 0.0 {
-            code |= 1 << k;
-        }
+        // NaN counts as outside, so it never reaches the rasterizer: not `>= 0` is
+        // `v.is_nan() || v < 0`, without a branch a plane.
+        let inside = *v >= 0.0;
+        code |= (!inside as u16) << k;
     }
     code
 }
