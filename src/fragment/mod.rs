@@ -68,6 +68,19 @@ macro_rules! per_function {
         }
     };
 }
+pub(crate) use per_function;
+
+/// The eight comparison functions (glDepthFunc, glStencilFunc, glAlphaFunc).
+pub const COMPARE_FUNCS: [GLenum; 8] = [
+    GL_NEVER,
+    GL_LESS,
+    GL_EQUAL,
+    GL_LEQUAL,
+    GL_GREATER,
+    GL_NOTEQUAL,
+    GL_GEQUAL,
+    GL_ALWAYS,
+];
 
 /// `pass[i] &= value F reference` for each stored value, (value, reference) =
 /// `operands(i, stored[i])`.
@@ -745,16 +758,7 @@ mod tests {
     /// masks, depth writes on and off, colour masks including none, the alpha test.
     #[test]
     fn process_span_is_process_per_fragment() {
-        let funcs = [
-            GL_NEVER,
-            GL_LESS,
-            GL_EQUAL,
-            GL_LEQUAL,
-            GL_GREATER,
-            GL_NOTEQUAL,
-            GL_GEQUAL,
-            GL_ALWAYS,
-        ];
+        let funcs = COMPARE_FUNCS;
         let stencil_ops = [
             GL_KEEP,
             GL_ZERO,

@@ -17,26 +17,10 @@ use std::arch::x86_64::*;
 
 use super::program::{DepthRow, DepthRows};
 use super::setup::RowRuns;
+use crate::fragment::per_function;
 use crate::framebuffer::TileMut;
 use crate::gl::*;
 use crate::simd::x86::{load_epi32, store_epi32};
-
-/// `$f::<F>(args)` with the depth function `$func` as the constant F (nothing for
-/// GL_NEVER, whose test passes nowhere): one loop instantiated per function.
-macro_rules! per_function {
-    ($func:expr, $f:ident($($arg:expr),*)) => {
-        match $func {
-            GL_NEVER => {}
-            GL_LESS => $f::<GL_LESS>($($arg),*),
-            GL_EQUAL => $f::<GL_EQUAL>($($arg),*),
-            GL_LEQUAL => $f::<GL_LEQUAL>($($arg),*),
-            GL_GREATER => $f::<GL_GREATER>($($arg),*),
-            GL_NOTEQUAL => $f::<GL_NOTEQUAL>($($arg),*),
-            GL_GEQUAL => $f::<GL_GEQUAL>($($arg),*),
-            _ => $f::<GL_ALWAYS>($($arg),*),
-        }
-    };
-}
 
 /// The depth test and write of `depth`, pixels xa, xa + 1, … of `row`: what
 /// [`DepthRow::run_scalar`] does.
@@ -180,6 +164,7 @@ fn step<const F: GLenum>(c: &Consts, x: i32, d: __m256i) -> __m256i {
     let (zs, ds) = (_mm256_xor_si256(z, flip), _mm256_xor_si256(d, flip));
     let ones = _mm256_set1_epi32(-1);
     let pass = match F {
+        GL_NEVER => _mm256_setzero_si256(),
         GL_LESS => _mm256_cmpgt_epi32(ds, zs),
         GL_EQUAL => _mm256_cmpeq_epi32(z, d),
         GL_LEQUAL => _mm256_xor_si256(_mm256_cmpgt_epi32(zs, ds), ones),
@@ -203,16 +188,7 @@ mod tests {
         if crate::simd::level() != crate::simd::Level::Avx2 {
             return;
         }
-        let funcs = [
-            GL_NEVER,
-            GL_LESS,
-            GL_EQUAL,
-            GL_LEQUAL,
-            GL_GREATER,
-            GL_NOTEQUAL,
-            GL_GEQUAL,
-            GL_ALWAYS,
-        ];
+        let funcs = crate::fragment::COMPARE_FUNCS;
         let planes: [[f32; 3]; 6] = [
             [0.5, 0.25, -0.125],
             [0.999_999, 1e-7, -3e-7],

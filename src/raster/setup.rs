@@ -1278,6 +1278,30 @@ mod tests {
 
     use super::*;
 
+    /// A random counter-clockwise triangle (snapped vertices xs, ys) of coordinates
+    /// below `scale` (fixed point) and `offset` below zero, every fifth a sliver, or
+    /// None for a degenerate one; `next(m)` draws from 0..m.
+    fn random_triangle(
+        next: &mut impl FnMut(u64) -> u64,
+        case: usize,
+        scale: u64,
+        offset: i64,
+    ) -> Option<([i64; 3], [i64; 3])> {
+        let mut xs: [i64; 3] = std::array::from_fn(|_| next(scale) as i64 - offset);
+        let mut ys: [i64; 3] = std::array::from_fn(|_| next(scale) as i64 - offset);
+        if case % 5 == 0 {
+            // A sliver: the third vertex near the first edge's middle.
+            xs[2] = (xs[0] + xs[1]) / 2 + next(9) as i64 - 4;
+            ys[2] = (ys[0] + ys[1]) / 2 + next(9) as i64 - 4;
+        }
+        let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
+        if area < 0 {
+            xs.swap(1, 2);
+            ys.swap(1, 2);
+        }
+        (area != 0).then_some((xs, ys))
+    }
+
     /// `rows_in_strip` keeps every row in which a column of the strip has a covered
     /// centre: slivers, steep and flat triangles, strips of one column and wide ones.
     #[test]
@@ -1292,21 +1316,9 @@ mod tests {
         let mut trimmed = 0;
         for case in 0..20_000 {
             let scale = [40, 300, 3000][case % 3] * ONE as u64;
-            let mut xs: [i64; 3] = std::array::from_fn(|_| next(scale) as i64 - 200);
-            let mut ys: [i64; 3] = std::array::from_fn(|_| next(scale) as i64 - 200);
-            if case % 5 == 0 {
-                // A sliver: the third vertex near the first edge.
-                xs[2] = (xs[0] + xs[1]) / 2 + next(9) as i64 - 4;
-                ys[2] = (ys[0] + ys[1]) / 2 + next(9) as i64 - 4;
-            }
-            let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
-            if area == 0 {
+            let Some((xs, ys)) = random_triangle(&mut next, case, scale, 200) else {
                 continue;
-            }
-            if area < 0 {
-                xs.swap(1, 2);
-                ys.swap(1, 2);
-            }
+            };
             let (edge, bias) = edges(&xs, &ys);
             let (bx, by) = (
                 pixel_span(*xs.iter().min().unwrap(), *xs.iter().max().unwrap()),
@@ -1355,20 +1367,9 @@ mod tests {
         let mut trimmed = 0;
         for case in 0..6_000 {
             let scale = [20, 150, 1500][case % 3] * kone as u64;
-            let mut xs: [i64; 3] = std::array::from_fn(|_| next(scale) as i64 - 300);
-            let mut ys: [i64; 3] = std::array::from_fn(|_| next(scale) as i64 - 300);
-            if case % 5 == 0 {
-                xs[2] = (xs[0] + xs[1]) / 2 + next(9) as i64 - 4;
-                ys[2] = (ys[0] + ys[1]) / 2 + next(9) as i64 - 4;
-            }
-            let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
-            if area == 0 {
+            let Some((xs, ys)) = random_triangle(&mut next, case, scale, 300) else {
                 continue;
-            }
-            if area < 0 {
-                xs.swap(1, 2);
-                ys.swap(1, 2);
-            }
+            };
             let (edge, bias) = edges(&xs, &ys);
             let px = |v: i64| v.div_euclid(kone) as i32;
             let (p0, p1) = (
