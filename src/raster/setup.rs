@@ -1289,7 +1289,7 @@ mod tests {
     ) -> Option<([i64; 3], [i64; 3])> {
         let mut xs: [i64; 3] = std::array::from_fn(|_| next(scale) as i64 - offset);
         let mut ys: [i64; 3] = std::array::from_fn(|_| next(scale) as i64 - offset);
-        if case % 5 == 0 {
+        if case.is_multiple_of(5) {
             // A sliver: the third vertex near the first edge's middle.
             xs[2] = (xs[0] + xs[1]) / 2 + next(9) as i64 - 4;
             ys[2] = (ys[0] + ys[1]) / 2 + next(9) as i64 - 4;
