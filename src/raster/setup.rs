@@ -1278,6 +1278,16 @@ mod tests {
 
     use super::*;
 
+    /// A xorshift stream: `next(m)` draws from 0..m.
+    fn draws(mut seed: u64) -> impl FnMut(u64) -> u64 {
+        move |m| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed % m
+        }
+    }
+
     /// A random counter-clockwise triangle (snapped vertices xs, ys) of coordinates
     /// below `scale` (fixed point) and `offset` below zero, every fifth a sliver, or
     /// None for a degenerate one; `next(m)` draws from 0..m.
@@ -1306,13 +1316,7 @@ mod tests {
     /// centre: slivers, steep and flat triangles, strips of one column and wide ones.
     #[test]
     fn rows_in_strip_keeps_every_covered_row() {
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = move |m: u64| {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed % m
-        };
+        let mut next = draws(0x9e37_79b9_7f4a_7c15u64);
         let mut trimmed = 0;
         for case in 0..20_000 {
             let scale = [40, 300, 3000][case % 3] * ONE as u64;
@@ -1357,13 +1361,7 @@ mod tests {
     #[test]
     fn pixel_rows_in_strip_keeps_every_covered_sample_row() {
         let kone = MSAA_K as i64 * ONE;
-        let mut seed = 0x2545_f491_4f6c_dd1du64;
-        let mut next = move |m: u64| {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed % m
-        };
+        let mut next = draws(0x2545_f491_4f6c_dd1du64);
         let mut trimmed = 0;
         for case in 0..6_000 {
             let scale = [20, 150, 1500][case % 3] * kone as u64;
