@@ -365,8 +365,9 @@ pub(super) struct DepthRows<'t> {
 }
 
 impl DepthRows<'_> {
-    /// Each row's covered run, its row index and its place in the tile's depths:
-    /// (y, xa, o, n) with n > 0, in order, for `depth` to test.
+    /// Each row's covered run, in order, to `depth`: the row's plane, the run's first
+    /// column xa, the tile, the run's offset o in the tile's depths and its length
+    /// n > 0 (at most a tile's width).
     #[inline(always)]
     pub(super) fn each(
         &self,
