@@ -1611,6 +1611,34 @@ fn perspective_plane(c: &mut Ctx, q: [f32; 4]) -> Vec<u8> {
     c.buf.clone()
 }
 
+/// Levels 64² down to 1² of the bound 2D texture, each its own noise of `ch` bytes a
+/// texel (a hash of the byte's index times `mul.0` and the level times `mul.1`), so
+/// every level choice shows.
+fn noise_mipmaps(internal: GLenum, format: GLenum, ch: usize, mul: (usize, usize)) {
+    let mut size = 64usize;
+    let mut level = 0;
+    while size >= 1 {
+        let img: Vec<u8> = (0..size * size * ch)
+            .map(|i| (((i * mul.0 + level * mul.1) as u32).wrapping_mul(2_654_435_761) >> 24) as u8)
+            .collect();
+        unsafe {
+            glTexImage2D(
+                GL_TEXTURE_2D,
+                level as i32,
+                internal as i32,
+                size as i32,
+                size as i32,
+                0,
+                format,
+                GL_UNSIGNED_BYTE,
+                img.as_ptr().cast(),
+            )
+        };
+        size /= 2;
+        level += 1;
+    }
+}
+
 #[test]
 fn per_fragment_lod_gives_the_general_paths_image() {
     // One unit with REPLACE or MODULATE takes the rasterizer's fused per-fragment λ
@@ -1625,29 +1653,7 @@ fn per_fragment_lod_gives_the_general_paths_image() {
     let (mut compared, mut total_off) = (0, 0);
     for format in [GL_RGB, GL_RGBA] {
         let ch = if format == GL_RGB { 3 } else { 4 };
-        // Levels 64² down to 1², each its own noise, so every level choice shows.
-        let mut size = 64usize;
-        let mut level = 0;
-        while size >= 1 {
-            let img: Vec<u8> = (0..size * size * ch)
-                .map(|i| (((i * 97 + level * 61) as u32).wrapping_mul(2_654_435_761) >> 24) as u8)
-                .collect();
-            unsafe {
-                glTexImage2D(
-                    GL_TEXTURE_2D,
-                    level as i32,
-                    format as i32,
-                    size as i32,
-                    size as i32,
-                    0,
-                    format,
-                    GL_UNSIGNED_BYTE,
-                    img.as_ptr().cast(),
-                )
-            };
-            size /= 2;
-            level += 1;
-        }
+        noise_mipmaps(format, format, ch, (97, 61));
         glEnable(GL_TEXTURE_2D);
         let filters = [
             (GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR),
@@ -2062,28 +2068,7 @@ fn fused_modulate_gives_the_combine_image_for_every_base_format() {
         } else {
             internal
         };
-        let mut size = 64usize;
-        let mut level = 0;
-        while size >= 1 {
-            let img: Vec<u8> = (0..size * size * ch)
-                .map(|i| (((i * 89 + level * 53) as u32).wrapping_mul(2_654_435_761) >> 24) as u8)
-                .collect();
-            unsafe {
-                glTexImage2D(
-                    GL_TEXTURE_2D,
-                    level as i32,
-                    internal as i32,
-                    size as i32,
-                    size as i32,
-                    0,
-                    format,
-                    GL_UNSIGNED_BYTE,
-                    img.as_ptr().cast(),
-                )
-            };
-            size /= 2;
-            level += 1;
-        }
+        noise_mipmaps(internal, format, ch, (89, 53));
         glEnable(GL_TEXTURE_2D);
         for min in [GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR] {
             for wrap in [GL_REPEAT, GL_CLAMP_TO_EDGE] {

@@ -613,7 +613,7 @@ impl Triangle {
             self.rasterize_samples(tile, state, r);
             return;
         }
-        let Some(r) = self.rows_in_columns(r) else {
+        let Some(r) = rows_in_strip(&self.snapped, self.bbox, r) else {
             return;
         };
         let px0 = r[0] as i64 * ONE + HALF;
@@ -662,11 +662,6 @@ impl Triangle {
             }
         }
         rows.flush(self, tile, state);
-    }
-
-    /// [`rows_in_strip`] of this triangle.
-    fn rows_in_columns(&self, r: [i32; 4]) -> Option<[i32; 4]> {
-        rows_in_strip(&self.snapped, self.bbox, r)
     }
 
     /// Whether the polygon stipple masks this triangle's fragments.

@@ -363,15 +363,7 @@ fn feedback_room(trace: &str, line: usize, a: &str, b: &str) -> bool {
         .iter()
         .rev()
         .find(|l| l.starts_with("glFeedbackBuffer"))
-        .and_then(|l| l.split_whitespace().nth(2))
-        .and_then(|t| match t {
-            "GL_2D" => Some(2),
-            "GL_3D" => Some(3),
-            "GL_3D_COLOR" => Some(7),
-            "GL_3D_COLOR_TEXTURE" => Some(11),
-            "GL_4D_COLOR_TEXTURE" => Some(12),
-            _ => None,
-        });
+        .and_then(|l| feedback_size(l));
     let (Some(size), true, true) = (size, unfilled, left_feedback) else {
         return false;
     };
@@ -424,15 +416,7 @@ fn non_number_room(trace: &str, line: usize, a: &str, b: &str) -> bool {
         .take(line.saturating_sub(1))
         .filter(|l| l.starts_with("glFeedbackBuffer"))
         .last()
-        .and_then(|l| l.split_whitespace().nth(2))
-        .and_then(|t| match t {
-            "GL_2D" => Some(2),
-            "GL_3D" => Some(3),
-            "GL_3D_COLOR" => Some(7),
-            "GL_3D_COLOR_TEXTURE" => Some(11),
-            "GL_4D_COLOR_TEXTURE" => Some(12),
-            _ => None,
-        });
+        .and_then(feedback_size);
     let feedback = trace
         .lines()
         .nth(line.wrapping_sub(1))
@@ -463,9 +447,22 @@ fn non_number_room(trace: &str, line: usize, a: &str, b: &str) -> bool {
     }
 }
 
-/// A feedback array (`ret N out V...`) as its items, each its printed values (token,
-/// count, vertices); None when it does not parse or overflowed.
-fn feedback_items(answer: &str, size: usize) -> Option<Vec<String>> {
+/// Values a feedback vertex holds for the type of a `glFeedbackBuffer SIZE TYPE ...`
+/// trace line (table 5.2), None for another line.
+fn feedback_size(line: &str) -> Option<usize> {
+    match line.split_whitespace().nth(2)? {
+        "GL_2D" => Some(2),
+        "GL_3D" => Some(3),
+        "GL_3D_COLOR" => Some(7),
+        "GL_3D_COLOR_TEXTURE" => Some(11),
+        "GL_4D_COLOR_TEXTURE" => Some(12),
+        _ => None,
+    }
+}
+
+/// The values V... of a feedback array's answer (`ret N out V...`; none for
+/// `ret 0`); None when it does not parse or overflowed (N < 0).
+fn feedback_values(answer: &str) -> Option<Vec<&str>> {
     let t: Vec<&str> = answer.split(' ').collect();
     if t.first() != Some(&"ret") || t.get(1)?.starts_with('-') {
         return None;
@@ -476,7 +473,13 @@ fn feedback_items(answer: &str, size: usize) -> Option<Vec<String>> {
     if t.get(2) != Some(&"out") {
         return None;
     }
-    let v = &t[3..];
+    Some(t[3..].to_vec())
+}
+
+/// A feedback array (`ret N out V...`) as its items, each its printed values (token,
+/// count, vertices); None when it does not parse or overflowed.
+fn feedback_items(answer: &str, size: usize) -> Option<Vec<String>> {
+    let v = feedback_values(answer)?;
     let mut out = Vec::new();
     let mut i = 0;
     while i < v.len() {
@@ -501,17 +504,7 @@ fn feedback_items(answer: &str, size: usize) -> Option<Vec<String>> {
 /// vertex pairs). Values are rounded to 1/1000 (window coordinates and colours the two
 /// compute in different precisions). None when it does not parse or overflowed.
 fn feedback_runs(answer: &str, size: usize) -> Option<Vec<String>> {
-    let t: Vec<&str> = answer.split(' ').collect();
-    if t.first() != Some(&"ret") || t.get(1)?.starts_with('-') {
-        return None;
-    }
-    if t.len() == 2 {
-        return Some(Vec::new());
-    }
-    if t.get(2) != Some(&"out") {
-        return None;
-    }
-    let v: Vec<f64> = t[3..]
+    let v: Vec<f64> = feedback_values(answer)?
         .iter()
         .map(|x| x.parse().ok())
         .collect::<Option<_>>()?;
